@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(codelevel VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+
+# -march=native makes Eigen use AVX-512/FMA. Results are bit-identical run to run on one build and
+# machine; a build without it (OFF) computes slightly different floating-point values.
+option(CODELEVEL_NATIVE "Compile with -march=native" ON)
+if(CODELEVEL_NATIVE)
+  add_compile_options(-march=native)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(mujoco 2.2 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
+find_package(fmt REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+# The code version stored beside every result: the git commit, or "unknown" outside a checkout.
+execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE CODELEVEL_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET RESULT_VARIABLE _git_rc)
+if(NOT _git_rc EQUAL 0)
+  set(CODELEVEL_GIT_COMMIT "unknown")
+endif()
+
+# Data files (MJCF models, presets, studies, paper numbers) are found through this directory.
+set(CODELEVEL_DATA_DIR ${CMAKE_SOURCE_DIR})
+
+add_subdirectory(common)
+add_subdirectory(envs)
+add_subdirectory(algos)
+add_subdirectory(stats)
+add_subdirectory(harness)
+add_subdirectory(report)
+add_subdirectory(apps)
+add_subdirectory(bench)
+
+enable_testing()
+include(GoogleTest)
+add_subdirectory(tests)

@@ -1,0 +1,20 @@
+# One GoogleTest executable per library folder; each tests/<folder>/*.cpp is part of it.
+function(codelevel_test_folder folder)
+  file(GLOB _srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(_srcs)
+    add_executable(${folder}_tests ${_srcs})
+    target_link_libraries(${folder}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${folder}_tests PRIVATE
+      CODELEVEL_BINARY="$<TARGET_FILE:codelevel>")
+    add_dependencies(${folder}_tests codelevel)
+    gtest_discover_tests(${folder}_tests DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()
+
+codelevel_test_folder(common codelevel_common)
+codelevel_test_folder(envs codelevel_envs mujoco::mujoco)
+codelevel_test_folder(algos codelevel_algos)
+codelevel_test_folder(stats codelevel_stats)
+codelevel_test_folder(harness codelevel_harness)
+codelevel_test_folder(report codelevel_report)
+codelevel_test_folder(apps codelevel_common)
