@@ -1,0 +1,15 @@
+// The codelevel subcommands. Each takes the arguments after its name and returns the exit code;
+// bad input throws InputError (printed by main as one line, exit status 2).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace codelevel::cli {
+
+using Args = std::vector<std::string>;
+
+// `codelevel env list|replay ...`
+int run_env(const Args& args);
+
+}  // namespace codelevel::cli

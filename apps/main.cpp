@@ -1,0 +1,68 @@
+// The codelevel command: dispatches to subcommands.
+#include <boost/program_options/errors.hpp>
+#include <cstdio>
+#include <exception>
+#include <functional>
+#include <map>
+#include <string>
+
+#include "apps/commands.h"
+#include "common/data_path.h"
+#include "common/error.h"
+
+namespace {
+
+struct Command {
+  std::function<int(const codelevel::cli::Args&)> run;
+  const char* summary;
+};
+
+const std::map<std::string, Command>& commands() {
+  static const std::map<std::string, Command> table = {
+      {"env", {codelevel::cli::run_env, "list tasks, replay an action sequence to CSV"}},
+  };
+  return table;
+}
+
+void print_usage() {
+  std::printf("codelevel %s: PPO/TRPO code-level optimization reproducibility suite\n\n",
+              codelevel::code_version());
+  std::printf("usage: codelevel <command> [options]   (codelevel <command> --help)\n\ncommands:\n");
+  for (const auto& [name, cmd] : commands()) std::printf("  %-10s %s\n", name.c_str(), cmd.summary);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    print_usage();
+    return 2;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    print_usage();
+    return 0;
+  }
+  if (name == "--version") {
+    std::printf("codelevel %s\n", codelevel::code_version());
+    return 0;
+  }
+  auto it = commands().find(name);
+  if (it == commands().end()) {
+    std::fprintf(stderr, "codelevel: error: unknown command '%s' (see codelevel --help)\n",
+                 name.c_str());
+    return 2;
+  }
+  try {
+    return it->second.run(codelevel::cli::Args(argv + 2, argv + argc));
+  } catch (const codelevel::InputError& e) {
+    std::fprintf(stderr, "codelevel %s: error: %s\n", name.c_str(), e.what());
+    return 2;
+  } catch (const boost::program_options::error& e) {
+    std::fprintf(stderr, "codelevel %s: error: %s\n", name.c_str(), e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "codelevel %s: error: %s\n", name.c_str(), e.what());
+    return 1;
+  }
+}
