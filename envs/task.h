@@ -15,16 +15,16 @@ namespace codelevel {
 
 // Static facts about a task.
 struct TaskInfo {
-  std::string id;                        // env id, e.g. "Hopper-v2"
-  std::string flavor_note;               // one line: what physics flavor this id reproduces
-  int obs_dim = 0;                       // observation size
-  int act_dim = 0;                       // action size (= model nu)
-  std::vector<double> action_low;        // per-component lower action bound (act_dim)
-  std::vector<double> action_high;       // per-component upper action bound (act_dim)
-  std::vector<std::string> reward_terms; // names of the reward terms, in StepResult::terms order
-  int max_episode_steps = 1000;          // time limit (env steps); reaching it is truncation
-  double dt = 0.0;                       // env step duration (s) = timestep * frame_skip
-  double reset_noise_scale = 0.0;        // default reset noise half-width s (qpos and qvel)
+  std::string id;                         // env id, e.g. "Hopper-v2"
+  std::string flavor_note;                // one line: what physics flavor this id reproduces
+  int obs_dim = 0;                        // observation size
+  int act_dim = 0;                        // action size (= model nu)
+  std::vector<double> action_low;         // per-component lower action bound (act_dim)
+  std::vector<double> action_high;        // per-component upper action bound (act_dim)
+  std::vector<std::string> reward_terms;  // names of the reward terms, in StepResult::terms order
+  int max_episode_steps = 1000;           // time limit (env steps); reaching it is truncation
+  double dt = 0.0;                        // env step duration (s) = timestep * frame_skip
+  double reset_noise_scale = 0.0;         // default reset noise half-width s (qpos and qvel)
 };
 
 // Maximum number of separately reported reward terms of any task.
@@ -32,10 +32,10 @@ inline constexpr int kMaxRewardTerms = 4;
 
 // Outcome of one env step.
 struct StepResult {
-  double reward = 0.0;                            // total reward (sum of terms, signed)
-  std::array<double, kMaxRewardTerms> terms{};    // signed reward terms (costs are negative)
-  bool terminated = false;                        // unhealthy state reached (MDP end)
-  bool truncated = false;                         // time limit reached without termination
+  double reward = 0.0;                          // total reward (sum of terms, signed)
+  std::array<double, kMaxRewardTerms> terms{};  // signed reward terms (costs are negative)
+  bool terminated = false;                      // unhealthy state reached (MDP end)
+  bool truncated = false;                       // time limit reached without termination
 };
 
 // A MuJoCo locomotion task behaving like its Gym counterpart.

@@ -1,0 +1,96 @@
+// `codelevel env list` and `codelevel env replay`.
+#include <boost/program_options.hpp>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "apps/commands.h"
+#include "common/error.h"
+#include "envs/action_sequence.h"
+#include "envs/replay.h"
+#include "envs/task.h"
+
+namespace po = boost::program_options;
+
+namespace codelevel::cli {
+namespace {
+
+int env_list() {
+  std::printf("%-12s %4s %4s  %-12s %s\n", "id", "obs", "act", "action", "flavor");
+  for (const auto& id : task_ids()) {
+    auto task = make_task(id);
+    const auto& info = task->info();
+    char bounds[32];
+    std::snprintf(bounds, sizeof(bounds), "[%g, %g]", info.action_low[0], info.action_high[0]);
+    std::printf("%-12s %4d %4d  %-12s %s\n", id.c_str(), info.obs_dim, info.act_dim, bounds,
+                info.flavor_note.c_str());
+  }
+  return 0;
+}
+
+int env_replay(const Args& args) {
+  po::options_description desc(
+      "codelevel env replay: step one episode under an open-loop action sequence and write CSV\n"
+      "(step,reward,<terms>,terminated,truncated,obs_*; the reset is row 0)");
+  std::string env, actions, out;
+  int steps = 1000;
+  double noise = -1.0;
+  std::uint64_t seed = 0;
+  desc.add_options()("help,h", "show this help")("env", po::value(&env)->required(),
+                                                 "env id (codelevel env list)")(
+      "actions", po::value(&actions)->required(),
+      "zero | sin (a_i(t) = 0.8 hi_i sin(0.05 t + 0.7 i)) | FILE.csv (one row per step)")(
+      "steps", po::value(&steps), "maximum env steps (default 1000)")(
+      "reset-noise", po::value(&noise), "reset noise half-width (default: the task's Gym value)")(
+      "seed", po::value(&seed), "reset-noise seed (default 0)")(
+      "out", po::value(&out), "output CSV file (default: standard output)");
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(desc).run(), vm);
+  if (vm.count("help")) {
+    std::cout << desc << '\n';
+    return 0;
+  }
+  po::notify(vm);
+  if (steps < 0) throw InputError("--steps must be >= 0, got " + std::to_string(steps));
+  auto task = make_task(env);
+  task->seed(seed);
+  if (vm.count("reset-noise")) {
+    if (!(noise >= 0.0)) throw InputError("--reset-noise must be >= 0");
+    task->set_reset_noise(noise);
+  }
+  auto seq = ActionSequence::parse(actions, task->info().action_high);
+  auto rows = replay_episode(*task, seq, steps);
+  if (out.empty()) {
+    write_replay_csv(task->info(), rows, std::cout);
+  } else {
+    std::ofstream f(out);
+    if (!f) throw InputError("cannot write '" + out + "'");
+    write_replay_csv(task->info(), rows, f);
+  }
+  double ret = 0;
+  for (const auto& r : rows) ret += r.result.reward;
+  std::fprintf(stderr, "%s %s: %d steps, return %.10g, %s\n", env.c_str(), seq.name().c_str(),
+               rows.back().step, ret,
+               rows.back().result.terminated  ? "terminated"
+               : rows.back().result.truncated ? "truncated"
+                                              : "end of actions");
+  return 0;
+}
+
+}  // namespace
+
+int run_env(const Args& args) {
+  const std::string usage =
+      "usage: codelevel env list\n"
+      "       codelevel env replay --env ID --actions zero|sin|FILE.csv [--steps N]\n"
+      "                            [--reset-noise SCALE] [--seed S] [--out FILE.csv]\n";
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::cout << usage;
+    return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "list") return env_list();
+  if (args[0] == "replay") return env_replay(Args(args.begin() + 1, args.end()));
+  throw InputError("unknown env subcommand '" + args[0] + "' (list, replay)");
+}
+
+}  // namespace codelevel::cli

@@ -1,0 +1,97 @@
+#include "envs/action_sequence.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "common/error.h"
+
+namespace codelevel {
+namespace {
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream ss(line);
+  while (std::getline(ss, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+bool parse_number(const std::string& cell, double& out) {
+  const char* begin = cell.c_str();
+  while (*begin == ' ' || *begin == '\t') ++begin;
+  if (*begin == '\0') return false;
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtod(begin, &end);
+  while (*end == ' ' || *end == '\t' || *end == '\r') ++end;
+  return *end == '\0' && errno == 0;
+}
+
+}  // namespace
+
+ActionSequence ActionSequence::parse(const std::string& spec,
+                                     const std::vector<double>& action_high) {
+  ActionSequence seq;
+  seq.name_ = spec;
+  seq.high_ = action_high;
+  if (spec == "zero") return seq;
+  if (spec == "sin") {
+    seq.kind_ = Kind::kSin;
+    return seq;
+  }
+  seq.kind_ = Kind::kTable;
+  std::ifstream in(spec);
+  if (!in)
+    throw InputError("cannot read actions file '" + spec + "' (expected zero, sin or a CSV)");
+  const std::size_t width = action_high.size();
+  std::string line;
+  int lineno = 0;
+  while (std::getline(in, line)) {
+    ++lineno;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    auto cells = split_csv_line(line);
+    std::vector<double> row(cells.size());
+    bool numeric = true;
+    for (std::size_t i = 0; i < cells.size() && numeric; ++i)
+      numeric = parse_number(cells[i], row[i]);
+    if (!numeric && lineno == 1 && seq.rows_.empty()) continue;  // header row
+    const std::string where = spec + ":" + std::to_string(lineno);
+    if (cells.size() != width) {
+      throw InputError(where + ": " + std::to_string(cells.size()) + " columns, expected " +
+                       std::to_string(width) + " (one per action component)");
+    }
+    if (!numeric) throw InputError(where + ": non-numeric value in '" + line + "'");
+    for (std::size_t i = 0; i < width; ++i) {
+      if (!std::isfinite(row[i])) {
+        throw InputError(where + ": non-finite action in column " + std::to_string(i));
+      }
+    }
+    seq.rows_.push_back(std::move(row));
+  }
+  if (seq.rows_.empty()) throw InputError("actions file '" + spec + "' has no action rows");
+  return seq;
+}
+
+std::optional<std::vector<double>> ActionSequence::at(int t) const {
+  std::vector<double> a(high_.size(), 0.0);
+  switch (kind_) {
+    case Kind::kZero:
+      return a;
+    case Kind::kSin:
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        a[i] = 0.8 * high_[i] * std::sin(0.05 * t + 0.7 * static_cast<double>(i));
+      }
+      return a;
+    case Kind::kTable:
+      if (t >= static_cast<int>(rows_.size())) return std::nullopt;
+      return rows_[static_cast<std::size_t>(t)];
+  }
+  return std::nullopt;
+}
+
+}  // namespace codelevel
