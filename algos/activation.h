@@ -1,0 +1,41 @@
+// Hidden-layer activations of the MLPs (paper optimisation 8: tanh) and their derivatives.
+#pragma once
+
+#include <string_view>
+
+#include "algos/real.h"
+
+namespace codelevel {
+
+// Nonlinearity applied after every hidden Linear layer (never after the output layer).
+enum class Activation { kTanh, kRelu };
+
+// Parses "tanh" / "relu"; throws std::invalid_argument otherwise.
+Activation parse_activation(std::string_view name);
+// Lower-case name of an activation ("tanh" / "relu").
+std::string_view activation_name(Activation a);
+
+// Applies the activation in place to every element of `x`.
+// tanh is computed as 1 - 2/(exp(2x)+1), which Eigen vectorises for double (std::tanh is scalar).
+template <typename Derived>
+inline void apply_activation(Activation a, Eigen::MatrixBase<Derived>& x) {
+  if (a == Activation::kTanh) {
+    x.array() = Real(1) - Real(2) / ((Real(2) * x.array()).exp() + Real(1));
+  } else {
+    x.array() = x.array().max(Real(0));
+  }
+}
+
+// Multiplies `d` in place by the activation derivative, expressed through the activation's
+// output `h` (tanh' = 1 - h^2, relu' = [h > 0]).
+template <typename DerivedD, typename DerivedH>
+inline void multiply_activation_derivative(Activation a, Eigen::MatrixBase<DerivedD>& d,
+                                           const Eigen::MatrixBase<DerivedH>& h) {
+  if (a == Activation::kTanh) {
+    d.array() *= Real(1) - h.array().square();
+  } else {
+    d.array() = (h.array() > Real(0)).select(d.array(), Real(0));
+  }
+}
+
+}  // namespace codelevel

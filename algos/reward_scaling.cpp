@@ -1,0 +1,62 @@
+#include "algos/reward_scaling.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace codelevel {
+
+RewardScalingMode parse_reward_scaling_mode(std::string_view name) {
+  if (name == "returns") return RewardScalingMode::kReturns;
+  if (name == "rewards") return RewardScalingMode::kRewards;
+  if (name == "none") return RewardScalingMode::kNone;
+  throw std::invalid_argument("unknown reward normalisation '" + std::string(name) +
+                              "' (returns, rewards, none)");
+}
+
+std::string_view reward_scaling_mode_name(RewardScalingMode m) {
+  switch (m) {
+    case RewardScalingMode::kReturns:
+      return "returns";
+    case RewardScalingMode::kRewards:
+      return "rewards";
+    case RewardScalingMode::kNone:
+      return "none";
+  }
+  return "?";
+}
+
+RewardScaler::RewardScaler(RewardScalingMode mode, Real gamma, Real reward_clip,
+                           bool never_reset_return, bool first_sample_quirk)
+    : mode_(mode),
+      gamma_(gamma),
+      reward_clip_(reward_clip),
+      never_reset_(never_reset_return),
+      stat_(1, first_sample_quirk) {}
+
+Real RewardScaler::scale(Real r) {
+  Real out = r;
+  switch (mode_) {
+    case RewardScalingMode::kNone:
+      return r;
+    case RewardScalingMode::kReturns:
+      ret_ = gamma_ * ret_ + r;
+      stat_.push(ret_);
+      out = r / (stat_.std(0) + Real(1e-8));
+      break;
+    case RewardScalingMode::kRewards: {
+      stat_.push(r);
+      const Real mean = stat_.mean()(0);
+      out = (r - mean) / (stat_.std(0) + Real(1e-8)) + mean;
+      break;
+    }
+  }
+  if (reward_clip_ > 0) out = std::clamp(out, -reward_clip_, reward_clip_);
+  return out;
+}
+
+void RewardScaler::reset() {
+  if (!never_reset_) ret_ = 0;
+}
+
+}  // namespace codelevel

@@ -1,0 +1,36 @@
+#include "algos/trust_region.h"
+
+namespace codelevel {
+
+void kl_mean_max(const Eigen::Ref<const Matrix>& old_mean,
+                 const Eigen::Ref<const Vector>& old_log_std,
+                 const Eigen::Ref<const Matrix>& new_mean,
+                 const Eigen::Ref<const Vector>& new_log_std, Real& mean_kl, Real& max_kl) {
+  Vector kl(old_mean.cols());
+  diag_gaussian_kl(old_mean, old_log_std, new_mean, new_log_std, kl);
+  mean_kl = kl.mean();
+  max_kl = kl.maxCoeff();
+}
+
+Real max_probability_ratio(const Eigen::Ref<const Vector>& new_log_probs,
+                           const Eigen::Ref<const Vector>& sample_log_probs) {
+  return std::exp((new_log_probs - sample_log_probs).maxCoeff());
+}
+
+TrustRegionStats trust_region_stats(const GaussianPolicy& new_policy,
+                                    const Eigen::Ref<const Matrix>& obs,
+                                    const Eigen::Ref<const Matrix>& actions,
+                                    const Eigen::Ref<const Vector>& sample_log_probs,
+                                    const Eigen::Ref<const Matrix>& old_mean,
+                                    const Eigen::Ref<const Vector>& old_log_std) {
+  GaussianPolicyWorkspace ws;
+  new_policy.forward(obs, ws);
+  Vector lp(obs.cols());
+  new_policy.log_prob(ws, actions, lp);
+  TrustRegionStats s;
+  kl_mean_max(old_mean, old_log_std, ws.mean(), new_policy.log_std(), s.mean_kl, s.max_kl);
+  s.max_ratio = max_probability_ratio(lp, sample_log_probs);
+  return s;
+}
+
+}  // namespace codelevel
