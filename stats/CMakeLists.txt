@@ -6,4 +6,5 @@ else()
   add_library(codelevel_stats INTERFACE)  # folder not populated yet
   set(_vis INTERFACE)
 endif()
-target_link_libraries(codelevel_stats ${_vis} codelevel_common Boost::headers)
+target_link_libraries(codelevel_stats ${_vis} codelevel_common Boost::headers
+                      tomlplusplus::tomlplusplus)

@@ -1,0 +1,240 @@
+#include "stats/paper_reference.h"
+
+#include <filesystem>
+#include <string>
+
+#include <toml++/toml.h>
+
+#include "common/data_path.h"
+#include "common/error.h"
+
+namespace codelevel::stats {
+
+namespace {
+
+// Throws InputError "paper reference FILE: MSG (line N)".
+[[noreturn]] void fail(const std::string& file, const toml::node* where, const std::string& msg) {
+  std::string m = "paper reference file " + file + ": " + msg;
+  if (where != nullptr && where->source().begin.line > 0) {
+    m += " (line " + std::to_string(where->source().begin.line) + ")";
+  }
+  throw InputError(m);
+}
+
+toml::table parse(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw InputError("paper reference file " + path + ": not found or not a regular file");
+  }
+  try {
+    return toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    throw InputError("paper reference file " + path + ": malformed TOML at line " +
+                     std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
+  }
+}
+
+const toml::node& need(const std::string& file, const toml::table& t, std::string_view key,
+                       const std::string& where) {
+  const toml::node* n = t.get(key);
+  if (n == nullptr) fail(file, &t, "missing key '" + where + std::string(key) + "'");
+  return *n;
+}
+
+const toml::table& need_table(const std::string& file, const toml::table& t, std::string_view key,
+                              const std::string& where) {
+  const toml::node& n = need(file, t, key, where);
+  if (!n.is_table()) fail(file, &n, "'" + where + std::string(key) + "' is not a table");
+  return *n.as_table();
+}
+
+std::string need_string(const std::string& file, const toml::table& t, std::string_view key,
+                        const std::string& where = "") {
+  const toml::node& n = need(file, t, key, where);
+  if (!n.is_string()) fail(file, &n, "'" + where + std::string(key) + "' is not a string");
+  return *n.value<std::string>();
+}
+
+double need_number(const std::string& file, const toml::table& t, std::string_view key,
+                   const std::string& where = "") {
+  const toml::node& n = need(file, t, key, where);
+  if (!n.is_number()) fail(file, &n, "'" + where + std::string(key) + "' is not a number");
+  return *n.value<double>();
+}
+
+std::vector<std::string> need_strings(const std::string& file, const toml::table& t,
+                                      std::string_view key) {
+  const toml::node& n = need(file, t, key, "");
+  std::string name = "'";
+  name.append(key).append("'");
+  const toml::array* a = n.as_array();
+  if (a == nullptr) fail(file, &n, name + " is not an array");
+  std::vector<std::string> out;
+  for (const toml::node& e : *a) {
+    if (!e.is_string()) fail(file, &e, name + " holds a non-string");
+    out.push_back(*e.value<std::string>());
+  }
+  if (out.empty()) fail(file, &n, name + " is empty");
+  return out;
+}
+
+}  // namespace
+
+const PaperCell& PaperTable::cell(std::string_view algorithm, std::string_view env) const {
+  const auto a = results.find(std::string(algorithm));
+  if (a != results.end()) {
+    const auto e = a->second.find(std::string(env));
+    if (e != a->second.end()) return e->second;
+  }
+  throw InputError("paper reference " + file + ": no result for algorithm '" +
+                   std::string(algorithm) + "' on '" + std::string(env) + "'");
+}
+
+double PaperTable::printed_value(std::string_view metric, std::string_view env) const {
+  const auto m = printed.find(std::string(metric));
+  if (m != printed.end()) {
+    const auto e = m->second.find(std::string(env));
+    if (e != m->second.end()) return e->second;
+  }
+  throw InputError("paper reference " + file + ": no printed '" + std::string(metric) + "' on '" +
+                   std::string(env) + "'");
+}
+
+CellMeans paper_cell_means(const PaperTable& table, std::string_view env) {
+  return {table.cell("ppo", env).mean, table.cell("ppo-m", env).mean, table.cell("trpo", env).mean,
+          table.cell("trpo-plus", env).mean};
+}
+
+PaperTable load_paper_table(const std::string& path) {
+  const toml::table root = parse(path);
+  PaperTable t;
+  t.file = path;
+  t.source = need_string(path, root, "source");
+  t.agents = need_string(path, root, "agents");
+  t.bootstrap_resamples = static_cast<int>(need_number(path, root, "bootstrap_resamples"));
+  t.confidence = need_number(path, root, "confidence");
+  t.envs = need_strings(path, root, "envs");
+  t.algorithms = need_strings(path, root, "algorithms");
+
+  const toml::table& results = need_table(path, root, "results", "");
+  for (const std::string& alg : t.algorithms) {
+    const toml::table& row = need_table(path, results, alg, "results.");
+    for (const std::string& env : t.envs) {
+      const std::string where = "results." + alg + "." + env + ".";
+      const toml::table& c = need_table(path, row, env, "results." + alg + ".");
+      PaperCell cell;
+      cell.mean = need_number(path, c, "mean", where);
+      if (c.contains("ci_lo") || c.contains("ci_hi")) {
+        cell.ci_lo = need_number(path, c, "ci_lo", where);
+        cell.ci_hi = need_number(path, c, "ci_hi", where);
+        if (!(*cell.ci_lo <= cell.mean && cell.mean <= *cell.ci_hi)) {
+          fail(path, &c, "'" + where + "' mean lies outside [ci_lo, ci_hi]");
+        }
+      }
+      t.results[alg][env] = cell;
+    }
+  }
+
+  if (const toml::table* printed = root["printed"].as_table()) {
+    for (const auto& [metric, node] : *printed) {
+      const toml::table* m = node.as_table();
+      if (m == nullptr)
+        fail(path, &node, "'printed." + std::string(metric.str()) + "' is not a table");
+      for (const std::string& env : t.envs) {
+        t.printed[std::string(metric.str())][env] =
+            need_number(path, *m, env, "printed." + std::string(metric.str()) + ".");
+      }
+    }
+  }
+  if (const toml::table* base = root["baselines_ppo"].as_table()) {
+    for (const auto& [env, node] : *base) {
+      if (!node.is_number())
+        fail(path, &node, "'baselines_ppo." + std::string(env.str()) + "' is not a number");
+      t.baselines_ppo[std::string(env.str())] = *node.value<double>();
+    }
+  }
+  return t;
+}
+
+PaperTable load_paper_table2() {
+  return load_paper_table(data_path("reference/paper/table2.toml"));
+}
+
+PaperTable load_paper_table3() {
+  return load_paper_table(data_path("reference/paper/table3.toml"));
+}
+
+const HyperValue& PaperHyperparameters::at(std::string_view env, std::string_view algorithm,
+                                           std::string_view row) const {
+  const auto e = values.find(std::string(env));
+  if (e != values.end()) {
+    const auto a = e->second.find(std::string(algorithm));
+    if (a != e->second.end()) {
+      const auto r = a->second.find(std::string(row));
+      if (r != a->second.end()) return r->second;
+    }
+  }
+  throw InputError("paper reference " + file + ": no hyperparameter '" + std::string(row) +
+                   "' for algorithm '" + std::string(algorithm) + "' on '" + std::string(env) +
+                   "'");
+}
+
+std::optional<double> PaperHyperparameters::number(std::string_view env, std::string_view algorithm,
+                                                   std::string_view row) const {
+  const HyperValue& v = at(env, algorithm, row);
+  if (const double* d = std::get_if<double>(&v)) return *d;
+  return std::nullopt;
+}
+
+PaperHyperparameters load_paper_hyperparameters(const std::string& path) {
+  const toml::table root = parse(path);
+  PaperHyperparameters h;
+  h.file = path;
+  h.source = need_string(path, root, "source");
+  h.envs = need_strings(path, root, "envs");
+  h.algorithms = need_strings(path, root, "algorithms");
+  const toml::node& rows_node = need(path, root, "rows", "");
+  const toml::array* rows = rows_node.as_array();
+  if (rows == nullptr) fail(path, &rows_node, "'rows' is not an array");
+  for (const toml::node& r : *rows) {
+    const toml::table* rt = r.as_table();
+    if (rt == nullptr) fail(path, &r, "'rows' holds a non-table");
+    h.rows.push_back(
+        {need_string(path, *rt, "id", "rows[]."), need_string(path, *rt, "label", "rows[].")});
+  }
+
+  for (const std::string& env : h.envs) {
+    const toml::table& et = need_table(path, root, env, "");
+    h.env_source[env] = need_string(path, et, "source", env + ".");
+    for (const std::string& alg : h.algorithms) {
+      const toml::table& at = need_table(path, et, alg, env + ".");
+      const std::string where = env + "." + alg + ".";
+      for (const HyperRow& row : h.rows) {
+        const toml::node& n = need(path, at, row.id, where);
+        HyperValue v;
+        if (n.is_number()) {
+          v = *n.value<double>();
+        } else if (n.is_string()) {
+          v = *n.value<std::string>();
+        } else if (const toml::array* a = n.as_array()) {
+          std::vector<double> list;
+          for (const toml::node& e : *a) {
+            if (!e.is_number()) fail(path, &e, "'" + where + row.id + "' holds a non-number");
+            list.push_back(*e.value<double>());
+          }
+          v = std::move(list);
+        } else {
+          fail(path, &n, "'" + where + row.id + "' is not a number, string or list");
+        }
+        h.values[env][alg][row.id] = std::move(v);
+      }
+    }
+  }
+  return h;
+}
+
+PaperHyperparameters load_paper_hyperparameters() {
+  return load_paper_hyperparameters(data_path("reference/paper/hyperparameters.toml"));
+}
+
+}  // namespace codelevel::stats
