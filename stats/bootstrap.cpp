@@ -104,6 +104,10 @@ std::pair<double, double> bca_levels(double z0, double acceleration, double conf
 
 Interval bca_interval(double estimate, std::vector<double> replicates,
                       std::span<const double> jackknife, double confidence) {
+  if (replicates.empty()) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan};
+  }
   std::sort(replicates.begin(), replicates.end());
   if (replicates.front() == replicates.back()) return {replicates.front(), replicates.back()};
   const double z0 = bca_bias_correction(estimate, replicates);

@@ -98,7 +98,8 @@ double quantile_sorted(std::span<const double> sorted, double p);
 Interval percentile_interval(std::vector<double> replicates, double confidence);
 
 // BCa interval of the replicates for point estimate `estimate`, with jackknife (leave-one-out)
-// values of the same statistic for the acceleration.
+// values of the same statistic for the acceleration. All replicates equal: [that value, that
+// value]. No replicates: [NaN, NaN].
 Interval bca_interval(double estimate, std::vector<double> replicates,
                       std::span<const double> jackknife, double confidence);
 
