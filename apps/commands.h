@@ -12,4 +12,10 @@ using Args = std::vector<std::string>;
 // `codelevel env list|replay ...`
 int run_env(const Args& args);
 
+// `codelevel config show ...`
+int run_config(const Args& args);
+
+// `codelevel train ...`
+int run_train(const Args& args);
+
 }  // namespace codelevel::cli

@@ -20,6 +20,8 @@ struct Command {
 const std::map<std::string, Command>& commands() {
   static const std::map<std::string, Command> table = {
       {"env", {codelevel::cli::run_env, "list tasks, replay an action sequence to CSV"}},
+      {"config", {codelevel::cli::run_config, "show the resolved configuration of a preset"}},
+      {"train", {codelevel::cli::run_train, "train one agent, write per-iteration metrics"}},
   };
   return table;
 }

@@ -1,0 +1,74 @@
+#include "apps/run_files.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "common/data_path.h"
+#include "common/error.h"
+
+namespace codelevel::cli {
+namespace {
+
+std::string num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof(buf), "%.17g", v);
+  return buf;
+}
+
+}  // namespace
+
+RunFiles::RunFiles(const std::string& dir, const TrainConfig& config, std::uint64_t seed)
+    : dir_(dir), hash_(config_hash(config)), seed_(seed) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError("cannot create output directory '" + dir + "': " + ec.message());
+  std::ofstream cfg(dir + "/config.toml");
+  if (!cfg) throw InputError("cannot write '" + dir + "/config.toml'");
+  cfg << "# seed = " << seed << ", config hash " << hash_ << ", code " << code_version() << "\n"
+      << to_toml(config);
+  metrics_.open(dir + "/metrics.csv");
+  metrics_ << "iteration,env_steps,mean_return,episodes,policy_loss,value_loss,entropy,mean_std,"
+              "policy_lr,value_lr,kl_bound,trpo_accepted_step,seconds_rollout,seconds_gae,"
+              "seconds_value,seconds_policy,train_mean_kl,train_max_kl,train_max_ratio,"
+              "heldout_mean_kl,heldout_max_kl,heldout_max_ratio\n";
+}
+
+void RunFiles::append_iteration(const IterationMetrics& m) {
+  metrics_ << m.iteration << ',' << m.env_steps << ',' << num(m.mean_return) << ',' << m.episodes
+           << ',' << num(m.policy_loss) << ',' << num(m.value_loss) << ',' << num(m.entropy) << ','
+           << num(m.mean_std) << ',' << num(m.policy_lr) << ',' << num(m.value_lr) << ','
+           << num(m.kl_bound) << ',' << m.trpo_accepted_step << ',' << num(m.seconds_rollout) << ','
+           << num(m.seconds_gae) << ',' << num(m.seconds_value) << ',' << num(m.seconds_policy);
+  if (m.has_diagnostics) {
+    const auto& d = m.diagnostics;
+    for (const auto* s : {&d.train, &d.heldout}) {
+      metrics_ << ',' << num(s->mean_kl) << ',' << num(s->max_kl) << ',' << num(s->max_ratio);
+    }
+  } else {
+    metrics_ << ",,,,,,";
+  }
+  metrics_ << '\n' << std::flush;
+}
+
+void RunFiles::write_episodes(const std::vector<EpisodeRecord>& episodes) {
+  std::ofstream f(dir_ + "/episodes.csv");
+  f << "iteration,length,return,truncated\n";
+  for (const auto& e : episodes) {
+    f << e.iteration << ',' << e.length << ',' << num(e.ret) << ',' << int(e.truncated) << '\n';
+  }
+}
+
+void RunFiles::write_summary(double final5, double max_score, double seconds) {
+  std::ofstream f(dir_ + "/summary.toml");
+  f << "status = \"finished\"\nseed = " << seed_ << "\nconfig_hash = \"" << hash_
+    << "\"\ncode_version = \"" << code_version() << "\"\nfinal5 = " << num(final5)
+    << "\nmax = " << num(max_score) << "\nseconds = " << num(seconds) << "\n";
+}
+
+void RunFiles::write_failure(const std::string& reason) {
+  std::ofstream f(dir_ + "/summary.toml");
+  f << "status = \"failed\"\nseed = " << seed_ << "\nconfig_hash = \"" << hash_
+    << "\"\ncode_version = \"" << code_version() << "\"\nreason = \"" << reason << "\"\n";
+}
+
+}  // namespace codelevel::cli
