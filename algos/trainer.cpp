@@ -4,6 +4,7 @@
 #include <numeric>
 #include <string>
 
+#include "algos/checkpoint_io.h"
 #include "algos/gae.h"
 #include "algos/gradient_clipping.h"
 #include "algos/trpo_step.h"
@@ -273,6 +274,107 @@ IterationMetrics Trainer::run_iteration() {
   m.mean_std = policy_.log_std().array().exp().mean();
   ++iteration_;
   return m;
+}
+
+namespace {
+
+constexpr std::uint64_t kCheckpointMagic = 0x31544B5043444C43ULL;  // "CLDCPKT1"
+
+void put_rng(CheckpointWriter& w, const Rng& r) {
+  for (auto word : r.state()) w.put(word);
+}
+
+void get_rng(CheckpointReader& r, Rng& rng) {
+  Rng::State s;
+  for (auto& word : s) word = r.get<std::uint64_t>();
+  rng.set_state(s);
+}
+
+void put_stat(CheckpointWriter& w, const RunningStat& stat) {
+  const RunningStatState s = stat.state();
+  w.put<std::int64_t>(s.count);
+  w.put_vector(s.mean);
+  w.put_vector(s.sum_sq);
+}
+
+void get_stat(CheckpointReader& r, RunningStat& stat) {
+  RunningStatState s;
+  s.count = r.get<std::int64_t>();
+  s.mean = r.get_vector(stat.dim());
+  s.sum_sq = r.get_vector(stat.dim());
+  stat.set_state(s);
+}
+
+void put_adam(CheckpointWriter& w, const Adam& a) {
+  w.put_vector(a.first_moment());
+  w.put_vector(a.second_moment());
+  w.put<std::int64_t>(a.step_count());
+}
+
+void get_adam(CheckpointReader& r, Adam& a, int n) {
+  Vector m = r.get_vector(n), v = r.get_vector(n);
+  a.set_state(m, v, r.get<std::int64_t>());
+}
+
+}  // namespace
+
+std::string Trainer::checkpoint() const {
+  CheckpointWriter w;
+  w.put(kCheckpointMagic);
+  w.put_string(config_hash(config_));
+  w.put<std::int32_t>(iteration_);
+  w.put<std::int64_t>(env_steps_);
+  w.put_vector(policy_.params());
+  w.put_vector(value_.params());
+  put_adam(w, policy_opt_.adam());
+  put_adam(w, value_opt_.adam());
+  put_stat(w, obs_norm_.stat());
+  put_stat(w, reward_scaler_.stat());
+  w.put<double>(reward_scaler_.running_return());
+  put_rng(w, sampling_rng_);
+  put_rng(w, shuffle_rng_);
+  put_rng(w, fisher_rng_);
+  put_rng(w, task_->rng());
+  w.put<std::int64_t>(static_cast<std::int64_t>(episodes_.size()));
+  for (const auto& e : episodes_) {
+    w.put<std::int32_t>(e.iteration);
+    w.put<std::int32_t>(e.length);
+    w.put<double>(e.ret);
+    w.put<std::uint8_t>(e.truncated ? 1 : 0);
+  }
+  return w.bytes();
+}
+
+void Trainer::restore(const std::string& bytes) {
+  CheckpointReader r(bytes);
+  if (r.get<std::uint64_t>() != kCheckpointMagic) throw InputError("not a codelevel checkpoint");
+  if (r.get_string() != config_hash(config_)) {
+    throw InputError("checkpoint belongs to a different configuration");
+  }
+  iteration_ = r.get<std::int32_t>();
+  env_steps_ = r.get<std::int64_t>();
+  policy_.params() = r.get_vector(policy_.num_params());
+  value_.params() = r.get_vector(value_.num_params());
+  get_adam(r, policy_opt_.adam(), policy_.num_params());
+  get_adam(r, value_opt_.adam(), value_.num_params());
+  get_stat(r, obs_norm_.mutable_stat());
+  get_stat(r, reward_scaler_.mutable_stat());
+  reward_scaler_.set_running_return(r.get<double>());
+  get_rng(r, sampling_rng_);
+  get_rng(r, shuffle_rng_);
+  get_rng(r, fisher_rng_);
+  get_rng(r, task_->rng());
+  const auto n = r.get<std::int64_t>();
+  episodes_.clear();
+  for (std::int64_t i = 0; i < n; ++i) {
+    EpisodeRecord e;
+    e.iteration = r.get<std::int32_t>();
+    e.length = r.get<std::int32_t>();
+    e.ret = r.get<double>();
+    e.truncated = r.get<std::uint8_t>() != 0;
+    episodes_.push_back(e);
+  }
+  if (!r.done()) throw InputError("checkpoint: trailing bytes");
 }
 
 }  // namespace codelevel

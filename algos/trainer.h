@@ -72,6 +72,14 @@ class Trainer {
   // Runs one iteration and returns its metrics; throws DivergenceError on NaN/Inf.
   IterationMetrics run_iteration();
 
+  // Serializes the complete training state at an iteration boundary: both networks, both
+  // optimizer states, normalizer statistics, every RNG stream, counters and episodes. Restoring it
+  // continues bit-identically to an uninterrupted run.
+  std::string checkpoint() const;
+  // Restores a checkpoint() of a trainer with the same configuration; throws InputError if the
+  // checkpoint is malformed or belongs to another configuration.
+  void restore(const std::string& bytes);
+
   // Iterations completed.
   int iteration() const { return iteration_; }
   // Whether all configured iterations have run.
