@@ -1,0 +1,87 @@
+#include "algos/value_loss.h"
+
+#include <gtest/gtest.h>
+
+#include "test_util.h"
+
+namespace codelevel {
+namespace {
+
+using testing::max_rel_error;
+using testing::numeric_gradient;
+using testing::random_matrix;
+using testing::random_vector;
+
+// Value net with all parameters 0 except the output bias = 1, so V(s) = 1 for every state.
+ValueFunction constant_value_net() {
+  ValueFunction vf(2, {3});
+  vf.params()(vf.net().bias_offset(1)) = 1.0;
+  return vf;
+}
+
+TEST(ValueLoss, HandComputedWithAndWithoutClipping) {
+  ValueFunction vf = constant_value_net();
+  const Matrix obs = Matrix::Ones(2, 3);
+  Vector targets(3), old_v(3), nd(3);
+  targets << 2.0, 0.0, 100.0;
+  old_v << 0.5, 1.1, 0.0;
+  nd << 1, 1, 0;  // third sample is a done transition: excluded
+  Vector g(vf.num_params());
+  const int bias = vf.net().bias_offset(1);
+
+  ValueLoss clipped({true, 0.2});
+  // s1: V - Vold = 0.5 -> Vclip = 0.7: max(1, 1.69) = 1.69 ; s2: Vclip = V: 1.0
+  auto r = clipped.evaluate(vf, obs, targets, old_v, nd, g);
+  EXPECT_NEAR(r.loss, (1.69 + 1.0) / 2, 1e-14);
+  EXPECT_EQ(r.num_kept, 2);
+  // s1 is on the clipped branch with the clamp active: no gradient; s2: 2 (1 - 0) / 2.
+  EXPECT_NEAR(g(bias), 1.0, 1e-14);
+
+  ValueLoss plain({false, 0.2});
+  r = plain.evaluate(vf, obs, targets, old_v, nd, g);
+  EXPECT_NEAR(r.loss, (1.0 + 1.0) / 2, 1e-14);
+  EXPECT_NEAR(g(bias), (2 * (1.0 - 2.0) + 2 * (1.0 - 0.0)) / 2, 1e-14);
+  EXPECT_NEAR(plain.loss_only(vf, obs, targets, old_v, nd).loss, 1.0, 1e-14);
+}
+
+TEST(ValueLoss, AllDoneGivesZero) {
+  ValueFunction vf = constant_value_net();
+  Vector targets = Vector::Constant(2, 3.0), old_v = Vector::Zero(2), nd = Vector::Zero(2);
+  Vector g = Vector::Constant(vf.num_params(), 9.0);
+  const auto r = ValueLoss().evaluate(vf, Matrix::Ones(2, 2), targets, old_v, nd, g);
+  EXPECT_EQ(r.loss, 0.0);
+  EXPECT_EQ(r.num_kept, 0);
+  EXPECT_EQ(g.cwiseAbs().maxCoeff(), 0.0);
+}
+
+class ValueGradient : public ::testing::TestWithParam<bool> {};
+
+TEST_P(ValueGradient, MatchesFiniteDifferences) {
+  Rng rng(17);
+  ValueFunction vf(4, {6, 5});
+  vf.params() = random_vector(vf.num_params(), rng, 0.5);
+  const int n = 30;
+  const Matrix obs = random_matrix(4, n, rng);
+  Vector v;
+  vf.predict(obs, v);
+  const Vector old_v = v + random_vector(n, rng, 0.3);
+  const Vector targets = v + random_vector(n, rng, 1.0);
+  Vector nd = Vector::Ones(n);
+  nd(3) = nd(11) = 0;
+  const ValueLossConfig cfg{GetParam(), 0.2};
+  ValueLoss loss(cfg);
+  Vector g(vf.num_params());
+  loss.evaluate(vf, obs, targets, old_v, nd, g);
+  auto f = [&](const Vector& q) {
+    ValueFunction v2 = vf;
+    v2.params() = q;
+    return ValueLoss(cfg).loss_only(v2, obs, targets, old_v, nd).loss;
+  };
+  EXPECT_LT(max_rel_error(g, numeric_gradient(f, vf.params())), 1e-7);
+  EXPECT_GT(g.norm(), 1e-3);
+}
+
+INSTANTIATE_TEST_SUITE_P(Clipping, ValueGradient, ::testing::Values(true, false));
+
+}  // namespace
+}  // namespace codelevel
