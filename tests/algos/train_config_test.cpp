@@ -1,0 +1,91 @@
+// Preset resolution and --set overrides: the paper's per-(algorithm, env) values, errors naming
+// the bad key or value, and the canonical TOML / hash.
+#include <gtest/gtest.h>
+
+#include "algos/train_config.h"
+#include "common/error.h"
+
+namespace codelevel {
+namespace {
+
+std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(TrainConfig, PresetsMatchReleasedConfigs) {
+  const auto hopper_ppo = resolve_config("ppo", "Hopper-v2", {});
+  EXPECT_FALSE(hopper_ppo.opt.value_clipping);
+  EXPECT_EQ(hopper_ppo.value_lr, 2.5e-4);
+  EXPECT_EQ(hopper_ppo.iterations, 488);
+  const auto walker_noclip = resolve_config("ppo-noclip", "Walker2d-v2", {});
+  EXPECT_EQ(walker_noclip.clip_eps, 1e32);
+  EXPECT_EQ(walker_noclip.opt.reward_scaling, "rewards");
+  EXPECT_EQ(walker_noclip.entropy_coeff, -0.01);
+  EXPECT_EQ(walker_noclip.opt.observation_clipping, -1.0);
+  EXPECT_EQ(walker_noclip.lambda, 0.85);
+  const auto humanoid_trpo_plus = resolve_config("trpo-plus", "Humanoid-v2", {});
+  EXPECT_EQ(humanoid_trpo_plus.step, "trpo");
+  EXPECT_EQ(humanoid_trpo_plus.opt.initialization, "xavier");
+  EXPECT_TRUE(humanoid_trpo_plus.opt.value_clipping);
+  EXPECT_EQ(humanoid_trpo_plus.max_kl, 0.1);
+  EXPECT_EQ(humanoid_trpo_plus.kl_schedule, "constant");
+  const auto ppom = resolve_config("ppo-m", "Humanoid-v4", {});  // v4 uses the family's values
+  EXPECT_EQ(ppom.policy_lr, 9e-5);
+  EXPECT_TRUE(ppom.opt.observation_normalization);
+  EXPECT_EQ(ppom.opt.reward_clipping, -1.0);
+  const auto trpo = resolve_config("trpo", "Hopper-v2", {});
+  EXPECT_EQ(trpo.max_kl, 0.13);
+  EXPECT_EQ(trpo.opt.reward_scaling, "none");
+}
+
+TEST(TrainConfig, OverridesApplyAndRoundTrip) {
+  const auto c = resolve_config("ppo", "Walker2d-v2",
+                                {"policy_lr=1e-5", "value_clipping=false", "hidden_sizes=32,16"});
+  EXPECT_EQ(c.policy_lr, 1e-5);
+  EXPECT_FALSE(c.opt.value_clipping);
+  EXPECT_EQ(c.hidden_sizes, (std::vector<int>{32, 16}));
+  const std::string text = to_toml(c);
+  EXPECT_NE(text.find("policy_lr = 1e-05\n"), std::string::npos);
+  EXPECT_NE(text.find("hidden_sizes = [32, 16]\n"), std::string::npos);
+  EXPECT_NE(config_hash(c), config_hash(resolve_config("ppo", "Walker2d-v2", {})));
+  EXPECT_EQ(config_hash(c), config_hash(resolve_config(
+                                "ppo", "Walker2d-v2",
+                                {"hidden_sizes=[32,16]", "policy_lr=1e-5", "value_clipping=0"})));
+}
+
+TEST(TrainConfig, BadInputsNameTheirInput) {
+  EXPECT_NE(error_of([] { resolve_config("ppo2", "Hopper-v2", {}); }).find("'ppo2'"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("ppo", "Hopper-v9", {}); }).find("'Hopper-v9'"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              resolve_config("ppo", "Hopper-v2", {"value_cliping=true"});
+            }).find("unknown config key 'value_cliping'"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              resolve_config("ppo", "Hopper-v2", {"ppo_epochs=ten"});
+            }).find("'ppo_epochs' must be an integer"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              resolve_config("ppo", "Hopper-v2", {"value_clipping=maybe"});
+            }).find("boolean"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              resolve_config("ppo", "Hopper-v2", {"reward_scaling=sometimes"});
+            }).find("reward_scaling"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("ppo", "Hopper-v2", {"gamma=1.5"}); }).find("gamma"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("ppo", "Hopper-v2", {"policy_lr"}); }).find("key=value"),
+            std::string::npos);
+  EXPECT_NE(error_of([] { resolve_config("ppo", "Hopper-v2", {"env=Walker2d-v2"}); }).find("--env"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace codelevel
