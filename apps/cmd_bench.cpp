@@ -1,0 +1,282 @@
+// `codelevel bench ...`: performance measurements.
+//   physics-limit  times a training run (Trainer::run_iteration) and the physics alone for the
+//                  same number of simulated env steps with uniform random actions, and prints the
+//                  ratio (wall clock and thread CPU time, median over repeats);
+//   micro          runs the Google Benchmark micro-benchmarks (build-dir/bench/codelevel_bench);
+//   peer           runs bench/peers/compare.py: our PPO/TRPO updates next to PyTorch's.
+#include <mujoco/mujoco.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <boost/program_options.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "algos/train_config.h"
+#include "algos/trainer.h"
+#include "apps/commands.h"
+#include "common/data_path.h"
+#include "common/error.h"
+#include "common/rng.h"
+#include "envs/mujoco_task.h"
+#include "envs/task.h"
+
+namespace po = boost::program_options;
+
+namespace codelevel::cli {
+namespace {
+
+// Wall-clock and thread-CPU seconds of one timed section.
+struct Timing {
+  double wall = 0.0;
+  double cpu = 0.0;
+};
+
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Runs `f` once and returns its wall and CPU time.
+template <typename F>
+Timing timed(F&& f) {
+  const auto w0 = std::chrono::steady_clock::now();
+  const double c0 = thread_cpu_seconds();
+  f();
+  Timing t;
+  t.cpu = thread_cpu_seconds() - c0;
+  t.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  return t;
+}
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Uniform random action inside the control range.
+void random_action(const TaskInfo& info, Rng& rng, std::vector<double>& a) {
+  for (std::size_t i = 0; i < a.size(); ++i)
+    a[i] = rng.uniform(info.action_low[i], info.action_high[i]);
+}
+
+// `steps` env steps of Task::step with random actions, resetting when an episode ends.
+Timing time_env_physics(const std::string& env, std::int64_t steps, std::uint64_t seed) {
+  auto task = make_task(env);
+  task->seed(seed);
+  Rng rng(derive_seed(seed, "bench_actions"));
+  std::vector<double> action(task->info().act_dim);
+  double sink = 0.0;
+  const Timing t = timed([&] {
+    task->reset();
+    for (std::int64_t s = 0; s < steps; ++s) {
+      random_action(task->info(), rng, action);
+      const StepResult r = task->step(action);
+      sink += r.reward;
+      if (r.terminated || r.truncated) task->reset();
+    }
+  });
+  if (!std::isfinite(sink)) std::fprintf(stderr, "warning: non-finite reward sum\n");
+  return t;
+}
+
+// `steps` * frame_skip bare mj_step calls on the same model, random ctrl per env step,
+// mj_resetData + mj_forward every 1000 env steps.
+Timing time_bare_physics(const std::string& env, std::int64_t steps, std::uint64_t seed) {
+  auto task = make_task(env);
+  const auto* mt = dynamic_cast<const MujocoTask*>(task.get());
+  if (mt == nullptr) throw InputError(env + " is not a MuJoCo task");
+  const mjModel* m = mt->model();
+  const int frame_skip = static_cast<int>(std::lround(task->info().dt / m->opt.timestep));
+  mjData* d = mj_makeData(m);
+  Rng rng(derive_seed(seed, "bench_actions"));
+  std::vector<double> action(task->info().act_dim);
+  const Timing t = timed([&] {
+    mj_resetData(m, d);
+    mj_forward(m, d);
+    for (std::int64_t s = 0; s < steps; ++s) {
+      random_action(task->info(), rng, action);
+      for (int i = 0; i < m->nu; ++i) d->ctrl[i] = action[i];
+      for (int k = 0; k < frame_skip; ++k) mj_step(m, d);
+      if ((s + 1) % 1000 == 0) {
+        mj_resetData(m, d);
+        mj_forward(m, d);
+      }
+    }
+  });
+  mj_deleteData(d);
+  return t;
+}
+
+// One timed training run and the env steps it simulated (training + heldout batches).
+struct TrainerRun {
+  Timing total;
+  double rollout = 0, gae = 0, value = 0, policy = 0;  // per-phase wall seconds (summed)
+  std::int64_t simulated_steps = 0;
+};
+
+TrainerRun time_trainer(const TrainConfig& config, std::uint64_t seed) {
+  Trainer trainer(config, seed);
+  TrainerRun run;
+  int heldout_batches = 0;
+  run.total = timed([&] {
+    while (!trainer.finished()) {
+      const IterationMetrics m = trainer.run_iteration();
+      run.rollout += m.seconds_rollout;
+      run.gae += m.seconds_gae;
+      run.value += m.seconds_value;
+      run.policy += m.seconds_policy;
+      heldout_batches += m.has_diagnostics ? 1 : 0;
+    }
+  });
+  run.simulated_steps =
+      static_cast<std::int64_t>(config.iterations + heldout_batches) * config.steps_per_iteration;
+  return run;
+}
+
+std::filesystem::path binary_dir() {
+  std::error_code ec;
+  auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::filesystem::current_path() : self.parent_path();
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string bench_binary() { return (binary_dir() / ".." / "bench" / "codelevel_bench").string(); }
+
+int run_physics_limit(const Args& args) {
+  po::options_description desc(
+      "codelevel bench physics-limit: time a training run and the physics alone for the same\n"
+      "number of simulated env steps (uniform random actions, Task::step with resets), and the\n"
+      "bare mj_step loop of the same model; prints trainer / physics (one core, this thread)");
+  std::string algo, env;
+  int iterations = 0, repeats = 3;
+  std::uint64_t seed = 0;
+  std::vector<std::string> sets;
+  desc.add_options()("help,h", "show this help")("algo", po::value(&algo)->default_value("ppo"),
+                                                 "preset: ppo | ppo-m | ppo-noclip | trpo | ...")(
+      "env", po::value(&env)->default_value("Hopper-v2"), "env id")(
+      "iterations", po::value(&iterations),
+      "training iterations per repeat (default: 10, Humanoid 4)")(
+      "repeats", po::value(&repeats)->default_value(3), "repetitions; medians are reported")(
+      "seed", po::value(&seed)->default_value(0), "agent seed")(
+      "set", po::value(&sets)->composing(), "config override key=value (repeatable)");
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(desc).run(), vm);
+  if (vm.count("help")) {
+    std::cout << desc << '\n';
+    return 0;
+  }
+  po::notify(vm);
+  if (iterations <= 0) iterations = env.rfind("Humanoid", 0) == 0 ? 4 : 10;
+  if (repeats < 1) throw InputError("--repeats must be >= 1");
+  sets.push_back("iterations=" + std::to_string(iterations));
+  const TrainConfig config = resolve_config(algo, env, sets);
+
+  std::vector<double> tw, tc, pw, pc, bw, bc, rw, rc, roll;
+  std::int64_t steps = 0;
+  TrainerRun last;
+  std::printf("physics-limit %s %s: %d iterations x %d steps, %d repeats, seed %llu\n",
+              algo.c_str(), env.c_str(), iterations, config.steps_per_iteration, repeats,
+              static_cast<unsigned long long>(seed));
+  std::printf("%-6s %12s %12s %12s %12s %12s %10s %10s\n", "repeat", "trainer_s", "trainer_cpu",
+              "physics_s", "physics_cpu", "bare_mj_s", "ratio", "ratio_cpu");
+  for (int r = 0; r < repeats; ++r) {
+    last = time_trainer(config, seed);
+    steps = last.simulated_steps;
+    const Timing p = time_env_physics(env, steps, seed + 1000 + r);
+    const Timing b = time_bare_physics(env, steps, seed + 1000 + r);
+    tw.push_back(last.total.wall);
+    tc.push_back(last.total.cpu);
+    pw.push_back(p.wall);
+    pc.push_back(p.cpu);
+    bw.push_back(b.wall);
+    bc.push_back(b.cpu);
+    rw.push_back(last.total.wall / p.wall);
+    rc.push_back(last.total.cpu / p.cpu);
+    roll.push_back(last.rollout);
+    std::printf("%-6d %12.3f %12.3f %12.3f %12.3f %12.3f %10.3f %10.3f\n", r, last.total.wall,
+                last.total.cpu, p.wall, p.cpu, b.wall, rw.back(), rc.back());
+    std::fflush(stdout);
+  }
+  const double mt = median(tw), mp = median(pw), mb = median(bw);
+  std::printf("\nsimulated env steps per repeat: %lld (training %lld + heldout)\n",
+              static_cast<long long>(steps),
+              static_cast<long long>(config.iterations) * config.steps_per_iteration);
+  std::printf("median trainer      %8.3f s wall %8.3f s cpu  (%.0f env steps/s)\n", mt, median(tc),
+              static_cast<double>(steps) / mt);
+  std::printf("median physics      %8.3f s wall %8.3f s cpu  (%.0f env steps/s, Task::step)\n", mp,
+              median(pc), static_cast<double>(steps) / mp);
+  std::printf("median bare mj_step %8.3f s wall %8.3f s cpu  (%.0f env steps/s)\n", mb, median(bc),
+              static_cast<double>(steps) / mb);
+  std::printf(
+      "last run phases: rollout %.3f s, value+gae %.3f s, value step %.3f s, "
+      "policy step %.3f s\n",
+      last.rollout, last.gae, last.value, last.policy);
+  std::printf(
+      "ratio trainer/physics: %.3f (median of per-repeat ratios; cpu %.3f); "
+      "trainer/bare mj_step: %.3f; rollout/physics: %.3f\n",
+      median(rw), median(rc), mt / mb, median(roll) / mp);
+  return 0;
+}
+
+int run_micro(const Args& args) {
+  const std::string bin = bench_binary();
+  if (!std::filesystem::exists(bin)) {
+    throw InputError("micro-benchmark binary not found at " + bin +
+                     " (build the codelevel_bench target)");
+  }
+  std::string cmd = shell_quote(bin);
+  for (const auto& a : args) cmd += " " + shell_quote(a);
+  std::fprintf(stderr, "codelevel bench micro: %s\n", cmd.c_str());
+  std::fflush(stderr);
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 1;
+}
+
+int run_peer(const Args& args) {
+  std::string cmd = "/usr/bin/python3 " + shell_quote(data_path("bench/peers/compare.py")) +
+                    " --bench " + shell_quote(bench_binary());
+  for (const auto& a : args) cmd += " " + shell_quote(a);
+  std::fprintf(stderr, "codelevel bench peer: %s\n", cmd.c_str());
+  std::fflush(stderr);
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : 1;
+}
+
+void print_bench_usage() {
+  std::cout << "usage: codelevel bench <subcommand> [options]\n\n"
+               "  physics-limit  --algo A --env E [--iterations N] [--repeats R] [--set k=v]\n"
+               "                 training run vs physics alone for the same env steps; ratio\n"
+               "  micro [ARGS]   Google Benchmark micro-benchmarks (ARGS go to codelevel_bench,\n"
+               "                 e.g. --benchmark_filter=Ppo); JSON in ./codelevel_bench.json\n"
+               "  peer [ARGS]    PyTorch peer vs ours (PPO minibatch update, TRPO step); ratio\n";
+}
+
+}  // namespace
+
+int run_bench(const Args& args) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    print_bench_usage();
+    return args.empty() ? 2 : 0;
+  }
+  const Args rest(args.begin() + 1, args.end());
+  if (args[0] == "physics-limit") return run_physics_limit(rest);
+  if (args[0] == "micro") return run_micro(rest);
+  if (args[0] == "peer") return run_peer(rest);
+  throw InputError("unknown bench subcommand '" + args[0] + "' (physics-limit, micro, peer)");
+}
+
+}  // namespace codelevel::cli
