@@ -18,4 +18,7 @@ int run_config(const Args& args);
 // `codelevel train ...`
 int run_train(const Args& args);
 
+// `codelevel bench physics-limit|micro|peer ...`
+int run_bench(const Args& args);
+
 }  // namespace codelevel::cli

@@ -22,6 +22,7 @@ const std::map<std::string, Command>& commands() {
       {"env", {codelevel::cli::run_env, "list tasks, replay an action sequence to CSV"}},
       {"config", {codelevel::cli::run_config, "show the resolved configuration of a preset"}},
       {"train", {codelevel::cli::run_train, "train one agent, write per-iteration metrics"}},
+      {"bench", {codelevel::cli::run_bench, "physics-limit ratio, micro-benchmarks, PyTorch peer"}},
   };
   return table;
 }
