@@ -1,8 +1,18 @@
 #include "algos/mlp.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace codelevel {
+
+namespace {
+
+// Batches are processed in column chunks of this many samples: Eigen's GEMM packs a whole
+// operand panel into a temporary, and for thousands of columns that temporary exceeds Eigen's
+// stack-allocation limit and is heap-allocated (and page-faulted) on every call.
+constexpr Eigen::Index kChunk = 256;
+
+}  // namespace
 
 void MlpWorkspace::resize(const Mlp& mlp, int batch) {
   const int n_layers = mlp.num_layers();
@@ -44,7 +54,12 @@ void Mlp::forward(const Real* params, MlpWorkspace& ws) const {
   const int L = num_layers();
   for (int l = 0; l < L; ++l) {
     Matrix& out = ws.acts_[l + 1];
-    out.noalias() = weight(params, l) * ws.acts_[l];
+    const Matrix& in = ws.acts_[l];
+    const auto w = weight(params, l);
+    for (Eigen::Index c = 0; c < in.cols(); c += kChunk) {
+      const Eigen::Index n = std::min(kChunk, in.cols() - c);
+      out.middleCols(c, n).noalias() = w * in.middleCols(c, n);
+    }
     out.colwise() += bias(params, l);
     if (l + 1 < L) apply_activation(activation_, out);
   }
@@ -62,11 +77,21 @@ void Mlp::backward(const Real* params, const Eigen::Ref<const Matrix>& d_out, Ml
   ws.deltas_[L - 1] = d_out;
   for (int l = L - 1; l >= 0; --l) {
     const Matrix& d = ws.deltas_[l];
-    weight(grad, l).noalias() = d * ws.acts_[l].transpose();
+    const Matrix& in = ws.acts_[l];
+    auto gw = weight(grad, l);
+    gw.setZero();
+    for (Eigen::Index c = 0; c < d.cols(); c += kChunk) {
+      const Eigen::Index n = std::min(kChunk, d.cols() - c);
+      gw.noalias() += d.middleCols(c, n) * in.middleCols(c, n).transpose();
+    }
     bias(grad, l) = d.rowwise().sum();
     if (l > 0) {
       Matrix& prev = ws.deltas_[l - 1];
-      prev.noalias() = weight(params, l).transpose() * d;
+      const auto wt = weight(params, l).transpose();
+      for (Eigen::Index c = 0; c < d.cols(); c += kChunk) {
+        const Eigen::Index n = std::min(kChunk, d.cols() - c);
+        prev.middleCols(c, n).noalias() = wt * d.middleCols(c, n);
+      }
       multiply_activation_derivative(activation_, prev, ws.acts_[l]);
     }
   }
@@ -76,8 +101,13 @@ void Mlp::jvp(const Real* params, const Real* v, MlpWorkspace& ws) const {
   const int L = num_layers();
   for (int l = 0; l < L; ++l) {
     Matrix& t = ws.tangents_[l + 1];
-    t.noalias() = weight(v, l) * ws.acts_[l];
-    if (l > 0) t.noalias() += weight(params, l) * ws.tangents_[l];
+    const Matrix& in = ws.acts_[l];
+    for (Eigen::Index c = 0; c < in.cols(); c += kChunk) {
+      const Eigen::Index n = std::min(kChunk, in.cols() - c);
+      t.middleCols(c, n).noalias() = weight(v, l) * in.middleCols(c, n);
+      if (l > 0)
+        t.middleCols(c, n).noalias() += weight(params, l) * ws.tangents_[l].middleCols(c, n);
+    }
     t.colwise() += bias(v, l);
     if (l + 1 < L) multiply_activation_derivative(activation_, t, ws.acts_[l + 1]);
   }
