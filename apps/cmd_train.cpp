@@ -27,7 +27,8 @@ int run_train(const Args& args) {
   std::uint64_t seed = 0;
   std::int64_t steps = -1;
   std::vector<std::string> sets;
-  bool quiet = false;
+  bool quiet = false, resume = false;
+  int checkpoint_every = 0;
   desc.add_options()("help,h", "show this help")("algo", po::value(&algo)->required(),
                                                  "ppo | ppo-m | ppo-noclip | trpo | trpo-plus")(
       "env", po::value(&env)->required(), "env id (codelevel env list)")(
@@ -36,6 +37,10 @@ int run_train(const Args& args) {
       "env-step budget; iterations = steps / steps_per_iteration (default: the preset's 488)")(
       "set", po::value(&sets)->composing(), "override any config key: --set key=value")(
       "out", po::value(&out), "output directory (default: runs/<algo>-<env>-seed<seed>)")(
+      "checkpoint-every", po::value(&checkpoint_every),
+      "write DIR/checkpoint.bin every K iterations and at the end (atomic replace)")(
+      "resume", po::bool_switch(&resume),
+      "continue the run in DIR from DIR/checkpoint.bin (bit-identical to an uninterrupted run)")(
       "quiet,q", po::bool_switch(&quiet), "no progress line");
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(desc).run(), vm);
@@ -54,12 +59,24 @@ int run_train(const Args& args) {
     config.validate();
   }
   if (out.empty()) out = "runs/" + algo + "-" + env + "-seed" + std::to_string(seed);
-  RunFiles files(out, config, seed);
+  if (checkpoint_every < 0) throw InputError("--checkpoint-every must be >= 1");
+  RunFiles files(out, config, seed, resume);
 
   Trainer trainer(config, seed);
   const auto start = std::chrono::steady_clock::now();
   std::vector<double> curve;
   double recent = -1.0;
+  if (resume) {
+    trainer.restore(files.read_checkpoint());
+    curve = files.resume_metrics(trainer.iteration());
+    for (double r : curve) {
+      if (r != stats::kNoEpisodeSentinel) recent = r;
+    }
+    if (!quiet) {
+      std::fprintf(stderr, "resuming %s at iteration %d\n", out.c_str(), trainer.iteration());
+    }
+  }
+  const int first_iteration = trainer.iteration();
   while (!trainer.finished()) {
     IterationMetrics m;
     try {
@@ -71,12 +88,18 @@ int run_train(const Args& args) {
     }
     files.append_iteration(m);
     curve.push_back(m.mean_return);
+    if (checkpoint_every > 0 &&
+        (trainer.iteration() % checkpoint_every == 0 || trainer.finished())) {
+      files.write_checkpoint(trainer.checkpoint());
+    }
     if (m.mean_return != stats::kNoEpisodeSentinel) recent = m.mean_return;
     if (!quiet) {
       const double el =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const double sps = static_cast<double>(m.env_steps) / el;
-      const double eta = el / (m.iteration + 1) * (config.iterations - m.iteration - 1);
+      const int done_now = m.iteration + 1 - first_iteration;
+      const double sps =
+          static_cast<double>(done_now) * static_cast<double>(config.steps_per_iteration) / el;
+      const double eta = el / done_now * (config.iterations - m.iteration - 1);
       std::fprintf(
           stderr,
           "\r[%s %s seed %llu] iter %d/%d  steps %lld  return %.1f  %.0f steps/s  ETA %.0fs   ",

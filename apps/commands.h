@@ -21,4 +21,16 @@ int run_train(const Args& args);
 // `codelevel bench physics-limit|micro|peer ...`
 int run_bench(const Args& args);
 
+// `codelevel sweep --study NAME ...`
+int run_sweep(const Args& args);
+
+// `codelevel status --store FILE ...`
+int run_status(const Args& args);
+
+// `codelevel slurm --study NAME --shards N ...`
+int run_slurm(const Args& args);
+
+// `codelevel merge STORE... --into TARGET`
+int run_merge(const Args& args);
+
 }  // namespace codelevel::cli

@@ -22,6 +22,10 @@ const std::map<std::string, Command>& commands() {
       {"env", {codelevel::cli::run_env, "list tasks, replay an action sequence to CSV"}},
       {"config", {codelevel::cli::run_config, "show the resolved configuration of a preset"}},
       {"train", {codelevel::cli::run_train, "train one agent, write per-iteration metrics"}},
+      {"sweep", {codelevel::cli::run_sweep, "train every agent of a study into a result store"}},
+      {"status", {codelevel::cli::run_status, "progress per cell of the studies in a store"}},
+      {"slurm", {codelevel::cli::run_slurm, "write a Slurm array job running a study's shards"}},
+      {"merge", {codelevel::cli::run_merge, "combine result stores (e.g. Slurm shards)"}},
       {"bench", {codelevel::cli::run_bench, "physics-limit ratio, micro-benchmarks, PyTorch peer"}},
   };
   return table;

@@ -1,7 +1,9 @@
 #include "apps/run_files.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <iterator>
 
 #include "common/data_path.h"
 #include "common/error.h"
@@ -17,8 +19,21 @@ std::string num(double v) {
 
 }  // namespace
 
-RunFiles::RunFiles(const std::string& dir, const TrainConfig& config, std::uint64_t seed)
+RunFiles::RunFiles(const std::string& dir, const TrainConfig& config, std::uint64_t seed,
+                   bool resume)
     : dir_(dir), hash_(config_hash(config)), seed_(seed) {
+  if (resume) {
+    std::ifstream cfg(dir + "/config.toml");
+    if (!cfg) throw InputError("--resume: '" + dir + "/config.toml' does not exist");
+    std::string first;
+    std::getline(cfg, first);
+    const std::string expected = "# seed = " + std::to_string(seed) + ", config hash " + hash_;
+    if (first.rfind(expected, 0) != 0) {
+      throw InputError("--resume: '" + dir +
+                       "' holds a run of another configuration or seed (" + first + ")");
+    }
+    return;
+  }
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError("cannot create output directory '" + dir + "': " + ec.message());
@@ -31,6 +46,54 @@ RunFiles::RunFiles(const std::string& dir, const TrainConfig& config, std::uint6
               "policy_lr,value_lr,kl_bound,trpo_accepted_step,seconds_rollout,seconds_gae,"
               "seconds_value,seconds_policy,train_mean_kl,train_max_kl,train_max_ratio,"
               "heldout_mean_kl,heldout_max_kl,heldout_max_ratio\n";
+}
+
+std::vector<double> RunFiles::resume_metrics(int iterations) {
+  const std::string path = dir_ + "/metrics.csv";
+  std::ifstream in(path);
+  if (!in) throw InputError("--resume: '" + path + "' does not exist");
+  std::string header, line;
+  std::getline(in, header);
+  std::vector<std::string> rows;
+  std::vector<double> returns;
+  while (static_cast<int>(rows.size()) < iterations && std::getline(in, line)) {
+    const auto a = line.find(','), b = line.find(',', a + 1), c = line.find(',', b + 1);
+    if (c == std::string::npos) throw InputError("--resume: '" + path + "' has a malformed row");
+    returns.push_back(std::strtod(line.substr(b + 1, c - b - 1).c_str(), nullptr));
+    rows.push_back(line);
+  }
+  if (static_cast<int>(rows.size()) < iterations) {
+    throw InputError("--resume: '" + path + "' has " + std::to_string(rows.size()) +
+                     " rows, the checkpoint is at iteration " + std::to_string(iterations));
+  }
+  in.close();
+  {
+    std::ofstream out(path + ".tmp");
+    out << header << '\n';
+    for (const auto& r : rows) out << r << '\n';
+    if (!out) throw InputError("cannot write '" + path + ".tmp'");
+  }
+  std::filesystem::rename(path + ".tmp", path);
+  metrics_.open(path, std::ios::app);
+  return returns;
+}
+
+void RunFiles::write_checkpoint(const std::string& bytes) {
+  const std::string path = dir_ + "/checkpoint.bin";
+  {
+    std::ofstream out(path + ".tmp", std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    out.flush();
+    if (!out) throw InputError("cannot write '" + path + ".tmp'");
+  }
+  std::filesystem::rename(path + ".tmp", path);
+}
+
+std::string RunFiles::read_checkpoint() const {
+  const std::string path = dir_ + "/checkpoint.bin";
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("--resume: '" + path + "' does not exist");
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
 }
 
 void RunFiles::append_iteration(const IterationMetrics& m) {

@@ -9,11 +9,21 @@
 
 namespace codelevel::cli {
 
-// Writer of one run directory: config.toml, metrics.csv, episodes.csv, summary.toml.
+// Writer of one run directory: config.toml, metrics.csv, episodes.csv, summary.toml, and
+// checkpoint.bin (with --checkpoint-every).
 class RunFiles {
  public:
-  // Creates `dir` and writes config.toml and the metrics.csv header.
-  RunFiles(const std::string& dir, const TrainConfig& config, std::uint64_t seed);
+  // Creates `dir` and writes config.toml and the metrics.csv header. With `resume`, the directory
+  // must hold a run of the same configuration and seed (else InputError); nothing is rewritten.
+  RunFiles(const std::string& dir, const TrainConfig& config, std::uint64_t seed,
+           bool resume = false);
+  // Resume: keeps the header and the first `iterations` rows of metrics.csv (atomically), opens
+  // it for appending and returns those rows' mean_return values.
+  std::vector<double> resume_metrics(int iterations);
+  // Writes checkpoint.bin atomically (temp file + rename).
+  void write_checkpoint(const std::string& bytes);
+  // Reads checkpoint.bin; throws InputError if it is missing.
+  std::string read_checkpoint() const;
   // Appends one iteration's row to metrics.csv (flushed).
   void append_iteration(const IterationMetrics& m);
   // Writes every completed episode to episodes.csv.

@@ -60,3 +60,13 @@ CREATE TABLE IF NOT EXISTS episodes (
   truncated INTEGER NOT NULL,
   PRIMARY KEY (run_id, idx)
 );
+-- Added by the harness: the runs that make up each study's current definition (rewritten when a
+-- sweep starts with a changed definition, e.g. other --agents or --steps). Runs of an older
+-- definition stay in `runs` but are not listed here; reports select a study's runs through it.
+CREATE TABLE IF NOT EXISTS study_runs (
+  study     TEXT NOT NULL,
+  run_id    TEXT NOT NULL,
+  cell      TEXT NOT NULL,
+  replicate INTEGER NOT NULL,
+  PRIMARY KEY (study, run_id)
+);

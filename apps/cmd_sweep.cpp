@@ -1,0 +1,112 @@
+// `codelevel sweep`: trains every run of a study into a result store with a worker pool.
+#include <boost/program_options.hpp>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+#include <unistd.h>
+
+#include "apps/commands.h"
+#include "common/error.h"
+#include "harness/study.h"
+#include "harness/sweep.h"
+
+namespace po = boost::program_options;
+
+namespace codelevel::cli {
+namespace {
+
+std::atomic<bool> g_stop{false};
+
+extern "C" void on_stop_signal(int sig) {
+  if (g_stop.exchange(true)) {  // second signal: give up immediately (the store stays consistent)
+    std::signal(sig, SIG_DFL);
+    std::raise(sig);
+    return;
+  }
+  const char msg[] = "\ncodelevel sweep: stopping at the next iteration boundary (checkpointing)\n";
+  (void)!write(STDERR_FILENO, msg, sizeof(msg) - 1);
+}
+
+}  // namespace
+
+int run_sweep(const Args& args) {
+  po::options_description desc(
+      "codelevel sweep: train every agent of a study into a result store (SQLite).\n"
+      "Finished runs in the store are reused, interrupted runs resume from their last checkpoint,\n"
+      "diverged runs are recorded as failed. Exit status: 0 all finished, 3 some failed,\n"
+      "130 interrupted (rerun the same command to continue)");
+  std::string study_arg, store = "results.db", shard, envs, algos;
+  int agents = 0, jobs = 1, checkpoint_every = 10;
+  std::int64_t steps = 0;
+  double progress_every = 10.0;
+  std::vector<std::string> sets;
+  bool quiet = false, retry = false, print_plan = false;
+  desc.add_options()("help,h", "show this help")(
+      "study", po::value(&study_arg)->required(),
+      "study name (reference/studies/<name>.toml) or path to a .toml file")(
+      "agents", po::value(&agents), "override agents per cell")(
+      "steps", po::value(&steps), "override the env-step budget per agent")(
+      "envs", po::value(&envs), "override the tasks (comma-separated env ids)")(
+      "algos", po::value(&algos), "override the algorithms (comma-separated preset names)")(
+      "set", po::value(&sets)->composing(), "config override for every cell: --set key=value")(
+      "jobs,j", po::value(&jobs), "worker threads, one agent each (default 1)")(
+      "store", po::value(&store), "result store (default results.db; created if missing)")(
+      "shard", po::value(&shard), "run only slice K of N (1 <= K <= N): --shard K/N")(
+      "checkpoint-every", po::value(&checkpoint_every),
+      "iterations between commits of metrics + checkpoint (default 10)")(
+      "retry-failed", po::bool_switch(&retry), "rerun runs recorded as failed")(
+      "print-plan", po::bool_switch(&print_plan),
+      "print every run (cell, replicate, seed, run id) before training")(
+      "progress-every", po::value(&progress_every),
+      "seconds between progress lines when stderr is not a terminal (default 10)")(
+      "quiet,q", po::bool_switch(&quiet), "no progress display");
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(desc).run(), vm);
+  if (vm.count("help")) {
+    std::cout << desc << '\n';
+    return 0;
+  }
+  po::notify(vm);
+
+  harness::Study study = harness::load_study(study_arg);
+  harness::StudyOverrides o;
+  if (vm.count("agents")) o.agents = agents;
+  if (vm.count("steps")) o.steps = steps;
+  if (vm.count("envs")) o.envs = harness::split_list(envs, "--envs");
+  if (vm.count("algos")) o.algos = harness::split_list(algos, "--algos");
+  o.sets = sets;
+  harness::apply_overrides(study, o);
+
+  harness::SweepOptions opt;
+  opt.store_path = store;
+  opt.jobs = jobs;
+  if (vm.count("shard")) opt.shard = harness::parse_shard(shard);
+  opt.checkpoint_every = checkpoint_every;
+  opt.retry_failed = retry;
+  opt.progress = !quiet;
+  opt.progress_period = progress_every;
+  opt.print_plan = print_plan;
+
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  const harness::SweepSummary s = harness::run_sweep(study, opt, g_stop);
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+
+  std::printf(
+      "study %s%s: %d runs: %d trained now, %d already finished, %d failed, %d "
+      "interrupted (store %s, %.1f s)\n",
+      study.name.c_str(), study.reduced ? " (reduced)" : "", s.planned, s.finished,
+      s.already_finished, s.failed, s.interrupted, store.c_str(), s.seconds);
+  for (const auto& [run, reason] : s.failures) {
+    std::printf("  failed %s: %s\n", run.c_str(), reason.c_str());
+  }
+  if (s.interrupted > 0) {
+    std::printf("interrupted: rerun the same command to continue\n");
+    return 130;
+  }
+  return s.failed > 0 ? 3 : 0;
+}
+
+}  // namespace codelevel::cli

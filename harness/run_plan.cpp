@@ -1,0 +1,84 @@
+#include "harness/run_plan.h"
+
+#include "common/data_path.h"
+#include "common/error.h"
+#include "common/rng.h"
+
+namespace codelevel::harness {
+
+std::uint64_t agent_seed(const std::string& study, const std::string& cell, int replicate) {
+  return derive_seed(fnv1a64(study), cell + "#" + std::to_string(replicate));
+}
+
+std::string make_run_id(const std::string& config_hash, std::uint64_t seed,
+                        const std::string& code_version) {
+  return config_hash + "-" + std::to_string(seed) + "-" + code_version;
+}
+
+std::vector<PlannedRun> plan_study(const Study& study) {
+  // Grid points: odometer over the axes, first axis outermost.
+  std::vector<std::vector<std::string>> points{{}};
+  for (const auto& axis : study.grid) {
+    std::vector<std::vector<std::string>> next;
+    for (const auto& p : points) {
+      for (const auto& v : axis.values) {
+        auto q = p;
+        q.push_back(v);
+        next.push_back(std::move(q));
+      }
+    }
+    points = std::move(next);
+  }
+  std::vector<PlannedRun> plan;
+  for (const auto& algo : study.algos) {
+    for (const auto& env : study.envs) {
+      for (const auto& point : points) {
+        std::string cell = algo + "/" + env;
+        std::vector<std::string> sets = study.sets;
+        for (std::size_t i = 0; i < point.size(); ++i) {
+          cell += "/" + study.grid[i].key + "=" + point[i];
+          sets.push_back(study.grid[i].key + "=" + point[i]);
+        }
+        TrainConfig config;
+        try {
+          config = resolve_config(algo, env, sets);
+          if (study.steps < config.steps_per_iteration) {
+            throw InputError("steps " + std::to_string(study.steps) +
+                             " is less than one iteration (" +
+                             std::to_string(config.steps_per_iteration) + " steps)");
+          }
+          config.iterations = static_cast<int>(study.steps / config.steps_per_iteration);
+          config.validate();
+        } catch (const InputError& e) {
+          throw InputError("study " + study.name + ", cell " + cell + ": " + e.what());
+        }
+        const std::string toml = to_toml(config);
+        const std::string hash = config_hash(config);
+        for (int r = 0; r < study.agents; ++r) {
+          PlannedRun run;
+          run.study = study.name;
+          run.cell = cell;
+          run.replicate = r;
+          run.seed = agent_seed(study.name, cell, r);
+          run.config = config;
+          run.config_toml = toml;
+          run.config_hash = hash;
+          run.run_id = make_run_id(hash, run.seed, code_version());
+          run.index = static_cast<int>(plan.size());
+          plan.push_back(std::move(run));
+        }
+      }
+    }
+  }
+  return plan;
+}
+
+std::vector<std::string> plan_cells(const std::vector<PlannedRun>& plan) {
+  std::vector<std::string> cells;
+  for (const auto& r : plan) {
+    if (cells.empty() || cells.back() != r.cell) cells.push_back(r.cell);
+  }
+  return cells;
+}
+
+}  // namespace codelevel::harness

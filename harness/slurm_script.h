@@ -1,0 +1,32 @@
+// The Slurm array job of `codelevel slurm`: task K of 1..N runs `codelevel sweep --shard K/N`
+// into its own store DIR/shard-K-of-N.db; `codelevel merge DIR/shard-*-of-N.db --into results.db`
+// combines them afterwards. Tasks checkpoint on SIGTERM (sent 120 s before the time limit) and
+// resume when resubmitted.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace codelevel::harness {
+
+// What the array job runs.
+struct SlurmJob {
+  std::string binary;                   // absolute path of the codelevel executable
+  std::string study;                    // --study argument (name, or absolute path)
+  std::string study_name;               // the study's name (job name)
+  int shards = 1;                       // N
+  int cpus_per_task = 1;                // --cpus-per-task, also the sweep's --jobs
+  std::string out_dir;                  // absolute directory for shard stores and logs
+  std::string time_limit;               // --time ("" = partition default)
+  std::string partition;                // --partition ("" = default)
+  std::string data_dir;                 // CODELEVEL_DATA_DIR to export ("" = binary's default)
+  std::vector<std::string> sweep_args;  // extra sweep arguments (overrides)
+};
+
+// Quotes `s` for a POSIX shell (single quotes).
+std::string shell_quote(const std::string& s);
+
+// The sbatch script text.
+std::string slurm_script(const SlurmJob& job);
+
+}  // namespace codelevel::harness

@@ -1,0 +1,277 @@
+#include "harness/store.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+
+#include "common/data_path.h"
+#include "common/error.h"
+#include "harness/store_schema.h"
+
+namespace codelevel::harness {
+namespace {
+
+void init_connection(const Db& db) {
+  db.exec("PRAGMA journal_mode=WAL");
+  db.exec("PRAGMA synchronous=NORMAL");
+  db.exec("PRAGMA foreign_keys=OFF");
+}
+
+}  // namespace
+
+std::string utc_now() {
+  const std::time_t t = std::time(nullptr);
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[32];
+  std::strftime(buf, sizeof(buf), "%Y-%m-%dT%H:%M:%SZ", &tm);
+  return buf;
+}
+
+std::string host_name() {
+  char buf[256] = {0};
+  if (gethostname(buf, sizeof(buf) - 1) != 0) return "unknown";
+  return buf;
+}
+
+Store::Store(Db db) : db_(std::move(db)), mu_(std::make_unique<std::mutex>()) {}
+
+void Store::validate_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw InputError("store '" + path + "' does not exist");
+  }
+  if (std::filesystem::is_directory(path, ec)) {
+    throw InputError("store '" + path + "' is a directory, not a codelevel store");
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError("store '" + path + "' is not readable: " + std::strerror(errno));
+  char header[16] = {0};
+  in.read(header, sizeof(header));
+  if (in.gcount() != sizeof(header) || std::memcmp(header, "SQLite format 3", 16) != 0) {
+    throw InputError("store '" + path + "' is not a codelevel store (not an SQLite database)");
+  }
+  std::string format;
+  try {
+    Db ro(path, SQLITE_OPEN_READONLY);
+    Stmt has(ro, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'meta'");
+    has.step();
+    if (has.int64(0) == 0) {
+      throw InputError("store '" + path + "' is not a codelevel store (no meta table)");
+    }
+    Stmt s(ro, "SELECT value FROM meta WHERE key = 'format'");
+    if (s.step()) format = s.text(0);
+  } catch (const StoreError& e) {
+    throw InputError("store '" + path + "' is not a readable codelevel store: " + e.what());
+  }
+  if (format != kStoreFormat) {
+    throw InputError("store '" + path + "' has format '" + format + "', expected '" + kStoreFormat +
+                     "'");
+  }
+}
+
+Store Store::open_existing(const std::string& path, bool writable) {
+  validate_file(path);
+  if (!writable) return Store(Db(path, SQLITE_OPEN_READONLY));
+  if (access(path.c_str(), W_OK) != 0) {
+    throw InputError("store '" + path + "' is not writable: " + std::strerror(errno));
+  }
+  Db db(path, SQLITE_OPEN_READWRITE);
+  init_connection(db);
+  db.exec(store_schema_sql());  // CREATE ... IF NOT EXISTS: adds tables added since
+  return Store(std::move(db));
+}
+
+Store Store::open_or_create(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) return open_existing(path, true);
+  const auto parent = std::filesystem::path(path).parent_path();
+  if (!parent.empty() && !std::filesystem::is_directory(parent, ec)) {
+    throw InputError("store '" + path + "': directory '" + parent.string() + "' does not exist");
+  }
+  Db db(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  init_connection(db);
+  Transaction tx(db);
+  db.exec(store_schema_sql());
+  Stmt meta(db, "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)");
+  meta.bind(1, std::string("format")).bind(2, std::string(kStoreFormat)).run();
+  meta.reset();
+  meta.bind(1, std::string("created_by")).bind(2, std::string(code_version())).run();
+  meta.reset();
+  meta.bind(1, std::string("created_at")).bind(2, utc_now()).run();
+  tx.commit();
+  return Store(std::move(db));
+}
+
+void Store::register_study(const Study& study, const std::vector<PlannedRun>& plan,
+                           const std::vector<PlannedRun>& mine) {
+  std::lock_guard lock(*mu_);
+  const std::string definition = study_to_toml(study);
+  Transaction tx(db_);
+  std::optional<std::string> old;
+  {
+    Stmt s(db_, "SELECT definition FROM studies WHERE name = ?");
+    s.bind(1, study.name);
+    if (s.step()) old = s.text(0);
+  }
+  if (!old) {
+    Stmt s(db_, "INSERT INTO studies (name, definition, created_at) VALUES (?, ?, ?)");
+    s.bind(1, study.name).bind(2, definition).bind(3, utc_now()).run();
+  } else if (*old != definition) {
+    Stmt s(db_, "UPDATE studies SET definition = ? WHERE name = ?");
+    s.bind(1, definition).bind(2, study.name).run();
+  }
+  {
+    Stmt del(db_, "DELETE FROM study_runs WHERE study = ?");
+    del.bind(1, study.name).run();
+    Stmt ins(db_, "INSERT INTO study_runs (study, run_id, cell, replicate) VALUES (?, ?, ?, ?)");
+    for (const auto& r : plan) {
+      ins.reset();
+      ins.bind(1, r.study).bind(2, r.run_id).bind(3, r.cell).bind(4, r.replicate).run();
+    }
+  }
+  Stmt ins(db_,
+           "INSERT OR IGNORE INTO runs (run_id, study, cell, replicate, algo, env, seed, "
+           "config_hash, config_toml, code_version, status) "
+           "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 'pending')");
+  for (const auto& r : mine) {
+    ins.reset();
+    ins.bind(1, r.run_id)
+        .bind(2, r.study)
+        .bind(3, r.cell)
+        .bind(4, r.replicate)
+        .bind(5, r.config.algo)
+        .bind(6, r.config.env)
+        .bind(7, static_cast<std::int64_t>(r.seed))
+        .bind(8, r.config_hash)
+        .bind(9, r.config_toml)
+        .bind(10, std::string(code_version()))
+        .run();
+  }
+  tx.commit();
+}
+
+std::optional<StoredRun> Store::find_run(const std::string& run_id) const {
+  std::lock_guard lock(*mu_);
+  Stmt s(db_, "SELECT status, iterations_done, seconds, checkpoint FROM runs WHERE run_id = ?");
+  s.bind(1, run_id);
+  if (!s.step()) return std::nullopt;
+  StoredRun r;
+  r.status = s.text(0);
+  r.iterations_done = static_cast<int>(s.int64(1));
+  r.seconds = s.is_null(2) ? 0.0 : s.real(2);
+  if (!s.is_null(3)) r.checkpoint = s.text(3);
+  return r;
+}
+
+void Store::start_run(const std::string& run_id, const std::string& host, bool fresh) {
+  std::lock_guard lock(*mu_);
+  Transaction tx(db_);
+  if (fresh) {
+    for (const char* table : {"iterations", "diagnostics", "episodes"}) {
+      Stmt d(db_, std::string("DELETE FROM ") + table + " WHERE run_id = ?");
+      d.bind(1, run_id).run();
+    }
+    Stmt s(db_,
+           "UPDATE runs SET status = 'running', host = ?, started_at = ?, finished_at = NULL, "
+           "failure_reason = NULL, seconds = 0, iterations_done = 0, checkpoint = NULL "
+           "WHERE run_id = ?");
+    s.bind(1, host).bind(2, utc_now()).bind(3, run_id).run();
+  } else {
+    Stmt s(db_,
+           "UPDATE runs SET status = 'running', host = ?, "
+           "started_at = coalesce(started_at, ?) WHERE run_id = ?");
+    s.bind(1, host).bind(2, utc_now()).bind(3, run_id).run();
+  }
+  tx.commit();
+}
+
+void Store::update_run(const RunUpdate& u) {
+  std::lock_guard lock(*mu_);
+  Transaction tx(db_);
+  Stmt it(db_,
+          "INSERT INTO iterations (run_id, iteration, env_steps, mean_return, episodes, "
+          "policy_loss, value_loss, entropy, mean_std, policy_lr, value_lr, kl_bound, "
+          "trpo_accepted_step, seconds_rollout, seconds_gae, seconds_value, seconds_policy) "
+          "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+  Stmt dg(db_,
+          "INSERT INTO diagnostics (run_id, iteration, batch, mean_kl, max_kl, max_ratio) "
+          "VALUES (?, ?, ?, ?, ?, ?)");
+  for (const auto& m : u.iterations) {
+    it.reset();
+    it.bind(1, u.run_id)
+        .bind(2, m.iteration)
+        .bind(3, static_cast<std::int64_t>(m.env_steps))
+        .bind(4, m.mean_return)
+        .bind(5, m.episodes)
+        .bind(6, m.policy_loss)
+        .bind(7, m.value_loss)
+        .bind(8, m.entropy)
+        .bind(9, m.mean_std)
+        .bind(10, m.policy_lr)
+        .bind(11, m.value_lr)
+        .bind(12, m.kl_bound)
+        .bind(13, m.trpo_accepted_step)
+        .bind(14, m.seconds_rollout)
+        .bind(15, m.seconds_gae)
+        .bind(16, m.seconds_value)
+        .bind(17, m.seconds_policy)
+        .run();
+    if (m.has_diagnostics) {
+      const std::pair<const char*, const TrustRegionStats*> batches[] = {
+          {"train", &m.diagnostics.train}, {"heldout", &m.diagnostics.heldout}};
+      for (const auto& [name, st] : batches) {
+        dg.reset();
+        dg.bind(1, u.run_id)
+            .bind(2, m.iteration)
+            .bind(3, std::string(name))
+            .bind(4, st->mean_kl)
+            .bind(5, st->max_kl)
+            .bind(6, st->max_ratio)
+            .run();
+      }
+    }
+  }
+  Stmt ep(db_,
+          "INSERT INTO episodes (run_id, idx, iteration, length, return, truncated) "
+          "VALUES (?, ?, ?, ?, ?, ?)");
+  for (std::size_t i = 0; i < u.episodes.size(); ++i) {
+    const auto& e = u.episodes[i];
+    ep.reset();
+    ep.bind(1, u.run_id)
+        .bind(2, u.first_episode_index + static_cast<int>(i))
+        .bind(3, e.iteration)
+        .bind(4, e.length)
+        .bind(5, e.ret)
+        .bind(6, e.truncated ? 1 : 0)
+        .run();
+  }
+  Stmt s(db_,
+         "UPDATE runs SET status = ?, failure_reason = ?, checkpoint = ?, iterations_done = ?, "
+         "seconds = ?, finished_at = ? WHERE run_id = ?");
+  s.bind(1, u.status);
+  if (u.status == "failed") {
+    s.bind(2, u.failure_reason);
+  } else {
+    s.bind_null(2);
+  }
+  if (u.checkpoint) {
+    s.bind_blob(3, *u.checkpoint);
+  } else {
+    s.bind_null(3);
+  }
+  s.bind(4, u.iterations_done).bind(5, u.seconds);
+  if (u.status == "finished" || u.status == "failed") {
+    s.bind(6, utc_now());
+  } else {
+    s.bind_null(6);
+  }
+  s.bind(7, u.run_id).run();
+  tx.commit();
+}
+
+}  // namespace codelevel::harness

@@ -1,0 +1,167 @@
+#include "harness/sweep.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "common/error.h"
+#include "harness/agent_runner.h"
+#include "harness/run_plan.h"
+#include "harness/store.h"
+#include "harness/store_lock.h"
+#include "harness/sweep_progress.h"
+
+namespace codelevel::harness {
+
+double env_step_cost(const std::string& env) {
+  // Measured single-core rates incl. updates: Hopper ~8,500 steps/s, Walker2d ~5,000,
+  // Humanoid ~700.
+  if (env.rfind("Humanoid", 0) == 0) return 12.0;
+  if (env.rfind("Walker2d", 0) == 0) return 1.7;
+  return 1.0;
+}
+
+SweepSummary run_sweep(const Study& study, const SweepOptions& options,
+                       const std::atomic<bool>& stop) {
+  if (options.jobs < 1)
+    throw InputError("--jobs must be >= 1, got " + std::to_string(options.jobs));
+  if (options.checkpoint_every < 1) {
+    throw InputError("--checkpoint-every must be >= 1, got " +
+                     std::to_string(options.checkpoint_every));
+  }
+  const std::vector<PlannedRun> plan = plan_study(study);
+  const std::vector<PlannedRun> mine = options.shard ? select_shard(plan, *options.shard) : plan;
+
+  std::error_code ec;
+  if (std::filesystem::exists(options.store_path, ec)) Store::validate_file(options.store_path);
+  StoreLock lock(options.store_path);
+  Store store = Store::open_or_create(options.store_path);
+  store.register_study(study, plan, mine);
+
+  if (options.print_plan) {
+    for (const auto& r : mine) {
+      std::printf("plan %s #%d seed %llu run %s\n", r.cell.c_str(), r.replicate,
+                  static_cast<unsigned long long>(r.seed), r.run_id.c_str());
+    }
+    std::fflush(stdout);
+  }
+
+  // Work units: env steps weighted by the env's step cost.
+  auto unit = [](const PlannedRun& r) {
+    return static_cast<std::int64_t>(env_step_cost(r.config.env) * 100.0) *
+           r.config.steps_per_iteration;
+  };
+  std::map<std::string, int> per_cell;
+  std::int64_t total_work = 0;
+  for (const auto& r : mine) {
+    ++per_cell[r.cell];
+    total_work += unit(r) * r.config.iterations;
+  }
+  SweepProgress progress(per_cell, total_work);
+
+  // Most expensive runs first so the pool drains evenly; ties keep plan order.
+  std::vector<const PlannedRun*> order;
+  for (const auto& r : mine) order.push_back(&r);
+  std::stable_sort(order.begin(), order.end(), [&](const PlannedRun* a, const PlannedRun* b) {
+    return unit(*a) * a->config.iterations > unit(*b) * b->config.iterations;
+  });
+
+  SweepSummary summary;
+  summary.planned = static_cast<int>(mine.size());
+  std::mutex mu;
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr error;
+  std::atomic<bool> abort{false};
+  const std::string host = host_name();
+
+  // Set by the caller's stop flag (via the watcher) or by a worker's unexpected error.
+  std::atomic<bool> any_stop{false};
+
+  auto worker = [&] {
+    while (true) {
+      if (stop.load() || abort.load()) any_stop = true;
+      const std::size_t i = next++;
+      if (i >= order.size()) return;
+      const PlannedRun& run = *order[i];
+      if (any_stop.load()) {
+        std::lock_guard g(mu);
+        ++summary.interrupted;
+        continue;
+      }
+      AgentOptions ao;
+      ao.checkpoint_every = options.checkpoint_every;
+      ao.retry_failed = options.retry_failed;
+      ao.host = host;
+      ao.work_per_iteration = unit(run);
+      AgentOutcome out;
+      try {
+        out = run_agent(store, run, ao, any_stop, &progress);
+      } catch (...) {
+        std::lock_guard g(mu);
+        if (!error) error = std::current_exception();
+        abort = true;
+        any_stop = true;
+        return;
+      }
+      std::lock_guard g(mu);
+      switch (out.result) {
+        case AgentResult::kFinished:
+          ++summary.finished;
+          break;
+        case AgentResult::kAlreadyFinished:
+          ++summary.already_finished;
+          break;
+        case AgentResult::kFailed:
+          ++summary.failed;
+          summary.failures.emplace_back(run.cell + "#" + std::to_string(run.replicate), out.reason);
+          break;
+        case AgentResult::kAlreadyFailed:
+          ++summary.failed;
+          summary.failures.emplace_back(run.cell + "#" + std::to_string(run.replicate),
+                                        "failed in an earlier sweep (use --retry-failed)");
+          break;
+        case AgentResult::kInterrupted:
+          ++summary.interrupted;
+          break;
+      }
+    }
+  };
+
+  // Watches the caller's stop flag while workers run.
+  std::atomic<bool> workers_done{false};
+  std::thread watcher([&] {
+    while (!workers_done.load()) {
+      if (stop.load()) any_stop = true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  });
+  {
+    std::unique_ptr<ProgressDisplay> display;
+    std::string label = study.name;
+    if (options.shard) {
+      label += " shard " + std::to_string(options.shard->index) + "/" +
+               std::to_string(options.shard->count);
+    }
+    if (options.progress) {
+      display = std::make_unique<ProgressDisplay>(progress, label, options.progress_period);
+    }
+    const int n = std::min<int>(options.jobs, std::max<int>(1, static_cast<int>(order.size())));
+    std::vector<std::thread> pool;
+    for (int t = 0; t < n; ++t) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+  }
+  workers_done = true;
+  watcher.join();
+  if (error) std::rethrow_exception(error);
+  summary.seconds = progress.elapsed();
+  std::sort(summary.failures.begin(), summary.failures.end());
+  return summary;
+}
+
+}  // namespace codelevel::harness
