@@ -1,0 +1,154 @@
+// `codelevel report --store FILE --study NAME|PATH.toml [...]`: tables (Markdown, LaTeX, CSV),
+// figures and an HTML report of one study's results, compared with the paper; `--check` makes it
+// a regression check (exit 1 when a cell is outside the study's tolerance or missing).
+#include <boost/program_options.hpp>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+#include "apps/commands.h"
+#include "common/data_path.h"
+#include "common/error.h"
+#include "report/figures.h"
+#include "report/html_report.h"
+#include "report/study_report.h"
+#include "report/study_results.h"
+#include "report/table_render.h"
+
+namespace po = boost::program_options;
+
+namespace codelevel::cli {
+
+namespace {
+
+std::vector<std::string> split_formats(const std::vector<std::string>& given) {
+  std::vector<std::string> out;
+  for (const std::string& g : given) {
+    std::size_t start = 0;
+    while (start <= g.size()) {
+      const std::size_t comma = g.find(',', start);
+      const std::string f = g.substr(start, comma - start);
+      if (f != "md" && f != "tex" && f != "csv" && f != "html") {
+        throw InputError("unknown --format '" + f + "' (md, tex, csv, html)");
+      }
+      out.push_back(f);
+      if (comma == std::string::npos) break;
+      start = comma + 1;
+    }
+  }
+  return out;
+}
+
+void write_text(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream out(p);
+  if (!out) throw InputError("cannot write " + p.string());
+  out << text;
+  std::cerr << "report: wrote " << p.string() << "\n";
+}
+
+}  // namespace
+
+int run_report(const Args& args) {
+  po::options_description desc(
+      "codelevel report: tables, figures and an HTML report of a study, compared with the "
+      "paper");
+  std::string store, study, score, out_dir, ci = "percentile";
+  std::vector<std::string> formats;
+  int resamples = 1000;
+  std::uint64_t seed = 0;
+  double confidence = 0.95;
+  desc.add_options()("help,h", "show this help")("store", po::value(&store)->required(),
+                                                 "result store (SQLite) to read")(
+      "study", po::value(&study)->required(),
+      "study name (reference/studies/NAME.toml) or a study .toml path")(
+      "score", po::value(&score), "per-agent score: final5 | max | last100 (default: the study's)")(
+      "format", po::value(&formats)->composing(),
+      "md | tex | csv | html (repeatable or comma list; default: md to stdout, all with --out)")(
+      "out", po::value(&out_dir), "write report.md, table.tex, table.csv, report.html, figures/")(
+      "check", "exit 1 if a cell is outside the study's tolerance or missing, listing them")(
+      "resamples", po::value(&resamples)->default_value(1000), "bootstrap resamples")(
+      "seed", po::value(&seed)->default_value(0), "bootstrap seed")(
+      "ci", po::value(&ci)->default_value("percentile"), "CI method: percentile | bca")(
+      "confidence", po::value(&confidence)->default_value(0.95), "CI coverage")(
+      "no-figures", "with --out: skip the figures")(
+      "no-render", "with --out: write figure data and gnuplot scripts but do not run gnuplot");
+  po::variables_map vm;
+  po::store(po::command_line_parser(args).options(desc).run(), vm);
+  if (vm.count("help")) {
+    std::cout << "usage: codelevel report --store FILE --study NAME|PATH.toml [--score S] "
+                 "[--format md|tex|csv|html] [--out DIR] [--check]\n"
+              << desc << '\n';
+    return 0;
+  }
+  po::notify(vm);
+  std::vector<std::string> fmts = split_formats(formats);
+  if (out_dir.empty() && fmts.size() > 1) {
+    throw InputError("more than one --format needs --out DIR (stdout takes one format)");
+  }
+  if (fmts.empty()) {
+    fmts = out_dir.empty() ? std::vector<std::string>{"md"}
+                           : std::vector<std::string>{"md", "tex", "csv", "html"};
+  }
+
+  const report::StudyResults results = report::load_study_results(store, study);
+  report::ReportOptions opt;
+  opt.score = stats::parse_score(score.empty() ? results.study.score : score);
+  opt.bootstrap.resamples = resamples;
+  opt.bootstrap.seed = seed;
+  opt.bootstrap.confidence = confidence;
+  opt.bootstrap.method = stats::parse_ci_method(ci);
+  stats::validate(opt.bootstrap);
+  opt.store_label = store;
+  opt.generator_version = code_version();
+  if (vm.count("check") && !results.study.tolerance) {
+    throw InputError("study '" + results.study.name +
+                     "' sets no [tolerance] relative, so --check has nothing to test");
+  }
+  if (vm.count("check") && results.study.paper_table.empty()) {
+    throw InputError("study '" + results.study.name +
+                     "' names no paper_table, so --check has nothing to compare with");
+  }
+  const report::StudyReport rep = report::build_report(results, opt);
+
+  const auto missing = results.missing();
+  if (!missing.empty()) {
+    std::cerr << "report: " << missing.size() << " of " << results.cells.size()
+              << " cells have no finished agents (listed under 'Missing cells')\n";
+  }
+  if (out_dir.empty()) {
+    const std::string& f = fmts[0];
+    if (f == "md") std::cout << report::render_markdown(rep);
+    if (f == "tex") std::cout << report::render_latex(rep);
+    if (f == "csv") std::cout << report::render_csv(rep);
+    if (f == "html") std::cout << report::render_html(rep, nullptr);
+  } else {
+    const std::filesystem::path dir = out_dir;
+    std::filesystem::create_directories(dir);
+    std::optional<report::FigureSet> figs;
+    const bool want = [&](const char* f) {
+      return std::find(fmts.begin(), fmts.end(), f) != fmts.end();
+    }("html");
+    if (!vm.count("no-figures")) {
+      report::FigureOptions fo;
+      fo.out_dir = (dir / "figures").string();
+      fo.run_gnuplot = !vm.count("no-render");
+      figs = report::write_figures(rep, fo);
+      std::cerr << "report: " << figs->status << "\n";
+    }
+    for (const std::string& f : fmts) {
+      if (f == "md") write_text(dir / "report.md", report::render_markdown(rep));
+      if (f == "tex") write_text(dir / "table.tex", report::render_latex(rep));
+      if (f == "csv") write_text(dir / "table.csv", report::render_csv(rep));
+    }
+    if (want) write_text(dir / "report.html", report::render_html(rep, figs ? &*figs : nullptr));
+    std::cerr << "report: " << rep.summary_line() << "\n";
+  }
+  if (vm.count("check")) {
+    const std::string text = report::render_check(rep);
+    (rep.check_failures.empty() ? std::cout : std::cerr) << text;
+    return rep.check_failures.empty() ? 0 : 1;
+  }
+  return 0;
+}
+
+}  // namespace codelevel::cli

@@ -1,0 +1,383 @@
+#include "report/figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include "report/text_format.h"
+
+namespace codelevel::report {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                          "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
+
+std::string color_for(const std::string& algo, std::size_t fallback) {
+  if (algo == "ppo") return kPalette[0];
+  if (algo == "ppo-m") return kPalette[1];
+  if (algo == "ppo-noclip") return kPalette[2];
+  if (algo == "trpo") return kPalette[3];
+  if (algo == "trpo-plus") return kPalette[4];
+  return kPalette[(5 + fallback) % 10];
+}
+
+std::string safe_name(const std::string& s) {
+  std::string out;
+  for (char c : s)
+    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '_';
+  return out;
+}
+
+// A single-quoted gnuplot string.
+std::string gq(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string terminal(int w, int h) {
+  return fmt::format(
+      "set terminal svg size {},{} dynamic enhanced font 'Helvetica,12' background rgb 'white'\n",
+      w, h);
+}
+
+void write_file(const fs::path& p, const std::string& text) {
+  std::ofstream out(p);
+  out << text;
+}
+
+std::optional<double> config_number(const AgentRun& run, const char* key) {
+  try {
+    toml::table t = toml::parse(run.config_toml);
+    if (auto v = t[key].value<double>()) return *v;
+  } catch (const toml::parse_error&) {
+  }
+  return std::nullopt;
+}
+
+std::string config_string(const AgentRun& run, const char* key) {
+  try {
+    toml::table t = toml::parse(run.config_toml);
+    return t[key].value_or(std::string());
+  } catch (const toml::parse_error&) {
+  }
+  return "";
+}
+
+struct Pending {
+  Figure figure;
+  std::string script;  // .gp file name
+};
+
+// Learning curves of every row on one env.
+std::optional<Pending> learning_curves(const StudyReport& r, const std::string& env,
+                                       const FigureOptions& opt, const fs::path& dir) {
+  const StudyDefinition& d = r.results->study;
+  const std::size_t env_col = std::find(d.envs.begin(), d.envs.end(), env) - d.envs.begin();
+  std::ostringstream data;
+  std::vector<std::pair<std::string, std::string>> series;  // label, color
+  std::size_t k = 0;
+  for (const TableRow& row : r.rows) {
+    const int idx = row.columns[env_col];
+    if (idx < 0) continue;
+    const CellResults& cell = *r.summaries[idx].cell;
+    if (cell.finished.empty()) continue;
+    std::size_t n_iter = SIZE_MAX;
+    for (const AgentRun& a : cell.finished) n_iter = std::min(n_iter, a.mean_returns.size());
+    if (n_iter == 0 || n_iter == SIZE_MAX) continue;
+    const std::size_t step = std::max<std::size_t>(1, n_iter / std::max(1, opt.max_curve_points));
+    std::ostringstream block;
+    int points = 0;
+    for (std::size_t i = 0; i < n_iter; i += step) {
+      if (i + step >= n_iter) i = n_iter - 1;
+      std::vector<double> v;
+      for (const AgentRun& a : cell.finished) {
+        if (a.mean_returns[i] != stats::kNoEpisodeSentinel) v.push_back(a.mean_returns[i]);
+      }
+      if (v.empty()) continue;
+      const stats::MeanCi ci = stats::bootstrap_mean_ci(v, r.options.bootstrap);
+      const long long x = cell.finished[0].env_steps.size() > i ? cell.finished[0].env_steps[i]
+                                                                : static_cast<long long>(i);
+      block << x << ' ' << ci.mean << ' ' << ci.lo << ' ' << ci.hi << '\n';
+      ++points;
+    }
+    if (points == 0) continue;
+    data << "# " << cell_string(cell.key) << "\n" << block.str() << "\n\n";
+    series.emplace_back(row.label + fmt::format(" (n={})", cell.finished.size()),
+                        color_for(row.algo, k++));
+  }
+  if (series.empty()) return std::nullopt;
+  const std::string id = "learning_" + safe_name(env);
+  write_file(dir / (id + ".dat"), data.str());
+  std::ostringstream gp;
+  gp << terminal(900, 520) << "set output " << gq(id + ".svg") << "\n";
+  gp << "set title " << gq(env + ": mean over agents of the per-iteration mean return")
+     << " noenhanced\n";
+  gp << "set xlabel 'env steps'\nset ylabel 'mean episode return'\nset grid\n";
+  gp << "set key left top noenhanced\nset style fill transparent solid 0.2 noborder\n";
+  gp << "plot ";
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    gp << (i ? ", \\\n     " : "") << gq(id + ".dat") << " index " << i
+       << " using 1:3:4 with filledcurves fc rgb " << gq(series[i].second) << " notitle, \\\n     "
+       << gq(id + ".dat") << " index " << i << " using 1:2 with lines lc rgb "
+       << gq(series[i].second) << " lw 2 title " << gq(series[i].first);
+  }
+  gp << "\n";
+  write_file(dir / (id + ".gp"), gp.str());
+  Figure f{
+      id, "Learning curves, " + env,
+      fmt::format("Mean over agents of each iteration's mean episode return against env "
+                  "steps (iterations where no episode finished are skipped per agent), "
+                  "with a {:g}% {} bootstrap band ({} resamples, seed {}) at about {} "
+                  "points per curve.",
+                  r.options.bootstrap.confidence * 100,
+                  stats::ci_method_name(r.options.bootstrap.method), r.options.bootstrap.resamples,
+                  r.options.bootstrap.seed, opt.max_curve_points),
+      (dir / (id + ".svg")).string(), false};
+  return Pending{f, id + ".gp"};
+}
+
+// Paper Figure 2 for one env and batch.
+std::optional<Pending> trust_region(const StudyReport& r, const std::string& env,
+                                    const std::string& batch, const FigureOptions& opt,
+                                    const fs::path& dir) {
+  std::ostringstream reward, diag;
+  struct S {
+    std::string label, color;
+  };
+  std::vector<S> series;
+  double eps = NAN, trpo_kl = NAN;
+  std::size_t k = 0;
+  for (const CellSummary& s : r.summaries) {
+    const CellResults& cell = *s.cell;
+    if (cell.key.env != env || !cell.key.grid.empty()) continue;
+    int drawn = 0;
+    std::ostringstream rb, db;
+    for (const AgentRun& a : cell.finished) {
+      const auto& pts = batch == "heldout" ? a.heldout_diagnostics : a.train_diagnostics;
+      if (pts.empty()) continue;
+      if (drawn >= opt.max_agents_per_cell) break;
+      ++drawn;
+      for (const DiagnosticPoint& p : pts) {
+        db << p.iteration << ' ' << p.max_ratio << ' ' << p.mean_kl << ' ' << p.max_kl << '\n';
+      }
+      db << '\n';
+      for (std::size_t i = 0; i < a.mean_returns.size(); ++i) {
+        if (a.mean_returns[i] != stats::kNoEpisodeSentinel)
+          rb << i << ' ' << a.mean_returns[i] << '\n';
+      }
+      rb << '\n';
+    }
+    if (drawn == 0) continue;
+    const AgentRun& first = cell.finished[0];
+    const std::string step = config_string(first, "step");
+    if (step == "ppo" && std::isnan(eps)) {
+      const auto e = config_number(first, "clip_eps");
+      if (e && *e < 10.0) eps = *e;
+    }
+    if (step == "trpo" && std::isnan(trpo_kl)) {
+      if (const auto m = config_number(first, "max_kl")) trpo_kl = *m;
+    }
+    reward << "# " << cell_string(cell.key) << "\n" << rb.str() << "\n";
+    diag << "# " << cell_string(cell.key) << "\n" << db.str() << "\n";
+    series.push_back(S{fmt::format("{} ({} agents)", algo_display_name(cell.key.algo), drawn),
+                       color_for(cell.key.algo, k++)});
+  }
+  if (series.empty()) return std::nullopt;
+  const std::string id = "trust_region_" + safe_name(env) + "_" + batch;
+  write_file(dir / (id + "_reward.dat"), reward.str());
+  write_file(dir / (id + "_diag.dat"), diag.str());
+  const std::string rd = gq(id + "_reward.dat"), dd = gq(id + "_diag.dat");
+  auto plot = [&](const std::string& file, const std::string& cols, const std::string& extra) {
+    std::ostringstream p;
+    p << "plot ";
+    for (std::size_t i = 0; i < series.size(); ++i) {
+      p << (i ? ", \\\n     " : "") << file << " index " << i << " using " << cols
+        << " with lines lc rgb " << gq(series[i].color) << " lw 0.8 title " << gq(series[i].label);
+    }
+    p << extra << "\n";
+    return p.str();
+  };
+  std::ostringstream gp;
+  gp << terminal(1700, 460) << "set output " << gq(id + ".svg") << "\n";
+  gp << "set multiplot layout 1,4 title "
+     << gq(env + ": trust-region diagnostics, " + batch + " batch") << " noenhanced\n";
+  gp << "set grid\nset key top left noenhanced font ',9'\nset xlabel 'iteration'\n";
+  gp << "set title 'mean reward'\nset ylabel 'mean episode return'\n" << plot(rd, "1:2", "");
+  gp << "set title 'max ratio'\nset ylabel 'max_i {/Symbol p}_{new}/{/Symbol p}_{old}'\nset "
+        "logscale y\n";
+  const std::string eps_line =
+      std::isnan(eps)
+          ? ""
+          : fmt::format(
+                ", \\\n     {} with lines dt 2 lc rgb 'black' lw 2 title '1+{{/Symbol e}} = {}'",
+                1.0 + eps, 1.0 + eps);
+  gp << plot(dd, "1:2", eps_line) << "unset logscale y\n";
+  const std::string kl_line =
+      std::isnan(trpo_kl)
+          ? ""
+          : fmt::format(", \\\n     {} with lines dt 3 lc rgb 'black' lw 1.5 title 'TRPO bound {}'",
+                        trpo_kl, trpo_kl);
+  gp << "set title 'mean KL'\nset ylabel 'mean_i KL(old||new)'\n" << plot(dd, "1:3", kl_line);
+  gp << "set title 'max KL vs mean KL'\nset xlabel 'mean KL'\nset ylabel 'max KL'\nset logscale "
+        "xy\n"
+     << plot(dd, "3:4", "") << "unset logscale xy\nunset multiplot\n";
+  write_file(dir / (id + ".gp"), gp.str());
+  Figure f{id, "Trust region (paper Figure 2), " + env + ", " + batch + " batch",
+           fmt::format("Each line is one agent (at most {} per cell). Left: mean episode return "
+                       "per iteration. Then, at each diagnostics iteration, measured on the {} "
+                       "batch after the policy step: the maximum probability ratio (dotted: "
+                       "the PPO clip 1+eps), the mean KL(old||new) (dotted: the TRPO bound), and "
+                       "the max KL against the mean KL (log-log).",
+                       opt.max_agents_per_cell, batch),
+           (dir / (id + ".svg")).string(), false};
+  return Pending{f, id + ".gp"};
+}
+
+// Paper Figure 1 for one algorithm on one env: toggles on/off, best learning rate per combination.
+std::optional<Pending> ablation(const StudyReport& r, const std::string& algo,
+                                const std::string& env, const fs::path& dir) {
+  const StudyDefinition& d = r.results->study;
+  int lr_axis = -1;
+  std::vector<int> toggles;
+  for (std::size_t i = 0; i < d.grid.size(); ++i) {
+    if (d.grid[i].key.find("lr") != std::string::npos && lr_axis < 0) {
+      lr_axis = static_cast<int>(i);
+    } else if (d.grid[i].values.size() == 2) {
+      toggles.push_back(static_cast<int>(i));
+    }
+  }
+  if (toggles.empty()) return std::nullopt;
+  // Group cells by the non-lr grid values; keep the best-mean lr per group.
+  std::map<std::string, const CellSummary*> best;
+  for (const CellSummary& s : r.summaries) {
+    const CellKey& k = s.cell->key;
+    if (k.algo != algo || k.env != env || k.grid.size() != d.grid.size() || !s.ci) continue;
+    std::string group;
+    for (std::size_t i = 0; i < k.grid.size(); ++i) {
+      if (static_cast<int>(i) != lr_axis) group += k.grid[i].first + "=" + k.grid[i].second + "/";
+    }
+    auto it = best.find(group);
+    if (it == best.end() || s.ci->mean > it->second->ci->mean) best[group] = &s;
+  }
+  if (best.empty()) return std::nullopt;
+  double lo = INFINITY, hi = -INFINITY;
+  std::size_t agents = 0;
+  for (const auto& [g, s] : best) {
+    for (double v : s->scores) {
+      lo = std::min(lo, v);
+      hi = std::max(hi, v);
+    }
+    agents += s->scores.size();
+  }
+  const int bins = 20;
+  const double width = hi > lo ? (hi - lo) / bins : 1.0;
+  std::ostringstream data;
+  for (int t : toggles) {
+    for (const std::string& value : d.grid[t].values) {
+      std::vector<int> count(bins, 0);
+      for (const auto& [g, s] : best) {
+        if (!grid_value_equal(s->cell->key.grid[t].second, value)) continue;
+        for (double v : s->scores) {
+          const int b = std::clamp(static_cast<int>((v - lo) / width), 0, bins - 1);
+          ++count[b];
+        }
+      }
+      data << "# " << d.grid[t].key << "=" << value << "\n";
+      for (int b = 0; b < bins; ++b) data << lo + (b + 0.5) * width << ' ' << count[b] << '\n';
+      data << "\n\n";
+    }
+  }
+  const std::string id = "ablation_" + safe_name(algo) + "_" + safe_name(env);
+  write_file(dir / (id + ".dat"), data.str());
+  std::ostringstream gp;
+  const int cols = static_cast<int>(toggles.size());
+  gp << terminal(std::max(500, 380 * cols), 420) << "set output " << gq(id + ".svg") << "\n";
+  gp << "set multiplot layout 1," << cols << " title "
+     << gq(algo_display_name(algo) + " on " + env + ": agents' " +
+           std::string(stats::score_name(r.options.score)) +
+           " scores by toggle (best learning rate per combination)")
+     << " noenhanced\n";
+  gp << "set style fill transparent solid 0.45 noborder\nset boxwidth " << width * 0.95 << "\n";
+  gp << "set grid ytics\nset key top left noenhanced\nset xlabel 'score'\nset ylabel 'agents'\n";
+  int block = 0;
+  for (int t : toggles) {
+    gp << "set title " << gq(d.grid[t].key) << " noenhanced\nplot ";
+    for (std::size_t v = 0; v < 2; ++v) {
+      gp << (v ? ", " : "") << gq(id + ".dat") << " index " << block++
+         << " using 1:2 with boxes lc rgb " << gq(kPalette[v]) << " title "
+         << gq(d.grid[t].key + "=" + d.grid[t].values[v]);
+    }
+    gp << "\n";
+  }
+  gp << "unset multiplot\n";
+  write_file(dir / (id + ".gp"), gp.str());
+  std::string lr_text =
+      lr_axis >= 0 ? "the " + d.grid[lr_axis].key + " with the best mean score over its agents"
+                   : "its only cell";
+  Figure f{id, "Ablation (paper Figure 1), " + algo_display_name(algo) + " on " + env,
+           fmt::format("For each of the {} combinations of the other grid axes, {}; the {} "
+                       "agents of those cells, split by each two-valued axis, in 20 bins of "
+                       "their {} score.",
+                       best.size(), lr_text, agents, stats::score_name(r.options.score)),
+           (dir / (id + ".svg")).string(), false};
+  return Pending{f, id + ".gp"};
+}
+
+}  // namespace
+
+bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
+
+FigureSet write_figures(const StudyReport& report, const FigureOptions& options) {
+  FigureSet set;
+  const fs::path dir = options.out_dir;
+  fs::create_directories(dir);
+  std::vector<Pending> pending;
+  const StudyDefinition& d = report.results->study;
+  const bool small_grid = report.rows.size() <= 10;
+  for (const std::string& env : d.envs) {
+    if (small_grid) {
+      if (auto p = learning_curves(report, env, options, dir)) pending.push_back(*p);
+    }
+  }
+  for (const std::string& env : d.envs) {
+    for (const char* batch : {"train", "heldout"}) {
+      if (auto p = trust_region(report, env, batch, options, dir)) pending.push_back(*p);
+    }
+  }
+  for (const std::string& algo : d.algos) {
+    for (const std::string& env : d.envs) {
+      if (auto p = ablation(report, algo, env, dir)) pending.push_back(*p);
+    }
+  }
+  if (!options.run_gnuplot) {
+    set.status = "figures: data and gnuplot scripts written, not rendered (--no-render)";
+  } else if (!gnuplot_available()) {
+    set.status = "figures: gnuplot not found, so no SVGs were drawn (data and .gp scripts are in " +
+                 dir.string() + "; install gnuplot-nox)";
+  } else {
+    int ok = 0;
+    for (Pending& p : pending) {
+      const std::string cmd =
+          "cd '" + dir.string() + "' && gnuplot '" + p.script + "' >'" + p.figure.id + ".log' 2>&1";
+      p.figure.rendered = std::system(cmd.c_str()) == 0 && fs::exists(p.figure.svg_path);
+      ok += p.figure.rendered;
+    }
+    set.status =
+        fmt::format("figures: {}/{} rendered by gnuplot into {}", ok, pending.size(), dir.string());
+  }
+  for (Pending& p : pending) set.figures.push_back(std::move(p.figure));
+  return set;
+}
+
+}  // namespace codelevel::report

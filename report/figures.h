@@ -1,0 +1,47 @@
+// The report's figures, drawn by gnuplot as SVG: for each figure a data file and a .gp script
+// are written into the output directory and gnuplot is run there if it is installed.
+//   - learning curves: per env, the mean over agents of the per-iteration mean return with a
+//     bootstrap band, one line per table row;
+//   - paper Figure 2 (trust region): per env and diagnostics batch, mean reward, max ratio with
+//     the 1+eps line, mean KL (with the TRPO bound), max KL against mean KL, each agent a line;
+//   - paper Figure 1 (ablation): per env, for every toggle axis of the grid, the distribution of
+//     agents' scores with the toggle on and off, taking the best learning rate per combination.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/study_report.h"
+
+namespace codelevel::report {
+
+// One figure written (and, if gnuplot ran, rendered).
+struct Figure {
+  std::string id;         // file stem, e.g. "learning_Hopper-v2"
+  std::string title;      // one-line title
+  std::string caption;    // what is plotted and how
+  std::string svg_path;   // path of the SVG (exists only if rendered)
+  bool rendered = false;  // gnuplot produced the SVG
+};
+
+// The figures of a report and whether gnuplot could draw them.
+struct FigureSet {
+  std::vector<Figure> figures;  // in the order they appear in the report
+  std::string status;           // one line: "gnuplot 5.4 ..." or why nothing was rendered
+};
+
+// Options of write_figures.
+struct FigureOptions {
+  std::string out_dir;           // data, scripts and SVGs go here (created if missing)
+  int max_agents_per_cell = 20;  // Figure 2 draws at most this many agents per cell
+  int max_curve_points = 100;    // learning curves are thinned to about this many points
+  bool run_gnuplot = true;       // false: write data and scripts only
+};
+
+// True if a `gnuplot` executable is on PATH.
+bool gnuplot_available();
+
+// Writes the figures of `report` into options.out_dir and renders them with gnuplot.
+FigureSet write_figures(const StudyReport& report, const FigureOptions& options);
+
+}  // namespace codelevel::report

@@ -1,0 +1,214 @@
+#include "report/html_report.h"
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "report/table_render.h"
+#include "report/text_format.h"
+
+namespace codelevel::report {
+
+namespace {
+
+const char* kStyle =
+    R"(body{font-family:Helvetica,Arial,sans-serif;margin:2em;max-width:1400px;color:#222}
+table{border-collapse:collapse;margin:1em 0;font-size:0.92em}
+th,td{border-top:1px solid #bbb;border-bottom:1px solid #bbb;padding:4px 8px;text-align:center}
+th:first-child,td:first-child{text-align:left}
+thead th{border-bottom:2px solid #444;border-top:2px solid #444}
+td.overlap{color:#1a7f37}td.higher{color:#0550ae}td.lower{color:#cf222e}
+.reduced{background:#fff3cd;border:2px solid #d39e00;padding:0.6em 1em;font-weight:bold}
+.missing{color:#cf222e}
+pre{background:#f6f8fa;padding:0.6em;overflow-x:auto;font-size:0.85em}
+figure{margin:1.5em 0}figcaption{font-size:0.9em;color:#444;max-width:1100px}
+figure svg{max-width:100%;height:auto}
+)";
+
+std::string inline_svg(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return "";
+  std::stringstream s;
+  s << in.rdbuf();
+  const std::string text = s.str();
+  const std::size_t start = text.find("<svg");
+  return start == std::string::npos ? "" : text.substr(start);
+}
+
+std::string paper_text(const stats::PaperCell& p) {
+  if (p.ci_lo && p.ci_hi) return fmt_mean_ci(p.mean, *p.ci_lo, *p.ci_hi);
+  return fmt_int(p.mean);
+}
+
+}  // namespace
+
+std::string render_html(const StudyReport& r, const FigureSet* figures) {
+  const StudyDefinition& d = r.results->study;
+  std::ostringstream o;
+  const std::string title =
+      "codelevel report: " + d.name + (d.reduced ? " (reduced protocol)" : "");
+  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
+    << html_escape(title) << "</title>\n<style>\n"
+    << kStyle << "</style>\n</head>\n<body>\n";
+  o << "<h1 id=\"title\">" << html_escape(title) << "</h1>\n";
+  if (!d.description.empty()) o << "<p>" << html_escape(d.description) << "</p>\n";
+  if (d.reduced) {
+    o << "<p class=\"reduced\" id=\"reduced\">REDUCED PROTOCOL: fewer agents and/or env steps "
+         "than the paper; these numbers are not a reproduction of the paper's tables.</p>\n";
+  }
+  o << "<ul id=\"labels\">\n<li>Numbers: " << html_escape(r.number_label()) << ".</li>\n";
+  o << "<li>Study: " << d.agents << " agents per cell requested, " << d.steps
+    << " env steps per agent; definition "
+    << html_escape(r.results->definition_from_store ? "as run, from the store" : "from " + d.source)
+    << ".</li>\n";
+  o << "<li>Store: " << html_escape(r.options.store_label) << "; report by codelevel "
+    << html_escape(r.options.generator_version) << ".</li>\n";
+  if (r.paper) {
+    o << "<li>Paper: " << html_escape(r.paper->source) << "; " << html_escape(r.paper->agents)
+      << " agents per estimate, " << r.paper->bootstrap_resamples << "-sample bootstrap.</li>\n";
+  }
+  o << "</ul>\n";
+
+  o << "<h2>Results</h2>\n<table id=\"results\">\n<thead><tr><th>"
+    << (d.grid.empty() ? "Step" : "Cell") << "</th>";
+  for (const std::string& env : d.envs) {
+    o << "<th>" << html_escape(env) << "</th>";
+    if (r.paper) o << "<th>paper</th><th>vs paper</th>";
+  }
+  o << "</tr></thead>\n<tbody>\n";
+  for (const TableRow& row : r.rows) {
+    o << "<tr><td>" << html_escape(row.label) << "</td>";
+    for (int idx : row.columns) {
+      if (idx < 0) {
+        o << "<td>-</td>" << (r.paper ? "<td>-</td><td>-</td>" : "");
+        continue;
+      }
+      const CellSummary& s = r.summaries[idx];
+      const CellKey& k = s.cell->key;
+      if (s.ci) {
+        o << "<td data-cell=\"" << html_escape(cell_string(k)) << "\">"
+          << fmt_mean_ci(s.ci->mean, s.ci->lo, s.ci->hi) << " <small>(n=" << s.scores.size()
+          << ")</small></td>";
+      } else {
+        o << "<td class=\"missing\" data-cell=\"" << html_escape(cell_string(k))
+          << "\">missing</td>";
+      }
+      if (!r.paper) continue;
+      const bool in_paper = k.grid.empty() && r.paper->results.count(k.algo) &&
+                            r.paper->results.at(k.algo).count(k.env);
+      o << "<td>" << (in_paper ? paper_text(r.paper->cell(k.algo, k.env)) : "-") << "</td>";
+      const auto& c = r.comparisons[idx];
+      if (c) {
+        o << "<td class=\"" << verdict_id(c->verdict) << "\">" << verdict_text(c->verdict) << ", "
+          << fmt_signed_int(c->diff) << " (" << fmt_percent(c->rel_diff) << ")</td>";
+      } else {
+        o << "<td>-</td>";
+      }
+    }
+    o << "</tr>\n";
+  }
+  for (const char* metric : {"aai", "acli"}) {
+    if (r.metrics.empty()) break;
+    o << "<tr><td>" << (std::string(metric) == "aai" ? "AAI" : "ACLI") << "</td>";
+    for (const std::string& env : d.envs) {
+      const MetricRow* m = nullptr;
+      for (const MetricRow& x : r.metrics) {
+        if (x.metric == metric && x.env == env) m = &x;
+      }
+      o << "<td>"
+        << (m && m->ours ? fmt_mean_ci(m->ours->value, m->ours->lo, m->ours->hi) : "missing")
+        << "</td>";
+      if (!r.paper) continue;
+      std::string p = m && m->paper_printed ? fmt_int(*m->paper_printed) : "-";
+      if (m && m->paper_printed && m->paper_recomputed &&
+          std::abs(*m->paper_printed - *m->paper_recomputed) >= 1.0) {
+        p += " (recomputed " + fmt_int(*m->paper_recomputed) + ")";
+      }
+      o << "<td>" << p << "</td><td>"
+        << (m && m->ours && m->paper_printed ? fmt_signed_int(m->ours->value - *m->paper_printed)
+                                             : "-")
+        << "</td>";
+    }
+    o << "</tr>\n";
+  }
+  o << "</tbody>\n</table>\n<p id=\"summary\">" << html_escape(r.summary_line()) << "</p>\n";
+
+  if (!r.claims.empty()) {
+    o << "<h2>Claims of the paper</h2>\n<ul id=\"claims\">\n";
+    for (const ClaimCheck& c : r.claims) {
+      o << "<li>" << html_escape(c.claim) << " on " << html_escape(c.env) << ": <b>"
+        << claim_status_text(c.status) << "</b> (" << html_escape(c.detail) << ")</li>\n";
+    }
+    o << "</ul>\n";
+  }
+  const std::string missing = render_missing(r);
+  if (!missing.empty()) {
+    o << "<h2>Missing cells</h2>\n<ul id=\"missing\">\n";
+    std::istringstream in(missing);
+    for (std::string line; std::getline(in, line);) o << "<li>" << html_escape(line) << "</li>\n";
+    o << "</ul>\n";
+  }
+  if (!r.notes.empty()) {
+    o << "<h2>Notes</h2>\n<ul id=\"notes\">\n";
+    for (const std::string& n : r.notes) o << "<li>" << html_escape(n) << "</li>\n";
+    o << "</ul>\n";
+  }
+  if (figures != nullptr) {
+    o << "<h2>Figures</h2>\n<p id=\"figure-status\">" << html_escape(figures->status) << "</p>\n";
+    for (const Figure& f : figures->figures) {
+      o << "<figure id=\"fig-" << html_escape(f.id) << "\">\n";
+      const std::string svg = f.rendered ? inline_svg(f.svg_path) : "";
+      if (svg.empty()) {
+        o << "<p class=\"missing\">(not rendered: see " << html_escape(f.id) << ".gp)</p>\n";
+      } else {
+        o << svg << "\n";
+      }
+      o << "<figcaption><b>" << html_escape(f.title) << ".</b> " << html_escape(f.caption)
+        << "</figcaption>\n</figure>\n";
+    }
+  }
+
+  o << "<h2>Configuration and code version of every cell</h2>\n<table id=\"cells\">\n"
+       "<thead><tr><th>cell</th><th>finished</th><th>failed</th><th>pending/running</th>"
+       "<th>seeds</th><th>config hash</th><th>code version</th><th>mean wall time [s]</th>"
+       "</tr></thead>\n<tbody>\n";
+  for (const CellSummary& s : r.summaries) {
+    const CellResults& c = *s.cell;
+    std::set<std::string> hashes, versions;
+    std::string seeds;
+    double secs = 0.0;
+    for (const AgentRun& a : c.finished) {
+      hashes.insert(a.config_hash);
+      versions.insert(a.code_version);
+      seeds += (seeds.empty() ? "" : " ") + std::to_string(a.seed);
+      secs += a.seconds;
+    }
+    auto join = [](const std::set<std::string>& v) {
+      std::string out;
+      for (const std::string& x : v) out += (out.empty() ? "" : ", ") + x;
+      return out.empty() ? std::string("-") : out;
+    };
+    o << "<tr><td>" << html_escape(cell_string(c.key)) << "</td><td>" << c.finished.size()
+      << "</td><td>" << c.failed << "</td><td>" << c.unfinished << "</td><td><small>"
+      << html_escape(seeds.empty() ? "-" : seeds) << "</small></td><td>"
+      << html_escape(join(hashes)) << "</td><td>" << html_escape(join(versions)) << "</td><td>"
+      << (c.finished.empty() ? "-" : fmt::format("{:.1f}", secs / c.finished.size()))
+      << "</td></tr>\n";
+  }
+  o << "</tbody>\n</table>\n";
+  for (const CellSummary& s : r.summaries) {
+    std::set<std::string> shown;
+    for (const AgentRun& a : s.cell->finished) {
+      if (!shown.insert(a.config_hash).second) continue;
+      o << "<details><summary>" << html_escape(cell_string(s.cell->key)) << ": configuration "
+        << html_escape(a.config_hash) << " (code version " << html_escape(a.code_version)
+        << ")</summary>\n<pre>" << html_escape(a.config_toml) << "</pre></details>\n";
+    }
+  }
+  o << "</body>\n</html>\n";
+  return o.str();
+}
+
+}  // namespace codelevel::report

@@ -1,0 +1,305 @@
+#include "report/study_report.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "common/data_path.h"
+#include "report/text_format.h"
+#include "stats/hypothesis_tests.h"
+
+namespace codelevel::report {
+
+namespace {
+
+std::string score_description(stats::Score s) {
+  switch (s) {
+    case stats::Score::final5:
+      return "mean of the last 5 iterations' mean episode return";
+    case stats::Score::max:
+      return "max over iterations of the mean episode return";
+    case stats::Score::last100:
+      return "mean return of the last 100 completed episodes";
+  }
+  return "";
+}
+
+const CellSummary* find_summary(const StudyReport& r, const std::string& algo,
+                                const std::string& env) {
+  for (const CellSummary& s : r.summaries) {
+    if (s.cell->key.algo == algo && s.cell->key.env == env && s.cell->key.grid.empty()) return &s;
+  }
+  return nullptr;
+}
+
+bool has_algo(const StudyDefinition& d, const std::string& algo) {
+  return std::find(d.algos.begin(), d.algos.end(), algo) != d.algos.end();
+}
+
+std::string ci_text(double v, double lo, double hi) { return fmt_mean_ci(v, lo, hi); }
+
+// "a > b" style claims between two algorithms' means on every env.
+void check_pair_claim(StudyReport& r, const std::string& claim, const std::string& a,
+                      const std::string& b, bool allow_equal) {
+  const StudyDefinition& d = r.results->study;
+  if (!has_algo(d, a) || !has_algo(d, b)) return;
+  for (const std::string& env : d.envs) {
+    ClaimCheck c{claim, env, ClaimStatus::not_checked, ""};
+    const CellSummary* sa = find_summary(r, a, env);
+    const CellSummary* sb = find_summary(r, b, env);
+    if (sa == nullptr || sb == nullptr || !sa->ci || !sb->ci) {
+      std::string miss;
+      if (sa == nullptr || !sa->ci) miss += a + "/" + env;
+      if (sb == nullptr || !sb->ci) miss += (miss.empty() ? "" : ", ") + b + "/" + env;
+      c.detail = "missing cells: " + miss;
+      r.claims.push_back(c);
+      continue;
+    }
+    const double ma = sa->ci->mean, mb = sb->ci->mean;
+    const bool holds = allow_equal ? ma >= mb : ma > mb;
+    c.status = holds ? ClaimStatus::holds : ClaimStatus::fails;
+    c.detail = algo_display_name(a) + " " + ci_text(ma, sa->ci->lo, sa->ci->hi) + " vs " +
+               algo_display_name(b) + " " + ci_text(mb, sb->ci->lo, sb->ci->hi) + ", difference " +
+               fmt_signed_int(ma - mb);
+    if (sa->ci->lo > sb->ci->hi) {
+      c.detail += "; CIs disjoint";
+    } else if (sa->ci->hi < sb->ci->lo) {
+      c.detail += "; CIs disjoint (reversed)";
+    } else {
+      c.detail += "; CIs overlap, so the order is not resolved by these agents";
+    }
+    if (sa->scores.size() >= 2 && sb->scores.size() >= 2) {
+      const stats::WelchResult w = stats::welch_t_test(sa->scores, sb->scores);
+      if (!std::isnan(w.p_value)) c.detail += fmt::format("; Welch t-test p = {:.3g}", w.p_value);
+    }
+    r.claims.push_back(c);
+  }
+}
+
+void build_metrics(StudyReport& r) {
+  const StudyDefinition& d = r.results->study;
+  for (const char* a : {"ppo", "ppo-m", "trpo", "trpo-plus"}) {
+    if (!has_algo(d, a)) return;
+  }
+  for (const std::string& env : d.envs) {
+    const CellSummary* ppo = find_summary(r, "ppo", env);
+    const CellSummary* ppo_m = find_summary(r, "ppo-m", env);
+    const CellSummary* trpo = find_summary(r, "trpo", env);
+    const CellSummary* trpo_plus = find_summary(r, "trpo-plus", env);
+    std::optional<stats::AaiAcliCi> ci;
+    const bool complete =
+        ppo && ppo_m && trpo && trpo_plus && ppo->ci && ppo_m->ci && trpo->ci && trpo_plus->ci;
+    if (complete) {
+      ci = stats::aai_acli_ci(
+          stats::CellSamples{ppo->scores, ppo_m->scores, trpo->scores, trpo_plus->scores},
+          r.options.bootstrap);
+    }
+    MetricRow aai{"aai", env, {}, {}, {}}, acli{"acli", env, {}, {}, {}};
+    if (ci) {
+      aai.ours = ci->aai;
+      acli.ours = ci->acli;
+    }
+    if (r.paper && r.paper->printed.count("aai") && r.paper->printed.at("aai").count(env)) {
+      aai.paper_printed = r.paper->printed_value("aai", env);
+    }
+    if (r.paper && r.paper->printed.count("acli") && r.paper->printed.at("acli").count(env)) {
+      acli.paper_printed = r.paper->printed_value("acli", env);
+    }
+    if (r.paper) {
+      try {
+        const stats::CellMeans pm = stats::paper_cell_means(*r.paper, env);
+        aai.paper_recomputed = stats::aai(pm);
+        acli.paper_recomputed = stats::acli(pm);
+      } catch (const std::exception&) {
+      }
+    }
+    for (MetricRow* m : {&aai, &acli}) {
+      if (m->paper_printed && m->paper_recomputed &&
+          std::abs(*m->paper_printed - *m->paper_recomputed) >= 1.0) {
+        std::string name = m->metric == "aai" ? "AAI" : "ACLI";
+        r.notes.push_back(fmt::format(
+            "The paper's printed {} {} {} cannot be reproduced from its own table: its printed "
+            "(rounded) means give {}, and since each mean is rounded to an integer the value "
+            "from unrounded means lies in ({}, {}); the printed cell is a typo or was computed "
+            "from other data. We compare with the printed value and show the recomputed one.",
+            env, name, fmt_int(*m->paper_printed), fmt_int(*m->paper_recomputed),
+            fmt_int(*m->paper_recomputed - 1.0), fmt_int(*m->paper_recomputed + 1.0)));
+      }
+    }
+    ClaimCheck c{"ACLI > AAI", env, ClaimStatus::not_checked, ""};
+    if (ci) {
+      c.status = ci->acli.value > ci->aai.value ? ClaimStatus::holds : ClaimStatus::fails;
+      c.detail = "ACLI " + ci_text(ci->acli.value, ci->acli.lo, ci->acli.hi) + " vs AAI " +
+                 ci_text(ci->aai.value, ci->aai.lo, ci->aai.hi);
+      c.detail += ci->acli.lo > ci->aai.hi ? "; CIs disjoint"
+                                           : "; CIs overlap, so the order is not resolved";
+      if (aai.paper_printed && acli.paper_printed) {
+        c.detail += "; paper: ACLI " + fmt_int(*acli.paper_printed) + ", AAI " +
+                    fmt_int(*aai.paper_printed);
+      }
+    } else {
+      c.detail = "needs PPO, PPO-M, TRPO and TRPO+ scores on " + env;
+    }
+    r.claims.push_back(c);
+    r.metrics.push_back(aai);
+    r.metrics.push_back(acli);
+  }
+}
+
+}  // namespace
+
+std::string claim_status_text(ClaimStatus s) {
+  switch (s) {
+    case ClaimStatus::holds:
+      return "holds";
+    case ClaimStatus::fails:
+      return "does not hold";
+    case ClaimStatus::not_checked:
+      return "not checked";
+  }
+  return "";
+}
+
+std::string StudyReport::summary_line() const {
+  if (!paper) return "No paper table to compare with.";
+  std::string s =
+      fmt::format("{}/{} cells consistent with the paper (95% CIs overlap)", consistent, compared);
+  s += fmt::format("; {} ours higher, {} ours lower", higher, lower);
+  const std::size_t missing = results->missing().size();
+  if (missing > 0) s += fmt::format("; {} of {} cells missing", missing, results->cells.size());
+  return s + ".";
+}
+
+std::string StudyReport::number_label() const {
+  const stats::BootstrapParams& b = options.bootstrap;
+  return fmt::format(
+      "score {} ({}) per agent; each cell: mean over agents [{:g}% {} bootstrap CI, {} "
+      "resamples, seed {}] and the number of agents",
+      stats::score_name(options.score), score_description(options.score), b.confidence * 100.0,
+      stats::ci_method_name(b.method), b.resamples, b.seed);
+}
+
+StudyReport build_report(const StudyResults& results, const ReportOptions& options) {
+  StudyReport r;
+  r.results = &results;
+  r.options = options;
+  const StudyDefinition& d = results.study;
+  r.summaries = summarize_cells(results, options.score, options.bootstrap);
+  if (!d.paper_table.empty()) {
+    r.paper = stats::load_paper_table(data_path("reference/paper/" + d.paper_table + ".toml"));
+  }
+
+  // Rows: per algorithm, per grid point (first axis outermost), columns = envs.
+  for (const std::string& algo : d.algos) {
+    std::vector<std::string> grids;
+    for (const CellSummary& s : r.summaries) {
+      if (s.cell->key.algo != algo) continue;
+      const std::string g = grid_label(s.cell->key);
+      if (std::find(grids.begin(), grids.end(), g) == grids.end()) grids.push_back(g);
+    }
+    for (const std::string& g : grids) {
+      TableRow row{algo_display_name(algo) + (g.empty() ? "" : " (" + g + ")"), algo, {}};
+      for (const std::string& env : d.envs) {
+        int idx = -1;
+        for (std::size_t i = 0; i < r.summaries.size(); ++i) {
+          const CellKey& k = r.summaries[i].cell->key;
+          if (k.algo == algo && k.env == env && grid_label(k) == g) idx = static_cast<int>(i);
+        }
+        row.columns.push_back(idx);
+      }
+      r.rows.push_back(std::move(row));
+    }
+  }
+
+  // Paper comparison and --check.
+  for (const CellSummary& s : r.summaries) {
+    std::optional<PaperComparison> cmp;
+    const CellKey& k = s.cell->key;
+    const bool in_paper = r.paper && k.grid.empty() && r.paper->results.count(k.algo) &&
+                          r.paper->results.at(k.algo).count(k.env);
+    if (in_paper && s.ci) {
+      cmp = compare_with_paper(s.ci->mean, s.ci->lo, s.ci->hi, r.paper->cell(k.algo, k.env),
+                               d.tolerance);
+      ++r.compared;
+      if (cmp->verdict == Verdict::overlap) ++r.consistent;
+      if (cmp->verdict == Verdict::higher) ++r.higher;
+      if (cmp->verdict == Verdict::lower) ++r.lower;
+      if (cmp->within_tolerance && !*cmp->within_tolerance) {
+        r.check_failures.push_back(fmt::format(
+            "{}: ours {} vs paper {} [{}, {}]: {} ({}), beyond the {:g}% tolerance and the CIs "
+            "do not overlap ({})",
+            cell_string(k), fmt_mean_ci(s.ci->mean, s.ci->lo, s.ci->hi), fmt_int(cmp->paper.mean),
+            fmt_int(cmp->paper.ci_lo.value_or(cmp->paper.mean)),
+            fmt_int(cmp->paper.ci_hi.value_or(cmp->paper.mean)), fmt_signed_int(cmp->diff),
+            fmt_percent(cmp->rel_diff), *d.tolerance * 100.0, verdict_text(cmp->verdict)));
+      }
+    } else if (in_paper) {
+      r.check_failures.push_back(cell_string(k) + ": missing (no finished agent with a score)");
+    }
+    r.comparisons.push_back(cmp);
+  }
+
+  build_metrics(r);
+  check_pair_claim(r, "PPO-NoClip >= PPO-M", "ppo-noclip", "ppo-m", true);
+  check_pair_claim(r, "TRPO+ > TRPO", "trpo-plus", "trpo", false);
+
+  // Notes: say where the protocol differs from the paper's.
+  if (d.reduced) {
+    r.notes.push_back(
+        "Reduced protocol: this study runs fewer agents and/or env steps than the paper; its "
+        "numbers are not a reproduction of the paper's tables.");
+  }
+  if (r.paper) {
+    r.notes.push_back(
+        fmt::format("The paper does not state which per-agent score its tables use; ours use {}.",
+                    stats::score_name(options.score)));
+    std::size_t min_n = SIZE_MAX;
+    for (const CellSummary& s : r.summaries) {
+      if (s.ci) min_n = std::min(min_n, s.scores.size());
+    }
+    if (min_n != SIZE_MAX && min_n < 80) {
+      r.notes.push_back(fmt::format(
+          "Some cells have {} agents, fewer than the paper's {} per estimate, so their CIs are "
+          "wider.",
+          min_n, r.paper->agents));
+    }
+    if (options.bootstrap.method != stats::CiMethod::percentile) {
+      r.notes.push_back("CIs use the " +
+                        std::string(stats::ci_method_name(options.bootstrap.method)) +
+                        " method; the paper states only a 1000-sample bootstrap.");
+    }
+  }
+  for (const CellSummary& s : r.summaries) {
+    std::set<std::string> hashes, versions;
+    for (const AgentRun& a : s.cell->finished) {
+      hashes.insert(a.config_hash);
+      versions.insert(a.code_version);
+    }
+    if (hashes.size() > 1) {
+      r.notes.push_back(fmt::format("Cell {} mixes {} configurations (config hashes differ).",
+                                    cell_string(s.cell->key), hashes.size()));
+    }
+    if (versions.size() > 1) {
+      r.notes.push_back(fmt::format("Cell {} mixes agents trained by {} code versions.",
+                                    cell_string(s.cell->key), versions.size()));
+    }
+    if (s.no_score > 0) {
+      r.notes.push_back(fmt::format(
+          "Cell {}: {} finished agents have no {} score (no episode finished) and are left out.",
+          cell_string(s.cell->key), s.no_score, stats::score_name(options.score)));
+    }
+  }
+  if (!results.extra_cells.empty()) {
+    std::string list;
+    for (const std::string& c : results.extra_cells) list += (list.empty() ? "" : ", ") + c;
+    r.notes.push_back(
+        "The store has runs of this study in cells the definition does not list "
+        "(ignored): " +
+        list + ".");
+  }
+  return r;
+}
+
+}  // namespace codelevel::report

@@ -1,0 +1,379 @@
+#include "report/table_render.h"
+
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "report/text_format.h"
+
+namespace codelevel::report {
+
+namespace {
+
+std::string ours_text(const CellSummary& s) {
+  if (!s.ci) return "missing";
+  return fmt_mean_ci(s.ci->mean, s.ci->lo, s.ci->hi) + fmt::format(" (n={})", s.scores.size());
+}
+
+std::string paper_text(const stats::PaperCell& p) {
+  if (p.ci_lo && p.ci_hi) return fmt_mean_ci(p.mean, *p.ci_lo, *p.ci_hi);
+  return fmt_int(p.mean);
+}
+
+std::string verdict_cell(const PaperComparison& c) {
+  return verdict_text(c.verdict) + ", " + fmt_signed_int(c.diff) + " (" + fmt_percent(c.rel_diff) +
+         ")";
+}
+
+const MetricRow* find_metric(const StudyReport& r, const std::string& metric,
+                             const std::string& env) {
+  for (const MetricRow& m : r.metrics) {
+    if (m.metric == metric && m.env == env) return &m;
+  }
+  return nullptr;
+}
+
+std::string metric_paper_text(const MetricRow& m) {
+  if (!m.paper_printed) return "-";
+  std::string s = fmt_int(*m.paper_printed);
+  if (m.paper_recomputed && std::abs(*m.paper_printed - *m.paper_recomputed) >= 1.0) {
+    s += " (recomputed " + fmt_int(*m.paper_recomputed) + ")";
+  }
+  return s;
+}
+
+std::string reason_missing(const CellResults& c) {
+  std::string s = c.store_cell.empty() && c.failed == 0 && c.unfinished == 0
+                      ? "no runs in the store"
+                      : "no finished agent";
+  if (c.failed > 0) s += fmt::format(", {} failed", c.failed);
+  if (c.unfinished > 0) s += fmt::format(", {} pending or running", c.unfinished);
+  return s;
+}
+
+std::string code_versions(const StudyResults& r) {
+  std::set<std::string> v;
+  for (const CellResults& c : r.cells) {
+    for (const AgentRun& a : c.finished) v.insert(a.code_version);
+  }
+  std::string s;
+  for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s.empty() ? "-" : s;
+}
+
+}  // namespace
+
+std::string render_missing(const StudyReport& report) {
+  std::string out;
+  for (const CellSummary& s : report.summaries) {
+    if (s.ci) continue;
+    out += cell_string(s.cell->key) + ": " +
+           (s.cell->finished.empty() ? reason_missing(*s.cell) : "no agent with a defined score") +
+           "\n";
+  }
+  return out;
+}
+
+std::string render_markdown(const StudyReport& r) {
+  const StudyDefinition& d = r.results->study;
+  std::ostringstream o;
+  o << "# codelevel report: " << d.name << (d.reduced ? " (reduced protocol)" : "") << "\n\n";
+  if (!d.description.empty()) o << d.description << "\n\n";
+  if (d.reduced) {
+    o << "**REDUCED PROTOCOL: fewer agents and/or env steps than the paper; not a reproduction "
+         "of its numbers.**\n\n";
+  }
+  o << "- Numbers: " << r.number_label() << ".\n";
+  o << "- Study: " << d.agents << " agents per cell requested, " << d.steps
+    << " env steps per agent; definition "
+    << (r.results->definition_from_store ? "as run, from the store" : "from " + d.source) << ".\n";
+  o << "- Store: " << r.options.store_label << "; runs trained by code version(s) "
+    << code_versions(*r.results) << "; report by codelevel " << r.options.generator_version
+    << ".\n";
+  if (r.paper) {
+    o << "- Paper: " << r.paper->source << "; " << r.paper->agents << " agents per estimate, "
+      << r.paper->bootstrap_resamples << "-sample bootstrap, " << r.paper->confidence * 100.0
+      << "% CIs.\n";
+  }
+  o << "\n## Results\n\n| " << (d.grid.empty() ? "Step" : "Cell");
+  for (const std::string& env : d.envs) {
+    o << " | " << env;
+    if (r.paper) o << " | paper | vs paper";
+  }
+  o << " |\n|---";
+  for (std::size_t i = 0; i < d.envs.size(); ++i) o << (r.paper ? "|---|---|---" : "|---");
+  o << "|\n";
+  for (const TableRow& row : r.rows) {
+    o << "| " << md_cell(row.label);
+    for (int idx : row.columns) {
+      if (idx < 0) {
+        o << " | -" << (r.paper ? " | - | -" : "");
+        continue;
+      }
+      const CellSummary& s = r.summaries[idx];
+      o << " | " << ours_text(s);
+      if (!r.paper) continue;
+      const auto& cmp = r.comparisons[idx];
+      const CellKey& k = s.cell->key;
+      const bool in_paper = k.grid.empty() && r.paper->results.count(k.algo) &&
+                            r.paper->results.at(k.algo).count(k.env);
+      o << " | " << (in_paper ? paper_text(r.paper->cell(k.algo, k.env)) : "-");
+      o << " | " << (cmp ? verdict_cell(*cmp) : "-");
+    }
+    o << " |\n";
+  }
+  for (const char* metric : {"aai", "acli"}) {
+    if (r.metrics.empty()) break;
+    o << "| " << (std::string(metric) == "aai" ? "AAI" : "ACLI");
+    for (const std::string& env : d.envs) {
+      const MetricRow* m = find_metric(r, metric, env);
+      o << " | "
+        << (m && m->ours ? fmt_mean_ci(m->ours->value, m->ours->lo, m->ours->hi) : "missing");
+      if (!r.paper) continue;
+      o << " | " << (m ? metric_paper_text(*m) : "-") << " | ";
+      if (m && m->ours && m->paper_printed)
+        o << fmt_signed_int(m->ours->value - *m->paper_printed);
+      else
+        o << "-";
+    }
+    o << " |\n";
+  }
+  if (r.paper && r.paper->baselines_ppo.size() > 0) {
+    o << "| PPO (baselines, paper only)";
+    for (const std::string& env : d.envs) {
+      auto it = r.paper->baselines_ppo.find(env);
+      o << " | - | " << (it != r.paper->baselines_ppo.end() ? fmt_int(it->second) : "-") << " | -";
+    }
+    o << " |\n";
+  }
+  o << "\n" << r.summary_line() << "\n";
+
+  if (!r.claims.empty()) {
+    o << "\n## Claims of the paper\n\n";
+    for (const ClaimCheck& c : r.claims) {
+      o << "- " << c.claim << " on " << c.env << ": **" << claim_status_text(c.status) << "** ("
+        << c.detail << ")\n";
+    }
+  }
+  const std::string missing = render_missing(r);
+  if (!missing.empty()) {
+    o << "\n## Missing cells\n\n";
+    std::istringstream in(missing);
+    for (std::string line; std::getline(in, line);) o << "- " << line << "\n";
+  }
+  bool any_failed = false;
+  for (const CellSummary& s : r.summaries) any_failed = any_failed || s.cell->failed > 0;
+  if (any_failed) {
+    o << "\n## Failed runs\n\n";
+    for (const CellSummary& s : r.summaries) {
+      if (s.cell->failed == 0) continue;
+      o << "- " << cell_string(s.cell->key) << ": " << s.cell->failed << " failed";
+      std::string reasons;
+      for (const std::string& x : s.cell->failure_reasons) {
+        reasons += (reasons.empty() ? "" : "; ") + (x.empty() ? "no reason recorded" : x);
+      }
+      o << " (" << reasons << ")\n";
+    }
+  }
+  if (!r.notes.empty()) {
+    o << "\n## Notes\n\n";
+    for (const std::string& n : r.notes) o << "- " << n << "\n";
+  }
+  return o.str();
+}
+
+std::string render_latex(const StudyReport& r) {
+  const StudyDefinition& d = r.results->study;
+  std::ostringstream o;
+  std::set<std::size_t> ns;
+  for (const CellSummary& s : r.summaries) {
+    if (s.ci) ns.insert(s.scores.size());
+  }
+  const bool uniform_n = ns.size() <= 1;
+  const std::size_t cols = d.envs.size();
+  o << "% codelevel report, study " << d.name << (d.reduced ? " (REDUCED PROTOCOL)" : "")
+    << "; needs \\usepackage{booktabs}\n";
+  o << "\\begin{table}[t]\n\\centering\n\\caption{" << tex_escape(d.description)
+    << (d.reduced ? " \\textbf{Reduced protocol.}" : "") << " Per-agent score "
+    << stats::score_name(r.options.score) << "; "
+    << tex_escape(fmt::format("{:g}% {} bootstrap CIs, {} resamples, seed {}",
+                              r.options.bootstrap.confidence * 100.0,
+                              stats::ci_method_name(r.options.bootstrap.method),
+                              r.options.bootstrap.resamples, r.options.bootstrap.seed));
+  if (uniform_n && !ns.empty()) {
+    o << "; " << *ns.begin() << " agents per estimate";
+  } else if (!ns.empty()) {
+    o << "; agents per estimate in parentheses";
+  }
+  o << ".}\n{\\begin{sc}\n\\begin{tabular}{@{}l" << std::string(cols, 'c') << "@{}}\n\\toprule\n";
+  o << " & \\multicolumn{" << cols << "}{c}{MuJoCo Task} \\\\\n"
+    << (d.grid.empty() ? "Step" : "Cell");
+  for (const std::string& env : d.envs) o << " & " << tex_escape(env);
+  o << " \\\\\n\\midrule\n";
+  for (const TableRow& row : r.rows) {
+    o << tex_escape(row.label);
+    for (int idx : row.columns) {
+      o << " & ";
+      if (idx < 0 || !r.summaries[idx].ci) {
+        o << "---";
+        continue;
+      }
+      const CellSummary& s = r.summaries[idx];
+      o << fmt_mean_ci(s.ci->mean, s.ci->lo, s.ci->hi);
+      if (!uniform_n) o << " (" << s.scores.size() << ")";
+    }
+    o << " \\\\\n";
+  }
+  if (!r.metrics.empty()) {
+    o << "\\midrule\n";
+    for (const char* metric : {"aai", "acli"}) {
+      o << (std::string(metric) == "aai" ? "AAI" : "ACLI");
+      for (const std::string& env : d.envs) {
+        const MetricRow* m = find_metric(r, metric, env);
+        o << " & "
+          << (m && m->ours ? fmt_mean_ci(m->ours->value, m->ours->lo, m->ours->hi) : "---");
+      }
+      o << " \\\\\n";
+    }
+  }
+  o << "\\bottomrule\n\\end{tabular}\n\\end{sc}\n}\n\\label{tab:codelevel-" << d.name
+    << "}\n\\end{table}\n";
+  if (!r.paper) return o.str();
+
+  o << "\n\\begin{table}[t]\n\\centering\n\\caption{Study " << tex_escape(d.name)
+    << " against the paper: the paper's value and ours minus the paper's. "
+    << tex_escape(r.summary_line()) << "}\n{\\begin{sc}\n\\begin{tabular}{@{}l";
+  for (std::size_t i = 0; i < cols; ++i) o << "cc";
+  o << "@{}}\n\\toprule\n";
+  for (const std::string& env : d.envs) o << " & \\multicolumn{2}{c}{" << tex_escape(env) << "}";
+  o << " \\\\\n";
+  for (std::size_t i = 0; i < cols; ++i) {
+    o << "\\cmidrule(lr){" << 2 + 2 * i << "-" << 3 + 2 * i << "}";
+  }
+  o << "\nStep";
+  for (std::size_t i = 0; i < cols; ++i) o << " & paper & ours $-$ paper";
+  o << " \\\\\n\\midrule\n";
+  for (const TableRow& row : r.rows) {
+    o << tex_escape(row.label);
+    for (int idx : row.columns) {
+      const CellKey* k = idx >= 0 ? &r.summaries[idx].cell->key : nullptr;
+      const bool in_paper = k && k->grid.empty() && r.paper->results.count(k->algo) &&
+                            r.paper->results.at(k->algo).count(k->env);
+      o << " & " << (in_paper ? paper_text(r.paper->cell(k->algo, k->env)) : "---") << " & ";
+      if (idx >= 0 && r.comparisons[idx]) {
+        const PaperComparison& c = *r.comparisons[idx];
+        o << "$" << fmt_signed_int(c.diff) << "$ ("
+          << (c.verdict == Verdict::overlap ? "overlap" : verdict_text(c.verdict)) << ")";
+      } else {
+        o << "---";
+      }
+    }
+    o << " \\\\\n";
+  }
+  if (!r.metrics.empty()) {
+    o << "\\midrule\n";
+    for (const char* metric : {"aai", "acli"}) {
+      o << (std::string(metric) == "aai" ? "AAI" : "ACLI");
+      for (const std::string& env : d.envs) {
+        const MetricRow* m = find_metric(r, metric, env);
+        o << " & " << (m ? tex_escape(metric_paper_text(*m)) : "---") << " & ";
+        if (m && m->ours && m->paper_printed) {
+          o << "$" << fmt_signed_int(m->ours->value - *m->paper_printed) << "$";
+        } else {
+          o << "---";
+        }
+      }
+      o << " \\\\\n";
+    }
+  }
+  o << "\\bottomrule\n\\end{tabular}\n\\end{sc}\n}\n\\end{table}\n";
+  return o.str();
+}
+
+std::string render_csv(const StudyReport& r) {
+  const StudyDefinition& d = r.results->study;
+  const stats::BootstrapParams& b = r.options.bootstrap;
+  std::ostringstream o;
+  o << "kind,study,reduced,cell,algo,env,grid,score,agents,failed,unfinished,no_score,mean,"
+       "ci_lo,ci_hi,ci_method,confidence,resamples,seed,paper_mean,paper_ci_lo,paper_ci_hi,"
+       "paper_recomputed,verdict,diff,rel_diff,tolerance,within_tolerance\n";
+  const std::string common_tail = fmt::format("{},{},{},{}", stats::ci_method_name(b.method),
+                                              fmt_exact(b.confidence), b.resamples, b.seed);
+  const std::string tol = d.tolerance ? fmt_exact(*d.tolerance) : "";
+  for (std::size_t i = 0; i < r.summaries.size(); ++i) {
+    const CellSummary& s = r.summaries[i];
+    const CellKey& k = s.cell->key;
+    o << "cell," << csv_field(d.name) << "," << (d.reduced ? "true" : "false") << ","
+      << csv_field(cell_string(k)) << "," << csv_field(k.algo) << "," << csv_field(k.env) << ","
+      << csv_field(grid_label(k)) << "," << stats::score_name(r.options.score) << ","
+      << s.scores.size() << "," << s.cell->failed << "," << s.cell->unfinished << "," << s.no_score
+      << ",";
+    if (s.ci) {
+      o << fmt_exact(s.ci->mean) << "," << fmt_exact(s.ci->lo) << "," << fmt_exact(s.ci->hi);
+    } else {
+      o << ",,";
+    }
+    o << "," << common_tail << ",";
+    const auto& c = r.comparisons[i];
+    const bool in_paper = r.paper && k.grid.empty() && r.paper->results.count(k.algo) &&
+                          r.paper->results.at(k.algo).count(k.env);
+    if (in_paper) {
+      const stats::PaperCell& p = r.paper->cell(k.algo, k.env);
+      o << fmt_exact(p.mean) << "," << (p.ci_lo ? fmt_exact(*p.ci_lo) : "") << ","
+        << (p.ci_hi ? fmt_exact(*p.ci_hi) : "");
+    } else {
+      o << ",,";
+    }
+    o << ",,";
+    if (c) {
+      o << verdict_id(c->verdict) << "," << fmt_exact(c->diff) << "," << fmt_exact(c->rel_diff);
+    } else {
+      o << ",,";
+    }
+    o << "," << tol << ",";
+    if (c && c->within_tolerance)
+      o << (*c->within_tolerance ? "true" : "false");
+    else if (in_paper && !s.ci)
+      o << "missing";
+    o << "\n";
+  }
+  for (const MetricRow& m : r.metrics) {
+    o << m.metric << "," << csv_field(d.name) << "," << (d.reduced ? "true" : "false") << ","
+      << m.metric << "/" << csv_field(m.env) << ",," << csv_field(m.env) << ",,"
+      << stats::score_name(r.options.score) << ",,,,,";
+    if (m.ours) {
+      o << fmt_exact(m.ours->value) << "," << fmt_exact(m.ours->lo) << "," << fmt_exact(m.ours->hi);
+    } else {
+      o << ",,";
+    }
+    o << "," << common_tail << "," << (m.paper_printed ? fmt_exact(*m.paper_printed) : "") << ",,,"
+      << (m.paper_recomputed ? fmt_exact(*m.paper_recomputed) : "") << ",,";
+    if (m.ours && m.paper_printed) {
+      const double diff = m.ours->value - *m.paper_printed;
+      o << fmt_exact(diff) << ","
+        << (*m.paper_printed != 0.0 ? fmt_exact(diff / std::abs(*m.paper_printed)) : "");
+    } else {
+      o << ",";
+    }
+    o << ",,\n";
+  }
+  return o.str();
+}
+
+std::string render_check(const StudyReport& r) {
+  const StudyDefinition& d = r.results->study;
+  std::string out;
+  if (r.check_failures.empty()) {
+    return fmt::format("check: OK, {} cells within tolerance (relative {:g}, or CIs overlap)\n",
+                       r.compared, d.tolerance.value_or(0.0));
+  }
+  out = fmt::format(
+      "check: FAILED, {} cells outside tolerance (relative {:g} and CIs disjoint) "
+      "or missing:\n",
+      r.check_failures.size(), d.tolerance.value_or(0.0));
+  for (const std::string& f : r.check_failures) out += "  " + f + "\n";
+  return out;
+}
+
+}  // namespace codelevel::report

@@ -1,0 +1,137 @@
+#include "report/text_format.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace codelevel::report {
+
+std::string algo_display_name(std::string_view algo) {
+  if (algo == "ppo") return "PPO";
+  if (algo == "ppo-m") return "PPO-M";
+  if (algo == "ppo-noclip") return "PPO-NoClip";
+  if (algo == "trpo") return "TRPO";
+  if (algo == "trpo-plus") return "TRPO+";
+  return std::string(algo);
+}
+
+std::string fmt_int(double value) {
+  if (std::isnan(value)) return "-";
+  const double r = std::round(value);
+  return fmt::format("{:.0f}", r == 0.0 ? 0.0 : r);
+}
+
+std::string fmt_signed_int(double value) {
+  if (std::isnan(value)) return "-";
+  const double r = std::round(value);
+  return (r >= 0.0 ? "+" : "") + fmt::format("{:.0f}", r == 0.0 ? 0.0 : r);
+}
+
+std::string fmt_percent(double fraction) {
+  if (!std::isfinite(fraction)) return "-";
+  double p = std::round(fraction * 1000.0) / 10.0;
+  if (p == 0.0) p = 0.0;
+  return (p >= 0.0 ? "+" : "") + fmt::format("{:.1f}%", p);
+}
+
+std::string fmt_exact(double value) {
+  if (std::isnan(value)) return "";
+  return fmt::format("{}", value);
+}
+
+std::string fmt_sig3(double value) {
+  if (std::isnan(value)) return "-";
+  return fmt::format("{:.3g}", value);
+}
+
+std::string fmt_mean_ci(double mean, double lo, double hi) {
+  return fmt_int(mean) + " [" + fmt_int(lo) + ", " + fmt_int(hi) + "]";
+}
+
+std::string html_escape(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&#39;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string tex_escape(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '\\':
+        out += "\\textbackslash{}";
+        break;
+      case '{':
+        out += "\\{";
+        break;
+      case '}':
+        out += "\\}";
+        break;
+      case '_':
+        out += "\\_";
+        break;
+      case '%':
+        out += "\\%";
+        break;
+      case '&':
+        out += "\\&";
+        break;
+      case '#':
+        out += "\\#";
+        break;
+      case '$':
+        out += "\\$";
+        break;
+      case '^':
+        out += "\\^{}";
+        break;
+      case '~':
+        out += "\\~{}";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
+
+std::string csv_field(std::string_view text) {
+  if (text.find_first_of(",\"\n\r") == std::string_view::npos) return std::string(text);
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string md_cell(std::string_view text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace codelevel::report

@@ -1,0 +1,43 @@
+// Small text helpers shared by the report renderers: printed algorithm names, number formats,
+// escaping for Markdown, LaTeX, CSV and HTML.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+namespace codelevel::report {
+
+// The paper's printed name of an algorithm id (ppo -> PPO, trpo-plus -> TRPO+); unknown ids as is.
+std::string algo_display_name(std::string_view algo);
+
+// A value rounded to an integer as the paper prints it ("3292"; "-" for NaN; no "-0").
+std::string fmt_int(double value);
+
+// A signed difference rounded to an integer ("+9", "-13", "+0").
+std::string fmt_signed_int(double value);
+
+// A signed percentage with one decimal ("+0.3%").
+std::string fmt_percent(double fraction);
+
+// Shortest text that reads back to the same double ("" for NaN), for CSV.
+std::string fmt_exact(double value);
+
+// A value with 3 significant digits (KL divergences, ratios).
+std::string fmt_sig3(double value);
+
+// "mean [lo, hi]" rounded to integers.
+std::string fmt_mean_ci(double mean, double lo, double hi);
+
+// Text escaped for HTML element content and attributes.
+std::string html_escape(std::string_view text);
+
+// Text escaped for LaTeX (\, {, }, _, %, &, #, $, ^, ~).
+std::string tex_escape(std::string_view text);
+
+// A CSV field: quoted (with doubled quotes) if it holds a comma, quote or newline.
+std::string csv_field(std::string_view text);
+
+// Text with '|' escaped for a Markdown table cell.
+std::string md_cell(std::string_view text);
+
+}  // namespace codelevel::report

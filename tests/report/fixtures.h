@@ -1,0 +1,72 @@
+// The synthetic study used by the report tests: the four ablation algorithms on two tasks, four
+// agents per cell, whose final5 scores sit at the paper's Table 2 means plus fixed offsets.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "synthetic_store.h"
+
+namespace codelevel::report::testing {
+
+// Study TOML of the synthetic study (name "synth", paper_table "table2", tolerance 0.15).
+inline std::string synth_study_toml() {
+  return R"(name = "synth"
+description = "Synthetic Table 2 check"
+reduced = true
+paper_table = "table2"
+score = "final5"
+agents = 4
+steps = 20480
+envs = ["Walker2d-v2", "Hopper-v2"]
+algos = ["ppo", "ppo-m", "trpo", "trpo-plus"]
+set = ["diagnostics_every=2"]
+[tolerance]
+relative = 0.15
+)";
+}
+
+// Paper Table 2 mean of (algo, env) for the two synthetic tasks.
+inline double paper_mean(const std::string& algo, const std::string& env) {
+  const bool w = env == "Walker2d-v2";
+  if (algo == "ppo") return w ? 3292 : 2513;
+  if (algo == "ppo-m") return w ? 2735 : 2142;
+  if (algo == "trpo") return w ? 2791 : 2043;
+  return w ? 3050 : 2466;
+}
+
+// Fills `store` with the synthetic study: per agent r, 10 iterations with mean return
+// target + offset_r + 3 (i - 7), so final5 = target + offset_r; offsets -60, -20, 20, 60.
+// `target(algo, env)` gives the cell's target (default: the paper's mean); `skip(algo, env)`
+// leaves a cell out.
+inline void fill_synth(
+    SyntheticStore& store,
+    const std::function<double(const std::string&, const std::string&)>& target = paper_mean,
+    const std::function<bool(const std::string&, const std::string&)>& skip = nullptr) {
+  store.add_study("synth", synth_study_toml());
+  const double offsets[4] = {-60, -20, 20, 60};
+  for (const char* algo : {"ppo", "ppo-m", "trpo", "trpo-plus"}) {
+    for (const char* env : {"Walker2d-v2", "Hopper-v2"}) {
+      if (skip && skip(algo, env)) continue;
+      for (int r = 0; r < 4; ++r) {
+        SyntheticRun run;
+        run.study = "synth";
+        run.cell = std::string(algo) + "/" + env;
+        run.algo = algo;
+        run.env = env;
+        run.replicate = r;
+        for (int i = 0; i < 10; ++i) {
+          run.mean_returns.push_back(target(algo, env) + offsets[r] + 3.0 * (i - 7));
+        }
+        for (int e = 0; e < 20; ++e) run.episodes.push_back(target(algo, env) + e);
+        run.diagnostics = true;
+        const bool trpo = std::string(algo).rfind("trpo", 0) == 0;
+        run.config_toml = trpo ? "step = \"trpo\"\nmax_kl = 0.07\nclip_eps = 0.2\n"
+                               : "step = \"ppo\"\nclip_eps = 0.2\nmax_kl = 0.01\n";
+        store.add_run(run);
+      }
+    }
+  }
+}
+
+}  // namespace codelevel::report::testing

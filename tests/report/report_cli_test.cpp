@@ -1,0 +1,184 @@
+// The `codelevel report` command run as a subprocess: --check on agreeing and disagreeing
+// stores, incomplete studies, every output format, and clear errors for bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "fixtures.h"
+#include "report/figures.h"
+
+namespace codelevel::report {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::fill_synth;
+using testing::run_codelevel;
+using testing::SyntheticStore;
+
+// A temp dir with synth.toml and a store filled by `fill`.
+struct Fixture {
+  std::string dir, study, store;
+};
+
+Fixture make_setup(const std::string& tag, const std::function<void(SyntheticStore&)>& fill) {
+  Fixture s;
+  s.dir = testing::temp_dir(tag);
+  s.study = s.dir + "/synth.toml";
+  s.store = s.dir + "/results.db";
+  testing::write_text(s.study, testing::synth_study_toml());
+  SyntheticStore store(s.store);
+  fill(store);
+  return s;
+}
+
+std::string args(const Fixture& s, const std::string& extra) {
+  return "report --store '" + s.store + "' --study '" + s.study + "' " + extra;
+}
+
+TEST(ReportCli, CheckPassesWhenCellsAgreeWithThePaper) {
+  Fixture s = make_setup("agree", [](SyntheticStore& st) { fill_synth(st); });
+  const auto r = run_codelevel(args(s, "--check"));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("check: OK, 8 cells within tolerance"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("8/8 cells consistent with the paper"), std::string::npos) << r.out;
+}
+
+TEST(ReportCli, CheckFailsAndNamesTheCellsThatDisagree) {
+  Fixture s = make_setup("disagree", [](SyntheticStore& st) {
+    fill_synth(st, [](const std::string& a, const std::string& e) {
+      const double m = testing::paper_mean(a, e);
+      if (a == "ppo" && e == "Hopper-v2") return 0.5 * m;     // far below
+      if (a == "trpo" && e == "Walker2d-v2") return m + 200;  // disjoint CIs but within 15%
+      return m;
+    });
+  });
+  const auto r = run_codelevel(args(s, "--check"));
+  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("check: FAILED, 1 cells outside tolerance"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("ppo/Hopper-v2: ours 1257"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("trpo/Walker2d-v2:"), std::string::npos) << r.err;
+  // The table still shows both disagreements as verdicts.
+  EXPECT_NE(r.out.find("ours lower, -1257 (-50.0%)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ours higher, +200 (+7.2%)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("6/8 cells consistent"), std::string::npos) << r.out;
+}
+
+TEST(ReportCli, IncompleteStudyListsMissingCellsInsteadOfFailing) {
+  Fixture s = make_setup("missing", [](SyntheticStore& st) {
+    fill_synth(st, testing::paper_mean, [](const std::string& a, const std::string& e) {
+      return a == "trpo" && e == "Hopper-v2";
+    });
+    testing::SyntheticRun failed;
+    failed.study = "synth";
+    failed.cell = "trpo/Hopper-v2";
+    failed.algo = "trpo";
+    failed.env = "Hopper-v2";
+    failed.status = "failed";
+    failed.failure_reason = "NaN in policy loss";
+    st.add_run(failed);
+  });
+  const auto r = run_codelevel(args(s, ""));
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("## Missing cells\n\n- trpo/Hopper-v2: no finished agent, 1 failed"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("NaN in policy loss"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ACLI > AAI on Hopper-v2: **not checked**"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("1 of 8 cells have no finished agents"), std::string::npos) << r.err;
+  // As a regression check, a missing cell fails.
+  const auto c = run_codelevel(args(s, "--check"));
+  EXPECT_EQ(c.exit_code, 1);
+  EXPECT_NE(c.err.find("trpo/Hopper-v2: missing"), std::string::npos) << c.err;
+}
+
+TEST(ReportCli, MissingStoreIsAClearError) {
+  Fixture s = make_setup("nostore", [](SyntheticStore& st) { fill_synth(st); });
+  const auto r = run_codelevel("report --store '" + s.dir + "/nope.db' --study '" + s.study + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("error: store " + s.dir + "/nope.db not found"), std::string::npos) << r.err;
+}
+
+TEST(ReportCli, UnknownStudyIsAClearError) {
+  Fixture s = make_setup("nostudy", [](SyntheticStore& st) { fill_synth(st); });
+  const auto r = run_codelevel("report --store '" + s.store + "' --study no-such-study");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("error: unknown study 'no-such-study'"), std::string::npos) << r.err;
+}
+
+TEST(ReportCli, StudyWithoutRunsIsAClearError) {
+  Fixture s = make_setup("noruns", [](SyntheticStore&) {});
+  const auto r = run_codelevel(args(s, ""));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("has no runs for study 'synth' (the store has no runs)"), std::string::npos)
+      << r.err;
+}
+
+TEST(ReportCli, NonCodelevelStoreIsAClearError) {
+  const std::string dir = testing::temp_dir("foreign");
+  const std::string study = dir + "/synth.toml";
+  testing::write_text(study, testing::synth_study_toml());
+  { SyntheticStore st(dir + "/other.db", "something-else"); }
+  testing::write_text(dir + "/text.db", "not sqlite at all, just text\n");
+  auto r = run_codelevel("report --store '" + dir + "/other.db' --study '" + study + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("is not a codelevel store (meta.format = 'something-else'"),
+            std::string::npos)
+      << r.err;
+  r = run_codelevel("report --store '" + dir + "/text.db' --study '" + study + "'");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("is not a codelevel store"), std::string::npos) << r.err;
+}
+
+TEST(ReportCli, BadOptionsAreClearErrors) {
+  Fixture s = make_setup("badopt", [](SyntheticStore& st) { fill_synth(st); });
+  auto r = run_codelevel(args(s, "--format pdf"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("unknown --format 'pdf'"), std::string::npos) << r.err;
+  r = run_codelevel(args(s, "--score best"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("best"), std::string::npos) << r.err;
+  r = run_codelevel(args(s, "--ci bootstrap"));
+  EXPECT_EQ(r.exit_code, 2);
+}
+
+TEST(ReportCli, OutDirHoldsEveryFormatAndTheFigures) {
+  Fixture s = make_setup("out", [](SyntheticStore& st) { fill_synth(st); });
+  const std::string out = s.dir + "/report";
+  const auto r = run_codelevel(args(s, "--out '" + out + "'"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  for (const char* f :
+       {"report.md", "table.tex", "table.csv", "report.html", "figures/learning_Hopper-v2.gp",
+        "figures/learning_Hopper-v2.dat", "figures/trust_region_Hopper-v2_train.gp",
+        "figures/trust_region_Walker2d-v2_heldout_diag.dat"}) {
+    EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
+  }
+  const std::string html = testing::read_text(out + "/report.html");
+  EXPECT_NE(html.find("<table id=\"results\">"), std::string::npos);
+  EXPECT_NE(html.find("REDUCED PROTOCOL"), std::string::npos);
+  EXPECT_NE(html.find("step = &quot;trpo&quot;"), std::string::npos);  // configuration shown
+  EXPECT_NE(html.find("test0001"), std::string::npos);                 // code version shown
+  if (gnuplot_available()) {
+    EXPECT_TRUE(fs::exists(out + "/figures/learning_Hopper-v2.svg")) << r.err;
+    EXPECT_TRUE(fs::exists(out + "/figures/trust_region_Hopper-v2_train.svg")) << r.err;
+    EXPECT_NE(html.find("<svg"), std::string::npos);
+    EXPECT_NE(r.err.find("figures: 6/6 rendered by gnuplot"), std::string::npos) << r.err;
+  } else {
+    EXPECT_NE(r.err.find("gnuplot not found"), std::string::npos) << r.err;
+  }
+}
+
+TEST(ReportCli, ScoreFlagChangesTheScoreAndItsLabel) {
+  Fixture s = make_setup("score", [](SyntheticStore& st) { fill_synth(st); });
+  const auto r = run_codelevel(args(s, "--score last100 --format csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // last100 = target + mean(0..19) = target + 9.5 for every agent: a zero-width CI.
+  EXPECT_NE(r.out.find("cell,synth,true,ppo/Hopper-v2,ppo,Hopper-v2,,last100,4,0,0,0,2522.5,"
+                       "2522.5,2522.5,percentile,0.95,1000,0,"),
+            std::string::npos)
+      << r.out;
+  const auto m = run_codelevel(args(s, "--score max"));
+  EXPECT_NE(m.out.find("score max (max over iterations"), std::string::npos) << m.out;
+}
+
+}  // namespace
+}  // namespace codelevel::report

@@ -1,0 +1,142 @@
+#include "synthetic_store.h"
+
+#include <sys/wait.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "common/data_path.h"
+
+namespace codelevel::report::testing {
+
+namespace fs = std::filesystem;
+
+SyntheticStore::SyntheticStore(const std::string& path, const std::string& format) {
+  fs::remove(path);
+  if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK) throw std::runtime_error("open " + path);
+  exec("PRAGMA synchronous = OFF");
+  exec(read_text(data_path("harness/schema.sql")));
+  exec("INSERT INTO meta (key, value) VALUES ('format', '" + format + "')");
+}
+
+SyntheticStore::~SyntheticStore() { sqlite3_close(db_); }
+
+void SyntheticStore::exec(const std::string& sql) {
+  char* err = nullptr;
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &err) != SQLITE_OK) {
+    std::string msg = err ? err : "?";
+    sqlite3_free(err);
+    throw std::runtime_error("sqlite: " + msg + " in " + sql.substr(0, 200));
+  }
+}
+
+void SyntheticStore::add_study(const std::string& name, const std::string& definition) {
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(db_, "INSERT INTO studies (name, definition, created_at) VALUES (?, ?, ?)", -1,
+                     &s, nullptr);
+  sqlite3_bind_text(s, 1, name.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 2, definition.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 3, "2024-01-01T00:00:00Z", -1, SQLITE_TRANSIENT);
+  sqlite3_step(s);
+  sqlite3_finalize(s);
+}
+
+void SyntheticStore::add_run(const SyntheticRun& r) {
+  const std::string id = "h" + std::to_string(std::hash<std::string>{}(r.study + r.cell)) + "-" +
+                         std::to_string(r.replicate) + "-test";
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(db_,
+                     "INSERT INTO runs (run_id, study, cell, replicate, algo, env, seed, "
+                     "config_hash, config_toml, code_version, status, failure_reason, seconds, "
+                     "iterations_done) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+                     -1, &s, nullptr);
+  sqlite3_bind_text(s, 1, id.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 2, r.study.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 3, r.cell.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_int(s, 4, r.replicate);
+  sqlite3_bind_text(s, 5, r.algo.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 6, r.env.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_int(s, 7, 1000 + r.replicate);
+  const std::string hash = "cfg-" + r.algo;
+  sqlite3_bind_text(s, 8, hash.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 9, r.config_toml.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 10, "test0001", -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 11, r.status.c_str(), -1, SQLITE_TRANSIENT);
+  if (r.failure_reason.empty()) {
+    sqlite3_bind_null(s, 12);
+  } else {
+    sqlite3_bind_text(s, 12, r.failure_reason.c_str(), -1, SQLITE_TRANSIENT);
+  }
+  sqlite3_bind_double(s, 13, 12.5);
+  sqlite3_bind_int(s, 14, static_cast<int>(r.mean_returns.size()));
+  if (sqlite3_step(s) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
+  sqlite3_finalize(s);
+  exec("BEGIN");
+  for (std::size_t i = 0; i < r.mean_returns.size(); ++i) {
+    std::ostringstream q;
+    q.precision(17);
+    q << "INSERT INTO iterations (run_id, iteration, env_steps, mean_return, episodes) VALUES ('"
+      << id << "', " << i << ", " << (i + 1) * 2048 << ", " << r.mean_returns[i] << ", 2)";
+    exec(q.str());
+    if (r.diagnostics && i % 2 == 0) {
+      for (const char* batch : {"train", "heldout"}) {
+        std::ostringstream d;
+        d.precision(17);
+        d << "INSERT INTO diagnostics VALUES ('" << id << "', " << i << ", '" << batch << "', "
+          << 0.001 * (i + 1) << ", " << 0.01 * (i + 1) << ", " << 1.1 + 0.05 * i << ")";
+        exec(d.str());
+      }
+    }
+  }
+  for (std::size_t e = 0; e < r.episodes.size(); ++e) {
+    std::ostringstream q;
+    q.precision(17);
+    q << "INSERT INTO episodes VALUES ('" << id << "', " << e << ", " << e / 2 << ", 1000, "
+      << r.episodes[e] << ", 0)";
+    exec(q.str());
+  }
+  exec("COMMIT");
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+}
+
+std::string temp_dir(const std::string& tag) {
+  static std::atomic<int> counter{0};
+  const fs::path p =
+      fs::temp_directory_path() / ("codelevel-report-" + tag + "-" + std::to_string(::getpid()) +
+                                   "-" + std::to_string(counter++));
+  fs::remove_all(p);
+  fs::create_directories(p);
+  return p.string();
+}
+
+RunResult run_codelevel(const std::string& args) {
+  const std::string dir = temp_dir("run");
+  const std::string out = dir + "/out", err = dir + "/err";
+  const std::string cmd =
+      std::string("'") + CODELEVEL_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "'";
+  const int status = std::system(cmd.c_str());
+  RunResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(out);
+  r.err = read_text(err);
+  fs::remove_all(dir);
+  return r;
+}
+
+}  // namespace codelevel::report::testing

@@ -1,0 +1,65 @@
+// Builds small result stores for the report tests: harness/schema.sql executed on a new SQLite
+// file, then studies and runs with chosen per-iteration returns, episodes and diagnostics.
+#pragma once
+
+#include <sqlite3.h>
+
+#include <string>
+#include <vector>
+
+namespace codelevel::report::testing {
+
+// One synthetic agent.
+struct SyntheticRun {
+  std::string study;                 // runs.study
+  std::string cell;                  // runs.cell
+  std::string algo;                  // runs.algo
+  std::string env;                   // runs.env
+  int replicate = 0;                 // runs.replicate
+  std::string status = "finished";   // runs.status
+  std::string failure_reason;        // runs.failure_reason
+  std::vector<double> mean_returns;  // iterations.mean_return per iteration
+  std::vector<double> episodes;      // episodes.return in completion order
+  bool diagnostics = false;          // write train and heldout diagnostics every 2 iterations
+  std::string config_toml = "step = \"ppo\"\nclip_eps = 0.2\n";  // runs.config_toml
+};
+
+// A new store file with the schema and meta.format.
+class SyntheticStore {
+ public:
+  // Creates (overwrites) `path`; `format` is meta.format.
+  explicit SyntheticStore(const std::string& path, const std::string& format = "codelevel-store-1");
+  ~SyntheticStore();
+  SyntheticStore(const SyntheticStore&) = delete;
+  SyntheticStore& operator=(const SyntheticStore&) = delete;
+
+  // Records a study definition in the studies table.
+  void add_study(const std::string& name, const std::string& definition);
+  // Inserts one run with its iterations, episodes and diagnostics.
+  void add_run(const SyntheticRun& run);
+
+ private:
+  void exec(const std::string& sql);
+  sqlite3* db_ = nullptr;
+};
+
+// The text of a file.
+std::string read_text(const std::string& path);
+
+// Writes `text` to `path`.
+void write_text(const std::string& path, const std::string& text);
+
+// A fresh empty temporary directory.
+std::string temp_dir(const std::string& tag);
+
+// Result of running the codelevel binary.
+struct RunResult {
+  int exit_code = -1;  // process exit status
+  std::string out;     // stdout
+  std::string err;     // stderr
+};
+
+// Runs `codelevel <args>` (args already shell-quoted as needed).
+RunResult run_codelevel(const std::string& args);
+
+}  // namespace codelevel::report::testing
