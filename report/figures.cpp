@@ -123,7 +123,7 @@ std::optional<Pending> learning_curves(const StudyReport& r, const std::string& 
   gp << terminal(900, 520) << "set output " << gq(id + ".svg") << "\n";
   gp << "set title " << gq(env + ": mean over agents of the per-iteration mean return")
      << " noenhanced\n";
-  gp << "set xlabel 'env steps'\nset ylabel 'mean episode return'\nset grid\n";
+  gp << "set xlabel 'env steps'\nset ylabel 'mean episode return'\nset grid\nset autoscale xfix\n";
   gp << "set key left top noenhanced\nset style fill transparent solid 0.2 noborder\n";
   gp << "plot ";
   for (std::size_t i = 0; i < series.size(); ++i) {
@@ -198,12 +198,14 @@ std::optional<Pending> trust_region(const StudyReport& r, const std::string& env
   write_file(dir / (id + "_reward.dat"), reward.str());
   write_file(dir / (id + "_diag.dat"), diag.str());
   const std::string rd = gq(id + "_reward.dat"), dd = gq(id + "_diag.dat");
-  auto plot = [&](const std::string& file, const std::string& cols, const std::string& extra) {
+  auto plot = [&](const std::string& file, const std::string& cols, const std::string& extra,
+                  bool titled, const std::string& style = "lines lw 0.8") {
     std::ostringstream p;
     p << "plot ";
     for (std::size_t i = 0; i < series.size(); ++i) {
-      p << (i ? ", \\\n     " : "") << file << " index " << i << " using " << cols
-        << " with lines lc rgb " << gq(series[i].color) << " lw 0.8 title " << gq(series[i].label);
+      p << (i ? ", \\\n     " : "") << file << " index " << i << " using " << cols << " with "
+        << style << " lc rgb " << gq(series[i].color)
+        << (titled ? " title " + gq(series[i].label) : std::string(" notitle"));
     }
     p << extra << "\n";
     return p.str();
@@ -212,35 +214,40 @@ std::optional<Pending> trust_region(const StudyReport& r, const std::string& env
   gp << terminal(1700, 460) << "set output " << gq(id + ".svg") << "\n";
   gp << "set multiplot layout 1,4 title "
      << gq(env + ": trust-region diagnostics, " + batch + " batch") << " noenhanced\n";
-  gp << "set grid\nset key top left noenhanced font ',9'\nset xlabel 'iteration'\n";
-  gp << "set title 'mean reward'\nset ylabel 'mean episode return'\n" << plot(rd, "1:2", "");
+  gp << "set grid\nset key top left noenhanced font ',9'\nset xlabel 'iteration'\nset autoscale "
+        "xfix\n";
+  gp << "set title 'mean reward'\nset ylabel 'mean episode return'\n" << plot(rd, "1:2", "", true);
   gp << "set title 'max ratio'\nset ylabel 'max_i {/Symbol p}_{new}/{/Symbol p}_{old}'\nset "
         "logscale y\n";
   const std::string eps_line =
       std::isnan(eps)
           ? ""
           : fmt::format(
-                ", \\\n     {} with lines dt 2 lc rgb 'black' lw 2 title '1+{{/Symbol e}} = {}'",
+                ", \\\n     {} with lines dt 2 lc rgb 'black' lw 2 title '1+eps = {}'",
                 1.0 + eps, 1.0 + eps);
-  gp << plot(dd, "1:2", eps_line) << "unset logscale y\n";
+  gp << plot(dd, "1:2", eps_line, false) << "unset logscale y\n";
   const std::string kl_line =
       std::isnan(trpo_kl)
           ? ""
           : fmt::format(", \\\n     {} with lines dt 3 lc rgb 'black' lw 1.5 title 'TRPO bound {}'",
                         trpo_kl, trpo_kl);
-  gp << "set title 'mean KL'\nset ylabel 'mean_i KL(old||new)'\n" << plot(dd, "1:3", kl_line);
+  gp << "set title 'mean KL'\nset ylabel 'mean_i KL(old||new)'\n"
+     << plot(dd, "1:3", kl_line, false);
   gp << "set title 'max KL vs mean KL'\nset xlabel 'mean KL'\nset ylabel 'max KL'\nset logscale "
         "xy\n"
-     << plot(dd, "3:4", "") << "unset logscale xy\nunset multiplot\n";
+     << plot(dd, "3:4", "", false, "points pt 7 ps 0.35") << "unset logscale xy\nunset multiplot\n";
   write_file(dir / (id + ".gp"), gp.str());
-  Figure f{id, "Trust region (paper Figure 2), " + env + ", " + batch + " batch",
-           fmt::format("Each line is one agent (at most {} per cell). Left: mean episode return "
-                       "per iteration. Then, at each diagnostics iteration, measured on the {} "
-                       "batch after the policy step: the maximum probability ratio (dotted: "
-                       "the PPO clip 1+eps), the mean KL(old||new) (dotted: the TRPO bound), and "
-                       "the max KL against the mean KL (log-log).",
-                       opt.max_agents_per_cell, batch),
-           (dir / (id + ".svg")).string(), false};
+  Figure f{
+      id, "Trust region (paper Figure 2), " + env + ", " + batch + " batch",
+      fmt::format("Each line is one agent (at most {} per cell). Left: mean episode return "
+                  "per iteration. Then, at each diagnostics iteration, measured on the {} "
+                  "batch after the policy step: the maximum probability ratio (dotted: "
+                  "the PPO clip 1+eps), the mean KL(old||new) (dotted: the TRPO bound), and "
+                  "the max KL against the mean KL (log-log, one point per agent and diagnostics "
+                  "iteration). Colours as in the left panel's key. The paper's captions say it "
+                  "measured every 25 steps; ours are every diagnostics_every iterations.",
+                  opt.max_agents_per_cell, batch),
+      (dir / (id + ".svg")).string(), false};
   return Pending{f, id + ".gp"};
 }
 
@@ -302,14 +309,15 @@ std::optional<Pending> ablation(const StudyReport& r, const std::string& algo,
   write_file(dir / (id + ".dat"), data.str());
   std::ostringstream gp;
   const int cols = static_cast<int>(toggles.size());
-  gp << terminal(std::max(500, 380 * cols), 420) << "set output " << gq(id + ".svg") << "\n";
+  gp << terminal(std::max(500, 460 * cols), 420) << "set output " << gq(id + ".svg") << "\n";
   gp << "set multiplot layout 1," << cols << " title "
      << gq(algo_display_name(algo) + " on " + env + ": agents' " +
            std::string(stats::score_name(r.options.score)) +
            " scores by toggle (best learning rate per combination)")
      << " noenhanced\n";
   gp << "set style fill transparent solid 0.45 noborder\nset boxwidth " << width * 0.95 << "\n";
-  gp << "set grid ytics\nset key top left noenhanced\nset xlabel 'score'\nset ylabel 'agents'\n";
+  gp << "set grid ytics\nset key top left noenhanced\nset offsets 0, 0, graph 0.3, 0\n"
+        "set yrange [0:*]\nset xlabel 'score'\nset ylabel 'agents'\n";
   int block = 0;
   for (int t : toggles) {
     gp << "set title " << gq(d.grid[t].key) << " noenhanced\nplot ";
