@@ -143,7 +143,7 @@ TEST(Plan, CellsSeedsAndIds) {
 
 TEST(Plan, ShippedStudies) {
   const std::map<std::string, std::size_t> runs = {
-      {"table2", 960}, {"table3", 720}, {"ablation", 640}, {"trust-region", 60}, {"quick", 30}};
+      {"table2", 960}, {"table3", 720}, {"ablation", 640}, {"trust-region", 60}, {"quick", 40}};
   for (const auto& [name, n] : runs) {
     const Study s = load_study(name);
     EXPECT_EQ(plan_study(s).size(), n) << name;
