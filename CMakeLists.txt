@@ -27,14 +27,6 @@ find_package(tomlplusplus REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 
-# The code version stored beside every result: the git commit, or "unknown" outside a checkout.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE CODELEVEL_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET RESULT_VARIABLE _git_rc)
-if(NOT _git_rc EQUAL 0)
-  set(CODELEVEL_GIT_COMMIT "unknown")
-endif()
-
 # Data files (MJCF models, presets, studies, paper numbers) are found through this directory.
 set(CODELEVEL_DATA_DIR ${CMAKE_SOURCE_DIR})
 

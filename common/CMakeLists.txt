@@ -1,6 +1,17 @@
 file(GLOB CODELEVEL_COMMON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_library(codelevel_common STATIC ${CODELEVEL_COMMON_SOURCES})
+
+# The code version stored beside every result: the git commit at build time (regenerated on every
+# build; the file changes only when the commit does).
+set(CODELEVEL_VERSION_CPP ${CMAKE_CURRENT_BINARY_DIR}/code_version.cpp)
+add_custom_target(codelevel_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CODELEVEL_VERSION_CPP}
+          -P ${CMAKE_SOURCE_DIR}/cmake/code_version.cmake
+  BYPRODUCTS ${CODELEVEL_VERSION_CPP}
+  COMMENT "code version")
+
+add_library(codelevel_common STATIC ${CODELEVEL_COMMON_SOURCES} ${CODELEVEL_VERSION_CPP})
+add_dependencies(codelevel_common codelevel_version)
 target_include_directories(codelevel_common PUBLIC ${CMAKE_SOURCE_DIR})
-target_compile_definitions(codelevel_common PUBLIC
-  CODELEVEL_DATA_DIR="${CODELEVEL_DATA_DIR}" CODELEVEL_GIT_COMMIT="${CODELEVEL_GIT_COMMIT}")
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/data_path.cpp PROPERTIES
+  COMPILE_DEFINITIONS "CODELEVEL_DATA_DIR=\"${CODELEVEL_DATA_DIR}\"")
 target_link_libraries(codelevel_common PUBLIC fmt::fmt)

@@ -10,6 +10,4 @@ std::string data_path(const std::string& relative) {
   return root + "/" + relative;
 }
 
-const char* code_version() { return CODELEVEL_GIT_COMMIT; }
-
 }  // namespace codelevel

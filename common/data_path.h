@@ -9,7 +9,7 @@ namespace codelevel {
 // tree the binary was built from.
 std::string data_path(const std::string& relative);
 
-// The code version recorded with every result (git commit at configure time).
+// The code version recorded with every result (git commit at build time; cmake/code_version.cmake).
 const char* code_version();
 
 }  // namespace codelevel
