@@ -225,10 +225,13 @@ int run_physics_limit(const Args& args) {
       "last run phases: rollout %.3f s, value+gae %.3f s, value step %.3f s, "
       "policy step %.3f s\n",
       last.rollout, last.gae, last.value, last.policy);
+  // The rollout phase covers the training batches only; compare it per env step.
+  const double train_share = static_cast<double>(config.iterations) * config.steps_per_iteration /
+                             static_cast<double>(steps);
   std::printf(
       "ratio trainer/physics: %.3f (median of per-repeat ratios; cpu %.3f); "
-      "trainer/bare mj_step: %.3f; rollout/physics: %.3f\n",
-      median(rw), median(rc), mt / mb, median(roll) / mp);
+      "trainer/bare mj_step: %.3f; rollout/physics per env step: %.3f\n",
+      median(rw), median(rc), mt / mb, median(roll) / (mp * train_share));
   return 0;
 }
 

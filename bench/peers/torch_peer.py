@@ -208,7 +208,7 @@ def main():
             s.minibatch_update(parts[k[0] % PARTS])
             k[0] += 1
 
-        results.append(("ppo_minibatch_update", measure(one, 1000, args.reps, 200), {}))
+        results.append(("ppo_minibatch_update", measure(one, 500, args.reps, 100), {}))
     if not only or "ppo_iteration" in only:
         results.append(("ppo_iteration", measure(s.ppo_iteration, 1, args.reps, 1), {}))
     if not only or "trpo" in only:
@@ -222,7 +222,7 @@ def main():
             _, tries = trpo_step(s2.policy, s2.obs, s2.actions, s2.old_log_probs, s2.advantages)
             info["tries"].append(tries)
 
-        results.append(("trpo_step", measure(step, 20, args.reps, 3), info))
+        results.append(("trpo_step", measure(step, 5, args.reps, 2), info))
     for name, (wall, cpu), extra in results:
         row = {"name": name, "dtype": args.dtype, "us_median": statistics.median(wall),
                "cpu_us_median": statistics.median(cpu), "us_all": wall, "cpu_us_all": cpu,
