@@ -222,9 +222,8 @@ std::optional<Pending> trust_region(const StudyReport& r, const std::string& env
   const std::string eps_line =
       std::isnan(eps)
           ? ""
-          : fmt::format(
-                ", \\\n     {} with lines dt 2 lc rgb 'black' lw 2 title '1+eps = {}'",
-                1.0 + eps, 1.0 + eps);
+          : fmt::format(", \\\n     {} with lines dt 2 lc rgb 'black' lw 2 title '1+eps = {}'",
+                        1.0 + eps, 1.0 + eps);
   gp << plot(dd, "1:2", eps_line, false) << "unset logscale y\n";
   const std::string kl_line =
       std::isnan(trpo_kl)

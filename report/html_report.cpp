@@ -48,13 +48,13 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
   const StudyDefinition& d = r.results->study;
   std::ostringstream o;
   const std::string title =
-      "codelevel report: " + d.name + (d.reduced ? " (reduced protocol)" : "");
+      "codelevel report: " + d.name + (r.reduced ? " (reduced protocol)" : "");
   o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
     << html_escape(title) << "</title>\n<style>\n"
     << kStyle << "</style>\n</head>\n<body>\n";
   o << "<h1 id=\"title\">" << html_escape(title) << "</h1>\n";
   if (!d.description.empty()) o << "<p>" << html_escape(d.description) << "</p>\n";
-  if (d.reduced) {
+  if (r.reduced) {
     o << "<p class=\"reduced\" id=\"reduced\">REDUCED PROTOCOL: fewer agents and/or env steps "
          "than the paper; these numbers are not a reproduction of the paper's tables.</p>\n";
   }

@@ -246,6 +246,21 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   check_pair_claim(r, "TRPO+ > TRPO", "trpo-plus", "trpo", false);
 
   // Notes: say where the protocol differs from the paper's.
+  r.reduced = d.reduced;
+  if (results.definition_from_store) {
+    const StudyDefinition& f = results.file_study;
+    std::string what;
+    if (d.agents < f.agents)
+      what += fmt::format(", {} agents per cell (file: {})", d.agents, f.agents);
+    if (d.steps < f.steps) what += fmt::format(", {} env steps (file: {})", d.steps, f.steps);
+    if (d.envs.size() < f.envs.size()) what += ", fewer tasks than the file";
+    if (d.algos.size() < f.algos.size()) what += ", fewer algorithms than the file";
+    if (!what.empty()) {
+      r.reduced = true;
+      r.notes.push_back("Reduced protocol: the store's study was run with overrides of " +
+                        f.source + what.substr(1) + ".");
+    }
+  }
   if (d.reduced) {
     r.notes.push_back(
         "Reduced protocol: this study runs fewer agents and/or env steps than the paper; its "

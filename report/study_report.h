@@ -72,6 +72,8 @@ struct StudyReport {
   int higher = 0;                           // of those, ours higher
   int lower = 0;                            // of those, ours lower
   std::vector<std::string> check_failures;  // cells outside tolerance or missing, one line each
+  bool reduced =
+      false;  // the study is reduced, or was run with fewer agents/steps/cells than its file
 
   // The one-line agreement summary ("11/12 cells consistent with the paper ...").
   std::string summary_line() const;

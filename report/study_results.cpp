@@ -99,6 +99,7 @@ StudyResults load_study_results(const std::string& store_path,
                                 const std::string& study_name_or_path) {
   StudyResults r;
   r.study = load_study_definition(study_name_or_path);
+  r.file_study = r.study;
   r.store_path = store_path;
   Db db = open_store(store_path);
   sqlite3* h = db.get();

@@ -54,6 +54,7 @@ struct CellResults {
 struct StudyResults {
   StudyDefinition study;                 // the definition the report uses
   bool definition_from_store = false;    // true: studies.definition (as run) was used
+  StudyDefinition file_study;            // the definition file as given (before overrides)
   std::string store_path;                // the store file
   std::vector<CellResults> cells;        // every defined cell, in expected_cells order
   std::vector<std::string> extra_cells;  // store cells of this study that the definition lacks
@@ -66,8 +67,9 @@ struct StudyResults {
 
 // Opens `store_path` read-only and loads the runs of the study `study_name_or_path` (a name in
 // reference/studies/ or a .toml path). If the store holds the study's definition as run, that
-// definition is used. Throws InputError if the store is missing, is not a codelevel store, or
-// holds no run at all for the study, or if the study is unknown.
+// definition is used. A study_runs table, if the store has one, selects the study's runs (those
+// of its current definition); otherwise runs.study does. Throws InputError if the store is missing,
+// is not a codelevel store, or holds no run at all for the study, or if the study is unknown.
 StudyResults load_study_results(const std::string& store_path,
                                 const std::string& study_name_or_path);
 

@@ -78,9 +78,9 @@ std::string render_missing(const StudyReport& report) {
 std::string render_markdown(const StudyReport& r) {
   const StudyDefinition& d = r.results->study;
   std::ostringstream o;
-  o << "# codelevel report: " << d.name << (d.reduced ? " (reduced protocol)" : "") << "\n\n";
+  o << "# codelevel report: " << d.name << (r.reduced ? " (reduced protocol)" : "") << "\n\n";
   if (!d.description.empty()) o << d.description << "\n\n";
-  if (d.reduced) {
+  if (r.reduced) {
     o << "**REDUCED PROTOCOL: fewer agents and/or env steps than the paper; not a reproduction "
          "of its numbers.**\n\n";
   }
@@ -192,10 +192,10 @@ std::string render_latex(const StudyReport& r) {
   }
   const bool uniform_n = ns.size() <= 1;
   const std::size_t cols = d.envs.size();
-  o << "% codelevel report, study " << d.name << (d.reduced ? " (REDUCED PROTOCOL)" : "")
+  o << "% codelevel report, study " << d.name << (r.reduced ? " (REDUCED PROTOCOL)" : "")
     << "; needs \\usepackage{booktabs}\n";
   o << "\\begin{table}[t]\n\\centering\n\\caption{" << tex_escape(d.description)
-    << (d.reduced ? " \\textbf{Reduced protocol.}" : "") << " Per-agent score "
+    << (r.reduced ? " \\textbf{Reduced protocol.}" : "") << " Per-agent score "
     << stats::score_name(r.options.score) << "; "
     << tex_escape(fmt::format("{:g}% {} bootstrap CIs, {} resamples, seed {}",
                               r.options.bootstrap.confidence * 100.0,
@@ -304,7 +304,7 @@ std::string render_csv(const StudyReport& r) {
   for (std::size_t i = 0; i < r.summaries.size(); ++i) {
     const CellSummary& s = r.summaries[i];
     const CellKey& k = s.cell->key;
-    o << "cell," << csv_field(d.name) << "," << (d.reduced ? "true" : "false") << ","
+    o << "cell," << csv_field(d.name) << "," << (r.reduced ? "true" : "false") << ","
       << csv_field(cell_string(k)) << "," << csv_field(k.algo) << "," << csv_field(k.env) << ","
       << csv_field(grid_label(k)) << "," << stats::score_name(r.options.score) << ","
       << s.scores.size() << "," << s.cell->failed << "," << s.cell->unfinished << "," << s.no_score
@@ -339,7 +339,7 @@ std::string render_csv(const StudyReport& r) {
     o << "\n";
   }
   for (const MetricRow& m : r.metrics) {
-    o << m.metric << "," << csv_field(d.name) << "," << (d.reduced ? "true" : "false") << ","
+    o << m.metric << "," << csv_field(d.name) << "," << (r.reduced ? "true" : "false") << ","
       << m.metric << "/" << csv_field(m.env) << ",," << csv_field(m.env) << ",,"
       << stats::score_name(r.options.score) << ",,,,,";
     if (m.ours) {

@@ -1,0 +1,240 @@
+// Unit tests of the report's parts: cell names, verdicts and tolerance, the LaTeX layout, the
+// Figure 1 best-learning-rate selection, and studies run with reducing overrides.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "common/error.h"
+#include "fixtures.h"
+#include "report/cell_key.h"
+#include "report/figures.h"
+#include "report/paper_comparison.h"
+#include "report/study_report.h"
+#include "report/study_results.h"
+#include "report/table_render.h"
+
+namespace codelevel::report {
+namespace {
+
+using testing::SyntheticRun;
+using testing::SyntheticStore;
+
+TEST(CellKey, ParsesAlgoEnvAndGridAxes) {
+  const CellKey k = parse_cell("ppo/Walker2d-v2/value_clipping=true/policy_lr=8e-05");
+  EXPECT_EQ(k.algo, "ppo");
+  EXPECT_EQ(k.env, "Walker2d-v2");
+  ASSERT_EQ(k.grid.size(), 2u);
+  EXPECT_EQ(k.grid[1].first, "policy_lr");
+  EXPECT_EQ(k.grid[1].second, "8e-05");
+  EXPECT_EQ(cell_string(k), "ppo/Walker2d-v2/value_clipping=true/policy_lr=8e-05");
+  EXPECT_EQ(grid_label(k), "value_clipping=true, policy_lr=8e-05");
+  EXPECT_THROW(parse_cell("ppo"), InputError);
+  EXPECT_THROW(parse_cell("ppo/Hopper-v2/novalue"), InputError);
+}
+
+TEST(CellKey, GridValuesCompareNumericallyOrAsText) {
+  EXPECT_TRUE(grid_value_equal("8e-05", "0.00008"));
+  EXPECT_TRUE(grid_value_equal("1.5e-4", "0.00015"));
+  EXPECT_FALSE(grid_value_equal("1e-5", "1e-4"));
+  EXPECT_TRUE(grid_value_equal("\"returns\"", "returns"));
+  EXPECT_FALSE(grid_value_equal("returns", "none"));
+  EXPECT_TRUE(same_cell(parse_cell("ppo/Hopper-v2/policy_lr=1e-05"),
+                        parse_cell("ppo/Hopper-v2/policy_lr=0.00001")));
+}
+
+TEST(CellKey, ExpectedCellsAreAlgosTimesEnvsTimesGrid) {
+  StudyDefinition d;
+  d.algos = {"ppo", "trpo"};
+  d.envs = {"Hopper-v2"};
+  d.grid = {GridAxis{"a", {"1", "2"}}, GridAxis{"b", {"x", "y", "z"}}};
+  const auto cells = expected_cells(d);
+  ASSERT_EQ(cells.size(), 12u);
+  EXPECT_EQ(cell_string(cells[0]), "ppo/Hopper-v2/a=1/b=x");
+  EXPECT_EQ(cell_string(cells[3]), "ppo/Hopper-v2/a=2/b=x");
+  EXPECT_EQ(cell_string(cells[11]), "trpo/Hopper-v2/a=2/b=z");
+}
+
+TEST(PaperComparison, VerdictDifferenceAndTolerance) {
+  const stats::PaperCell paper{1000.0, 950.0, 1050.0};
+  auto c = compare_with_paper(1040, 990, 1090, paper, 0.15);
+  EXPECT_EQ(c.verdict, Verdict::overlap);
+  EXPECT_DOUBLE_EQ(c.diff, 40.0);
+  EXPECT_TRUE(*c.within_tolerance);
+  c = compare_with_paper(1100, 1060, 1140, paper, 0.15);  // disjoint but only 10% off
+  EXPECT_EQ(c.verdict, Verdict::higher);
+  EXPECT_TRUE(*c.within_tolerance);
+  c = compare_with_paper(700, 650, 749, paper, 0.15);  // disjoint and 30% off
+  EXPECT_EQ(c.verdict, Verdict::lower);
+  EXPECT_NEAR(c.rel_diff, -0.3, 1e-12);
+  EXPECT_FALSE(*c.within_tolerance);
+  c = compare_with_paper(700, 100, 1500, paper, 0.15);  // 30% off but CIs overlap
+  EXPECT_TRUE(*c.within_tolerance);
+  c = compare_with_paper(700, 650, 749, stats::PaperCell{1000.0, {}, {}}, std::nullopt);
+  EXPECT_EQ(c.verdict, Verdict::lower);  // a printed cell without CI is a point
+  EXPECT_FALSE(c.within_tolerance.has_value());
+}
+
+struct Loaded {
+  StudyResults results;
+  StudyReport report;
+};
+
+std::unique_ptr<Loaded> load(const std::string& store, const std::string& study,
+                             stats::Score score = stats::Score::final5) {
+  auto l = std::make_unique<Loaded>();
+  l->results = load_study_results(store, study);
+  ReportOptions opt;
+  opt.score = score;
+  opt.store_label = "store";
+  opt.generator_version = "v";
+  l->report = build_report(l->results, opt);
+  return l;
+}
+
+TEST(LatexTable, BooktabsLayoutLikeThePaper) {
+  const std::string dir = testing::temp_dir("tex");
+  testing::write_text(dir + "/synth.toml", testing::synth_study_toml());
+  {
+    SyntheticStore st(dir + "/r.db");
+    testing::fill_synth(st);
+  }
+  auto l = load(dir + "/r.db", dir + "/synth.toml");
+  const std::string tex = render_latex(l->report);
+  for (const char* want :
+       {"\\begin{tabular}{@{}lcc@{}}\n\\toprule\n & \\multicolumn{2}{c}{MuJoCo Task} \\\\\n"
+        "Step & Walker2d-v2 & Hopper-v2 \\\\\n\\midrule\n"
+        "PPO & 3292 [3252, 3332] & 2513 [2473, 2553] \\\\\n",
+        "\\midrule\nAAI & 242 [182, 302] & 99 [49, 159] \\\\\n"
+        "ACLI & 557 [497, 617] & 423 [373, 483] \\\\\n\\bottomrule\n",
+        "4 agents per estimate", "\\textbf{Reduced protocol.}",
+        "percentile bootstrap CIs, 1000 "
+        "resamples, seed 0",
+        "ACLI & 557 & $+0$ & 421 (recomputed 423) & $+2$ \\\\\n"}) {
+    EXPECT_NE(tex.find(want), std::string::npos) << want << "\n---\n" << tex;
+  }
+}
+
+TEST(Figures, AblationUsesTheBestLearningRatePerCombination) {
+  const std::string dir = testing::temp_dir("abl");
+  testing::write_text(dir + "/abl.toml", R"(name = "abl"
+description = "tiny ablation"
+score = "max"
+agents = 2
+steps = 4096
+envs = ["Walker2d-v2"]
+algos = ["ppo"]
+[[grid]]
+key = "value_clipping"
+values = [true, false]
+[[grid]]
+key = "policy_lr"
+values = [1e-5, 1e-4]
+)");
+  {
+    SyntheticStore st(dir + "/r.db");
+    const auto add = [&](const std::string& vc, const std::string& lr, double target) {
+      for (int r = 0; r < 2; ++r) {
+        SyntheticRun run;
+        run.study = "abl";
+        run.cell = "ppo/Walker2d-v2/value_clipping=" + vc + "/policy_lr=" + lr;
+        run.algo = "ppo";
+        run.env = "Walker2d-v2";
+        run.replicate = r;
+        run.mean_returns = {target - 500, target + (r ? 10.0 : -10.0), target - 300};
+        st.add_run(run);
+      }
+    };
+    add("true", "0.00001", 100);  // vc=true: lr 1e-4 is best (1000)
+    add("true", "0.0001", 1000);
+    add("false", "0.00001", 800);  // vc=false: lr 1e-5 is best (800)
+    add("false", "0.0001", 200);
+  }
+  auto l = load(dir + "/r.db", dir + "/abl.toml", stats::Score::max);
+  EXPECT_TRUE(l->report.results->missing().empty());
+  FigureOptions fo;
+  fo.out_dir = dir + "/fig";
+  fo.run_gnuplot = false;
+  const FigureSet set = write_figures(l->report, fo);
+  ASSERT_EQ(set.figures.size(), 2u);  // learning curves + ablation (no diagnostics)
+  EXPECT_EQ(set.figures[1].id, "ablation_ppo_Walker2d-v2");
+  EXPECT_NE(set.figures[1].caption.find("For each of the 2 combinations"), std::string::npos);
+  EXPECT_NE(set.figures[1].caption.find("the 4 agents"), std::string::npos);
+  // Blocks: value_clipping=true, then =false; scores 990, 1010 (true) and 790, 810 (false).
+  std::istringstream in(testing::read_text(dir + "/fig/ablation_ppo_Walker2d-v2.dat"));
+  int block = -1;
+  double sum_true = 0, sum_false = 0, min_true = 1e9, max_false = -1e9;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("# ", 0) == 0) {
+      ++block;
+      continue;
+    }
+    if (line.empty()) continue;
+    double x = 0, n = 0;
+    std::istringstream(line) >> x >> n;
+    if (n == 0) continue;
+    if (block == 0) {
+      sum_true += n;
+      min_true = std::min(min_true, x);
+    } else {
+      sum_false += n;
+      max_false = std::max(max_false, x);
+    }
+  }
+  EXPECT_EQ(sum_true, 2);
+  EXPECT_EQ(sum_false, 2);
+  EXPECT_GT(min_true, 950);
+  EXPECT_LT(max_false, 850);
+}
+
+TEST(StudyResults, OverridesThatShrinkTheStudyAreLabelledReduced) {
+  const std::string dir = testing::temp_dir("over");
+  std::string file = testing::synth_study_toml();
+  file.replace(file.find("reduced = true"), 14, "reduced = false");
+  file.replace(file.find("agents = 4"), 10, "agents = 80");
+  testing::write_text(dir + "/synth.toml", file);
+  {
+    SyntheticStore st(dir + "/r.db");
+    testing::fill_synth(st);  // stores the definition as run: 4 agents, reduced = true
+  }
+  auto l = load(dir + "/r.db", dir + "/synth.toml");
+  EXPECT_TRUE(l->report.reduced);
+  bool noted = false;
+  for (const std::string& n : l->report.notes) {
+    noted = noted || n.find("4 agents per cell (file: 80)") != std::string::npos;
+  }
+  EXPECT_TRUE(noted);
+  EXPECT_NE(render_markdown(l->report).find("(reduced protocol)"), std::string::npos);
+}
+
+TEST(StudyResults, FailedAndUnfinishedRunsAreCountedNotScored) {
+  const std::string dir = testing::temp_dir("failed");
+  testing::write_text(dir + "/synth.toml", testing::synth_study_toml());
+  {
+    SyntheticStore st(dir + "/r.db");
+    testing::fill_synth(st);
+    int replicate = 10;
+    for (const char* status : {"failed", "running", "pending"}) {
+      SyntheticRun run;
+      run.study = "synth";
+      run.cell = "ppo/Hopper-v2";
+      run.algo = "ppo";
+      run.env = "Hopper-v2";
+      run.replicate = replicate++;
+      run.status = status;
+      run.mean_returns = {1e6};
+      st.add_run(run);
+    }
+  }
+  auto l = load(dir + "/r.db", dir + "/synth.toml");
+  const CellResults* c = l->results.find("ppo", "Hopper-v2");
+  ASSERT_NE(c, nullptr);
+  EXPECT_EQ(c->finished.size(), 4u);
+  EXPECT_EQ(c->failed, 1);
+  EXPECT_EQ(c->unfinished, 2);
+  EXPECT_NE(render_csv(l->report).find("ppo/Hopper-v2,ppo,Hopper-v2,,final5,4,1,2,0,2513,"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace codelevel::report
