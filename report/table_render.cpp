@@ -194,8 +194,9 @@ std::string render_latex(const StudyReport& r) {
   const std::size_t cols = d.envs.size();
   o << "% codelevel report, study " << d.name << (r.reduced ? " (REDUCED PROTOCOL)" : "")
     << "; needs \\usepackage{booktabs}\n";
+  const bool stop = !d.description.empty() && d.description.back() != '.';
   o << "\\begin{table}[t]\n\\centering\n\\caption{" << tex_escape(d.description)
-    << (r.reduced ? " \\textbf{Reduced protocol.}" : "") << " Per-agent score "
+    << (stop ? "." : "") << (r.reduced ? " \\textbf{Reduced protocol.}" : "") << " Per-agent score "
     << stats::score_name(r.options.score) << "; "
     << tex_escape(fmt::format("{:g}% {} bootstrap CIs, {} resamples, seed {}",
                               r.options.bootstrap.confidence * 100.0,
