@@ -21,6 +21,9 @@ int run_train(const Args& args);
 // `codelevel bench physics-limit|micro|peer ...`
 int run_bench(const Args& args);
 
+// `codelevel report --store FILE --study NAME ...`
+int run_report(const Args& args);
+
 // `codelevel sweep --study NAME ...`
 int run_sweep(const Args& args);
 

@@ -27,6 +27,7 @@ const std::map<std::string, Command>& commands() {
       {"slurm", {codelevel::cli::run_slurm, "write a Slurm array job running a study's shards"}},
       {"merge", {codelevel::cli::run_merge, "combine result stores (e.g. Slurm shards)"}},
       {"bench", {codelevel::cli::run_bench, "physics-limit ratio, micro-benchmarks, PyTorch peer"}},
+      {"report", {codelevel::cli::run_report, "tables, figures, HTML of a study vs the paper"}},
   };
   return table;
 }
