@@ -1,0 +1,98 @@
+// The codelevel command on bad input: a one-line error naming the input and a non-zero exit; and
+// the env replay CSV format.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(CODELEVEL_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  Result r;
+  std::array<char, 4096> buf;
+  std::size_t n;
+  while ((n = fread(buf.data(), 1, buf.size(), p)) > 0) r.output.append(buf.data(), n);
+  const int st = pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  return r;
+}
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+void expect_one_line_error(const std::string& args, const std::string& needle) {
+  const Result r = run(args);
+  EXPECT_NE(r.status, 0) << args;
+  EXPECT_EQ(lines(r.output), 1) << args << "\n" << r.output;
+  EXPECT_NE(r.output.find("error"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(needle), std::string::npos) << args << "\n" << r.output;
+}
+
+std::string temp_file(const std::string& name, const std::string& content) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << content;
+  return path;
+}
+
+TEST(CliErrors, UnknownCommandAndEnv) {
+  expect_one_line_error("frobnicate", "'frobnicate'");
+  expect_one_line_error("env replay --env Hopper-v9 --actions zero", "'Hopper-v9'");
+  expect_one_line_error("env replay --env Hopper-v2", "actions");
+  expect_one_line_error("env replay --env Hopper-v2 --actions zero --steps -3", "--steps");
+}
+
+TEST(CliErrors, MalformedActionFiles) {
+  const std::string cols = temp_file("cols.csv", "0,0\n");
+  expect_one_line_error("env replay --env Hopper-v2 --actions " + cols, "cols.csv:1: 2 columns");
+  const std::string text = temp_file("text.csv", "0,0,0\n1,abc,0\n");
+  expect_one_line_error("env replay --env Hopper-v2 --actions " + text, "text.csv:2: non-numeric");
+  const std::string nan = temp_file("nan.csv", "0,0,0\nnan,0,0\n");
+  expect_one_line_error("env replay --env Hopper-v2 --actions " + nan, "non-finite");
+  expect_one_line_error("env replay --env Hopper-v2 --actions /nonexistent.csv",
+                        "/nonexistent.csv");
+}
+
+TEST(CliErrors, ConfigAndTrain) {
+  expect_one_line_error("config show --algo ppo3 --env Hopper-v2", "'ppo3'");
+  expect_one_line_error("config show --algo ppo --env Hopper-v2 --set bogus_key=1", "'bogus_key'");
+  expect_one_line_error("config show --algo ppo --env Hopper-v2 --set ppo_epochs=1.5",
+                        "'ppo_epochs'");
+  expect_one_line_error("train --algo ppo --env Hopper-v2 --steps 10 --out /tmp/x", "--steps");
+}
+
+TEST(EnvReplay, CsvHeaderRowsAndPrecision) {
+  const std::string out = ::testing::TempDir() + "/replay.csv";
+  const Result r = run("env replay --env Hopper-v4 --actions sin --reset-noise 0 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(out);
+  std::string header, row0, row1;
+  std::getline(in, header);
+  std::getline(in, row0);
+  std::getline(in, row1);
+  EXPECT_EQ(header.rfind("step,reward,forward,healthy,ctrl_cost,terminated,truncated,obs_0,", 0),
+            0u);
+  EXPECT_NE(header.find(",obs_10"), std::string::npos);
+  EXPECT_EQ(header.find(",obs_11"), std::string::npos);
+  EXPECT_EQ(row0.rfind("0,0,0,0,0,0,0,1.25,", 0), 0u) << row0;
+  EXPECT_EQ(row1.rfind("1,1.01696861985", 0), 0u) << row1;  // r1 of envs.md §D, 17 digits
+  int rows = 2;
+  std::string line;
+  while (std::getline(in, line)) ++rows;
+  EXPECT_EQ(rows, 25);  // reset row + 24 steps (terminates at step 24)
+}
+
+}  // namespace
