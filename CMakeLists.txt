@@ -17,6 +17,23 @@ if(CODELEVEL_NATIVE)
   add_compile_options(-march=native)
 endif()
 add_compile_options(-Wall -Wextra)
+# GCC 12 reports Eigen's AVX-512 float reductions as "may be used uninitialized" (a false
+# positive inside avx512fintrin.h's undefined-vector idiom).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-maybe-uninitialized)
+endif()
+
+# Scalar of the policy/value networks, losses, advantages and optimizers (algos/real.h). float32
+# is the default, as in the paper's PyTorch code, and about 2x faster per update than float64;
+# running statistics and everything the environments compute stay double either way. The
+# precision is part of the code version, so results of the two builds never mix in a store.
+set(CODELEVEL_PRECISION "float32" CACHE STRING "Network scalar type: float32 or float64")
+set_property(CACHE CODELEVEL_PRECISION PROPERTY STRINGS float32 float64)
+if(CODELEVEL_PRECISION STREQUAL "float64")
+  add_compile_definitions(CODELEVEL_REAL_FLOAT64=1)
+elseif(NOT CODELEVEL_PRECISION STREQUAL "float32")
+  message(FATAL_ERROR "CODELEVEL_PRECISION must be float32 or float64, not '${CODELEVEL_PRECISION}'")
+endif()
 
 find_package(mujoco 2.2 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

@@ -16,11 +16,17 @@ Activation parse_activation(std::string_view name);
 std::string_view activation_name(Activation a);
 
 // Applies the activation in place to every element of `x`.
-// tanh is computed as 1 - 2/(exp(2x)+1), which Eigen vectorises for double (std::tanh is scalar).
+// tanh in float uses Eigen's vectorised rational approximation (accurate to a few ulp, also near
+// 0); in double, where Eigen's tanh is scalar, it is computed as 1 - 2/(exp(2x)+1), which Eigen
+// vectorises.
 template <typename Derived>
 inline void apply_activation(Activation a, Eigen::MatrixBase<Derived>& x) {
   if (a == Activation::kTanh) {
-    x.array() = Real(1) - Real(2) / ((Real(2) * x.array()).exp() + Real(1));
+    if constexpr (sizeof(Real) == 4) {
+      x.array() = x.array().tanh();
+    } else {
+      x.array() = Real(1) - Real(2) / ((Real(2) * x.array()).exp() + Real(1));
+    }
   } else {
     x.array() = x.array().max(Real(0));
   }

@@ -20,10 +20,11 @@ class CheckpointWriter {
     const auto* p = reinterpret_cast<const char*>(&v);
     out_.append(p, sizeof(T));
   }
-  // Appends an Eigen vector with its length.
-  void put_vector(const Vector& v) {
+  // Appends an Eigen vector (of Real or StatReal) with its length.
+  template <typename S>
+  void put_vector(const Eigen::Matrix<S, Eigen::Dynamic, 1>& v) {
     put<std::int64_t>(v.size());
-    out_.append(reinterpret_cast<const char*>(v.data()), sizeof(Real) * v.size());
+    out_.append(reinterpret_cast<const char*>(v.data()), sizeof(S) * v.size());
   }
   // Appends a string with its length.
   void put_string(const std::string& s) {
@@ -50,14 +51,16 @@ class CheckpointReader {
     pos_ += sizeof(T);
     return v;
   }
-  // Reads an Eigen vector, which must have `expected` entries (-1: any).
-  Vector get_vector(std::int64_t expected = -1) {
+  // Reads an Eigen vector of scalar S (default Real), which must have `expected` entries (-1: any).
+  template <typename S = Real>
+  Eigen::Matrix<S, Eigen::Dynamic, 1> get_vector(std::int64_t expected = -1) {
     const auto n = get<std::int64_t>();
-    if (n < 0 || (expected >= 0 && n != expected)) throw InputError("checkpoint: vector size mismatch");
-    need(sizeof(Real) * static_cast<std::size_t>(n));
-    Vector v(n);
-    std::memcpy(v.data(), in_.data() + pos_, sizeof(Real) * n);
-    pos_ += sizeof(Real) * n;
+    if (n < 0 || (expected >= 0 && n != expected))
+      throw InputError("checkpoint: vector size mismatch");
+    need(sizeof(S) * static_cast<std::size_t>(n));
+    Eigen::Matrix<S, Eigen::Dynamic, 1> v(n);
+    std::memcpy(v.data(), in_.data() + pos_, sizeof(S) * n);
+    pos_ += sizeof(S) * n;
     return v;
   }
   // Reads a string.

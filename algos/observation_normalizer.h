@@ -15,21 +15,21 @@ namespace codelevel {
 class ObservationNormalizer {
  public:
   // Filter for obs_dim-dimensional observations. clip <= 0 disables clipping.
-  explicit ObservationNormalizer(int obs_dim, bool normalize = true, Real clip = 10.0,
+  explicit ObservationNormalizer(int obs_dim, bool normalize = true, StatReal clip = 10.0,
                                  bool first_sample_quirk = true);
 
-  // Updates the statistics with raw (obs_dim), then writes the normalised obs to out (obs_dim).
-  // raw and out may alias.
-  void filter(const Eigen::Ref<const Vector>& raw, Eigen::Ref<Vector> out);
+  // Updates the statistics with raw (obs_dim, double), then writes the normalised obs to out
+  // (obs_dim, computed in double and rounded to Real).
+  void filter(const Eigen::Ref<const StatVector>& raw, Eigen::Ref<Vector> out);
   // Normalises (and clips) without updating the statistics.
-  void apply(const Eigen::Ref<const Vector>& raw, Eigen::Ref<Vector> out) const;
+  void apply(const Eigen::Ref<const StatVector>& raw, Eigen::Ref<Vector> out) const;
 
   // Observation dimension.
   int obs_dim() const { return stat_.dim(); }
   // Whether normalisation is on.
   bool normalize() const { return normalize_; }
   // Clip bound (<= 0: off).
-  Real clip() const { return clip_; }
+  StatReal clip() const { return clip_; }
   // The running statistics (for checkpoints: stat().state() / mutable_stat().set_state()).
   const RunningStat& stat() const { return stat_; }
   RunningStat& mutable_stat() { return stat_; }
@@ -37,8 +37,7 @@ class ObservationNormalizer {
  private:
   RunningStat stat_;
   bool normalize_;
-  Real clip_;
-  Vector std_;  // scratch (obs_dim)
+  StatReal clip_;  // clip bound in normalised units (<= 0: off)
 };
 
 }  // namespace codelevel

@@ -26,7 +26,7 @@ std::string_view reward_scaling_mode_name(RewardScalingMode m) {
   return "?";
 }
 
-RewardScaler::RewardScaler(RewardScalingMode mode, Real gamma, Real reward_clip,
+RewardScaler::RewardScaler(RewardScalingMode mode, StatReal gamma, StatReal reward_clip,
                            bool never_reset_return, bool first_sample_quirk)
     : mode_(mode),
       gamma_(gamma),
@@ -34,20 +34,20 @@ RewardScaler::RewardScaler(RewardScalingMode mode, Real gamma, Real reward_clip,
       never_reset_(never_reset_return),
       stat_(1, first_sample_quirk) {}
 
-Real RewardScaler::scale(Real r) {
-  Real out = r;
+StatReal RewardScaler::scale(StatReal r) {
+  StatReal out = r;
   switch (mode_) {
     case RewardScalingMode::kNone:
       return r;
     case RewardScalingMode::kReturns:
       ret_ = gamma_ * ret_ + r;
       stat_.push(ret_);
-      out = r / (stat_.std(0) + Real(1e-8));
+      out = r / (stat_.std(0) + StatReal(1e-8));
       break;
     case RewardScalingMode::kRewards: {
       stat_.push(r);
-      const Real mean = stat_.mean()(0);
-      out = (r - mean) / (stat_.std(0) + Real(1e-8)) + mean;
+      const StatReal mean = stat_.mean()(0);
+      out = (r - mean) / (stat_.std(0) + StatReal(1e-8)) + mean;
       break;
     }
   }

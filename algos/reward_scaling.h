@@ -1,5 +1,5 @@
-// Reward scaling and reward clipping (paper optimisations 2 and 5; [M] RewardFilter / ZFilter,
-// spec §2.2 and §2.5), applied to every raw env reward r:
+// Reward scaling and reward clipping, in double (paper optimisations 2 and 5; [M] RewardFilter /
+// ZFilter, spec §2.2 and §2.5), applied to every raw env reward r:
 //   kReturns: ret <- gamma * ret + r; push ret into a scalar RunningStat;
 //             r' = r / (std(ret) + 1e-8)  (no mean subtraction)
 //   kRewards: push r into a scalar RunningStat; r' = (r - mean) / (std + 1e-8) + mean
@@ -28,33 +28,33 @@ std::string_view reward_scaling_mode_name(RewardScalingMode m);
 class RewardScaler {
  public:
   // gamma: discount of the running return (config gamma, 0.99). reward_clip <= 0: no clipping.
-  explicit RewardScaler(RewardScalingMode mode = RewardScalingMode::kReturns, Real gamma = 0.99,
-                        Real reward_clip = 10.0, bool never_reset_return = false,
+  explicit RewardScaler(RewardScalingMode mode = RewardScalingMode::kReturns, StatReal gamma = 0.99,
+                        StatReal reward_clip = 10.0, bool never_reset_return = false,
                         bool first_sample_quirk = true);
 
   // Scales (updating the statistics) and clips one raw reward; returns the training reward.
-  Real scale(Real raw_reward);
+  StatReal scale(StatReal raw_reward);
   // Sets the running return to 0 (no-op with never_reset_return).
   void reset();
 
   // Mode.
   RewardScalingMode mode() const { return mode_; }
   // Clip bound applied after scaling (<= 0: off).
-  Real reward_clip() const { return reward_clip_; }
+  StatReal reward_clip() const { return reward_clip_; }
   // Discounted running return ret (kReturns).
-  Real running_return() const { return ret_; }
+  StatReal running_return() const { return ret_; }
   // Restores ret (checkpoints).
-  void set_running_return(Real r) { ret_ = r; }
+  void set_running_return(StatReal r) { ret_ = r; }
   // Running statistics of ret (kReturns) or of raw rewards (kRewards).
   const RunningStat& stat() const { return stat_; }
   RunningStat& mutable_stat() { return stat_; }
 
  private:
   RewardScalingMode mode_;
-  Real gamma_;
-  Real reward_clip_;
+  StatReal gamma_;
+  StatReal reward_clip_;
   bool never_reset_;
-  Real ret_ = 0;
+  StatReal ret_ = 0;
   RunningStat stat_;
 };
 

@@ -6,42 +6,42 @@
 namespace codelevel {
 
 RunningStat::RunningStat(int dim, bool first_sample_quirk)
-    : mean_(Vector::Zero(dim)), s_(Vector::Zero(dim)), quirk_(first_sample_quirk) {}
+    : mean_(StatVector::Zero(dim)), s_(StatVector::Zero(dim)), quirk_(first_sample_quirk) {}
 
-void RunningStat::push(const Eigen::Ref<const Vector>& x) {
+void RunningStat::push(const Eigen::Ref<const StatVector>& x) {
   ++n_;
   if (n_ == 1) {
     mean_ = x;
     return;  // S stays 0
   }
-  const Real inv_n = Real(1) / static_cast<Real>(n_);
+  const StatReal inv_n = StatReal(1) / static_cast<StatReal>(n_);
   for (Eigen::Index j = 0; j < mean_.size(); ++j) {
-    const Real old_m = mean_(j);
+    const StatReal old_m = mean_(j);
     mean_(j) = old_m + (x(j) - old_m) * inv_n;
     s_(j) += (x(j) - old_m) * (x(j) - mean_(j));
   }
 }
 
-void RunningStat::push(Real x) {
-  if (mean_.size() != 1) throw std::invalid_argument("RunningStat::push(Real): dim != 1");
-  push(Eigen::Map<const Vector>(&x, 1));
+void RunningStat::push(StatReal x) {
+  if (mean_.size() != 1) throw std::invalid_argument("RunningStat::push(StatReal): dim != 1");
+  push(Eigen::Map<const StatVector>(&x, 1));
 }
 
-Real RunningStat::var(int j) const {
-  if (n_ > 1) return s_(j) / static_cast<Real>(n_ - 1);
+StatReal RunningStat::var(int j) const {
+  if (n_ > 1) return s_(j) / static_cast<StatReal>(n_ - 1);
   if (n_ == 1 && !quirk_) return 0;
   return mean_(j) * mean_(j);
 }
 
-Real RunningStat::std(int j) const { return std::sqrt(var(j)); }
+StatReal RunningStat::std(int j) const { return std::sqrt(var(j)); }
 
-Vector RunningStat::var() const {
-  Vector v(dim());
+StatVector RunningStat::var() const {
+  StatVector v(dim());
   for (int j = 0; j < dim(); ++j) v(j) = var(j);
   return v;
 }
 
-Vector RunningStat::std() const { return var().cwiseSqrt(); }
+StatVector RunningStat::std() const { return var().cwiseSqrt(); }
 
 void RunningStat::set_state(const RunningStatState& s) {
   if (s.mean.size() != mean_.size() || s.sum_sq.size() != mean_.size())

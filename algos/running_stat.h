@@ -1,4 +1,5 @@
-// Per-dimension running mean / variance (Welford), as [M] RunningStat (torch_utils.py):
+// Per-dimension running mean / variance (Welford, in double: StatReal), as [M] RunningStat
+// (torch_utils.py):
 //   n += 1; M += (x - M) / n; S += (x - M_old) (x - M_new)
 //   var = S / (n - 1) for n > 1 (sample variance). For n = 1 [M] returns var = M^2 (so the first
 //   sample normalises to 0 and the first scaled reward is ~±1); with the quirk off var = 0 then.
@@ -14,8 +15,8 @@ namespace codelevel {
 // Serializable state of a RunningStat.
 struct RunningStatState {
   std::int64_t count = 0;  // n, number of pushed samples
-  Vector mean;             // M (dim)
-  Vector sum_sq;           // S, sum of squared deviations (dim)
+  StatVector mean;         // M (dim)
+  StatVector sum_sq;       // S, sum of squared deviations (dim)
 };
 
 class RunningStat {
@@ -24,24 +25,24 @@ class RunningStat {
   explicit RunningStat(int dim = 1, bool first_sample_quirk = true);
 
   // Adds one sample (dim).
-  void push(const Eigen::Ref<const Vector>& x);
+  void push(const Eigen::Ref<const StatVector>& x);
   // Adds one scalar sample (dim must be 1).
-  void push(Real x);
+  void push(StatReal x);
 
   // Dimension.
   int dim() const { return static_cast<int>(mean_.size()); }
   // Number of samples n.
   std::int64_t count() const { return n_; }
   // Running mean (dim).
-  const Vector& mean() const { return mean_; }
+  const StatVector& mean() const { return mean_; }
   // Variance of dimension j (see header comment for n <= 1).
-  Real var(int j) const;
+  StatReal var(int j) const;
   // Standard deviation of dimension j.
-  Real std(int j) const;
+  StatReal std(int j) const;
   // Variance (dim).
-  Vector var() const;
+  StatVector var() const;
   // Standard deviation (dim).
-  Vector std() const;
+  StatVector std() const;
 
   // Whether var = M^2 at n = 1.
   bool first_sample_quirk() const { return quirk_; }
@@ -52,7 +53,7 @@ class RunningStat {
 
  private:
   std::int64_t n_ = 0;
-  Vector mean_, s_;
+  StatVector mean_, s_;  // M and S (dim)
   bool quirk_ = true;
 };
 

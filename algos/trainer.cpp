@@ -51,8 +51,10 @@ Trainer::Trainer(const TrainConfig& config, std::uint64_t seed)
       reward_scaler_(parse_reward_scaling_mode(config.opt.reward_scaling), config.gamma,
                      config.opt.reward_clipping, !config.reward_return_reset,
                      config.welford_first_sample_quirk),
-      ppo_loss_(PpoLossConfig{config.clip_eps, config.entropy_coeff}),
-      value_loss_(ValueLossConfig{config.opt.value_clipping, config.opt.value_clip_eps}),
+      ppo_loss_(PpoLossConfig{static_cast<Real>(config.clip_eps),
+                              static_cast<Real>(config.entropy_coeff)}),
+      value_loss_(
+          ValueLossConfig{config.opt.value_clipping, static_cast<Real>(config.opt.value_clip_eps)}),
       sampling_rng_(derive_seed(seed, "policy_sampling")),
       shuffle_rng_(derive_seed(seed, "minibatch_shuffle")),
       fisher_rng_(derive_seed(seed, "fisher_subsample")) {
@@ -73,6 +75,7 @@ Trainer::Trainer(const TrainConfig& config, std::uint64_t seed)
   obs_.resize(obs_dim);
   raw_obs_.resize(obs_dim);
   action_.resize(act_dim);
+  env_action_.resize(act_dim);
   grad_policy_.resize(policy_.num_params());
   grad_value_.resize(value_.num_params());
   order_.resize(T);
@@ -95,7 +98,7 @@ void Trainer::reset_env() {
   task_->reset();
   reward_scaler_.reset();
   auto o = task_->observation();
-  raw_obs_ = Eigen::Map<const Vector>(o.data(), static_cast<Eigen::Index>(o.size()));
+  raw_obs_ = Eigen::Map<const StatVector>(o.data(), static_cast<Eigen::Index>(o.size()));
   obs_norm_.filter(raw_obs_, obs_);
   episode_return_ = 0.0;
   episode_length_ = 0;
@@ -114,10 +117,12 @@ void Trainer::collect(Batch& b, std::vector<EpisodeRecord>* finished) {
       throw DivergenceError("non-finite action at iteration " + std::to_string(iteration_));
     }
     b.actions.col(t) = action_;
-    const StepResult r = task_->step(std::span<const double>(action_.data(), action_.size()));
+    env_action_ = action_.cast<double>();
+    const StepResult r =
+        task_->step(std::span<const double>(env_action_.data(), env_action_.size()));
     episode_return_ += r.reward;
     ++episode_length_;
-    b.rewards(t) = reward_scaler_.scale(r.reward);
+    b.rewards(t) = static_cast<Real>(reward_scaler_.scale(r.reward));
     const bool done = r.terminated || r.truncated;
     b.not_done(t) = done ? 0.0 : 1.0;
     if (done) {
@@ -127,7 +132,7 @@ void Trainer::collect(Batch& b, std::vector<EpisodeRecord>* finished) {
       reset_env();
     } else {
       auto o = task_->observation();
-      raw_obs_ = Eigen::Map<const Vector>(o.data(), static_cast<Eigen::Index>(o.size()));
+      raw_obs_ = Eigen::Map<const StatVector>(o.data(), static_cast<Eigen::Index>(o.size()));
       if (!raw_obs_.allFinite()) {
         throw DivergenceError("non-finite observation at iteration " + std::to_string(iteration_));
       }
@@ -278,7 +283,8 @@ IterationMetrics Trainer::run_iteration() {
 
 namespace {
 
-constexpr std::uint64_t kCheckpointMagic = 0x31544B5043444C43ULL;  // "CLDCPKT1"
+// "CLDCPKT2"; version 2 stores sizeof(Real) after the magic.
+constexpr std::uint64_t kCheckpointMagic = 0x32544B5043444C43ULL;
 
 void put_rng(CheckpointWriter& w, const Rng& r) {
   for (auto word : r.state()) w.put(word);
@@ -300,8 +306,8 @@ void put_stat(CheckpointWriter& w, const RunningStat& stat) {
 void get_stat(CheckpointReader& r, RunningStat& stat) {
   RunningStatState s;
   s.count = r.get<std::int64_t>();
-  s.mean = r.get_vector(stat.dim());
-  s.sum_sq = r.get_vector(stat.dim());
+  s.mean = r.get_vector<StatReal>(stat.dim());
+  s.sum_sq = r.get_vector<StatReal>(stat.dim());
   stat.set_state(s);
 }
 
@@ -321,6 +327,7 @@ void get_adam(CheckpointReader& r, Adam& a, int n) {
 std::string Trainer::checkpoint() const {
   CheckpointWriter w;
   w.put(kCheckpointMagic);
+  w.put<std::uint8_t>(sizeof(Real));
   w.put_string(config_hash(config_));
   w.put<std::int32_t>(iteration_);
   w.put<std::int64_t>(env_steps_);
@@ -348,6 +355,11 @@ std::string Trainer::checkpoint() const {
 void Trainer::restore(const std::string& bytes) {
   CheckpointReader r(bytes);
   if (r.get<std::uint64_t>() != kCheckpointMagic) throw InputError("not a codelevel checkpoint");
+  if (r.get<std::uint8_t>() != sizeof(Real)) {
+    throw InputError(
+        std::string("checkpoint was written by a build of another precision (this is ") +
+        real_precision_name() + ")");
+  }
   if (r.get_string() != config_hash(config_)) {
     throw InputError("checkpoint belongs to a different configuration");
   }

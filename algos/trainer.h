@@ -125,9 +125,10 @@ class Trainer {
   ValueLoss value_loss_;
   Rng sampling_rng_, shuffle_rng_, fisher_rng_;
   Batch batch_, heldout_;
-  Vector obs_;      // current normalized observation (obs_dim)
-  Vector raw_obs_;  // scratch raw observation (obs_dim)
-  Vector action_;   // scratch action (act_dim)
+  Vector obs_;                  // current normalized observation (obs_dim)
+  StatVector raw_obs_;          // scratch raw observation in double (obs_dim)
+  Vector action_;               // scratch sampled action (act_dim)
+  Eigen::VectorXd env_action_;  // action_ in double, as Task::step takes it (act_dim)
   Vector grad_policy_, grad_value_;
   std::vector<int> order_;  // minibatch permutation (T)
   std::vector<EpisodeRecord> episodes_;

@@ -14,7 +14,7 @@ void BM_ObservationNormalizerFilter(benchmark::State& state) {
   ObservationNormalizer norm(dim, true, 10.0);
   Rng rng(8);
   constexpr int kPool = 256;
-  Matrix raw(dim, kPool);
+  Eigen::MatrixXd raw(dim, kPool);  // raw observations are double, as the env returns them
   for (int j = 0; j < kPool; ++j)
     for (int i = 0; i < dim; ++i) raw(i, j) = rng.normal();
   Vector out(dim);

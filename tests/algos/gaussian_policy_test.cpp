@@ -10,6 +10,9 @@
 namespace codelevel {
 namespace {
 
+using testing::fd_tol;
+using testing::tol;
+
 using testing::max_rel_error;
 using testing::numeric_gradient;
 using testing::random_matrix;
@@ -24,11 +27,11 @@ TEST(DiagGaussian, HandComputedLogProbEntropyKl) {
   Vector lp(1);
   diag_gaussian_log_prob(mu, ls, a, lp);
   // -(0.5 * (1/2)^2 + 0.5 log 2pi + log 2)
-  EXPECT_NEAR(lp(0), -1.737085713764618, 1e-14);
+  EXPECT_NEAR(lp(0), -1.737085713764618, tol(1e-14));
 
   Vector ls2(2);
   ls2 << std::log(2.0), 0.0;
-  EXPECT_NEAR(diag_gaussian_entropy(ls2), 3.5310242469692907, 1e-14);
+  EXPECT_NEAR(diag_gaussian_entropy(ls2), 3.5310242469692907, tol(1e-14));
 
   // KL(N(0,1) || N(1, 2^2)) = 1/2 [2 log 2 - 1 + 1/4 + 1/4]
   Matrix mp(1, 2), mq(1, 2);
@@ -38,10 +41,10 @@ TEST(DiagGaussian, HandComputedLogProbEntropyKl) {
   lsp << 0.0;
   lsq << std::log(2.0);
   diag_gaussian_kl(mp, lsp, mq, lsq, kl);
-  EXPECT_NEAR(kl(0), 0.4431471805599453, 1e-14);
-  EXPECT_NEAR(kl(1), 0.5 * (2 * std::log(2.0) - 1 + 0.25), 1e-14);
+  EXPECT_NEAR(kl(0), 0.4431471805599453, tol(1e-14));
+  EXPECT_NEAR(kl(1), 0.5 * (2 * std::log(2.0) - 1 + 0.25), tol(1e-14));
   diag_gaussian_kl(mp, lsp, mp, lsp, kl);
-  EXPECT_NEAR(kl.cwiseAbs().maxCoeff(), 0.0, 1e-15);
+  EXPECT_NEAR(kl.cwiseAbs().maxCoeff(), 0.0, tol(1e-15));
 }
 
 class PolicyFixture : public ::testing::Test {
@@ -75,7 +78,7 @@ TEST_F(PolicyFixture, WeightedLogProbGradientMatchesFiniteDifferences) {
   Vector g(pol.num_params());
   pol.weighted_log_prob_gradient(ws, actions, weights, c, g);
   const Vector fd = numeric_gradient(f, pol.params());
-  EXPECT_LT(max_rel_error(g, fd), 1e-7);
+  EXPECT_LT(max_rel_error(g, fd), fd_tol(1e-7));
   EXPECT_GT(g.tail(2).norm(), 1e-3);
 }
 
@@ -97,7 +100,7 @@ TEST_F(PolicyFixture, KlGradientMatchesFiniteDifferences) {
   pol.forward(obs, ws);
   Vector g(pol.num_params());
   pol.kl_gradient(ws, old_mean, old_ls, g);
-  EXPECT_LT(max_rel_error(g, numeric_gradient(f, pol.params())), 1e-7);
+  EXPECT_LT(max_rel_error(g, numeric_gradient(f, pol.params())), fd_tol(1e-7));
 }
 
 TEST_F(PolicyFixture, SampleLogProbConsistentWithBatchLogProb) {
@@ -108,10 +111,10 @@ TEST_F(PolicyFixture, SampleLogProbConsistentWithBatchLogProb) {
   pol.forward(obs.col(0), ws);
   Vector lp2(1);
   pol.log_prob(ws, a, lp2);
-  EXPECT_NEAR(lp, lp2(0), 1e-14);
+  EXPECT_NEAR(lp, lp2(0), tol(1e-14));
   Vector m(2);
   pol.mean_action(obs.col(0), m);
-  EXPECT_LT((m - ws.mean().col(0)).norm(), 1e-15);
+  EXPECT_LT((m - ws.mean().col(0)).norm(), tol(1e-15));
 }
 
 TEST(GaussianPolicy, SamplingDeterminism) {

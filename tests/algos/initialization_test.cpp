@@ -6,9 +6,12 @@
 
 #include "algos/gaussian_policy.h"
 #include "algos/value_function.h"
+#include "test_util.h"
 
 namespace codelevel {
 namespace {
+
+using testing::tol;
 
 TEST(Initialization, OrthogonalTallAndWide) {
   Rng rng(1);
@@ -16,11 +19,12 @@ TEST(Initialization, OrthogonalTallAndWide) {
   orthogonal_fill(tall, std::sqrt(2.0), rng);
   orthogonal_fill(wide, 0.01, rng);
   EXPECT_LT((tall.transpose() * tall - 2.0 * Matrix::Identity(11, 11)).cwiseAbs().maxCoeff(),
-            1e-12);
-  EXPECT_LT((wide * wide.transpose() - 1e-4 * Matrix::Identity(3, 3)).cwiseAbs().maxCoeff(), 1e-15);
+            tol(1e-12));
+  EXPECT_LT((wide * wide.transpose() - 1e-4 * Matrix::Identity(3, 3)).cwiseAbs().maxCoeff(),
+            tol(1e-15));
   Matrix sq(64, 64);
   orthogonal_fill(sq, 1.0, rng);
-  EXPECT_LT((sq.transpose() * sq - Matrix::Identity(64, 64)).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((sq.transpose() * sq - Matrix::Identity(64, 64)).cwiseAbs().maxCoeff(), tol(1e-12));
 }
 
 TEST(Initialization, PolicyOrthogonalGainsAndZeroBiases) {
@@ -32,9 +36,12 @@ TEST(Initialization, PolicyOrthogonalGainsAndZeroBiases) {
   const Real* p = pol.params().data();
   for (int l = 0; l < net.num_layers(); ++l) EXPECT_EQ(net.bias(p, l).cwiseAbs().maxCoeff(), 0.0);
   const Matrix w0 = net.weight(p, 0), w1 = net.weight(p, 1), w2 = net.weight(p, 2);
-  EXPECT_LT((w0.transpose() * w0 - 2.0 * Matrix::Identity(11, 11)).cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_LT((w1.transpose() * w1 - 2.0 * Matrix::Identity(64, 64)).cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_LT((w2 * w2.transpose() - 1e-4 * Matrix::Identity(3, 3)).cwiseAbs().maxCoeff(), 1e-15);
+  EXPECT_LT((w0.transpose() * w0 - 2.0 * Matrix::Identity(11, 11)).cwiseAbs().maxCoeff(),
+            tol(1e-12));
+  EXPECT_LT((w1.transpose() * w1 - 2.0 * Matrix::Identity(64, 64)).cwiseAbs().maxCoeff(),
+            tol(1e-12));
+  EXPECT_LT((w2 * w2.transpose() - 1e-4 * Matrix::Identity(3, 3)).cwiseAbs().maxCoeff(),
+            tol(1e-15));
   EXPECT_EQ(pol.log_std().cwiseAbs().maxCoeff(), 0.0);
 }
 
@@ -43,7 +50,7 @@ TEST(Initialization, ValueHeadGainOne) {
   ValueFunction vf(17);
   vf.initialize(InitScheme::kOrthogonal, rng);
   const Matrix w2 = vf.net().weight(vf.params().data(), 2);  // 1 x 64
-  EXPECT_NEAR(w2.squaredNorm(), 1.0, 1e-12);
+  EXPECT_NEAR(w2.squaredNorm(), 1.0, tol(1e-12));
 }
 
 TEST(Initialization, XavierBounds) {

@@ -1,5 +1,6 @@
 #include "algos/mlp.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -9,17 +10,23 @@
 namespace codelevel {
 namespace {
 
+using testing::fd_tol;
+using testing::tol;
+
 using testing::max_rel_error;
 using testing::numeric_gradient;
 using testing::random_matrix;
 using testing::random_vector;
 
-TEST(Activation, ExpBasedTanhMatchesStdTanh) {
+TEST(Activation, VectorisedTanhMatchesStdTanh) {
   Matrix x(1, 9);
   x << -400, -20, -3, -0.5, 0, 1e-9, 0.7, 5, 400;
   Matrix y = x;
   apply_activation(Activation::kTanh, y);
-  for (int j = 0; j < x.cols(); ++j) EXPECT_NEAR(y(0, j), std::tanh(x(0, j)), 1e-15) << x(0, j);
+  for (int j = 0; j < x.cols(); ++j)
+    EXPECT_NEAR(y(0, j), std::tanh(x(0, j)), tol(1e-15)) << x(0, j);
+  if constexpr (sizeof(Real) == 4)
+    EXPECT_NEAR(y(0, 5), Real(1e-9), Real(1e-15));  // no cancellation
 }
 
 TEST(Activation, ReluAndParse) {
@@ -49,7 +56,7 @@ TEST(Mlp, ForwardHandComputed) {
   x << 0.3, 0.1;
   MlpWorkspace ws;
   mlp.forward(p.data(), x, ws);
-  EXPECT_NEAR(ws.output()(0, 0), 3 * std::tanh(0.3 - 0.2 + 0.5) - 1, 1e-14);
+  EXPECT_NEAR(ws.output()(0, 0), 3 * std::tanh(0.3 - 0.2 + 0.5) - 1, tol(1e-14));
 }
 
 class MlpGradient : public ::testing::TestWithParam<Activation> {};
@@ -69,8 +76,11 @@ TEST_P(MlpGradient, BackwardMatchesFiniteDifferences) {
   mlp.forward(p.data(), x, ws);
   Vector g(mlp.num_params());
   mlp.backward(p.data(), w, ws, g.data());
-  const Vector fd = numeric_gradient(loss, p);
-  EXPECT_LT(max_rel_error(g, fd), 1e-7);
+  // ReLU is piecewise linear (no truncation error), but float32's larger step can cross a kink.
+  const Real h =
+      GetParam() == Activation::kRelu ? std::min(testing::kFdStep, Real(1e-3)) : testing::kFdStep;
+  const Vector fd = numeric_gradient(loss, p, h);
+  EXPECT_LT(max_rel_error(g, fd), fd_tol(1e-7));
   EXPECT_GT(g.norm(), 1e-3);
 }
 
@@ -84,13 +94,13 @@ TEST_P(MlpGradient, JvpMatchesFiniteDifferences) {
   mlp.forward(p.data(), x, ws);
   mlp.jvp(p.data(), v.data(), ws);
   const Matrix jv = ws.jvp_output();
-  const Real h = 1e-6;
+  const Real h = testing::kFdStep;
   const Vector pp = p + h * v, pm = p - h * v;
   MlpWorkspace a, b;
   mlp.forward(pp.data(), x, a);
   mlp.forward(pm.data(), x, b);
   const Matrix fd = (a.output() - b.output()) / (2 * h);
-  EXPECT_LT((jv - fd).cwiseAbs().maxCoeff(), 1e-7);
+  EXPECT_LT((jv - fd).cwiseAbs().maxCoeff(), fd_tol(1e-7));
   EXPECT_GT(jv.norm(), 1e-3);
 }
 
@@ -108,7 +118,7 @@ TEST_P(MlpGradient, JvpIsAdjointOfBackward) {
   const Real lhs = (u.array() * ws.jvp_output().array()).sum();
   Vector jtu(mlp.num_params());
   mlp.backward(p.data(), u, ws, jtu.data());
-  EXPECT_NEAR(lhs, jtu.dot(v), 1e-12 * (1 + std::abs(lhs)));
+  EXPECT_NEAR(lhs, jtu.dot(v), tol(1e-12) * (1 + std::abs(lhs)));
 }
 
 INSTANTIATE_TEST_SUITE_P(Activations, MlpGradient,

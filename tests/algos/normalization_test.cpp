@@ -10,18 +10,20 @@
 namespace codelevel {
 namespace {
 
+using testing::tol;
+
 TEST(RunningStat, MatchesTwoPass) {
   Rng rng(12);
   const int n = 500;
-  const Matrix x = testing::random_matrix(3, n, rng, 2.0).array() + 1.5;
+  const Eigen::MatrixXd x = testing::random_matrix(3, n, rng, 2.0).cast<double>().array() + 1.5;
   RunningStat rs(3);
   for (int i = 0; i < n; ++i) rs.push(x.col(i));
-  const Vector mean = x.rowwise().mean();
-  const Vector var = (x.colwise() - mean).array().square().rowwise().sum() / (n - 1);
+  const Eigen::VectorXd mean = x.rowwise().mean();
+  const Eigen::VectorXd var = (x.colwise() - mean).array().square().rowwise().sum() / (n - 1);
   EXPECT_EQ(rs.count(), n);
-  EXPECT_LT((rs.mean() - mean).cwiseAbs().maxCoeff(), 1e-13);
-  EXPECT_LT((rs.var() - var).cwiseAbs().maxCoeff(), 1e-12);
-  EXPECT_LT((rs.std() - var.cwiseSqrt()).cwiseAbs().maxCoeff(), 1e-12);
+  EXPECT_LT((rs.mean() - mean).cwiseAbs().maxCoeff(), tol(1e-13));
+  EXPECT_LT((rs.var() - var).cwiseAbs().maxCoeff(), tol(1e-12));
+  EXPECT_LT((rs.std() - var.cwiseSqrt()).cwiseAbs().maxCoeff(), tol(1e-12));
 }
 
 TEST(RunningStat, FirstSampleQuirkAndState) {
@@ -43,17 +45,20 @@ TEST(RunningStat, FirstSampleQuirkAndState) {
 
 TEST(ObservationNormalizer, UpdateThenNormalizeAndClip) {
   ObservationNormalizer f(2, true, 10.0);
-  Vector o(2), z(2);
+  StatVector o(2);  // raw observations are double; the normalised ones are Real
+  Vector z(2);
   o << 5.0, -1.0;
   f.filter(o, z);
   EXPECT_EQ(z.cwiseAbs().maxCoeff(), 0.0);  // first obs normalises to 0
   o << 7.0, 1.0;
   f.filter(o, z);  // mean (6, 0), std (sqrt2, sqrt2)
-  EXPECT_NEAR(z(0), 1.0 / (std::sqrt(2.0) + 1e-8), 1e-14);
-  EXPECT_NEAR(z(1), 1.0 / (std::sqrt(2.0) + 1e-8), 1e-14);
+  // Computed in double, rounded once to Real.
+  EXPECT_EQ(z(0), static_cast<Real>(1.0 / (std::sqrt(2.0) + 1e-8)));
+  EXPECT_EQ(z(1), static_cast<Real>(1.0 / (std::sqrt(2.0) + 1e-8)));
 
   ObservationNormalizer c(1, true, 0.5);
-  Vector a(1), b(1);
+  StatVector a(1);
+  Vector b(1);
   a << 0.0;
   c.filter(a, b);
   a << 10.0;
@@ -75,13 +80,13 @@ TEST(RewardScaling, ReturnsModeWithResetHandComputed) {
   // gamma 0.5, no clipping. r = 2, 4 | reset | 1.
   RewardScaler s(RewardScalingMode::kReturns, 0.5, -1.0);
   // ret 2: n=1, var = 4 -> 2 / 2
-  EXPECT_NEAR(s.scale(2.0), 2.0 / (2.0 + 1e-8), 1e-15);
+  EXPECT_NEAR(s.scale(2.0), 2.0 / (2.0 + 1e-8), tol(1e-15));
   // ret 5: mean 3.5, S = 4.5, std = sqrt(4.5)
-  EXPECT_NEAR(s.scale(4.0), 4.0 / (std::sqrt(4.5) + 1e-8), 1e-14);
+  EXPECT_NEAR(s.scale(4.0), 4.0 / (std::sqrt(4.5) + 1e-8), tol(1e-14));
   s.reset();
   EXPECT_EQ(s.running_return(), 0.0);
   // ret 1: mean 8/3, S = 4.5 + 2.5 * 5/3 = 26/3, var 13/3
-  EXPECT_NEAR(s.scale(1.0), 1.0 / (std::sqrt(13.0 / 3.0) + 1e-8), 1e-14);
+  EXPECT_NEAR(s.scale(1.0), 1.0 / (std::sqrt(13.0 / 3.0) + 1e-8), tol(1e-14));
   EXPECT_EQ(s.running_return(), 1.0);
 
   // [P]: never reset -> ret 3.5, mean 3.5, S 4.5, var 2.25
@@ -89,7 +94,7 @@ TEST(RewardScaling, ReturnsModeWithResetHandComputed) {
   p.scale(2.0);
   p.scale(4.0);
   p.reset();
-  EXPECT_NEAR(p.scale(1.0), 1.0 / (1.5 + 1e-8), 1e-14);
+  EXPECT_NEAR(p.scale(1.0), 1.0 / (1.5 + 1e-8), tol(1e-14));
 }
 
 TEST(RewardScaling, ClipAfterScaling) {
@@ -102,9 +107,9 @@ TEST(RewardScaling, ClipAfterScaling) {
 
 TEST(RewardScaling, RewardsModeHandComputed) {
   RewardScaler s(RewardScalingMode::kRewards, 0.99, -1.0);
-  EXPECT_NEAR(s.scale(2.0), 2.0, 1e-14);                                  // (2-2)/2 + 2
-  EXPECT_NEAR(s.scale(4.0), 1.0 / (std::sqrt(2.0) + 1e-8) + 3.0, 1e-14);  // mean 3, var 2
-  EXPECT_NEAR(s.scale(0.0), -2.0 / (2.0 + 1e-8) + 2.0, 1e-14);            // mean 2, var 4
+  EXPECT_NEAR(s.scale(2.0), 2.0, tol(1e-14));                                  // (2-2)/2 + 2
+  EXPECT_NEAR(s.scale(4.0), 1.0 / (std::sqrt(2.0) + 1e-8) + 3.0, tol(1e-14));  // mean 3, var 2
+  EXPECT_NEAR(s.scale(0.0), -2.0 / (2.0 + 1e-8) + 2.0, tol(1e-14));            // mean 2, var 4
   RewardScaler c(RewardScalingMode::kRewards, 0.99, 3.0);
   c.scale(2.0);
   EXPECT_EQ(c.scale(4.0), 3.0);

@@ -3,9 +3,12 @@
 #include "algos/adam.h"
 #include "algos/gradient_clipping.h"
 #include "algos/optimizer.h"
+#include "test_util.h"
 
 namespace codelevel {
 namespace {
+
+using testing::tol;
 
 TEST(Adam, TwoStepsOnQuadraticHandComputed) {
   // f(x) = x^2, grad 2x, x0 = 1, lr 0.1, eps 1e-8.
@@ -15,12 +18,12 @@ TEST(Adam, TwoStepsOnQuadraticHandComputed) {
   Vector x(1);
   x << 1.0;
   adam.step(x, 2 * x);
-  EXPECT_NEAR(x(0), 0.9000000005, 1e-15);
+  EXPECT_NEAR(x(0), 0.9000000005, tol(1e-15));
   adam.step(x, 2 * x);
-  EXPECT_NEAR(x(0), 0.8004122286917927, 1e-14);
+  EXPECT_NEAR(x(0), 0.8004122286917927, tol(1e-14));
   EXPECT_EQ(adam.step_count(), 2);
-  EXPECT_NEAR(adam.first_moment()(0), 0.3600000001, 1e-15);
-  EXPECT_NEAR(adam.second_moment()(0), 0.0072360000036, 1e-15);
+  EXPECT_NEAR(adam.first_moment()(0), 0.3600000001, tol(1e-15));
+  EXPECT_NEAR(adam.second_moment()(0), 0.0072360000036, tol(1e-15));
 }
 
 TEST(Adam, StateRoundTripAndLearningRate) {
@@ -60,8 +63,8 @@ TEST(GradientClipping, GlobalNorm) {
   EXPECT_EQ(clip_gradient_norm(g, -1.0), 5.0);  // off
   EXPECT_EQ(g(1), 4.0);
   EXPECT_EQ(clip_gradient_norm(g, 1.0), 5.0);
-  EXPECT_NEAR(g(0), 3.0 / (5.0 + 1e-6), 1e-15);
-  EXPECT_NEAR(g.norm(), 5.0 / (5.0 + 1e-6), 1e-15);
+  EXPECT_NEAR(g(0), 3.0 / (5.0 + 1e-6), tol(1e-15));
+  EXPECT_NEAR(g.norm(), 5.0 / (5.0 + 1e-6), tol(1e-15));
 }
 
 }  // namespace

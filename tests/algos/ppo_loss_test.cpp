@@ -11,6 +11,9 @@
 namespace codelevel {
 namespace {
 
+using testing::fd_tol;
+using testing::tol;
+
 using testing::max_rel_error;
 using testing::numeric_gradient;
 using testing::random_matrix;
@@ -31,16 +34,16 @@ TEST(PpoLoss, TwoSamplesHandComputed) {
   const Real an = 1.0 / (std::sqrt(2.0) + 1e-8);
   const Real surrogate = 0.5 * (1.2 * an - 0.8 * an);
   const Real entropy = 0.5 * (1 + kLog2Pi);
-  EXPECT_NEAR(res.surrogate, surrogate, 1e-14);
-  EXPECT_NEAR(res.surrogate, 0.14142135523730948, 1e-14);
-  EXPECT_NEAR(res.entropy, entropy, 1e-14);
-  EXPECT_NEAR(res.loss, -surrogate - 0.01 * entropy, 1e-14);
-  EXPECT_NEAR(res.loss, -0.1556107405693562, 1e-14);
+  EXPECT_NEAR(res.surrogate, surrogate, tol(1e-14));
+  EXPECT_NEAR(res.surrogate, 0.14142135523730948, tol(1e-14));
+  EXPECT_NEAR(res.entropy, entropy, tol(1e-14));
+  EXPECT_NEAR(res.loss, -surrogate - 0.01 * entropy, tol(1e-14));
+  EXPECT_NEAR(res.loss, -0.1556107405693562, tol(1e-14));
   EXPECT_EQ(res.clip_fraction, 1.0);
-  EXPECT_NEAR(res.max_ratio, 1.5, 1e-14);
+  EXPECT_NEAR(res.max_ratio, 1.5, tol(1e-14));
   // Both samples are on the clipped branch: only the entropy term has a gradient.
   EXPECT_EQ(g.head(pol.mean_net().num_params()).cwiseAbs().maxCoeff(), 0.0);
-  EXPECT_NEAR(g(pol.num_params() - 1), -0.01, 1e-15);
+  EXPECT_NEAR(g(pol.num_params() - 1), -0.01, tol(1e-15));
 }
 
 TEST(PpoLoss, UnclippedSampleHasGradient) {
@@ -56,9 +59,9 @@ TEST(PpoLoss, UnclippedSampleHasGradient) {
   Vector g(pol.num_params());
   const auto res = loss.evaluate(pol, obs, act, old_lp, adv, g);
   const Real an = 1.0 / (std::sqrt(2.0) + 1e-8);
-  EXPECT_NEAR(res.surrogate, 0.5 * (1.1 * an - 0.9 * an), 1e-14);
+  EXPECT_NEAR(res.surrogate, 0.5 * (1.1 * an - 0.9 * an), tol(1e-14));
   EXPECT_EQ(res.clip_fraction, 0.0);
-  EXPECT_NEAR(g(pol.num_params() - 1), 0.5 * (1.1 * an - 0.9 * an), 1e-14);
+  EXPECT_NEAR(g(pol.num_params() - 1), 0.5 * (1.1 * an - 0.9 * an), tol(1e-14));
 }
 
 class PpoGradient : public ::testing::TestWithParam<Real> {};
@@ -97,7 +100,7 @@ TEST_P(PpoGradient, MatchesFiniteDifferences) {
     Vector g2(pol.num_params());
     return l2.evaluate(p2, obs, act, old_lp, adv, g2).loss;
   };
-  EXPECT_LT(max_rel_error(g, numeric_gradient(f, pol.params())), 1e-7);
+  EXPECT_LT(max_rel_error(g, numeric_gradient(f, pol.params())), fd_tol(1e-7));
 
   // The index overload on a permutation gives the same loss as the gathered minibatch.
   std::vector<int> idx(n);

@@ -2,15 +2,31 @@
 #pragma once
 
 #include <functional>
+#include <limits>
 
 #include "algos/real.h"
 #include "common/rng.h"
 
 namespace codelevel::testing {
 
+// A tolerance written for a float64 build, scaled by the machine epsilon of Real (x 2^29 in a
+// float32 build): hand-computed values carry the rounding error of the precision they run in.
+constexpr double tol(double float64_tol) {
+  return float64_tol *
+         (std::numeric_limits<Real>::epsilon() / std::numeric_limits<double>::epsilon());
+}
+
+// Step of the central differences: 1e-6 in float64, 5e-3 in float32 (about cbrt(eps), where
+// truncation and rounding error balance).
+constexpr Real kFdStep = sizeof(Real) == 8 ? Real(1e-6) : Real(5e-3);
+
+// Tolerance of an analytic-vs-finite-difference comparison: `float64_tol` in float64, 5e-3 in
+// float32 (central differences there are good to ~1e-4; a wrong gradient is off by O(1)).
+constexpr double fd_tol(double float64_tol) { return sizeof(Real) == 8 ? float64_tol : 5e-3; }
+
 // Central-difference gradient of f at x with step h.
 inline Vector numeric_gradient(const std::function<Real(const Vector&)>& f, const Vector& x,
-                               Real h = 1e-6) {
+                               Real h = kFdStep) {
   Vector g(x.size());
   Vector xp = x;
   for (Eigen::Index i = 0; i < x.size(); ++i) {

@@ -7,9 +7,12 @@
 #include "algos/train_config.h"
 #include "algos/trainer.h"
 #include "common/error.h"
+#include "test_util.h"
 
 namespace codelevel {
 namespace {
+
+using testing::tol;
 
 // A tiny Hopper-v2 PPO configuration: 3 iterations of 256 steps, 4 minibatches, 2 epochs.
 TrainConfig tiny(const std::string& algo = "ppo", std::vector<std::string> extra = {}) {
@@ -33,8 +36,9 @@ Trace run(const TrainConfig& c, std::uint64_t seed) {
   Trace tr;
   while (!t.finished()) {
     const IterationMetrics m = t.run_iteration();
-    for (double v : {m.mean_return, double(m.episodes), m.policy_loss, m.value_loss, m.entropy,
-                     m.mean_std, m.diagnostics.train.mean_kl, m.diagnostics.heldout.max_ratio}) {
+    for (double v :
+         {m.mean_return, double(m.episodes), m.policy_loss, m.value_loss, m.entropy, m.mean_std,
+          double(m.diagnostics.train.mean_kl), double(m.diagnostics.heldout.max_ratio)}) {
       tr.numbers.push_back(v);
     }
   }
@@ -61,8 +65,9 @@ TEST(TrainerCheckpoint, ResumeContinuesBitIdentically) {
   Trainer first(c, 5);
   std::vector<double> numbers;
   auto record = [&](const IterationMetrics& m) {
-    for (double v : {m.mean_return, double(m.episodes), m.policy_loss, m.value_loss, m.entropy,
-                     m.mean_std, m.diagnostics.train.mean_kl, m.diagnostics.heldout.max_ratio}) {
+    for (double v :
+         {m.mean_return, double(m.episodes), m.policy_loss, m.value_loss, m.entropy, m.mean_std,
+          double(m.diagnostics.train.mean_kl), double(m.diagnostics.heldout.max_ratio)}) {
       numbers.push_back(v);
     }
   };
@@ -87,6 +92,15 @@ TEST(TrainerCheckpoint, RejectsForeignOrCorruptCheckpoint) {
   Trainer same(tiny(), 1);
   EXPECT_THROW(same.restore(blob.substr(0, blob.size() / 2)), InputError);
   EXPECT_THROW(same.restore("garbage"), InputError);
+  // Byte 8 (after the magic) is sizeof(Real): a checkpoint of the other precision is refused.
+  std::string other_precision = blob;
+  other_precision[8] = static_cast<char>(sizeof(Real) == 4 ? 8 : 4);
+  try {
+    same.restore(other_precision);
+    ADD_FAILURE() << "restored a checkpoint of another precision";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("precision"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TrainerMetrics, EpisodesAndStepsAreCounted) {
@@ -98,7 +112,7 @@ TEST(TrainerMetrics, EpisodesAndStepsAreCounted) {
   int steps_in_episodes = 0;
   for (const auto& e : t.episodes()) steps_in_episodes += e.length;
   EXPECT_LE(steps_in_episodes, 256);
-  EXPECT_NEAR(m.policy_lr, 3e-4, 1e-15);  // iteration 0 of lr annealing: factor 1
+  EXPECT_NEAR(m.policy_lr, 3e-4, tol(1e-15));  // iteration 0 of lr annealing: factor 1
 }
 
 TEST(TrainerMetrics, LrAnnealingFollowsSchedule) {
@@ -120,8 +134,8 @@ TEST(TrainerMetrics, KlScheduleLinearMovesDelta) {
   const auto constant = bounds(tiny("trpo-plus"));
   const auto linear = bounds(tiny("trpo-plus", {"kl_schedule=linear"}));
   EXPECT_EQ(constant, std::vector<double>(3, 0.04));
-  EXPECT_NEAR(linear[0], 0.04 + 0.03 / 3, 1e-15);
-  EXPECT_NEAR(linear[2], 0.07, 1e-15);
+  EXPECT_NEAR(linear[0], 0.04 + 0.03 / 3, tol(1e-15));
+  EXPECT_NEAR(linear[2], 0.07, tol(1e-15));
 }
 
 // One test per switch: the toggled run's trace differs from the baseline's.

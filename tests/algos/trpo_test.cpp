@@ -15,6 +15,9 @@
 namespace codelevel {
 namespace {
 
+using testing::fd_tol;
+using testing::tol;
+
 using testing::random_matrix;
 using testing::random_vector;
 
@@ -27,11 +30,11 @@ TEST(ConjugateGradient, Spd3x3MatchesExactSolution) {
   auto op = [&](const Vector& v, Vector& out) { out = a * v; };
   Vector x;
   conjugate_gradient(op, b, 3, x);  // exact in n steps (up to rounding)
-  EXPECT_LT((x - exact).norm(), 1e-12);
+  EXPECT_LT((x - exact).norm(), tol(1e-12));
   conjugate_gradient(op, b, 10, x);  // extra iterations stay stable
-  EXPECT_LT((x - exact).norm(), 1e-12);
+  EXPECT_LT((x - exact).norm(), tol(1e-12));
   conjugate_gradient(op, b, 1, x);  // one step: x = (b.b / b.Ab) b
-  EXPECT_LT((x - b.squaredNorm() / b.dot(a * b) * b).norm(), 1e-15);
+  EXPECT_LT((x - b.squaredNorm() / b.dot(a * b) * b).norm(), tol(1e-15));
   EXPECT_GT((x - exact).norm(), 1e-2);
 }
 
@@ -63,14 +66,14 @@ TEST_F(FvpFixture, MatchesFiniteDifferenceOfKlGradient) {
     p2.kl_gradient(ws, mean0, ls0, g);
     return g;
   };
-  EXPECT_LT(kl_grad(pol.params()).norm(), 1e-14);  // KL gradient vanishes at theta0
-  const Real h = 1e-5;
+  EXPECT_LT(kl_grad(pol.params()).norm(), tol(1e-14));  // KL gradient vanishes at theta0
+  const Real h = testing::kFdStep;
   const Vector fd = (kl_grad(pol.params() + h * v) - kl_grad(pol.params() - h * v)) / (2 * h);
   for (Real damping : {0.0, 0.1}) {
     FisherVectorProduct fvp(pol, obs, damping);
     Vector fv(pol.num_params());
     fvp.apply(v, fv);
-    EXPECT_LT((fv - (fd + damping * v)).cwiseAbs().maxCoeff(), 1e-7) << damping;
+    EXPECT_LT((fv - (fd + damping * v)).cwiseAbs().maxCoeff(), fd_tol(1e-7)) << damping;
   }
   EXPECT_GT(fd.norm(), 1e-2);
 }
@@ -82,7 +85,7 @@ TEST_F(FvpFixture, IsSymmetricPositiveDefinite) {
   Vector fu(pol.num_params()), fv(pol.num_params());
   fvp.apply(u, fu);
   fvp.apply(v, fv);
-  EXPECT_NEAR(u.dot(fv), v.dot(fu), 1e-12);
+  EXPECT_NEAR(u.dot(fv), v.dot(fu), tol(1e-12));
   EXPECT_GT(v.dot(fv), 0.1 * v.squaredNorm() - 1e-12);
 }
 
@@ -166,13 +169,13 @@ TEST(Trpo, StepImprovesSurrogateWithinTrustRegion) {
   ASSERT_GE(r.accepted_step, 0);
   EXPECT_GT(r.improvement, 0.0);
   EXPECT_GT(r.improvement / r.expected_improvement, 0.1);
-  EXPECT_NEAR(r.surrogate_before, 0.0, 1e-12);  // r = 1 and normalised advantages
+  EXPECT_NEAR(r.surrogate_before, 0.0, tol(1e-12));  // r = 1 and normalised advantages
   EXPECT_LE(r.kl, cfg.max_kl);
   EXPECT_GT(r.kl, 0.0);
-  EXPECT_NEAR(r.shs * r.step_coefficient * r.step_coefficient, 2 * cfg.max_kl, 1e-12);
+  EXPECT_NEAR(r.shs * r.step_coefficient * r.step_coefficient, 2 * cfg.max_kl, tol(1e-12));
   // Reported KL matches an independent evaluation of the updated policy.
   const TrustRegionStats st = trust_region_stats(pr.pol, pr.obs, pr.act, pr.logp, mean0, ls0);
-  EXPECT_NEAR(st.mean_kl, r.kl, 1e-14);
+  EXPECT_NEAR(st.mean_kl, r.kl, tol(1e-14));
   EXPECT_GE(st.max_kl, st.mean_kl);
   EXPECT_GT(st.max_ratio, 1.0);
   EXPECT_GT((pr.pol.params() - theta0).norm(), 0.0);
@@ -200,14 +203,14 @@ TEST(TrustRegion, MaxRatioAndKlStats) {
   Vector lp_new(3), lp_old(3);
   lp_new << 0.0, 0.5, -1.0;
   lp_old << 0.1, 0.0, -1.0;
-  EXPECT_NEAR(max_probability_ratio(lp_new, lp_old), std::exp(0.5), 1e-15);
+  EXPECT_NEAR(max_probability_ratio(lp_new, lp_old), std::exp(0.5), tol(1e-15));
   Matrix m_old = Matrix::Zero(1, 2), m_new(1, 2);
   m_new << 0.0, 2.0;
   Vector ls = Vector::Zero(1);
   Real mean = 0, max = 0;
   kl_mean_max(m_old, ls, m_new, ls, mean, max);
-  EXPECT_NEAR(max, 2.0, 1e-15);  // 1/2 * 2^2
-  EXPECT_NEAR(mean, 1.0, 1e-15);
+  EXPECT_NEAR(max, 2.0, tol(1e-15));  // 1/2 * 2^2
+  EXPECT_NEAR(mean, 1.0, tol(1e-15));
 }
 
 }  // namespace

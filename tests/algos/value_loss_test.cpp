@@ -7,6 +7,9 @@
 namespace codelevel {
 namespace {
 
+using testing::fd_tol;
+using testing::tol;
+
 using testing::max_rel_error;
 using testing::numeric_gradient;
 using testing::random_matrix;
@@ -32,16 +35,16 @@ TEST(ValueLoss, HandComputedWithAndWithoutClipping) {
   ValueLoss clipped({true, 0.2});
   // s1: V - Vold = 0.5 -> Vclip = 0.7: max(1, 1.69) = 1.69 ; s2: Vclip = V: 1.0
   auto r = clipped.evaluate(vf, obs, targets, old_v, nd, g);
-  EXPECT_NEAR(r.loss, (1.69 + 1.0) / 2, 1e-14);
+  EXPECT_NEAR(r.loss, (1.69 + 1.0) / 2, tol(1e-14));
   EXPECT_EQ(r.num_kept, 2);
   // s1 is on the clipped branch with the clamp active: no gradient; s2: 2 (1 - 0) / 2.
-  EXPECT_NEAR(g(bias), 1.0, 1e-14);
+  EXPECT_NEAR(g(bias), 1.0, tol(1e-14));
 
   ValueLoss plain({false, 0.2});
   r = plain.evaluate(vf, obs, targets, old_v, nd, g);
-  EXPECT_NEAR(r.loss, (1.0 + 1.0) / 2, 1e-14);
-  EXPECT_NEAR(g(bias), (2 * (1.0 - 2.0) + 2 * (1.0 - 0.0)) / 2, 1e-14);
-  EXPECT_NEAR(plain.loss_only(vf, obs, targets, old_v, nd).loss, 1.0, 1e-14);
+  EXPECT_NEAR(r.loss, (1.0 + 1.0) / 2, tol(1e-14));
+  EXPECT_NEAR(g(bias), (2 * (1.0 - 2.0) + 2 * (1.0 - 0.0)) / 2, tol(1e-14));
+  EXPECT_NEAR(plain.loss_only(vf, obs, targets, old_v, nd).loss, 1.0, tol(1e-14));
 }
 
 TEST(ValueLoss, AllDoneGivesZero) {
@@ -77,7 +80,7 @@ TEST_P(ValueGradient, MatchesFiniteDifferences) {
     v2.params() = q;
     return ValueLoss(cfg).loss_only(v2, obs, targets, old_v, nd).loss;
   };
-  EXPECT_LT(max_rel_error(g, numeric_gradient(f, vf.params())), 1e-7);
+  EXPECT_LT(max_rel_error(g, numeric_gradient(f, vf.params())), fd_tol(1e-7));
   EXPECT_GT(g.norm(), 1e-3);
 }
 
