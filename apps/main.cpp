@@ -7,6 +7,7 @@
 #include <string>
 
 #include "apps/commands.h"
+#include "common/allocator.h"
 #include "common/data_path.h"
 #include "common/error.h"
 
@@ -42,6 +43,7 @@ void print_usage() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  codelevel::keep_large_allocations_on_heap();
   if (argc < 2) {
     print_usage();
     return 2;

@@ -6,9 +6,12 @@
 #include <string>
 #include <vector>
 
+#include "algos/real.h"
 #include "bench/env_benchmarks.h"
+#include "common/allocator.h"
 
 int main(int argc, char** argv) {
+  codelevel::keep_large_allocations_on_heap();
   std::vector<char*> args(argv, argv + argc);
   bool has_out = false;
   for (int i = 1; i < argc; ++i) {
@@ -23,6 +26,7 @@ int main(int argc, char** argv) {
   int n = static_cast<int>(args.size());
   args.push_back(nullptr);
   codelevel::bench::register_env_benchmarks();
+  benchmark::AddCustomContext("precision", codelevel::real_precision_name());
   benchmark::Initialize(&n, args.data());
   if (benchmark::ReportUnrecognizedArguments(n, args.data())) return 1;
   benchmark::RunSpecifiedBenchmarks();

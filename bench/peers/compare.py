@@ -6,8 +6,9 @@ usage: /usr/bin/python3 bench/peers/compare.py --bench BUILD/bench/codelevel_ben
 (or `codelevel bench peer`). Ours: Google Benchmark medians of --reps repetitions; peer:
 median of --reps timed blocks. Both wall-clock and CPU time are reported (CPU time is
 the robust one on a loaded machine). Both single-threaded, same shapes and losses (see
-torch_peer.py). Our networks are float64; torch float64 is the like-for-like peer, torch
-float32 the peer-favourable one.
+torch_peer.py). Our network precision is read from codelevel_bench's context ("precision":
+float32 by default, float64 with -DCODELEVEL_PRECISION=float64); torch in the same dtype is the
+like-for-like peer, the other dtype is printed beside it.
 """
 import argparse
 import json
@@ -73,21 +74,24 @@ def main():
     peer64 = run_peer("float64", args.reps)
     peer32 = run_peer("float32", args.reps)
     torch_version = next(iter(peer64.values()))["torch"]
+    ours_dtype = ctx.get("precision", "float64")
+    tag = "f32" if ours_dtype == "float32" else "f64"
     print(f"BLAS behind torch (libblas.so.3 alternative): {blas_in_use()}; torch {torch_version},"
-          f" 1 thread; ours: codelevel_bench, float64 (host {ctx.get('host_name', '?')},"
-          f" load {ctx.get('load_avg', '?')})")
+          f" 1 thread; ours: codelevel_bench, {ours_dtype} (host {ctx.get('host_name', '?')},"
+          f" load {ctx.get('load_avg', '?')}); like for like = torch {ours_dtype}")
     table = []
     for clock, key, idx in (("wall", "us_median", 0), ("cpu", "cpu_us_median", 1)):
         print(f"\n[{clock} time, median of {args.reps}]")
-        print(f"{'operation':<22} {'ours f64 us':>12} {'torch f64 us':>13} {'torch f32 us':>13}"
-              f" {'f64 ratio':>10} {'f32 ratio':>10}")
+        print(f"{'operation':<22} {'ours ' + tag + ' us':>12} {'torch f64 us':>13}"
+              f" {'torch f32 us':>13} {'f64 ratio':>10} {'f32 ratio':>10}")
         for name, bm in OURS.items():
             o = ours[bm][idx]
             p64 = peer64[name][key]
             p32 = peer32[name][key]
             print(f"{name:<22} {o:12.1f} {p64:13.1f} {p32:13.1f} {p64 / o:9.1f}x {p32 / o:9.1f}x")
-            table.append({"clock": clock, "name": name, "ours_us": o, "torch_f64_us": p64,
-                          "torch_f32_us": p32, "ratio_f64": p64 / o, "ratio_f32": p32 / o})
+            table.append({"clock": clock, "name": name, "ours_dtype": ours_dtype, "ours_us": o,
+                          "torch_f64_us": p64, "torch_f32_us": p32, "ratio_f64": p64 / o,
+                          "ratio_f32": p32 / o})
     if "trpo_step" in peer64 and "line_search_tries_mean" in peer64["trpo_step"]:
         print(f"(torch TRPO line-search tries per step: f64 "
               f"{peer64['trpo_step']['line_search_tries_mean']:.2f}, f32 "
