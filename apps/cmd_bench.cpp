@@ -20,6 +20,7 @@
 
 #include "algos/train_config.h"
 #include "algos/trainer.h"
+#include "apps/cli_options.h"
 #include "apps/commands.h"
 #include "common/data_path.h"
 #include "common/error.h"
@@ -174,12 +175,7 @@ int run_physics_limit(const Args& args) {
       "seed", po::value(&seed)->default_value(0), "agent seed")(
       "set", po::value(&sets)->composing(), "config override key=value (repeatable)");
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(desc).run(), vm);
-  if (vm.count("help")) {
-    std::cout << desc << '\n';
-    return 0;
-  }
-  po::notify(vm);
+  if (!parse_or_help(desc, args, vm)) return 0;
   if (iterations <= 0) iterations = env.rfind("Humanoid", 0) == 0 ? 4 : 10;
   if (repeats < 1) throw InputError("--repeats must be >= 1");
   sets.push_back("iterations=" + std::to_string(iterations));

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "apps/cli_options.h"
 #include "apps/commands.h"
 #include "common/error.h"
 #include "envs/action_sequence.h"
@@ -45,12 +46,7 @@ int env_replay(const Args& args) {
       "seed", po::value(&seed), "reset-noise seed (default 0)")(
       "out", po::value(&out), "output CSV file (default: standard output)");
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(desc).run(), vm);
-  if (vm.count("help")) {
-    std::cout << desc << '\n';
-    return 0;
-  }
-  po::notify(vm);
+  if (!parse_or_help(desc, args, vm)) return 0;
   if (steps < 0) throw InputError("--steps must be >= 0, got " + std::to_string(steps));
   auto task = make_task(env);
   task->seed(seed);

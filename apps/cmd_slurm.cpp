@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "apps/cli_options.h"
 #include "apps/commands.h"
 #include "common/error.h"
 #include "harness/run_plan.h"
@@ -19,57 +20,30 @@ int run_slurm(const Args& args) {
       "codelevel slurm: print an sbatch array job (tasks 1..N) whose task K runs\n"
       "`codelevel sweep --shard K/N` into DIR/shard-K-of-N.db. Afterwards:\n"
       "  codelevel merge DIR/shard-*-of-N.db --into results.db");
-  std::string study_arg, envs, algos, out_dir = ".", time_limit, partition;
-  int shards = 0, agents = 0, cpus = 1, checkpoint_every = 10;
-  std::int64_t steps = 0;
-  std::vector<std::string> sets;
+  std::string study_arg, out_dir = ".", time_limit, partition;
+  int shards = 0, cpus = 1, checkpoint_every = 10;
+  StudyOverrideFlags flags;
   desc.add_options()("help,h", "show this help")("study", po::value(&study_arg)->required(),
                                                  "study name or path to a .toml file")(
-      "shards", po::value(&shards)->required(), "number of array tasks N")(
-      "agents", po::value(&agents), "override agents per cell")(
-      "steps", po::value(&steps), "override the env-step budget per agent")(
-      "envs", po::value(&envs), "override the tasks (comma-separated)")(
-      "algos", po::value(&algos), "override the algorithms (comma-separated)")(
-      "set", po::value(&sets)->composing(), "config override for every cell: --set key=value")(
-      "cpus-per-task", po::value(&cpus), "CPUs per array task = sweep --jobs (default 1)")(
+      "shards", po::value(&shards)->required(), "number of array tasks N");
+  flags.add_to(desc);
+  desc.add_options()("cpus-per-task", po::value(&cpus),
+                     "CPUs per array task = sweep --jobs (default 1)")(
       "dir", po::value(&out_dir), "directory for shard stores and logs (default .)")(
       "time", po::value(&time_limit), "Slurm --time limit per task, e.g. 24:00:00")(
       "partition", po::value(&partition), "Slurm partition")(
       "checkpoint-every", po::value(&checkpoint_every), "sweep --checkpoint-every (default 10)");
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(desc).run(), vm);
-  if (vm.count("help")) {
-    std::cout << desc << '\n';
-    return 0;
-  }
-  po::notify(vm);
+  if (!parse_or_help(desc, args, vm)) return 0;
   if (shards < 1) throw InputError("--shards must be >= 1, got " + std::to_string(shards));
   if (cpus < 1) throw InputError("--cpus-per-task must be >= 1, got " + std::to_string(cpus));
   if (checkpoint_every < 1) throw InputError("--checkpoint-every must be >= 1");
 
   // Validate everything now, so a bad study fails here rather than in N tasks.
   harness::Study study = harness::load_study(study_arg);
-  harness::StudyOverrides o;
+  harness::apply_overrides(study, flags.overrides(vm));
   harness::SlurmJob job;
-  if (vm.count("agents")) {
-    o.agents = agents;
-    job.sweep_args.insert(job.sweep_args.end(), {"--agents", std::to_string(agents)});
-  }
-  if (vm.count("steps")) {
-    o.steps = steps;
-    job.sweep_args.insert(job.sweep_args.end(), {"--steps", std::to_string(steps)});
-  }
-  if (vm.count("envs")) {
-    o.envs = harness::split_list(envs, "--envs");
-    job.sweep_args.insert(job.sweep_args.end(), {"--envs", envs});
-  }
-  if (vm.count("algos")) {
-    o.algos = harness::split_list(algos, "--algos");
-    job.sweep_args.insert(job.sweep_args.end(), {"--algos", algos});
-  }
-  for (const auto& s : sets) job.sweep_args.insert(job.sweep_args.end(), {"--set", s});
-  o.sets = sets;
-  harness::apply_overrides(study, o);
+  job.sweep_args = flags.sweep_args(vm);
   const auto plan = harness::plan_study(study);
   if (shards > static_cast<int>(plan.size())) {
     throw InputError("--shards " + std::to_string(shards) + " exceeds the study's " +

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "apps/cli_options.h"
 #include "apps/commands.h"
 #include "common/error.h"
 #include "harness/run_digest.h"
@@ -25,12 +26,7 @@ int run_status(const Args& args) {
       "digest", po::bool_switch(&digest),
       "print a content digest per run (metrics bit for bit; no timings) instead");
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(desc).run(), vm);
-  if (vm.count("help")) {
-    std::cout << desc << '\n';
-    return 0;
-  }
-  po::notify(vm);
+  if (!parse_or_help(desc, args, vm)) return 0;
   harness::Store s = harness::Store::open_existing(store, false);
   if (digest) {
     for (const auto& d : harness::store_digests(s.db(), study)) {

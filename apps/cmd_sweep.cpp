@@ -6,6 +6,7 @@
 
 #include <unistd.h>
 
+#include "apps/cli_options.h"
 #include "apps/commands.h"
 #include "common/error.h"
 #include "harness/study.h"
@@ -36,21 +37,16 @@ int run_sweep(const Args& args) {
       "Finished runs in the store are reused, interrupted runs resume from their last checkpoint,\n"
       "diverged runs are recorded as failed. Exit status: 0 all finished, 3 some failed,\n"
       "130 interrupted (rerun the same command to continue)");
-  std::string study_arg, store = "results.db", shard, envs, algos;
-  int agents = 0, jobs = 1, checkpoint_every = 10;
-  std::int64_t steps = 0;
+  std::string study_arg, store = "results.db", shard;
+  int jobs = 1, checkpoint_every = 10;
   double progress_every = 10.0;
-  std::vector<std::string> sets;
+  StudyOverrideFlags flags;
   bool quiet = false, retry = false, print_plan = false;
   desc.add_options()("help,h", "show this help")(
       "study", po::value(&study_arg)->required(),
-      "study name (reference/studies/<name>.toml) or path to a .toml file")(
-      "agents", po::value(&agents), "override agents per cell")(
-      "steps", po::value(&steps), "override the env-step budget per agent")(
-      "envs", po::value(&envs), "override the tasks (comma-separated env ids)")(
-      "algos", po::value(&algos), "override the algorithms (comma-separated preset names)")(
-      "set", po::value(&sets)->composing(), "config override for every cell: --set key=value")(
-      "jobs,j", po::value(&jobs), "worker threads, one agent each (default 1)")(
+      "study name (reference/studies/<name>.toml) or path to a .toml file");
+  flags.add_to(desc);
+  desc.add_options()("jobs,j", po::value(&jobs), "worker threads, one agent each (default 1)")(
       "store", po::value(&store), "result store (default results.db; created if missing)")(
       "shard", po::value(&shard), "run only slice K of N (1 <= K <= N): --shard K/N")(
       "checkpoint-every", po::value(&checkpoint_every),
@@ -62,21 +58,10 @@ int run_sweep(const Args& args) {
       "seconds between progress lines when stderr is not a terminal (default 10)")(
       "quiet,q", po::bool_switch(&quiet), "no progress display");
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(desc).run(), vm);
-  if (vm.count("help")) {
-    std::cout << desc << '\n';
-    return 0;
-  }
-  po::notify(vm);
+  if (!parse_or_help(desc, args, vm)) return 0;
 
   harness::Study study = harness::load_study(study_arg);
-  harness::StudyOverrides o;
-  if (vm.count("agents")) o.agents = agents;
-  if (vm.count("steps")) o.steps = steps;
-  if (vm.count("envs")) o.envs = harness::split_list(envs, "--envs");
-  if (vm.count("algos")) o.algos = harness::split_list(algos, "--algos");
-  o.sets = sets;
-  harness::apply_overrides(study, o);
+  harness::apply_overrides(study, flags.overrides(vm));
 
   harness::SweepOptions opt;
   opt.store_path = store;

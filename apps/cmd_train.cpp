@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "algos/trainer.h"
+#include "apps/cli_options.h"
 #include "apps/commands.h"
 #include "apps/run_files.h"
 #include "common/data_path.h"
@@ -43,12 +44,7 @@ int run_train(const Args& args) {
       "continue the run in DIR from DIR/checkpoint.bin (bit-identical to an uninterrupted run)")(
       "quiet,q", po::bool_switch(&quiet), "no progress line");
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(desc).run(), vm);
-  if (vm.count("help")) {
-    std::cout << desc << '\n';
-    return 0;
-  }
-  po::notify(vm);
+  if (!parse_or_help(desc, args, vm)) return 0;
   TrainConfig config = resolve_config(algo, env, sets);
   if (vm.count("steps")) {
     if (steps < config.steps_per_iteration) {

@@ -29,8 +29,8 @@ RunFiles::RunFiles(const std::string& dir, const TrainConfig& config, std::uint6
     std::getline(cfg, first);
     const std::string expected = "# seed = " + std::to_string(seed) + ", config hash " + hash_;
     if (first.rfind(expected, 0) != 0) {
-      throw InputError("--resume: '" + dir +
-                       "' holds a run of another configuration or seed (" + first + ")");
+      throw InputError("--resume: '" + dir + "' holds a run of another configuration or seed (" +
+                       first + ")");
     }
     return;
   }

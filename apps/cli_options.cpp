@@ -1,0 +1,47 @@
+#include "apps/cli_options.h"
+
+#include <iostream>
+
+namespace po = boost::program_options;
+
+namespace codelevel::cli {
+
+bool parse_or_help(const po::options_description& desc, const Args& args, po::variables_map& vm) {
+  po::store(po::command_line_parser(args).options(desc).run(), vm);
+  if (vm.count("help")) {
+    std::cout << desc << '\n';
+    return false;
+  }
+  po::notify(vm);
+  return true;
+}
+
+void StudyOverrideFlags::add_to(po::options_description& desc) {
+  desc.add_options()("agents", po::value(&agents), "override agents per cell")(
+      "steps", po::value(&steps), "override the env-step budget per agent")(
+      "envs", po::value(&envs), "override the tasks (comma-separated env ids)")(
+      "algos", po::value(&algos), "override the algorithms (comma-separated preset names)")(
+      "set", po::value(&sets)->composing(), "config override for every cell: --set key=value");
+}
+
+harness::StudyOverrides StudyOverrideFlags::overrides(const po::variables_map& vm) const {
+  harness::StudyOverrides o;
+  if (vm.count("agents")) o.agents = agents;
+  if (vm.count("steps")) o.steps = steps;
+  if (vm.count("envs")) o.envs = harness::split_list(envs, "--envs");
+  if (vm.count("algos")) o.algos = harness::split_list(algos, "--algos");
+  o.sets = sets;
+  return o;
+}
+
+std::vector<std::string> StudyOverrideFlags::sweep_args(const po::variables_map& vm) const {
+  std::vector<std::string> a;
+  if (vm.count("agents")) a.insert(a.end(), {"--agents", std::to_string(agents)});
+  if (vm.count("steps")) a.insert(a.end(), {"--steps", std::to_string(steps)});
+  if (vm.count("envs")) a.insert(a.end(), {"--envs", envs});
+  if (vm.count("algos")) a.insert(a.end(), {"--algos", algos});
+  for (const auto& s : sets) a.insert(a.end(), {"--set", s});
+  return a;
+}
+
+}  // namespace codelevel::cli

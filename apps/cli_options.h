@@ -1,0 +1,35 @@
+// Command-line plumbing shared by the codelevel subcommands.
+#pragma once
+
+#include <boost/program_options.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "apps/commands.h"
+#include "harness/study.h"
+
+namespace codelevel::cli {
+
+// Parses args against desc into vm (then runs notify, which enforces required options); on
+// --help prints desc and returns false, so the command returns 0 without doing anything.
+bool parse_or_help(const boost::program_options::options_description& desc, const Args& args,
+                   boost::program_options::variables_map& vm);
+
+// The study-override flags shared by `sweep` and `slurm`: --agents --steps --envs --algos --set.
+struct StudyOverrideFlags {
+  int agents = 0;                 // agents per cell
+  std::int64_t steps = 0;         // env-step budget per agent
+  std::string envs;               // comma-separated env ids
+  std::string algos;              // comma-separated preset names
+  std::vector<std::string> sets;  // config overrides key=value, for every cell
+
+  // Adds the five options to desc.
+  void add_to(boost::program_options::options_description& desc);
+  // The overrides given on the command line (flags absent from vm are left unset).
+  harness::StudyOverrides overrides(const boost::program_options::variables_map& vm) const;
+  // The given flags again, as arguments of a `codelevel sweep` command line.
+  std::vector<std::string> sweep_args(const boost::program_options::variables_map& vm) const;
+};
+
+}  // namespace codelevel::cli
