@@ -1,7 +1,8 @@
 // `codelevel bench ...`: performance measurements.
 //   physics-limit  times a training run (Trainer::run_iteration) and the physics alone for the
-//                  same number of simulated env steps with uniform random actions, and prints the
-//                  ratio (wall clock and thread CPU time, median over repeats);
+//                  same number of simulated env steps with uniform random actions, interleaved
+//                  iteration by iteration, and prints the ratio (wall clock and thread CPU time,
+//                  median over repeats);
 //   micro          runs the Google Benchmark micro-benchmarks (build-dir/bench/codelevel_bench);
 //   peer           runs bench/peers/compare.py: our PPO/TRPO updates next to PyTorch's.
 #include <mujoco/mujoco.h>
@@ -69,78 +70,114 @@ void random_action(const TaskInfo& info, Rng& rng, std::vector<double>& a) {
     a[i] = rng.uniform(info.action_low[i], info.action_high[i]);
 }
 
-// `steps` env steps of Task::step with random actions, resetting when an episode ends.
-Timing time_env_physics(const std::string& env, std::int64_t steps, std::uint64_t seed) {
-  auto task = make_task(env);
-  task->seed(seed);
-  Rng rng(derive_seed(seed, "bench_actions"));
-  std::vector<double> action(task->info().act_dim);
-  double sink = 0.0;
-  const Timing t = timed([&] {
-    task->reset();
-    for (std::int64_t s = 0; s < steps; ++s) {
-      random_action(task->info(), rng, action);
-      const StepResult r = task->step(action);
-      sink += r.reward;
-      if (r.terminated || r.truncated) task->reset();
-    }
-  });
-  if (!std::isfinite(sink)) std::fprintf(stderr, "warning: non-finite reward sum\n");
-  return t;
-}
-
-// `steps` * frame_skip bare mj_step calls on the same model, random ctrl per env step,
-// mj_resetData + mj_forward every 1000 env steps.
-Timing time_bare_physics(const std::string& env, std::int64_t steps, std::uint64_t seed) {
-  auto task = make_task(env);
-  const auto* mt = dynamic_cast<const MujocoTask*>(task.get());
-  if (mt == nullptr) throw InputError(env + " is not a MuJoCo task");
-  const mjModel* m = mt->model();
-  const int frame_skip = static_cast<int>(std::lround(task->info().dt / m->opt.timestep));
-  mjData* d = mj_makeData(m);
-  Rng rng(derive_seed(seed, "bench_actions"));
-  std::vector<double> action(task->info().act_dim);
-  const Timing t = timed([&] {
-    mj_resetData(m, d);
-    mj_forward(m, d);
-    for (std::int64_t s = 0; s < steps; ++s) {
-      random_action(task->info(), rng, action);
-      for (int i = 0; i < m->nu; ++i) d->ctrl[i] = action[i];
-      for (int k = 0; k < frame_skip; ++k) mj_step(m, d);
-      if ((s + 1) % 1000 == 0) {
-        mj_resetData(m, d);
-        mj_forward(m, d);
+// Task::step with uniform random actions, resetting when an episode ends; run() continues the
+// same episode stream across calls.
+class EnvPhysics {
+ public:
+  EnvPhysics(const std::string& env, std::uint64_t seed)
+      : task_(make_task(env)), rng_(derive_seed(seed, "bench_actions")) {
+    task_->seed(seed);
+    action_.resize(task_->info().act_dim);
+    task_->reset();
+  }
+  // Times `steps` more env steps.
+  Timing run(std::int64_t steps) {
+    return timed([&] {
+      for (std::int64_t s = 0; s < steps; ++s) {
+        random_action(task_->info(), rng_, action_);
+        const StepResult r = task_->step(action_);
+        sink_ += r.reward;
+        if (r.terminated || r.truncated) task_->reset();
       }
-    }
-  });
-  mj_deleteData(d);
-  return t;
-}
+    });
+  }
+  // Whether every reward so far was finite.
+  bool finite() const { return std::isfinite(sink_); }
 
-// One timed training run and the env steps it simulated (training + heldout batches).
-struct TrainerRun {
-  Timing total;
-  double rollout = 0, gae = 0, value = 0, policy = 0;  // per-phase wall seconds (summed)
-  std::int64_t simulated_steps = 0;
+ private:
+  std::unique_ptr<Task> task_;
+  Rng rng_;
+  std::vector<double> action_;
+  double sink_ = 0.0;
 };
 
-TrainerRun time_trainer(const TrainConfig& config, std::uint64_t seed) {
+// The bare mj_step loop of the same model: frame_skip mj_step calls per env step on a private
+// mjData, random ctrl per env step, mj_resetData + mj_forward every 1000 env steps.
+class BarePhysics {
+ public:
+  BarePhysics(const std::string& env, std::uint64_t seed)
+      : task_(make_task(env)), rng_(derive_seed(seed, "bench_actions")) {
+    const auto* mt = dynamic_cast<const MujocoTask*>(task_.get());
+    if (mt == nullptr) throw InputError(env + " is not a MuJoCo task");
+    m_ = mt->model();
+    frame_skip_ = static_cast<int>(std::lround(task_->info().dt / m_->opt.timestep));
+    d_ = mj_makeData(m_);
+    mj_resetData(m_, d_);
+    mj_forward(m_, d_);
+    action_.resize(task_->info().act_dim);
+  }
+  ~BarePhysics() { mj_deleteData(d_); }
+  BarePhysics(const BarePhysics&) = delete;
+  BarePhysics& operator=(const BarePhysics&) = delete;
+  // Times `steps` more env steps' worth of mj_step calls.
+  Timing run(std::int64_t steps) {
+    return timed([&] {
+      for (std::int64_t s = 0; s < steps; ++s) {
+        random_action(task_->info(), rng_, action_);
+        for (int i = 0; i < m_->nu; ++i) d_->ctrl[i] = action_[i];
+        for (int k = 0; k < frame_skip_; ++k) mj_step(m_, d_);
+        if (++done_ % 1000 == 0) {
+          mj_resetData(m_, d_);
+          mj_forward(m_, d_);
+        }
+      }
+    });
+  }
+
+ private:
+  std::unique_ptr<Task> task_;
+  Rng rng_;
+  const mjModel* m_ = nullptr;
+  mjData* d_ = nullptr;
+  int frame_skip_ = 1;
+  std::int64_t done_ = 0;
+  std::vector<double> action_;
+};
+
+// One repeat: the training run, each iteration followed by the physics alone (and the bare
+// loop) for the env steps that iteration simulated, so that a drift of the machine's speed
+// during the repeat affects both sides alike.
+struct RepeatTiming {
+  Timing trainer, physics, bare;
+  double rollout = 0, gae = 0, value = 0, policy = 0;  // per-phase wall seconds (summed)
+  std::int64_t simulated_steps = 0;                    // training + heldout env steps
+};
+
+RepeatTiming time_repeat(const TrainConfig& config, std::uint64_t seed,
+                         std::uint64_t physics_seed) {
   Trainer trainer(config, seed);
-  TrainerRun run;
-  int heldout_batches = 0;
-  run.total = timed([&] {
-    while (!trainer.finished()) {
-      const IterationMetrics m = trainer.run_iteration();
-      run.rollout += m.seconds_rollout;
-      run.gae += m.seconds_gae;
-      run.value += m.seconds_value;
-      run.policy += m.seconds_policy;
-      heldout_batches += m.has_diagnostics ? 1 : 0;
-    }
-  });
-  run.simulated_steps =
-      static_cast<std::int64_t>(config.iterations + heldout_batches) * config.steps_per_iteration;
-  return run;
+  EnvPhysics physics(config.env, physics_seed);
+  BarePhysics bare(config.env, physics_seed);
+  RepeatTiming r;
+  auto add = [](Timing& sum, const Timing& t) {
+    sum.wall += t.wall;
+    sum.cpu += t.cpu;
+  };
+  while (!trainer.finished()) {
+    IterationMetrics m;
+    add(r.trainer, timed([&] { m = trainer.run_iteration(); }));
+    const std::int64_t steps =
+        static_cast<std::int64_t>(config.steps_per_iteration) * (m.has_diagnostics ? 2 : 1);
+    add(r.physics, physics.run(steps));
+    add(r.bare, bare.run(steps));
+    r.simulated_steps += steps;
+    r.rollout += m.seconds_rollout;
+    r.gae += m.seconds_gae;
+    r.value += m.seconds_value;
+    r.policy += m.seconds_policy;
+  }
+  if (!physics.finite()) std::fprintf(stderr, "warning: non-finite reward sum\n");
+  return r;
 }
 
 std::filesystem::path binary_dir() {
@@ -183,28 +220,27 @@ int run_physics_limit(const Args& args) {
 
   std::vector<double> tw, tc, pw, pc, bw, bc, rw, rc, roll;
   std::int64_t steps = 0;
-  TrainerRun last;
+  RepeatTiming last;
   std::printf("physics-limit %s %s: %d iterations x %d steps, %d repeats, seed %llu\n",
               algo.c_str(), env.c_str(), iterations, config.steps_per_iteration, repeats,
               static_cast<unsigned long long>(seed));
   std::printf("%-6s %12s %12s %12s %12s %12s %10s %10s\n", "repeat", "trainer_s", "trainer_cpu",
               "physics_s", "physics_cpu", "bare_mj_s", "ratio", "ratio_cpu");
   for (int r = 0; r < repeats; ++r) {
-    last = time_trainer(config, seed);
+    last = time_repeat(config, seed, seed + 1000 + r);
     steps = last.simulated_steps;
-    const Timing p = time_env_physics(env, steps, seed + 1000 + r);
-    const Timing b = time_bare_physics(env, steps, seed + 1000 + r);
-    tw.push_back(last.total.wall);
-    tc.push_back(last.total.cpu);
-    pw.push_back(p.wall);
-    pc.push_back(p.cpu);
-    bw.push_back(b.wall);
-    bc.push_back(b.cpu);
-    rw.push_back(last.total.wall / p.wall);
-    rc.push_back(last.total.cpu / p.cpu);
+    tw.push_back(last.trainer.wall);
+    tc.push_back(last.trainer.cpu);
+    pw.push_back(last.physics.wall);
+    pc.push_back(last.physics.cpu);
+    bw.push_back(last.bare.wall);
+    bc.push_back(last.bare.cpu);
+    rw.push_back(last.trainer.wall / last.physics.wall);
+    rc.push_back(last.trainer.cpu / last.physics.cpu);
     roll.push_back(last.rollout);
-    std::printf("%-6d %12.3f %12.3f %12.3f %12.3f %12.3f %10.3f %10.3f\n", r, last.total.wall,
-                last.total.cpu, p.wall, p.cpu, b.wall, rw.back(), rc.back());
+    std::printf("%-6d %12.3f %12.3f %12.3f %12.3f %12.3f %10.3f %10.3f\n", r, last.trainer.wall,
+                last.trainer.cpu, last.physics.wall, last.physics.cpu, last.bare.wall, rw.back(),
+                rc.back());
     std::fflush(stdout);
   }
   const double mt = median(tw), mp = median(pw), mb = median(bw);
