@@ -11,19 +11,35 @@
 namespace codelevel {
 namespace {
 
-// With glibc's defaults a 1 MiB block is mmapped (the threshold starts at 128 KiB); after
-// keep_large_allocations_on_heap() it must come from the heap, also after being freed and
-// requested again.
+constexpr std::size_t kBlock = std::size_t{1} << 20;  // bytes (1 MiB)
+
+// Written through, so the compiler cannot elide the malloc/free pairs.
+void* volatile g_sink = nullptr;
+
+void* touched_block() {
+  void* p = std::malloc(kBlock);
+  if (p != nullptr) std::memset(p, 1, kBlock);
+  g_sink = p;
+  return p;
+}
+
+// glibc's default mmaps a 1 MiB block (its threshold starts at 128 KiB; this test binary runs
+// nothing before); after keep_large_allocations_on_heap() the same blocks come from the heap,
+// also when freed and requested again.
 TEST(Allocator, LargeBlocksComeFromTheHeap) {
+  const std::size_t mapped_default = mallinfo2().hblks;
+  void* control = touched_block();
+  ASSERT_NE(control, nullptr);
+  EXPECT_EQ(mallinfo2().hblks, mapped_default + 1) << "glibc no longer mmaps 1 MiB by default";
+  std::free(control);
+
   keep_large_allocations_on_heap();
   const std::size_t mapped_before = mallinfo2().hblks;
   for (int round = 0; round < 2; ++round) {
     std::vector<void*> blocks;
     for (int i = 0; i < 4; ++i) {
-      void* p = std::malloc(std::size_t{1} << 20);
-      ASSERT_NE(p, nullptr);
-      std::memset(p, i, std::size_t{1} << 20);
-      blocks.push_back(p);
+      blocks.push_back(touched_block());
+      ASSERT_NE(blocks.back(), nullptr);
     }
     EXPECT_EQ(mallinfo2().hblks, mapped_before) << "round " << round;
     for (void* p : blocks) std::free(p);
