@@ -6,7 +6,7 @@
 namespace codelevel {
 namespace {
 
-using testing::tol;
+using namespace testing;  // codelevel::testing (test_util.h)
 
 TEST(Gae, ThreeStepsWithDoneHandComputed) {
   // gamma 0.9, lambda 0.8; the episode ends after step 1; step 2 is the (not done) last step,

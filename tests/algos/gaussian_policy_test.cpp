@@ -10,13 +10,7 @@
 namespace codelevel {
 namespace {
 
-using testing::fd_tol;
-using testing::tol;
-
-using testing::max_rel_error;
-using testing::numeric_gradient;
-using testing::random_matrix;
-using testing::random_vector;
+using namespace testing;  // codelevel::testing (test_util.h)
 
 TEST(DiagGaussian, HandComputedLogProbEntropyKl) {
   Matrix mu(1, 1), a(1, 1);

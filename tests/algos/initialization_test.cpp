@@ -11,7 +11,7 @@
 namespace codelevel {
 namespace {
 
-using testing::tol;
+using namespace testing;  // codelevel::testing (test_util.h)
 
 TEST(Initialization, OrthogonalTallAndWide) {
   Rng rng(1);

@@ -10,13 +10,7 @@
 namespace codelevel {
 namespace {
 
-using testing::fd_tol;
-using testing::tol;
-
-using testing::max_rel_error;
-using testing::numeric_gradient;
-using testing::random_matrix;
-using testing::random_vector;
+using namespace testing;  // codelevel::testing (test_util.h)
 
 TEST(Activation, VectorisedTanhMatchesStdTanh) {
   Matrix x(1, 9);
@@ -77,8 +71,7 @@ TEST_P(MlpGradient, BackwardMatchesFiniteDifferences) {
   Vector g(mlp.num_params());
   mlp.backward(p.data(), w, ws, g.data());
   // ReLU is piecewise linear (no truncation error), but float32's larger step can cross a kink.
-  const Real h =
-      GetParam() == Activation::kRelu ? std::min(testing::kFdStep, Real(1e-3)) : testing::kFdStep;
+  const Real h = GetParam() == Activation::kRelu ? std::min(kFdStep, Real(1e-3)) : kFdStep;
   const Vector fd = numeric_gradient(loss, p, h);
   EXPECT_LT(max_rel_error(g, fd), fd_tol(1e-7));
   EXPECT_GT(g.norm(), 1e-3);
@@ -94,7 +87,7 @@ TEST_P(MlpGradient, JvpMatchesFiniteDifferences) {
   mlp.forward(p.data(), x, ws);
   mlp.jvp(p.data(), v.data(), ws);
   const Matrix jv = ws.jvp_output();
-  const Real h = testing::kFdStep;
+  const Real h = kFdStep;
   const Vector pp = p + h * v, pm = p - h * v;
   MlpWorkspace a, b;
   mlp.forward(pp.data(), x, a);

@@ -10,7 +10,7 @@
 namespace codelevel {
 namespace {
 
-using testing::tol;
+using namespace testing;  // codelevel::testing (test_util.h)
 
 TEST(RunningStat, MatchesTwoPass) {
   Rng rng(12);

@@ -8,7 +8,7 @@
 namespace codelevel {
 namespace {
 
-using testing::tol;
+using namespace testing;  // codelevel::testing (test_util.h)
 
 TEST(Adam, TwoStepsOnQuadraticHandComputed) {
   // f(x) = x^2, grad 2x, x0 = 1, lr 0.1, eps 1e-8.

@@ -11,13 +11,7 @@
 namespace codelevel {
 namespace {
 
-using testing::fd_tol;
-using testing::tol;
-
-using testing::max_rel_error;
-using testing::numeric_gradient;
-using testing::random_matrix;
-using testing::random_vector;
+using namespace testing;  // codelevel::testing (test_util.h)
 
 TEST(PpoLoss, TwoSamplesHandComputed) {
   // mu = 0 (zero net), sigma = 1, actions 0 -> log pi = -0.5 log 2pi for both samples.

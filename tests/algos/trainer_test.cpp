@@ -12,7 +12,7 @@
 namespace codelevel {
 namespace {
 
-using testing::tol;
+using namespace testing;  // codelevel::testing (test_util.h)
 
 // A tiny Hopper-v2 PPO configuration: 3 iterations of 256 steps, 4 minibatches, 2 epochs.
 TrainConfig tiny(const std::string& algo = "ppo", std::vector<std::string> extra = {}) {

@@ -15,11 +15,7 @@
 namespace codelevel {
 namespace {
 
-using testing::fd_tol;
-using testing::tol;
-
-using testing::random_matrix;
-using testing::random_vector;
+using namespace testing;  // codelevel::testing (test_util.h)
 
 TEST(ConjugateGradient, Spd3x3MatchesExactSolution) {
   Matrix a(3, 3);
@@ -67,7 +63,7 @@ TEST_F(FvpFixture, MatchesFiniteDifferenceOfKlGradient) {
     return g;
   };
   EXPECT_LT(kl_grad(pol.params()).norm(), tol(1e-14));  // KL gradient vanishes at theta0
-  const Real h = testing::kFdStep;
+  const Real h = kFdStep;
   const Vector fd = (kl_grad(pol.params() + h * v) - kl_grad(pol.params() - h * v)) / (2 * h);
   for (Real damping : {0.0, 0.1}) {
     FisherVectorProduct fvp(pol, obs, damping);

@@ -7,13 +7,7 @@
 namespace codelevel {
 namespace {
 
-using testing::fd_tol;
-using testing::tol;
-
-using testing::max_rel_error;
-using testing::numeric_gradient;
-using testing::random_matrix;
-using testing::random_vector;
+using namespace testing;  // codelevel::testing (test_util.h)
 
 // Value net with all parameters 0 except the output bias = 1, so V(s) = 1 for every state.
 ValueFunction constant_value_net() {
