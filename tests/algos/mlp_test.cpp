@@ -19,8 +19,9 @@ TEST(Activation, VectorisedTanhMatchesStdTanh) {
   apply_activation(Activation::kTanh, y);
   for (int j = 0; j < x.cols(); ++j)
     EXPECT_NEAR(y(0, j), std::tanh(x(0, j)), tol(1e-15)) << x(0, j);
-  if constexpr (sizeof(Real) == 4)
-    EXPECT_NEAR(y(0, 5), Real(1e-9), Real(1e-15));  // no cancellation
+  if constexpr (sizeof(Real) == 4) {
+    EXPECT_NEAR(y(0, 5), Real(1e-9), Real(1e-15));  // no cancellation near 0
+  }
 }
 
 TEST(Activation, ReluAndParse) {
