@@ -1,6 +1,8 @@
 // Helpers shared by the algos tests: central finite differences and small random fixtures.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <functional>
 #include <limits>
 
@@ -56,9 +58,14 @@ inline Vector random_vector(int n, Rng& rng, Real scale = 1.0) {
   return v;
 }
 
-// Max |a - b| / max(1, |b|) over entries.
+// Max |a - b| / max(1, |b|) over entries (a plain loop: GCC 12 warns falsely on Eigen's AVX-512
+// max-with-constant packet here).
 inline Real max_rel_error(const Vector& a, const Vector& b) {
-  return ((a - b).array().abs() / b.array().abs().max(Real(1))).maxCoeff();
+  Real worst = 0;
+  for (Eigen::Index i = 0; i < a.size(); ++i) {
+    worst = std::max(worst, std::abs(a(i) - b(i)) / std::max(Real(1), std::abs(b(i))));
+  }
+  return worst;
 }
 
 }  // namespace codelevel::testing
