@@ -2,8 +2,10 @@
 #include <boost/program_options.hpp>
 #include <iostream>
 
+#include "algos/real.h"
 #include "algos/train_config.h"
 #include "apps/commands.h"
+#include "common/data_path.h"
 #include "common/error.h"
 
 namespace po = boost::program_options;
@@ -35,7 +37,10 @@ int run_config(const Args& args) {
   }
   po::notify(vm);
   const TrainConfig c = resolve_config(algo, env, sets);
-  std::cout << "# codelevel resolved configuration, hash " << config_hash(c) << "\n" << to_toml(c);
+  std::cout << "# codelevel resolved configuration, hash " << config_hash(c) << "\n"
+            << "# code version " << code_version() << " (networks in " << real_precision_name()
+            << "; a build option, not a config key)\n"
+            << to_toml(c);
   return 0;
 }
 

@@ -9,7 +9,8 @@ namespace codelevel {
 // tree the binary was built from.
 std::string data_path(const std::string& relative);
 
-// The code version recorded with every result (git commit at build time; cmake/code_version.cmake).
+// The code version recorded with every result: git commit at build time + network precision,
+// e.g. "5cbe60ac6adf+float32" (cmake/code_version.cmake).
 const char* code_version();
 
 }  // namespace codelevel
