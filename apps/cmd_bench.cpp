@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "algos/real.h"
 #include "algos/train_config.h"
 #include "algos/trainer.h"
 #include "apps/cli_options.h"
@@ -180,6 +181,21 @@ RepeatTiming time_repeat(const TrainConfig& config, std::uint64_t seed,
   return r;
 }
 
+// Multiply-adds of one sample's forward + backward pass through in -> hidden... -> out: every
+// layer's product forward and its weight gradient, plus the input gradient of every layer but
+// the first (the input needs none).
+double mlp_multiply_adds(int in, const std::vector<int>& hidden, int out) {
+  std::vector<int> sizes{in};
+  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
+  sizes.push_back(out);
+  double macs = 0.0;
+  for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
+    const double layer = static_cast<double>(sizes[l]) * sizes[l + 1];
+    macs += (l == 0 ? 2.0 : 3.0) * layer;
+  }
+  return macs;
+}
+
 std::filesystem::path binary_dir() {
   std::error_code ec;
   auto self = std::filesystem::read_symlink("/proc/self/exe", ec);
@@ -264,6 +280,21 @@ int run_physics_limit(const Args& args) {
       "ratio trainer/physics: %.3f (median of per-repeat ratios; cpu %.3f); "
       "trainer/bare mj_step: %.3f; rollout/physics per env step: %.3f\n",
       median(rw), median(rc), mt / mb, median(roll) / (mp * train_share));
+  if (config.step == "ppo") {
+    // The arithmetic of the PPO update (value epochs + policy epochs over every sample), to set
+    // its measured time against the core's multiply-add rate.
+    const TaskInfo info = make_task(env)->info();
+    const double per_iteration =
+        (config.value_epochs * mlp_multiply_adds(info.obs_dim, config.hidden_sizes, 1) +
+         config.ppo_epochs * mlp_multiply_adds(info.obs_dim, config.hidden_sizes, info.act_dim)) *
+        config.steps_per_iteration;
+    std::printf(
+        "PPO update arithmetic: %.3f G multiply-adds per iteration; measured value + policy "
+        "steps %.1f ms per iteration = %.1f G multiply-adds/s (%s)\n",
+        1e-9 * per_iteration, 1e3 * (last.value + last.policy) / config.iterations,
+        1e-9 * per_iteration * config.iterations / (last.value + last.policy),
+        real_precision_name());
+  }
   return 0;
 }
 
