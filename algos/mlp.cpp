@@ -1,16 +1,18 @@
 #include "algos/mlp.h"
 
-#include <algorithm>
 #include <stdexcept>
+
+#include "algos/dense_product.h"
 
 namespace codelevel {
 
 namespace {
 
-// Batches are processed in column chunks of this many samples: Eigen's GEMM packs a whole
-// operand panel into a temporary, and for thousands of columns that temporary exceeds Eigen's
-// stack-allocation limit and is heap-allocated (and page-faulted) on every call.
-constexpr Eigen::Index kChunk = 256;
+// Element (p, j) of a column-major matrix with `rows` rows, read as a k x n product operand.
+StridedOperand columns(const Matrix& x) { return {x.data(), 1, x.rows()}; }
+
+// The transpose of a column-major matrix with `rows` rows, read as a product operand.
+StridedOperand transposed(const Matrix& x) { return {x.data(), x.rows(), 1}; }
 
 }  // namespace
 
@@ -24,12 +26,14 @@ void MlpWorkspace::resize(const Mlp& mlp, int batch) {
   acts_.resize(n_layers + 1);
   deltas_.resize(n_layers);
   tangents_.resize(n_layers + 1);
+  transposed_weights_.resize(n_layers);
   acts_[0].resize(mlp.in_dim(), batch);
   tangents_[0].resize(0, 0);  // the input tangent is always zero and never materialised
   for (int l = 0; l < n_layers; ++l) {
     acts_[l + 1].resize(mlp.layer_out(l), batch);
     deltas_[l].resize(mlp.layer_out(l), batch);
     tangents_[l + 1].resize(mlp.layer_out(l), batch);
+    transposed_weights_[l].resize(mlp.layer_in(l), mlp.layer_out(l));
   }
 }
 
@@ -55,12 +59,9 @@ void Mlp::forward(const Real* params, MlpWorkspace& ws) const {
   for (int l = 0; l < L; ++l) {
     Matrix& out = ws.acts_[l + 1];
     const Matrix& in = ws.acts_[l];
-    const auto w = weight(params, l);
-    for (Eigen::Index c = 0; c < in.cols(); c += kChunk) {
-      const Eigen::Index n = std::min(kChunk, in.cols() - c);
-      out.middleCols(c, n).noalias() = w * in.middleCols(c, n);
-    }
-    out.colwise() += bias(params, l);
+    dense_product(layer_out(l), in.cols(), layer_in(l), params + weight_offset(l), layer_out(l),
+                  columns(in), out.data(), out.rows(), ProductUpdate::kAssign,
+                  params + bias_offset(l));
     if (l + 1 < L) apply_activation(activation_, out);
   }
 }
@@ -78,20 +79,15 @@ void Mlp::backward(const Real* params, const Eigen::Ref<const Matrix>& d_out, Ml
   for (int l = L - 1; l >= 0; --l) {
     const Matrix& d = ws.deltas_[l];
     const Matrix& in = ws.acts_[l];
-    auto gw = weight(grad, l);
-    gw.setZero();
-    for (Eigen::Index c = 0; c < d.cols(); c += kChunk) {
-      const Eigen::Index n = std::min(kChunk, d.cols() - c);
-      gw.noalias() += d.middleCols(c, n) * in.middleCols(c, n).transpose();
-    }
+    dense_product(layer_out(l), layer_in(l), d.cols(), d.data(), d.rows(), transposed(in),
+                  grad + weight_offset(l), layer_out(l), ProductUpdate::kAssign);
     bias(grad, l) = d.rowwise().sum();
     if (l > 0) {
       Matrix& prev = ws.deltas_[l - 1];
-      const auto wt = weight(params, l).transpose();
-      for (Eigen::Index c = 0; c < d.cols(); c += kChunk) {
-        const Eigen::Index n = std::min(kChunk, d.cols() - c);
-        prev.middleCols(c, n).noalias() = wt * d.middleCols(c, n);
-      }
+      Matrix& wt = ws.transposed_weights_[l];
+      wt = weight(params, l).transpose();
+      dense_product(layer_in(l), d.cols(), layer_out(l), wt.data(), wt.rows(), columns(d),
+                    prev.data(), prev.rows(), ProductUpdate::kAssign);
       multiply_activation_derivative(activation_, prev, ws.acts_[l]);
     }
   }
@@ -102,13 +98,12 @@ void Mlp::jvp(const Real* params, const Real* v, MlpWorkspace& ws) const {
   for (int l = 0; l < L; ++l) {
     Matrix& t = ws.tangents_[l + 1];
     const Matrix& in = ws.acts_[l];
-    for (Eigen::Index c = 0; c < in.cols(); c += kChunk) {
-      const Eigen::Index n = std::min(kChunk, in.cols() - c);
-      t.middleCols(c, n).noalias() = weight(v, l) * in.middleCols(c, n);
-      if (l > 0)
-        t.middleCols(c, n).noalias() += weight(params, l) * ws.tangents_[l].middleCols(c, n);
+    dense_product(layer_out(l), in.cols(), layer_in(l), v + weight_offset(l), layer_out(l),
+                  columns(in), t.data(), t.rows(), ProductUpdate::kAssign, v + bias_offset(l));
+    if (l > 0) {
+      dense_product(layer_out(l), in.cols(), layer_in(l), params + weight_offset(l), layer_out(l),
+                    columns(ws.tangents_[l]), t.data(), t.rows(), ProductUpdate::kAccumulate);
     }
-    t.colwise() += bias(v, l);
     if (l + 1 < L) multiply_activation_derivative(activation_, t, ws.acts_[l + 1]);
   }
 }

@@ -42,6 +42,7 @@ class MlpWorkspace {
   std::vector<Matrix> acts_;      // acts_[0] input, acts_[l+1] output of layer l (post-activation)
   std::vector<Matrix> deltas_;    // deltas_[l]: dLoss/d(pre-activation of layer l), out_l x batch
   std::vector<Matrix> tangents_;  // tangents_[l+1]: forward-mode tangent of acts_[l+1]
+  std::vector<Matrix> transposed_weights_;  // [l]: W_lᵀ (in_l x out_l), for backward's products
 };
 
 class Mlp {

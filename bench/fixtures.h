@@ -16,6 +16,10 @@ namespace codelevel::bench {
 inline constexpr int kObsDim = 11;
 // Action size of Hopper-v2.
 inline constexpr int kActDim = 3;
+// Observation size of Humanoid-v2.
+inline constexpr int kHumanoidObsDim = 376;
+// Action size of Humanoid-v2.
+inline constexpr int kHumanoidActDim = 17;
 // Env steps per iteration (T) of every preset.
 inline constexpr int kRolloutSteps = 2048;
 // PPO minibatch size: T / num_minibatches = 2048 / 32.

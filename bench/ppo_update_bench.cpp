@@ -1,6 +1,8 @@
 // PPO updates exactly as Trainer performs them (Hopper-v2 ppo preset: value clipping off, no
 // gradient clipping, Adam eps 1e-5): one 64-sample minibatch update (value step + policy step)
 // and one full iteration (10 value epochs then 10 policy epochs, 32 shuffled minibatches each).
+// The *Humanoid variants use Humanoid-v2's shapes (obs 376, act 17), where the update is the
+// part of a run that is not physics.
 #include <benchmark/benchmark.h>
 
 #include <numeric>
@@ -15,8 +17,11 @@ namespace {
 
 // Everything one PPO update touches: both nets, both Adams, both losses, a rollout.
 struct PpoSetup {
-  GaussianPolicy policy = make_policy();
-  ValueFunction vf = make_value_function();
+  // Networks for obs_dim-dimensional observations and act_dim-dimensional actions.
+  PpoSetup(int obs_dim, int act_dim)
+      : policy(make_policy(obs_dim, act_dim)), vf(make_value_function(obs_dim)) {}
+  GaussianPolicy policy;
+  ValueFunction vf;
   SyntheticRollout batch = make_rollout(policy, vf);
   Optimizer policy_opt{OptimizerKind::kAdam, policy.num_params(),
                        AdamConfig{3e-4, 0.9, 0.999, 1e-5}};
@@ -39,8 +44,8 @@ struct PpoSetup {
 };
 
 // One minibatch update of both networks on 64 samples.
-void BM_PpoMinibatchUpdate(benchmark::State& state) {
-  PpoSetup s;
+void ppo_minibatch_update(benchmark::State& state, int obs_dim, int act_dim) {
+  PpoSetup s(obs_dim, act_dim);
   const auto parts = make_minibatches(kRolloutSteps, kRolloutSteps / kMinibatch);
   std::size_t j = 0;
   Real sink = 0;
@@ -52,12 +57,19 @@ void BM_PpoMinibatchUpdate(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kMinibatch);
   state.counters["samples"] = kMinibatch;
 }
+void BM_PpoMinibatchUpdate(benchmark::State& state) {
+  ppo_minibatch_update(state, kObsDim, kActDim);
+}
 BENCHMARK(BM_PpoMinibatchUpdate);
+void BM_PpoMinibatchUpdateHumanoid(benchmark::State& state) {
+  ppo_minibatch_update(state, kHumanoidObsDim, kHumanoidActDim);
+}
+BENCHMARK(BM_PpoMinibatchUpdateHumanoid);
 
 // A full PPO update of one iteration: 10 value epochs, then 10 policy epochs, each over 32
 // minibatches of a fresh permutation (Trainer::value_step / ppo_policy_step). Items = env steps.
-void BM_PpoIteration(benchmark::State& state) {
-  PpoSetup s;
+void ppo_iteration(benchmark::State& state, int obs_dim, int act_dim) {
+  PpoSetup s(obs_dim, act_dim);
   constexpr int kEpochs = 10, kParts = 32;
   std::vector<int> order(kRolloutSteps);
   Rng shuffle_rng(5);
@@ -92,7 +104,12 @@ void BM_PpoIteration(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kRolloutSteps);
   state.counters["minibatch_updates"] = 2 * kEpochs * kParts;
 }
+void BM_PpoIteration(benchmark::State& state) { ppo_iteration(state, kObsDim, kActDim); }
 BENCHMARK(BM_PpoIteration)->Unit(benchmark::kMillisecond);
+void BM_PpoIterationHumanoid(benchmark::State& state) {
+  ppo_iteration(state, kHumanoidObsDim, kHumanoidActDim);
+}
+BENCHMARK(BM_PpoIterationHumanoid)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace codelevel::bench

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -117,6 +119,84 @@ TEST_P(MlpGradient, JvpIsAdjointOfBackward) {
 
 INSTANTIATE_TEST_SUITE_P(Activations, MlpGradient,
                          ::testing::Values(Activation::kTanh, Activation::kRelu));
+
+// Forward and backward of an Mlp in double with Eigen's own products: the oracle for the real
+// layer shapes (376 -> 64 -> 64 -> 17 and 11 -> 64 -> 64 -> 3), where the finite-difference
+// tests above would need thousands of evaluations.
+struct DoubleReference {
+  Eigen::MatrixXd output;
+  Eigen::VectorXd grad;
+};
+
+DoubleReference double_reference(const Mlp& mlp, const Vector& params, const Matrix& x,
+                                 const Matrix& d_out) {
+  const Eigen::VectorXd p = params.cast<double>();
+  std::vector<Eigen::MatrixXd> acts{x.cast<double>()};
+  auto w = [&](int l) {
+    return Eigen::Map<const Eigen::MatrixXd>(p.data() + mlp.weight_offset(l), mlp.layer_out(l),
+                                             mlp.layer_in(l));
+  };
+  auto b = [&](int l) {
+    return Eigen::Map<const Eigen::VectorXd>(p.data() + mlp.bias_offset(l), mlp.layer_out(l));
+  };
+  const int L = mlp.num_layers();
+  for (int l = 0; l < L; ++l) {
+    Eigen::MatrixXd z = w(l) * acts.back();
+    z.colwise() += b(l);
+    if (l + 1 < L) z = z.array().tanh().matrix();
+    acts.push_back(z);
+  }
+  DoubleReference ref{acts.back(), Eigen::VectorXd::Zero(mlp.num_params())};
+  Eigen::MatrixXd d = d_out.cast<double>();
+  for (int l = L - 1; l >= 0; --l) {
+    Eigen::Map<Eigen::MatrixXd>(ref.grad.data() + mlp.weight_offset(l), mlp.layer_out(l),
+                                mlp.layer_in(l)) = d * acts[l].transpose();
+    ref.grad.segment(mlp.bias_offset(l), mlp.layer_out(l)) = d.rowwise().sum();
+    if (l > 0) d = ((w(l).transpose() * d).array() * (1 - acts[l].array().square())).matrix();
+  }
+  return ref;
+}
+
+class MlpRealShapes : public ::testing::TestWithParam<std::pair<int, int>> {};
+
+TEST_P(MlpRealShapes, ForwardAndBackwardMatchDoubleReference) {
+  const auto [in, out] = GetParam();
+  Rng rng(11);
+  Mlp mlp(in, out);
+  const Vector p = random_vector(mlp.num_params(), rng, 0.1);
+  const Matrix x = random_matrix(in, 64, rng);
+  const Matrix d_out = random_matrix(out, 64, rng);
+  MlpWorkspace ws;
+  mlp.forward(p.data(), x, ws);
+  Vector grad(mlp.num_params());
+  mlp.backward(p.data(), d_out, ws, grad.data());
+  const DoubleReference ref = double_reference(mlp, p, x, d_out);
+  EXPECT_LE((ws.output().cast<double>() - ref.output).cwiseAbs().maxCoeff(),
+            tol(1e-12) * (1 + ref.output.cwiseAbs().maxCoeff()));
+  EXPECT_LE((grad.cast<double>() - ref.grad).cwiseAbs().maxCoeff(),
+            tol(1e-11) * (1 + ref.grad.cwiseAbs().maxCoeff()));
+}
+
+TEST_P(MlpRealShapes, ASampleAloneGivesTheSameBitsAsInABatch) {
+  // The products sum over the inner dimension in one fixed order whatever the batch size, so a
+  // rollout's batch-1 forward and the update's minibatch forward agree exactly (PPO's first
+  // ratio is exactly 1).
+  const auto [in, out] = GetParam();
+  Rng rng(12);
+  Mlp mlp(in, out);
+  const Vector p = random_vector(mlp.num_params(), rng, 0.1);
+  const Matrix x = random_matrix(in, 64, rng);
+  MlpWorkspace batch, single;
+  mlp.forward(p.data(), x, batch);
+  for (int j = 0; j < 64; ++j) {
+    mlp.forward(p.data(), x.col(j), single);
+    for (int i = 0; i < out; ++i) ASSERT_EQ(single.output()(i, 0), batch.output()(i, j)) << j;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(HopperAndHumanoid, MlpRealShapes,
+                         ::testing::Values(std::make_pair(11, 3), std::make_pair(376, 17),
+                                           std::make_pair(376, 1)));
 
 }  // namespace
 }  // namespace codelevel

@@ -1,0 +1,170 @@
+#include "algos/dense_product.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+#include <utility>
+#include <vector>
+
+namespace codelevel {
+
+namespace {
+
+// Register blocking per instruction set: an output tile of kRowVectors vectors (of kLanes rows)
+// by kTileCols columns stays in registers (AVX-512: 4 x 6 accumulators of 32 zmm; AVX and SSE:
+// 2 x 6 of 16).
+#if defined(__AVX512F__)
+constexpr int kVectorBytes = 64;
+constexpr int kRowVectors = 4;
+#elif defined(__AVX__)
+constexpr int kVectorBytes = 32;
+constexpr int kRowVectors = 2;
+#else
+constexpr int kVectorBytes = 16;
+constexpr int kRowVectors = 2;
+#endif
+constexpr int kTileCols = 6;
+constexpr int kLanes = kVectorBytes / static_cast<int>(sizeof(Real));
+
+// One SIMD register of Reals (GCC/Clang vector extension; lowered to the target's vectors).
+typedef Real Pack __attribute__((vector_size(kVectorBytes)));
+
+inline Pack load(const Real* p) {
+  Pack v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+inline void store(Real* p, const Pack& v) { std::memcpy(p, &v, sizeof v); }
+
+// Every lane = x. x - 0 is exactly x (also for -0, unlike x + 0), so this folds to one
+// broadcast.
+inline Pack splat(Real x) { return x - Pack{}; }
+
+// The MV*kLanes x NR output tile at c, over the whole inner dimension k.
+template <int MV, int NR>
+void tile(Eigen::Index k, const Real* a, Eigen::Index lda, const Real* b, Eigen::Index b_row,
+          Eigen::Index b_col, Real* c, Eigen::Index ldc, ProductUpdate update,
+          const Real* row_offset) {
+  Pack acc[NR][MV];
+  for (int j = 0; j < NR; ++j) {
+    for (int v = 0; v < MV; ++v) {
+      if (update == ProductUpdate::kAccumulate) {
+        acc[j][v] = load(c + j * ldc + v * kLanes);
+      } else if (row_offset != nullptr) {
+        acc[j][v] = load(row_offset + v * kLanes);
+      } else {
+        acc[j][v] = Pack{};
+      }
+    }
+  }
+  for (Eigen::Index p = 0; p < k; ++p) {
+    const Real* ap = a + p * lda;
+    Pack av[MV];
+    for (int v = 0; v < MV; ++v) av[v] = load(ap + v * kLanes);
+    const Real* bp = b + p * b_row;
+    for (int j = 0; j < NR; ++j) {
+      const Pack bv = splat(bp[j * b_col]);
+      for (int v = 0; v < MV; ++v) acc[j][v] += av[v] * bv;
+    }
+  }
+  for (int j = 0; j < NR; ++j) {
+    for (int v = 0; v < MV; ++v) store(c + j * ldc + v * kLanes, acc[j][v]);
+  }
+}
+
+using TileFn = void (*)(Eigen::Index, const Real*, Eigen::Index, const Real*, Eigen::Index,
+                        Eigen::Index, Real*, Eigen::Index, ProductUpdate, const Real*);
+
+// kTiles[mv - 1][nr - 1] is tile<mv, nr>.
+template <std::size_t... I>
+constexpr auto make_tiles(std::index_sequence<I...>) {
+  return std::array<TileFn, sizeof...(I)>{
+      &tile<static_cast<int>(I / kTileCols) + 1, static_cast<int>(I % kTileCols) + 1>...};
+}
+constexpr auto kTiles = make_tiles(std::make_index_sequence<kRowVectors * kTileCols>{});
+
+// x * y + s as the vector tiles compute it: fused where the target has FMA.
+inline Real multiply_add(Real x, Real y, Real s) {
+#if defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+  return std::fma(x, y, s);
+#else
+  return s + x * y;
+#endif
+}
+
+// The last rows (fewer than kLanes) of a product with few columns: one scalar multiply-add
+// chain per element, in the same order as the tiles (a batch-1 forward would spend more on
+// padding than on arithmetic).
+void scalar_rows(int rows, Eigen::Index n, Eigen::Index k, const Real* a, Eigen::Index lda,
+                 StridedOperand b, Real* c, Eigen::Index ldc, ProductUpdate update,
+                 const Real* row_offset) {
+  for (Eigen::Index j = 0; j < n; ++j) {
+    for (int i = 0; i < rows; ++i) {
+      Real s = update == ProductUpdate::kAccumulate ? c[j * ldc + i]
+               : row_offset != nullptr              ? row_offset[i]
+                                                    : Real(0);
+      for (Eigen::Index p = 0; p < k; ++p) {
+        s = multiply_add(a[p * lda + i], b.data[p * b.row_stride + j * b.col_stride], s);
+      }
+      c[j * ldc + i] = s;
+    }
+  }
+}
+
+// The last rows (fewer than kLanes) run through tile<1, nr> on a zero-padded copy of their part
+// of A (kLanes x k, reused across calls; it only grows) and a kLanes x kTileCols staging tile.
+void remainder_rows(int rows, Eigen::Index n, Eigen::Index k, const Real* a, Eigen::Index lda,
+                    StridedOperand b, Real* c, Eigen::Index ldc, ProductUpdate update,
+                    const Real* row_offset) {
+  thread_local std::vector<Real> padded;
+  padded.assign(static_cast<std::size_t>(kLanes * k), Real(0));
+  for (Eigen::Index p = 0; p < k; ++p) {
+    for (int r = 0; r < rows; ++r) padded[p * kLanes + r] = a[p * lda + r];
+  }
+  Real offset[kLanes] = {};
+  if (row_offset != nullptr) std::copy(row_offset, row_offset + rows, offset);
+  Real staged[kLanes * kTileCols] = {};
+  for (Eigen::Index j0 = 0; j0 < n; j0 += kTileCols) {
+    const int nr = static_cast<int>(std::min<Eigen::Index>(kTileCols, n - j0));
+    Real* cj = c + j0 * ldc;
+    if (update == ProductUpdate::kAccumulate) {
+      for (int j = 0; j < nr; ++j)
+        std::copy(cj + j * ldc, cj + j * ldc + rows, staged + j * kLanes);
+    }
+    kTiles[nr - 1](k, padded.data(), kLanes, b.data + j0 * b.col_stride, b.row_stride, b.col_stride,
+                   staged, kLanes, update, row_offset != nullptr ? offset : nullptr);
+    for (int j = 0; j < nr; ++j)
+      std::copy(staged + j * kLanes, staged + j * kLanes + rows, cj + j * ldc);
+  }
+}
+
+}  // namespace
+
+void dense_product(Eigen::Index m, Eigen::Index n, Eigen::Index k, const Real* a, Eigen::Index lda,
+                   StridedOperand b, Real* c, Eigen::Index ldc, ProductUpdate update,
+                   const Real* row_offset) {
+  const Eigen::Index vector_rows = m - m % kLanes;
+  for (Eigen::Index i0 = 0; i0 < vector_rows; i0 += kRowVectors * kLanes) {
+    const int mv =
+        static_cast<int>(std::min<Eigen::Index>(kRowVectors, (vector_rows - i0) / kLanes));
+    const Real* off = row_offset != nullptr ? row_offset + i0 : nullptr;
+    for (Eigen::Index j0 = 0; j0 < n; j0 += kTileCols) {
+      const int nr = static_cast<int>(std::min<Eigen::Index>(kTileCols, n - j0));
+      kTiles[(mv - 1) * kTileCols + (nr - 1)](k, a + i0, lda, b.data + j0 * b.col_stride,
+                                              b.row_stride, b.col_stride, c + j0 * ldc + i0, ldc,
+                                              update, off);
+    }
+  }
+  if (vector_rows < m && n < kTileCols) {
+    scalar_rows(static_cast<int>(m - vector_rows), n, k, a + vector_rows, lda, b, c + vector_rows,
+                ldc, update, row_offset != nullptr ? row_offset + vector_rows : nullptr);
+  } else if (vector_rows < m) {
+    remainder_rows(static_cast<int>(m - vector_rows), n, k, a + vector_rows, lda, b,
+                   c + vector_rows, ldc, update,
+                   row_offset != nullptr ? row_offset + vector_rows : nullptr);
+  }
+}
+
+}  // namespace codelevel
