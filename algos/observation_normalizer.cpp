@@ -6,7 +6,10 @@ namespace codelevel {
 
 ObservationNormalizer::ObservationNormalizer(int obs_dim, bool normalize, StatReal clip,
                                              bool first_sample_quirk)
-    : stat_(obs_dim, first_sample_quirk), normalize_(normalize), clip_(clip) {}
+    : stat_(obs_dim, first_sample_quirk),
+      normalize_(normalize),
+      clip_(clip),
+      scratch_std_(StatVector::Zero(obs_dim)) {}
 
 void ObservationNormalizer::filter(const Eigen::Ref<const StatVector>& raw,
                                    Eigen::Ref<Vector> out) {
@@ -20,10 +23,14 @@ void ObservationNormalizer::apply(const Eigen::Ref<const StatVector>& raw,
     out = raw.cast<Real>();
     return;
   }
-  for (int j = 0; j < stat_.dim(); ++j) {
-    StatReal z = (raw(j) - stat_.mean()(j)) / (stat_.std(j) + StatReal(1e-8));
-    if (clip_ > 0) z = std::min(std::max(z, -clip_), clip_);
-    out(j) = static_cast<Real>(z);
+  // The same operations per element as (x - mean) / (std + 1e-8), clipped, in double; as
+  // whole-vector expressions they vectorise (376 dims of Humanoid: 1.8 µs per step as a loop).
+  stat_.std_into(scratch_std_);
+  auto z = (raw.array() - stat_.mean().array()) / (scratch_std_.array() + StatReal(1e-8));
+  if (clip_ > 0) {
+    out = z.max(-clip_).min(clip_).cast<Real>().matrix();
+  } else {
+    out = z.cast<Real>().matrix();
   }
 }
 

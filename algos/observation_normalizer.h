@@ -37,7 +37,8 @@ class ObservationNormalizer {
  private:
   RunningStat stat_;
   bool normalize_;
-  StatReal clip_;  // clip bound in normalised units (<= 0: off)
+  StatReal clip_;                   // clip bound in normalised units (<= 0: off)
+  mutable StatVector scratch_std_;  // apply()'s per-dimension std (obs_dim), reused per call
 };
 
 }  // namespace codelevel

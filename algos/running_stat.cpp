@@ -43,6 +43,16 @@ StatVector RunningStat::var() const {
 
 StatVector RunningStat::std() const { return var().cwiseSqrt(); }
 
+void RunningStat::std_into(Eigen::Ref<StatVector> out) const {
+  if (n_ > 1) {
+    out = (s_.array() / static_cast<StatReal>(n_ - 1)).sqrt();
+  } else if (n_ == 1 && !quirk_) {
+    out.setZero();
+  } else {
+    out = mean_.array().square().sqrt();
+  }
+}
+
 void RunningStat::set_state(const RunningStatState& s) {
   if (s.mean.size() != mean_.size() || s.sum_sq.size() != mean_.size())
     throw std::invalid_argument("RunningStat::set_state: dimension mismatch");

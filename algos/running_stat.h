@@ -43,6 +43,9 @@ class RunningStat {
   StatVector var() const;
   // Standard deviation (dim).
   StatVector std() const;
+  // Standard deviation written to out (dim), vectorised and without allocation; bit-identical
+  // to std(j) for every j.
+  void std_into(Eigen::Ref<StatVector> out) const;
 
   // Whether var = M^2 at n = 1.
   bool first_sample_quirk() const { return quirk_; }

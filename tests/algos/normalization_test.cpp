@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include <gtest/gtest.h>
@@ -74,6 +75,31 @@ TEST(ObservationNormalizer, UpdateThenNormalizeAndClip) {
   off.filter(a, b);
   EXPECT_EQ(b(0), 42.0);  // identity, no clipping
   EXPECT_EQ(off.stat().count(), 0);
+}
+
+TEST(ObservationNormalizer, VectorisedApplyIsTheDocumentedFormulaBitForBit) {
+  // apply() evaluates (x - mean) / (std(j) + 1e-8), clipped, as whole-vector expressions; every
+  // element must equal the scalar formula exactly, at n = 1 (both quirk settings) and n > 1, with
+  // and without clipping, including dimensions that never move (std 0).
+  for (const bool quirk : {true, false}) {
+    for (const StatReal clip : {StatReal(10), StatReal(0), StatReal(0.5)}) {
+      ObservationNormalizer norm(37, true, clip, quirk);
+      Rng rng(5);
+      Vector out(37);
+      for (int n = 1; n <= 6; ++n) {
+        StatVector raw(37);
+        for (int j = 0; j < 37; ++j) raw(j) = j % 9 == 0 ? 0.0 : 3.0 * rng.normal() + j;
+        norm.filter(raw, out);
+        const RunningStat& st = norm.stat();
+        for (int j = 0; j < 37; ++j) {
+          StatReal z = (raw(j) - st.mean()(j)) / (st.std(j) + StatReal(1e-8));
+          if (clip > 0) z = std::min(std::max(z, -clip), clip);
+          ASSERT_EQ(out(j), static_cast<Real>(z))
+              << "n " << n << " j " << j << " quirk " << quirk << " clip " << clip;
+        }
+      }
+    }
+  }
 }
 
 TEST(RewardScaling, ReturnsModeWithResetHandComputed) {
