@@ -42,11 +42,19 @@ inline void store(Real* p, const Pack& v) { std::memcpy(p, &v, sizeof v); }
 // broadcast.
 inline Pack splat(Real x) { return x - Pack{}; }
 
-// The MV*kLanes x NR output tile at c, over the whole inner dimension k.
-template <int MV, int NR>
-void tile(Eigen::Index k, const Real* a, Eigen::Index lda, const Real* b, Eigen::Index b_row,
-          Eigen::Index b_col, Real* c, Eigen::Index ldc, ProductUpdate update,
-          const Real* row_offset) {
+// Index of operand row p / column j in the underlying storage (the identity without a list).
+inline Eigen::Index source_row(const StridedOperand& b, Eigen::Index p) {
+  return b.row_index != nullptr ? b.row_index[p] : p;
+}
+inline Eigen::Index source_col(const StridedOperand& b, Eigen::Index j) {
+  return b.col_index != nullptr ? b.col_index[j] : j;
+}
+
+// The MV*kLanes x NR output tile at c (operand columns j0..j0+NR-1), over the whole inner
+// dimension k. kRowIndexed: the operand's rows go through b.row_index.
+template <int MV, int NR, bool kRowIndexed>
+void tile(Eigen::Index k, const Real* a, Eigen::Index lda, const StridedOperand& b, Eigen::Index j0,
+          Real* c, Eigen::Index ldc, ProductUpdate update, const Real* row_offset) {
   Pack acc[NR][MV];
   for (int j = 0; j < NR; ++j) {
     for (int v = 0; v < MV; ++v) {
@@ -59,13 +67,17 @@ void tile(Eigen::Index k, const Real* a, Eigen::Index lda, const Real* b, Eigen:
       }
     }
   }
+  const Real* col[NR];
+  for (int j = 0; j < NR; ++j) col[j] = b.data + source_col(b, j0 + j) * b.col_stride;
+  const Eigen::Index row_stride = b.row_stride;
+  const int* row_index = b.row_index;
   for (Eigen::Index p = 0; p < k; ++p) {
     const Real* ap = a + p * lda;
     Pack av[MV];
     for (int v = 0; v < MV; ++v) av[v] = load(ap + v * kLanes);
-    const Real* bp = b + p * b_row;
+    const Eigen::Index row = (kRowIndexed ? row_index[p] : p) * row_stride;
     for (int j = 0; j < NR; ++j) {
-      const Pack bv = splat(bp[j * b_col]);
+      const Pack bv = splat(col[j][row]);
       for (int v = 0; v < MV; ++v) acc[j][v] += av[v] * bv;
     }
   }
@@ -74,16 +86,24 @@ void tile(Eigen::Index k, const Real* a, Eigen::Index lda, const Real* b, Eigen:
   }
 }
 
-using TileFn = void (*)(Eigen::Index, const Real*, Eigen::Index, const Real*, Eigen::Index,
+using TileFn = void (*)(Eigen::Index, const Real*, Eigen::Index, const StridedOperand&,
                         Eigen::Index, Real*, Eigen::Index, ProductUpdate, const Real*);
 
-// kTiles[mv - 1][nr - 1] is tile<mv, nr>.
-template <std::size_t... I>
+// kTiles[kRowIndexed][(mv - 1) * kTileCols + nr - 1] is tile<mv, nr, kRowIndexed>.
+template <bool kRowIndexed, std::size_t... I>
 constexpr auto make_tiles(std::index_sequence<I...>) {
   return std::array<TileFn, sizeof...(I)>{
-      &tile<static_cast<int>(I / kTileCols) + 1, static_cast<int>(I % kTileCols) + 1>...};
+      &tile<static_cast<int>(I / kTileCols) + 1, static_cast<int>(I % kTileCols) + 1,
+            kRowIndexed>...};
 }
-constexpr auto kTiles = make_tiles(std::make_index_sequence<kRowVectors * kTileCols>{});
+constexpr std::array kTiles = {
+    make_tiles<false>(std::make_index_sequence<kRowVectors * kTileCols>{}),
+    make_tiles<true>(std::make_index_sequence<kRowVectors * kTileCols>{})};
+
+// The tile function for mv row vectors, nr columns and operand b.
+inline TileFn tile_for(int mv, int nr, const StridedOperand& b) {
+  return kTiles[b.row_index != nullptr ? 1 : 0][(mv - 1) * kTileCols + (nr - 1)];
+}
 
 // x * y + s as the vector tiles compute it: fused where the target has FMA.
 inline Real multiply_add(Real x, Real y, Real s) {
@@ -106,7 +126,9 @@ void scalar_rows(int rows, Eigen::Index n, Eigen::Index k, const Real* a, Eigen:
                : row_offset != nullptr              ? row_offset[i]
                                                     : Real(0);
       for (Eigen::Index p = 0; p < k; ++p) {
-        s = multiply_add(a[p * lda + i], b.data[p * b.row_stride + j * b.col_stride], s);
+        s = multiply_add(a[p * lda + i],
+                         b.data[source_row(b, p) * b.row_stride + source_col(b, j) * b.col_stride],
+                         s);
       }
       c[j * ldc + i] = s;
     }
@@ -133,8 +155,8 @@ void remainder_rows(int rows, Eigen::Index n, Eigen::Index k, const Real* a, Eig
       for (int j = 0; j < nr; ++j)
         std::copy(cj + j * ldc, cj + j * ldc + rows, staged + j * kLanes);
     }
-    kTiles[nr - 1](k, padded.data(), kLanes, b.data + j0 * b.col_stride, b.row_stride, b.col_stride,
-                   staged, kLanes, update, row_offset != nullptr ? offset : nullptr);
+    tile_for(1, nr, b)(k, padded.data(), kLanes, b, j0, staged, kLanes, update,
+                       row_offset != nullptr ? offset : nullptr);
     for (int j = 0; j < nr; ++j)
       std::copy(staged + j * kLanes, staged + j * kLanes + rows, cj + j * ldc);
   }
@@ -152,9 +174,7 @@ void dense_product(Eigen::Index m, Eigen::Index n, Eigen::Index k, const Real* a
     const Real* off = row_offset != nullptr ? row_offset + i0 : nullptr;
     for (Eigen::Index j0 = 0; j0 < n; j0 += kTileCols) {
       const int nr = static_cast<int>(std::min<Eigen::Index>(kTileCols, n - j0));
-      kTiles[(mv - 1) * kTileCols + (nr - 1)](k, a + i0, lda, b.data + j0 * b.col_stride,
-                                              b.row_stride, b.col_stride, c + j0 * ldc + i0, ldc,
-                                              update, off);
+      tile_for(mv, nr, b)(k, a + i0, lda, b, j0, c + j0 * ldc + i0, ldc, update, off);
     }
   }
   if (vector_rows < m && n < kTileCols) {

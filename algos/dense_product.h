@@ -20,11 +20,15 @@
 
 namespace codelevel {
 
-// A read-only k x n operand: element (p, j) is data[p * row_stride + j * col_stride].
+// A read-only k x n operand: element (p, j) is data[r(p) * row_stride + c(j) * col_stride],
+// where r and c are the identity or look-ups in row_index / col_index (so a minibatch can be
+// read straight out of the rollout's columns, without a gathered copy).
 struct StridedOperand {
-  const Real* data;         // element (0, 0)
-  Eigen::Index row_stride;  // scalars between (p, j) and (p + 1, j)
-  Eigen::Index col_stride;  // scalars between (p, j) and (p, j + 1)
+  const Real* data;                // element (0, 0) of the underlying storage
+  Eigen::Index row_stride;         // scalars between storage rows r and r + 1
+  Eigen::Index col_stride;         // scalars between storage columns c and c + 1
+  const int* row_index = nullptr;  // k storage rows (null: row p is storage row p)
+  const int* col_index = nullptr;  // n storage columns (null: column j is storage column j)
 };
 
 // Whether dense_product writes C or adds to it.

@@ -6,15 +6,29 @@
 
 namespace codelevel {
 
-namespace {
+void MlpWorkspace::set_input_columns(const Eigen::Ref<const Matrix>& source,
+                                     std::span<const int> columns) {
+  if (static_cast<int>(columns.size()) != batch_ || source.rows() != acts_.front().rows()) {
+    throw std::invalid_argument("MlpWorkspace::set_input_columns: shape mismatch");
+  }
+  source_ = source.data();
+  source_stride_ = source.outerStride();
+  columns_.assign(columns.begin(), columns.end());
+}
 
-// Element (p, j) of a column-major matrix with `rows` rows, read as a k x n product operand.
-StridedOperand columns(const Matrix& x) { return {x.data(), 1, x.rows()}; }
+StridedOperand MlpWorkspace::layer_input(int l) const {
+  if (l == 0 && source_ != nullptr) {
+    return {source_, 1, source_stride_, nullptr, columns_.data()};
+  }
+  return {acts_[l].data(), 1, acts_[l].rows()};
+}
 
-// The transpose of a column-major matrix with `rows` rows, read as a product operand.
-StridedOperand transposed(const Matrix& x) { return {x.data(), x.rows(), 1}; }
-
-}  // namespace
+StridedOperand MlpWorkspace::layer_input_transposed(int l) const {
+  if (l == 0 && source_ != nullptr) {
+    return {source_, source_stride_, 1, columns_.data(), nullptr};
+  }
+  return {acts_[l].data(), acts_[l].rows(), 1};
+}
 
 void MlpWorkspace::resize(const Mlp& mlp, int batch) {
   const int n_layers = mlp.num_layers();
@@ -58,9 +72,8 @@ void Mlp::forward(const Real* params, MlpWorkspace& ws) const {
   const int L = num_layers();
   for (int l = 0; l < L; ++l) {
     Matrix& out = ws.acts_[l + 1];
-    const Matrix& in = ws.acts_[l];
-    dense_product(layer_out(l), in.cols(), layer_in(l), params + weight_offset(l), layer_out(l),
-                  columns(in), out.data(), out.rows(), ProductUpdate::kAssign,
+    dense_product(layer_out(l), ws.batch(), layer_in(l), params + weight_offset(l), layer_out(l),
+                  ws.layer_input(l), out.data(), out.rows(), ProductUpdate::kAssign,
                   params + bias_offset(l));
     if (l + 1 < L) apply_activation(activation_, out);
   }
@@ -78,16 +91,16 @@ void Mlp::backward(const Real* params, const Eigen::Ref<const Matrix>& d_out, Ml
   ws.deltas_[L - 1] = d_out;
   for (int l = L - 1; l >= 0; --l) {
     const Matrix& d = ws.deltas_[l];
-    const Matrix& in = ws.acts_[l];
-    dense_product(layer_out(l), layer_in(l), d.cols(), d.data(), d.rows(), transposed(in),
-                  grad + weight_offset(l), layer_out(l), ProductUpdate::kAssign);
+    dense_product(layer_out(l), layer_in(l), d.cols(), d.data(), d.rows(),
+                  ws.layer_input_transposed(l), grad + weight_offset(l), layer_out(l),
+                  ProductUpdate::kAssign);
     bias(grad, l) = d.rowwise().sum();
     if (l > 0) {
       Matrix& prev = ws.deltas_[l - 1];
       Matrix& wt = ws.transposed_weights_[l];
       wt = weight(params, l).transpose();
-      dense_product(layer_in(l), d.cols(), layer_out(l), wt.data(), wt.rows(), columns(d),
-                    prev.data(), prev.rows(), ProductUpdate::kAssign);
+      dense_product(layer_in(l), d.cols(), layer_out(l), wt.data(), wt.rows(),
+                    {d.data(), 1, d.rows()}, prev.data(), prev.rows(), ProductUpdate::kAssign);
       multiply_activation_derivative(activation_, prev, ws.acts_[l]);
     }
   }
@@ -97,12 +110,13 @@ void Mlp::jvp(const Real* params, const Real* v, MlpWorkspace& ws) const {
   const int L = num_layers();
   for (int l = 0; l < L; ++l) {
     Matrix& t = ws.tangents_[l + 1];
-    const Matrix& in = ws.acts_[l];
-    dense_product(layer_out(l), in.cols(), layer_in(l), v + weight_offset(l), layer_out(l),
-                  columns(in), t.data(), t.rows(), ProductUpdate::kAssign, v + bias_offset(l));
+    dense_product(layer_out(l), ws.batch(), layer_in(l), v + weight_offset(l), layer_out(l),
+                  ws.layer_input(l), t.data(), t.rows(), ProductUpdate::kAssign,
+                  v + bias_offset(l));
     if (l > 0) {
-      dense_product(layer_out(l), in.cols(), layer_in(l), params + weight_offset(l), layer_out(l),
-                    columns(ws.tangents_[l]), t.data(), t.rows(), ProductUpdate::kAccumulate);
+      dense_product(layer_out(l), ws.batch(), layer_in(l), params + weight_offset(l), layer_out(l),
+                    {ws.tangents_[l].data(), 1, ws.tangents_[l].rows()}, t.data(), t.rows(),
+                    ProductUpdate::kAccumulate);
     }
     if (l + 1 < L) multiply_activation_derivative(activation_, t, ws.acts_[l + 1]);
   }

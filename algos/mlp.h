@@ -6,11 +6,13 @@
 // Parameter layout, layer l = 0..L-1 in order: W_l (out_l x in_l, column-major), then b_l (out_l).
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include <Eigen/Core>
 
 #include "algos/activation.h"
+#include "algos/dense_product.h"
 #include "algos/real.h"
 
 namespace codelevel {
@@ -28,9 +30,15 @@ class MlpWorkspace {
   // Number of samples (columns) the buffers hold.
   int batch() const { return batch_; }
   // Network input (in_dim x batch). Fill it directly and call Mlp::forward(params, ws) to avoid a
-  // copy.
-  Matrix& input() { return acts_.front(); }
-  const Matrix& input() const { return acts_.front(); }
+  // copy. Ends a set_input_columns() selection.
+  Matrix& input() {
+    source_ = nullptr;
+    return acts_.front();
+  }
+  // Makes the input columns[0..batch) of `source` (in_dim x any; kept by pointer, so its storage
+  // must outlive the next forward/backward/jvp), read in place by the first layer instead of
+  // copied into input(). columns.size() must equal batch().
+  void set_input_columns(const Eigen::Ref<const Matrix>& source, std::span<const int> columns);
   // Network output after forward (out_dim x batch).
   const Matrix& output() const { return acts_.back(); }
   // Output tangent after Mlp::jvp (out_dim x batch).
@@ -38,7 +46,13 @@ class MlpWorkspace {
 
  private:
   friend class Mlp;
+  // Layer l's input as a product operand (in_l x batch), or its transpose (batch x in_l).
+  StridedOperand layer_input(int l) const;
+  StridedOperand layer_input_transposed(int l) const;
   int batch_ = 0;
+  const Real* source_ = nullptr;    // set_input_columns(): the input's storage, else null
+  Eigen::Index source_stride_ = 0;  // scalars between consecutive columns of *source_
+  std::vector<int> columns_;        // set_input_columns(): batch column indices into *source_
   std::vector<Matrix> acts_;      // acts_[0] input, acts_[l+1] output of layer l (post-activation)
   std::vector<Matrix> deltas_;    // deltas_[l]: dLoss/d(pre-activation of layer l), out_l x batch
   std::vector<Matrix> tangents_;  // tangents_[l+1]: forward-mode tangent of acts_[l+1]

@@ -36,9 +36,10 @@ PpoLossResult PpoLoss::evaluate(const GaussianPolicy& policy, const Eigen::Ref<c
                                 std::span<const int> indices, Eigen::Ref<Vector> grad) {
   const int b = static_cast<int>(indices.size());
   resize(policy, b);
+  // The networks read the minibatch's observation columns in place (no gathered copy).
+  ws_.mlp.set_input_columns(obs, indices);
   for (int i = 0; i < b; ++i) {
     const int k = indices[i];
-    ws_.mlp.input().col(i) = obs.col(k);
     actions_.col(i) = actions.col(k);
     old_log_probs_(i) = old_log_probs(k);
     advantages_(i) = advantages(k);

@@ -32,9 +32,10 @@ ValueLossResult ValueLoss::evaluate(const ValueFunction& vf, const Eigen::Ref<co
                                     std::span<const int> indices, Eigen::Ref<Vector> grad) {
   const int b = static_cast<int>(indices.size());
   resize(vf, b);
+  // The networks read the minibatch's observation columns in place (no gathered copy).
+  ws_.set_input_columns(obs, indices);
   for (int i = 0; i < b; ++i) {
     const int k = indices[i];
-    ws_.input().col(i) = obs.col(k);
     targets_(i) = targets(k);
     old_values_(i) = old_values(k);
     not_done_(i) = not_done(k);

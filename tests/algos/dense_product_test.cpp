@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <tuple>
+#include <vector>
 
 #include "common/rng.h"
 
@@ -15,7 +16,9 @@ namespace {
 
 // Element (p, j) of the operand.
 Real at(const StridedOperand& b, Eigen::Index p, Eigen::Index j) {
-  return b.data[p * b.row_stride + j * b.col_stride];
+  const Eigen::Index r = b.row_index != nullptr ? b.row_index[p] : p;
+  const Eigen::Index c = b.col_index != nullptr ? b.col_index[j] : j;
+  return b.data[r * b.row_stride + c * b.col_stride];
 }
 
 // The documented chain for one element, with std::fma where the target fuses.
@@ -74,7 +77,22 @@ TEST_P(DenseProductShapes, MatchesTheDocumentedChainInEveryMode) {
   const Matrix b_rows = random_matrix(n, k, rng);  // operand read transposed
   const Matrix start = random_matrix(m, n, rng);
   const Matrix offset = random_matrix(m, 1, rng);
-  const StridedOperand operands[2] = {{b_cols.data(), 1, k}, {b_rows.data(), n, 1}};
+  // Indexed variants read the same elements out of a wider storage: B's column j is storage
+  // column 3 * j + 1 of a k x 3n matrix; B's row p is storage row 2 * p of a 2k x n matrix.
+  Matrix wide(k, 3 * n), tall(2 * n, 2 * k);
+  std::vector<int> col_index(n), row_index(k);
+  for (Eigen::Index j = 0; j < n; ++j) {
+    col_index[j] = static_cast<int>(3 * j + 1);
+    wide.col(3 * j + 1) = b_cols.col(j);
+  }
+  for (Eigen::Index p = 0; p < k; ++p) {
+    row_index[p] = static_cast<int>(2 * p);
+    tall.col(2 * p).head(n) = b_rows.col(p);
+  }
+  const StridedOperand operands[4] = {{b_cols.data(), 1, k},
+                                      {b_rows.data(), n, 1},
+                                      {wide.data(), 1, k, nullptr, col_index.data()},
+                                      {tall.data(), 2 * n, 1, row_index.data(), nullptr}};
   for (const StridedOperand& b : operands) {
     Matrix assigned(m, n), offset_c(m, n), accumulated = start;
     dense_product(m, n, k, a.data(), m, b, assigned.data(), m, ProductUpdate::kAssign);

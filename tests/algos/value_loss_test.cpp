@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <numeric>
+#include <vector>
+
 #include "test_util.h"
 
 namespace codelevel {
@@ -49,6 +52,37 @@ TEST(ValueLoss, AllDoneGivesZero) {
   EXPECT_EQ(r.loss, 0.0);
   EXPECT_EQ(r.num_kept, 0);
   EXPECT_EQ(g.cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(ValueLoss, IndexedMinibatchEqualsGatheredCopyBitForBit) {
+  // The index overload reads the rollout's columns in place; it must give exactly the loss and
+  // gradient of the gathered minibatch (Humanoid-v2's 376-dim observations, 64 of 300 samples).
+  Rng rng(23);
+  ValueFunction vf(376);
+  vf.params() = random_vector(vf.num_params(), rng, 0.05);
+  const int n = 300, b = 64;
+  const Matrix obs = random_matrix(376, n, rng);
+  const Vector old_v = random_vector(n, rng), targets = random_vector(n, rng);
+  Vector nd = Vector::Ones(n);
+  nd(7) = 0;
+  std::vector<int> idx(n);
+  std::iota(idx.begin(), idx.end(), 0);
+  rng.shuffle(idx);
+  idx.resize(b);
+  Matrix obs_b(376, b);
+  Vector old_b(b), targets_b(b), nd_b(b);
+  for (int i = 0; i < b; ++i) {
+    obs_b.col(i) = obs.col(idx[i]);
+    old_b(i) = old_v(idx[i]);
+    targets_b(i) = targets(idx[i]);
+    nd_b(i) = nd(idx[i]);
+  }
+  ValueLoss loss(ValueLossConfig{true, 0.2});
+  Vector g_idx(vf.num_params()), g_b(vf.num_params());
+  const Real l_idx = loss.evaluate(vf, obs, targets, old_v, nd, idx, g_idx).loss;
+  const Real l_b = loss.evaluate(vf, obs_b, targets_b, old_b, nd_b, g_b).loss;
+  EXPECT_EQ(l_idx, l_b);
+  EXPECT_EQ(g_idx, g_b);
 }
 
 class ValueGradient : public ::testing::TestWithParam<bool> {};
