@@ -111,6 +111,26 @@ TEST_F(PolicyFixture, SampleLogProbConsistentWithBatchLogProb) {
   EXPECT_LT((m - ws.mean().col(0)).norm(), tol(1e-15));
 }
 
+TEST(GaussianPolicy, RolloutLogProbsEqualMinibatchLogProbsBitForBit) {
+  // Humanoid-v2's shapes: log-probs recorded one sample at a time (the rollout) equal those of
+  // the same samples evaluated as one 64-column minibatch, so PPO's first ratios are exactly 1.
+  Rng rng(31);
+  GaussianPolicy pol(376, 17);
+  pol.initialize(InitScheme::kOrthogonal, rng);
+  const Matrix obs = random_matrix(376, 64, rng);
+  Matrix actions(17, 64);
+  Vector sampled(64), a(17);
+  for (int j = 0; j < 64; ++j) {
+    sampled(j) = pol.sample(obs.col(j), rng, a);
+    actions.col(j) = a;
+  }
+  GaussianPolicyWorkspace ws;
+  pol.forward(obs, ws);
+  Vector batch(64);
+  pol.log_prob(ws, actions, batch);
+  for (int j = 0; j < 64; ++j) ASSERT_EQ(sampled(j), batch(j)) << j;
+}
+
 TEST(GaussianPolicy, SamplingDeterminism) {
   GaussianPolicy pol(4, 3);
   Rng init(1);
