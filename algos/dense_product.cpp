@@ -7,6 +7,10 @@
 #include <utility>
 #include <vector>
 
+#if defined(__AVX512F__) || defined(__FMA__)
+#include <immintrin.h>
+#endif
+
 namespace codelevel {
 
 namespace {
@@ -41,6 +45,30 @@ inline void store(Real* p, const Pack& v) { std::memcpy(p, &v, sizeof v); }
 // Every lane = x. x - 0 is exactly x (also for -0, unlike x + 0), so this folds to one
 // broadcast.
 inline Pack splat(Real x) { return x - Pack{}; }
+
+// a * b + c per lane, fused (one rounding) wherever the target has FMA: explicitly, so the
+// result does not depend on the optimiser contracting the expression (it does not at -O0).
+inline Pack multiply_add(const Pack& a, const Pack& b, const Pack& c) {
+#if defined(__AVX512F__)
+  if constexpr (sizeof(Real) == 4) {
+    return reinterpret_cast<Pack>(_mm512_fmadd_ps(
+        reinterpret_cast<__m512>(a), reinterpret_cast<__m512>(b), reinterpret_cast<__m512>(c)));
+  } else {
+    return reinterpret_cast<Pack>(_mm512_fmadd_pd(
+        reinterpret_cast<__m512d>(a), reinterpret_cast<__m512d>(b), reinterpret_cast<__m512d>(c)));
+  }
+#elif defined(__FMA__)
+  if constexpr (sizeof(Real) == 4) {
+    return reinterpret_cast<Pack>(_mm256_fmadd_ps(
+        reinterpret_cast<__m256>(a), reinterpret_cast<__m256>(b), reinterpret_cast<__m256>(c)));
+  } else {
+    return reinterpret_cast<Pack>(_mm256_fmadd_pd(
+        reinterpret_cast<__m256d>(a), reinterpret_cast<__m256d>(b), reinterpret_cast<__m256d>(c)));
+  }
+#else
+  return a * b + c;
+#endif
+}
 
 // Index of operand row p / column j in the underlying storage (the identity without a list).
 inline Eigen::Index source_row(const StridedOperand& b, Eigen::Index p) {
@@ -78,7 +106,7 @@ void tile(Eigen::Index k, const Real* a, Eigen::Index lda, const StridedOperand&
     const Eigen::Index row = (kRowIndexed ? row_index[p] : p) * row_stride;
     for (int j = 0; j < NR; ++j) {
       const Pack bv = splat(col[j][row]);
-      for (int v = 0; v < MV; ++v) acc[j][v] += av[v] * bv;
+      for (int v = 0; v < MV; ++v) acc[j][v] = multiply_add(av[v], bv, acc[j][v]);
     }
   }
   for (int j = 0; j < NR; ++j) {
@@ -107,7 +135,7 @@ inline TileFn tile_for(int mv, int nr, const StridedOperand& b) {
 
 // x * y + s as the vector tiles compute it: fused where the target has FMA.
 inline Real multiply_add(Real x, Real y, Real s) {
-#if defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+#if defined(__AVX512F__) || defined(__FMA__)
   return std::fma(x, y, s);
 #else
   return s + x * y;

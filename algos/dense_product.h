@@ -10,8 +10,9 @@
 //
 // Summation order: every output element is its row offset (or 0, or the existing C value) plus
 // the products over p = 0..k-1 in increasing order, one multiply-add each. The order does not
-// depend on the tile shape, so it is the same on every vector width; only whether the compiler
-// fuses the multiply-add (FMA hardware) can change the last bits between machines.
+// depend on the tile shape, so it is the same on every vector width; the multiply-adds are fused
+// (explicit FMA instructions, also at -O0) wherever the target has FMA, so only FMA or no FMA
+// changes the last bits between machines.
 #pragma once
 
 #include <Eigen/Core>

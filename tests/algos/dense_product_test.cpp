@@ -26,7 +26,7 @@ Real reference_element(Real start, const Matrix& a, const StridedOperand& b, Eig
                        Eigen::Index j) {
   Real s = start;
   for (Eigen::Index p = 0; p < a.cols(); ++p) {
-#if defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+#if defined(__AVX512F__) || defined(__FMA__)
     s = std::fma(a(i, p), at(b, p, j), s);
 #else
     s += a(i, p) * at(b, p, j);
@@ -105,7 +105,7 @@ TEST_P(DenseProductShapes, MatchesTheDocumentedChainInEveryMode) {
         const Real e0 = reference_element(0, a, b, i, j);
         const Real e1 = reference_element(offset(i), a, b, i, j);
         const Real e2 = reference_element(start(i, j), a, b, i, j);
-#if defined(__FMA__) || defined(__ARM_FEATURE_FMA)
+#if defined(__AVX512F__) || defined(__FMA__)
         ASSERT_EQ(assigned(i, j), e0) << "assign (" << i << ", " << j << ")";
         ASSERT_EQ(offset_c(i, j), e1) << "offset (" << i << ", " << j << ")";
         ASSERT_EQ(accumulated(i, j), e2) << "accumulate (" << i << ", " << j << ")";
