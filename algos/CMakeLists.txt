@@ -8,3 +8,7 @@ else()
 endif()
 target_link_libraries(codelevel_algos ${_vis} codelevel_common codelevel_envs Eigen3::Eigen
                       tomlplusplus::tomlplusplus)
+# RunningStat::std_into's loop of std::sqrt vectorises only without errno semantics (the
+# argument is a variance, never negative).
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/running_stat.cpp PROPERTIES
+                            COMPILE_OPTIONS -fno-math-errno)

@@ -44,12 +44,18 @@ StatVector RunningStat::var() const {
 StatVector RunningStat::std() const { return var().cwiseSqrt(); }
 
 void RunningStat::std_into(Eigen::Ref<StatVector> out) const {
+  // std::sqrt, not Eigen's packet sqrt: with EIGEN_FAST_MATH (the default) that is a
+  // reciprocal-sqrt estimate refined by Newton steps, off by an ulp at times. This file is
+  // compiled with -fno-math-errno (algos/CMakeLists.txt), so the loop vectorises to exact
+  // vector square roots.
+  const Eigen::Index d = mean_.size();
   if (n_ > 1) {
-    out = (s_.array() / static_cast<StatReal>(n_ - 1)).sqrt();
+    const StatReal denom = static_cast<StatReal>(n_ - 1);
+    for (Eigen::Index j = 0; j < d; ++j) out(j) = std::sqrt(s_(j) / denom);
   } else if (n_ == 1 && !quirk_) {
     out.setZero();
   } else {
-    out = mean_.array().square().sqrt();
+    for (Eigen::Index j = 0; j < d; ++j) out(j) = std::sqrt(mean_(j) * mean_(j));
   }
 }
 
