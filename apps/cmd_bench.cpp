@@ -26,6 +26,7 @@
 #include "apps/commands.h"
 #include "common/data_path.h"
 #include "common/error.h"
+#include "common/fma_peak.h"
 #include "common/rng.h"
 #include "envs/mujoco_task.h"
 #include "envs/task.h"
@@ -234,7 +235,7 @@ int run_physics_limit(const Args& args) {
   sets.push_back("iterations=" + std::to_string(iterations));
   const TrainConfig config = resolve_config(algo, env, sets);
 
-  std::vector<double> tw, tc, pw, pc, bw, bc, rw, rc, roll;
+  std::vector<double> tw, tc, pw, pc, bw, bc, rw, rc, roll, peaks;
   std::int64_t steps = 0;
   RepeatTiming last;
   std::printf("physics-limit %s %s: %d iterations x %d steps, %d repeats, seed %llu\n",
@@ -254,6 +255,7 @@ int run_physics_limit(const Args& args) {
     rw.push_back(last.trainer.wall / last.physics.wall);
     rc.push_back(last.trainer.cpu / last.physics.cpu);
     roll.push_back(last.rollout);
+    peaks.push_back(measure_fma_peak());  // after each repeat, so the VM's speed phases average in
     std::printf("%-6d %12.3f %12.3f %12.3f %12.3f %12.3f %10.3f %10.3f\n", r, last.trainer.wall,
                 last.trainer.cpu, last.physics.wall, last.physics.cpu, last.bare.wall, rw.back(),
                 rc.back());
@@ -294,6 +296,15 @@ int run_physics_limit(const Args& args) {
         1e-9 * per_iteration, 1e3 * (last.value + last.policy) / config.iterations,
         1e-9 * per_iteration * config.iterations / (last.value + last.policy),
         real_precision_name());
+    // The floor: those multiply-adds at the core's measured peak, everything else free.
+    const double peak = median(peaks);
+    const double physics_per_iteration = median(pc) / config.iterations;
+    std::printf(
+        "arithmetic floor: at this core's float32 FMA peak (%.1f G multiply-adds/s, median of "
+        "one measurement per repeat) the update alone takes %.1f ms per iteration, so "
+        "trainer/physics >= %.3f\n",
+        1e-9 * peak, 1e3 * per_iteration / peak,
+        1.0 + per_iteration / peak / physics_per_iteration);
   }
   return 0;
 }
