@@ -164,14 +164,15 @@ void scalar_rows(int rows, Eigen::Index n, Eigen::Index k, const Real* a, Eigen:
 }
 
 // The last rows (fewer than kLanes) run through tile<1, nr> on a zero-padded copy of their part
-// of A (kLanes x k, reused across calls; it only grows) and a kLanes x kTileCols staging tile.
+// of A (kLanes x k, reused across calls; it only grows, and every lane is rewritten per call) and a
+// kLanes x kTileCols staging tile.
 void remainder_rows(int rows, Eigen::Index n, Eigen::Index k, const Real* a, Eigen::Index lda,
                     StridedOperand b, Real* c, Eigen::Index ldc, ProductUpdate update,
                     const Real* row_offset) {
   thread_local std::vector<Real> padded;
-  padded.assign(static_cast<std::size_t>(kLanes * k), Real(0));
+  padded.resize(static_cast<std::size_t>(kLanes * k));
   for (Eigen::Index p = 0; p < k; ++p) {
-    for (int r = 0; r < rows; ++r) padded[p * kLanes + r] = a[p * lda + r];
+    for (int r = 0; r < kLanes; ++r) padded[p * kLanes + r] = r < rows ? a[p * lda + r] : Real(0);
   }
   Real offset[kLanes] = {};
   if (row_offset != nullptr) std::copy(row_offset, row_offset + rows, offset);

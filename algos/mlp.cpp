@@ -31,6 +31,7 @@ StridedOperand MlpWorkspace::layer_input_transposed(int l) const {
 }
 
 void MlpWorkspace::resize(const Mlp& mlp, int batch) {
+  source_ = nullptr;  // a set_input_columns() selection never outlives a resize
   const int n_layers = mlp.num_layers();
   const bool same_shape = batch == batch_ && static_cast<int>(acts_.size()) == n_layers + 1 &&
                           acts_.front().rows() == mlp.in_dim() &&

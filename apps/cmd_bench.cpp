@@ -6,7 +6,6 @@
 //   micro          runs the Google Benchmark micro-benchmarks (build-dir/bench/codelevel_bench);
 //   peer           runs bench/peers/compare.py: our PPO/TRPO updates next to PyTorch's.
 #include <mujoco/mujoco.h>
-#include <time.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -28,6 +27,7 @@
 #include "common/error.h"
 #include "common/fma_peak.h"
 #include "common/rng.h"
+#include "common/thread_cpu_time.h"
 #include "envs/mujoco_task.h"
 #include "envs/task.h"
 
@@ -41,12 +41,6 @@ struct Timing {
   double wall = 0.0;
   double cpu = 0.0;
 };
-
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 // Runs `f` once and returns its wall and CPU time.
 template <typename F>

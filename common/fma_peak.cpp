@@ -1,9 +1,9 @@
 #include "common/fma_peak.h"
 
-#include <time.h>
-
 #include <algorithm>
 #include <cmath>
+
+#include "common/thread_cpu_time.h"
 
 #if defined(__AVX512F__) || (defined(__AVX2__) && defined(__FMA__))
 #include <immintrin.h>
@@ -43,12 +43,6 @@ inline Packet set1(float v) { return v; }
 inline Packet fma(Packet a, Packet b, Packet c) { return std::fma(a, b, c); }
 inline float sum(Packet a) { return a; }
 #endif
-
-double thread_cpu_seconds() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
 
 }  // namespace
 
