@@ -17,6 +17,10 @@ void ObservationNormalizer::filter(const Eigen::Ref<const StatVector>& raw,
   apply(raw, out);
 }
 
+void ObservationNormalizer::observe(const Eigen::Ref<const StatVector>& raw) {
+  if (normalize_) stat_.push(raw);
+}
+
 void ObservationNormalizer::apply(const Eigen::Ref<const StatVector>& raw,
                                   Eigen::Ref<Vector> out) const {
   if (!normalize_) {

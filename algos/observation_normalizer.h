@@ -21,6 +21,9 @@ class ObservationNormalizer {
   // Updates the statistics with raw (obs_dim, double), then writes the normalised obs to out
   // (obs_dim, computed in double and rounded to Real).
   void filter(const Eigen::Ref<const StatVector>& raw, Eigen::Ref<Vector> out);
+  // Updates the statistics with raw (obs_dim, double) without producing a normalised obs (the
+  // terminal observation of an episode). No-op when normalisation is off.
+  void observe(const Eigen::Ref<const StatVector>& raw);
   // Normalises (and clips) without updating the statistics.
   void apply(const Eigen::Ref<const StatVector>& raw, Eigen::Ref<Vector> out) const;
 

@@ -68,6 +68,7 @@ const std::vector<Field>& fields() {
       CL_FIELD("max_backtracks", max_backtracks),
       CL_FIELD("reward_return_reset", reward_return_reset),
       CL_FIELD("welford_first_sample_quirk", welford_first_sample_quirk),
+      CL_FIELD("push_terminal_observation", push_terminal_observation),
       CL_FIELD("diagnostics_every", diagnostics_every),
   };
   return table;
@@ -363,6 +364,34 @@ TrainConfig resolve_config(const std::string& algo, const std::string& env,
   if (const toml::table* all = t["all"].as_table()) apply_table(c, *all, preset);
   if (const toml::table* e = t["env"][env_family(env)].as_table()) apply_table(c, *e, preset);
   for (const auto& kv : overrides) apply_override(c, kv);
+  c.validate();
+  return c;
+}
+
+TrainConfig parse_config_toml(const std::string& text, const std::string& source) {
+  toml::table t;
+  try {
+    t = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    throw InputError(source + ":" + std::to_string(e.source().begin.line) +
+                     ": malformed TOML: " + std::string(e.description()));
+  }
+  TrainConfig c;
+  for (const auto& f : fields()) {
+    const toml::node* node = t.get(f.key);
+    if (node == nullptr) throw InputError(source + ": configuration lacks key '" + f.key + "'");
+    FieldRef r = f.ref(c);
+    if (!set_from_toml(r, *node)) {
+      throw InputError(source + ":" + std::to_string(node->source().begin.line) + ": config key '" +
+                       f.key + "' must be " + type_name(r));
+    }
+  }
+  for (const auto& [k, node] : t) {
+    if (find_field(std::string(k.str())) == nullptr) {
+      throw InputError(source + ":" + std::to_string(node.source().begin.line) +
+                       ": unknown config key '" + std::string(k.str()) + "'");
+    }
+  }
   c.validate();
   return c;
 }

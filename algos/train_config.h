@@ -48,6 +48,10 @@ struct TrainConfig {
   // Paper-era ([P]) behaviour switches.
   bool reward_return_reset = true;  // reset the running return at env resets ([M]); false = [P]
   bool welford_first_sample_quirk = true;  // n = 1 variance = mean^2, as the released RunningStat
+  // Push each episode's terminal observation into the observation normaliser's statistics before
+  // the reset observation, as the released Env.step filters every returned state ([M]); false
+  // skips it (codelevel before this switch).
+  bool push_terminal_observation = true;
 
   // Diagnostics: trust-region stats on the train batch and a heldout batch every k iterations
   // (0 = off). The heldout batch is extra env steps not counted in the budget.
@@ -63,6 +67,10 @@ TrainConfig resolve_config(const std::string& algo, const std::string& env,
 
 // Applies one "key=value" override; throws InputError on an unknown key or a bad value.
 void apply_override(TrainConfig& config, const std::string& key_value);
+
+// Reads a fully resolved configuration back from its canonical TOML (to_toml's output, e.g.
+// runs.config_toml); every key must be present. Throws InputError naming `source` and the line.
+TrainConfig parse_config_toml(const std::string& text, const std::string& source);
 
 // The configuration as TOML text, every key, in a fixed order (the canonical form).
 std::string to_toml(const TrainConfig& config);

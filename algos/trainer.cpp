@@ -126,6 +126,15 @@ void Trainer::collect(Batch& b, std::vector<EpisodeRecord>* finished) {
     const bool done = r.terminated || r.truncated;
     b.not_done(t) = done ? 0.0 : 1.0;
     if (done) {
+      if (config_.push_terminal_observation) {
+        auto o = task_->observation();
+        raw_obs_ = Eigen::Map<const StatVector>(o.data(), static_cast<Eigen::Index>(o.size()));
+        if (!raw_obs_.allFinite()) {
+          throw DivergenceError("non-finite observation at iteration " +
+                                std::to_string(iteration_));
+        }
+        obs_norm_.observe(raw_obs_);
+      }
       if (finished != nullptr) {
         finished->push_back({iteration_, episode_length_, episode_return_, r.truncated});
       }

@@ -92,6 +92,8 @@ class Trainer {
   const GaussianPolicy& policy() const { return policy_; }
   // The value function.
   const ValueFunction& value_function() const { return value_; }
+  // The observation normaliser (its running statistics).
+  const ObservationNormalizer& observation_normalizer() const { return obs_norm_; }
 
  private:
   // A batch of T transitions (columns are time steps).

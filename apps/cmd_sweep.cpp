@@ -37,7 +37,8 @@ int run_sweep(const Args& args) {
       "Finished runs in the store are reused, interrupted runs resume from their last checkpoint,\n"
       "diverged runs are recorded as failed. Exit status: 0 all finished, 3 some failed,\n"
       "130 interrupted (rerun the same command to continue)");
-  std::string study_arg, store = "results.db", shard;
+  std::string study_arg, store = "results.db", shard, only_envs;
+  int only_agents = 0;
   int jobs = 1, checkpoint_every = 10;
   double progress_every = 10.0;
   StudyOverrideFlags flags;
@@ -53,9 +54,14 @@ int run_sweep(const Args& args) {
       "iterations between commits of metrics + checkpoint (default 10)")(
       "retry-failed", po::bool_switch(&retry), "rerun runs recorded as failed")(
       "print-plan", po::bool_switch(&print_plan),
-      "print every run (cell, replicate, seed, run id) before training")(
-      "progress-every", po::value(&progress_every),
-      "seconds between progress lines when stderr is not a terminal (default 10)")(
+      "print every run (cell, replicate, seed, run id; runs already finished in the store, by this "
+      "or another study sharing the cell, are marked reused) before training")(
+      "only-agents", po::value(&only_agents),
+      "train only replicates 0..N-1 of each cell; unlike --agents, the study keeps its definition")(
+      "only-envs", po::value(&only_envs),
+      "train only the cells of these tasks (comma-separated); unlike --envs, the study keeps its "
+      "definition")("progress-every", po::value(&progress_every),
+                    "seconds between progress lines when stderr is not a terminal (default 10)")(
       "quiet,q", po::bool_switch(&quiet), "no progress display");
   po::variables_map vm;
   if (!parse_or_help(desc, args, vm)) return 0;
@@ -72,6 +78,8 @@ int run_sweep(const Args& args) {
   opt.progress = !quiet;
   opt.progress_period = progress_every;
   opt.print_plan = print_plan;
+  if (vm.count("only-agents")) opt.only_agents = only_agents;
+  if (vm.count("only-envs")) opt.only_envs = harness::split_list(only_envs, "--only-envs");
 
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);

@@ -36,4 +36,7 @@ int run_slurm(const Args& args);
 // `codelevel merge STORE... --into TARGET`
 int run_merge(const Args& args);
 
+// codelevel version: the commit and the numerics version of this build.
+int run_version(const Args& args);
+
 }  // namespace codelevel::cli

@@ -29,6 +29,7 @@ const std::map<std::string, Command>& commands() {
       {"merge", {codelevel::cli::run_merge, "combine result stores (e.g. Slurm shards)"}},
       {"bench", {codelevel::cli::run_bench, "physics-limit ratio, micro-benchmarks, PyTorch peer"}},
       {"report", {codelevel::cli::run_report, "tables, figures, HTML of a study vs the paper"}},
+      {"version", {codelevel::cli::run_version, "the commit and the numerics version of this build"}},
   };
   return table;
 }

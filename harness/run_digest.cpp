@@ -44,8 +44,8 @@ void append_rows(const Db& db, const std::string& sql, const std::string& run_id
 std::string run_digest(const Db& db, const std::string& run_id) {
   std::string text;
   append_rows(db,
-              "SELECT run_id, study, cell, replicate, algo, env, seed, config_hash, config_toml, "
-              "code_version, status, failure_reason, iterations_done FROM runs WHERE run_id = ?",
+              "SELECT run_id, algo, env, seed, config_hash, config_toml, numerics_version, status, "
+              "failure_reason, iterations_done FROM runs WHERE run_id = ?",
               run_id, text);
   if (text == "--\n") return "";
   append_rows(db,
@@ -70,7 +70,8 @@ std::vector<RunDigest> store_digests(const Db& db, const std::string& study) {
   std::vector<RunDigest> out;
   Stmt s(db,
          "SELECT run_id, study, cell, replicate, status FROM runs "
-         "WHERE ? = '' OR study = ? ORDER BY run_id");
+         "WHERE ? = '' OR run_id IN (SELECT run_id FROM study_runs WHERE study = ?) "
+         "ORDER BY run_id");
   s.bind(1, study).bind(2, study);
   while (s.step()) {
     RunDigest d;

@@ -2,17 +2,19 @@
 
 #include "common/data_path.h"
 #include "common/error.h"
+#include "common/numerics_version.h"
 #include "common/rng.h"
 
 namespace codelevel::harness {
 
-std::uint64_t agent_seed(const std::string& study, const std::string& cell, int replicate) {
-  return derive_seed(fnv1a64(study), cell + "#" + std::to_string(replicate));
+std::uint64_t agent_seed(const std::string& config_hash, int replicate) {
+  return derive_seed(fnv1a64("codelevel-agent/" + config_hash),
+                     "replicate#" + std::to_string(replicate));
 }
 
 std::string make_run_id(const std::string& config_hash, std::uint64_t seed,
-                        const std::string& code_version) {
-  return config_hash + "-" + std::to_string(seed) + "-" + code_version;
+                        const std::string& numerics_version) {
+  return config_hash + "-" + std::to_string(seed) + "-" + numerics_version;
 }
 
 std::vector<PlannedRun> plan_study(const Study& study) {
@@ -59,11 +61,11 @@ std::vector<PlannedRun> plan_study(const Study& study) {
           run.study = study.name;
           run.cell = cell;
           run.replicate = r;
-          run.seed = agent_seed(study.name, cell, r);
+          run.seed = agent_seed(hash, r);
           run.config = config;
           run.config_toml = toml;
           run.config_hash = hash;
-          run.run_id = make_run_id(hash, run.seed, code_version());
+          run.run_id = make_run_id(hash, run.seed, numerics_version());
           run.index = static_cast<int>(plan.size());
           plan.push_back(std::move(run));
         }

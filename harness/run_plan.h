@@ -18,20 +18,24 @@ struct PlannedRun {
   std::string study;        // study name
   std::string cell;         // "<algo>/<env>[/<key>=<value>...]"
   int replicate = 0;        // 0-based index within the cell
-  std::uint64_t seed = 0;   // agent_seed(study, cell, replicate)
+  std::uint64_t seed = 0;   // agent_seed(config_hash, replicate)
   TrainConfig config;       // fully resolved configuration
   std::string config_toml;  // to_toml(config)
   std::string config_hash;  // config_hash(config)
-  std::string run_id;       // run_id(config_hash, seed, code_version())
+  std::string run_id;       // make_run_id(config_hash, seed, numerics_version())
   int index = 0;            // position in plan order (0-based)
 };
 
-// The agent seed: derive_seed(fnv1a64(study), cell + "#" + replicate).
-std::uint64_t agent_seed(const std::string& study, const std::string& cell, int replicate);
+// The agent seed of replicate `replicate` of the cell whose resolved configuration has hash
+// `config_hash` (config_hash(), the FNV-1a digest of the canonical TOML: algorithm, task, every
+// switch and grid value, budget): derive_seed(fnv1a64("codelevel-agent/" + config_hash),
+// "replicate#" + replicate). Independent of the study's name, so studies sharing a cell share its
+// runs.
+std::uint64_t agent_seed(const std::string& config_hash, int replicate);
 
-// The run identity "<config_hash>-<seed>-<code_version>".
+// The run identity "<config_hash>-<seed>-<numerics_version>".
 std::string make_run_id(const std::string& config_hash, std::uint64_t seed,
-                        const std::string& code_version);
+                        const std::string& numerics_version);
 
 // Plans every run of `study` (cell configs: preset, study `set`, grid values; iterations =
 // steps / steps_per_iteration). Throws InputError naming the study and cell on a bad config.

@@ -1,6 +1,7 @@
--- codelevel result store (SQLite, WAL mode). Format version: meta.format = 'codelevel-store-1'.
--- A run is identified by run_id = '<config_hash>-<seed>-<code_version>'; rerunning a study reuses
--- finished runs with the same id and never mixes results of a changed configuration.
+-- codelevel result store (SQLite, WAL mode). Format version: meta.format = 'codelevel-store-2'.
+-- A run is identified by run_id = '<config_hash>-<seed>-<numerics_version>'; rerunning a study
+-- (or another study with the same cell) reuses finished runs with the same id and never mixes
+-- results of a changed configuration or of code that computes other numbers.
 CREATE TABLE IF NOT EXISTS meta (
   key   TEXT PRIMARY KEY,
   value TEXT NOT NULL
@@ -17,10 +18,11 @@ CREATE TABLE IF NOT EXISTS runs (
   replicate       INTEGER NOT NULL,  -- 0-based agent index within the cell
   algo            TEXT NOT NULL,     -- preset name
   env             TEXT NOT NULL,     -- env id
-  seed            INTEGER NOT NULL,  -- agent seed (derived from study, cell, replicate)
+  seed            INTEGER NOT NULL,  -- agent seed (derived from the resolved config and replicate)
   config_hash     TEXT NOT NULL,
   config_toml     TEXT NOT NULL,     -- fully resolved configuration (algos/train_config.h)
-  code_version    TEXT NOT NULL,
+  code_version    TEXT NOT NULL,     -- git commit (+precision) of the build that registered it
+  numerics_version TEXT NOT NULL,    -- common/numerics_version.h: part of the run's identity
   status          TEXT NOT NULL CHECK (status IN ('pending', 'running', 'finished', 'failed')),
   failure_reason  TEXT,
   host            TEXT,

@@ -10,6 +10,7 @@
 
 #include "common/data_path.h"
 #include "common/error.h"
+#include "common/numerics_version.h"
 #include "harness/store_schema.h"
 
 namespace codelevel::harness {
@@ -103,6 +104,8 @@ Store Store::open_or_create(const std::string& path) {
   meta.bind(1, std::string("created_by")).bind(2, std::string(code_version())).run();
   meta.reset();
   meta.bind(1, std::string("created_at")).bind(2, utc_now()).run();
+  meta.reset();
+  meta.bind(1, std::string("numerics_version")).bind(2, numerics_version()).run();
   tx.commit();
   return Store(std::move(db));
 }
@@ -136,8 +139,8 @@ void Store::register_study(const Study& study, const std::vector<PlannedRun>& pl
   }
   Stmt ins(db_,
            "INSERT OR IGNORE INTO runs (run_id, study, cell, replicate, algo, env, seed, "
-           "config_hash, config_toml, code_version, status) "
-           "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 'pending')");
+           "config_hash, config_toml, code_version, numerics_version, status) "
+           "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 'pending')");
   for (const auto& r : mine) {
     ins.reset();
     ins.bind(1, r.run_id)
@@ -150,6 +153,7 @@ void Store::register_study(const Study& study, const std::vector<PlannedRun>& pl
         .bind(8, r.config_hash)
         .bind(9, r.config_toml)
         .bind(10, std::string(code_version()))
+        .bind(11, numerics_version())
         .run();
   }
   tx.commit();
@@ -157,7 +161,8 @@ void Store::register_study(const Study& study, const std::vector<PlannedRun>& pl
 
 std::optional<StoredRun> Store::find_run(const std::string& run_id) const {
   std::lock_guard lock(*mu_);
-  Stmt s(db_, "SELECT status, iterations_done, seconds, checkpoint FROM runs WHERE run_id = ?");
+  Stmt s(db_,
+         "SELECT status, iterations_done, seconds, checkpoint, study FROM runs WHERE run_id = ?");
   s.bind(1, run_id);
   if (!s.step()) return std::nullopt;
   StoredRun r;
@@ -165,6 +170,7 @@ std::optional<StoredRun> Store::find_run(const std::string& run_id) const {
   r.iterations_done = static_cast<int>(s.int64(1));
   r.seconds = s.is_null(2) ? 0.0 : s.real(2);
   if (!s.is_null(3)) r.checkpoint = s.text(3);
+  r.owner_study = s.text(4);
   return r;
 }
 

@@ -4,7 +4,7 @@
 namespace codelevel::harness {
 
 // meta.format of every store this code writes.
-inline constexpr const char* kStoreFormat = "codelevel-store-1";
+inline constexpr const char* kStoreFormat = "codelevel-store-2";
 
 // The text of harness/schema.sql as of the build.
 const char* store_schema_sql();

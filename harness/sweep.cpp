@@ -27,6 +27,28 @@ double env_step_cost(const std::string& env) {
   return 1.0;
 }
 
+std::vector<PlannedRun> select_runs(const Study& study, const std::vector<PlannedRun>& plan,
+                                    const SweepOptions& options) {
+  if (options.only_agents && *options.only_agents < 1) {
+    throw InputError("--only-agents must be >= 1, got " + std::to_string(*options.only_agents));
+  }
+  for (const auto& env : options.only_envs) {
+    if (std::find(study.envs.begin(), study.envs.end(), env) == study.envs.end()) {
+      throw InputError("--only-envs: study " + study.name + " has no task '" + env + "'");
+    }
+  }
+  std::vector<PlannedRun> selected;
+  for (const auto& r : plan) {
+    if (options.only_agents && r.replicate >= *options.only_agents) continue;
+    if (!options.only_envs.empty() && std::find(options.only_envs.begin(), options.only_envs.end(),
+                                                r.config.env) == options.only_envs.end()) {
+      continue;
+    }
+    selected.push_back(r);
+  }
+  return options.shard ? select_shard(selected, *options.shard) : selected;
+}
+
 SweepSummary run_sweep(const Study& study, const SweepOptions& options,
                        const std::atomic<bool>& stop) {
   if (options.jobs < 1)
@@ -36,7 +58,7 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& options,
                      std::to_string(options.checkpoint_every));
   }
   const std::vector<PlannedRun> plan = plan_study(study);
-  const std::vector<PlannedRun> mine = options.shard ? select_shard(plan, *options.shard) : plan;
+  const std::vector<PlannedRun> mine = select_runs(study, plan, options);
 
   std::error_code ec;
   if (std::filesystem::exists(options.store_path, ec)) Store::validate_file(options.store_path);
@@ -46,8 +68,18 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& options,
 
   if (options.print_plan) {
     for (const auto& r : mine) {
-      std::printf("plan %s #%d seed %llu run %s\n", r.cell.c_str(), r.replicate,
-                  static_cast<unsigned long long>(r.seed), r.run_id.c_str());
+      const auto stored = store.find_run(r.run_id);
+      std::string mark;
+      if (stored && stored->status == "finished") {
+        mark = stored->owner_study == study.name
+                   ? " (finished: reused)"
+                   : " (finished: reused from study " + stored->owner_study + ")";
+      } else if (stored && stored->iterations_done > 0) {
+        mark = " (" + stored->status + ": resumes at iteration " +
+               std::to_string(stored->iterations_done) + ")";
+      }
+      std::printf("plan %s #%d seed %llu run %s%s\n", r.cell.c_str(), r.replicate,
+                  static_cast<unsigned long long>(r.seed), r.run_id.c_str(), mark.c_str());
     }
     std::fflush(stdout);
   }

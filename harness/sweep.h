@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "harness/run_plan.h"
 #include "harness/shard.h"
 #include "harness/study.h"
 
@@ -24,6 +25,8 @@ struct SweepOptions {
   bool progress = true;                   // progress display on stderr
   double progress_period = 10.0;          // seconds between progress lines off a terminal
   bool print_plan = false;                // print every run's cell, replicate, seed and id
+  std::optional<int> only_agents;         // --only-agents N: train replicates 0..N-1 only
+  std::vector<std::string> only_envs;     // --only-envs a,b: train these tasks' cells only
 };
 
 // What a sweep did.
@@ -39,6 +42,12 @@ struct SweepSummary {
 
 // The estimated relative cost of one env step of `env` (for scheduling and the ETA).
 double env_step_cost(const std::string& env);
+
+// The runs of `plan` that a sweep with `options` trains: the --only-agents/--only-envs selection
+// (which, unlike --agents/--envs, leaves the study's definition and plan as they are), then the
+// shard. Throws InputError on a selection that names no task of the study or is < 1.
+std::vector<PlannedRun> select_runs(const Study& study, const std::vector<PlannedRun>& plan,
+                                    const SweepOptions& options);
 
 // Runs the sweep; returns once every run ended or `stop` was set and the workers checkpointed.
 SweepSummary run_sweep(const Study& study, const SweepOptions& options,

@@ -170,9 +170,9 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
     }
   }
 
-  o << "<h2>Configuration and code version of every cell</h2>\n<table id=\"cells\">\n"
+  o << "<h2>Configuration and numerics version of every cell</h2>\n<table id=\"cells\">\n"
        "<thead><tr><th>cell</th><th>finished</th><th>failed</th><th>pending/running</th>"
-       "<th>seeds</th><th>config hash</th><th>code version</th><th>mean wall time [s]</th>"
+       "<th>seeds</th><th>config hash</th><th>numerics version</th><th>mean wall time [s]</th>"
        "</tr></thead>\n<tbody>\n";
   for (const CellSummary& s : r.summaries) {
     const CellResults& c = *s.cell;
@@ -181,7 +181,7 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
     double secs = 0.0;
     for (const AgentRun& a : c.finished) {
       hashes.insert(a.config_hash);
-      versions.insert(a.code_version);
+      versions.insert(a.numerics_version);
       seeds += (seeds.empty() ? "" : " ") + std::to_string(a.seed);
       secs += a.seconds;
     }
@@ -203,7 +203,7 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
     for (const AgentRun& a : s.cell->finished) {
       if (!shown.insert(a.config_hash).second) continue;
       o << "<details><summary>" << html_escape(cell_string(s.cell->key)) << ": configuration "
-        << html_escape(a.config_hash) << " (code version " << html_escape(a.code_version)
+        << html_escape(a.config_hash) << " (numerics version " << html_escape(a.numerics_version)
         << ")</summary>\n<pre>" << html_escape(a.config_toml) << "</pre></details>\n";
     }
   }

@@ -290,15 +290,18 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
     std::set<std::string> hashes, versions;
     for (const AgentRun& a : s.cell->finished) {
       hashes.insert(a.config_hash);
-      versions.insert(a.code_version);
+      versions.insert(a.numerics_version);
     }
     if (hashes.size() > 1) {
       r.notes.push_back(fmt::format("Cell {} mixes {} configurations (config hashes differ).",
                                     cell_string(s.cell->key), hashes.size()));
     }
     if (versions.size() > 1) {
-      r.notes.push_back(fmt::format("Cell {} mixes agents trained by {} code versions.",
-                                    cell_string(s.cell->key), versions.size()));
+      std::string names;
+      for (const std::string& v : versions) names += (names.empty() ? "" : ", ") + v;
+      r.notes.push_back(fmt::format(
+          "Cell {} mixes agents of {} numerics versions ({}): code that may compute other numbers.",
+          cell_string(s.cell->key), versions.size(), names));
     }
     if (s.no_score > 0) {
       r.notes.push_back(fmt::format(

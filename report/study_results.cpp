@@ -133,11 +133,11 @@ StudyResults load_study_results(const std::string& store_path,
     Stmt s = prepare(
         h, store_path,
         membership ? "SELECT r.run_id, m.cell, m.replicate, r.seed, r.config_hash, "
-                     "r.config_toml, r.code_version, r.status, r.failure_reason, r.seconds "
+                     "r.config_toml, r.numerics_version, r.status, r.failure_reason, r.seconds "
                      "FROM study_runs m JOIN runs r ON r.run_id = m.run_id WHERE m.study = ? "
                      "ORDER BY m.cell, m.replicate, r.run_id"
                    : "SELECT run_id, cell, replicate, seed, config_hash, config_toml, "
-                     "code_version, status, failure_reason, seconds FROM runs WHERE study = ? "
+                     "numerics_version, status, failure_reason, seconds FROM runs WHERE study = ? "
                      "ORDER BY cell, replicate, run_id");
     sqlite3_bind_text(s.get(), 1, r.study.name.c_str(), -1, SQLITE_TRANSIENT);
     while (sqlite3_step(s.get()) == SQLITE_ROW) {
@@ -185,7 +185,7 @@ StudyResults load_study_results(const std::string& store_path,
       run.seed = sqlite3_column_int64(s.get(), 3);
       run.config_hash = text_column(s.get(), 4);
       run.config_toml = text_column(s.get(), 5);
-      run.code_version = text_column(s.get(), 6);
+      run.numerics_version = text_column(s.get(), 6);
       run.seconds = sqlite3_column_double(s.get(), 9);
       target->finished.push_back(std::move(run));
     }

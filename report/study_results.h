@@ -14,7 +14,7 @@
 namespace codelevel::report {
 
 // The store format this reader understands (meta.format).
-inline constexpr const char* kStoreFormat = "codelevel-store-1";
+inline constexpr const char* kStoreFormat = "codelevel-store-2";
 
 // Trust-region diagnostics of one iteration on one batch.
 struct DiagnosticPoint {
@@ -31,7 +31,7 @@ struct AgentRun {
   std::int64_t seed = 0;                             // agent seed
   std::string config_hash;                           // configuration hash
   std::string config_toml;                           // fully resolved configuration
-  std::string code_version;                          // code version that trained it
+  std::string numerics_version;                      // numerics version that trained it
   double seconds = 0.0;                              // training wall time [s] (0 if not recorded)
   std::vector<long long> env_steps;                  // per iteration: env steps so far
   std::vector<double> mean_returns;                  // per iteration: mean return (-1 = none)

@@ -55,7 +55,7 @@ std::string reason_missing(const CellResults& c) {
 std::string code_versions(const StudyResults& r) {
   std::set<std::string> v;
   for (const CellResults& c : r.cells) {
-    for (const AgentRun& a : c.finished) v.insert(a.code_version);
+    for (const AgentRun& a : c.finished) v.insert(a.numerics_version);
   }
   std::string s;
   for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
@@ -88,7 +88,7 @@ std::string render_markdown(const StudyReport& r) {
   o << "- Study: " << d.agents << " agents per cell requested, " << d.steps
     << " env steps per agent; definition "
     << (r.results->definition_from_store ? "as run, from the store" : "from " + d.source) << ".\n";
-  o << "- Store: " << r.options.store_label << "; runs trained by code version(s) "
+  o << "- Store: " << r.options.store_label << "; runs of numerics version(s) "
     << code_versions(*r.results) << "; report by codelevel " << r.options.generator_version
     << ".\n";
   if (r.paper) {

@@ -41,7 +41,7 @@ relative = 0.15
 TOML
   {
     cat harness/schema.sql
-    echo "INSERT INTO meta VALUES ('format', 'codelevel-store-1');"
+    echo "INSERT INTO meta VALUES ('format', 'codelevel-store-2');"
     echo "BEGIN;"
     for algo in ppo ppo-m trpo trpo-plus; do
       for env in Walker2d-v2 Hopper-v2; do
@@ -54,7 +54,7 @@ TOML
         step=ppo; case $algo in trpo*) step=trpo ;; esac
         for r in 0 1 2 3; do
           id="$algo-$env-$r"
-          echo "INSERT INTO runs (run_id, study, cell, replicate, algo, env, seed, config_hash, config_toml, code_version, status) VALUES ('$id', 'synth', '$algo/$env', $r, '$algo', '$env', $r, 'cfg', 'step = \"$step\"', 'script', 'finished');"
+          echo "INSERT INTO runs (run_id, study, cell, replicate, algo, env, seed, config_hash, config_toml, code_version, numerics_version, status) VALUES ('$id', 'synth', '$algo/$env', $r, '$algo', '$env', $r, 'cfg', 'step = \"$step\"', 'script', 'script+float32', 'finished');"
           for i in 0 1 2 3 4 5 6 7 8 9; do
             echo "INSERT INTO iterations (run_id, iteration, env_steps, mean_return, episodes) VALUES ('$id', $i, $(( (i + 1) * 2048 )), $(( m - 60 + 40 * r + 3 * (i - 7) )), 2);"
             echo "INSERT INTO diagnostics VALUES ('$id', $i, 'train', 0.00$((i + 1)), 0.0$((i + 1)), 1.$((i + 1)));"

@@ -12,6 +12,10 @@ function(codelevel_test_folder folder)
 endfunction()
 
 codelevel_test_folder(common codelevel_common)
+target_compile_definitions(common_tests PRIVATE
+  CODELEVEL_CMAKE_COMMAND="${CMAKE_COMMAND}"
+  CODELEVEL_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  CODELEVEL_NUMERICS_ARGS_FILE="${CMAKE_BINARY_DIR}/common/numerics_version_args.txt")
 codelevel_test_folder(envs codelevel_envs mujoco::mujoco)
 codelevel_test_folder(algos codelevel_algos)
 codelevel_test_folder(stats codelevel_stats)

@@ -89,3 +89,27 @@ TEST(TrainConfig, BadInputsNameTheirInput) {
 
 }  // namespace
 }  // namespace codelevel
+
+namespace codelevel {
+namespace {
+
+// The canonical TOML reads back into the same configuration (runs.config_toml is enough to rerun
+// a stored run), and an incomplete or unknown-key text is a clear error.
+TEST(TrainConfigToml, CanonicalTomlRoundTrips) {
+  for (const char* algo : {"ppo", "ppo-m", "ppo-noclip", "trpo", "trpo-plus"}) {
+    const TrainConfig c =
+        resolve_config(algo, "Walker2d-v2", {"gamma=0.98", "hidden_sizes=[32,16]"});
+    const TrainConfig back = parse_config_toml(to_toml(c), "runs.config_toml");
+    EXPECT_EQ(to_toml(back), to_toml(c)) << algo;
+    EXPECT_EQ(config_hash(back), config_hash(c)) << algo;
+  }
+  const std::string text = to_toml(resolve_config("ppo", "Hopper-v2", {}));
+  const std::string no_gamma =
+      text.substr(0, text.find("gamma")) + text.substr(text.find("lambda"));
+  EXPECT_THROW(parse_config_toml(no_gamma, "x"), InputError);
+  EXPECT_THROW(parse_config_toml(text + "bogus = 1\n", "x"), InputError);
+  EXPECT_THROW(parse_config_toml("algo = [\n", "x"), InputError);
+}
+
+}  // namespace
+}  // namespace codelevel

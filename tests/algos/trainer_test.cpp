@@ -115,6 +115,21 @@ TEST(TrainerMetrics, EpisodesAndStepsAreCounted) {
   EXPECT_NEAR(m.policy_lr, 3e-4, tol(1e-15));  // iteration 0 of lr annealing: factor 1
 }
 
+// Observations pushed into the normaliser in one iteration: the reset observation at its start,
+// then one per step, and at each episode end the terminal observation (as the released Env.step
+// filters every returned state) before the reset observation.
+TEST(TrainerMetrics, TerminalObservationsArePushedIntoTheNormaliser) {
+  for (const bool push : {true, false}) {
+    Trainer t(tiny("ppo", {"diagnostics_every=0", push ? "push_terminal_observation=true"
+                                                       : "push_terminal_observation=false"}),
+              3);
+    t.run_iteration();
+    const auto ends = static_cast<std::int64_t>(t.episodes().size());
+    ASSERT_GT(ends, 0);
+    EXPECT_EQ(t.observation_normalizer().stat().count(), 1 + 256 + (push ? ends : 0)) << push;
+  }
+}
+
 TEST(TrainerMetrics, LrAnnealingFollowsSchedule) {
   Trainer t(tiny(), 3);
   std::vector<double> lrs;
@@ -179,7 +194,8 @@ INSTANTIATE_TEST_SUITE_P(
         SwitchCase{"step_method", "ppo", {}, {"step=trpo"}},
         SwitchCase{"kl_schedule", "trpo-plus", {}, {"kl_schedule=linear"}},
         SwitchCase{"reward_return_reset", "ppo", {}, {"reward_return_reset=false"}},
-        SwitchCase{"welford_quirk", "ppo", {}, {"welford_first_sample_quirk=false"}}),
+        SwitchCase{"welford_quirk", "ppo", {}, {"welford_first_sample_quirk=false"}},
+        SwitchCase{"push_terminal_observation", "ppo", {}, {"push_terminal_observation=false"}}),
     [](const auto& info) { return std::string(info.param.name); });
 
 // TRPO ignores gradient clipping, as the released code does.

@@ -6,6 +6,7 @@
 
 #include "common/data_path.h"
 #include "common/error.h"
+#include "common/numerics_version.h"
 #include "common/rng.h"
 #include "harness/run_plan.h"
 #include "harness/study.h"
@@ -128,9 +129,10 @@ TEST(Plan, CellsSeedsAndIds) {
   EXPECT_DOUBLE_EQ(plan[6].config.policy_lr, 2.2e-4);
   EXPECT_FALSE(plan[3].config.opt.lr_annealing);
   EXPECT_EQ(plan[2].replicate, 2);
-  EXPECT_EQ(plan[2].seed, derive_seed(fnv1a64("t"), plan[2].cell + "#2"));
+  EXPECT_EQ(plan[2].seed,
+            derive_seed(fnv1a64("codelevel-agent/" + plan[2].config_hash), "replicate#2"));
   EXPECT_EQ(plan[2].run_id,
-            plan[2].config_hash + "-" + std::to_string(plan[2].seed) + "-" + code_version());
+            plan[2].config_hash + "-" + std::to_string(plan[2].seed) + "-" + numerics_version());
   std::set<std::string> ids;
   for (const auto& r : plan) ids.insert(r.run_id);
   EXPECT_EQ(ids.size(), plan.size());

@@ -156,7 +156,7 @@ TEST(ReportCli, OutDirHoldsEveryFormatAndTheFigures) {
   EXPECT_NE(html.find("<table id=\"results\">"), std::string::npos);
   EXPECT_NE(html.find("REDUCED PROTOCOL"), std::string::npos);
   EXPECT_NE(html.find("step = &quot;trpo&quot;"), std::string::npos);  // configuration shown
-  EXPECT_NE(html.find("test0001"), std::string::npos);                 // code version shown
+  EXPECT_NE(html.find("test0001"), std::string::npos);                 // numerics version shown
   if (gnuplot_available()) {
     EXPECT_TRUE(fs::exists(out + "/figures/learning_Hopper-v2.svg")) << r.err;
     EXPECT_TRUE(fs::exists(out + "/figures/trust_region_Hopper-v2_train.svg")) << r.err;

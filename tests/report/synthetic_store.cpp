@@ -52,7 +52,7 @@ void SyntheticStore::add_run(const SyntheticRun& r) {
   sqlite3_prepare_v2(db_,
                      "INSERT INTO runs (run_id, study, cell, replicate, algo, env, seed, "
                      "config_hash, config_toml, code_version, status, failure_reason, seconds, "
-                     "iterations_done) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
+                     "iterations_done, numerics_version) VALUES (?,?,?,?,?,?,?,?,?,?,?,?,?,?,?)",
                      -1, &s, nullptr);
   sqlite3_bind_text(s, 1, id.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s, 2, r.study.c_str(), -1, SQLITE_TRANSIENT);
@@ -73,6 +73,7 @@ void SyntheticStore::add_run(const SyntheticRun& r) {
   }
   sqlite3_bind_double(s, 13, 12.5);
   sqlite3_bind_int(s, 14, static_cast<int>(r.mean_returns.size()));
+  sqlite3_bind_text(s, 15, "test0001+float32", -1, SQLITE_TRANSIENT);
   if (sqlite3_step(s) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
   sqlite3_finalize(s);
   exec("BEGIN");

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# The reproduction campaign (issue "The reproduction"): trains, at low priority and resumably, the
+# quick reference (32 agents) and the union of table2 and table3 in milestones: 16 agents per
+# Hopper-v2/Walker2d-v2 cell and 8 per Humanoid-v2 cell, then 32 and 16, then onwards to the
+# paper's 80. Cells shared by the two tables are trained once (runs are identified by their
+# configuration). Rerun the script to resume; every finished run stays in the store.
+#
+# Usage: scripts/campaign.sh [CODELEVEL_BINARY] [CAMPAIGN_DIR]
+#   CODELEVEL_BINARY  default build/apps/codelevel
+#   CAMPAIGN_DIR      default ../campaign (outside the repository): holds store.db, a frozen copy
+#                     of the binary and of its data files, and the log
+# Export the finished runs with scripts/export-results.sh before you stop.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=${1:-build/apps/codelevel}
+dir=${2:-../campaign}
+jobs=${CAMPAIGN_JOBS:-2}
+mkdir -p "$dir"
+dir=$(cd "$dir" && pwd)
+# Freeze the binary and the data it reads (presets, models, studies) so that rebuilding or editing
+# the working tree while the campaign runs cannot change what it computes.
+version=$("$bin" version | awk '$1 == "numerics" {print $2}')
+frozen="$dir/bin-$version"
+if [ ! -x "$frozen/codelevel" ]; then
+  mkdir -p "$frozen/data"
+  cp "$bin" "$frozen/codelevel"
+  git archive HEAD reference envs | tar -x -C "$frozen/data"
+fi
+export CODELEVEL_DATA_DIR="$frozen/data"
+run() {
+  echo "== $(date -u +%FT%TZ) codelevel sweep $*" >>"$dir/campaign.log"
+  nice -n 10 "$frozen/codelevel" sweep --jobs "$jobs" --store "$dir/store.db" \
+    --progress-every 60 "$@" >>"$dir/campaign.log" 2>&1 || {
+    rc=$?
+    # 3 = some runs failed (diverged; recorded in the store): carry on. Anything else: stop.
+    [ "$rc" -eq 3 ] || exit "$rc"
+  }
+}
+run --study quick --agents 32
+for milestone in "16 8" "32 16" "48 24" "64 32" "80 80"; do
+  set -- $milestone
+  for t in table2 table3; do run --study $t --only-envs Hopper-v2,Walker2d-v2 --only-agents "$1"; done
+  for t in table2 table3; do run --study $t --only-envs Humanoid-v2 --only-agents "$2"; done
+done
+echo "== $(date -u +%FT%TZ) campaign complete" >>"$dir/campaign.log"
