@@ -1,8 +1,37 @@
 #include "harness/slurm_script.h"
 
+#include <cctype>
+#include <regex>
 #include <sstream>
+#include <string_view>
+
+#include "common/error.h"
 
 namespace codelevel::harness {
+namespace {
+
+// Throws InputError naming `option` if `value` holds a control character (a newline would end a
+// comment or #SBATCH line and start a shell command).
+void reject_control_characters(const std::string& option, const std::string& value) {
+  for (char c : value) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u < 0x20 || u == 0x7f) {
+      throw InputError(option + " must not contain control characters (newline, tab, ...)");
+    }
+  }
+}
+
+// Throws InputError unless every character of `value` is a letter, a digit or one of `extra`.
+void require_charset(const std::string& option, const std::string& value, const char* extra,
+                     const std::string& allowed) {
+  for (char c : value) {
+    const bool ok = std::isalnum(static_cast<unsigned char>(c)) ||
+                    std::string_view(extra).find(c) != std::string_view::npos;
+    if (!ok) throw InputError(option + " '" + value + "' may only contain " + allowed);
+  }
+}
+
+}  // namespace
 
 std::string shell_quote(const std::string& s) {
   std::string out = "'";
@@ -16,7 +45,41 @@ std::string shell_quote(const std::string& s) {
   return out + "'";
 }
 
+bool is_slurm_time(const std::string& t) {
+  // sbatch --time: M, M:S, H:M:S, D-H, D-H:M, D-H:M:S, or INFINITE / UNLIMITED.
+  static const std::regex kTime(R"(\d{1,9}(:\d{1,9}){0,2}|\d{1,9}-\d{1,9}(:\d{1,9}){0,2})");
+  return t == "INFINITE" || t == "UNLIMITED" || std::regex_match(t, kTime);
+}
+
+void validate_slurm_job(const SlurmJob& job) {
+  if (job.shards < 1) throw InputError("--shards must be >= 1, got " + std::to_string(job.shards));
+  if (job.cpus_per_task < 1) {
+    throw InputError("--cpus-per-task must be >= 1, got " + std::to_string(job.cpus_per_task));
+  }
+  if (job.study_name.empty()) throw InputError("the study name is empty");
+  require_charset("study name", job.study_name, "-_.", "letters, digits, '-', '_' and '.'");
+  if (!job.time_limit.empty() && !is_slurm_time(job.time_limit)) {
+    throw InputError("--time '" + job.time_limit +
+                     "' is not a Slurm time (M, M:S, H:M:S, D-H, D-H:M, D-H:M:S, UNLIMITED)");
+  }
+  if (!job.partition.empty()) {
+    require_charset("--partition", job.partition, "-_.,", "letters, digits, '-', '_', '.', ','");
+  }
+  reject_control_characters("--dir", job.out_dir);
+  for (char c : job.out_dir) {
+    if (c == '"' || c == '\\' || c == '%') {
+      throw InputError("--dir '" + job.out_dir +
+                       "' must not contain '\"', '\\' or '%' (it is an #SBATCH --output path)");
+    }
+  }
+  reject_control_characters("the codelevel executable path", job.binary);
+  reject_control_characters("--study", job.study);
+  reject_control_characters("CODELEVEL_DATA_DIR", job.data_dir);
+  for (const auto& a : job.sweep_args) reject_control_characters("option '" + a + "'", a);
+}
+
 std::string slurm_script(const SlurmJob& job) {
+  validate_slurm_job(job);
   const std::string n = std::to_string(job.shards);
   const std::string dir = job.out_dir;
   std::ostringstream o;
@@ -31,7 +94,7 @@ std::string slurm_script(const SlurmJob& job) {
   o << "#SBATCH --array=1-" << n << "\n";
   o << "#SBATCH --ntasks=1\n";
   o << "#SBATCH --cpus-per-task=" << job.cpus_per_task << "\n";
-  o << "#SBATCH --output=" << dir << "/slurm-%A_%a.out\n";
+  o << "#SBATCH --output=\"" << dir << "/slurm-%A_%a.out\"\n";
   o << "#SBATCH --signal=B:TERM@120\n";
   if (!job.time_limit.empty()) o << "#SBATCH --time=" << job.time_limit << "\n";
   if (!job.partition.empty()) o << "#SBATCH --partition=" << job.partition << "\n";

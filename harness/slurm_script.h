@@ -26,7 +26,16 @@ struct SlurmJob {
 // Quotes `s` for a POSIX shell (single quotes).
 std::string shell_quote(const std::string& s);
 
-// The sbatch script text.
+// True if `t` is a valid sbatch --time value (M, M:S, H:M:S, D-H, D-H:M, D-H:M:S, UNLIMITED).
+bool is_slurm_time(const std::string& t);
+
+// Throws InputError naming the option unless every value of `job` is safe in the script:
+// --time in a Slurm format, --partition and the study name in a safe charset, no control
+// characters anywhere, and no '"', '\' or '%' in the output directory (an #SBATCH path).
+void validate_slurm_job(const SlurmJob& job);
+
+// The sbatch script text (validate_slurm_job first). Every value interpolated into a shell line is
+// single-quoted; the #SBATCH lines hold only validated values and the double-quoted output path.
 std::string slurm_script(const SlurmJob& job);
 
 }  // namespace codelevel::harness
