@@ -12,6 +12,7 @@
 #include "apps/run_files.h"
 #include "common/data_path.h"
 #include "common/error.h"
+#include "harness/step_budget.h"
 #include "stats/scores.h"
 
 namespace po = boost::program_options;
@@ -45,13 +46,10 @@ int run_train(const Args& args) {
       "quiet,q", po::bool_switch(&quiet), "no progress line");
   po::variables_map vm;
   if (!parse_or_help(desc, args, vm)) return 0;
+  harness::reject_iterations_override(sets);
   TrainConfig config = resolve_config(algo, env, sets);
   if (vm.count("steps")) {
-    if (steps < config.steps_per_iteration) {
-      throw InputError("--steps " + std::to_string(steps) + " is less than one iteration (" +
-                       std::to_string(config.steps_per_iteration) + " steps)");
-    }
-    config.iterations = static_cast<int>(steps / config.steps_per_iteration);
+    config.iterations = harness::iterations_for_steps(steps, config.steps_per_iteration, "--steps");
     config.validate();
   }
   if (out.empty()) out = "runs/" + algo + "-" + env + "-seed" + std::to_string(seed);

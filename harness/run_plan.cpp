@@ -3,6 +3,7 @@
 #include "common/data_path.h"
 #include "common/error.h"
 #include "common/rng.h"
+#include "harness/step_budget.h"
 
 namespace codelevel::harness {
 
@@ -42,12 +43,8 @@ std::vector<PlannedRun> plan_study(const Study& study) {
         TrainConfig config;
         try {
           config = resolve_config(algo, env, sets);
-          if (study.steps < config.steps_per_iteration) {
-            throw InputError("steps " + std::to_string(study.steps) +
-                             " is less than one iteration (" +
-                             std::to_string(config.steps_per_iteration) + " steps)");
-          }
-          config.iterations = static_cast<int>(study.steps / config.steps_per_iteration);
+          config.iterations =
+              iterations_for_steps(study.steps, config.steps_per_iteration, "steps");
           config.validate();
         } catch (const InputError& e) {
           throw InputError("study " + study.name + ", cell " + cell + ": " + e.what());
