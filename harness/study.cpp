@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -13,6 +14,11 @@
 
 namespace codelevel::harness {
 namespace {
+
+constexpr int kMaxAgents = 1000000;
+constexpr std::int64_t kMaxRuns = 100000;
+constexpr const char* kIterationsDerived =
+    "'iterations' cannot be set: it is steps / steps_per_iteration (set 'steps' or --steps)";
 
 [[noreturn]] void fail(const std::string& source, const toml::node* where, const std::string& msg) {
   std::string loc = source;
@@ -43,11 +49,25 @@ std::vector<std::string> string_array(const std::string& source, const toml::nod
   return out;
 }
 
+// A TOML basic string: quotes, backslashes and control characters escaped.
 std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (u < 0x20 || u == 0x7f) {
+      out += fmt::format("\\u{:04X}", u);
+    } else {
+      out += c;
+    }
   }
   return out + "\"";
 }
@@ -77,7 +97,10 @@ void validate(const Study& s, const std::string& source) {
       bad("'name' may only contain letters, digits, '-', '_' and '.', got '" + s.name + "'");
     }
   }
-  if (s.agents < 1) bad("'agents' must be >= 1, got " + std::to_string(s.agents));
+  if (s.agents < 1 || s.agents > kMaxAgents) {
+    bad("'agents' must be in [1, " + std::to_string(kMaxAgents) + "], got " +
+        std::to_string(s.agents));
+  }
   if (s.steps < 1) bad("'steps' must be >= 1, got " + std::to_string(s.steps));
   if (s.envs.empty()) bad("'envs' is empty");
   if (s.algos.empty()) bad("'algos' is empty");
@@ -93,8 +116,29 @@ void validate(const Study& s, const std::string& source) {
   }
   for (const auto& g : s.grid) {
     if (g.key == "algo" || g.key == "env") bad("grid key '" + g.key + "' is not allowed");
+    if (g.key == "iterations") bad(kIterationsDerived);
     if (g.values.empty()) bad("grid axis '" + g.key + "' has no values");
     if (!seen.insert("grid:" + g.key).second) bad("grid key '" + g.key + "' listed twice");
+    std::set<std::string> values;
+    for (const auto& v : g.values) {
+      if (!values.insert(v).second) {
+        bad("grid axis '" + g.key + "' lists the value " + v +
+            " twice (values compare as printed: 1e-4 = 0.0001, 32 = 32.0)");
+      }
+    }
+  }
+  for (const auto& kv : s.sets) {
+    if (kv.substr(0, kv.find('=')) == "iterations") bad(kIterationsDerived);
+  }
+  // Runs = algos x envs x grid points x agents; bounded so a typo cannot plan billions.
+  std::int64_t runs = static_cast<std::int64_t>(s.algos.size() * s.envs.size()) * s.agents;
+  for (const auto& g : s.grid) {
+    runs *= static_cast<std::int64_t>(g.values.size());
+    if (runs > kMaxRuns) break;
+  }
+  if (runs > kMaxRuns) {
+    bad("the study has more than " + std::to_string(kMaxRuns) +
+        " runs (algos x envs x grid points x agents)");
   }
 }
 
@@ -136,7 +180,9 @@ Study parse_study(const std::string& toml_text, const std::string& source) {
       s.score = need_string();
     } else if (key == "agents") {
       const auto v = need_int();
-      if (v < 1 || v > 1000000) fail(source, &node, "'agents' must be in [1, 1000000]");
+      if (v < 1 || v > kMaxAgents) {
+        fail(source, &node, "'agents' must be in [1, " + std::to_string(kMaxAgents) + "]");
+      }
       s.agents = static_cast<int>(v);
       have_agents = true;
     } else if (key == "steps") {
@@ -230,16 +276,20 @@ Study load_study(const std::string& name_or_path) {
   std::stringstream ss;
   ss << in.rdbuf();
   Study s = parse_study(ss.str(), path);
-  if (!is_path && s.name != name_or_path) {
-    throw InputError("study " + path + ": 'name' is '" + s.name + "', expected '" + name_or_path +
-                     "'");
+  const std::string stem = std::filesystem::path(path).stem().string();
+  if (s.name != stem) {
+    throw InputError("study " + path + ": 'name' is '" + s.name + "', but the file name says '" +
+                     stem + "' (they must match)");
   }
   return s;
 }
 
 void apply_overrides(Study& study, const StudyOverrides& o) {
   if (o.agents) {
-    if (*o.agents < 1) throw InputError("--agents must be >= 1, got " + std::to_string(*o.agents));
+    if (*o.agents < 1 || *o.agents > kMaxAgents) {
+      throw InputError("--agents must be in [1, " + std::to_string(kMaxAgents) + "], got " +
+                       std::to_string(*o.agents));
+    }
     study.agents = *o.agents;
   }
   if (o.steps) {
@@ -284,6 +334,7 @@ std::vector<std::string> split_list(const std::string& text, const std::string& 
     out.push_back(item);
   }
   if (out.empty()) throw InputError(option + ": empty list");
+  if (text.back() == ',') throw InputError(option + ": empty item in '" + text + "'");
   return out;
 }
 

@@ -90,7 +90,7 @@ for _ in $(seq 100); do sinfo -h -o %T 2>/dev/null | grep -q idle && break; slee
 sinfo -h -o %T | grep -q idle || { tail -5 "$SLURM_DIR"/*.log; fail "node not idle"; }
 
 # A tiny study: 2 algorithms x 2 tasks x 2 agents = 8 runs, 4 iterations of 512 steps each.
-cat > "$SLURM_DIR/tiny.toml" <<'TOML'
+cat > "$SLURM_DIR/slurm-tiny.toml" <<'TOML'
 name = "slurm-tiny"
 description = "tiny study for the Slurm end-to-end test"
 reduced = true
@@ -101,7 +101,7 @@ algos = ["ppo", "trpo"]
 set = ["steps_per_iteration=512", "num_minibatches=4", "ppo_epochs=2", "value_epochs=2", "diagnostics_every=2"]
 TOML
 
-"$BIN" slurm --study "$SLURM_DIR/tiny.toml" --shards 4 --dir "$SLURM_DIR/out" \
+"$BIN" slurm --study "$SLURM_DIR/slurm-tiny.toml" --shards 4 --dir "$SLURM_DIR/out" \
   --checkpoint-every 1 > "$SLURM_DIR/job.sbatch" || fail "codelevel slurm failed"
 JOB="$(sbatch --parsable "$SLURM_DIR/job.sbatch")" || fail "sbatch failed"
 JOB="${JOB%%;*}"
@@ -122,7 +122,7 @@ for k in 1 2 3 4; do
   SHARDS+=("$s")
 done
 "$BIN" merge "${SHARDS[@]}" --into "$SLURM_DIR/merged.db" || fail "merge failed"
-"$BIN" sweep --study "$SLURM_DIR/tiny.toml" --store "$SLURM_DIR/local.db" --jobs 2 -q \
+"$BIN" sweep --study "$SLURM_DIR/slurm-tiny.toml" --store "$SLURM_DIR/local.db" --jobs 2 -q \
   >/dev/null || fail "local sweep failed"
 "$BIN" status --store "$SLURM_DIR/merged.db" --digest > "$SLURM_DIR/merged.txt"
 "$BIN" status --store "$SLURM_DIR/local.db" --digest > "$SLURM_DIR/local.txt"

@@ -73,7 +73,7 @@ long count(const std::string& store, const std::string& query) {
   return static_cast<long>(q.int64(0));
 }
 
-std::string kill_study() { return testing::tiny_study("killme", 3, 256 * 8, "\"ppo\", \"trpo\""); }
+std::string kill_study() { return testing::tiny_study("k", 3, 256 * 8, "\"ppo\", \"trpo\""); }
 
 TEST(Cli, SweepSurvivesKillMinus9) {
   TempDir dir;
