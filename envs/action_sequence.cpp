@@ -1,6 +1,7 @@
 #include "envs/action_sequence.h"
 
 #include <cerrno>
+#include <cfloat>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -20,6 +21,8 @@ std::vector<std::string> split_csv_line(const std::string& line) {
   return cells;
 }
 
+// Parses a whole cell as a double. Underflow (a denormal such as 1e-320, or a value that rounds to
+// zero) is a number; overflow returns +-inf and is reported as non-finite by the caller.
 bool parse_number(const std::string& cell, double& out) {
   const char* begin = cell.c_str();
   while (*begin == ' ' || *begin == '\t') ++begin;
@@ -27,8 +30,10 @@ bool parse_number(const std::string& cell, double& out) {
   char* end = nullptr;
   errno = 0;
   out = std::strtod(begin, &end);
+  if (end == begin) return false;
   while (*end == ' ' || *end == '\t' || *end == '\r') ++end;
-  return *end == '\0' && errno == 0;
+  const bool underflow = errno == ERANGE && std::fabs(out) <= DBL_MIN;
+  return *end == '\0' && (errno == 0 || underflow || std::isinf(out));
 }
 
 }  // namespace
@@ -52,14 +57,16 @@ ActionSequence ActionSequence::parse(const std::string& spec,
   int lineno = 0;
   while (std::getline(in, line)) {
     ++lineno;
+    if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);  // UTF-8 BOM
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     auto cells = split_csv_line(line);
     std::vector<double> row(cells.size());
-    bool numeric = true;
-    for (std::size_t i = 0; i < cells.size() && numeric; ++i)
-      numeric = parse_number(cells[i], row[i]);
-    if (!numeric && lineno == 1 && seq.rows_.empty()) continue;  // header row
+    std::size_t numbers = 0;
+    for (std::size_t i = 0; i < cells.size(); ++i) numbers += parse_number(cells[i], row[i]);
+    const bool numeric = numbers == cells.size();
+    // Only a first line none of whose cells is a number is a header; a typo is an error.
+    if (numbers == 0 && lineno == 1) continue;
     const std::string where = spec + ":" + std::to_string(lineno);
     if (cells.size() != width) {
       throw InputError(where + ": " + std::to_string(cells.size()) + " columns, expected " +
