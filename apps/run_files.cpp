@@ -7,6 +7,7 @@
 
 #include "common/data_path.h"
 #include "common/error.h"
+#include "harness/checkpoint_seal.h"
 
 namespace codelevel::cli {
 namespace {
@@ -82,7 +83,8 @@ void RunFiles::write_checkpoint(const std::string& bytes) {
   const std::string path = dir_ + "/checkpoint.bin";
   {
     std::ofstream out(path + ".tmp", std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    const std::string sealed = harness::seal_checkpoint(bytes);
+    out.write(sealed.data(), static_cast<std::streamsize>(sealed.size()));
     out.flush();
     if (!out) throw InputError("cannot write '" + path + ".tmp'");
   }
@@ -93,7 +95,9 @@ std::string RunFiles::read_checkpoint() const {
   const std::string path = dir_ + "/checkpoint.bin";
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("--resume: '" + path + "' does not exist");
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  return harness::unseal_checkpoint(
+      std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()),
+      "--resume: '" + path + "'");
 }
 
 void RunFiles::append_iteration(const IterationMetrics& m) {

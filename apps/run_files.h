@@ -20,9 +20,11 @@ class RunFiles {
   // Resume: keeps the header and the first `iterations` rows of metrics.csv (atomically), opens
   // it for appending and returns those rows' mean_return values.
   std::vector<double> resume_metrics(int iterations);
-  // Writes checkpoint.bin atomically (temp file + rename).
+  // Writes Trainer::checkpoint() bytes to checkpoint.bin, sealed with a checksum
+  // (harness/checkpoint_seal.h), atomically (temp file + rename).
   void write_checkpoint(const std::string& bytes);
-  // Reads checkpoint.bin; throws InputError if it is missing.
+  // The Trainer::checkpoint() bytes of checkpoint.bin; throws InputError naming the file if it is
+  // missing, truncated or fails its checksum.
   std::string read_checkpoint() const;
   // Appends one iteration's row to metrics.csv (flushed).
   void append_iteration(const IterationMetrics& m);

@@ -6,6 +6,7 @@
 
 #include "algos/trainer.h"
 #include "common/error.h"
+#include "harness/checkpoint_seal.h"
 
 namespace codelevel::harness {
 namespace {
@@ -55,13 +56,36 @@ AgentOutcome run_agent(Store& store, const PlannedRun& run, const AgentOptions& 
   bool resumed = false;
   double base_seconds = 0.0;
   if (stored && stored->status != "failed" && stored->checkpoint) {
+    // A checkpoint that cannot be resumed exactly (checksum mismatch, other configuration, or
+    // rows that disagree with it) is never replaced silently by a fresh start: the run is
+    // recorded as failed with the reason, and --retry-failed trains it from scratch.
+    std::string problem;
     try {
-      trainer_ptr->restore(*stored->checkpoint);
-      resumed = trainer_ptr->iteration() == stored->iterations_done;
-    } catch (const InputError&) {
-      resumed = false;
+      trainer_ptr->restore(unseal_checkpoint(*stored->checkpoint, "its stored checkpoint"));
+      if (trainer_ptr->iteration() != stored->iterations_done) {
+        problem = "its stored checkpoint is at iteration " +
+                  std::to_string(trainer_ptr->iteration()) + " but the store has " +
+                  std::to_string(stored->iterations_done) + " iterations";
+      }
+    } catch (const InputError& e) {
+      problem = e.what();
     }
-    if (!resumed) trainer_ptr = std::make_unique<Trainer>(run.config, run.seed);  // start over
+    if (!problem.empty()) {
+      RunUpdate failed;
+      failed.run_id = run.run_id;
+      failed.status = "failed";
+      failed.failure_reason = "cannot resume run " + run.run_id + ": " + problem +
+                              " (not resumed; --retry-failed trains it from scratch)";
+      failed.iterations_done = stored->iterations_done;
+      failed.seconds = stored->seconds;
+      store.update_run(failed);
+      if (progress) {
+        progress->add_work(total_work, false);
+        progress->run_ended(run.cell, false, false, true);
+      }
+      return {AgentResult::kFailed, failed.failure_reason};
+    }
+    resumed = true;
   }
   Trainer& trainer = *trainer_ptr;
   if (resumed) base_seconds = stored->seconds;
@@ -85,7 +109,7 @@ AgentOutcome run_agent(Store& store, const PlannedRun& run, const AgentOptions& 
     batch.first_episode_index = static_cast<int>(episodes_stored);
     batch.episodes.assign(eps.begin() + static_cast<std::ptrdiff_t>(episodes_stored), eps.end());
     batch.checkpoint.reset();
-    if (with_checkpoint) batch.checkpoint = trainer.checkpoint();
+    if (with_checkpoint) batch.checkpoint = seal_checkpoint(trainer.checkpoint());
     batch.iterations_done = trainer.iteration();
     batch.seconds = seconds();
     store.update_run(batch);
