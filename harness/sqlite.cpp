@@ -16,6 +16,11 @@ Db::Db(const std::string& path, int flags) : path_(path) {
   sqlite3_busy_timeout(db_, 30000);
 }
 
+Db::Db(sqlite3* handle, const std::string& path) : db_(handle), path_(path) {
+  sqlite3_extended_result_codes(db_, 1);
+  sqlite3_busy_timeout(db_, 30000);
+}
+
 Db::~Db() {
   if (db_) sqlite3_close_v2(db_);
 }

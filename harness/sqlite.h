@@ -23,6 +23,8 @@ class Db {
   Db() = default;
   // Opens `path` with sqlite3_open_v2 `flags`; throws StoreError on failure.
   Db(const std::string& path, int flags);
+  // Takes ownership of an open handle of `path` (extended result codes and busy timeout are set).
+  Db(sqlite3* handle, const std::string& path);
   ~Db();
   Db(Db&& o) noexcept;
   Db& operator=(Db&& o) noexcept;

@@ -10,6 +10,7 @@
 
 #include "common/data_path.h"
 #include "common/error.h"
+#include "harness/read_only_open.h"
 #include "harness/store_schema.h"
 
 namespace codelevel::harness {
@@ -57,7 +58,7 @@ void Store::validate_file(const std::string& path) {
   }
   std::string format;
   try {
-    Db ro(path, SQLITE_OPEN_READONLY);
+    Db ro = open_read_only(path);
     Stmt has(ro, "SELECT count(*) FROM sqlite_master WHERE type = 'table' AND name = 'meta'");
     has.step();
     if (has.int64(0) == 0) {
@@ -76,7 +77,7 @@ void Store::validate_file(const std::string& path) {
 
 Store Store::open_existing(const std::string& path, bool writable) {
   validate_file(path);
-  if (!writable) return Store(Db(path, SQLITE_OPEN_READONLY));
+  if (!writable) return Store(open_read_only(path));
   if (access(path.c_str(), W_OK) != 0) {
     throw InputError("store '" + path + "' is not writable: " + std::strerror(errno));
   }
@@ -93,18 +94,35 @@ Store Store::open_or_create(const std::string& path) {
   if (!parent.empty() && !std::filesystem::is_directory(parent, ec)) {
     throw InputError("store '" + path + "': directory '" + parent.string() + "' does not exist");
   }
-  Db db(path, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
-  init_connection(db);
-  Transaction tx(db);
-  db.exec(store_schema_sql());
-  Stmt meta(db, "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)");
-  meta.bind(1, std::string("format")).bind(2, std::string(kStoreFormat)).run();
-  meta.reset();
-  meta.bind(1, std::string("created_by")).bind(2, std::string(code_version())).run();
-  meta.reset();
-  meta.bind(1, std::string("created_at")).bind(2, utc_now()).run();
-  tx.commit();
-  return Store(std::move(db));
+  // Built under a temporary name and linked into place complete, so `path` never names a
+  // half-made store (a creator killed mid-way leaves only `tmp`, removed by the next creator; the
+  // caller holds the store's lock, so no other codelevel process builds `tmp` meanwhile).
+  const std::string tmp = path + ".creating";
+  for (const char* suffix : {"", "-wal", "-shm", "-journal"}) {
+    std::filesystem::remove(tmp + suffix, ec);
+  }
+  {
+    Db db(tmp, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+    init_connection(db);
+    Transaction tx(db);
+    db.exec(store_schema_sql());
+    Stmt meta(db, "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)");
+    meta.bind(1, std::string("format")).bind(2, std::string(kStoreFormat)).run();
+    meta.reset();
+    meta.bind(1, std::string("created_by")).bind(2, std::string(code_version())).run();
+    meta.reset();
+    meta.bind(1, std::string("created_at")).bind(2, utc_now()).run();
+    tx.commit();
+  }  // the last connection's close checkpoints the WAL into `tmp` and removes it
+  // link() never replaces `path`; on file systems without hard links fall back to rename().
+  const bool linked = ::link(tmp.c_str(), path.c_str()) == 0;
+  const int err = errno;
+  if (!linked && (err == EEXIST || ::rename(tmp.c_str(), path.c_str()) != 0)) {
+    std::filesystem::remove(tmp, ec);
+    throw InputError("store '" + path + "': cannot create: " + std::strerror(err));
+  }
+  std::filesystem::remove(tmp, ec);
+  return open_existing(path, true);
 }
 
 void Store::register_study(const Study& study, const std::vector<PlannedRun>& plan,

@@ -6,13 +6,20 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 
 #include "common/error.h"
 
 namespace codelevel::harness {
 
+std::string store_lock_path(const std::string& store_path) {
+  std::error_code ec;
+  const auto resolved = std::filesystem::weakly_canonical(store_path, ec);
+  return (ec ? store_path : resolved.string()) + ".lock";
+}
+
 StoreLock::StoreLock(const std::string& store_path) {
-  const std::string path = store_path + ".lock";
+  const std::string path = store_lock_path(store_path);
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) {
     throw InputError("store '" + store_path + "': cannot create lock file '" + path +

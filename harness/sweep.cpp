@@ -8,10 +8,12 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "common/error.h"
 #include "harness/agent_runner.h"
+#include "harness/file_identity.h"
 #include "harness/run_plan.h"
 #include "harness/store.h"
 #include "harness/store_lock.h"
@@ -42,6 +44,7 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& options,
   if (std::filesystem::exists(options.store_path, ec)) Store::validate_file(options.store_path);
   StoreLock lock(options.store_path);
   Store store = Store::open_or_create(options.store_path);
+  const std::optional<FileIdentity> store_identity = file_identity(options.store_path);
   store.register_study(study, plan, mine);
 
   if (options.print_plan) {
@@ -133,11 +136,26 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& options,
     }
   };
 
-  // Watches the caller's stop flag while workers run.
+  // A store path that no longer names the file this sweep writes (deleted, or replaced by another
+  // file) stops the sweep with an error: its commits would be lost or go unseen.
+  auto check_store = [&] {
+    if (file_identity(options.store_path) == store_identity) return;
+    std::lock_guard g(mu);
+    if (!error) {
+      error = std::make_exception_ptr(StoreError(
+          "store '" + options.store_path +
+          "' was deleted or replaced while the sweep ran; stopped (commits since then went to "
+          "the old file, not to the file now at that path)"));
+    }
+    abort = true;
+    any_stop = true;
+  };
+  // Watches the caller's stop flag and the store's identity while workers run.
   std::atomic<bool> workers_done{false};
   std::thread watcher([&] {
-    while (!workers_done.load()) {
+    for (int tick = 1; !workers_done.load(); ++tick) {
       if (stop.load()) any_stop = true;
+      if (tick % 10 == 0) check_store();
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
   });
@@ -158,6 +176,7 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& options,
   }
   workers_done = true;
   watcher.join();
+  check_store();
   if (error) std::rethrow_exception(error);
   summary.seconds = progress.elapsed();
   std::sort(summary.failures.begin(), summary.failures.end());

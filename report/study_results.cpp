@@ -9,6 +9,7 @@
 #include <set>
 
 #include "common/error.h"
+#include "harness/read_only_open.h"
 
 namespace codelevel::report {
 
@@ -46,13 +47,12 @@ Db open_store(const std::string& path) {
     throw InputError("store " + path + " is not a regular file");
   }
   sqlite3* raw = nullptr;
-  const int rc = sqlite3_open_v2(path.c_str(), &raw, SQLITE_OPEN_READONLY, nullptr);
-  Db db(raw);
-  if (rc != SQLITE_OK) {
-    throw InputError("cannot open store " + path + ": " +
-                     (raw != nullptr ? sqlite3_errmsg(raw) : "out of memory"));
+  try {
+    raw = harness::open_read_only_handle(path);  // also in read-only directories
+  } catch (const harness::StoreError& e) {
+    throw InputError(e.what());
   }
-  sqlite3_busy_timeout(raw, 5000);
+  Db db(raw);
   Stmt s = prepare(raw, path, "SELECT value FROM meta WHERE key = 'format'");
   std::string format;
   if (sqlite3_step(s.get()) == SQLITE_ROW) format = text_column(s.get(), 0);

@@ -1,0 +1,73 @@
+#include "harness/read_only_open.h"
+
+#include <cctype>
+#include <filesystem>
+
+namespace codelevel::harness {
+namespace {
+
+// Opens `name` (a path, or a URI with SQLITE_OPEN_URI); returns the primary result code of the
+// open and of a first read of the schema, and the handle in `out` (closed on failure).
+int try_open(const std::string& name, int flags, sqlite3** out, std::string& message) {
+  sqlite3* db = nullptr;
+  int rc = sqlite3_open_v2(name.c_str(), &db, flags, nullptr);
+  if (rc == SQLITE_OK) {
+    sqlite3_busy_timeout(db, 30000);
+    rc = sqlite3_exec(db, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr);
+  }
+  if (rc != SQLITE_OK) {
+    message = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+    if (db) sqlite3_close_v2(db);
+    *out = nullptr;
+    return rc & 0xFF;
+  }
+  *out = db;
+  return SQLITE_OK;
+}
+
+// `path` as an SQLite file: URI (RFC 3986 percent-encoding of everything but unreserved and '/').
+std::string file_uri(const std::string& path) {
+  std::string out = "file:";
+  const char* hex = "0123456789ABCDEF";
+  for (unsigned char c : std::filesystem::absolute(path).string()) {
+    if (std::isalnum(c) || c == '/' || c == '-' || c == '.' || c == '_' || c == '~') {
+      out += static_cast<char>(c);
+    } else {
+      out += '%';
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+sqlite3* open_read_only_handle(const std::string& path) {
+  sqlite3* db = nullptr;
+  std::string message;
+  const int rc = try_open(path, SQLITE_OPEN_READONLY, &db, message);
+  if (rc == SQLITE_OK) return db;
+  if (rc != SQLITE_READONLY && rc != SQLITE_CANTOPEN) {
+    throw StoreError("store '" + path + "': cannot read: " + message);
+  }
+  // The WAL index cannot be created here. Without pending WAL content the main file is complete.
+  std::error_code ec;
+  const auto wal_size = std::filesystem::file_size(path + "-wal", ec);
+  if (!ec && wal_size > 0) {
+    throw StoreError("store '" + path + "': cannot read: " + message + " (its directory is " +
+                     "read-only and '" + path +
+                     "-wal' holds commits not yet in the store; open it " +
+                     "once where the directory is writable)");
+  }
+  std::string again;
+  if (try_open(file_uri(path) + "?immutable=1", SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, &db,
+               again) != SQLITE_OK) {
+    throw StoreError("store '" + path + "': cannot read: " + message + "; " + again);
+  }
+  return db;
+}
+
+Db open_read_only(const std::string& path) { return Db(open_read_only_handle(path), path); }
+
+}  // namespace codelevel::harness
