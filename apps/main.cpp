@@ -1,5 +1,6 @@
 // The codelevel command: dispatches to subcommands.
 #include <boost/program_options/errors.hpp>
+#include <csignal>
 #include <cstdio>
 #include <exception>
 #include <functional>
@@ -44,6 +45,9 @@ void print_usage() {
 
 int main(int argc, char** argv) {
   codelevel::keep_large_allocations_on_heap();
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG, reported as an error (exit 1),
+  // instead of the default SIGXFSZ killing the process without a message.
+  std::signal(SIGXFSZ, SIG_IGN);
   if (argc < 2) {
     print_usage();
     return 2;
