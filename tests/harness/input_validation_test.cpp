@@ -9,6 +9,7 @@
 
 #include "common/error.h"
 #include "harness/run_plan.h"
+#include "harness/store.h"
 #include "harness/study.h"
 #include "harness_test_util.h"
 
@@ -137,6 +138,22 @@ TEST(InputValidation, DescriptionWithControlCharactersRoundTrips) {
   const Study back = parse_study(stored, "stored");
   EXPECT_EQ(back.description, s.description);
   EXPECT_EQ(study_to_toml(back), stored);
+}
+
+TEST(InputValidation, StoredDefinitionWithANewlineDescriptionParses) {
+  TempDir dir;
+  std::string file = testing::tiny_study("t", 1, 256, "\"ppo\"");
+  file.replace(file.find("tiny test study"), 15, "two\\nlines");
+  write_file(dir / "t.toml", file);
+  const auto r = testing::codelevel("sweep --study " + dir / "t.toml" + " --steps 512 --store " +
+                                    dir / "r.db -q");
+  ASSERT_EQ(r.status, 0) << r.out;
+  Store s = Store::open_existing(dir / "r.db", false);
+  Stmt q(s.db(), "SELECT definition FROM studies WHERE name = 't'");
+  ASSERT_TRUE(q.step());
+  const Study stored = parse_study(q.text(0), "stored");  // used to be invalid TOML
+  EXPECT_EQ(stored.description, "two\nlines");
+  EXPECT_EQ(stored.steps, 512);
 }
 
 }  // namespace
