@@ -10,8 +10,9 @@ namespace codelevel {
 // A deterministic open-loop action source.
 class ActionSequence {
  public:
-  // Parses "zero", "sin" or a CSV path (one row per env step, act_dim numeric columns, an optional
-  // non-numeric header row); throws InputError naming the file, line and problem.
+  // Parses "zero", "sin" or a CSV path (one row per env step, act_dim numeric columns; a UTF-8 BOM
+  // is ignored, and the first line is a header only if none of its cells is a number, so a typo in
+  // the first data row is an error, not a dropped row); throws InputError naming file and line.
   static ActionSequence parse(const std::string& spec, const std::vector<double>& action_high);
 
   // The action for 0-based env step t, or nullopt when a CSV sequence has run out.
