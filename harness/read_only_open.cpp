@@ -6,23 +6,23 @@
 namespace codelevel::harness {
 namespace {
 
-// Opens `name` (a path, or a URI with SQLITE_OPEN_URI); returns the primary result code of the
-// open and of a first read of the schema, and the handle in `out` (closed on failure).
-int try_open(const std::string& name, int flags, sqlite3** out, std::string& message) {
+// Opens `name` (a path, or a URI with SQLITE_OPEN_URI) read-only; throws StoreError naming
+// `path` if SQLite cannot open it at all.
+sqlite3* open_handle(const std::string& name, const std::string& path, int flags) {
   sqlite3* db = nullptr;
-  int rc = sqlite3_open_v2(name.c_str(), &db, flags, nullptr);
-  if (rc == SQLITE_OK) {
-    sqlite3_busy_timeout(db, 30000);
-    rc = sqlite3_exec(db, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr);
-  }
+  const int rc = sqlite3_open_v2(name.c_str(), &db, flags, nullptr);
   if (rc != SQLITE_OK) {
-    message = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
+    const std::string msg = db ? sqlite3_errmsg(db) : sqlite3_errstr(rc);
     if (db) sqlite3_close_v2(db);
-    *out = nullptr;
-    return rc & 0xFF;
+    throw StoreError("store '" + path + "': cannot open: " + msg);
   }
-  *out = db;
-  return SQLITE_OK;
+  sqlite3_busy_timeout(db, 30000);
+  return db;
+}
+
+// The primary result code of a first read of the schema.
+int probe(sqlite3* db) {
+  return sqlite3_exec(db, "SELECT count(*) FROM sqlite_master", nullptr, nullptr, nullptr) & 0xFF;
 }
 
 // `path` as an SQLite file: URI (RFC 3986 percent-encoding of everything but unreserved and '/').
@@ -44,13 +44,12 @@ std::string file_uri(const std::string& path) {
 }  // namespace
 
 sqlite3* open_read_only_handle(const std::string& path) {
-  sqlite3* db = nullptr;
-  std::string message;
-  const int rc = try_open(path, SQLITE_OPEN_READONLY, &db, message);
-  if (rc == SQLITE_OK) return db;
-  if (rc != SQLITE_READONLY && rc != SQLITE_CANTOPEN) {
-    throw StoreError("store '" + path + "': cannot read: " + message);
-  }
+  sqlite3* db = open_handle(path, path, SQLITE_OPEN_READONLY);
+  const int rc = probe(db);
+  // Readable, or an error (not a database, corrupt, ...) the caller's first query reports.
+  if (rc != SQLITE_READONLY && rc != SQLITE_CANTOPEN) return db;
+  const std::string message = sqlite3_errmsg(db);
+  sqlite3_close_v2(db);
   // The WAL index cannot be created here. Without pending WAL content the main file is complete.
   std::error_code ec;
   const auto wal_size = std::filesystem::file_size(path + "-wal", ec);
@@ -60,9 +59,10 @@ sqlite3* open_read_only_handle(const std::string& path) {
                      "-wal' holds commits not yet in the store; open it " +
                      "once where the directory is writable)");
   }
-  std::string again;
-  if (try_open(file_uri(path) + "?immutable=1", SQLITE_OPEN_READONLY | SQLITE_OPEN_URI, &db,
-               again) != SQLITE_OK) {
+  db = open_handle(file_uri(path) + "?immutable=1", path, SQLITE_OPEN_READONLY | SQLITE_OPEN_URI);
+  if (probe(db) != SQLITE_OK) {
+    const std::string again = sqlite3_errmsg(db);
+    sqlite3_close_v2(db);
     throw StoreError("store '" + path + "': cannot read: " + message + "; " + again);
   }
   return db;

@@ -13,9 +13,11 @@
 
 namespace codelevel::harness {
 
-// Opens `path` read-only and checks that its schema can be read; throws StoreError naming the
-// store if it cannot (including a read-only directory whose <store>-wal holds commits not yet in
-// the main file). The caller owns the handle (sqlite3_close_v2).
+// Opens `path` read-only, as immutable when its directory does not let SQLite create the WAL
+// index; throws StoreError naming the store if SQLite cannot open it, or cannot read it from a
+// read-only directory (e.g. its <store>-wal holds commits not yet in the main file). Other errors
+// (not a database, ...) surface at the caller's first query. The caller owns the handle
+// (sqlite3_close_v2).
 sqlite3* open_read_only_handle(const std::string& path);
 
 // open_read_only_handle wrapped in a Db.

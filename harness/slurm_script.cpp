@@ -21,13 +21,32 @@ void reject_control_characters(const std::string& option, const std::string& val
   }
 }
 
+// `value` for an error message: control characters as \n, \t or \xHH, so the message is one line.
+std::string printable(const std::string& value) {
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (char c : value) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20 || u == 0x7f) {
+      out += std::string("\\x") + hex[u >> 4] + hex[u & 15];
+    } else {
+      out += c;
+    }
+  }
+  return out;
+}
+
 // Throws InputError unless every character of `value` is a letter, a digit or one of `extra`.
 void require_charset(const std::string& option, const std::string& value, const char* extra,
                      const std::string& allowed) {
   for (char c : value) {
     const bool ok = std::isalnum(static_cast<unsigned char>(c)) ||
                     std::string_view(extra).find(c) != std::string_view::npos;
-    if (!ok) throw InputError(option + " '" + value + "' may only contain " + allowed);
+    if (!ok) throw InputError(option + " '" + printable(value) + "' may only contain " + allowed);
   }
 }
 
@@ -59,7 +78,7 @@ void validate_slurm_job(const SlurmJob& job) {
   if (job.study_name.empty()) throw InputError("the study name is empty");
   require_charset("study name", job.study_name, "-_.", "letters, digits, '-', '_' and '.'");
   if (!job.time_limit.empty() && !is_slurm_time(job.time_limit)) {
-    throw InputError("--time '" + job.time_limit +
+    throw InputError("--time '" + printable(job.time_limit) +
                      "' is not a Slurm time (M, M:S, H:M:S, D-H, D-H:M, D-H:M:S, UNLIMITED)");
   }
   if (!job.partition.empty()) {
@@ -68,14 +87,16 @@ void validate_slurm_job(const SlurmJob& job) {
   reject_control_characters("--dir", job.out_dir);
   for (char c : job.out_dir) {
     if (c == '"' || c == '\\' || c == '%') {
-      throw InputError("--dir '" + job.out_dir +
+      throw InputError("--dir '" + printable(job.out_dir) +
                        "' must not contain '\"', '\\' or '%' (it is an #SBATCH --output path)");
     }
   }
   reject_control_characters("the codelevel executable path", job.binary);
   reject_control_characters("--study", job.study);
   reject_control_characters("CODELEVEL_DATA_DIR", job.data_dir);
-  for (const auto& a : job.sweep_args) reject_control_characters("option '" + a + "'", a);
+  for (const auto& a : job.sweep_args) {
+    reject_control_characters("option '" + printable(a) + "'", a);
+  }
 }
 
 std::string slurm_script(const SlurmJob& job) {

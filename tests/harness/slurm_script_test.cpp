@@ -185,15 +185,17 @@ TEST(SlurmScript, CliRejectsUnsafeOptionsAndRunsHostileDirSafely) {
        {std::string("--time \"$(printf '1:00:00\\ntouch ") + dir / "M" + "')\"",
         std::string("--partition 'p;touch ") + dir / "M" + "'",
         std::string("--partition \"$(printf 'p\\ntouch ") + dir / "M" + "')\""}) {
-    const auto r = testing::run_shell("'" + std::string(CODELEVEL_BINARY) + "' " + base + " " +
-                                      opt + " > " + dir / "x.sbatch");
+    const auto r =
+        testing::run_shell("'" + std::string(CODELEVEL_BINARY) + "' " + base + " " + opt);
     EXPECT_EQ(r.status, 2) << opt << "\n" << r.out;
+    EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;  // one line
   }
   const std::string nl_dir = dir / "d\ntouch M";
   std::filesystem::create_directories(nl_dir);
   const auto nl = testing::codelevel(base + " --dir " + shell_quote(nl_dir));
   EXPECT_EQ(nl.status, 2) << nl.out;
   EXPECT_NE(nl.out.find("--dir"), std::string::npos) << nl.out;
+  EXPECT_EQ(std::count(nl.out.begin(), nl.out.end(), '\n'), 1) << nl.out;
 
   // A directory name full of shell syntax is accepted and used literally.
   const std::string odd = dir / "o $(touch M) `touch M` ';touch M;' &";
