@@ -4,7 +4,8 @@
 #
 # Hashed, in this order (each file as "<relative path>\n<SHA-256 of its bytes>\n", paths sorted):
 #   algos/*            every source, header and the CMakeLists.txt (compile options live there)
-#   envs/*, envs/models/*   the task sources and their MJCF models
+#   envs/*, envs/models/*   the task sources and their MJCF models (not envs/action_sequence.*
+#                      and envs/replay.*: the `env replay` tool, which training never runs)
 #   common/rng.h       the random streams
 #   reference/presets/*.toml   the hyperparameter presets
 # then one line per build parameter passed in: PRECISION (network scalar), COMPILER (id and
@@ -22,6 +23,9 @@ if(NOT SRC)
 endif()
 file(GLOB _algos RELATIVE ${SRC} ${SRC}/algos/*)
 file(GLOB _envs RELATIVE ${SRC} ${SRC}/envs/* ${SRC}/envs/models/*)
+# The `env replay` tool (an action-file parser and a CSV writer) is in envs/ but never runs in
+# training.
+list(FILTER _envs EXCLUDE REGEX "^envs/(action_sequence|replay)\\.(h|cpp)$")
 file(GLOB _presets RELATIVE ${SRC} ${SRC}/reference/presets/*.toml)
 set(_files ${_algos} ${_envs} common/rng.h ${_presets})
 list(SORT _files)
