@@ -8,4 +8,5 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/store_schema.inc.in
 add_library(codelevel_harness STATIC ${CODELEVEL_HARNESS_SOURCES})
 target_include_directories(codelevel_harness PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(codelevel_harness PUBLIC codelevel_common codelevel_algos codelevel_envs
+                      codelevel_stats
                       SQLite::SQLite3 tomlplusplus::tomlplusplus Threads::Threads)

@@ -3,6 +3,7 @@
 #include "common/data_path.h"
 #include "common/error.h"
 #include "common/rng.h"
+#include "harness/study_points.h"
 
 namespace codelevel::harness {
 
@@ -16,28 +17,16 @@ std::string make_run_id(const std::string& config_hash, std::uint64_t seed,
 }
 
 std::vector<PlannedRun> plan_study(const Study& study) {
-  // Grid points: odometer over the axes, first axis outermost.
-  std::vector<std::vector<std::string>> points{{}};
-  for (const auto& axis : study.grid) {
-    std::vector<std::vector<std::string>> next;
-    for (const auto& p : points) {
-      for (const auto& v : axis.values) {
-        auto q = p;
-        q.push_back(v);
-        next.push_back(std::move(q));
-      }
-    }
-    points = std::move(next);
-  }
+  const std::vector<StudyPoint> points = study_points(study);
   std::vector<PlannedRun> plan;
   for (const auto& algo : study.algos) {
     for (const auto& env : study.envs) {
       for (const auto& point : points) {
         std::string cell = algo + "/" + env;
         std::vector<std::string> sets = study.sets;
-        for (std::size_t i = 0; i < point.size(); ++i) {
-          cell += "/" + study.grid[i].key + "=" + point[i];
-          sets.push_back(study.grid[i].key + "=" + point[i]);
+        for (const auto& [key, value] : point) {
+          cell += "/" + key + "=" + value;
+          sets.push_back(key + "=" + value);
         }
         TrainConfig config;
         try {

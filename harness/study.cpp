@@ -96,6 +96,7 @@ void validate(const Study& s, const std::string& source) {
     if (g.values.empty()) bad("grid axis '" + g.key + "' has no values");
     if (!seen.insert("grid:" + g.key).second) bad("grid key '" + g.key + "' listed twice");
   }
+  if (s.design) check_design_sets(*s.design, s.sets, source);
 }
 
 }  // namespace
@@ -112,6 +113,7 @@ Study parse_study(const std::string& toml_text, const std::string& source) {
   s.source = source;
   bool have_name = false, have_agents = false, have_steps = false, have_envs = false,
        have_algos = false;
+  const toml::node* design_node = nullptr;
   for (const auto& [k, node] : root) {
     const std::string key(k.str());
     auto need_string = [&]() -> std::string {
@@ -188,11 +190,14 @@ Study parse_study(const std::string& toml_text, const std::string& source) {
         if (!have_values) fail(source, &g, "[[grid]] without 'values'");
         s.grid.push_back(std::move(axis));
       }
+    } else if (key == "design") {
+      s.design = parse_study_design(toml_text, source);
+      design_node = &node;
     } else {
       fail(source, &node,
            "unknown key '" + key +
                "' (known: name, description, reduced, paper_table, score, agents, steps, envs, "
-               "algos, set, tolerance, grid)");
+               "algos, set, tolerance, grid, design)");
     }
   }
   if (!have_name) fail(source, nullptr, "missing key 'name'");
@@ -200,6 +205,9 @@ Study parse_study(const std::string& toml_text, const std::string& source) {
   if (!have_steps) fail(source, nullptr, "missing key 'steps'");
   if (!have_envs) fail(source, nullptr, "missing key 'envs'");
   if (!have_algos) fail(source, nullptr, "missing key 'algos'");
+  if (design_node != nullptr && !s.grid.empty()) {
+    fail(source, design_node, "a study has either [[grid]] axes or a [design], not both");
+  }
   validate(s, source);
   return s;
 }
@@ -272,6 +280,7 @@ std::string study_to_toml(const Study& s) {
     }
     out << "]\n";
   }
+  if (s.design) out << "\n" << study_design_toml(*s.design);
   return out.str();
 }
 

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "harness/study_design.h"
+
 namespace codelevel::harness {
 
 // One grid axis: a config key and its values as --set text (strings unquoted, numbers shortest).
@@ -31,6 +33,7 @@ struct Study {
   std::vector<std::string> sets;    // key=value overrides applied to every cell
   std::optional<double> tolerance;  // [tolerance] relative
   std::vector<StudyGridAxis> grid;  // grid axes in file order
+  std::optional<StudyDesign> design;  // [design] instead of a grid (harness/study_design.h)
   std::string source;               // file it was read from
 };
 

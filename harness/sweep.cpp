@@ -45,6 +45,7 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& options,
   store.register_study(study, plan, mine);
 
   if (options.print_plan) {
+    if (study.design) std::printf("%s", design_plan_text(*study.design).c_str());
     for (const auto& r : mine) {
       std::printf("plan %s #%d seed %llu run %s\n", r.cell.c_str(), r.replicate,
                   static_cast<unsigned long long>(r.seed), r.run_id.c_str());

@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "common/error.h"
+#include "harness/study_points.h"
 
 namespace codelevel::report {
 
@@ -80,18 +81,7 @@ bool same_cell(const CellKey& a, const CellKey& b) {
 }
 
 std::vector<CellKey> expected_cells(const StudyDefinition& study) {
-  std::vector<std::vector<std::pair<std::string, std::string>>> points{{}};
-  for (const GridAxis& axis : study.grid) {
-    std::vector<std::vector<std::pair<std::string, std::string>>> next;
-    for (const auto& p : points) {
-      for (const std::string& v : axis.values) {
-        auto q = p;
-        q.emplace_back(axis.key, v);
-        next.push_back(std::move(q));
-      }
-    }
-    points = std::move(next);
-  }
+  const std::vector<harness::StudyPoint> points = harness::study_points(study);
   std::vector<CellKey> cells;
   for (const std::string& algo : study.algos) {
     for (const std::string& env : study.envs) {

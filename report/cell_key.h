@@ -34,7 +34,8 @@ bool grid_value_equal(const std::string& a, const std::string& b);
 // True if two cells are the same cell (same algo, env and grid values, keys in the same order).
 bool same_cell(const CellKey& a, const CellKey& b);
 
-// Every cell a study defines: algos x envs x grid points (first grid axis outermost).
+// Every cell a study defines: algos x envs x points (grid odometer, first axis outermost, or the
+// design's runs in standard order; harness/study_points.h).
 std::vector<CellKey> expected_cells(const StudyDefinition& study);
 
 }  // namespace codelevel::report
