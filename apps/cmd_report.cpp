@@ -139,6 +139,9 @@ int run_report(const Args& args) {
       if (f == "md") write_text(dir / "report.md", report::render_markdown(rep));
       if (f == "tex") write_text(dir / "table.tex", report::render_latex(rep));
       if (f == "csv") write_text(dir / "table.csv", report::render_csv(rep));
+      if (f == "csv" && rep.attribution) {
+        write_text(dir / "effects.csv", report::render_attribution_csv(*rep.attribution));
+      }
     }
     if (want) write_text(dir / "report.html", report::render_html(rep, figs ? &*figs : nullptr));
     std::cerr << "report: " << rep.summary_line() << "\n";

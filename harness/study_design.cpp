@@ -69,7 +69,8 @@ StudyDesignFactor parse_factor(const std::string& source, const toml::node& node
   if (key_node == nullptr) fail(source, &node, "[[design.factor]] without 'key'");
   if (levels == nullptr) fail(source, &node, "design factor '" + f.key + "' has no 'levels'");
   const toml::array* a = levels->as_array();
-  if (a == nullptr) fail(source, levels, "design factor '" + f.key + "': 'levels' must be an array");
+  if (a == nullptr)
+    fail(source, levels, "design factor '" + f.key + "': 'levels' must be an array");
   if (a->size() != 2) {
     fail(source, levels,
          fmt::format("design factor '{}' must have exactly 2 levels [low, high], got {}", f.key,
@@ -153,8 +154,7 @@ StudyDesign parse_study_design(const std::string& toml_text, const std::string& 
       for (const toml::node& f : *a) d.factors.push_back(parse_factor(source, f, seen));
     } else {
       fail(source, &n,
-           "unknown key 'design." + key +
-               "' (known: kind, runs, resolution, generators, factor)");
+           "unknown key 'design." + key + "' (known: kind, runs, resolution, generators, factor)");
     }
   }
   if (kind == nullptr) fail(source, node, "[design] without 'kind' (\"fractional-factorial\")");
@@ -188,15 +188,15 @@ StudyDesign parse_study_design(const std::string& toml_text, const std::string& 
     if (r == 0 || best < want) {
       const int need = stats::fewest_runs(n, want);
       fail(source, res_node != nullptr ? res_node : runs_node,
-           fmt::format("resolution {} is out of reach{}: {}", roman(want),
-                       runs ? fmt::format(" in {} runs", *runs) : std::string(),
-                       runs ? fmt::format("{} factors in {} runs reach at most resolution {}{}", n,
-                                          *runs, roman(best),
-                                          need > 0 ? fmt::format("; resolution {} needs {} runs",
-                                                                 roman(want), need)
-                                                   : std::string())
-                            : fmt::format("no design of {} factors in the built-in table has it",
-                                          n)));
+           fmt::format(
+               "resolution {} is out of reach{}: {}", roman(want),
+               runs ? fmt::format(" in {} runs", *runs) : std::string(),
+               runs ? fmt::format(
+                          "{} factors in {} runs reach at most resolution {}{}", n, *runs,
+                          roman(best),
+                          need > 0 ? fmt::format("; resolution {} needs {} runs", roman(want), need)
+                                   : std::string())
+                    : fmt::format("no design of {} factors in the built-in table has it", n)));
     }
     d.design = stats::standard_design(n, r);
     d.from_table = true;
@@ -227,8 +227,8 @@ std::string study_design_toml(const StudyDesign& d) {
   }
   out << "]\n";
   for (const StudyDesignFactor& f : d.factors) {
-    out << "\n[[design.factor]]\nkey = \"" << f.key << "\"\nlevels = [" << toml_value(f.low)
-        << ", " << toml_value(f.high) << "]\n";
+    out << "\n[[design.factor]]\nkey = \"" << f.key << "\"\nlevels = [" << toml_value(f.low) << ", "
+        << toml_value(f.high) << "]\n";
   }
   return out.str();
 }
@@ -246,8 +246,7 @@ void check_design_sets(const StudyDesign& design, const std::vector<std::string>
   }
 }
 
-std::vector<std::vector<std::pair<std::string, std::string>>> design_points(
-    const StudyDesign& d) {
+std::vector<std::vector<std::pair<std::string, std::string>>> design_points(const StudyDesign& d) {
   std::vector<std::vector<std::pair<std::string, std::string>>> points;
   for (int r = 0; r < d.design.runs(); ++r) {
     std::vector<std::pair<std::string, std::string>> p;

@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "report/attribution_figures.h"
 #include "report/text_format.h"
 
 namespace codelevel::report {
@@ -366,6 +367,9 @@ FigureSet write_figures(const StudyReport& report, const FigureOptions& options)
     for (const std::string& env : d.envs) {
       if (auto p = ablation(report, algo, env, dir)) pending.push_back(*p);
     }
+  }
+  for (AttributionFigure& f : attribution_figures(report, dir.string())) {
+    pending.push_back(Pending{std::move(f.figure), std::move(f.script)});
   }
   if (!options.run_gnuplot) {
     set.status = "figures: data and gnuplot scripts written, not rendered (--no-render)";

@@ -72,7 +72,7 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
   o << "</ul>\n";
 
   o << "<h2>Results</h2>\n<table id=\"results\">\n<thead><tr><th>"
-    << (d.grid.empty() ? "Step" : "Cell") << "</th>";
+    << (d.grid.empty() && !d.design ? "Step" : "Cell") << "</th>";
   for (const std::string& env : d.envs) {
     o << "<th>" << html_escape(env) << "</th>";
     if (r.paper) o << "<th>paper</th><th>vs paper</th>";
@@ -134,6 +134,7 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
     o << "</tr>\n";
   }
   o << "</tbody>\n</table>\n<p id=\"summary\">" << html_escape(r.summary_line()) << "</p>\n";
+  if (r.attribution) o << render_attribution_html(*r.attribution);
 
   if (!r.claims.empty()) {
     o << "<h2>Claims of the paper</h2>\n<ul id=\"claims\">\n";

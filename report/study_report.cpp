@@ -40,6 +40,16 @@ bool has_algo(const StudyDefinition& d, const std::string& algo) {
 
 std::string ci_text(double v, double lo, double hi) { return fmt_mean_ci(v, lo, hi); }
 
+// A design point's row label: "PPO run 3 (+-+-...)", signs of the factors in letter order.
+std::string design_row_label(const std::string& algo, const harness::StudyDesign& design,
+                             std::ptrdiff_t run) {
+  std::string signs;
+  for (std::size_t f = 0; f < design.factors.size(); ++f) {
+    signs += design.design.level(static_cast<int>(run), static_cast<int>(f)) > 0 ? '+' : '-';
+  }
+  return algo_display_name(algo) + fmt::format(" run {} ({})", run + 1, signs);
+}
+
 // "a > b" style claims between two algorithms' means on every env.
 void check_pair_claim(StudyReport& r, const std::string& claim, const std::string& a,
                       const std::string& b, bool allow_equal) {
@@ -187,6 +197,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   r.options = options;
   const StudyDefinition& d = results.study;
   r.summaries = summarize_cells(results, options.score, options.bootstrap);
+  r.attribution = build_attribution(results, r.summaries, options.score);
   if (!d.paper_table.empty()) {
     r.paper = stats::load_paper_table(data_path("reference/paper/" + d.paper_table + ".toml"));
   }
@@ -201,6 +212,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
     }
     for (const std::string& g : grids) {
       TableRow row{algo_display_name(algo) + (g.empty() ? "" : " (" + g + ")"), algo, {}};
+      if (d.design) row.label = design_row_label(algo, *d.design, &g - grids.data());
       for (const std::string& env : d.envs) {
         int idx = -1;
         for (std::size_t i = 0; i < r.summaries.size(); ++i) {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "report/attribution_section.h"
 #include "report/cell_summary.h"
 #include "report/paper_comparison.h"
 #include "report/study_results.h"
@@ -66,6 +67,7 @@ struct StudyReport {
   std::vector<TableRow> rows;                               // table layout
   std::vector<MetricRow> metrics;                           // AAI/ACLI rows (ablation studies)
   std::vector<ClaimCheck> claims;                           // the paper's claims
+  std::optional<AttributionAnalysis> attribution;           // effects of a study with a [design]
   std::vector<std::string> notes;                           // honesty notes, one sentence each
   int compared = 0;                         // cells with both our CI and a paper value
   int consistent = 0;                       // of those, CIs overlap

@@ -96,7 +96,7 @@ std::string render_markdown(const StudyReport& r) {
       << r.paper->bootstrap_resamples << "-sample bootstrap, " << r.paper->confidence * 100.0
       << "% CIs.\n";
   }
-  o << "\n## Results\n\n| " << (d.grid.empty() ? "Step" : "Cell");
+  o << "\n## Results\n\n| " << (d.grid.empty() && !d.design ? "Step" : "Cell");
   for (const std::string& env : d.envs) {
     o << " | " << env;
     if (r.paper) o << " | paper | vs paper";
@@ -148,6 +148,7 @@ std::string render_markdown(const StudyReport& r) {
     o << " |\n";
   }
   o << "\n" << r.summary_line() << "\n";
+  if (r.attribution) o << render_attribution_markdown(*r.attribution);
 
   if (!r.claims.empty()) {
     o << "\n## Claims of the paper\n\n";
@@ -209,7 +210,7 @@ std::string render_latex(const StudyReport& r) {
   }
   o << ".}\n{\\begin{sc}\n\\begin{tabular}{@{}l" << std::string(cols, 'c') << "@{}}\n\\toprule\n";
   o << " & \\multicolumn{" << cols << "}{c}{MuJoCo Task} \\\\\n"
-    << (d.grid.empty() ? "Step" : "Cell");
+    << (d.grid.empty() && !d.design ? "Step" : "Cell");
   for (const std::string& env : d.envs) o << " & " << tex_escape(env);
   o << " \\\\\n\\midrule\n";
   for (const TableRow& row : r.rows) {

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <map>
 
+#include <fmt/format.h>
 #include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
-#include <fmt/format.h>
 
 #include "common/error.h"
 

@@ -6,9 +6,11 @@
 // response's units. Every contrast has the same standard error, estimated one of three ways:
 //   - replicates (every run has >= 2 values): pooled within-run variance s^2 with
 //     df = sum_r (n_r - 1); SE = (2/N) sqrt(sum_r s^2 / n_r).
-//   - higher-order contrasts (one value in some run, and >= kMinPooledContrasts columns that hold no
+//   - higher-order contrasts (one value in some run, and >= kMinPooledContrasts columns that hold
+//   no
 //     main effect or two-factor interaction): SE^2 = mean of those contrasts' squared estimates,
-//     df = their number (they estimate zero if three-factor and higher interactions are negligible).
+//     df = their number (they estimate zero if three-factor and higher interactions are
+//     negligible).
 //   - Lenth's pseudo standard error (otherwise; Lenth 1989): s0 = 1.5 median |c_j| over all N - 1
 //     contrasts, PSE = 1.5 median{|c_j| : |c_j| < 2.5 s0}, df = (N - 1) / 3.
 // The CI of each effect is estimate +- t_{(1+confidence)/2, df} SE ("margin"); an effect is
@@ -50,14 +52,14 @@ struct EffectEstimate {
 // Every effect of a design and how its uncertainty was estimated.
 struct FactorialEffects {
   EffectErrorMethod method = EffectErrorMethod::lenth_pse;  // error estimate used
-  double confidence = 0.95;           // two-sided coverage of each CI
-  double standard_error = 0.0;        // SE of every contrast, response units
-  double df = 0.0;                    // degrees of freedom of the t quantile
-  double margin = 0.0;                // CI half-width t * SE, response units
-  double simultaneous_margin = 0.0;   // Sidak-adjusted half-width over the reported effects
-  int error_contrasts = 0;            // contrasts behind the error (pooled or Lenth), else 0
-  int replicates_min = 0;             // fewest values in a run
-  int replicates_max = 0;             // most values in a run
+  double confidence = 0.95;                                 // two-sided coverage of each CI
+  double standard_error = 0.0;                              // SE of every contrast, response units
+  double df = 0.0;                                          // degrees of freedom of the t quantile
+  double margin = 0.0;                                      // CI half-width t * SE, response units
+  double simultaneous_margin = 0.0;     // Sidak-adjusted half-width over the reported effects
+  int error_contrasts = 0;              // contrasts behind the error (pooled or Lenth), else 0
+  int replicates_min = 0;               // fewest values in a run
+  int replicates_max = 0;               // most values in a run
   std::vector<EffectEstimate> effects;  // columns with a main effect or 2FI, by |estimate| desc
   std::vector<EffectEstimate> higher;   // columns with only longer interactions, by |estimate| desc
 };

@@ -37,8 +37,8 @@ std::string trim(const std::string& s) {
 
 void check_factors(int factors) {
   if (factors < 1 || factors > kMaxDesignFactors) {
-    throw InputError(fmt::format("a design needs 1 to {} factors, got {}", kMaxDesignFactors,
-                                 factors));
+    throw InputError(
+        fmt::format("a design needs 1 to {} factors, got {}", kMaxDesignFactors, factors));
   }
 }
 
@@ -72,11 +72,12 @@ std::string word_letters(EffectWord word) {
 
 int word_length(EffectWord word) { return std::popcount(word); }
 
-std::string resolution_roman(int resolution, int factors) {
-  if (resolution > factors) return "full";
-  static const char* kRoman[] = {"0",  "I",   "II",   "III", "IV", "V",   "VI",   "VII",  "VIII",
-                                 "IX", "X",   "XI",   "XII", "XIII", "XIV", "XV", "XVI",  "XVII",
-                                 "XVIII", "XIX", "XX", "XXI", "XXII", "XXIII", "XXIV", "XXV"};
+std::string resolution_roman(int resolution) {
+  if (resolution >= kFullResolution) return "full";
+  static const char* kRoman[] = {"0",   "I",    "II",    "III",  "IV",    "V",   "VI",
+                                 "VII", "VIII", "IX",    "X",    "XI",    "XII", "XIII",
+                                 "XIV", "XV",   "XVI",   "XVII", "XVIII", "XIX", "XX",
+                                 "XXI", "XXII", "XXIII", "XXIV", "XXV"};
   if (resolution < 0 || resolution > 25) return std::to_string(resolution);
   return kRoman[resolution];
 }
@@ -122,7 +123,7 @@ int FractionalFactorial::resolution() const {
   for (std::size_t l = 0; l < wlp.size(); ++l) {
     if (wlp[l] > 0) return static_cast<int>(l);
   }
-  return factors + 1;
+  return kFullResolution;
 }
 
 std::vector<EffectWord> FractionalFactorial::aliases(EffectWord effect) const {
@@ -161,7 +162,8 @@ FractionalFactorial design_from_generators(int factors, std::span<const std::str
                       factor_letter(added), word_letters((EffectWord{1} << d.base) - 1)));
     }
     if (lhs[0] != factor_letter(added)) {
-      bad(fmt::format("generator {} of {} must define factor {} (generators define the added "
+      bad(
+          fmt::format("generator {} of {} must define factor {} (generators define the added "
                       "factors in letter order after the {} base factors A..{})",
                       g + 1, p, factor_letter(added), d.base, factor_letter(d.base - 1)));
     }
@@ -235,14 +237,14 @@ FractionalFactorial standard_design(int factors, int runs) {
       return design_from_generators(factors, s.generators);
     }
   }
-  throw InputError(fmt::format(
-      "the built-in table has no design for {} factors in {} runs (give 'generators')", factors,
-      runs));
+  throw InputError(
+      fmt::format("the built-in table has no design for {} factors in {} runs (give 'generators')",
+                  factors, runs));
 }
 
 int best_resolution(int factors, int runs) {
   if (factors < 1 || factors > kMaxDesignFactors) return 0;
-  if (factors <= kMaxBaseFactors && runs == (1 << factors)) return factors + 1;
+  if (factors <= kMaxBaseFactors && runs == (1 << factors)) return kFullResolution;
   for (const StandardDesign& s : standard_designs()) {
     if (s.factors == factors && s.runs == runs) {
       return design_from_generators(factors, s.generators).resolution();

@@ -33,6 +33,10 @@ inline constexpr int kMaxDesignFactors = 25;
 // Most base factors (runs = 2^base <= 4096).
 inline constexpr int kMaxBaseFactors = 12;
 
+// The resolution of a full factorial (no defining words, so every effect is clear): above any
+// resolution a declaration can ask for.
+inline constexpr int kFullResolution = kMaxDesignFactors + 1;
+
 // The letter of factor j (0-based): A, B, ..., H, J, K, ... (no I).
 char factor_letter(int factor);
 
@@ -42,8 +46,8 @@ std::string word_letters(EffectWord word);
 // The number of factors in a word (its length; 1 = main effect, 2 = two-factor interaction).
 int word_length(EffectWord word);
 
-// The roman numeral of a resolution (III, IV, V, ...); "full" for a full factorial.
-std::string resolution_roman(int resolution, int factors);
+// The roman numeral of a resolution (III, IV, V, ...); "full" for kFullResolution.
+std::string resolution_roman(int resolution);
 
 // A regular two-level design.
 struct FractionalFactorial {
@@ -65,7 +69,7 @@ struct FractionalFactorial {
   std::vector<EffectWord> defining_relation() const;
   // Word-length pattern: element L is the number of defining words of length L (0..n).
   std::vector<int> word_length_pattern() const;
-  // The shortest defining word's length; factors + 1 for a full factorial (no words).
+  // The shortest defining word's length; kFullResolution for a full factorial (no words).
   int resolution() const;
   // The effects aliased with `effect` (effect XOR each defining word), ordered by length, letters.
   std::vector<EffectWord> aliases(EffectWord effect) const;
@@ -112,9 +116,9 @@ FractionalFactorial minimum_aberration_search(int factors, int runs);
 // One alias set of effects up to two-factor interactions: the effects of length <= 2 sharing one
 // contrast column.
 struct AliasSet {
-  EffectWord contrast = 0;             // the base-factor word of the shared column
-  std::vector<EffectWord> effects;     // main effects and 2FIs in it, by length, then letters
-  int higher_order = 0;                // how many longer effects share the column
+  EffectWord contrast = 0;          // the base-factor word of the shared column
+  std::vector<EffectWord> effects;  // main effects and 2FIs in it, by length, then letters
+  int higher_order = 0;             // how many longer effects share the column
 };
 
 // Every contrast column that holds a main effect or a two-factor interaction, in the order of its

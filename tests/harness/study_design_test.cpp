@@ -160,8 +160,7 @@ TEST(StudyDesign, BadDeclarationsAreOneLineErrorsNamingFileAndLine) {
   expect_error(with("kind = \"fractional-factorial\"", "kind = \"latin-square\""), 8,
                "unknown design kind");
   expect_error(with("resolution = 4", "resolution = 2"), 10, "must be an integer from 3 (III)");
-  expect_error(with("generators = [\"D = ABC\"]\nresolution = 4", "runs = 8\nresolution = 5"),
-               10,
+  expect_error(with("generators = [\"D = ABC\"]\nresolution = 4", "runs = 8\nresolution = 5"), 10,
                "resolution V is out of reach in 8 runs: 4 factors in 8 runs reach at most "
                "resolution IV; resolution V needs 16 runs");
   expect_error(with("generators = [\"D = ABC\"]", "runs = 12"), 9, "must be a power of two");
@@ -169,8 +168,8 @@ TEST(StudyDesign, BadDeclarationsAreOneLineErrorsNamingFileAndLine) {
                "the built-in table has no design of 4 factors in 64 runs");
   expect_error(with("generators = [\"D = ABC\"]\nresolution = 4", ""), 7,
                "needs 'resolution', 'runs' or 'generators'");
-  expect_error(study_with(std::string("[[grid]]\nkey = \"policy_lr\"\nvalues = [1e-4]\n") + d),
-               10, "either [[grid]] axes or a [design], not both");
+  expect_error(study_with(std::string("[[grid]]\nkey = \"policy_lr\"\nvalues = [1e-4]\n") + d), 10,
+               "either [[grid]] axes or a [design], not both");
   expect_error(
       "name = \"d\"\nagents = 2\nsteps = 4096\nenvs = [\"Hopper-v2\"]\nalgos = "
       "[\"ppo\"]\nset = [\"clip_eps=0.3\"]\n" +
@@ -184,7 +183,8 @@ TEST(StudyDesign, UnreachableResolutionNamesTheRunsNeeded) {
   const std::string from = "resolution = 5\nruns = 128";
   ASSERT_NE(text.find(from), std::string::npos);
   text.replace(text.find(from), from.size(), "resolution = 5\nruns = 32");
-  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + text.find("runs = 32"), '\n'));
+  const int line =
+      1 + static_cast<int>(std::count(text.begin(), text.begin() + text.find("runs = 32"), '\n'));
   expect_error(text, line - 1,
                "resolution V is out of reach in 32 runs: 10 factors in 32 runs reach at most "
                "resolution IV; resolution V needs 128 runs");

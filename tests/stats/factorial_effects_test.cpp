@@ -127,8 +127,8 @@ TEST(FactorialEffects, NullCoverage) {
     int factors, runs, reps;
     double lo, hi;
   };
-  for (const Case& c : {Case{5, 16, 2, 0.935, 0.965}, Case{5, 16, 1, 0.93, 0.99},
-                        Case{10, 128, 1, 0.935, 0.965}}) {
+  for (const Case& c :
+       {Case{5, 16, 2, 0.935, 0.965}, Case{5, 16, 1, 0.93, 0.99}, Case{10, 128, 1, 0.935, 0.965}}) {
     const FractionalFactorial d = standard_design(c.factors, c.runs);
     Rng rng(2024 + c.reps + c.runs);
     int covered = 0, total = 0;

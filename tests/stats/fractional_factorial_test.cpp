@@ -41,7 +41,7 @@ TEST(FractionalFactorial, HandCheckedHalfFraction) {
   ASSERT_EQ(d.defining_relation(), (std::vector<EffectWord>{A | B | C | D}));
   EXPECT_EQ(d.word_length_pattern(), (std::vector<int>{0, 0, 0, 0, 1}));
   EXPECT_EQ(d.resolution(), 4);
-  EXPECT_EQ(resolution_roman(d.resolution(), 4), "IV");
+  EXPECT_EQ(resolution_roman(d.resolution()), "IV");
   const int expected[8][4] = {{-1, -1, -1, -1}, {1, -1, -1, 1}, {-1, 1, -1, 1}, {1, 1, -1, -1},
                               {-1, -1, 1, 1},   {1, -1, 1, -1}, {-1, 1, 1, -1}, {1, 1, 1, 1}};
   for (int r = 0; r < 8; ++r) {
@@ -148,8 +148,10 @@ TEST(FractionalFactorial, RunsAndResolutionLimits) {
   EXPECT_EQ(best_resolution(10, 32), 4);
   EXPECT_EQ(best_resolution(10, 128), 5);
   EXPECT_EQ(best_resolution(10, 24), 0);
-  EXPECT_EQ(best_resolution(4, 16), 5);  // full factorial: every effect clear
-  EXPECT_EQ(resolution_roman(5, 4), "full");
+  EXPECT_EQ(best_resolution(4, 16), kFullResolution);  // full factorial: every effect clear
+  EXPECT_EQ(fewest_runs(4, 6), 16);
+  EXPECT_EQ(resolution_roman(kFullResolution), "full");
+  EXPECT_EQ(resolution_roman(5), "V");
   EXPECT_EQ(full_factorial(3).runs(), 8);
   EXPECT_TRUE(full_factorial(3).defining_relation().empty());
   EXPECT_THROW(standard_design(10, 256), InputError);

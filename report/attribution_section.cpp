@@ -1,0 +1,467 @@
+#include "report/attribution_section.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "report/attribution_figures.h"
+#include "report/cell_key.h"
+#include "report/text_format.h"
+
+namespace codelevel::report {
+
+namespace {
+
+// A table as text cells, rendered as Markdown or HTML.
+struct TextTable {
+  std::string id;                              // HTML id
+  std::vector<std::string> header;             // column titles
+  std::vector<std::vector<std::string>> rows;  // cells
+};
+
+std::string markdown_table(const TextTable& t) {
+  std::ostringstream o;
+  o << "|";
+  for (const std::string& h : t.header) o << " " << md_cell(h) << " |";
+  o << "\n|";
+  for (std::size_t i = 0; i < t.header.size(); ++i) o << "---|";
+  o << "\n";
+  for (const auto& row : t.rows) {
+    o << "|";
+    for (const std::string& c : row) o << " " << md_cell(c) << " |";
+    o << "\n";
+  }
+  return o.str();
+}
+
+std::string html_table(const TextTable& t) {
+  std::ostringstream o;
+  o << "<table id=\"" << html_escape(t.id) << "\">\n<thead><tr>";
+  for (const std::string& h : t.header) o << "<th>" << html_escape(h) << "</th>";
+  o << "</tr></thead>\n<tbody>\n";
+  for (const auto& row : t.rows) {
+    o << "<tr>";
+    for (const std::string& c : row) o << "<td>" << html_escape(c) << "</td>";
+    o << "</tr>\n";
+  }
+  o << "</tbody>\n</table>\n";
+  return o.str();
+}
+
+// What the low and high level of a known factor mean.
+std::string level_meaning(const std::string& key) {
+  static const std::map<std::string, std::string> kMeaning = {
+      {"clip_eps", "PPO's ratio clip: off = no clipping (1e32, as PPO-NoClip), on = PPO's 0.2"},
+      {"value_clipping", "1. value-function clipping: off as PPO-M, on as PPO's base config"},
+      {"reward_scaling", "2. reward scaling: none (PPO-M) or by the running return's std (PPO)"},
+      {"initialization", "3. xavier (PPO-M) or orthogonal with layer scaling (PPO)"},
+      {"lr_annealing", "4. Adam learning-rate annealing: off (PPO-M), on (PPO)"},
+      {"reward_clipping",
+       "5. reward clipping after scaling: off (PPO-M), on (PPO); acts only with reward scaling"},
+      {"observation_normalization",
+       "6. running z-score of observations: off (neither PPO nor PPO-M), on (both)"},
+      {"observation_clipping",
+       "7. observation clipping: off (PPO-M), on (PPO); acts only with normalization on"},
+      {"activation", "8. ReLU (neither PPO nor PPO-M) or tanh (both)"},
+      {"gradient_clipping",
+       "9. global policy-gradient norm clipping: off (PPO and PPO-M), on at baselines' 0.5"},
+  };
+  auto it = kMeaning.find(key);
+  return it == kMeaning.end() ? "" : it->second;
+}
+
+// Digits after the point for numbers whose uncertainty is `se`.
+int decimals_for(double se) {
+  if (se >= 10.0) return 0;
+  if (se >= 1.0) return 1;
+  return 2;
+}
+
+std::string signed_num(double v, int decimals) {
+  if (std::isnan(v)) return "-";
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals)) v = 0.0;
+  return fmt::format("{:+.{}f}", v, decimals);
+}
+
+std::string num(double v, int decimals) { return fmt::format("{:.{}f}", v, decimals); }
+
+std::string letters_of(const stats::AliasSet& s) {
+  return s.effects.empty() ? stats::word_letters(s.contrast) : stats::word_letters(s.effects[0]);
+}
+
+std::string verdict(const stats::EffectEstimate& e) {
+  if (e.simultaneous) return "yes (also simultaneously)";
+  return e.distinguishable ? "yes" : "no";
+}
+
+std::string aliases_of(const harness::StudyDesign& d, const stats::EffectEstimate& e) {
+  std::string s;
+  for (std::size_t i = 1; i < e.alias.effects.size(); ++i) {
+    s += (s.empty() ? "" : " = ") + stats::word_letters(e.alias.effects[i]) + " (" +
+         effect_name(d, e.alias.effects[i]) + ")";
+  }
+  return s.empty() ? "-" : s;
+}
+
+std::string method_sentence(const stats::FactorialEffects& fx) {
+  const int dec = decimals_for(fx.standard_error);
+  std::string how;
+  switch (fx.method) {
+    case stats::EffectErrorMethod::replicates:
+      how = fmt::format(
+          "the agents' variance within each design point ({} to {} agents per point; pooled, "
+          "{:g} df)",
+          fx.replicates_min, fx.replicates_max, fx.df);
+      break;
+    case stats::EffectErrorMethod::higher_order_contrasts:
+      how = fmt::format(
+          "the {} contrasts that hold only interactions of three or more factors (one agent per "
+          "point, so no replicate variance; pooled as error with {:g} df, which assumes those "
+          "interactions are negligible)",
+          fx.error_contrasts, fx.df);
+      break;
+    case stats::EffectErrorMethod::lenth_pse:
+      how = fmt::format(
+          "Lenth's pseudo standard error of all {} contrasts (one agent per point and too few "
+          "pure higher-order contrasts to pool; t with {:.3g} df, robust to a few active effects)",
+          fx.error_contrasts, fx.df);
+      break;
+  }
+  return fmt::format(
+      "{:g}% CIs from {}: standard error {} per effect, CI half-width (margin) {}; the "
+      "simultaneous margin over all {} effects (Sidak) is {}.",
+      fx.confidence * 100.0, how, num(fx.standard_error, dec), num(fx.margin, dec),
+      fx.effects.size(), num(fx.simultaneous_margin, dec));
+}
+
+const stats::EffectEstimate* main_effect(const stats::FactorialEffects& fx, int factor) {
+  for (const stats::EffectEstimate& e : fx.effects) {
+    for (stats::EffectWord w : e.alias.effects) {
+      if (w == (stats::EffectWord{1} << factor)) return &e;
+    }
+  }
+  return nullptr;
+}
+
+TextTable factors_table(const harness::StudyDesign& d) {
+  TextTable t{"attribution-factors", {"letter", "factor", "low (-)", "high (+)", "meaning"}, {}};
+  for (std::size_t f = 0; f < d.factors.size(); ++f) {
+    t.rows.push_back({std::string(1, stats::factor_letter(static_cast<int>(f))), d.factors[f].key,
+                      d.factors[f].low, d.factors[f].high, level_meaning(d.factors[f].key)});
+  }
+  return t;
+}
+
+TextTable main_effects_table(const harness::StudyDesign& d, const stats::FactorialEffects& fx,
+                             const std::string& id) {
+  TextTable t{id, {"rank", "factor", "low -> high", "main effect [95% CI]", "distinguishable"}, {}};
+  std::vector<std::pair<double, int>> order;
+  for (std::size_t f = 0; f < d.factors.size(); ++f) {
+    const stats::EffectEstimate* e = main_effect(fx, static_cast<int>(f));
+    order.emplace_back(e ? -std::abs(e->estimate) : 0.0, static_cast<int>(f));
+  }
+  std::stable_sort(order.begin(), order.end());
+  const int dec = decimals_for(fx.standard_error);
+  int rank = 0;
+  for (const auto& [neg, f] : order) {
+    const stats::EffectEstimate* e = main_effect(fx, f);
+    const bool clip = f == clip_factor(d);
+    t.rows.push_back({std::to_string(++rank),
+                      std::string(1, stats::factor_letter(f)) + " " + d.factors[f].key +
+                          (clip ? " (PPO's ratio clip)" : ""),
+                      d.factors[f].low + " -> " + d.factors[f].high,
+                      e ? signed_num(e->estimate, dec) + " [" + signed_num(e->lo, dec) + ", " +
+                              signed_num(e->hi, dec) + "]"
+                        : "-",
+                      e ? verdict(*e) : "-"});
+  }
+  return t;
+}
+
+TextTable effects_table(const harness::StudyDesign& d, const stats::FactorialEffects& fx,
+                        const std::string& id) {
+  TextTable t{
+      id,
+      {"rank", "effect", "letters", "estimate [95% CI]", "distinguishable", "aliases (up to 2FI)"},
+      {}};
+  const int dec = decimals_for(fx.standard_error);
+  int rank = 0;
+  for (const stats::EffectEstimate& e : fx.effects) {
+    t.rows.push_back({std::to_string(++rank), effect_name(d, e.alias.effects[0]),
+                      letters_of(e.alias),
+                      signed_num(e.estimate, dec) + " [" + signed_num(e.lo, dec) + ", " +
+                          signed_num(e.hi, dec) + "]",
+                      verdict(e), aliases_of(d, e)});
+  }
+  return t;
+}
+
+std::string clip_sentence(const harness::StudyDesign& d, const stats::FactorialEffects& fx) {
+  const int c = clip_factor(d);
+  if (c < 0) return "";
+  const stats::EffectEstimate* e = main_effect(fx, c);
+  if (e == nullptr) return "";
+  const int dec = decimals_for(fx.standard_error);
+  int rank = 1;
+  std::string larger;
+  for (std::size_t f = 0; f < d.factors.size(); ++f) {
+    const stats::EffectEstimate* o = main_effect(fx, static_cast<int>(f));
+    if (static_cast<int>(f) == c || o == nullptr) continue;
+    if (std::abs(o->estimate) > std::abs(e->estimate)) {
+      ++rank;
+      larger +=
+          (larger.empty() ? "" : ", ") + d.factors[f].key + " " + signed_num(o->estimate, dec);
+    }
+  }
+  return fmt::format(
+      "PPO's ratio clip (clip_eps {} -> {}) has main effect {} [{}, {}] ({}); it ranks {} of {} "
+      "main effects by magnitude{}.",
+      d.factors[c].low, d.factors[c].high, signed_num(e->estimate, dec), signed_num(e->lo, dec),
+      signed_num(e->hi, dec),
+      e->distinguishable ? "distinguishable from zero" : "not distinguishable from zero", rank,
+      d.factors.size(), larger.empty() ? "" : "; optimizations with a larger one: " + larger);
+}
+
+std::string distinguishable_sentence(const harness::StudyDesign& d,
+                                     const stats::FactorialEffects& fx) {
+  const int dec = decimals_for(fx.standard_error);
+  std::string yes, sim;
+  for (const stats::EffectEstimate& e : fx.effects) {
+    const std::string item = letters_of(e.alias) + " " + effect_name(d, e.alias.effects[0]) + " " +
+                             signed_num(e.estimate, dec);
+    if (e.distinguishable) yes += (yes.empty() ? "" : "; ") + item;
+    if (e.simultaneous) sim += (sim.empty() ? "" : "; ") + item;
+  }
+  const std::size_t m = fx.effects.size();
+  if (yes.empty()) {
+    return fmt::format(
+        "No effect is distinguishable from zero: every one of the {} CIs contains 0.", m);
+  }
+  return fmt::format(
+      "Distinguishable from zero (CI excludes 0): {}. Beyond the simultaneous margin (all {} CIs "
+      "together at {:g}%): {}. At {:g}% per CI, about {:.1f} of {} null effects would be "
+      "distinguishable by chance.",
+      yes, m, fx.confidence * 100.0, sim.empty() ? "none" : sim, fx.confidence * 100.0,
+      (1.0 - fx.confidence) * static_cast<double>(m), m);
+}
+
+std::string design_summary(const harness::StudyDesign& d) {
+  const stats::FractionalFactorial& x = d.design;
+  std::string gens;
+  for (int j = x.base; j < x.factors; ++j) gens += (gens.empty() ? "" : ", ") + x.generator_text(j);
+  std::string s = fmt::format(
+      "Design: 2^({}-{}) two-level fractional factorial, {} runs (design points), resolution {}{}; "
+      "generators {}; base factors A..{} in standard order.",
+      x.factors, x.added(), x.runs(), stats::resolution_roman(x.resolution()),
+      d.from_table ? " (minimum aberration, built-in table)" : "",
+      gens.empty() ? "none (full factorial)" : gens, stats::factor_letter(x.base - 1));
+  const std::vector<stats::EffectWord> rel = x.defining_relation();
+  if (!rel.empty()) {
+    std::string words = "I";
+    for (stats::EffectWord w : rel) words += " = " + stats::word_letters(w);
+    const std::vector<int> wlp = x.word_length_pattern();
+    std::string pattern;
+    for (int l = 3; l <= x.factors; ++l) {
+      if (wlp[l] > 0) pattern += fmt::format("{}A{} = {}", pattern.empty() ? "" : ", ", l, wlp[l]);
+    }
+    s += " Defining relation: " + words + " (word-length pattern " + pattern + ").";
+  }
+  return s;
+}
+
+std::string alias_summary(const harness::StudyDesign& d) {
+  std::string chains;
+  for (const stats::AliasSet& s : stats::alias_structure(d.design)) {
+    if (s.effects.size() < 2) continue;
+    chains += (chains.empty() ? "" : "; ") + stats::alias_text(s);
+  }
+  if (chains.empty()) {
+    return "Aliases up to two-factor interactions: none. Every main effect and two-factor "
+           "interaction has a column of its own, aliased only with interactions of three or more "
+           "factors.";
+  }
+  return "Aliases up to two-factor interactions (each chain is one estimate; longer interactions "
+         "omitted): " +
+         chains +
+         ". Main effects not listed are aliased only with interactions of three or more "
+         "factors.";
+}
+
+TextTable matrix_table(const harness::StudyDesign& d) {
+  TextTable t{"attribution-matrix", {"run"}, {}};
+  for (std::size_t f = 0; f < d.factors.size(); ++f) {
+    t.header.push_back(std::string(1, stats::factor_letter(static_cast<int>(f))));
+  }
+  for (int r = 0; r < d.design.runs(); ++r) {
+    std::vector<std::string> row{std::to_string(r + 1)};
+    for (std::size_t f = 0; f < d.factors.size(); ++f) {
+      row.push_back(d.design.level(r, static_cast<int>(f)) > 0 ? "+" : "-");
+    }
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
+std::string missing_sentence(const AttributionTask& t, int runs) {
+  std::string list;
+  for (std::size_t i = 0; i < t.missing.size() && i < 5; ++i) {
+    list += (list.empty() ? "" : ", ") + t.missing[i];
+  }
+  if (t.missing.size() > 5) list += fmt::format(", and {} more", t.missing.size() - 5);
+  return fmt::format(
+      "Effects not computed: {} of {} design points have no score yet (the design needs all of "
+      "them): {}.",
+      runs - t.points_scored, runs, list);
+}
+
+std::string intro(const AttributionAnalysis& a) {
+  return fmt::format(
+      "Each effect is the mean {} score of the design points at a factor's high level minus the "
+      "mean at its low level (an interaction: on the product of the factors' columns), each "
+      "point's score being the mean over its agents. Low = the optimization off, high = on "
+      "(PPO's setting for all but gradient clipping, which PPO leaves off).",
+      stats::score_name(a.score));
+}
+
+}  // namespace
+
+int clip_factor(const harness::StudyDesign& design) {
+  for (std::size_t f = 0; f < design.factors.size(); ++f) {
+    if (design.factors[f].key == "clip_eps") return static_cast<int>(f);
+  }
+  return -1;
+}
+
+std::string effect_name(const harness::StudyDesign& design, stats::EffectWord effect) {
+  std::string s;
+  for (std::size_t f = 0; f < design.factors.size(); ++f) {
+    if (effect & (stats::EffectWord{1} << f)) s += (s.empty() ? "" : " × ") + design.factors[f].key;
+  }
+  return s.empty() ? "mean" : s;
+}
+
+std::optional<AttributionAnalysis> build_attribution(const StudyResults& results,
+                                                     const std::vector<CellSummary>& summaries,
+                                                     stats::Score score) {
+  const StudyDefinition& study = results.study;
+  if (!study.design) return std::nullopt;
+  AttributionAnalysis a;
+  a.design = *study.design;
+  a.score = score;
+  const auto points = harness::design_points(a.design);
+  for (const std::string& algo : study.algos) {
+    for (const std::string& env : study.envs) {
+      AttributionTask t{algo, env, 0, {}, {}};
+      std::vector<std::vector<double>> responses(points.size());
+      for (std::size_t r = 0; r < points.size(); ++r) {
+        const CellKey want{algo, env, points[r]};
+        const CellSummary* found = nullptr;
+        for (const CellSummary& s : summaries) {
+          if (same_cell(s.cell->key, want)) found = &s;
+        }
+        if (found != nullptr && !found->scores.empty()) {
+          responses[r] = found->scores;
+          ++t.points_scored;
+        } else {
+          t.missing.push_back(cell_string(want));
+        }
+      }
+      if (t.missing.empty()) t.effects = stats::estimate_effects(a.design.design, responses);
+      a.tasks.push_back(std::move(t));
+    }
+  }
+  return a;
+}
+
+std::string render_attribution_markdown(const AttributionAnalysis& a) {
+  const harness::StudyDesign& d = a.design;
+  std::ostringstream o;
+  o << "\n## Attribution: fractional-factorial effects\n\n" << intro(a) << "\n\n";
+  o << design_summary(d) << "\n\n" << markdown_table(factors_table(d)) << "\n";
+  o << alias_summary(d) << "\n";
+  for (const AttributionTask& t : a.tasks) {
+    o << "\n### " << algo_display_name(t.algo) << " on " << t.env << "\n\n";
+    if (!t.effects) {
+      o << missing_sentence(t, d.design.runs()) << "\n";
+      continue;
+    }
+    const stats::FactorialEffects& fx = *t.effects;
+    const std::string clip = clip_sentence(d, fx);
+    if (!clip.empty()) o << clip << "\n\n";
+    o << distinguishable_sentence(d, fx) << "\n\n" << method_sentence(fx) << "\n\n";
+    o << "Main effects:\n\n" << markdown_table(main_effects_table(d, fx, "")) << "\n";
+    o << "All main effects and two-factor interactions, by |effect|:\n\n"
+      << markdown_table(effects_table(d, fx, "")) << "\n";
+    o << "Figures: [half-normal plot](figures/"
+      << attribution_figure_id("halfnormal", t.algo, t.env) << ".svg), [Pareto chart](figures/"
+      << attribution_figure_id("pareto", t.algo, t.env) << ".svg) (written with --out).\n";
+  }
+  o << "\n<details><summary>Design matrix (standard order; - low, + high)</summary>\n\n"
+    << markdown_table(matrix_table(d)) << "\n</details>\n";
+  return o.str();
+}
+
+std::string render_attribution_html(const AttributionAnalysis& a) {
+  const harness::StudyDesign& d = a.design;
+  std::ostringstream o;
+  o << "<h2 id=\"attribution\">Attribution: fractional-factorial effects</h2>\n<p>"
+    << html_escape(intro(a)) << "</p>\n<p id=\"attribution-design\">"
+    << html_escape(design_summary(d)) << "</p>\n"
+    << html_table(factors_table(d)) << "<p id=\"attribution-aliases\">"
+    << html_escape(alias_summary(d)) << "</p>\n";
+  for (const AttributionTask& t : a.tasks) {
+    const std::string tag = t.algo + "-" + t.env;
+    o << "<h3>" << html_escape(algo_display_name(t.algo) + " on " + t.env) << "</h3>\n";
+    if (!t.effects) {
+      o << "<p class=\"missing\">" << html_escape(missing_sentence(t, d.design.runs())) << "</p>\n";
+      continue;
+    }
+    const stats::FactorialEffects& fx = *t.effects;
+    const std::string clip = clip_sentence(d, fx);
+    if (!clip.empty()) o << "<p class=\"clip\">" << html_escape(clip) << "</p>\n";
+    o << "<p>" << html_escape(distinguishable_sentence(d, fx)) << "</p>\n<p>"
+      << html_escape(method_sentence(fx)) << "</p>\n";
+    o << "<h4>Main effects</h4>\n" << html_table(main_effects_table(d, fx, "main-effects-" + tag));
+    o << "<h4>All main effects and two-factor interactions, by |effect|</h4>\n"
+      << html_table(effects_table(d, fx, "effects-" + tag));
+    o << "<p>Figures: <a href=\"#fig-" << attribution_figure_id("halfnormal", t.algo, t.env)
+      << "\">half-normal plot</a>, <a href=\"#fig-"
+      << attribution_figure_id("pareto", t.algo, t.env) << "\">Pareto chart</a>.</p>\n";
+  }
+  o << "<details><summary>Design matrix (standard order; - low, + high)</summary>\n"
+    << html_table(matrix_table(d)) << "</details>\n";
+  return o.str();
+}
+
+std::string render_attribution_csv(const AttributionAnalysis& a) {
+  std::ostringstream o;
+  o << "algo,env,score,letters,effect,aliases,estimate,ci_lo,ci_hi,distinguishable,simultaneous,"
+       "standard_error,df,error_method,confidence\n";
+  for (const AttributionTask& t : a.tasks) {
+    if (!t.effects) continue;
+    const stats::FactorialEffects& fx = *t.effects;
+    for (const auto* list : {&fx.effects, &fx.higher}) {
+      for (const stats::EffectEstimate& e : *list) {
+        std::string aliases;
+        for (std::size_t i = 1; i < e.alias.effects.size(); ++i) {
+          aliases += (aliases.empty() ? "" : " = ") + stats::word_letters(e.alias.effects[i]);
+        }
+        o << csv_field(t.algo) << "," << csv_field(t.env) << "," << stats::score_name(a.score)
+          << "," << letters_of(e.alias) << ","
+          << csv_field(e.alias.effects.empty() ? "higher-order"
+                                               : effect_name(a.design, e.alias.effects[0]))
+          << "," << csv_field(aliases) << "," << fmt_exact(e.estimate) << "," << fmt_exact(e.lo)
+          << "," << fmt_exact(e.hi) << "," << (e.distinguishable ? "true" : "false") << ","
+          << (e.simultaneous ? "true" : "false") << "," << fmt_exact(fx.standard_error) << ","
+          << fmt_exact(fx.df) << "," << stats::effect_error_method_name(fx.method) << ","
+          << fmt_exact(fx.confidence) << "\n";
+      }
+    }
+  }
+  return o.str();
+}
+
+}  // namespace codelevel::report

@@ -1,0 +1,55 @@
+// The attribution section of a report of a study with a [design] (harness/study_design.h): the
+// design (factors and levels, generators, resolution, aliases up to two-factor interactions,
+// design matrix) and, per (algorithm, env), the main effects and two-factor interactions of the
+// per-agent score with 95% CIs (stats/factorial_effects.h), sorted by |effect|, which of them are
+// distinguishable from zero, and PPO's ratio clip (the clip_eps factor) beside the optimizations.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "harness/study_design.h"
+#include "report/cell_summary.h"
+#include "stats/factorial_effects.h"
+#include "stats/scores.h"
+
+namespace codelevel::report {
+
+// The effects of one (algorithm, env).
+struct AttributionTask {
+  std::string algo;                                // algorithm id
+  std::string env;                                 // env id
+  int points_scored = 0;                           // design points with at least one score
+  std::vector<std::string> missing;                // cells without a score, in design order
+  std::optional<stats::FactorialEffects> effects;  // absent unless every point has a score
+};
+
+// The attribution analysis of a design study.
+struct AttributionAnalysis {
+  harness::StudyDesign design;                // the study's design
+  stats::Score score = stats::Score::final5;  // the per-agent score analysed
+  std::vector<AttributionTask> tasks;         // per algorithm (study order), then env (study order)
+};
+
+// The analysis of `summaries` (one per results.cells entry) if the study has a design, else none.
+std::optional<AttributionAnalysis> build_attribution(const StudyResults& results,
+                                                     const std::vector<CellSummary>& summaries,
+                                                     stats::Score score);
+
+// An effect named by its factors' keys, e.g. "clip_eps" or "reward_scaling × reward_clipping".
+std::string effect_name(const harness::StudyDesign& design, stats::EffectWord effect);
+
+// The index of the clip_eps factor (PPO's ratio clip), or -1.
+int clip_factor(const harness::StudyDesign& design);
+
+// The attribution section as Markdown (linking the figures under figures/).
+std::string render_attribution_markdown(const AttributionAnalysis& analysis);
+
+// The attribution section as HTML (the figures appear in the report's Figures section).
+std::string render_attribution_html(const AttributionAnalysis& analysis);
+
+// Every reported effect as CSV rows (one per algorithm, env and contrast), numbers unrounded.
+std::string render_attribution_csv(const AttributionAnalysis& analysis);
+
+}  // namespace codelevel::report
