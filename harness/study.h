@@ -33,9 +33,9 @@ struct Study {
   std::vector<std::string> sets;    // key=value overrides applied to every cell
   std::optional<double> tolerance;  // [tolerance] relative
   std::vector<StudyGridAxis> grid;  // grid axes in file order
+  std::string source;               // file it was read from
   // [design] instead of a grid (harness/study_design.h); absent for grid studies.
   std::optional<StudyDesign> design;
-  std::string source;  // file it was read from
 };
 
 // Command-line overrides of a study (unset fields leave the study's value).
