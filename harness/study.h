@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "harness/study_design.h"
+
 namespace codelevel::harness {
 
 // One grid axis: a config key and its values as --set text (strings unquoted, numbers shortest).
@@ -32,6 +34,8 @@ struct Study {
   std::optional<double> tolerance;  // [tolerance] relative
   std::vector<StudyGridAxis> grid;  // grid axes in file order
   std::string source;               // file it was read from
+  // [design] instead of a grid (harness/study_design.h); absent for grid studies.
+  std::optional<StudyDesign> design;
 };
 
 // Command-line overrides of a study (unset fields leave the study's value).

@@ -70,6 +70,7 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& options,
   store.register_study(study, plan, mine);
 
   if (options.print_plan) {
+    if (study.design) std::printf("%s", design_plan_text(*study.design).c_str());
     for (const auto& r : mine) {
       const auto stored = store.find_run(r.run_id);
       std::string mark;
