@@ -4,7 +4,8 @@
 //                  iteration by iteration, and prints the ratio (wall clock and thread CPU time,
 //                  median over repeats);
 //   micro          runs the Google Benchmark micro-benchmarks (build-dir/bench/codelevel_bench);
-//   peer           runs bench/peers/compare.py: our PPO/TRPO updates next to PyTorch's.
+//   peer           runs bench/peers/compare.py: our PPO/TRPO updates next to libtorch's and
+//                  Python PyTorch's (whichever is installed; neither is a one-line error).
 #include <mujoco/mujoco.h>
 #include <unistd.h>
 
@@ -13,8 +14,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -317,9 +320,65 @@ int run_micro(const Args& args) {
   return WIFEXITED(rc) ? WEXITSTATUS(rc) : 1;
 }
 
+// The Python interpreter for torch_peer.py: $CODELEVEL_PEER_PYTHON, else Debian's /usr/bin/python3.
+std::string peer_python() {
+  const char* p = std::getenv("CODELEVEL_PEER_PYTHON");
+  return p != nullptr && *p != '\0' ? p : "/usr/bin/python3";
+}
+
+// The libtorch peer binary: $CODELEVEL_LIBTORCH_PEER, else this build's
+// bench/peers/codelevel_libtorch_peer (built when libtorch-dev is installed).
+std::string libtorch_peer() {
+  const char* p = std::getenv("CODELEVEL_LIBTORCH_PEER");
+  if (p != nullptr && *p != '\0') return p;
+  return (binary_dir() / ".." / "bench" / "peers" / "codelevel_libtorch_peer").string();
+}
+
+// Whether `python` runs and imports torch.
+bool python_has_torch(const std::string& python) {
+  if (access(python.c_str(), X_OK) != 0) return false;
+  const std::string cmd = shell_quote(python) + " -c 'import torch' >/dev/null 2>&1";
+  const int rc = std::system(cmd.c_str());
+  return WIFEXITED(rc) && WEXITSTATUS(rc) == 0;
+}
+
 int run_peer(const Args& args) {
-  std::string cmd = "/usr/bin/python3 " + shell_quote(data_path("bench/peers/compare.py")) +
-                    " --bench " + shell_quote(bench_binary());
+  const std::string python = peer_python();
+  const std::string libtorch = libtorch_peer();
+  const bool have_python = python_has_torch(python);
+  const bool have_libtorch = access(libtorch.c_str(), X_OK) == 0;
+  if (!have_python && !have_libtorch) {
+    throw std::runtime_error(
+        "no peer is installed: Python torch (Debian python3-torch, for " + python +
+        ") and the libtorch peer (Debian libtorch-dev, then rebuild; expected at " + libtorch +
+        "); install them with scripts/install-peers.sh");
+  }
+  const std::string runner = "/usr/bin/python3";
+  if (access(runner.c_str(), X_OK) != 0) {
+    throw std::runtime_error("bench peer runs bench/peers/compare.py with " + runner +
+                             ", which is missing (Debian python3)");
+  }
+  const std::string bench = bench_binary();
+  if (!std::filesystem::exists(bench)) {
+    throw InputError("micro-benchmark binary not found at " + bench +
+                     " (build the codelevel_bench target)");
+  }
+  if (!have_python) {
+    std::fprintf(stderr,
+                 "codelevel bench peer: Python torch is not installed for %s (Debian "
+                 "python3-torch; scripts/install-peers.sh): that peer is skipped\n",
+                 python.c_str());
+  }
+  if (!have_libtorch) {
+    std::fprintf(stderr,
+                 "codelevel bench peer: the libtorch peer is not built at %s (Debian "
+                 "libtorch-dev, then rebuild; scripts/install-peers.sh): that peer is skipped\n",
+                 libtorch.c_str());
+  }
+  std::string cmd = shell_quote(runner) + " " + shell_quote(data_path("bench/peers/compare.py")) +
+                    " --bench " + shell_quote(bench);
+  if (have_python) cmd += " --python " + shell_quote(python);
+  if (have_libtorch) cmd += " --libtorch " + shell_quote(libtorch);
   for (const auto& a : args) cmd += " " + shell_quote(a);
   std::fprintf(stderr, "codelevel bench peer: %s\n", cmd.c_str());
   std::fflush(stderr);
@@ -333,7 +392,9 @@ void print_bench_usage() {
                "                 training run vs physics alone for the same env steps; ratio\n"
                "  micro [ARGS]   Google Benchmark micro-benchmarks (ARGS go to codelevel_bench,\n"
                "                 e.g. --benchmark_filter=Ppo); JSON in ./codelevel_bench.json\n"
-               "  peer [ARGS]    PyTorch peer vs ours (PPO minibatch update, TRPO step); ratio\n";
+               "  peer [ARGS]    ours vs the libtorch and Python PyTorch peers (PPO minibatch\n"
+               "                 update, PPO iteration, TRPO step); ratios. Peers need\n"
+               "                 libtorch-dev / python3-torch (scripts/install-peers.sh)\n";
 }
 
 }  // namespace

@@ -4,3 +4,4 @@ if(CODELEVEL_BENCH_SOURCES)
   target_link_libraries(codelevel_bench PRIVATE codelevel_envs codelevel_algos codelevel_stats
                         mujoco::mujoco benchmark::benchmark)
 endif()
+add_subdirectory(peers)

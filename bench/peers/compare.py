@@ -1,10 +1,13 @@
 #!/usr/bin/python3
-"""Runs codelevel's PPO/TRPO micro-benchmarks and the PyTorch peer (float64 and float32) on
-this machine and prints the time per operation of each and the ratio peer / ours.
+"""Runs codelevel's PPO/TRPO micro-benchmarks and its peers (float32 and float64) on this machine
+and prints the time per operation of each and the ratio peer / ours. The peers: libtorch
+(codelevel_libtorch_peer, libtorch_peer.cpp) and Python PyTorch (torch_peer.py).
 
-usage: /usr/bin/python3 bench/peers/compare.py --bench BUILD/bench/codelevel_bench [--reps 3]
-(or `codelevel bench peer`). Ours: Google Benchmark medians of --reps repetitions; peer:
-median of --reps timed blocks. Both wall-clock and CPU time are reported (CPU time is
+usage: /usr/bin/python3 bench/peers/compare.py --bench BUILD/bench/codelevel_bench
+         [--libtorch BUILD/bench/peers/codelevel_libtorch_peer] [--python /usr/bin/python3]
+         [--reps 3]
+(or `codelevel bench peer`, which finds the peers and passes the installed ones). Ours: Google
+Benchmark medians of --reps repetitions; peers: median of --reps timed blocks. Both wall-clock and CPU time are reported (CPU time is
 the robust one on a loaded machine). Both single-threaded, same shapes and losses (see
 torch_peer.py). Our network precision is read from codelevel_bench's context ("precision":
 float32 by default, float64 with -DCODELEVEL_PRECISION=float64); torch in the same dtype is the
@@ -56,49 +59,83 @@ def run_ours(bench, reps):
     return res, data.get("context", {})
 
 
-def run_peer(dtype, reps):
-    out = subprocess.run(["/usr/bin/python3", os.path.join(HERE, "torch_peer.py"),
-                          f"--dtype={dtype}", f"--reps={reps}"], check=True,
+# The peers, in the order printed: (key, label, Debian package that provides it).
+PEERS = (("libtorch", "libtorch", "libtorch-dev"), ("python", "torch-py", "python3-torch"))
+
+
+def run_peer(command, dtype, reps):
+    out = subprocess.run(command + [f"--dtype={dtype}", f"--reps={reps}"], check=True,
                          capture_output=True, text=True).stdout
     rows = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
     return {r["name"]: r for r in rows}
 
 
 def main():
-    ap = argparse.ArgumentParser(description="codelevel vs PyTorch peer")
+    ap = argparse.ArgumentParser(description="codelevel vs its libtorch and PyTorch peers")
     ap.add_argument("--bench", required=True, help="path of the codelevel_bench binary")
+    ap.add_argument("--libtorch", default="",
+                    help="path of codelevel_libtorch_peer (empty: not installed)")
+    ap.add_argument("--python", default="",
+                    help="Python interpreter with torch for torch_peer.py (empty: not installed)")
     ap.add_argument("--reps", type=int, default=3)
     ap.add_argument("--json", default="", help="also write the table as JSON to this file")
     args = ap.parse_args()
+    commands = {"libtorch": [args.libtorch] if args.libtorch else None,
+                "python": [args.python, os.path.join(HERE, "torch_peer.py")] if args.python
+                else None}
+    present = [p for p in PEERS if commands[p[0]]]
+    if not present:
+        sys.exit("no peer given (--libtorch, --python)")
     ours, ctx = run_ours(args.bench, args.reps)
-    peer64 = run_peer("float64", args.reps)
-    peer32 = run_peer("float32", args.reps)
-    torch_version = next(iter(peer64.values()))["torch"]
     ours_dtype = ctx.get("precision", "float64")
-    tag = "f32" if ours_dtype == "float32" else "f64"
-    print(f"BLAS behind torch (libblas.so.3 alternative): {blas_in_use()}; torch {torch_version},"
-          f" 1 thread; ours: codelevel_bench, {ours_dtype} (host {ctx.get('host_name', '?')},"
-          f" load {ctx.get('load_avg', '?')}); like for like = torch {ours_dtype}")
+    other_dtype = "float64" if ours_dtype == "float32" else "float32"
+    dtypes = (ours_dtype, other_dtype)
+    short = {"float32": "f32", "float64": "f64"}
+    results = {}
+    for key, _, _ in present:
+        for dtype in dtypes:
+            results[(key, dtype)] = run_peer(commands[key], dtype, args.reps)
+    versions = {key: next(iter(results[(key, ours_dtype)].values()))["torch"]
+                for key, _, _ in present}
+    print(f"ours: codelevel_bench, {ours_dtype} (host {ctx.get('host_name', '?')}, load "
+          f"{ctx.get('load_avg', '?')}); 1 thread everywhere; like for like = the peers in "
+          f"{ours_dtype}; ratio = peer time / ours")
+    for key, label, package in PEERS:
+        if commands[key]:
+            print(f"peer {label}: torch {versions[key]}")
+        else:
+            print(f"peer {label}: not installed (Debian {package}; scripts/install-peers.sh), "
+                  f"skipped")
+    if commands["python"]:
+        print(f"BLAS behind Python torch (libblas.so.3 alternative): {blas_in_use()}")
     table = []
     for clock, key, idx in (("wall", "us_median", 0), ("cpu", "cpu_us_median", 1)):
-        print(f"\n[{clock} time, median of {args.reps}]")
-        print(f"{'operation':<22} {'ours ' + tag + ' us':>12} {'torch f64 us':>13}"
-              f" {'torch f32 us':>13} {'f64 ratio':>10} {'f32 ratio':>10}")
+        print(f"\n[{clock} time, median of {args.reps}; microseconds]")
+        header = f"{'operation':<22} {'ours ' + short[ours_dtype]:>10}"
+        for _, label, _ in present:
+            for dtype in dtypes:
+                header += f" {label + ' ' + short[dtype]:>13} {'ratio':>7}"
+        print(header)
         for name, bm in OURS.items():
             o = ours[bm][idx]
-            p64 = peer64[name][key]
-            p32 = peer32[name][key]
-            print(f"{name:<22} {o:12.1f} {p64:13.1f} {p32:13.1f} {p64 / o:9.1f}x {p32 / o:9.1f}x")
-            table.append({"clock": clock, "name": name, "ours_dtype": ours_dtype, "ours_us": o,
-                          "torch_f64_us": p64, "torch_f32_us": p32, "ratio_f64": p64 / o,
-                          "ratio_f32": p32 / o})
-    if "trpo_step" in peer64 and "line_search_tries_mean" in peer64["trpo_step"]:
-        print(f"(torch TRPO line-search tries per step: f64 "
-              f"{peer64['trpo_step']['line_search_tries_mean']:.2f}, f32 "
-              f"{peer32['trpo_step']['line_search_tries_mean']:.2f})")
+            line = f"{name:<22} {o:10.1f}"
+            row = {"clock": clock, "name": name, "ours_dtype": ours_dtype, "ours_us": o}
+            for peer, label, _ in present:
+                for dtype in dtypes:
+                    t = results[(peer, dtype)][name][key]
+                    line += f" {t:13.1f} {t / o:6.1f}x"
+                    row[f"{peer}_{short[dtype]}_us"] = t
+                    row[f"ratio_{peer}_{short[dtype]}"] = t / o
+            print(line)
+            table.append(row)
+    for peer, label, _ in present:
+        tries = [results[(peer, d)]["trpo_step"].get("line_search_tries_mean") for d in dtypes]
+        if None not in tries:
+            print(f"({label} TRPO line-search tries per step: {short[dtypes[0]]} {tries[0]:.2f}, "
+                  f"{short[dtypes[1]]} {tries[1]:.2f})")
     if args.json:
         with open(args.json, "w") as fh:
-            json.dump({"blas": blas_in_use(), "torch": torch_version, "rows": table}, fh, indent=1)
+            json.dump({"blas": blas_in_use(), "torch": versions, "rows": table}, fh, indent=1)
 
 
 if __name__ == "__main__":
