@@ -1,28 +1,83 @@
 // `codelevel slurm`: writes an sbatch array job that runs a study's shards into per-shard stores.
+#include <algorithm>
 #include <boost/program_options.hpp>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <optional>
+#include <vector>
 
 #include "apps/cli_options.h"
 #include "apps/commands.h"
+#include "apps/estimate_flags.h"
 #include "common/error.h"
+#include "harness/cost_estimate.h"
 #include "harness/run_plan.h"
 #include "harness/slurm_script.h"
+#include "harness/store.h"
 #include "harness/study.h"
 
 namespace po = boost::program_options;
 
 namespace codelevel::cli {
+namespace {
+
+// --estimate: the cost of the array job, each task reusing what its shard store in `dir` holds.
+int print_estimate(const harness::Study& study, const std::vector<harness::PlannedRun>& plan,
+                   int shards, int cpus, const std::string& dir, const EstimateFlags& flags) {
+  std::vector<std::optional<harness::Store>> stores(shards);
+  std::vector<const harness::Store*> store_ptrs(shards, nullptr);
+  int present = 0;
+  for (int k = 1; k <= shards; ++k) {
+    const std::string path =
+        dir + "/shard-" + std::to_string(k) + "-of-" + std::to_string(shards) + ".db";
+    std::error_code ec;
+    if (!std::filesystem::exists(path, ec)) continue;
+    stores[k - 1] = harness::Store::open_existing(path, false);
+    store_ptrs[k - 1] = &*stores[k - 1];
+    ++present;
+  }
+  std::vector<int> slot_of_run;
+  for (const auto& r : plan) slot_of_run.push_back(r.index % shards);
+  const harness::CostEstimate e =
+      harness::estimate_cost(plan, store_ptrs, slot_of_run, flags.options(false));
+  std::printf(
+      "estimate for study %s%s as %d array tasks x %d CPUs (nothing is submitted, trained or "
+      "written); shard stores %s/shard-K-of-%d.db: %d of %d present\n",
+      study.name.c_str(), study.reduced ? " (reduced)" : "", shards, cpus, dir.c_str(), shards,
+      present, shards);
+  std::printf("%s", harness::cost_estimate_text(e).c_str());
+  double wall = 0.0;
+  for (int k = 0; k < shards; ++k) {
+    std::vector<double> mine;
+    for (std::size_t i = 0; i < e.run_seconds.size(); ++i) {
+      if (e.run_slot[i] == k) mine.push_back(e.run_seconds[i]);
+    }
+    wall = std::max(wall, harness::makespan(mine, cpus));
+  }
+  std::printf(
+      "wall time: %s for the slowest of the %d tasks (longest run first on %d CPUs each, "
+      "calibrated on this machine; a cluster node's cores may differ); allocation %d x %d CPUs "
+      "x that = %.2f core-hours\n",
+      harness::duration_text(wall).c_str(), shards, cpus, shards, cpus,
+      shards * cpus * wall / 3600.0);
+  return 0;
+}
+
+}  // namespace
 
 int run_slurm(const Args& args) {
   po::options_description desc(
       "codelevel slurm: print an sbatch array job (tasks 1..N) whose task K runs\n"
       "`codelevel sweep --shard K/N` into DIR/shard-K-of-N.db. Afterwards:\n"
-      "  codelevel merge DIR/shard-*-of-N.db --into results.db");
+      "  codelevel merge DIR/shard-*-of-N.db --into results.db\n"
+      "--estimate: the runs left (after reuse of the shard stores in DIR), their predicted\n"
+      "core-hours and the wall time of the array job, without writing anything");
   std::string study_arg, out_dir = ".", time_limit, partition;
   int shards = 0, cpus = 1, checkpoint_every = 10;
   StudyOverrideFlags flags;
+  EstimateFlags estimate;
   desc.add_options()("help,h", "show this help")("study", po::value(&study_arg)->required(),
                                                  "study name or path to a .toml file")(
       "shards", po::value(&shards)->required(), "number of array tasks N");
@@ -33,6 +88,7 @@ int run_slurm(const Args& args) {
       "time", po::value(&time_limit), "Slurm --time limit per task, e.g. 24:00:00")(
       "partition", po::value(&partition), "Slurm partition")(
       "checkpoint-every", po::value(&checkpoint_every), "sweep --checkpoint-every (default 10)");
+  estimate.add_to(desc);
   po::variables_map vm;
   if (!parse_or_help(desc, args, vm)) return 0;
   if (shards < 1) throw InputError("--shards must be >= 1, got " + std::to_string(shards));
@@ -65,6 +121,7 @@ int run_slurm(const Args& args) {
   }
   job.out_dir = std::filesystem::absolute(out_dir).lexically_normal().string();
   while (job.out_dir.size() > 1 && job.out_dir.back() == '/') job.out_dir.pop_back();
+  if (estimate.estimate) return print_estimate(study, plan, shards, cpus, job.out_dir, estimate);
   job.time_limit = time_limit;
   job.partition = partition;
   if (const char* d = std::getenv("CODELEVEL_DATA_DIR"); d != nullptr && *d != '\0') {

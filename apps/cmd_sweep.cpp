@@ -2,13 +2,19 @@
 #include <boost/program_options.hpp>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
+#include <optional>
+#include <thread>
 
 #include <unistd.h>
 
 #include "apps/cli_options.h"
 #include "apps/commands.h"
+#include "apps/estimate_flags.h"
 #include "common/error.h"
+#include "harness/cost_estimate.h"
+#include "harness/store.h"
 #include "harness/study.h"
 #include "harness/sweep.h"
 
@@ -36,13 +42,15 @@ int run_sweep(const Args& args) {
       "codelevel sweep: train every agent of a study into a result store (SQLite).\n"
       "Finished runs in the store are reused, interrupted runs resume from their last checkpoint,\n"
       "diverged runs are recorded as failed. Exit status: 0 all finished, 3 some failed,\n"
-      "130 interrupted (rerun the same command to continue)");
+      "130 interrupted (rerun the same command to continue). --estimate: the runs left, their\n"
+      "predicted core-hours and wall time, without training or writing anything");
   std::string study_arg, store = "results.db", shard, only_envs;
   int only_agents = 0;
   int jobs = 1, checkpoint_every = 10;
   double progress_every = 10.0;
   StudyOverrideFlags flags;
   bool quiet = false, retry = false, print_plan = false;
+  EstimateFlags estimate;
   desc.add_options()("help,h", "show this help")(
       "study", po::value(&study_arg)->required(),
       "study name (reference/studies/<name>.toml) or path to a .toml file");
@@ -63,6 +71,7 @@ int run_sweep(const Args& args) {
       "definition")("progress-every", po::value(&progress_every),
                     "seconds between progress lines when stderr is not a terminal (default 10)")(
       "quiet,q", po::bool_switch(&quiet), "no progress display");
+  estimate.add_to(desc);
   po::variables_map vm;
   if (!parse_or_help(desc, args, vm)) return 0;
 
@@ -80,6 +89,28 @@ int run_sweep(const Args& args) {
   opt.print_plan = print_plan;
   if (vm.count("only-agents")) opt.only_agents = only_agents;
   if (vm.count("only-envs")) opt.only_envs = harness::split_list(only_envs, "--only-envs");
+
+  if (estimate.estimate) {
+    if (jobs < 1) throw InputError("--jobs must be >= 1, got " + std::to_string(jobs));
+    const auto plan = harness::plan_study(study);
+    const auto mine = harness::select_runs(study, plan, opt);
+    std::optional<harness::Store> existing;
+    std::error_code ec;
+    if (std::filesystem::exists(store, ec)) existing = harness::Store::open_existing(store, false);
+    const harness::CostEstimate e = harness::estimate_cost(mine, {existing ? &*existing : nullptr},
+                                                           {}, estimate.options(retry));
+    std::printf("estimate for study %s%s%s (nothing is trained or written); store %s%s\n",
+                study.name.c_str(), study.reduced ? " (reduced)" : "",
+                opt.shard ? (" shard " + shard).c_str() : "", store.c_str(),
+                existing ? "" : " (absent: nothing to reuse)");
+    std::printf("%s", harness::cost_estimate_text(e).c_str());
+    const double wall = harness::makespan(e.run_seconds, jobs);
+    std::printf(
+        "wall time with --jobs %d: %s (longest run first, each worker on a core of its "
+        "own; this machine has %u)\n",
+        jobs, harness::duration_text(wall).c_str(), std::thread::hardware_concurrency());
+    return 0;
+  }
 
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
