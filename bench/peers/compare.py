@@ -53,7 +53,8 @@ def run_ours(bench, reps):
     os.unlink(path)
     res = {}
     for b in data["benchmarks"]:
-        if b.get("aggregate_name") == "median":
+        # The median of --reps repetitions; with --reps 1 there are no aggregates: the one run.
+        if b.get("aggregate_name") == "median" or (reps == 1 and b.get("run_type") == "iteration"):
             u = TO_US[b["time_unit"]]
             res[b["run_name"]] = (b["real_time"] * u, b["cpu_time"] * u)
     return res, data.get("context", {})
@@ -64,8 +65,11 @@ PEERS = (("libtorch", "libtorch", "libtorch-dev"), ("python", "torch-py", "pytho
 
 
 def run_peer(command, dtype, reps):
+    # One thread: torch's intra-op pool (each peer sets it) and OpenBLAS's/OpenMP's own pools,
+    # which read these variables when the library loads.
+    env = dict(os.environ, OPENBLAS_NUM_THREADS="1", OMP_NUM_THREADS="1")
     out = subprocess.run(command + [f"--dtype={dtype}", f"--reps={reps}"], check=True,
-                         capture_output=True, text=True).stdout
+                         capture_output=True, text=True, env=env).stdout
     rows = [json.loads(line) for line in out.splitlines() if line.startswith("{")]
     return {r["name"]: r for r in rows}
 
@@ -106,8 +110,8 @@ def main():
         else:
             print(f"peer {label}: not installed (Debian {package}; scripts/install-peers.sh), "
                   f"skipped")
-    if commands["python"]:
-        print(f"BLAS behind Python torch (libblas.so.3 alternative): {blas_in_use()}")
+    if present:
+        print(f"BLAS behind torch (libblas.so.3 alternative): {blas_in_use()}")
     table = []
     for clock, key, idx in (("wall", "us_median", 0), ("cpu", "cpu_us_median", 1)):
         print(f"\n[{clock} time, median of {args.reps}; microseconds]")
