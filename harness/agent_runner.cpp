@@ -6,32 +6,9 @@
 
 #include "algos/trainer.h"
 #include "common/error.h"
+#include "harness/divergence_check.h"
 
 namespace codelevel::harness {
-namespace {
-
-// Names the first NaN field of `m`, or returns "" if there is none.
-std::string nan_field(const IterationMetrics& m) {
-  const std::pair<const char*, double> fields[] = {
-      {"mean_return", m.mean_return}, {"policy_loss", m.policy_loss}, {"value_loss", m.value_loss},
-      {"entropy", m.entropy},         {"mean_std", m.mean_std},       {"policy_lr", m.policy_lr},
-      {"value_lr", m.value_lr},       {"kl_bound", m.kl_bound},
-  };
-  for (const auto& [name, v] : fields) {
-    if (std::isnan(v)) return name;
-  }
-  if (m.has_diagnostics) {
-    for (const auto* s : {&m.diagnostics.train, &m.diagnostics.heldout}) {
-      if (std::isnan(s->mean_kl) || std::isnan(s->max_kl) || std::isnan(s->max_ratio)) {
-        return "diagnostics";
-      }
-    }
-  }
-  return "";
-}
-
-}  // namespace
-
 AgentOutcome run_agent(Store& store, const PlannedRun& run, const AgentOptions& options,
                        const std::atomic<bool>& stop, SweepProgress* progress) {
   const std::int64_t total_work = options.work_per_iteration * run.config.iterations;
@@ -106,10 +83,7 @@ AgentOutcome run_agent(Store& store, const PlannedRun& run, const AgentOptions& 
     std::string reason;
     try {
       m = trainer.run_iteration();
-      const std::string bad = nan_field(m);
-      if (!bad.empty()) {
-        reason = "NaN in " + bad + " at iteration " + std::to_string(m.iteration);
-      }
+      reason = divergence_reason(m);
     } catch (const DivergenceError& e) {
       reason = std::string("diverged at iteration ") + std::to_string(trainer.iteration()) + ": " +
                e.what();

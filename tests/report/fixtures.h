@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "synthetic_store.h"
 
@@ -67,6 +68,21 @@ inline void fill_synth(
       }
     }
   }
+}
+
+// Adds one finished agent of study "synth" to cell <algo>/<env> with these per-iteration mean
+// returns (final5 = the mean of the last 5).
+inline void add_agent(SyntheticStore& store, const std::string& algo, const std::string& env,
+                      int replicate, const std::vector<double>& mean_returns) {
+  SyntheticRun run;
+  run.study = "synth";
+  run.cell = algo + "/" + env;
+  run.algo = algo;
+  run.env = env;
+  run.replicate = replicate;
+  run.mean_returns = mean_returns;
+  for (int e = 0; e < 20; ++e) run.episodes.push_back(1000.0 + e);
+  store.add_run(run);
 }
 
 }  // namespace codelevel::report::testing

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,21 @@
 namespace codelevel::report::testing {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// A REAL as SQL text: +-inf as +-9e999 (SQLite reads them as infinities), NaN as the text 'NaN'
+// (a REAL column keeps text it cannot convert, as a hand-made store or a CSV import would).
+std::string sql_real(double v) {
+  if (std::isnan(v)) return "'NaN'";
+  if (std::isinf(v)) return v > 0 ? "9e999" : "-9e999";
+  std::ostringstream q;
+  q.precision(17);
+  q << v;
+  return q.str();
+}
+
+}  // namespace
 
 SyntheticStore::SyntheticStore(const std::string& path, const std::string& format) {
   fs::remove(path);
@@ -80,7 +96,8 @@ void SyntheticStore::add_run(const SyntheticRun& r) {
     std::ostringstream q;
     q.precision(17);
     q << "INSERT INTO iterations (run_id, iteration, env_steps, mean_return, episodes) VALUES ('"
-      << id << "', " << i << ", " << (i + 1) * 2048 << ", " << r.mean_returns[i] << ", 2)";
+      << id << "', " << i << ", " << (i + 1) * 2048 << ", " << sql_real(r.mean_returns[i])
+      << ", 2)";
     exec(q.str());
     if (r.diagnostics && i % 2 == 0) {
       for (const char* batch : {"train", "heldout"}) {
@@ -96,7 +113,7 @@ void SyntheticStore::add_run(const SyntheticRun& r) {
     std::ostringstream q;
     q.precision(17);
     q << "INSERT INTO episodes VALUES ('" << id << "', " << e << ", " << e / 2 << ", 1000, "
-      << r.episodes[e] << ", 0)";
+      << sql_real(r.episodes[e]) << ", 0)";
     exec(q.str());
   }
   exec("COMMIT");

@@ -18,8 +18,8 @@ struct SyntheticRun {
   int replicate = 0;                 // runs.replicate
   std::string status = "finished";   // runs.status
   std::string failure_reason;        // runs.failure_reason
-  std::vector<double> mean_returns;  // iterations.mean_return per iteration
-  std::vector<double> episodes;      // episodes.return in completion order
+  std::vector<double> mean_returns;  // iterations.mean_return per iteration (NaN: text 'NaN')
+  std::vector<double> episodes;      // episodes.return in completion order (NaN: text 'NaN')
   bool diagnostics = false;          // write train and heldout diagnostics every 2 iterations
   std::string config_toml = "step = \"ppo\"\nclip_eps = 0.2\n";  // runs.config_toml
 };
