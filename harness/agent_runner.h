@@ -1,7 +1,7 @@
 // Runs one planned agent against the store: skips it if finished, resumes it from its stored
 // checkpoint if it was interrupted, and commits metrics + checkpoint every K iterations in one
-// transaction, so the stored rows always match the stored checkpoint. A DivergenceError (or a NaN
-// in any metric) records the run as failed with the reason.
+// transaction, so the stored rows always match the stored checkpoint. A DivergenceError (or a
+// non-finite value in any metric, harness/divergence_check.h) records the run as failed.
 #pragma once
 
 #include <atomic>

@@ -1,5 +1,5 @@
-// The harness's divergence check of one iteration's metrics: a run whose metrics hold a NaN is
-// stored as failed with a reason naming the field.
+// The harness's divergence check of one iteration's metrics: a run whose metrics hold a
+// non-finite value (NaN, +inf or -inf) is stored as failed with a reason naming the field.
 #pragma once
 
 #include <string>
@@ -8,7 +8,8 @@
 
 namespace codelevel::harness {
 
-// The failure reason if `m` shows divergence ("NaN in <field> at iteration <i>"), else "".
+// The failure reason if a metric of `m` is not finite ("non-finite <field> (<value>) at
+// iteration <i>", e.g. "non-finite mean_return (inf) at iteration 3"), else "".
 std::string divergence_reason(const IterationMetrics& m);
 
 }  // namespace codelevel::harness

@@ -41,9 +41,9 @@ AaiAcliCi aai_acli_ci(const CellSamples& samples, const BootstrapParams& params)
       throw InputError(std::string("AAI/ACLI: cell '") + kCellNames[c] + "' has no agents");
     }
     for (double v : cells[c]) {
-      if (std::isnan(v)) {
+      if (!std::isfinite(v)) {
         throw InputError(std::string("AAI/ACLI: cell '") + kCellNames[c] +
-                         "' holds a NaN score (an agent without a score)");
+                         "' holds a non-finite score (an agent without a score, or diverged)");
       }
     }
     strata.emplace_back(cells[c].begin(), cells[c].end());

@@ -47,7 +47,8 @@ struct AaiAcliCi {
 // agents with replacement independently (stratified_bootstrap_ci with strata PPO, PPO-M, TRPO,
 // TRPO+ in that order; AAI and ACLI use the same resampled data sets) and recomputes the metric
 // from the replicate means. BCa uses the stratified jackknife (leave one agent out of one cell).
-// Throws codelevel::InputError if a cell is empty or holds NaN, or if `params` is invalid. Note: a
+// Throws codelevel::InputError if a cell is empty or holds a non-finite value, or if `params` is
+// invalid. Note: a
 // max of absolute differences is biased upward for small effects; the CI describes that statistic,
 // it is not a test of "no difference".
 AaiAcliCi aai_acli_ci(const CellSamples& samples, const BootstrapParams& params = {});

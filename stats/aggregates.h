@@ -25,7 +25,7 @@ double iqm_pooled(const Strata& task_scores);
 
 // Pooled IQM with a stratified bootstrap CI: each replicate resamples the runs of every task
 // with replacement independently (rliable's StratifiedBootstrap). Throws codelevel::InputError
-// for no tasks, a task without runs, NaN, or invalid params.
+// for no tasks, a task without runs, a non-finite score, or invalid params.
 StatCi iqm_ci(const Strata& task_scores, const BootstrapParams& params = {});
 
 // P(X > Y) on one task: the fraction of pairs (x_i, y_j) with x_i > y_j, ties counting 0.5
@@ -39,7 +39,7 @@ double probability_of_improvement(const Strata& x_tasks, const Strata& y_tasks);
 // Average P(X > Y) with a stratified bootstrap CI: each replicate resamples X's and Y's runs
 // independently within every task (rliable's StratifiedIndependentBootstrap; strata in the
 // order x_tasks[0..T-1], y_tasks[0..T-1]). Throws codelevel::InputError as above, or for an
-// empty task or NaN.
+// empty task or a non-finite score.
 StatCi probability_of_improvement_ci(const Strata& x_tasks, const Strata& y_tasks,
                                      const BootstrapParams& params = {});
 

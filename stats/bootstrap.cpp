@@ -61,14 +61,21 @@ Interval percentile_interval(std::vector<double> replicates, double confidence) 
   return {quantile_sorted(replicates, alpha / 2.0), quantile_sorted(replicates, 1.0 - alpha / 2.0)};
 }
 
+double bca_tie_tolerance(double estimate, std::span<const double> replicates) {
+  double scale = std::abs(estimate);
+  for (double r : replicates) scale = std::max(scale, std::abs(r));
+  return kBcaTieRelativeTolerance * scale;
+}
+
 double bca_bias_correction(double estimate, std::span<const double> replicates) {
   const auto b = static_cast<double>(replicates.size());
+  const double tie = bca_tie_tolerance(estimate, replicates);
   double below = 0.0;
   for (double r : replicates) {
-    if (r < estimate) {
-      below += 1.0;
-    } else if (r == estimate) {
+    if (std::abs(r - estimate) <= tie) {
       below += 0.5;
+    } else if (r < estimate) {
+      below += 1.0;
     }
   }
   const double p0 = std::clamp(below / b, 0.5 / b, 1.0 - 0.5 / b);
@@ -152,9 +159,9 @@ MeanCi bootstrap_mean_ci(std::span<const double> sample, const BootstrapParams& 
   validate(params);
   if (sample.empty()) throw InputError("bootstrap of the mean: the sample is empty (no agents)");
   for (std::size_t i = 0; i < sample.size(); ++i) {
-    if (std::isnan(sample[i])) {
+    if (!std::isfinite(sample[i])) {
       throw InputError("bootstrap of the mean: sample value " + std::to_string(i) +
-                       " is NaN (an agent without a score)");
+                       " is not finite (NaN or infinite: an agent without a score, or diverged)");
     }
   }
   Rng rng(params.seed);
@@ -183,8 +190,9 @@ StatCi stratified_bootstrap_ci(const Strata& strata, const StrataStatistic& stat
       throw InputError("stratified bootstrap: stratum " + std::to_string(s) + " is empty");
     }
     for (double v : strata[s]) {
-      if (std::isnan(v)) {
-        throw InputError("stratified bootstrap: stratum " + std::to_string(s) + " holds NaN");
+      if (!std::isfinite(v)) {
+        throw InputError("stratified bootstrap: stratum " + std::to_string(s) +
+                         " holds a non-finite value (NaN or infinite)");
       }
     }
   }

@@ -13,7 +13,9 @@
 // = 24.975), and between r[974] and r[975] (h = 974.025).
 //
 // BCa (Efron 1987; Efron & Tibshirani 1993 §14.3): z0 = Phi^-1(p0) with p0 = (#{r_b < est} +
-// 0.5*#{r_b = est}) / B, clamped to [0.5/B, 1-0.5/B]; acceleration a from the jackknife values
+// 0.5*#{r_b = est}) / B, clamped to [0.5/B, 1-0.5/B], where r_b = est means |r_b - est| <= 1e-9 *
+// max(|est|, max_b |r_b|) (so a discrete statistic such as the IQM or the probability of
+// improvement ties with its estimate whatever order its sums were taken in); acceleration a from the jackknife values
 // t_(i): a = sum(d^3) / (6 * sum(d^2)^1.5), d_i = mean(t_(.)) - t_(i) (a = 0 when all d are 0);
 // levels a_lo/hi = Phi(z0 + (z0+z)/(1 - a(z0+z))) with z = Phi^-1(alpha/2), Phi^-1(1-alpha/2)
 // (a level whose denominator is <= 0 goes to 0 for lo, 1 for hi); interval [q(a_lo), q(a_hi)]
@@ -85,7 +87,8 @@ struct Interval {
 };
 
 // Bootstrap CI of the mean of `sample` (one score per agent). Throws codelevel::InputError if the
-// sample is empty or contains NaN, or if `params` is invalid.
+// sample is empty or holds a non-finite value (NaN or +-inf), or if `params` is invalid. One value
+// gives the zero-width interval [x, x]: callers that show CIs need n >= 2.
 MeanCi bootstrap_mean_ci(std::span<const double> sample, const BootstrapParams& params = {});
 
 // Arithmetic mean (NaN for an empty span).
@@ -102,6 +105,12 @@ Interval percentile_interval(std::vector<double> replicates, double confidence);
 // value]. No replicates: [NaN, NaN].
 Interval bca_interval(double estimate, std::vector<double> replicates,
                       std::span<const double> jackknife, double confidence);
+
+// Relative tolerance under which a replicate counts as equal to the estimate in BCa's p0.
+inline constexpr double kBcaTieRelativeTolerance = 1e-9;
+
+// The absolute tie tolerance of BCa's p0: kBcaTieRelativeTolerance * max(|estimate|, max |r_b|).
+double bca_tie_tolerance(double estimate, std::span<const double> replicates);
 
 // BCa bias correction z0 of `estimate` relative to its replicates (see the header comment).
 double bca_bias_correction(double estimate, std::span<const double> replicates);
@@ -136,7 +145,7 @@ using StrataStatistic = std::function<double(const Strata&)>;
 // -- so one stratum with the mean gives exactly bootstrap_mean_ci's replicates). BCa uses the
 // stratified jackknife: one leave-one-out value per observation of every stratum with >= 2
 // observations. Throws codelevel::InputError if there are no strata, a stratum is empty or holds
-// NaN (naming the stratum index), or `params` is invalid.
+// a non-finite value (naming the stratum index), or `params` is invalid.
 StatCi stratified_bootstrap_ci(const Strata& strata, const StrataStatistic& statistic,
                                const BootstrapParams& params = {});
 

@@ -25,7 +25,10 @@ void check_sample(std::span<const double> s, const char* test, const char* name,
                      " values, needs at least " + std::to_string(min_size));
   }
   for (double v : s) {
-    if (std::isnan(v)) throw InputError(std::string(test) + ": sample " + name + " holds NaN");
+    if (!std::isfinite(v)) {
+      throw InputError(std::string(test) + ": sample " + name +
+                       " holds a non-finite value (NaN or infinite)");
+    }
   }
 }
 

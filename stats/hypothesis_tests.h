@@ -15,7 +15,7 @@ struct WelchResult {
 };
 
 // Welch's t-test. Throws codelevel::InputError if either sample has fewer than 2 values or
-// holds NaN.
+// holds a non-finite value (NaN or +-inf).
 WelchResult welch_t_test(std::span<const double> x, std::span<const double> y);
 
 // Result of the Mann-Whitney U test of "x and y come from the same distribution".
@@ -29,7 +29,7 @@ struct MannWhitneyResult {
 // n_x n_y / 12 * ((n + 1) - sum(t^3 - t) / (n (n - 1))); with `continuity` (default, as
 // scipy.stats.mannwhitneyu(method="asymptotic")) |U_x - mean| is reduced by 0.5, and
 // p = min(1, 2 * (1 - Phi((|U_x - mean| - 0.5) / sd))). Throws codelevel::InputError if either
-// sample is empty or holds NaN.
+// sample is empty or holds a non-finite value.
 MannWhitneyResult mann_whitney_u(std::span<const double> x, std::span<const double> y,
                                  bool continuity = true);
 

@@ -1,0 +1,112 @@
+#include "stats/power.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
+
+#include "common/error.h"
+
+namespace codelevel::stats {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// Quantile of Student's t with `df` degrees of freedom (the normal for infinite df).
+double t_quantile(double p, double df) {
+  if (!std::isfinite(df)) return boost::math::quantile(boost::math::normal(), p);
+  return boost::math::quantile(boost::math::students_t(df), p);
+}
+
+// CDF of Student's t with `df` degrees of freedom (the normal for infinite df).
+double t_cdf(double x, double df) {
+  if (!std::isfinite(df)) return boost::math::cdf(boost::math::normal(), x);
+  return boost::math::cdf(boost::math::students_t(df), x);
+}
+
+void check_level(double level, const char* name) {
+  if (!(level > 0.0 && level < 1.0)) {
+    throw InputError(std::string("power analysis: ") + name + " must be in (0, 1), got " +
+                     std::to_string(level));
+  }
+}
+
+}  // namespace
+
+ArmSummary arm_from_sample(std::span<const double> scores) {
+  if (scores.size() < 2) {
+    throw InputError("power analysis: a sample needs at least 2 agents, got " +
+                     std::to_string(scores.size()));
+  }
+  double mean = 0.0;
+  for (double v : scores) {
+    if (!std::isfinite(v)) throw InputError("power analysis: the sample holds a non-finite score");
+    mean += v;
+  }
+  const auto n = static_cast<double>(scores.size());
+  mean /= n;
+  double ss = 0.0;
+  for (double v : scores) ss += (v - mean) * (v - mean);
+  return {mean, ss / (n - 1.0) / n, n - 1.0, static_cast<int>(scores.size())};
+}
+
+ArmSummary arm_from_published_ci(double mean, double lo, double hi, double confidence,
+                                 int agents) {
+  check_level(confidence, "the published CI's confidence");
+  if (!std::isfinite(mean) || !std::isfinite(lo) || !std::isfinite(hi) || hi < lo) {
+    throw InputError("power analysis: a published mean and CI must be finite with lo <= hi");
+  }
+  const double z = boost::math::quantile(boost::math::normal(), 0.5 + confidence / 2.0);
+  const double se = (hi - lo) / (2.0 * z);
+  return {mean, se * se, agents > 1 ? agents - 1.0 : kInf, agents};
+}
+
+double welch_power_at(double effect, double se, double df, double alpha) {
+  check_level(alpha, "alpha");
+  if (se == 0.0) return effect != 0.0 ? 1.0 : alpha;
+  const double c = t_quantile(1.0 - alpha / 2.0, df);
+  const double shift = std::abs(effect) / se;
+  return 1.0 - t_cdf(c - shift, df) + t_cdf(-c - shift, df);
+}
+
+WelchPower welch_power(const ArmSummary& a, const ArmSummary& b, double alpha, double power) {
+  check_level(alpha, "alpha");
+  check_level(power, "power");
+  for (const ArmSummary* arm : {&a, &b}) {
+    if (!std::isfinite(arm->mean) || !std::isfinite(arm->se2) || arm->se2 < 0.0 ||
+        !(arm->df > 0.0)) {
+      throw InputError("power analysis: an arm has a non-finite mean or variance, or df <= 0");
+    }
+  }
+  WelchPower w;
+  w.alpha = alpha;
+  w.power = power;
+  w.diff = a.mean - b.mean;
+  const double se2 = a.se2 + b.se2;
+  w.se = std::sqrt(se2);
+  if (se2 == 0.0) {
+    w.df = kInf;
+  } else {
+    // Terms with infinite df (a known variance) contribute nothing to the denominator.
+    double denom = 0.0;
+    for (const ArmSummary* arm : {&a, &b}) {
+      if (std::isfinite(arm->df)) denom += arm->se2 * arm->se2 / arm->df;
+    }
+    w.df = denom > 0.0 ? se2 * se2 / denom : kInf;
+  }
+  w.critical = t_quantile(1.0 - alpha / 2.0, w.df);
+  w.ci_lo = w.diff - w.critical * w.se;
+  w.ci_hi = w.diff + w.critical * w.se;
+  if (w.se == 0.0) {
+    w.p_value = w.diff == 0.0 ? 1.0 : 0.0;
+  } else {
+    w.p_value = 2.0 * t_cdf(-std::abs(w.diff) / w.se, w.df);
+  }
+  w.min_detectable = (w.critical + t_quantile(power, w.df)) * w.se;
+  return w;
+}
+
+}  // namespace codelevel::stats

@@ -1,0 +1,63 @@
+// Power of Welch's two-sample comparison of means, for regression checks: how small a difference
+// two sets of agents can detect (Colas et al., "How Many Random Seeds?", 2018).
+//
+// Each arm is summarised by its mean, the squared standard error of that mean, and the degrees of
+// freedom of that variance estimate (n - 1 for a sample of n agents; a published mean with a CI
+// gives se = (hi - lo) / (2 z_{(1+confidence)/2}) with the df of its agent count). With
+// se = sqrt(se2_a + se2_b) and the Welch-Satterthwaite df
+//   nu = se^4 / (se2_a^2 / df_a + se2_b^2 / df_b)
+// the level-alpha two-sided test has critical value c = t_{1-alpha/2, nu}; the CI of the
+// difference is diff +- c se; the power to detect a true difference e is (shifted-t
+// approximation, both tails)
+//   power(e) = 1 - T_nu(c - e/se) + T_nu(-c - e/se),
+// and the smallest difference detected with power p is (c + t_{p, nu}) se (the far tail
+// neglected, so the power there is at least p). Colas et al.'s type-II error
+// beta = T_nu(t_{1-alpha, nu} - e/se) is the one-sided version of the same approximation.
+#pragma once
+
+#include <span>
+
+namespace codelevel::stats {
+
+// One arm of a two-sample comparison of means.
+struct ArmSummary {
+  double mean = 0.0;  // mean over agents, score units
+  double se2 = 0.0;   // squared standard error of the mean, score units^2
+  double df = 0.0;    // degrees of freedom of se2 (n - 1; infinity if se2 is known exactly)
+  int n = 0;          // agents behind the mean (0 if unknown)
+};
+
+// The arm of a sample of per-agent scores: mean, s^2 / n with the unbiased variance, df n - 1.
+// Throws codelevel::InputError if the sample has fewer than 2 values or a non-finite one.
+ArmSummary arm_from_sample(std::span<const double> scores);
+
+// The arm of a published mean with a two-sided CI at `confidence` from `agents` agents (df
+// agents - 1; infinity if agents <= 1 is unknown, i.e. 0): se = (hi - lo) / (2 z). Throws
+// codelevel::InputError for non-finite values, hi < lo, or confidence outside (0, 1).
+ArmSummary arm_from_published_ci(double mean, double lo, double hi, double confidence, int agents);
+
+// Welch's comparison of two arms and its power.
+struct WelchPower {
+  double diff = 0.0;            // mean_a - mean_b, score units
+  double se = 0.0;              // standard error of diff, score units
+  double df = 0.0;              // Welch-Satterthwaite degrees of freedom (infinity if se = 0)
+  double critical = 0.0;        // c = t_{1-alpha/2, df}
+  double ci_lo = 0.0;           // diff - c se: lower end of the (1 - alpha) CI of the difference
+  double ci_hi = 0.0;           // diff + c se
+  double p_value = 0.0;         // two-sided p of "equal means" (1 if se = 0 and diff = 0, else 0)
+  double min_detectable = 0.0;  // (c + t_{power, df}) se: smallest difference detected with
+                                // the requested power, score units
+  double alpha = 0.0;           // test level
+  double power = 0.0;           // the power min_detectable refers to
+};
+
+// Compares arm a with arm b at level `alpha` (in (0, 1)); `power` in (0, 1) sets
+// min_detectable. Throws codelevel::InputError for invalid levels or non-finite arms.
+WelchPower welch_power(const ArmSummary& a, const ArmSummary& b, double alpha,
+                       double power = 0.8);
+
+// Power of the level-alpha two-sided test with standard error `se` and `df` degrees of freedom
+// to detect a true difference `effect` (header formula; 1 if se = 0 and effect != 0).
+double welch_power_at(double effect, double se, double df, double alpha);
+
+}  // namespace codelevel::stats

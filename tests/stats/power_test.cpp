@@ -1,0 +1,90 @@
+// Welch power analysis against hand-computed values and the seed counts of Colas et al. (2018):
+// 80% power at alpha = 0.05 two-sided for an effect of 1, 2 and 0.5 standard deviations.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "common/error.h"
+#include "stats/power.h"
+
+namespace codelevel::stats {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+TEST(Power, ArmFromASample) {
+  const std::vector<double> x = {1.0, 2.0, 3.0, 4.0};
+  const ArmSummary a = arm_from_sample(x);
+  EXPECT_DOUBLE_EQ(a.mean, 2.5);
+  EXPECT_NEAR(a.se2, (5.0 / 3.0) / 4.0, 1e-15);  // s^2 = 5/3
+  EXPECT_DOUBLE_EQ(a.df, 3.0);
+  EXPECT_EQ(a.n, 4);
+  const std::vector<double> one = {3300.0};
+  EXPECT_THROW(arm_from_sample(one), InputError);
+  const std::vector<double> bad = {1.0, kInf};
+  EXPECT_THROW(arm_from_sample(bad), InputError);
+}
+
+TEST(Power, ArmFromAPublishedCi) {
+  // Paper Table 2, PPO on Walker2d-v2: 3292 [3157, 3426], >= 80 agents.
+  const ArmSummary p = arm_from_published_ci(3292, 3157, 3426, 0.95, 80);
+  const double se = 269.0 / (2.0 * 1.959963984540054);
+  EXPECT_NEAR(std::sqrt(p.se2), se, 1e-9);
+  EXPECT_DOUBLE_EQ(p.df, 79.0);
+  EXPECT_TRUE(std::isinf(arm_from_published_ci(1, 0, 2, 0.95, 0).df));
+  EXPECT_THROW(arm_from_published_ci(1, 2, 0, 0.95, 80), InputError);
+}
+
+TEST(Power, KnownVariancesUseTheNormal) {
+  const ArmSummary a{10.0, 4.0, kInf, 0}, b{0.0, 0.0, kInf, 0};
+  const WelchPower w = welch_power(a, b, 0.05);
+  EXPECT_DOUBLE_EQ(w.diff, 10.0);
+  EXPECT_DOUBLE_EQ(w.se, 2.0);
+  EXPECT_TRUE(std::isinf(w.df));
+  EXPECT_NEAR(w.critical, 1.959963984540054, 1e-12);
+  EXPECT_NEAR(w.ci_lo, 10.0 - 2.0 * 1.959963984540054, 1e-9);
+  EXPECT_NEAR(w.min_detectable, (1.959963984540054 + 0.8416212335729143) * 2.0, 1e-9);
+  EXPECT_NEAR(w.p_value, 5.733031437583878e-07, 1e-18);  // 2 (1 - Phi(5))
+  // At the smallest detectable difference the power is 0.8 plus the far tail Phi(-2c - z_0.8).
+  EXPECT_NEAR(welch_power_at(w.min_detectable, 2.0, kInf, 0.05), 0.8 + 9.6056e-07, 1e-10);
+}
+
+TEST(Power, WelchSatterthwaiteDegreesOfFreedomAndTQuantiles) {
+  // se2 2 (df 4) and 1 (df 9): nu = 3^2 / (2^2/4 + 1^2/9) = 8.1.
+  const WelchPower w = welch_power({5.0, 2.0, 4.0, 5}, {0.0, 1.0, 9.0, 10}, 0.05);
+  EXPECT_NEAR(w.df, 8.1, 1e-12);
+  // One arm with df 10 and a known point: nu = 10, c = t_{0.975,10} = 2.228139, t_{0.8,10} =
+  // 0.879058.
+  const WelchPower v = welch_power({1.0, 1.0, 10.0, 11}, {0.0, 0.0, kInf, 0}, 0.05);
+  EXPECT_NEAR(v.df, 10.0, 1e-12);
+  EXPECT_NEAR(v.critical, 2.228139, 1e-6);
+  EXPECT_NEAR(v.min_detectable, 2.228139 + 0.879058, 1e-5);
+}
+
+// Power of two equal arms of n agents with unit sd against an effect of `effect` sd.
+double equal_arms_power(int n, double effect) {
+  const ArmSummary arm{0.0, 1.0 / n, n - 1.0, n};
+  const WelchPower w = welch_power(arm, arm, 0.05);
+  return welch_power_at(effect, w.se, w.df, 0.05);
+}
+
+TEST(Power, SeedCountsOfColasEtAl) {
+  EXPECT_GE(equal_arms_power(17, 1.0), 0.8);
+  EXPECT_LT(equal_arms_power(16, 1.0), 0.8);
+  EXPECT_GE(equal_arms_power(6, 2.0), 0.8);
+  EXPECT_LT(equal_arms_power(5, 2.0), 0.8);
+  EXPECT_GE(equal_arms_power(64, 0.5), 0.8);
+  EXPECT_LT(equal_arms_power(63, 0.5), 0.8);
+}
+
+TEST(Power, ZeroStandardErrorIsExact) {
+  const WelchPower w = welch_power({3.0, 0.0, 3.0, 4}, {3.0, 0.0, 3.0, 4}, 0.05);
+  EXPECT_EQ(w.min_detectable, 0.0);
+  EXPECT_EQ(w.p_value, 1.0);
+  EXPECT_THROW(welch_power({3.0, 0.0, 3.0, 4}, {3.0, 0.0, 3.0, 4}, 1.5), InputError);
+}
+
+}  // namespace
+}  // namespace codelevel::stats
