@@ -1,16 +1,19 @@
 // `codelevel report --store FILE --study NAME|PATH.toml [...]`: tables (Markdown, LaTeX, CSV),
 // figures and an HTML report of one study's results, compared with the paper; `--check` makes it
-// a regression check (exit 1 when a cell is outside the study's tolerance or missing).
+// a powered regression check against the paper and/or `--reference-store` (exit 0 consistent
+// and powered, 1 regression, 4 inconclusive; report/regression_check.h).
 #include <boost/program_options.hpp>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "apps/commands.h"
 #include "common/data_path.h"
 #include "common/error.h"
 #include "report/figures.h"
 #include "report/html_report.h"
+#include "report/regression_check.h"
 #include "report/study_report.h"
 #include "report/study_results.h"
 #include "report/table_render.h"
@@ -52,7 +55,7 @@ int run_report(const Args& args) {
   po::options_description desc(
       "codelevel report: tables, figures and an HTML report of a study, compared with the "
       "paper");
-  std::string store, study, score, out_dir, ci = "percentile";
+  std::string store, study, score, out_dir, reference_store, ci = "percentile";
   std::vector<std::string> formats;
   int resamples = 1000;
   std::uint64_t seed = 0;
@@ -65,19 +68,34 @@ int run_report(const Args& args) {
       "format", po::value(&formats)->composing(),
       "md | tex | csv | html (repeatable or comma list; default: md to stdout, all with --out)")(
       "out", po::value(&out_dir), "write report.md, table.tex, table.csv, report.html, figures/")(
-      "check", "exit 1 if a cell is outside the study's tolerance or missing, listing them")(
+      "check",
+      "regression check of every cell against the paper (published mean and CI) and, with "
+      "--reference-store, against the same cell of that store (Welch test on per-agent scores); "
+      "the study's [tolerance] relative is the minimum effect to detect. Exit status 0: every "
+      "cell consistent and adequately powered (80% power at the tolerance); 1: a regression (a "
+      "cell inconsistent beyond the tolerance, a diverged run, or all runs failed); 4: nothing "
+      "inconsistent but something inconclusive (underpowered, fewer than 2 agents, no reference "
+      "cell, or a protocol difference such as another budget). Prints per cell the smallest "
+      "difference its agents can detect")(
+      "reference-store", po::value(&reference_store),
+      "with --check: a result store of the same study and protocol to compare with, cell by "
+      "cell")(
       "resamples", po::value(&resamples)->default_value(1000), "bootstrap resamples")(
       "seed", po::value(&seed)->default_value(0), "bootstrap seed")(
       "ci", po::value(&ci)->default_value("percentile"), "CI method: percentile | bca")(
-      "confidence", po::value(&confidence)->default_value(0.95), "CI coverage")(
+      "confidence", po::value(&confidence)->default_value(0.95, "0.95"),
+      "CI coverage; the --check test level is 1 - confidence")(
       "no-figures", "with --out: skip the figures")(
       "no-render", "with --out: write figure data and gnuplot scripts but do not run gnuplot");
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(desc).run(), vm);
   if (vm.count("help")) {
     std::cout << "usage: codelevel report --store FILE --study NAME|PATH.toml [--score S] "
-                 "[--format md|tex|csv|html] [--out DIR] [--check]\n"
-              << desc << '\n';
+                 "[--format md|tex|csv|html] [--out DIR] [--check [--reference-store FILE]]\n"
+              << desc
+              << "\nexit status 0 = done (with --check: every cell consistent and adequately "
+                 "powered), 1 = --check found a regression, 2 = bad input, 4 = --check found "
+                 "nothing inconsistent but something inconclusive\n";
     return 0;
   }
   po::notify(vm);
@@ -104,9 +122,19 @@ int run_report(const Args& args) {
     throw InputError("study '" + results.study.name +
                      "' sets no [tolerance] relative, so --check has nothing to test");
   }
-  if (vm.count("check") && results.study.paper_table.empty()) {
+  if (vm.count("check") && results.study.paper_table.empty() && reference_store.empty()) {
     throw InputError("study '" + results.study.name +
-                     "' names no paper_table, so --check has nothing to compare with");
+                     "' names no paper_table and no --reference-store is given, so --check has "
+                     "nothing to compare with");
+  }
+  if (!reference_store.empty() && !vm.count("check")) {
+    throw InputError("--reference-store is used by --check; add --check");
+  }
+  std::optional<report::StudyResults> reference;
+  if (!reference_store.empty()) {
+    reference = report::load_study_results(reference_store, study);
+    opt.reference = &*reference;
+    opt.reference_label = reference_store;
   }
   const report::StudyReport rep = report::build_report(results, opt);
 
@@ -136,7 +164,9 @@ int run_report(const Args& args) {
       std::cerr << "report: " << figs->status << "\n";
     }
     for (const std::string& f : fmts) {
-      if (f == "md") write_text(dir / "report.md", report::render_markdown(rep));
+      if (f == "md") {
+        write_text(dir / "report.md", report::render_markdown(rep, figs ? &*figs : nullptr));
+      }
       if (f == "tex") write_text(dir / "table.tex", report::render_latex(rep));
       if (f == "csv") write_text(dir / "table.csv", report::render_csv(rep));
     }
@@ -144,9 +174,9 @@ int run_report(const Args& args) {
     std::cerr << "report: " << rep.summary_line() << "\n";
   }
   if (vm.count("check")) {
-    const std::string text = report::render_check(rep);
-    (rep.check_failures.empty() ? std::cout : std::cerr) << text;
-    return rep.check_failures.empty() ? 0 : 1;
+    const int status = report::check_exit_status(rep.checks());
+    (status == 0 ? std::cout : std::cerr) << report::render_check(rep);
+    return status;
   }
   return 0;
 }

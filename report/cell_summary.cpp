@@ -2,10 +2,17 @@
 
 #include <cmath>
 
+#include "common/rng.h"
+#include "report/non_finite_metric.h"
+
 namespace codelevel::report {
 
 double agent_score(const AgentRun& run, stats::Score score) {
   return stats::compute_score(score, stats::AgentCurve{run.mean_returns, run.last_episode_returns});
+}
+
+std::uint64_t cell_seed(std::uint64_t report_seed, const std::string& name) {
+  return derive_seed(report_seed, name);
 }
 
 std::vector<CellSummary> summarize_cells(const StudyResults& results, stats::Score score,
@@ -14,7 +21,12 @@ std::vector<CellSummary> summarize_cells(const StudyResults& results, stats::Sco
   for (const CellResults& cell : results.cells) {
     CellSummary s;
     s.cell = &cell;
+    s.seed = cell_seed(params.seed, cell_string(cell.key));
     for (const AgentRun& run : cell.finished) {
+      if (const auto bad = non_finite_metric(run)) {
+        s.excluded = (s.excluded ? *s.excluded + "; run " : "run ") + run.run_id + " (replicate " +
+                     std::to_string(run.replicate) + ") has " + *bad;
+      }
       const double v = agent_score(run, score);
       if (std::isnan(v)) {
         ++s.no_score;
@@ -22,7 +34,17 @@ std::vector<CellSummary> summarize_cells(const StudyResults& results, stats::Sco
         s.scores.push_back(v);
       }
     }
-    if (!s.scores.empty()) s.ci = stats::bootstrap_mean_ci(s.scores, params);
+    if (s.excluded) {
+      s.scores.clear();
+      s.no_score = 0;
+    } else if (!s.scores.empty()) {
+      s.mean = stats::mean_of(s.scores);
+      if (s.scores.size() >= kMinAgentsForCi) {
+        stats::BootstrapParams p = params;
+        p.seed = s.seed;
+        s.ci = stats::bootstrap_mean_ci(s.scores, p);
+      }
+    }
     out.push_back(std::move(s));
   }
   return out;

@@ -91,7 +91,7 @@ std::optional<Pending> learning_curves(const StudyReport& r, const std::string& 
     const int idx = row.columns[env_col];
     if (idx < 0) continue;
     const CellResults& cell = *r.summaries[idx].cell;
-    if (cell.finished.empty()) continue;
+    if (cell.finished.empty() || r.summaries[idx].excluded) continue;
     std::size_t n_iter = SIZE_MAX;
     for (const AgentRun& a : cell.finished) n_iter = std::min(n_iter, a.mean_returns.size());
     if (n_iter == 0 || n_iter == SIZE_MAX) continue;
@@ -105,7 +105,9 @@ std::optional<Pending> learning_curves(const StudyReport& r, const std::string& 
         if (a.mean_returns[i] != stats::kNoEpisodeSentinel) v.push_back(a.mean_returns[i]);
       }
       if (v.empty()) continue;
-      const stats::MeanCi ci = stats::bootstrap_mean_ci(v, r.options.bootstrap);
+      stats::BootstrapParams p = r.options.bootstrap;
+      p.seed = r.summaries[idx].seed;
+      const stats::MeanCi ci = stats::bootstrap_mean_ci(v, p);
       const long long x = cell.finished[0].env_steps.size() > i ? cell.finished[0].env_steps[i]
                                                                 : static_cast<long long>(i);
       block << x << ' ' << ci.mean << ' ' << ci.lo << ' ' << ci.hi << '\n';
@@ -160,7 +162,7 @@ std::optional<Pending> trust_region(const StudyReport& r, const std::string& env
   std::size_t k = 0;
   for (const CellSummary& s : r.summaries) {
     const CellResults& cell = *s.cell;
-    if (cell.key.env != env || !cell.key.grid.empty()) continue;
+    if (cell.key.env != env || !cell.key.grid.empty() || s.excluded) continue;
     int drawn = 0;
     std::ostringstream rb, db;
     for (const AgentRun& a : cell.finished) {
@@ -341,6 +343,56 @@ std::optional<Pending> ablation(const StudyReport& r, const std::string& algo,
   return Pending{f, id + ".gp"};
 }
 
+// The performance profiles of the study's aggregates (rliable's score distributions).
+std::optional<Pending> performance_profile(const StudyReport& r, const fs::path& dir) {
+  const StudyAggregates& a = r.aggregates;
+  std::ostringstream data;
+  std::vector<std::pair<std::string, std::string>> series;  // label, color
+  std::size_t k = 0;
+  for (const AlgoAggregate& g : a.algos) {
+    if (g.profile.empty()) continue;
+    data << "# " << g.algo << "\n";
+    for (std::size_t i = 0; i < a.thresholds.size(); ++i) {
+      data << a.thresholds[i] << ' ' << g.profile[i] << ' ' << g.profile_lo[i] << ' '
+           << g.profile_hi[i] << '\n';
+    }
+    data << "\n\n";
+    series.emplace_back(algo_display_name(g.algo) + fmt::format(" ({} agents)", g.agents),
+                        color_for(g.algo, k++));
+  }
+  if (series.empty()) return std::nullopt;
+  const std::string id = "performance_profile";
+  write_file(dir / (id + ".dat"), data.str());
+  std::ostringstream gp;
+  gp << terminal(760, 480) << "set output " << gq(id + ".svg") << "\n";
+  gp << "set title " << gq("Performance profiles over " + std::to_string(a.envs.size()) + " tasks")
+     << " noenhanced\n";
+  gp << "set xlabel 'normalised score {/Symbol t}'\nset ylabel 'fraction of agents with score > "
+        "{/Symbol t}'\nset grid\nset yrange [0:1]\nset autoscale xfix\n";
+  gp << "set key right top noenhanced\nset style fill transparent solid 0.2 noborder\nplot ";
+  for (std::size_t i = 0; i < series.size(); ++i) {
+    gp << (i ? ", \\\n     " : "") << gq(id + ".dat") << " index " << i
+       << " using 1:3:4 with filledcurves fc rgb " << gq(series[i].second) << " notitle, \\\n     "
+       << gq(id + ".dat") << " index " << i << " using 1:2 with steps lc rgb "
+       << gq(series[i].second) << " lw 2 title " << gq(series[i].first);
+  }
+  gp << "\n";
+  write_file(dir / (id + ".gp"), gp.str());
+  std::string norm;
+  for (std::size_t t = 0; t < a.envs.size(); ++t) {
+    norm += (t ? "; " : "") + a.envs[t] + ": " + fmt_int(a.one[t]) + ", " + a.one_source[t];
+  }
+  Figure f{id, "Performance profiles (rliable)",
+           fmt::format("For each threshold tau, the fraction of all agents of all tasks whose "
+                       "normalised {} score exceeds tau, with a {:g}% stratified bootstrap band "
+                       "({} resamples, agents resampled within each task). Normalised score = "
+                       "score / reference score of the task ({}).",
+                       stats::score_name(r.options.score), r.options.bootstrap.confidence * 100,
+                       r.options.bootstrap.resamples, norm),
+           (dir / (id + ".svg")).string(), false};
+  return Pending{f, id + ".gp"};
+}
+
 }  // namespace
 
 bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
@@ -357,6 +409,7 @@ FigureSet write_figures(const StudyReport& report, const FigureOptions& options)
       if (auto p = learning_curves(report, env, options, dir)) pending.push_back(*p);
     }
   }
+  if (auto p = performance_profile(report, dir)) pending.push_back(*p);
   for (const std::string& env : d.envs) {
     for (const char* batch : {"train", "heldout"}) {
       if (auto p = trust_region(report, env, batch, options, dir)) pending.push_back(*p);

@@ -5,7 +5,9 @@
 //   - paper Figure 2 (trust region): per env and diagnostics batch, mean reward, max ratio with
 //     the 1+eps line, mean KL (with the TRPO bound), max KL against mean KL, each agent a line;
 //   - paper Figure 1 (ablation): per env, for every toggle axis of the grid, the distribution of
-//     agents' scores with the toggle on and off, taking the best learning rate per combination.
+//     agents' scores with the toggle on and off, taking the best learning rate per combination;
+//   - performance profiles (rliable): per algorithm, the fraction of agents above each
+//     normalised score, with a stratified bootstrap band (report/study_aggregates.h).
 #pragma once
 
 #include <string>

@@ -1,5 +1,6 @@
 #include "report/html_report.h"
 
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -19,7 +20,8 @@ table{border-collapse:collapse;margin:1em 0;font-size:0.92em}
 th,td{border-top:1px solid #bbb;border-bottom:1px solid #bbb;padding:4px 8px;text-align:center}
 th:first-child,td:first-child{text-align:left}
 thead th{border-bottom:2px solid #444;border-top:2px solid #444}
-td.overlap{color:#1a7f37}td.higher{color:#0550ae}td.lower{color:#cf222e}
+td.overlap{color:#1a7f37}td.higher{color:#0550ae}td.lower{color:#cf222e}td.unresolved{color:#6e7781}
+li.regression{color:#cf222e}li.inconclusive{color:#9a6700}li.consistent{color:#1a7f37}
 .reduced{background:#fff3cd;border:2px solid #d39e00;padding:0.6em 1em;font-weight:bold}
 .missing{color:#cf222e}
 pre{background:#f6f8fa;padding:0.6em;overflow-x:auto;font-size:0.85em}
@@ -91,6 +93,12 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
         o << "<td data-cell=\"" << html_escape(cell_string(k)) << "\">"
           << fmt_mean_ci(s.ci->mean, s.ci->lo, s.ci->hi) << " <small>(n=" << s.scores.size()
           << ")</small></td>";
+      } else if (s.mean) {
+        o << "<td data-cell=\"" << html_escape(cell_string(k)) << "\">" << fmt_int(*s.mean)
+          << " <small>(n=" << s.scores.size() << ", no CI)</small></td>";
+      } else if (s.excluded) {
+        o << "<td class=\"missing\" data-cell=\"" << html_escape(cell_string(k))
+          << "\">excluded</td>";
       } else {
         o << "<td class=\"missing\" data-cell=\"" << html_escape(cell_string(k))
           << "\">missing</td>";
@@ -101,8 +109,12 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
       o << "<td>" << (in_paper ? paper_text(r.paper->cell(k.algo, k.env)) : "-") << "</td>";
       const auto& c = r.comparisons[idx];
       if (c) {
-        o << "<td class=\"" << verdict_id(c->verdict) << "\">" << verdict_text(c->verdict) << ", "
-          << fmt_signed_int(c->diff) << " (" << fmt_percent(c->rel_diff) << ")</td>";
+        o << "<td class=\"" << verdict_id(c->verdict) << "\">" << verdict_text(c->verdict)
+          << html_escape(c->reason.empty() ? "" : " (" + c->reason + ")");
+        if (std::isfinite(c->diff)) {
+          o << ", " << fmt_signed_int(c->diff) << " (" << fmt_percent(c->rel_diff) << ")";
+        }
+        o << "</td>";
       } else {
         o << "<td>-</td>";
       }
@@ -139,7 +151,55 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
     o << "<h2>Claims of the paper</h2>\n<ul id=\"claims\">\n";
     for (const ClaimCheck& c : r.claims) {
       o << "<li>" << html_escape(c.claim) << " on " << html_escape(c.env) << ": <b>"
-        << claim_status_text(c.status) << "</b> (" << html_escape(c.detail) << ")</li>\n";
+        << resolution_text(c.status) << "</b>"
+        << html_escape(c.reason.empty() ? "" : " (" + c.reason + ")") << ": "
+        << html_escape(c.detail) << "</li>\n";
+    }
+    o << "</ul>\n";
+  }
+  if (!r.aggregates.algos.empty()) {
+    const StudyAggregates& a = r.aggregates;
+    o << "<h2>Aggregates across tasks (rliable)</h2>\n<p>Normalised score = score / reference "
+         "score of the task (";
+    for (std::size_t t = 0; t < a.envs.size(); ++t) {
+      o << (t ? "; " : "") << html_escape(a.envs[t]) << ": " << fmt_int(a.one[t]) << ", "
+        << html_escape(a.one_source[t]);
+    }
+    o << "). IQM and mean pool every agent of every task; " << r.options.bootstrap.confidence * 100.0
+      << "% stratified bootstrap CIs (agents resampled within each task).</p>\n"
+         "<table id=\"aggregates\">\n<thead><tr><th>Algorithm</th><th>agents</th><th>IQM</th>"
+         "<th>mean</th></tr></thead>\n<tbody>\n";
+    for (const AlgoAggregate& g : a.algos) {
+      o << "<tr><td>" << html_escape(algo_display_name(g.algo)) << "</td>";
+      if (g.iqm) {
+        o << "<td>" << g.agents << "</td><td>" << fmt_ratio_ci(g.iqm->value, g.iqm->lo, g.iqm->hi)
+          << "</td><td>" << fmt_ratio_ci(g.mean->value, g.mean->lo, g.mean->hi) << "</td></tr>\n";
+      } else {
+        o << "<td>-</td><td colspan=\"2\">not computed: " << html_escape(g.reason)
+          << "</td></tr>\n";
+      }
+    }
+    o << "</tbody>\n</table>\n";
+    if (!a.pairs.empty()) {
+      o << "<ul id=\"improvement\">\n";
+      for (const ImprovementPair& p : a.pairs) {
+        o << "<li>P(" << html_escape(algo_display_name(p.x)) << " &gt; "
+          << html_escape(algo_display_name(p.y)) << "), averaged over tasks: "
+          << (p.poi ? fmt_ratio_ci(p.poi->value, p.poi->lo, p.poi->hi)
+                    : "not computed (" + html_escape(p.reason) + ")")
+          << "</li>\n";
+      }
+      o << "</ul>\n";
+    }
+  }
+  for (const RegressionCheck* c : r.checks()) {
+    const bool paper = r.paper_check && c == &*r.paper_check;
+    o << "<h2>Regression check against " << (paper ? "the paper" : "the reference store")
+      << "</h2>\n<ul class=\"check\" id=\"check-" << (paper ? "paper" : "reference") << "\">\n";
+    for (const std::string& line : check_header_lines(*c)) o << "<li>" << html_escape(line) << "</li>\n";
+    for (const CellCheck& cell : c->cells) {
+      o << "<li class=\"" << check_outcome_id(cell.outcome) << "\">"
+        << html_escape(check_cell_line(*c, cell)) << "</li>\n";
     }
     o << "</ul>\n";
   }
@@ -147,6 +207,13 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
   if (!missing.empty()) {
     o << "<h2>Missing cells</h2>\n<ul id=\"missing\">\n";
     std::istringstream in(missing);
+    for (std::string line; std::getline(in, line);) o << "<li>" << html_escape(line) << "</li>\n";
+    o << "</ul>\n";
+  }
+  const std::string excluded = render_excluded(r);
+  if (!excluded.empty()) {
+    o << "<h2>Excluded cells (a run with a non-finite metric)</h2>\n<ul id=\"excluded\">\n";
+    std::istringstream in(excluded);
     for (std::string line; std::getline(in, line);) o << "<li>" << html_escape(line) << "</li>\n";
     o << "</ul>\n";
   }

@@ -12,6 +12,8 @@ std::string verdict_text(Verdict v) {
       return "ours higher";
     case Verdict::lower:
       return "ours lower";
+    case Verdict::not_resolved:
+      return "not resolved";
   }
   return "";
 }
@@ -24,28 +26,38 @@ std::string verdict_id(Verdict v) {
       return "higher";
     case Verdict::lower:
       return "lower";
+    case Verdict::not_resolved:
+      return "unresolved";
   }
   return "";
 }
 
-PaperComparison compare_with_paper(double mean, double lo, double hi, const stats::PaperCell& paper,
-                                   std::optional<double> relative_tolerance) {
+PaperComparison unresolved_comparison(double mean, const stats::PaperCell& paper,
+                                      const std::string& reason) {
   PaperComparison c;
   c.paper = paper;
+  c.verdict = Verdict::not_resolved;
+  c.reason = reason;
+  c.diff = mean - paper.mean;
+  c.rel_diff = paper.mean != 0.0 ? c.diff / std::abs(paper.mean) : NAN;
+  return c;
+}
+
+PaperComparison compare_with_paper(double mean, double lo, double hi,
+                                   const stats::PaperCell& paper) {
   const double plo = paper.ci_lo.value_or(paper.mean);
   const double phi = paper.ci_hi.value_or(paper.mean);
+  if (!std::isfinite(mean) || !std::isfinite(lo) || !std::isfinite(hi) || !std::isfinite(plo) ||
+      !std::isfinite(phi)) {
+    return unresolved_comparison(mean, paper, "a non-finite value");
+  }
+  PaperComparison c = unresolved_comparison(mean, paper, "");
   if (lo > phi) {
     c.verdict = Verdict::higher;
   } else if (hi < plo) {
     c.verdict = Verdict::lower;
   } else {
     c.verdict = Verdict::overlap;
-  }
-  c.diff = mean - paper.mean;
-  c.rel_diff = paper.mean != 0.0 ? c.diff / std::abs(paper.mean) : NAN;
-  if (relative_tolerance) {
-    const bool too_far = std::abs(c.diff) > *relative_tolerance * std::abs(paper.mean);
-    c.within_tolerance = !(too_far && c.verdict != Verdict::overlap);
   }
   return c;
 }

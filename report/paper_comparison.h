@@ -1,6 +1,7 @@
 // Comparing a cell with the paper's printed value: do the 95% CIs overlap, and if not, is ours
-// higher or lower; the difference; and whether the cell is within the study's --check tolerance
-// (it fails when |ours - paper| > relative * |paper| AND the CIs do not overlap).
+// higher or lower; or is the comparison not resolved (fewer than 2 agents, or a non-finite
+// value), with the reason; and the difference. The powered --check verdict is in
+// report/regression_check.h.
 #pragma once
 
 #include <optional>
@@ -13,29 +14,35 @@ namespace codelevel::report {
 
 // How our CI relates to the paper's.
 enum class Verdict {
-  overlap,  // the CIs overlap (consistent)
-  higher,   // ours entirely above the paper's CI
-  lower,    // ours entirely below the paper's CI
+  overlap,       // the CIs overlap (consistent)
+  higher,        // ours entirely above the paper's CI
+  lower,         // ours entirely below the paper's CI
+  not_resolved,  // no CI to compare (reason in PaperComparison::reason)
 };
 
-// The verdict's text ("CIs overlap", "ours higher", "ours lower").
+// The verdict's text ("CIs overlap", "ours higher", "ours lower", "not resolved").
 std::string verdict_text(Verdict v);
 
-// The verdict's id for CSV ("overlap", "higher", "lower").
+// The verdict's id for CSV and HTML classes ("overlap", "higher", "lower", "unresolved").
 std::string verdict_id(Verdict v);
 
 // One cell against the paper.
 struct PaperComparison {
   stats::PaperCell paper;  // the printed cell
-  Verdict verdict = Verdict::overlap;
-  double diff = 0.0;                     // ours - paper (mean), score units
-  double rel_diff = 0.0;                 // diff / |paper mean|
-  std::optional<bool> within_tolerance;  // absent if the study sets no tolerance
+  Verdict verdict = Verdict::not_resolved;
+  std::string reason;    // why not resolved ("fewer than 2 agents", ...); "" otherwise
+  double diff = 0.0;     // ours - paper (mean), score units; NaN if we have no mean
+  double rel_diff = 0.0;  // diff / |paper mean|
 };
 
 // Compares our mean CI with a printed cell. A printed cell without a CI counts as the point
-// [mean, mean].
-PaperComparison compare_with_paper(double mean, double lo, double hi, const stats::PaperCell& paper,
-                                   std::optional<double> relative_tolerance);
+// [mean, mean]. Any non-finite mean or CI end gives not_resolved ("a non-finite value").
+PaperComparison compare_with_paper(double mean, double lo, double hi,
+                                   const stats::PaperCell& paper);
+
+// A cell with a mean but no CI (fewer than 2 agents): not_resolved with `reason`, and the
+// difference of the means.
+PaperComparison unresolved_comparison(double mean, const stats::PaperCell& paper,
+                                      const std::string& reason);
 
 }  // namespace codelevel::report

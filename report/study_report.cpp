@@ -40,40 +40,66 @@ bool has_algo(const StudyDefinition& d, const std::string& algo) {
 
 std::string ci_text(double v, double lo, double hi) { return fmt_mean_ci(v, lo, hi); }
 
-// "a > b" style claims between two algorithms' means on every env.
+// Why a claim on `cells` cannot be checked ("missing cells", "too few agents"), with the cells.
+bool claim_inputs_missing(ClaimCheck& c, const std::vector<std::pair<std::string,
+                                                                     const CellSummary*>>& cells) {
+  std::string missing, few;
+  for (const auto& [name, s] : cells) {
+    if (s == nullptr || !s->mean) {
+      missing += (missing.empty() ? "" : ", ") + name +
+                 (s != nullptr && s->excluded ? " (excluded: a diverged run)" : "");
+    } else if (!s->ci) {
+      few += (few.empty() ? "" : ", ") + name + fmt::format(" (n={})", s->scores.size());
+    }
+  }
+  if (missing.empty() && few.empty()) return false;
+  c.status = Resolution::not_resolved;
+  if (!missing.empty()) {
+    c.reason = "missing cells";
+    c.detail = missing + (few.empty() ? "" : "; fewer than 2 agents: " + few);
+  } else {
+    c.reason = "too few agents";
+    c.detail = "fewer than 2 agents: " + few;
+  }
+  return true;
+}
+
+// The reason text of a resolution from two CIs.
+std::string ci_reason(Resolution r) {
+  switch (r) {
+    case Resolution::holds:
+      return "CIs disjoint";
+    case Resolution::reversed:
+      return "CIs disjoint, the other way";
+    case Resolution::not_resolved:
+      return "CIs overlap";
+  }
+  return "";
+}
+
+// "a > b" style claims between two algorithms' means on every env: holds if a's CI lies above
+// b's, reversed if below, otherwise not resolved. (`allow_equal` claims read the same way: a
+// CI overlap does not establish "a >= b".)
 void check_pair_claim(StudyReport& r, const std::string& claim, const std::string& a,
-                      const std::string& b, bool allow_equal) {
+                      const std::string& b) {
   const StudyDefinition& d = r.results->study;
   if (!has_algo(d, a) || !has_algo(d, b)) return;
   for (const std::string& env : d.envs) {
-    ClaimCheck c{claim, env, ClaimStatus::not_checked, ""};
+    ClaimCheck c{claim, env, Resolution::not_resolved, "", ""};
     const CellSummary* sa = find_summary(r, a, env);
     const CellSummary* sb = find_summary(r, b, env);
-    if (sa == nullptr || sb == nullptr || !sa->ci || !sb->ci) {
-      std::string miss;
-      if (sa == nullptr || !sa->ci) miss += a + "/" + env;
-      if (sb == nullptr || !sb->ci) miss += (miss.empty() ? "" : ", ") + b + "/" + env;
-      c.detail = "missing cells: " + miss;
+    if (claim_inputs_missing(c, {{a + "/" + env, sa}, {b + "/" + env, sb}})) {
       r.claims.push_back(c);
       continue;
     }
     const double ma = sa->ci->mean, mb = sb->ci->mean;
-    const bool holds = allow_equal ? ma >= mb : ma > mb;
-    c.status = holds ? ClaimStatus::holds : ClaimStatus::fails;
+    c.status = order_of(sa->ci->lo, sa->ci->hi, sb->ci->lo, sb->ci->hi);
+    c.reason = ci_reason(c.status);
     c.detail = algo_display_name(a) + " " + ci_text(ma, sa->ci->lo, sa->ci->hi) + " vs " +
                algo_display_name(b) + " " + ci_text(mb, sb->ci->lo, sb->ci->hi) + ", difference " +
                fmt_signed_int(ma - mb);
-    if (sa->ci->lo > sb->ci->hi) {
-      c.detail += "; CIs disjoint";
-    } else if (sa->ci->hi < sb->ci->lo) {
-      c.detail += "; CIs disjoint (reversed)";
-    } else {
-      c.detail += "; CIs overlap, so the order is not resolved by these agents";
-    }
-    if (sa->scores.size() >= 2 && sb->scores.size() >= 2) {
-      const stats::WelchResult w = stats::welch_t_test(sa->scores, sb->scores);
-      if (!std::isnan(w.p_value)) c.detail += fmt::format("; Welch t-test p = {:.3g}", w.p_value);
-    }
+    const stats::WelchResult w = stats::welch_t_test(sa->scores, sb->scores);
+    if (!std::isnan(w.p_value)) c.detail += fmt::format("; Welch t-test p = {:.3g}", w.p_value);
     r.claims.push_back(c);
   }
 }
@@ -92,9 +118,10 @@ void build_metrics(StudyReport& r) {
     const bool complete =
         ppo && ppo_m && trpo && trpo_plus && ppo->ci && ppo_m->ci && trpo->ci && trpo_plus->ci;
     if (complete) {
+      stats::BootstrapParams p = r.options.bootstrap;
+      p.seed = cell_seed(p.seed, "aai-acli/" + env);
       ci = stats::aai_acli_ci(
-          stats::CellSamples{ppo->scores, ppo_m->scores, trpo->scores, trpo_plus->scores},
-          r.options.bootstrap);
+          stats::CellSamples{ppo->scores, ppo_m->scores, trpo->scores, trpo_plus->scores}, p);
     }
     MetricRow aai{"aai", env, {}, {}, {}}, acli{"acli", env, {}, {}, {}};
     if (ci) {
@@ -128,19 +155,23 @@ void build_metrics(StudyReport& r) {
             fmt_int(*m->paper_recomputed - 1.0), fmt_int(*m->paper_recomputed + 1.0)));
       }
     }
-    ClaimCheck c{"ACLI > AAI", env, ClaimStatus::not_checked, ""};
+    ClaimCheck c{"ACLI > AAI", env, Resolution::not_resolved, "", ""};
     if (ci) {
-      c.status = ci->acli.value > ci->aai.value ? ClaimStatus::holds : ClaimStatus::fails;
+      c.status = order_of(ci->acli.lo, ci->acli.hi, ci->aai.lo, ci->aai.hi);
+      c.reason = ci_reason(c.status);
       c.detail = "ACLI " + ci_text(ci->acli.value, ci->acli.lo, ci->acli.hi) + " vs AAI " +
                  ci_text(ci->aai.value, ci->aai.lo, ci->aai.hi);
-      c.detail += ci->acli.lo > ci->aai.hi ? "; CIs disjoint"
-                                           : "; CIs overlap, so the order is not resolved";
       if (aai.paper_printed && acli.paper_printed) {
         c.detail += "; paper: ACLI " + fmt_int(*acli.paper_printed) + ", AAI " +
                     fmt_int(*aai.paper_printed);
       }
     } else {
-      c.detail = "needs PPO, PPO-M, TRPO and TRPO+ scores on " + env;
+      claim_inputs_missing(c, {{"ppo/" + env, ppo},
+                               {"ppo-m/" + env, ppo_m},
+                               {"trpo/" + env, trpo},
+                               {"trpo-plus/" + env, trpo_plus}});
+      c.detail = "needs PPO, PPO-M, TRPO and TRPO+ with >= 2 agents each on " + env + "; " +
+                 c.detail;
     }
     r.claims.push_back(c);
     r.metrics.push_back(aai);
@@ -150,23 +181,14 @@ void build_metrics(StudyReport& r) {
 
 }  // namespace
 
-std::string claim_status_text(ClaimStatus s) {
-  switch (s) {
-    case ClaimStatus::holds:
-      return "holds";
-    case ClaimStatus::fails:
-      return "does not hold";
-    case ClaimStatus::not_checked:
-      return "not checked";
-  }
-  return "";
-}
-
 std::string StudyReport::summary_line() const {
   if (!paper) return "No paper table to compare with.";
   std::string s =
       fmt::format("{}/{} cells consistent with the paper (95% CIs overlap)", consistent, compared);
   s += fmt::format("; {} ours higher, {} ours lower", higher, lower);
+  if (unresolved > 0) {
+    s += fmt::format("; {} not resolved (fewer than 2 agents, or a diverged run)", unresolved);
+  }
   const std::size_t missing = results->missing().size();
   if (missing > 0) s += fmt::format("; {} of {} cells missing", missing, results->cells.size());
   return s + ".";
@@ -176,9 +198,17 @@ std::string StudyReport::number_label() const {
   const stats::BootstrapParams& b = options.bootstrap;
   return fmt::format(
       "score {} ({}) per agent; each cell: mean over agents [{:g}% {} bootstrap CI, {} "
-      "resamples, seed {}] and the number of agents",
+      "resamples, seed derived from report seed {} and the cell name] and the number of agents "
+      "(no CI below 2 agents)",
       stats::score_name(options.score), score_description(options.score), b.confidence * 100.0,
       stats::ci_method_name(b.method), b.resamples, b.seed);
+}
+
+std::vector<const RegressionCheck*> StudyReport::checks() const {
+  std::vector<const RegressionCheck*> out;
+  if (paper_check) out.push_back(&*paper_check);
+  if (reference_check) out.push_back(&*reference_check);
+  return out;
 }
 
 StudyReport build_report(const StudyResults& results, const ReportOptions& options) {
@@ -213,37 +243,45 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
     }
   }
 
-  // Paper comparison and --check.
+  // Paper comparison (descriptive: CIs overlap or not, or not resolved).
   for (const CellSummary& s : r.summaries) {
     std::optional<PaperComparison> cmp;
     const CellKey& k = s.cell->key;
     const bool in_paper = r.paper && k.grid.empty() && r.paper->results.count(k.algo) &&
                           r.paper->results.at(k.algo).count(k.env);
-    if (in_paper && s.ci) {
-      cmp = compare_with_paper(s.ci->mean, s.ci->lo, s.ci->hi, r.paper->cell(k.algo, k.env),
-                               d.tolerance);
+    if (in_paper && (s.mean || s.excluded)) {
+      const stats::PaperCell& p = r.paper->cell(k.algo, k.env);
+      if (s.ci) {
+        cmp = compare_with_paper(s.ci->mean, s.ci->lo, s.ci->hi, p);
+      } else if (s.excluded) {
+        cmp = unresolved_comparison(NAN, p, "excluded: a diverged run");
+      } else {
+        cmp = unresolved_comparison(*s.mean, p, "fewer than 2 agents");
+      }
       ++r.compared;
       if (cmp->verdict == Verdict::overlap) ++r.consistent;
       if (cmp->verdict == Verdict::higher) ++r.higher;
       if (cmp->verdict == Verdict::lower) ++r.lower;
-      if (cmp->within_tolerance && !*cmp->within_tolerance) {
-        r.check_failures.push_back(fmt::format(
-            "{}: ours {} vs paper {} [{}, {}]: {} ({}), beyond the {:g}% tolerance and the CIs "
-            "do not overlap ({})",
-            cell_string(k), fmt_mean_ci(s.ci->mean, s.ci->lo, s.ci->hi), fmt_int(cmp->paper.mean),
-            fmt_int(cmp->paper.ci_lo.value_or(cmp->paper.mean)),
-            fmt_int(cmp->paper.ci_hi.value_or(cmp->paper.mean)), fmt_signed_int(cmp->diff),
-            fmt_percent(cmp->rel_diff), *d.tolerance * 100.0, verdict_text(cmp->verdict)));
-      }
-    } else if (in_paper) {
-      r.check_failures.push_back(cell_string(k) + ": missing (no finished agent with a score)");
+      if (cmp->verdict == Verdict::not_resolved) ++r.unresolved;
     }
     r.comparisons.push_back(cmp);
   }
+  const double alpha = 1.0 - options.bootstrap.confidence;
+  if (r.paper && d.tolerance) {
+    r.paper_check = check_against_paper(r.summaries, d, *r.paper, *d.tolerance, alpha);
+  }
+  if (options.reference && d.tolerance) {
+    r.reference_summaries =
+        summarize_cells(*options.reference, options.score, options.bootstrap);
+    r.reference_check =
+        check_against_reference(r.summaries, d, r.reference_summaries, options.reference->study,
+                                options.reference_label, *d.tolerance, alpha);
+  }
+  r.aggregates = build_aggregates(r.summaries, d, r.paper, options.bootstrap);
 
   build_metrics(r);
-  check_pair_claim(r, "PPO-NoClip >= PPO-M", "ppo-noclip", "ppo-m", true);
-  check_pair_claim(r, "TRPO+ > TRPO", "trpo-plus", "trpo", false);
+  check_pair_claim(r, "PPO-NoClip >= PPO-M", "ppo-noclip", "ppo-m");
+  check_pair_claim(r, "TRPO+ > TRPO", "trpo-plus", "trpo");
 
   // Notes: say where the protocol differs from the paper's.
   r.reduced = d.reduced;
@@ -280,6 +318,29 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
           "wider.",
           min_n, r.paper->agents));
     }
+  }
+  {
+    std::string single;
+    for (const CellSummary& s : r.summaries) {
+      if (s.mean && !s.ci) single += (single.empty() ? "" : ", ") + cell_string(s.cell->key);
+    }
+    if (!single.empty()) {
+      r.notes.push_back("Cells with 1 agent have a mean but no CI, and are neither compared nor "
+                        "counted as consistent: " +
+                        single + ".");
+    }
+  }
+  for (const CellSummary& s : r.summaries) {
+    if (s.excluded) {
+      r.notes.push_back("Cell " + cell_string(s.cell->key) + " is left out: " + *s.excluded +
+                        ". The harness stores such runs as failed; this store holds it as "
+                        "finished.");
+    }
+  }
+  if (!r.aggregates.reason.empty()) {
+    r.notes.push_back("No aggregates across tasks: " + r.aggregates.reason + ".");
+  }
+  if (r.paper) {
     if (options.bootstrap.method != stats::CiMethod::percentile) {
       r.notes.push_back("CIs use the " +
                         std::string(stats::ci_method_name(options.bootstrap.method)) +

@@ -1,7 +1,8 @@
 // Everything a report shows, computed once and rendered by table_render, html_report and
 // figures: per-cell summaries, the comparison of every cell with the paper's value, AAI/ACLI
-// with CIs, the paper's claims checked against our data, notes on where and why we differ, and
-// the --check verdict.
+// with CIs, the paper's claims checked against our data (holds / reversed / not resolved), the
+// rliable aggregates, notes on where and why we differ, and the powered regression checks
+// against the paper and a reference store.
 #pragma once
 
 #include <optional>
@@ -10,7 +11,10 @@
 
 #include "report/cell_summary.h"
 #include "report/paper_comparison.h"
+#include "report/regression_check.h"
+#include "report/study_aggregates.h"
 #include "report/study_results.h"
+#include "report/verdict.h"
 #include "stats/aai_acli.h"
 #include "stats/bootstrap.h"
 #include "stats/paper_reference.h"
@@ -24,6 +28,8 @@ struct ReportOptions {
   stats::BootstrapParams bootstrap;           // CI of every cell mean and metric
   std::string store_label;                    // how the store is named in the report
   std::string generator_version;              // codelevel version that wrote the report
+  const StudyResults* reference = nullptr;    // reference store's results to check against
+  std::string reference_label;                // how the reference store is named
 };
 
 // One table row: an algorithm (and grid point), one summary index per env column.
@@ -37,24 +43,19 @@ struct TableRow {
 struct MetricRow {
   std::string metric;                      // "aai" or "acli"
   std::string env;                         // env id
-  std::optional<stats::StatCi> ours;       // absent if one of the four cells has no scores
+  std::optional<stats::StatCi> ours;       // absent unless all four cells have a CI (>= 2 agents)
   std::optional<double> paper_printed;     // as printed in the paper table
   std::optional<double> paper_recomputed;  // from the paper's printed (rounded) means
 };
-
-// Outcome of checking one claim of the paper on one env.
-enum class ClaimStatus { holds, fails, not_checked };
 
 // One claim checked.
 struct ClaimCheck {
   std::string claim;  // e.g. "ACLI > AAI"
   std::string env;    // env id
-  ClaimStatus status = ClaimStatus::not_checked;
-  std::string detail;  // the numbers behind the verdict, or why it was not checked
+  Resolution status = Resolution::not_resolved;
+  std::string reason;  // why: "CIs disjoint", "CIs overlap", "too few agents", "missing cells"
+  std::string detail;  // the numbers behind the verdict, or the cells that are missing
 };
-
-// The claim status as text ("holds", "does not hold", "not checked").
-std::string claim_status_text(ClaimStatus s);
 
 // A whole report.
 struct StudyReport {
@@ -67,23 +68,31 @@ struct StudyReport {
   std::vector<MetricRow> metrics;                           // AAI/ACLI rows (ablation studies)
   std::vector<ClaimCheck> claims;                           // the paper's claims
   std::vector<std::string> notes;                           // honesty notes, one sentence each
-  int compared = 0;                         // cells with both our CI and a paper value
-  int consistent = 0;                       // of those, CIs overlap
-  int higher = 0;                           // of those, ours higher
-  int lower = 0;                            // of those, ours lower
-  std::vector<std::string> check_failures;  // cells outside tolerance or missing, one line each
+  int compared = 0;    // cells with data (a mean, or excluded) and a paper value
+  int consistent = 0;  // of those, CIs overlap
+  int higher = 0;      // of those, ours higher
+  int lower = 0;       // of those, ours lower
+  int unresolved = 0;  // of those, not resolved (fewer than 2 agents, or excluded)
   bool reduced =
       false;  // the study is reduced, or was run with fewer agents/steps/cells than its file
+  StudyAggregates aggregates;                 // rliable aggregates across tasks
+  std::optional<RegressionCheck> paper_check;  // against the paper (study with tolerance+paper)
+  std::vector<CellSummary> reference_summaries;   // the reference store's cells, if given
+  std::optional<RegressionCheck> reference_check;  // against the reference store, if given
 
   // The one-line agreement summary ("11/12 cells consistent with the paper ...").
   std::string summary_line() const;
   // The score / CI label every number carries ("final5 score; mean over agents [95% percentile
-  // bootstrap CI, 1000 resamples, seed 0]").
+  // bootstrap CI, 1000 resamples, per-cell seeds from report seed 0]").
   std::string number_label() const;
+  // The regression checks computed (paper, then reference store), for check_exit_status.
+  std::vector<const RegressionCheck*> checks() const;
 };
 
-// Builds the report of `results` (which must outlive it). Loads the study's paper table from
-// data_path("reference/paper/<paper_table>.toml") if the study names one.
+// Builds the report of `results` (which must outlive it, as must options.reference). Loads the
+// study's paper table from data_path("reference/paper/<paper_table>.toml") if the study names
+// one. The paper check is computed when the study has a paper table and a tolerance; the
+// reference check when options.reference is set and the study has a tolerance.
 StudyReport build_report(const StudyResults& results, const ReportOptions& options);
 
 }  // namespace codelevel::report

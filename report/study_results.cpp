@@ -3,7 +3,9 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <set>
@@ -37,6 +39,16 @@ Stmt prepare(sqlite3* db, const std::string& path, const char* sql) {
 std::string text_column(sqlite3_stmt* s, int i) {
   const unsigned char* t = sqlite3_column_text(s, i);
   return t == nullptr ? std::string() : std::string(reinterpret_cast<const char*>(t));
+}
+
+// A REAL column: a number as stored; text ('NaN', 'inf', or anything SQLite could not convert)
+// as strtod reads it, NaN if it is not a number, so the report sees it as non-finite, never as 0.
+double real_column(sqlite3_stmt* s, int i) {
+  if (sqlite3_column_type(s, i) != SQLITE_TEXT) return sqlite3_column_double(s, i);
+  const std::string t = text_column(s, i);
+  char* end = nullptr;
+  const double v = std::strtod(t.c_str(), &end);
+  return !t.empty() && end == t.c_str() + t.size() ? v : std::numeric_limits<double>::quiet_NaN();
 }
 
 Db open_store(const std::string& path) {
@@ -217,7 +229,7 @@ StudyResults load_study_results(const std::string& store_path,
       sqlite3_bind_text(s.get(), 1, id.c_str(), -1, SQLITE_TRANSIENT);
       while (sqlite3_step(s.get()) == SQLITE_ROW) {
         run->env_steps.push_back(sqlite3_column_int64(s.get(), 0));
-        run->mean_returns.push_back(sqlite3_column_double(s.get(), 1));
+        run->mean_returns.push_back(real_column(s.get(), 1));
       }
     }
   }
@@ -229,8 +241,8 @@ StudyResults load_study_results(const std::string& store_path,
       sqlite3_reset(s.get());
       sqlite3_bind_text(s.get(), 1, id.c_str(), -1, SQLITE_TRANSIENT);
       while (sqlite3_step(s.get()) == SQLITE_ROW) {
-        DiagnosticPoint p{sqlite3_column_int(s.get(), 0), sqlite3_column_double(s.get(), 2),
-                          sqlite3_column_double(s.get(), 3), sqlite3_column_double(s.get(), 4)};
+        DiagnosticPoint p{sqlite3_column_int(s.get(), 0), real_column(s.get(), 2),
+                          real_column(s.get(), 3), real_column(s.get(), 4)};
         diag_list(*run, text_column(s.get(), 1)).push_back(p);
       }
     }
@@ -242,7 +254,7 @@ StudyResults load_study_results(const std::string& store_path,
       sqlite3_reset(s.get());
       sqlite3_bind_text(s.get(), 1, id.c_str(), -1, SQLITE_TRANSIENT);
       while (sqlite3_step(s.get()) == SQLITE_ROW) {
-        run->last_episode_returns.push_back(sqlite3_column_double(s.get(), 0));
+        run->last_episode_returns.push_back(real_column(s.get(), 0));
       }
       std::reverse(run->last_episode_returns.begin(), run->last_episode_returns.end());
     }

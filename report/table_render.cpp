@@ -12,7 +12,9 @@ namespace codelevel::report {
 namespace {
 
 std::string ours_text(const CellSummary& s) {
-  if (!s.ci) return "missing";
+  if (s.excluded) return "excluded";
+  if (!s.mean) return "missing";
+  if (!s.ci) return fmt_int(*s.mean) + fmt::format(" (n={}, no CI)", s.scores.size());
   return fmt_mean_ci(s.ci->mean, s.ci->lo, s.ci->hi) + fmt::format(" (n={})", s.scores.size());
 }
 
@@ -22,8 +24,9 @@ std::string paper_text(const stats::PaperCell& p) {
 }
 
 std::string verdict_cell(const PaperComparison& c) {
-  return verdict_text(c.verdict) + ", " + fmt_signed_int(c.diff) + " (" + fmt_percent(c.rel_diff) +
-         ")";
+  std::string s = verdict_text(c.verdict) + (c.reason.empty() ? "" : " (" + c.reason + ")");
+  if (std::isfinite(c.diff)) s += ", " + fmt_signed_int(c.diff) + " (" + fmt_percent(c.rel_diff) + ")";
+  return s;
 }
 
 const MetricRow* find_metric(const StudyReport& r, const std::string& metric,
@@ -64,10 +67,47 @@ std::string code_versions(const StudyResults& r) {
 
 }  // namespace
 
+std::string render_excluded(const StudyReport& report) {
+  std::string out;
+  for (const CellSummary& s : report.summaries) {
+    if (s.excluded) out += cell_string(s.cell->key) + ": excluded: " + *s.excluded + "\n";
+  }
+  return out;
+}
+
+std::string claim_text(const ClaimCheck& c) {
+  return c.claim + " on " + c.env + ": **" + resolution_text(c.status) + "**" +
+         (c.reason.empty() ? "" : " (" + c.reason + ")") + ": " + c.detail;
+}
+
+std::string check_cell_line(const RegressionCheck& check, const CellCheck& c) {
+  std::string s = c.cell + ": " + check_outcome_text(c.outcome) + ": " + c.reason;
+  if (!c.test) return s;
+  const stats::WelchPower& w = *c.test;
+  s += fmt::format("; ours {} vs {} {}, difference {} [{}, {}] ({:g}% CI), p = {:.3g}",
+                   fmt_int(c.ours_mean), check.reference_short, fmt_int(c.reference_mean),
+                   fmt_signed_int(w.diff), fmt_signed_int(w.ci_lo), fmt_signed_int(w.ci_hi),
+                   (1.0 - check.alpha) * 100.0, w.p_value);
+  s += fmt::format("; smallest detectable difference {} (tolerance {}), power {:.2f} at the tolerance",
+                   fmt_int(w.min_detectable), fmt_int(c.tolerance), c.power_at_tolerance);
+  return s;
+}
+
+std::vector<std::string> check_header_lines(const RegressionCheck& c) {
+  std::vector<std::string> out;
+  out.push_back(fmt::format(
+      "check against {}: tolerance {:g}% of the reference mean as the minimum effect to detect; "
+      "two-sided Welch test at alpha {:g}, {:g}% power required",
+      c.reference, c.relative_tolerance * 100.0, c.alpha, c.power * 100.0));
+  for (const std::string& p : c.protocol_differences) out.push_back("protocol difference: " + p);
+  for (const std::string& p : c.protocol_notes) out.push_back("protocol note: " + p);
+  return out;
+}
+
 std::string render_missing(const StudyReport& report) {
   std::string out;
   for (const CellSummary& s : report.summaries) {
-    if (s.ci) continue;
+    if (s.mean || s.excluded) continue;
     out += cell_string(s.cell->key) + ": " +
            (s.cell->finished.empty() ? reason_missing(*s.cell) : "no agent with a defined score") +
            "\n";
@@ -75,7 +115,7 @@ std::string render_missing(const StudyReport& report) {
   return out;
 }
 
-std::string render_markdown(const StudyReport& r) {
+std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
   const StudyDefinition& d = r.results->study;
   std::ostringstream o;
   o << "# codelevel report: " << d.name << (r.reduced ? " (reduced protocol)" : "") << "\n\n";
@@ -151,15 +191,54 @@ std::string render_markdown(const StudyReport& r) {
 
   if (!r.claims.empty()) {
     o << "\n## Claims of the paper\n\n";
-    for (const ClaimCheck& c : r.claims) {
-      o << "- " << c.claim << " on " << c.env << ": **" << claim_status_text(c.status) << "** ("
-        << c.detail << ")\n";
+    for (const ClaimCheck& c : r.claims) o << "- " << claim_text(c) << "\n";
+  }
+  if (!r.aggregates.algos.empty()) {
+    const StudyAggregates& a = r.aggregates;
+    o << "\n## Aggregates across tasks (rliable)\n\n";
+    o << "Normalised score = score / reference score of the task (";
+    for (std::size_t t = 0; t < a.envs.size(); ++t) {
+      o << (t ? "; " : "") << a.envs[t] << ": " << fmt_int(a.one[t]) << ", " << a.one_source[t];
     }
+    o << "). IQM and mean pool every agent of every task; " << r.options.bootstrap.confidence * 100.0
+      << "% stratified bootstrap CIs (agents resampled within each task).\n\n";
+    o << "| Algorithm | agents | IQM | mean |\n|---|---|---|---|\n";
+    for (const AlgoAggregate& g : a.algos) {
+      o << "| " << algo_display_name(g.algo) << " | ";
+      if (g.iqm) {
+        o << g.agents << " | " << fmt_ratio_ci(g.iqm->value, g.iqm->lo, g.iqm->hi) << " | "
+          << fmt_ratio_ci(g.mean->value, g.mean->lo, g.mean->hi) << " |\n";
+      } else {
+        o << "- | not computed: " << md_cell(g.reason) << " | - |\n";
+      }
+    }
+    for (const ImprovementPair& p : a.pairs) {
+      o << (&p == &a.pairs.front() ? "\n" : "") << "- P(" << algo_display_name(p.x) << " > "
+        << algo_display_name(p.y) << "), averaged over tasks: ";
+      if (p.poi) {
+        o << fmt_ratio_ci(p.poi->value, p.poi->lo, p.poi->hi) << "\n";
+      } else {
+        o << "not computed (" << p.reason << ")\n";
+      }
+    }
+  }
+  for (const RegressionCheck* c : r.checks()) {
+    o << "\n## Regression check against " << (r.paper_check && c == &*r.paper_check ? "the paper" : "the reference store")
+      << "\n\n";
+    for (const std::string& line : check_header_lines(*c)) o << "- " << line << "\n";
+    o << "\n";
+    for (const CellCheck& cell : c->cells) o << "- " << md_cell(check_cell_line(*c, cell)) << "\n";
   }
   const std::string missing = render_missing(r);
   if (!missing.empty()) {
     o << "\n## Missing cells\n\n";
     std::istringstream in(missing);
+    for (std::string line; std::getline(in, line);) o << "- " << line << "\n";
+  }
+  const std::string excluded = render_excluded(r);
+  if (!excluded.empty()) {
+    o << "\n## Excluded cells (a run with a non-finite metric)\n\n";
+    std::istringstream in(excluded);
     for (std::string line; std::getline(in, line);) o << "- " << line << "\n";
   }
   bool any_failed = false;
@@ -179,6 +258,17 @@ std::string render_markdown(const StudyReport& r) {
   if (!r.notes.empty()) {
     o << "\n## Notes\n\n";
     for (const std::string& n : r.notes) o << "- " << n << "\n";
+  }
+  if (figures != nullptr) {
+    o << "\n## Figures\n\n" << figures->status << "\n";
+    for (const Figure& f : figures->figures) {
+      o << "\n**" << f.title << ".** " << f.caption << "\n";
+      if (f.rendered) {
+        o << "\n![" << f.title << "](figures/" << f.id << ".svg)\n";
+      } else {
+        o << "\n(not rendered: see figures/" << f.id << ".gp)\n";
+      }
+    }
   }
   return o.str();
 }
@@ -216,11 +306,15 @@ std::string render_latex(const StudyReport& r) {
     o << tex_escape(row.label);
     for (int idx : row.columns) {
       o << " & ";
-      if (idx < 0 || !r.summaries[idx].ci) {
-        o << "---";
+      if (idx < 0 || !r.summaries[idx].mean) {
+        o << (idx >= 0 && r.summaries[idx].excluded ? "excluded" : "---");
         continue;
       }
       const CellSummary& s = r.summaries[idx];
+      if (!s.ci) {
+        o << fmt_int(*s.mean) << " (" << s.scores.size() << ", no CI)";
+        continue;
+      }
       o << fmt_mean_ci(s.ci->mean, s.ci->lo, s.ci->hi);
       if (!uniform_n) o << " (" << s.scores.size() << ")";
     }
@@ -264,8 +358,8 @@ std::string render_latex(const StudyReport& r) {
       o << " & " << (in_paper ? paper_text(r.paper->cell(k->algo, k->env)) : "---") << " & ";
       if (idx >= 0 && r.comparisons[idx]) {
         const PaperComparison& c = *r.comparisons[idx];
-        o << "$" << fmt_signed_int(c.diff) << "$ ("
-          << (c.verdict == Verdict::overlap ? "overlap" : verdict_text(c.verdict)) << ")";
+        if (std::isfinite(c.diff)) o << "$" << fmt_signed_int(c.diff) << "$ ";
+        o << "(" << (c.verdict == Verdict::overlap ? "overlap" : verdict_text(c.verdict)) << ")";
       } else {
         o << "---";
       }
@@ -298,24 +392,26 @@ std::string render_csv(const StudyReport& r) {
   std::ostringstream o;
   o << "kind,study,reduced,cell,algo,env,grid,score,agents,failed,unfinished,no_score,mean,"
        "ci_lo,ci_hi,ci_method,confidence,resamples,seed,paper_mean,paper_ci_lo,paper_ci_hi,"
-       "paper_recomputed,verdict,diff,rel_diff,tolerance,within_tolerance\n";
-  const std::string common_tail = fmt::format("{},{},{},{}", stats::ci_method_name(b.method),
-                                              fmt_exact(b.confidence), b.resamples, b.seed);
+       "paper_recomputed,verdict,verdict_reason,diff,rel_diff,tolerance,check,check_reason,"
+       "min_detectable_diff,power_at_tolerance\n";
+  const std::string method_conf = fmt::format("{},{},{}", stats::ci_method_name(b.method),
+                                              fmt_exact(b.confidence), b.resamples);
   const std::string tol = d.tolerance ? fmt_exact(*d.tolerance) : "";
+  const std::string head = csv_field(d.name) + "," + (r.reduced ? "true" : "false") + ",";
   for (std::size_t i = 0; i < r.summaries.size(); ++i) {
     const CellSummary& s = r.summaries[i];
     const CellKey& k = s.cell->key;
-    o << "cell," << csv_field(d.name) << "," << (r.reduced ? "true" : "false") << ","
-      << csv_field(cell_string(k)) << "," << csv_field(k.algo) << "," << csv_field(k.env) << ","
-      << csv_field(grid_label(k)) << "," << stats::score_name(r.options.score) << ","
-      << s.scores.size() << "," << s.cell->failed << "," << s.cell->unfinished << "," << s.no_score
-      << ",";
+    o << "cell," << head << csv_field(cell_string(k)) << "," << csv_field(k.algo) << ","
+      << csv_field(k.env) << "," << csv_field(grid_label(k)) << ","
+      << stats::score_name(r.options.score) << "," << s.scores.size() << "," << s.cell->failed
+      << "," << s.cell->unfinished << "," << s.no_score << ",";
+    o << (s.mean ? fmt_exact(*s.mean) : "") << ",";
     if (s.ci) {
-      o << fmt_exact(s.ci->mean) << "," << fmt_exact(s.ci->lo) << "," << fmt_exact(s.ci->hi);
+      o << fmt_exact(s.ci->lo) << "," << fmt_exact(s.ci->hi);
     } else {
-      o << ",,";
+      o << ",";
     }
-    o << "," << common_tail << ",";
+    o << "," << method_conf << "," << s.seed << ",";
     const auto& c = r.comparisons[i];
     const bool in_paper = r.paper && k.grid.empty() && r.paper->results.count(k.algo) &&
                           r.paper->results.at(k.algo).count(k.env);
@@ -328,28 +424,38 @@ std::string render_csv(const StudyReport& r) {
     }
     o << ",,";
     if (c) {
-      o << verdict_id(c->verdict) << "," << fmt_exact(c->diff) << "," << fmt_exact(c->rel_diff);
+      o << verdict_id(c->verdict) << "," << csv_field(c->reason) << "," << fmt_exact(c->diff) << ","
+        << fmt_exact(c->rel_diff);
     } else {
-      o << ",,";
+      o << ",,,";
     }
     o << "," << tol << ",";
-    if (c && c->within_tolerance)
-      o << (*c->within_tolerance ? "true" : "false");
-    else if (in_paper && !s.ci)
-      o << "missing";
+    const CellCheck* chk = nullptr;
+    if (r.paper_check) {
+      for (const CellCheck& x : r.paper_check->cells) {
+        if (x.cell == cell_string(k)) chk = &x;
+      }
+    }
+    if (chk) {
+      o << check_outcome_id(chk->outcome) << "," << csv_field(chk->reason) << ","
+        << (chk->test ? fmt_exact(chk->test->min_detectable) : "") << ","
+        << (chk->test ? fmt_exact(chk->power_at_tolerance) : "");
+    } else {
+      o << ",,,";
+    }
     o << "\n";
   }
   for (const MetricRow& m : r.metrics) {
-    o << m.metric << "," << csv_field(d.name) << "," << (r.reduced ? "true" : "false") << ","
-      << m.metric << "/" << csv_field(m.env) << ",," << csv_field(m.env) << ",,"
-      << stats::score_name(r.options.score) << ",,,,,";
+    o << m.metric << "," << head << m.metric << "/" << csv_field(m.env) << ",," << csv_field(m.env)
+      << ",," << stats::score_name(r.options.score) << ",,,,,";
     if (m.ours) {
-      o << fmt_exact(m.ours->value) << "," << fmt_exact(m.ours->lo) << "," << fmt_exact(m.ours->hi);
+      o << fmt_exact(m.ours->value) << "," << fmt_exact(m.ours->lo) << "," << fmt_exact(m.ours->hi)
+        << "," << method_conf << "," << m.ours->seed;
     } else {
-      o << ",,";
+      o << ",,," << method_conf << ",";
     }
-    o << "," << common_tail << "," << (m.paper_printed ? fmt_exact(*m.paper_printed) : "") << ",,,"
-      << (m.paper_recomputed ? fmt_exact(*m.paper_recomputed) : "") << ",,";
+    o << "," << (m.paper_printed ? fmt_exact(*m.paper_printed) : "") << ",,,"
+      << (m.paper_recomputed ? fmt_exact(*m.paper_recomputed) : "") << ",,,";
     if (m.ours && m.paper_printed) {
       const double diff = m.ours->value - *m.paper_printed;
       o << fmt_exact(diff) << ","
@@ -357,23 +463,61 @@ std::string render_csv(const StudyReport& r) {
     } else {
       o << ",";
     }
-    o << ",,\n";
+    o << ",,,,,\n";
+  }
+  const auto stat_row = [&](const std::string& kind, const std::string& cell,
+                            const std::string& algo, const std::optional<stats::StatCi>& v,
+                            int agents) {
+    o << kind << "," << head << csv_field(cell) << "," << csv_field(algo) << ",,,"
+      << stats::score_name(r.options.score) << "," << (agents > 0 ? std::to_string(agents) : "")
+      << ",,,,";
+    if (v) {
+      o << fmt_exact(v->value) << "," << fmt_exact(v->lo) << "," << fmt_exact(v->hi) << ","
+        << method_conf << "," << v->seed;
+    } else {
+      o << ",,," << method_conf << ",";
+    }
+    o << ",,,,,,,,,,,,,\n";
+  };
+  for (const AlgoAggregate& g : r.aggregates.algos) {
+    stat_row("iqm", "iqm/" + g.algo, g.algo, g.iqm, g.agents);
+    stat_row("mean_normalised", "mean/" + g.algo, g.algo, g.mean, g.agents);
+  }
+  for (const ImprovementPair& p : r.aggregates.pairs) {
+    stat_row("probability_of_improvement", "poi/" + p.x + "/" + p.y, p.x + ">" + p.y, p.poi, 0);
   }
   return o.str();
 }
 
 std::string render_check(const StudyReport& r) {
-  const StudyDefinition& d = r.results->study;
   std::string out;
-  if (r.check_failures.empty()) {
-    return fmt::format("check: OK, {} cells within tolerance (relative {:g}, or CIs overlap)\n",
-                       r.compared, d.tolerance.value_or(0.0));
+  int total = 0, regressions = 0, inconclusive = 0;
+  const auto checks = r.checks();
+  for (const RegressionCheck* c : checks) {
+    for (const std::string& line : check_header_lines(*c)) out += line + "\n";
+    for (const CellCheck& cell : c->cells) out += "  " + check_cell_line(*c, cell) + "\n";
+    total += static_cast<int>(c->cells.size());
+    regressions += c->count(CheckOutcome::regression);
+    inconclusive += c->count(CheckOutcome::inconclusive);
   }
-  out = fmt::format(
-      "check: FAILED, {} cells outside tolerance (relative {:g} and CIs disjoint) "
-      "or missing:\n",
-      r.check_failures.size(), d.tolerance.value_or(0.0));
-  for (const std::string& f : r.check_failures) out += "  " + f + "\n";
+  const std::string cells =
+      checks.size() > 1 ? fmt::format("{} cell checks against {} references", total, checks.size())
+                        : fmt::format("{} cells", total);
+  switch (check_exit_status(checks)) {
+    case 1:
+      out += fmt::format(
+          "check: REGRESSION, {} of {} inconsistent beyond the tolerance, {} inconclusive\n",
+          regressions, cells, inconclusive);
+      break;
+    case 4:
+      out += fmt::format(
+          "check: INCONCLUSIVE, nothing inconsistent but {} of {} inconclusive (underpowered or "
+          "not comparable)\n",
+          inconclusive, cells);
+      break;
+    default:
+      out += fmt::format("check: OK, {} consistent and adequately powered\n", cells);
+  }
   return out;
 }
 

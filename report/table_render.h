@@ -3,14 +3,18 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "report/figures.h"
 #include "report/study_report.h"
 
 namespace codelevel::report {
 
 // The Markdown report: labels, the results table with the paper's value and a verdict beside
-// each cell, AAI/ACLI rows, the agreement summary, the paper's claims, notes, missing cells.
-std::string render_markdown(const StudyReport& report);
+// each cell, AAI/ACLI rows, the agreement summary, the paper's claims, the aggregates across
+// tasks, the regression checks, missing and excluded cells, notes, and -- if `figures` is given
+// -- the figures as images linked from figures/<id>.svg.
+std::string render_markdown(const StudyReport& report, const FigureSet* figures = nullptr);
 
 // LaTeX: the results table laid out as the paper's (booktabs), then the comparison with the
 // paper. Needs \usepackage{booktabs}.
@@ -19,10 +23,24 @@ std::string render_latex(const StudyReport& report);
 // CSV, one row per cell and per AAI/ACLI value, every number unrounded.
 std::string render_csv(const StudyReport& report);
 
-// The --check outcome as lines of text ("check: OK ..." or one line per failing cell).
+// The --check outcome as text: per reference its tolerance, protocol differences and one line
+// per cell (outcome, reason, difference with its CI, smallest detectable difference, power),
+// then "check: OK|REGRESSION|INCONCLUSIVE, ..." (exit status 0, 1 or 4; check_exit_status).
 std::string render_check(const StudyReport& report);
 
-// The missing cells as "cell: reason" lines (empty if none).
+// The missing cells (no agent with a score, not excluded) as "cell: reason" lines (empty if none).
 std::string render_missing(const StudyReport& report);
+
+// The excluded cells as "cell: excluded: run ... has <metric> = <value> ..." lines.
+std::string render_excluded(const StudyReport& report);
+
+// A claim as one line: "<claim> on <env>: **<status>** (<reason>): <detail>".
+std::string claim_text(const ClaimCheck& c);
+
+// The header lines of a check: reference, tolerance, level and power; protocol differences.
+std::vector<std::string> check_header_lines(const RegressionCheck& c);
+
+// One cell of a check as one line.
+std::string check_cell_line(const RegressionCheck& check, const CellCheck& c);
 
 }  // namespace codelevel::report

@@ -48,6 +48,10 @@ std::string fmt_mean_ci(double mean, double lo, double hi) {
   return fmt_int(mean) + " [" + fmt_int(lo) + ", " + fmt_int(hi) + "]";
 }
 
+std::string fmt_ratio_ci(double value, double lo, double hi) {
+  return fmt::format("{:.2f} [{:.2f}, {:.2f}]", value, lo, hi);
+}
+
 std::string html_escape(std::string_view text) {
   std::string out;
   for (char c : text) {

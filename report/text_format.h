@@ -28,6 +28,9 @@ std::string fmt_sig3(double value);
 // "mean [lo, hi]" rounded to integers.
 std::string fmt_mean_ci(double mean, double lo, double hi);
 
+// "value [lo, hi]" with two decimals (normalised scores, probabilities).
+std::string fmt_ratio_ci(double value, double lo, double hi);
+
 // Text escaped for HTML element content and attributes.
 std::string html_escape(std::string_view text);
 

@@ -100,6 +100,20 @@ double PaperTable::printed_value(std::string_view metric, std::string_view env) 
                    std::string(env) + "'");
 }
 
+int stated_agents(const PaperTable& table) {
+  int n = 0;
+  bool digits = false;
+  for (char c : table.agents) {
+    if (c >= '0' && c <= '9') {
+      n = n * 10 + (c - '0');
+      digits = true;
+    } else if (digits) {
+      break;
+    }
+  }
+  return n;
+}
+
 CellMeans paper_cell_means(const PaperTable& table, std::string_view env) {
   return {table.cell("ppo", env).mean, table.cell("ppo-m", env).mean, table.cell("trpo", env).mean,
           table.cell("trpo-plus", env).mean};
@@ -115,6 +129,12 @@ PaperTable load_paper_table(const std::string& path) {
   t.confidence = need_number(path, root, "confidence");
   t.envs = need_strings(path, root, "envs");
   t.algorithms = need_strings(path, root, "algorithms");
+  if (const toml::node* steps = root.get("steps")) {
+    if (!steps->is_integer() || *steps->value<std::int64_t>() <= 0) {
+      fail(path, steps, "'steps' is not a positive integer");
+    }
+    t.steps = *steps->value<std::int64_t>();
+  }
 
   const toml::table& results = need_table(path, root, "results", "");
   for (const std::string& alg : t.algorithms) {

@@ -3,6 +3,7 @@
 // hyperparameter Tables 4-6, loaded from reference/paper/*.toml.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <optional>
 #include <string>
@@ -26,6 +27,7 @@ struct PaperTable {
   std::string file;                     // path it was loaded from
   std::string source;                   // paper section / table label the numbers come from
   std::string agents;                   // agents per estimate, as stated (">= 80")
+  std::optional<std::int64_t> steps;    // env steps per agent of the paper's protocol, if given
   int bootstrap_resamples = 0;          // bootstrap replicates per CI, as stated (1000)
   double confidence = 0.0;              // CI coverage (0.95)
   std::vector<std::string> envs;        // env ids in printed column order
@@ -42,6 +44,9 @@ struct PaperTable {
 
 // The four ablation cells' printed means on `env` (needs ppo, ppo-m, trpo, trpo-plus rows).
 CellMeans paper_cell_means(const PaperTable& table, std::string_view env);
+
+// The agent count of `agents` text (">= 80" -> 80); 0 if it holds no number.
+int stated_agents(const PaperTable& table);
 
 // Loads a results table. A missing or malformed file, or a missing / non-numeric field, throws
 // codelevel::InputError naming the file and, where toml++ knows it, the line.

@@ -36,15 +36,23 @@ inline double paper_mean(const std::string& algo, const std::string& env) {
   return w ? 3050 : 2466;
 }
 
+// The synthetic study at the paper's budget (999,424 env steps), so --check may compare it.
+inline std::string synth_paper_budget_toml() {
+  std::string t = synth_study_toml();
+  t.replace(t.find("steps = 20480"), 13, "steps = 999424");
+  return t;
+}
+
 // Fills `store` with the synthetic study: per agent r, 10 iterations with mean return
 // target + offset_r + 3 (i - 7), so final5 = target + offset_r; offsets -60, -20, 20, 60.
 // `target(algo, env)` gives the cell's target (default: the paper's mean); `skip(algo, env)`
-// leaves a cell out.
+// leaves a cell out; `study_toml` is the definition stored as run.
 inline void fill_synth(
     SyntheticStore& store,
     const std::function<double(const std::string&, const std::string&)>& target = paper_mean,
-    const std::function<bool(const std::string&, const std::string&)>& skip = nullptr) {
-  store.add_study("synth", synth_study_toml());
+    const std::function<bool(const std::string&, const std::string&)>& skip = nullptr,
+    const std::string& study_toml = synth_study_toml()) {
+  store.add_study("synth", study_toml);
   const double offsets[4] = {-60, -20, 20, 60};
   for (const char* algo : {"ppo", "ppo-m", "trpo", "trpo-plus"}) {
     for (const char* env : {"Walker2d-v2", "Hopper-v2"}) {

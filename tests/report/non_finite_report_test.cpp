@@ -65,7 +65,9 @@ TEST(NonFiniteReport, InfiniteIterationNamesTheRunAndLeavesTheCellOut) {
       "inf", [](const std::string& a, const std::string& e) { return a == "ppo" && e == "Hopper-v2"; },
       [](SyntheticStore& st) { cell_with_bad_agent(st, "ppo", "Hopper-v2", 2, kInf); });
   const std::string md = markdown_of(s);
-  EXPECT_EQ(md.find("inf"), std::string::npos) << md;
+  for (const char* shown : {"inf [", "| inf", "+inf |", "-inf |"}) {
+    EXPECT_EQ(md.find(shown), std::string::npos) << shown << "\n" << md;
+  }
   EXPECT_NE(md.find("ppo/Hopper-v2: excluded"), std::string::npos) << md;
   EXPECT_NE(md.find("replicate 2"), std::string::npos) << md;
   EXPECT_NE(md.find("mean_return = +infinity at iteration 8"), std::string::npos) << md;
@@ -85,6 +87,7 @@ TEST(NonFiniteReport, PlusAndMinusInfinityInOneCellAreNotAnOverlap) {
   const std::string md = markdown_of(s);
   EXPECT_EQ(md.find("- [-, -]"), std::string::npos) << md;
   EXPECT_NE(md.find("ppo-m/Walker2d-v2: excluded"), std::string::npos) << md;
+  EXPECT_NE(md.find("mean_return = +infinity at iteration 8"), std::string::npos) << md;
   EXPECT_NE(md.find("mean_return = -infinity at iteration 8"), std::string::npos) << md;
   EXPECT_NE(md.find("7/8 cells consistent with the paper"), std::string::npos) << md;
 }
@@ -118,9 +121,9 @@ TEST(NonFiniteReport, TextNanInMeanReturnIsReadAsNanNotZero) {
 
 TEST(NonFiniteReport, ComparisonWithNanIsNotAnOverlap) {
   const stats::PaperCell paper{1000.0, 950.0, 1050.0};
-  EXPECT_NE(compare_with_paper(kNaN, kNaN, kNaN, paper, 0.15).verdict, Verdict::overlap);
-  EXPECT_NE(compare_with_paper(kInf, 900, kInf, paper, 0.15).verdict, Verdict::overlap);
-  EXPECT_NE(compare_with_paper(1000, kNaN, 1010, paper, 0.15).verdict, Verdict::overlap);
+  EXPECT_NE(compare_with_paper(kNaN, kNaN, kNaN, paper).verdict, Verdict::overlap);
+  EXPECT_NE(compare_with_paper(kInf, 900, kInf, paper).verdict, Verdict::overlap);
+  EXPECT_NE(compare_with_paper(1000, kNaN, 1010, paper).verdict, Verdict::overlap);
 }
 
 }  // namespace

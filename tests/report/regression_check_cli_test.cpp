@@ -12,12 +12,7 @@ namespace {
 using testing::run_codelevel;
 using testing::SyntheticStore;
 
-// The synthetic study at the paper's budget (999,424 env steps), so it may be compared with it.
-std::string paper_budget_toml() {
-  std::string t = testing::synth_study_toml();
-  t.replace(t.find("steps = 20480"), 13, "steps = 999424");
-  return t;
-}
+std::string paper_budget_toml() { return testing::synth_paper_budget_toml(); }
 
 // The synthetic study without a paper table (compared with a reference store only).
 std::string no_paper_toml() {

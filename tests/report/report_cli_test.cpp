@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "common/rng.h"
 #include "fixtures.h"
 #include "report/figures.h"
 
@@ -36,27 +37,37 @@ std::string args(const Fixture& s, const std::string& extra) {
 }
 
 TEST(ReportCli, CheckPassesWhenCellsAgreeWithThePaper) {
-  Fixture s = make_setup("agree", [](SyntheticStore& st) { fill_synth(st); });
+  Fixture s = make_setup("agree", [](SyntheticStore& st) {
+    fill_synth(st, testing::paper_mean, nullptr, testing::synth_paper_budget_toml());
+  });
   const auto r = run_codelevel(args(s, "--check"));
   EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("check: OK, 8 cells within tolerance"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("check: OK, 8 cells consistent and adequately powered"), std::string::npos)
+      << r.out;
   EXPECT_NE(r.out.find("8/8 cells consistent with the paper"), std::string::npos) << r.out;
 }
 
 TEST(ReportCli, CheckFailsAndNamesTheCellsThatDisagree) {
   Fixture s = make_setup("disagree", [](SyntheticStore& st) {
-    fill_synth(st, [](const std::string& a, const std::string& e) {
-      const double m = testing::paper_mean(a, e);
-      if (a == "ppo" && e == "Hopper-v2") return 0.5 * m;     // far below
-      if (a == "trpo" && e == "Walker2d-v2") return m + 200;  // disjoint CIs but within 15%
-      return m;
-    });
+    fill_synth(
+        st,
+        [](const std::string& a, const std::string& e) {
+          const double m = testing::paper_mean(a, e);
+          if (a == "ppo" && e == "Hopper-v2") return 0.5 * m;     // far below
+          if (a == "trpo" && e == "Walker2d-v2") return m + 200;  // disjoint CIs but within 15%
+          return m;
+        },
+        nullptr, testing::synth_paper_budget_toml());
   });
   const auto r = run_codelevel(args(s, "--check"));
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.err.find("check: FAILED, 1 cells outside tolerance"), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("ppo/Hopper-v2: ours 1257"), std::string::npos) << r.err;
-  EXPECT_EQ(r.err.find("trpo/Walker2d-v2:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("check: REGRESSION, 1 of 8 cells inconsistent beyond the tolerance"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("ppo/Hopper-v2: REGRESSION: ours lower"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("ours 1257 vs paper 2513, difference -1257"), std::string::npos) << r.err;
+  // +200 is detected, but its whole CI lies within the 15% tolerance: consistent.
+  EXPECT_NE(r.err.find("trpo/Walker2d-v2: consistent"), std::string::npos) << r.err;
   // The table still shows both disagreements as verdicts.
   EXPECT_NE(r.out.find("ours lower, -1257 (-50.0%)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("ours higher, +200 (+7.2%)"), std::string::npos) << r.out;
@@ -83,12 +94,17 @@ TEST(ReportCli, IncompleteStudyListsMissingCellsInsteadOfFailing) {
             std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("NaN in policy loss"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("ACLI > AAI on Hopper-v2: **not checked**"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("ACLI > AAI on Hopper-v2: **not resolved** (missing cells)"),
+            std::string::npos)
+      << r.out;
   EXPECT_NE(r.err.find("1 of 8 cells have no finished agents"), std::string::npos) << r.err;
-  // As a regression check, a missing cell fails.
+  // As a regression check, a cell whose runs all failed is a regression.
   const auto c = run_codelevel(args(s, "--check"));
   EXPECT_EQ(c.exit_code, 1);
-  EXPECT_NE(c.err.find("trpo/Hopper-v2: missing"), std::string::npos) << c.err;
+  EXPECT_NE(c.err.find("trpo/Hopper-v2: REGRESSION: no finished agent, 1 failed (NaN in policy "
+                       "loss)"),
+            std::string::npos)
+      << c.err;
 }
 
 TEST(ReportCli, MissingStoreIsAClearError) {
@@ -161,7 +177,11 @@ TEST(ReportCli, OutDirHoldsEveryFormatAndTheFigures) {
     EXPECT_TRUE(fs::exists(out + "/figures/learning_Hopper-v2.svg")) << r.err;
     EXPECT_TRUE(fs::exists(out + "/figures/trust_region_Hopper-v2_train.svg")) << r.err;
     EXPECT_NE(html.find("<svg"), std::string::npos);
-    EXPECT_NE(r.err.find("figures: 6/6 rendered by gnuplot"), std::string::npos) << r.err;
+    EXPECT_TRUE(fs::exists(out + "/figures/performance_profile.svg")) << r.err;
+    EXPECT_NE(r.err.find("figures: 7/7 rendered by gnuplot"), std::string::npos) << r.err;
+    EXPECT_NE(testing::read_text(out + "/report.md").find("![Performance profiles (rliable)]("
+                                                          "figures/performance_profile.svg)"),
+              std::string::npos);
   } else {
     EXPECT_NE(r.err.find("gnuplot not found"), std::string::npos) << r.err;
   }
@@ -173,7 +193,8 @@ TEST(ReportCli, ScoreFlagChangesTheScoreAndItsLabel) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   // last100 = target + mean(0..19) = target + 9.5 for every agent: a zero-width CI.
   EXPECT_NE(r.out.find("cell,synth,true,ppo/Hopper-v2,ppo,Hopper-v2,,last100,4,0,0,0,2522.5,"
-                       "2522.5,2522.5,percentile,0.95,1000,0,"),
+                       "2522.5,2522.5,percentile,0.95,1000," +
+                       std::to_string(derive_seed(0, "ppo/Hopper-v2")) + ","),
             std::string::npos)
       << r.out;
   const auto m = run_codelevel(args(s, "--score max"));

@@ -65,7 +65,7 @@ Synthetic Table 2 check
 
 **REDUCED PROTOCOL: fewer agents and/or env steps than the paper; not a reproduction of its numbers.**
 
-- Numbers: score final5 (mean of the last 5 iterations' mean episode return) per agent; each cell: mean over agents [95% percentile bootstrap CI, 1000 resamples, seed 0] and the number of agents.
+- Numbers: score final5 (mean of the last 5 iterations' mean episode return) per agent; each cell: mean over agents [95% percentile bootstrap CI, 1000 resamples, seed derived from report seed 0 and the cell name] and the number of agents (no CI below 2 agents).
 - Study: 4 agents per cell requested, 20480 env steps per agent; definition as run, from the store.
 - Store: results.db; runs trained by code version(s) test0001; report by codelevel testversion.
 - Paper: Engstrom, Ilyas et al., Implementation Matters in Deep Policy Gradients, ICLR 2020, Table 2 (label tab:trpoplus): Full ablation of step choices (PPO or TRPO) and presence of code-level optimizations; >= 80 agents per estimate, 1000-sample bootstrap, 95% CIs.
@@ -77,18 +77,48 @@ Synthetic Table 2 check
 | PPO | 3292 [3252, 3332] (n=4) | 3292 [3157, 3426] | CIs overlap, +0 (+0.0%) | 2513 [2473, 2553] (n=4) | 2513 [2391, 2632] | CIs overlap, +0 (+0.0%) |
 | PPO-M | 2735 [2695, 2775] (n=4) | 2735 [2602, 2866] | CIs overlap, +0 (+0.0%) | missing | 2142 [2008, 2279] | - |
 | TRPO | 2991 [2951, 3031] (n=4) | 2791 [2709, 2873] | ours higher, +200 (+7.2%) | 2043 [2003, 2083] (n=4) | 2043 [1948, 2136] | CIs overlap, +0 (+0.0%) |
-| TRPO+ | 3050 [3010, 3090] (n=4) | 3050 [2976, 3126] | CIs overlap, +0 (+0.0%) | 2466 [2426, 2506] (n=4) | 2466 [2381, 2549] | CIs overlap, +0 (+0.0%) |
-| AAI | 256 [216, 316] | 242 | +14 | missing | 99 | - |
+| TRPO+ | 3050 [3000, 3090] (n=4) | 3050 [2976, 3126] | CIs overlap, +0 (+0.0%) | 2466 [2426, 2506] (n=4) | 2466 [2381, 2549] | CIs overlap, +0 (+0.0%) |
+| AAI | 256 [216, 322] | 242 | +14 | missing | 99 | - |
 | ACLI | 557 [497, 617] | 557 | +0 | missing | 421 (recomputed 423) | - |
 
 6/7 cells consistent with the paper (95% CIs overlap); 1 ours higher, 0 ours lower; 1 of 8 cells missing.
 
 ## Claims of the paper
 
-- ACLI > AAI on Walker2d-v2: **holds** (ACLI 557 [497, 617] vs AAI 256 [216, 316]; CIs disjoint; paper: ACLI 557, AAI 242)
-- ACLI > AAI on Hopper-v2: **not checked** (needs PPO, PPO-M, TRPO and TRPO+ scores on Hopper-v2)
-- TRPO+ > TRPO on Walker2d-v2: **holds** (TRPO+ 3050 [3010, 3090] vs TRPO 2991 [2951, 3031], difference +59; CIs overlap, so the order is not resolved by these agents; Welch t-test p = 0.157)
-- TRPO+ > TRPO on Hopper-v2: **holds** (TRPO+ 2466 [2426, 2506] vs TRPO 2043 [2003, 2083], difference +423; CIs disjoint; Welch t-test p = 2.49e-05)
+- ACLI > AAI on Walker2d-v2: **holds** (CIs disjoint): ACLI 557 [497, 617] vs AAI 256 [216, 322]; paper: ACLI 557, AAI 242
+- ACLI > AAI on Hopper-v2: **not resolved** (missing cells): needs PPO, PPO-M, TRPO and TRPO+ with >= 2 agents each on Hopper-v2; ppo-m/Hopper-v2
+- TRPO+ > TRPO on Walker2d-v2: **not resolved** (CIs overlap): TRPO+ 3050 [3000, 3090] vs TRPO 2991 [2951, 3031], difference +59; Welch t-test p = 0.157
+- TRPO+ > TRPO on Hopper-v2: **holds** (CIs disjoint): TRPO+ 2466 [2426, 2506] vs TRPO 2043 [2003, 2083], difference +423; Welch t-test p = 2.49e-05
+
+## Aggregates across tasks (rliable)
+
+Normalised score = score / reference score of the task (Walker2d-v2: 3292, the paper's PPO mean; Hopper-v2: 2513, the paper's PPO mean). IQM and mean pool every agent of every task; 95% stratified bootstrap CIs (agents resampled within each task).
+
+| Algorithm | agents | IQM | mean |
+|---|---|---|---|
+| PPO | 8 | 1.00 [0.99, 1.01] | 1.00 [0.99, 1.01] |
+| PPO-M | - | not computed: ppo-m/Hopper-v2 has no agent with a score | - |
+| TRPO | 8 | 0.86 [0.85, 0.87] | 0.86 [0.85, 0.87] |
+| TRPO+ | 8 | 0.95 [0.94, 0.96] | 0.95 [0.94, 0.97] |
+
+- P(TRPO+ > TRPO), averaged over tasks: 0.91 [0.72, 1.00]
+- P(PPO > PPO-M), averaged over tasks: not computed (ppo-m/Hopper-v2 has no agent with a score)
+
+## Regression check against the paper
+
+- check against the paper (Engstrom, Ilyas et al., Implementation Matters in Deep Policy Gradients, ICLR 2020, Table 2 (label tab:trpoplus): Full ablation of step choices (PPO or TRPO) and presence of code-level optimizations): tolerance 15% of the reference mean as the minimum effect to detect; two-sided Welch test at alpha 0.05, 80% power required
+- protocol difference: budget 20480 env steps per agent, the paper's 999424
+- protocol note: task set: the paper also reports Humanoid-v2, which this study does not run
+- protocol note: score: the paper does not state its per-agent score
+
+- ppo/Walker2d-v2: INCONCLUSIVE: not comparable: budget 20480 env steps per agent, the paper's 999424
+- ppo/Hopper-v2: INCONCLUSIVE: not comparable: budget 20480 env steps per agent, the paper's 999424
+- ppo-m/Walker2d-v2: INCONCLUSIVE: not comparable: budget 20480 env steps per agent, the paper's 999424
+- ppo-m/Hopper-v2: INCONCLUSIVE: no runs in the store
+- trpo/Walker2d-v2: INCONCLUSIVE: not comparable: budget 20480 env steps per agent, the paper's 999424
+- trpo/Hopper-v2: INCONCLUSIVE: not comparable: budget 20480 env steps per agent, the paper's 999424
+- trpo-plus/Walker2d-v2: INCONCLUSIVE: not comparable: budget 20480 env steps per agent, the paper's 999424
+- trpo-plus/Hopper-v2: INCONCLUSIVE: not comparable: budget 20480 env steps per agent, the paper's 999424
 
 ## Missing cells
 
@@ -103,19 +133,29 @@ Synthetic Table 2 check
 )MD";
 
 const char* kExpectedCsv =
-    R"CSV(kind,study,reduced,cell,algo,env,grid,score,agents,failed,unfinished,no_score,mean,ci_lo,ci_hi,ci_method,confidence,resamples,seed,paper_mean,paper_ci_lo,paper_ci_hi,paper_recomputed,verdict,diff,rel_diff,tolerance,within_tolerance
-cell,synth,true,ppo/Walker2d-v2,ppo,Walker2d-v2,,final5,4,0,0,0,3292,3252,3332.25,percentile,0.95,1000,0,3292,3157,3426,,overlap,0,0,0.15,true
-cell,synth,true,ppo/Hopper-v2,ppo,Hopper-v2,,final5,4,0,0,0,2513,2473,2553.25,percentile,0.95,1000,0,2513,2391,2632,,overlap,0,0,0.15,true
-cell,synth,true,ppo-m/Walker2d-v2,ppo-m,Walker2d-v2,,final5,4,0,0,0,2735,2695,2775.25,percentile,0.95,1000,0,2735,2602,2866,,overlap,0,0,0.15,true
-cell,synth,true,ppo-m/Hopper-v2,ppo-m,Hopper-v2,,final5,0,0,0,0,,,,percentile,0.95,1000,0,2142,2008,2279,,,,,0.15,missing
-cell,synth,true,trpo/Walker2d-v2,trpo,Walker2d-v2,,final5,4,0,0,0,2991,2951,3031.25,percentile,0.95,1000,0,2791,2709,2873,,higher,200,0.07165890361877464,0.15,true
-cell,synth,true,trpo/Hopper-v2,trpo,Hopper-v2,,final5,4,0,0,0,2043,2003,2083.25,percentile,0.95,1000,0,2043,1948,2136,,overlap,0,0,0.15,true
-cell,synth,true,trpo-plus/Walker2d-v2,trpo-plus,Walker2d-v2,,final5,4,0,0,0,3050,3010,3090.25,percentile,0.95,1000,0,3050,2976,3126,,overlap,0,0,0.15,true
-cell,synth,true,trpo-plus/Hopper-v2,trpo-plus,Hopper-v2,,final5,4,0,0,0,2466,2426,2506.25,percentile,0.95,1000,0,2466,2381,2549,,overlap,0,0,0.15,true
-aai,synth,true,aai/Walker2d-v2,,Walker2d-v2,,final5,,,,,256,216,316,percentile,0.95,1000,0,242,,,242,,14,0.05785123966942149,,
-acli,synth,true,acli/Walker2d-v2,,Walker2d-v2,,final5,,,,,557,497,617,percentile,0.95,1000,0,557,,,557,,0,0,,
-aai,synth,true,aai/Hopper-v2,,Hopper-v2,,final5,,,,,,,,percentile,0.95,1000,0,99,,,99,,,,,
-acli,synth,true,acli/Hopper-v2,,Hopper-v2,,final5,,,,,,,,percentile,0.95,1000,0,421,,,423,,,,,
+    R"CSV(kind,study,reduced,cell,algo,env,grid,score,agents,failed,unfinished,no_score,mean,ci_lo,ci_hi,ci_method,confidence,resamples,seed,paper_mean,paper_ci_lo,paper_ci_hi,paper_recomputed,verdict,verdict_reason,diff,rel_diff,tolerance,check,check_reason,min_detectable_diff,power_at_tolerance
+cell,synth,true,ppo/Walker2d-v2,ppo,Walker2d-v2,,final5,4,0,0,0,3292,3252,3332,percentile,0.95,1000,13809922578419486925,3292,3157,3426,,overlap,,0,0,0.15,inconclusive,"not comparable: budget 20480 env steps per agent, the paper's 999424",,
+cell,synth,true,ppo/Hopper-v2,ppo,Hopper-v2,,final5,4,0,0,0,2513,2473,2553,percentile,0.95,1000,11952852751623194570,2513,2391,2632,,overlap,,0,0,0.15,inconclusive,"not comparable: budget 20480 env steps per agent, the paper's 999424",,
+cell,synth,true,ppo-m/Walker2d-v2,ppo-m,Walker2d-v2,,final5,4,0,0,0,2735,2695,2775,percentile,0.95,1000,15590283068793233292,2735,2602,2866,,overlap,,0,0,0.15,inconclusive,"not comparable: budget 20480 env steps per agent, the paper's 999424",,
+cell,synth,true,ppo-m/Hopper-v2,ppo-m,Hopper-v2,,final5,0,0,0,0,,,,percentile,0.95,1000,8215400993627656124,2142,2008,2279,,,,,,0.15,inconclusive,no runs in the store,,
+cell,synth,true,trpo/Walker2d-v2,trpo,Walker2d-v2,,final5,4,0,0,0,2991,2951,3031,percentile,0.95,1000,14373859132644006163,2791,2709,2873,,higher,,200,0.07165890361877464,0.15,inconclusive,"not comparable: budget 20480 env steps per agent, the paper's 999424",,
+cell,synth,true,trpo/Hopper-v2,trpo,Hopper-v2,,final5,4,0,0,0,2043,2003,2083,percentile,0.95,1000,16227169190908849435,2043,1948,2136,,overlap,,0,0,0.15,inconclusive,"not comparable: budget 20480 env steps per agent, the paper's 999424",,
+cell,synth,true,trpo-plus/Walker2d-v2,trpo-plus,Walker2d-v2,,final5,4,0,0,0,3050,3000,3090,percentile,0.95,1000,5014955975842690244,3050,2976,3126,,overlap,,0,0,0.15,inconclusive,"not comparable: budget 20480 env steps per agent, the paper's 999424",,
+cell,synth,true,trpo-plus/Hopper-v2,trpo-plus,Hopper-v2,,final5,4,0,0,0,2466,2426,2506,percentile,0.95,1000,14118883622924350007,2466,2381,2549,,overlap,,0,0,0.15,inconclusive,"not comparable: budget 20480 env steps per agent, the paper's 999424",,
+aai,synth,true,aai/Walker2d-v2,,Walker2d-v2,,final5,,,,,256,216,322,percentile,0.95,1000,8433324188791116708,242,,,242,,,14,0.05785123966942149,,,,,
+acli,synth,true,acli/Walker2d-v2,,Walker2d-v2,,final5,,,,,557,497,617,percentile,0.95,1000,8433324188791116708,557,,,557,,,0,0,,,,,
+aai,synth,true,aai/Hopper-v2,,Hopper-v2,,final5,,,,,,,,percentile,0.95,1000,,99,,,99,,,,,,,,,
+acli,synth,true,acli/Hopper-v2,,Hopper-v2,,final5,,,,,,,,percentile,0.95,1000,,421,,,423,,,,,,,,,
+iqm,synth,true,iqm/ppo,ppo,,,final5,8,,,,1,0.9869076911844556,1.0140339493443329,percentile,0.95,1000,7347288557334602577,,,,,,,,,,,,,
+mean_normalised,synth,true,mean/ppo,ppo,,,final5,8,,,,0.9999999999999999,0.9894627674851403,1.0105254620082498,percentile,0.95,1000,17277163271046453084,,,,,,,,,,,,,
+iqm,synth,true,iqm/ppo-m,ppo-m,,,final5,,,,,,,,percentile,0.95,1000,,,,,,,,,,,,,,
+mean_normalised,synth,true,mean/ppo-m,ppo-m,,,final5,,,,,,,,percentile,0.95,1000,,,,,,,,,,,,,,
+iqm,synth,true,iqm/trpo,trpo,,,final5,8,,,,0.8626526630174369,0.8476770731443154,0.8727073047612923,percentile,0.95,1000,2207973466600966566,,,,,,,,,,,,,
+mean_normalised,synth,true,mean/trpo,trpo,,,final5,8,,,,0.8607693819598599,0.849299620104255,0.8708331348917585,percentile,0.95,1000,4701563139163193937,,,,,,,,,,,,,
+iqm,synth,true,iqm/trpo-plus,trpo-plus,,,final5,8,,,,0.9520095745138644,0.9389172656983201,0.9648891378440856,percentile,0.95,1000,13523697582787369123,,,,,,,,,,,,,
+mean_normalised,synth,true,mean/trpo-plus,trpo-plus,,,final5,8,,,,0.9538928555714417,0.9438382138275863,0.9653626174270462,percentile,0.95,1000,11554327609025145235,,,,,,,,,,,,,
+probability_of_improvement,synth,true,poi/trpo-plus/trpo,trpo-plus>trpo,,,final5,,,,,0.90625,0.71875,1,percentile,0.95,1000,10773775750884570555,,,,,,,,,,,,,
+probability_of_improvement,synth,true,poi/ppo/ppo-m,ppo>ppo-m,,,final5,,,,,,,,percentile,0.95,1000,,,,,,,,,,,,,,
 )CSV";
 
 TEST(ReportTables, MarkdownSnapshot) {

@@ -1,8 +1,9 @@
-// Unit tests of the report's parts: cell names, verdicts and tolerance, the LaTeX layout, the
+// Unit tests of the report's parts: cell names, verdicts, the regression-check rule, the LaTeX layout, the
 // Figure 1 best-learning-rate selection, and studies run with reducing overrides.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "common/error.h"
@@ -10,6 +11,7 @@
 #include "report/cell_key.h"
 #include "report/figures.h"
 #include "report/paper_comparison.h"
+#include "report/regression_check.h"
 #include "report/study_report.h"
 #include "report/study_results.h"
 #include "report/table_render.h"
@@ -55,24 +57,52 @@ TEST(CellKey, ExpectedCellsAreAlgosTimesEnvsTimesGrid) {
   EXPECT_EQ(cell_string(cells[11]), "trpo/Hopper-v2/a=2/b=z");
 }
 
-TEST(PaperComparison, VerdictDifferenceAndTolerance) {
+TEST(PaperComparison, VerdictAndDifference) {
   const stats::PaperCell paper{1000.0, 950.0, 1050.0};
-  auto c = compare_with_paper(1040, 990, 1090, paper, 0.15);
+  auto c = compare_with_paper(1040, 990, 1090, paper);
   EXPECT_EQ(c.verdict, Verdict::overlap);
   EXPECT_DOUBLE_EQ(c.diff, 40.0);
-  EXPECT_TRUE(*c.within_tolerance);
-  c = compare_with_paper(1100, 1060, 1140, paper, 0.15);  // disjoint but only 10% off
+  c = compare_with_paper(1100, 1060, 1140, paper);
   EXPECT_EQ(c.verdict, Verdict::higher);
-  EXPECT_TRUE(*c.within_tolerance);
-  c = compare_with_paper(700, 650, 749, paper, 0.15);  // disjoint and 30% off
+  c = compare_with_paper(700, 650, 749, paper);
   EXPECT_EQ(c.verdict, Verdict::lower);
   EXPECT_NEAR(c.rel_diff, -0.3, 1e-12);
-  EXPECT_FALSE(*c.within_tolerance);
-  c = compare_with_paper(700, 100, 1500, paper, 0.15);  // 30% off but CIs overlap
-  EXPECT_TRUE(*c.within_tolerance);
-  c = compare_with_paper(700, 650, 749, stats::PaperCell{1000.0, {}, {}}, std::nullopt);
+  c = compare_with_paper(700, 650, 749, stats::PaperCell{1000.0, {}, {}});
   EXPECT_EQ(c.verdict, Verdict::lower);  // a printed cell without CI is a point
-  EXPECT_FALSE(c.within_tolerance.has_value());
+  c = unresolved_comparison(1010, paper, "fewer than 2 agents");
+  EXPECT_EQ(c.verdict, Verdict::not_resolved);
+  EXPECT_EQ(c.reason, "fewer than 2 agents");
+  EXPECT_DOUBLE_EQ(c.diff, 10.0);
+}
+
+// A comparison with standard error 10 on infinite df: c = 1.96, CI = diff +- 19.6, smallest
+// detectable difference (1.96 + 0.8416) x 10 = 28.0.
+stats::WelchPower known_se_test(double diff) {
+  return stats::welch_power({diff, 100.0, std::numeric_limits<double>::infinity(), 0},
+                            {0.0, 0.0, std::numeric_limits<double>::infinity(), 0}, 0.05);
+}
+
+TEST(RegressionCheck, ClassifyDetectedOutsideToleranceIsARegression) {
+  EXPECT_EQ(classify(known_se_test(100.0), 50.0), CheckOutcome::regression);   // CI [80, 120]
+  EXPECT_EQ(classify(known_se_test(-40.0), 50.0), CheckOutcome::regression);   // [-59.6, -20.4]
+  // Detected but the whole CI [20.4, 59.6] lies inside (-100, 100): within the tolerance.
+  EXPECT_EQ(classify(known_se_test(40.0), 100.0), CheckOutcome::consistent);
+  // Not detected (CI [-9.6, 29.6]) and 28.0 <= 50: consistent and powered.
+  EXPECT_EQ(classify(known_se_test(10.0), 50.0), CheckOutcome::consistent);
+  // Not detected and 28.0 > 20: underpowered, inconclusive.
+  EXPECT_EQ(classify(known_se_test(10.0), 20.0), CheckOutcome::inconclusive);
+  EXPECT_NEAR(known_se_test(10.0).min_detectable, 28.0158, 1e-4);
+}
+
+TEST(RegressionCheck, ExitStatusIsOneForARegressionElseFourForInconclusive) {
+  RegressionCheck ok, reg, inc;
+  ok.cells = {CellCheck{"a", CheckOutcome::consistent}};
+  reg.cells = {CellCheck{"a", CheckOutcome::consistent}, CellCheck{"b", CheckOutcome::regression}};
+  inc.cells = {CellCheck{"a", CheckOutcome::inconclusive}};
+  EXPECT_EQ(check_exit_status({&ok}), 0);
+  EXPECT_EQ(check_exit_status({&ok, &inc}), 4);
+  EXPECT_EQ(check_exit_status({&inc, &reg}), 1);
+  EXPECT_EQ(check_exit_status({}), 0);
 }
 
 struct Loaded {
@@ -105,7 +135,7 @@ TEST(LatexTable, BooktabsLayoutLikeThePaper) {
        {"\\begin{tabular}{@{}lcc@{}}\n\\toprule\n & \\multicolumn{2}{c}{MuJoCo Task} \\\\\n"
         "Step & Walker2d-v2 & Hopper-v2 \\\\\n\\midrule\n"
         "PPO & 3292 [3252, 3332] & 2513 [2473, 2553] \\\\\n",
-        "\\midrule\nAAI & 242 [182, 302] & 99 [49, 159] \\\\\n"
+        "\\midrule\nAAI & 242 [182, 312] & 99 [49, 159] \\\\\n"
         "ACLI & 557 [497, 617] & 423 [373, 483] \\\\\n\\bottomrule\n",
         "4 agents per estimate", "\\textbf{Reduced protocol.}",
         "percentile bootstrap CIs, 1000 "

@@ -1,0 +1,280 @@
+#include "report/regression_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "report/text_format.h"
+
+namespace codelevel::report {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string join(const std::vector<std::string>& v) {
+  std::string out;
+  for (const std::string& x : v) out += (out.empty() ? "" : ", ") + x;
+  return out;
+}
+
+// The verdict on our side alone, if it decides the cell: a diverged run or all runs failed is a
+// regression; no agent, no score or fewer than 2 agents is inconclusive.
+std::optional<CellCheck> own_side(const CellSummary& s) {
+  CellCheck c;
+  c.cell = cell_string(s.cell->key);
+  c.ours_mean = s.mean.value_or(kNaN);
+  c.reference_mean = kNaN;
+  c.tolerance = kNaN;
+  c.power_at_tolerance = kNaN;
+  if (s.excluded) {
+    c.outcome = CheckOutcome::regression;
+    c.reason = "diverged: " + *s.excluded;
+    return c;
+  }
+  if (s.cell->finished.empty()) {
+    std::string reasons;
+    for (const std::string& r : s.cell->failure_reasons) {
+      reasons += (reasons.empty() ? "" : "; ") + (r.empty() ? "no reason recorded" : r);
+    }
+    if (s.cell->failed > 0) {
+      c.outcome = CheckOutcome::regression;
+      c.reason = fmt::format("no finished agent, {} failed ({})", s.cell->failed, reasons);
+    } else {
+      c.outcome = CheckOutcome::inconclusive;
+      c.reason = s.cell->unfinished > 0
+                     ? fmt::format("no finished agent yet ({} pending or running)",
+                                   s.cell->unfinished)
+                     : "no runs in the store";
+    }
+    return c;
+  }
+  if (s.scores.size() < kMinAgentsForCi) {
+    c.outcome = CheckOutcome::inconclusive;
+    c.reason = fmt::format("fewer than 2 agents with a score ({})", s.scores.size());
+    return c;
+  }
+  return std::nullopt;
+}
+
+// The check of a cell whose arms both exist.
+CellCheck compare(const CellSummary& s, const stats::ArmSummary& reference,
+                  double relative_tolerance, double alpha, double power) {
+  CellCheck c;
+  c.cell = cell_string(s.cell->key);
+  c.ours_mean = *s.mean;
+  c.reference_mean = reference.mean;
+  c.tolerance = relative_tolerance * std::abs(reference.mean);
+  const stats::WelchPower w = stats::welch_power(stats::arm_from_sample(s.scores), reference,
+                                                 alpha, power);
+  c.test = w;
+  c.power_at_tolerance = stats::welch_power_at(c.tolerance, w.se, w.df, alpha);
+  c.outcome = classify(w, c.tolerance);
+  switch (c.outcome) {
+    case CheckOutcome::regression:
+      c.reason = std::string(w.diff < 0 ? "ours lower" : "ours higher") +
+                 ", and the CI of the difference is not within the tolerance";
+      break;
+    case CheckOutcome::consistent:
+      c.reason = "no difference beyond the tolerance, adequately powered";
+      break;
+    case CheckOutcome::inconclusive:
+      c.reason = "underpowered: these agents cannot detect the tolerance with 80% power";
+      break;
+  }
+  return c;
+}
+
+CellCheck not_comparable(const CellSummary& s, const std::string& reason) {
+  CellCheck c;
+  c.cell = cell_string(s.cell->key);
+  c.outcome = CheckOutcome::inconclusive;
+  c.reason = reason;
+  c.ours_mean = s.mean.value_or(kNaN);
+  c.reference_mean = kNaN;
+  c.tolerance = kNaN;
+  c.power_at_tolerance = kNaN;
+  return c;
+}
+
+std::string env_list_difference(const std::vector<std::string>& a,
+                                const std::vector<std::string>& b) {
+  std::vector<std::string> out;
+  for (const std::string& x : a) {
+    if (std::find(b.begin(), b.end(), x) == b.end()) out.push_back(x);
+  }
+  return join(out);
+}
+
+}  // namespace
+
+std::string check_outcome_text(CheckOutcome o) {
+  switch (o) {
+    case CheckOutcome::consistent:
+      return "consistent";
+    case CheckOutcome::regression:
+      return "REGRESSION";
+    case CheckOutcome::inconclusive:
+      return "INCONCLUSIVE";
+  }
+  return "";
+}
+
+std::string check_outcome_id(CheckOutcome o) {
+  switch (o) {
+    case CheckOutcome::consistent:
+      return "consistent";
+    case CheckOutcome::regression:
+      return "regression";
+    case CheckOutcome::inconclusive:
+      return "inconclusive";
+  }
+  return "";
+}
+
+int RegressionCheck::count(CheckOutcome o) const {
+  return static_cast<int>(
+      std::count_if(cells.begin(), cells.end(), [o](const CellCheck& c) { return c.outcome == o; }));
+}
+
+CheckOutcome classify(const stats::WelchPower& w, double tolerance) {
+  const bool detected = w.ci_lo > 0.0 || w.ci_hi < 0.0;
+  const bool within = w.ci_lo > -tolerance && w.ci_hi < tolerance;
+  if (detected && !within) return CheckOutcome::regression;
+  return w.min_detectable <= tolerance ? CheckOutcome::consistent : CheckOutcome::inconclusive;
+}
+
+RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
+                                    const StudyDefinition& study, const stats::PaperTable& paper,
+                                    double relative_tolerance, double alpha) {
+  RegressionCheck r;
+  r.reference = "the paper (" + paper.source + ")";
+  r.reference_short = "paper";
+  r.relative_tolerance = relative_tolerance;
+  r.alpha = alpha;
+  if (paper.steps && *paper.steps != study.steps) {
+    r.protocol_differences.push_back(
+        fmt::format("budget {} env steps per agent, the paper's {}", study.steps, *paper.steps));
+  } else if (!paper.steps) {
+    r.protocol_notes.push_back("the paper table states no budget, so it is not compared");
+  }
+  if (const std::string extra = env_list_difference(study.envs, paper.envs); !extra.empty()) {
+    r.protocol_notes.push_back("task set: the paper table has no " + extra);
+  }
+  if (const std::string more = env_list_difference(paper.envs, study.envs); !more.empty()) {
+    r.protocol_notes.push_back("task set: the paper also reports " + more +
+                               ", which this study does not run");
+  }
+  r.protocol_notes.push_back("score: the paper does not state its per-agent score");
+  const int agents = stats::stated_agents(paper);
+  for (const CellSummary& s : ours) {
+    if (auto own = own_side(s)) {
+      r.cells.push_back(*own);
+      continue;
+    }
+    const CellKey& k = s.cell->key;
+    const bool in_paper =
+        k.grid.empty() && paper.results.count(k.algo) && paper.results.at(k.algo).count(k.env);
+    if (!in_paper) {
+      r.cells.push_back(not_comparable(s, "the paper has no value for this cell"));
+      continue;
+    }
+    if (!r.protocol_differences.empty()) {
+      r.cells.push_back(not_comparable(s, "not comparable: " + join(r.protocol_differences)));
+      continue;
+    }
+    const stats::PaperCell& p = paper.cell(k.algo, k.env);
+    const stats::ArmSummary arm =
+        p.ci_lo && p.ci_hi
+            ? stats::arm_from_published_ci(p.mean, *p.ci_lo, *p.ci_hi, paper.confidence, agents)
+            : stats::ArmSummary{p.mean, 0.0, std::numeric_limits<double>::infinity(), 0};
+    r.cells.push_back(compare(s, arm, relative_tolerance, alpha, r.power));
+  }
+  return r;
+}
+
+RegressionCheck check_against_reference(const std::vector<CellSummary>& ours,
+                                        const StudyDefinition& study,
+                                        const std::vector<CellSummary>& reference,
+                                        const StudyDefinition& reference_study,
+                                        const std::string& label, double relative_tolerance,
+                                        double alpha) {
+  RegressionCheck r;
+  r.reference = "reference store " + label;
+  r.reference_short = "reference";
+  r.relative_tolerance = relative_tolerance;
+  r.alpha = alpha;
+  if (study.steps != reference_study.steps) {
+    r.protocol_differences.push_back(fmt::format(
+        "budget {} env steps per agent, the reference's {}", study.steps, reference_study.steps));
+  }
+  if (const std::string extra = env_list_difference(study.envs, reference_study.envs);
+      !extra.empty()) {
+    r.protocol_notes.push_back("task set: the reference has no " + extra);
+  }
+  if (const std::string more = env_list_difference(reference_study.envs, study.envs);
+      !more.empty()) {
+    r.protocol_notes.push_back("task set: the reference also runs " + more);
+  }
+  if (study.score != reference_study.score) {
+    r.protocol_notes.push_back("score: the reference study's default is " +
+                               reference_study.score + ", this study's " + study.score +
+                               "; both sides are scored alike from their stored curves");
+  }
+  for (const CellSummary& s : ours) {
+    if (auto own = own_side(s)) {
+      r.cells.push_back(*own);
+      continue;
+    }
+    const CellSummary* ref = nullptr;
+    for (const CellSummary& x : reference) {
+      if (same_cell(x.cell->key, s.cell->key)) ref = &x;
+    }
+    if (ref == nullptr || ref->cell->finished.empty()) {
+      r.cells.push_back(not_comparable(s, "the reference store has no agents in this cell"));
+      continue;
+    }
+    if (ref->excluded) {
+      r.cells.push_back(not_comparable(s, "the reference cell is excluded: " + *ref->excluded));
+      continue;
+    }
+    if (ref->scores.size() < kMinAgentsForCi) {
+      r.cells.push_back(not_comparable(
+          s, fmt::format("the reference cell has fewer than 2 agents ({})", ref->scores.size())));
+      continue;
+    }
+    if (!r.protocol_differences.empty()) {
+      r.cells.push_back(not_comparable(s, "not comparable: " + join(r.protocol_differences)));
+      continue;
+    }
+    std::vector<std::string> ours_hashes, ref_hashes;
+    for (const AgentRun& a : s.cell->finished) ours_hashes.push_back(a.config_hash);
+    for (const AgentRun& a : ref->cell->finished) ref_hashes.push_back(a.config_hash);
+    std::sort(ours_hashes.begin(), ours_hashes.end());
+    ours_hashes.erase(std::unique(ours_hashes.begin(), ours_hashes.end()), ours_hashes.end());
+    std::sort(ref_hashes.begin(), ref_hashes.end());
+    ref_hashes.erase(std::unique(ref_hashes.begin(), ref_hashes.end()), ref_hashes.end());
+    if (ours_hashes != ref_hashes) {
+      r.cells.push_back(not_comparable(
+          s, "not comparable: the configuration differs (config hash " + join(ours_hashes) +
+                 " here, " + join(ref_hashes) + " in the reference)"));
+      continue;
+    }
+    r.cells.push_back(
+        compare(s, stats::arm_from_sample(ref->scores), relative_tolerance, alpha, r.power));
+  }
+  return r;
+}
+
+int check_exit_status(const std::vector<const RegressionCheck*>& checks) {
+  bool inconclusive = false;
+  for (const RegressionCheck* c : checks) {
+    if (c->count(CheckOutcome::regression) > 0) return 1;
+    inconclusive = inconclusive || c->count(CheckOutcome::inconclusive) > 0;
+  }
+  return inconclusive ? 4 : 0;
+}
+
+}  // namespace codelevel::report

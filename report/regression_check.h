@@ -1,0 +1,89 @@
+// `report --check` as a powered regression check of every cell against a reference: the paper's
+// published mean and CI, or the same cell of a reference store (per-agent scores on both sides).
+//
+// Per cell, Welch's comparison of our mean with the reference's (stats/power.h) at level
+// alpha = 1 - confidence, with the tolerance delta = relative tolerance x |reference mean| as the
+// minimum effect to detect:
+//   - REGRESSION   the (1 - alpha) CI of the difference excludes 0 and does not lie inside
+//                  (-delta, delta): a difference is detected and not shown to be within the
+//                  tolerance. Also: a cell of ours with a diverged run (non-finite metric), or
+//                  whose runs all failed.
+//   - consistent   not a regression, and the smallest difference these agents detect with 80%
+//                  power is <= delta. Then a true difference of delta is flagged with
+//                  probability >= 80%: the rule flags |diff| > max(c se, delta - c se), which a
+//                  difference of delta exceeds with probability >= min(power(delta), 1 - alpha/2).
+//   - INCONCLUSIVE not a regression, but underpowered (smallest detectable difference > delta),
+//                  or not comparable: fewer than 2 agents, no reference cell, no finished agent,
+//                  a different configuration, or a protocol difference (budget).
+// The paper arm: se = CI width / (2 z_{0.975}), df = the stated agent count - 1 (">= 80": 79).
+// Exit status of the check: 1 if any cell is a regression, else 4 if any is inconclusive, else 0.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/cell_summary.h"
+#include "report/study_definition.h"
+#include "stats/paper_reference.h"
+#include "stats/power.h"
+
+namespace codelevel::report {
+
+// Outcome of checking one cell against one reference.
+enum class CheckOutcome { consistent, regression, inconclusive };
+
+// The outcome's text ("consistent", "REGRESSION", "INCONCLUSIVE").
+std::string check_outcome_text(CheckOutcome o);
+
+// The outcome's id for CSV ("consistent", "regression", "inconclusive").
+std::string check_outcome_id(CheckOutcome o);
+
+// One cell checked against one reference.
+struct CellCheck {
+  std::string cell;                       // cell string
+  CheckOutcome outcome = CheckOutcome::inconclusive;
+  std::string reason;                     // why, one phrase ("fewer than 2 agents", ...)
+  std::optional<stats::WelchPower> test;  // the comparison, when both arms exist
+  double ours_mean = 0.0;                 // our mean, score units (NaN if none)
+  double reference_mean = 0.0;            // the reference's mean, score units (NaN if none)
+  double tolerance = 0.0;                 // delta, score units (NaN if no reference mean)
+  double power_at_tolerance = 0.0;        // power of the test at delta (NaN if no test)
+};
+
+// Every cell of a study checked against one reference.
+struct RegressionCheck {
+  std::string reference;               // "the paper (<source>)" or "reference store <path>"
+  std::string reference_short;         // "paper" or "reference", in per-cell lines
+  double relative_tolerance = 0.0;     // the study's [tolerance] relative
+  double alpha = 0.05;                 // test level, 1 - confidence
+  double power = 0.8;                  // required power at the tolerance
+  std::vector<std::string> protocol_differences;  // make every cell not comparable
+  std::vector<std::string> protocol_notes;        // named differences that do not block
+  std::vector<CellCheck> cells;                   // one per cell of ours, in cell order
+
+  // Cells with outcome `o`.
+  int count(CheckOutcome o) const;
+};
+
+// The outcome of a cell with both arms: regression, consistent or inconclusive (underpowered).
+CheckOutcome classify(const stats::WelchPower& test, double tolerance);
+
+// Checks every cell of `ours` (the summaries of `study`) against the paper table.
+RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
+                                    const StudyDefinition& study, const stats::PaperTable& paper,
+                                    double relative_tolerance, double alpha);
+
+// Checks every cell of `ours` against the same cell (same_cell) of a reference store's
+// summaries `reference` of `reference_study`; `label` names the store.
+RegressionCheck check_against_reference(const std::vector<CellSummary>& ours,
+                                        const StudyDefinition& study,
+                                        const std::vector<CellSummary>& reference,
+                                        const StudyDefinition& reference_study,
+                                        const std::string& label, double relative_tolerance,
+                                        double alpha);
+
+// Exit status of a set of checks: 1 if any regression, else 4 if anything inconclusive, else 0.
+int check_exit_status(const std::vector<const RegressionCheck*>& checks);
+
+}  // namespace codelevel::report
