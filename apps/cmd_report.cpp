@@ -79,13 +79,12 @@ int run_report(const Args& args) {
       "difference its agents can detect")(
       "reference-store", po::value(&reference_store),
       "with --check: a result store of the same study and protocol to compare with, cell by "
-      "cell")(
-      "resamples", po::value(&resamples)->default_value(1000), "bootstrap resamples")(
+      "cell")("resamples", po::value(&resamples)->default_value(1000), "bootstrap resamples")(
       "seed", po::value(&seed)->default_value(0), "bootstrap seed")(
       "ci", po::value(&ci)->default_value("percentile"), "CI method: percentile | bca")(
       "confidence", po::value(&confidence)->default_value(0.95, "0.95"),
-      "CI coverage; the --check test level is 1 - confidence")(
-      "no-figures", "with --out: skip the figures")(
+      "CI coverage; the --check test level is 1 - confidence")("no-figures",
+                                                               "with --out: skip the figures")(
       "no-render", "with --out: write figure data and gnuplot scripts but do not run gnuplot");
   po::variables_map vm;
   po::store(po::command_line_parser(args).options(desc).run(), vm);

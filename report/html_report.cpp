@@ -165,7 +165,8 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
       o << (t ? "; " : "") << html_escape(a.envs[t]) << ": " << fmt_int(a.one[t]) << ", "
         << html_escape(a.one_source[t]);
     }
-    o << "). IQM and mean pool every agent of every task; " << r.options.bootstrap.confidence * 100.0
+    o << "). IQM and mean pool every agent of every task; "
+      << r.options.bootstrap.confidence * 100.0
       << "% stratified bootstrap CIs (agents resampled within each task).</p>\n"
          "<table id=\"aggregates\">\n<thead><tr><th>Algorithm</th><th>agents</th><th>IQM</th>"
          "<th>mean</th></tr></thead>\n<tbody>\n";
@@ -196,7 +197,8 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
     const bool paper = r.paper_check && c == &*r.paper_check;
     o << "<h2>Regression check against " << (paper ? "the paper" : "the reference store")
       << "</h2>\n<ul class=\"check\" id=\"check-" << (paper ? "paper" : "reference") << "\">\n";
-    for (const std::string& line : check_header_lines(*c)) o << "<li>" << html_escape(line) << "</li>\n";
+    for (const std::string& line : check_header_lines(*c))
+      o << "<li>" << html_escape(line) << "</li>\n";
     for (const CellCheck& cell : c->cells) {
       o << "<li class=\"" << check_outcome_id(cell.outcome) << "\">"
         << html_escape(check_cell_line(*c, cell)) << "</li>\n";

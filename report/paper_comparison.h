@@ -30,8 +30,8 @@ std::string verdict_id(Verdict v);
 struct PaperComparison {
   stats::PaperCell paper;  // the printed cell
   Verdict verdict = Verdict::not_resolved;
-  std::string reason;    // why not resolved ("fewer than 2 agents", ...); "" otherwise
-  double diff = 0.0;     // ours - paper (mean), score units; NaN if we have no mean
+  std::string reason;     // why not resolved ("fewer than 2 agents", ...); "" otherwise
+  double diff = 0.0;      // ours - paper (mean), score units; NaN if we have no mean
   double rel_diff = 0.0;  // diff / |paper mean|
 };
 

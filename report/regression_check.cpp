@@ -44,10 +44,10 @@ std::optional<CellCheck> own_side(const CellSummary& s) {
       c.reason = fmt::format("no finished agent, {} failed ({})", s.cell->failed, reasons);
     } else {
       c.outcome = CheckOutcome::inconclusive;
-      c.reason = s.cell->unfinished > 0
-                     ? fmt::format("no finished agent yet ({} pending or running)",
-                                   s.cell->unfinished)
-                     : "no runs in the store";
+      c.reason =
+          s.cell->unfinished > 0
+              ? fmt::format("no finished agent yet ({} pending or running)", s.cell->unfinished)
+              : "no runs in the store";
     }
     return c;
   }
@@ -67,8 +67,8 @@ CellCheck compare(const CellSummary& s, const stats::ArmSummary& reference,
   c.ours_mean = *s.mean;
   c.reference_mean = reference.mean;
   c.tolerance = relative_tolerance * std::abs(reference.mean);
-  const stats::WelchPower w = stats::welch_power(stats::arm_from_sample(s.scores), reference,
-                                                 alpha, power);
+  const stats::WelchPower w =
+      stats::welch_power(stats::arm_from_sample(s.scores), reference, alpha, power);
   c.test = w;
   c.power_at_tolerance = stats::welch_power_at(c.tolerance, w.se, w.df, alpha);
   c.outcome = classify(w, c.tolerance);
@@ -135,8 +135,8 @@ std::string check_outcome_id(CheckOutcome o) {
 }
 
 int RegressionCheck::count(CheckOutcome o) const {
-  return static_cast<int>(
-      std::count_if(cells.begin(), cells.end(), [o](const CellCheck& c) { return c.outcome == o; }));
+  return static_cast<int>(std::count_if(cells.begin(), cells.end(),
+                                        [o](const CellCheck& c) { return c.outcome == o; }));
 }
 
 CheckOutcome classify(const stats::WelchPower& w, double tolerance) {
@@ -219,8 +219,8 @@ RegressionCheck check_against_reference(const std::vector<CellSummary>& ours,
     r.protocol_notes.push_back("task set: the reference also runs " + more);
   }
   if (study.score != reference_study.score) {
-    r.protocol_notes.push_back("score: the reference study's default is " +
-                               reference_study.score + ", this study's " + study.score +
+    r.protocol_notes.push_back("score: the reference study's default is " + reference_study.score +
+                               ", this study's " + study.score +
                                "; both sides are scored alike from their stored curves");
   }
   for (const CellSummary& s : ours) {

@@ -41,7 +41,7 @@ std::string check_outcome_id(CheckOutcome o);
 
 // One cell checked against one reference.
 struct CellCheck {
-  std::string cell;                       // cell string
+  std::string cell;  // cell string
   CheckOutcome outcome = CheckOutcome::inconclusive;
   std::string reason;                     // why, one phrase ("fewer than 2 agents", ...)
   std::optional<stats::WelchPower> test;  // the comparison, when both arms exist
@@ -53,11 +53,11 @@ struct CellCheck {
 
 // Every cell of a study checked against one reference.
 struct RegressionCheck {
-  std::string reference;               // "the paper (<source>)" or "reference store <path>"
-  std::string reference_short;         // "paper" or "reference", in per-cell lines
-  double relative_tolerance = 0.0;     // the study's [tolerance] relative
-  double alpha = 0.05;                 // test level, 1 - confidence
-  double power = 0.8;                  // required power at the tolerance
+  std::string reference;            // "the paper (<source>)" or "reference store <path>"
+  std::string reference_short;      // "paper" or "reference", in per-cell lines
+  double relative_tolerance = 0.0;  // the study's [tolerance] relative
+  double alpha = 0.05;              // test level, 1 - confidence
+  double power = 0.8;               // required power at the tolerance
   std::vector<std::string> protocol_differences;  // make every cell not comparable
   std::vector<std::string> protocol_notes;        // named differences that do not block
   std::vector<CellCheck> cells;                   // one per cell of ours, in cell order

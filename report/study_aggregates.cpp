@@ -23,8 +23,7 @@ const CellSummary* grid_free(const std::vector<CellSummary>& s, const std::strin
 }
 
 // Per task, the scores of `algo`'s agents, or the reason they cannot be aggregated.
-std::optional<stats::Strata> task_scores(const std::vector<CellSummary>& s,
-                                         const std::string& algo,
+std::optional<stats::Strata> task_scores(const std::vector<CellSummary>& s, const std::string& algo,
                                          const std::vector<std::string>& envs,
                                          std::string& reason) {
   stats::Strata out;

@@ -22,22 +22,22 @@ namespace codelevel::report {
 
 // The aggregates of one algorithm over the study's tasks.
 struct AlgoAggregate {
-  std::string algo;                    // algorithm id
-  std::optional<stats::StatCi> iqm;    // IQM of normalised scores, tasks pooled
-  std::optional<stats::StatCi> mean;   // mean of normalised scores, tasks pooled
-  std::vector<double> profile;         // per threshold: fraction of agents above it
-  std::vector<double> profile_lo;      // per threshold: lower end of the bootstrap band
-  std::vector<double> profile_hi;      // per threshold: upper end of the bootstrap band
-  int agents = 0;                      // agents over all tasks
-  std::string reason;                  // why the aggregates are absent ("" if present)
+  std::string algo;                   // algorithm id
+  std::optional<stats::StatCi> iqm;   // IQM of normalised scores, tasks pooled
+  std::optional<stats::StatCi> mean;  // mean of normalised scores, tasks pooled
+  std::vector<double> profile;        // per threshold: fraction of agents above it
+  std::vector<double> profile_lo;     // per threshold: lower end of the bootstrap band
+  std::vector<double> profile_hi;     // per threshold: upper end of the bootstrap band
+  int agents = 0;                     // agents over all tasks
+  std::string reason;                 // why the aggregates are absent ("" if present)
 };
 
 // Probability of improvement of x over y, averaged over tasks.
 struct ImprovementPair {
-  std::string x;                      // algorithm id of X
-  std::string y;                      // algorithm id of Y
-  std::optional<stats::StatCi> poi;   // P(X > Y) with its CI (absent: see reason)
-  std::string reason;                 // why it is absent ("" if present)
+  std::string x;                     // algorithm id of X
+  std::string y;                     // algorithm id of Y
+  std::optional<stats::StatCi> poi;  // P(X > Y) with its CI (absent: see reason)
+  std::string reason;                // why it is absent ("" if present)
 };
 
 // Every aggregate of a study.

@@ -41,8 +41,8 @@ bool has_algo(const StudyDefinition& d, const std::string& algo) {
 std::string ci_text(double v, double lo, double hi) { return fmt_mean_ci(v, lo, hi); }
 
 // Why a claim on `cells` cannot be checked ("missing cells", "too few agents"), with the cells.
-bool claim_inputs_missing(ClaimCheck& c, const std::vector<std::pair<std::string,
-                                                                     const CellSummary*>>& cells) {
+bool claim_inputs_missing(ClaimCheck& c,
+                          const std::vector<std::pair<std::string, const CellSummary*>>& cells) {
   std::string missing, few;
   for (const auto& [name, s] : cells) {
     if (s == nullptr || !s->mean) {
@@ -170,8 +170,8 @@ void build_metrics(StudyReport& r) {
                                {"ppo-m/" + env, ppo_m},
                                {"trpo/" + env, trpo},
                                {"trpo-plus/" + env, trpo_plus}});
-      c.detail = "needs PPO, PPO-M, TRPO and TRPO+ with >= 2 agents each on " + env + "; " +
-                 c.detail;
+      c.detail =
+          "needs PPO, PPO-M, TRPO and TRPO+ with >= 2 agents each on " + env + "; " + c.detail;
     }
     r.claims.push_back(c);
     r.metrics.push_back(aai);
@@ -271,8 +271,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
     r.paper_check = check_against_paper(r.summaries, d, *r.paper, *d.tolerance, alpha);
   }
   if (options.reference && d.tolerance) {
-    r.reference_summaries =
-        summarize_cells(*options.reference, options.score, options.bootstrap);
+    r.reference_summaries = summarize_cells(*options.reference, options.score, options.bootstrap);
     r.reference_check =
         check_against_reference(r.summaries, d, r.reference_summaries, options.reference->study,
                                 options.reference_label, *d.tolerance, alpha);
@@ -325,9 +324,10 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
       if (s.mean && !s.ci) single += (single.empty() ? "" : ", ") + cell_string(s.cell->key);
     }
     if (!single.empty()) {
-      r.notes.push_back("Cells with 1 agent have a mean but no CI, and are neither compared nor "
-                        "counted as consistent: " +
-                        single + ".");
+      r.notes.push_back(
+          "Cells with 1 agent have a mean but no CI, and are neither compared nor "
+          "counted as consistent: " +
+          single + ".");
     }
   }
   for (const CellSummary& s : r.summaries) {

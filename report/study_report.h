@@ -75,9 +75,9 @@ struct StudyReport {
   int unresolved = 0;  // of those, not resolved (fewer than 2 agents, or excluded)
   bool reduced =
       false;  // the study is reduced, or was run with fewer agents/steps/cells than its file
-  StudyAggregates aggregates;                 // rliable aggregates across tasks
-  std::optional<RegressionCheck> paper_check;  // against the paper (study with tolerance+paper)
-  std::vector<CellSummary> reference_summaries;   // the reference store's cells, if given
+  StudyAggregates aggregates;                      // rliable aggregates across tasks
+  std::optional<RegressionCheck> paper_check;      // against the paper (study with tolerance+paper)
+  std::vector<CellSummary> reference_summaries;    // the reference store's cells, if given
   std::optional<RegressionCheck> reference_check;  // against the reference store, if given
 
   // The one-line agreement summary ("11/12 cells consistent with the paper ...").

@@ -25,7 +25,8 @@ std::string paper_text(const stats::PaperCell& p) {
 
 std::string verdict_cell(const PaperComparison& c) {
   std::string s = verdict_text(c.verdict) + (c.reason.empty() ? "" : " (" + c.reason + ")");
-  if (std::isfinite(c.diff)) s += ", " + fmt_signed_int(c.diff) + " (" + fmt_percent(c.rel_diff) + ")";
+  if (std::isfinite(c.diff))
+    s += ", " + fmt_signed_int(c.diff) + " (" + fmt_percent(c.rel_diff) + ")";
   return s;
 }
 
@@ -88,8 +89,9 @@ std::string check_cell_line(const RegressionCheck& check, const CellCheck& c) {
                    fmt_int(c.ours_mean), check.reference_short, fmt_int(c.reference_mean),
                    fmt_signed_int(w.diff), fmt_signed_int(w.ci_lo), fmt_signed_int(w.ci_hi),
                    (1.0 - check.alpha) * 100.0, w.p_value);
-  s += fmt::format("; smallest detectable difference {} (tolerance {}), power {:.2f} at the tolerance",
-                   fmt_int(w.min_detectable), fmt_int(c.tolerance), c.power_at_tolerance);
+  s += fmt::format(
+      "; smallest detectable difference {} (tolerance {}), power {:.2f} at the tolerance",
+      fmt_int(w.min_detectable), fmt_int(c.tolerance), c.power_at_tolerance);
   return s;
 }
 
@@ -200,7 +202,8 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
     for (std::size_t t = 0; t < a.envs.size(); ++t) {
       o << (t ? "; " : "") << a.envs[t] << ": " << fmt_int(a.one[t]) << ", " << a.one_source[t];
     }
-    o << "). IQM and mean pool every agent of every task; " << r.options.bootstrap.confidence * 100.0
+    o << "). IQM and mean pool every agent of every task; "
+      << r.options.bootstrap.confidence * 100.0
       << "% stratified bootstrap CIs (agents resampled within each task).\n\n";
     o << "| Algorithm | agents | IQM | mean |\n|---|---|---|---|\n";
     for (const AlgoAggregate& g : a.algos) {
@@ -223,8 +226,8 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
     }
   }
   for (const RegressionCheck* c : r.checks()) {
-    o << "\n## Regression check against " << (r.paper_check && c == &*r.paper_check ? "the paper" : "the reference store")
-      << "\n\n";
+    o << "\n## Regression check against "
+      << (r.paper_check && c == &*r.paper_check ? "the paper" : "the reference store") << "\n\n";
     for (const std::string& line : check_header_lines(*c)) o << "- " << line << "\n";
     o << "\n";
     for (const CellCheck& cell : c->cells) o << "- " << md_cell(check_cell_line(*c, cell)) << "\n";

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Renders a codelevel HTML report in headless Chromium and checks the page's content (the DOM
-# after parsing and layout): the results table, the paper comparison, the claims, the inline SVG
-# figures. Builds a small synthetic store with sqlite3 if no report is given.
+# after parsing and layout): the results table, the paper comparison, the claims, the aggregates,
+# the regression check, the inline SVG figures. Builds a small synthetic store with sqlite3 if no
+# report is given.
 #   scripts/render-report-test.sh [REPORT.html]     (default: a synthetic report built here)
 # Needs: a built codelevel (build-report/ or build/, or $CODELEVEL), sqlite3; installs chromium
 # with apt-get if it is missing. Exit 0 when every check passes.
@@ -89,11 +90,15 @@ check "paper value beside a cell" "<td>3292 \[3157, 3426\]</td>"
 check "verdict beside a cell" "<td class=\"(overlap|higher|lower)\">(CIs overlap|ours higher|ours lower), [+-][0-9]+"
 check "AAI and ACLI rows" "<td>ACLI</td>"
 check "agreement summary" "<p id=\"summary\">[0-9]+/[0-9]+ cells consistent with the paper"
-check "claims checked" "ACLI &gt; AAI on [A-Za-z0-9-]+: <b>(holds|does not hold|not checked)</b>"
+check "claims checked" "ACLI &gt; AAI on [A-Za-z0-9-]+: <b>(holds|reversed|not resolved)</b> \\("
+check "aggregates across tasks" "<table id=\"aggregates\">"
+check "probability of improvement" "<li>P\\(TRPO\\+ &gt; TRPO\\), averaged over tasks: [0-9.]+ \\["
+check "regression check against the paper" "<ul class=\"check\" id=\"check-paper\">"
 check "score label" "score (final5|max|last100) \("
 check "configuration per cell" "<table id=\"cells\">"
 if grep -q "rendered by gnuplot" "$work/dom.html"; then
   check "inline SVG figure" "<svg"
+  check "performance profile figure" "<figure id=\"fig-performance_profile\">"
 fi
 end=$(date +%s.%N)
 printf 'render-report-test: %s in %.1f s (chromium %s)\n' "$([ $fail -eq 0 ] && echo passed || echo FAILED)" \

@@ -15,11 +15,11 @@
 // BCa (Efron 1987; Efron & Tibshirani 1993 §14.3): z0 = Phi^-1(p0) with p0 = (#{r_b < est} +
 // 0.5*#{r_b = est}) / B, clamped to [0.5/B, 1-0.5/B], where r_b = est means |r_b - est| <= 1e-9 *
 // max(|est|, max_b |r_b|) (so a discrete statistic such as the IQM or the probability of
-// improvement ties with its estimate whatever order its sums were taken in); acceleration a from the jackknife values
-// t_(i): a = sum(d^3) / (6 * sum(d^2)^1.5), d_i = mean(t_(.)) - t_(i) (a = 0 when all d are 0);
-// levels a_lo/hi = Phi(z0 + (z0+z)/(1 - a(z0+z))) with z = Phi^-1(alpha/2), Phi^-1(1-alpha/2)
-// (a level whose denominator is <= 0 goes to 0 for lo, 1 for hi); interval [q(a_lo), q(a_hi)]
-// with the type-7 rule above.
+// improvement ties with its estimate whatever order its sums were taken in); acceleration a from
+// the jackknife values t_(i): a = sum(d^3) / (6 * sum(d^2)^1.5), d_i = mean(t_(.)) - t_(i) (a = 0
+// when all d are 0); levels a_lo/hi = Phi(z0 + (z0+z)/(1 - a(z0+z))) with z = Phi^-1(alpha/2),
+// Phi^-1(1-alpha/2) (a level whose denominator is <= 0 goes to 0 for lo, 1 for hi); interval
+// [q(a_lo), q(a_hi)] with the type-7 rule above.
 #pragma once
 
 #include <cstddef>

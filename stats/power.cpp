@@ -53,8 +53,7 @@ ArmSummary arm_from_sample(std::span<const double> scores) {
   return {mean, ss / (n - 1.0) / n, n - 1.0, static_cast<int>(scores.size())};
 }
 
-ArmSummary arm_from_published_ci(double mean, double lo, double hi, double confidence,
-                                 int agents) {
+ArmSummary arm_from_published_ci(double mean, double lo, double hi, double confidence, int agents) {
   check_level(confidence, "the published CI's confidence");
   if (!std::isfinite(mean) || !std::isfinite(lo) || !std::isfinite(hi) || hi < lo) {
     throw InputError("power analysis: a published mean and CI must be finite with lo <= hi");

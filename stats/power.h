@@ -53,8 +53,7 @@ struct WelchPower {
 
 // Compares arm a with arm b at level `alpha` (in (0, 1)); `power` in (0, 1) sets
 // min_detectable. Throws codelevel::InputError for invalid levels or non-finite arms.
-WelchPower welch_power(const ArmSummary& a, const ArmSummary& b, double alpha,
-                       double power = 0.8);
+WelchPower welch_power(const ArmSummary& a, const ArmSummary& b, double alpha, double power = 0.8);
 
 // Power of the level-alpha two-sided test with standard error `se` and `df` degrees of freedom
 // to detect a true difference `effect` (header formula; 1 if se = 0 and effect != 0).

@@ -25,9 +25,9 @@ struct StoreFiles {
   std::string dir, study, store;
 };
 
-StoreFiles make_store(const std::string& tag, const std::function<bool(const std::string&,
-                                                                  const std::string&)>& skip,
-                 const std::function<void(SyntheticStore&)>& extra) {
+StoreFiles make_store(const std::string& tag,
+                      const std::function<bool(const std::string&, const std::string&)>& skip,
+                      const std::function<void(SyntheticStore&)>& extra) {
   StoreFiles s;
   s.dir = testing::temp_dir(tag);
   s.study = s.dir + "/synth.toml";
@@ -62,7 +62,8 @@ std::string markdown_of(const StoreFiles& s) {
 
 TEST(NonFiniteReport, InfiniteIterationNamesTheRunAndLeavesTheCellOut) {
   const StoreFiles s = make_store(
-      "inf", [](const std::string& a, const std::string& e) { return a == "ppo" && e == "Hopper-v2"; },
+      "inf",
+      [](const std::string& a, const std::string& e) { return a == "ppo" && e == "Hopper-v2"; },
       [](SyntheticStore& st) { cell_with_bad_agent(st, "ppo", "Hopper-v2", 2, kInf); });
   const std::string md = markdown_of(s);
   for (const char* shown : {"inf [", "| inf", "+inf |", "-inf |"}) {
@@ -73,8 +74,8 @@ TEST(NonFiniteReport, InfiniteIterationNamesTheRunAndLeavesTheCellOut) {
   EXPECT_NE(md.find("mean_return = +infinity at iteration 8"), std::string::npos) << md;
   EXPECT_NE(md.find("7/8 cells consistent with the paper"), std::string::npos) << md;
   // --check: a diverged run in a finished store is a regression.
-  const auto r = testing::run_codelevel("report --store '" + s.store + "' --study '" + s.study +
-                                        "' --check");
+  const auto r =
+      testing::run_codelevel("report --store '" + s.store + "' --study '" + s.study + "' --check");
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("ppo/Hopper-v2"), std::string::npos) << r.err;
 }
@@ -83,7 +84,9 @@ TEST(NonFiniteReport, PlusAndMinusInfinityInOneCellAreNotAnOverlap) {
   const StoreFiles s = make_store(
       "pminf",
       [](const std::string& a, const std::string& e) { return a == "ppo-m" && e == "Walker2d-v2"; },
-      [](SyntheticStore& st) { cell_with_bad_agent(st, "ppo-m", "Walker2d-v2", 0, kInf, 3, -kInf); });
+      [](SyntheticStore& st) {
+        cell_with_bad_agent(st, "ppo-m", "Walker2d-v2", 0, kInf, 3, -kInf);
+      });
   const std::string md = markdown_of(s);
   EXPECT_EQ(md.find("- [-, -]"), std::string::npos) << md;
   EXPECT_NE(md.find("ppo-m/Walker2d-v2: excluded"), std::string::npos) << md;
@@ -98,7 +101,8 @@ TEST(NonFiniteReport, InfinityInAWelchCellDoesNotAbortTheReport) {
       "welch",
       [](const std::string& a, const std::string& e) { return a == "trpo" && e == "Walker2d-v2"; },
       [](SyntheticStore& st) { cell_with_bad_agent(st, "trpo", "Walker2d-v2", 1, kInf); });
-  const auto r = testing::run_codelevel("report --store '" + s.store + "' --study '" + s.study + "'");
+  const auto r =
+      testing::run_codelevel("report --store '" + s.store + "' --study '" + s.study + "'");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("TRPO+ > TRPO on Walker2d-v2: **not resolved**"), std::string::npos)
       << r.out;

@@ -23,8 +23,7 @@ std::string no_paper_toml() {
 
 // A store of study `toml` ("synth") where cell (algo, env) has agents with final5 scores
 // center(algo, env) + spread * z_r, z_r evenly spaced in [-1, 1] for r < agents.
-std::string make_store(const std::string& path, const std::string& toml, int agents,
-                       double spread,
+std::string make_store(const std::string& path, const std::string& toml, int agents, double spread,
                        const std::function<double(const std::string&, const std::string&)>& center =
                            testing::paper_mean) {
   SyntheticStore st(path);
@@ -68,11 +67,11 @@ TEST(RegressionCheckCli, ConsistentWellPoweredStoreAgainstThePaperExitsZero) {
 
 TEST(RegressionCheckCli, RegressionAgainstThePaperExitsOne) {
   const Paths p = setup("paper-reg", paper_budget_toml());
-  const std::string store =
-      make_store(p.dir + "/r.db", paper_budget_toml(), 4, 60, [](const std::string& a, const std::string& e) {
-        const double m = testing::paper_mean(a, e);
-        return a == "ppo" && e == "Hopper-v2" ? 0.5 * m : m;
-      });
+  const std::string store = make_store(p.dir + "/r.db", paper_budget_toml(), 4, 60,
+                                       [](const std::string& a, const std::string& e) {
+                                         const double m = testing::paper_mean(a, e);
+                                         return a == "ppo" && e == "Hopper-v2" ? 0.5 * m : m;
+                                       });
   const auto r = run_codelevel(check_args(p, store));
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("ppo/Hopper-v2: REGRESSION"), std::string::npos) << r.err;
@@ -99,11 +98,11 @@ TEST(RegressionCheckCli, AgainstAReferenceStoreExitCodesAreZeroOneAndFour) {
   EXPECT_NE(r.out.find("check: OK, 8 cells consistent and adequately powered"), std::string::npos)
       << r.out;
   // A 30% drop in one cell is a regression.
-  const std::string worse =
-      make_store(p.dir + "/worse.db", no_paper_toml(), 12, 100, [](const std::string& a, const std::string& e) {
-        const double m = testing::paper_mean(a, e);
-        return a == "trpo" && e == "Walker2d-v2" ? 0.7 * m : m;
-      });
+  const std::string worse = make_store(p.dir + "/worse.db", no_paper_toml(), 12, 100,
+                                       [](const std::string& a, const std::string& e) {
+                                         const double m = testing::paper_mean(a, e);
+                                         return a == "trpo" && e == "Walker2d-v2" ? 0.7 * m : m;
+                                       });
   r = run_codelevel(check_args(p, worse, "--reference-store '" + ref + "'"));
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("trpo/Walker2d-v2: REGRESSION"), std::string::npos) << r.err;
@@ -123,8 +122,9 @@ TEST(RegressionCheckCli, ReferenceStoreWithAnotherBudgetIsNamedNotCompared) {
   const std::string ours = make_store(p.dir + "/ours.db", no_paper_toml(), 12, 100);
   const auto r = run_codelevel(check_args(p, ours, "--reference-store '" + ref + "'"));
   EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
-  EXPECT_NE(r.err.find("protocol difference: budget 20480 env steps per agent, the reference's 40960"),
-            std::string::npos)
+  EXPECT_NE(
+      r.err.find("protocol difference: budget 20480 env steps per agent, the reference's 40960"),
+      std::string::npos)
       << r.err;
 }
 

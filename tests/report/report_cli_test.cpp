@@ -179,8 +179,9 @@ TEST(ReportCli, OutDirHoldsEveryFormatAndTheFigures) {
     EXPECT_NE(html.find("<svg"), std::string::npos);
     EXPECT_TRUE(fs::exists(out + "/figures/performance_profile.svg")) << r.err;
     EXPECT_NE(r.err.find("figures: 7/7 rendered by gnuplot"), std::string::npos) << r.err;
-    EXPECT_NE(testing::read_text(out + "/report.md").find("![Performance profiles (rliable)]("
-                                                          "figures/performance_profile.svg)"),
+    EXPECT_NE(testing::read_text(out + "/report.md")
+                  .find("![Performance profiles (rliable)]("
+                        "figures/performance_profile.svg)"),
               std::string::npos);
   } else {
     EXPECT_NE(r.err.find("gnuplot not found"), std::string::npos) << r.err;

@@ -1,5 +1,5 @@
-// Unit tests of the report's parts: cell names, verdicts, the regression-check rule, the LaTeX layout, the
-// Figure 1 best-learning-rate selection, and studies run with reducing overrides.
+// Unit tests of the report's parts: cell names, verdicts, the regression-check rule, the LaTeX
+// layout, the Figure 1 best-learning-rate selection, and studies run with reducing overrides.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -83,8 +83,8 @@ stats::WelchPower known_se_test(double diff) {
 }
 
 TEST(RegressionCheck, ClassifyDetectedOutsideToleranceIsARegression) {
-  EXPECT_EQ(classify(known_se_test(100.0), 50.0), CheckOutcome::regression);   // CI [80, 120]
-  EXPECT_EQ(classify(known_se_test(-40.0), 50.0), CheckOutcome::regression);   // [-59.6, -20.4]
+  EXPECT_EQ(classify(known_se_test(100.0), 50.0), CheckOutcome::regression);  // CI [80, 120]
+  EXPECT_EQ(classify(known_se_test(-40.0), 50.0), CheckOutcome::regression);  // [-59.6, -20.4]
   // Detected but the whole CI [20.4, 59.6] lies inside (-100, 100): within the tolerance.
   EXPECT_EQ(classify(known_se_test(40.0), 100.0), CheckOutcome::consistent);
   // Not detected (CI [-9.6, 29.6]) and 28.0 <= 50: consistent and powered.

@@ -77,7 +77,7 @@ void SyntheticStore::add_run(const SyntheticRun& r) {
   sqlite3_bind_text(s, 5, r.algo.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s, 6, r.env.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_int(s, 7, 1000 + r.replicate);
-  const std::string hash = "cfg-" + r.algo;
+  const std::string hash = r.config_hash.empty() ? "cfg-" + r.algo : r.config_hash;
   sqlite3_bind_text(s, 8, hash.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s, 9, r.config_toml.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s, 10, "test0001", -1, SQLITE_TRANSIENT);

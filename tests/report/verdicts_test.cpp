@@ -80,8 +80,9 @@ TEST(Verdicts, OverlappingCisAreNotResolvedRatherThanHolds) {
         return a == "trpo" && e == "Hopper-v2" ? 3000.0 : testing::paper_mean(a, e);
       },
       nullptr);
-  EXPECT_NE(claim_line(render_markdown(r->report), "TRPO+ > TRPO on Hopper-v2").find("**reversed**"),
-            std::string::npos);
+  EXPECT_NE(
+      claim_line(render_markdown(r->report), "TRPO+ > TRPO on Hopper-v2").find("**reversed**"),
+      std::string::npos);
 }
 
 TEST(Verdicts, OneAgentCellHasNoCiAndIsNotCountedConsistent) {

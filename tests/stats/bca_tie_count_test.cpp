@@ -12,7 +12,7 @@ namespace codelevel::stats {
 namespace {
 
 TEST(BcaTieCount, ReplicateEqualUpToSummationOrderIsATie) {
-  const double estimate = (0.1 + 0.2) + 0.3;  // 0.6000000000000001
+  const double estimate = (0.1 + 0.2) + 0.3;   // 0.6000000000000001
   const double replicate = 0.1 + (0.2 + 0.3);  // 0.6
   ASSERT_NE(estimate, replicate);              // the same sum, two orders
   const std::vector<double> reps = {0.5, replicate, 0.7, 0.8};

@@ -1,0 +1,125 @@
+// The regression check's cells, built in process: the paper arm from the published CI, the
+// tolerance in score units, and the reasons a cell is inconclusive (one agent, another
+// configuration in the reference store) or a regression (a diverged run).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "fixtures.h"
+#include "report/regression_check.h"
+#include "report/study_report.h"
+#include "report/study_results.h"
+
+namespace codelevel::report {
+namespace {
+
+using testing::SyntheticStore;
+
+const CellCheck& cell(const RegressionCheck& c, const std::string& name) {
+  for (const CellCheck& x : c.cells) {
+    if (x.cell == name) return x;
+  }
+  throw std::runtime_error("no check of " + name);
+}
+
+// The synthetic study at the paper's budget, with `extra` runs and cells `skip` left out.
+StudyResults load(const std::string& tag,
+                  const std::function<bool(const std::string&, const std::string&)>& skip,
+                  const std::function<void(SyntheticStore&)>& extra, std::string* path = nullptr) {
+  const std::string dir = testing::temp_dir(tag);
+  testing::write_text(dir + "/synth.toml", testing::synth_paper_budget_toml());
+  {
+    SyntheticStore st(dir + "/results.db");
+    testing::fill_synth(st, testing::paper_mean, skip, testing::synth_paper_budget_toml());
+    if (extra) extra(st);
+  }
+  if (path) *path = dir + "/results.db";
+  return load_study_results(dir + "/results.db", dir + "/synth.toml");
+}
+
+TEST(RegressionCheck, PaperArmAndToleranceOfACell) {
+  const StudyResults results = load("arm", nullptr, nullptr);
+  const StudyReport r = build_report(results, ReportOptions{});
+  ASSERT_TRUE(r.paper_check.has_value());
+  EXPECT_TRUE(r.paper_check->protocol_differences.empty());
+  const CellCheck& c = cell(*r.paper_check, "ppo/Walker2d-v2");
+  ASSERT_TRUE(c.test.has_value());
+  // Ours: scores 3292 + {-60, -20, 20, 60}, s^2 = 8000 / 3, se^2 = s^2 / 4; the paper's
+  // 3292 [3157, 3426] gives se = 269 / (2 z_0.975).
+  const double paper_se = 269.0 / (2.0 * 1.959963984540054);
+  EXPECT_NEAR(c.test->se, std::sqrt(8000.0 / 3.0 / 4.0 + paper_se * paper_se), 1e-9);
+  EXPECT_DOUBLE_EQ(c.test->diff, 0.0);
+  EXPECT_DOUBLE_EQ(c.tolerance, 0.15 * 3292);
+  EXPECT_LT(c.test->min_detectable, c.tolerance);
+  EXPECT_GT(c.power_at_tolerance, 0.8);
+  EXPECT_EQ(c.outcome, CheckOutcome::consistent);
+  EXPECT_EQ(check_exit_status(r.checks()), 0);
+}
+
+TEST(RegressionCheck, OneAgentIsInconclusiveAndADivergedRunIsARegression) {
+  const StudyResults results = load(
+      "one",
+      [](const std::string& a, const std::string& e) {
+        return (a == "ppo" || a == "trpo") && e == "Hopper-v2";
+      },
+      [](SyntheticStore& st) {
+        testing::add_agent(st, "ppo", "Hopper-v2", 0, std::vector<double>(10, 2513.0));
+        for (int r = 0; r < 3; ++r) {
+          std::vector<double> curve(10, 2043.0 + 10 * r);
+          if (r == 1) curve[9] = std::numeric_limits<double>::infinity();
+          testing::add_agent(st, "trpo", "Hopper-v2", r, curve);
+        }
+      });
+  const StudyReport r = build_report(results, ReportOptions{});
+  const CellCheck& one = cell(*r.paper_check, "ppo/Hopper-v2");
+  EXPECT_EQ(one.outcome, CheckOutcome::inconclusive);
+  EXPECT_EQ(one.reason, "fewer than 2 agents with a score (1)");
+  const CellCheck& diverged = cell(*r.paper_check, "trpo/Hopper-v2");
+  EXPECT_EQ(diverged.outcome, CheckOutcome::regression);
+  EXPECT_NE(diverged.reason.find("(replicate 1) has mean_return = +infinity at iteration 9"),
+            std::string::npos)
+      << diverged.reason;
+  EXPECT_EQ(check_exit_status(r.checks()), 1);
+}
+
+TEST(RegressionCheck, ReferenceCellWithAnotherConfigurationIsNotCompared) {
+  std::string ours_path;
+  const StudyResults ours = load("cfg-ours", nullptr, nullptr, &ours_path);
+  const StudyResults reference = load(
+      "cfg-ref",
+      [](const std::string& a, const std::string& e) { return a == "ppo" && e == "Hopper-v2"; },
+      [](SyntheticStore& st) {
+        for (int r = 0; r < 4; ++r) {
+          testing::SyntheticRun run;
+          run.study = "synth";
+          run.cell = "ppo/Hopper-v2";
+          run.algo = "ppo";
+          run.env = "Hopper-v2";
+          run.replicate = r;
+          run.config_hash = "cfg-other";
+          run.mean_returns = std::vector<double>(10, 2513.0 + 40 * r);
+          st.add_run(run);
+        }
+      });
+  ReportOptions opt;
+  opt.reference = &reference;
+  opt.reference_label = "ref.db";
+  const StudyReport r = build_report(ours, opt);
+  ASSERT_TRUE(r.reference_check.has_value());
+  const CellCheck& c = cell(*r.reference_check, "ppo/Hopper-v2");
+  EXPECT_EQ(c.outcome, CheckOutcome::inconclusive);
+  EXPECT_NE(c.reason.find("the configuration differs (config hash cfg-ppo here, cfg-other in the "
+                          "reference)"),
+            std::string::npos)
+      << c.reason;
+  // 4 agents a side, sd 51.6: se 36.5 with 6 df, so (2.447 + 0.906) x 36.5 = 122 <= 0.15 x 3292.
+  const CellCheck& w = cell(*r.reference_check, "ppo/Walker2d-v2");
+  EXPECT_EQ(w.outcome, CheckOutcome::consistent);
+  EXPECT_NEAR(w.test->df, 6.0, 1e-9);
+  EXPECT_NEAR(w.test->min_detectable, 122.4, 0.5);
+  EXPECT_EQ(check_exit_status(r.checks()), 4);
+}
+
+}  // namespace
+}  // namespace codelevel::report
