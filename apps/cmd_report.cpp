@@ -3,6 +3,7 @@
 // a powered regression check against the paper and/or `--reference-store` (exit 0 consistent
 // and powered, 1 regression, 4 inconclusive; report/regression_check.h).
 #include <boost/program_options.hpp>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -60,6 +61,7 @@ int run_report(const Args& args) {
   int resamples = 1000;
   std::uint64_t seed = 0;
   double confidence = 0.95;
+  double tolerance = 0.0;
   desc.add_options()("help,h", "show this help")("store", po::value(&store)->required(),
                                                  "result store (SQLite) to read")(
       "study", po::value(&study)->required(),
@@ -77,6 +79,9 @@ int run_report(const Args& args) {
       "inconsistent but something inconclusive (underpowered, fewer than 2 agents, no reference "
       "cell, or a protocol difference such as another budget). Prints per cell the smallest "
       "difference its agents can detect")(
+      "tolerance", po::value(&tolerance),
+      "with --check: the relative minimum effect to detect (e.g. 0.15), instead of the study's "
+      "[tolerance] relative")(
       "reference-store", po::value(&reference_store),
       "with --check: a result store of the same study and protocol to compare with, cell by "
       "cell")("resamples", po::value(&resamples)->default_value(1000), "bootstrap resamples")(
@@ -117,9 +122,16 @@ int run_report(const Args& args) {
   stats::validate(opt.bootstrap);
   opt.store_label = store;
   opt.generator_version = code_version();
-  if (vm.count("check") && !results.study.tolerance) {
+  if (vm.count("tolerance")) {
+    if (!(tolerance > 0.0 && std::isfinite(tolerance))) {
+      throw InputError("--tolerance must be a positive number, got " + std::to_string(tolerance));
+    }
+    opt.tolerance = tolerance;
+  }
+  if (vm.count("check") && !opt.tolerance && !results.study.tolerance) {
     throw InputError("study '" + results.study.name +
-                     "' sets no [tolerance] relative, so --check has nothing to test");
+                     "' sets no [tolerance] relative and no --tolerance is given, so --check has "
+                     "nothing to test");
   }
   if (vm.count("check") && results.study.paper_table.empty() && reference_store.empty()) {
     throw InputError("study '" + results.study.name +

@@ -267,14 +267,15 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
     r.comparisons.push_back(cmp);
   }
   const double alpha = 1.0 - options.bootstrap.confidence;
-  if (r.paper && d.tolerance) {
-    r.paper_check = check_against_paper(r.summaries, d, *r.paper, *d.tolerance, alpha);
+  r.tolerance = options.tolerance ? options.tolerance : d.tolerance;
+  if (r.paper && r.tolerance) {
+    r.paper_check = check_against_paper(r.summaries, d, *r.paper, *r.tolerance, alpha);
   }
-  if (options.reference && d.tolerance) {
+  if (options.reference && r.tolerance) {
     r.reference_summaries = summarize_cells(*options.reference, options.score, options.bootstrap);
     r.reference_check =
         check_against_reference(r.summaries, d, r.reference_summaries, options.reference->study,
-                                options.reference_label, *d.tolerance, alpha);
+                                options.reference_label, *r.tolerance, alpha);
   }
   r.aggregates = build_aggregates(r.summaries, d, r.paper, options.bootstrap);
 

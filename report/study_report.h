@@ -28,6 +28,8 @@ struct ReportOptions {
   stats::BootstrapParams bootstrap;           // CI of every cell mean and metric
   std::string store_label;                    // how the store is named in the report
   std::string generator_version;              // codelevel version that wrote the report
+  std::optional<double> tolerance;            // relative minimum effect for the checks; absent:
+                                              // the study's [tolerance] relative
   const StudyResults* reference = nullptr;    // reference store's results to check against
   std::string reference_label;                // how the reference store is named
 };
@@ -75,7 +77,8 @@ struct StudyReport {
   int unresolved = 0;  // of those, not resolved (fewer than 2 agents, or excluded)
   bool reduced =
       false;  // the study is reduced, or was run with fewer agents/steps/cells than its file
-  StudyAggregates aggregates;                      // rliable aggregates across tasks
+  std::optional<double> tolerance;  // relative tolerance of the checks (--tolerance or study)
+  StudyAggregates aggregates;       // rliable aggregates across tasks
   std::optional<RegressionCheck> paper_check;      // against the paper (study with tolerance+paper)
   std::vector<CellSummary> reference_summaries;    // the reference store's cells, if given
   std::optional<RegressionCheck> reference_check;  // against the reference store, if given
@@ -91,8 +94,8 @@ struct StudyReport {
 
 // Builds the report of `results` (which must outlive it, as must options.reference). Loads the
 // study's paper table from data_path("reference/paper/<paper_table>.toml") if the study names
-// one. The paper check is computed when the study has a paper table and a tolerance; the
-// reference check when options.reference is set and the study has a tolerance.
+// one. The paper check is computed when the study has a paper table and a tolerance (options or
+// study); the reference check when options.reference is set and there is a tolerance.
 StudyReport build_report(const StudyResults& results, const ReportOptions& options);
 
 }  // namespace codelevel::report

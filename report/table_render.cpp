@@ -399,7 +399,7 @@ std::string render_csv(const StudyReport& r) {
        "min_detectable_diff,power_at_tolerance\n";
   const std::string method_conf = fmt::format("{},{},{}", stats::ci_method_name(b.method),
                                               fmt_exact(b.confidence), b.resamples);
-  const std::string tol = d.tolerance ? fmt_exact(*d.tolerance) : "";
+  const std::string tol = r.tolerance ? fmt_exact(*r.tolerance) : "";
   const std::string head = csv_field(d.name) + "," + (r.reduced ? "true" : "false") + ",";
   for (std::size_t i = 0; i < r.summaries.size(); ++i) {
     const CellSummary& s = r.summaries[i];

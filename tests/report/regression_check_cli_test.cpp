@@ -128,6 +128,25 @@ TEST(RegressionCheckCli, ReferenceStoreWithAnotherBudgetIsNamedNotCompared) {
       << r.err;
 }
 
+TEST(RegressionCheckCli, ToleranceOptionStandsInForAStudyWithoutOne) {
+  std::string toml = no_paper_toml();
+  toml.erase(toml.find("[tolerance]"));
+  const Paths p = setup("tol", toml);
+  const std::string ref = make_store(p.dir + "/ref.db", toml, 12, 100);
+  const std::string ours = make_store(p.dir + "/ours.db", toml, 12, 100);
+  const std::string refs = "--reference-store '" + ref + "'";
+  auto r = run_codelevel(check_args(p, ours, refs));
+  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("sets no [tolerance] relative and no --tolerance is given"),
+            std::string::npos)
+      << r.err;
+  r = run_codelevel(check_args(p, ours, refs + " --tolerance 0.15"));
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("tolerance 15% of the reference mean"), std::string::npos) << r.out;
+  r = run_codelevel(check_args(p, ours, refs + " --tolerance -1"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+}
+
 TEST(RegressionCheckCli, HelpDocumentsExitCodesAndShowsConfidenceAsTyped) {
   const auto r = run_codelevel("report --help");
   EXPECT_EQ(r.exit_code, 0);
