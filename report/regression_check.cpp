@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "report/text_format.h"
 
 namespace codelevel::report {
 
