@@ -101,11 +101,15 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& options,
   }
   SweepProgress progress(per_cell, total_work);
 
-  // Most expensive runs first so the pool drains evenly; ties keep plan order.
+  // Most expensive runs first so the pool drains evenly; among runs of equal cost, replicate 0 of
+  // every cell before replicate 1 of any, so an interrupted sweep leaves its cells with agent
+  // counts that differ by at most one; remaining ties keep plan order.
   std::vector<const PlannedRun*> order;
   for (const auto& r : mine) order.push_back(&r);
   std::stable_sort(order.begin(), order.end(), [&](const PlannedRun* a, const PlannedRun* b) {
-    return unit(*a) * a->config.iterations > unit(*b) * b->config.iterations;
+    const auto ca = unit(*a) * a->config.iterations, cb = unit(*b) * b->config.iterations;
+    if (ca != cb) return ca > cb;
+    return a->replicate < b->replicate;
   });
 
   SweepSummary summary;

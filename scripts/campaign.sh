@@ -19,8 +19,8 @@ mkdir -p "$dir"
 dir=$(cd "$dir" && pwd)
 # Freeze the binary and the data it reads (presets, models, studies) so that rebuilding or editing
 # the working tree while the campaign runs cannot change what it computes.
-version=$("$bin" version | awk '$1 == "numerics" {print $2}')
-frozen="$dir/bin-$version"
+commit=$("$bin" version | awk '$1 == "commit" {print $2}')
+frozen="$dir/bin-$commit"
 if [ ! -x "$frozen/codelevel" ]; then
   mkdir -p "$frozen/data"
   cp "$bin" "$frozen/codelevel"
@@ -36,7 +36,7 @@ run() {
     [ "$rc" -eq 3 ] || exit "$rc"
   }
 }
-run --study quick --agents 32
+for n in 8 16 32; do run --study quick --agents 32 --only-agents $n; done
 for milestone in "16 8" "32 16" "48 24" "64 32" "80 80"; do
   set -- $milestone
   for t in table2 table3; do run --study $t --only-envs Hopper-v2,Walker2d-v2 --only-agents "$1"; done
