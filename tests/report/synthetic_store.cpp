@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 
 #include <atomic>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +15,21 @@
 namespace codelevel::report::testing {
 
 namespace fs = std::filesystem;
+
+namespace {
+
+// A REAL as SQL text: +-inf as +-9e999 (SQLite reads them as infinities), NaN as the text 'NaN'
+// (a REAL column keeps text it cannot convert, as a hand-made store or a CSV import would).
+std::string sql_real(double v) {
+  if (std::isnan(v)) return "'NaN'";
+  if (std::isinf(v)) return v > 0 ? "9e999" : "-9e999";
+  std::ostringstream q;
+  q.precision(17);
+  q << v;
+  return q.str();
+}
+
+}  // namespace
 
 SyntheticStore::SyntheticStore(const std::string& path, const std::string& format) {
   fs::remove(path);
@@ -61,7 +77,7 @@ void SyntheticStore::add_run(const SyntheticRun& r) {
   sqlite3_bind_text(s, 5, r.algo.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s, 6, r.env.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_int(s, 7, 1000 + r.replicate);
-  const std::string hash = "cfg-" + r.algo;
+  const std::string hash = r.config_hash.empty() ? "cfg-" + r.algo : r.config_hash;
   sqlite3_bind_text(s, 8, hash.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s, 9, r.config_toml.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s, 10, "test0001", -1, SQLITE_TRANSIENT);
@@ -81,7 +97,8 @@ void SyntheticStore::add_run(const SyntheticRun& r) {
     std::ostringstream q;
     q.precision(17);
     q << "INSERT INTO iterations (run_id, iteration, env_steps, mean_return, episodes) VALUES ('"
-      << id << "', " << i << ", " << (i + 1) * 2048 << ", " << r.mean_returns[i] << ", 2)";
+      << id << "', " << i << ", " << (i + 1) * 2048 << ", " << sql_real(r.mean_returns[i])
+      << ", 2)";
     exec(q.str());
     if (r.diagnostics && i % 2 == 0) {
       for (const char* batch : {"train", "heldout"}) {
@@ -97,7 +114,7 @@ void SyntheticStore::add_run(const SyntheticRun& r) {
     std::ostringstream q;
     q.precision(17);
     q << "INSERT INTO episodes VALUES ('" << id << "', " << e << ", " << e / 2 << ", 1000, "
-      << r.episodes[e] << ", 0)";
+      << sql_real(r.episodes[e]) << ", 0)";
     exec(q.str());
   }
   exec("COMMIT");
