@@ -163,8 +163,10 @@ CostEstimate estimate_cost(const std::vector<PlannedRun>& runs,
     for (const auto& [k, c] : costs) {
       e.notes.push_back(
           "  " + k.first + " " + k.second + ": rollout " +
-          fmt("%.1f", 1e6 * c.rollout_per_env_step) + " us per env step, value " +
-          fmt("%.3f", 1e6 * c.value_per_sample_epoch) + " us per sample-epoch, " +
+          fmt("%.1f", 1e6 * c.rollout_per_env_step) + " us per env step (x " +
+          fmt("%.2f", learned_rollout_factor(k.first, k.second)) +
+          " for a learning policy), value " + fmt("%.3f", 1e6 * c.value_per_sample_epoch) +
+          " us per sample-epoch, " +
           (k.first == "ppo"
                ? "policy " + fmt("%.3f", 1e6 * c.policy_per_unit) + " us per sample-epoch"
                : "TRPO step " + fmt("%.3f", 1e6 * c.policy_per_unit) + " us per sample"));

@@ -121,6 +121,20 @@ std::int64_t simulated_env_steps(const TrainConfig& config, int from, int to) {
   return t * (to - from) + t * multiples_in(from, to, config.diagnostics_every);
 }
 
+double learned_rollout_factor(const std::string& step, const std::string& env) {
+  struct Factor {
+    const char* family;
+    double ppo, trpo;
+  };
+  // One seed-0 agent of the ppo and trpo presets at 999,424 steps (codelevel train), 2026-12-16.
+  static constexpr Factor kFactors[] = {
+      {"Humanoid", 1.40, 1.48}, {"Walker2d", 1.17, 1.30}, {"Hopper", 0.98, 0.92}};
+  for (const auto& f : kFactors) {
+    if (env.rfind(f.family, 0) == 0) return step == "trpo" ? f.trpo : f.ppo;
+  }
+  return 1.0;
+}
+
 double predicted_seconds(const StepCost& cost, const TrainConfig& config, int from, int to) {
   if (to <= from) return 0.0;
   const double t = config.steps_per_iteration;
@@ -129,7 +143,8 @@ double predicted_seconds(const StepCost& cost, const TrainConfig& config, int fr
   const double update = cost.gae_per_sample * t +
                         cost.value_per_sample_epoch * config.value_epochs * t +
                         cost.policy_per_unit * policy_units;
-  return cost.rollout_per_env_step * static_cast<double>(simulated_env_steps(config, from, to)) +
+  return learned_rollout_factor(config.step, config.env) * cost.rollout_per_env_step *
+             static_cast<double>(simulated_env_steps(config, from, to)) +
          update * iterations;
 }
 

@@ -5,7 +5,8 @@
 //             cached in a small file keyed by the CPU model and the numerics version; a config's
 //             iteration then costs rollout x env steps (training + heldout batch) + value epochs
 //             x samples + policy (PPO: epochs x samples; TRPO: samples), so PPO and TRPO differ in
-//             update cost and diagnostics add env steps;
+//             update cost and diagnostics add env steps; the rollout is scaled by a per-task
+//             factor for the later, learned part of a run (learned_rollout_factor);
 //   store     the measured `seconds` of finished runs in a store, trained on this host with this
 //             numerics version: seconds per simulated env step (heldout batches included) for
 //             each (algorithm preset, task).
@@ -45,7 +46,15 @@ struct StoreRate {
 // heldout batch on every iteration with diagnostics (iteration % diagnostics_every == 0).
 std::int64_t simulated_env_steps(const TrainConfig& config, int from, int to);
 
-// The predicted CPU seconds of iterations [from, to) of `config` under `cost`.
+// How much more a full-budget run's rollout costs per env step than the calibration's first
+// iterations (a learning policy keeps the body up longer and in other contacts): the full-run
+// thread CPU time of one agent of the `step` preset against the calibration's prediction, minus
+// the update, per task family (Hopper, Walker2d, Humanoid; 1 for other tasks). Measured on vm-epyc
+// (BENCHMARKS.md, "Cost estimates"); a constant of the physics, not of the machine.
+double learned_rollout_factor(const std::string& step, const std::string& env);
+
+// The predicted CPU seconds of iterations [from, to) of `config` under `cost` (the rollout scaled
+// by learned_rollout_factor).
 double predicted_seconds(const StepCost& cost, const TrainConfig& config, int from, int to);
 
 // The cache file of measured calibrations: $XDG_CACHE_HOME/codelevel/step-costs.tsv, else

@@ -55,10 +55,14 @@ TEST(StepCost, PpoAndTrpoUpdatesCostDifferently) {
   TrainConfig trpo = ppo;
   trpo.step = "trpo";
   const double t = ppo.steps_per_iteration;
+  const double fp = learned_rollout_factor("ppo", ppo.env);
+  const double ft = learned_rollout_factor("trpo", trpo.env);
+  EXPECT_GE(fp, 0.5);
+  EXPECT_DOUBLE_EQ(learned_rollout_factor("ppo", "NoSuchTask-v0"), 1.0);
   EXPECT_DOUBLE_EQ(predicted_seconds(cost, ppo, 0, 1),
-                   1e-4 * t + 1e-6 * ppo.value_epochs * t + 2e-6 * ppo.ppo_epochs * t);
+                   fp * 1e-4 * t + 1e-6 * ppo.value_epochs * t + 2e-6 * ppo.ppo_epochs * t);
   EXPECT_DOUBLE_EQ(predicted_seconds(cost, trpo, 0, 1),
-                   1e-4 * t + 1e-6 * trpo.value_epochs * t + 2e-6 * t);
+                   ft * 1e-4 * t + 1e-6 * trpo.value_epochs * t + 2e-6 * t);
 }
 
 TEST(CostEstimate, MakespanTakesTheLongestFirst) {
