@@ -36,6 +36,9 @@ int run_slurm(const Args& args);
 // `codelevel merge STORE... --into TARGET`
 int run_merge(const Args& args);
 
+// `codelevel numerics verify ...`
+int run_numerics(const Args& args);
+
 // codelevel version: the commit and the numerics version of this build.
 int run_version(const Args& args);
 

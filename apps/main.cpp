@@ -30,7 +30,11 @@ const std::map<std::string, Command>& commands() {
       {"merge", {codelevel::cli::run_merge, "combine result stores (e.g. Slurm shards)"}},
       {"bench", {codelevel::cli::run_bench, "physics-limit ratio, micro-benchmarks, PyTorch peer"}},
       {"report", {codelevel::cli::run_report, "tables, figures, HTML of a study vs the paper"}},
-      {"version", {codelevel::cli::run_version, "the commit and the numerics version of this build"}},
+      {"numerics",
+       {codelevel::cli::run_numerics,
+        "prove a new numerics version bit-identical on stored runs, record it"}},
+      {"version",
+       {codelevel::cli::run_version, "the commit and the numerics version of this build"}},
   };
   return table;
 }

@@ -88,6 +88,12 @@ Store Store::open_existing(const std::string& path, bool writable) {
   return Store(std::move(db));
 }
 
+Store Store::open_scratch() {
+  Db db(":memory:", SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  db.exec(store_schema_sql());
+  return Store(std::move(db));
+}
+
 Store Store::open_or_create(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::exists(path, ec)) return open_existing(path, true);

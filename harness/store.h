@@ -47,6 +47,9 @@ class Store {
   static Store open_existing(const std::string& path, bool writable);
   // Opens `path` for writing, creating and initializing it if it does not exist.
   static Store open_or_create(const std::string& path);
+  // An in-memory store with the schema and nothing on disk: update_run() writes rows into it in
+  // exactly the representation a file store holds (used to compare recomputed runs).
+  static Store open_scratch();
   // Throws InputError unless `path` is a readable codelevel store (checked read-only).
   static void validate_file(const std::string& path);
 

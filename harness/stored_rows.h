@@ -1,0 +1,50 @@
+// The deterministic stored rows of a run's first K iterations, typed exactly as SQLite holds them
+// (NULL, INTEGER, REAL bits, TEXT): its iterations rows without the seconds_* wall times, its
+// diagnostics rows and its episodes rows, as Store::update_run writes them. Two sets of rows are
+// compared bit for bit, iteration by iteration.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "harness/sqlite.h"
+
+namespace codelevel::harness {
+
+// One stored value.
+struct StoredValue {
+  int type = SQLITE_NULL;    // SQLITE_NULL, SQLITE_INTEGER, SQLITE_FLOAT or SQLITE_TEXT
+  std::int64_t integer = 0;  // for SQLITE_INTEGER
+  double real = 0.0;         // for SQLITE_FLOAT
+  std::string text;          // for SQLITE_TEXT (and SQLITE_BLOB bytes)
+};
+
+// The rows of one table, each starting with its iteration (the episodes' idx follows it).
+struct StoredTable {
+  std::string name;                            // iterations | diagnostics | episodes
+  std::vector<std::string> columns;            // column names, "iteration" first
+  std::vector<std::vector<StoredValue>> rows;  // ordered by iteration, then batch / idx
+};
+
+// A run's rows of iterations 0 .. K-1.
+struct StoredRows {
+  StoredTable iterations;
+  StoredTable diagnostics;
+  StoredTable episodes;
+};
+
+// Reads the rows of `run_id` with iteration < `iterations` from `db`.
+StoredRows read_stored_rows(const Db& db, const std::string& run_id, int iterations);
+
+// A value as printed in a difference: NULL, a decimal integer, a hex float ("0x1.8p+3") or a
+// quoted text.
+std::string format_stored_value(const StoredValue& v);
+
+// The first difference between `stored` and `recomputed`, iteration by iteration (its iterations
+// row, then its diagnostics rows, then its episodes), e.g. "iteration 1: iterations.mean_return
+// stored 0x1.8p+3, recomputed 0x1.9p+3"; "" when every value is bit-identical.
+std::string first_difference(const StoredRows& stored, const StoredRows& recomputed,
+                             int iterations);
+
+}  // namespace codelevel::harness

@@ -1,0 +1,323 @@
+// `codelevel numerics verify`: a store swept by this build verifies identical; a tampered stored
+// value is reported (field, iteration, both values) with exit 1; --record writes a correct
+// equivalence entry for runs of another stored version and refuses when anything differs or the
+// version is already listed; bad input is a one-line error with exit 2; the store is only read.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+
+#include "common/error.h"
+#include "common/numerics_version.h"
+#include "harness/numerics_verify.h"
+#include "harness/store.h"
+#include "harness/sweep.h"
+#include "harness_test_util.h"
+
+namespace codelevel::harness {
+namespace {
+
+using testing::codelevel;
+using testing::read_file;
+using testing::TempDir;
+
+constexpr const char* kOld = "old0000+float32";
+
+// One tiny store swept once for the whole suite: ppo, trpo x Hopper-v2, Walker2d-v2, 2 agents.
+class NumericsVerify : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir;
+    SweepOptions o;
+    o.store_path = *dir_ / "swept.db";
+    o.jobs = 2;
+    o.progress = false;
+    std::atomic<bool> stop{false};
+    const Study study =
+        parse_study(testing::tiny_study("tiny", 2, 768, "\"ppo\", \"trpo\"", true), "tiny.toml");
+    const SweepSummary s = run_sweep(study, o, stop);
+    ASSERT_EQ(s.finished, 8);
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+
+  // A copy of the swept store at `name` in this test's directory, with `sql` applied.
+  std::string copy(const std::string& name, const std::string& sql = "") const {
+    const std::string path = tmp_ / name;
+    std::filesystem::copy_file(*dir_ / "swept.db", path);
+    if (!sql.empty()) {
+      Db db(path, SQLITE_OPEN_READWRITE);
+      db.exec(sql);
+    }
+    return path;
+  }
+
+  // The run id of replicate `replicate` of `cell`.
+  static std::string run_of(const std::string& store, const std::string& cell, int replicate) {
+    Store s = Store::open_existing(store, false);
+    Stmt q(s.db(), "SELECT run_id FROM runs WHERE cell = ? AND replicate = ?");
+    q.bind(1, cell).bind(2, replicate);
+    EXPECT_TRUE(q.step());
+    return q.text(0);
+  }
+
+  static VerifyOptions options(const std::string& store, std::optional<std::string> version) {
+    VerifyOptions o;
+    o.store_path = store;
+    o.version = std::move(version);
+    o.jobs = 2;
+    return o;
+  }
+
+  static TempDir* dir_;
+  TempDir tmp_;
+};
+
+TempDir* NumericsVerify::dir_ = nullptr;
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+TEST_F(NumericsVerify, SweptStoreVerifiesIdenticalAndIsOnlyRead) {
+  const std::string store = copy("a.db");
+  const std::string before = read_file(store);
+  const VerifyPlan plan = plan_numerics_verify(options(store, raw_numerics_version()));
+  ASSERT_EQ(plan.runs.size(), 8u);  // 2 per (algo, env), every pair covered
+  EXPECT_EQ(plan.versions, std::vector<std::string>{raw_numerics_version()});
+  EXPECT_EQ(plan.runs[0].cell, "ppo/Hopper-v2");
+  EXPECT_EQ(plan.runs[0].replicate, 0);
+  EXPECT_EQ(plan.runs[1].replicate, 1);
+  EXPECT_EQ(plan.runs[7].cell, "trpo/Walker2d-v2");
+  EXPECT_FALSE(plan.runs[0].stored.episodes.rows.empty());
+  EXPECT_FALSE(plan.runs[0].stored.diagnostics.rows.empty());
+  EXPECT_EQ(plan.runs[0].stored.iterations.rows.size(), 3u);
+  int reported = 0;
+  const auto results = verify_numerics(plan, 3, 2, [&](const VerifyResult& r) {
+    EXPECT_EQ(r.target.run_id, plan.runs[static_cast<std::size_t>(reported++)].run_id);  // in order
+  });
+  EXPECT_EQ(reported, 8);
+  for (const auto& r : results) EXPECT_TRUE(r.identical) << r.target.run_id << ": " << r.difference;
+
+  VerifyOptions one = options(store, raw_numerics_version());
+  one.runs_per_pair = 1;
+  one.iterations = 2;
+  const VerifyPlan small = plan_numerics_verify(one);
+  ASSERT_EQ(small.runs.size(), 4u);
+  for (const auto& t : small.runs) EXPECT_EQ(t.replicate, 0) << t.cell;
+
+  const auto r = codelevel("numerics verify --store '" + store + "' --version '" +
+                           raw_numerics_version() + "' --jobs 2");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("summary: 8 of 8 run(s) identical bit for bit over 3 iteration(s)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(
+      r.out.find("trpo/Walker2d-v2 #1 " + run_of(store, "trpo/Walker2d-v2", 1) + " identical\n"),
+      std::string::npos)
+      << r.out;
+  EXPECT_EQ(read_file(store), before);  // not a byte written
+}
+
+TEST_F(NumericsVerify, TamperedValueIsReportedWithBothValues) {
+  const std::string probe = copy("probe.db");
+  const std::string id = run_of(probe, "trpo/Hopper-v2", 1);
+  const std::string store =
+      copy("t.db", "UPDATE iterations SET mean_return = mean_return + 1e-12 WHERE run_id = '" + id +
+                       "' AND iteration = 1");
+  const VerifyPlan plan = plan_numerics_verify(options(store, raw_numerics_version()));
+  const auto results = verify_numerics(plan, 3, 2, nullptr);
+  int differing = 0;
+  for (const auto& r : results) {
+    if (r.target.run_id != id) {
+      EXPECT_TRUE(r.identical) << r.difference;
+      continue;
+    }
+    ++differing;
+    EXPECT_FALSE(r.identical);
+    EXPECT_EQ(r.difference.rfind("iteration 1: iterations.mean_return stored 0x", 0), 0u)
+        << r.difference;
+    EXPECT_NE(r.difference.find(", recomputed 0x"), std::string::npos) << r.difference;
+  }
+  EXPECT_EQ(differing, 1);
+
+  const auto cli = codelevel("numerics verify --store '" + store + "' --version '" +
+                             raw_numerics_version() + "'");
+  EXPECT_EQ(cli.status, 1) << cli.out;
+  EXPECT_NE(cli.out.find("trpo/Hopper-v2 #1 " + id +
+                         " differs: iteration 1: "
+                         "iterations.mean_return stored 0x"),
+            std::string::npos)
+      << cli.out;
+  EXPECT_NE(cli.out.find("summary: 7 of 8 run(s) identical"), std::string::npos) << cli.out;
+  EXPECT_NE(cli.out.find("1 differs"), std::string::npos) << cli.out;
+}
+
+TEST_F(NumericsVerify, EveryStoredTableIsCompared) {
+  const std::string probe = copy("probe.db");
+  const std::string id = run_of(probe, "ppo/Walker2d-v2", 0);
+  auto first_difference_after = [&](const std::string& name, const std::string& sql) {
+    const std::string store = copy(name, sql);
+    VerifyOptions o = options(store, raw_numerics_version());
+    o.runs_per_pair = 1;
+    for (const auto& r : verify_numerics(plan_numerics_verify(o), 3, 2, nullptr)) {
+      if (r.target.run_id == id) return r.difference;
+      EXPECT_TRUE(r.identical) << r.difference;
+    }
+    return std::string("(run not verified)");
+  };
+  const std::string run = "run_id = '" + id + "'";
+  auto starts = [](const std::string& s, const std::string& prefix) {
+    EXPECT_EQ(s.rfind(prefix, 0), 0u) << "'" << s << "' does not start with '" << prefix << "'";
+  };
+  starts(first_difference_after(
+             "null.db", "UPDATE iterations SET policy_lr = NULL WHERE iteration = 2 AND " + run),
+         "iteration 2: iterations.policy_lr stored NULL, recomputed 0x");
+  EXPECT_EQ(first_difference_after(
+                "steps.db", "UPDATE iterations SET env_steps = 1 WHERE iteration = 0 AND " + run),
+            "iteration 0: iterations.env_steps stored 1, recomputed 256");
+  starts(first_difference_after(
+             "kl.db", "UPDATE diagnostics SET max_kl = -max_kl WHERE batch = 'heldout' AND " + run),
+         "iteration 0: diagnostics[batch='heldout'].max_kl stored -0x");
+  starts(first_difference_after("ep.db",
+                                "UPDATE episodes SET return = return + 1 WHERE idx = 1 AND " + run),
+         "iteration 0: episodes[idx=1].return stored ");
+  const std::string extra = first_difference_after(
+      "extra.db", "INSERT INTO episodes SELECT run_id, 999, 2, 5, 1.0, 0 FROM runs WHERE " + run);
+  starts(extra, "iteration 2: ");
+  EXPECT_NE(extra.find(" recomputed (first unmatched: episodes[idx=999])"), std::string::npos)
+      << extra;
+  // Wall times are not compared.
+  EXPECT_EQ(
+      first_difference_after("time.db", "UPDATE iterations SET seconds_rollout = 99 WHERE " + run),
+      "");
+}
+
+TEST_F(NumericsVerify, RecordWritesAnEquivalenceOnlyWhenEverythingIsIdentical) {
+  const std::string store =
+      copy("old.db", std::string("UPDATE runs SET numerics_version = '") + kOld + "'");
+  const std::string eq = tmp_ / "equivalences.toml";
+  const std::string before = read_file(store);
+  // Without --version: every stored version other than this build's, i.e. the old one.
+  const auto r = codelevel("numerics verify --store '" + store + "' --record --equivalences '" +
+                           eq + "' --jobs 2");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("8 run(s) of numerics version old0000+float32"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("recorded in " + eq), std::string::npos) << r.out;
+  EXPECT_EQ(read_file(store), before);
+  const auto list = load_numerics_equivalences(eq);
+  ASSERT_EQ(list.size(), 1u);
+  EXPECT_EQ(list[0].version, raw_numerics_version());
+  EXPECT_EQ(list[0].same_as, kOld);
+  EXPECT_EQ(canonical_numerics_version(raw_numerics_version(), list), kOld);
+  for (const char* part :
+       {"codelevel numerics verify --iterations 3 --runs 2", "8 runs", "algos ppo, trpo",
+        "envs Hopper-v2, Walker2d-v2", "over 3 iterations", "Z"}) {
+    EXPECT_NE(list[0].proof.find(part), std::string::npos) << part << " in " << list[0].proof;
+  }
+  EXPECT_EQ(list[0].proof.find('\n'), std::string::npos);
+
+  // Already listed: refused before anything runs, the file unchanged.
+  const std::string recorded = read_file(eq);
+  const auto again =
+      codelevel("numerics verify --store '" + store + "' --record --equivalences '" + eq + "'");
+  EXPECT_EQ(again.status, 2) << again.out;
+  EXPECT_EQ(lines(again.out), 1) << again.out;
+  EXPECT_NE(again.out.find("already listed"), std::string::npos) << again.out;
+  EXPECT_EQ(read_file(eq), recorded);
+
+  // The stored version resolving to this build's own: nothing to record.
+  const std::string loop = tmp_ / "loop.toml";
+  testing::write_file(loop, std::string("[[equivalent]]\nversion = \"") + kOld +
+                                "\"\nsame_as = \"" + raw_numerics_version() +
+                                "\"\nproof = \"test\"");
+  const auto self =
+      codelevel("numerics verify --store '" + store + "' --record --equivalences '" + loop + "'");
+  EXPECT_EQ(self.status, 2) << self.out;
+  EXPECT_NE(self.out.find("nothing to record"), std::string::npos) << self.out;
+
+  // An existing file (no final newline) is appended to.
+  const std::string other = tmp_ / "other.toml";
+  testing::write_file(other, "[[equivalent]]\nversion = \"" + std::string(kOld) +
+                                 "\"\nsame_as = \"older+float32\"\nproof = \"earlier proof\"");
+  const auto chain = codelevel("numerics verify --store '" + store +
+                               "' --record --runs 1 --iterations 2 --equivalences '" + other + "'");
+  ASSERT_EQ(chain.status, 0) << chain.out;
+  const auto chained = load_numerics_equivalences(other);
+  ASSERT_EQ(chained.size(), 2u);
+  EXPECT_EQ(chained[0].proof, "earlier proof");
+  EXPECT_EQ(chained[1].same_as, "older+float32");  // the canonical form of the stored version
+  EXPECT_NE(chained[1].proof.find("4 runs"), std::string::npos) << chained[1].proof;
+
+  // A tampered store: reported, exit 1, nothing recorded.
+  const std::string tampered =
+      copy("old-tampered.db", std::string("UPDATE runs SET numerics_version = '") + kOld +
+                                  "'; UPDATE episodes SET length = length + 1 WHERE idx = 0 AND "
+                                  "run_id = (SELECT min(run_id) FROM runs)");
+  const std::string none = tmp_ / "none.toml";
+  const auto bad = codelevel("numerics verify --store '" + tampered +
+                             "' --record --equivalences '" + none + "'");
+  EXPECT_EQ(bad.status, 1) << bad.out;
+  EXPECT_NE(bad.out.find("differs: iteration 0: episodes[idx=0].length stored"), std::string::npos)
+      << bad.out;
+  EXPECT_NE(bad.out.find("not recorded: 1 run(s) differ"), std::string::npos) << bad.out;
+  EXPECT_FALSE(std::filesystem::exists(none));
+}
+
+TEST_F(NumericsVerify, BadInputIsOneLineWithExit2) {
+  const std::string store = copy("b.db");
+  const std::string v = std::string(" --version '") + raw_numerics_version() + "'";
+  const std::string partial =
+      copy("partial.db",
+           "UPDATE runs SET iterations_done = 2, status = 'pending' WHERE cell = "
+           "'trpo/Walker2d-v2'");
+  const std::string empty = tmp_ / "empty.db";
+  { Store::open_or_create(empty); }
+  const std::pair<std::string, std::string> cases[] = {
+      {"numerics verify --store '" + tmp_ / "missing.db" + "'", "missing.db' does not exist"},
+      {"numerics verify --store '" + store + "' --version nosuch",
+       "no runs of numerics version 'nosuch'"},
+      {"numerics verify --store '" + store + "'",
+       "holds only runs of this build's numerics version"},
+      {"numerics verify --store '" + store + "'" + v + " --iterations 4",
+       "--iterations 4: no run of ppo/Hopper-v2"},
+      {"numerics verify --store '" + partial + "'" + v,
+       "no run of trpo/Walker2d-v2 (numerics version '" + std::string(raw_numerics_version()) +
+           "') in store '" + partial + "' has 3 iterations stored (most: 2)"},
+      {"numerics verify --store '" + store + "'" + v + " --iterations 0", "--iterations must be"},
+      {"numerics verify --store '" + store + "'" + v + " --runs 0", "--runs must be"},
+      {"numerics verify --store '" + store + "'" + v + " --jobs 0", "--jobs must be"},
+      {"numerics verify --store '" + empty + "'", "has no runs"},
+      {"numerics verify --store '" + store + "' --bogus", "bogus"},
+      {"numerics verify", "store"},
+      {"numerics frob", "unknown numerics subcommand 'frob'"},
+  };
+  for (const auto& [args, needle] : cases) {
+    const auto r = codelevel(args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.out;
+    EXPECT_EQ(lines(r.out), 1) << args << "\n" << r.out;
+    EXPECT_NE(r.out.find("codelevel numerics: error: "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(needle), std::string::npos) << args << "\n" << r.out;
+  }
+  // A pending run with enough iterations stored is verified like a finished one.
+  const VerifyPlan plan = plan_numerics_verify([&] {
+    VerifyOptions o = options(partial, raw_numerics_version());
+    o.iterations = 2;
+    return o;
+  }());
+  EXPECT_EQ(plan.runs.size(), 8u);
+  EXPECT_THROW(plan_numerics_verify(options(partial, raw_numerics_version())), InputError);
+
+  const auto help = codelevel("numerics --help");
+  EXPECT_EQ(help.status, 0);
+  EXPECT_NE(help.out.find("verify"), std::string::npos);
+  EXPECT_EQ(codelevel("numerics").status, 2);
+  EXPECT_NE(codelevel("--help").out.find("numerics"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace codelevel::harness
