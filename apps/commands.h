@@ -36,6 +36,12 @@ int run_slurm(const Args& args);
 // `codelevel merge STORE... --into TARGET`
 int run_merge(const Args& args);
 
+// codelevel export: a store's finished runs as text.
+int run_export(const Args& args);
+
+// codelevel import: exported runs into a store.
+int run_import(const Args& args);
+
 // codelevel version: the commit and the numerics version of this build.
 int run_version(const Args& args);
 

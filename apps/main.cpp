@@ -27,6 +27,8 @@ const std::map<std::string, Command>& commands() {
       {"sweep", {codelevel::cli::run_sweep, "train every agent of a study into a result store"}},
       {"status", {codelevel::cli::run_status, "progress per cell of the studies in a store"}},
       {"slurm", {codelevel::cli::run_slurm, "write a Slurm array job running a study's shards"}},
+      {"export", {codelevel::cli::run_export, "write a store's finished runs as text (CSV)"}},
+      {"import", {codelevel::cli::run_import, "load exported runs into a store"}},
       {"merge", {codelevel::cli::run_merge, "combine result stores (e.g. Slurm shards)"}},
       {"bench", {codelevel::cli::run_bench, "physics-limit ratio, micro-benchmarks, PyTorch peer"}},
       {"report", {codelevel::cli::run_report, "tables, figures, HTML of a study vs the paper"}},

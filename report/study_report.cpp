@@ -362,10 +362,22 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
     }
   }
   for (const CellSummary& s : r.summaries) {
-    std::set<std::string> hashes, versions;
+    std::set<std::string> hashes, versions, foreign;
     for (const AgentRun& a : s.cell->finished) {
       hashes.insert(a.config_hash);
       versions.insert(a.numerics_version);
+      if (a.numerics_version.rfind("foreign", 0) == 0) {
+        foreign.insert(fmt::format("{} on {} ({}, {} env steps)", a.algo, a.env,
+                                   a.numerics_version, a.env_steps.empty() ? 0 : a.env_steps.back()));
+      }
+    }
+    if (!foreign.empty()) {
+      std::string what;
+      for (const std::string& f : foreign) what += (what.empty() ? "" : "; ") + f;
+      r.notes.push_back(fmt::format(
+          "Cell {} holds foreign runs, not trained by codelevel: {}. They are compared as this "
+          "cell's counterpart; their algorithm, task and budget are their own.",
+          cell_string(s.cell->key), what));
     }
     if (hashes.size() > 1) {
       r.notes.push_back(fmt::format("Cell {} mixes {} configurations (config hashes differ).",

@@ -145,11 +145,11 @@ StudyResults load_study_results(const std::string& store_path,
     Stmt s = prepare(
         h, store_path,
         membership ? "SELECT r.run_id, m.cell, m.replicate, r.seed, r.config_hash, "
-                     "r.config_toml, r.numerics_version, r.status, r.failure_reason, r.seconds "
+                     "r.config_toml, r.numerics_version, r.status, r.failure_reason, r.seconds, r.algo, r.env "
                      "FROM study_runs m JOIN runs r ON r.run_id = m.run_id WHERE m.study = ? "
                      "ORDER BY m.cell, m.replicate, r.run_id"
                    : "SELECT run_id, cell, replicate, seed, config_hash, config_toml, "
-                     "numerics_version, status, failure_reason, seconds FROM runs WHERE study = ? "
+                     "numerics_version, status, failure_reason, seconds, algo, env FROM runs WHERE study = ? "
                      "ORDER BY cell, replicate, run_id");
     sqlite3_bind_text(s.get(), 1, r.study.name.c_str(), -1, SQLITE_TRANSIENT);
     while (sqlite3_step(s.get()) == SQLITE_ROW) {
@@ -198,6 +198,8 @@ StudyResults load_study_results(const std::string& store_path,
       run.config_hash = text_column(s.get(), 4);
       run.config_toml = text_column(s.get(), 5);
       run.numerics_version = text_column(s.get(), 6);
+      run.algo = text_column(s.get(), 10);
+      run.env = text_column(s.get(), 11);
       run.seconds = sqlite3_column_double(s.get(), 9);
       target->finished.push_back(std::move(run));
     }

@@ -31,7 +31,9 @@ struct AgentRun {
   std::int64_t seed = 0;                             // agent seed
   std::string config_hash;                           // configuration hash
   std::string config_toml;                           // fully resolved configuration
-  std::string numerics_version;                      // numerics version that trained it
+  std::string numerics_version;                      // numerics version ("foreign..." if not ours)
+  std::string algo;                                  // runs.algo (a foreign run's own name)
+  std::string env;                                   // runs.env (a foreign run's own task)
   double seconds = 0.0;                              // training wall time [s] (0 if not recorded)
   std::vector<long long> env_steps;                  // per iteration: env steps so far
   std::vector<double> mean_returns;                  // per iteration: mean return (-1 = none)

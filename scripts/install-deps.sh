@@ -4,7 +4,7 @@ set -euo pipefail
 pkgs=(cmake ninja-build g++ pkg-config
   libmujoco-dev libqhull-dev libgl-dev
   libeigen3-dev libboost-program-options-dev libboost-math-dev libboost-random-dev
-  libfmt-dev libbenchmark-dev libgtest-dev libgmock-dev libsqlite3-dev libtomlplusplus-dev
+  libfmt-dev zlib1g-dev libbenchmark-dev libgtest-dev libgmock-dev libsqlite3-dev libtomlplusplus-dev
   sqlite3 gnuplot-nox)
 missing=()
 for p in "${pkgs[@]}"; do
