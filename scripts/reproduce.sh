@@ -1,13 +1,61 @@
 #!/usr/bin/env bash
 # The main job: sets up (Debian packages), builds, runs the reduced `quick` study on all cores into
-# results/quick.db (resumable: rerun to continue) and writes a paper-style report to report-out/quick/.
+# results/quick.db (resumable: rerun to continue), writes a paper-style report to report-out/quick/
+# and compares the run with the suite's shipped reference (reference/results/quick, the same
+# protocol at up to 32 agents per cell): bit for bit where this build has the reference's numerics
+# version (the same seeds give the same runs), otherwise with the report's powered regression
+# check. The last line says whether this build reproduces the reference.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)" --target codelevel
-mkdir -p results
-./build/apps/codelevel sweep --study quick --jobs "$(nproc)" --store results/quick.db
-./build/apps/codelevel report --store results/quick.db --study quick --format html --out report-out/quick
-./build/apps/codelevel report --store results/quick.db --study quick --format md --out report-out/quick
+B=./build/apps/codelevel
+mkdir -p results report-out/quick
+$B sweep --study quick --jobs "$(nproc)" --store results/quick.db
+
+ref_dir=reference/results/quick
+ref_flags=()
+if [ -f "$ref_dir/runs.csv" ]; then
+  rm -f results/quick-reference.db
+  $B import "$ref_dir" --into results/quick-reference.db >/dev/null
+  ref_flags=(--check --tolerance 0.15 --reference-store results/quick-reference.db)
+fi
+set +e
+$B report --store results/quick.db --study quick --format html,md --out report-out/quick \
+  "${ref_flags[@]}" >report-out/quick/check.txt 2>&1
+rc=$?
+set -e
+grep -v '^report: wrote' report-out/quick/check.txt || true
 echo "report: report-out/quick/ (open report.html)"
+
+if [ ${#ref_flags[@]} -eq 0 ]; then
+  echo "reproduces the suite's reference: NOT CHECKED (no shipped reference in $ref_dir)"
+  exit 0
+fi
+ours=$($B version | awk '$1 == "numerics" {print $2}')
+theirs=$(awk -F, 'NR == 2 {print $6}' "$ref_dir/runs.csv")
+# Runs of this study that the reference also holds (same configuration, seed and numerics version)
+# and how many of their iterations differ in any stored value.
+read -r mine shared differing < <(sqlite3 -separator ' ' results/quick.db "
+  ATTACH 'results/quick-reference.db' AS ref;
+  SELECT (SELECT count(*) FROM study_runs m JOIN runs r USING (run_id)
+          WHERE m.study = 'quick' AND r.status = 'finished'),
+         (SELECT count(*) FROM study_runs m JOIN runs r USING (run_id) JOIN ref.runs f USING (run_id)
+          WHERE m.study = 'quick' AND r.status = 'finished' AND f.status = 'finished'),
+         (SELECT count(*) FROM iterations i JOIN ref.iterations j USING (run_id, iteration)
+          WHERE i.mean_return IS NOT j.mean_return OR i.episodes IS NOT j.episodes
+             OR i.env_steps IS NOT j.env_steps);")
+if [ "$differing" -gt 0 ]; then
+  echo "reproduces the suite's reference: NO: $differing iterations of the $shared runs shared with the reference differ bit for bit although the numerics version ($ours) is the same"
+  exit 1
+elif [ "$shared" -gt 0 ] && [ "$shared" -eq "$mine" ]; then
+  echo "reproduces the suite's reference: YES: all $shared runs are bit-identical to the shipped reference runs (numerics version $ours)"
+elif [ "$rc" -eq 0 ]; then
+  echo "reproduces the suite's reference: YES (statistically): every cell is consistent with the reference and the check is adequately powered (numerics $ours, reference $theirs)"
+elif [ "$rc" -eq 1 ]; then
+  echo "reproduces the suite's reference: NO: a regression against the reference (numerics $ours, reference $theirs); see report-out/quick/check.txt"
+  exit 1
+else
+  echo "reproduces the suite's reference: INCONCLUSIVE: this build computes other numbers ($ours; reference $theirs), so no run can be compared bit for bit, and nothing is inconsistent but these agents cannot detect a 15% difference with 80% power in every cell; see report-out/quick/check.txt"
+fi

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Exports the campaign's finished runs (scripts/campaign.sh) into reference/results/ as text, to be
+# committed: quick/ (the main job's reference distribution) and tables/ (table2 + table3, their
+# shared cells written once). Safe while the campaign runs (the store is read, never written).
+#
+# Usage: scripts/export-results.sh [CODELEVEL_BINARY] [CAMPAIGN_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=${1:-build/apps/codelevel}
+dir=${2:-../campaign}
+store="$dir/store.db"
+has_study() { "$bin" status --store "$store" --study "$1" >/dev/null 2>&1; }
+if has_study quick; then
+  "$bin" export --store "$store" --study quick --out reference/results/quick
+fi
+studies=()
+for s in table2 table3; do has_study "$s" && studies+=(--study "$s"); done
+if [ ${#studies[@]} -gt 0 ]; then
+  "$bin" export --store "$store" "${studies[@]}" --out reference/results/tables
+fi
+du -sh reference/results/* 2>/dev/null || true
