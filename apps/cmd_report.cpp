@@ -56,7 +56,7 @@ int run_report(const Args& args) {
   po::options_description desc(
       "codelevel report: tables, figures and an HTML report of a study, compared with the "
       "paper");
-  std::string store, study, score, out_dir, reference_store, ci = "percentile";
+  std::string store, study, score, out_dir, reference_store, ci = "percentile", generator;
   std::vector<std::string> formats;
   int resamples = 1000;
   std::uint64_t seed = 0;
@@ -79,6 +79,9 @@ int run_report(const Args& args) {
       "inconsistent but something inconclusive (underpowered, fewer than 2 agents, no reference "
       "cell, or a protocol difference such as another budget). Prints per cell the smallest "
       "difference its agents can detect")(
+      "generator", po::value(&generator),
+      "the 'report by' label (default: codelevel and this build's commit; the committed reports "
+      "of reference/results use 'codelevel', so they do not change with every commit)")(
       "tolerance", po::value(&tolerance),
       "with --check: the relative minimum effect to detect (e.g. 0.15), instead of the study's "
       "[tolerance] relative")(
@@ -121,7 +124,7 @@ int run_report(const Args& args) {
   opt.bootstrap.method = stats::parse_ci_method(ci);
   stats::validate(opt.bootstrap);
   opt.store_label = store;
-  opt.generator_version = code_version();
+  opt.generator_version = vm.count("generator") ? generator : code_version();
   if (vm.count("tolerance")) {
     if (!(tolerance > 0.0 && std::isfinite(tolerance))) {
       throw InputError("--tolerance must be a positive number, got " + std::to_string(tolerance));

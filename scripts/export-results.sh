@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Exports the campaign's finished runs (scripts/campaign.sh) into reference/results/ as text, to be
 # committed: quick/ (the main job's reference distribution) and tables/ (table2 + table3, their
-# shared cells written once). Safe while the campaign runs (the store is read, never written).
+# shared cells written once), then regenerates their committed reports (scripts/regenerate-reports.sh).
+# Safe while the campaign runs (the store is read, never written).
 #
 # Usage: scripts/export-results.sh [CODELEVEL_BINARY] [CAMPAIGN_DIR]
 set -euo pipefail
@@ -18,4 +19,5 @@ for s in table2 table3; do has_study "$s" && studies+=(--study "$s"); done
 if [ ${#studies[@]} -gt 0 ]; then
   "$bin" export --store "$store" "${studies[@]}" --out reference/results/tables
 fi
+./scripts/regenerate-reports.sh "$bin"
 du -sh reference/results/* 2>/dev/null || true

@@ -1,0 +1,49 @@
+// The committed reports of the shipped results (reference/results/<dir>/report/<study>/report.md)
+// are exactly what scripts/regenerate-reports.sh produces from the committed results: each is
+// regenerated here from its directory (import into a fresh store, report) and compared.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/data_path.h"
+#include "harness_test_util.h"
+
+namespace fs = std::filesystem;
+
+namespace codelevel::harness {
+namespace {
+
+using testing::read_file;
+using testing::run_shell;
+using testing::TempDir;
+
+TEST(ShippedReports, CommittedReportsAreRegeneratedFromTheCommittedResults) {
+  const fs::path root = data_path("reference/results");
+  int checked = 0;
+  for (const auto& dir : fs::directory_iterator(root)) {
+    if (!fs::exists(dir.path() / "report")) continue;
+    TempDir tmp;
+    const auto im = testing::codelevel("import '" + dir.path().string() + "' --into " +
+                                       tmp / "results.db");
+    ASSERT_EQ(im.status, 0) << im.out;
+    for (const auto& rep : fs::directory_iterator(dir.path() / "report")) {
+      const std::string study = rep.path().filename().string();
+      const fs::path committed = rep.path() / "report.md";
+      ASSERT_TRUE(fs::exists(committed)) << committed;
+      fs::remove_all(tmp / "out");
+      const auto r = run_shell("cd '" + tmp.path() + "' && '" + CODELEVEL_BINARY +
+                               "' report --store results.db --study '" +
+                               (dir.path() / "studies" / (study + ".toml")).string() +
+                               "' --format md --out out" +
+                               " --generator shipped-results");
+      ASSERT_EQ(r.status, 0) << r.out;
+      EXPECT_EQ(read_file(tmp / "out/report.md"), read_file(committed.string()))
+          << committed << ": regenerate with scripts/regenerate-reports.sh";
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0) << "no committed report under " << root;
+}
+
+}  // namespace
+}  // namespace codelevel::harness
