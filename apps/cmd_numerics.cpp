@@ -80,22 +80,38 @@ int numerics_verify(const Args& args) {
   std::fflush(stdout);
   const auto results =
       harness::verify_numerics(plan, o.iterations, o.jobs, [](const harness::VerifyResult& r) {
-        std::printf("%s #%d %s %s%s\n", r.target.cell.c_str(), r.target.replicate,
-                    r.target.run_id.c_str(),
-                    r.identical ? "identical" : "differs: ", r.difference.c_str());
+        const auto& t = r.target;
+        if (!r.identical) {
+          std::printf("%s #%d %s differs: %s\n", t.cell.c_str(), t.replicate, t.run_id.c_str(),
+                      r.difference.c_str());
+        } else if (r.not_stored > 0) {
+          std::printf("%s #%d %s identical (%lld values; %lld not stored)\n", t.cell.c_str(),
+                      t.replicate, t.run_id.c_str(), static_cast<long long>(r.compared),
+                      static_cast<long long>(r.not_stored));
+        } else {
+          std::printf("%s #%d %s identical (%lld values)\n", t.cell.c_str(), t.replicate,
+                      t.run_id.c_str(), static_cast<long long>(r.compared));
+        }
         std::fflush(stdout);
       });
   int identical = 0;
-  for (const auto& r : results) identical += r.identical ? 1 : 0;
+  long long compared = 0, not_stored = 0;
+  for (const auto& r : results) {
+    identical += r.identical ? 1 : 0;
+    compared += r.compared;
+    not_stored += r.not_stored;
+  }
   const int differing = static_cast<int>(results.size()) - identical;
   const std::string differ =
       differing == 0 ? ""
                      : ", " + std::to_string(differing) + (differing == 1 ? " differs" : " differ");
+  const std::string values = std::to_string(compared) + " stored values compared, " +
+                             std::to_string(not_stored) + " recomputed values not stored";
   std::printf(
       "summary: %d of %zu run(s) identical bit for bit over %d iteration(s) (numerics version %s; "
-      "algos %s; envs %s)%s\n",
+      "algos %s; envs %s; %s)%s\n",
       identical, results.size(), o.iterations, join(versions).c_str(), join(algos).c_str(),
-      join(envs).c_str(), differ.c_str());
+      join(envs).c_str(), values.c_str(), differ.c_str());
   if (differing > 0) {
     if (record) std::printf("not recorded: %d run(s) differ\n", differing);
     return 1;
@@ -108,7 +124,7 @@ int numerics_verify(const Args& args) {
               " --runs " + std::to_string(o.runs_per_pair) + ": " + std::to_string(results.size()) +
               " runs of version " + same_as + " in store '" + o.store_path +
               "' identical bit for bit over " + std::to_string(o.iterations) +
-              " iterations (algos " + join(algos) + "; envs " + join(envs) + "), " +
+              " iterations (algos " + join(algos) + "; envs " + join(envs) + "; " + values + "), " +
               harness::utc_now();
     e = harness::record_numerics_equivalence(equivalences, e);
     std::printf("recorded in %s: version = %s, same_as = %s\n", equivalences.c_str(),

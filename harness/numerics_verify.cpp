@@ -156,12 +156,16 @@ VerifyResult verify_run(const VerifyTarget& target, int iterations) {
     r.difference = std::string("this build cannot rebuild the run: ") + e.what();
     return r;
   }
-  r.difference = first_difference(target.stored, recomputed, completed);
-  if (r.difference.empty() && !diverged.empty()) {
-    r.difference = "iteration " + std::to_string(completed) + ": the recomputation diverged (" +
+  // After a divergence, the iterations before it first: a difference there explains it.
+  RowComparison c =
+      compare_stored_rows(target.stored, recomputed, diverged.empty() ? iterations : completed);
+  if (c.difference.empty() && !diverged.empty()) {
+    c.difference = "iteration " + std::to_string(completed) + ": the recomputation diverged (" +
                    diverged + "), the stored run did not";
   }
-  if (r.difference.empty()) r.difference = first_difference(target.stored, recomputed, iterations);
+  r.difference = c.difference;
+  r.compared = c.compared;
+  r.not_stored = c.not_stored;
   r.identical = r.difference.empty();
   return r;
 }

@@ -1,9 +1,10 @@
 // The proof that a change of the numerics version moves no bit (`codelevel numerics verify`):
 // picks stored runs of an older numerics version, N per (version, algo, env), retrains their first
 // K iterations with this build (Trainer(config from runs.config_toml, runs.seed)) and compares,
-// bit for bit and in the stored representation, every deterministic value of those iterations:
-// the iterations rows (no wall times), the diagnostics rows and the episodes rows. The store is
-// only read.
+// bit for bit and in the stored representation, every deterministic stored value of those
+// iterations: the iterations rows (no wall times), the diagnostics rows and the episodes rows
+// (harness/stored_rows.h; values an imported run does not hold are counted, not compared). The
+// store is only read.
 #pragma once
 
 #include <cstdint>
@@ -49,8 +50,10 @@ struct VerifyPlan {
 struct VerifyResult {
   VerifyTarget target;
   bool identical = false;
-  std::string difference;  // the first difference ("" when identical), e.g. "iteration 1:
-                           // iterations.mean_return stored 0x1.8p+3, recomputed 0x1.9p+3"
+  std::int64_t compared = 0;    // stored values compared bit for bit
+  std::int64_t not_stored = 0;  // recomputed values the store does not hold (e.g. imported runs)
+  std::string difference;       // the first difference ("" when identical), e.g. "iteration 1:
+                                // iterations.mean_return stored 0x1.8p+3, recomputed 0x1.9p+3"
 };
 
 // Chooses the runs to verify from the store (opened read-only, read in one snapshot): the runs of

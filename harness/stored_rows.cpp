@@ -57,32 +57,47 @@ std::string row_label(const StoredTable& t, const std::vector<StoredValue>& row)
   return t.name + "[" + t.columns[1] + "=" + format_stored_value(row[1]) + "]";
 }
 
-// The first difference between the rows of one table in one iteration ("" if none).
-std::string table_difference(const StoredTable& stored, const StoredTable& recomputed,
-                             int iteration) {
+// Compares the rows of one table in one iteration into `out`; false at the first difference.
+// Recomputed episodes below `first_idx` and stored NULLs are not stored (counted in not_stored).
+bool compare_table(const StoredTable& stored, const StoredTable& recomputed, int iteration,
+                   std::int64_t first_idx, RowComparison& out) {
   const auto a = rows_of(stored, iteration);
-  const auto b = rows_of(recomputed, iteration);
+  auto b = rows_of(recomputed, iteration);
+  if (stored.name == "episodes") {
+    std::erase_if(b, [&](const std::vector<StoredValue>* r) {
+      const bool absent = (*r)[1].integer < first_idx;
+      if (absent) out.not_stored += static_cast<std::int64_t>(r->size());
+      return absent;
+    });
+  }
   const std::string at = "iteration " + std::to_string(iteration) + ": ";
   for (std::size_t i = 0; i < a.size() && i < b.size(); ++i) {
     const auto& ra = *a[i];
     const auto& rb = *b[i];
     for (std::size_t c = 0; c < ra.size() && c < rb.size(); ++c) {
+      if (ra[c].type == SQLITE_NULL && rb[c].type != SQLITE_NULL) {
+        ++out.not_stored;
+        continue;
+      }
       if (!same(ra[c], rb[c])) {
         // A differing key (batch, idx) means the rows are out of step: name the table only.
         const bool key = c == 1 && stored.name != "iterations";
-        return at + (key ? stored.name : row_label(stored, ra)) + "." + stored.columns[c] +
-               " stored " + format_stored_value(ra[c]) + ", recomputed " +
-               format_stored_value(rb[c]);
+        out.difference = at + (key ? stored.name : row_label(stored, ra)) + "." +
+                         stored.columns[c] + " stored " + format_stored_value(ra[c]) +
+                         ", recomputed " + format_stored_value(rb[c]);
+        return false;
       }
+      ++out.compared;
     }
   }
   if (a.size() != b.size()) {
     const auto& extra = a.size() > b.size() ? *a[b.size()] : *b[a.size()];
-    return at + std::to_string(a.size()) + " " + stored.name + " row(s) stored, " +
-           std::to_string(b.size()) + " recomputed (first unmatched: " + row_label(stored, extra) +
-           ")";
+    out.difference = at + std::to_string(a.size()) + " " + stored.name + " row(s) stored, " +
+                     std::to_string(b.size()) +
+                     " recomputed (first unmatched: " + row_label(stored, extra) + ")";
+    return false;
   }
-  return "";
+  return true;
 }
 
 }  // namespace
@@ -103,6 +118,9 @@ StoredRows read_stored_rows(const Db& db, const std::string& run_id, int iterati
                           "SELECT iteration, idx, length, return, truncated FROM episodes "
                           "WHERE run_id = ? AND iteration < ? ORDER BY idx",
                           run_id, iterations);
+  Stmt first(db, "SELECT coalesce(min(idx), 0) FROM episodes WHERE run_id = ?");
+  first.bind(1, run_id);
+  if (first.step()) r.first_episode_idx = first.int64(0);
   return r;
 }
 
@@ -122,17 +140,17 @@ std::string format_stored_value(const StoredValue& v) {
   }
 }
 
-std::string first_difference(const StoredRows& stored, const StoredRows& recomputed,
-                             int iterations) {
+RowComparison compare_stored_rows(const StoredRows& stored, const StoredRows& recomputed,
+                                  int iterations) {
+  RowComparison out;
   for (int i = 0; i < iterations; ++i) {
     for (const auto& [a, b] : {std::pair{&stored.iterations, &recomputed.iterations},
                                std::pair{&stored.diagnostics, &recomputed.diagnostics},
                                std::pair{&stored.episodes, &recomputed.episodes}}) {
-      std::string d = table_difference(*a, *b, i);
-      if (!d.empty()) return d;
+      if (!compare_table(*a, *b, i, stored.first_episode_idx, out)) return out;
     }
   }
-  return "";
+  return out;
 }
 
 }  // namespace codelevel::harness

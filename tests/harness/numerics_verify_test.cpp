@@ -10,6 +10,7 @@
 #include "common/error.h"
 #include "common/numerics_version.h"
 #include "harness/numerics_verify.h"
+#include "harness/results_export.h"
 #include "harness/store.h"
 #include "harness/sweep.h"
 #include "harness_test_util.h"
@@ -117,7 +118,7 @@ TEST_F(NumericsVerify, SweptStoreVerifiesIdenticalAndIsOnlyRead) {
             std::string::npos)
       << r.out;
   EXPECT_NE(
-      r.out.find("trpo/Walker2d-v2 #1 " + run_of(store, "trpo/Walker2d-v2", 1) + " identical\n"),
+      r.out.find("trpo/Walker2d-v2 #1 " + run_of(store, "trpo/Walker2d-v2", 1) + " identical ("),
       std::string::npos)
       << r.out;
   EXPECT_EQ(read_file(store), before);  // not a byte written
@@ -160,41 +161,96 @@ TEST_F(NumericsVerify, TamperedValueIsReportedWithBothValues) {
 TEST_F(NumericsVerify, EveryStoredTableIsCompared) {
   const std::string probe = copy("probe.db");
   const std::string id = run_of(probe, "ppo/Walker2d-v2", 0);
-  auto first_difference_after = [&](const std::string& name, const std::string& sql) {
+  // The result for run `id` after `sql` is applied to a copy of the store.
+  auto verified_after = [&](const std::string& name, const std::string& sql) {
     const std::string store = copy(name, sql);
     VerifyOptions o = options(store, raw_numerics_version());
     o.runs_per_pair = 1;
     for (const auto& r : verify_numerics(plan_numerics_verify(o), 3, 2, nullptr)) {
-      if (r.target.run_id == id) return r.difference;
+      if (r.target.run_id == id) return r;
       EXPECT_TRUE(r.identical) << r.difference;
     }
-    return std::string("(run not verified)");
+    ADD_FAILURE() << "run " << id << " not verified";
+    return VerifyResult{};
   };
-  const std::string run = "run_id = '" + id + "'";
   auto starts = [](const std::string& s, const std::string& prefix) {
     EXPECT_EQ(s.rfind(prefix, 0), 0u) << "'" << s << "' does not start with '" << prefix << "'";
   };
-  starts(first_difference_after(
-             "null.db", "UPDATE iterations SET policy_lr = NULL WHERE iteration = 2 AND " + run),
-         "iteration 2: iterations.policy_lr stored NULL, recomputed 0x");
-  EXPECT_EQ(first_difference_after(
-                "steps.db", "UPDATE iterations SET env_steps = 1 WHERE iteration = 0 AND " + run),
+  const std::string run = "run_id = '" + id + "'";
+  const VerifyResult clean = verified_after("clean.db", "");
+  EXPECT_TRUE(clean.identical) << clean.difference;
+  EXPECT_EQ(clean.not_stored, 0);
+  // 3 iterations rows of 11 values (+ the iteration), diagnostics and episodes.
+  EXPECT_GT(clean.compared, 3 * 12);
+  EXPECT_EQ(verified_after("steps.db",
+                           "UPDATE iterations SET env_steps = 1 WHERE iteration = 0 AND " + run)
+                .difference,
             "iteration 0: iterations.env_steps stored 1, recomputed 256");
-  starts(first_difference_after(
-             "kl.db", "UPDATE diagnostics SET max_kl = -max_kl WHERE batch = 'heldout' AND " + run),
+  starts(
+      verified_after("step.db",
+                     "UPDATE iterations SET trpo_accepted_step = 0 WHERE iteration = 2 AND " + run)
+          .difference,
+      "iteration 2: iterations.trpo_accepted_step stored 0, recomputed -1");
+  starts(verified_after(
+             "kl.db", "UPDATE diagnostics SET max_kl = -max_kl WHERE batch = 'heldout' AND " + run)
+             .difference,
          "iteration 0: diagnostics[batch='heldout'].max_kl stored -0x");
-  starts(first_difference_after("ep.db",
-                                "UPDATE episodes SET return = return + 1 WHERE idx = 1 AND " + run),
+  starts(verified_after("ep.db", "UPDATE episodes SET return = return + 1 WHERE idx = 1 AND " + run)
+             .difference,
          "iteration 0: episodes[idx=1].return stored ");
-  const std::string extra = first_difference_after(
-      "extra.db", "INSERT INTO episodes SELECT run_id, 999, 2, 5, 1.0, 0 FROM runs WHERE " + run);
+  const std::string extra =
+      verified_after("extra.db",
+                     "INSERT INTO episodes SELECT run_id, 999, 2, 5, 1.0, 0 FROM runs WHERE " + run)
+          .difference;
   starts(extra, "iteration 2: ");
   EXPECT_NE(extra.find(" recomputed (first unmatched: episodes[idx=999])"), std::string::npos)
       << extra;
   // Wall times are not compared.
-  EXPECT_EQ(
-      first_difference_after("time.db", "UPDATE iterations SET seconds_rollout = 99 WHERE " + run),
-      "");
+  const VerifyResult timed =
+      verified_after("time.db", "UPDATE iterations SET seconds_rollout = 99 WHERE " + run);
+  EXPECT_TRUE(timed.identical) << timed.difference;
+  EXPECT_EQ(timed.compared, clean.compared);
+}
+
+TEST_F(NumericsVerify, ValuesAStoreDoesNotHoldAreCountedNotCompared) {
+  const std::string probe = copy("probe.db");
+  const std::string id = run_of(probe, "trpo/Hopper-v2", 0);
+  const std::string run = "run_id = '" + id + "'";
+  // As `codelevel import` leaves a run: no losses etc., only the last episodes.
+  const std::string imported_like =
+      "UPDATE iterations SET policy_loss = NULL, value_loss = NULL, entropy = NULL, mean_std = "
+      "NULL, policy_lr = NULL, value_lr = NULL, kl_bound = NULL, trpo_accepted_step = NULL WHERE " +
+      run + "; DELETE FROM episodes WHERE idx < 5 AND " + run;
+  auto result = [&](const std::string& store) {
+    VerifyOptions o = options(store, raw_numerics_version());
+    o.runs_per_pair = 1;
+    for (const auto& r : verify_numerics(plan_numerics_verify(o), 3, 1, nullptr)) {
+      if (r.target.run_id == id) return r;
+    }
+    return VerifyResult{};
+  };
+  const VerifyResult full = result(copy("full.db"));
+  const VerifyResult partial = result(copy("partial.db", imported_like));
+  EXPECT_TRUE(partial.identical) << partial.difference;
+  EXPECT_EQ(partial.not_stored, 3 * 8 + 5 * 5);
+  EXPECT_EQ(partial.compared + partial.not_stored, full.compared);
+  const VerifyResult tampered = result(copy(
+      "partial-tampered.db",
+      imported_like + "; UPDATE episodes SET truncated = 1 - truncated WHERE idx = 5 AND " + run));
+  EXPECT_FALSE(tampered.identical);
+  EXPECT_NE(tampered.difference.find("episodes[idx=5].truncated stored "), std::string::npos)
+      << tampered.difference;
+
+  // A real export and import: identical, with the unexported values not stored.
+  const std::string exported = tmp_ / "exported";
+  export_results(copy("source.db"), {"tiny"}, exported);
+  const std::string store = tmp_ / "imported.db";
+  import_results(exported, store);
+  const auto r = codelevel("numerics verify --store '" + store + "' --version '" +
+                           raw_numerics_version() + "'");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("not stored)\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("summary: 8 of 8 run(s) identical"), std::string::npos) << r.out;
 }
 
 TEST_F(NumericsVerify, RecordWritesAnEquivalenceOnlyWhenEverythingIsIdentical) {
