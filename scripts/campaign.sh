@@ -3,7 +3,8 @@
 # quick reference (32 agents) and the union of table2 and table3 in milestones: 16 agents per
 # Hopper-v2/Walker2d-v2 cell and 8 per Humanoid-v2 cell, then 32 and 16, then onwards to the
 # paper's 80. Cells shared by the two tables are trained once (runs are identified by their
-# configuration). Rerun the script to resume; every finished run stays in the store.
+# configuration). Rerun the script to resume; every finished run stays in the store, and a new
+# machine starts by importing the shipped results (reference/results/) into a new store.
 #
 # Usage: scripts/campaign.sh [CODELEVEL_BINARY] [CAMPAIGN_DIR]
 #   CODELEVEL_BINARY  default build/apps/codelevel
@@ -27,6 +28,15 @@ if [ ! -x "$frozen/codelevel" ]; then
   git archive HEAD reference envs | tar -x -C "$frozen/data"
 fi
 export CODELEVEL_DATA_DIR="$frozen/data"
+# A new machine (or session) starts from the shipped results: import them once, so finished runs
+# of the same numerics version are reused instead of retrained.
+if [ ! -f "$dir/store.db" ]; then
+  for shipped in reference/results/quick reference/results/tables; do
+    if [ -f "$shipped/runs.csv" ]; then
+      "$frozen/codelevel" import "$shipped" --into "$dir/store.db" >>"$dir/campaign.log" 2>&1
+    fi
+  done
+fi
 run() {
   echo "== $(date -u +%FT%TZ) codelevel sweep $*" >>"$dir/campaign.log"
   nice -n 10 "$frozen/codelevel" sweep --jobs "$jobs" --store "$dir/store.db" \
