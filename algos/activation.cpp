@@ -11,6 +11,4 @@ Activation parse_activation(std::string_view name) {
   throw std::invalid_argument("unknown activation '" + std::string(name) + "' (tanh, relu)");
 }
 
-std::string_view activation_name(Activation a) { return a == Activation::kTanh ? "tanh" : "relu"; }
-
 }  // namespace codelevel

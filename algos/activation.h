@@ -12,8 +12,6 @@ enum class Activation { kTanh, kRelu };
 
 // Parses "tanh" / "relu"; throws std::invalid_argument otherwise.
 Activation parse_activation(std::string_view name);
-// Lower-case name of an activation ("tanh" / "relu").
-std::string_view activation_name(Activation a);
 
 // Applies the activation in place to every element of `x`.
 // tanh in float uses Eigen's vectorised rational approximation (accurate to a few ulp, also near

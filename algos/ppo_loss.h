@@ -48,7 +48,6 @@ class PpoLoss {
 
   // Hyperparameters.
   const PpoLossConfig& config() const { return config_; }
-  void set_config(const PpoLossConfig& c) { config_ = c; }
 
  private:
   void resize(const GaussianPolicy& policy, int batch);

@@ -14,18 +14,6 @@ RewardScalingMode parse_reward_scaling_mode(std::string_view name) {
                               "' (returns, rewards, none)");
 }
 
-std::string_view reward_scaling_mode_name(RewardScalingMode m) {
-  switch (m) {
-    case RewardScalingMode::kReturns:
-      return "returns";
-    case RewardScalingMode::kRewards:
-      return "rewards";
-    case RewardScalingMode::kNone:
-      return "none";
-  }
-  return "?";
-}
-
 RewardScaler::RewardScaler(RewardScalingMode mode, StatReal gamma, StatReal reward_clip,
                            bool never_reset_return, bool first_sample_quirk)
     : mode_(mode),

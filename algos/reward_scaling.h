@@ -22,8 +22,6 @@ enum class RewardScalingMode { kReturns, kRewards, kNone };
 
 // Parses "returns" / "rewards" / "none"; throws std::invalid_argument otherwise.
 RewardScalingMode parse_reward_scaling_mode(std::string_view name);
-// Lower-case name of a mode.
-std::string_view reward_scaling_mode_name(RewardScalingMode m);
 
 class RewardScaler {
  public:

@@ -53,7 +53,6 @@ class ValueLoss {
 
   // Hyperparameters.
   const ValueLossConfig& config() const { return config_; }
-  void set_config(const ValueLossConfig& c) { config_ = c; }
 
  private:
   void resize(const ValueFunction& vf, int batch);

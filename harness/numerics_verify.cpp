@@ -81,12 +81,15 @@ VerifyPlan plan_numerics_verify(const VerifyOptions& o) {
     }
     plan.versions.push_back(*o.version);
   } else {
+    // Versions this build computes or is already proven equal to have nothing left to prove.
+    const std::string mine = numerics_version();
     for (const auto& [v, n] : counts) {
-      if (v != raw) plan.versions.push_back(v);
+      if (v != raw && v != mine) plan.versions.push_back(v);
     }
     if (plan.versions.empty()) {
-      throw InputError(where + " holds only runs of this build's numerics version '" + raw +
-                       "' (pass --version " + raw + " to verify them anyway)");
+      const std::string v = counts.count(mine) ? mine : raw;
+      throw InputError(where + " holds only runs of this build's numerics version '" + v +
+                       "' (pass --version " + v + " to verify them anyway)");
     }
   }
   const std::string k = std::to_string(o.iterations);

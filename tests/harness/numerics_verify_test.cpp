@@ -87,9 +87,9 @@ int lines(const std::string& s) {
 TEST_F(NumericsVerify, SweptStoreVerifiesIdenticalAndIsOnlyRead) {
   const std::string store = copy("a.db");
   const std::string before = read_file(store);
-  const VerifyPlan plan = plan_numerics_verify(options(store, raw_numerics_version()));
+  const VerifyPlan plan = plan_numerics_verify(options(store, numerics_version()));
   ASSERT_EQ(plan.runs.size(), 8u);  // 2 per (algo, env), every pair covered
-  EXPECT_EQ(plan.versions, std::vector<std::string>{raw_numerics_version()});
+  EXPECT_EQ(plan.versions, std::vector<std::string>{numerics_version()});
   EXPECT_EQ(plan.runs[0].cell, "ppo/Hopper-v2");
   EXPECT_EQ(plan.runs[0].replicate, 0);
   EXPECT_EQ(plan.runs[1].replicate, 1);
@@ -104,7 +104,7 @@ TEST_F(NumericsVerify, SweptStoreVerifiesIdenticalAndIsOnlyRead) {
   EXPECT_EQ(reported, 8);
   for (const auto& r : results) EXPECT_TRUE(r.identical) << r.target.run_id << ": " << r.difference;
 
-  VerifyOptions one = options(store, raw_numerics_version());
+  VerifyOptions one = options(store, numerics_version());
   one.runs_per_pair = 1;
   one.iterations = 2;
   const VerifyPlan small = plan_numerics_verify(one);
@@ -112,7 +112,7 @@ TEST_F(NumericsVerify, SweptStoreVerifiesIdenticalAndIsOnlyRead) {
   for (const auto& t : small.runs) EXPECT_EQ(t.replicate, 0) << t.cell;
 
   const auto r = codelevel("numerics verify --store '" + store + "' --version '" +
-                           raw_numerics_version() + "' --jobs 2");
+                           numerics_version() + "' --jobs 2");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("summary: 8 of 8 run(s) identical bit for bit over 3 iteration(s)"),
             std::string::npos)
@@ -130,7 +130,7 @@ TEST_F(NumericsVerify, TamperedValueIsReportedWithBothValues) {
   const std::string store =
       copy("t.db", "UPDATE iterations SET mean_return = mean_return + 1e-12 WHERE run_id = '" + id +
                        "' AND iteration = 1");
-  const VerifyPlan plan = plan_numerics_verify(options(store, raw_numerics_version()));
+  const VerifyPlan plan = plan_numerics_verify(options(store, numerics_version()));
   const auto results = verify_numerics(plan, 3, 2, nullptr);
   int differing = 0;
   for (const auto& r : results) {
@@ -147,7 +147,7 @@ TEST_F(NumericsVerify, TamperedValueIsReportedWithBothValues) {
   EXPECT_EQ(differing, 1);
 
   const auto cli = codelevel("numerics verify --store '" + store + "' --version '" +
-                             raw_numerics_version() + "'");
+                             numerics_version() + "'");
   EXPECT_EQ(cli.status, 1) << cli.out;
   EXPECT_NE(cli.out.find("trpo/Hopper-v2 #1 " + id +
                          " differs: iteration 1: "
@@ -164,7 +164,7 @@ TEST_F(NumericsVerify, EveryStoredTableIsCompared) {
   // The result for run `id` after `sql` is applied to a copy of the store.
   auto verified_after = [&](const std::string& name, const std::string& sql) {
     const std::string store = copy(name, sql);
-    VerifyOptions o = options(store, raw_numerics_version());
+    VerifyOptions o = options(store, numerics_version());
     o.runs_per_pair = 1;
     for (const auto& r : verify_numerics(plan_numerics_verify(o), 3, 2, nullptr)) {
       if (r.target.run_id == id) return r;
@@ -222,7 +222,7 @@ TEST_F(NumericsVerify, ValuesAStoreDoesNotHoldAreCountedNotCompared) {
       "NULL, policy_lr = NULL, value_lr = NULL, kl_bound = NULL, trpo_accepted_step = NULL WHERE " +
       run + "; DELETE FROM episodes WHERE idx < 5 AND " + run;
   auto result = [&](const std::string& store) {
-    VerifyOptions o = options(store, raw_numerics_version());
+    VerifyOptions o = options(store, numerics_version());
     o.runs_per_pair = 1;
     for (const auto& r : verify_numerics(plan_numerics_verify(o), 3, 1, nullptr)) {
       if (r.target.run_id == id) return r;
@@ -247,7 +247,7 @@ TEST_F(NumericsVerify, ValuesAStoreDoesNotHoldAreCountedNotCompared) {
   const std::string store = tmp_ / "imported.db";
   import_results(exported, store);
   const auto r = codelevel("numerics verify --store '" + store + "' --version '" +
-                           raw_numerics_version() + "'");
+                           numerics_version() + "'");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("not stored)\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("summary: 8 of 8 run(s) identical"), std::string::npos) << r.out;
@@ -326,7 +326,7 @@ TEST_F(NumericsVerify, RecordWritesAnEquivalenceOnlyWhenEverythingIsIdentical) {
 
 TEST_F(NumericsVerify, BadInputIsOneLineWithExit2) {
   const std::string store = copy("b.db");
-  const std::string v = std::string(" --version '") + raw_numerics_version() + "'";
+  const std::string v = std::string(" --version '") + numerics_version() + "'";
   const std::string partial =
       copy("partial.db",
            "UPDATE runs SET iterations_done = 2, status = 'pending' WHERE cell = "
@@ -342,7 +342,7 @@ TEST_F(NumericsVerify, BadInputIsOneLineWithExit2) {
       {"numerics verify --store '" + store + "'" + v + " --iterations 4",
        "--iterations 4: no run of ppo/Hopper-v2"},
       {"numerics verify --store '" + partial + "'" + v,
-       "no run of trpo/Walker2d-v2 (numerics version '" + std::string(raw_numerics_version()) +
+       "no run of trpo/Walker2d-v2 (numerics version '" + numerics_version() +
            "') in store '" + partial + "' has 3 iterations stored (most: 2)"},
       {"numerics verify --store '" + store + "'" + v + " --iterations 0", "--iterations must be"},
       {"numerics verify --store '" + store + "'" + v + " --runs 0", "--runs must be"},
@@ -361,12 +361,12 @@ TEST_F(NumericsVerify, BadInputIsOneLineWithExit2) {
   }
   // A pending run with enough iterations stored is verified like a finished one.
   const VerifyPlan plan = plan_numerics_verify([&] {
-    VerifyOptions o = options(partial, raw_numerics_version());
+    VerifyOptions o = options(partial, numerics_version());
     o.iterations = 2;
     return o;
   }());
   EXPECT_EQ(plan.runs.size(), 8u);
-  EXPECT_THROW(plan_numerics_verify(options(partial, raw_numerics_version())), InputError);
+  EXPECT_THROW(plan_numerics_verify(options(partial, numerics_version())), InputError);
 
   const auto help = codelevel("numerics --help");
   EXPECT_EQ(help.status, 0);
