@@ -7,7 +7,13 @@ namespace po = boost::program_options;
 namespace codelevel::cli {
 
 bool parse_or_help(const po::options_description& desc, const Args& args, po::variables_map& vm) {
-  po::store(po::command_line_parser(args).options(desc).run(), vm);
+  return parse_or_help(desc, po::positional_options_description(), args, vm);
+}
+
+bool parse_or_help(const po::options_description& desc,
+                   const po::positional_options_description& pos, const Args& args,
+                   po::variables_map& vm) {
+  po::store(po::command_line_parser(args).options(desc).positional(pos).run(), vm);
   if (vm.count("help")) {
     std::cout << desc << '\n';
     return false;

@@ -16,6 +16,11 @@ namespace codelevel::cli {
 bool parse_or_help(const boost::program_options::options_description& desc, const Args& args,
                    boost::program_options::variables_map& vm);
 
+// parse_or_help with positional arguments (`pos`) as well.
+bool parse_or_help(const boost::program_options::options_description& desc,
+                   const boost::program_options::positional_options_description& pos,
+                   const Args& args, boost::program_options::variables_map& vm);
+
 // The study-override flags shared by `sweep` and `slurm`: --agents --steps --envs --algos --set.
 struct StudyOverrideFlags {
   int agents = 0;                 // agents per cell

@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "apps/cli_options.h"
 #include "apps/commands.h"
 #include "harness/merge.h"
 
@@ -23,12 +24,7 @@ int run_merge(const Args& args) {
   po::positional_options_description pos;
   pos.add("sources", -1);
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(desc).positional(pos).run(), vm);
-  if (vm.count("help")) {
-    std::cout << desc << '\n';
-    return 0;
-  }
-  po::notify(vm);
+  if (!parse_or_help(desc, pos, args, vm)) return 0;
   const harness::MergeSummary s = harness::merge_stores(sources, target);
   std::printf(
       "merged %d store(s) into %s: %d runs copied, %d identical duplicates, %d unfinished "

@@ -46,12 +46,7 @@ int run_import(const Args& args) {
   po::positional_options_description pos;
   pos.add("dir", 1);
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(desc).positional(pos).run(), vm);
-  if (vm.count("help")) {
-    std::cout << desc << '\n';
-    return 0;
-  }
-  po::notify(vm);
+  if (!parse_or_help(desc, pos, args, vm)) return 0;
   const harness::ImportSummary s = harness::import_results(dir, target);
   std::printf(
       "imported %s into %s: %d studies added, %d runs added, %d identical runs untouched, %d "

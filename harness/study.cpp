@@ -11,6 +11,7 @@
 
 #include "common/data_path.h"
 #include "common/error.h"
+#include "harness/study_toml.h"
 
 namespace codelevel::harness {
 namespace {
@@ -20,30 +21,13 @@ constexpr std::int64_t kMaxRuns = 100000;
 constexpr const char* kIterationsDerived =
     "'iterations' cannot be set: it is steps / steps_per_iteration (set 'steps' or --steps)";
 
-[[noreturn]] void fail(const std::string& source, const toml::node* where, const std::string& msg) {
-  std::string loc = source;
-  if (where != nullptr && where->source().begin.line > 0) {
-    loc += ":" + std::to_string(where->source().begin.line);
-  }
-  throw InputError("study " + loc + ": " + msg);
-}
-
-// A TOML scalar as --set text: strings unquoted, numbers in shortest round-trip form.
-std::string scalar_text(const std::string& source, const toml::node& n) {
-  if (const auto* s = n.as_string()) return s->get();
-  if (const auto* i = n.as_integer()) return std::to_string(i->get());
-  if (const auto* f = n.as_floating_point()) return fmt::format("{}", f->get());
-  if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
-  fail(source, &n, "grid value is not a string, number or boolean");
-}
-
 std::vector<std::string> string_array(const std::string& source, const toml::node& n,
                                       const std::string& key) {
   const toml::array* a = n.as_array();
-  if (a == nullptr) fail(source, &n, "'" + key + "' must be an array of strings");
+  if (a == nullptr) study_fail(source, &n, "'" + key + "' must be an array of strings");
   std::vector<std::string> out;
   for (const toml::node& e : *a) {
-    if (!e.is_string()) fail(source, &e, "'" + key + "' must be an array of strings");
+    if (!e.is_string()) study_fail(source, &e, "'" + key + "' must be an array of strings");
     out.push_back(*e.value<std::string>());
   }
   return out;
@@ -161,11 +145,11 @@ Study parse_study(const std::string& toml_text, const std::string& source) {
   for (const auto& [k, node] : root) {
     const std::string key(k.str());
     auto need_string = [&]() -> std::string {
-      if (!node.is_string()) fail(source, &node, "'" + key + "' must be a string");
+      if (!node.is_string()) study_fail(source, &node, "'" + key + "' must be a string");
       return *node.value<std::string>();
     };
     auto need_int = [&]() -> std::int64_t {
-      if (!node.is_integer()) fail(source, &node, "'" + key + "' must be an integer");
+      if (!node.is_integer()) study_fail(source, &node, "'" + key + "' must be an integer");
       return *node.value<std::int64_t>();
     };
     if (key == "name") {
@@ -174,7 +158,7 @@ Study parse_study(const std::string& toml_text, const std::string& source) {
     } else if (key == "description") {
       s.description = need_string();
     } else if (key == "reduced") {
-      if (!node.is_boolean()) fail(source, &node, "'reduced' must be true or false");
+      if (!node.is_boolean()) study_fail(source, &node, "'reduced' must be true or false");
       s.reduced = *node.value<bool>();
     } else if (key == "paper_table") {
       s.paper_table = need_string();
@@ -183,13 +167,13 @@ Study parse_study(const std::string& toml_text, const std::string& source) {
     } else if (key == "agents") {
       const auto v = need_int();
       if (v < 1 || v > kMaxAgents) {
-        fail(source, &node, "'agents' must be in [1, " + std::to_string(kMaxAgents) + "]");
+        study_fail(source, &node, "'agents' must be in [1, " + std::to_string(kMaxAgents) + "]");
       }
       s.agents = static_cast<int>(v);
       have_agents = true;
     } else if (key == "steps") {
       s.steps = need_int();
-      if (s.steps < 1) fail(source, &node, "'steps' must be >= 1");
+      if (s.steps < 1) study_fail(source, &node, "'steps' must be >= 1");
       have_steps = true;
     } else if (key == "envs") {
       s.envs = string_array(source, node, key);
@@ -201,18 +185,18 @@ Study parse_study(const std::string& toml_text, const std::string& source) {
       s.sets = string_array(source, node, key);
     } else if (key == "tolerance") {
       const toml::table* t = node.as_table();
-      if (t == nullptr) fail(source, &node, "'tolerance' must be a table");
+      if (t == nullptr) study_fail(source, &node, "'tolerance' must be a table");
       for (const auto& [tk, tn] : *t) {
         if (tk.str() != "relative") {
-          fail(source, &tn, "unknown key 'tolerance." + std::string(tk.str()) + "'");
+          study_fail(source, &tn, "unknown key 'tolerance." + std::string(tk.str()) + "'");
         }
-        if (!tn.is_number()) fail(source, &tn, "'tolerance.relative' must be a number");
+        if (!tn.is_number()) study_fail(source, &tn, "'tolerance.relative' must be a number");
         s.tolerance = tn.value<double>();
       }
     } else if (key == "grid") {
       const toml::array* a = node.as_array();
       if (a == nullptr || !a->is_array_of_tables()) {
-        fail(source, &node, "'grid' must be an array of tables ([[grid]])");
+        study_fail(source, &node, "'grid' must be an array of tables ([[grid]])");
       }
       for (const toml::node& g : *a) {
         const toml::table& t = *g.as_table();
@@ -220,39 +204,41 @@ Study parse_study(const std::string& toml_text, const std::string& source) {
         bool have_key = false, have_values = false;
         for (const auto& [gk, gn] : t) {
           if (gk.str() == "key") {
-            if (!gn.is_string()) fail(source, &gn, "'grid.key' must be a string");
+            if (!gn.is_string()) study_fail(source, &gn, "'grid.key' must be a string");
             axis.key = *gn.value<std::string>();
             have_key = true;
           } else if (gk.str() == "values") {
             const toml::array* va = gn.as_array();
-            if (va == nullptr) fail(source, &gn, "'grid.values' must be an array");
-            for (const toml::node& v : *va) axis.values.push_back(scalar_text(source, v));
+            if (va == nullptr) study_fail(source, &gn, "'grid.values' must be an array");
+            for (const toml::node& v : *va)
+              axis.values.push_back(study_scalar_text(source, v, "grid value"));
             have_values = true;
           } else {
-            fail(source, &gn, "unknown key 'grid." + std::string(gk.str()) + "'");
+            study_fail(source, &gn, "unknown key 'grid." + std::string(gk.str()) + "'");
           }
         }
-        if (!have_key) fail(source, &g, "[[grid]] without 'key'");
-        if (!have_values) fail(source, &g, "[[grid]] without 'values'");
+        if (!have_key) study_fail(source, &g, "[[grid]] without 'key'");
+        if (!have_values) study_fail(source, &g, "[[grid]] without 'values'");
         s.grid.push_back(std::move(axis));
       }
     } else if (key == "design") {
       s.design = parse_study_design(toml_text, source);
       design_node = &node;
     } else {
-      fail(source, &node,
-           "unknown key '" + key +
-               "' (known: name, description, reduced, paper_table, score, agents, steps, envs, "
-               "algos, set, tolerance, grid, design)");
+      study_fail(
+          source, &node,
+          "unknown key '" + key +
+              "' (known: name, description, reduced, paper_table, score, agents, steps, envs, "
+              "algos, set, tolerance, grid, design)");
     }
   }
-  if (!have_name) fail(source, nullptr, "missing key 'name'");
-  if (!have_agents) fail(source, nullptr, "missing key 'agents'");
-  if (!have_steps) fail(source, nullptr, "missing key 'steps'");
-  if (!have_envs) fail(source, nullptr, "missing key 'envs'");
-  if (!have_algos) fail(source, nullptr, "missing key 'algos'");
+  if (!have_name) study_fail(source, nullptr, "missing key 'name'");
+  if (!have_agents) study_fail(source, nullptr, "missing key 'agents'");
+  if (!have_steps) study_fail(source, nullptr, "missing key 'steps'");
+  if (!have_envs) study_fail(source, nullptr, "missing key 'envs'");
+  if (!have_algos) study_fail(source, nullptr, "missing key 'algos'");
   if (design_node != nullptr && !s.grid.empty()) {
-    fail(source, design_node, "a study has either [[grid]] axes or a [design], not both");
+    study_fail(source, design_node, "a study has either [[grid]] axes or a [design], not both");
   }
   validate(s, source);
   return s;

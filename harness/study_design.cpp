@@ -8,27 +8,11 @@
 
 #include "algos/train_config.h"
 #include "common/error.h"
+#include "harness/study_toml.h"
 
 namespace codelevel::harness {
 
 namespace {
-
-[[noreturn]] void fail(const std::string& source, const toml::node* where, const std::string& msg) {
-  std::string loc = source;
-  if (where != nullptr && where->source().begin.line > 0) {
-    loc += ":" + std::to_string(where->source().begin.line);
-  }
-  throw InputError("study " + loc + ": " + msg);
-}
-
-// A TOML scalar as --set text: strings unquoted, numbers in shortest round-trip form.
-std::string level_text(const std::string& source, const toml::node& n) {
-  if (const auto* s = n.as_string()) return s->get();
-  if (const auto* i = n.as_integer()) return std::to_string(i->get());
-  if (const auto* f = n.as_floating_point()) return fmt::format("{}", f->get());
-  if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
-  fail(source, &n, "design factor level is not a string, number or boolean");
-}
 
 // A level as TOML: numbers and booleans bare, everything else quoted.
 std::string toml_value(const std::string& text) {
@@ -56,43 +40,44 @@ StudyDesignFactor parse_factor(const std::string& source, const toml::node& node
   const toml::node* key_node = nullptr;
   for (const auto& [k, n] : t) {
     if (k.str() == "key") {
-      if (!n.is_string()) fail(source, &n, "'design.factor.key' must be a string");
+      if (!n.is_string()) study_fail(source, &n, "'design.factor.key' must be a string");
       f.key = *n.value<std::string>();
       key_node = &n;
     } else if (k.str() == "levels") {
       levels = &n;
     } else {
-      fail(source, &n,
-           "unknown key 'design.factor." + std::string(k.str()) + "' (known: key, levels)");
+      study_fail(source, &n,
+                 "unknown key 'design.factor." + std::string(k.str()) + "' (known: key, levels)");
     }
   }
-  if (key_node == nullptr) fail(source, &node, "[[design.factor]] without 'key'");
-  if (levels == nullptr) fail(source, &node, "design factor '" + f.key + "' has no 'levels'");
+  if (key_node == nullptr) study_fail(source, &node, "[[design.factor]] without 'key'");
+  if (levels == nullptr) study_fail(source, &node, "design factor '" + f.key + "' has no 'levels'");
   const toml::array* a = levels->as_array();
   if (a == nullptr)
-    fail(source, levels, "design factor '" + f.key + "': 'levels' must be an array");
+    study_fail(source, levels, "design factor '" + f.key + "': 'levels' must be an array");
   if (a->size() != 2) {
-    fail(source, levels,
-         fmt::format("design factor '{}' must have exactly 2 levels [low, high], got {}", f.key,
-                     a->size()));
+    study_fail(source, levels,
+               fmt::format("design factor '{}' must have exactly 2 levels [low, high], got {}",
+                           f.key, a->size()));
   }
-  f.low = level_text(source, (*a)[0]);
-  f.high = level_text(source, (*a)[1]);
+  f.low = study_scalar_text(source, (*a)[0], "design factor level");
+  f.high = study_scalar_text(source, (*a)[1], "design factor level");
   if (f.low == f.high) {
-    fail(source, levels, "design factor '" + f.key + "' has two equal levels '" + f.low + "'");
+    study_fail(source, levels,
+               "design factor '" + f.key + "' has two equal levels '" + f.low + "'");
   }
   if (!seen.insert(f.key).second) {
-    fail(source, key_node, "design factor '" + f.key + "' listed twice");
+    study_fail(source, key_node, "design factor '" + f.key + "' listed twice");
   }
   if (f.key == "algo" || f.key == "env") {
-    fail(source, key_node, "design factor key '" + f.key + "' is not allowed");
+    study_fail(source, key_node, "design factor key '" + f.key + "' is not allowed");
   }
   for (const std::string& v : {f.low, f.high}) {
     TrainConfig probe;
     try {
       apply_override(probe, f.key + "=" + v);
     } catch (const InputError& e) {
-      fail(source, key_node, "design factor '" + f.key + "': " + e.what());
+      study_fail(source, key_node, "design factor '" + f.key + "': " + e.what());
     }
   }
   return f;
@@ -103,9 +88,9 @@ StudyDesignFactor parse_factor(const std::string& source, const toml::node& node
 StudyDesign parse_study_design(const std::string& toml_text, const std::string& source) {
   const toml::table root = toml::parse(toml_text, source);
   const toml::node* node = root.get("design");
-  if (node == nullptr) fail(source, nullptr, "no [design] table");
+  if (node == nullptr) study_fail(source, nullptr, "no [design] table");
   const toml::table* t = node->as_table();
-  if (t == nullptr) fail(source, node, "'design' must be a table ([design])");
+  if (t == nullptr) study_fail(source, node, "'design' must be a table ([design])");
   StudyDesign d;
   const toml::node *kind = nullptr, *runs_node = nullptr, *res_node = nullptr, *gens_node = nullptr;
   std::optional<int> runs;
@@ -114,105 +99,111 @@ StudyDesign parse_study_design(const std::string& toml_text, const std::string& 
   for (const auto& [k, n] : *t) {
     const std::string key(k.str());
     if (key == "kind") {
-      if (!n.is_string()) fail(source, &n, "'design.kind' must be a string");
+      if (!n.is_string()) study_fail(source, &n, "'design.kind' must be a string");
       d.kind = *n.value<std::string>();
       kind = &n;
       if (d.kind != "fractional-factorial") {
-        fail(source, &n, "unknown design kind '" + d.kind + "' (known: fractional-factorial)");
+        study_fail(source, &n,
+                   "unknown design kind '" + d.kind + "' (known: fractional-factorial)");
       }
     } else if (key == "runs") {
       const auto v = n.value<std::int64_t>();
       if (!n.is_integer() || *v < 2 || *v > (1 << stats::kMaxBaseFactors) || (*v & (*v - 1))) {
-        fail(source, &n,
-             fmt::format("'design.runs' must be a power of two from 2 to {}",
-                         1 << stats::kMaxBaseFactors));
+        study_fail(source, &n,
+                   fmt::format("'design.runs' must be a power of two from 2 to {}",
+                               1 << stats::kMaxBaseFactors));
       }
       runs = static_cast<int>(*v);
       runs_node = &n;
     } else if (key == "resolution") {
       const auto v = n.value<std::int64_t>();
       if (!n.is_integer() || *v < 3 || *v > stats::kMaxDesignFactors) {
-        fail(source, &n,
-             fmt::format("'design.resolution' must be an integer from 3 (III) to {}",
-                         stats::kMaxDesignFactors));
+        study_fail(source, &n,
+                   fmt::format("'design.resolution' must be an integer from 3 (III) to {}",
+                               stats::kMaxDesignFactors));
       }
       d.resolution = static_cast<int>(*v);
       res_node = &n;
     } else if (key == "generators") {
       const toml::array* a = n.as_array();
-      if (a == nullptr) fail(source, &n, "'design.generators' must be an array of strings");
+      if (a == nullptr) study_fail(source, &n, "'design.generators' must be an array of strings");
       for (const toml::node& g : *a) {
-        if (!g.is_string()) fail(source, &g, "'design.generators' must be an array of strings");
+        if (!g.is_string())
+          study_fail(source, &g, "'design.generators' must be an array of strings");
         generators.push_back(*g.value<std::string>());
       }
       gens_node = &n;
     } else if (key == "factor") {
       const toml::array* a = n.as_array();
       if (a == nullptr || !a->is_array_of_tables()) {
-        fail(source, &n, "'design.factor' must be an array of tables ([[design.factor]])");
+        study_fail(source, &n, "'design.factor' must be an array of tables ([[design.factor]])");
       }
       for (const toml::node& f : *a) d.factors.push_back(parse_factor(source, f, seen));
     } else {
-      fail(source, &n,
-           "unknown key 'design." + key + "' (known: kind, runs, resolution, generators, factor)");
+      study_fail(
+          source, &n,
+          "unknown key 'design." + key + "' (known: kind, runs, resolution, generators, factor)");
     }
   }
-  if (kind == nullptr) fail(source, node, "[design] without 'kind' (\"fractional-factorial\")");
+  if (kind == nullptr)
+    study_fail(source, node, "[design] without 'kind' (\"fractional-factorial\")");
   const int n = static_cast<int>(d.factors.size());
   if (n < 2 || n > stats::kMaxDesignFactors) {
-    fail(source, node,
-         fmt::format("a design needs 2 to {} [[design.factor]] tables, got {}",
-                     stats::kMaxDesignFactors, n));
+    study_fail(source, node,
+               fmt::format("a design needs 2 to {} [[design.factor]] tables, got {}",
+                           stats::kMaxDesignFactors, n));
   }
   if (gens_node != nullptr) {
     try {
       d.design = stats::design_from_generators(n, generators);
     } catch (const InputError& e) {
-      fail(source, gens_node, e.what());
+      study_fail(source, gens_node, e.what());
     }
     if (runs && *runs != d.design.runs()) {
-      fail(source, runs_node,
-           fmt::format("'runs' is {}, but {} generators for {} factors give {} runs", *runs,
-                       generators.size(), n, d.design.runs()));
+      study_fail(source, runs_node,
+                 fmt::format("'runs' is {}, but {} generators for {} factors give {} runs", *runs,
+                             generators.size(), n, d.design.runs()));
     }
   } else if (runs || d.resolution) {
     const int want = d.resolution.value_or(3);
     const int r = runs ? *runs : stats::fewest_runs(n, want);
     const int best = stats::best_resolution(n, r);
     if (runs && best == 0) {
-      fail(source, runs_node,
-           fmt::format("the built-in table has no design of {} factors in {} runs (give "
-                       "'generators')",
-                       n, *runs));
+      study_fail(source, runs_node,
+                 fmt::format("the built-in table has no design of {} factors in {} runs (give "
+                             "'generators')",
+                             n, *runs));
     }
     if (r == 0 || best < want) {
       const int need = stats::fewest_runs(n, want);
-      fail(source, res_node != nullptr ? res_node : runs_node,
-           fmt::format(
-               "resolution {} is out of reach{}: {}", roman(want),
-               runs ? fmt::format(" in {} runs", *runs) : std::string(),
-               runs ? fmt::format(
-                          "{} factors in {} runs reach at most resolution {}{}", n, *runs,
-                          roman(best),
-                          need > 0 ? fmt::format("; resolution {} needs {} runs", roman(want), need)
-                                   : std::string())
-                    : fmt::format("no design of {} factors in the built-in table has it", n)));
+      study_fail(
+          source, res_node != nullptr ? res_node : runs_node,
+          fmt::format(
+              "resolution {} is out of reach{}: {}", roman(want),
+              runs ? fmt::format(" in {} runs", *runs) : std::string(),
+              runs ? fmt::format(
+                         "{} factors in {} runs reach at most resolution {}{}", n, *runs,
+                         roman(best),
+                         need > 0 ? fmt::format("; resolution {} needs {} runs", roman(want), need)
+                                  : std::string())
+                   : fmt::format("no design of {} factors in the built-in table has it", n)));
     }
     d.design = stats::standard_design(n, r);
     d.from_table = true;
   } else {
-    fail(source, node, "[design] needs 'resolution', 'runs' or 'generators'");
+    study_fail(source, node, "[design] needs 'resolution', 'runs' or 'generators'");
   }
   const int got = d.design.resolution();
   if (d.resolution && got < *d.resolution) {
-    fail(source, res_node,
-         fmt::format("the generators give resolution {}, below the declared {}", roman(got),
-                     roman(*d.resolution)));
+    study_fail(source, res_node,
+               fmt::format("the generators give resolution {}, below the declared {}", roman(got),
+                           roman(*d.resolution)));
   }
   if (got < 3) {
-    fail(source, gens_node != nullptr ? gens_node : node,
-         fmt::format("the design has resolution {}: some main effects are aliased with each other",
-                     roman(got)));
+    study_fail(
+        source, gens_node != nullptr ? gens_node : node,
+        fmt::format("the design has resolution {}: some main effects are aliased with each other",
+                    roman(got)));
   }
   return d;
 }
