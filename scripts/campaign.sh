@@ -2,7 +2,7 @@
 # The reproduction campaign (issue "The reproduction"): trains, at low priority and resumably, the
 # quick reference (32 agents) and the union of table2 and table3 in milestones: 16 agents per
 # Hopper-v2/Walker2d-v2 cell and 8 per Humanoid-v2 cell, then 32 and 16, then onwards to the
-# paper's 80. Cells shared by the two tables are trained once (runs are identified by their
+# paper's 80, with the attribution study's design points between milestones. Cells shared by the two tables are trained once (runs are identified by their
 # configuration). Rerun the script to resume; every finished run stays in the store, and a new
 # machine starts by importing the shipped results (reference/results/) into a new store.
 #
@@ -50,6 +50,11 @@ for n in 8 16 32; do run --study quick --agents 32 --only-agents $n; done
 for milestone in "16 8" "32 16" "48 24" "64 32" "80 80"; do
   set -- $milestone
   for t in table2 table3; do run --study $t --only-envs Hopper-v2,Walker2d-v2 --only-agents "$1"; done
+  # The attribution study (issue 14) runs beside the reproduction: after the first Hopper-v2 and
+  # Walker2d-v2 milestone, its 128 Hopper-v2 design points (1 agent each); Walker2d-v2 after the
+  # second.
+  [ "$1" = 16 ] && run --study attribution --only-envs Hopper-v2
+  [ "$1" = 32 ] && run --study attribution --only-envs Walker2d-v2
   for t in table2 table3; do run --study $t --only-envs Humanoid-v2 --only-agents "$2"; done
 done
 echo "== $(date -u +%FT%TZ) campaign complete" >>"$dir/campaign.log"
