@@ -3,7 +3,8 @@
 # reference/results/ (quick/, tables/) and every study in it, imports the directory into a fresh
 # temporary store and writes reference/results/<dir>/report/<study>/report.md (plus its figures)
 # with `codelevel report`. tests/harness/shipped_reports_test.cpp checks that the committed
-# report.md files are what this command produces from the committed results.
+# report.md files are what this command produces from the committed results. It then rewrites the
+# results block of README.md from them (scripts/readme-results.sh).
 #
 # Usage: scripts/regenerate-reports.sh [CODELEVEL_BINARY]
 set -euo pipefail
@@ -31,3 +32,5 @@ for dir in reference/results/*/; do
     echo "wrote $out/report.md"
   done
 done
+# The README's results block is made from the reports just written.
+./scripts/readme-results.sh
