@@ -191,6 +191,30 @@ void remainder_rows(int rows, Eigen::Index n, Eigen::Index k, const Real* a, Eig
   }
 }
 
+// Whether the last rows can run as transposed products: C(r, :)ᵀ = Bᵀ A(r, :)ᵀ, with Bᵀ read in
+// place as a column-major left operand (B's rows contiguous, no index lists; the heads' weight
+// gradients, where B is the layer input transposed) and the output assigned.
+inline bool transposable_rows(Eigen::Index n, const StridedOperand& b, ProductUpdate update,
+                              const Real* row_offset) {
+  return n >= kTileCols && b.col_stride == 1 && b.row_index == nullptr && b.col_index == nullptr &&
+         update == ProductUpdate::kAssign && row_offset == nullptr;
+}
+
+// The last rows (fewer than kLanes) as transposed products, one row at a time: row r of C (n
+// elements, stride ldc) = Bᵀ (n x k) times row r of A (k elements, stride lda), vectorised over
+// the n columns instead of padded to kLanes rows. Every element is the same chain as before
+// (+0, then p = 0..k-1 in increasing order, fma(x, y, s) = fma(y, x, s)), so the bits are equal.
+void transposed_rows(int rows, Eigen::Index n, Eigen::Index k, const Real* a, Eigen::Index lda,
+                     StridedOperand b, Real* c, Eigen::Index ldc) {
+  thread_local std::vector<Real> row;
+  row.resize(static_cast<std::size_t>(n));
+  for (int r = 0; r < rows; ++r) {
+    dense_product(n, 1, k, b.data, b.row_stride, {a + r, lda, 0}, row.data(), n,
+                  ProductUpdate::kAssign);
+    for (Eigen::Index j = 0; j < n; ++j) c[j * ldc + r] = row[j];
+  }
+}
+
 }  // namespace
 
 void dense_product(Eigen::Index m, Eigen::Index n, Eigen::Index k, const Real* a, Eigen::Index lda,
@@ -206,7 +230,10 @@ void dense_product(Eigen::Index m, Eigen::Index n, Eigen::Index k, const Real* a
       tile_for(mv, nr, b)(k, a + i0, lda, b, j0, c + j0 * ldc + i0, ldc, update, off);
     }
   }
-  if (vector_rows < m && n < kTileCols) {
+  if (vector_rows < m && transposable_rows(n, b, update, row_offset)) {
+    transposed_rows(static_cast<int>(m - vector_rows), n, k, a + vector_rows, lda, b,
+                    c + vector_rows, ldc);
+  } else if (vector_rows < m && n < kTileCols) {
     scalar_rows(static_cast<int>(m - vector_rows), n, k, a + vector_rows, lda, b, c + vector_rows,
                 ldc, update, row_offset != nullptr ? row_offset + vector_rows : nullptr);
   } else if (vector_rows < m) {

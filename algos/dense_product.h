@@ -6,7 +6,9 @@
 // tile that leaves a 16-row remainder on 64 rows. Here the left operand is read in place
 // (column-major, columns of `m` contiguous scalars), the right operand through two strides (so a
 // transposed operand costs nothing), and the 64 x 6 output tile stays in registers over the whole
-// inner dimension.
+// inner dimension. Rows below a multiple of the vector width run as transposed products (one
+// row of C at a time, vectorised over its columns) where B's rows are contiguous, as in the
+// heads' weight gradients, instead of being padded to a full vector.
 //
 // Summation order: every output element is its row offset (or 0, or the existing C value) plus
 // the products over p = 0..k-1 in increasing order, one multiply-add each. The order does not

@@ -194,6 +194,78 @@ TEST_P(MlpRealShapes, ASampleAloneGivesTheSameBitsAsInABatch) {
   }
 }
 
+// A 376-input batch whose rows 0..2, 40..49 and 370..375 are exactly zero in every sample (some
+// of them -0), as Humanoid-v2's world-body entries are.
+Matrix input_with_zero_rows(Rng& rng, int batch) {
+  Matrix x = random_matrix(376, batch, rng);
+  for (int p : {0, 1, 2}) x.row(p).setZero();
+  x.middleRows(40, 10).setConstant(Real(-0.0));
+  x.bottomRows(6).setZero();
+  return x;
+}
+
+// The documented product chain of one element: offset, then p = 0..k-1 in increasing order, one
+// fused multiply-add each (dense_product.h), without skipping anything.
+Real chain(Real s, const Real* w, int ldw, int i, const Matrix& x, int j) {
+  for (int p = 0; p < x.rows(); ++p) {
+#if defined(__AVX512F__) || defined(__FMA__)
+    s = std::fma(w[p * ldw + i], x(p, j), s);
+#else
+    s += w[p * ldw + i] * x(p, j);
+#endif
+  }
+  return s;
+}
+
+TEST(MlpZeroInputRows, FirstLayerSkipsThemAndKeepsEveryBit) {
+  // One linear layer 376 -> 64: its output, weight gradient and JVP against the full chain.
+  Rng rng(21);
+  Mlp mlp(376, 64, {});
+  const Vector p = random_vector(mlp.num_params(), rng, 0.1);
+  const Vector v = random_vector(mlp.num_params(), rng, 0.1);
+  const Matrix x = input_with_zero_rows(rng, 64);
+  const Matrix d_out = random_matrix(64, 64, rng);
+  MlpWorkspace ws;
+  mlp.forward(p.data(), x, ws);
+  const std::vector<std::pair<int, int>> runs = {{3, 40}, {50, 370}};
+  EXPECT_EQ(ws.input_runs(), runs);
+  Vector grad(mlp.num_params());
+  mlp.backward(p.data(), d_out, ws, grad.data());
+  const Matrix out = ws.output();
+  mlp.jvp(p.data(), v.data(), ws);
+  const Matrix xt = x.transpose();
+  for (int j = 0; j < 64; ++j) {
+    for (int i = 0; i < 64; ++i) {
+      ASSERT_EQ(out(i, j), chain(p[mlp.bias_offset(0) + i], p.data(), 64, i, x, j)) << i << j;
+      ASSERT_EQ(ws.jvp_output()(i, j), chain(v[mlp.bias_offset(0) + i], v.data(), 64, i, x, j));
+    }
+  }
+  // Weight gradient (i, q) = sum over samples of d_out(i, s) x(q, s), samples in order.
+  for (int q = 0; q < 376; ++q) {
+    for (int i = 0; i < 64; ++i) {
+      const Real g = grad[mlp.weight_offset(0) + q * 64 + i];
+      ASSERT_EQ(g, chain(0, d_out.data(), 64, i, xt, q)) << i << ", " << q;
+      if (x.row(q).isZero()) ASSERT_FALSE(std::signbit(g)) << "exact +0 at " << q;
+    }
+  }
+}
+
+TEST(MlpZeroInputRows, BatchGivesTheSameBitsAsEachSampleAlone) {
+  // Humanoid's policy shape: the batch forward skips the zero rows, a batch-1 forward does not.
+  Rng rng(22);
+  Mlp mlp(376, 17);
+  const Vector p = random_vector(mlp.num_params(), rng, 0.1);
+  const Matrix x = input_with_zero_rows(rng, 32);
+  MlpWorkspace batch, single;
+  mlp.forward(p.data(), x, batch);
+  EXPECT_EQ(batch.input_runs().size(), 2u);
+  for (int j = 0; j < 32; ++j) {
+    mlp.forward(p.data(), x.col(j), single);
+    EXPECT_EQ(single.input_runs().size(), 1u);
+    for (int i = 0; i < 17; ++i) ASSERT_EQ(single.output()(i, 0), batch.output()(i, j)) << j;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(HopperAndHumanoid, MlpRealShapes,
                          ::testing::Values(std::make_pair(11, 3), std::make_pair(376, 17),
                                            std::make_pair(376, 1)));
