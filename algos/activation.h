@@ -3,14 +3,12 @@
 
 #include <string_view>
 
+#include "algos/config_options.h"
 #include "algos/real.h"
 
 namespace codelevel {
 
-// Nonlinearity applied after every hidden Linear layer (never after the output layer).
-enum class Activation { kTanh, kRelu };
-
-// Parses "tanh" / "relu"; throws std::invalid_argument otherwise.
+// Parses "tanh" / "relu"; throws InputError naming the value otherwise.
 Activation parse_activation(std::string_view name);
 
 // Applies the activation in place to every element of `x`.

@@ -2,7 +2,7 @@
 // place they are declared; the trainer reads each in exactly one spot (see the field comments).
 #pragma once
 
-#include <string>
+#include "algos/config_options.h"
 
 namespace codelevel {
 
@@ -15,10 +15,10 @@ struct CodeLevelOptimizations {
   double value_clip_eps = 0.2;
   // 2. Reward scaling: "returns" (divide by the std of a discounted running return), "rewards"
   //    (z-score of raw rewards, mean added back) or "none". Read by RewardScaler.
-  std::string reward_scaling = "returns";
+  RewardScalingMode reward_scaling = RewardScalingMode::kReturns;
   // 3. Orthogonal initialization with layer scaling ("orthogonal") or "xavier" (uniform, gain 1).
   //    Read by GaussianPolicy::initialize / ValueFunction::initialize.
-  std::string initialization = "orthogonal";
+  InitScheme initialization = InitScheme::kOrthogonal;
   // 4. Adam learning-rate annealing: lr_i = lr_0 (1 - i / iterations) for both networks.
   //    Read by Trainer::learning_rate_factor.
   bool lr_annealing = true;
@@ -32,7 +32,7 @@ struct CodeLevelOptimizations {
   //    ObservationNormalizer (applies only with observation_normalization on).
   double observation_clipping = 10.0;
   // 8. Hyperbolic tangent activations in both networks ("tanh") or "relu". Read by Mlp.
-  std::string activation = "tanh";
+  Activation activation = Activation::kTanh;
   // 9. Global L2 gradient clipping of the policy gradient in each PPO minibatch step; <= 0 is
   //    off. TRPO ignores it (as the released code). Read by Trainer::ppo_policy_step.
   double gradient_clipping = -1.0;

@@ -12,20 +12,8 @@ InitScheme parse_init_scheme(std::string_view name) {
   if (name == "orthogonal") return InitScheme::kOrthogonal;
   if (name == "xavier") return InitScheme::kXavier;
   if (name == "normal") return InitScheme::kNormal;
-  throw std::invalid_argument("unknown initialization '" + std::string(name) +
-                              "' (orthogonal, xavier, normal)");
-}
-
-std::string_view init_scheme_name(InitScheme s) {
-  switch (s) {
-    case InitScheme::kOrthogonal:
-      return "orthogonal";
-    case InitScheme::kXavier:
-      return "xavier";
-    case InitScheme::kNormal:
-      return "normal";
-  }
-  return "?";
+  throw InputError("initialization '" + std::string(name) +
+                   "' is not \"orthogonal\", \"xavier\" or \"normal\"");
 }
 
 void orthogonal_fill(Eigen::Ref<Matrix> w, Real gain, Rng& rng) {

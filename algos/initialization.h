@@ -4,23 +4,15 @@
 
 #include <string_view>
 
+#include "algos/config_options.h"
 #include "algos/mlp.h"
 #include "algos/real.h"
 #include "common/rng.h"
 
 namespace codelevel {
 
-// Initialisation of every Linear layer of an Mlp.
-enum class InitScheme {
-  kOrthogonal,  // semi-orthogonal (SVD of a standard-normal matrix) times a per-layer gain
-  kXavier,      // xavier_uniform_ with gain 1 (per-layer gains ignored), biases 0
-  kNormal,  // [M] `normal_(0.01)`: every weight AND bias ~ N(mean 0.01, std 1) (unused upstream)
-};
-
-// Parses "orthogonal" / "xavier" / "normal"; throws std::invalid_argument otherwise.
+// Parses "orthogonal" / "xavier" / "normal"; throws InputError naming the value otherwise.
 InitScheme parse_init_scheme(std::string_view name);
-// Lower-case name of a scheme.
-std::string_view init_scheme_name(InitScheme s);
 
 // Gain of hidden layers under orthogonal init (sqrt 2).
 inline constexpr Real kHiddenGain = 1.4142135623730951;

@@ -5,13 +5,11 @@
 #include <string_view>
 
 #include "algos/adam.h"
+#include "algos/config_options.h"
 #include "algos/real.h"
 #include "algos/sgd.h"
 
 namespace codelevel {
-
-// Which update rule an Optimizer applies.
-enum class OptimizerKind { kAdam, kSgd };
 
 class Optimizer {
  public:

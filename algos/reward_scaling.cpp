@@ -7,11 +7,7 @@
 namespace codelevel {
 
 RewardScalingMode parse_reward_scaling_mode(std::string_view name) {
-  if (name == "returns") return RewardScalingMode::kReturns;
-  if (name == "rewards") return RewardScalingMode::kRewards;
-  if (name == "none") return RewardScalingMode::kNone;
-  throw std::invalid_argument("unknown reward normalisation '" + std::string(name) +
-                              "' (returns, rewards, none)");
+  return parse_option<RewardScalingMode>("reward_scaling", name);
 }
 
 RewardScaler::RewardScaler(RewardScalingMode mode, StatReal gamma, StatReal reward_clip,

@@ -12,15 +12,13 @@
 
 #include <string_view>
 
+#include "algos/config_options.h"
 #include "algos/real.h"
 #include "algos/running_stat.h"
 
 namespace codelevel {
 
-// Which reward normalisation is applied ([M] norm_rewards).
-enum class RewardScalingMode { kReturns, kRewards, kNone };
-
-// Parses "returns" / "rewards" / "none"; throws std::invalid_argument otherwise.
+// Parses "returns" / "rewards" / "none"; throws InputError naming the value otherwise.
 RewardScalingMode parse_reward_scaling_mode(std::string_view name);
 
 class RewardScaler {

@@ -17,7 +17,9 @@
 namespace codelevel {
 namespace {
 
-using FieldRef = std::variant<bool*, int*, double*, std::string*, std::vector<int>*>;
+using FieldRef =
+    std::variant<bool*, int*, double*, std::string*, std::vector<int>*, PolicyStep*, KlSchedule*,
+                 OptimizerKind*, RewardScalingMode*, InitScheme*, Activation*>;
 
 struct Field {
   const char* key;
@@ -102,6 +104,7 @@ std::string type_name(const FieldRef& r) {
         if constexpr (std::is_same_v<T, int>) return "an integer";
         if constexpr (std::is_same_v<T, double>) return "a number";
         if constexpr (std::is_same_v<T, std::string>) return "a string";
+        if constexpr (ConfigOption<T>) return option_choices<T>();
         return "a list of integers";
       },
       r);
@@ -129,6 +132,9 @@ bool set_from_toml(const FieldRef& r, const toml::node& node) {
         } else if constexpr (std::is_same_v<T, std::string>) {
           if (!node.is_string()) return false;
           *p = node.as_string()->get();
+        } else if constexpr (ConfigOption<T>) {
+          if (!node.is_string()) return false;
+          return try_parse_option(node.as_string()->get(), *p);
         } else {
           const toml::array* arr = node.as_array();
           if (arr == nullptr) return false;
@@ -176,6 +182,8 @@ bool set_from_text(const FieldRef& r, const std::string& text) {
           *p = v;
         } else if constexpr (std::is_same_v<T, std::string>) {
           *p = text;
+        } else if constexpr (ConfigOption<T>) {
+          return try_parse_option(text, *p);
         } else {
           std::string body = text;
           if (!body.empty() && body.front() == '[' && body.back() == ']') {
@@ -213,6 +221,7 @@ std::string format_value(const FieldRef& r) {
           return s;
         }
         if constexpr (std::is_same_v<T, std::string>) return "\"" + *p + "\"";
+        if constexpr (ConfigOption<T>) return "\"" + std::string(option_name(*p)) + "\"";
         if constexpr (std::is_same_v<T, std::vector<int>>) {
           std::string s = "[";
           for (std::size_t i = 0; i < p->size(); ++i)
@@ -221,6 +230,12 @@ std::string format_value(const FieldRef& r) {
         }
       },
       r);
+}
+
+// ", got '<text>'" for a string node (naming a rejected option value), else "".
+std::string got_text(const toml::node& node) {
+  if (!node.is_string()) return "";
+  return ", got '" + std::string(node.as_string()->get()) + "'";
 }
 
 // Applies the keys of one TOML table (sub-tables skipped) with errors naming file and line.
@@ -237,7 +252,8 @@ void apply_table(TrainConfig& c, const toml::table& table, const std::string& fi
       throw InputError(where + ": unknown config key '" + key + "'" + known_keys_hint(key));
     FieldRef r = f->ref(c);
     if (!set_from_toml(r, node)) {
-      throw InputError(where + ": config key '" + key + "' must be " + type_name(r));
+      throw InputError(where + ": config key '" + key + "' must be " + type_name(r) +
+                       got_text(node));
     }
   }
 }
@@ -254,13 +270,6 @@ toml::table parse_toml_file(const std::string& path) {
 
 std::string env_family(const std::string& env) { return env.substr(0, env.find('-')); }
 
-bool one_of(const std::string& v, std::initializer_list<const char*> options) {
-  for (const char* o : options) {
-    if (v == o) return true;
-  }
-  return false;
-}
-
 }  // namespace
 
 std::vector<std::string> preset_names() {
@@ -273,23 +282,6 @@ void TrainConfig::validate() const {
   };
   const auto ids = task_ids();
   if (std::find(ids.begin(), ids.end(), env) == ids.end()) make_task(env);  // names the id
-  if (!one_of(step, {"ppo", "trpo"}))
-    bad("step", "must be \"ppo\" or \"trpo\", got \"" + step + "\"");
-  if (!one_of(opt.reward_scaling, {"returns", "rewards", "none"})) {
-    bad("reward_scaling", "must be returns, rewards or none, got \"" + opt.reward_scaling + "\"");
-  }
-  if (!one_of(opt.initialization, {"orthogonal", "xavier"})) {
-    bad("initialization", "must be orthogonal or xavier, got \"" + opt.initialization + "\"");
-  }
-  if (!one_of(opt.activation, {"tanh", "relu"})) {
-    bad("activation", "must be tanh or relu, got \"" + opt.activation + "\"");
-  }
-  if (!one_of(kl_schedule, {"constant", "linear"})) {
-    bad("kl_schedule", "must be constant or linear, got \"" + kl_schedule + "\"");
-  }
-  if (!one_of(policy_optimizer, {"adam", "sgd"})) {
-    bad("policy_optimizer", "must be adam or sgd, got \"" + policy_optimizer + "\"");
-  }
   if (iterations < 1) bad("iterations", "must be >= 1");
   if (num_minibatches < 1) bad("num_minibatches", "must be >= 1");
   if (steps_per_iteration < 2 * num_minibatches) {
@@ -383,7 +375,7 @@ TrainConfig parse_config_toml(const std::string& text, const std::string& source
     FieldRef r = f.ref(c);
     if (!set_from_toml(r, *node)) {
       throw InputError(source + ":" + std::to_string(node->source().begin.line) + ": config key '" +
-                       f.key + "' must be " + type_name(r));
+                       f.key + "' must be " + type_name(r) + got_text(*node));
     }
   }
   for (const auto& [k, node] : t) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "algos/code_level_optimizations.h"
+#include "algos/config_options.h"
 
 namespace codelevel {
 
@@ -15,7 +16,7 @@ namespace codelevel {
 struct TrainConfig {
   std::string algo = "ppo";               // preset name: ppo, ppo-m, ppo-noclip, trpo, trpo-plus
   std::string env = "Hopper-v2";          // env id (codelevel env list)
-  std::string step = "ppo";               // policy step method: "ppo" or "trpo"
+  PolicyStep step = PolicyStep::kPpo;     // policy step method: "ppo" or "trpo"
   int iterations = 488;                   // training iterations
   int steps_per_iteration = 2048;         // env steps per iteration (T)
   double gamma = 0.99;                    // discount
@@ -24,26 +25,26 @@ struct TrainConfig {
   CodeLevelOptimizations opt;             // the nine code-level optimizations
 
   // PPO step.
-  int ppo_epochs = 10;                    // policy epochs per iteration
-  int num_minibatches = 32;               // minibatches per epoch (policy and value)
-  double clip_eps = 0.2;                  // PPO ratio clip epsilon (1e32 = no clipping)
-  double entropy_coeff = 0.0;             // entropy bonus coefficient (negative allowed)
-  std::string policy_optimizer = "adam";  // "adam" or "sgd"
-  double policy_lr = 3e-4;                // policy learning rate
-  double adam_eps = 1e-5;                 // Adam epsilon (both networks)
+  int ppo_epochs = 10;         // policy epochs per iteration
+  int num_minibatches = 32;    // minibatches per epoch (policy and value)
+  double clip_eps = 0.2;       // PPO ratio clip epsilon (1e32 = no clipping)
+  double entropy_coeff = 0.0;  // entropy bonus coefficient (negative allowed)
+  OptimizerKind policy_optimizer = OptimizerKind::kAdam;  // "adam" or "sgd"
+  double policy_lr = 3e-4;                                // policy learning rate
+  double adam_eps = 1e-5;                                 // Adam epsilon (both networks)
 
   // Value network.
   double value_lr = 1.5e-4;  // value learning rate (Adam)
   int value_epochs = 10;     // value epochs per iteration
 
   // TRPO step.
-  double max_kl = 0.01;                  // KL bound delta (mean KL(old||new))
-  double max_kl_final = 0.01;            // final delta of the linear schedule
-  std::string kl_schedule = "constant";  // "constant" (released code) or "linear"
-  double fisher_fraction = 0.1;          // share of states in the Fisher-vector product
-  int cg_iterations = 10;                // conjugate-gradient iterations
-  double cg_damping = 0.1;               // damping added to the Fisher-vector product
-  int max_backtracks = 10;               // line-search halvings
+  double max_kl = 0.01;                            // KL bound delta (mean KL(old||new))
+  double max_kl_final = 0.01;                      // final delta of the linear schedule
+  KlSchedule kl_schedule = KlSchedule::kConstant;  // "constant" (released code) or "linear"
+  double fisher_fraction = 0.1;                    // share of states in the Fisher-vector product
+  int cg_iterations = 10;                          // conjugate-gradient iterations
+  double cg_damping = 0.1;                         // damping added to the Fisher-vector product
+  int max_backtracks = 10;                         // line-search halvings
 
   // Paper-era ([P]) behaviour switches.
   bool reward_return_reset = true;  // reset the running return at env resets ([M]); false = [P]

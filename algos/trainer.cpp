@@ -44,13 +44,12 @@ Trainer::Trainer(const TrainConfig& config, std::uint64_t seed)
     : config_(config),
       task_(make_task(config.env)),
       policy_(task_->info().obs_dim, task_->info().act_dim, config.hidden_sizes,
-              parse_activation(config.opt.activation)),
-      value_(task_->info().obs_dim, config.hidden_sizes, parse_activation(config.opt.activation)),
+              config.opt.activation),
+      value_(task_->info().obs_dim, config.hidden_sizes, config.opt.activation),
       obs_norm_(task_->info().obs_dim, config.opt.observation_normalization,
                 config.opt.observation_clipping, config.welford_first_sample_quirk),
-      reward_scaler_(parse_reward_scaling_mode(config.opt.reward_scaling), config.gamma,
-                     config.opt.reward_clipping, !config.reward_return_reset,
-                     config.welford_first_sample_quirk),
+      reward_scaler_(config.opt.reward_scaling, config.gamma, config.opt.reward_clipping,
+                     !config.reward_return_reset, config.welford_first_sample_quirk),
       ppo_loss_(PpoLossConfig{static_cast<Real>(config.clip_eps),
                               static_cast<Real>(config.entropy_coeff)}),
       value_loss_(
@@ -61,12 +60,11 @@ Trainer::Trainer(const TrainConfig& config, std::uint64_t seed)
   config_.validate();
   task_->seed(derive_seed(seed, "env_reset"));
   Rng init_rng(derive_seed(seed, "init"));
-  const InitScheme scheme = parse_init_scheme(config.opt.initialization);
+  const InitScheme scheme = config.opt.initialization;
   policy_.initialize(scheme, init_rng);
   value_.initialize(scheme, init_rng);
-  const OptimizerKind pk =
-      config.policy_optimizer == "sgd" ? OptimizerKind::kSgd : OptimizerKind::kAdam;
-  policy_opt_ = Optimizer(pk, policy_.num_params(), adam_config(config.policy_lr, config.adam_eps));
+  policy_opt_ = Optimizer(config.policy_optimizer, policy_.num_params(),
+                          adam_config(config.policy_lr, config.adam_eps));
   value_opt_ = Optimizer(OptimizerKind::kAdam, value_.num_params(),
                          adam_config(config.value_lr, config.adam_eps));
   const int obs_dim = task_->info().obs_dim, act_dim = task_->info().act_dim;
@@ -265,11 +263,11 @@ IterationMetrics Trainer::run_iteration() {
   m.seconds_value = seconds_since(t0);
 
   t0 = Clock::now();
-  if (config_.step == "ppo") {
+  if (config_.step == PolicyStep::kPpo) {
     ppo_policy_step(config_.policy_lr * factor, m);
   } else {
     double kl = config_.max_kl;
-    if (config_.kl_schedule == "linear") {
+    if (config_.kl_schedule == KlSchedule::kLinear) {
       kl += (iteration_ + 1) * (config_.max_kl_final - config_.max_kl) / config_.iterations;
     }
     trpo_policy_step(kl, m);

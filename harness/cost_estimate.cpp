@@ -93,7 +93,7 @@ CostEstimate estimate_cost(const std::vector<PlannedRun>& runs,
   std::vector<Key> needed;
   for (const auto& p : pending) {
     if (rates.count({p.run->config.algo, p.run->config.env})) continue;
-    const Key k{p.run->config.step, p.run->config.env};
+    const Key k{std::string(option_name(p.run->config.step)), p.run->config.env};
     if (std::find(needed.begin(), needed.end(), k) == needed.end()) needed.push_back(k);
   }
   std::vector<Key> measured_now;
@@ -111,8 +111,9 @@ CostEstimate estimate_cost(const std::vector<PlannedRun>& runs,
       seconds = it->second.per_env_step() * static_cast<double>(steps);
       source = "store (" + std::to_string(it->second.runs) + " finished runs)";
     } else {
-      seconds = predicted_seconds(costs.at({c.step, c.env}), c, p.from, c.iterations);
-      source = "measured (" + c.step + ")";
+      const std::string step(option_name(c.step));
+      seconds = predicted_seconds(costs.at({step, c.env}), c, p.from, c.iterations);
+      source = "measured (" + step + ")";
     }
     auto [g, added] = group_of.try_emplace(algo_env, e.groups.size());
     if (added) e.groups.push_back(CostGroup{c.algo, c.env, 0, 0, 0, 0.0, source});

@@ -78,7 +78,7 @@ TEST(Initialization, SeedDeterminism) {
   EXPECT_EQ(a, b);
   EXPECT_GT((a - c).norm(), 1.0);
   EXPECT_EQ(parse_init_scheme("xavier"), InitScheme::kXavier);
-  EXPECT_THROW(parse_init_scheme("he"), std::invalid_argument);
+  EXPECT_THROW(parse_init_scheme("he"), InputError);
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ TEST(Activation, ReluAndParse) {
   EXPECT_EQ(x(0, 0), 0);
   EXPECT_EQ(x(0, 2), 2);
   EXPECT_EQ(parse_activation("relu"), Activation::kRelu);
-  EXPECT_THROW(parse_activation("sigmoid"), std::invalid_argument);
+  EXPECT_THROW(parse_activation("sigmoid"), InputError);
 }
 
 TEST(Mlp, LayoutAndParameterCount) {

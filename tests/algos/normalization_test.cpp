@@ -146,7 +146,7 @@ TEST(RewardScaling, NoneIsIdentityWithoutClipping) {
   EXPECT_EQ(s.scale(100.0), 100.0);
   EXPECT_EQ(s.stat().count(), 0);
   EXPECT_EQ(parse_reward_scaling_mode("rewards"), RewardScalingMode::kRewards);
-  EXPECT_THROW(parse_reward_scaling_mode("both"), std::invalid_argument);
+  EXPECT_THROW(parse_reward_scaling_mode("both"), InputError);
 }
 
 }  // namespace

@@ -24,23 +24,23 @@ TEST(TrainConfig, PresetsMatchReleasedConfigs) {
   EXPECT_EQ(hopper_ppo.iterations, 488);
   const auto walker_noclip = resolve_config("ppo-noclip", "Walker2d-v2", {});
   EXPECT_EQ(walker_noclip.clip_eps, 1e32);
-  EXPECT_EQ(walker_noclip.opt.reward_scaling, "rewards");
+  EXPECT_EQ(walker_noclip.opt.reward_scaling, RewardScalingMode::kRewards);
   EXPECT_EQ(walker_noclip.entropy_coeff, -0.01);
   EXPECT_EQ(walker_noclip.opt.observation_clipping, -1.0);
   EXPECT_EQ(walker_noclip.lambda, 0.85);
   const auto humanoid_trpo_plus = resolve_config("trpo-plus", "Humanoid-v2", {});
-  EXPECT_EQ(humanoid_trpo_plus.step, "trpo");
-  EXPECT_EQ(humanoid_trpo_plus.opt.initialization, "xavier");
+  EXPECT_EQ(humanoid_trpo_plus.step, PolicyStep::kTrpo);
+  EXPECT_EQ(humanoid_trpo_plus.opt.initialization, InitScheme::kXavier);
   EXPECT_TRUE(humanoid_trpo_plus.opt.value_clipping);
   EXPECT_EQ(humanoid_trpo_plus.max_kl, 0.1);
-  EXPECT_EQ(humanoid_trpo_plus.kl_schedule, "constant");
+  EXPECT_EQ(humanoid_trpo_plus.kl_schedule, KlSchedule::kConstant);
   const auto ppom = resolve_config("ppo-m", "Humanoid-v4", {});  // v4 uses the family's values
   EXPECT_EQ(ppom.policy_lr, 9e-5);
   EXPECT_TRUE(ppom.opt.observation_normalization);
   EXPECT_EQ(ppom.opt.reward_clipping, -1.0);
   const auto trpo = resolve_config("trpo", "Hopper-v2", {});
   EXPECT_EQ(trpo.max_kl, 0.13);
-  EXPECT_EQ(trpo.opt.reward_scaling, "none");
+  EXPECT_EQ(trpo.opt.reward_scaling, RewardScalingMode::kNone);
 }
 
 TEST(TrainConfig, OverridesApplyAndRoundTrip) {

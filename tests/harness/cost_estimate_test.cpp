@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 
+#include "common/error.h"
 #include "harness/run_plan.h"
 #include "harness/store.h"
 #include "harness/study.h"
@@ -53,12 +54,12 @@ TEST(StepCost, PpoAndTrpoUpdatesCostDifferently) {
   TrainConfig ppo;
   ppo.diagnostics_every = 0;
   TrainConfig trpo = ppo;
-  trpo.step = "trpo";
+  trpo.step = PolicyStep::kTrpo;
   const double t = ppo.steps_per_iteration;
   const double fp = learned_rollout_factor("ppo", ppo.env);
   const double ft = learned_rollout_factor("trpo", trpo.env);
   EXPECT_GE(fp, 0.5);
-  EXPECT_DOUBLE_EQ(learned_rollout_factor("ppo", "NoSuchTask-v0"), 1.0);
+  EXPECT_THROW(learned_rollout_factor("ppo", "NoSuchTask-v0"), InputError);
   EXPECT_DOUBLE_EQ(predicted_seconds(cost, ppo, 0, 1),
                    fp * 1e-4 * t + 1e-6 * ppo.value_epochs * t + 2e-6 * ppo.ppo_epochs * t);
   EXPECT_DOUBLE_EQ(predicted_seconds(cost, trpo, 0, 1),

@@ -68,6 +68,15 @@ void expect_error(const std::string& text, int line, const std::string& what) {
   EXPECT_EQ(e.find('\n'), std::string::npos) << e;
 }
 
+// The distinct cells of a plan, in plan order.
+std::vector<std::string> plan_cells(const std::vector<PlannedRun>& plan) {
+  std::vector<std::string> cells;
+  for (const auto& r : plan) {
+    if (cells.empty() || cells.back() != r.cell) cells.push_back(r.cell);
+  }
+  return cells;
+}
+
 TEST(StudyDesign, PlansOneCellPerDesignPointInStandardOrder) {
   const Study s = parse_study(study_with(kHalfFraction), "s.toml");
   ASSERT_TRUE(s.design);
@@ -95,10 +104,10 @@ TEST(StudyDesign, PlansOneCellPerDesignPointInStandardOrder) {
   EXPECT_EQ(plan[0].cell, cells[0]);
   EXPECT_DOUBLE_EQ(plan[0].config.clip_eps, 1e32);
   EXPECT_FALSE(plan[0].config.opt.value_clipping);
-  EXPECT_EQ(plan[0].config.opt.reward_scaling, "none");
-  EXPECT_EQ(plan[0].config.opt.activation, "relu");
+  EXPECT_EQ(plan[0].config.opt.reward_scaling, RewardScalingMode::kNone);
+  EXPECT_EQ(plan[0].config.opt.activation, Activation::kRelu);
   EXPECT_DOUBLE_EQ(plan[15].config.clip_eps, 0.2);
-  EXPECT_EQ(plan[15].config.opt.activation, "tanh");
+  EXPECT_EQ(plan[15].config.opt.activation, Activation::kTanh);
   EXPECT_EQ(plan[0].config.iterations, 2);
   EXPECT_NE(plan[0].seed, plan[2].seed);
 }
