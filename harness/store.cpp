@@ -7,7 +7,9 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <variant>
 
+#include "algos/iteration_fields.h"
 #include "common/data_path.h"
 #include "common/error.h"
 #include "common/numerics_version.h"
@@ -21,6 +23,30 @@ void init_connection(const Db& db) {
   db.exec("PRAGMA journal_mode=WAL");
   db.exec("PRAGMA synchronous=NORMAL");
   db.exec("PRAGMA foreign_keys=OFF");
+}
+
+// ", ?" once per column.
+std::string placeholders(std::size_t n) {
+  std::string s;
+  for (std::size_t i = 0; i < n; ++i) s += ", ?";
+  return s;
+}
+
+// The INSERT of one `iterations` row: run_id, then algos/iteration_fields.h's columns.
+std::string iterations_insert_sql() {
+  std::string columns;
+  for (const auto& f : iteration_fields()) columns += ", " + std::string(f.name);
+  return "INSERT INTO iterations (run_id" + columns + ") VALUES (?" +
+         placeholders(iteration_fields().size()) + ")";
+}
+
+// The statistic columns of a `diagnostics` row ("mean_kl, max_kl, max_ratio").
+std::string diagnostics_columns() {
+  std::string columns;
+  for (const auto& f : diagnostics_fields()) {
+    columns += (columns.empty() ? "" : ", ") + std::string(f.name);
+  }
+  return columns;
 }
 
 }  // namespace
@@ -223,46 +249,25 @@ void Store::start_run(const std::string& run_id, const std::string& host, bool f
 void Store::update_run(const RunUpdate& u) {
   std::lock_guard lock(*mu_);
   Transaction tx(db_);
-  Stmt it(db_,
-          "INSERT INTO iterations (run_id, iteration, env_steps, mean_return, episodes, "
-          "policy_loss, value_loss, entropy, mean_std, policy_lr, value_lr, kl_bound, "
-          "trpo_accepted_step, seconds_rollout, seconds_gae, seconds_value, seconds_policy) "
-          "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-  Stmt dg(db_,
-          "INSERT INTO diagnostics (run_id, iteration, batch, mean_kl, max_kl, max_ratio) "
-          "VALUES (?, ?, ?, ?, ?, ?)");
+  Stmt it(db_, iterations_insert_sql());
+  Stmt dg(db_, "INSERT INTO diagnostics (run_id, iteration, batch, " + diagnostics_columns() +
+                   ") VALUES (?, ?, ?" + placeholders(diagnostics_fields().size()) + ")");
   for (const auto& m : u.iterations) {
     it.reset();
-    it.bind(1, u.run_id)
-        .bind(2, m.iteration)
-        .bind(3, static_cast<std::int64_t>(m.env_steps))
-        .bind(4, m.mean_return)
-        .bind(5, m.episodes)
-        .bind(6, m.policy_loss)
-        .bind(7, m.value_loss)
-        .bind(8, m.entropy)
-        .bind(9, m.mean_std)
-        .bind(10, m.policy_lr)
-        .bind(11, m.value_lr)
-        .bind(12, m.kl_bound)
-        .bind(13, m.trpo_accepted_step)
-        .bind(14, m.seconds_rollout)
-        .bind(15, m.seconds_gae)
-        .bind(16, m.seconds_value)
-        .bind(17, m.seconds_policy)
-        .run();
+    it.bind(1, u.run_id);
+    int column = 2;
+    for (const auto& f : iteration_fields()) {
+      std::visit([&](auto* p) { it.bind(column++, *p); }, f.value(m));
+    }
+    it.run();
     if (m.has_diagnostics) {
-      const std::pair<const char*, const TrustRegionStats*> batches[] = {
-          {"train", &m.diagnostics.train}, {"heldout", &m.diagnostics.heldout}};
-      for (const auto& [name, st] : batches) {
+      for (const auto& b : diagnostics_batches()) {
         dg.reset();
-        dg.bind(1, u.run_id)
-            .bind(2, m.iteration)
-            .bind(3, std::string(name))
-            .bind(4, st->mean_kl)
-            .bind(5, st->max_kl)
-            .bind(6, st->max_ratio)
-            .run();
+        dg.bind(1, u.run_id).bind(2, m.iteration).bind(3, std::string(b.name));
+        int c = 4;
+        for (const auto& f : diagnostics_fields())
+          dg.bind(c++, static_cast<double>(f.value(b.stats(m))));
+        dg.run();
       }
     }
   }
