@@ -4,7 +4,10 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iterator>
+#include <type_traits>
+#include <variant>
 
+#include "algos/iteration_fields.h"
 #include "common/data_path.h"
 #include "common/error.h"
 #include "harness/checkpoint_seal.h"
@@ -43,10 +46,7 @@ RunFiles::RunFiles(const std::string& dir, const TrainConfig& config, std::uint6
   cfg << "# seed = " << seed << ", config hash " << hash_ << ", code " << code_version() << "\n"
       << to_toml(config);
   metrics_.open(dir + "/metrics.csv");
-  metrics_ << "iteration,env_steps,mean_return,episodes,policy_loss,value_loss,entropy,mean_std,"
-              "policy_lr,value_lr,kl_bound,trpo_accepted_step,seconds_rollout,seconds_gae,"
-              "seconds_value,seconds_policy,train_mean_kl,train_max_kl,train_max_ratio,"
-              "heldout_mean_kl,heldout_max_kl,heldout_max_ratio\n";
+  metrics_ << iteration_csv_header() << '\n';
 }
 
 std::vector<double> RunFiles::resume_metrics(int iterations) {
@@ -101,18 +101,25 @@ std::string RunFiles::read_checkpoint() const {
 }
 
 void RunFiles::append_iteration(const IterationMetrics& m) {
-  metrics_ << m.iteration << ',' << m.env_steps << ',' << num(m.mean_return) << ',' << m.episodes
-           << ',' << num(m.policy_loss) << ',' << num(m.value_loss) << ',' << num(m.entropy) << ','
-           << num(m.mean_std) << ',' << num(m.policy_lr) << ',' << num(m.value_lr) << ','
-           << num(m.kl_bound) << ',' << m.trpo_accepted_step << ',' << num(m.seconds_rollout) << ','
-           << num(m.seconds_gae) << ',' << num(m.seconds_value) << ',' << num(m.seconds_policy);
-  if (m.has_diagnostics) {
-    const auto& d = m.diagnostics;
-    for (const auto* s : {&d.train, &d.heldout}) {
-      metrics_ << ',' << num(s->mean_kl) << ',' << num(s->max_kl) << ',' << num(s->max_ratio);
+  const char* sep = "";
+  for (const auto& f : iteration_fields()) {
+    metrics_ << sep;
+    sep = ",";
+    std::visit(
+        [&](auto* p) {
+          if constexpr (std::is_same_v<decltype(p), const double*>) {
+            metrics_ << num(*p);
+          } else {
+            metrics_ << *p;
+          }
+        },
+        f.value(m));
+  }
+  for (const auto& b : diagnostics_batches()) {
+    for (const auto& f : diagnostics_fields()) {
+      metrics_ << ',';
+      if (m.has_diagnostics) metrics_ << num(f.value(b.stats(m)));
     }
-  } else {
-    metrics_ << ",,,,,,";
   }
   metrics_ << '\n' << std::flush;
 }
@@ -137,5 +144,20 @@ void RunFiles::write_failure(const std::string& reason) {
   f << "status = \"failed\"\nseed = " << seed_ << "\nconfig_hash = \"" << hash_
     << "\"\ncode_version = \"" << code_version() << "\"\nreason = \"" << reason << "\"\n";
 }
+
+void RunFiles::iteration_done(const Trainer&, const IterationMetrics& m) { append_iteration(m); }
+
+void RunFiles::checkpoint(const Trainer& trainer) {
+  if (checkpointing_) write_checkpoint(trainer.checkpoint());
+}
+
+void RunFiles::finished(const Trainer& trainer) {
+  checkpoint(trainer);
+  write_episodes(trainer.episodes());
+}
+
+void RunFiles::failed(const Trainer&, const std::string& reason, int) { write_failure(reason); }
+
+void RunFiles::interrupted(const Trainer&) {}
 
 }  // namespace codelevel::cli

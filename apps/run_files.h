@@ -6,12 +6,13 @@
 #include <vector>
 
 #include "algos/trainer.h"
+#include "harness/agent_driver.h"
 
 namespace codelevel::cli {
 
 // Writer of one run directory: config.toml, metrics.csv, episodes.csv, summary.toml, and
-// checkpoint.bin (with --checkpoint-every).
-class RunFiles {
+// checkpoint.bin (with --checkpoint-every); the RunSink of `codelevel train`.
+class RunFiles : public harness::RunSink {
  public:
   // Creates `dir` and writes config.toml and the metrics.csv header. With `resume`, the directory
   // must hold a run of the same configuration and seed (else InputError); nothing is rewritten.
@@ -35,11 +36,25 @@ class RunFiles {
   // Writes summary.toml for a diverged run.
   void write_failure(const std::string& reason);
 
+  // Sets whether checkpoint.bin is written (at checkpoint boundaries and at the end).
+  void set_checkpointing(bool on) { checkpointing_ = on; }
+  // RunSink: appends the iteration's row to metrics.csv.
+  void iteration_done(const Trainer& trainer, const IterationMetrics& m) override;
+  // RunSink: writes checkpoint.bin.
+  void checkpoint(const Trainer& trainer) override;
+  // RunSink: writes episodes.csv and, when checkpointing, the final checkpoint.bin.
+  void finished(const Trainer& trainer) override;
+  // RunSink: writes the failure summary.toml.
+  void failed(const Trainer& trainer, const std::string& reason, int iterations_kept) override;
+  // RunSink: nothing (`train` has no stop flag).
+  void interrupted(const Trainer& trainer) override;
+
  private:
   std::string dir_;
   std::string hash_;
   std::uint64_t seed_;
   std::ofstream metrics_;
+  bool checkpointing_ = false;
 };
 
 }  // namespace codelevel::cli

@@ -6,10 +6,99 @@
 
 #include "algos/trainer.h"
 #include "common/error.h"
+#include "harness/agent_driver.h"
 #include "harness/checkpoint_seal.h"
-#include "harness/divergence_check.h"
 
 namespace codelevel::harness {
+namespace {
+
+// The store as a RunSink: iterations and episodes are committed with the checkpoint in one
+// transaction at each checkpoint boundary, so the stored rows always match the stored checkpoint.
+class StoreSink : public RunSink {
+ public:
+  StoreSink(Store& store, const std::string& run_id, const Trainer& trainer, double base_seconds,
+            std::int64_t work_per_iteration, SweepProgress* progress)
+      : store_(store),
+        base_seconds_(base_seconds),
+        work_per_iteration_(work_per_iteration),
+        progress_(progress),
+        episodes_stored_(trainer.episodes().size()) {
+    batch_.run_id = run_id;
+  }
+
+  void iteration_done(const Trainer&, const IterationMetrics& m) override {
+    batch_.iterations.push_back(m);
+    if (progress_) progress_->add_work(work_per_iteration_, true);
+  }
+  void checkpoint(const Trainer& trainer) override { flush(trainer, "running", true); }
+  void finished(const Trainer& trainer) override { flush(trainer, "finished", false); }
+  void interrupted(const Trainer& trainer) override { flush(trainer, "pending", true); }
+  void failed(const Trainer& trainer, const std::string& reason, int iterations_kept) override {
+    // The rows of the iterations completed before this one stay; the checkpoint is dropped.
+    batch_.status = "failed";
+    batch_.failure_reason = reason;
+    const auto& eps = trainer.episodes();
+    batch_.first_episode_index = static_cast<int>(episodes_stored_);
+    batch_.episodes.clear();
+    for (std::size_t i = episodes_stored_; i < eps.size(); ++i) {
+      if (eps[i].iteration < iterations_kept) batch_.episodes.push_back(eps[i]);
+    }
+    batch_.checkpoint.reset();
+    batch_.iterations_done = iterations_kept;
+    batch_.seconds = seconds();
+    store_.update_run(batch_);
+  }
+
+ private:
+  double seconds() const {
+    return base_seconds_ +
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  void flush(const Trainer& trainer, const std::string& status, bool with_checkpoint) {
+    batch_.status = status;
+    const auto& eps = trainer.episodes();
+    batch_.first_episode_index = static_cast<int>(episodes_stored_);
+    batch_.episodes.assign(eps.begin() + static_cast<std::ptrdiff_t>(episodes_stored_), eps.end());
+    batch_.checkpoint.reset();
+    if (with_checkpoint) batch_.checkpoint = seal_checkpoint(trainer.checkpoint());
+    batch_.iterations_done = trainer.iteration();
+    batch_.seconds = seconds();
+    store_.update_run(batch_);
+    episodes_stored_ = eps.size();
+    batch_.iterations.clear();
+    batch_.failure_reason.clear();
+  }
+
+  Store& store_;
+  double base_seconds_;
+  std::int64_t work_per_iteration_;
+  SweepProgress* progress_;
+  std::size_t episodes_stored_;
+  const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  RunUpdate batch_;
+};
+
+// Records `run` as failed because its stored state cannot be resumed (`problem`).
+AgentOutcome refuse_resume(Store& store, const PlannedRun& run, const StoredRun& stored,
+                           const std::string& problem, std::int64_t total_work,
+                           SweepProgress* progress) {
+  RunUpdate failed;
+  failed.run_id = run.run_id;
+  failed.status = "failed";
+  failed.failure_reason = "cannot resume run " + run.run_id + ": " + problem +
+                          " (not resumed; --retry-failed trains it from scratch)";
+  failed.iterations_done = stored.iterations_done;
+  failed.seconds = stored.seconds;
+  store.update_run(failed);
+  if (progress) {
+    progress->add_work(total_work, false);
+    progress->run_ended(run.cell, false, false, true);
+  }
+  return {AgentResult::kFailed, failed.failure_reason};
+}
+
+}  // namespace
+
 AgentOutcome run_agent(Store& store, const PlannedRun& run, const AgentOptions& options,
                        const std::atomic<bool>& stop, SweepProgress* progress) {
   const std::int64_t total_work = options.work_per_iteration * run.config.iterations;
@@ -32,10 +121,18 @@ AgentOutcome run_agent(Store& store, const PlannedRun& run, const AgentOptions& 
   auto trainer_ptr = std::make_unique<Trainer>(run.config, run.seed);
   bool resumed = false;
   double base_seconds = 0.0;
-  if (stored && stored->status != "failed" && stored->checkpoint) {
-    // A checkpoint that cannot be resumed exactly (checksum mismatch, other configuration, or
-    // rows that disagree with it) is never replaced silently by a fresh start: the run is
-    // recorded as failed with the reason, and --retry-failed trains it from scratch.
+  // A run with stored iterations that cannot be resumed exactly (no checkpoint, checksum
+  // mismatch, other configuration, or rows that disagree with it) is never replaced silently by a
+  // fresh start: the run is recorded as failed with the reason, and --retry-failed trains it from
+  // scratch.
+  const bool resumable = stored && stored->status != "failed";
+  if (resumable && !stored->checkpoint && stored->iterations_done > 0) {
+    return refuse_resume(store, run, *stored,
+                         "the store has " + std::to_string(stored->iterations_done) +
+                             " iterations but no checkpoint",
+                         total_work, progress);
+  }
+  if (resumable && stored->checkpoint) {
     std::string problem;
     try {
       trainer_ptr->restore(unseal_checkpoint(*stored->checkpoint, "its stored checkpoint"));
@@ -47,21 +144,7 @@ AgentOutcome run_agent(Store& store, const PlannedRun& run, const AgentOptions& 
     } catch (const InputError& e) {
       problem = e.what();
     }
-    if (!problem.empty()) {
-      RunUpdate failed;
-      failed.run_id = run.run_id;
-      failed.status = "failed";
-      failed.failure_reason = "cannot resume run " + run.run_id + ": " + problem +
-                              " (not resumed; --retry-failed trains it from scratch)";
-      failed.iterations_done = stored->iterations_done;
-      failed.seconds = stored->seconds;
-      store.update_run(failed);
-      if (progress) {
-        progress->add_work(total_work, false);
-        progress->run_ended(run.cell, false, false, true);
-      }
-      return {AgentResult::kFailed, failed.failure_reason};
-    }
+    if (!problem.empty()) return refuse_resume(store, run, *stored, problem, total_work, progress);
     resumed = true;
   }
   Trainer& trainer = *trainer_ptr;
@@ -72,70 +155,19 @@ AgentOutcome run_agent(Store& store, const PlannedRun& run, const AgentOptions& 
     if (resumed) progress->add_work(options.work_per_iteration * trainer.iteration(), false);
   }
 
-  const auto start = std::chrono::steady_clock::now();
-  auto seconds = [&] {
-    return base_seconds +
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  };
-  RunUpdate batch;
-  batch.run_id = run.run_id;
-  std::size_t episodes_stored = trainer.episodes().size();
-  auto flush = [&](const std::string& status, bool with_checkpoint) {
-    batch.status = status;
-    const auto& eps = trainer.episodes();
-    batch.first_episode_index = static_cast<int>(episodes_stored);
-    batch.episodes.assign(eps.begin() + static_cast<std::ptrdiff_t>(episodes_stored), eps.end());
-    batch.checkpoint.reset();
-    if (with_checkpoint) batch.checkpoint = seal_checkpoint(trainer.checkpoint());
-    batch.iterations_done = trainer.iteration();
-    batch.seconds = seconds();
-    store.update_run(batch);
-    episodes_stored = eps.size();
-    batch.iterations.clear();
-    batch.failure_reason.clear();
-  };
-
-  const int k = std::max(1, options.checkpoint_every);
-  while (!trainer.finished()) {
-    if (stop.load()) {
-      flush("pending", true);
+  StoreSink sink(store, run.run_id, trainer, base_seconds, options.work_per_iteration, progress);
+  const DriveOutcome outcome =
+      drive_agent(trainer, sink, std::max(1, options.checkpoint_every), &stop);
+  switch (outcome.result) {
+    case DriveResult::kInterrupted:
       if (progress) progress->run_ended(run.cell, true, false, false);
       return {AgentResult::kInterrupted, ""};
-    }
-    const int before = trainer.iteration();
-    IterationMetrics m;
-    std::string reason;
-    try {
-      m = trainer.run_iteration();
-      reason = divergence_reason(m);
-      if (!reason.empty()) reason = "diverged: " + reason;
-    } catch (const DivergenceError& e) {
-      reason = std::string("diverged at iteration ") + std::to_string(trainer.iteration()) + ": " +
-               e.what();
-    }
-    if (!reason.empty()) {
-      // The rows of the iterations completed before this one stay; the checkpoint is dropped.
-      batch.status = "failed";
-      batch.failure_reason = reason;
-      const auto& eps = trainer.episodes();
-      batch.first_episode_index = static_cast<int>(episodes_stored);
-      batch.episodes.clear();
-      for (std::size_t i = episodes_stored; i < eps.size(); ++i) {
-        if (eps[i].iteration < before) batch.episodes.push_back(eps[i]);
-      }
-      batch.checkpoint.reset();
-      batch.iterations_done = before;
-      batch.seconds = seconds();
-      store.update_run(batch);
+    case DriveResult::kFailed:
       if (progress) progress->run_ended(run.cell, true, false, true);
-      return {AgentResult::kFailed, reason};
-    }
-    batch.iterations.push_back(m);
-    if (progress) progress->add_work(options.work_per_iteration, true);
-    if (trainer.finished()) break;
-    if (trainer.iteration() % k == 0) flush("running", true);
+      return {AgentResult::kFailed, outcome.reason};
+    case DriveResult::kFinished:
+      break;
   }
-  flush("finished", false);
   if (progress) progress->run_ended(run.cell, true, true, false);
   return {AgentResult::kFinished, ""};
 }

@@ -1,7 +1,9 @@
 // Runs one planned agent against the store: skips it if finished, resumes it from its stored
-// checkpoint if it was interrupted, and commits metrics + checkpoint every K iterations in one
-// transaction, so the stored rows always match the stored checkpoint. A DivergenceError (or a
-// non-finite value in any metric, harness/divergence_check.h) records the run as failed.
+// checkpoint if it was interrupted (a run whose stored state cannot be resumed exactly is recorded
+// as failed, never restarted silently), and trains it with the one agent driver
+// (harness/agent_driver.h) into the store: metrics + checkpoint are committed every K iterations
+// in one transaction, so the stored rows always match the stored checkpoint; the driver's
+// divergence rule records the run as failed.
 #pragma once
 
 #include <atomic>

@@ -33,10 +33,7 @@ std::vector<PlannedRun> plan_study(const Study& study) {
         }
         TrainConfig config;
         try {
-          config = resolve_config(algo, env, sets);
-          config.iterations =
-              iterations_for_steps(study.steps, config.steps_per_iteration, "steps");
-          config.validate();
+          config = budgeted_config(algo, env, sets, study.steps, "steps");
         } catch (const InputError& e) {
           throw InputError("study " + study.name + ", cell " + cell + ": " + e.what());
         }
@@ -59,14 +56,6 @@ std::vector<PlannedRun> plan_study(const Study& study) {
     }
   }
   return plan;
-}
-
-std::vector<std::string> plan_cells(const std::vector<PlannedRun>& plan) {
-  std::vector<std::string> cells;
-  for (const auto& r : plan) {
-    if (cells.empty() || cells.back() != r.cell) cells.push_back(r.cell);
-  }
-  return cells;
 }
 
 }  // namespace codelevel::harness

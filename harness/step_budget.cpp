@@ -32,4 +32,16 @@ void reject_iterations_override(const std::vector<std::string>& sets) {
   }
 }
 
+TrainConfig budgeted_config(const std::string& algo, const std::string& env,
+                            const std::vector<std::string>& sets, std::optional<std::int64_t> steps,
+                            const std::string& what) {
+  reject_iterations_override(sets);
+  TrainConfig config = resolve_config(algo, env, sets);
+  if (steps) {
+    config.iterations = iterations_for_steps(*steps, config.steps_per_iteration, what);
+    config.validate();
+  }
+  return config;
+}
+
 }  // namespace codelevel::harness

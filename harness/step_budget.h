@@ -3,8 +3,11 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "algos/train_config.h"
 
 namespace codelevel::harness {
 
@@ -18,5 +21,12 @@ int iterations_for_steps(std::int64_t steps, int steps_per_iteration, const std:
 // Throws InputError if `sets` ("key=value" overrides) sets 'iterations', which the step budget
 // decides (it would be overwritten, or silently disagree with the stored budget).
 void reject_iterations_override(const std::vector<std::string>& sets);
+
+// The one budget conversion of `train` and `sweep`: the configuration of (algo, env, sets) with
+// iterations = steps / steps_per_iteration (the preset's iterations without `steps`), validated;
+// 'iterations' in `sets` is refused. InputErrors about the budget name `what`.
+TrainConfig budgeted_config(const std::string& algo, const std::string& env,
+                            const std::vector<std::string>& sets, std::optional<std::int64_t> steps,
+                            const std::string& what);
 
 }  // namespace codelevel::harness
