@@ -9,6 +9,7 @@
 
 #include <algorithm>
 
+#include "envs/humanoid.h"
 #include "envs/mujoco_task.h"
 #include "envs/task_factories.h"
 
@@ -32,16 +33,17 @@ class HumanoidTask : public MujocoTask {
                                : action[i];
       ctrl += c * c;
     }
-    out.terms[0] = 1.25 * (com_x() - com_x_before_) / info_.dt;  // forward
-    out.terms[1] = 5.0;                                          // healthy
-    out.terms[2] = -0.1 * ctrl;                                  // ctrl_cost
+    const HumanoidConstants& k = kHumanoidConstants;
+    out.terms[0] = k.forward_reward_weight * (com_x() - com_x_before_) / info_.dt;  // forward
+    out.terms[1] = k.healthy_reward;                                                // healthy
+    out.terms[2] = -k.ctrl_cost_weight * ctrl;                                      // ctrl_cost
     if (legacy_) {
       double sq = 0.0;
       for (int i = 0; i < 6 * m->nbody; ++i) sq += data_->cfrc_ext[i] * data_->cfrc_ext[i];
-      out.terms[3] = -std::min(0.5e-6 * sq, 10.0);  // contact_cost
+      out.terms[3] = -std::min(k.contact_cost_weight * sq, k.contact_cost_max);  // contact_cost
     }
     const double z = data_->qpos[2];
-    out.terminated = !(z > 1.0 && z < 2.0);
+    out.terminated = !(z > k.min_z && z < k.max_z);
   }
 
   void observe() override {
@@ -81,14 +83,19 @@ std::unique_ptr<Task> make_humanoid(GymVersion version) {
                           "live contact forces and contact cost, ctrl cost on clamped control"
                         : "Gymnasium v4 on MuJoCo >= 2.2.1: exact inertia, live cfrc_ext, "
                           "no contact cost, ctrl cost on raw control";
-  info.obs_dim = 376;
+  const HumanoidConstants& k = kHumanoidConstants;
+  info.obs_dim = k.obs_dim;
   info.reward_terms = {"forward", "healthy", "ctrl_cost"};
   if (v2) info.reward_terms.push_back("contact_cost");
-  info.reset_noise_scale = 1e-2;
+  info.reset_noise_scale = k.reset_noise_scale;
+  info.relative_step_cost = k.relative_step_cost;
+  info.rollout_factor_ppo = k.rollout_factor_ppo;
+  info.rollout_factor_trpo = k.rollout_factor_trpo;
+  info.bench_iterations = k.bench_iterations;
   MujocoTaskOptions opt;
-  opt.model_name = "humanoid";
+  opt.model_name = k.model_name;
   opt.inertia = v2 ? InertiaFlavor::kLegacy : InertiaFlavor::kExact;
-  opt.frame_skip = 5;
+  opt.frame_skip = k.frame_skip;
   opt.post_constraint = true;
   return std::make_unique<HumanoidTask>(std::move(info), opt, v2);
 }

@@ -25,6 +25,14 @@ struct TaskInfo {
   int max_episode_steps = 1000;           // time limit (env steps); reaching it is truncation
   double dt = 0.0;                        // env step duration (s) = timestep * frame_skip
   double reset_noise_scale = 0.0;         // default reset noise half-width s (qpos and qvel)
+  // Training cost of one env step relative to Hopper's, updates included (sweep scheduling and
+  // progress; dimensionless).
+  double relative_step_cost = 1.0;
+  // Measured rollout cost of a training env step relative to the calibrated physics cost, per
+  // policy step method (harness/step_cost.h; dimensionless).
+  double rollout_factor_ppo = 1.0;
+  double rollout_factor_trpo = 1.0;
+  int bench_iterations = 10;  // default training iterations of `codelevel bench physics-limit`
 };
 
 // Maximum number of separately reported reward terms of any task.
@@ -73,5 +81,9 @@ std::unique_ptr<Task> make_task(const std::string& id);
 
 // All known env ids, in display order.
 std::vector<std::string> task_ids();
+
+// The static facts of the task with the given env id (built once per id); throws InputError
+// naming an unknown id.
+const TaskInfo& task_info(const std::string& id);
 
 }  // namespace codelevel

@@ -1,6 +1,7 @@
 // The env ids codelevel knows and their constructors.
 #include <functional>
 #include <map>
+#include <mutex>
 
 #include "common/error.h"
 #include "envs/task.h"
@@ -35,6 +36,15 @@ std::unique_ptr<Task> make_task(const std::string& id) {
   std::string known;
   for (const auto& e : task_ids()) known += (known.empty() ? "" : ", ") + e;
   throw InputError("unknown env id '" + id + "' (known: " + known + ")");
+}
+
+const TaskInfo& task_info(const std::string& id) {
+  static std::mutex mu;
+  static std::map<std::string, TaskInfo> infos;
+  std::lock_guard lock(mu);
+  auto it = infos.find(id);
+  if (it == infos.end()) it = infos.emplace(id, make_task(id)->info()).first;
+  return it->second;
 }
 
 std::vector<std::string> task_ids() {

@@ -10,6 +10,7 @@
 #include "algos/trainer.h"
 #include "common/numerics_version.h"
 #include "common/thread_cpu_time.h"
+#include "envs/task.h"
 #include "harness/sqlite.h"
 
 namespace codelevel::harness {
@@ -122,28 +123,20 @@ std::int64_t simulated_env_steps(const TrainConfig& config, int from, int to) {
 }
 
 double learned_rollout_factor(const std::string& step, const std::string& env) {
-  struct Factor {
-    const char* family;
-    double ppo, trpo;
-  };
-  // One seed-0 agent of the ppo and trpo presets at 999,424 steps (codelevel train), 2026-12-16.
-  static constexpr Factor kFactors[] = {
-      {"Humanoid", 1.40, 1.48}, {"Walker2d", 1.17, 1.30}, {"Hopper", 0.98, 0.92}};
-  for (const auto& f : kFactors) {
-    if (env.rfind(f.family, 0) == 0) return step == "trpo" ? f.trpo : f.ppo;
-  }
-  return 1.0;
+  const TaskInfo& info = task_info(env);
+  return step == "trpo" ? info.rollout_factor_trpo : info.rollout_factor_ppo;
 }
 
 double predicted_seconds(const StepCost& cost, const TrainConfig& config, int from, int to) {
   if (to <= from) return 0.0;
   const double t = config.steps_per_iteration;
   const double iterations = to - from;
-  const double policy_units = config.step == "ppo" ? config.ppo_epochs * t : t;
+  const double policy_units = config.step == PolicyStep::kPpo ? config.ppo_epochs * t : t;
   const double update = cost.gae_per_sample * t +
                         cost.value_per_sample_epoch * config.value_epochs * t +
                         cost.policy_per_unit * policy_units;
-  return learned_rollout_factor(config.step, config.env) * cost.rollout_per_env_step *
+  return learned_rollout_factor(std::string(option_name(config.step)), config.env) *
+             cost.rollout_per_env_step *
              static_cast<double>(simulated_env_steps(config, from, to)) +
          update * iterations;
 }
@@ -186,7 +179,8 @@ StepCost measure_step_cost(const std::string& step, const std::string& env, int 
   c.rollout_per_env_step = rollout * to_cpu / t;
   c.gae_per_sample = gae * to_cpu / t;
   c.value_per_sample_epoch = value * to_cpu / (t * config.value_epochs);
-  c.policy_per_unit = policy * to_cpu / (config.step == "ppo" ? t * config.ppo_epochs : t);
+  c.policy_per_unit =
+      policy * to_cpu / (config.step == PolicyStep::kPpo ? t * config.ppo_epochs : t);
   c.calibration_seconds = thread_cpu_seconds() - c0;
   return c;
 }

@@ -49,7 +49,7 @@ std::int64_t simulated_env_steps(const TrainConfig& config, int from, int to);
 // How much more a full-budget run's rollout costs per env step than the calibration's first
 // iterations (a learning policy keeps the body up longer and in other contacts): the full-run
 // thread CPU time of one agent of the `step` preset against the calibration's prediction, minus
-// the update, per task family (Hopper, Walker2d, Humanoid; 1 for other tasks). Measured on vm-epyc
+// the update: the task's TaskInfo::rollout_factor_ppo / _trpo (envs/<task>.h). Measured on vm-epyc
 // (BENCHMARKS.md, "Cost estimates"); a constant of the physics, not of the machine.
 double learned_rollout_factor(const std::string& step, const std::string& env);
 

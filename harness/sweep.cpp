@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "common/error.h"
+#include "envs/task.h"
 #include "harness/agent_runner.h"
 #include "harness/file_identity.h"
 #include "harness/run_plan.h"
@@ -21,13 +22,7 @@
 
 namespace codelevel::harness {
 
-double env_step_cost(const std::string& env) {
-  // Measured single-core rates incl. updates: Hopper ~8,500 steps/s, Walker2d ~5,000,
-  // Humanoid ~700.
-  if (env.rfind("Humanoid", 0) == 0) return 12.0;
-  if (env.rfind("Walker2d", 0) == 0) return 1.7;
-  return 1.0;
-}
+double env_step_cost(const std::string& env) { return task_info(env).relative_step_cost; }
 
 std::vector<PlannedRun> select_runs(const Study& study, const std::vector<PlannedRun>& plan,
                                     const SweepOptions& options) {
