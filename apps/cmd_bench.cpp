@@ -1,18 +1,15 @@
 // `codelevel bench ...`: performance measurements.
-//   physics-limit  times a training run (Trainer::run_iteration) and the physics alone for the
+//   physics-limit  (bench/physics_limit/physics_limit.h) times a training run and the physics alone
+//   for the
 //                  same number of simulated env steps with uniform random actions, interleaved
 //                  iteration by iteration, and prints the ratio (wall clock and thread CPU time,
 //                  median over repeats);
 //   micro          runs the Google Benchmark micro-benchmarks (build-dir/bench/codelevel_bench);
 //   peer           runs bench/peers/compare.py: our PPO/TRPO updates next to libtorch's and
 //                  Python PyTorch's (whichever is installed; neither is a one-line error).
-#include <mujoco/mujoco.h>
 #include <unistd.h>
 
-#include <algorithm>
 #include <boost/program_options.hpp>
-#include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -23,176 +20,17 @@
 
 #include "algos/real.h"
 #include "algos/train_config.h"
-#include "algos/trainer.h"
 #include "apps/cli_options.h"
 #include "apps/commands.h"
+#include "bench/physics_limit/physics_limit.h"
 #include "common/data_path.h"
 #include "common/error.h"
-#include "common/fma_peak.h"
-#include "common/rng.h"
-#include "common/thread_cpu_time.h"
-#include "envs/mujoco_task.h"
 #include "envs/task.h"
 
 namespace po = boost::program_options;
 
 namespace codelevel::cli {
 namespace {
-
-// Wall-clock and thread-CPU seconds of one timed section.
-struct Timing {
-  double wall = 0.0;
-  double cpu = 0.0;
-};
-
-// Runs `f` once and returns its wall and CPU time.
-template <typename F>
-Timing timed(F&& f) {
-  const auto w0 = std::chrono::steady_clock::now();
-  const double c0 = thread_cpu_seconds();
-  f();
-  Timing t;
-  t.cpu = thread_cpu_seconds() - c0;
-  t.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
-  return t;
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-
-// Uniform random action inside the control range.
-void random_action(const TaskInfo& info, Rng& rng, std::vector<double>& a) {
-  for (std::size_t i = 0; i < a.size(); ++i)
-    a[i] = rng.uniform(info.action_low[i], info.action_high[i]);
-}
-
-// Task::step with uniform random actions, resetting when an episode ends; run() continues the
-// same episode stream across calls.
-class EnvPhysics {
- public:
-  EnvPhysics(const std::string& env, std::uint64_t seed)
-      : task_(make_task(env)), rng_(derive_seed(seed, "bench_actions")) {
-    task_->seed(seed);
-    action_.resize(task_->info().act_dim);
-    task_->reset();
-  }
-  // Times `steps` more env steps.
-  Timing run(std::int64_t steps) {
-    return timed([&] {
-      for (std::int64_t s = 0; s < steps; ++s) {
-        random_action(task_->info(), rng_, action_);
-        const StepResult r = task_->step(action_);
-        sink_ += r.reward;
-        if (r.terminated || r.truncated) task_->reset();
-      }
-    });
-  }
-  // Whether every reward so far was finite.
-  bool finite() const { return std::isfinite(sink_); }
-
- private:
-  std::unique_ptr<Task> task_;
-  Rng rng_;
-  std::vector<double> action_;
-  double sink_ = 0.0;
-};
-
-// The bare mj_step loop of the same model: frame_skip mj_step calls per env step on a private
-// mjData, random ctrl per env step, mj_resetData + mj_forward every 1000 env steps.
-class BarePhysics {
- public:
-  BarePhysics(const std::string& env, std::uint64_t seed)
-      : task_(make_task(env)), rng_(derive_seed(seed, "bench_actions")) {
-    const auto* mt = dynamic_cast<const MujocoTask*>(task_.get());
-    if (mt == nullptr) throw InputError(env + " is not a MuJoCo task");
-    m_ = mt->model();
-    frame_skip_ = static_cast<int>(std::lround(task_->info().dt / m_->opt.timestep));
-    d_ = mj_makeData(m_);
-    mj_resetData(m_, d_);
-    mj_forward(m_, d_);
-    action_.resize(task_->info().act_dim);
-  }
-  ~BarePhysics() { mj_deleteData(d_); }
-  BarePhysics(const BarePhysics&) = delete;
-  BarePhysics& operator=(const BarePhysics&) = delete;
-  // Times `steps` more env steps' worth of mj_step calls.
-  Timing run(std::int64_t steps) {
-    return timed([&] {
-      for (std::int64_t s = 0; s < steps; ++s) {
-        random_action(task_->info(), rng_, action_);
-        for (int i = 0; i < m_->nu; ++i) d_->ctrl[i] = action_[i];
-        for (int k = 0; k < frame_skip_; ++k) mj_step(m_, d_);
-        if (++done_ % 1000 == 0) {
-          mj_resetData(m_, d_);
-          mj_forward(m_, d_);
-        }
-      }
-    });
-  }
-
- private:
-  std::unique_ptr<Task> task_;
-  Rng rng_;
-  const mjModel* m_ = nullptr;
-  mjData* d_ = nullptr;
-  int frame_skip_ = 1;
-  std::int64_t done_ = 0;
-  std::vector<double> action_;
-};
-
-// One repeat: the training run, each iteration followed by the physics alone (and the bare
-// loop) for the env steps that iteration simulated, so that a drift of the machine's speed
-// during the repeat affects both sides alike.
-struct RepeatTiming {
-  Timing trainer, physics, bare;
-  double rollout = 0, gae = 0, value = 0, policy = 0;  // per-phase wall seconds (summed)
-  std::int64_t simulated_steps = 0;                    // training + heldout env steps
-};
-
-RepeatTiming time_repeat(const TrainConfig& config, std::uint64_t seed,
-                         std::uint64_t physics_seed) {
-  Trainer trainer(config, seed);
-  EnvPhysics physics(config.env, physics_seed);
-  BarePhysics bare(config.env, physics_seed);
-  RepeatTiming r;
-  auto add = [](Timing& sum, const Timing& t) {
-    sum.wall += t.wall;
-    sum.cpu += t.cpu;
-  };
-  while (!trainer.finished()) {
-    IterationMetrics m;
-    add(r.trainer, timed([&] { m = trainer.run_iteration(); }));
-    const std::int64_t steps =
-        static_cast<std::int64_t>(config.steps_per_iteration) * (m.has_diagnostics ? 2 : 1);
-    add(r.physics, physics.run(steps));
-    add(r.bare, bare.run(steps));
-    r.simulated_steps += steps;
-    r.rollout += m.seconds_rollout;
-    r.gae += m.seconds_gae;
-    r.value += m.seconds_value;
-    r.policy += m.seconds_policy;
-  }
-  if (!physics.finite()) std::fprintf(stderr, "warning: non-finite reward sum\n");
-  return r;
-}
-
-// Multiply-adds of one sample's forward + backward pass through in -> hidden... -> out: every
-// layer's product forward and its weight gradient, plus the input gradient of every layer but
-// the first (the input needs none).
-double mlp_multiply_adds(int in, const std::vector<int>& hidden, int out) {
-  std::vector<int> sizes{in};
-  sizes.insert(sizes.end(), hidden.begin(), hidden.end());
-  sizes.push_back(out);
-  double macs = 0.0;
-  for (std::size_t l = 0; l + 1 < sizes.size(); ++l) {
-    const double layer = static_cast<double>(sizes[l]) * sizes[l + 1];
-    macs += (l == 0 ? 2.0 : 3.0) * layer;
-  }
-  return macs;
-}
 
 std::filesystem::path binary_dir() {
   std::error_code ec;
@@ -227,66 +65,46 @@ int run_physics_limit(const Args& args) {
       "set", po::value(&sets)->composing(), "config override key=value (repeatable)");
   po::variables_map vm;
   if (!parse_or_help(desc, args, vm)) return 0;
-  if (iterations <= 0) iterations = env.rfind("Humanoid", 0) == 0 ? 4 : 10;
+  if (iterations <= 0) iterations = task_info(env).bench_iterations;
   if (repeats < 1) throw InputError("--repeats must be >= 1");
   sets.push_back("iterations=" + std::to_string(iterations));
   const TrainConfig config = resolve_config(algo, env, sets);
 
-  std::vector<double> tw, tc, pw, pc, bw, bc, rw, rc, roll, peaks;
-  std::int64_t steps = 0;
-  RepeatTiming last;
   std::printf("physics-limit %s %s: %d iterations x %d steps, %d repeats, seed %llu\n",
               algo.c_str(), env.c_str(), iterations, config.steps_per_iteration, repeats,
               static_cast<unsigned long long>(seed));
   std::printf("%-6s %12s %12s %12s %12s %12s %10s %10s\n", "repeat", "trainer_s", "trainer_cpu",
               "physics_s", "physics_cpu", "bare_mj_s", "ratio", "ratio_cpu");
-  for (int r = 0; r < repeats; ++r) {
-    last = time_repeat(config, seed, seed + 1000 + r);
-    steps = last.simulated_steps;
-    tw.push_back(last.trainer.wall);
-    tc.push_back(last.trainer.cpu);
-    pw.push_back(last.physics.wall);
-    pc.push_back(last.physics.cpu);
-    bw.push_back(last.bare.wall);
-    bc.push_back(last.bare.cpu);
-    rw.push_back(last.trainer.wall / last.physics.wall);
-    rc.push_back(last.trainer.cpu / last.physics.cpu);
-    roll.push_back(last.rollout);
-    peaks.push_back(measure_fma_peak());  // after each repeat, so the VM's speed phases average in
-    std::printf("%-6d %12.3f %12.3f %12.3f %12.3f %12.3f %10.3f %10.3f\n", r, last.trainer.wall,
-                last.trainer.cpu, last.physics.wall, last.physics.cpu, last.bare.wall, rw.back(),
-                rc.back());
-    std::fflush(stdout);
-  }
-  const double mt = median(tw), mp = median(pw), mb = median(bw);
+  const bench::PhysicsLimitResult res =
+      bench::run_physics_limit(config, repeats, seed, [](int r, const bench::RepeatTiming& t) {
+        std::printf("%-6d %12.3f %12.3f %12.3f %12.3f %12.3f %10.3f %10.3f\n", r, t.trainer.wall,
+                    t.trainer.cpu, t.physics.wall, t.physics.cpu, t.bare.wall,
+                    t.trainer.wall / t.physics.wall, t.trainer.cpu / t.physics.cpu);
+        std::fflush(stdout);
+      });
+  const bench::RepeatTiming& last = res.repeats.back();
+  const std::int64_t steps = last.simulated_steps;
+  const double mt = res.trainer_wall, mp = res.physics_wall, mb = res.bare_wall;
   std::printf("\nsimulated env steps per repeat: %lld (training %lld + heldout)\n",
               static_cast<long long>(steps),
               static_cast<long long>(config.iterations) * config.steps_per_iteration);
-  std::printf("median trainer      %8.3f s wall %8.3f s cpu  (%.0f env steps/s)\n", mt, median(tc),
-              static_cast<double>(steps) / mt);
+  std::printf("median trainer      %8.3f s wall %8.3f s cpu  (%.0f env steps/s)\n", mt,
+              res.trainer_cpu, static_cast<double>(steps) / mt);
   std::printf("median physics      %8.3f s wall %8.3f s cpu  (%.0f env steps/s, Task::step)\n", mp,
-              median(pc), static_cast<double>(steps) / mp);
-  std::printf("median bare mj_step %8.3f s wall %8.3f s cpu  (%.0f env steps/s)\n", mb, median(bc),
-              static_cast<double>(steps) / mb);
+              res.physics_cpu, static_cast<double>(steps) / mp);
+  std::printf("median bare mj_step %8.3f s wall %8.3f s cpu  (%.0f env steps/s)\n", mb,
+              res.bare_cpu, static_cast<double>(steps) / mb);
   std::printf(
       "last run phases: rollout %.3f s, value+gae %.3f s, value step %.3f s, "
       "policy step %.3f s\n",
       last.rollout, last.gae, last.value, last.policy);
-  // The rollout phase covers the training batches only; compare it per env step.
-  const double train_share = static_cast<double>(config.iterations) * config.steps_per_iteration /
-                             static_cast<double>(steps);
   std::printf(
       "ratio trainer/physics: %.3f (median of per-repeat ratios; cpu %.3f); "
       "trainer/bare mj_step: %.3f; rollout/physics per env step: %.3f\n",
-      median(rw), median(rc), mt / mb, median(roll) / (mp * train_share));
-  if (config.step == "ppo") {
-    // The arithmetic of the PPO update (value epochs + policy epochs over every sample), to set
-    // its measured time against the core's multiply-add rate.
-    const TaskInfo info = make_task(env)->info();
-    const double per_iteration =
-        (config.value_epochs * mlp_multiply_adds(info.obs_dim, config.hidden_sizes, 1) +
-         config.ppo_epochs * mlp_multiply_adds(info.obs_dim, config.hidden_sizes, info.act_dim)) *
-        config.steps_per_iteration;
+      res.ratio_wall, res.ratio_cpu, mt / mb, res.rollout / (mp * res.train_share));
+  if (res.update_multiply_adds > 0) {
+    // The PPO update's arithmetic against its measured time and the core's multiply-add rate.
+    const double per_iteration = res.update_multiply_adds;
     std::printf(
         "PPO update arithmetic: %.3f G multiply-adds per iteration; measured value + policy "
         "steps %.1f ms per iteration = %.1f G multiply-adds/s (%s)\n",
@@ -294,8 +112,8 @@ int run_physics_limit(const Args& args) {
         1e-9 * per_iteration * config.iterations / (last.value + last.policy),
         real_precision_name());
     // The floor: those multiply-adds at the core's measured peak, everything else free.
-    const double peak = median(peaks);
-    const double physics_per_iteration = median(pc) / config.iterations;
+    const double peak = res.fma_peak;
+    const double physics_per_iteration = res.physics_cpu / config.iterations;
     std::printf(
         "arithmetic floor: at this core's float32 FMA peak (%.1f G multiply-adds/s, median of "
         "one measurement per repeat) the update alone takes %.1f ms per iteration, so "
