@@ -41,7 +41,4 @@ std::string make_run_id(const std::string& config_hash, std::uint64_t seed,
 // steps / steps_per_iteration). Throws InputError naming the study and cell on a bad config.
 std::vector<PlannedRun> plan_study(const Study& study);
 
-// The distinct cells of a plan, in plan order.
-std::vector<std::string> plan_cells(const std::vector<PlannedRun>& plan);
-
 }  // namespace codelevel::harness

@@ -4,6 +4,7 @@ function(codelevel_test_folder folder)
   if(_srcs)
     add_executable(${folder}_tests ${_srcs})
     target_link_libraries(${folder}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+    target_include_directories(${folder}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
     target_compile_definitions(${folder}_tests PRIVATE
       CODELEVEL_BINARY="$<TARGET_FILE:codelevel>")
     add_dependencies(${folder}_tests codelevel)

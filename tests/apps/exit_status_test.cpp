@@ -16,15 +16,7 @@ using codelevel::testing::Result;
 
 // Runs a bash command line; its exit status (128 + signal when killed) and output.
 Result bash(const std::string& script) {
-  const std::string cmd = "bash -c '" + script + "' 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  Result r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof(buf), p)) > 0) r.output.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  return r;
+  return codelevel::testing::run_shell("bash -c '" + script + "'");
 }
 
 TEST(ExitStatus, FileSizeLimitIsAnErrorNotASignal) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_run.h"
 #include "harness/run_digest.h"
 #include "harness/store.h"
 
@@ -73,15 +74,10 @@ struct ProcResult {
   std::string out;  // stdout + stderr
 };
 
-// Runs a shell command line and captures its output.
+// Runs a shell command line and captures its output (tests/cli_run.h).
 inline ProcResult run_shell(const std::string& cmd) {
-  ProcResult r;
-  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
-  char buf[4096];
-  while (std::size_t n = std::fread(buf, 1, sizeof(buf), p)) r.out.append(buf, n);
-  const int st = pclose(p);
-  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  return r;
+  const ::codelevel::testing::Result r = ::codelevel::testing::run_shell(cmd);
+  return {r.status, r.output};
 }
 
 // Runs the codelevel binary with `args` (a shell-quoted string).
