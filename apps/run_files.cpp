@@ -57,10 +57,21 @@ std::vector<double> RunFiles::resume_metrics(int iterations) {
   std::getline(in, header);
   std::vector<std::string> rows;
   std::vector<double> returns;
+  std::size_t mean_return_column = 0;
+  while (std::string(iteration_fields()[mean_return_column].name) != "mean_return") {
+    ++mean_return_column;
+  }
   while (static_cast<int>(rows.size()) < iterations && std::getline(in, line)) {
-    const auto a = line.find(','), b = line.find(',', a + 1), c = line.find(',', b + 1);
-    if (c == std::string::npos) throw InputError("--resume: '" + path + "' has a malformed row");
-    returns.push_back(std::strtod(line.substr(b + 1, c - b - 1).c_str(), nullptr));
+    std::size_t start = 0;
+    for (std::size_t i = 0; i < mean_return_column && start != std::string::npos; ++i) {
+      start = line.find(',', start);
+      if (start != std::string::npos) ++start;
+    }
+    const std::size_t end = start == std::string::npos ? start : line.find(',', start);
+    if (end == std::string::npos) {
+      throw InputError("--resume: '" + path + "' has a malformed row");
+    }
+    returns.push_back(std::strtod(line.substr(start, end - start).c_str(), nullptr));
     rows.push_back(line);
   }
   if (static_cast<int>(rows.size()) < iterations) {
