@@ -18,7 +18,7 @@
 namespace codelevel {
 namespace {
 
-// The column names of `table` in harness/schema.sql, in order (constraint lines skipped).
+// The column names of `table` in harness/schema.sql, in order (constraints skipped).
 std::vector<std::string> schema_columns(const std::string& table) {
   std::ifstream in(data_path("harness/schema.sql"));
   std::stringstream ss;
@@ -31,13 +31,13 @@ std::vector<std::string> schema_columns(const std::string& table) {
   std::string body = sql.substr(a + open.size(), b - a - open.size());
   body = std::regex_replace(body, std::regex("--[^\n]*"), "");
   body = std::regex_replace(body, std::regex("CHECK \\([^)]*\\)"), "");
+  body = std::regex_replace(body, std::regex("PRIMARY KEY \\([^)]*\\)"), "");
   std::vector<std::string> columns;
   std::stringstream items(body);
   std::string item;
   while (std::getline(items, item, ',')) {
     std::smatch m;
     if (!std::regex_search(item, m, std::regex("^\\s*([a-z_]+)"))) continue;
-    if (m[1] == "PRIMARY") continue;
     columns.push_back(m[1]);
   }
   return columns;
