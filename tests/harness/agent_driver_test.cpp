@@ -101,5 +101,19 @@ TEST(AgentDriver, AStoredRunWithoutItsCheckpointIsNotRestarted) {
   EXPECT_EQ(q.int64(0), 3) << "the stored rows stay";
 }
 
+TEST(AgentDriver, TrainFailsADivergedRunAsTheSweepDoes) {
+  testing::TempDir dir;
+  const testing::ProcResult r = testing::codelevel(
+      "train --algo ppo --env Hopper-v2 --steps 320 --set steps_per_iteration=64 --set "
+      "num_minibatches=2 --set ppo_epochs=1 --set value_epochs=1 --set policy_lr=1e6 --set "
+      "value_lr=1e6 -q --out " +
+      dir / "run");
+  EXPECT_EQ(r.status, 3) << r.out;
+  EXPECT_NE(r.out.find("run diverged"), std::string::npos) << r.out;
+  const std::string summary = testing::read_file(dir / "run/summary.toml");
+  EXPECT_NE(summary.find("status = \"failed\""), std::string::npos) << summary;
+  EXPECT_NE(summary.find("reason = \"diverged"), std::string::npos) << summary;
+}
+
 }  // namespace
 }  // namespace codelevel::harness
