@@ -224,12 +224,17 @@ Study parse_study(const std::string& toml_text, const std::string& source) {
     } else if (key == "design") {
       s.design = parse_study_design(toml_text, source);
       design_node = &node;
+    } else if (key == "report") {
+      if (!node.is_table()) study_fail(source, &node, "'report' must be a table");
+      std::ostringstream text;
+      text << toml::table{{"report", *node.as_table()}};
+      s.report_toml = text.str();
     } else {
       study_fail(
           source, &node,
           "unknown key '" + key +
               "' (known: name, description, reduced, paper_table, score, agents, steps, envs, "
-              "algos, set, tolerance, grid, design)");
+              "algos, set, tolerance, grid, design, report)");
     }
   }
   if (!have_name) study_fail(source, nullptr, "missing key 'name'");
@@ -317,6 +322,7 @@ std::string study_to_toml(const Study& s) {
     out << "]\n";
   }
   if (s.design) out << "\n" << study_design_toml(*s.design);
+  if (s.report_toml) out << "\n" << *s.report_toml << "\n";
   return out.str();
 }
 

@@ -36,6 +36,9 @@ struct Study {
   std::string source;               // file it was read from
   // [design] instead of a grid (harness/study_design.h); absent for grid studies.
   std::optional<StudyDesign> design;
+  // The [report] section as a TOML document whose root holds the `report` table (absent: the
+  // study declares no report); the report library reads it (report/report_declaration.h).
+  std::optional<std::string> report_toml;
 };
 
 // Command-line overrides of a study (unset fields leave the study's value).
