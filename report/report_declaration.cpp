@@ -1,0 +1,203 @@
+#include "report/report_declaration.h"
+
+#include <algorithm>
+
+#include <toml++/toml.h>
+
+#include "common/error.h"
+
+namespace codelevel::report {
+
+namespace {
+
+constexpr FigureKind kFigureKinds[] = {FigureKind::learning_curves, FigureKind::performance_profile,
+                                       FigureKind::trust_region, FigureKind::ablation,
+                                       FigureKind::attribution};
+
+[[noreturn]] void fail(const StudyDefinition& s, const std::string& what) {
+  throw InputError("study " + s.source + ": [report] " + what);
+}
+
+template <class Range, class Name>
+std::string known_list(const Range& items, Name name) {
+  std::string out;
+  for (const auto& x : items) out += (out.empty() ? "" : ", ") + std::string(name(x));
+  return out;
+}
+
+std::vector<std::string> strings(const StudyDefinition& s, const toml::node& node,
+                                 const std::string& key) {
+  const toml::array* a = node.as_array();
+  if (a == nullptr) fail(s, "'" + key + "' must be an array of strings");
+  std::vector<std::string> out;
+  for (const toml::node& v : *a) {
+    if (!v.is_string()) fail(s, "'" + key + "' must be an array of strings");
+    out.push_back(*v.value<std::string>());
+  }
+  return out;
+}
+
+bool has(const std::vector<std::string>& v, const std::string& x) {
+  return std::find(v.begin(), v.end(), x) != v.end();
+}
+
+const GridAxis* grid_axis(const StudyDefinition& s, const std::string& key) {
+  for (const GridAxis& g : s.grid) {
+    if (g.key == key) return &g;
+  }
+  return nullptr;
+}
+
+FigureDeclaration parse_figure(const StudyDefinition& s, const toml::table& t) {
+  FigureDeclaration f;
+  const std::optional<std::string> kind = t["kind"].value<std::string>();
+  if (!kind) fail(s, "[[report.figure]] without a string 'kind'");
+  const FigureKind* k = std::find_if(std::begin(kFigureKinds), std::end(kFigureKinds),
+                                     [&](FigureKind x) { return *kind == figure_kind_name(x); });
+  if (k == std::end(kFigureKinds)) {
+    fail(s, "unknown figure kind '" + *kind +
+                "' (known: " + known_list(kFigureKinds, figure_kind_name) + ")");
+  }
+  f.kind = *k;
+  for (const auto& [key, node] : t) {
+    const std::string name(key.str());
+    if (name == "kind") continue;
+    if (f.kind == FigureKind::ablation && name == "lr_axis") {
+      if (!node.is_string()) fail(s, "figure 'ablation': 'lr_axis' must be a string");
+      f.lr_axis = *node.value<std::string>();
+    } else if (f.kind == FigureKind::ablation && name == "toggles") {
+      f.toggles = strings(s, node, "toggles");
+    } else {
+      fail(s, "figure '" + *kind + "': unknown key '" + name + "'");
+    }
+  }
+  if (f.kind == FigureKind::ablation) {
+    if (f.lr_axis.empty()) fail(s, "figure 'ablation' without 'lr_axis'");
+    if (grid_axis(s, f.lr_axis) == nullptr) {
+      fail(s, "figure 'ablation': lr_axis '" + f.lr_axis + "' is not a grid key");
+    }
+    if (f.toggles.empty()) fail(s, "figure 'ablation' without 'toggles'");
+    for (const std::string& toggle : f.toggles) {
+      const GridAxis* g = grid_axis(s, toggle);
+      if (g == nullptr) fail(s, "figure 'ablation': toggle '" + toggle + "' is not a grid key");
+      if (toggle == f.lr_axis) fail(s, "figure 'ablation': toggle '" + toggle + "' is the lr_axis");
+      if (g->values.size() != 2) {
+        fail(s, "figure 'ablation': toggle '" + toggle + "' has " +
+                    std::to_string(g->values.size()) + " values, not 2");
+      }
+    }
+  }
+  if (f.kind == FigureKind::attribution && !s.design) {
+    fail(s, "figure 'attribution' needs a [design]");
+  }
+  return f;
+}
+
+}  // namespace
+
+const char* figure_kind_name(FigureKind kind) {
+  switch (kind) {
+    case FigureKind::learning_curves:
+      return "learning_curves";
+    case FigureKind::performance_profile:
+      return "performance_profile";
+    case FigureKind::trust_region:
+      return "trust_region";
+    case FigureKind::ablation:
+      return "ablation";
+    case FigureKind::attribution:
+      return "attribution";
+  }
+  return "";
+}
+
+bool ReportDeclaration::has_aggregate(const std::string& name) const {
+  return has(aggregates, name);
+}
+
+const std::vector<std::string>& aggregate_names() {
+  static const std::vector<std::string> names = {"aai", "acli", "rliable"};
+  return names;
+}
+
+ReportDeclaration default_report_declaration(const StudyDefinition& study) {
+  ReportDeclaration d;
+  d.aggregates = {"rliable"};
+  d.attribution = study.design.has_value();
+  d.figures = {{FigureKind::learning_curves, "", {}},
+               {FigureKind::performance_profile, "", {}},
+               {FigureKind::trust_region, "", {}}};
+  if (study.design) d.figures.push_back({FigureKind::attribution, "", {}});
+  return d;
+}
+
+ReportDeclaration report_declaration(const StudyDefinition& s) {
+  if (!s.report_toml) return default_report_declaration(s);
+  toml::table root;
+  try {
+    root = toml::parse(*s.report_toml, s.source);
+  } catch (const toml::parse_error& e) {
+    fail(s, "malformed TOML: " + std::string(e.description()));
+  }
+  const toml::table* t = root["report"].as_table();
+  if (t == nullptr) fail(s, "must be a table");
+  ReportDeclaration d;
+  d.declared = true;
+  for (const auto& [key, node] : *t) {
+    const std::string name(key.str());
+    if (name == "claims") {
+      for (const std::string& id : strings(s, node, name)) {
+        const ClaimSpec* c = find_claim(id);
+        if (c == nullptr) {
+          fail(s, "unknown claim '" + id + "' (known: " +
+                      known_list(claim_registry(), [](const ClaimSpec& x) { return x.id; }) + ")");
+        }
+        d.claims.push_back(c);
+      }
+    } else if (name == "aggregates") {
+      for (const std::string& a : strings(s, node, name)) {
+        if (!has(aggregate_names(), a)) {
+          fail(s, "unknown aggregate '" + a + "' (known: " +
+                      known_list(aggregate_names(), [](const std::string& x) { return x; }) + ")");
+        }
+        if (has(d.aggregates, a)) fail(s, "aggregate '" + a + "' named twice");
+        d.aggregates.push_back(a);
+      }
+    } else if (name == "attribution") {
+      if (!node.is_boolean()) fail(s, "'attribution' must be true or false");
+      d.attribution = *node.value<bool>();
+      if (d.attribution && !s.design) fail(s, "attribution = true needs a [design]");
+    } else if (name == "figure") {
+      const toml::array* a = node.as_array();
+      if (a == nullptr || !a->is_array_of_tables()) {
+        fail(s, "'figure' must be an array of tables ([[report.figure]])");
+      }
+      for (const toml::node& f : *a) d.figures.push_back(parse_figure(s, *f.as_table()));
+    } else {
+      fail(s, "unknown key '" + name + "' (known: claims, aggregates, attribution, figure)");
+    }
+  }
+  for (const std::string& a : {std::string("aai"), std::string("acli")}) {
+    if (!d.has_aggregate(a)) continue;
+    for (const char* algo : {"ppo", "ppo-m", "trpo", "trpo-plus"}) {
+      if (!has(s.algos, algo)) {
+        fail(s,
+             "aggregate '" + a + "' needs algorithm '" + algo + "', which the study does not run");
+      }
+    }
+  }
+  for (const ClaimSpec* c : d.claims) {
+    for (const std::string& algo : c->algos) {
+      if (!has(s.algos, algo)) {
+        fail(s,
+             "claim '" + c->id + "' needs algorithm '" + algo + "', which the study does not run");
+      }
+    }
+    for (const std::string& a : c->aggregates) {
+      if (!d.has_aggregate(a)) fail(s, "claim '" + c->id + "' needs aggregate '" + a + "'");
+    }
+  }
+  return d;
+}
+
+}  // namespace codelevel::report

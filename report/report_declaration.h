@@ -1,0 +1,60 @@
+// What a study reports, as declared in its TOML's [report] section (reference/studies/README.md):
+//   [report]
+//   claims = ["acli-gt-aai", "trpo-plus-gt-trpo"]   # ids of report/claim_registry.h
+//   aggregates = ["aai", "acli", "rliable"]         # statistics across cells
+//   attribution = true                              # effects of a [design] study
+//   [[report.figure]]
+//   kind = "ablation"                               # learning_curves | performance_profile |
+//   lr_axis = "policy_lr"                           # trust_region | ablation | attribution
+//   toggles = ["value_clipping", "reward_scaling", "initialization", "lr_annealing"]
+// A study without [report] gets default_report_declaration. Every name is checked against the
+// registries and the study (algorithms, grid keys, design); a bad one is an InputError naming
+// the study file and the key.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/claim_registry.h"
+#include "report/study_definition.h"
+
+namespace codelevel::report {
+
+// The kinds of figure a study may declare.
+enum class FigureKind { learning_curves, performance_profile, trust_region, ablation, attribution };
+
+// The name of a figure kind as written in [[report.figure]] kind.
+const char* figure_kind_name(FigureKind kind);
+
+// One declared figure.
+struct FigureDeclaration {
+  FigureKind kind = FigureKind::learning_curves;
+  std::string lr_axis;               // ablation: the grid key whose best value is taken
+  std::vector<std::string> toggles;  // ablation: two-valued grid keys, one panel each, in order
+};
+
+// A study's report declaration, validated against the study.
+struct ReportDeclaration {
+  bool declared = false;                   // false: the study has no [report] (the default)
+  std::vector<const ClaimSpec*> claims;    // in declared order (registry entries)
+  std::vector<std::string> aggregates;     // in declared order: "aai", "acli", "rliable"
+  bool attribution = false;                // the attribution section (a [design] study)
+  std::vector<FigureDeclaration> figures;  // in declared order
+
+  // True if `name` is among the aggregates.
+  bool has_aggregate(const std::string& name) const;
+};
+
+// The known aggregate names, in the order the reports list them.
+const std::vector<std::string>& aggregate_names();
+
+// The default of a study without [report]: no claims, the rliable aggregates, the attribution
+// section if the study has a [design], and the figures learning_curves, performance_profile,
+// trust_region (each drawn only when the data has it) and attribution (a [design] study).
+ReportDeclaration default_report_declaration(const StudyDefinition& study);
+
+// The declaration of `study` (its [report] section, else the default); throws InputError naming
+// study.source on an unknown or malformed entry.
+ReportDeclaration report_declaration(const StudyDefinition& study);
+
+}  // namespace codelevel::report
