@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include "common/error.h"
 #include "report/attribution_figures.h"
 #include "report/text_format.h"
 
@@ -57,22 +58,31 @@ void write_file(const fs::path& p, const std::string& text) {
   out << text;
 }
 
-std::optional<double> config_number(const AgentRun& run, const char* key) {
+// The run's configuration table; a config that is not TOML is an InputError naming the run.
+toml::table run_config(const AgentRun& run) {
   try {
-    toml::table t = toml::parse(run.config_toml);
-    if (auto v = t[key].value<double>()) return *v;
-  } catch (const toml::parse_error&) {
+    return toml::parse(run.config_toml);
+  } catch (const toml::parse_error& e) {
+    throw InputError("run " + run.run_id +
+                     ": its stored configuration is not TOML: " + std::string(e.description()));
   }
-  return std::nullopt;
 }
 
+// The number `key` of the run's configuration (absent if the key is); a non-number is an
+// InputError naming the run and the key.
+std::optional<double> config_number(const AgentRun& run, const char* key) {
+  const toml::table t = run_config(run);
+  if (!t.contains(key)) return std::nullopt;
+  if (const auto v = t[key].value<double>()) return *v;
+  throw InputError("run " + run.run_id + ": configuration key '" + key + "' is not a number");
+}
+
+// The string `key` of the run's configuration ("" if absent); a non-string is an InputError.
 std::string config_string(const AgentRun& run, const char* key) {
-  try {
-    toml::table t = toml::parse(run.config_toml);
-    return t[key].value_or(std::string());
-  } catch (const toml::parse_error&) {
-  }
-  return "";
+  const toml::table t = run_config(run);
+  if (!t.contains(key)) return "";
+  if (const auto v = t[key].value<std::string>()) return *v;
+  throw InputError("run " + run.run_id + ": configuration key '" + key + "' is not a string");
 }
 
 struct Pending {
@@ -253,93 +263,53 @@ std::optional<Pending> trust_region(const StudyReport& r, const std::string& env
   return Pending{f, id + ".gp"};
 }
 
-// Paper Figure 1 for one algorithm on one env: toggles on/off, best learning rate per combination.
-std::optional<Pending> ablation(const StudyReport& r, const std::string& algo,
-                                const std::string& env, const fs::path& dir) {
-  const StudyDefinition& d = r.results->study;
-  int lr_axis = -1;
-  std::vector<int> toggles;
-  for (std::size_t i = 0; i < d.grid.size(); ++i) {
-    if (d.grid[i].key.find("lr") != std::string::npos && lr_axis < 0) {
-      lr_axis = static_cast<int>(i);
-    } else if (d.grid[i].values.size() == 2) {
-      toggles.push_back(static_cast<int>(i));
-    }
-  }
-  if (toggles.empty()) return std::nullopt;
-  // Group cells by the non-lr grid values; keep the best-mean lr per group.
-  std::map<std::string, const CellSummary*> best;
-  for (const CellSummary& s : r.summaries) {
-    const CellKey& k = s.cell->key;
-    if (k.algo != algo || k.env != env || k.grid.size() != d.grid.size() || !s.ci) continue;
-    std::string group;
-    for (std::size_t i = 0; i < k.grid.size(); ++i) {
-      if (static_cast<int>(i) != lr_axis) group += k.grid[i].first + "=" + k.grid[i].second + "/";
-    }
-    auto it = best.find(group);
-    if (it == best.end() || s.ci->mean > it->second->ci->mean) best[group] = &s;
-  }
-  if (best.empty()) return std::nullopt;
-  double lo = INFINITY, hi = -INFINITY;
-  std::size_t agents = 0;
-  for (const auto& [g, s] : best) {
-    for (double v : s->scores) {
-      lo = std::min(lo, v);
-      hi = std::max(hi, v);
-    }
-    agents += s->scores.size();
-  }
+// Paper Figure 1 for one algorithm on one env: one panel per declared toggle, on and off, over
+// the agents of the best-lr cells (report/ablation_panels.h).
+Pending ablation(const StudyReport& r, const AblationPanels& a, const fs::path& dir) {
   const int bins = 20;
-  const double width = hi > lo ? (hi - lo) / bins : 1.0;
+  const double width = a.hi > a.lo ? (a.hi - a.lo) / bins : 1.0;
   std::ostringstream data;
-  for (int t : toggles) {
-    for (const std::string& value : d.grid[t].values) {
+  for (const AblationPanel& p : a.panels) {
+    for (std::size_t v = 0; v < p.values.size(); ++v) {
       std::vector<int> count(bins, 0);
-      for (const auto& [g, s] : best) {
-        if (!grid_value_equal(s->cell->key.grid[t].second, value)) continue;
-        for (double v : s->scores) {
-          const int b = std::clamp(static_cast<int>((v - lo) / width), 0, bins - 1);
-          ++count[b];
-        }
+      for (double x : p.scores[v]) {
+        ++count[std::clamp(static_cast<int>((x - a.lo) / width), 0, bins - 1)];
       }
-      data << "# " << d.grid[t].key << "=" << value << "\n";
-      for (int b = 0; b < bins; ++b) data << lo + (b + 0.5) * width << ' ' << count[b] << '\n';
+      data << "# " << p.toggle << "=" << p.values[v] << "\n";
+      for (int b = 0; b < bins; ++b) data << a.lo + (b + 0.5) * width << ' ' << count[b] << '\n';
       data << "\n\n";
     }
   }
-  const std::string id = "ablation_" + safe_name(algo) + "_" + safe_name(env);
+  const std::string id = "ablation_" + safe_name(a.algo) + "_" + safe_name(a.env);
   write_file(dir / (id + ".dat"), data.str());
   std::ostringstream gp;
-  const int cols = static_cast<int>(toggles.size());
+  const int cols = static_cast<int>(a.panels.size());
   gp << terminal(std::max(500, 460 * cols), 420) << "set output " << gq(id + ".svg") << "\n";
   gp << "set multiplot layout 1," << cols << " title "
-     << gq(algo_display_name(algo) + " on " + env + ": agents' " +
-           std::string(stats::score_name(r.options.score)) +
-           " scores by toggle (best learning rate per combination)")
+     << gq(algo_display_name(a.algo) + " on " + a.env + ": agents' " +
+           std::string(stats::score_name(r.options.score)) + " scores by toggle (best " +
+           a.lr_axis + " per combination)")
      << " noenhanced\n";
   gp << "set style fill transparent solid 0.45 noborder\nset boxwidth " << width * 0.95 << "\n";
   gp << "set grid ytics\nset key top left noenhanced\nset offsets 0, 0, graph 0.3, 0\n"
         "set yrange [0:*]\nset xlabel 'score'\nset ylabel 'agents'\n";
   int block = 0;
-  for (int t : toggles) {
-    gp << "set title " << gq(d.grid[t].key) << " noenhanced\nplot ";
-    for (std::size_t v = 0; v < 2; ++v) {
+  for (const AblationPanel& p : a.panels) {
+    gp << "set title " << gq(p.toggle) << " noenhanced\nplot ";
+    for (std::size_t v = 0; v < p.values.size(); ++v) {
       gp << (v ? ", " : "") << gq(id + ".dat") << " index " << block++
-         << " using 1:2 with boxes lc rgb " << gq(kPalette[v]) << " title "
-         << gq(d.grid[t].key + "=" + d.grid[t].values[v]);
+         << " using 1:2 with boxes lc rgb " << gq(kPalette[v % 10]) << " title "
+         << gq(p.toggle + "=" + p.values[v]);
     }
     gp << "\n";
   }
   gp << "unset multiplot\n";
   write_file(dir / (id + ".gp"), gp.str());
-  std::string lr_text =
-      lr_axis >= 0 ? "the " + d.grid[lr_axis].key + " with the best mean score over its agents"
-                   : "its only cell";
-  Figure f{id, "Ablation (paper Figure 1), " + algo_display_name(algo) + " on " + env,
-           fmt::format("For each of the {} combinations of the other grid axes, {}; the {} "
-                       "agents of those cells, split by each two-valued axis, in 20 bins of "
-                       "their {} score.",
-                       best.size(), lr_text, agents, stats::score_name(r.options.score)),
+  Figure f{id, "Ablation (paper Figure 1), " + algo_display_name(a.algo) + " on " + a.env,
+           fmt::format("For each of the {} combinations of the other grid axes, the {} with the "
+                       "best mean score over its agents; the {} agents of those cells, split by "
+                       "each toggle, in 20 bins of their {} score.",
+                       a.best.size(), a.lr_axis, a.agents, stats::score_name(r.options.score)),
            (dir / (id + ".svg")).string(), false};
   return Pending{f, id + ".gp"};
 }
@@ -405,24 +375,36 @@ FigureSet write_figures(const StudyReport& report, const FigureOptions& options)
   std::vector<Pending> pending;
   const StudyDefinition& d = report.results->study;
   const bool small_grid = report.rows.size() <= 10;
-  for (const std::string& env : d.envs) {
-    if (small_grid) {
-      if (auto p = learning_curves(report, env, options, dir)) pending.push_back(*p);
+  const std::vector<FigureDeclaration>& declared = report.declaration.figures;
+  for (std::size_t i = 0; i < declared.size(); ++i) {
+    switch (declared[i].kind) {
+      case FigureKind::learning_curves:
+        for (const std::string& env : d.envs) {
+          if (!small_grid) break;
+          if (auto p = learning_curves(report, env, options, dir)) pending.push_back(*p);
+        }
+        break;
+      case FigureKind::performance_profile:
+        if (auto p = performance_profile(report, dir)) pending.push_back(*p);
+        break;
+      case FigureKind::trust_region:
+        for (const std::string& env : d.envs) {
+          for (const char* batch : {"train", "heldout"}) {
+            if (auto p = trust_region(report, env, batch, options, dir)) pending.push_back(*p);
+          }
+        }
+        break;
+      case FigureKind::ablation:
+        for (const AblationPanels& a : report.ablations) {
+          if (a.figure == i) pending.push_back(ablation(report, a, dir));
+        }
+        break;
+      case FigureKind::attribution:
+        for (AttributionFigure& f : attribution_figures(report, dir.string())) {
+          pending.push_back(Pending{std::move(f.figure), std::move(f.script)});
+        }
+        break;
     }
-  }
-  if (auto p = performance_profile(report, dir)) pending.push_back(*p);
-  for (const std::string& env : d.envs) {
-    for (const char* batch : {"train", "heldout"}) {
-      if (auto p = trust_region(report, env, batch, options, dir)) pending.push_back(*p);
-    }
-  }
-  for (const std::string& algo : d.algos) {
-    for (const std::string& env : d.envs) {
-      if (auto p = ablation(report, algo, env, dir)) pending.push_back(*p);
-    }
-  }
-  for (AttributionFigure& f : attribution_figures(report, dir.string())) {
-    pending.push_back(Pending{std::move(f.figure), std::move(f.script)});
   }
   if (!options.run_gnuplot) {
     set.status = "figures: data and gnuplot scripts written, not rendered (--no-render)";

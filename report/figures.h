@@ -4,8 +4,9 @@
 //     bootstrap band, one line per table row;
 //   - paper Figure 2 (trust region): per env and diagnostics batch, mean reward, max ratio with
 //     the 1+eps line, mean KL (with the TRPO bound), max KL against mean KL, each agent a line;
-//   - paper Figure 1 (ablation): per env, for every toggle axis of the grid, the distribution of
-//     agents' scores with the toggle on and off, taking the best learning rate per combination;
+//   - paper Figure 1 (ablation): per env, for every declared toggle, the distribution of agents'
+//     scores with the toggle on and off, taking the best value of the declared lr_axis per
+//     combination (report/ablation_panels.h);
 //   - performance profiles (rliable): per algorithm, the fraction of agents above each
 //     normalised score, with a stratified bootstrap band (report/study_aggregates.h).
 #pragma once
@@ -43,7 +44,8 @@ struct FigureOptions {
 // True if a `gnuplot` executable is on PATH.
 bool gnuplot_available();
 
-// Writes the figures of `report` into options.out_dir and renders them with gnuplot.
+// Writes the figures `report` declares (in declared order) into options.out_dir and renders them
+// with gnuplot.
 FigureSet write_figures(const StudyReport& report, const FigureOptions& options);
 
 }  // namespace codelevel::report

@@ -104,9 +104,8 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
           << "\">missing</td>";
       }
       if (!r.paper) continue;
-      const bool in_paper = k.grid.empty() && r.paper->results.count(k.algo) &&
-                            r.paper->results.at(k.algo).count(k.env);
-      o << "<td>" << (in_paper ? paper_text(r.paper->cell(k.algo, k.env)) : "-") << "</td>";
+      const auto& paper = r.paper_cells[idx];
+      o << "<td>" << (paper ? paper_text(*paper) : "-") << "</td>";
       const auto& c = r.comparisons[idx];
       if (c) {
         o << "<td class=\"" << verdict_id(c->verdict) << "\">" << verdict_text(c->verdict)
@@ -121,27 +120,19 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
     }
     o << "</tr>\n";
   }
-  for (const char* metric : {"aai", "acli"}) {
-    if (r.metrics.empty()) break;
-    o << "<tr><td>" << (std::string(metric) == "aai" ? "AAI" : "ACLI") << "</td>";
+  for (const std::string& metric : r.metric_names) {
+    o << "<tr><td>" << (metric == "aai" ? "AAI" : "ACLI") << "</td>";
     for (const std::string& env : d.envs) {
-      const MetricRow* m = nullptr;
-      for (const MetricRow& x : r.metrics) {
-        if (x.metric == metric && x.env == env) m = &x;
-      }
+      const MetricRow* m = r.metric(metric, env);
       o << "<td>"
         << (m && m->ours ? fmt_mean_ci(m->ours->value, m->ours->lo, m->ours->hi) : "missing")
         << "</td>";
       if (!r.paper) continue;
       std::string p = m && m->paper_printed ? fmt_int(*m->paper_printed) : "-";
-      if (m && m->paper_printed && m->paper_recomputed &&
-          std::abs(*m->paper_printed - *m->paper_recomputed) >= 1.0) {
+      if (m && m->paper_misprinted) {
         p += " (recomputed " + fmt_int(*m->paper_recomputed) + ")";
       }
-      o << "<td>" << p << "</td><td>"
-        << (m && m->ours && m->paper_printed ? fmt_signed_int(m->ours->value - *m->paper_printed)
-                                             : "-")
-        << "</td>";
+      o << "<td>" << p << "</td><td>" << (m && m->diff ? fmt_signed_int(*m->diff) : "-") << "</td>";
     }
     o << "</tr>\n";
   }

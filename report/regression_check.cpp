@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-
 namespace codelevel::report {
 
 namespace {
@@ -146,6 +145,7 @@ CheckOutcome classify(const stats::WelchPower& w, double tolerance) {
 }
 
 RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
+                                    const std::vector<std::optional<stats::PaperCell>>& paper_cells,
                                     const StudyDefinition& study, const stats::PaperTable& paper,
                                     double relative_tolerance, double alpha) {
   RegressionCheck r;
@@ -168,15 +168,13 @@ RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
   }
   r.protocol_notes.push_back("score: the paper does not state its per-agent score");
   const int agents = stats::stated_agents(paper);
-  for (const CellSummary& s : ours) {
+  for (std::size_t i = 0; i < ours.size(); ++i) {
+    const CellSummary& s = ours[i];
     if (auto own = own_side(s)) {
       r.cells.push_back(*own);
       continue;
     }
-    const CellKey& k = s.cell->key;
-    const bool in_paper =
-        k.grid.empty() && paper.results.count(k.algo) && paper.results.at(k.algo).count(k.env);
-    if (!in_paper) {
+    if (!paper_cells[i]) {
       r.cells.push_back(not_comparable(s, "the paper has no value for this cell"));
       continue;
     }
@@ -184,7 +182,7 @@ RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
       r.cells.push_back(not_comparable(s, "not comparable: " + join(r.protocol_differences)));
       continue;
     }
-    const stats::PaperCell& p = paper.cell(k.algo, k.env);
+    const stats::PaperCell& p = *paper_cells[i];
     const stats::ArmSummary arm =
         p.ci_lo && p.ci_hi
             ? stats::arm_from_published_ci(p.mean, *p.ci_lo, *p.ci_hi, paper.confidence, agents)

@@ -69,8 +69,10 @@ struct RegressionCheck {
 // The outcome of a cell with both arms: regression, consistent or inconclusive (underpowered).
 CheckOutcome classify(const stats::WelchPower& test, double tolerance);
 
-// Checks every cell of `ours` (the summaries of `study`) against the paper table.
+// Checks every cell of `ours` (the summaries of `study`) against the paper table; paper_cells[i]
+// is the paper's value of ours[i] (absent: not in the paper, StudyReport::paper_cells).
 RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
+                                    const std::vector<std::optional<stats::PaperCell>>& paper_cells,
                                     const StudyDefinition& study, const stats::PaperTable& paper,
                                     double relative_tolerance, double alpha);
 

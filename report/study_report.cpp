@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include <fmt/format.h>
@@ -34,10 +35,6 @@ const CellSummary* find_summary(const StudyReport& r, const std::string& algo,
   return nullptr;
 }
 
-bool has_algo(const StudyDefinition& d, const std::string& algo) {
-  return std::find(d.algos.begin(), d.algos.end(), algo) != d.algos.end();
-}
-
 std::string ci_text(double v, double lo, double hi) { return fmt_mean_ci(v, lo, hi); }
 
 // A design point's row label: "PPO run 3 (+-+-...)", signs of the factors in letter order.
@@ -49,7 +46,6 @@ std::string design_row_label(const std::string& algo, const harness::StudyDesign
   }
   return algo_display_name(algo) + fmt::format(" run {} ({})", run + 1, signs);
 }
-
 
 // Why a claim on `cells` cannot be checked ("missing cells", "too few agents"), with the cells.
 bool claim_inputs_missing(ClaimCheck& c,
@@ -91,12 +87,10 @@ std::string ci_reason(Resolution r) {
 // "a > b" style claims between two algorithms' means on every env: holds if a's CI lies above
 // b's, reversed if below, otherwise not resolved. (`allow_equal` claims read the same way: a
 // CI overlap does not establish "a >= b".)
-void check_pair_claim(StudyReport& r, const std::string& claim, const std::string& a,
-                      const std::string& b) {
-  const StudyDefinition& d = r.results->study;
-  if (!has_algo(d, a) || !has_algo(d, b)) return;
-  for (const std::string& env : d.envs) {
-    ClaimCheck c{claim, env, Resolution::not_resolved, "", ""};
+void check_pair_claim(StudyReport& r, const ClaimSpec& claim) {
+  const std::string &a = claim.a, &b = claim.b;
+  for (const std::string& env : r.results->study.envs) {
+    ClaimCheck c{claim.text, env, Resolution::not_resolved, "", ""};
     const CellSummary* sa = find_summary(r, a, env);
     const CellSummary* sb = find_summary(r, b, env);
     if (claim_inputs_missing(c, {{a + "/" + env, sa}, {b + "/" + env, sb}})) {
@@ -115,79 +109,125 @@ void check_pair_claim(StudyReport& r, const std::string& claim, const std::strin
   }
 }
 
-void build_metrics(StudyReport& r) {
-  const StudyDefinition& d = r.results->study;
-  for (const char* a : {"ppo", "ppo-m", "trpo", "trpo-plus"}) {
-    if (!has_algo(d, a)) return;
+// The four cells AAI and ACLI combine, on one env.
+struct MetricCells {
+  const CellSummary* ppo = nullptr;
+  const CellSummary* ppo_m = nullptr;
+  const CellSummary* trpo = nullptr;
+  const CellSummary* trpo_plus = nullptr;
+};
+
+MetricCells metric_cells(const StudyReport& r, const std::string& env) {
+  return {find_summary(r, "ppo", env), find_summary(r, "ppo-m", env), find_summary(r, "trpo", env),
+          find_summary(r, "trpo-plus", env)};
+}
+
+// True if the paper table prints all four cells AAI and ACLI combine on `env`.
+bool paper_has_metric_cells(const stats::PaperTable& paper, const std::string& env) {
+  for (const char* algo : {"ppo", "ppo-m", "trpo", "trpo-plus"}) {
+    if (!paper.results.count(algo) || !paper.results.at(algo).count(env)) return false;
   }
-  for (const std::string& env : d.envs) {
-    const CellSummary* ppo = find_summary(r, "ppo", env);
-    const CellSummary* ppo_m = find_summary(r, "ppo-m", env);
-    const CellSummary* trpo = find_summary(r, "trpo", env);
-    const CellSummary* trpo_plus = find_summary(r, "trpo-plus", env);
+  return true;
+}
+
+// The AAI/ACLI rows of the declared metrics; returns their CI per env (absent: a cell without
+// a CI) for the ACLI > AAI claim.
+std::map<std::string, std::optional<stats::AaiAcliCi>> build_metrics(StudyReport& r) {
+  std::map<std::string, std::optional<stats::AaiAcliCi>> out;
+  for (const std::string& m : {std::string("aai"), std::string("acli")}) {
+    if (r.declaration.has_aggregate(m)) r.metric_names.push_back(m);
+  }
+  if (r.metric_names.empty()) return out;
+  for (const std::string& env : r.results->study.envs) {
+    const MetricCells c = metric_cells(r, env);
     std::optional<stats::AaiAcliCi> ci;
-    const bool complete =
-        ppo && ppo_m && trpo && trpo_plus && ppo->ci && ppo_m->ci && trpo->ci && trpo_plus->ci;
+    const bool complete = c.ppo && c.ppo_m && c.trpo && c.trpo_plus && c.ppo->ci && c.ppo_m->ci &&
+                          c.trpo->ci && c.trpo_plus->ci;
     if (complete) {
       stats::BootstrapParams p = r.options.bootstrap;
       p.seed = cell_seed(p.seed, "aai-acli/" + env);
       ci = stats::aai_acli_ci(
-          stats::CellSamples{ppo->scores, ppo_m->scores, trpo->scores, trpo_plus->scores}, p);
+          stats::CellSamples{c.ppo->scores, c.ppo_m->scores, c.trpo->scores, c.trpo_plus->scores},
+          p);
     }
-    MetricRow aai{"aai", env, {}, {}, {}}, acli{"acli", env, {}, {}, {}};
-    if (ci) {
-      aai.ours = ci->aai;
-      acli.ours = ci->acli;
+    out[env] = ci;
+    std::optional<stats::CellMeans> paper_means;
+    if (r.paper && paper_has_metric_cells(*r.paper, env)) {
+      paper_means = stats::paper_cell_means(*r.paper, env);
     }
-    if (r.paper && r.paper->printed.count("aai") && r.paper->printed.at("aai").count(env)) {
-      aai.paper_printed = r.paper->printed_value("aai", env);
-    }
-    if (r.paper && r.paper->printed.count("acli") && r.paper->printed.at("acli").count(env)) {
-      acli.paper_printed = r.paper->printed_value("acli", env);
-    }
-    if (r.paper) {
-      try {
-        const stats::CellMeans pm = stats::paper_cell_means(*r.paper, env);
-        aai.paper_recomputed = stats::aai(pm);
-        acli.paper_recomputed = stats::acli(pm);
-      } catch (const std::exception&) {
+    for (const std::string& metric : r.metric_names) {
+      MetricRow row{metric, env, {}, {}, {}, false, {}, {}};
+      if (ci) row.ours = metric == "aai" ? ci->aai : ci->acli;
+      if (r.paper && r.paper->printed.count(metric) && r.paper->printed.at(metric).count(env)) {
+        row.paper_printed = r.paper->printed_value(metric, env);
       }
-    }
-    for (MetricRow* m : {&aai, &acli}) {
-      if (m->paper_printed && m->paper_recomputed &&
-          std::abs(*m->paper_printed - *m->paper_recomputed) >= 1.0) {
-        std::string name = m->metric == "aai" ? "AAI" : "ACLI";
+      if (paper_means) {
+        row.paper_recomputed =
+            metric == "aai" ? stats::aai(*paper_means) : stats::acli(*paper_means);
+      }
+      row.paper_misprinted = row.paper_printed && row.paper_recomputed &&
+                             std::abs(*row.paper_printed - *row.paper_recomputed) >= 1.0;
+      if (row.ours && row.paper_printed) {
+        row.diff = row.ours->value - *row.paper_printed;
+        if (*row.paper_printed != 0.0) row.rel_diff = *row.diff / std::abs(*row.paper_printed);
+      }
+      if (row.paper_misprinted) {
+        const std::string name = metric == "aai" ? "AAI" : "ACLI";
         r.notes.push_back(fmt::format(
             "The paper's printed {} {} {} cannot be reproduced from its own table: its printed "
             "(rounded) means give {}, and since each mean is rounded to an integer the value "
             "from unrounded means lies in ({}, {}); the printed cell is a typo or was computed "
             "from other data. We compare with the printed value and show the recomputed one.",
-            env, name, fmt_int(*m->paper_printed), fmt_int(*m->paper_recomputed),
-            fmt_int(*m->paper_recomputed - 1.0), fmt_int(*m->paper_recomputed + 1.0)));
+            env, name, fmt_int(*row.paper_printed), fmt_int(*row.paper_recomputed),
+            fmt_int(*row.paper_recomputed - 1.0), fmt_int(*row.paper_recomputed + 1.0)));
       }
+      r.metrics.push_back(row);
     }
-    ClaimCheck c{"ACLI > AAI", env, Resolution::not_resolved, "", ""};
-    if (ci) {
-      c.status = order_of(ci->acli.lo, ci->acli.hi, ci->aai.lo, ci->aai.hi);
+  }
+  return out;
+}
+
+// The ACLI > AAI claim on every env from the AAI/ACLI CIs.
+void check_acli_claim(StudyReport& r, const ClaimSpec& claim,
+                      const std::map<std::string, std::optional<stats::AaiAcliCi>>& cis) {
+  for (const std::string& env : r.results->study.envs) {
+    ClaimCheck c{claim.text, env, Resolution::not_resolved, "", ""};
+    const auto it = cis.find(env);
+    if (it != cis.end() && it->second) {
+      const stats::AaiAcliCi& ci = *it->second;
+      c.status = order_of(ci.acli.lo, ci.acli.hi, ci.aai.lo, ci.aai.hi);
       c.reason = ci_reason(c.status);
-      c.detail = "ACLI " + ci_text(ci->acli.value, ci->acli.lo, ci->acli.hi) + " vs AAI " +
-                 ci_text(ci->aai.value, ci->aai.lo, ci->aai.hi);
-      if (aai.paper_printed && acli.paper_printed) {
-        c.detail += "; paper: ACLI " + fmt_int(*acli.paper_printed) + ", AAI " +
-                    fmt_int(*aai.paper_printed);
+      c.detail = "ACLI " + ci_text(ci.acli.value, ci.acli.lo, ci.acli.hi) + " vs AAI " +
+                 ci_text(ci.aai.value, ci.aai.lo, ci.aai.hi);
+      const MetricRow* aai = r.metric("aai", env);
+      const MetricRow* acli = r.metric("acli", env);
+      if (aai && acli && aai->paper_printed && acli->paper_printed) {
+        c.detail += "; paper: ACLI " + fmt_int(*acli->paper_printed) + ", AAI " +
+                    fmt_int(*aai->paper_printed);
       }
     } else {
-      claim_inputs_missing(c, {{"ppo/" + env, ppo},
-                               {"ppo-m/" + env, ppo_m},
-                               {"trpo/" + env, trpo},
-                               {"trpo-plus/" + env, trpo_plus}});
+      const MetricCells m = metric_cells(r, env);
+      claim_inputs_missing(c, {{"ppo/" + env, m.ppo},
+                               {"ppo-m/" + env, m.ppo_m},
+                               {"trpo/" + env, m.trpo},
+                               {"trpo-plus/" + env, m.trpo_plus}});
       c.detail =
           "needs PPO, PPO-M, TRPO and TRPO+ with >= 2 agents each on " + env + "; " + c.detail;
     }
     r.claims.push_back(c);
-    r.metrics.push_back(aai);
-    r.metrics.push_back(acli);
   }
+}
+
+// The paper's value of each summary's cell (absent: a grid cell, or not in the paper table).
+std::vector<std::optional<stats::PaperCell>> paper_cells(const StudyReport& r) {
+  std::vector<std::optional<stats::PaperCell>> out;
+  for (const CellSummary& s : r.summaries) {
+    const CellKey& k = s.cell->key;
+    const bool in_paper = r.paper && k.grid.empty() && r.paper->results.count(k.algo) &&
+                          r.paper->results.at(k.algo).count(k.env);
+    out.push_back(in_paper ? std::optional(r.paper->cell(k.algo, k.env)) : std::nullopt);
+  }
+  return out;
 }
 
 }  // namespace
@@ -215,6 +255,13 @@ std::string StudyReport::number_label() const {
       stats::ci_method_name(b.method), b.resamples, b.seed);
 }
 
+const MetricRow* StudyReport::metric(const std::string& name, const std::string& env) const {
+  for (const MetricRow& m : metrics) {
+    if (m.metric == name && m.env == env) return &m;
+  }
+  return nullptr;
+}
+
 std::vector<const RegressionCheck*> StudyReport::checks() const {
   std::vector<const RegressionCheck*> out;
   if (paper_check) out.push_back(&*paper_check);
@@ -227,11 +274,15 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   r.results = &results;
   r.options = options;
   const StudyDefinition& d = results.study;
+  r.declaration = report_declaration(results.file_study);
   r.summaries = summarize_cells(results, options.score, options.bootstrap);
-  r.attribution = build_attribution(results, r.summaries, options.score);
+  if (r.declaration.attribution) {
+    r.attribution = build_attribution(results, r.summaries, options.score);
+  }
   if (!d.paper_table.empty()) {
     r.paper = stats::load_paper_table(data_path("reference/paper/" + d.paper_table + ".toml"));
   }
+  r.paper_cells = paper_cells(r);
 
   // Rows: per algorithm, per grid point (first axis outermost), columns = envs.
   for (const std::string& algo : d.algos) {
@@ -257,13 +308,11 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   }
 
   // Paper comparison (descriptive: CIs overlap or not, or not resolved).
-  for (const CellSummary& s : r.summaries) {
+  for (std::size_t i = 0; i < r.summaries.size(); ++i) {
+    const CellSummary& s = r.summaries[i];
     std::optional<PaperComparison> cmp;
-    const CellKey& k = s.cell->key;
-    const bool in_paper = r.paper && k.grid.empty() && r.paper->results.count(k.algo) &&
-                          r.paper->results.at(k.algo).count(k.env);
-    if (in_paper && (s.mean || s.excluded)) {
-      const stats::PaperCell& p = r.paper->cell(k.algo, k.env);
+    if (r.paper_cells[i] && (s.mean || s.excluded)) {
+      const stats::PaperCell& p = *r.paper_cells[i];
       if (s.ci) {
         cmp = compare_with_paper(s.ci->mean, s.ci->lo, s.ci->hi, p);
       } else if (s.excluded) {
@@ -282,7 +331,8 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   const double alpha = 1.0 - options.bootstrap.confidence;
   r.tolerance = options.tolerance ? options.tolerance : d.tolerance;
   if (r.paper && r.tolerance) {
-    r.paper_check = check_against_paper(r.summaries, d, *r.paper, *r.tolerance, alpha);
+    r.paper_check =
+        check_against_paper(r.summaries, r.paper_cells, d, *r.paper, *r.tolerance, alpha);
   }
   if (options.reference && r.tolerance) {
     r.reference_summaries = summarize_cells(*options.reference, options.score, options.bootstrap);
@@ -290,11 +340,31 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
         check_against_reference(r.summaries, d, r.reference_summaries, options.reference->study,
                                 options.reference_label, *r.tolerance, alpha);
   }
-  r.aggregates = build_aggregates(r.summaries, d, r.paper, options.bootstrap);
-
-  build_metrics(r);
-  check_pair_claim(r, "PPO-NoClip >= PPO-M", "ppo-noclip", "ppo-m");
-  check_pair_claim(r, "TRPO+ > TRPO", "trpo-plus", "trpo");
+  if (r.declaration.has_aggregate("rliable")) {
+    r.aggregates = build_aggregates(r.summaries, d, r.paper, options.bootstrap);
+  }
+  const auto metric_cis = build_metrics(r);
+  for (const ClaimSpec* claim : r.declaration.claims) {
+    switch (claim->computation) {
+      case ClaimComputation::ci_above:
+        check_pair_claim(r, *claim);
+        break;
+      case ClaimComputation::acli_above_aai:
+        check_acli_claim(r, *claim, metric_cis);
+        break;
+    }
+  }
+  for (std::size_t f = 0; f < r.declaration.figures.size(); ++f) {
+    const FigureDeclaration& fig = r.declaration.figures[f];
+    if (fig.kind != FigureKind::ablation) continue;
+    for (const std::string& algo : d.algos) {
+      for (const std::string& env : d.envs) {
+        AblationPanels a = build_ablation_panels(r.summaries, d, fig, algo, env);
+        a.figure = f;
+        if (!a.best.empty()) r.ablations.push_back(std::move(a));
+      }
+    }
+  }
 
   // Notes: say where the protocol differs from the paper's.
   r.reduced = d.reduced;
@@ -367,8 +437,8 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
       hashes.insert(a.config_hash);
       versions.insert(a.numerics_version);
       if (a.numerics_version.rfind("foreign", 0) == 0) {
-        foreign.insert(fmt::format("{} on {} ({}, {} env steps)", a.algo, a.env,
-                                   a.numerics_version, a.env_steps.empty() ? 0 : a.env_steps.back()));
+        foreign.insert(fmt::format("{} on {} ({}, {} env steps)", a.algo, a.env, a.numerics_version,
+                                   a.env_steps.empty() ? 0 : a.env_steps.back()));
       }
     }
     if (!foreign.empty()) {

@@ -9,10 +9,12 @@
 #include <string>
 #include <vector>
 
+#include "report/ablation_panels.h"
 #include "report/attribution_section.h"
 #include "report/cell_summary.h"
 #include "report/paper_comparison.h"
 #include "report/regression_check.h"
+#include "report/report_declaration.h"
 #include "report/study_aggregates.h"
 #include "report/study_results.h"
 #include "report/verdict.h"
@@ -49,6 +51,9 @@ struct MetricRow {
   std::optional<stats::StatCi> ours;       // absent unless all four cells have a CI (>= 2 agents)
   std::optional<double> paper_printed;     // as printed in the paper table
   std::optional<double> paper_recomputed;  // from the paper's printed (rounded) means
+  bool paper_misprinted = false;           // printed and recomputed differ by 1 or more
+  std::optional<double> diff;              // ours minus the paper's printed value
+  std::optional<double> rel_diff;          // diff / |paper printed| (absent if printed is 0)
 };
 
 // One claim checked.
@@ -65,13 +70,18 @@ struct StudyReport {
   const StudyResults* results = nullptr;  // the data (owned by the caller)
   ReportOptions options;                  // as built
   std::vector<CellSummary> summaries;     // one per results->cells entry, same order
-  std::vector<std::optional<PaperComparison>> comparisons;  // per summary (absent: no paper cell)
-  std::optional<stats::PaperTable> paper;                   // the paper table compared with
-  std::vector<TableRow> rows;                               // table layout
-  std::vector<MetricRow> metrics;                           // AAI/ACLI rows (ablation studies)
-  std::vector<ClaimCheck> claims;                           // the paper's claims
-  std::optional<AttributionAnalysis> attribution;           // effects of a study with a [design]
-  std::vector<std::string> notes;                           // honesty notes, one sentence each
+  ReportDeclaration declaration;          // what the study reports (its [report], or the default)
+  std::vector<std::optional<PaperComparison>> comparisons;   // per summary (absent: no paper cell)
+  std::vector<std::optional<stats::PaperCell>> paper_cells;  // per summary: the paper's value
+                                                             // (absent: not in the paper table)
+  std::optional<stats::PaperTable> paper;                    // the paper table compared with
+  std::vector<TableRow> rows;                                // table layout
+  std::vector<std::string> metric_names;  // declared "aai"/"acli", in order: the metric rows
+  std::vector<MetricRow> metrics;         // per env, one row per metric_names entry
+  std::vector<ClaimCheck> claims;         // the declared claims, per claim per env
+  std::vector<AblationPanels> ablations;  // per declared ablation figure, algorithm and env
+  std::optional<AttributionAnalysis> attribution;  // effects of a study with a [design]
+  std::vector<std::string> notes;                  // honesty notes, one sentence each
   int compared = 0;    // cells with data (a mean, or excluded) and a paper value
   int consistent = 0;  // of those, CIs overlap
   int higher = 0;      // of those, ours higher
@@ -80,7 +90,7 @@ struct StudyReport {
   bool reduced =
       false;  // the study is reduced, or was run with fewer agents/steps/cells than its file
   std::optional<double> tolerance;  // relative tolerance of the checks (--tolerance or study)
-  StudyAggregates aggregates;       // rliable aggregates across tasks
+  StudyAggregates aggregates;       // rliable aggregates across tasks (if declared)
   std::optional<RegressionCheck> paper_check;      // against the paper (study with tolerance+paper)
   std::vector<CellSummary> reference_summaries;    // the reference store's cells, if given
   std::optional<RegressionCheck> reference_check;  // against the reference store, if given
@@ -92,9 +102,12 @@ struct StudyReport {
   std::string number_label() const;
   // The regression checks computed (paper, then reference store), for check_exit_status.
   std::vector<const RegressionCheck*> checks() const;
+  // The metric row of `metric` on `env`, or nullptr.
+  const MetricRow* metric(const std::string& metric, const std::string& env) const;
 };
 
-// Builds the report of `results` (which must outlive it, as must options.reference). Loads the
+// Builds the report of `results` (which must outlive it, as must options.reference) as the
+// study file declares it (results.file_study's [report], report/report_declaration.h). Loads the
 // study's paper table from data_path("reference/paper/<paper_table>.toml") if the study names
 // one. The paper check is computed when the study has a paper table and a tolerance (options or
 // study); the reference check when options.reference is set and there is a tolerance.

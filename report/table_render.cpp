@@ -30,18 +30,10 @@ std::string verdict_cell(const PaperComparison& c) {
   return s;
 }
 
-const MetricRow* find_metric(const StudyReport& r, const std::string& metric,
-                             const std::string& env) {
-  for (const MetricRow& m : r.metrics) {
-    if (m.metric == metric && m.env == env) return &m;
-  }
-  return nullptr;
-}
-
 std::string metric_paper_text(const MetricRow& m) {
   if (!m.paper_printed) return "-";
   std::string s = fmt_int(*m.paper_printed);
-  if (m.paper_recomputed && std::abs(*m.paper_printed - *m.paper_recomputed) >= 1.0) {
+  if (m.paper_misprinted) {
     s += " (recomputed " + fmt_int(*m.paper_recomputed) + ")";
   }
   return s;
@@ -157,27 +149,21 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
       o << " | " << ours_text(s);
       if (!r.paper) continue;
       const auto& cmp = r.comparisons[idx];
-      const CellKey& k = s.cell->key;
-      const bool in_paper = k.grid.empty() && r.paper->results.count(k.algo) &&
-                            r.paper->results.at(k.algo).count(k.env);
-      o << " | " << (in_paper ? paper_text(r.paper->cell(k.algo, k.env)) : "-");
+      const auto& paper = r.paper_cells[idx];
+      o << " | " << (paper ? paper_text(*paper) : "-");
       o << " | " << (cmp ? verdict_cell(*cmp) : "-");
     }
     o << " |\n";
   }
-  for (const char* metric : {"aai", "acli"}) {
-    if (r.metrics.empty()) break;
-    o << "| " << (std::string(metric) == "aai" ? "AAI" : "ACLI");
+  for (const std::string& metric : r.metric_names) {
+    o << "| " << (metric == "aai" ? "AAI" : "ACLI");
     for (const std::string& env : d.envs) {
-      const MetricRow* m = find_metric(r, metric, env);
+      const MetricRow* m = r.metric(metric, env);
       o << " | "
         << (m && m->ours ? fmt_mean_ci(m->ours->value, m->ours->lo, m->ours->hi) : "missing");
       if (!r.paper) continue;
       o << " | " << (m ? metric_paper_text(*m) : "-") << " | ";
-      if (m && m->ours && m->paper_printed)
-        o << fmt_signed_int(m->ours->value - *m->paper_printed);
-      else
-        o << "-";
+      o << (m && m->diff ? fmt_signed_int(*m->diff) : "-");
     }
     o << " |\n";
   }
@@ -324,12 +310,12 @@ std::string render_latex(const StudyReport& r) {
     }
     o << " \\\\\n";
   }
-  if (!r.metrics.empty()) {
+  if (!r.metric_names.empty()) {
     o << "\\midrule\n";
-    for (const char* metric : {"aai", "acli"}) {
-      o << (std::string(metric) == "aai" ? "AAI" : "ACLI");
+    for (const std::string& metric : r.metric_names) {
+      o << (metric == "aai" ? "AAI" : "ACLI");
       for (const std::string& env : d.envs) {
-        const MetricRow* m = find_metric(r, metric, env);
+        const MetricRow* m = r.metric(metric, env);
         o << " & "
           << (m && m->ours ? fmt_mean_ci(m->ours->value, m->ours->lo, m->ours->hi) : "---");
       }
@@ -356,10 +342,8 @@ std::string render_latex(const StudyReport& r) {
   for (const TableRow& row : r.rows) {
     o << tex_escape(row.label);
     for (int idx : row.columns) {
-      const CellKey* k = idx >= 0 ? &r.summaries[idx].cell->key : nullptr;
-      const bool in_paper = k && k->grid.empty() && r.paper->results.count(k->algo) &&
-                            r.paper->results.at(k->algo).count(k->env);
-      o << " & " << (in_paper ? paper_text(r.paper->cell(k->algo, k->env)) : "---") << " & ";
+      const bool in_paper = idx >= 0 && r.paper_cells[idx];
+      o << " & " << (in_paper ? paper_text(*r.paper_cells[idx]) : "---") << " & ";
       if (idx >= 0 && r.comparisons[idx]) {
         const PaperComparison& c = *r.comparisons[idx];
         if (std::isfinite(c.diff)) o << "$" << fmt_signed_int(c.diff) << "$ ";
@@ -370,15 +354,15 @@ std::string render_latex(const StudyReport& r) {
     }
     o << " \\\\\n";
   }
-  if (!r.metrics.empty()) {
+  if (!r.metric_names.empty()) {
     o << "\\midrule\n";
-    for (const char* metric : {"aai", "acli"}) {
-      o << (std::string(metric) == "aai" ? "AAI" : "ACLI");
+    for (const std::string& metric : r.metric_names) {
+      o << (metric == "aai" ? "AAI" : "ACLI");
       for (const std::string& env : d.envs) {
-        const MetricRow* m = find_metric(r, metric, env);
+        const MetricRow* m = r.metric(metric, env);
         o << " & " << (m ? tex_escape(metric_paper_text(*m)) : "---") << " & ";
-        if (m && m->ours && m->paper_printed) {
-          o << "$" << fmt_signed_int(m->ours->value - *m->paper_printed) << "$";
+        if (m && m->diff) {
+          o << "$" << fmt_signed_int(*m->diff) << "$";
         } else {
           o << "---";
         }
@@ -417,10 +401,8 @@ std::string render_csv(const StudyReport& r) {
     }
     o << "," << method_conf << "," << s.seed << ",";
     const auto& c = r.comparisons[i];
-    const bool in_paper = r.paper && k.grid.empty() && r.paper->results.count(k.algo) &&
-                          r.paper->results.at(k.algo).count(k.env);
-    if (in_paper) {
-      const stats::PaperCell& p = r.paper->cell(k.algo, k.env);
+    if (r.paper_cells[i]) {
+      const stats::PaperCell& p = *r.paper_cells[i];
       o << fmt_exact(p.mean) << "," << (p.ci_lo ? fmt_exact(*p.ci_lo) : "") << ","
         << (p.ci_hi ? fmt_exact(*p.ci_hi) : "");
     } else {
@@ -460,10 +442,8 @@ std::string render_csv(const StudyReport& r) {
     }
     o << "," << (m.paper_printed ? fmt_exact(*m.paper_printed) : "") << ",,,"
       << (m.paper_recomputed ? fmt_exact(*m.paper_recomputed) : "") << ",,,";
-    if (m.ours && m.paper_printed) {
-      const double diff = m.ours->value - *m.paper_printed;
-      o << fmt_exact(diff) << ","
-        << (*m.paper_printed != 0.0 ? fmt_exact(diff / std::abs(*m.paper_printed)) : "");
+    if (m.diff) {
+      o << fmt_exact(*m.diff) << "," << (m.rel_diff ? fmt_exact(*m.rel_diff) : "");
     } else {
       o << ",";
     }
