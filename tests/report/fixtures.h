@@ -10,7 +10,8 @@
 
 namespace codelevel::report::testing {
 
-// Study TOML of the synthetic study (name "synth", paper_table "table2", tolerance 0.15).
+// Study TOML of the synthetic study (name "synth", paper_table "table2", tolerance 0.15; its
+// report declares the claims ACLI > AAI and TRPO+ > TRPO, AAI/ACLI, rliable and three figures).
 inline std::string synth_study_toml() {
   return R"(name = "synth"
 description = "Synthetic Table 2 check"
@@ -24,6 +25,15 @@ algos = ["ppo", "ppo-m", "trpo", "trpo-plus"]
 set = ["diagnostics_every=2"]
 [tolerance]
 relative = 0.15
+[report]
+claims = ["acli-gt-aai", "trpo-plus-gt-trpo"]
+aggregates = ["aai", "acli", "rliable"]
+[[report.figure]]
+kind = "learning_curves"
+[[report.figure]]
+kind = "performance_profile"
+[[report.figure]]
+kind = "trust_region"
 )";
 }
 

@@ -121,6 +121,19 @@ TEST(ReportCli, UnknownStudyIsAClearError) {
   EXPECT_NE(r.err.find("error: unknown study 'no-such-study'"), std::string::npos) << r.err;
 }
 
+TEST(ReportCli, BadReportDeclarationIsAOneLineErrorNamingTheStudy) {
+  Fixture s = make_setup("badreport", [](SyntheticStore& st) { fill_synth(st); });
+  std::string toml = testing::synth_study_toml();
+  toml.replace(toml.find("\"trpo-plus-gt-trpo\""), 19, "\"trpo-wins\"");
+  testing::write_text(s.study, toml);
+  const auto r = run_codelevel(args(s, ""));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("error: study " + s.study + ": [report] unknown claim 'trpo-wins' (known: "),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+}
+
 TEST(ReportCli, StudyWithoutRunsIsAClearError) {
   Fixture s = make_setup("noruns", [](SyntheticStore&) {});
   const auto r = run_codelevel(args(s, ""));

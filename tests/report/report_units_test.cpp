@@ -160,6 +160,13 @@ values = [true, false]
 [[grid]]
 key = "policy_lr"
 values = [1e-5, 1e-4]
+[report]
+[[report.figure]]
+kind = "learning_curves"
+[[report.figure]]
+kind = "ablation"
+lr_axis = "policy_lr"
+toggles = ["value_clipping"]
 )");
   {
     SyntheticStore st(dir + "/r.db");

@@ -1,0 +1,127 @@
+// The [report] section of a study: the declared claims, aggregates and figures, the documented
+// default without one, and a one-line InputError naming the study file for every bad entry.
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+#include "report/report_declaration.h"
+#include "report/study_definition.h"
+
+namespace codelevel::report {
+namespace {
+
+const char* kBase = R"(name = "d"
+agents = 2
+steps = 4096
+envs = ["Walker2d-v2"]
+algos = ["ppo", "ppo-m", "trpo", "trpo-plus"]
+[[grid]]
+key = "lr_annealing"
+values = [true, false]
+[[grid]]
+key = "policy_lr"
+values = [1e-5, 1e-4, 2e-4]
+)";
+
+ReportDeclaration declare(const std::string& report) {
+  return report_declaration(parse_study_definition(kBase + report, "d.toml"));
+}
+
+// The message of the InputError `report` raises ("" if none).
+std::string error_of(const std::string& report) {
+  try {
+    declare(report);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(ReportDeclaration, ReadsClaimsAggregatesAndFigures) {
+  const ReportDeclaration d = declare(R"([report]
+claims = ["trpo-plus-gt-trpo", "acli-gt-aai"]
+aggregates = ["acli", "aai"]
+[[report.figure]]
+kind = "ablation"
+lr_axis = "policy_lr"
+toggles = ["lr_annealing"]
+[[report.figure]]
+kind = "learning_curves"
+)");
+  EXPECT_TRUE(d.declared);
+  ASSERT_EQ(d.claims.size(), 2u);
+  EXPECT_EQ(d.claims[0]->text, "TRPO+ > TRPO");
+  EXPECT_EQ(d.claims[1]->computation, ClaimComputation::acli_above_aai);
+  EXPECT_EQ(d.aggregates, (std::vector<std::string>{"acli", "aai"}));
+  EXPECT_FALSE(d.has_aggregate("rliable"));
+  ASSERT_EQ(d.figures.size(), 2u);
+  EXPECT_EQ(d.figures[0].kind, FigureKind::ablation);
+  EXPECT_EQ(d.figures[0].lr_axis, "policy_lr");
+  EXPECT_EQ(d.figures[0].toggles, (std::vector<std::string>{"lr_annealing"}));
+  EXPECT_EQ(d.figures[1].kind, FigureKind::learning_curves);
+}
+
+TEST(ReportDeclaration, StudyWithoutReportGetsTheDefault) {
+  const ReportDeclaration d = declare("");
+  EXPECT_FALSE(d.declared);
+  EXPECT_TRUE(d.claims.empty());
+  EXPECT_EQ(d.aggregates, (std::vector<std::string>{"rliable"}));
+  EXPECT_FALSE(d.attribution);
+  ASSERT_EQ(d.figures.size(), 3u);
+  EXPECT_EQ(d.figures[2].kind, FigureKind::trust_region);
+}
+
+TEST(ReportDeclaration, SurvivesTheStoredDefinition) {
+  const StudyDefinition s = parse_study_definition(
+      std::string(kBase) + "[report]\nclaims = [\"trpo-plus-gt-trpo\"]\n", "d.toml");
+  const StudyDefinition back = parse_study_definition(harness::study_to_toml(s), "stored");
+  ASSERT_TRUE(back.report_toml);
+  EXPECT_EQ(*back.report_toml, *s.report_toml);
+  EXPECT_EQ(report_declaration(back).claims.at(0)->id, "trpo-plus-gt-trpo");
+}
+
+TEST(ReportDeclaration, BadEntriesAreOneLineErrorsNamingTheStudy) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"[report]\nclaims = [\"ppo-wins\"]\n", "unknown claim 'ppo-wins'"},
+      {"[report]\naggregates = [\"median\"]\n", "unknown aggregate 'median'"},
+      {"[report]\ncolour = true\n", "unknown key 'colour'"},
+      {"[report]\n[[report.figure]]\nkind = \"pie\"\n", "unknown figure kind 'pie'"},
+      {"[report]\n[[report.figure]]\nkind = \"ablation\"\ntoggles = [\"lr_annealing\"]\n",
+       "without 'lr_axis'"},
+      {"[report]\n[[report.figure]]\nkind = \"ablation\"\nlr_axis = \"value_lr\"\n"
+       "toggles = [\"lr_annealing\"]\n",
+       "lr_axis 'value_lr' is not a grid key"},
+      {"[report]\n[[report.figure]]\nkind = \"ablation\"\nlr_axis = \"policy_lr\"\n"
+       "toggles = [\"value_clipping\"]\n",
+       "toggle 'value_clipping' is not a grid key"},
+      {"[report]\n[[report.figure]]\nkind = \"ablation\"\nlr_axis = \"lr_annealing\"\n"
+       "toggles = [\"policy_lr\"]\n",
+       "toggle 'policy_lr' has 3 values, not 2"},
+      {"[report]\nclaims = [\"acli-gt-aai\"]\n", "claim 'acli-gt-aai' needs aggregate 'aai'"},
+      {"[report]\nclaims = [\"ppo-noclip-ge-ppo-m\"]\n", "needs algorithm 'ppo-noclip'"},
+      {"[report]\nattribution = true\n", "needs a [design]"},
+      {"[report]\n[[report.figure]]\nkind = \"learning_curves\"\nlr_axis = \"policy_lr\"\n",
+       "unknown key 'lr_axis'"},
+  };
+  for (const auto& [report, want] : cases) {
+    const std::string e = error_of(report);
+    EXPECT_NE(e.find("study d.toml: [report] "), std::string::npos) << report << " -> " << e;
+    EXPECT_NE(e.find(want), std::string::npos) << report << " -> " << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
+
+TEST(ReportDeclaration, EveryShippedStudyDeclaresAValidReport) {
+  for (const char* name : {"table2", "table3", "ablation", "quick", "trust-region", "attribution",
+                           "attribution-quick"}) {
+    const StudyDefinition s = load_study_definition(name);
+    EXPECT_TRUE(report_declaration(s).declared) << name;
+  }
+  const ReportDeclaration abl = report_declaration(load_study_definition("ablation"));
+  ASSERT_EQ(abl.figures.size(), 1u);
+  EXPECT_EQ(abl.figures[0].lr_axis, "policy_lr");
+  EXPECT_EQ(abl.figures[0].toggles, (std::vector<std::string>{"value_clipping", "reward_scaling",
+                                                              "initialization", "lr_annealing"}));
+}
+
+}  // namespace
+}  // namespace codelevel::report
