@@ -227,7 +227,8 @@ Study parse_study(const std::string& toml_text, const std::string& source) {
     } else if (key == "report") {
       if (!node.is_table()) study_fail(source, &node, "'report' must be a table");
       std::ostringstream text;
-      text << toml::table{{"report", *node.as_table()}};
+      text << toml::toml_formatter(toml::table{{"report", *node.as_table()}},
+                                   toml::format_flags::allow_unicode_strings);
       s.report_toml = text.str();
     } else {
       study_fail(
