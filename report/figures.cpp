@@ -90,44 +90,21 @@ struct Pending {
   std::string script;  // .gp file name
 };
 
-// Learning curves of every row on one env.
-std::optional<Pending> learning_curves(const StudyReport& r, const std::string& env,
-                                       const FigureOptions& opt, const fs::path& dir) {
-  const StudyDefinition& d = r.results->study;
-  const std::size_t env_col = std::find(d.envs.begin(), d.envs.end(), env) - d.envs.begin();
+// Learning curves of every row on one env (StudyReport::learning_curves).
+std::optional<Pending> learning_curves(const StudyReport& r, const EnvCurves& curves,
+                                       const fs::path& dir) {
+  const std::string& env = curves.env;
   std::ostringstream data;
   std::vector<std::pair<std::string, std::string>> series;  // label, color
   std::size_t k = 0;
-  for (const TableRow& row : r.rows) {
-    const int idx = row.columns[env_col];
-    if (idx < 0) continue;
-    const CellResults& cell = *r.summaries[idx].cell;
-    if (cell.finished.empty() || r.summaries[idx].excluded) continue;
-    std::size_t n_iter = SIZE_MAX;
-    for (const AgentRun& a : cell.finished) n_iter = std::min(n_iter, a.mean_returns.size());
-    if (n_iter == 0 || n_iter == SIZE_MAX) continue;
-    const std::size_t step = std::max<std::size_t>(1, n_iter / std::max(1, opt.max_curve_points));
-    std::ostringstream block;
-    int points = 0;
-    for (std::size_t i = 0; i < n_iter; i += step) {
-      if (i + step >= n_iter) i = n_iter - 1;
-      std::vector<double> v;
-      for (const AgentRun& a : cell.finished) {
-        if (a.mean_returns[i] != stats::kNoEpisodeSentinel) v.push_back(a.mean_returns[i]);
-      }
-      if (v.empty()) continue;
-      stats::BootstrapParams p = r.options.bootstrap;
-      p.seed = r.summaries[idx].seed;
-      const stats::MeanCi ci = stats::bootstrap_mean_ci(v, p);
-      const long long x = cell.finished[0].env_steps.size() > i ? cell.finished[0].env_steps[i]
-                                                                : static_cast<long long>(i);
-      block << x << ' ' << ci.mean << ' ' << ci.lo << ' ' << ci.hi << '\n';
-      ++points;
+  for (const LearningCurve& c : curves.curves) {
+    data << "# " << cell_string(c.summary->cell->key) << "\n";
+    for (const CurvePoint& p : c.points) {
+      data << p.env_steps << ' ' << p.mean << ' ' << p.lo << ' ' << p.hi << '\n';
     }
-    if (points == 0) continue;
-    data << "# " << cell_string(cell.key) << "\n" << block.str() << "\n\n";
-    series.emplace_back(row.label + fmt::format(" (n={})", cell.finished.size()),
-                        color_for(row.algo, k++));
+    data << "\n\n";
+    series.emplace_back(c.label + fmt::format(" (n={})", c.summary->cell->finished.size()),
+                        color_for(c.algo, k++));
   }
   if (series.empty()) return std::nullopt;
   const std::string id = "learning_" + safe_name(env);
@@ -155,7 +132,7 @@ std::optional<Pending> learning_curves(const StudyReport& r, const std::string& 
                   "points per curve.",
                   r.options.bootstrap.confidence * 100,
                   stats::ci_method_name(r.options.bootstrap.method), r.options.bootstrap.resamples,
-                  r.options.bootstrap.seed, opt.max_curve_points),
+                  r.options.bootstrap.seed, r.options.max_curve_points),
       (dir / (id + ".svg")).string(), false};
   return Pending{f, id + ".gp"};
 }
@@ -374,14 +351,12 @@ FigureSet write_figures(const StudyReport& report, const FigureOptions& options)
   fs::create_directories(dir);
   std::vector<Pending> pending;
   const StudyDefinition& d = report.results->study;
-  const bool small_grid = report.rows.size() <= 10;
   const std::vector<FigureDeclaration>& declared = report.declaration.figures;
   for (std::size_t i = 0; i < declared.size(); ++i) {
     switch (declared[i].kind) {
       case FigureKind::learning_curves:
-        for (const std::string& env : d.envs) {
-          if (!small_grid) break;
-          if (auto p = learning_curves(report, env, options, dir)) pending.push_back(*p);
+        for (const EnvCurves& curves : report.learning_curves) {
+          if (auto p = learning_curves(report, curves, dir)) pending.push_back(*p);
         }
         break;
       case FigureKind::performance_profile:

@@ -37,7 +37,6 @@ struct FigureSet {
 struct FigureOptions {
   std::string out_dir;           // data, scripts and SVGs go here (created if missing)
   int max_agents_per_cell = 20;  // Figure 2 draws at most this many agents per cell
-  int max_curve_points = 100;    // learning curves are thinned to about this many points
   bool run_gnuplot = true;       // false: write data and scripts only
 };
 

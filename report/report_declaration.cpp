@@ -115,6 +115,11 @@ bool ReportDeclaration::has_aggregate(const std::string& name) const {
   return has(aggregates, name);
 }
 
+bool ReportDeclaration::has_figure(FigureKind kind) const {
+  return std::any_of(figures.begin(), figures.end(),
+                     [&](const FigureDeclaration& f) { return f.kind == kind; });
+}
+
 const std::vector<std::string>& aggregate_names() {
   static const std::vector<std::string> names = {"aai", "acli", "rliable"};
   return names;

@@ -43,6 +43,8 @@ struct ReportDeclaration {
 
   // True if `name` is among the aggregates.
   bool has_aggregate(const std::string& name) const;
+  // True if a figure of `kind` is declared.
+  bool has_figure(FigureKind kind) const;
 };
 
 // The known aggregate names, in the order the reports list them.

@@ -15,6 +15,9 @@ namespace codelevel::report {
 
 namespace {
 
+// Learning curves are drawn for tables of at most this many rows (more lines are unreadable).
+constexpr std::size_t kMaxLearningCurveRows = 10;
+
 std::string score_description(stats::Score s) {
   switch (s) {
     case stats::Score::final5:
@@ -305,6 +308,12 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
       }
       r.rows.push_back(std::move(row));
     }
+  }
+
+  if (r.declaration.has_figure(FigureKind::learning_curves) &&
+      r.rows.size() <= kMaxLearningCurveRows) {
+    r.learning_curves = build_learning_curves(r.summaries, r.rows, d.envs, options.bootstrap,
+                                              options.max_curve_points);
   }
 
   // Paper comparison (descriptive: CIs overlap or not, or not resolved).

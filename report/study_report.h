@@ -12,6 +12,7 @@
 #include "report/ablation_panels.h"
 #include "report/attribution_section.h"
 #include "report/cell_summary.h"
+#include "report/learning_curves.h"
 #include "report/paper_comparison.h"
 #include "report/regression_check.h"
 #include "report/report_declaration.h"
@@ -35,6 +36,8 @@ struct ReportOptions {
                                               // the study's [tolerance] relative
   const StudyResults* reference = nullptr;    // reference store's results to check against
   std::string reference_label;                // how the reference store is named
+  int max_curve_points = 100;                 // learning curves are thinned to about this many
+                                              // points (iterations)
 };
 
 // One table row: an algorithm (and grid point), one summary index per env column.
@@ -76,10 +79,11 @@ struct StudyReport {
                                                              // (absent: not in the paper table)
   std::optional<stats::PaperTable> paper;                    // the paper table compared with
   std::vector<TableRow> rows;                                // table layout
-  std::vector<std::string> metric_names;  // declared "aai"/"acli", in order: the metric rows
-  std::vector<MetricRow> metrics;         // per env, one row per metric_names entry
-  std::vector<ClaimCheck> claims;         // the declared claims, per claim per env
-  std::vector<AblationPanels> ablations;  // per declared ablation figure, algorithm and env
+  std::vector<std::string> metric_names;   // declared "aai"/"acli", in order: the metric rows
+  std::vector<MetricRow> metrics;          // per env, one row per metric_names entry
+  std::vector<ClaimCheck> claims;          // the declared claims, per claim per env
+  std::vector<AblationPanels> ablations;   // per declared ablation figure, algorithm and env
+  std::vector<EnvCurves> learning_curves;  // per env, if declared and the table has <= 10 rows
   std::optional<AttributionAnalysis> attribution;  // effects of a study with a [design]
   std::vector<std::string> notes;                  // honesty notes, one sentence each
   int compared = 0;    // cells with data (a mean, or excluded) and a paper value

@@ -112,6 +112,7 @@ TEST(AblationFigure, FourTogglePanelsEachTheBestPolicyLrPerCombination) {
   const std::string dir = testing::temp_dir("fig1");
   const auto l = load_fig1(dir);
   ASSERT_TRUE(l->results.missing().empty());
+  EXPECT_TRUE(l->report.learning_curves.empty());  // not declared
   ASSERT_EQ(l->report.ablations.size(), 1u);
   const AblationPanels& a = l->report.ablations[0];
   EXPECT_EQ(a.lr_axis, "policy_lr");
