@@ -1,7 +1,9 @@
 // The report's figures, drawn by gnuplot as SVG: for each figure a data file and a .gp script
-// are written into the output directory and gnuplot is run there if it is installed.
+// are written into the output directory and gnuplot is run there if it is installed. Only the
+// figures the study declares ([report] figure, report/report_declaration.h) are drawn, in that
+// order, from the numbers the report model already holds:
 //   - learning curves: per env, the mean over agents of the per-iteration mean return with a
-//     bootstrap band, one line per table row;
+//     bootstrap band, one line per table row (report/learning_curves.h);
 //   - paper Figure 2 (trust region): per env and diagnostics batch, mean reward, max ratio with
 //     the 1+eps line, mean KL (with the TRPO bound), max KL against mean KL, each agent a line;
 //   - paper Figure 1 (ablation): per env, for every declared toggle, the distribution of agents'
