@@ -1,11 +1,14 @@
 // The report's figures, drawn by gnuplot as SVG: for each figure a data file and a .gp script
-// are written into the output directory and gnuplot is run there if it is installed.
+// are written into the output directory and gnuplot is run there if it is installed. Only the
+// figures the study declares ([report] figure, report/report_declaration.h) are drawn, in that
+// order, from the numbers the report model already holds:
 //   - learning curves: per env, the mean over agents of the per-iteration mean return with a
-//     bootstrap band, one line per table row;
+//     bootstrap band, one line per table row (report/learning_curves.h);
 //   - paper Figure 2 (trust region): per env and diagnostics batch, mean reward, max ratio with
 //     the 1+eps line, mean KL (with the TRPO bound), max KL against mean KL, each agent a line;
-//   - paper Figure 1 (ablation): per env, for every toggle axis of the grid, the distribution of
-//     agents' scores with the toggle on and off, taking the best learning rate per combination;
+//   - paper Figure 1 (ablation): per env, for every declared toggle, the distribution of agents'
+//     scores with the toggle on and off, taking the best value of the declared lr_axis per
+//     combination (report/ablation_panels.h);
 //   - performance profiles (rliable): per algorithm, the fraction of agents above each
 //     normalised score, with a stratified bootstrap band (report/study_aggregates.h).
 #pragma once
@@ -36,14 +39,14 @@ struct FigureSet {
 struct FigureOptions {
   std::string out_dir;           // data, scripts and SVGs go here (created if missing)
   int max_agents_per_cell = 20;  // Figure 2 draws at most this many agents per cell
-  int max_curve_points = 100;    // learning curves are thinned to about this many points
   bool run_gnuplot = true;       // false: write data and scripts only
 };
 
 // True if a `gnuplot` executable is on PATH.
 bool gnuplot_available();
 
-// Writes the figures of `report` into options.out_dir and renders them with gnuplot.
+// Writes the figures `report` declares (in declared order) into options.out_dir and renders them
+// with gnuplot.
 FigureSet write_figures(const StudyReport& report, const FigureOptions& options);
 
 }  // namespace codelevel::report
