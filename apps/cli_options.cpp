@@ -30,12 +30,12 @@ void StudyOverrideFlags::add_to(po::options_description& desc) {
       "set", po::value(&sets)->composing(), "config override for every cell: --set key=value");
 }
 
-harness::StudyOverrides StudyOverrideFlags::overrides(const po::variables_map& vm) const {
-  harness::StudyOverrides o;
+results::StudyOverrides StudyOverrideFlags::overrides(const po::variables_map& vm) const {
+  results::StudyOverrides o;
   if (vm.count("agents")) o.agents = agents;
   if (vm.count("steps")) o.steps = steps;
-  if (vm.count("envs")) o.envs = harness::split_list(envs, "--envs");
-  if (vm.count("algos")) o.algos = harness::split_list(algos, "--algos");
+  if (vm.count("envs")) o.envs = results::split_list(envs, "--envs");
+  if (vm.count("algos")) o.algos = results::split_list(algos, "--algos");
   o.sets = sets;
   return o;
 }

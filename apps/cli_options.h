@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "apps/commands.h"
-#include "harness/study.h"
+#include "results/study.h"
 
 namespace codelevel::cli {
 
@@ -32,7 +32,7 @@ struct StudyOverrideFlags {
   // Adds the five options to desc.
   void add_to(boost::program_options::options_description& desc);
   // The overrides given on the command line (flags absent from vm are left unset).
-  harness::StudyOverrides overrides(const boost::program_options::variables_map& vm) const;
+  results::StudyOverrides overrides(const boost::program_options::variables_map& vm) const;
   // The given flags again, as arguments of a `codelevel sweep` command line.
   std::vector<std::string> sweep_args(const boost::program_options::variables_map& vm) const;
 };

@@ -5,7 +5,7 @@
 
 #include "apps/cli_options.h"
 #include "apps/commands.h"
-#include "harness/merge.h"
+#include "results/merge.h"
 
 namespace po = boost::program_options;
 
@@ -25,7 +25,7 @@ int run_merge(const Args& args) {
   pos.add("sources", -1);
   po::variables_map vm;
   if (!parse_or_help(desc, pos, args, vm)) return 0;
-  const harness::MergeSummary s = harness::merge_stores(sources, target);
+  const results::MergeSummary s = results::merge_stores(sources, target);
   std::printf(
       "merged %d store(s) into %s: %d runs copied, %d identical duplicates, %d unfinished "
       "runs replaced, %d unfinished copies skipped\n",

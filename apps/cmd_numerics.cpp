@@ -13,7 +13,7 @@
 #include "common/numerics_version.h"
 #include "harness/numerics_record.h"
 #include "harness/numerics_verify.h"
-#include "harness/store.h"
+#include "results/store.h"
 
 namespace po = boost::program_options;
 
@@ -125,7 +125,7 @@ int numerics_verify(const Args& args) {
               " runs of version " + same_as + " in store '" + o.store_path +
               "' identical bit for bit over " + std::to_string(o.iterations) +
               " iterations (algos " + join(algos) + "; envs " + join(envs) + "; " + values + "), " +
-              harness::utc_now();
+              results::utc_now();
     e = harness::record_numerics_equivalence(equivalences, e);
     std::printf("recorded in %s: version = %s, same_as = %s\n", equivalences.c_str(),
                 e.version.c_str(), e.same_as.c_str());

@@ -16,8 +16,8 @@
 #include "report/html_report.h"
 #include "report/regression_check.h"
 #include "report/study_report.h"
-#include "report/study_results.h"
 #include "report/table_render.h"
+#include "results/study_results.h"
 
 namespace po = boost::program_options;
 

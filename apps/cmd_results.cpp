@@ -7,7 +7,7 @@
 #include "apps/cli_options.h"
 #include "apps/commands.h"
 #include "common/error.h"
-#include "harness/results_export.h"
+#include "results/results_export.h"
 
 namespace po = boost::program_options;
 
@@ -27,7 +27,7 @@ int run_export(const Args& args) {
       "out", po::value(&out)->required(), "output directory");
   po::variables_map vm;
   if (!parse_or_help(desc, args, vm)) return 0;
-  const harness::ExportSummary s = harness::export_results(store, studies, out);
+  const results::ExportSummary s = results::export_results(store, studies, out);
   std::printf("exported %d stud%s, %d runs, %d iterations from %s to %s\n", s.studies,
               s.studies == 1 ? "y" : "ies", s.runs, s.iterations, store.c_str(), out.c_str());
   return 0;
@@ -47,7 +47,7 @@ int run_import(const Args& args) {
   pos.add("dir", 1);
   po::variables_map vm;
   if (!parse_or_help(desc, pos, args, vm)) return 0;
-  const harness::ImportSummary s = harness::import_results(dir, target);
+  const results::ImportSummary s = results::import_results(dir, target);
   std::printf(
       "imported %s into %s: %d studies added, %d runs added, %d identical runs untouched, %d "
       "unfinished runs replaced\n",

@@ -15,8 +15,8 @@
 #include "harness/cost_estimate.h"
 #include "harness/run_plan.h"
 #include "harness/slurm_script.h"
-#include "harness/store.h"
-#include "harness/study.h"
+#include "results/store.h"
+#include "results/study.h"
 
 namespace po = boost::program_options;
 
@@ -24,17 +24,17 @@ namespace codelevel::cli {
 namespace {
 
 // --estimate: the cost of the array job, each task reusing what its shard store in `dir` holds.
-int print_estimate(const harness::Study& study, const std::vector<harness::PlannedRun>& plan,
+int print_estimate(const results::Study& study, const std::vector<harness::PlannedRun>& plan,
                    int shards, int cpus, const std::string& dir, const EstimateFlags& flags) {
-  std::vector<std::optional<harness::Store>> stores(shards);
-  std::vector<const harness::Store*> store_ptrs(shards, nullptr);
+  std::vector<std::optional<results::Store>> stores(shards);
+  std::vector<const results::Store*> store_ptrs(shards, nullptr);
   int present = 0;
   for (int k = 1; k <= shards; ++k) {
     const std::string path =
         dir + "/shard-" + std::to_string(k) + "-of-" + std::to_string(shards) + ".db";
     std::error_code ec;
     if (!std::filesystem::exists(path, ec)) continue;
-    stores[k - 1] = harness::Store::open_existing(path, false);
+    stores[k - 1] = results::Store::open_existing(path, false);
     store_ptrs[k - 1] = &*stores[k - 1];
     ++present;
   }
@@ -96,8 +96,8 @@ int run_slurm(const Args& args) {
   if (checkpoint_every < 1) throw InputError("--checkpoint-every must be >= 1");
 
   // Validate everything now, so a bad study fails here rather than in N tasks.
-  harness::Study study = harness::load_study(study_arg);
-  harness::apply_overrides(study, flags.overrides(vm));
+  results::Study study = results::load_study(study_arg, harness::check_config_value);
+  results::apply_overrides(study, flags.overrides(vm));
   harness::SlurmJob job;
   job.sweep_args = flags.sweep_args(vm);
   const auto plan = harness::plan_study(study);

@@ -6,9 +6,9 @@
 #include "apps/cli_options.h"
 #include "apps/commands.h"
 #include "common/error.h"
-#include "harness/run_digest.h"
-#include "harness/store.h"
-#include "harness/store_status.h"
+#include "results/run_digest.h"
+#include "results/store.h"
+#include "results/store_status.h"
 
 namespace po = boost::program_options;
 
@@ -27,15 +27,15 @@ int run_status(const Args& args) {
       "print a content digest per run (metrics bit for bit; no timings) instead");
   po::variables_map vm;
   if (!parse_or_help(desc, args, vm)) return 0;
-  harness::Store s = harness::Store::open_existing(store, false);
+  results::Store s = results::Store::open_existing(store, false);
   if (digest) {
-    for (const auto& d : harness::store_digests(s.db(), study)) {
+    for (const auto& d : results::store_digests(s, study)) {
       std::printf("%s %s %s#%d %s %s\n", d.study.c_str(), d.run_id.c_str(), d.cell.c_str(),
                   d.replicate, d.status.c_str(), d.digest.c_str());
     }
     return 0;
   }
-  const auto cells = harness::cell_status(s.db(), study);
+  const auto cells = results::cell_status(s, study);
   if (cells.empty()) {
     if (!study.empty()) throw InputError("store '" + store + "' has no study '" + study + "'");
     std::printf("store %s: no studies\n", store.c_str());
@@ -44,13 +44,13 @@ int run_status(const Args& args) {
   std::string current;
   int width = 4;
   for (const auto& c : cells) width = std::max<int>(width, static_cast<int>(c.cell.size()));
-  harness::CellStatus total;
+  results::CellStatus total;
   int done_cells = 0, cells_in_study = 0;
   auto footer = [&] {
     std::printf("  %-*s %7d %8d %6d %7d %7d %6d   %d/%d cells complete\n", width, "total",
                 total.planned, total.finished, total.failed, total.running, total.pending,
                 total.absent, done_cells, cells_in_study);
-    const int stale = harness::superseded_runs(s.db(), current);
+    const int stale = results::superseded_runs(s, current);
     if (stale > 0) {
       std::printf("  (%d run(s) of an earlier definition of '%s' are kept but not counted)\n",
                   stale, current.c_str());
@@ -82,14 +82,14 @@ int run_status(const Args& args) {
       "(running = in flight or killed; a sweep resumes it from its last checkpoint; "
       "absent = planned but in another shard's store)\n");
   if (runs) {
-    for (const auto& r : harness::run_rows(s.db(), study)) {
+    for (const auto& r : results::run_rows(s, study)) {
       std::printf("%s %s#%d seed %llu %s %d it %.1f s %s %s%s\n", r.study.c_str(), r.cell.c_str(),
                   r.replicate, r.seed, r.status.c_str(), r.iterations_done, r.seconds,
                   r.run_id.c_str(), r.host.c_str(),
                   r.failure_reason.empty() ? "" : (" : " + r.failure_reason).c_str());
     }
   } else {
-    for (const auto& r : harness::run_rows(s.db(), study)) {
+    for (const auto& r : results::run_rows(s, study)) {
       if (r.status == "failed") {
         std::printf("failed %s#%d (seed %llu): %s\n", r.cell.c_str(), r.replicate, r.seed,
                     r.failure_reason.c_str());

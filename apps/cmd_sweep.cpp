@@ -14,9 +14,9 @@
 #include "apps/estimate_flags.h"
 #include "common/error.h"
 #include "harness/cost_estimate.h"
-#include "harness/store.h"
-#include "harness/study.h"
 #include "harness/sweep.h"
+#include "results/store.h"
+#include "results/study.h"
 
 namespace po = boost::program_options;
 
@@ -75,8 +75,8 @@ int run_sweep(const Args& args) {
   po::variables_map vm;
   if (!parse_or_help(desc, args, vm)) return 0;
 
-  harness::Study study = harness::load_study(study_arg);
-  harness::apply_overrides(study, flags.overrides(vm));
+  results::Study study = results::load_study(study_arg, harness::check_config_value);
+  results::apply_overrides(study, flags.overrides(vm));
 
   harness::SweepOptions opt;
   opt.store_path = store;
@@ -88,15 +88,15 @@ int run_sweep(const Args& args) {
   opt.progress_period = progress_every;
   opt.print_plan = print_plan;
   if (vm.count("only-agents")) opt.only_agents = only_agents;
-  if (vm.count("only-envs")) opt.only_envs = harness::split_list(only_envs, "--only-envs");
+  if (vm.count("only-envs")) opt.only_envs = results::split_list(only_envs, "--only-envs");
 
   if (estimate.estimate) {
     if (jobs < 1) throw InputError("--jobs must be >= 1, got " + std::to_string(jobs));
     const auto plan = harness::plan_study(study);
     const auto mine = harness::select_runs(study, plan, opt);
-    std::optional<harness::Store> existing;
+    std::optional<results::Store> existing;
     std::error_code ec;
-    if (std::filesystem::exists(store, ec)) existing = harness::Store::open_existing(store, false);
+    if (std::filesystem::exists(store, ec)) existing = results::Store::open_existing(store, false);
     const harness::CostEstimate e = harness::estimate_cost(mine, {existing ? &*existing : nullptr},
                                                            {}, estimate.options(retry));
     std::printf("estimate for study %s%s%s (nothing is trained or written); store %s%s\n",

@@ -1,7 +1,7 @@
 #include "apps/estimate_flags.h"
 
 #include "common/error.h"
-#include "harness/store.h"
+#include "results/store.h"
 
 namespace po = boost::program_options;
 
@@ -34,7 +34,7 @@ harness::EstimateOptions EstimateFlags::options(bool retry_failed) const {
   o.measured_only = calibration == "measured";
   o.recalibrate = recalibrate;
   o.calibration_iterations = calibration_iterations;
-  o.host = harness::host_name();
+  o.host = results::host_name();
   return o;
 }
 

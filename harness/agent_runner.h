@@ -9,10 +9,14 @@
 #include <string>
 
 #include "harness/run_plan.h"
-#include "harness/store.h"
 #include "harness/sweep_progress.h"
+#include "results/run_update.h"
 
 namespace codelevel::harness {
+
+// The results layer's store types an agent's run is written with.
+using results::RunUpdate;
+using results::Store;
 
 // How a run ended in this session.
 enum class AgentResult {

@@ -47,7 +47,7 @@ double CostEstimate::total_seconds() const {
 }
 
 CostEstimate estimate_cost(const std::vector<PlannedRun>& runs,
-                           const std::vector<const Store*>& stores,
+                           const std::vector<const results::Store*>& stores,
                            const std::vector<int>& slot_of_run, const EstimateOptions& options) {
   CostEstimate e;
   e.planned = static_cast<int>(runs.size());
@@ -55,8 +55,8 @@ CostEstimate estimate_cost(const std::vector<PlannedRun>& runs,
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const PlannedRun& r = runs[i];
     const int slot = slot_of_run.empty() ? 0 : slot_of_run[i];
-    const Store* store = slot < static_cast<int>(stores.size()) ? stores[slot] : nullptr;
-    const std::optional<StoredRun> stored =
+    const results::Store* store = slot < static_cast<int>(stores.size()) ? stores[slot] : nullptr;
+    const std::optional<results::StoredRun> stored =
         store != nullptr ? store->find_run(r.run_id) : std::nullopt;
     if (stored && stored->status == "finished") {
       ++e.reused;
@@ -79,8 +79,8 @@ CostEstimate estimate_cost(const std::vector<PlannedRun>& runs,
   // Calibration: finished runs on this host first, measured costs for the rest.
   std::map<Key, StoreRate> rates;
   if (!options.measured_only) {
-    std::set<const Store*> seen;
-    for (const Store* s : stores) {
+    std::set<const results::Store*> seen;
+    for (const results::Store* s : stores) {
       if (s == nullptr || !seen.insert(s).second) continue;
       for (const auto& [k, r] : store_rates(*s, options.host, numerics_version())) {
         StoreRate& sum = rates[k];

@@ -12,7 +12,7 @@
 
 #include "harness/run_plan.h"
 #include "harness/step_cost.h"
-#include "harness/store.h"
+#include "results/store.h"
 
 namespace codelevel::harness {
 
@@ -55,7 +55,7 @@ struct CostEstimate {
 // Finished runs of all stores on options.host with this build's numerics version calibrate their
 // (preset, task); every other (step, task) gets a measured calibration (cached).
 CostEstimate estimate_cost(const std::vector<PlannedRun>& runs,
-                           const std::vector<const Store*>& stores,
+                           const std::vector<const results::Store*>& stores,
                            const std::vector<int>& slot_of_run, const EstimateOptions& options);
 
 // The wall time of `seconds` (one job each) on `workers` workers taking the longest job first, as

@@ -12,7 +12,8 @@
 #include "common/error.h"
 #include "common/numerics_version.h"
 #include "harness/divergence_check.h"
-#include "harness/store.h"
+#include "results/run_records.h"
+#include "results/run_update.h"
 
 namespace codelevel::harness {
 namespace {
@@ -28,24 +29,19 @@ std::string list_versions(const std::map<std::string, int>& counts) {
 }
 
 // The runs of `version` with stored iterations, ordered by algo, env, replicate, cell, run_id.
-std::vector<VerifyTarget> stored_runs(const Db& db, const std::string& version) {
+std::vector<VerifyTarget> stored_runs(const results::Store& store, const std::string& version) {
   std::vector<VerifyTarget> out;
-  Stmt s(db,
-         "SELECT run_id, cell, replicate, algo, env, seed, config_toml, iterations_done "
-         "FROM runs WHERE numerics_version = ? AND iterations_done > 0 "
-         "ORDER BY algo, env, replicate, cell, run_id");
-  s.bind(1, version);
-  while (s.step()) {
+  for (const results::StoredRunRecord& s : results::runs_with_iterations(store, version)) {
     VerifyTarget t;
-    t.run_id = s.text(0);
-    t.cell = s.text(1);
-    t.replicate = static_cast<int>(s.int64(2));
-    t.algo = s.text(3);
-    t.env = s.text(4);
+    t.run_id = s.run_id;
+    t.cell = s.cell;
+    t.replicate = s.replicate;
+    t.algo = s.algo;
+    t.env = s.env;
     t.version = version;
-    t.seed = static_cast<std::uint64_t>(s.int64(5));
-    t.config_toml = s.text(6);
-    t.iterations_done = static_cast<int>(s.int64(7));
+    t.seed = s.seed;
+    t.config_toml = s.config_toml;
+    t.iterations_done = s.iterations_done;
     out.push_back(std::move(t));
   }
   return out;
@@ -62,15 +58,11 @@ VerifyPlan plan_numerics_verify(const VerifyOptions& o) {
   }
   if (o.jobs < 1) throw InputError("--jobs must be at least 1, got " + std::to_string(o.jobs));
   if (o.version && o.version->empty()) throw InputError("--version must not be empty");
-  const Store store = Store::open_existing(o.store_path, false);
-  const Db& db = store.db();
-  db.exec("BEGIN");  // one read snapshot: a sweep writing meanwhile changes nothing we read
+  const results::Store store = results::Store::open_existing(o.store_path, false);
+  // One read snapshot: a sweep writing meanwhile changes nothing we read.
+  const results::ReadSnapshot snapshot(store);
   const std::string where = "store '" + o.store_path + "'";
-  std::map<std::string, int> counts;
-  {
-    Stmt s(db, "SELECT numerics_version, count(*) FROM runs GROUP BY numerics_version");
-    while (s.step()) counts[s.text(0)] = static_cast<int>(s.int64(1));
-  }
+  const std::map<std::string, int> counts = results::runs_per_numerics_version(store);
   if (counts.empty()) throw InputError(where + " has no runs");
   VerifyPlan plan;
   const std::string raw = raw_numerics_version();
@@ -94,7 +86,7 @@ VerifyPlan plan_numerics_verify(const VerifyOptions& o) {
   }
   const std::string k = std::to_string(o.iterations);
   for (const std::string& version : plan.versions) {
-    const auto runs = stored_runs(db, version);
+    const auto runs = stored_runs(store, version);
     if (runs.empty()) {
       throw InputError(where + ": no run of numerics version '" + version +
                        "' has any iteration stored");
@@ -118,15 +110,14 @@ VerifyPlan plan_numerics_verify(const VerifyOptions& o) {
       i = end;
     }
   }
-  for (auto& t : plan.runs) t.stored = read_stored_rows(db, t.run_id, o.iterations);
-  db.exec("COMMIT");
+  for (auto& t : plan.runs) t.stored = results::read_stored_rows(store, t.run_id, o.iterations);
   return plan;
 }
 
 VerifyResult verify_run(const VerifyTarget& target, int iterations) {
   VerifyResult r;
   r.target = target;
-  StoredRows recomputed;
+  results::StoredRows recomputed;
   std::string diverged;  // why the recomputation stopped early
   int completed = 0;
   try {
@@ -134,7 +125,7 @@ VerifyResult verify_run(const VerifyTarget& target, int iterations) {
         parse_config_toml(target.config_toml, "runs.config_toml of " + target.run_id);
     config.validate();
     Trainer trainer(config, target.seed);
-    RunUpdate u;
+    results::RunUpdate u;
     u.run_id = target.run_id;
     u.status = "running";
     for (; completed < iterations && !trainer.finished(); ++completed) {
@@ -152,16 +143,16 @@ VerifyResult verify_run(const VerifyTarget& target, int iterations) {
       if (e.iteration < completed) u.episodes.push_back(e);
     }
     u.iterations_done = completed;
-    Store scratch = Store::open_scratch();
+    results::Store scratch = results::Store::open_scratch();
     scratch.update_run(u);  // the rows exactly as a sweep stores them
-    recomputed = read_stored_rows(scratch.db(), target.run_id, iterations);
+    recomputed = results::read_stored_rows(scratch, target.run_id, iterations);
   } catch (const InputError& e) {
     r.difference = std::string("this build cannot rebuild the run: ") + e.what();
     return r;
   }
   // After a divergence, the iterations before it first: a difference there explains it.
-  RowComparison c =
-      compare_stored_rows(target.stored, recomputed, diverged.empty() ? iterations : completed);
+  results::RowComparison c = results::compare_stored_rows(
+      target.stored, recomputed, diverged.empty() ? iterations : completed);
   if (c.difference.empty() && !diverged.empty()) {
     c.difference = "iteration " + std::to_string(completed) + ": the recomputation diverged (" +
                    diverged + "), the stored run did not";

@@ -3,7 +3,7 @@
 // K iterations with this build (Trainer(config from runs.config_toml, runs.seed)) and compares,
 // bit for bit and in the stored representation, every deterministic stored value of those
 // iterations: the iterations rows (no wall times), the diagnostics rows and the episodes rows
-// (harness/stored_rows.h; values an imported run does not hold are counted, not compared). The
+// (results/stored_rows.h; values an imported run does not hold are counted, not compared). The
 // store is only read.
 #pragma once
 
@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "harness/stored_rows.h"
+#include "results/stored_rows.h"
 
 namespace codelevel::harness {
 
@@ -29,15 +29,15 @@ struct VerifyOptions {
 // One stored run chosen for verification.
 struct VerifyTarget {
   std::string run_id;
-  std::string cell;         // runs.cell ('<algo>/<env>[/key=value...]')
-  int replicate = 0;        // runs.replicate
-  std::string algo;         // runs.algo
-  std::string env;          // runs.env
-  std::string version;      // runs.numerics_version
-  std::uint64_t seed = 0;   // runs.seed (the bit pattern stored in a signed INTEGER)
-  std::string config_toml;  // runs.config_toml
-  int iterations_done = 0;  // runs.iterations_done
-  StoredRows stored;        // its stored rows of iterations < K
+  std::string cell;            // runs.cell ('<algo>/<env>[/key=value...]')
+  int replicate = 0;           // runs.replicate
+  std::string algo;            // runs.algo
+  std::string env;             // runs.env
+  std::string version;         // runs.numerics_version
+  std::uint64_t seed = 0;      // runs.seed (the bit pattern stored in a signed INTEGER)
+  std::string config_toml;     // runs.config_toml
+  int iterations_done = 0;     // runs.iterations_done
+  results::StoredRows stored;  // its stored rows of iterations < K
 };
 
 // The runs chosen from a store.

@@ -10,7 +10,7 @@
 #include "algos/trainer.h"
 #include "common/numerics_version.h"
 #include "common/thread_cpu_time.h"
-#include "harness/sqlite.h"
+#include "results/run_records.h"
 
 namespace codelevel::harness {
 namespace {
@@ -212,30 +212,23 @@ std::map<Key, StepCost> calibrate_step_costs(const std::vector<Key>& needed, boo
   return out;
 }
 
-std::map<Key, StoreRate> store_rates(const Store& store, const std::string& host,
+std::map<Key, StoreRate> store_rates(const results::Store& store, const std::string& host,
                                      const std::string& numerics) {
   std::map<Key, StoreRate> out;
-  {
-    std::lock_guard g(store.mutex());
-    Stmt q(store.db(),
-           "SELECT algo, env, seconds, iterations_done, config_toml FROM runs WHERE status = "
-           "'finished' AND host = ? AND numerics_version = ? AND seconds > 0");
-    q.bind(1, host).bind(2, numerics);
-    while (q.step()) {
-      TrainConfig config;
-      try {
-        config = parse_config_toml(q.text(4), "stored config");
-      } catch (const std::exception&) {
-        continue;
-      }
-      const Key k{q.text(0), q.text(1)};
-      const auto steps = simulated_env_steps(config, 0, static_cast<int>(q.int64(3)));
-      if (steps <= 0) continue;
-      StoreRate& r = out[k];
-      r.seconds += q.real(2);
-      r.env_steps += static_cast<double>(steps);
-      ++r.runs;
+  for (const results::StoredRunRecord& q : results::timed_finished_runs(store, host, numerics)) {
+    TrainConfig config;
+    try {
+      config = parse_config_toml(q.config_toml, "stored config");
+    } catch (const std::exception&) {
+      continue;
     }
+    const Key k{q.algo, q.env};
+    const auto steps = simulated_env_steps(config, 0, q.iterations_done);
+    if (steps <= 0) continue;
+    StoreRate& r = out[k];
+    r.seconds += q.seconds;
+    r.env_steps += static_cast<double>(steps);
+    ++r.runs;
   }
   return out;
 }

@@ -18,7 +18,7 @@
 #include <vector>
 
 #include "algos/train_config.h"
-#include "harness/store.h"
+#include "results/store.h"
 
 namespace codelevel::harness {
 
@@ -77,7 +77,7 @@ StepCost measure_step_cost(const std::string& step, const std::string& env, int 
 
 // The measured cost of the finished runs in `store` trained on `host` with the numerics version
 // `numerics`, per (algorithm preset, task).
-std::map<std::pair<std::string, std::string>, StoreRate> store_rates(const Store& store,
+std::map<std::pair<std::string, std::string>, StoreRate> store_rates(const results::Store& store,
                                                                      const std::string& host,
                                                                      const std::string& numerics);
 

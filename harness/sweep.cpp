@@ -15,9 +15,9 @@
 #include "harness/agent_runner.h"
 #include "harness/file_identity.h"
 #include "harness/run_plan.h"
-#include "harness/store.h"
-#include "harness/store_lock.h"
 #include "harness/sweep_progress.h"
+#include "results/store.h"
+#include "results/store_lock.h"
 
 namespace codelevel::harness {
 
@@ -63,11 +63,12 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& options,
   const std::vector<PlannedRun> mine = select_runs(study, plan, options);
 
   std::error_code ec;
-  if (std::filesystem::exists(options.store_path, ec)) Store::validate_file(options.store_path);
-  StoreLock lock(options.store_path);
-  Store store = Store::open_or_create(options.store_path);
+  if (std::filesystem::exists(options.store_path, ec))
+    results::Store::validate_file(options.store_path);
+  results::StoreLock lock(options.store_path);
+  results::Store store = results::Store::open_or_create(options.store_path);
   const std::optional<FileIdentity> store_identity = file_identity(options.store_path);
-  store.register_study(study, plan, mine);
+  store.register_study(study, run_identities(plan), run_identities(mine));
 
   if (options.print_plan) {
     if (study.design) std::printf("%s", design_plan_text(*study.design).c_str());
@@ -118,7 +119,7 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& options,
   std::atomic<std::size_t> next{0};
   std::exception_ptr error;
   std::atomic<bool> abort{false};
-  const std::string host = host_name();
+  const std::string host = results::host_name();
 
   // Set by the caller's stop flag (via the watcher) or by a worker's unexpected error.
   std::atomic<bool> any_stop{false};
@@ -179,7 +180,7 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& options,
     if (file_identity(options.store_path) == store_identity) return;
     std::lock_guard g(mu);
     if (!error) {
-      error = std::make_exception_ptr(StoreError(
+      error = std::make_exception_ptr(results::StoreError(
           "store '" + options.store_path +
           "' was deleted or replaced while the sweep ran; stopped (commits since then went to "
           "the old file, not to the file now at that path)"));

@@ -11,7 +11,7 @@
 
 #include "harness/run_plan.h"
 #include "harness/shard.h"
-#include "harness/study.h"
+#include "results/study.h"
 
 namespace codelevel::harness {
 

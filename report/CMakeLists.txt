@@ -6,5 +6,5 @@ else()
   add_library(codelevel_report INTERFACE)  # folder not populated yet
   set(_vis INTERFACE)
 endif()
-target_link_libraries(codelevel_report ${_vis} codelevel_common codelevel_stats codelevel_harness
-                      SQLite::SQLite3 tomlplusplus::tomlplusplus fmt::fmt)
+target_link_libraries(codelevel_report ${_vis} codelevel_common codelevel_stats codelevel_results
+                      tomlplusplus::tomlplusplus fmt::fmt)

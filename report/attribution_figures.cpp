@@ -37,7 +37,7 @@ std::string letters(const stats::EffectEstimate& e) {
   return stats::word_letters(e.alias.effects.empty() ? e.alias.contrast : e.alias.effects[0]);
 }
 
-std::string legend(const harness::StudyDesign& d) {
+std::string legend(const StudyDesign& d) {
   std::string s;
   for (std::size_t f = 0; f < d.factors.size(); ++f) {
     s += fmt::format("{}{} {}", f ? ", " : "", stats::factor_letter(static_cast<int>(f)),

@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "report/attribution_figures.h"
-#include "report/cell_key.h"
+#include "report/stored_results.h"
 #include "report/text_format.h"
 
 namespace codelevel::report {
@@ -97,7 +97,7 @@ std::string verdict(const stats::EffectEstimate& e) {
   return e.distinguishable ? "yes" : "no";
 }
 
-std::string aliases_of(const harness::StudyDesign& d, const stats::EffectEstimate& e) {
+std::string aliases_of(const StudyDesign& d, const stats::EffectEstimate& e) {
   std::string s;
   for (std::size_t i = 1; i < e.alias.effects.size(); ++i) {
     s += (s.empty() ? "" : " = ") + stats::word_letters(e.alias.effects[i]) + " (" +
@@ -146,7 +146,7 @@ const stats::EffectEstimate* main_effect(const stats::FactorialEffects& fx, int 
   return nullptr;
 }
 
-TextTable factors_table(const harness::StudyDesign& d) {
+TextTable factors_table(const StudyDesign& d) {
   TextTable t{"attribution-factors", {"letter", "factor", "low (-)", "high (+)", "meaning"}, {}};
   for (std::size_t f = 0; f < d.factors.size(); ++f) {
     t.rows.push_back({std::string(1, stats::factor_letter(static_cast<int>(f))), d.factors[f].key,
@@ -155,7 +155,7 @@ TextTable factors_table(const harness::StudyDesign& d) {
   return t;
 }
 
-TextTable main_effects_table(const harness::StudyDesign& d, const stats::FactorialEffects& fx,
+TextTable main_effects_table(const StudyDesign& d, const stats::FactorialEffects& fx,
                              const std::string& id) {
   TextTable t{id, {"rank", "factor", "low -> high", "main effect [95% CI]", "distinguishable"}, {}};
   std::vector<std::pair<double, int>> order;
@@ -181,7 +181,7 @@ TextTable main_effects_table(const harness::StudyDesign& d, const stats::Factori
   return t;
 }
 
-TextTable effects_table(const harness::StudyDesign& d, const stats::FactorialEffects& fx,
+TextTable effects_table(const StudyDesign& d, const stats::FactorialEffects& fx,
                         const std::string& id) {
   TextTable t{
       id,
@@ -199,7 +199,7 @@ TextTable effects_table(const harness::StudyDesign& d, const stats::FactorialEff
   return t;
 }
 
-std::string clip_sentence(const harness::StudyDesign& d, const stats::FactorialEffects& fx) {
+std::string clip_sentence(const StudyDesign& d, const stats::FactorialEffects& fx) {
   const int c = clip_factor(d);
   if (c < 0) return "";
   const stats::EffectEstimate* e = main_effect(fx, c);
@@ -225,8 +225,7 @@ std::string clip_sentence(const harness::StudyDesign& d, const stats::FactorialE
       d.factors.size(), larger.empty() ? "" : "; optimizations with a larger one: " + larger);
 }
 
-std::string distinguishable_sentence(const harness::StudyDesign& d,
-                                     const stats::FactorialEffects& fx) {
+std::string distinguishable_sentence(const StudyDesign& d, const stats::FactorialEffects& fx) {
   const int dec = decimals_for(fx.standard_error);
   std::string yes, sim;
   for (const stats::EffectEstimate& e : fx.effects) {
@@ -248,7 +247,7 @@ std::string distinguishable_sentence(const harness::StudyDesign& d,
       (1.0 - fx.confidence) * static_cast<double>(m), m);
 }
 
-std::string design_summary(const harness::StudyDesign& d) {
+std::string design_summary(const StudyDesign& d) {
   const stats::FractionalFactorial& x = d.design;
   std::string gens;
   for (int j = x.base; j < x.factors; ++j) gens += (gens.empty() ? "" : ", ") + x.generator_text(j);
@@ -272,7 +271,7 @@ std::string design_summary(const harness::StudyDesign& d) {
   return s;
 }
 
-std::string alias_summary(const harness::StudyDesign& d) {
+std::string alias_summary(const StudyDesign& d) {
   std::string chains;
   for (const stats::AliasSet& s : stats::alias_structure(d.design)) {
     if (s.effects.size() < 2) continue;
@@ -290,7 +289,7 @@ std::string alias_summary(const harness::StudyDesign& d) {
          "factors.";
 }
 
-TextTable matrix_table(const harness::StudyDesign& d) {
+TextTable matrix_table(const StudyDesign& d) {
   TextTable t{"attribution-matrix", {"run"}, {}};
   for (std::size_t f = 0; f < d.factors.size(); ++f) {
     t.header.push_back(std::string(1, stats::factor_letter(static_cast<int>(f))));
@@ -328,14 +327,14 @@ std::string intro(const AttributionAnalysis& a) {
 
 }  // namespace
 
-int clip_factor(const harness::StudyDesign& design) {
+int clip_factor(const StudyDesign& design) {
   for (std::size_t f = 0; f < design.factors.size(); ++f) {
     if (design.factors[f].key == "clip_eps") return static_cast<int>(f);
   }
   return -1;
 }
 
-std::string effect_name(const harness::StudyDesign& design, stats::EffectWord effect) {
+std::string effect_name(const StudyDesign& design, stats::EffectWord effect) {
   std::string s;
   for (std::size_t f = 0; f < design.factors.size(); ++f) {
     if (effect & (stats::EffectWord{1} << f)) s += (s.empty() ? "" : " × ") + design.factors[f].key;
@@ -346,21 +345,21 @@ std::string effect_name(const harness::StudyDesign& design, stats::EffectWord ef
 std::optional<AttributionAnalysis> build_attribution(const StudyResults& results,
                                                      const std::vector<CellSummary>& summaries,
                                                      stats::Score score) {
-  const StudyDefinition& study = results.study;
+  const Study& study = results.study;
   if (!study.design) return std::nullopt;
   AttributionAnalysis a;
   a.design = *study.design;
   a.score = score;
-  const auto points = harness::design_points(a.design);
+  const auto points = design_points(a.design);
   for (const std::string& algo : study.algos) {
     for (const std::string& env : study.envs) {
       AttributionTask t{algo, env, 0, {}, {}};
       std::vector<std::vector<double>> responses(points.size());
       for (std::size_t r = 0; r < points.size(); ++r) {
-        const CellKey want{algo, env, points[r]};
+        const Cell want{algo, env, points[r]};
         const CellSummary* found = nullptr;
         for (const CellSummary& s : summaries) {
-          if (same_cell(s.cell->key, want)) found = &s;
+          if (s.cell->key == want) found = &s;
         }
         if (found != nullptr && !found->scores.empty()) {
           responses[r] = found->scores;
@@ -377,7 +376,7 @@ std::optional<AttributionAnalysis> build_attribution(const StudyResults& results
 }
 
 std::string render_attribution_markdown(const AttributionAnalysis& a) {
-  const harness::StudyDesign& d = a.design;
+  const StudyDesign& d = a.design;
   std::ostringstream o;
   o << "\n## Attribution: fractional-factorial effects\n\n" << intro(a) << "\n\n";
   o << design_summary(d) << "\n\n" << markdown_table(factors_table(d)) << "\n";
@@ -405,7 +404,7 @@ std::string render_attribution_markdown(const AttributionAnalysis& a) {
 }
 
 std::string render_attribution_html(const AttributionAnalysis& a) {
-  const harness::StudyDesign& d = a.design;
+  const StudyDesign& d = a.design;
   std::ostringstream o;
   o << "<h2 id=\"attribution\">Attribution: fractional-factorial effects</h2>\n<p>"
     << html_escape(intro(a)) << "</p>\n<p id=\"attribution-design\">"

@@ -1,4 +1,4 @@
-// The attribution section of a report of a study with a [design] (harness/study_design.h): the
+// The attribution section of a report of a study with a [design] (results/study_design.h): the
 // design (factors and levels, generators, resolution, aliases up to two-factor interactions,
 // design matrix) and, per (algorithm, env), the main effects and two-factor interactions of the
 // per-agent score with 95% CIs (stats/factorial_effects.h), sorted by |effect|, which of them are
@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "harness/study_design.h"
 #include "report/cell_summary.h"
+#include "report/stored_results.h"
 #include "stats/factorial_effects.h"
 #include "stats/scores.h"
 
@@ -27,7 +27,7 @@ struct AttributionTask {
 
 // The attribution analysis of a design study.
 struct AttributionAnalysis {
-  harness::StudyDesign design;                // the study's design
+  StudyDesign design;                         // the study's design
   stats::Score score = stats::Score::final5;  // the per-agent score analysed
   std::vector<AttributionTask> tasks;         // per algorithm (study order), then env (study order)
 };
@@ -38,10 +38,10 @@ std::optional<AttributionAnalysis> build_attribution(const StudyResults& results
                                                      stats::Score score);
 
 // An effect named by its factors' keys, e.g. "clip_eps" or "reward_scaling × reward_clipping".
-std::string effect_name(const harness::StudyDesign& design, stats::EffectWord effect);
+std::string effect_name(const StudyDesign& design, stats::EffectWord effect);
 
 // The index of the clip_eps factor (PPO's ratio clip), or -1.
-int clip_factor(const harness::StudyDesign& design);
+int clip_factor(const StudyDesign& design);
 
 // The attribution section as Markdown (linking the figures under figures/).
 std::string render_attribution_markdown(const AttributionAnalysis& analysis);

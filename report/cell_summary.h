@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "report/study_results.h"
+#include "report/stored_results.h"
 #include "stats/bootstrap.h"
 #include "stats/scores.h"
 

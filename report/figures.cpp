@@ -83,7 +83,7 @@ struct Pending {
 // Learning curves of every row on one env.
 std::optional<Pending> learning_curves(const StudyReport& r, const std::string& env,
                                        const FigureOptions& opt, const fs::path& dir) {
-  const StudyDefinition& d = r.results->study;
+  const Study& d = r.results->study;
   const std::size_t env_col = std::find(d.envs.begin(), d.envs.end(), env) - d.envs.begin();
   std::ostringstream data;
   std::vector<std::pair<std::string, std::string>> series;  // label, color
@@ -256,7 +256,7 @@ std::optional<Pending> trust_region(const StudyReport& r, const std::string& env
 // Paper Figure 1 for one algorithm on one env: toggles on/off, best learning rate per combination.
 std::optional<Pending> ablation(const StudyReport& r, const std::string& algo,
                                 const std::string& env, const fs::path& dir) {
-  const StudyDefinition& d = r.results->study;
+  const Study& d = r.results->study;
   int lr_axis = -1;
   std::vector<int> toggles;
   for (std::size_t i = 0; i < d.grid.size(); ++i) {
@@ -270,7 +270,7 @@ std::optional<Pending> ablation(const StudyReport& r, const std::string& algo,
   // Group cells by the non-lr grid values; keep the best-mean lr per group.
   std::map<std::string, const CellSummary*> best;
   for (const CellSummary& s : r.summaries) {
-    const CellKey& k = s.cell->key;
+    const Cell& k = s.cell->key;
     if (k.algo != algo || k.env != env || k.grid.size() != d.grid.size() || !s.ci) continue;
     std::string group;
     for (std::size_t i = 0; i < k.grid.size(); ++i) {
@@ -296,7 +296,7 @@ std::optional<Pending> ablation(const StudyReport& r, const std::string& algo,
     for (const std::string& value : d.grid[t].values) {
       std::vector<int> count(bins, 0);
       for (const auto& [g, s] : best) {
-        if (!grid_value_equal(s->cell->key.grid[t].second, value)) continue;
+        if (s->cell->key.grid[t].second != value) continue;
         for (double v : s->scores) {
           const int b = std::clamp(static_cast<int>((v - lo) / width), 0, bins - 1);
           ++count[b];
@@ -403,7 +403,7 @@ FigureSet write_figures(const StudyReport& report, const FigureOptions& options)
   const fs::path dir = options.out_dir;
   fs::create_directories(dir);
   std::vector<Pending> pending;
-  const StudyDefinition& d = report.results->study;
+  const Study& d = report.results->study;
   const bool small_grid = report.rows.size() <= 10;
   for (const std::string& env : d.envs) {
     if (small_grid) {

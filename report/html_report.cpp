@@ -47,7 +47,7 @@ std::string paper_text(const stats::PaperCell& p) {
 }  // namespace
 
 std::string render_html(const StudyReport& r, const FigureSet* figures) {
-  const StudyDefinition& d = r.results->study;
+  const Study& d = r.results->study;
   std::ostringstream o;
   const std::string title =
       "codelevel report: " + d.name + (r.reduced ? " (reduced protocol)" : "");
@@ -88,7 +88,7 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
         continue;
       }
       const CellSummary& s = r.summaries[idx];
-      const CellKey& k = s.cell->key;
+      const Cell& k = s.cell->key;
       if (s.ci) {
         o << "<td data-cell=\"" << html_escape(cell_string(k)) << "\">"
           << fmt_mean_ci(s.ci->mean, s.ci->lo, s.ci->hi) << " <small>(n=" << s.scores.size()

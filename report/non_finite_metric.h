@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "report/study_results.h"
+#include "report/stored_results.h"
 
 namespace codelevel::report {
 

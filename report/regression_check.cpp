@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-
 namespace codelevel::report {
 
 namespace {
@@ -145,9 +144,9 @@ CheckOutcome classify(const stats::WelchPower& w, double tolerance) {
   return w.min_detectable <= tolerance ? CheckOutcome::consistent : CheckOutcome::inconclusive;
 }
 
-RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
-                                    const StudyDefinition& study, const stats::PaperTable& paper,
-                                    double relative_tolerance, double alpha) {
+RegressionCheck check_against_paper(const std::vector<CellSummary>& ours, const Study& study,
+                                    const stats::PaperTable& paper, double relative_tolerance,
+                                    double alpha) {
   RegressionCheck r;
   r.reference = "the paper (" + paper.source + ")";
   r.reference_short = "paper";
@@ -173,7 +172,7 @@ RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
       r.cells.push_back(*own);
       continue;
     }
-    const CellKey& k = s.cell->key;
+    const Cell& k = s.cell->key;
     const bool in_paper =
         k.grid.empty() && paper.results.count(k.algo) && paper.results.at(k.algo).count(k.env);
     if (!in_paper) {
@@ -194,12 +193,10 @@ RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
   return r;
 }
 
-RegressionCheck check_against_reference(const std::vector<CellSummary>& ours,
-                                        const StudyDefinition& study,
+RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, const Study& study,
                                         const std::vector<CellSummary>& reference,
-                                        const StudyDefinition& reference_study,
-                                        const std::string& label, double relative_tolerance,
-                                        double alpha) {
+                                        const Study& reference_study, const std::string& label,
+                                        double relative_tolerance, double alpha) {
   RegressionCheck r;
   r.reference = "reference store " + label;
   r.reference_short = "reference";
@@ -229,7 +226,7 @@ RegressionCheck check_against_reference(const std::vector<CellSummary>& ours,
     }
     const CellSummary* ref = nullptr;
     for (const CellSummary& x : reference) {
-      if (same_cell(x.cell->key, s.cell->key)) ref = &x;
+      if (x.cell->key == s.cell->key) ref = &x;
     }
     if (ref == nullptr || ref->cell->finished.empty()) {
       r.cells.push_back(not_comparable(s, "the reference store has no agents in this cell"));

@@ -24,7 +24,7 @@
 #include <vector>
 
 #include "report/cell_summary.h"
-#include "report/study_definition.h"
+#include "report/stored_results.h"
 #include "stats/paper_reference.h"
 #include "stats/power.h"
 
@@ -70,18 +70,16 @@ struct RegressionCheck {
 CheckOutcome classify(const stats::WelchPower& test, double tolerance);
 
 // Checks every cell of `ours` (the summaries of `study`) against the paper table.
-RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
-                                    const StudyDefinition& study, const stats::PaperTable& paper,
-                                    double relative_tolerance, double alpha);
+RegressionCheck check_against_paper(const std::vector<CellSummary>& ours, const Study& study,
+                                    const stats::PaperTable& paper, double relative_tolerance,
+                                    double alpha);
 
-// Checks every cell of `ours` against the same cell (same_cell) of a reference store's
-// summaries `reference` of `reference_study`; `label` names the store.
-RegressionCheck check_against_reference(const std::vector<CellSummary>& ours,
-                                        const StudyDefinition& study,
+// Checks every cell of `ours` against the same cell (same algo, env and grid values) of a reference
+// store's summaries `reference` of `reference_study`; `label` names the store.
+RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, const Study& study,
                                         const std::vector<CellSummary>& reference,
-                                        const StudyDefinition& reference_study,
-                                        const std::string& label, double relative_tolerance,
-                                        double alpha);
+                                        const Study& reference_study, const std::string& label,
+                                        double relative_tolerance, double alpha);
 
 // Exit status of a set of checks: 1 if any regression, else 4 if anything inconclusive, else 0.
 int check_exit_status(const std::vector<const RegressionCheck*>& checks);

@@ -77,8 +77,7 @@ stats::BootstrapParams seeded(const stats::BootstrapParams& p, const std::string
 
 }  // namespace
 
-StudyAggregates build_aggregates(const std::vector<CellSummary>& summaries,
-                                 const StudyDefinition& study,
+StudyAggregates build_aggregates(const std::vector<CellSummary>& summaries, const Study& study,
                                  const std::optional<stats::PaperTable>& paper,
                                  const stats::BootstrapParams& params) {
   StudyAggregates a;

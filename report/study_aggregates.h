@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "report/cell_summary.h"
-#include "report/study_definition.h"
+#include "report/stored_results.h"
 #include "stats/bootstrap.h"
 #include "stats/paper_reference.h"
 
@@ -53,8 +53,7 @@ struct StudyAggregates {
 
 // The aggregates of `summaries` (of `study`); every bootstrap uses `params` with its own seed
 // cell_seed(params.seed, "iqm/<algo>" | "mean/<algo>" | "profile/<algo>" | "poi/<x>/<y>").
-StudyAggregates build_aggregates(const std::vector<CellSummary>& summaries,
-                                 const StudyDefinition& study,
+StudyAggregates build_aggregates(const std::vector<CellSummary>& summaries, const Study& study,
                                  const std::optional<stats::PaperTable>& paper,
                                  const stats::BootstrapParams& params);
 

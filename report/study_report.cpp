@@ -34,14 +34,14 @@ const CellSummary* find_summary(const StudyReport& r, const std::string& algo,
   return nullptr;
 }
 
-bool has_algo(const StudyDefinition& d, const std::string& algo) {
+bool has_algo(const Study& d, const std::string& algo) {
   return std::find(d.algos.begin(), d.algos.end(), algo) != d.algos.end();
 }
 
 std::string ci_text(double v, double lo, double hi) { return fmt_mean_ci(v, lo, hi); }
 
 // A design point's row label: "PPO run 3 (+-+-...)", signs of the factors in letter order.
-std::string design_row_label(const std::string& algo, const harness::StudyDesign& design,
+std::string design_row_label(const std::string& algo, const StudyDesign& design,
                              std::ptrdiff_t run) {
   std::string signs;
   for (std::size_t f = 0; f < design.factors.size(); ++f) {
@@ -93,7 +93,7 @@ std::string ci_reason(Resolution r) {
 // CI overlap does not establish "a >= b".)
 void check_pair_claim(StudyReport& r, const std::string& claim, const std::string& a,
                       const std::string& b) {
-  const StudyDefinition& d = r.results->study;
+  const Study& d = r.results->study;
   if (!has_algo(d, a) || !has_algo(d, b)) return;
   for (const std::string& env : d.envs) {
     ClaimCheck c{claim, env, Resolution::not_resolved, "", ""};
@@ -116,7 +116,7 @@ void check_pair_claim(StudyReport& r, const std::string& claim, const std::strin
 }
 
 void build_metrics(StudyReport& r) {
-  const StudyDefinition& d = r.results->study;
+  const Study& d = r.results->study;
   for (const char* a : {"ppo", "ppo-m", "trpo", "trpo-plus"}) {
     if (!has_algo(d, a)) return;
   }
@@ -226,7 +226,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   StudyReport r;
   r.results = &results;
   r.options = options;
-  const StudyDefinition& d = results.study;
+  const Study& d = results.study;
   r.summaries = summarize_cells(results, options.score, options.bootstrap);
   r.attribution = build_attribution(results, r.summaries, options.score);
   if (!d.paper_table.empty()) {
@@ -247,7 +247,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
       for (const std::string& env : d.envs) {
         int idx = -1;
         for (std::size_t i = 0; i < r.summaries.size(); ++i) {
-          const CellKey& k = r.summaries[i].cell->key;
+          const Cell& k = r.summaries[i].cell->key;
           if (k.algo == algo && k.env == env && grid_label(k) == g) idx = static_cast<int>(i);
         }
         row.columns.push_back(idx);
@@ -259,7 +259,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   // Paper comparison (descriptive: CIs overlap or not, or not resolved).
   for (const CellSummary& s : r.summaries) {
     std::optional<PaperComparison> cmp;
-    const CellKey& k = s.cell->key;
+    const Cell& k = s.cell->key;
     const bool in_paper = r.paper && k.grid.empty() && r.paper->results.count(k.algo) &&
                           r.paper->results.at(k.algo).count(k.env);
     if (in_paper && (s.mean || s.excluded)) {
@@ -299,7 +299,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   // Notes: say where the protocol differs from the paper's.
   r.reduced = d.reduced;
   if (results.definition_from_store) {
-    const StudyDefinition& f = results.file_study;
+    const Study& f = results.file_study;
     std::string what;
     if (d.agents < f.agents)
       what += fmt::format(", {} agents per cell (file: {})", d.agents, f.agents);
@@ -367,8 +367,8 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
       hashes.insert(a.config_hash);
       versions.insert(a.numerics_version);
       if (a.numerics_version.rfind("foreign", 0) == 0) {
-        foreign.insert(fmt::format("{} on {} ({}, {} env steps)", a.algo, a.env,
-                                   a.numerics_version, a.env_steps.empty() ? 0 : a.env_steps.back()));
+        foreign.insert(fmt::format("{} on {} ({}, {} env steps)", a.algo, a.env, a.numerics_version,
+                                   a.env_steps.empty() ? 0 : a.env_steps.back()));
       }
     }
     if (!foreign.empty()) {

@@ -118,7 +118,7 @@ std::string render_missing(const StudyReport& report) {
 }
 
 std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
-  const StudyDefinition& d = r.results->study;
+  const Study& d = r.results->study;
   std::ostringstream o;
   o << "# codelevel report: " << d.name << (r.reduced ? " (reduced protocol)" : "") << "\n\n";
   if (!d.description.empty()) o << d.description << "\n\n";
@@ -157,7 +157,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
       o << " | " << ours_text(s);
       if (!r.paper) continue;
       const auto& cmp = r.comparisons[idx];
-      const CellKey& k = s.cell->key;
+      const Cell& k = s.cell->key;
       const bool in_paper = k.grid.empty() && r.paper->results.count(k.algo) &&
                             r.paper->results.at(k.algo).count(k.env);
       o << " | " << (in_paper ? paper_text(r.paper->cell(k.algo, k.env)) : "-");
@@ -278,7 +278,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
 }
 
 std::string render_latex(const StudyReport& r) {
-  const StudyDefinition& d = r.results->study;
+  const Study& d = r.results->study;
   std::ostringstream o;
   std::set<std::size_t> ns;
   for (const CellSummary& s : r.summaries) {
@@ -356,7 +356,7 @@ std::string render_latex(const StudyReport& r) {
   for (const TableRow& row : r.rows) {
     o << tex_escape(row.label);
     for (int idx : row.columns) {
-      const CellKey* k = idx >= 0 ? &r.summaries[idx].cell->key : nullptr;
+      const Cell* k = idx >= 0 ? &r.summaries[idx].cell->key : nullptr;
       const bool in_paper = k && k->grid.empty() && r.paper->results.count(k->algo) &&
                             r.paper->results.at(k->algo).count(k->env);
       o << " & " << (in_paper ? paper_text(r.paper->cell(k->algo, k->env)) : "---") << " & ";
@@ -391,7 +391,7 @@ std::string render_latex(const StudyReport& r) {
 }
 
 std::string render_csv(const StudyReport& r) {
-  const StudyDefinition& d = r.results->study;
+  const Study& d = r.results->study;
   const stats::BootstrapParams& b = r.options.bootstrap;
   std::ostringstream o;
   o << "kind,study,reduced,cell,algo,env,grid,score,agents,failed,unfinished,no_score,mean,"
@@ -404,7 +404,7 @@ std::string render_csv(const StudyReport& r) {
   const std::string head = csv_field(d.name) + "," + (r.reduced ? "true" : "false") + ",";
   for (std::size_t i = 0; i < r.summaries.size(); ++i) {
     const CellSummary& s = r.summaries[i];
-    const CellKey& k = s.cell->key;
+    const Cell& k = s.cell->key;
     o << "cell," << head << csv_field(cell_string(k)) << "," << csv_field(k.algo) << ","
       << csv_field(k.env) << "," << csv_field(grid_label(k)) << ","
       << stats::score_name(r.options.score) << "," << s.scores.size() << "," << s.cell->failed

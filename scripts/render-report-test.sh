@@ -41,7 +41,7 @@ algos = ["ppo", "ppo-m", "trpo", "trpo-plus"]
 relative = 0.15
 TOML
   {
-    cat harness/schema.sql
+    cat results/schema.sql
     echo "INSERT INTO meta VALUES ('format', 'codelevel-store-2');"
     echo "BEGIN;"
     for algo in ppo ppo-m trpo trpo-plus; do

@@ -19,6 +19,7 @@ target_compile_definitions(common_tests PRIVATE
 codelevel_test_folder(envs codelevel_envs mujoco::mujoco)
 codelevel_test_folder(algos codelevel_algos)
 codelevel_test_folder(stats codelevel_stats)
+codelevel_test_folder(results codelevel_results codelevel_harness)
 codelevel_test_folder(harness codelevel_harness)
 codelevel_test_folder(report codelevel_report)
 codelevel_test_folder(apps codelevel_common)

@@ -9,11 +9,13 @@
 
 #include "common/error.h"
 #include "harness/checkpoint_seal.h"
-#include "harness/store.h"
 #include "harness/sweep.h"
 #include "harness_test_util.h"
+#include "results/store.h"
 
 namespace codelevel::harness {
+
+using namespace results;
 namespace {
 
 using testing::digests;
@@ -83,7 +85,7 @@ TEST(CheckpointSeal, SweepRecordsACorruptedStoredCheckpointAsFailed) {
       std::this_thread::sleep_for(std::chrono::milliseconds(2));
       try {
         Store s = Store::open_existing(o.store_path, false);
-        Stmt q(s.db(), "SELECT count(*) FROM runs WHERE checkpoint IS NOT NULL");
+        Stmt q(store_connection(s), "SELECT count(*) FROM runs WHERE checkpoint IS NOT NULL");
         if (q.step() && q.int64(0) > 0) stop = true;
       } catch (const std::exception&) {
       }
@@ -94,12 +96,12 @@ TEST(CheckpointSeal, SweepRecordsACorruptedStoredCheckpointAsFailed) {
   ASSERT_EQ(cut.interrupted, 1) << "the run finished before it could be stopped";
   {  // Flip one bit in the middle of the stored checkpoint.
     Store s = Store::open_existing(o.store_path, true);
-    Stmt q(s.db(), "SELECT run_id, checkpoint FROM runs WHERE checkpoint IS NOT NULL");
+    Stmt q(store_connection(s), "SELECT run_id, checkpoint FROM runs WHERE checkpoint IS NOT NULL");
     ASSERT_TRUE(q.step());
     const std::string id = q.text(0);
     std::string blob = q.text(1);
     blob[blob.size() / 2] = static_cast<char>(blob[blob.size() / 2] ^ 0x01);
-    Stmt u(s.db(), "UPDATE runs SET checkpoint = ? WHERE run_id = ?");
+    Stmt u(store_connection(s), "UPDATE runs SET checkpoint = ? WHERE run_id = ?");
     u.bind_blob(1, blob).bind(2, id).run();
   }
   const SweepSummary again = run_sweep(study, o, no);

@@ -14,10 +14,12 @@
 #include <sstream>
 #include <thread>
 
-#include "harness/store.h"
 #include "harness_test_util.h"
+#include "results/store.h"
 
 namespace codelevel::harness {
+
+using namespace results;
 namespace {
 
 using testing::codelevel;
@@ -57,7 +59,7 @@ bool wait_until(const std::string& store, const std::string& query, long at_leas
   while (std::chrono::steady_clock::now() < end) {
     try {
       Store s = Store::open_existing(store, false);
-      Stmt q(s.db(), query);
+      Stmt q(store_connection(s), query);
       if (q.step() && q.int64(0) >= at_least) return true;
     } catch (const std::exception&) {
     }
@@ -68,7 +70,7 @@ bool wait_until(const std::string& store, const std::string& query, long at_leas
 
 long count(const std::string& store, const std::string& query) {
   Store s = Store::open_existing(store, false);
-  Stmt q(s.db(), query);
+  Stmt q(store_connection(s), query);
   q.step();
   return static_cast<long>(q.int64(0));
 }

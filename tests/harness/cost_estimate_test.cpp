@@ -8,11 +8,14 @@
 #include <cstdlib>
 
 #include "harness/run_plan.h"
-#include "harness/store.h"
-#include "harness/study.h"
 #include "harness_test_util.h"
+#include "results/run_update.h"
+#include "results/store.h"
+#include "results/study.h"
 
 namespace codelevel::harness {
+
+using namespace results;
 namespace {
 
 using testing::read_file;
@@ -100,7 +103,7 @@ TEST_F(CostEstimateTest, StoreRunsAreReusedResumedOrCalibrate) {
   const Study study = parse_study(testing::tiny_study("s", 3), "s.toml");
   const auto plan = plan_study(study);  // ppo #0..2, trpo #0..2; 3 iterations each
   Store store = Store::open_or_create(dir_ / "r.db");
-  store.register_study(study, plan, plan);
+  store.register_study(study, run_identities(plan), run_identities(plan));
   auto set_state = [&](const PlannedRun& r, const std::string& status, int done, bool checkpoint,
                        double seconds) {
     store.start_run(r.run_id, "h", true);

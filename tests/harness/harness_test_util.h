@@ -13,10 +13,13 @@
 #include <string>
 #include <vector>
 
-#include "harness/run_digest.h"
-#include "harness/store.h"
+#include "results/run_digest.h"
+#include "results/store.h"
+#include "results/store_connection.h"
 
 namespace codelevel::harness::testing {
+
+using namespace results;
 
 // The tiny per-cell overrides every test study uses (~3 iterations of 256 steps).
 inline const char* kTinySets =
@@ -119,7 +122,7 @@ inline std::map<std::string, std::pair<std::string, std::string>> digests(
     const std::string& store) {
   Store s = Store::open_existing(store, false);
   std::map<std::string, std::pair<std::string, std::string>> m;
-  for (const auto& d : store_digests(s.db(), "")) m[d.run_id] = {d.status, d.digest};
+  for (const auto& d : store_digests(s, "")) m[d.run_id] = {d.status, d.digest};
   return m;
 }
 

@@ -9,11 +9,13 @@
 
 #include "common/error.h"
 #include "harness/run_plan.h"
-#include "harness/store.h"
-#include "harness/study.h"
 #include "harness_test_util.h"
+#include "results/store.h"
+#include "results/study.h"
 
 namespace codelevel::harness {
+
+using namespace results;
 namespace {
 
 using testing::TempDir;
@@ -149,7 +151,7 @@ TEST(InputValidation, StoredDefinitionWithANewlineDescriptionParses) {
                                     dir / "r.db -q");
   ASSERT_EQ(r.status, 0) << r.out;
   Store s = Store::open_existing(dir / "r.db", false);
-  Stmt q(s.db(), "SELECT definition FROM studies WHERE name = 't'");
+  Stmt q(store_connection(s), "SELECT definition FROM studies WHERE name = 't'");
   ASSERT_TRUE(q.step());
   const Study stored = parse_study(q.text(0), "stored");  // used to be invalid TOML
   EXPECT_EQ(stored.description, "two\nlines");

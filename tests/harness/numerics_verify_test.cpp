@@ -10,12 +10,14 @@
 #include "common/error.h"
 #include "common/numerics_version.h"
 #include "harness/numerics_verify.h"
-#include "harness/results_export.h"
-#include "harness/store.h"
 #include "harness/sweep.h"
 #include "harness_test_util.h"
+#include "results/results_export.h"
+#include "results/store.h"
 
 namespace codelevel::harness {
+
+using namespace results;
 namespace {
 
 using testing::codelevel;
@@ -58,7 +60,7 @@ class NumericsVerify : public ::testing::Test {
   // The run id of replicate `replicate` of `cell`.
   static std::string run_of(const std::string& store, const std::string& cell, int replicate) {
     Store s = Store::open_existing(store, false);
-    Stmt q(s.db(), "SELECT run_id FROM runs WHERE cell = ? AND replicate = ?");
+    Stmt q(store_connection(s), "SELECT run_id FROM runs WHERE cell = ? AND replicate = ?");
     q.bind(1, cell).bind(2, replicate);
     EXPECT_TRUE(q.step());
     return q.text(0);
@@ -146,8 +148,8 @@ TEST_F(NumericsVerify, TamperedValueIsReportedWithBothValues) {
   }
   EXPECT_EQ(differing, 1);
 
-  const auto cli = codelevel("numerics verify --store '" + store + "' --version '" +
-                             numerics_version() + "'");
+  const auto cli =
+      codelevel("numerics verify --store '" + store + "' --version '" + numerics_version() + "'");
   EXPECT_EQ(cli.status, 1) << cli.out;
   EXPECT_NE(cli.out.find("trpo/Hopper-v2 #1 " + id +
                          " differs: iteration 1: "
@@ -246,8 +248,8 @@ TEST_F(NumericsVerify, ValuesAStoreDoesNotHoldAreCountedNotCompared) {
   export_results(copy("source.db"), {"tiny"}, exported);
   const std::string store = tmp_ / "imported.db";
   import_results(exported, store);
-  const auto r = codelevel("numerics verify --store '" + store + "' --version '" +
-                           numerics_version() + "'");
+  const auto r =
+      codelevel("numerics verify --store '" + store + "' --version '" + numerics_version() + "'");
   EXPECT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("not stored)\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("summary: 8 of 8 run(s) identical"), std::string::npos) << r.out;
@@ -342,8 +344,8 @@ TEST_F(NumericsVerify, BadInputIsOneLineWithExit2) {
       {"numerics verify --store '" + store + "'" + v + " --iterations 4",
        "--iterations 4: no run of ppo/Hopper-v2"},
       {"numerics verify --store '" + partial + "'" + v,
-       "no run of trpo/Walker2d-v2 (numerics version '" + numerics_version() +
-           "') in store '" + partial + "' has 3 iterations stored (most: 2)"},
+       "no run of trpo/Walker2d-v2 (numerics version '" + numerics_version() + "') in store '" +
+           partial + "' has 3 iterations stored (most: 2)"},
       {"numerics verify --store '" + store + "'" + v + " --iterations 0", "--iterations must be"},
       {"numerics verify --store '" + store + "'" + v + " --runs 0", "--runs must be"},
       {"numerics verify --store '" + store + "'" + v + " --jobs 0", "--jobs must be"},

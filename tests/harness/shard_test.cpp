@@ -5,9 +5,11 @@
 
 #include "common/error.h"
 #include "harness/shard.h"
-#include "harness/study.h"
+#include "results/study.h"
 
 namespace codelevel::harness {
+
+using namespace results;
 namespace {
 
 TEST(Shard, PartitionCoversEveryRunExactlyOnce) {

@@ -7,12 +7,14 @@
 
 #include "common/error.h"
 #include "harness/run_plan.h"
-#include "harness/store.h"
-#include "harness/store_status.h"
 #include "harness/sweep.h"
 #include "harness_test_util.h"
+#include "results/store.h"
+#include "results/store_status.h"
 
 namespace codelevel::harness {
+
+using namespace results;
 namespace {
 
 using testing::TempDir;
@@ -58,7 +60,7 @@ TEST(SharedCells, SecondStudyTrainsOnlyItsNewCells) {
   EXPECT_EQ(second.finished, 2);
   Store s = Store::open_existing(dir / "s.db", false);
   int second_cells = 0;
-  for (const auto& c : cell_status(s.db(), "second")) {
+  for (const auto& c : cell_status(s, "second")) {
     ++second_cells;
     EXPECT_EQ(c.finished, 1) << c.cell;
   }
@@ -70,10 +72,10 @@ TEST(SharedCells, PrintPlanMarksReusedRuns) {
   testing::write_file(dir / "first.toml", testing::tiny_study("first", 1, 512, "\"ppo\""));
   testing::write_file(dir / "second.toml",
                       testing::tiny_study("second", 1, 512, "\"ppo\", \"ppo-m\""));
-  ASSERT_EQ(testing::codelevel("sweep --study " + dir / "first.toml" + " --store " + dir / "s.db" +
-                               " -q")
-                .status,
-            0);
+  ASSERT_EQ(
+      testing::codelevel("sweep --study " + dir / "first.toml" + " --store " + dir / "s.db" + " -q")
+          .status,
+      0);
   const auto r = testing::codelevel("sweep --study " + dir / "second.toml" + " --store " +
                                     dir / "s.db" + " -q --print-plan");
   ASSERT_EQ(r.status, 0) << r.out;
@@ -97,7 +99,7 @@ TEST(SharedCells, OnlyFlagsTrainAPartAndKeepTheDefinition) {
   EXPECT_EQ(part.finished, 2);
   Store st = Store::open_existing(dir / "p.db", false);
   int absent = 0, finished = 0;
-  for (const auto& c : cell_status(st.db(), "part")) {
+  for (const auto& c : cell_status(st, "part")) {
     absent += c.absent + c.pending;
     finished += c.finished;
   }

@@ -11,6 +11,8 @@
 namespace fs = std::filesystem;
 
 namespace codelevel::harness {
+
+using namespace results;
 namespace {
 
 using testing::read_file;
@@ -23,8 +25,8 @@ TEST(ShippedReports, CommittedReportsAreRegeneratedFromTheCommittedResults) {
   for (const auto& dir : fs::directory_iterator(root)) {
     if (!fs::exists(dir.path() / "report")) continue;
     TempDir tmp;
-    const auto im = testing::codelevel("import '" + dir.path().string() + "' --into " +
-                                       tmp / "results.db");
+    const auto im =
+        testing::codelevel("import '" + dir.path().string() + "' --into " + tmp / "results.db");
     ASSERT_EQ(im.status, 0) << im.out;
     for (const auto& rep : fs::directory_iterator(dir.path() / "report")) {
       const std::string study = rep.path().filename().string();
@@ -34,8 +36,7 @@ TEST(ShippedReports, CommittedReportsAreRegeneratedFromTheCommittedResults) {
       const auto r = run_shell("cd '" + tmp.path() + "' && '" + CODELEVEL_BINARY +
                                "' report --store results.db --study '" +
                                (dir.path() / "studies" / (study + ".toml")).string() +
-                               "' --format md --out out" +
-                               " --generator shipped-results");
+                               "' --format md --out out" + " --generator shipped-results");
       ASSERT_EQ(r.status, 0) << r.out;
       EXPECT_EQ(read_file(tmp / "out/report.md"), read_file(committed.string()))
           << committed << ": regenerate with scripts/regenerate-reports.sh";

@@ -15,6 +15,8 @@
 #include "harness_test_util.h"
 
 namespace codelevel::harness {
+
+using namespace results;
 namespace {
 
 using testing::read_file;

@@ -12,11 +12,13 @@
 #include <thread>
 
 #include "common/error.h"
-#include "harness/store.h"
-#include "harness/store_lock.h"
 #include "harness_test_util.h"
+#include "results/store.h"
+#include "results/store_lock.h"
 
 namespace codelevel::harness {
+
+using namespace results;
 namespace {
 
 using testing::read_file;
@@ -176,7 +178,7 @@ TEST(StoreRobustness, StoreDeletedOrReplacedDuringASweepStopsIt) {
     while (!running && std::chrono::steady_clock::now() < end) {
       try {
         Store s = Store::open_existing(store, false);
-        Stmt q(s.db(), "SELECT count(*) FROM runs WHERE iterations_done > 0");
+        Stmt q(store_connection(s), "SELECT count(*) FROM runs WHERE iterations_done > 0");
         running = q.step() && q.int64(0) > 0;
       } catch (const std::exception&) {
       }

@@ -11,10 +11,12 @@
 #include "common/data_path.h"
 #include "common/error.h"
 #include "harness/run_plan.h"
-#include "harness/study.h"
-#include "harness/study_design.h"
+#include "results/study.h"
+#include "results/study_design.h"
 
 namespace codelevel::harness {
+
+using namespace results;
 namespace {
 
 // A study head (lines 1-6) followed by `design`.
@@ -52,7 +54,7 @@ std::string read_text(const std::string& path) {
 
 std::string error_of(const std::string& text) {
   try {
-    parse_study(text, "s.toml");
+    parse_study(text, "s.toml", check_config_value);
   } catch (const InputError& e) {
     return e.what();
   }

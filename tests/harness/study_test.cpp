@@ -9,10 +9,12 @@
 #include "common/numerics_version.h"
 #include "common/rng.h"
 #include "harness/run_plan.h"
-#include "harness/study.h"
 #include "harness_test_util.h"
+#include "results/study.h"
 
 namespace codelevel::harness {
+
+using namespace results;
 namespace {
 
 std::string error_of(const std::string& text) {

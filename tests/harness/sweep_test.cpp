@@ -6,12 +6,14 @@
 #include <atomic>
 
 #include "common/error.h"
-#include "harness/merge.h"
-#include "harness/store.h"
 #include "harness/sweep.h"
 #include "harness_test_util.h"
+#include "results/merge.h"
+#include "results/store.h"
 
 namespace codelevel::harness {
+
+using namespace results;
 namespace {
 
 using testing::digests;
@@ -46,13 +48,13 @@ TEST(Sweep, DeterministicAcrossRunsAndJobCounts) {
   for (const auto& [id, sd] : da) EXPECT_EQ(sd.first, "finished") << id;
   // Iteration, diagnostic and episode rows are all there.
   Store s = Store::open_existing(dir / "a.db", false);
-  Stmt q(s.db(), "SELECT count(*) FROM iterations");
+  Stmt q(store_connection(s), "SELECT count(*) FROM iterations");
   q.step();
   EXPECT_EQ(q.int64(0), 4 * 3);
-  Stmt d(s.db(), "SELECT count(*) FROM diagnostics");
+  Stmt d(store_connection(s), "SELECT count(*) FROM diagnostics");
   d.step();
   EXPECT_GT(d.int64(0), 0);
-  Stmt c(s.db(), "SELECT count(*) FROM runs WHERE checkpoint IS NOT NULL");
+  Stmt c(store_connection(s), "SELECT count(*) FROM runs WHERE checkpoint IS NOT NULL");
   c.step();
   EXPECT_EQ(c.int64(0), 0);  // finished runs drop their checkpoint
 }
@@ -77,13 +79,13 @@ TEST(Sweep, RerunReusesFinishedRunsAndChangedConfigDoesNotMix) {
   const SweepSummary changed = run_sweep(study, quiet(dir / "r.db", 2), stop);
   EXPECT_EQ(changed.finished, 6);
   Store s = Store::open_existing(dir / "r.db", false);
-  Stmt q(s.db(), "SELECT count(*) FROM runs");
+  Stmt q(store_connection(s), "SELECT count(*) FROM runs");
   q.step();
   EXPECT_EQ(q.int64(0), 12);
-  Stmt p(s.db(), "SELECT count(*) FROM study_runs");
+  Stmt p(store_connection(s), "SELECT count(*) FROM study_runs");
   p.step();
   EXPECT_EQ(p.int64(0), 6);
-  Stmt d(s.db(), "SELECT definition FROM studies WHERE name = 'tiny'");
+  Stmt d(store_connection(s), "SELECT definition FROM studies WHERE name = 'tiny'");
   ASSERT_TRUE(d.step());
   EXPECT_NE(d.text(0).find("gamma=0.98"), std::string::npos);
   EXPECT_NE(d.text(0).find("agents = 3"), std::string::npos);
@@ -101,7 +103,7 @@ TEST(Sweep, StopAndResumeGivesTheSameResults) {
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
       try {
         Store s = Store::open_existing(dir / "cut.db", false);
-        Stmt q(s.db(), "SELECT count(*) FROM runs WHERE iterations_done > 0");
+        Stmt q(store_connection(s), "SELECT count(*) FROM runs WHERE iterations_done > 0");
         if (q.step() && q.int64(0) > 0) stop = true;
       } catch (const std::exception&) {
       }
@@ -111,7 +113,7 @@ TEST(Sweep, StopAndResumeGivesTheSameResults) {
   trip.join();
   EXPECT_GT(cut.interrupted, 0);
   Store s = Store::open_existing(dir / "cut.db", false);
-  Stmt q(s.db(),
+  Stmt q(store_connection(s),
          "SELECT count(*) FROM runs WHERE status = 'pending' AND iterations_done > 0 "
          "AND checkpoint IS NOT NULL");
   q.step();
@@ -153,13 +155,14 @@ TEST(Merge, ConflictingDuplicatesAbortAndLeaveTargetIntact) {
   run_sweep(study, quiet(dir / "b.db", 1), stop);
   {  // Tamper one value of one run in b.
     Store b = Store::open_existing(dir / "b.db", true);
-    b.db().exec("UPDATE iterations SET mean_return = mean_return + 1e-9 WHERE iteration = 1");
-    b.db().exec("PRAGMA wal_checkpoint(TRUNCATE)");
+    store_connection(b).exec(
+        "UPDATE iterations SET mean_return = mean_return + 1e-9 WHERE iteration = 1");
+    store_connection(b).exec("PRAGMA wal_checkpoint(TRUNCATE)");
   }
   merge_stores({dir / "a.db"}, dir / "t.db");
   {
     Store t = Store::open_existing(dir / "t.db", true);
-    t.db().exec("PRAGMA wal_checkpoint(TRUNCATE)");
+    store_connection(t).exec("PRAGMA wal_checkpoint(TRUNCATE)");
   }
   const auto before = digests(dir / "t.db");
   const std::string bytes = read_file(dir / "t.db");
@@ -201,7 +204,7 @@ TEST(Sweep, DivergedRunIsRecordedAsFailedAndSweepContinues) {
   ASSERT_FALSE(s.failures.empty());
   EXPECT_NE(s.failures[0].second.find("diverged"), std::string::npos) << s.failures[0].second;
   Store st = Store::open_existing(dir / "d.db", false);
-  Stmt q(st.db(),
+  Stmt q(store_connection(st),
          "SELECT count(*) FROM runs WHERE status = 'failed' AND failure_reason LIKE "
          "'%non-finite%' AND cell LIKE '%policy_lr=1000000%'");
   q.step();

@@ -6,11 +6,11 @@
 #include <filesystem>
 
 #include "fixtures.h"
-#include "harness/study.h"
 #include "report/figures.h"
 #include "report/study_report.h"
-#include "report/study_results.h"
 #include "report/table_render.h"
+#include "results/study.h"
+#include "results/study_results.h"
 
 namespace codelevel::report {
 namespace {
@@ -47,8 +47,8 @@ levels = ["relu", "tanh"]
 // SE = (2/8) sqrt(200 * 8 / 2) = 7.07 on 8 df.
 void fill_design(SyntheticStore& store, const std::string& toml, bool skip_last) {
   store.add_study("dsn", toml);
-  const harness::Study s = harness::parse_study(toml, "dsn.toml");
-  const auto points = harness::design_points(*s.design);
+  const results::Study s = results::parse_study(toml, "dsn.toml");
+  const auto points = results::design_points(*s.design);
   for (std::size_t r = 0; r < points.size(); ++r) {
     if (skip_last && r + 1 == points.size()) continue;
     const int a = s.design->design.level(static_cast<int>(r), 0);

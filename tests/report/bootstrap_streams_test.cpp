@@ -7,7 +7,7 @@
 #include "common/rng.h"
 #include "fixtures.h"
 #include "report/cell_summary.h"
-#include "report/study_results.h"
+#include "results/study_results.h"
 
 namespace codelevel::report {
 namespace {

@@ -8,8 +8,8 @@
 #include "fixtures.h"
 #include "report/paper_comparison.h"
 #include "report/study_report.h"
-#include "report/study_results.h"
 #include "report/table_render.h"
+#include "results/study_results.h"
 
 namespace codelevel::report {
 namespace {

@@ -9,7 +9,7 @@
 #include "fixtures.h"
 #include "report/regression_check.h"
 #include "report/study_report.h"
-#include "report/study_results.h"
+#include "results/study_results.h"
 
 namespace codelevel::report {
 namespace {

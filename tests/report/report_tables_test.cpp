@@ -7,8 +7,8 @@
 
 #include "fixtures.h"
 #include "report/study_report.h"
-#include "report/study_results.h"
 #include "report/table_render.h"
+#include "results/study_results.h"
 
 namespace codelevel::report {
 namespace {

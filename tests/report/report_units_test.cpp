@@ -1,4 +1,4 @@
-// Unit tests of the report's parts: cell names, verdicts, the regression-check rule, the LaTeX
+// Unit tests of the report's parts: verdicts, the regression-check rule, the LaTeX
 // layout, the Figure 1 best-learning-rate selection, and studies run with reducing overrides.
 #include <gtest/gtest.h>
 
@@ -8,54 +8,18 @@
 
 #include "common/error.h"
 #include "fixtures.h"
-#include "report/cell_key.h"
 #include "report/figures.h"
 #include "report/paper_comparison.h"
 #include "report/regression_check.h"
 #include "report/study_report.h"
-#include "report/study_results.h"
 #include "report/table_render.h"
+#include "results/study_results.h"
 
 namespace codelevel::report {
 namespace {
 
 using testing::SyntheticRun;
 using testing::SyntheticStore;
-
-TEST(CellKey, ParsesAlgoEnvAndGridAxes) {
-  const CellKey k = parse_cell("ppo/Walker2d-v2/value_clipping=true/policy_lr=8e-05");
-  EXPECT_EQ(k.algo, "ppo");
-  EXPECT_EQ(k.env, "Walker2d-v2");
-  ASSERT_EQ(k.grid.size(), 2u);
-  EXPECT_EQ(k.grid[1].first, "policy_lr");
-  EXPECT_EQ(k.grid[1].second, "8e-05");
-  EXPECT_EQ(cell_string(k), "ppo/Walker2d-v2/value_clipping=true/policy_lr=8e-05");
-  EXPECT_EQ(grid_label(k), "value_clipping=true, policy_lr=8e-05");
-  EXPECT_THROW(parse_cell("ppo"), InputError);
-  EXPECT_THROW(parse_cell("ppo/Hopper-v2/novalue"), InputError);
-}
-
-TEST(CellKey, GridValuesCompareNumericallyOrAsText) {
-  EXPECT_TRUE(grid_value_equal("8e-05", "0.00008"));
-  EXPECT_TRUE(grid_value_equal("1.5e-4", "0.00015"));
-  EXPECT_FALSE(grid_value_equal("1e-5", "1e-4"));
-  EXPECT_TRUE(grid_value_equal("\"returns\"", "returns"));
-  EXPECT_FALSE(grid_value_equal("returns", "none"));
-  EXPECT_TRUE(same_cell(parse_cell("ppo/Hopper-v2/policy_lr=1e-05"),
-                        parse_cell("ppo/Hopper-v2/policy_lr=0.00001")));
-}
-
-TEST(CellKey, ExpectedCellsAreAlgosTimesEnvsTimesGrid) {
-  StudyDefinition d;
-  d.algos = {"ppo", "trpo"};
-  d.envs = {"Hopper-v2"};
-  d.grid = {GridAxis{"a", {"1", "2"}}, GridAxis{"b", {"x", "y", "z"}}};
-  const auto cells = expected_cells(d);
-  ASSERT_EQ(cells.size(), 12u);
-  EXPECT_EQ(cell_string(cells[0]), "ppo/Hopper-v2/a=1/b=x");
-  EXPECT_EQ(cell_string(cells[3]), "ppo/Hopper-v2/a=2/b=x");
-  EXPECT_EQ(cell_string(cells[11]), "trpo/Hopper-v2/a=2/b=z");
-}
 
 TEST(PaperComparison, VerdictAndDifference) {
   const stats::PaperCell paper{1000.0, 950.0, 1050.0};
@@ -175,9 +139,9 @@ values = [1e-5, 1e-4]
         st.add_run(run);
       }
     };
-    add("true", "0.00001", 100);  // vc=true: lr 1e-4 is best (1000)
+    add("true", "1e-05", 100);  // vc=true: lr 1e-4 is best (1000)
     add("true", "0.0001", 1000);
-    add("false", "0.00001", 800);  // vc=false: lr 1e-5 is best (800)
+    add("false", "1e-05", 800);  // vc=false: lr 1e-5 is best (800)
     add("false", "0.0001", 200);
   }
   auto l = load(dir + "/r.db", dir + "/abl.toml", stats::Score::max);

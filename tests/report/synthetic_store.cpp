@@ -35,7 +35,7 @@ SyntheticStore::SyntheticStore(const std::string& path, const std::string& forma
   fs::remove(path);
   if (sqlite3_open(path.c_str(), &db_) != SQLITE_OK) throw std::runtime_error("open " + path);
   exec("PRAGMA synchronous = OFF");
-  exec(read_text(data_path("harness/schema.sql")));
+  exec(read_text(data_path("results/schema.sql")));
   exec("INSERT INTO meta (key, value) VALUES ('format', '" + format + "')");
 }
 

@@ -1,4 +1,4 @@
-// Builds small result stores for the report tests: harness/schema.sql executed on a new SQLite
+// Builds small result stores for the report tests: results/schema.sql executed on a new SQLite
 // file, then studies and runs with chosen per-iteration returns, episodes and diagnostics.
 #pragma once
 

@@ -1,0 +1,25 @@
+// `codelevel merge`: combines stores (e.g. the per-shard stores of a Slurm array job) into one.
+// Every source is validated read-only first. A run present in several stores must be identical
+// (run_digest) once finished or failed; a finished/failed copy replaces a pending/running one.
+// A conflicting duplicate (or conflicting study definition) aborts the merge with nothing written.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace codelevel::results {
+
+// What a merge did.
+struct MergeSummary {
+  int sources = 0;
+  int runs_copied = 0;     // runs new to the target
+  int runs_identical = 0;  // duplicates with identical content (kept once)
+  int runs_replaced = 0;   // unfinished target runs replaced by a finished/failed source copy
+  int runs_skipped = 0;    // unfinished source runs the target already has
+};
+
+// Merges `sources` into `target` (created if missing); throws InputError on a bad source or a
+// conflict, leaving the target as it was.
+MergeSummary merge_stores(const std::vector<std::string>& sources, const std::string& target);
+
+}  // namespace codelevel::results

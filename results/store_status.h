@@ -1,0 +1,44 @@
+// Progress of the studies in a store, per cell (`codelevel status`): planned runs from
+// study_runs, and how many of them are finished, failed, running, pending, or not in this store
+// (e.g. another shard's).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "results/sqlite.h"
+#include "results/store.h"
+
+namespace codelevel::results {
+
+// Counts for one cell of one study.
+struct CellStatus {
+  std::string study;
+  std::string cell;
+  int planned = 0;
+  int finished = 0;
+  int failed = 0;
+  int running = 0;  // running, or interrupted by kill -9 (resumes on the next sweep)
+  int pending = 0;  // not started, or interrupted with a checkpoint
+  int absent = 0;   // planned but not in this store (another shard's)
+};
+
+// One stored run, for listings.
+struct RunStatusRow {
+  std::string study, cell, run_id, status, failure_reason, host;
+  int replicate = 0;
+  unsigned long long seed = 0;
+  int iterations_done = 0;
+  double seconds = 0.0;
+};
+
+// Per-cell counts of `study` (every study if empty), in plan order.
+std::vector<CellStatus> cell_status(const Store& store, const std::string& study);
+
+// Every run of `study`'s current plan that is in the store, in plan order.
+std::vector<RunStatusRow> run_rows(const Store& store, const std::string& study);
+
+// Number of runs of `study` in the store that belong to an older definition (not in its plan).
+int superseded_runs(const Store& store, const std::string& study);
+
+}  // namespace codelevel::results
