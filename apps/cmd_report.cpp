@@ -12,6 +12,7 @@
 #include "apps/commands.h"
 #include "common/data_path.h"
 #include "common/error.h"
+#include "harness/run_plan.h"
 #include "report/figures.h"
 #include "report/html_report.h"
 #include "report/regression_check.h"
@@ -115,7 +116,8 @@ int run_report(const Args& args) {
                            : std::vector<std::string>{"md", "tex", "csv", "html"};
   }
 
-  const report::StudyResults results = report::load_study_results(store, study);
+  const report::StudyResults results =
+      report::load_study_results(store, study, harness::check_config_value);
   report::ReportOptions opt;
   opt.score = stats::parse_score(score.empty() ? results.study.score : score);
   opt.bootstrap.resamples = resamples;
@@ -146,7 +148,7 @@ int run_report(const Args& args) {
   }
   std::optional<report::StudyResults> reference;
   if (!reference_store.empty()) {
-    reference = report::load_study_results(reference_store, study);
+    reference = report::load_study_results(reference_store, study, harness::check_config_value);
     opt.reference = &*reference;
     opt.reference_label = reference_store;
   }

@@ -243,7 +243,8 @@ ImportedRun& run_of(std::map<std::string, ImportedRun>& runs, const CsvTable& t,
 
 }  // namespace
 
-ImportSummary import_results(const std::string& dir_text, const std::string& store_path) {
+ImportSummary import_results(const std::string& dir_text, const std::string& store_path,
+                             const ConfigValueCheck& check) {
   const fs::path dir = dir_text;
   if (!fs::is_directory(dir)) throw InputError("results '" + dir_text + "' is not a directory");
 
@@ -257,7 +258,7 @@ ImportSummary import_results(const std::string& dir_text, const std::string& sto
   std::sort(study_files.begin(), study_files.end());
   for (const fs::path& f : study_files) {
     if (f.extension() != ".toml") continue;
-    const Study s = parse_study(read_maybe_gzip(f.string()), f.string());
+    const Study s = parse_study(read_maybe_gzip(f.string()), f.string(), check);
     if (s.name != f.stem().string()) {
       throw InputError(f.string() + ": study name '" + s.name + "' differs from the file name");
     }

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "results/study_design.h"
+
 namespace codelevel::results {
 
 // What an export wrote.
@@ -34,7 +36,9 @@ struct ImportSummary {
 // Loads an exported directory into the store at `store_path` (created if missing). Everything is
 // validated before anything is written; a malformed file, a run whose finished copy in the store
 // differs, or a study whose stored definition differs is an InputError and the store is left as
-// it was (a store created by this import is removed).
-ImportSummary import_results(const std::string& dir, const std::string& store_path);
+// it was (a store created by this import is removed). `check` validates the design factors of the
+// study definitions as parse_study does (results/study_design.h).
+ImportSummary import_results(const std::string& dir, const std::string& store_path,
+                             const ConfigValueCheck& check = {});
 
 }  // namespace codelevel::results

@@ -94,9 +94,10 @@ std::vector<const CellResults*> StudyResults::missing() const {
 }
 
 StudyResults load_study_results(const std::string& store_path,
-                                const std::string& study_name_or_path) {
+                                const std::string& study_name_or_path,
+                                const ConfigValueCheck& check) {
   StudyResults r;
-  r.study = load_study(study_name_or_path);
+  r.study = load_study(study_name_or_path, check);
   r.file_study = r.study;
   r.store_path = store_path;
   const Db db = open_store(store_path);
@@ -108,7 +109,7 @@ StudyResults load_study_results(const std::string& store_path,
     if (s.step()) {
       const std::string text = s.text(0);
       try {
-        Study stored = parse_study(text, store_path + ":studies[" + r.study.name + "]");
+        Study stored = parse_study(text, store_path + ":studies[" + r.study.name + "]", check);
         r.study = std::move(stored);
         r.definition_from_store = true;
       } catch (const InputError&) {

@@ -71,7 +71,9 @@ struct StudyResults {
 // definition is used. A study_runs table, if the store has one, selects the study's runs (those
 // of its current definition); otherwise runs.study does. Throws InputError if the store is missing,
 // is not a codelevel store, or holds no run at all for the study, or if the study is unknown.
+// `check` validates design factors as parse_study does (results/study_design.h).
 StudyResults load_study_results(const std::string& store_path,
-                                const std::string& study_name_or_path);
+                                const std::string& study_name_or_path,
+                                const ConfigValueCheck& check = {});
 
 }  // namespace codelevel::results
