@@ -23,7 +23,7 @@ struct StoredRun {
   std::string status;                     // pending | running | finished | failed
   std::string owner_study;                // the study that first registered it (runs.study)
   int iterations_done = 0;                // iterations whose metrics are stored
-  double seconds = 0.0;                   // training wall time so far
+  double seconds = 0.0;                   // training wall time so far [s]
   std::optional<std::string> checkpoint;  // Trainer::checkpoint() at iterations_done
 };
 
