@@ -28,7 +28,7 @@ struct IterationField {
 #member, [](const IterationMetrics& m) -> IterationValue { return &m.member; }, checked \
   }
 
-// Every scalar column, in CSV and schema order (harness/schema.sql `iterations` after run_id).
+// Every scalar column, in CSV and schema order (results/schema.sql `iterations` after run_id).
 inline const std::vector<IterationField>& iteration_fields() {
   static const std::vector<IterationField> table = {
       CL_ITERATION_FIELD(iteration, false),       CL_ITERATION_FIELD(env_steps, false),
@@ -56,7 +56,7 @@ struct DiagnosticsBatch {
   const TrustRegionStats& (*stats)(const IterationMetrics& m);  // its statistics
 };
 
-// Every trust-region statistic, in CSV and schema order (harness/schema.sql `diagnostics`).
+// Every trust-region statistic, in CSV and schema order (results/schema.sql `diagnostics`).
 inline const std::vector<DiagnosticsField>& diagnostics_fields() {
   static const std::vector<DiagnosticsField> table = {
       {"mean_kl", [](const TrustRegionStats& s) { return s.mean_kl; }},

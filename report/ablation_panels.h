@@ -35,7 +35,7 @@ struct AblationPanels {
 // with the highest mean per combination of the grid axes other than figure.lr_axis; empty
 // `best` if no cell has a CI.
 AblationPanels build_ablation_panels(const std::vector<CellSummary>& summaries,
-                                     const StudyDefinition& study, const FigureDeclaration& figure,
+                                     const Study& study, const FigureDeclaration& figure,
                                      const std::string& algo, const std::string& env);
 
 }  // namespace codelevel::report

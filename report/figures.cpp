@@ -350,7 +350,7 @@ FigureSet write_figures(const StudyReport& report, const FigureOptions& options)
   const fs::path dir = options.out_dir;
   fs::create_directories(dir);
   std::vector<Pending> pending;
-  const StudyDefinition& d = report.results->study;
+  const Study& d = report.results->study;
   const std::vector<FigureDeclaration>& declared = report.declaration.figures;
   for (std::size_t i = 0; i < declared.size(); ++i) {
     switch (declared[i].kind) {

@@ -146,7 +146,7 @@ CheckOutcome classify(const stats::WelchPower& w, double tolerance) {
 
 RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
                                     const std::vector<std::optional<stats::PaperCell>>& paper_cells,
-                                    const StudyDefinition& study, const stats::PaperTable& paper,
+                                    const Study& study, const stats::PaperTable& paper,
                                     double relative_tolerance, double alpha) {
   RegressionCheck r;
   r.reference = "the paper (" + paper.source + ")";
@@ -192,12 +192,10 @@ RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
   return r;
 }
 
-RegressionCheck check_against_reference(const std::vector<CellSummary>& ours,
-                                        const StudyDefinition& study,
+RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, const Study& study,
                                         const std::vector<CellSummary>& reference,
-                                        const StudyDefinition& reference_study,
-                                        const std::string& label, double relative_tolerance,
-                                        double alpha) {
+                                        const Study& reference_study, const std::string& label,
+                                        double relative_tolerance, double alpha) {
   RegressionCheck r;
   r.reference = "reference store " + label;
   r.reference_short = "reference";
@@ -227,7 +225,7 @@ RegressionCheck check_against_reference(const std::vector<CellSummary>& ours,
     }
     const CellSummary* ref = nullptr;
     for (const CellSummary& x : reference) {
-      if (same_cell(x.cell->key, s.cell->key)) ref = &x;
+      if (x.cell->key == s.cell->key) ref = &x;
     }
     if (ref == nullptr || ref->cell->finished.empty()) {
       r.cells.push_back(not_comparable(s, "the reference store has no agents in this cell"));

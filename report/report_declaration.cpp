@@ -14,7 +14,7 @@ constexpr FigureKind kFigureKinds[] = {FigureKind::learning_curves, FigureKind::
                                        FigureKind::trust_region, FigureKind::ablation,
                                        FigureKind::attribution};
 
-[[noreturn]] void fail(const StudyDefinition& s, const std::string& what) {
+[[noreturn]] void fail(const Study& s, const std::string& what) {
   throw InputError("study " + s.source + ": [report] " + what);
 }
 
@@ -25,7 +25,7 @@ std::string known_list(const Range& items, Name name) {
   return out;
 }
 
-std::vector<std::string> strings(const StudyDefinition& s, const toml::node& node,
+std::vector<std::string> strings(const Study& s, const toml::node& node,
                                  const std::string& key) {
   const toml::array* a = node.as_array();
   if (a == nullptr) fail(s, "'" + key + "' must be an array of strings");
@@ -41,14 +41,14 @@ bool has(const std::vector<std::string>& v, const std::string& x) {
   return std::find(v.begin(), v.end(), x) != v.end();
 }
 
-const GridAxis* grid_axis(const StudyDefinition& s, const std::string& key) {
-  for (const GridAxis& g : s.grid) {
+const StudyGridAxis* grid_axis(const Study& s, const std::string& key) {
+  for (const StudyGridAxis& g : s.grid) {
     if (g.key == key) return &g;
   }
   return nullptr;
 }
 
-FigureDeclaration parse_figure(const StudyDefinition& s, const toml::table& t) {
+FigureDeclaration parse_figure(const Study& s, const toml::table& t) {
   FigureDeclaration f;
   const std::optional<std::string> kind = t["kind"].value<std::string>();
   if (!kind) fail(s, "[[report.figure]] without a string 'kind'");
@@ -78,7 +78,7 @@ FigureDeclaration parse_figure(const StudyDefinition& s, const toml::table& t) {
     }
     if (f.toggles.empty()) fail(s, "figure 'ablation' without 'toggles'");
     for (const std::string& toggle : f.toggles) {
-      const GridAxis* g = grid_axis(s, toggle);
+      const StudyGridAxis* g = grid_axis(s, toggle);
       if (g == nullptr) fail(s, "figure 'ablation': toggle '" + toggle + "' is not a grid key");
       if (toggle == f.lr_axis) fail(s, "figure 'ablation': toggle '" + toggle + "' is the lr_axis");
       if (g->values.size() != 2) {
@@ -125,7 +125,7 @@ const std::vector<std::string>& aggregate_names() {
   return names;
 }
 
-ReportDeclaration default_report_declaration(const StudyDefinition& study) {
+ReportDeclaration default_report_declaration(const Study& study) {
   ReportDeclaration d;
   d.aggregates = {"rliable"};
   d.attribution = study.design.has_value();
@@ -136,7 +136,7 @@ ReportDeclaration default_report_declaration(const StudyDefinition& study) {
   return d;
 }
 
-ReportDeclaration report_declaration(const StudyDefinition& s) {
+ReportDeclaration report_declaration(const Study& s) {
   if (!s.report_toml) return default_report_declaration(s);
   toml::table root;
   try {

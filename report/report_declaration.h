@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "report/claim_registry.h"
-#include "report/study_definition.h"
+#include "report/stored_results.h"
 
 namespace codelevel::report {
 
@@ -53,10 +53,10 @@ const std::vector<std::string>& aggregate_names();
 // The default of a study without [report]: no claims, the rliable aggregates, the attribution
 // section if the study has a [design], and the figures learning_curves, performance_profile,
 // trust_region (each drawn only when the data has it) and attribution (a [design] study).
-ReportDeclaration default_report_declaration(const StudyDefinition& study);
+ReportDeclaration default_report_declaration(const Study& study);
 
 // The declaration of `study` (its [report] section, else the default); throws InputError naming
 // study.source on an unknown or malformed entry.
-ReportDeclaration report_declaration(const StudyDefinition& study);
+ReportDeclaration report_declaration(const Study& study);
 
 }  // namespace codelevel::report

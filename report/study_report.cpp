@@ -41,7 +41,7 @@ const CellSummary* find_summary(const StudyReport& r, const std::string& algo,
 std::string ci_text(double v, double lo, double hi) { return fmt_mean_ci(v, lo, hi); }
 
 // A design point's row label: "PPO run 3 (+-+-...)", signs of the factors in letter order.
-std::string design_row_label(const std::string& algo, const harness::StudyDesign& design,
+std::string design_row_label(const std::string& algo, const StudyDesign& design,
                              std::ptrdiff_t run) {
   std::string signs;
   for (std::size_t f = 0; f < design.factors.size(); ++f) {
@@ -225,7 +225,7 @@ void check_acli_claim(StudyReport& r, const ClaimSpec& claim,
 std::vector<std::optional<stats::PaperCell>> paper_cells(const StudyReport& r) {
   std::vector<std::optional<stats::PaperCell>> out;
   for (const CellSummary& s : r.summaries) {
-    const CellKey& k = s.cell->key;
+    const Cell& k = s.cell->key;
     const bool in_paper = r.paper && k.grid.empty() && r.paper->results.count(k.algo) &&
                           r.paper->results.at(k.algo).count(k.env);
     out.push_back(in_paper ? std::optional(r.paper->cell(k.algo, k.env)) : std::nullopt);
@@ -276,7 +276,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   StudyReport r;
   r.results = &results;
   r.options = options;
-  const StudyDefinition& d = results.study;
+  const Study& d = results.study;
   r.declaration = report_declaration(results.file_study);
   r.summaries = summarize_cells(results, options.score, options.bootstrap);
   if (r.declaration.attribution) {
@@ -301,7 +301,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
       for (const std::string& env : d.envs) {
         int idx = -1;
         for (std::size_t i = 0; i < r.summaries.size(); ++i) {
-          const CellKey& k = r.summaries[i].cell->key;
+          const Cell& k = r.summaries[i].cell->key;
           if (k.algo == algo && k.env == env && grid_label(k) == g) idx = static_cast<int>(i);
         }
         row.columns.push_back(idx);
@@ -378,7 +378,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   // Notes: say where the protocol differs from the paper's.
   r.reduced = d.reduced;
   if (results.definition_from_store) {
-    const StudyDefinition& f = results.file_study;
+    const Study& f = results.file_study;
     std::string what;
     if (d.agents < f.agents)
       what += fmt::format(", {} agents per cell (file: {})", d.agents, f.agents);

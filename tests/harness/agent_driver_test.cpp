@@ -9,12 +9,18 @@
 #include <string>
 #include <vector>
 
-#include "harness/store.h"
 #include "harness/sweep.h"
 #include "harness_test_util.h"
+#include "results/store.h"
+#include "results/store_connection.h"
 
 namespace codelevel::harness {
 namespace {
+
+using results::parse_study;
+using results::Stmt;
+using results::Store;
+using results::store_connection;
 
 // A RunSink that records what it is told.
 struct RecordingSink : RunSink {
@@ -88,7 +94,7 @@ TEST(AgentDriver, AStoredRunWithoutItsCheckpointIsNotRestarted) {
   ASSERT_EQ(run_sweep(study, o, stop).finished, 1);
   {
     Store st = Store::open_existing(dir / "s.db", true);
-    st.db().exec("UPDATE runs SET status = 'running', checkpoint = NULL");
+    store_connection(st).exec("UPDATE runs SET status = 'running', checkpoint = NULL");
   }
   const SweepSummary again = run_sweep(study, o, stop);
   EXPECT_EQ(again.failed, 1);
@@ -96,7 +102,7 @@ TEST(AgentDriver, AStoredRunWithoutItsCheckpointIsNotRestarted) {
   EXPECT_NE(again.failures[0].second.find("no checkpoint"), std::string::npos)
       << again.failures[0].second;
   Store st = Store::open_existing(dir / "s.db", false);
-  Stmt q(st.db(), "SELECT count(*) FROM iterations");
+  Stmt q(store_connection(st), "SELECT count(*) FROM iterations");
   ASSERT_TRUE(q.step());
   EXPECT_EQ(q.int64(0), 3) << "the stored rows stay";
 }

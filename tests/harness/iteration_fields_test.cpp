@@ -1,5 +1,5 @@
 // The one field table of IterationMetrics (algos/iteration_fields.h) matches the store schema's
-// column lists (harness/schema.sql, format codelevel-store-2) and the metrics.csv header that
+// column lists (results/schema.sql, format codelevel-store-2) and the metrics.csv header that
 // `codelevel train` always wrote, and drives the divergence rule's finite-value check.
 #include "algos/iteration_fields.h"
 
@@ -18,9 +18,9 @@
 namespace codelevel {
 namespace {
 
-// The column names of `table` in harness/schema.sql, in order (constraints skipped).
+// The column names of `table` in results/schema.sql, in order (constraints skipped).
 std::vector<std::string> schema_columns(const std::string& table) {
-  std::ifstream in(data_path("harness/schema.sql"));
+  std::ifstream in(data_path("results/schema.sql"));
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string sql = ss.str();

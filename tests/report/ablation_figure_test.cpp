@@ -3,13 +3,15 @@
 // of its combination of toggles.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <sstream>
 
 #include "fixtures.h"
-#include "report/cell_key.h"
 #include "report/figures.h"
+#include "report/stored_results.h"
 #include "report/study_report.h"
-#include "report/study_results.h"
+#include "results/study_results.h"
 
 namespace codelevel::report {
 namespace {
@@ -61,7 +63,7 @@ double target(int bits, int lr) {
   return base + (lr == bits % 2 ? 50.0 : 0.0);
 }
 
-const char* kLr[] = {"0.00001", "0.0001"};
+const char* kLr[] = {"1e-05", "0.0001"};  // as the study's grid values are spelled in cell names
 
 struct Loaded {
   StudyResults results;
@@ -101,7 +103,15 @@ std::unique_ptr<Loaded> load_fig1(const std::string& dir) {
   return l;
 }
 
-std::string grid_value(const CellKey& k, const std::string& key) {
+// Grid values compare as numbers where both are numbers ("0.0003" and "3e-04"), else as text.
+bool same_value(const std::string& a, const std::string& b) {
+  char *ea = nullptr, *eb = nullptr;
+  const double x = std::strtod(a.c_str(), &ea), y = std::strtod(b.c_str(), &eb);
+  if (!a.empty() && !b.empty() && *ea == '\0' && *eb == '\0') return x == y;
+  return a == b;
+}
+
+std::string grid_value(const Cell& k, const std::string& key) {
   for (const auto& [g, v] : k.grid) {
     if (g == key) return v;
   }
@@ -121,9 +131,9 @@ TEST(AblationFigure, FourTogglePanelsEachTheBestPolicyLrPerCombination) {
   for (const CellSummary* s : a.best) {
     int bits = 0;
     for (int t = 0; t < 4; ++t) {
-      if (grid_value_equal(grid_value(s->cell->key, kToggles[t]), kOn[t])) bits |= 1 << t;
+      if (same_value(grid_value(s->cell->key, kToggles[t]), kOn[t])) bits |= 1 << t;
     }
-    EXPECT_TRUE(grid_value_equal(grid_value(s->cell->key, "policy_lr"), kLr[bits % 2]))
+    EXPECT_TRUE(same_value(grid_value(s->cell->key, "policy_lr"), kLr[bits % 2]))
         << cell_string(s->cell->key);
     EXPECT_DOUBLE_EQ(s->ci->mean, target(bits, bits % 2));
   }

@@ -4,7 +4,7 @@
 
 #include "common/error.h"
 #include "report/report_declaration.h"
-#include "report/study_definition.h"
+#include "report/stored_results.h"
 
 namespace codelevel::report {
 namespace {
@@ -23,7 +23,7 @@ values = [1e-5, 1e-4, 2e-4]
 )";
 
 ReportDeclaration declare(const std::string& report) {
-  return report_declaration(parse_study_definition(kBase + report, "d.toml"));
+  return report_declaration(results::parse_study(kBase + report, "d.toml"));
 }
 
 // The message of the InputError `report` raises ("" if none).
@@ -71,9 +71,9 @@ TEST(ReportDeclaration, StudyWithoutReportGetsTheDefault) {
 }
 
 TEST(ReportDeclaration, SurvivesTheStoredDefinition) {
-  const StudyDefinition s = parse_study_definition(
+  const Study s = results::parse_study(
       std::string(kBase) + "[report]\nclaims = [\"trpo-plus-gt-trpo\"]\n", "d.toml");
-  const StudyDefinition back = parse_study_definition(harness::study_to_toml(s), "stored");
+  const Study back = results::parse_study(results::study_to_toml(s), "stored");
   ASSERT_TRUE(back.report_toml);
   EXPECT_EQ(*back.report_toml, *s.report_toml);
   EXPECT_EQ(report_declaration(back).claims.at(0)->id, "trpo-plus-gt-trpo");
@@ -113,10 +113,10 @@ TEST(ReportDeclaration, BadEntriesAreOneLineErrorsNamingTheStudy) {
 TEST(ReportDeclaration, EveryShippedStudyDeclaresAValidReport) {
   for (const char* name : {"table2", "table3", "ablation", "quick", "trust-region", "attribution",
                            "attribution-quick"}) {
-    const StudyDefinition s = load_study_definition(name);
+    const Study s = results::load_study(name);
     EXPECT_TRUE(report_declaration(s).declared) << name;
   }
-  const ReportDeclaration abl = report_declaration(load_study_definition("ablation"));
+  const ReportDeclaration abl = report_declaration(results::load_study("ablation"));
   ASSERT_EQ(abl.figures.size(), 1u);
   EXPECT_EQ(abl.figures[0].lr_axis, "policy_lr");
   EXPECT_EQ(abl.figures[0].toggles, (std::vector<std::string>{"value_clipping", "reward_scaling",
