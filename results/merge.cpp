@@ -8,6 +8,7 @@
 #include "results/store.h"
 #include "results/store_connection.h"
 #include "results/store_lock.h"
+#include "results/study.h"
 
 namespace codelevel::results {
 namespace {
@@ -85,7 +86,7 @@ MergeSummary merge_stores(const std::vector<std::string>& sources, const std::st
           Stmt t(d, "SELECT definition FROM studies WHERE name = ?");
           t.bind(1, name);
           if (t.step()) {
-            if (t.text(0) != def) {
+            if (!same_study_runs(t.text(0), def)) {
               throw InputError("merge: study '" + name + "' in '" + path +
                                "' has a different definition than in '" + target +
                                "'; nothing was written");

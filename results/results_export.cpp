@@ -424,7 +424,7 @@ ImportSummary import_results(const std::string& dir_text, const std::string& sto
       Stmt s(db, "SELECT definition FROM studies WHERE name = ?");
       s.bind(1, name);
       if (s.step()) {
-        if (s.text(0) != text) {
+        if (!same_study_runs(s.text(0), text)) {
           throw InputError("import: study '" + name + "' in '" + store_path +
                            "' has another definition than in '" + dir_text + "'");
         }

@@ -341,4 +341,17 @@ std::vector<std::string> split_list(const std::string& text, const std::string& 
   return out;
 }
 
+bool same_study_runs(const std::string& definition_a, const std::string& definition_b) {
+  if (definition_a == definition_b) return true;
+  try {
+    Study a = parse_study(definition_a, "stored definition");
+    Study b = parse_study(definition_b, "stored definition");
+    a.report_toml.reset();
+    b.report_toml.reset();
+    return study_to_toml(a) == study_to_toml(b);
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
 }  // namespace codelevel::results

@@ -64,6 +64,11 @@ void apply_overrides(Study& study, const StudyOverrides& overrides);
 // The study as canonical TOML (stored in studies.definition; parse_study reads it back).
 std::string study_to_toml(const Study& study);
 
+// Whether two stored definitions (canonical TOML) define the same runs: equal but for their
+// [report] sections, which say only what a report shows. Text that does not parse as a study is
+// compared as text.
+bool same_study_runs(const std::string& definition_a, const std::string& definition_b);
+
 // Splits a comma-separated list ("a,b,c"); empty items are an InputError naming `option`.
 std::vector<std::string> split_list(const std::string& text, const std::string& option);
 

@@ -116,6 +116,47 @@ TEST(ResultsExchange, ConflictingDuplicateIsRefusedAndNothingIsWritten) {
   EXPECT_EQ(codelevel("import " + dir / "exported" + " --into " + dir / "new.db").status, 0);
 }
 
+TEST(ResultsExchange, DefinitionsThatDifferOnlyInTheirReportAreTheSameStudy) {
+  // A definition is the study's runs plus what its report shows ([report]); a store written by a
+  // build that did not store [report] yet imports and merges with one that does.
+  TempDir dir;
+  sweep_tiny(dir);
+  ASSERT_EQ(
+      codelevel("export --store " + dir / "a/results.db" + " --study ex --out " + dir / "exported")
+          .status,
+      0);
+  const std::string def = read_file(dir / "exported/studies/ex.toml");
+  const auto at = def.find("\n[report]");
+  const std::string other_report =
+      at != std::string::npos ? def.substr(0, at + 1) : def + "\n[report]\nclaims = []\n";
+  ASSERT_NE(other_report, def);
+  write_file(dir / "exported/studies/ex.toml", other_report);
+  const auto before = testing::digests(dir / "a/results.db");
+  auto r = codelevel("import " + dir / "exported" + " --into " + dir / "a/results.db");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(testing::digests(dir / "a/results.db"), before);
+  // The same runs swept from the other definition merge as identical duplicates.
+  fs::create_directories(dir / "other");
+  write_file(dir / "other/ex.toml", other_report);
+  ASSERT_EQ(codelevel("sweep --study " + dir / "other/ex.toml" + " --store " + dir / "c.db" +
+                      " --jobs 2 -q")
+                .status,
+            0);
+  r = codelevel("merge " + dir / "c.db" + " --into " + dir / "a/results.db");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(testing::digests(dir / "a/results.db"), before);
+  // Another number of agents is another study: refused, nothing written.
+  const auto agents = def.find("agents = 2");
+  ASSERT_NE(agents, std::string::npos) << def;
+  std::string more = def;
+  more.replace(agents, 10, "agents = 3");
+  write_file(dir / "exported/studies/ex.toml", more);
+  r = codelevel("import " + dir / "exported" + " --into " + dir / "a/results.db");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("another definition"), std::string::npos) << r.out;
+  EXPECT_EQ(testing::digests(dir / "a/results.db"), before);
+}
+
 TEST(ResultsExchange, MalformedFilesAreOneLineErrorsNamingTheFile) {
   TempDir dir;
   sweep_tiny(dir);
