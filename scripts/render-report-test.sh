@@ -39,6 +39,16 @@ envs = ["Walker2d-v2", "Hopper-v2"]
 algos = ["ppo", "ppo-m", "trpo", "trpo-plus"]
 [tolerance]
 relative = 0.15
+
+[report]
+claims = ["acli-gt-aai", "trpo-plus-gt-trpo"]
+aggregates = ["aai", "acli", "rliable"]
+
+[[report.figure]]
+kind = "learning_curves"
+
+[[report.figure]]
+kind = "performance_profile"
 TOML
   {
     cat results/schema.sql
