@@ -18,6 +18,12 @@ studies=()
 for s in table2 table3; do has_study "$s" && studies+=(--study "$s"); done
 if [ ${#studies[@]} -gt 0 ]; then
   "$bin" export --store "$store" "${studies[@]}" --out reference/results/tables
+  # Nothing finished yet (the first table runs are still training): ship nothing rather than an
+  # empty directory the reports cannot be made from.
+  if [ "$(wc -l <reference/results/tables/runs.csv)" -le 1 ]; then
+    echo "no finished table2/table3 run yet: reference/results/tables not written"
+    rm -rf reference/results/tables
+  fi
 fi
 ./scripts/regenerate-reports.sh "$bin"
 du -sh reference/results/* 2>/dev/null || true
