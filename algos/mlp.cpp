@@ -30,30 +30,6 @@ StridedOperand MlpWorkspace::layer_input_transposed(int l) const {
   return {acts_[l].data(), acts_[l].rows(), 1};
 }
 
-void MlpWorkspace::find_input_runs() {
-  const StridedOperand x = layer_input(0);
-  const int rows = static_cast<int>(acts_.front().rows());
-  input_runs_.clear();
-  if (batch_ < kZeroRowSkipMinBatch) {
-    input_runs_.emplace_back(0, rows);
-    return;
-  }
-  const auto row_is_zero = [&](int p) {
-    for (int j = 0; j < batch_; ++j) {
-      const Eigen::Index c = x.col_index != nullptr ? x.col_index[j] : j;
-      if (x.data[p * x.row_stride + c * x.col_stride] != Real(0)) return false;
-    }
-    return true;
-  };
-  for (int p = 0; p < rows;) {
-    while (p < rows && row_is_zero(p)) ++p;
-    if (p == rows) break;
-    const int first = p;
-    while (p < rows && !row_is_zero(p)) ++p;
-    input_runs_.emplace_back(first, p);
-  }
-}
-
 void MlpWorkspace::resize(const Mlp& mlp, int batch) {
   source_ = nullptr;  // a set_input_columns() selection never outlives a resize
   const int n_layers = mlp.num_layers();
@@ -93,67 +69,13 @@ Mlp::Mlp(int in_dim, int out_dim, std::vector<int> hidden, Activation activation
   num_params_ = off;
 }
 
-namespace {
-
-// Operand b without its first p0 rows.
-StridedOperand rows_from(StridedOperand b, Eigen::Index p0) {
-  if (b.row_index != nullptr) {
-    b.row_index += p0;
-  } else {
-    b.data += p0 * b.row_stride;
-  }
-  return b;
-}
-
-// Operand b without its first j0 columns.
-StridedOperand cols_from(StridedOperand b, Eigen::Index j0) {
-  if (b.col_index != nullptr) {
-    b.col_index += j0;
-  } else {
-    b.data += j0 * b.col_stride;
-  }
-  return b;
-}
-
-}  // namespace
-
-// The first layer's products skip the input rows that are zero in every sample (ws.input_runs()),
-// and keep every bit: an output element is the chain offset + sum over p of W(i, p) x(p, j), one
-// fused multiply-add per p in increasing p (dense_product.h), so a run after the first continues
-// the chain from the stored partial sum (kAccumulate; a float stored and reloaded is the same
-// float), and a skipped term W(i, p) * (+-0) is a zero, which leaves a nonzero partial sum exactly
-// as it is. (Only a partial sum of exactly -0 would turn into +0 there; it would need the offset
-// and every earlier term to be zeros of that sign.) Likewise the weight gradient's columns of
-// those rows are exact zeros: +0 + (+-0) = +0 in every step of their chains.
-void Mlp::input_layer_product(const Real* weights, const Real* offset, MlpWorkspace& ws,
-                              Matrix& out) const {
-  const auto& runs = ws.input_runs();
-  if (runs.empty()) {
-    dense_product(layer_out(0), ws.batch(), 0, weights, layer_out(0), ws.layer_input(0), out.data(),
-                  out.rows(), ProductUpdate::kAssign, offset);
-    return;
-  }
-  for (std::size_t r = 0; r < runs.size(); ++r) {
-    const auto [first, last] = runs[r];
-    dense_product(layer_out(0), ws.batch(), last - first, weights + first * layer_out(0),
-                  layer_out(0), rows_from(ws.layer_input(0), first), out.data(), out.rows(),
-                  r == 0 ? ProductUpdate::kAssign : ProductUpdate::kAccumulate,
-                  r == 0 ? offset : nullptr);
-  }
-}
-
 void Mlp::forward(const Real* params, MlpWorkspace& ws) const {
   const int L = num_layers();
-  ws.find_input_runs();
   for (int l = 0; l < L; ++l) {
     Matrix& out = ws.acts_[l + 1];
-    if (l == 0) {
-      input_layer_product(params + weight_offset(0), params + bias_offset(0), ws, out);
-    } else {
-      dense_product(layer_out(l), ws.batch(), layer_in(l), params + weight_offset(l), layer_out(l),
-                    ws.layer_input(l), out.data(), out.rows(), ProductUpdate::kAssign,
-                    params + bias_offset(l));
-    }
+    dense_product(layer_out(l), ws.batch(), layer_in(l), params + weight_offset(l), layer_out(l),
+                  ws.layer_input(l), out.data(), out.rows(), ProductUpdate::kAssign,
+                  params + bias_offset(l));
     if (l + 1 < L) apply_activation(activation_, out);
   }
 }
@@ -170,24 +92,9 @@ void Mlp::backward(const Real* params, const Eigen::Ref<const Matrix>& d_out, Ml
   ws.deltas_[L - 1] = d_out;
   for (int l = L - 1; l >= 0; --l) {
     const Matrix& d = ws.deltas_[l];
-    if (l == 0) {
-      // Columns of all-zero input rows are exact zeros (see input_layer_product).
-      Eigen::Map<Matrix> g(grad + weight_offset(0), layer_out(0), layer_in(0));
-      int done = 0;
-      for (const auto& [first, last] : ws.input_runs()) {
-        g.middleCols(done, first - done).setZero();
-        dense_product(layer_out(0), last - first, d.cols(), d.data(), d.rows(),
-                      cols_from(ws.layer_input_transposed(0), first),
-                      grad + weight_offset(0) + first * layer_out(0), layer_out(0),
-                      ProductUpdate::kAssign);
-        done = last;
-      }
-      g.rightCols(layer_in(0) - done).setZero();
-    } else {
-      dense_product(layer_out(l), layer_in(l), d.cols(), d.data(), d.rows(),
-                    ws.layer_input_transposed(l), grad + weight_offset(l), layer_out(l),
-                    ProductUpdate::kAssign);
-    }
+    dense_product(layer_out(l), layer_in(l), d.cols(), d.data(), d.rows(),
+                  ws.layer_input_transposed(l), grad + weight_offset(l), layer_out(l),
+                  ProductUpdate::kAssign);
     bias(grad, l) = d.rowwise().sum();
     if (l > 0) {
       Matrix& prev = ws.deltas_[l - 1];
@@ -204,13 +111,9 @@ void Mlp::jvp(const Real* params, const Real* v, MlpWorkspace& ws) const {
   const int L = num_layers();
   for (int l = 0; l < L; ++l) {
     Matrix& t = ws.tangents_[l + 1];
-    if (l == 0) {
-      input_layer_product(v + weight_offset(0), v + bias_offset(0), ws, t);
-    } else {
-      dense_product(layer_out(l), ws.batch(), layer_in(l), v + weight_offset(l), layer_out(l),
-                    ws.layer_input(l), t.data(), t.rows(), ProductUpdate::kAssign,
-                    v + bias_offset(l));
-    }
+    dense_product(layer_out(l), ws.batch(), layer_in(l), v + weight_offset(l), layer_out(l),
+                  ws.layer_input(l), t.data(), t.rows(), ProductUpdate::kAssign,
+                  v + bias_offset(l));
     if (l > 0) {
       dense_product(layer_out(l), ws.batch(), layer_in(l), params + weight_offset(l), layer_out(l),
                     {ws.tangents_[l].data(), 1, ws.tangents_[l].rows()}, t.data(), t.rows(),

@@ -7,7 +7,6 @@
 #pragma once
 
 #include <span>
-#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
@@ -44,23 +43,12 @@ class MlpWorkspace {
   const Matrix& output() const { return acts_.back(); }
   // Output tangent after Mlp::jvp (out_dim x batch).
   const Matrix& jvp_output() const { return tangents_.back(); }
-  // Runs [first, second) of the input rows that forward found nonzero in some sample; the rows
-  // between them (exactly zero in every sample, such as Humanoid-v2's world-body entries) are
-  // skipped by the first layer's products. Every row is one run below kZeroRowSkipMinBatch
-  // samples.
-  const std::vector<std::pair<int, int>>& input_runs() const { return input_runs_; }
-
-  // Smallest batch (samples) for which forward looks for all-zero input rows: below it the scan
-  // costs more than the multiply-adds it saves (a rollout's batch-1 forward).
-  static constexpr int kZeroRowSkipMinBatch = 16;
 
  private:
   friend class Mlp;
   // Layer l's input as a product operand (in_l x batch), or its transpose (batch x in_l).
   StridedOperand layer_input(int l) const;
   StridedOperand layer_input_transposed(int l) const;
-  // Sets input_runs_ from the current input (rows [0, in_dim) with a nonzero entry).
-  void find_input_runs();
   int batch_ = 0;
   const Real* source_ = nullptr;    // set_input_columns(): the input's storage, else null
   Eigen::Index source_stride_ = 0;  // scalars between consecutive columns of *source_
@@ -69,7 +57,6 @@ class MlpWorkspace {
   std::vector<Matrix> deltas_;    // deltas_[l]: dLoss/d(pre-activation of layer l), out_l x batch
   std::vector<Matrix> tangents_;  // tangents_[l+1]: forward-mode tangent of acts_[l+1]
   std::vector<Matrix> transposed_weights_;  // [l]: W_lᵀ (in_l x out_l), for backward's products
-  std::vector<std::pair<int, int>> input_runs_;  // nonzero input row runs [first, second)
 };
 
 class Mlp {
@@ -130,10 +117,6 @@ class Mlp {
   void jvp(const Real* params, const Real* v, MlpWorkspace& ws) const;
 
  private:
-  // out (out_0 x batch) = offset ⊗ 1ᵀ + weights (out_0 x in_dim, column-major) * the input,
-  // over ws.input_runs() only.
-  void input_layer_product(const Real* weights, const Real* offset, MlpWorkspace& ws,
-                           Matrix& out) const;
   std::vector<int> sizes_;    // in_dim, hidden..., out_dim
   std::vector<int> offsets_;  // start of layer l's block in the flat vector
   int num_params_ = 0;
