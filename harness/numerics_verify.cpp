@@ -33,15 +33,7 @@ std::vector<VerifyTarget> stored_runs(const results::Store& store, const std::st
   std::vector<VerifyTarget> out;
   for (const results::StoredRunRecord& s : results::runs_with_iterations(store, version)) {
     VerifyTarget t;
-    t.run_id = s.run_id;
-    t.cell = s.cell;
-    t.replicate = s.replicate;
-    t.algo = s.algo;
-    t.env = s.env;
-    t.version = version;
-    t.seed = s.seed;
-    t.config_toml = s.config_toml;
-    t.iterations_done = s.iterations_done;
+    static_cast<results::StoredRunRecord&>(t) = s;
     out.push_back(std::move(t));
   }
   return out;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "results/run_records.h"
 #include "results/stored_rows.h"
 
 namespace codelevel::harness {
@@ -26,17 +27,8 @@ struct VerifyOptions {
   int jobs = 1;                        // --jobs: worker threads
 };
 
-// One stored run chosen for verification.
-struct VerifyTarget {
-  std::string run_id;
-  std::string cell;            // runs.cell ('<algo>/<env>[/key=value...]')
-  int replicate = 0;           // runs.replicate
-  std::string algo;            // runs.algo
-  std::string env;             // runs.env
-  std::string version;         // runs.numerics_version
-  std::uint64_t seed = 0;      // runs.seed (the bit pattern stored in a signed INTEGER)
-  std::string config_toml;     // runs.config_toml
-  int iterations_done = 0;     // runs.iterations_done
+// One stored run chosen for verification: its `runs` columns and its stored rows.
+struct VerifyTarget : results::StoredRunRecord {
   results::StoredRows stored;  // its stored rows of iterations < K
 };
 
