@@ -3,9 +3,11 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "algos/trainer.h"
 #include "common/error.h"
+#include "common/thread_cpu_time.h"
 #include "harness/agent_driver.h"
 #include "harness/checkpoint_seal.h"
 
@@ -16,10 +18,14 @@ namespace {
 // transaction at each checkpoint boundary, so the stored rows always match the stored checkpoint.
 class StoreSink : public RunSink {
  public:
+  // `base_cpu_seconds` is the CPU time stored before a resume (none: not measured, so the run's
+  // total stays unknown). Constructed on the agent's thread, whose CPU clock it reads.
   StoreSink(Store& store, const std::string& run_id, const Trainer& trainer, double base_seconds,
-            std::int64_t work_per_iteration, SweepProgress* progress)
+            std::optional<double> base_cpu_seconds, std::int64_t work_per_iteration,
+            SweepProgress* progress)
       : store_(store),
         base_seconds_(base_seconds),
+        base_cpu_seconds_(base_cpu_seconds),
         work_per_iteration_(work_per_iteration),
         progress_(progress),
         episodes_stored_(trainer.episodes().size()) {
@@ -46,6 +52,7 @@ class StoreSink : public RunSink {
     batch_.checkpoint.reset();
     batch_.iterations_done = iterations_kept;
     batch_.seconds = seconds();
+    batch_.cpu_seconds = cpu_seconds();
     store_.update_run(batch_);
   }
 
@@ -53,6 +60,10 @@ class StoreSink : public RunSink {
   double seconds() const {
     return base_seconds_ +
            std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  }
+  std::optional<double> cpu_seconds() const {
+    if (!base_cpu_seconds_) return std::nullopt;
+    return *base_cpu_seconds_ + (thread_cpu_seconds() - cpu_start_);
   }
   void flush(const Trainer& trainer, const std::string& status, bool with_checkpoint) {
     batch_.status = status;
@@ -63,6 +74,7 @@ class StoreSink : public RunSink {
     if (with_checkpoint) batch_.checkpoint = seal_checkpoint(trainer.checkpoint());
     batch_.iterations_done = trainer.iteration();
     batch_.seconds = seconds();
+    batch_.cpu_seconds = cpu_seconds();
     store_.update_run(batch_);
     episodes_stored_ = eps.size();
     batch_.iterations.clear();
@@ -71,10 +83,12 @@ class StoreSink : public RunSink {
 
   Store& store_;
   double base_seconds_;
+  std::optional<double> base_cpu_seconds_;
   std::int64_t work_per_iteration_;
   SweepProgress* progress_;
   std::size_t episodes_stored_;
   const std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+  const double cpu_start_ = thread_cpu_seconds();
   RunUpdate batch_;
 };
 
@@ -89,6 +103,7 @@ AgentOutcome refuse_resume(Store& store, const PlannedRun& run, const StoredRun&
                           " (not resumed; --retry-failed trains it from scratch)";
   failed.iterations_done = stored.iterations_done;
   failed.seconds = stored.seconds;
+  failed.cpu_seconds = stored.cpu_seconds;
   store.update_run(failed);
   if (progress) {
     progress->add_work(total_work, false);
@@ -121,6 +136,7 @@ AgentOutcome run_agent(Store& store, const PlannedRun& run, const AgentOptions& 
   auto trainer_ptr = std::make_unique<Trainer>(run.config, run.seed);
   bool resumed = false;
   double base_seconds = 0.0;
+  std::optional<double> base_cpu_seconds = 0.0;
   // A run with stored iterations that cannot be resumed exactly (no checkpoint, checksum
   // mismatch, other configuration, or rows that disagree with it) is never replaced silently by a
   // fresh start: the run is recorded as failed with the reason, and --retry-failed trains it from
@@ -148,14 +164,18 @@ AgentOutcome run_agent(Store& store, const PlannedRun& run, const AgentOptions& 
     resumed = true;
   }
   Trainer& trainer = *trainer_ptr;
-  if (resumed) base_seconds = stored->seconds;
+  if (resumed) {
+    base_seconds = stored->seconds;
+    base_cpu_seconds = stored->cpu_seconds;
+  }
   store.start_run(run.run_id, options.host, !resumed);
   if (progress) {
     progress->run_started();
     if (resumed) progress->add_work(options.work_per_iteration * trainer.iteration(), false);
   }
 
-  StoreSink sink(store, run.run_id, trainer, base_seconds, options.work_per_iteration, progress);
+  StoreSink sink(store, run.run_id, trainer, base_seconds, base_cpu_seconds,
+                 options.work_per_iteration, progress);
   const DriveOutcome outcome =
       drive_agent(trainer, sink, std::max(1, options.checkpoint_every), &stop);
   switch (outcome.result) {

@@ -131,7 +131,7 @@ CostEstimate estimate_cost(const std::vector<PlannedRun>& runs,
   for (const auto& g : e.groups) any_store = any_store || g.calibration.rfind("store", 0) == 0;
   if (any_store) {
     std::string line =
-        "calibration: store: runs.seconds (training wall time) per simulated env "
+        "calibration: store: runs.cpu_seconds (training thread CPU time) per simulated env "
         "step of the finished runs trained on host " +
         options.host + " with numerics " + numerics_version() + ":";
     for (const auto& [k, r] : rates) {

@@ -220,7 +220,7 @@ std::map<Key, StoreRate> store_rates(const results::Store& store, const std::str
     const auto steps = simulated_env_steps(config, 0, q.iterations_done);
     if (steps <= 0) continue;
     StoreRate& r = out[k];
-    r.seconds += q.seconds;
+    r.seconds += q.cpu_seconds;
     r.env_steps += static_cast<double>(steps);
     ++r.runs;
   }

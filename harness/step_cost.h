@@ -7,9 +7,11 @@
 //             x samples + policy (PPO: epochs x samples; TRPO: samples), so PPO and TRPO differ in
 //             update cost and diagnostics add env steps; the rollout is scaled by a per-task
 //             factor for the later, learned part of a run (learned_rollout_factor);
-//   store     the measured `seconds` of finished runs in a store, trained on this host with this
-//             numerics version: seconds per simulated env step (heldout batches included) for
-//             each (algorithm preset, task).
+//   store     the measured `cpu_seconds` (the training thread's CPU time, not wall time, which
+//             on a shared machine is several times larger) of finished runs in a store, trained
+//             on this host with this numerics version: CPU seconds per simulated env step
+//             (heldout batches included) for each (algorithm preset, task). Runs of stores
+//             written before format 3 have no CPU time and do not calibrate.
 #pragma once
 
 #include <map>
@@ -35,7 +37,7 @@ struct StepCost {
 
 // The measured cost of finished runs of one (preset, task).
 struct StoreRate {
-  double seconds = 0.0;    // [s] sum of runs.seconds (training wall time)
+  double seconds = 0.0;    // [s] sum of runs.cpu_seconds (training thread CPU time)
   double env_steps = 0.0;  // sum of their simulated env steps (training + heldout)
   int runs = 0;            // finished runs summed
   // Seconds per simulated env step.

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "common/error.h"
@@ -37,7 +38,8 @@ const std::vector<std::string> kEpisodeColumns = {"run_id", "idx",    "iteration
 const std::vector<std::string> kDiagnosticColumns = {"run_id",  "iteration", "batch",
                                                      "mean_kl", "max_kl",    "max_ratio"};
 const std::vector<std::string> kMembershipColumns = {"study", "cell", "replicate", "run_id"};
-const std::vector<std::string> kTimingColumns = {"run_id", "seconds", "host"};
+// cpu_seconds is empty for runs trained before store format 3 (not measured).
+const std::vector<std::string> kTimingColumns = {"run_id", "seconds", "cpu_seconds", "host"};
 
 // The episodes kept per run: what the last100 score needs.
 constexpr int kEpisodesKept = 100;
@@ -91,7 +93,7 @@ ExportSummary export_results(const std::string& store_path, const std::vector<st
   Stmt r(db,
          "SELECT algo, env, seed, config_hash, config_toml, numerics_version, code_version, "
          "status, coalesce(failure_reason, ''), iterations_done, coalesce(seconds, 0), "
-         "coalesce(host, '') FROM runs WHERE run_id = ?");
+         "coalesce(host, ''), cpu_seconds FROM runs WHERE run_id = ?");
   Stmt it(db,
           "SELECT iteration, env_steps, mean_return, episodes FROM iterations WHERE run_id = ? "
           "ORDER BY iteration");
@@ -135,7 +137,8 @@ ExportSummary export_results(const std::string& store_path, const std::vector<st
         {id, r.text(0), r.text(1), seed_text(r.int64(2)), hash, r.text(5), r.text(6), r.text(7),
          r.text(8), int_text(r.int64(9)), score_text(stats::score_final5(returns)),
          score_text(stats::score_max(returns)), score_text(stats::score_last100(last))});
-    timing += csv_record({id, exact_number(r.real(10)), r.text(11)});
+    timing += csv_record(
+        {id, exact_number(r.real(10)), r.is_null(12) ? "" : exact_number(r.real(12)), r.text(11)});
     ++summary.runs;
   }
 
@@ -179,6 +182,7 @@ struct ImportedRun {
   std::uint64_t seed = 0;
   int iterations_done = 0;
   double seconds = 0.0;
+  std::optional<double> cpu_seconds;  // none: not measured
   bool foreign = false;
   std::string owner_study, cell;  // first membership row
   int replicate = 0;
@@ -402,11 +406,12 @@ ImportSummary import_results(const std::string& dir_text, const std::string& sto
   const CsvTable tt = read_table(dir, "timing.csv", false);
   if (!tt.header.empty()) {
     const int t_id = tt.column("run_id"), t_s = tt.column("seconds"),
-              t_h = tt.column("host", false);
+              t_h = tt.column("host", false), t_c = tt.column("cpu_seconds", false);
     for (std::size_t i = 0; i < tt.records.size(); ++i) {
       ImportedRun& r = run_of(runs, tt, i, t_id);
       r.seconds = number_field(tt, i, t_s);
       if (t_h >= 0) r.host = tt.records[i][t_h];
+      if (t_c >= 0 && !tt.records[i][t_c].empty()) r.cpu_seconds = number_field(tt, i, t_c);
     }
   }
 
@@ -477,7 +482,8 @@ ImportSummary import_results(const std::string& dir_text, const std::string& sto
       Stmt ins(db,
                "INSERT INTO runs (run_id, study, cell, replicate, algo, env, seed, config_hash, "
                "config_toml, code_version, numerics_version, status, failure_reason, host, "
-               "seconds, iterations_done) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+               "seconds, iterations_done, cpu_seconds) "
+               "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
       ins.bind(1, id)
           .bind(2, r.owner_study)
           .bind(3, r.cell)
@@ -498,6 +504,7 @@ ImportSummary import_results(const std::string& dir_text, const std::string& sto
       ins.bind(14, r.host.empty() ? std::string("imported") : r.host)
           .bind(15, r.seconds)
           .bind(16, r.iterations_done)
+          .bind(17, r.cpu_seconds)
           .run();
       Stmt it(db,
               "INSERT INTO iterations (run_id, iteration, env_steps, mean_return, episodes) "

@@ -52,8 +52,8 @@ std::vector<StoredRunRecord> timed_finished_runs(const Store& store, const std::
   std::vector<StoredRunRecord> out;
   std::lock_guard g(store_mutex(store));
   Stmt q(store_connection(store),
-         "SELECT algo, env, seconds, iterations_done, config_toml FROM runs WHERE status = "
-         "'finished' AND host = ? AND numerics_version = ? AND seconds > 0");
+         "SELECT algo, env, seconds, iterations_done, config_toml, cpu_seconds FROM runs WHERE "
+         "status = 'finished' AND host = ? AND numerics_version = ? AND cpu_seconds > 0");
   q.bind(1, host).bind(2, numerics);
   while (q.step()) {
     StoredRunRecord r;
@@ -62,6 +62,7 @@ std::vector<StoredRunRecord> timed_finished_runs(const Store& store, const std::
     r.seconds = q.real(2);
     r.iterations_done = static_cast<int>(q.int64(3));
     r.config_toml = q.text(4);
+    r.cpu_seconds = q.real(5);
     r.numerics_version = numerics;
     out.push_back(std::move(r));
   }

@@ -1,5 +1,5 @@
 // Stored runs as records, for the harness's readers of a store: the runs `numerics verify`
-// chooses from, the finished runs whose wall times calibrate cost estimates, and a read snapshot
+// chooses from, the finished runs whose CPU times calibrate cost estimates, and a read snapshot
 // so several reads see one state of a store a sweep may be writing.
 #pragma once
 
@@ -24,6 +24,7 @@ struct StoredRunRecord {
   std::string config_toml;       // runs.config_toml
   int iterations_done = 0;       // runs.iterations_done
   double seconds = 0.0;          // runs.seconds: training wall time [s]
+  double cpu_seconds = 0.0;      // runs.cpu_seconds: training thread CPU time [s] (0: not measured)
 };
 
 // Holds one read transaction on a store for its lifetime (BEGIN, then COMMIT): every read
@@ -47,8 +48,8 @@ std::map<std::string, int> runs_per_numerics_version(const Store& store);
 // env, replicate, cell, run_id.
 std::vector<StoredRunRecord> runs_with_iterations(const Store& store, const std::string& version);
 
-// The finished runs trained on `host` by numerics version `numerics` with a recorded wall time
-// (seconds > 0). Thread-safe.
+// The finished runs trained on `host` by numerics version `numerics` with a recorded CPU time
+// (cpu_seconds > 0; runs trained before store format 3 have none). Thread-safe.
 std::vector<StoredRunRecord> timed_finished_runs(const Store& store, const std::string& host,
                                                  const std::string& numerics);
 

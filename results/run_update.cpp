@@ -76,7 +76,7 @@ void Store::update_run(const RunUpdate& u) {
   }
   Stmt s(db_,
          "UPDATE runs SET status = ?, failure_reason = ?, checkpoint = ?, iterations_done = ?, "
-         "seconds = ?, finished_at = ? WHERE run_id = ?");
+         "seconds = ?, cpu_seconds = ?, finished_at = ? WHERE run_id = ?");
   s.bind(1, u.status);
   if (u.status == "failed") {
     s.bind(2, u.failure_reason);
@@ -88,13 +88,13 @@ void Store::update_run(const RunUpdate& u) {
   } else {
     s.bind_null(3);
   }
-  s.bind(4, u.iterations_done).bind(5, u.seconds);
+  s.bind(4, u.iterations_done).bind(5, u.seconds).bind(6, u.cpu_seconds);
   if (u.status == "finished" || u.status == "failed") {
-    s.bind(6, utc_now());
+    s.bind(7, utc_now());
   } else {
-    s.bind_null(6);
+    s.bind_null(7);
   }
-  s.bind(7, u.run_id).run();
+  s.bind(8, u.run_id).run();
   tx.commit();
 }
 

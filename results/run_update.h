@@ -24,6 +24,7 @@ struct RunUpdate {
   std::optional<std::string> checkpoint;     // new checkpoint (empty: cleared)
   int iterations_done = 0;                   // iterations whose metrics are stored after it
   double seconds = 0.0;                      // training wall time so far [s]
+  std::optional<double> cpu_seconds;         // training thread CPU time so far [s]; none: unknown
 };
 
 }  // namespace codelevel::results

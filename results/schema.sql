@@ -1,4 +1,5 @@
--- codelevel result store (SQLite, WAL mode). Format version: meta.format = 'codelevel-store-2'.
+-- codelevel result store (SQLite, WAL mode). Format version: meta.format = 'codelevel-store-3'
+-- (format 2 lacked runs.cpu_seconds; results/store_format.h reads and upgrades it).
 -- A run is identified by run_id = '<config_hash>-<seed>-<numerics_version>'; rerunning a study
 -- (or another study with the same cell) reuses finished runs with the same id and never mixes
 -- results of a changed configuration or of code that computes other numbers.
@@ -30,7 +31,8 @@ CREATE TABLE IF NOT EXISTS runs (
   finished_at     TEXT,
   seconds         REAL,              -- training wall time (s)
   iterations_done INTEGER NOT NULL DEFAULT 0,
-  checkpoint      BLOB               -- Trainer::checkpoint() of the last saved iteration
+  checkpoint      BLOB,              -- Trainer::checkpoint() of the last saved iteration
+  cpu_seconds     REAL               -- training CPU time of the agent's thread (s); NULL: not measured
 );
 CREATE INDEX IF NOT EXISTS runs_by_study ON runs (study, cell, replicate);
 CREATE TABLE IF NOT EXISTS iterations (

@@ -43,7 +43,11 @@ std::string host_name() {
 
 Store::Store(Db db) : db_(std::move(db)), mu_(std::make_unique<std::mutex>()) {}
 
-void Store::validate_file(const std::string& path) {
+namespace {
+
+// The meta.format of the codelevel store at `path`; throws InputError unless it is a readable
+// codelevel store (checked read-only).
+std::string readable_format(const std::string& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     throw InputError("store '" + path + "' does not exist");
@@ -71,21 +75,31 @@ void Store::validate_file(const std::string& path) {
   } catch (const StoreError& e) {
     throw InputError("store '" + path + "' is not a readable codelevel store: " + e.what());
   }
-  if (format != kStoreFormat) {
+  if (!readable_store_format(format)) {
     throw InputError("store '" + path + "' has format '" + format + "', expected '" + kStoreFormat +
-                     "'");
+                     "' (or '" + kStoreFormat2 + "')");
   }
+  return format;
 }
 
+}  // namespace
+
+void Store::validate_file(const std::string& path) { readable_format(path); }
+
 Store Store::open_existing(const std::string& path, bool writable) {
-  validate_file(path);
-  if (!writable) return Store(open_read_only(path));
+  const std::string format = readable_format(path);
+  if (!writable) {
+    Db db = open_read_only(path);
+    adapt_store_format(db, format, false);
+    return Store(std::move(db));
+  }
   if (access(path.c_str(), W_OK) != 0) {
     throw InputError("store '" + path + "' is not writable: " + std::strerror(errno));
   }
   Db db(path, SQLITE_OPEN_READWRITE);
   init_connection(db);
   db.exec(store_schema_sql());  // CREATE ... IF NOT EXISTS: adds tables added since
+  adapt_store_format(db, format, true);
   return Store(std::move(db));
 }
 
@@ -191,7 +205,8 @@ void Store::register_study(const Study& study, const std::vector<RunIdentity>& p
 std::optional<StoredRun> Store::find_run(const std::string& run_id) const {
   std::lock_guard lock(*mu_);
   Stmt s(db_,
-         "SELECT status, iterations_done, seconds, checkpoint, study FROM runs WHERE run_id = ?");
+         "SELECT status, iterations_done, seconds, checkpoint, study, cpu_seconds FROM runs "
+         "WHERE run_id = ?");
   s.bind(1, run_id);
   if (!s.step()) return std::nullopt;
   StoredRun r;
@@ -200,6 +215,7 @@ std::optional<StoredRun> Store::find_run(const std::string& run_id) const {
   r.seconds = s.is_null(2) ? 0.0 : s.real(2);
   if (!s.is_null(3)) r.checkpoint = s.text(3);
   r.owner_study = s.text(4);
+  if (!s.is_null(5)) r.cpu_seconds = s.real(5);
   return r;
 }
 
@@ -213,7 +229,8 @@ void Store::start_run(const std::string& run_id, const std::string& host, bool f
     }
     Stmt s(db_,
            "UPDATE runs SET status = 'running', host = ?, started_at = ?, finished_at = NULL, "
-           "failure_reason = NULL, seconds = 0, iterations_done = 0, checkpoint = NULL "
+           "failure_reason = NULL, seconds = 0, cpu_seconds = 0, iterations_done = 0, "
+           "checkpoint = NULL "
            "WHERE run_id = ?");
     s.bind(1, host).bind(2, utc_now()).bind(3, run_id).run();
   } else {

@@ -24,6 +24,7 @@ struct StoredRun {
   std::string owner_study;                // the study that first registered it (runs.study)
   int iterations_done = 0;                // iterations whose metrics are stored
   double seconds = 0.0;                   // training wall time so far [s]
+  std::optional<double> cpu_seconds;      // training thread CPU time so far [s]; none: not measured
   std::optional<std::string> checkpoint;  // Trainer::checkpoint() at iterations_done
 };
 

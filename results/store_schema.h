@@ -1,10 +1,9 @@
 // The result-store schema (results/schema.sql, compiled in at build time) and its format tag.
 #pragma once
 
-namespace codelevel::results {
+#include "results/store_format.h"
 
-// meta.format of every store this code writes.
-inline constexpr const char* kStoreFormat = "codelevel-store-2";
+namespace codelevel::results {
 
 // The text of results/schema.sql as of the build.
 const char* store_schema_sql();

@@ -54,10 +54,11 @@ Db open_store(const std::string& path) {
     Stmt s = prepare(db, path, "SELECT value FROM meta WHERE key = 'format'");
     if (s.step()) format = s.text(0);
   }
-  if (format != kStoreFormat) {
+  if (!readable_store_format(format)) {
     throw InputError(path + " is not a codelevel store (meta.format = '" + format +
                      "', expected '" + kStoreFormat + "')");
   }
+  adapt_store_format(db, format, false);
   return db;
 }
 

@@ -113,7 +113,8 @@ TEST_F(CostEstimateTest, StoreRunsAreReusedResumedOrCalibrate) {
     u.status = status;
     u.iterations_done = done;
     if (checkpoint) u.checkpoint = std::string(16, 'x');
-    u.seconds = seconds;
+    u.cpu_seconds = seconds;
+    u.seconds = 4 * seconds;  // wall time on a shared machine: not what calibrates
     if (status == "failed") u.failure_reason = "test";
     store.update_run(u);
   };
@@ -148,6 +149,20 @@ TEST_F(CostEstimateTest, StoreRunsAreReusedResumedOrCalibrate) {
   measured.measured_only = true;
   const CostEstimate m = estimate_cost(plan, {&store}, {}, measured);
   EXPECT_EQ(m.groups[0].calibration.rfind("measured", 0), 0u);
+
+  // A finished run without a CPU time (trained before store format 3) does not calibrate.
+  Store old = Store::open_or_create(dir_ / "old.db");
+  old.register_study(study, run_identities(plan), run_identities(plan));
+  old.start_run(plan[0].run_id, "h", true);
+  RunUpdate u;
+  u.run_id = plan[0].run_id;
+  u.status = "finished";
+  u.iterations_done = 3;
+  u.seconds = 1.28;
+  old.update_run(u);
+  const CostEstimate o = estimate_cost(plan, {&old}, {}, fast_options());
+  EXPECT_EQ(o.reused, 1);
+  EXPECT_EQ(o.groups[0].calibration.rfind("measured", 0), 0u);
   EXPECT_EQ(cost_estimate_text(m).find("calibration: store"), std::string::npos);
   EstimateOptions other_host = fast_options();
   other_host.host = "elsewhere";

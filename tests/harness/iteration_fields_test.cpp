@@ -1,5 +1,5 @@
 // The one field table of IterationMetrics (algos/iteration_fields.h) matches the store schema's
-// column lists (results/schema.sql, format codelevel-store-2) and the metrics.csv header that
+// column lists (results/schema.sql, format codelevel-store-3) and the metrics.csv header that
 // `codelevel train` always wrote, and drives the divergence rule's finite-value check.
 #include "algos/iteration_fields.h"
 

@@ -57,6 +57,11 @@ TEST(Sweep, DeterministicAcrossRunsAndJobCounts) {
   Stmt c(store_connection(s), "SELECT count(*) FROM runs WHERE checkpoint IS NOT NULL");
   c.step();
   EXPECT_EQ(c.int64(0), 0);  // finished runs drop their checkpoint
+  // Each run's thread CPU time is recorded, and one thread's CPU time is within its wall time.
+  Stmt t(store_connection(s),
+         "SELECT count(*) FROM runs WHERE cpu_seconds > 0 AND cpu_seconds <= seconds + 1e-3");
+  t.step();
+  EXPECT_EQ(t.int64(0), 4);
 }
 
 TEST(Sweep, RerunReusesFinishedRunsAndChangedConfigDoesNotMix) {

@@ -29,7 +29,7 @@ struct SyntheticRun {
 class SyntheticStore {
  public:
   // Creates (overwrites) `path`; `format` is meta.format.
-  explicit SyntheticStore(const std::string& path, const std::string& format = "codelevel-store-2");
+  explicit SyntheticStore(const std::string& path, const std::string& format = "codelevel-store-3");
   ~SyntheticStore();
   SyntheticStore(const SyntheticStore&) = delete;
   SyntheticStore& operator=(const SyntheticStore&) = delete;

@@ -2,12 +2,16 @@
 // (left byte-for-byte intact), and safe concurrent writes from several threads.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <thread>
 
 #include "../harness/harness_test_util.h"
 #include "common/data_path.h"
 #include "common/error.h"
+#include "common/numerics_version.h"
 #include "harness/run_plan.h"
+#include "results/results_export.h"
+#include "results/run_records.h"
 #include "results/run_update.h"
 #include "results/store.h"
 #include "results/store_lock.h"
@@ -114,6 +118,100 @@ TEST(Store, ConcurrentWritersAreSafe) {
          "SELECT count(*) FROM runs WHERE status = 'finished' AND iterations_done = 100");
   ASSERT_TRUE(f.step());
   EXPECT_EQ(f.int64(0), static_cast<std::int64_t>(plan.size()));
+}
+
+// A store registered with a tiny study, ppo #0 finished with `cpu` seconds of CPU time.
+std::string finished_run(Store& store, std::optional<double> cpu) {
+  Study study = parse_study(testing::tiny_study("c", 1), "c.toml");
+  const auto plan = plan_study(study);
+  store.register_study(study, run_identities(plan), run_identities(plan));
+  store.start_run(plan[0].run_id, "h", true);
+  RunUpdate u;
+  u.run_id = plan[0].run_id;
+  for (int i = 0; i < 3; ++i) {
+    IterationMetrics m;
+    m.iteration = i;
+    m.mean_return = i;
+    u.iterations.push_back(m);
+  }
+  u.status = "finished";
+  u.iterations_done = 3;
+  u.seconds = 4.5;
+  u.cpu_seconds = cpu;
+  store.update_run(u);
+  return plan[0].run_id;
+}
+
+// Makes the store at `path` what a format-2 build wrote: no runs.cpu_seconds, meta.format 2.
+void downgrade_to_format_2(const std::string& path) {
+  Db raw(path, SQLITE_OPEN_READWRITE);
+  raw.exec("ALTER TABLE runs DROP COLUMN cpu_seconds");
+  raw.exec("UPDATE meta SET value = 'codelevel-store-2' WHERE key = 'format'");
+}
+
+std::string format_of(const Store& s) {
+  Stmt q(store_connection(s), "SELECT value FROM meta WHERE key = 'format'");
+  return q.step() ? q.text(0) : "";
+}
+
+TEST(Store, RecordsCpuSecondsAndExportsThem) {
+  TempDir dir;
+  Store store = Store::open_or_create(dir / "r.db");
+  const std::string id = finished_run(store, 1.25);
+  ASSERT_TRUE(store.find_run(id)->cpu_seconds.has_value());
+  EXPECT_EQ(*store.find_run(id)->cpu_seconds, 1.25);
+  const auto timed = timed_finished_runs(store, "h", numerics_version());
+  ASSERT_EQ(timed.size(), 1u);
+  EXPECT_EQ(timed[0].cpu_seconds, 1.25);
+  EXPECT_EQ(timed[0].seconds, 4.5);
+  export_results(dir / "r.db", {"c"}, dir / "out");
+  EXPECT_NE(read_file(dir / "out/timing.csv").find("run_id,seconds,cpu_seconds,host\n"),
+            std::string::npos);
+  import_results(dir / "out", dir / "b.db");
+  Store b = Store::open_existing(dir / "b.db", false);
+  ASSERT_TRUE(b.find_run(id)->cpu_seconds.has_value());
+  EXPECT_EQ(*b.find_run(id)->cpu_seconds, 1.25);
+}
+
+TEST(Store, RunWithoutCpuTimeDoesNotCalibrate) {
+  TempDir dir;
+  Store store = Store::open_or_create(dir / "r.db");
+  const std::string id = finished_run(store, std::nullopt);
+  EXPECT_FALSE(store.find_run(id)->cpu_seconds.has_value());
+  EXPECT_TRUE(timed_finished_runs(store, "h", numerics_version()).empty());
+  export_results(dir / "r.db", {"c"}, dir / "out");
+  import_results(dir / "out", dir / "b.db");
+  EXPECT_FALSE(Store::open_existing(dir / "b.db", false).find_run(id)->cpu_seconds.has_value());
+}
+
+TEST(Store, Format2StoreIsReadAsIsAndUpgradedWhenWritten) {
+  TempDir dir;
+  std::string id;
+  {
+    Store store = Store::open_or_create(dir / "r.db");
+    id = finished_run(store, 2.0);
+  }
+  downgrade_to_format_2(dir / "r.db");
+  {
+    Store ro = Store::open_existing(dir / "r.db", false);
+    EXPECT_EQ(format_of(ro), "codelevel-store-2");
+    ASSERT_TRUE(ro.find_run(id).has_value());
+    EXPECT_FALSE(ro.find_run(id)->cpu_seconds.has_value());
+    EXPECT_TRUE(timed_finished_runs(ro, "h", numerics_version()).empty());
+    export_results(dir / "r.db", {"c"}, dir / "out");
+  }
+  {
+    Store ro = Store::open_existing(dir / "r.db", false);
+    EXPECT_EQ(format_of(ro), "codelevel-store-2");  // reading changed nothing
+  }
+  Store rw = Store::open_existing(dir / "r.db", true);
+  EXPECT_EQ(format_of(rw), kStoreFormat);
+  EXPECT_FALSE(rw.find_run(id)->cpu_seconds.has_value());
+  EXPECT_EQ(rw.find_run(id)->seconds, 4.5);
+  Store again = Store::open_existing(dir / "r.db", true);  // upgrading twice is harmless
+  EXPECT_EQ(format_of(again), kStoreFormat);
+  import_results(dir / "out", dir / "b.db");
+  EXPECT_FALSE(Store::open_existing(dir / "b.db", false).find_run(id)->cpu_seconds.has_value());
 }
 
 }  // namespace
