@@ -3,18 +3,15 @@
 // steps, so their items/s are directly comparable:
 //   BM_EnvStep/<id>:    Task::step (frame_skip mj_step + reward, termination, observation), with
 //                       Task::reset whenever the episode ends, as in a rollout;
-//   BM_MjStepLoop/<id>: frame_skip bare mj_step calls on a private mjData of the same mjModel,
-//                       mj_resetData + mj_forward every 1000 env steps (no termination logic).
+//   BM_MjStepLoop/<id>: Task::bare_physics (frame_skip bare mj_step calls on a private mjData of
+//                       the same mjModel), a reset every 1000 env steps (no termination logic).
 #include <benchmark/benchmark.h>
-#include <mujoco/mujoco.h>
 
-#include <cmath>
 #include <string>
 #include <vector>
 
 #include "bench/env_benchmarks.h"
 #include "common/rng.h"
-#include "envs/mujoco_task.h"
 #include "envs/task.h"
 
 namespace codelevel::bench {
@@ -48,32 +45,21 @@ void BM_EnvStep(benchmark::State& state, const std::string& id) {
 
 void BM_MjStepLoop(benchmark::State& state, const std::string& id) {
   auto task = make_task(id);
-  const auto* mt = dynamic_cast<const MujocoTask*>(task.get());
-  if (mt == nullptr) {
-    state.SkipWithError("not a MujocoTask");
-    return;
-  }
-  const mjModel* m = mt->model();
-  const int frame_skip = static_cast<int>(std::lround(task->info().dt / m->opt.timestep));
-  mjData* d = mj_makeData(m);
-  mj_forward(m, d);
+  const auto physics = task->bare_physics();
   Rng rng(2);
   std::vector<double> action(task->info().act_dim);
   int since_reset = 0;
   for (auto _ : state) {
     random_action(task->info(), rng, action);
-    for (int i = 0; i < m->nu; ++i) d->ctrl[i] = action[i];
-    for (int k = 0; k < frame_skip; ++k) mj_step(m, d);
+    physics->step(action);
     if (++since_reset == 1000) {
-      mj_resetData(m, d);
-      mj_forward(m, d);
+      physics->reset();
       since_reset = 0;
     }
-    benchmark::DoNotOptimize(d->qpos[0]);
+    benchmark::DoNotOptimize(physics->probe());
   }
-  mj_deleteData(d);
   state.SetItemsProcessed(state.iterations());
-  state.counters["frame_skip"] = frame_skip;
+  state.counters["frame_skip"] = physics->frame_skip();
 }
 
 }  // namespace

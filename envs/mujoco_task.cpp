@@ -8,6 +8,38 @@
 #include "common/error.h"
 
 namespace codelevel {
+namespace {
+
+// BarePhysics on a private mjData of a shared compiled model.
+class MujocoBarePhysics : public BarePhysics {
+ public:
+  MujocoBarePhysics(std::shared_ptr<const mjModel> model, int frame_skip)
+      : model_(std::move(model)), data_(mj_makeData(model_.get())), frame_skip_(frame_skip) {
+    reset();
+  }
+  ~MujocoBarePhysics() override { mj_deleteData(data_); }
+  MujocoBarePhysics(const MujocoBarePhysics&) = delete;
+  MujocoBarePhysics& operator=(const MujocoBarePhysics&) = delete;
+
+  void step(std::span<const double> control) override {
+    const mjModel* m = model_.get();
+    for (int i = 0; i < m->nu; ++i) data_->ctrl[i] = control[i];
+    for (int k = 0; k < frame_skip_; ++k) mj_step(m, data_);
+  }
+  void reset() override {
+    mj_resetData(model_.get(), data_);
+    mj_forward(model_.get(), data_);
+  }
+  int frame_skip() const override { return frame_skip_; }
+  double probe() const override { return data_->qpos[0]; }
+
+ private:
+  std::shared_ptr<const mjModel> model_;
+  mjData* data_ = nullptr;
+  int frame_skip_ = 1;
+};
+
+}  // namespace
 
 MujocoTask::MujocoTask(TaskInfo info, const MujocoTaskOptions& options)
     : info_(std::move(info)),
@@ -28,6 +60,10 @@ MujocoTask::MujocoTask(TaskInfo info, const MujocoTaskOptions& options)
 }
 
 MujocoTask::~MujocoTask() { mj_deleteData(data_); }
+
+std::unique_ptr<BarePhysics> MujocoTask::bare_physics() const {
+  return std::make_unique<MujocoBarePhysics>(model_, options_.frame_skip);
+}
 
 void MujocoTask::reset() {
   const mjModel* m = model_.get();

@@ -37,6 +37,7 @@ class MujocoTask : public Task {
   std::span<const double> observation() const override { return obs_; }
   int episode_steps() const override { return steps_; }
   Rng& rng() override { return rng_; }
+  std::unique_ptr<BarePhysics> bare_physics() const override;
 
   // The compiled model (for tests and benchmarks).
   const mjModel* model() const { return model_.get(); }

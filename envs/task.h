@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "common/rng.h"
+#include "envs/bare_physics.h"
 
 namespace codelevel {
 
@@ -74,6 +75,9 @@ class Task {
 
   // The reset-noise stream (exposed for checkpoints).
   virtual Rng& rng() = 0;
+
+  // A bare simulator of this task's model with a state of its own (the task is not touched).
+  virtual std::unique_ptr<BarePhysics> bare_physics() const = 0;
 };
 
 // Creates the task with the given env id; throws InputError naming an unknown id.

@@ -1,7 +1,5 @@
 #include "bench/physics_limit/physics_limit.h"
 
-#include <mujoco/mujoco.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -14,7 +12,6 @@
 #include "common/fma_peak.h"
 #include "common/rng.h"
 #include "common/thread_cpu_time.h"
-#include "envs/mujoco_task.h"
 #include "envs/task.h"
 
 namespace codelevel::bench {
@@ -75,54 +72,39 @@ class EnvPhysics {
   double sink_ = 0.0;
 };
 
-// The bare mj_step loop of the same model: frame_skip mj_step calls per env step on a private
-// mjData, random ctrl per env step, mj_resetData + mj_forward every 1000 env steps.
-class BarePhysics {
+// The bare physics of the same model (Task::bare_physics): frame_skip physics steps per env step,
+// random control per env step, a reset every 1000 env steps.
+class BareLoop {
  public:
-  BarePhysics(const std::string& env, std::uint64_t seed)
-      : task_(make_task(env)), rng_(derive_seed(seed, "bench_actions")) {
-    const auto* mt = dynamic_cast<const MujocoTask*>(task_.get());
-    if (mt == nullptr) throw InputError(env + " is not a MuJoCo task");
-    m_ = mt->model();
-    frame_skip_ = static_cast<int>(std::lround(task_->info().dt / m_->opt.timestep));
-    d_ = mj_makeData(m_);
-    mj_resetData(m_, d_);
-    mj_forward(m_, d_);
-    action_.resize(task_->info().act_dim);
-  }
-  ~BarePhysics() { mj_deleteData(d_); }
-  BarePhysics(const BarePhysics&) = delete;
-  BarePhysics& operator=(const BarePhysics&) = delete;
-  // Times `steps` more env steps' worth of mj_step calls.
+  BareLoop(const std::string& env, std::uint64_t seed)
+      : task_(make_task(env)),
+        physics_(task_->bare_physics()),
+        rng_(derive_seed(seed, "bench_actions")),
+        action_(static_cast<std::size_t>(task_->info().act_dim)) {}
+  // Times `steps` more env steps' worth of physics steps.
   Timing run(std::int64_t steps) {
     return timed([&] {
       for (std::int64_t s = 0; s < steps; ++s) {
         random_action(task_->info(), rng_, action_);
-        for (int i = 0; i < m_->nu; ++i) d_->ctrl[i] = action_[i];
-        for (int k = 0; k < frame_skip_; ++k) mj_step(m_, d_);
-        if (++done_ % 1000 == 0) {
-          mj_resetData(m_, d_);
-          mj_forward(m_, d_);
-        }
+        physics_->step(action_);
+        if (++done_ % 1000 == 0) physics_->reset();
       }
     });
   }
 
  private:
   std::unique_ptr<Task> task_;
+  std::unique_ptr<BarePhysics> physics_;
   Rng rng_;
-  const mjModel* m_ = nullptr;
-  mjData* d_ = nullptr;
-  int frame_skip_ = 1;
-  std::int64_t done_ = 0;
   std::vector<double> action_;
+  std::int64_t done_ = 0;
 };
 
 RepeatTiming time_repeat(const TrainConfig& config, std::uint64_t seed,
                          std::uint64_t physics_seed) {
   Trainer trainer(config, seed);
   EnvPhysics physics(config.env, physics_seed);
-  BarePhysics bare(config.env, physics_seed);
+  BareLoop bare(config.env, physics_seed);
   RepeatTiming r;
   auto add = [](Timing& sum, const Timing& t) {
     sum.wall += t.wall;
