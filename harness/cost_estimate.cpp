@@ -147,7 +147,8 @@ CostEstimate estimate_cost(const std::vector<PlannedRun>& runs,
     std::string line = "calibration: measured on this machine (" + calibration_key() +
                        "): " + std::to_string(options.calibration_iterations) +
                        " iterations of the ppo and trpo presets per task, diagnostics off, "
-                       "thread CPU time per phase;";
+                       "thread CPU time per phase, the least of " +
+                       std::to_string(kCalibrationRepeats) + " repeats;";
     if (!measured_now.empty()) {
       line += " " + std::to_string(measured_now.size()) + " measured now (" +
               fmt("%.1f", measured_seconds) + " s CPU)";

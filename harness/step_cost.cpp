@@ -151,24 +151,50 @@ std::string step_cost_cache_path() {
   return "";
 }
 
-std::string calibration_key() { return cpu_model() + " | numerics " + numerics_version(); }
+std::string calibration_key() {
+  return cpu_model() + " | numerics " + numerics_version() + " | least of " +
+         std::to_string(kCalibrationRepeats);
+}
+
+namespace {
+
+// One timing of `iterations` iterations of `config` from seed 0: the phases in wall clock and the
+// iterations' thread CPU time.
+struct PhaseTimes {
+  double rollout = 0, gae = 0, value = 0, policy = 0, cpu = 0;
+};
+
+PhaseTimes time_phases(const TrainConfig& config) {
+  Trainer trainer(config, 0);
+  PhaseTimes p;
+  while (!trainer.finished()) {
+    const double i0 = thread_cpu_seconds();
+    const IterationMetrics m = trainer.run_iteration();
+    p.cpu += thread_cpu_seconds() - i0;
+    p.rollout += m.seconds_rollout;
+    p.gae += m.seconds_gae;
+    p.value += m.seconds_value;
+    p.policy += m.seconds_policy;
+  }
+  return p;
+}
+
+}  // namespace
 
 StepCost measure_step_cost(const std::string& step, const std::string& env, int iterations) {
   const TrainConfig config = resolve_config(
       step, env, {"iterations=" + std::to_string(iterations), "diagnostics_every=0"});
   const double c0 = thread_cpu_seconds();
-  Trainer trainer(config, 0);
-  double rollout = 0, gae = 0, value = 0, policy = 0, wall = 0, cpu = 0;
-  while (!trainer.finished()) {
-    const double i0 = thread_cpu_seconds();
-    const IterationMetrics m = trainer.run_iteration();
-    cpu += thread_cpu_seconds() - i0;
-    rollout += m.seconds_rollout;
-    gae += m.seconds_gae;
-    value += m.seconds_value;
-    policy += m.seconds_policy;
+  // Every repeat does the same work (same seed); the one with the least CPU time was disturbed
+  // least by the other processes on the machine.
+  PhaseTimes best = time_phases(config);
+  for (int r = 1; r < kCalibrationRepeats; ++r) {
+    const PhaseTimes p = time_phases(config);
+    if (p.cpu < best.cpu) best = p;
   }
-  wall = rollout + gae + value + policy;
+  const double rollout = best.rollout, gae = best.gae, value = best.value, policy = best.policy,
+               cpu = best.cpu;
+  const double wall = rollout + gae + value + policy;
   // The phases are timed in wall clock; their shares of the iterations' thread CPU time are the
   // cost (robust to other processes on the machine).
   const double to_cpu = wall > 0 ? cpu / wall : 1.0;

@@ -1,7 +1,9 @@
 // What an iteration of training costs on this machine, for estimates before a sweep
 // (`codelevel sweep/slurm --estimate`). Two calibrations:
 //   measured  a short in-process calibration: a few iterations of the `ppo` and of the `trpo`
-//             preset on each task (diagnostics off), timed phase by phase in thread CPU time and
+//             preset on each task (diagnostics off), repeated kCalibrationRepeats times (the
+//             same work each time; the repeat with the least CPU time counts, since a busy
+//             neighbour inflates even thread CPU time), timed phase by phase in thread CPU time and
 //             cached in a small file keyed by the CPU model and the numerics version; a config's
 //             iteration then costs rollout x env steps (training + heldout batch) + value epochs
 //             x samples + policy (PPO: epochs x samples; TRPO: samples), so PPO and TRPO differ in
@@ -23,6 +25,9 @@
 #include "results/store.h"
 
 namespace codelevel::harness {
+
+// Repeats of a measured calibration; the least CPU time of them counts.
+inline constexpr int kCalibrationRepeats = 3;
 
 // The measured phase costs of one (policy step method, task) on this machine.
 struct StepCost {
@@ -63,7 +68,8 @@ double predicted_seconds(const StepCost& cost, const TrainConfig& config, int fr
 // $HOME/.cache/codelevel/step-costs.tsv (empty if neither variable is set).
 std::string step_cost_cache_path();
 
-// The machine and build a calibration belongs to: the CPU model name and the numerics version.
+// The machine and build a calibration belongs to: the CPU model name, the numerics version and
+// the calibration method (its repeats).
 std::string calibration_key();
 
 // Measured calibrations for every (step, env) in `needed`: from the cache file if it holds them
