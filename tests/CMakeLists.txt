@@ -23,4 +23,7 @@ codelevel_test_folder(stats codelevel_stats)
 codelevel_test_folder(results codelevel_results codelevel_harness)
 codelevel_test_folder(harness codelevel_harness)
 codelevel_test_folder(report codelevel_report)
-codelevel_test_folder(apps codelevel_common)
+# Every test that runs the codelevel command, whatever part of it the test is about; the fixtures
+# of the harness and report tests are shared from their folders.
+codelevel_test_folder(apps codelevel_harness codelevel_report)
+target_sources(apps_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/report/synthetic_store.cpp)

@@ -4,8 +4,8 @@
 
 #include <filesystem>
 
+#include "../report/fixtures.h"
 #include "common/rng.h"
-#include "fixtures.h"
 #include "report/figures.h"
 
 namespace codelevel::report {

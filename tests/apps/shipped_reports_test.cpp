@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
+#include "../harness/harness_test_util.h"
 #include "common/data_path.h"
-#include "harness_test_util.h"
 
 namespace fs = std::filesystem;
 

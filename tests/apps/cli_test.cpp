@@ -14,7 +14,7 @@
 #include <sstream>
 #include <thread>
 
-#include "harness_test_util.h"
+#include "../harness/harness_test_util.h"
 #include "results/store.h"
 
 namespace codelevel::harness {

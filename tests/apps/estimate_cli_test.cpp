@@ -7,7 +7,7 @@
 #include <regex>
 #include <string>
 
-#include "harness_test_util.h"
+#include "../harness/harness_test_util.h"
 
 namespace codelevel::harness {
 

@@ -4,7 +4,7 @@
 // documents the exit codes and shows --confidence as 0.95.
 #include <gtest/gtest.h>
 
-#include "fixtures.h"
+#include "../report/fixtures.h"
 
 namespace codelevel::report {
 namespace {
