@@ -1,6 +1,7 @@
 // The one agent driver (harness/agent_driver.h): its checkpoint cadence, its stop at an
 // iteration boundary and its divergence rule are those of both `train` and `sweep`; a stored run
-// with iterations but no checkpoint is refused, never silently restarted.
+// with iterations but no checkpoint is refused, never silently restarted (`train` failing a
+// diverged run: tests/apps/agent_driver_cli_test.cpp).
 #include "harness/agent_driver.h"
 
 #include <gtest/gtest.h>
@@ -105,20 +106,6 @@ TEST(AgentDriver, AStoredRunWithoutItsCheckpointIsNotRestarted) {
   Stmt q(store_connection(st), "SELECT count(*) FROM iterations");
   ASSERT_TRUE(q.step());
   EXPECT_EQ(q.int64(0), 3) << "the stored rows stay";
-}
-
-TEST(AgentDriver, TrainFailsADivergedRunAsTheSweepDoes) {
-  testing::TempDir dir;
-  const testing::ProcResult r = testing::codelevel(
-      "train --algo ppo --env Hopper-v2 --steps 320 --set steps_per_iteration=64 --set "
-      "num_minibatches=2 --set ppo_epochs=1 --set value_epochs=1 --set policy_lr=1e6 --set "
-      "value_lr=1e6 -q --out " +
-      dir / "run");
-  EXPECT_EQ(r.status, 3) << r.out;
-  EXPECT_NE(r.out.find("run diverged"), std::string::npos) << r.out;
-  const std::string summary = testing::read_file(dir / "run/summary.toml");
-  EXPECT_NE(summary.find("status = \"failed\""), std::string::npos) << summary;
-  EXPECT_NE(summary.find("reason = \"diverged"), std::string::npos) << summary;
 }
 
 }  // namespace

@@ -1,7 +1,8 @@
 // Checkpoints carry a checksum: every single-bit flip and every truncation of a sealed checkpoint
-// is refused by name; `train --resume` refuses a corrupted checkpoint.bin (exit 2), and a sweep
-// records a run whose stored checkpoint BLOB is corrupted as failed (never silently restarts it),
-// after which --retry-failed trains it from scratch to the uninterrupted result.
+// is refused by name, and a sweep records a run whose stored checkpoint BLOB is corrupted as failed
+// (never silently restarts it), after which --retry-failed trains it from scratch to the
+// uninterrupted result (`train --resume` of a corrupted checkpoint.bin:
+// tests/apps/checkpoint_seal_cli_test.cpp).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -19,9 +20,7 @@ using namespace results;
 namespace {
 
 using testing::digests;
-using testing::read_file;
 using testing::TempDir;
-using testing::write_file;
 
 TEST(CheckpointSeal, EveryBitFlipAndTruncationIsDetected) {
   std::string payload;
@@ -44,27 +43,6 @@ TEST(CheckpointSeal, EveryBitFlipAndTruncationIsDetected) {
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("checkpoint of run X is corrupted"), std::string::npos);
   }
-}
-
-TEST(CheckpointSeal, TrainResumeRefusesACorruptedCheckpoint) {
-  TempDir dir;
-  const std::string train =
-      "train --algo ppo --env Hopper-v2 --seed 3 --steps 1024 --set steps_per_iteration=256 "
-      "--set num_minibatches=4 --set ppo_epochs=1 --set value_epochs=1 -q --checkpoint-every 2 "
-      "--out " +
-      dir / "run";
-  ASSERT_EQ(testing::codelevel(train).status, 0);
-  const std::string path = dir / "run/checkpoint.bin";
-  const std::string good = read_file(path);
-  ASSERT_GT(good.size(), 1000u);
-  std::string bad = good;
-  bad[bad.size() / 2] = static_cast<char>(bad[bad.size() / 2] ^ 0x10);  // one bit
-  write_file(path, bad);
-  const auto r = testing::codelevel(train + " --resume");
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find("checkpoint.bin' is corrupted (checksum mismatch)"), std::string::npos)
-      << r.out;
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
 }
 
 TEST(CheckpointSeal, SweepRecordsACorruptedStoredCheckpointAsFailed) {

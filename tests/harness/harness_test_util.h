@@ -8,12 +8,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli_run.h"
+#include "common/error.h"
 #include "results/run_digest.h"
 #include "results/store.h"
 #include "results/store_connection.h"
@@ -69,6 +71,16 @@ inline std::string tiny_study(const std::string& name, int agents, int steps = 7
   s += "algos = [" + algos + "]\n";
   s += kTinySets;
   return s;
+}
+
+// The message of the InputError that `f` throws, or "" when it throws none.
+inline std::string input_error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 
 // Result of a subprocess.

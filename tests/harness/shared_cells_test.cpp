@@ -1,6 +1,7 @@
 // Runs are identified by their cell's resolved configuration, so studies that share a cell share
 // its runs: a second study trains only the cells the first did not, and the selection flags
-// (--only-agents, --only-envs) train a part of a study without changing its definition.
+// (--only-agents, --only-envs) train a part of a study without changing its definition (`sweep
+// --print-plan` marking reused runs: tests/apps/shared_cells_cli_test.cpp).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -65,26 +66,6 @@ TEST(SharedCells, SecondStudyTrainsOnlyItsNewCells) {
     EXPECT_EQ(c.finished, 1) << c.cell;
   }
   EXPECT_EQ(second_cells, 6);
-}
-
-TEST(SharedCells, PrintPlanMarksReusedRuns) {
-  TempDir dir;
-  testing::write_file(dir / "first.toml", testing::tiny_study("first", 1, 512, "\"ppo\""));
-  testing::write_file(dir / "second.toml",
-                      testing::tiny_study("second", 1, 512, "\"ppo\", \"ppo-m\""));
-  ASSERT_EQ(
-      testing::codelevel("sweep --study " + dir / "first.toml" + " --store " + dir / "s.db" + " -q")
-          .status,
-      0);
-  const auto r = testing::codelevel("sweep --study " + dir / "second.toml" + " --store " +
-                                    dir / "s.db" + " -q --print-plan");
-  ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("plan ppo/Hopper-v2 #0"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("(finished: reused from study first)"), std::string::npos) << r.out;
-  EXPECT_EQ(r.out.find("plan ppo-m/Hopper-v2 #0 seed"), r.out.find("plan ppo-m/Hopper-v2 #0"));
-  const auto line = r.out.substr(r.out.find("plan ppo-m/Hopper-v2 #0"));
-  EXPECT_EQ(line.substr(0, line.find('\n')).find("reused"), std::string::npos) << line;
-  EXPECT_NE(r.out.find("1 trained now, 1 already finished"), std::string::npos) << r.out;
 }
 
 TEST(SharedCells, OnlyFlagsTrainAPartAndKeepTheDefinition) {

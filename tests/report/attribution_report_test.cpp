@@ -1,12 +1,13 @@
 // The attribution section of reports of design studies: effects of a synthetic store with known
-// main effects and interactions, missing design points, and a tiny design study swept and reported
-// end to end through the CLI.
+// main effects and interactions, and missing design points (a tiny design study swept and reported
+// end to end through the command: tests/apps/attribution_report_cli_test.cpp).
 #include <gtest/gtest.h>
 
-#include <filesystem>
+#include <cmath>
+#include <string>
 
+#include "design_study.h"
 #include "fixtures.h"
-#include "report/figures.h"
 #include "report/study_report.h"
 #include "report/table_render.h"
 #include "results/study.h"
@@ -15,32 +16,8 @@
 namespace codelevel::report {
 namespace {
 
-namespace fs = std::filesystem;
-using testing::run_codelevel;
+using testing::design_study_toml;
 using testing::SyntheticStore;
-
-// 2^(4-1), D = ABC, over clip_eps (A), value_clipping (B), reward_scaling (C), activation (D).
-std::string design_study_toml(int agents, int steps, const std::string& sets) {
-  return "name = \"dsn\"\ndescription = \"design test\"\nreduced = true\nscore = \"final5\"\n"
-         "agents = " +
-         std::to_string(agents) + "\nsteps = " + std::to_string(steps) +
-         "\nenvs = [\"Hopper-v2\"]\nalgos = [\"ppo\"]\n" + sets + R"([design]
-kind = "fractional-factorial"
-generators = ["D = ABC"]
-[[design.factor]]
-key = "clip_eps"
-levels = [1e32, 0.2]
-[[design.factor]]
-key = "value_clipping"
-levels = [false, true]
-[[design.factor]]
-key = "reward_scaling"
-levels = ["none", "returns"]
-[[design.factor]]
-key = "activation"
-levels = ["relu", "tanh"]
-)";
-}
 
 // Two agents per point, final5 = 1000 + 200 A - 80 B + 50 AB +- 10: effects A = +400, B = -160,
 // AB = CD = +100, the rest 0; the +-10 give a within-point variance of 200, so
@@ -139,45 +116,6 @@ TEST(AttributionReport, MissingDesignPointsAreNamedAndNoEffectsComputed) {
   EXPECT_NE(md.find("ppo/Hopper-v2/clip_eps=0.2/value_clipping=true/reward_scaling=returns/"
                     "activation=tanh"),
             std::string::npos);
-}
-
-// Eight design points, one 256-step iteration each: sweep (with --print-plan) and report.
-TEST(AttributionReport, TinyDesignStudyEndToEnd) {
-  const std::string dir = testing::temp_dir("attr-e2e");
-  const std::string study = dir + "/dsn.toml";
-  testing::write_text(study, design_study_toml(1, 256,
-                                               "set = [\"steps_per_iteration=256\", "
-                                               "\"num_minibatches=4\", \"ppo_epochs=2\", "
-                                               "\"value_epochs=2\", \"diagnostics_every=0\"]\n"));
-  const std::string store = dir + "/r.db";
-  const auto sweep = run_codelevel("sweep --study '" + study + "' --store '" + store +
-                                   "' --jobs 2 --quiet --print-plan");
-  ASSERT_EQ(sweep.exit_code, 0) << sweep.out << sweep.err;
-  EXPECT_NE(sweep.out.find("design: 2^(4-1) fractional factorial, 8 runs, resolution IV"),
-            std::string::npos)
-      << sweep.out;
-  EXPECT_NE(sweep.out.find("  AB = CD\n"), std::string::npos);
-  EXPECT_NE(sweep.out.find("8 runs: 8 trained now"), std::string::npos) << sweep.out;
-  const std::string out = dir + "/report";
-  const auto r =
-      run_codelevel("report --store '" + store + "' --study '" + study + "' --out '" + out + "'");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
-  const std::string md = testing::read_text(out + "/report.md");
-  EXPECT_NE(md.find("## Attribution: fractional-factorial effects"), std::string::npos);
-  EXPECT_NE(md.find("Lenth's pseudo standard error of all 7 contrasts"), std::string::npos) << md;
-  EXPECT_NE(md.find("PPO's ratio clip (clip_eps 1e+32 -> 0.2) has main effect"), std::string::npos);
-  const std::string html = testing::read_text(out + "/report.html");
-  EXPECT_NE(html.find("<h2 id=\"attribution\">"), std::string::npos);
-  EXPECT_NE(html.find("id=\"effects-ppo-Hopper-v2\""), std::string::npos);
-  EXPECT_TRUE(fs::exists(out + "/effects.csv"));
-  EXPECT_TRUE(fs::exists(out + "/figures/attribution_halfnormal_ppo_Hopper-v2.gp"));
-  EXPECT_TRUE(fs::exists(out + "/figures/attribution_pareto_ppo_Hopper-v2.dat"));
-  if (gnuplot_available()) {
-    EXPECT_TRUE(fs::exists(out + "/figures/attribution_pareto_ppo_Hopper-v2.svg")) << r.err;
-    EXPECT_NE(html.find("id=\"fig-attribution_halfnormal_ppo_Hopper-v2\""), std::string::npos);
-    // The learning curves (8 rows) and the two attribution figures.
-    EXPECT_NE(r.err.find("figures: 3/3 rendered by gnuplot"), std::string::npos) << r.err;
-  }
 }
 
 }  // namespace

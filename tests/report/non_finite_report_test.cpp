@@ -1,84 +1,25 @@
 // Non-finite values in a store are divergence: the report names the run, leaves its cell out of
-// every comparison and never prints inf as a score; a text 'NaN' is read as NaN, not 0.
+// every comparison and never prints inf as a score; a text 'NaN' is read as NaN, not 0 (`report
+// --check` and `report` of such stores: tests/apps/non_finite_report_cli_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
+#include <string>
 
-#include "fixtures.h"
+#include "non_finite_store.h"
 #include "report/paper_comparison.h"
-#include "report/study_report.h"
-#include "report/table_render.h"
 #include "results/study_results.h"
 
 namespace codelevel::report {
 namespace {
 
+using testing::cell_with_bad_agent;
+using testing::kInf;
+using testing::kNaN;
+using testing::make_store;
+using testing::markdown_of;
+using testing::StoreFiles;
 using testing::SyntheticStore;
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// A temp dir holding synth.toml and results.db; fill_synth without (skip_algo, skip_env), then
-// `extra` adds runs.
-struct StoreFiles {
-  std::string dir, study, store;
-};
-
-StoreFiles make_store(const std::string& tag,
-                      const std::function<bool(const std::string&, const std::string&)>& skip,
-                      const std::function<void(SyntheticStore&)>& extra) {
-  StoreFiles s;
-  s.dir = testing::temp_dir(tag);
-  s.study = s.dir + "/synth.toml";
-  s.store = s.dir + "/results.db";
-  testing::write_text(s.study, testing::synth_study_toml());
-  SyntheticStore st(s.store);
-  testing::fill_synth(st, testing::paper_mean, skip);
-  extra(st);
-  return s;
-}
-
-// Four agents at the paper's mean on (algo, env); agent `bad` has `value` at iteration 8.
-void cell_with_bad_agent(SyntheticStore& st, const std::string& algo, const std::string& env,
-                         int bad, double value, int bad2 = -1, double value2 = 0.0) {
-  const double m = testing::paper_mean(algo, env);
-  const double offsets[4] = {-60, -20, 20, 60};
-  for (int r = 0; r < 4; ++r) {
-    std::vector<double> curve(10, m + offsets[r]);
-    if (r == bad) curve[8] = value;
-    if (r == bad2) curve[8] = value2;
-    testing::add_agent(st, algo, env, r, curve);
-  }
-}
-
-std::string markdown_of(const StoreFiles& s) {
-  const StudyResults results = load_study_results(s.store, s.study);
-  ReportOptions opt;
-  opt.store_label = "results.db";
-  opt.generator_version = "v";
-  return render_markdown(build_report(results, opt));
-}
-
-TEST(NonFiniteReport, InfiniteIterationNamesTheRunAndLeavesTheCellOut) {
-  const StoreFiles s = make_store(
-      "inf",
-      [](const std::string& a, const std::string& e) { return a == "ppo" && e == "Hopper-v2"; },
-      [](SyntheticStore& st) { cell_with_bad_agent(st, "ppo", "Hopper-v2", 2, kInf); });
-  const std::string md = markdown_of(s);
-  for (const char* shown : {"inf [", "| inf", "+inf |", "-inf |"}) {
-    EXPECT_EQ(md.find(shown), std::string::npos) << shown << "\n" << md;
-  }
-  EXPECT_NE(md.find("ppo/Hopper-v2: excluded"), std::string::npos) << md;
-  EXPECT_NE(md.find("replicate 2"), std::string::npos) << md;
-  EXPECT_NE(md.find("mean_return = +infinity at iteration 8"), std::string::npos) << md;
-  EXPECT_NE(md.find("7/8 cells consistent with the paper"), std::string::npos) << md;
-  // --check: a diverged run in a finished store is a regression.
-  const auto r =
-      testing::run_codelevel("report --store '" + s.store + "' --study '" + s.study + "' --check");
-  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.err.find("ppo/Hopper-v2"), std::string::npos) << r.err;
-}
 
 TEST(NonFiniteReport, PlusAndMinusInfinityInOneCellAreNotAnOverlap) {
   const StoreFiles s = make_store(
@@ -93,19 +34,6 @@ TEST(NonFiniteReport, PlusAndMinusInfinityInOneCellAreNotAnOverlap) {
   EXPECT_NE(md.find("mean_return = +infinity at iteration 8"), std::string::npos) << md;
   EXPECT_NE(md.find("mean_return = -infinity at iteration 8"), std::string::npos) << md;
   EXPECT_NE(md.find("7/8 cells consistent with the paper"), std::string::npos) << md;
-}
-
-TEST(NonFiniteReport, InfinityInAWelchCellDoesNotAbortTheReport) {
-  // TRPO+ > TRPO runs a Welch test on the TRPO cell; before the fix Boost aborted the report.
-  const StoreFiles s = make_store(
-      "welch",
-      [](const std::string& a, const std::string& e) { return a == "trpo" && e == "Walker2d-v2"; },
-      [](SyntheticStore& st) { cell_with_bad_agent(st, "trpo", "Walker2d-v2", 1, kInf); });
-  const auto r =
-      testing::run_codelevel("report --store '" + s.store + "' --study '" + s.study + "'");
-  EXPECT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("TRPO+ > TRPO on Walker2d-v2: **not resolved**"), std::string::npos)
-      << r.out;
 }
 
 TEST(NonFiniteReport, TextNanInMeanReturnIsReadAsNanNotZero) {
