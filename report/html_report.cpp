@@ -1,9 +1,11 @@
 #include "report/html_report.h"
 
 #include <cmath>
+#include <cstdint>
 #include <fstream>
-#include <set>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -37,6 +39,13 @@ std::string inline_svg(const std::string& path) {
   const std::string text = s.str();
   const std::size_t start = text.find("<svg");
   return start == std::string::npos ? "" : text.substr(start);
+}
+
+// The values as "a, b", or "-" for none.
+std::string joined(const std::vector<std::string>& values) {
+  std::string out;
+  for (const std::string& x : values) out += (out.empty() ? "" : ", ") + x;
+  return out.empty() ? std::string("-") : out;
 }
 
 std::string paper_text(const stats::PaperCell& p) {
@@ -235,37 +244,27 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
        "<thead><tr><th>cell</th><th>finished</th><th>failed</th><th>pending/running</th>"
        "<th>seeds</th><th>config hash</th><th>numerics version</th><th>mean wall time [s]</th>"
        "</tr></thead>\n<tbody>\n";
-  for (const CellSummary& s : r.summaries) {
-    const CellResults& c = *s.cell;
-    std::set<std::string> hashes, versions;
+  for (std::size_t i = 0; i < r.summaries.size(); ++i) {
+    const CellResults& c = *r.summaries[i].cell;
+    const CellProvenance& p = r.provenance[i];
     std::string seeds;
-    double secs = 0.0;
-    for (const AgentRun& a : c.finished) {
-      hashes.insert(a.config_hash);
-      versions.insert(a.numerics_version);
-      seeds += (seeds.empty() ? "" : " ") + std::to_string(a.seed);
-      secs += a.seconds;
+    for (const std::int64_t seed : p.seeds) {
+      seeds += (seeds.empty() ? "" : " ") + std::to_string(seed);
     }
-    auto join = [](const std::set<std::string>& v) {
-      std::string out;
-      for (const std::string& x : v) out += (out.empty() ? "" : ", ") + x;
-      return out.empty() ? std::string("-") : out;
-    };
     o << "<tr><td>" << html_escape(cell_string(c.key)) << "</td><td>" << c.finished.size()
       << "</td><td>" << c.failed << "</td><td>" << c.unfinished << "</td><td><small>"
       << html_escape(seeds.empty() ? "-" : seeds) << "</small></td><td>"
-      << html_escape(join(hashes)) << "</td><td>" << html_escape(join(versions)) << "</td><td>"
-      << (c.finished.empty() ? "-" : fmt::format("{:.1f}", secs / c.finished.size()))
-      << "</td></tr>\n";
+      << html_escape(joined(p.config_hashes)) << "</td><td>"
+      << html_escape(joined(p.numerics_versions)) << "</td><td>"
+      << (p.mean_seconds ? fmt::format("{:.1f}", *p.mean_seconds) : "-") << "</td></tr>\n";
   }
   o << "</tbody>\n</table>\n";
-  for (const CellSummary& s : r.summaries) {
-    std::set<std::string> shown;
-    for (const AgentRun& a : s.cell->finished) {
-      if (!shown.insert(a.config_hash).second) continue;
-      o << "<details><summary>" << html_escape(cell_string(s.cell->key)) << ": configuration "
-        << html_escape(a.config_hash) << " (numerics version " << html_escape(a.numerics_version)
-        << ")</summary>\n<pre>" << html_escape(a.config_toml) << "</pre></details>\n";
+  for (std::size_t i = 0; i < r.summaries.size(); ++i) {
+    for (const AgentRun* a : r.provenance[i].configurations) {
+      o << "<details><summary>" << html_escape(cell_string(r.summaries[i].cell->key))
+        << ": configuration " << html_escape(a->config_hash) << " (numerics version "
+        << html_escape(a->numerics_version) << ")</summary>\n<pre>" << html_escape(a->config_toml)
+        << "</pre></details>\n";
     }
   }
   o << "</body>\n</html>\n";

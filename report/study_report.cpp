@@ -279,6 +279,8 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   const Study& d = results.study;
   r.declaration = report_declaration(results.file_study);
   r.summaries = summarize_cells(results, options.score, options.bootstrap);
+  for (const CellSummary& s : r.summaries) r.provenance.push_back(cell_provenance(*s.cell));
+  r.numerics_versions = numerics_versions(r.provenance);
   if (r.declaration.attribution) {
     r.attribution = build_attribution(results, r.summaries, options.score);
   }
@@ -440,11 +442,11 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
                         " method; the paper states only a 1000-sample bootstrap.");
     }
   }
-  for (const CellSummary& s : r.summaries) {
-    std::set<std::string> hashes, versions, foreign;
+  for (std::size_t i = 0; i < r.summaries.size(); ++i) {
+    const CellSummary& s = r.summaries[i];
+    const CellProvenance& p = r.provenance[i];
+    std::set<std::string> foreign;
     for (const AgentRun& a : s.cell->finished) {
-      hashes.insert(a.config_hash);
-      versions.insert(a.numerics_version);
       if (a.numerics_version.rfind("foreign", 0) == 0) {
         foreign.insert(fmt::format("{} on {} ({}, {} env steps)", a.algo, a.env, a.numerics_version,
                                    a.env_steps.empty() ? 0 : a.env_steps.back()));
@@ -458,16 +460,16 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
           "cell's counterpart; their algorithm, task and budget are their own.",
           cell_string(s.cell->key), what));
     }
-    if (hashes.size() > 1) {
+    if (p.config_hashes.size() > 1) {
       r.notes.push_back(fmt::format("Cell {} mixes {} configurations (config hashes differ).",
-                                    cell_string(s.cell->key), hashes.size()));
+                                    cell_string(s.cell->key), p.config_hashes.size()));
     }
-    if (versions.size() > 1) {
+    if (p.numerics_versions.size() > 1) {
       std::string names;
-      for (const std::string& v : versions) names += (names.empty() ? "" : ", ") + v;
+      for (const std::string& v : p.numerics_versions) names += (names.empty() ? "" : ", ") + v;
       r.notes.push_back(fmt::format(
           "Cell {} mixes agents of {} numerics versions ({}): code that may compute other numbers.",
-          cell_string(s.cell->key), versions.size(), names));
+          cell_string(s.cell->key), p.numerics_versions.size(), names));
     }
     if (s.no_score > 0) {
       r.notes.push_back(fmt::format(

@@ -1,8 +1,8 @@
 // Everything a report shows, computed once and rendered by table_render, html_report and
-// figures: per-cell summaries, the comparison of every cell with the paper's value, AAI/ACLI
-// with CIs, the paper's claims checked against our data (holds / reversed / not resolved), the
-// rliable aggregates, notes on where and why we differ, and the powered regression checks
-// against the paper and a reference store.
+// figures (which only format it): per-cell summaries and provenance, the comparison of every cell
+// with the paper's value, AAI/ACLI with CIs, the paper's claims checked against our data (holds /
+// reversed / not resolved), the rliable aggregates, notes on where and why we differ, and the
+// powered regression checks against the paper and a reference store.
 #pragma once
 
 #include <optional>
@@ -11,6 +11,7 @@
 
 #include "report/ablation_panels.h"
 #include "report/attribution_section.h"
+#include "report/cell_provenance.h"
 #include "report/cell_summary.h"
 #include "report/learning_curves.h"
 #include "report/paper_comparison.h"
@@ -79,6 +80,8 @@ struct StudyReport {
                                                              // (absent: not in the paper table)
   std::optional<stats::PaperTable> paper;                    // the paper table compared with
   std::vector<TableRow> rows;                                // table layout
+  std::vector<CellProvenance> provenance;                    // per summary: its agents' origin
+  std::vector<std::string> numerics_versions;                // of every finished agent, sorted
   std::vector<std::string> metric_names;   // declared "aai"/"acli", in order: the metric rows
   std::vector<MetricRow> metrics;          // per env, one row per metric_names entry
   std::vector<ClaimCheck> claims;          // the declared claims, per claim per env

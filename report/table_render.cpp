@@ -48,13 +48,10 @@ std::string reason_missing(const CellResults& c) {
   return s;
 }
 
-std::string code_versions(const StudyResults& r) {
-  std::set<std::string> v;
-  for (const CellResults& c : r.cells) {
-    for (const AgentRun& a : c.finished) v.insert(a.numerics_version);
-  }
+// The numerics versions as "a, b", or "-" for none.
+std::string versions_text(const std::vector<std::string>& versions) {
   std::string s;
-  for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
+  for (const std::string& x : versions) s += (s.empty() ? "" : ", ") + x;
   return s.empty() ? "-" : s;
 }
 
@@ -123,7 +120,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
     << " env steps per agent; definition "
     << (r.results->definition_from_store ? "as run, from the store" : "from " + d.source) << ".\n";
   o << "- Store: " << r.options.store_label << "; runs of numerics version(s) "
-    << code_versions(*r.results) << "; report by codelevel " << r.options.generator_version
+    << versions_text(r.numerics_versions) << "; report by codelevel " << r.options.generator_version
     << ".\n";
   if (r.paper) {
     o << "- Paper: " << r.paper->source << "; " << r.paper->agents << " agents per estimate, "
