@@ -221,6 +221,15 @@ void check_acli_claim(StudyReport& r, const ClaimSpec& claim,
   }
 }
 
+// The distinct numbers of agents behind the cells with a CI, ascending.
+std::vector<std::size_t> agents_per_estimate(const std::vector<CellSummary>& summaries) {
+  std::set<std::size_t> ns;
+  for (const CellSummary& s : summaries) {
+    if (s.ci) ns.insert(s.scores.size());
+  }
+  return {ns.begin(), ns.end()};
+}
+
 // The paper's value of each summary's cell (absent: a grid cell, or not in the paper table).
 std::vector<std::optional<stats::PaperCell>> paper_cells(const StudyReport& r) {
   std::vector<std::optional<stats::PaperCell>> out;
@@ -281,6 +290,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   r.summaries = summarize_cells(results, options.score, options.bootstrap);
   for (const CellSummary& s : r.summaries) r.provenance.push_back(cell_provenance(*s.cell));
   r.numerics_versions = numerics_versions(r.provenance);
+  r.agents_per_estimate = agents_per_estimate(r.summaries);
   if (r.declaration.attribution) {
     r.attribution = build_attribution(results, r.summaries, options.score);
   }
@@ -402,15 +412,11 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
     r.notes.push_back(
         fmt::format("The paper does not state which per-agent score its tables use; ours use {}.",
                     stats::score_name(options.score)));
-    std::size_t min_n = SIZE_MAX;
-    for (const CellSummary& s : r.summaries) {
-      if (s.ci) min_n = std::min(min_n, s.scores.size());
-    }
-    if (min_n != SIZE_MAX && min_n < 80) {
+    if (!r.agents_per_estimate.empty() && r.agents_per_estimate.front() < 80) {
       r.notes.push_back(fmt::format(
           "Some cells have {} agents, fewer than the paper's {} per estimate, so their CIs are "
           "wider.",
-          min_n, r.paper->agents));
+          r.agents_per_estimate.front(), r.paper->agents));
     }
   }
   {

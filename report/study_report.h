@@ -5,6 +5,7 @@
 // powered regression checks against the paper and a reference store.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -82,6 +83,7 @@ struct StudyReport {
   std::vector<TableRow> rows;                                // table layout
   std::vector<CellProvenance> provenance;                    // per summary: its agents' origin
   std::vector<std::string> numerics_versions;                // of every finished agent, sorted
+  std::vector<std::size_t> agents_per_estimate;              // distinct agent counts of CI cells
   std::vector<std::string> metric_names;   // declared "aai"/"acli", in order: the metric rows
   std::vector<MetricRow> metrics;          // per env, one row per metric_names entry
   std::vector<ClaimCheck> claims;          // the declared claims, per claim per env

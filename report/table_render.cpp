@@ -1,6 +1,5 @@
 #include "report/table_render.h"
 
-#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -263,10 +262,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
 std::string render_latex(const StudyReport& r) {
   const Study& d = r.results->study;
   std::ostringstream o;
-  std::set<std::size_t> ns;
-  for (const CellSummary& s : r.summaries) {
-    if (s.ci) ns.insert(s.scores.size());
-  }
+  const std::vector<std::size_t>& ns = r.agents_per_estimate;
   const bool uniform_n = ns.size() <= 1;
   const std::size_t cols = d.envs.size();
   o << "% codelevel report, study " << d.name << (r.reduced ? " (REDUCED PROTOCOL)" : "")
@@ -280,7 +276,7 @@ std::string render_latex(const StudyReport& r) {
                               stats::ci_method_name(r.options.bootstrap.method),
                               r.options.bootstrap.resamples, r.options.bootstrap.seed));
   if (uniform_n && !ns.empty()) {
-    o << "; " << *ns.begin() << " agents per estimate";
+    o << "; " << ns.front() << " agents per estimate";
   } else if (!ns.empty()) {
     o << "; agents per estimate in parentheses";
   }
