@@ -230,6 +230,21 @@ std::vector<std::size_t> agents_per_estimate(const std::vector<CellSummary>& sum
   return {ns.begin(), ns.end()};
 }
 
+// Per summary, the index of its cell's check in `check` (the last with its cell string; -1: none).
+std::vector<int> check_cells(const std::vector<CellSummary>& summaries,
+                             const RegressionCheck& check) {
+  std::vector<int> out;
+  for (const CellSummary& s : summaries) {
+    const std::string name = cell_string(s.cell->key);
+    int idx = -1;
+    for (std::size_t i = 0; i < check.cells.size(); ++i) {
+      if (check.cells[i].cell == name) idx = static_cast<int>(i);
+    }
+    out.push_back(idx);
+  }
+  return out;
+}
+
 // The paper's value of each summary's cell (absent: a grid cell, or not in the paper table).
 std::vector<std::optional<stats::PaperCell>> paper_cells(const StudyReport& r) {
   std::vector<std::optional<stats::PaperCell>> out;
@@ -272,6 +287,13 @@ const MetricRow* StudyReport::metric(const std::string& name, const std::string&
     if (m.metric == name && m.env == env) return &m;
   }
   return nullptr;
+}
+
+const CellCheck* StudyReport::paper_check_of(std::size_t summary) const {
+  if (!paper_check || summary >= paper_check_cells.size() || paper_check_cells[summary] < 0) {
+    return nullptr;
+  }
+  return &paper_check->cells[static_cast<std::size_t>(paper_check_cells[summary])];
 }
 
 std::vector<const RegressionCheck*> StudyReport::checks() const {
@@ -354,6 +376,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   if (r.paper && r.tolerance) {
     r.paper_check =
         check_against_paper(r.summaries, r.paper_cells, d, *r.paper, *r.tolerance, alpha);
+    r.paper_check_cells = check_cells(r.summaries, *r.paper_check);
   }
   if (options.reference && r.tolerance) {
     r.reference_summaries = summarize_cells(*options.reference, options.score, options.bootstrap);

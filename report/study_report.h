@@ -103,6 +103,8 @@ struct StudyReport {
   std::optional<RegressionCheck> paper_check;      // against the paper (study with tolerance+paper)
   std::vector<CellSummary> reference_summaries;    // the reference store's cells, if given
   std::optional<RegressionCheck> reference_check;  // against the reference store, if given
+  std::vector<int> paper_check_cells;              // per summary: index into paper_check->cells
+                                                   // of its cell's check (-1: none)
 
   // The one-line agreement summary ("11/12 cells consistent with the paper ...").
   std::string summary_line() const;
@@ -113,6 +115,8 @@ struct StudyReport {
   std::vector<const RegressionCheck*> checks() const;
   // The metric row of `metric` on `env`, or nullptr.
   const MetricRow* metric(const std::string& metric, const std::string& env) const;
+  // The paper check of summaries[summary]'s cell (paper_check_cells), or nullptr.
+  const CellCheck* paper_check_of(std::size_t summary) const;
 };
 
 // Builds the report of `results` (which must outlive it, as must options.reference) as the

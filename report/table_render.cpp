@@ -409,13 +409,7 @@ std::string render_csv(const StudyReport& r) {
       o << ",,,";
     }
     o << "," << tol << ",";
-    const CellCheck* chk = nullptr;
-    if (r.paper_check) {
-      for (const CellCheck& x : r.paper_check->cells) {
-        if (x.cell == cell_string(k)) chk = &x;
-      }
-    }
-    if (chk) {
+    if (const CellCheck* chk = r.paper_check_of(i)) {
       o << check_outcome_id(chk->outcome) << "," << csv_field(chk->reason) << ","
         << (chk->test ? fmt_exact(chk->test->min_detectable) : "") << ","
         << (chk->test ? fmt_exact(chk->power_at_tolerance) : "");
