@@ -87,9 +87,9 @@ void SyntheticStore::add_run(const SyntheticRun& r) {
   } else {
     sqlite3_bind_text(s, 12, r.failure_reason.c_str(), -1, SQLITE_TRANSIENT);
   }
-  sqlite3_bind_double(s, 13, 12.5);
+  sqlite3_bind_double(s, 13, r.seconds);
   sqlite3_bind_int(s, 14, static_cast<int>(r.mean_returns.size()));
-  sqlite3_bind_text(s, 15, "test0001+float32", -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 15, r.numerics_version.c_str(), -1, SQLITE_TRANSIENT);
   if (sqlite3_step(s) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
   sqlite3_finalize(s);
   exec("BEGIN");

@@ -22,7 +22,9 @@ struct SyntheticRun {
   std::vector<double> episodes;      // episodes.return in completion order (NaN: text 'NaN')
   bool diagnostics = false;          // write train and heldout diagnostics every 2 iterations
   std::string config_toml = "step = \"ppo\"\nclip_eps = 0.2\n";  // runs.config_toml
-  std::string config_hash;  // runs.config_hash ("" = "cfg-<algo>")
+  std::string config_hash;                            // runs.config_hash ("" = "cfg-<algo>")
+  std::string numerics_version = "test0001+float32";  // runs.numerics_version
+  double seconds = 12.5;                              // runs.seconds
 };
 
 // A new store file with the schema and meta.format.
