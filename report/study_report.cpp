@@ -221,6 +221,30 @@ void check_acli_claim(StudyReport& r, const ClaimSpec& claim,
   }
 }
 
+// The distinct numbers of agents behind the cells with a CI, ascending.
+std::vector<std::size_t> agents_per_estimate(const std::vector<CellSummary>& summaries) {
+  std::set<std::size_t> ns;
+  for (const CellSummary& s : summaries) {
+    if (s.ci) ns.insert(s.scores.size());
+  }
+  return {ns.begin(), ns.end()};
+}
+
+// Per summary, the index of its cell's check in `check` (the last with its cell string; -1: none).
+std::vector<int> check_cells(const std::vector<CellSummary>& summaries,
+                             const RegressionCheck& check) {
+  std::vector<int> out;
+  for (const CellSummary& s : summaries) {
+    const std::string name = cell_string(s.cell->key);
+    int idx = -1;
+    for (std::size_t i = 0; i < check.cells.size(); ++i) {
+      if (check.cells[i].cell == name) idx = static_cast<int>(i);
+    }
+    out.push_back(idx);
+  }
+  return out;
+}
+
 // The paper's value of each summary's cell (absent: a grid cell, or not in the paper table).
 std::vector<std::optional<stats::PaperCell>> paper_cells(const StudyReport& r) {
   std::vector<std::optional<stats::PaperCell>> out;
@@ -265,6 +289,13 @@ const MetricRow* StudyReport::metric(const std::string& name, const std::string&
   return nullptr;
 }
 
+const CellCheck* StudyReport::paper_check_of(std::size_t summary) const {
+  if (!paper_check || summary >= paper_check_cells.size() || paper_check_cells[summary] < 0) {
+    return nullptr;
+  }
+  return &paper_check->cells[static_cast<std::size_t>(paper_check_cells[summary])];
+}
+
 std::vector<const RegressionCheck*> StudyReport::checks() const {
   std::vector<const RegressionCheck*> out;
   if (paper_check) out.push_back(&*paper_check);
@@ -279,6 +310,9 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   const Study& d = results.study;
   r.declaration = report_declaration(results.file_study);
   r.summaries = summarize_cells(results, options.score, options.bootstrap);
+  for (const CellSummary& s : r.summaries) r.provenance.push_back(cell_provenance(*s.cell));
+  r.numerics_versions = numerics_versions(r.provenance);
+  r.agents_per_estimate = agents_per_estimate(r.summaries);
   if (r.declaration.attribution) {
     r.attribution = build_attribution(results, r.summaries, options.score);
   }
@@ -342,6 +376,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   if (r.paper && r.tolerance) {
     r.paper_check =
         check_against_paper(r.summaries, r.paper_cells, d, *r.paper, *r.tolerance, alpha);
+    r.paper_check_cells = check_cells(r.summaries, *r.paper_check);
   }
   if (options.reference && r.tolerance) {
     r.reference_summaries = summarize_cells(*options.reference, options.score, options.bootstrap);
@@ -400,15 +435,11 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
     r.notes.push_back(
         fmt::format("The paper does not state which per-agent score its tables use; ours use {}.",
                     stats::score_name(options.score)));
-    std::size_t min_n = SIZE_MAX;
-    for (const CellSummary& s : r.summaries) {
-      if (s.ci) min_n = std::min(min_n, s.scores.size());
-    }
-    if (min_n != SIZE_MAX && min_n < 80) {
+    if (!r.agents_per_estimate.empty() && r.agents_per_estimate.front() < 80) {
       r.notes.push_back(fmt::format(
           "Some cells have {} agents, fewer than the paper's {} per estimate, so their CIs are "
           "wider.",
-          min_n, r.paper->agents));
+          r.agents_per_estimate.front(), r.paper->agents));
     }
   }
   {
@@ -440,11 +471,11 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
                         " method; the paper states only a 1000-sample bootstrap.");
     }
   }
-  for (const CellSummary& s : r.summaries) {
-    std::set<std::string> hashes, versions, foreign;
+  for (std::size_t i = 0; i < r.summaries.size(); ++i) {
+    const CellSummary& s = r.summaries[i];
+    const CellProvenance& p = r.provenance[i];
+    std::set<std::string> foreign;
     for (const AgentRun& a : s.cell->finished) {
-      hashes.insert(a.config_hash);
-      versions.insert(a.numerics_version);
       if (a.numerics_version.rfind("foreign", 0) == 0) {
         foreign.insert(fmt::format("{} on {} ({}, {} env steps)", a.algo, a.env, a.numerics_version,
                                    a.env_steps.empty() ? 0 : a.env_steps.back()));
@@ -458,16 +489,16 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
           "cell's counterpart; their algorithm, task and budget are their own.",
           cell_string(s.cell->key), what));
     }
-    if (hashes.size() > 1) {
+    if (p.config_hashes.size() > 1) {
       r.notes.push_back(fmt::format("Cell {} mixes {} configurations (config hashes differ).",
-                                    cell_string(s.cell->key), hashes.size()));
+                                    cell_string(s.cell->key), p.config_hashes.size()));
     }
-    if (versions.size() > 1) {
+    if (p.numerics_versions.size() > 1) {
       std::string names;
-      for (const std::string& v : versions) names += (names.empty() ? "" : ", ") + v;
+      for (const std::string& v : p.numerics_versions) names += (names.empty() ? "" : ", ") + v;
       r.notes.push_back(fmt::format(
           "Cell {} mixes agents of {} numerics versions ({}): code that may compute other numbers.",
-          cell_string(s.cell->key), versions.size(), names));
+          cell_string(s.cell->key), p.numerics_versions.size(), names));
     }
     if (s.no_score > 0) {
       r.notes.push_back(fmt::format(

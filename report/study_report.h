@@ -1,16 +1,18 @@
 // Everything a report shows, computed once and rendered by table_render, html_report and
-// figures: per-cell summaries, the comparison of every cell with the paper's value, AAI/ACLI
-// with CIs, the paper's claims checked against our data (holds / reversed / not resolved), the
-// rliable aggregates, notes on where and why we differ, and the powered regression checks
-// against the paper and a reference store.
+// figures (which only format it): per-cell summaries and provenance, the comparison of every cell
+// with the paper's value, AAI/ACLI with CIs, the paper's claims checked against our data (holds /
+// reversed / not resolved), the rliable aggregates, notes on where and why we differ, and the
+// powered regression checks against the paper and a reference store.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "report/ablation_panels.h"
 #include "report/attribution_section.h"
+#include "report/cell_provenance.h"
 #include "report/cell_summary.h"
 #include "report/learning_curves.h"
 #include "report/paper_comparison.h"
@@ -79,6 +81,9 @@ struct StudyReport {
                                                              // (absent: not in the paper table)
   std::optional<stats::PaperTable> paper;                    // the paper table compared with
   std::vector<TableRow> rows;                                // table layout
+  std::vector<CellProvenance> provenance;                    // per summary: its agents' origin
+  std::vector<std::string> numerics_versions;                // of every finished agent, sorted
+  std::vector<std::size_t> agents_per_estimate;              // distinct agent counts of CI cells
   std::vector<std::string> metric_names;   // declared "aai"/"acli", in order: the metric rows
   std::vector<MetricRow> metrics;          // per env, one row per metric_names entry
   std::vector<ClaimCheck> claims;          // the declared claims, per claim per env
@@ -98,6 +103,8 @@ struct StudyReport {
   std::optional<RegressionCheck> paper_check;      // against the paper (study with tolerance+paper)
   std::vector<CellSummary> reference_summaries;    // the reference store's cells, if given
   std::optional<RegressionCheck> reference_check;  // against the reference store, if given
+  std::vector<int> paper_check_cells;              // per summary: index into paper_check->cells
+                                                   // of its cell's check (-1: none)
 
   // The one-line agreement summary ("11/12 cells consistent with the paper ...").
   std::string summary_line() const;
@@ -108,6 +115,8 @@ struct StudyReport {
   std::vector<const RegressionCheck*> checks() const;
   // The metric row of `metric` on `env`, or nullptr.
   const MetricRow* metric(const std::string& metric, const std::string& env) const;
+  // The paper check of summaries[summary]'s cell (paper_check_cells), or nullptr.
+  const CellCheck* paper_check_of(std::size_t summary) const;
 };
 
 // Builds the report of `results` (which must outlive it, as must options.reference) as the

@@ -1,6 +1,5 @@
 #include "report/table_render.h"
 
-#include <set>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -48,13 +47,10 @@ std::string reason_missing(const CellResults& c) {
   return s;
 }
 
-std::string code_versions(const StudyResults& r) {
-  std::set<std::string> v;
-  for (const CellResults& c : r.cells) {
-    for (const AgentRun& a : c.finished) v.insert(a.numerics_version);
-  }
+// The numerics versions as "a, b", or "-" for none.
+std::string versions_text(const std::vector<std::string>& versions) {
   std::string s;
-  for (const std::string& x : v) s += (s.empty() ? "" : ", ") + x;
+  for (const std::string& x : versions) s += (s.empty() ? "" : ", ") + x;
   return s.empty() ? "-" : s;
 }
 
@@ -123,7 +119,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
     << " env steps per agent; definition "
     << (r.results->definition_from_store ? "as run, from the store" : "from " + d.source) << ".\n";
   o << "- Store: " << r.options.store_label << "; runs of numerics version(s) "
-    << code_versions(*r.results) << "; report by codelevel " << r.options.generator_version
+    << versions_text(r.numerics_versions) << "; report by codelevel " << r.options.generator_version
     << ".\n";
   if (r.paper) {
     o << "- Paper: " << r.paper->source << "; " << r.paper->agents << " agents per estimate, "
@@ -266,10 +262,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
 std::string render_latex(const StudyReport& r) {
   const Study& d = r.results->study;
   std::ostringstream o;
-  std::set<std::size_t> ns;
-  for (const CellSummary& s : r.summaries) {
-    if (s.ci) ns.insert(s.scores.size());
-  }
+  const std::vector<std::size_t>& ns = r.agents_per_estimate;
   const bool uniform_n = ns.size() <= 1;
   const std::size_t cols = d.envs.size();
   o << "% codelevel report, study " << d.name << (r.reduced ? " (REDUCED PROTOCOL)" : "")
@@ -283,7 +276,7 @@ std::string render_latex(const StudyReport& r) {
                               stats::ci_method_name(r.options.bootstrap.method),
                               r.options.bootstrap.resamples, r.options.bootstrap.seed));
   if (uniform_n && !ns.empty()) {
-    o << "; " << *ns.begin() << " agents per estimate";
+    o << "; " << ns.front() << " agents per estimate";
   } else if (!ns.empty()) {
     o << "; agents per estimate in parentheses";
   }
@@ -416,13 +409,7 @@ std::string render_csv(const StudyReport& r) {
       o << ",,,";
     }
     o << "," << tol << ",";
-    const CellCheck* chk = nullptr;
-    if (r.paper_check) {
-      for (const CellCheck& x : r.paper_check->cells) {
-        if (x.cell == cell_string(k)) chk = &x;
-      }
-    }
-    if (chk) {
+    if (const CellCheck* chk = r.paper_check_of(i)) {
       o << check_outcome_id(chk->outcome) << "," << csv_field(chk->reason) << ","
         << (chk->test ? fmt_exact(chk->test->min_detectable) : "") << ","
         << (chk->test ? fmt_exact(chk->power_at_tolerance) : "");
