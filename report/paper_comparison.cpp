@@ -62,4 +62,12 @@ PaperComparison compare_with_paper(double mean, double lo, double hi,
   return c;
 }
 
+std::optional<PaperComparison> compare_cell_with_paper(const CellSummary& cell,
+                                                       const stats::PaperCell& paper) {
+  if (cell.ci) return compare_with_paper(cell.ci->mean, cell.ci->lo, cell.ci->hi, paper);
+  if (cell.excluded) return unresolved_comparison(NAN, paper, "excluded: a diverged run");
+  if (cell.mean) return unresolved_comparison(*cell.mean, paper, "fewer than 2 agents");
+  return std::nullopt;
+}
+
 }  // namespace codelevel::report

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "report/cell_summary.h"
 #include "stats/bootstrap.h"
 #include "stats/paper_reference.h"
 
@@ -44,5 +45,11 @@ PaperComparison compare_with_paper(double mean, double lo, double hi,
 // difference of the means.
 PaperComparison unresolved_comparison(double mean, const stats::PaperCell& paper,
                                       const std::string& reason);
+
+// A cell summary against the paper's cell: compare_with_paper on its CI, else not resolved
+// ("excluded: a diverged run", "fewer than 2 agents"); absent if the cell has neither a mean nor
+// an exclusion.
+std::optional<PaperComparison> compare_cell_with_paper(const CellSummary& cell,
+                                                       const stats::PaperCell& paper);
 
 }  // namespace codelevel::report

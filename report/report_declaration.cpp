@@ -121,7 +121,7 @@ bool ReportDeclaration::has_figure(FigureKind kind) const {
 }
 
 const std::vector<std::string>& aggregate_names() {
-  static const std::vector<std::string> names = {"aai", "acli", "rliable"};
+  static const std::vector<std::string> names = {"aai", "acli", "rliable", "scores"};
   return names;
 }
 

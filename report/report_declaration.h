@@ -1,7 +1,8 @@
 // What a study reports, as declared in its TOML's [report] section (reference/studies/README.md):
 //   [report]
 //   claims = ["acli-gt-aai", "trpo-plus-gt-trpo"]   # ids of report/claim_registry.h
-//   aggregates = ["aai", "acli", "rliable"]         # statistics across cells
+//   aggregates = ["aai", "acli", "rliable", "scores"]  # statistics across cells; "scores":
+//                                                     # every cell under each score definition
 //   attribution = true                              # effects of a [design] study
 //   [[report.figure]]
 //   kind = "ablation"                               # learning_curves | performance_profile |

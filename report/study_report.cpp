@@ -354,15 +354,8 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   for (std::size_t i = 0; i < r.summaries.size(); ++i) {
     const CellSummary& s = r.summaries[i];
     std::optional<PaperComparison> cmp;
-    if (r.paper_cells[i] && (s.mean || s.excluded)) {
-      const stats::PaperCell& p = *r.paper_cells[i];
-      if (s.ci) {
-        cmp = compare_with_paper(s.ci->mean, s.ci->lo, s.ci->hi, p);
-      } else if (s.excluded) {
-        cmp = unresolved_comparison(NAN, p, "excluded: a diverged run");
-      } else {
-        cmp = unresolved_comparison(*s.mean, p, "fewer than 2 agents");
-      }
+    if (r.paper_cells[i]) cmp = compare_cell_with_paper(s, *r.paper_cells[i]);
+    if (cmp) {
       ++r.compared;
       if (cmp->verdict == Verdict::overlap) ++r.consistent;
       if (cmp->verdict == Verdict::higher) ++r.higher;
@@ -370,6 +363,9 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
       if (cmp->verdict == Verdict::not_resolved) ++r.unresolved;
     }
     r.comparisons.push_back(cmp);
+  }
+  if (r.declaration.has_aggregate("scores")) {
+    r.score_definitions = score_definitions(results, r.paper_cells, options.bootstrap);
   }
   const double alpha = 1.0 - options.bootstrap.confidence;
   r.tolerance = options.tolerance ? options.tolerance : d.tolerance;

@@ -18,6 +18,7 @@
 #include "report/paper_comparison.h"
 #include "report/regression_check.h"
 #include "report/report_declaration.h"
+#include "report/score_definitions.h"
 #include "report/stored_results.h"
 #include "report/study_aggregates.h"
 #include "report/verdict.h"
@@ -84,9 +85,10 @@ struct StudyReport {
   std::vector<CellProvenance> provenance;                    // per summary: its agents' origin
   std::vector<std::string> numerics_versions;                // of every finished agent, sorted
   std::vector<std::size_t> agents_per_estimate;              // distinct agent counts of CI cells
-  std::vector<std::string> metric_names;   // declared "aai"/"acli", in order: the metric rows
-  std::vector<MetricRow> metrics;          // per env, one row per metric_names entry
-  std::vector<ClaimCheck> claims;          // the declared claims, per claim per env
+  std::vector<std::string> metric_names;  // declared "aai"/"acli", in order: the metric rows
+  std::vector<MetricRow> metrics;         // per env, one row per metric_names entry
+  std::vector<ScoreDefinition> score_definitions;  // declared "scores": per definition
+  std::vector<ClaimCheck> claims;                  // the declared claims, per claim per env
   std::vector<AblationPanels> ablations;   // per declared ablation figure, algorithm and env
   std::vector<EnvCurves> learning_curves;  // per env, if declared and the table has <= 10 rows
   std::optional<AttributionAnalysis> attribution;  // effects of a study with a [design]
