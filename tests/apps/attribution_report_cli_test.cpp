@@ -8,14 +8,15 @@
 
 #include "../report/design_study.h"
 #include "../report/synthetic_store.h"
+#include "cli_run.h"
 #include "report/figures.h"
 
 namespace codelevel::report {
 namespace {
 
 namespace fs = std::filesystem;
+using ::codelevel::testing::run_split;
 using testing::design_study_toml;
-using testing::run_codelevel;
 
 // Eight design points, one 256-step iteration each: sweep (with --print-plan) and report.
 TEST(AttributionReport, TinyDesignStudyEndToEnd) {
@@ -26,9 +27,9 @@ TEST(AttributionReport, TinyDesignStudyEndToEnd) {
                                                "\"num_minibatches=4\", \"ppo_epochs=2\", "
                                                "\"value_epochs=2\", \"diagnostics_every=0\"]\n"));
   const std::string store = dir + "/r.db";
-  const auto sweep = run_codelevel("sweep --study '" + study + "' --store '" + store +
-                                   "' --jobs 2 --quiet --print-plan");
-  ASSERT_EQ(sweep.exit_code, 0) << sweep.out << sweep.err;
+  const auto sweep = run_split("sweep --study '" + study + "' --store '" + store +
+                               "' --jobs 2 --quiet --print-plan");
+  ASSERT_EQ(sweep.status, 0) << sweep.out << sweep.err;
   EXPECT_NE(sweep.out.find("design: 2^(4-1) fractional factorial, 8 runs, resolution IV"),
             std::string::npos)
       << sweep.out;
@@ -36,8 +37,8 @@ TEST(AttributionReport, TinyDesignStudyEndToEnd) {
   EXPECT_NE(sweep.out.find("8 runs: 8 trained now"), std::string::npos) << sweep.out;
   const std::string out = dir + "/report";
   const auto r =
-      run_codelevel("report --store '" + store + "' --study '" + study + "' --out '" + out + "'");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+      run_split("report --store '" + store + "' --study '" + study + "' --out '" + out + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
   const std::string md = testing::read_text(out + "/report.md");
   EXPECT_NE(md.find("## Attribution: fractional-factorial effects"), std::string::npos);
   EXPECT_NE(md.find("Lenth's pseudo standard error of all 7 contrasts"), std::string::npos) << md;

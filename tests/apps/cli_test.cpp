@@ -3,18 +3,15 @@
 // intact), and the Slurm script.
 #include <gtest/gtest.h>
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <fcntl.h>
 #include <sys/stat.h>
-#include <chrono>
 
 #include <algorithm>
+#include <chrono>
 #include <sstream>
 #include <thread>
 
 #include "../harness/harness_test_util.h"
+#include "cli_run.h"
 #include "results/store.h"
 
 namespace codelevel::harness {
@@ -22,35 +19,13 @@ namespace codelevel::harness {
 using namespace results;
 namespace {
 
+using ::codelevel::testing::spawn_codelevel;
+using ::codelevel::testing::wait_status;
 using testing::codelevel;
 using testing::digests;
 using testing::read_file;
 using testing::TempDir;
 using testing::write_file;
-
-// Starts the codelevel binary with `args`, output to `log`; returns the pid.
-pid_t spawn(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(CODELEVEL_BINARY));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(CODELEVEL_BINARY, argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-// Waits for `pid` and returns its exit status (128 + signal when killed).
-int wait_for(pid_t pid) {
-  int st = 0;
-  waitpid(pid, &st, 0);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-}
 
 // Polls `query` (one integer) on a store until it is >= `at_least`; false on timeout.
 bool wait_until(const std::string& store, const std::string& query, long at_least,
@@ -91,12 +66,12 @@ TEST(Cli, SweepSurvivesKillMinus9) {
       "--jobs", "2",       "--checkpoint-every", "2",       "-q"};
   // Kill once a run has finished and another is part-way (checkpoint stored), then again later.
   for (int round = 0; round < 2; ++round) {
-    const pid_t pid = spawn(args, dir / "log.txt");
+    const pid_t pid = spawn_codelevel(args, dir / "log.txt");
     const bool hit = wait_until(
         dir / "cut.db",
         "SELECT count(*) FROM runs WHERE status = 'running' AND iterations_done >= 2", 1);
     kill(pid, SIGKILL);
-    EXPECT_EQ(wait_for(pid), 128 + SIGKILL);
+    EXPECT_EQ(wait_status(pid), 128 + SIGKILL);
     if (!hit) break;  // it finished before we could kill it (slow machine): still checked below
   }
   const long finished_before =
@@ -123,13 +98,13 @@ TEST(Cli, SweepSurvivesKillMinus9) {
 TEST(Cli, CtrlCCheckpointsAndExits130) {
   TempDir dir;
   write_file(dir / "k.toml", kill_study());
-  const pid_t pid = spawn({"sweep", "--study", dir / "k.toml", "--store", dir / "c.db", "--jobs",
-                           "2", "--checkpoint-every", "100", "-q"},
-                          dir / "log.txt");
+  const pid_t pid = spawn_codelevel({"sweep", "--study", dir / "k.toml", "--store", dir / "c.db",
+                                     "--jobs", "2", "--checkpoint-every", "100", "-q"},
+                                    dir / "log.txt");
   const bool hit =
       wait_until(dir / "c.db", "SELECT count(*) FROM runs WHERE status = 'running'", 1);
   kill(pid, SIGINT);
-  const int rc = wait_for(pid);
+  const int rc = wait_status(pid);
   if (hit && rc == 130) {
     // No run is left 'running', and interrupted runs kept their progress in a checkpoint.
     EXPECT_EQ(count(dir / "c.db", "SELECT count(*) FROM runs WHERE status = 'running'"), 0);
@@ -187,16 +162,17 @@ TEST(Cli, TrainResumeAfterKillIsBitIdentical) {
     a.insert(a.end(), extra.begin(), extra.end());
     return a;
   };
-  ASSERT_EQ(wait_for(spawn(with({"--out", dir / "full"}), dir / "full.log")), 0);
-  const pid_t pid = spawn(with({"--out", dir / "cut", "--checkpoint-every", "2"}), dir / "cut.log");
+  ASSERT_EQ(wait_status(spawn_codelevel(with({"--out", dir / "full"}), dir / "full.log")), 0);
+  const pid_t pid =
+      spawn_codelevel(with({"--out", dir / "cut", "--checkpoint-every", "2"}), dir / "cut.log");
   for (int i = 0; i < 3000 && !std::filesystem::exists(dir / "cut/checkpoint.bin"); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   kill(pid, SIGKILL);
-  wait_for(pid);
+  wait_status(pid);
   ASSERT_TRUE(std::filesystem::exists(dir / "cut/checkpoint.bin"));
-  const int rc = wait_for(spawn(with({"--out", dir / "cut", "--checkpoint-every", "2", "--resume"}),
-                                dir / "resume.log"));
+  const int rc = wait_status(spawn_codelevel(
+      with({"--out", dir / "cut", "--checkpoint-every", "2", "--resume"}), dir / "resume.log"));
   ASSERT_EQ(rc, 0) << read_file(dir / "resume.log");
   EXPECT_EQ(deterministic_metrics(dir / "cut/metrics.csv"),
             deterministic_metrics(dir / "full/metrics.csv"));

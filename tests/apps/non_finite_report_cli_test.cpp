@@ -6,10 +6,12 @@
 #include <string>
 
 #include "../report/non_finite_store.h"
+#include "cli_run.h"
 
 namespace codelevel::report {
 namespace {
 
+using ::codelevel::testing::run_split;
 using testing::cell_with_bad_agent;
 using testing::kInf;
 using testing::make_store;
@@ -31,9 +33,8 @@ TEST(NonFiniteReport, InfiniteIterationNamesTheRunAndLeavesTheCellOut) {
   EXPECT_NE(md.find("mean_return = +infinity at iteration 8"), std::string::npos) << md;
   EXPECT_NE(md.find("7/8 cells consistent with the paper"), std::string::npos) << md;
   // --check: a diverged run in a finished store is a regression.
-  const auto r =
-      testing::run_codelevel("report --store '" + s.store + "' --study '" + s.study + "' --check");
-  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  const auto r = run_split("report --store '" + s.store + "' --study '" + s.study + "' --check");
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("ppo/Hopper-v2"), std::string::npos) << r.err;
 }
 
@@ -43,9 +44,8 @@ TEST(NonFiniteReport, InfinityInAWelchCellDoesNotAbortTheReport) {
       "welch",
       [](const std::string& a, const std::string& e) { return a == "trpo" && e == "Walker2d-v2"; },
       [](SyntheticStore& st) { cell_with_bad_agent(st, "trpo", "Walker2d-v2", 1, kInf); });
-  const auto r =
-      testing::run_codelevel("report --store '" + s.store + "' --study '" + s.study + "'");
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto r = run_split("report --store '" + s.store + "' --study '" + s.study + "'");
+  EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("TRPO+ > TRPO on Walker2d-v2: **not resolved**"), std::string::npos)
       << r.out;
 }

@@ -5,11 +5,12 @@
 #include <gtest/gtest.h>
 
 #include "../report/fixtures.h"
+#include "cli_run.h"
 
 namespace codelevel::report {
 namespace {
 
-using testing::run_codelevel;
+using ::codelevel::testing::run_split;
 using testing::SyntheticStore;
 
 std::string paper_budget_toml() { return testing::synth_paper_budget_toml(); }
@@ -58,8 +59,8 @@ std::string check_args(const Paths& p, const std::string& store, const std::stri
 TEST(RegressionCheckCli, ConsistentWellPoweredStoreAgainstThePaperExitsZero) {
   const Paths p = setup("paper-ok", paper_budget_toml());
   const std::string store = make_store(p.dir + "/r.db", paper_budget_toml(), 4, 60);
-  const auto r = run_codelevel(check_args(p, store));
-  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  const auto r = run_split(check_args(p, store));
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("check: OK, 8 cells consistent and adequately powered"), std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("smallest detectable difference"), std::string::npos) << r.out;
@@ -72,8 +73,8 @@ TEST(RegressionCheckCli, RegressionAgainstThePaperExitsOne) {
                                          const double m = testing::paper_mean(a, e);
                                          return a == "ppo" && e == "Hopper-v2" ? 0.5 * m : m;
                                        });
-  const auto r = run_codelevel(check_args(p, store));
-  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  const auto r = run_split(check_args(p, store));
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("ppo/Hopper-v2: REGRESSION"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("check: REGRESSION, 1 of 8 cells"), std::string::npos) << r.err;
 }
@@ -81,8 +82,8 @@ TEST(RegressionCheckCli, RegressionAgainstThePaperExitsOne) {
 TEST(RegressionCheckCli, ReducedBudgetIsAProtocolDifferenceNotAPass) {
   const Paths p = setup("paper-budget", testing::synth_study_toml());
   const std::string store = make_store(p.dir + "/r.db", testing::synth_study_toml(), 4, 60);
-  const auto r = run_codelevel(check_args(p, store));
-  EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
+  const auto r = run_split(check_args(p, store));
+  EXPECT_EQ(r.status, 4) << r.out << r.err;
   EXPECT_NE(r.err.find("protocol difference: budget 20480 env steps per agent, the paper's 999424"),
             std::string::npos)
       << r.err;
@@ -93,8 +94,8 @@ TEST(RegressionCheckCli, AgainstAReferenceStoreExitCodesAreZeroOneAndFour) {
   const std::string ref = make_store(p.dir + "/ref.db", no_paper_toml(), 12, 100);
   // Consistent and powered: the same distribution, 12 agents on each side.
   const std::string same = make_store(p.dir + "/same.db", no_paper_toml(), 12, 100);
-  auto r = run_codelevel(check_args(p, same, "--reference-store '" + ref + "'"));
-  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  auto r = run_split(check_args(p, same, "--reference-store '" + ref + "'"));
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("check: OK, 8 cells consistent and adequately powered"), std::string::npos)
       << r.out;
   // A 30% drop in one cell is a regression.
@@ -103,13 +104,13 @@ TEST(RegressionCheckCli, AgainstAReferenceStoreExitCodesAreZeroOneAndFour) {
                                          const double m = testing::paper_mean(a, e);
                                          return a == "trpo" && e == "Walker2d-v2" ? 0.7 * m : m;
                                        });
-  r = run_codelevel(check_args(p, worse, "--reference-store '" + ref + "'"));
-  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  r = run_split(check_args(p, worse, "--reference-store '" + ref + "'"));
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("trpo/Walker2d-v2: REGRESSION"), std::string::npos) << r.err;
   // Two agents with a wide spread cannot detect a 15% difference: inconclusive, not a pass.
   const std::string few = make_store(p.dir + "/few.db", no_paper_toml(), 2, 900);
-  r = run_codelevel(check_args(p, few, "--reference-store '" + ref + "'"));
-  EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
+  r = run_split(check_args(p, few, "--reference-store '" + ref + "'"));
+  EXPECT_EQ(r.status, 4) << r.out << r.err;
   EXPECT_NE(r.err.find("INCONCLUSIVE"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("smallest detectable difference"), std::string::npos) << r.err;
 }
@@ -120,8 +121,8 @@ TEST(RegressionCheckCli, ReferenceStoreWithAnotherBudgetIsNamedNotCompared) {
   other.replace(other.find("steps = 20480"), 13, "steps = 40960");
   const std::string ref = make_store(p.dir + "/ref.db", other, 12, 100);
   const std::string ours = make_store(p.dir + "/ours.db", no_paper_toml(), 12, 100);
-  const auto r = run_codelevel(check_args(p, ours, "--reference-store '" + ref + "'"));
-  EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
+  const auto r = run_split(check_args(p, ours, "--reference-store '" + ref + "'"));
+  EXPECT_EQ(r.status, 4) << r.out << r.err;
   EXPECT_NE(
       r.err.find("protocol difference: budget 20480 env steps per agent, the reference's 40960"),
       std::string::npos)
@@ -135,21 +136,21 @@ TEST(RegressionCheckCli, ToleranceOptionStandsInForAStudyWithoutOne) {
   const std::string ref = make_store(p.dir + "/ref.db", toml, 12, 100);
   const std::string ours = make_store(p.dir + "/ours.db", toml, 12, 100);
   const std::string refs = "--reference-store '" + ref + "'";
-  auto r = run_codelevel(check_args(p, ours, refs));
-  EXPECT_EQ(r.exit_code, 2) << r.out << r.err;
+  auto r = run_split(check_args(p, ours, refs));
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
   EXPECT_NE(r.err.find("sets no [tolerance] relative and no --tolerance is given"),
             std::string::npos)
       << r.err;
-  r = run_codelevel(check_args(p, ours, refs + " --tolerance 0.15"));
-  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  r = run_split(check_args(p, ours, refs + " --tolerance 0.15"));
+  EXPECT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("tolerance 15% of the reference mean"), std::string::npos) << r.out;
-  r = run_codelevel(check_args(p, ours, refs + " --tolerance -1"));
-  EXPECT_EQ(r.exit_code, 2) << r.err;
+  r = run_split(check_args(p, ours, refs + " --tolerance -1"));
+  EXPECT_EQ(r.status, 2) << r.err;
 }
 
 TEST(RegressionCheckCli, HelpDocumentsExitCodesAndShowsConfidenceAsTyped) {
-  const auto r = run_codelevel("report --help");
-  EXPECT_EQ(r.exit_code, 0);
+  const auto r = run_split("report --help");
+  EXPECT_EQ(r.status, 0);
   EXPECT_NE(r.out.find("--confidence arg (=0.95)"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("0.9499999"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("--reference-store"), std::string::npos) << r.out;

@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "../report/fixtures.h"
+#include "cli_run.h"
 #include "common/rng.h"
 #include "report/figures.h"
 
@@ -12,8 +13,8 @@ namespace codelevel::report {
 namespace {
 
 namespace fs = std::filesystem;
+using ::codelevel::testing::run_split;
 using testing::fill_synth;
-using testing::run_codelevel;
 using testing::SyntheticStore;
 
 // A temp dir with synth.toml and a store filled by `fill`.
@@ -40,8 +41,8 @@ TEST(ReportCli, CheckPassesWhenCellsAgreeWithThePaper) {
   Fixture s = make_setup("agree", [](SyntheticStore& st) {
     fill_synth(st, testing::paper_mean, nullptr, testing::synth_paper_budget_toml());
   });
-  const auto r = run_codelevel(args(s, "--check"));
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto r = run_split(args(s, "--check"));
+  EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("check: OK, 8 cells consistent and adequately powered"), std::string::npos)
       << r.out;
   EXPECT_NE(r.out.find("8/8 cells consistent with the paper"), std::string::npos) << r.out;
@@ -59,8 +60,8 @@ TEST(ReportCli, CheckFailsAndNamesTheCellsThatDisagree) {
         },
         nullptr, testing::synth_paper_budget_toml());
   });
-  const auto r = run_codelevel(args(s, "--check"));
-  EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
+  const auto r = run_split(args(s, "--check"));
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("check: REGRESSION, 1 of 8 cells inconsistent beyond the tolerance"),
             std::string::npos)
       << r.err;
@@ -88,8 +89,8 @@ TEST(ReportCli, IncompleteStudyListsMissingCellsInsteadOfFailing) {
     failed.failure_reason = "NaN in policy loss";
     st.add_run(failed);
   });
-  const auto r = run_codelevel(args(s, ""));
-  EXPECT_EQ(r.exit_code, 0) << r.err;
+  const auto r = run_split(args(s, ""));
+  EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("## Missing cells\n\n- trpo/Hopper-v2: no finished agent, 1 failed"),
             std::string::npos)
       << r.out;
@@ -99,8 +100,8 @@ TEST(ReportCli, IncompleteStudyListsMissingCellsInsteadOfFailing) {
       << r.out;
   EXPECT_NE(r.err.find("1 of 8 cells have no finished agents"), std::string::npos) << r.err;
   // As a regression check, a cell whose runs all failed is a regression.
-  const auto c = run_codelevel(args(s, "--check"));
-  EXPECT_EQ(c.exit_code, 1);
+  const auto c = run_split(args(s, "--check"));
+  EXPECT_EQ(c.status, 1);
   EXPECT_NE(c.err.find("trpo/Hopper-v2: REGRESSION: no finished agent, 1 failed (NaN in policy "
                        "loss)"),
             std::string::npos)
@@ -109,15 +110,15 @@ TEST(ReportCli, IncompleteStudyListsMissingCellsInsteadOfFailing) {
 
 TEST(ReportCli, MissingStoreIsAClearError) {
   Fixture s = make_setup("nostore", [](SyntheticStore& st) { fill_synth(st); });
-  const auto r = run_codelevel("report --store '" + s.dir + "/nope.db' --study '" + s.study + "'");
-  EXPECT_EQ(r.exit_code, 2);
+  const auto r = run_split("report --store '" + s.dir + "/nope.db' --study '" + s.study + "'");
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("error: store " + s.dir + "/nope.db not found"), std::string::npos) << r.err;
 }
 
 TEST(ReportCli, UnknownStudyIsAClearError) {
   Fixture s = make_setup("nostudy", [](SyntheticStore& st) { fill_synth(st); });
-  const auto r = run_codelevel("report --store '" + s.store + "' --study no-such-study");
-  EXPECT_EQ(r.exit_code, 2);
+  const auto r = run_split("report --store '" + s.store + "' --study no-such-study");
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("error: unknown study 'no-such-study'"), std::string::npos) << r.err;
 }
 
@@ -126,8 +127,8 @@ TEST(ReportCli, BadReportDeclarationIsAOneLineErrorNamingTheStudy) {
   std::string toml = testing::synth_study_toml();
   toml.replace(toml.find("\"trpo-plus-gt-trpo\""), 19, "\"trpo-wins\"");
   testing::write_text(s.study, toml);
-  const auto r = run_codelevel(args(s, ""));
-  EXPECT_EQ(r.exit_code, 2);
+  const auto r = run_split(args(s, ""));
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("error: study " + s.study + ": [report] unknown claim 'trpo-wins' (known: "),
             std::string::npos)
       << r.err;
@@ -136,8 +137,8 @@ TEST(ReportCli, BadReportDeclarationIsAOneLineErrorNamingTheStudy) {
 
 TEST(ReportCli, StudyWithoutRunsIsAClearError) {
   Fixture s = make_setup("noruns", [](SyntheticStore&) {});
-  const auto r = run_codelevel(args(s, ""));
-  EXPECT_EQ(r.exit_code, 2);
+  const auto r = run_split(args(s, ""));
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("has no runs for study 'synth' (the store has no runs)"), std::string::npos)
       << r.err;
 }
@@ -148,33 +149,33 @@ TEST(ReportCli, NonCodelevelStoreIsAClearError) {
   testing::write_text(study, testing::synth_study_toml());
   { SyntheticStore st(dir + "/other.db", "something-else"); }
   testing::write_text(dir + "/text.db", "not sqlite at all, just text\n");
-  auto r = run_codelevel("report --store '" + dir + "/other.db' --study '" + study + "'");
-  EXPECT_EQ(r.exit_code, 2);
+  auto r = run_split("report --store '" + dir + "/other.db' --study '" + study + "'");
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("is not a codelevel store (meta.format = 'something-else'"),
             std::string::npos)
       << r.err;
-  r = run_codelevel("report --store '" + dir + "/text.db' --study '" + study + "'");
-  EXPECT_EQ(r.exit_code, 2);
+  r = run_split("report --store '" + dir + "/text.db' --study '" + study + "'");
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("is not a codelevel store"), std::string::npos) << r.err;
 }
 
 TEST(ReportCli, BadOptionsAreClearErrors) {
   Fixture s = make_setup("badopt", [](SyntheticStore& st) { fill_synth(st); });
-  auto r = run_codelevel(args(s, "--format pdf"));
-  EXPECT_EQ(r.exit_code, 2);
+  auto r = run_split(args(s, "--format pdf"));
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("unknown --format 'pdf'"), std::string::npos) << r.err;
-  r = run_codelevel(args(s, "--score best"));
-  EXPECT_EQ(r.exit_code, 2);
+  r = run_split(args(s, "--score best"));
+  EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("best"), std::string::npos) << r.err;
-  r = run_codelevel(args(s, "--ci bootstrap"));
-  EXPECT_EQ(r.exit_code, 2);
+  r = run_split(args(s, "--ci bootstrap"));
+  EXPECT_EQ(r.status, 2);
 }
 
 TEST(ReportCli, OutDirHoldsEveryFormatAndTheFigures) {
   Fixture s = make_setup("out", [](SyntheticStore& st) { fill_synth(st); });
   const std::string out = s.dir + "/report";
-  const auto r = run_codelevel(args(s, "--out '" + out + "'"));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto r = run_split(args(s, "--out '" + out + "'"));
+  ASSERT_EQ(r.status, 0) << r.err;
   for (const char* f :
        {"report.md", "table.tex", "table.csv", "report.html", "figures/learning_Hopper-v2.gp",
         "figures/learning_Hopper-v2.dat", "figures/trust_region_Hopper-v2_train.gp",
@@ -203,15 +204,15 @@ TEST(ReportCli, OutDirHoldsEveryFormatAndTheFigures) {
 
 TEST(ReportCli, ScoreFlagChangesTheScoreAndItsLabel) {
   Fixture s = make_setup("score", [](SyntheticStore& st) { fill_synth(st); });
-  const auto r = run_codelevel(args(s, "--score last100 --format csv"));
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto r = run_split(args(s, "--score last100 --format csv"));
+  ASSERT_EQ(r.status, 0) << r.err;
   // last100 = target + mean(0..19) = target + 9.5 for every agent: a zero-width CI.
   EXPECT_NE(r.out.find("cell,synth,true,ppo/Hopper-v2,ppo,Hopper-v2,,last100,4,0,0,0,2522.5,"
                        "2522.5,2522.5,percentile,0.95,1000," +
                        std::to_string(derive_seed(0, "ppo/Hopper-v2")) + ","),
             std::string::npos)
       << r.out;
-  const auto m = run_codelevel(args(s, "--score max"));
+  const auto m = run_split(args(s, "--score max"));
   EXPECT_NE(m.out.find("score max (max over iterations"), std::string::npos) << m.out;
 }
 

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "../harness/harness_test_util.h"
+#include "cli_run.h"
 #include "results/store.h"
 
 namespace codelevel::harness {
@@ -20,10 +21,10 @@ namespace codelevel::harness {
 using namespace results;
 namespace {
 
+using ::codelevel::testing::spawn_codelevel;
+using ::codelevel::testing::wait_status;
 using testing::read_file;
-using testing::spawn_codelevel;
 using testing::TempDir;
-using testing::wait_status;
 using testing::write_file;
 
 TEST(StoreRobustness, SweepsThroughASymlinkDoNotWriteOneStoreAtOnce) {

@@ -1,9 +1,8 @@
-// Helpers of the harness tests: temp dirs, tiny studies, subprocesses of the codelevel binary.
+// Helpers of the harness tests: temp dirs, tiny studies, the codelevel binary run in the
+// foreground (through tests/cli_run.h).
 #pragma once
 
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
+#include <stdlib.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -97,32 +96,8 @@ inline ProcResult run_shell(const std::string& cmd) {
 
 // Runs the codelevel binary with `args` (a shell-quoted string).
 inline ProcResult codelevel(const std::string& args) {
-  return run_shell(std::string("'") + CODELEVEL_BINARY + "' " + args);
-}
-
-// Starts the codelevel binary with `args` (not through a shell), stdout and stderr to `log`;
-// returns the pid.
-inline pid_t spawn_codelevel(const std::vector<std::string>& args, const std::string& log) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    dup2(fd, 1);
-    dup2(fd, 2);
-    std::vector<char*> argv;
-    argv.push_back(const_cast<char*>(CODELEVEL_BINARY));
-    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    execv(CODELEVEL_BINARY, argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-// Waits for `pid`; its exit status, or 128 + signal when it was killed.
-inline int wait_status(pid_t pid) {
-  int st = 0;
-  waitpid(pid, &st, 0);
-  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  const ::codelevel::testing::Result r = ::codelevel::testing::run(args);
+  return {r.status, r.output};
 }
 
 // run_id -> (status, digest) of every run in a store.

@@ -1,10 +1,9 @@
 #include "synthetic_store.h"
 
-#include <sys/wait.h>
+#include <unistd.h>
 
 #include <atomic>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -141,20 +140,6 @@ std::string temp_dir(const std::string& tag) {
   fs::remove_all(p);
   fs::create_directories(p);
   return p.string();
-}
-
-RunResult run_codelevel(const std::string& args) {
-  const std::string dir = temp_dir("run");
-  const std::string out = dir + "/out", err = dir + "/err";
-  const std::string cmd =
-      std::string("'") + CODELEVEL_BINARY + "' " + args + " >'" + out + "' 2>'" + err + "'";
-  const int status = std::system(cmd.c_str());
-  RunResult r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_text(out);
-  r.err = read_text(err);
-  fs::remove_all(dir);
-  return r;
 }
 
 }  // namespace codelevel::report::testing

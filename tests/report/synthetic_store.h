@@ -55,14 +55,4 @@ void write_text(const std::string& path, const std::string& text);
 // A fresh empty temporary directory.
 std::string temp_dir(const std::string& tag);
 
-// Result of running the codelevel binary.
-struct RunResult {
-  int exit_code = -1;  // process exit status
-  std::string out;     // stdout
-  std::string err;     // stderr
-};
-
-// Runs `codelevel <args>` (args already shell-quoted as needed).
-RunResult run_codelevel(const std::string& args);
-
 }  // namespace codelevel::report::testing
