@@ -431,6 +431,20 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
     r.notes.push_back(
         fmt::format("The paper does not state which per-agent score its tables use; ours use {}.",
                     stats::score_name(options.score)));
+    std::string by_score;
+    bool differ = false;
+    for (const ScoreDefinition& def : r.score_definitions) {
+      if (def.compared == 0) continue;
+      by_score += fmt::format("{}{} {}/{}", by_score.empty() ? "" : ", ",
+                              stats::score_name(def.score), def.consistent, def.compared);
+      differ = differ || def.consistent != r.score_definitions.front().consistent;
+    }
+    if (!by_score.empty()) {
+      r.notes.push_back(fmt::format(
+          "Cells whose CI overlaps the paper's, by score definition (same agents): {}{}.", by_score,
+          differ ? "; the definitions disagree, so the choice of score alone moves the verdicts"
+                 : "; every definition gives the same count"));
+    }
     if (!r.agents_per_estimate.empty() && r.agents_per_estimate.front() < 80) {
       r.notes.push_back(fmt::format(
           "Some cells have {} agents, fewer than the paper's {} per estimate, so their CIs are "

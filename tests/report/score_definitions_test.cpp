@@ -89,6 +89,10 @@ TEST(ScoreDefinitions, EveryCellUnderEachDefinitionAgainstThePaper) {
   EXPECT_NE(md.find("CIs overlapping the paper's: final5 7/8; max 8/8; last100 7/8."),
             std::string::npos)
       << md;
+  EXPECT_NE(md.find("Cells whose CI overlaps the paper's, by score definition (same agents): "
+                    "final5 7/8, max 8/8, last100 7/8; the definitions disagree"),
+            std::string::npos)
+      << md;
 }
 
 TEST(ScoreDefinitions, OnlyWhenDeclared) {
