@@ -48,11 +48,6 @@ std::string joined(const std::vector<std::string>& values) {
   return out.empty() ? std::string("-") : out;
 }
 
-std::string paper_text(const stats::PaperCell& p) {
-  if (p.ci_lo && p.ci_hi) return fmt_mean_ci(p.mean, *p.ci_lo, *p.ci_hi);
-  return fmt_int(p.mean);
-}
-
 }  // namespace
 
 std::string render_html(const StudyReport& r, const FigureSet* figures) {
@@ -114,7 +109,7 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
       }
       if (!r.paper) continue;
       const auto& paper = r.paper_cells[idx];
-      o << "<td>" << (paper ? paper_text(*paper) : "-") << "</td>";
+      o << "<td>" << (paper ? paper_cell_text(*paper) : "-") << "</td>";
       const auto& c = r.comparisons[idx];
       if (c) {
         o << "<td class=\"" << verdict_id(c->verdict) << "\">" << verdict_text(c->verdict)
@@ -137,10 +132,8 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
         << (m && m->ours ? fmt_mean_ci(m->ours->value, m->ours->lo, m->ours->hi) : "missing")
         << "</td>";
       if (!r.paper) continue;
-      std::string p = m && m->paper_printed ? fmt_int(*m->paper_printed) : "-";
-      if (m && m->paper_misprinted) {
-        p += " (recomputed " + fmt_int(*m->paper_recomputed) + ")";
-      }
+      const std::string p =
+          m ? paper_metric_text(m->paper_printed, m->paper_misprinted, m->paper_recomputed) : "-";
       o << "<td>" << p << "</td><td>" << (m && m->diff ? fmt_signed_int(*m->diff) : "-") << "</td>";
     }
     o << "</tr>\n";

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "report/text_format.h"
+
 namespace codelevel::report {
 
 std::string verdict_text(Verdict v) {
@@ -60,6 +62,19 @@ PaperComparison compare_with_paper(double mean, double lo, double hi,
     c.verdict = Verdict::overlap;
   }
   return c;
+}
+
+std::string paper_cell_text(const stats::PaperCell& paper) {
+  if (paper.ci_lo && paper.ci_hi) return fmt_mean_ci(paper.mean, *paper.ci_lo, *paper.ci_hi);
+  return fmt_int(paper.mean);
+}
+
+std::string paper_metric_text(std::optional<double> printed, bool misprinted,
+                              std::optional<double> recomputed) {
+  if (!printed) return "-";
+  std::string s = fmt_int(*printed);
+  if (misprinted && recomputed) s += " (recomputed " + fmt_int(*recomputed) + ")";
+  return s;
 }
 
 std::optional<PaperComparison> compare_cell_with_paper(const CellSummary& cell,

@@ -46,6 +46,14 @@ PaperComparison compare_with_paper(double mean, double lo, double hi,
 PaperComparison unresolved_comparison(double mean, const stats::PaperCell& paper,
                                       const std::string& reason);
 
+// The paper's printed cell: "mean [lo, hi]", or "mean" where it prints no CI.
+std::string paper_cell_text(const stats::PaperCell& paper);
+
+// A printed AAI/ACLI value ("-" if none), with the value recomputed from the paper's own means
+// when the printed one disagrees with them: "421 (recomputed 423)".
+std::string paper_metric_text(std::optional<double> printed, bool misprinted,
+                              std::optional<double> recomputed);
+
 // A cell summary against the paper's cell: compare_with_paper on its CI, else not resolved
 // ("excluded: a diverged run", "fewer than 2 agents"); absent if the cell has neither a mean nor
 // an exclusion.

@@ -17,11 +17,6 @@ std::string ours_text(const CellSummary& s) {
   return fmt_mean_ci(s.ci->mean, s.ci->lo, s.ci->hi) + fmt::format(" (n={})", s.scores.size());
 }
 
-std::string paper_text(const stats::PaperCell& p) {
-  if (p.ci_lo && p.ci_hi) return fmt_mean_ci(p.mean, *p.ci_lo, *p.ci_hi);
-  return fmt_int(p.mean);
-}
-
 std::string verdict_cell(const PaperComparison& c) {
   std::string s = verdict_text(c.verdict) + (c.reason.empty() ? "" : " (" + c.reason + ")");
   if (std::isfinite(c.diff))
@@ -59,7 +54,7 @@ std::string score_definitions_markdown(const StudyReport& r) {
       }
       if (r.paper) {
         const auto& paper = r.paper_cells[static_cast<std::size_t>(idx)];
-        o << " | " << (paper ? paper_text(*paper) : "-");
+        o << " | " << (paper ? paper_cell_text(*paper) : "-");
       }
       o << " |\n";
     }
@@ -77,12 +72,7 @@ std::string score_definitions_markdown(const StudyReport& r) {
 }
 
 std::string metric_paper_text(const MetricRow& m) {
-  if (!m.paper_printed) return "-";
-  std::string s = fmt_int(*m.paper_printed);
-  if (m.paper_misprinted) {
-    s += " (recomputed " + fmt_int(*m.paper_recomputed) + ")";
-  }
-  return s;
+  return paper_metric_text(m.paper_printed, m.paper_misprinted, m.paper_recomputed);
 }
 
 std::string reason_missing(const CellResults& c) {
@@ -193,7 +183,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
       if (!r.paper) continue;
       const auto& cmp = r.comparisons[idx];
       const auto& paper = r.paper_cells[idx];
-      o << " | " << (paper ? paper_text(*paper) : "-");
+      o << " | " << (paper ? paper_cell_text(*paper) : "-");
       o << " | " << (cmp ? verdict_cell(*cmp) : "-");
     }
     o << " |\n";
@@ -384,7 +374,7 @@ std::string render_latex(const StudyReport& r) {
     o << tex_escape(row.label);
     for (int idx : row.columns) {
       const bool in_paper = idx >= 0 && r.paper_cells[idx];
-      o << " & " << (in_paper ? paper_text(*r.paper_cells[idx]) : "---") << " & ";
+      o << " & " << (in_paper ? paper_cell_text(*r.paper_cells[idx]) : "---") << " & ";
       if (idx >= 0 && r.comparisons[idx]) {
         const PaperComparison& c = *r.comparisons[idx];
         if (std::isfinite(c.diff)) o << "$" << fmt_signed_int(c.diff) << "$ ";
