@@ -43,8 +43,12 @@ TEST(StoreRobustness, SweepsThroughASymlinkDoNotWriteOneStoreAtOnce) {
   const std::string la = read_file(dir / "a.log"), lb = read_file(dir / "b.log");
   // One trains, the other is refused with "in use" (or, on a slow start, finds all finished).
   EXPECT_TRUE((ra == 0 && (rb == 0 || rb == 2)) || (ra == 2 && rb == 0)) << la << lb;
-  if (ra == 2) EXPECT_NE(la.find("in use"), std::string::npos) << la;
-  if (rb == 2) EXPECT_NE(lb.find("in use"), std::string::npos) << lb;
+  if (ra == 2) {
+    EXPECT_NE(la.find("in use"), std::string::npos) << la;
+  }
+  if (rb == 2) {
+    EXPECT_NE(lb.find("in use"), std::string::npos) << lb;
+  }
   EXPECT_EQ(la.find("UNIQUE"), std::string::npos) << la;
   EXPECT_EQ(lb.find("UNIQUE"), std::string::npos) << lb;
 }
@@ -125,7 +129,9 @@ TEST(StoreRobustness, ReadersWorkInAReadOnlyDirectory) {
     for (const char* f : {"r.db.lock", "r.db-wal", "r.db-shm", "r.db.creating"}) {
       std::filesystem::remove(dir / "ro/" + f);
     }
-    if (leftovers) ASSERT_EQ(testing::codelevel("status --store " + dir / "ro/r.db").status, 0);
+    if (leftovers) {
+      ASSERT_EQ(testing::codelevel("status --store " + dir / "ro/r.db").status, 0);
+    }
     chmod((dir / "ro/r.db").c_str(), 0444);
     chmod((dir / "ro").c_str(), 0555);
     const auto status =

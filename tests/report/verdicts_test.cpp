@@ -99,7 +99,9 @@ TEST(Verdicts, OneAgentCellHasNoCiAndIsNotCountedConsistent) {
   EXPECT_NE(md.find("7/8 cells consistent with the paper"), std::string::npos) << md;
   // AAI/ACLI on Walker2d-v2 need the PPO cell's spread, so they are not computed.
   for (const MetricRow& m : b->report.metrics) {
-    if (m.env == "Walker2d-v2") EXPECT_FALSE(m.ours.has_value()) << m.metric;
+    if (m.env == "Walker2d-v2") {
+      EXPECT_FALSE(m.ours.has_value()) << m.metric;
+    }
   }
   EXPECT_EQ(md.find("Some cells have 1 agents"), std::string::npos) << md;
 }
