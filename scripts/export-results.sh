@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Exports the campaign's finished runs (scripts/campaign.sh) into reference/results/ as text, to be
-# committed: quick/ (the main job's reference distribution) and tables/ (table2 + table3, their
-# shared cells written once), then regenerates their committed reports (scripts/regenerate-reports.sh).
+# committed: quick/ (the main job's reference distribution) and tables/ (table2 + table3 and the
+# explain-* studies of their differences, their shared cells written once), then regenerates their committed reports (scripts/regenerate-reports.sh).
 # Safe while the campaign runs (the store is read, never written).
 #
 # Usage: scripts/export-results.sh [CODELEVEL_BINARY] [CAMPAIGN_DIR]
@@ -15,7 +15,10 @@ if has_study quick; then
   "$bin" export --store "$store" --study quick --out reference/results/quick
 fi
 studies=()
-for s in table2 table3; do has_study "$s" && studies+=(--study "$s"); done
+# The tables and the targeted studies that explain their differences (reference/studies/explain-*).
+explain=()
+for f in reference/studies/explain-*.toml; do [ -f "$f" ] && explain+=("$(basename "$f" .toml)"); done
+for s in table2 table3 "${explain[@]}"; do has_study "$s" && studies+=(--study "$s"); done
 if [ ${#studies[@]} -gt 0 ]; then
   "$bin" export --store "$store" "${studies[@]}" --out reference/results/tables
   # Nothing finished yet (the first table runs are still training): ship nothing rather than an
