@@ -107,6 +107,13 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& options,
     if (ca != cb) return ca > cb;
     return a->replicate < b->replicate;
   });
+  // Runs the store already holds as finished (or failed, not retried) go first: the workers pass
+  // them at once, so the progress line counts them and its ETA covers only what is left to train.
+  std::stable_partition(order.begin(), order.end(), [&](const PlannedRun* r) {
+    const auto stored = store.find_run(r->run_id);
+    return stored &&
+           (stored->status == "finished" || (stored->status == "failed" && !options.retry_failed));
+  });
 
   SweepSummary summary;
   summary.planned = static_cast<int>(mine.size());
