@@ -3,9 +3,12 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "report/study_report.h"
+#include "results/study_results.h"
 #include "synthetic_store.h"
 
 namespace codelevel::report::testing {
@@ -101,6 +104,29 @@ inline void add_agent(SyntheticStore& store, const std::string& algo, const std:
   run.mean_returns = mean_returns;
   for (int e = 0; e < 20; ++e) run.episodes.push_back(1000.0 + e);
   store.add_run(run);
+}
+
+// A report of a synthetic store and the results it reads (which must outlive it).
+struct BuiltReport {
+  StudyResults results;
+  StudyReport report;
+};
+
+// Writes `toml` and a store filled by `fill` into a fresh directory named after `tag`, then loads
+// the study's results and builds its report with the default options.
+inline std::unique_ptr<BuiltReport> build_synthetic_report(
+    const std::string& tag, const std::string& toml,
+    const std::function<void(SyntheticStore&)>& fill) {
+  const std::string dir = temp_dir(tag);
+  write_text(dir + "/synth.toml", toml);
+  {
+    SyntheticStore st(dir + "/results.db");
+    fill(st);
+  }
+  auto b = std::make_unique<BuiltReport>();
+  b->results = load_study_results(dir + "/results.db", dir + "/synth.toml");
+  b->report = build_report(b->results, ReportOptions{});
+  return b;
 }
 
 }  // namespace codelevel::report::testing

@@ -58,20 +58,12 @@ TEST(ReportModel, CellProvenanceOfAHandMadeCell) {
   EXPECT_EQ(numerics_versions({p, empty, other}), (std::vector<std::string>{"v0", "v1", "v2"}));
 }
 
-struct Built {
-  StudyResults results;
-  StudyReport report;
-};
-
 // The synthetic study (cells in the order ppo/Walker2d-v2, ppo/Hopper-v2, ppo-m/Walker2d-v2,
 // ppo-m/Hopper-v2, trpo/..., trpo-plus/...; 4 agents of version test0001+float32, 12.5 s each)
 // with ppo/Walker2d-v2 replaced by 3 agents of two configurations and two numerics versions,
 // ppo/Hopper-v2 by 1 agent, and ppo-m/Hopper-v2 left out; `toml` is the study.
-std::unique_ptr<Built> build(const std::string& tag, const std::string& toml) {
-  const std::string dir = testing::temp_dir(tag);
-  testing::write_text(dir + "/synth.toml", toml);
-  {
-    SyntheticStore st(dir + "/results.db");
+std::unique_ptr<testing::BuiltReport> build(const std::string& tag, const std::string& toml) {
+  return testing::build_synthetic_report(tag, toml, [&](SyntheticStore& st) {
     testing::fill_synth(
         st, testing::paper_mean,
         [](const std::string& a, const std::string& e) {
@@ -100,11 +92,7 @@ std::unique_ptr<Built> build(const std::string& tag, const std::string& toml) {
       st.add_run(run);
     }
     testing::add_agent(st, "ppo", "Hopper-v2", 0, std::vector<double>(10, 2500.0));
-  }
-  auto b = std::make_unique<Built>();
-  b->results = load_study_results(dir + "/results.db", dir + "/synth.toml");
-  b->report = build_report(b->results, ReportOptions{});
-  return b;
+  });
 }
 
 TEST(ReportModel, ProvenanceVersionsAndAgentsPerEstimateOfASyntheticStore) {

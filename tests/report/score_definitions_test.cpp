@@ -16,19 +16,11 @@ namespace {
 
 using testing::SyntheticStore;
 
-struct Built {
-  StudyResults results;
-  StudyReport report;
-};
-
 // The synthetic study (every cell at the paper's mean: final5 = mean, max = mean + 6, last100 =
 // mean + 9.5 for every agent) with ppo-m/Hopper-v2 replaced by two agents that peaked early:
 // one iteration at 2142 or 2150, then nine at 1000, and 20 episodes 1000..1019.
-std::unique_ptr<Built> build(const std::string& tag, const std::string& toml) {
-  const std::string dir = testing::temp_dir(tag);
-  testing::write_text(dir + "/synth.toml", toml);
-  {
-    SyntheticStore st(dir + "/results.db");
+std::unique_ptr<testing::BuiltReport> build(const std::string& tag, const std::string& toml) {
+  return testing::build_synthetic_report(tag, toml, [&](SyntheticStore& st) {
     testing::fill_synth(
         st, testing::paper_mean,
         [](const std::string& a, const std::string& e) { return a == "ppo-m" && e == "Hopper-v2"; },
@@ -38,11 +30,7 @@ std::unique_ptr<Built> build(const std::string& tag, const std::string& toml) {
       curve[0] = r == 0 ? 2142.0 : 2150.0;
       testing::add_agent(st, "ppo-m", "Hopper-v2", r, curve);
     }
-  }
-  auto b = std::make_unique<Built>();
-  b->results = load_study_results(dir + "/results.db", dir + "/synth.toml");
-  b->report = build_report(b->results, ReportOptions{});
-  return b;
+  });
 }
 
 std::string with_scores(std::string toml) {
