@@ -1,6 +1,7 @@
 #include "report/report_declaration.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <toml++/toml.h>
 
@@ -25,8 +26,7 @@ std::string known_list(const Range& items, Name name) {
   return out;
 }
 
-std::vector<std::string> strings(const Study& s, const toml::node& node,
-                                 const std::string& key) {
+std::vector<std::string> strings(const Study& s, const toml::node& node, const std::string& key) {
   const toml::array* a = node.as_array();
   if (a == nullptr) fail(s, "'" + key + "' must be an array of strings");
   std::vector<std::string> out;
@@ -91,6 +91,24 @@ FigureDeclaration parse_figure(const Study& s, const toml::table& t) {
     fail(s, "figure 'attribution' needs a [design]");
   }
   return f;
+}
+
+std::map<std::string, double> standing_bounds(const Study& s, const toml::node& node) {
+  const toml::table* t = node.as_table();
+  if (t == nullptr || t->empty()) {
+    fail(s, "'standing' must be a table of env id = max reward per env step");
+  }
+  std::map<std::string, double> out;
+  for (const auto& [key, value] : *t) {
+    const std::string env(key.str());
+    if (!has(s.envs, env)) fail(s, "standing: env '" + env + "' is not a task of the study");
+    const std::optional<double> bound = value.value<double>();
+    if (!bound || !std::isfinite(*bound) || *bound <= 0.0) {
+      fail(s, "standing: '" + env + "' must be a positive number (max reward per env step)");
+    }
+    out[env] = *bound;
+  }
+  return out;
 }
 
 }  // namespace
@@ -172,6 +190,8 @@ ReportDeclaration report_declaration(const Study& s) {
       if (!node.is_boolean()) fail(s, "'attribution' must be true or false");
       d.attribution = *node.value<bool>();
       if (d.attribution && !s.design) fail(s, "attribution = true needs a [design]");
+    } else if (name == "standing") {
+      d.standing = standing_bounds(s, node);
     } else if (name == "figure") {
       const toml::array* a = node.as_array();
       if (a == nullptr || !a->is_array_of_tables()) {
@@ -179,7 +199,8 @@ ReportDeclaration report_declaration(const Study& s) {
       }
       for (const toml::node& f : *a) d.figures.push_back(parse_figure(s, *f.as_table()));
     } else {
-      fail(s, "unknown key '" + name + "' (known: claims, aggregates, attribution, figure)");
+      fail(s,
+           "unknown key '" + name + "' (known: claims, aggregates, attribution, standing, figure)");
     }
   }
   for (const std::string& a : {std::string("aai"), std::string("acli")}) {

@@ -4,6 +4,10 @@
 //   aggregates = ["aai", "acli", "rliable", "scores"]  # statistics across cells; "scores":
 //                                                     # every cell under each score definition
 //   attribution = true                              # effects of a [design] study
+//   standing = { "Hopper-v2" = 1.5 }                # agents standing still
+//   (report/standing_agents.h):
+//                                                   # env id -> max reward per env step of a
+//                                                   # standing episode
 //   [[report.figure]]
 //   kind = "ablation"                               # learning_curves | performance_profile |
 //   lr_axis = "policy_lr"                           # trust_region | ablation | attribution
@@ -13,6 +17,7 @@
 // the study file and the key.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -40,6 +45,8 @@ struct ReportDeclaration {
   std::vector<const ClaimSpec*> claims;    // in declared order (registry entries)
   std::vector<std::string> aggregates;     // in declared order: "aai", "acli", "rliable"
   bool attribution = false;                // the attribution section (a [design] study)
+  std::map<std::string, double> standing;  // env id -> max reward per env step of a standing
+                                           // episode (report/standing_agents.h); empty: none
   std::vector<FigureDeclaration> figures;  // in declared order
 
   // True if `name` is among the aggregates.

@@ -367,6 +367,11 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   if (r.declaration.has_aggregate("scores")) {
     r.score_definitions = score_definitions(results, r.paper_cells, options.bootstrap);
   }
+  if (!r.declaration.standing.empty()) {
+    r.standing =
+        standing_cells(results, r.summaries, r.declaration.standing, r.paper_cells, options.score,
+                       r.paper ? stats::stated_agents(*r.paper) : 0, options.bootstrap.confidence);
+  }
   const double alpha = 1.0 - options.bootstrap.confidence;
   r.tolerance = options.tolerance ? options.tolerance : d.tolerance;
   if (r.paper && r.tolerance) {

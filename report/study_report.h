@@ -19,6 +19,7 @@
 #include "report/regression_check.h"
 #include "report/report_declaration.h"
 #include "report/score_definitions.h"
+#include "report/standing_agents.h"
 #include "report/stored_results.h"
 #include "report/study_aggregates.h"
 #include "report/verdict.h"
@@ -88,6 +89,7 @@ struct StudyReport {
   std::vector<std::string> metric_names;  // declared "aai"/"acli", in order: the metric rows
   std::vector<MetricRow> metrics;         // per env, one row per metric_names entry
   std::vector<ScoreDefinition> score_definitions;  // declared "scores": per definition
+  std::vector<StandingCell> standing;              // declared "standing": per cell of its tasks
   std::vector<ClaimCheck> claims;                  // the declared claims, per claim per env
   std::vector<AblationPanels> ablations;   // per declared ablation figure, algorithm and env
   std::vector<EnvCurves> learning_curves;  // per env, if declared and the table has <= 10 rows

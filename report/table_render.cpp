@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "report/standing_section.h"
 #include "report/text_format.h"
 
 namespace codelevel::report {
@@ -211,6 +212,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
   o << "\n" << r.summary_line() << "\n";
   if (r.attribution) o << render_attribution_markdown(*r.attribution);
   o << score_definitions_markdown(r);
+  o << render_standing_markdown(r);
 
   if (!r.claims.empty()) {
     o << "\n## Claims of the paper\n\n";

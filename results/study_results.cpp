@@ -226,14 +226,19 @@ StudyResults load_study_results(const std::string& store_path,
   }
   {
     Stmt s = prepare(h, store_path,
-                     "SELECT return FROM episodes WHERE run_id = ? ORDER BY idx DESC LIMIT 100");
+                     "SELECT iteration, length, return, truncated FROM episodes WHERE run_id = ? "
+                     "ORDER BY idx");
     for (auto& [id, run] : by_id) {
       s.reset();
       s.bind(1, id);
       while (s.step()) {
-        run->last_episode_returns.push_back(real_column(s, 0));
+        run->episodes.push_back({static_cast<int>(s.int64(0)), static_cast<int>(s.int64(1)),
+                                 real_column(s, 2), s.int64(3) != 0});
       }
-      std::reverse(run->last_episode_returns.begin(), run->last_episode_returns.end());
+      const std::size_t first = run->episodes.size() > 100 ? run->episodes.size() - 100 : 0;
+      for (std::size_t i = first; i < run->episodes.size(); ++i) {
+        run->last_episode_returns.push_back(run->episodes[i].ret);
+      }
     }
   }
   return r;

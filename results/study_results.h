@@ -1,8 +1,8 @@
 // Reading one study's results from a codelevel result store (results/schema.sql), read-only, for
-// the report: per cell, the finished agents' per-iteration mean returns, their last 100 episode
-// returns, the trust-region diagnostics and the configuration and code version of each run;
-// counts of failed and unfinished runs. Cells the study defines but the store lacks are kept, with
-// no agents. A stored cell is found by its name (cell_string of a study_cells cell).
+// the report: per cell, the finished agents' per-iteration mean returns, their episodes (and the
+// last 100 episode returns), the trust-region diagnostics and the configuration and code version of
+// each run; counts of failed and unfinished runs. Cells the study defines but the store lacks are
+// kept, with no agents. A stored cell is found by its name (cell_string of a study_cells cell).
 #pragma once
 
 #include <cstdint>
@@ -23,6 +23,14 @@ struct DiagnosticPoint {
   double max_ratio = 0.0;  // max_i pi_new / pi_sample
 };
 
+// One finished episode of a run (the store's episodes table).
+struct EpisodeRecord {
+  int iteration = 0;       // training iteration it finished in (0-based)
+  int length = 0;          // env steps
+  double ret = 0.0;        // true (unscaled) return
+  bool truncated = false;  // reached the time limit (not terminated)
+};
+
 // One finished agent.
 struct AgentRun {
   std::string run_id;                                // store run id
@@ -37,6 +45,7 @@ struct AgentRun {
   std::vector<long long> env_steps;                  // per iteration: env steps so far
   std::vector<double> mean_returns;                  // per iteration: mean return (-1 = none)
   std::vector<double> last_episode_returns;          // last <= 100 episodes, oldest first
+  std::vector<EpisodeRecord> episodes;               // every finished episode, oldest first
   std::vector<DiagnosticPoint> train_diagnostics;    // diagnostics on the train batch
   std::vector<DiagnosticPoint> heldout_diagnostics;  // diagnostics on the heldout batch
 };

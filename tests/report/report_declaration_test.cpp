@@ -40,6 +40,7 @@ TEST(ReportDeclaration, ReadsClaimsAggregatesAndFigures) {
   const ReportDeclaration d = declare(R"([report]
 claims = ["trpo-plus-gt-trpo", "acli-gt-aai"]
 aggregates = ["acli", "aai"]
+standing = { "Walker2d-v2" = 1 }
 [[report.figure]]
 kind = "ablation"
 lr_axis = "policy_lr"
@@ -53,6 +54,7 @@ kind = "learning_curves"
   EXPECT_EQ(d.claims[1]->computation, ClaimComputation::acli_above_aai);
   EXPECT_EQ(d.aggregates, (std::vector<std::string>{"acli", "aai"}));
   EXPECT_FALSE(d.has_aggregate("rliable"));
+  EXPECT_EQ(d.standing, (std::map<std::string, double>{{"Walker2d-v2", 1.0}}));
   ASSERT_EQ(d.figures.size(), 2u);
   EXPECT_EQ(d.figures[0].kind, FigureKind::ablation);
   EXPECT_EQ(d.figures[0].lr_axis, "policy_lr");
@@ -99,6 +101,12 @@ TEST(ReportDeclaration, BadEntriesAreOneLineErrorsNamingTheStudy) {
       {"[report]\nclaims = [\"acli-gt-aai\"]\n", "claim 'acli-gt-aai' needs aggregate 'aai'"},
       {"[report]\nclaims = [\"ppo-noclip-ge-ppo-m\"]\n", "needs algorithm 'ppo-noclip'"},
       {"[report]\nattribution = true\n", "needs a [design]"},
+      {"[report]\nstanding = { \"Hopper-v2\" = 1.5 }\n",
+       "standing: env 'Hopper-v2' is not a task of the study"},
+      {"[report]\nstanding = { \"Walker2d-v2\" = -1 }\n",
+       "'Walker2d-v2' must be a positive number"},
+      {"[report]\nstanding = { \"Walker2d-v2\" = \"slow\" }\n", "must be a positive number"},
+      {"[report]\nstanding = 1.5\n", "'standing' must be a table"},
       {"[report]\n[[report.figure]]\nkind = \"learning_curves\"\nlr_axis = \"policy_lr\"\n",
        "unknown key 'lr_axis'"},
   };

@@ -1,0 +1,75 @@
+#include "report/standing_section.h"
+
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "report/text_format.h"
+
+namespace codelevel::report {
+
+namespace {
+
+std::string onsets_text(const StandingCell& c) {
+  std::string out;
+  for (const StandingAgent& a : c.agents) {
+    if (a.onset) out += (out.empty() ? "" : ", ") + std::to_string(*a.onset);
+  }
+  return out.empty() ? "-" : out;
+}
+
+std::string optional_int(const std::optional<double>& v) { return v ? fmt_int(*v) : "-"; }
+
+std::string fraction_text(const stats::ProportionCi& f) {
+  return fmt::format("{:.2f} [{:.2f}, {:.2f}]", f.value, f.lo, f.hi);
+}
+
+}  // namespace
+
+std::string render_standing_markdown(const StudyReport& r) {
+  if (r.standing.empty()) return "";
+  const Study& d = r.results->study;
+  std::ostringstream o;
+  o << "\n## Standing still (a local optimum)\n\nAn episode stands if it reaches the time limit "
+       "while earning less per env step than the study's bound (";
+  std::set<std::string> shown;
+  for (const StandingCell& c : r.standing) {
+    const std::string& env = r.summaries[c.summary].cell->key.env;
+    if (!shown.insert(env).second) continue;
+    o << (shown.size() > 1 ? ", " : "") << env << " " << fmt::format("{:g}", c.max_reward_per_step);
+  }
+  o << " reward per step; the healthy reward of Hopper and Walker2d is 1 per step). An agent "
+       "ends standing if "
+       "most episodes of its last "
+    << kStandingWindow
+    << " iterations stand; its onset is the first iteration of the standing spell that lasts to "
+       "the end; \"stood\" counts agents with a spell of at least "
+    << kMinStandingSpell << " standing iterations at any time. Scores are the report's ("
+    << stats::score_name(r.options.score)
+    << "). The count's sd is the spread of a cell mean that the binomial number of standing agents "
+       "alone causes, at our n"
+    << (r.paper ? fmt::format(" and at the paper's {} agents; the last column is the standing "
+                              "fraction at which our two groups' means would average to the "
+                              "paper's mean",
+                              r.standing.front().paper_agents)
+                : std::string())
+    << ".\n\n";
+  o << "| " << (d.grid.empty() && !d.design ? "Step" : "Cell")
+    << " | Task | agents | standing at the end: fraction [95% CI] | onset iterations | stood | "
+       "score, standing | score, others | count's sd: ours / paper's | paper's mean as a fraction "
+       "|\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const StandingCell& c : r.standing) {
+    const Cell& key = r.summaries[c.summary].cell->key;
+    const std::string grid = grid_label(key);
+    o << "| " << md_cell(algo_display_name(key.algo) + (grid.empty() ? "" : " (" + grid + ")"))
+      << " | " << key.env << " | " << c.agents.size() << " | " << c.at_end << " ("
+      << fraction_text(c.fraction) << ") | " << onsets_text(c) << " | " << c.stood << " | "
+      << optional_int(c.mean_standing) << " | " << optional_int(c.mean_moving) << " | "
+      << optional_int(c.count_sd_ours) << " / " << optional_int(c.count_sd_paper) << " | "
+      << (c.paper_fraction ? fmt::format("{:.2f}", *c.paper_fraction) : "-") << " |\n";
+  }
+  return o.str();
+}
+
+}  // namespace codelevel::report
