@@ -312,6 +312,18 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   r.summaries = summarize_cells(results, options.score, options.bootstrap);
   for (const CellSummary& s : r.summaries) r.provenance.push_back(cell_provenance(*s.cell));
   r.numerics_versions = numerics_versions(r.provenance);
+  for (const CellResults& c : results.cells) {
+    for (const AgentRun& run : c.finished) {
+      ++r.compute.runs;
+      r.compute.wall_hours += run.seconds / 3600.0;
+      if (run.cpu_seconds) {
+        ++r.compute.runs_with_cpu;
+        r.compute.cpu_hours += *run.cpu_seconds / 3600.0;
+      } else {
+        r.compute.unmeasured_wall_hours += run.seconds / 3600.0;
+      }
+    }
+  }
   r.agents_per_estimate = agents_per_estimate(r.summaries);
   if (r.declaration.attribution) {
     r.attribution = build_attribution(results, r.summaries, options.score);

@@ -72,6 +72,15 @@ struct ClaimCheck {
   std::string detail;  // the numbers behind the verdict, or the cells that are missing
 };
 
+// The training compute of a study's finished agents (runs.cpu_seconds and runs.seconds).
+struct ComputeSpent {
+  int runs = 0;                        // finished agents
+  int runs_with_cpu = 0;               // of those, with a recorded CPU time
+  double cpu_hours = 0.0;              // training thread CPU time of runs_with_cpu [core-hours]
+  double wall_hours = 0.0;             // training wall time of all finished agents [h]
+  double unmeasured_wall_hours = 0.0;  // wall time of the agents without a CPU time [h]
+};
+
 // A whole report.
 struct StudyReport {
   const StudyResults* results = nullptr;  // the data (owned by the caller)
@@ -86,6 +95,7 @@ struct StudyReport {
   std::vector<CellProvenance> provenance;                    // per summary: its agents' origin
   std::vector<std::string> numerics_versions;                // of every finished agent, sorted
   std::vector<std::size_t> agents_per_estimate;              // distinct agent counts of CI cells
+  ComputeSpent compute;                                      // of every finished agent
   std::vector<std::string> metric_names;  // declared "aai"/"acli", in order: the metric rows
   std::vector<MetricRow> metrics;         // per env, one row per metric_names entry
   std::vector<ScoreDefinition> score_definitions;  // declared "scores": per definition

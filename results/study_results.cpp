@@ -130,17 +130,18 @@ StudyResults load_study_results(const std::string& store_path,
   {
     // Stores with study_runs list the runs of each study's current definition there.
     const bool membership = has_study_runs(h, store_path, r.study.name);
-    Stmt s = prepare(h, store_path,
-                     membership
-                         ? "SELECT r.run_id, m.cell, m.replicate, r.seed, r.config_hash, "
-                           "r.config_toml, r.numerics_version, r.status, r.failure_reason, "
-                           "r.seconds, r.algo, r.env "
-                           "FROM study_runs m JOIN runs r ON r.run_id = m.run_id WHERE m.study = ? "
-                           "ORDER BY m.cell, m.replicate, r.run_id"
-                         : "SELECT run_id, cell, replicate, seed, config_hash, config_toml, "
-                           "numerics_version, status, failure_reason, seconds, algo, env FROM runs "
-                           "WHERE study = ? "
-                           "ORDER BY cell, replicate, run_id");
+    Stmt s = prepare(
+        h, store_path,
+        membership ? "SELECT r.run_id, m.cell, m.replicate, r.seed, r.config_hash, "
+                     "r.config_toml, r.numerics_version, r.status, r.failure_reason, "
+                     "r.seconds, r.algo, r.env, r.cpu_seconds "
+                     "FROM study_runs m JOIN runs r ON r.run_id = m.run_id WHERE m.study = ? "
+                     "ORDER BY m.cell, m.replicate, r.run_id"
+                   : "SELECT run_id, cell, replicate, seed, config_hash, config_toml, "
+                     "numerics_version, status, failure_reason, seconds, algo, env, cpu_seconds "
+                     "FROM runs "
+                     "WHERE study = ? "
+                     "ORDER BY cell, replicate, run_id");
     s.bind(1, r.study.name);
     while (s.step()) {
       ++total_runs;
@@ -176,6 +177,7 @@ StudyResults load_study_results(const std::string& store_path,
       run.algo = s.text(10);
       run.env = s.text(11);
       run.seconds = s.real(9);
+      if (!s.is_null(12)) run.cpu_seconds = s.real(12);
       target->finished.push_back(std::move(run));
     }
   }

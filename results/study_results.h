@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,8 @@ struct AgentRun {
   std::string algo;                                  // runs.algo (a foreign run's own name)
   std::string env;                                   // runs.env (a foreign run's own task)
   double seconds = 0.0;                              // training wall time [s] (0 if not recorded)
+  std::optional<double> cpu_seconds;                 // training thread CPU time [s] (absent: not
+                                                     // measured, trained before store format 3)
   std::vector<long long> env_steps;                  // per iteration: env steps so far
   std::vector<double> mean_returns;                  // per iteration: mean return (-1 = none)
   std::vector<double> last_episode_returns;          // last <= 100 episodes, oldest first

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -74,9 +75,10 @@ std::unique_ptr<testing::BuiltReport> build(const std::string& tag, const std::s
       const char* hash;
       const char* version;
       double seconds;
-    } walker[] = {{"cfg-a", "v2+float32", 10.0},
-                  {"cfg-b", "v1+float32", 20.0},
-                  {"cfg-a", "v2+float32", 45.0}};
+      std::optional<double> cpu_seconds;
+    } walker[] = {{"cfg-a", "v2+float32", 10.0, 9.0},
+                  {"cfg-b", "v1+float32", 20.0, std::nullopt},
+                  {"cfg-a", "v2+float32", 45.0, 36.0}};
     for (int r = 0; r < 3; ++r) {
       SyntheticRun run;
       run.study = "synth";
@@ -89,6 +91,7 @@ std::unique_ptr<testing::BuiltReport> build(const std::string& tag, const std::s
       run.config_toml = std::string("hash = \"") + walker[r].hash + "\"\n";
       run.numerics_version = walker[r].version;
       run.seconds = walker[r].seconds;
+      run.cpu_seconds = walker[r].cpu_seconds;
       st.add_run(run);
     }
     testing::add_agent(st, "ppo", "Hopper-v2", 0, std::vector<double>(10, 2500.0));
@@ -126,6 +129,20 @@ TEST(ReportModel, ProvenanceVersionsAndAgentsPerEstimateOfASyntheticStore) {
             (std::vector<std::string>{"test0001+float32", "v1+float32", "v2+float32"}));
   // CIs: ppo/Walker2d-v2 (3 agents) and the six full cells (4); ppo/Hopper-v2 (1) has none.
   EXPECT_EQ(r.agents_per_estimate, (std::vector<std::size_t>{3, 4}));
+
+  // Compute: 24 finished agents (five full cells of 4, ppo/Walker2d-v2's 3, ppo/Hopper-v2's 1);
+  // wall 20 x 12.5 + 10 + 20 + 45 + 12.5 = 337.5 s; CPU 9 + 36 = 45 s over 2 agents, and the
+  // other 22 agents' wall time 337.5 - 10 - 45 = 282.5 s.
+  EXPECT_EQ(r.compute.runs, 24);
+  EXPECT_EQ(r.compute.runs_with_cpu, 2);
+  EXPECT_DOUBLE_EQ(r.compute.cpu_hours, 45.0 / 3600.0);
+  EXPECT_DOUBLE_EQ(r.compute.wall_hours, 337.5 / 3600.0);
+  EXPECT_DOUBLE_EQ(r.compute.unmeasured_wall_hours, 282.5 / 3600.0);
+  EXPECT_NE(render_markdown(r).find("- Compute: 24 finished agents; training CPU time 0.01 "
+                                    "core-hours over the 2 with a recorded CPU time (22 trained "
+                                    "before it was recorded: 0.08 h of wall time); wall time "
+                                    "0.09 h summed over the agents.\n"),
+            std::string::npos);
 
   // The renderers print these fields as they are.
   EXPECT_NE(render_markdown(r).find(

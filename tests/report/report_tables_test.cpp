@@ -68,6 +68,7 @@ Synthetic Table 2 check
 - Numbers: score final5 (mean of the last 5 iterations' mean episode return) per agent; each cell: mean over agents [95% percentile bootstrap CI, 1000 resamples, seed derived from report seed 0 and the cell name] and the number of agents (no CI below 2 agents).
 - Study: 4 agents per cell requested, 20480 env steps per agent; definition as run, from the store.
 - Store: results.db; runs of numerics version(s) test0001+float32; report by codelevel testversion.
+- Compute: 28 finished agents; training CPU time 0.00 core-hours over the 0 with a recorded CPU time (28 trained before it was recorded: 0.10 h of wall time); wall time 0.10 h summed over the agents.
 - Paper: Engstrom, Ilyas et al., Implementation Matters in Deep Policy Gradients, ICLR 2020, Table 2 (label tab:trpoplus): Full ablation of step choices (PPO or TRPO) and presence of code-level optimizations; >= 80 agents per estimate, 1000-sample bootstrap, 95% CIs.
 
 ## Results

@@ -91,6 +91,12 @@ void SyntheticStore::add_run(const SyntheticRun& r) {
   sqlite3_bind_text(s, 15, r.numerics_version.c_str(), -1, SQLITE_TRANSIENT);
   if (sqlite3_step(s) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
   sqlite3_finalize(s);
+  if (r.cpu_seconds) {
+    std::ostringstream q;
+    q.precision(17);
+    q << "UPDATE runs SET cpu_seconds = " << *r.cpu_seconds << " WHERE run_id = '" << id << "'";
+    exec(q.str());
+  }
   exec("BEGIN");
   for (std::size_t i = 0; i < r.mean_returns.size(); ++i) {
     std::ostringstream q;

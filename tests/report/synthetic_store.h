@@ -4,6 +4,7 @@
 
 #include <sqlite3.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct SyntheticRun {
   std::string config_hash;                            // runs.config_hash ("" = "cfg-<algo>")
   std::string numerics_version = "test0001+float32";  // runs.numerics_version
   double seconds = 12.5;                              // runs.seconds
+  std::optional<double> cpu_seconds;                  // runs.cpu_seconds (absent: NULL)
 };
 
 // A new store file with the schema and meta.format.
