@@ -97,8 +97,13 @@ std::vector<const CellResults*> StudyResults::missing() const {
 StudyResults load_study_results(const std::string& store_path,
                                 const std::string& study_name_or_path,
                                 const ConfigValueCheck& check) {
+  return load_study_results(store_path, load_study(study_name_or_path, check), check);
+}
+
+StudyResults load_study_results(const std::string& store_path, const Study& file_study,
+                                const ConfigValueCheck& check) {
   StudyResults r;
-  r.study = load_study(study_name_or_path, check);
+  r.study = file_study;
   r.file_study = r.study;
   r.store_path = store_path;
   const Db db = open_store(store_path);

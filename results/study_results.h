@@ -76,4 +76,9 @@ StudyResults load_study_results(const std::string& store_path,
                                 const std::string& study_name_or_path,
                                 const ConfigValueCheck& check = {});
 
+// load_study_results of a study already read: `file_study` stands for the study file (e.g. a
+// store's registered definition, for a study without a file in reference/studies).
+StudyResults load_study_results(const std::string& store_path, const Study& file_study,
+                                const ConfigValueCheck& check = {});
+
 }  // namespace codelevel::results
