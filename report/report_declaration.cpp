@@ -178,8 +178,11 @@ ReportDeclaration report_declaration(const Study& s) {
         fail(s, "'figure' must be an array of tables ([[report.figure]])");
       }
       for (const toml::node& f : *a) d.figures.push_back(parse_figure(s, *f.as_table()));
+    } else if (name == "explains") {
+      d.explains = explains_declaration(s);
     } else {
-      fail(s, "unknown key '" + name + "' (known: claims, aggregates, attribution, figure)");
+      fail(s,
+           "unknown key '" + name + "' (known: claims, aggregates, attribution, figure, explains)");
     }
   }
   for (const std::string& a : {std::string("aai"), std::string("acli")}) {

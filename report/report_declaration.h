@@ -4,6 +4,9 @@
 //   aggregates = ["aai", "acli", "rliable", "scores"]  # statistics across cells; "scores":
 //                                                     # every cell under each score definition
 //   attribution = true                              # effects of a [design] study
+//   explains = { study = "table2", cell = "trpo/Walker2d-v2", candidate = "..." }
+//                                                   # the paper-table cell a targeted study
+//                                                   # explains (report/explains_declaration.h)
 //   [[report.figure]]
 //   kind = "ablation"                               # learning_curves | performance_profile |
 //   lr_axis = "policy_lr"                           # trust_region | ablation | attribution
@@ -13,10 +16,12 @@
 // the study file and the key.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "report/claim_registry.h"
+#include "report/explains_declaration.h"
 #include "report/stored_results.h"
 
 namespace codelevel::report {
@@ -41,6 +46,8 @@ struct ReportDeclaration {
   std::vector<std::string> aggregates;     // in declared order: "aai", "acli", "rliable"
   bool attribution = false;                // the attribution section (a [design] study)
   std::vector<FigureDeclaration> figures;  // in declared order
+  // The paper-table cell this study explains ([report] explains), if it declares one.
+  std::optional<ExplainsDeclaration> explains;
 
   // True if `name` is among the aggregates.
   bool has_aggregate(const std::string& name) const;

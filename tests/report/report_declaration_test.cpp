@@ -123,5 +123,42 @@ TEST(ReportDeclaration, EveryShippedStudyDeclaresAValidReport) {
                                                               "initialization", "lr_annealing"}));
 }
 
+TEST(ReportDeclaration, ReadsTheCellAStudyExplains) {
+  const ReportDeclaration d = declare(
+      "[report]\nexplains = { study = \"table2\", cell = \"trpo/Walker2d-v2\", candidate = "
+      "\"the terminal push\" }\n");
+  ASSERT_TRUE(d.explains);
+  EXPECT_EQ(d.explains->study, "table2");
+  EXPECT_EQ(d.explains->cell, "trpo/Walker2d-v2");
+  EXPECT_EQ(d.explains->candidate, "the terminal push");
+  EXPECT_FALSE(declare("[report]\naggregates = [\"scores\"]\n").explains);
+}
+
+TEST(ReportDeclaration, BadExplainsIsAOneLineErrorNamingTheFileAndKey) {
+  const auto bad = [](const std::string& entry) {
+    return error_of("[report]\nexplains = " + entry + "\n");
+  };
+  const std::string ok = R"(study = "table2", cell = "trpo/Walker2d-v2", candidate = "c")";
+  EXPECT_EQ(bad("\"table2\""),
+            "study d.toml: [report] explains: must be a table { study = ..., cell = ..., "
+            "candidate = ... }");
+  EXPECT_EQ(bad("{ " + ok + ", why = \"x\" }"),
+            "study d.toml: [report] explains: unknown key 'why' (known: study, cell, candidate)");
+  EXPECT_EQ(bad(R"({ study = "table2", cell = "trpo/Walker2d-v2" })"),
+            "study d.toml: [report] explains: missing 'candidate'");
+  EXPECT_EQ(bad(R"({ cell = "trpo/Walker2d-v2", candidate = "c" })"),
+            "study d.toml: [report] explains: missing 'study'");
+  EXPECT_EQ(bad(R"({ study = "table2", cell = 3, candidate = "c" })"),
+            "study d.toml: [report] explains: 'cell' must be a non-empty string");
+  EXPECT_EQ(bad(R"({ study = "table2", cell = "trpo", candidate = "c" })"),
+            "study d.toml: [report] explains: cell 'trpo' is not '<algo>/<env>' (a cell of the "
+            "paper table)");
+  EXPECT_EQ(bad(R"({ study = "table2", cell = "trpo/Walker2d-v2/lr=1", candidate = "c" })"),
+            "study d.toml: [report] explains: cell 'trpo/Walker2d-v2/lr=1' is not '<algo>/<env>' "
+            "(a cell of the paper table)");
+  EXPECT_EQ(bad(R"({ study = "d", cell = "trpo/Walker2d-v2", candidate = "c" })"),
+            "study d.toml: [report] explains: study 'd' is this study");
+}
+
 }  // namespace
 }  // namespace codelevel::report
