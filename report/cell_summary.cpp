@@ -2,10 +2,20 @@
 
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "common/rng.h"
 #include "report/non_finite_metric.h"
+#include "report/text_format.h"
 
 namespace codelevel::report {
+
+std::string cell_summary_text(const CellSummary& s) {
+  if (s.excluded) return "excluded";
+  if (!s.mean) return "missing";
+  if (!s.ci) return fmt_int(*s.mean) + fmt::format(" (n={}, no CI)", s.scores.size());
+  return fmt_mean_ci(s.ci->mean, s.ci->lo, s.ci->hi) + fmt::format(" (n={})", s.scores.size());
+}
 
 double agent_score(const AgentRun& run, stats::Score score) {
   return stats::compute_score(score, stats::AgentCurve{run.mean_returns, run.last_episode_returns});

@@ -112,12 +112,8 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
       o << "<td>" << (paper ? paper_cell_text(*paper) : "-") << "</td>";
       const auto& c = r.comparisons[idx];
       if (c) {
-        o << "<td class=\"" << verdict_id(c->verdict) << "\">" << verdict_text(c->verdict)
-          << html_escape(c->reason.empty() ? "" : " (" + c->reason + ")");
-        if (std::isfinite(c->diff)) {
-          o << ", " << fmt_signed_int(c->diff) << " (" << fmt_percent(c->rel_diff) << ")";
-        }
-        o << "</td>";
+        o << "<td class=\"" << verdict_id(c->verdict) << "\">" << html_escape(comparison_text(*c))
+          << "</td>";
       } else {
         o << "<td>-</td>";
       }

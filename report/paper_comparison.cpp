@@ -64,6 +64,14 @@ PaperComparison compare_with_paper(double mean, double lo, double hi,
   return c;
 }
 
+std::string comparison_text(const PaperComparison& c) {
+  std::string s = verdict_text(c.verdict) + (c.reason.empty() ? "" : " (" + c.reason + ")");
+  if (std::isfinite(c.diff)) {
+    s += ", " + fmt_signed_int(c.diff) + " (" + fmt_percent(c.rel_diff) + ")";
+  }
+  return s;
+}
+
 std::string paper_cell_text(const stats::PaperCell& paper) {
   if (paper.ci_lo && paper.ci_hi) return fmt_mean_ci(paper.mean, *paper.ci_lo, *paper.ci_hi);
   return fmt_int(paper.mean);

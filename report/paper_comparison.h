@@ -46,6 +46,10 @@ PaperComparison compare_with_paper(double mean, double lo, double hi,
 PaperComparison unresolved_comparison(double mean, const stats::PaperCell& paper,
                                       const std::string& reason);
 
+// The verdict with its reason and the difference: "ours higher, +358 (+12.8%)", "not resolved
+// (fewer than 2 agents), +287 (+11.4%)".
+std::string comparison_text(const PaperComparison& c);
+
 // The paper's printed cell: "mean [lo, hi]", or "mean" where it prints no CI.
 std::string paper_cell_text(const stats::PaperCell& paper);
 

@@ -10,20 +10,6 @@ namespace codelevel::report {
 
 namespace {
 
-std::string ours_text(const CellSummary& s) {
-  if (s.excluded) return "excluded";
-  if (!s.mean) return "missing";
-  if (!s.ci) return fmt_int(*s.mean) + fmt::format(" (n={}, no CI)", s.scores.size());
-  return fmt_mean_ci(s.ci->mean, s.ci->lo, s.ci->hi) + fmt::format(" (n={})", s.scores.size());
-}
-
-std::string verdict_cell(const PaperComparison& c) {
-  std::string s = verdict_text(c.verdict) + (c.reason.empty() ? "" : " (" + c.reason + ")");
-  if (std::isfinite(c.diff))
-    s += ", " + fmt_signed_int(c.diff) + " (" + fmt_percent(c.rel_diff) + ")";
-  return s;
-}
-
 // The "Score definitions" section: every cell with data under each definition, with its verdict.
 std::string score_definitions_markdown(const StudyReport& r) {
   if (r.score_definitions.empty()) return "";
@@ -48,7 +34,7 @@ std::string score_definitions_markdown(const StudyReport& r) {
       if (!main.mean && !main.excluded) continue;
       o << "| " << md_cell(row.label) << " | " << d.envs[e];
       for (const ScoreDefinition& def : r.score_definitions) {
-        o << " | " << ours_text(def.summaries[static_cast<std::size_t>(idx)]);
+        o << " | " << cell_summary_text(def.summaries[static_cast<std::size_t>(idx)]);
         const auto& cmp = def.comparisons[static_cast<std::size_t>(idx)];
         if (cmp) o << ", " << verdict_text(cmp->verdict);
       }
@@ -179,12 +165,12 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
         continue;
       }
       const CellSummary& s = r.summaries[idx];
-      o << " | " << ours_text(s);
+      o << " | " << cell_summary_text(s);
       if (!r.paper) continue;
       const auto& cmp = r.comparisons[idx];
       const auto& paper = r.paper_cells[idx];
       o << " | " << (paper ? paper_cell_text(*paper) : "-");
-      o << " | " << (cmp ? verdict_cell(*cmp) : "-");
+      o << " | " << (cmp ? comparison_text(*cmp) : "-");
     }
     o << " |\n";
   }
