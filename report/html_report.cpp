@@ -136,6 +136,23 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
   }
   o << "</tbody>\n</table>\n<p id=\"summary\">" << html_escape(r.summary_line()) << "</p>\n";
   if (r.attribution) o << render_attribution_html(*r.attribution);
+  if (!r.explained.cells.empty()) {
+    o << "<h2>Differences from the paper and what was tested</h2>\n<p>"
+      << html_escape(explained_differences_method(1.0 - r.options.bootstrap.confidence))
+      << "</p>\n<ul id=\"explained\">\n";
+    for (const ExplainedDifference& e : r.explained.cells) {
+      o << "<li>" << html_escape(difference_text(e)) << "\n<ul>\n";
+      for (const ExplainStudy& s : e.studies) {
+        o << "<li>" << html_escape(explain_study_text(s)) << "\n<ul>\n";
+        for (const ExplainCell& c : s.cells) {
+          o << "<li>" << html_escape(explain_cell_text(c)) << "</li>\n";
+        }
+        o << "</ul></li>\n";
+      }
+      o << "</ul>\n<p><b>" << html_escape(explained_conclusion(e)) << "</b></p></li>\n";
+    }
+    o << "</ul>\n";
+  }
 
   if (!r.claims.empty()) {
     o << "<h2>Claims of the paper</h2>\n<ul id=\"claims\">\n";

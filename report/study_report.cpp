@@ -364,6 +364,11 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
     }
     r.comparisons.push_back(cmp);
   }
+  if (r.paper) {
+    r.explained = explain_differences(results, r.summaries, r.comparisons, options.score,
+                                      options.bootstrap, 1.0 - options.bootstrap.confidence);
+    r.notes.insert(r.notes.end(), r.explained.notes.begin(), r.explained.notes.end());
+  }
   if (r.declaration.has_aggregate("scores")) {
     r.score_definitions = score_definitions(results, r.paper_cells, options.bootstrap);
   }

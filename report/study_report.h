@@ -14,6 +14,7 @@
 #include "report/attribution_section.h"
 #include "report/cell_provenance.h"
 #include "report/cell_summary.h"
+#include "report/explained_differences.h"
 #include "report/learning_curves.h"
 #include "report/paper_comparison.h"
 #include "report/regression_check.h"
@@ -98,6 +99,8 @@ struct StudyReport {
   int higher = 0;      // of those, ours higher
   int lower = 0;       // of those, ours lower
   int unresolved = 0;  // of those, not resolved (fewer than 2 agents, or excluded)
+  // The cells whose CI excludes the paper's and what their linked studies tested.
+  ExplainedDifferences explained;
   bool reduced =
       false;  // the study is reduced, or was run with fewer agents/steps/cells than its file
   std::optional<double> tolerance;  // relative tolerance of the checks (--tolerance or study)

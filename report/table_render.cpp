@@ -57,6 +57,23 @@ std::string score_definitions_markdown(const StudyReport& r) {
   return o.str();
 }
 
+// The "Differences from the paper and what was tested" section (empty if no cell differs).
+std::string explained_differences_markdown(const StudyReport& r) {
+  if (r.explained.cells.empty()) return "";
+  std::ostringstream o;
+  o << "\n## Differences from the paper and what was tested\n\n"
+    << explained_differences_method(1.0 - r.options.bootstrap.confidence) << "\n";
+  for (const ExplainedDifference& d : r.explained.cells) {
+    o << "\n- " << md_cell(difference_text(d)) << "\n";
+    for (const ExplainStudy& s : d.studies) {
+      o << "  - " << md_cell(explain_study_text(s)) << "\n";
+      for (const ExplainCell& c : s.cells) o << "    - " << md_cell(explain_cell_text(c)) << "\n";
+    }
+    o << "\n  **" << md_cell(explained_conclusion(d)) << "**\n";
+  }
+  return o.str();
+}
+
 std::string metric_paper_text(const MetricRow& m) {
   return paper_metric_text(m.paper_printed, m.paper_misprinted, m.paper_recomputed);
 }
@@ -197,6 +214,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
   o << "\n" << r.summary_line() << "\n";
   if (r.attribution) o << render_attribution_markdown(*r.attribution);
   o << score_definitions_markdown(r);
+  o << explained_differences_markdown(r);
 
   if (!r.claims.empty()) {
     o << "\n## Claims of the paper\n\n";

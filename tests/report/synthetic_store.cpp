@@ -60,9 +60,27 @@ void SyntheticStore::add_study(const std::string& name, const std::string& defin
   sqlite3_finalize(s);
 }
 
-void SyntheticStore::add_run(const SyntheticRun& r) {
-  const std::string id = "h" + std::to_string(std::hash<std::string>{}(r.study + r.cell)) + "-" +
-                         std::to_string(r.replicate) + "-test";
+std::string synthetic_run_id(const std::string& study, const std::string& cell, int replicate) {
+  return "h" + std::to_string(std::hash<std::string>{}(study + cell)) + "-" +
+         std::to_string(replicate) + "-test";
+}
+
+void SyntheticStore::add_study_run(const std::string& study, const std::string& run_id,
+                                   const std::string& cell, int replicate) {
+  sqlite3_stmt* s = nullptr;
+  sqlite3_prepare_v2(db_,
+                     "INSERT INTO study_runs (study, run_id, cell, replicate) VALUES (?, ?, ?, ?)",
+                     -1, &s, nullptr);
+  sqlite3_bind_text(s, 1, study.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 2, run_id.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 3, cell.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_int(s, 4, replicate);
+  if (sqlite3_step(s) != SQLITE_DONE) throw std::runtime_error(sqlite3_errmsg(db_));
+  sqlite3_finalize(s);
+}
+
+std::string SyntheticStore::add_run(const SyntheticRun& r) {
+  const std::string id = synthetic_run_id(r.study, r.cell, r.replicate);
   sqlite3_stmt* s = nullptr;
   sqlite3_prepare_v2(db_,
                      "INSERT INTO runs (run_id, study, cell, replicate, algo, env, seed, "
@@ -117,6 +135,7 @@ void SyntheticStore::add_run(const SyntheticRun& r) {
     exec(q.str());
   }
   exec("COMMIT");
+  return id;
 }
 
 std::string read_text(const std::string& path) {

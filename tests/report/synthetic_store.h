@@ -38,13 +38,20 @@ class SyntheticStore {
 
   // Records a study definition in the studies table.
   void add_study(const std::string& name, const std::string& definition);
-  // Inserts one run with its iterations, episodes and diagnostics.
-  void add_run(const SyntheticRun& run);
+  // Inserts one run with its iterations, episodes and diagnostics; returns its run id.
+  std::string add_run(const SyntheticRun& run);
+  // Lists run `run_id` in study_runs as replicate `replicate` of `cell` of `study` (a study with
+  // study_runs rows is read through them: a run may belong to several studies).
+  void add_study_run(const std::string& study, const std::string& run_id, const std::string& cell,
+                     int replicate);
 
  private:
   void exec(const std::string& sql);
   sqlite3* db_ = nullptr;
 };
+
+// The run id add_run gives the run of `study`, `cell` and `replicate`.
+std::string synthetic_run_id(const std::string& study, const std::string& cell, int replicate);
 
 // The text of a file.
 std::string read_text(const std::string& path);

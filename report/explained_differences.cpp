@@ -1,0 +1,268 @@
+#include "report/explained_differences.h"
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "common/data_path.h"
+#include "common/error.h"
+#include "report/text_format.h"
+#include "results/registered_studies.h"
+
+namespace codelevel::report {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// A study that declares it explains a cell of the table, before its runs are read.
+struct Link {
+  Study study;  // its declaration's source: the study file, else the store's definition
+  ExplainsDeclaration declaration;
+  bool has_runs = false;    // the store holds a run of it
+  bool registered = false;  // the store registers it
+};
+
+// The study file reference/studies/<name>.toml, or "" if there is none.
+std::string study_file(const std::string& name) {
+  const std::string path = data_path("reference/studies/" + name + ".toml");
+  std::error_code ec;
+  return fs::is_regular_file(path, ec) ? path : "";
+}
+
+// Every study that declares it explains a cell of `table`: the store's registered studies, then
+// the study files of reference/studies/ that the store does not register, by name.
+std::map<std::string, Link> links_of(const StudyResults& table, std::vector<std::string>& notes) {
+  std::map<std::string, Link> out;
+  const auto add = [&](Study study, bool registered, bool has_runs) {
+    std::optional<ExplainsDeclaration> d = explains_declaration(study);
+    if (!d || d->study != table.study.name) return;
+    const std::string name = study.name;
+    out[name] = Link{std::move(study), *d, has_runs, registered};
+  };
+  std::set<std::string> registered;
+  const std::vector<results::RegisteredStudy> in_store =
+      table.store_path.empty() ? std::vector<results::RegisteredStudy>{}
+                               : results::registered_studies(table.store_path);
+  for (const results::RegisteredStudy& r : in_store) {
+    registered.insert(r.name);
+    if (r.name == table.study.name) continue;
+    const std::string file = study_file(r.name);
+    if (!file.empty()) {
+      add(results::load_study(file), true, r.has_runs);
+      continue;
+    }
+    std::optional<Study> definition;
+    try {
+      definition =
+          results::parse_study(r.definition, table.store_path + ":studies[" + r.name + "]");
+    } catch (const InputError& e) {
+      notes.push_back(fmt::format(
+          "The store's definition of study {} does not parse ({}), so it is not read for a "
+          "[report] explains.",
+          r.name, e.what()));
+      continue;
+    }
+    add(std::move(*definition), true, r.has_runs);
+  }
+  std::error_code ec;
+  std::set<fs::path> files;
+  for (const auto& e : fs::directory_iterator(data_path("reference/studies"), ec)) {
+    if (e.path().extension() == ".toml") files.insert(e.path());
+  }
+  for (const fs::path& f : files) {
+    if (registered.count(f.stem().string())) continue;
+    add(results::load_study(f.string()), false, false);
+  }
+  return out;
+}
+
+// The results of a linked study: its runs in the store, or its cells without runs.
+std::shared_ptr<const StudyResults> results_of(const Link& l, const std::string& store_path) {
+  if (l.has_runs) {
+    return std::make_shared<const StudyResults>(load_study_results(store_path, l.study));
+  }
+  auto r = std::make_shared<StudyResults>();
+  r->study = l.study;
+  r->file_study = l.study;
+  r->store_path = store_path;
+  for (Cell& k : results::study_cells(l.study)) {
+    r->cells.push_back({std::move(k), "", {}, 0, 0, {}});
+  }
+  return r;
+}
+
+// `c` against the table's cell `ours`: shared runs, the Welch test against the table cell's
+// agents (those not shared, if any are), the difference.
+void compare_with_table(ExplainCell& c, const CellSummary& ours, stats::Score score, double alpha) {
+  std::set<std::string> mine;
+  for (const AgentRun& a : c.summary.cell->finished) mine.insert(a.run_id);
+  std::vector<double> baseline;
+  for (const AgentRun& a : ours.cell->finished) {
+    if (mine.count(a.run_id)) {
+      ++c.shared_runs;
+      continue;
+    }
+    const double v = agent_score(a, score);
+    if (!std::isnan(v)) baseline.push_back(v);
+  }
+  c.baseline_agents = baseline.size();
+  if (!c.summary.ci || baseline.size() < kMinAgentsForCi) return;
+  c.baseline_mean = stats::mean_of(baseline);
+  c.welch = stats::welch_t_test(c.summary.scores, baseline);
+  c.diff = c.summary.ci->mean - c.baseline_mean;
+  c.rel_diff = c.baseline_mean != 0.0 ? c.diff / std::abs(c.baseline_mean) : NAN;
+  c.moved = c.shared_runs == 0 && c.welch->p_value < alpha;
+}
+
+// The cells of a linked study that test its candidate: those sharing no run with the table.
+std::vector<const ExplainCell*> testing_cells(const ExplainStudy& s) {
+  std::vector<const ExplainCell*> out;
+  for (const ExplainCell& c : s.cells) {
+    if (c.shared_runs == 0) out.push_back(&c);
+  }
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& items) {
+  std::string out;
+  for (const std::string& x : items) out += (out.empty() ? "" : ", ") + x;
+  return out;
+}
+
+}  // namespace
+
+ExplainedDifferences explain_differences(
+    const StudyResults& results, const std::vector<CellSummary>& summaries,
+    const std::vector<std::optional<PaperComparison>>& comparisons, stats::Score score,
+    const stats::BootstrapParams& params, double alpha) {
+  ExplainedDifferences out;
+  std::map<std::string, Link> links = links_of(results, out.notes);
+  std::map<std::string, std::size_t> summary_of;  // grid-free cell name -> summary index
+  for (std::size_t i = 0; i < summaries.size(); ++i) {
+    if (summaries[i].cell->key.grid.empty()) summary_of[cell_string(summaries[i].cell->key)] = i;
+  }
+  for (const auto& [name, l] : links) {
+    if (summary_of.count(l.declaration.cell) == 0) {
+      out.notes.push_back(fmt::format(
+          "Study {} declares that it explains cell {} of this study, which has no such cell.", name,
+          l.declaration.cell));
+    }
+  }
+  for (std::size_t i = 0; i < summaries.size(); ++i) {
+    if (!comparisons[i] ||
+        (comparisons[i]->verdict != Verdict::higher && comparisons[i]->verdict != Verdict::lower)) {
+      continue;
+    }
+    ExplainedDifference d{summaries[i], *comparisons[i], {}, alpha};
+    const std::string cell = cell_string(summaries[i].cell->key);
+    for (const auto& [name, l] : links) {
+      if (l.declaration.cell != cell) continue;
+      ExplainStudy s{l.declaration, name, l.registered, results_of(l, results.store_path), {}};
+      for (const CellSummary& summary : summarize_cells(*s.results, score, params)) {
+        ExplainCell c;
+        c.summary = summary;
+        c.vs_paper = compare_cell_with_paper(summary, d.vs_paper.paper);
+        compare_with_table(c, d.ours, score, alpha);
+        s.cells.push_back(std::move(c));
+      }
+      d.studies.push_back(std::move(s));
+    }
+    out.cells.push_back(std::move(d));
+  }
+  return out;
+}
+
+std::string explained_differences_method(double alpha) {
+  return fmt::format(
+      "Each cell whose {0:g}% CI excludes the paper's, with the studies that declare they explain "
+      "it ([report] explains) and each of their cells: mean [{0:g}% CI] (n), its verdict against "
+      "the paper's CI, and its difference to this table's cell with a two-sided Welch t-test (p < "
+      "{1:g} counts as moving the score, not corrected for the number of cells tested). A cell "
+      "that shares runs with the table's cell runs the table's own configuration: it is tested "
+      "against the table cell's other agents only (independent samples) and does not count as a "
+      "candidate's effect.",
+      (1.0 - alpha) * 100.0, alpha);
+}
+
+std::string difference_text(const ExplainedDifference& d) {
+  return fmt::format("{}: ours {}, paper {}: {}", cell_string(d.ours.cell->key),
+                     cell_summary_text(d.ours), paper_cell_text(d.vs_paper.paper),
+                     comparison_text(d.vs_paper));
+}
+
+std::string explain_study_text(const ExplainStudy& s) {
+  return s.name + (s.registered ? "" : " (not in the store)") + ", testing " +
+         s.declaration.candidate;
+}
+
+std::string explain_cell_text(const ExplainCell& c) {
+  const CellResults& k = *c.summary.cell;
+  std::string s = cell_string(k.key) + ": ";
+  if (k.finished.empty()) {
+    s += "not yet run";
+    if (k.failed > 0) s += fmt::format(" ({} failed)", k.failed);
+    return s;
+  }
+  s += cell_summary_text(c.summary);
+  if (c.summary.excluded) s += " (" + *c.summary.excluded + ")";
+  if (c.vs_paper) s += "; vs the paper's CI: " + comparison_text(*c.vs_paper);
+  std::string against = "the table's cell";
+  if (c.shared_runs > 0) {
+    s += fmt::format("; shares {} of its {} runs with the table's cell (its configuration)",
+                     c.shared_runs, k.finished.size());
+    against = "the table cell's other agents";
+  }
+  if (!c.welch) {
+    return s + fmt::format("; not tested against {} (n={}): fewer than 2 agents on a side", against,
+                           c.baseline_agents);
+  }
+  s += fmt::format("; vs {}, {} (n={}): {} ({}), Welch t-test p = {:.3g}", against,
+                   fmt_int(c.baseline_mean), c.baseline_agents, fmt_signed_int(c.diff),
+                   fmt_percent(c.rel_diff), c.welch->p_value);
+  return s + (c.moved ? ": moved the score" : "");
+}
+
+std::string explained_conclusion(const ExplainedDifference& d) {
+  const std::string cell = cell_string(d.ours.cell->key);
+  std::vector<std::string> toward, away, still, not_run, untestable;
+  for (const ExplainStudy& s : d.studies) {
+    bool tested = false, to = false, from = false, ran = false;
+    const std::vector<const ExplainCell*> cells = testing_cells(s);
+    for (const ExplainCell* c : cells) {
+      ran = ran || !c->summary.cell->finished.empty();
+      tested = tested || c->welch.has_value();
+      if (c->moved) (std::signbit(c->diff) != std::signbit(d.vs_paper.diff) ? to : from) = true;
+    }
+    const std::string& what = s.declaration.candidate;
+    if (to) toward.push_back(what);
+    if (from) away.push_back(what);
+    if (tested && !to && !from) still.push_back(what);
+    if (!tested) (ran || cells.empty() ? untestable : not_run).push_back(what);
+  }
+  const std::string p = fmt::format("Welch p < {:g}", d.alpha);
+  std::string s = cell + ": ";
+  if (!toward.empty()) {
+    s += "moved toward the paper's value (" + p + ") by changing " + joined(toward);
+    if (!still.empty()) s += "; not distinguishably by changing " + joined(still);
+  } else if (!still.empty() || !away.empty()) {
+    std::vector<std::string> tested = still;
+    tested.insert(tested.end(), away.begin(), away.end());
+    s += "unexplained by the tested candidates (no " + p +
+         (away.empty() ? "" : " toward the paper's value") + "): " + joined(tested);
+  } else {
+    s += "no candidate tested yet";
+  }
+  if (!away.empty()) s += "; moved away from the paper's value by changing " + joined(away);
+  if (!untestable.empty()) {
+    s += "; not tested (fewer than 2 agents, or no cell but the table's configuration): " +
+         joined(untestable);
+  }
+  if (!not_run.empty()) s += "; not yet run: " + joined(not_run);
+  return s + ".";
+}
+
+}  // namespace codelevel::report

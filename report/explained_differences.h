@@ -1,0 +1,93 @@
+// What was tested about the cells of a paper table whose 95% CI excludes the paper's: for each such
+// cell, the targeted studies that declare they explain it ([report] explains,
+// report/explains_declaration.h) and, per cell of theirs, the mean [CI], the verdict against the
+// paper's CI and a two-sided Welch t-test against the table's own cell; then which candidates
+// moved the score distinguishably. The linked studies are found in the table's store (its
+// registered studies) and in reference/studies/ (a study file no run of which is in the store is
+// listed as not yet run). A registered study's declaration is its study file's
+// (reference/studies/<name>.toml, as `codelevel report --study <name>` reads it), else the
+// definition the store holds. A linked cell that shares runs (the same run ids) with the table's
+// cell runs the table's own configuration: it is tested against the table cell's other agents
+// only (independent samples) and never counts as a candidate's effect.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "report/cell_summary.h"
+#include "report/explains_declaration.h"
+#include "report/paper_comparison.h"
+#include "report/stored_results.h"
+#include "stats/bootstrap.h"
+#include "stats/hypothesis_tests.h"
+#include "stats/scores.h"
+
+namespace codelevel::report {
+
+// One cell of a linked study, against the paper's cell and the table's cell.
+struct ExplainCell {
+  CellSummary summary;                      // its agents (cell owned by ExplainStudy::results)
+  std::optional<PaperComparison> vs_paper;  // against the paper's value of the table's cell
+  std::size_t shared_runs = 0;              // its finished runs that are runs of the table's cell
+  std::size_t baseline_agents = 0;  // table-cell agents tested against: all, or the unshared
+  double baseline_mean = 0.0;       // their mean score, score units
+  std::optional<stats::WelchResult> welch;  // vs those agents (absent: < 2 agents on a side)
+  double diff = 0.0;                        // summary mean - baseline_mean, score units
+  double rel_diff = 0.0;                    // diff / |baseline_mean|
+  bool moved = false;  // welch p < alpha and no shared run: the candidate moved the score
+};
+
+// One linked study and its cells.
+struct ExplainStudy {
+  ExplainsDeclaration declaration;              // what it explains and tests
+  std::string name;                             // the study's name
+  bool registered = false;                      // the store registers it (else: its file only)
+  std::shared_ptr<const StudyResults> results;  // its runs (no runs: every cell empty)
+  std::vector<ExplainCell> cells;               // every cell it defines, in study order
+};
+
+// One cell of the table whose CI excludes the paper's.
+struct ExplainedDifference {
+  CellSummary ours;                   // the table's cell
+  PaperComparison vs_paper;           // its verdict (ours higher or lower) and difference
+  std::vector<ExplainStudy> studies;  // the studies that explain it, by name
+  double alpha = 0.05;                // Welch p below this moves the score
+};
+
+// Every differing cell of a table, and notes on declarations naming a cell it lacks.
+struct ExplainedDifferences {
+  std::vector<ExplainedDifference> cells;  // in the order of the table's summaries
+  std::vector<std::string> notes;          // one sentence each
+};
+
+// The differing cells of `results` (`summaries` and `comparisons` as build_report computes them)
+// and what their linked studies tested, scored with `score` and CIs from `params`; Welch p <
+// `alpha` counts as moving the score. Reads results.store_path and reference/studies/.
+ExplainedDifferences explain_differences(
+    const StudyResults& results, const std::vector<CellSummary>& summaries,
+    const std::vector<std::optional<PaperComparison>>& comparisons, stats::Score score,
+    const stats::BootstrapParams& params, double alpha);
+
+// How the section reads its numbers, one paragraph.
+std::string explained_differences_method(double alpha);
+
+// The measured difference: "<cell>: ours <mean [CI] (n)>, paper <mean [CI]>: ours higher, +358
+// (+12.8%)".
+std::string difference_text(const ExplainedDifference& d);
+
+// A linked study: "<name>, testing <candidate>" (and that the store does not register it).
+std::string explain_study_text(const ExplainStudy& s);
+
+// A linked cell: its mean [CI] (n) and verdict against the paper's CI, its shared runs, and its
+// difference to the table's cell with the Welch test; "not yet run" without a finished run.
+std::string explain_cell_text(const ExplainCell& c);
+
+// The computed closing line of a differing cell: the candidates that moved the score toward or
+// away from the paper's value, or "unexplained by the tested candidates" with their list, those
+// not yet run; "no candidate tested yet" without a linked study.
+std::string explained_conclusion(const ExplainedDifference& d);
+
+}  // namespace codelevel::report

@@ -1,0 +1,267 @@
+// The section "Differences from the paper and what was tested": the synthetic table's cells whose
+// CI excludes the paper's, the studies in the same store that declare they explain them, and the
+// computed verdicts, against values computed by hand.
+//
+// The table (study "synth", paper Table 2): trpo/Walker2d-v2 has 8 agents with final5 scores
+// A = 3231, 3271, 3311, 3351 (replicates 0-3) and B = 3431, 3471, 3511, 3551 (4-7): mean 3391,
+// paper 2791 [2709, 2873], ours higher by +600 (+21.5%). trpo/Hopper-v2 is at 1543 +- 60 against
+// the paper's 2043 [1948, 2136] (ours lower, -500, -24.5%); every other cell sits at the paper's
+// mean (CIs overlap). Welch t-tests (unbiased variances; A: 8000/3, the 8: 96000/7):
+//   A vs B: diff -200, t = -5.477, df = 6, p = 0.00155
+//   3181, 3221, 3261, 3301 (mean 3241) vs the 8: diff -150 (-4.4%), t = -3.074, df = 9.981,
+//     p = 0.0118
+//   3341, 3381, 3421, 3461 (mean 3401) vs the 8: diff +10 (+0.3%), t = 0.2049, df = 9.981,
+//     p = 0.842
+// (Welch-Satterthwaite df; p = I_{df/(df+t^2)}(df/2, 1/2), the regularised incomplete beta.)
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "common/error.h"
+#include "fixtures.h"
+#include "report/html_report.h"
+#include "report/table_render.h"
+
+namespace codelevel::report {
+namespace {
+
+using testing::add_agent;
+using testing::build_synthetic_report;
+using testing::fill_synth;
+using testing::paper_mean;
+using testing::synth_study_toml;
+using testing::synthetic_run_id;
+using testing::SyntheticRun;
+using testing::SyntheticStore;
+
+const std::string kTableCell = "trpo/Walker2d-v2";
+
+// Whether `text` holds `part` (the text in the failure message if not).
+::testing::AssertionResult holds(const std::string& text, const std::string& part) {
+  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "no \"" << part << "\" in:\n" << text;
+}
+
+// A two-cell explain study of synth's trpo/Walker2d-v2 on grid key `key` (true, false).
+std::string explain_toml(const std::string& name, const std::string& key,
+                         const std::string& candidate) {
+  return "name = \"" + name + R"("
+score = "final5"
+agents = 4
+steps = 20480
+envs = ["Walker2d-v2"]
+algos = ["trpo"]
+[[grid]]
+key = ")" +
+         key + R"("
+values = [true, false]
+[report]
+explains = { study = "synth", cell = "trpo/Walker2d-v2", candidate = ")" +
+         candidate + "\" }\n";
+}
+
+// The synthetic table: trpo/Walker2d-v2 at A and B (8 agents), trpo/Hopper-v2 500 below the paper.
+void fill_table(SyntheticStore& st) {
+  fill_synth(st, [](const std::string& algo, const std::string& env) {
+    if (algo == "trpo") return env == "Walker2d-v2" ? 3291.0 : paper_mean(algo, env) - 500.0;
+    return paper_mean(algo, env);
+  });
+  for (int r = 0; r < 4; ++r) {
+    const double v = 3431.0 + 40.0 * r;
+    add_agent(st, "trpo", "Walker2d-v2", 4 + r, {v, v, v, v, v});
+  }
+}
+
+// Registers `name` (definition `toml`): its `key`=true cell is the table cell's replicates 0-3
+// (shared runs), its `key`=false cell four agents of its own with these final5 scores.
+void add_explain(SyntheticStore& st, const std::string& name, const std::string& key,
+                 const std::string& candidate, const std::vector<double>& scores) {
+  st.add_study(name, explain_toml(name, key, candidate));
+  for (int r = 0; r < 4; ++r) {
+    st.add_study_run(name, synthetic_run_id("synth", kTableCell, r),
+                     kTableCell + "/" + key + "=true", r);
+    SyntheticRun run;
+    run.study = name;
+    run.cell = kTableCell + "/" + key + "=false";
+    run.algo = "trpo";
+    run.env = "Walker2d-v2";
+    run.replicate = r;
+    run.mean_returns.assign(5, scores[static_cast<std::size_t>(r)]);
+    for (int e = 0; e < 20; ++e) run.episodes.push_back(scores[static_cast<std::size_t>(r)]);
+    st.add_study_run(name, st.add_run(run), run.cell, r);
+  }
+}
+
+// The Markdown section "Differences from the paper and what was tested" of `r` ("" if none).
+std::string section(const StudyReport& r) {
+  const std::string md = render_markdown(r);
+  const std::size_t start = md.find("\n## Differences from the paper");
+  if (start == std::string::npos) return "";
+  return md.substr(start, md.find("\n## ", start + 1) - start);
+}
+
+// The differing cell `cell` of the report, or nullptr.
+const ExplainedDifference* difference(const StudyReport& r, const std::string& cell) {
+  for (const ExplainedDifference& d : r.explained.cells) {
+    if (cell_string(d.ours.cell->key) == cell) return &d;
+  }
+  return nullptr;
+}
+
+TEST(ExplainedDifferences, ALinkedCellThatMovesTheScoreExplainsTheDifference) {
+  const auto b =
+      build_synthetic_report("explain-moved", synth_study_toml(), [](SyntheticStore& st) {
+        fill_table(st);
+        add_explain(st, "explain-a", "push_terminal_observation", "candidate A",
+                    {3181, 3221, 3261, 3301});
+      });
+  const StudyReport& r = b->report;
+  ASSERT_EQ(r.explained.cells.size(), 2u);  // trpo/Walker2d-v2 and trpo/Hopper-v2 only
+  const ExplainedDifference* d = difference(r, kTableCell);
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->vs_paper.verdict, Verdict::higher);
+  EXPECT_NEAR(d->vs_paper.diff, 600.0, 1e-9);
+  ASSERT_EQ(d->studies.size(), 1u);
+  const ExplainStudy& s = d->studies[0];
+  EXPECT_EQ(s.name, "explain-a");
+  EXPECT_TRUE(s.registered);
+  ASSERT_EQ(s.cells.size(), 2u);
+
+  const ExplainCell& shared = s.cells[0];
+  EXPECT_EQ(shared.shared_runs, 4u);
+  EXPECT_EQ(shared.baseline_agents, 4u);
+  EXPECT_NEAR(shared.baseline_mean, 3491.0, 1e-9);
+  ASSERT_TRUE(shared.welch);
+  EXPECT_NEAR(shared.welch->t, -5.477226, 1e-5);
+  EXPECT_NEAR(shared.welch->df, 6.0, 1e-9);
+  EXPECT_NEAR(shared.welch->p_value, 0.0015474, 1e-6);
+  EXPECT_FALSE(shared.moved);  // p < 0.05, but the table's own configuration
+
+  const ExplainCell& variant = s.cells[1];
+  EXPECT_EQ(variant.shared_runs, 0u);
+  EXPECT_EQ(variant.baseline_agents, 8u);
+  EXPECT_NEAR(variant.baseline_mean, 3391.0, 1e-9);
+  EXPECT_NEAR(variant.diff, -150.0, 1e-9);
+  ASSERT_TRUE(variant.welch);
+  EXPECT_NEAR(variant.welch->t, -3.074085, 1e-5);
+  EXPECT_NEAR(variant.welch->df, 9.980989, 1e-5);
+  EXPECT_NEAR(variant.welch->p_value, 0.0117838, 1e-6);
+  EXPECT_TRUE(variant.moved);
+  ASSERT_TRUE(variant.vs_paper);
+  EXPECT_EQ(variant.vs_paper->verdict, Verdict::higher);
+  EXPECT_NEAR(variant.vs_paper->diff, 450.0, 1e-9);
+
+  EXPECT_EQ(explained_conclusion(*d),
+            "trpo/Walker2d-v2: moved toward the paper's value (Welch p < 0.05) by changing "
+            "candidate A.");
+  const std::string md = render_markdown(r);
+  EXPECT_TRUE(holds(md, "\n## Differences from the paper and what was tested\n"));
+  EXPECT_TRUE(holds(md, "paper 2791 [2709, 2873]: ours higher, +600 (+21.5%)\n"));
+  EXPECT_TRUE(holds(md, "  - explain-a, testing candidate A\n"));
+  EXPECT_TRUE(holds(md,
+                    "; vs the paper's CI: ours higher, +500 (+17.9%); shares 4 of its 4 "
+                    "runs with the table's cell (its configuration); vs the table cell's "
+                    "other agents, 3491 (n=4): -200 (-5.7%), Welch t-test p = 0.00155\n"));
+  EXPECT_TRUE(holds(md, "    - trpo/Walker2d-v2/push_terminal_observation=false: 3241 ["));
+  EXPECT_TRUE(holds(md,
+                    "; vs the paper's CI: ours higher, +450 (+16.1%); vs the table's cell, "
+                    "3391 (n=8): -150 (-4.4%), Welch t-test p = 0.0118: moved the score\n"));
+  EXPECT_TRUE(holds(render_html(r, nullptr), "<b>trpo/Walker2d-v2: moved toward the paper"));
+}
+
+TEST(ExplainedDifferences, ADifferingCellWithoutALinkedStudyHasNoCandidate) {
+  const auto b = build_synthetic_report("explain-none", synth_study_toml(), fill_table);
+  const ExplainedDifference* d = difference(b->report, "trpo/Hopper-v2");
+  ASSERT_NE(d, nullptr);
+  EXPECT_EQ(d->vs_paper.verdict, Verdict::lower);
+  EXPECT_TRUE(d->studies.empty());
+  EXPECT_EQ(explained_conclusion(*d), "trpo/Hopper-v2: no candidate tested yet.");
+  const std::string md = section(b->report);
+  EXPECT_TRUE(holds(md, "paper 2043 [1948, 2136]: ours lower, -500 (-24.5%)\n"));
+  // Cells whose CI overlaps the paper's get no entry.
+  EXPECT_FALSE(holds(md, "- ppo/Walker2d-v2:"));
+  EXPECT_FALSE(holds(md, "- trpo-plus/Hopper-v2:"));
+}
+
+TEST(ExplainedDifferences, CandidatesThatDoNotMoveTheScoreLeaveItUnexplained) {
+  const auto b =
+      build_synthetic_report("explain-unexplained", synth_study_toml(), [](SyntheticStore& st) {
+        fill_table(st);
+        add_explain(st, "explain-b", "welford_first_sample_quirk", "candidate B",
+                    {3341, 3381, 3421, 3461});
+        st.add_study("explain-c", explain_toml("explain-c", "reward_scaling", "candidate C"));
+      });
+  const ExplainedDifference* d = difference(b->report, kTableCell);
+  ASSERT_NE(d, nullptr);
+  ASSERT_EQ(d->studies.size(), 2u);
+  const ExplainCell& variant = d->studies[0].cells.at(1);
+  EXPECT_NEAR(variant.diff, 10.0, 1e-9);
+  ASSERT_TRUE(variant.welch);
+  EXPECT_NEAR(variant.welch->t, 0.204939, 1e-5);
+  EXPECT_NEAR(variant.welch->p_value, 0.841739, 1e-5);
+  EXPECT_FALSE(variant.moved);
+  // explain-c is registered without runs: every cell is listed, not yet run.
+  EXPECT_EQ(d->studies[1].name, "explain-c");
+  ASSERT_EQ(d->studies[1].cells.size(), 2u);
+  EXPECT_EQ(explain_cell_text(d->studies[1].cells[1]),
+            "trpo/Walker2d-v2/reward_scaling=false: not yet run");
+  EXPECT_EQ(explained_conclusion(*d),
+            "trpo/Walker2d-v2: unexplained by the tested candidates (no Welch p < 0.05): "
+            "candidate B; not yet run: candidate C.");
+  EXPECT_TRUE(holds(render_markdown(b->report),
+                    "vs the table's cell, 3391 (n=8): +10 (+0.3%), Welch t-test p = 0.842\n"));
+}
+
+TEST(ExplainedDifferences, MovingTheScoreAwayFromThePaperDoesNotExplainIt) {
+  // 3481, 3521, 3561, 3601 (mean 3541) vs the 8: +150, t = +3.074, p = 0.0118, away from 2791.
+  const auto b = build_synthetic_report("explain-away", synth_study_toml(), [](SyntheticStore& st) {
+    fill_table(st);
+    add_explain(st, "explain-f", "reward_scaling", "candidate F", {3481, 3521, 3561, 3601});
+  });
+  const ExplainedDifference* d = difference(b->report, kTableCell);
+  ASSERT_NE(d, nullptr);
+  const ExplainCell& variant = d->studies.at(0).cells.at(1);
+  EXPECT_NEAR(variant.diff, 150.0, 1e-9);
+  EXPECT_NEAR(variant.welch->p_value, 0.0117838, 1e-6);
+  EXPECT_TRUE(variant.moved);
+  EXPECT_EQ(explained_conclusion(*d),
+            "trpo/Walker2d-v2: unexplained by the tested candidates (no Welch p < 0.05 toward the "
+            "paper's value): candidate F; moved away from the paper's value by changing "
+            "candidate F.");
+}
+
+TEST(ExplainedDifferences, ADeclarationNamingACellTheTableLacksIsANote) {
+  const auto b =
+      build_synthetic_report("explain-nocell", synth_study_toml(), [](SyntheticStore& st) {
+        fill_table(st);
+        std::string toml = explain_toml("explain-d", "reward_scaling", "candidate D");
+        toml.replace(toml.find("cell = \"trpo/Walker2d-v2\""), 25, "cell = \"trpo/Walker2d-v3\"");
+        st.add_study("explain-d", toml);
+      });
+  const std::vector<std::string>& notes = b->report.notes;
+  EXPECT_NE(std::find(notes.begin(), notes.end(),
+                      "Study explain-d declares that it explains cell trpo/Walker2d-v3 of this "
+                      "study, which has no such cell."),
+            notes.end());
+  EXPECT_TRUE(difference(b->report, kTableCell)->studies.empty());
+}
+
+TEST(ExplainedDifferences, ABadDeclarationInTheStoreIsAOneLineError) {
+  try {
+    build_synthetic_report("explain-bad", synth_study_toml(), [](SyntheticStore& st) {
+      fill_table(st);
+      std::string toml = explain_toml("explain-e", "reward_scaling", "candidate E");
+      toml.replace(toml.find("candidate = "), 9, "candidat");
+      st.add_study("explain-e", toml);
+    });
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_TRUE(holds(what, "studies[explain-e]"));
+    EXPECT_TRUE(holds(what, "[report] explains: unknown key 'candidat'"));
+    EXPECT_EQ(what.find('\n'), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace codelevel::report
