@@ -4,10 +4,12 @@
 //   aggregates = ["aai", "acli", "rliable", "scores"]  # statistics across cells; "scores":
 //                                                     # every cell under each score definition
 //   attribution = true                              # effects of a [design] study
-//   standing = { "Hopper-v2" = 1.5 }                # agents standing still
-//   (report/standing_agents.h):
-//                                                   # env id -> max reward per env step of a
-//                                                   # standing episode
+//   standing = { "Hopper-v2" = 1.5 }                # agents standing still: env id -> max
+//                                                   # reward per env step of a standing
+//                                                   # episode (report/standing_agents.h)
+//   explains = { study = "table2", cell = "trpo/Walker2d-v2", candidate = "..." }
+//                                                   # the paper-table cell a targeted study
+//                                                   # explains (report/explains_declaration.h)
 //   [[report.figure]]
 //   kind = "ablation"                               # learning_curves | performance_profile |
 //   lr_axis = "policy_lr"                           # trust_region | ablation | attribution
@@ -18,10 +20,12 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "report/claim_registry.h"
+#include "report/explains_declaration.h"
 #include "report/stored_results.h"
 
 namespace codelevel::report {
@@ -48,6 +52,8 @@ struct ReportDeclaration {
   std::map<std::string, double> standing;  // env id -> max reward per env step of a standing
                                            // episode (report/standing_agents.h); empty: none
   std::vector<FigureDeclaration> figures;  // in declared order
+  // The paper-table cell this study explains ([report] explains), if it declares one.
+  std::optional<ExplainsDeclaration> explains;
 
   // True if `name` is among the aggregates.
   bool has_aggregate(const std::string& name) const;
