@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "report/standing_section.h"
 #include "report/table_render.h"
 #include "report/text_format.h"
 
@@ -71,6 +72,7 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
     << ".</li>\n";
   o << "<li>Store: " << html_escape(r.options.store_label) << "; report by codelevel "
     << html_escape(r.options.generator_version) << ".</li>\n";
+  o << "<li>Compute: " << html_escape(compute_text(r.compute)) << ".</li>\n";
   if (r.paper) {
     o << "<li>Paper: " << html_escape(r.paper->source) << "; " << html_escape(r.paper->agents)
       << " agents per estimate, " << r.paper->bootstrap_resamples << "-sample bootstrap.</li>\n";
@@ -152,6 +154,18 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
       o << "</ul>\n<p><b>" << html_escape(explained_conclusion(e)) << "</b></p></li>\n";
     }
     o << "</ul>\n";
+  }
+  if (!r.standing.empty()) {
+    o << "<h2>Standing still (a local optimum)</h2>\n<p>" << html_escape(standing_intro(r))
+      << "</p>\n<table id=\"standing\">\n<thead><tr>";
+    for (const std::string& c : standing_columns()) o << "<th>" << html_escape(c) << "</th>";
+    o << "</tr></thead>\n<tbody>\n";
+    for (const auto& row : standing_rows(r)) {
+      o << "<tr>";
+      for (const std::string& cell : row) o << "<td>" << html_escape(cell) << "</td>";
+      o << "</tr>\n";
+    }
+    o << "</tbody>\n</table>\n";
   }
 
   if (!r.claims.empty()) {

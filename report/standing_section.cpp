@@ -27,12 +27,10 @@ std::string fraction_text(const stats::ProportionCi& f) {
 
 }  // namespace
 
-std::string render_standing_markdown(const StudyReport& r) {
-  if (r.standing.empty()) return "";
-  const Study& d = r.results->study;
+std::string standing_intro(const StudyReport& r) {
   std::ostringstream o;
-  o << "\n## Standing still (a local optimum)\n\nAn episode stands if it reaches the time limit "
-       "while earning less per env step than the study's bound (";
+  o << "An episode stands if it reaches the time limit while earning less per env step than the "
+       "study's bound (";
   std::set<std::string> shown;
   for (const StandingCell& c : r.standing) {
     const std::string& env = r.summaries[c.summary].cell->key.env;
@@ -40,8 +38,7 @@ std::string render_standing_markdown(const StudyReport& r) {
     o << (shown.size() > 1 ? ", " : "") << env << " " << fmt::format("{:g}", c.max_reward_per_step);
   }
   o << " reward per step; the healthy reward of Hopper and Walker2d is 1 per step). An agent "
-       "ends standing if "
-       "most episodes of its last "
+       "ends standing if most episodes of its last "
     << kStandingWindow
     << " iterations stand; its onset is the first iteration of the standing spell that lasts to "
        "the end; \"stood\" counts agents with a spell of at least "
@@ -49,25 +46,58 @@ std::string render_standing_markdown(const StudyReport& r) {
     << stats::score_name(r.options.score)
     << "). The count's sd is the spread of a cell mean that the binomial number of standing agents "
        "alone causes, at our n"
-    << (r.paper ? fmt::format(" and at the paper's {} agents; the last column is the standing "
-                              "fraction at which our two groups' means would average to the "
-                              "paper's mean",
-                              r.standing.front().paper_agents)
-                : std::string())
-    << ".\n\n";
-  o << "| " << (d.grid.empty() && !d.design ? "Step" : "Cell")
-    << " | Task | agents | standing at the end: fraction [95% CI] | onset iterations | stood | "
-       "score, standing | score, others | count's sd: ours / paper's | paper's mean as a fraction "
-       "|\n|---|---|---|---|---|---|---|---|---|---|\n";
+    << (r.paper && !r.standing.empty()
+            ? fmt::format(" and at the paper's {} agents; the last column is the standing "
+                          "fraction at which our two groups' means would average to the "
+                          "paper's mean",
+                          r.standing.front().paper_agents)
+            : std::string())
+    << ".";
+  return o.str();
+}
+
+const std::vector<std::string>& standing_columns() {
+  static const std::vector<std::string> columns = {"Cell",
+                                                   "Task",
+                                                   "agents",
+                                                   "standing at the end: fraction [95% CI]",
+                                                   "onset iterations",
+                                                   "stood",
+                                                   "score, standing",
+                                                   "score, others",
+                                                   "count's sd: ours / paper's",
+                                                   "paper's mean as a fraction"};
+  return columns;
+}
+
+std::vector<std::vector<std::string>> standing_rows(const StudyReport& r) {
+  std::vector<std::vector<std::string>> rows;
   for (const StandingCell& c : r.standing) {
     const Cell& key = r.summaries[c.summary].cell->key;
     const std::string grid = grid_label(key);
-    o << "| " << md_cell(algo_display_name(key.algo) + (grid.empty() ? "" : " (" + grid + ")"))
-      << " | " << key.env << " | " << c.agents.size() << " | " << c.at_end << " ("
-      << fraction_text(c.fraction) << ") | " << onsets_text(c) << " | " << c.stood << " | "
-      << optional_int(c.mean_standing) << " | " << optional_int(c.mean_moving) << " | "
-      << optional_int(c.count_sd_ours) << " / " << optional_int(c.count_sd_paper) << " | "
-      << (c.paper_fraction ? fmt::format("{:.2f}", *c.paper_fraction) : "-") << " |\n";
+    rows.push_back({algo_display_name(key.algo) + (grid.empty() ? "" : " (" + grid + ")"), key.env,
+                    std::to_string(c.agents.size()),
+                    std::to_string(c.at_end) + " (" + fraction_text(c.fraction) + ")",
+                    onsets_text(c), std::to_string(c.stood), optional_int(c.mean_standing),
+                    optional_int(c.mean_moving),
+                    optional_int(c.count_sd_ours) + " / " + optional_int(c.count_sd_paper),
+                    c.paper_fraction ? fmt::format("{:.2f}", *c.paper_fraction) : "-"});
+  }
+  return rows;
+}
+
+std::string render_standing_markdown(const StudyReport& r) {
+  if (r.standing.empty()) return "";
+  std::ostringstream o;
+  o << "\n## Standing still (a local optimum)\n\n" << standing_intro(r) << "\n\n|";
+  for (const std::string& c : standing_columns()) o << " " << c << " |";
+  o << "\n|";
+  for (std::size_t i = 0; i < standing_columns().size(); ++i) o << "---|";
+  o << "\n";
+  for (const auto& row : standing_rows(r)) {
+    o << "|";
+    for (const std::string& cell : row) o << " " << md_cell(cell) << " |";
+    o << "\n";
   }
   return o.str();
 }

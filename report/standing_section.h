@@ -1,13 +1,24 @@
-// The "Standing still" section of a report (report/standing_agents.h), in Markdown.
+// The "Standing still" section of a report (report/standing_agents.h): its text, table columns and
+// rows, shared by the Markdown and HTML renderers.
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "report/study_report.h"
 
 namespace codelevel::report {
 
-// The section, or "" if the report has no standing analysis.
+// The paragraph above the table (definitions, bounds, what the columns mean).
+std::string standing_intro(const StudyReport& report);
+
+// The table's column headers.
+const std::vector<std::string>& standing_columns();
+
+// One row of texts per standing_columns() for each analysed cell, in report order.
+std::vector<std::vector<std::string>> standing_rows(const StudyReport& report);
+
+// The section in Markdown, or "" if the report has no standing analysis.
 std::string render_standing_markdown(const StudyReport& report);
 
 }  // namespace codelevel::report

@@ -549,4 +549,17 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   return r;
 }
 
+std::string compute_text(const ComputeSpent& c) {
+  if (c.runs == 0) return "no finished agent";
+  std::string s =
+      fmt::format("{} finished agents; training CPU time {:.2f} core-hours", c.runs, c.cpu_hours);
+  if (c.runs_with_cpu < c.runs) {
+    s += fmt::format(
+        " over the {} with a recorded CPU time ({} trained before it was recorded: "
+        "{:.2f} h of wall time)",
+        c.runs_with_cpu, c.runs - c.runs_with_cpu, c.unmeasured_wall_hours);
+  }
+  return s + fmt::format("; wall time {:.2f} h summed over the agents", c.wall_hours);
+}
+
 }  // namespace codelevel::report

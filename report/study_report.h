@@ -82,6 +82,9 @@ struct ComputeSpent {
   double unmeasured_wall_hours = 0.0;  // wall time of the agents without a CPU time [h]
 };
 
+// One line of what `compute` spent ("96 finished agents; training CPU time 1.07 core-hours ...").
+std::string compute_text(const ComputeSpent& compute);
+
 // A whole report.
 struct StudyReport {
   const StudyResults* results = nullptr;  // the data (owned by the caller)

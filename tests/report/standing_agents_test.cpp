@@ -7,7 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include "fixtures.h"
 #include "report/cell_summary.h"
+#include "report/html_report.h"
+#include "report/table_render.h"
 
 namespace codelevel::report {
 namespace {
@@ -119,6 +122,62 @@ TEST(StandingAgents, OneGroupHasNoCountSpreadAndNoMixture) {
   EXPECT_DOUBLE_EQ(*cells[0].mean_moving, 3050.0);
   EXPECT_FALSE(cells[0].count_sd_ours.has_value());
   EXPECT_FALSE(cells[0].paper_fraction.has_value());
+}
+
+// End to end from a store: the synthetic study declares standing on Hopper-v2; its trpo/Hopper-v2
+// cell has two agents standing from the first iteration (episodes of 1000 steps at the time limit
+// earning 1000, final5 1000 and 1110) and two hopping (3000 per episode, final5 3000 and 3200).
+// p = 2/4; means 1055 and 3100, gap 2045: count's sd 2045 sqrt(0.25 / 4) = 511.25 and
+// 2045 sqrt(0.25 / 80) = 114.32; the paper's 2043 as a fraction (3100 - 2043) / 2045 = 0.5169.
+TEST(StandingAgents, TheReportShowsTheCellsOfTheDeclaredTask) {
+  std::string toml = testing::synth_study_toml();
+  toml.replace(toml.find("aggregates = "), 0, "standing = { \"Hopper-v2\" = 1.5 }\n");
+  const auto b =
+      testing::build_synthetic_report("standing", toml, [&](testing::SyntheticStore& st) {
+        testing::fill_synth(
+            st, testing::paper_mean,
+            [](const std::string& a, const std::string& e) {
+              return a == "trpo" && e == "Hopper-v2";
+            },
+            toml);
+        const struct {
+          double score;
+          double episode_return;
+        } agents[] = {{1000, 1000}, {3000, 3000}, {1110, 1000}, {3200, 3000}};
+        for (int r = 0; r < 4; ++r) {
+          testing::SyntheticRun run;
+          run.study = "synth";
+          run.cell = "trpo/Hopper-v2";
+          run.algo = "trpo";
+          run.env = "Hopper-v2";
+          run.replicate = r;
+          run.mean_returns.assign(10, agents[r].score);
+          run.episodes.assign(20, agents[r].episode_return);
+          run.episodes_truncated = true;
+          st.add_run(run);
+        }
+      });
+  const StudyReport& r = b->report;
+  ASSERT_EQ(r.standing.size(), 4u);  // ppo, ppo-m, trpo, trpo-plus on Hopper-v2
+  const StandingCell* trpo = nullptr;
+  for (const StandingCell& c : r.standing) {
+    EXPECT_EQ(r.summaries[c.summary].cell->key.env, "Hopper-v2");
+    if (r.summaries[c.summary].cell->key.algo == "trpo")
+      trpo = &c;
+    else
+      EXPECT_EQ(c.at_end, 0);  // fill_synth's episodes terminate (not truncated)
+  }
+  ASSERT_NE(trpo, nullptr);
+  EXPECT_EQ(trpo->at_end, 2);
+  EXPECT_EQ(trpo->stood, 2);
+  EXPECT_NEAR(*trpo->count_sd_ours, 511.25, 1e-9);
+  const std::string row =
+      "| TRPO | Hopper-v2 | 4 | 2 (0.50 [0.15, 0.85]) | 0, 0 | 2 | 1055 | 3100 | 511 / 114 | 0.52 "
+      "|";
+  EXPECT_NE(render_markdown(r).find(row), std::string::npos) << render_markdown(r);
+  const std::string html = render_html(r, nullptr);
+  EXPECT_NE(html.find("<table id=\"standing\">"), std::string::npos);
+  EXPECT_NE(html.find("<td>511 / 114</td><td>0.52</td>"), std::string::npos);
 }
 
 }  // namespace

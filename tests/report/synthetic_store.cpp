@@ -137,7 +137,7 @@ std::string SyntheticStore::add_run(const SyntheticRun& r) {
     std::ostringstream q;
     q.precision(17);
     q << "INSERT INTO episodes VALUES ('" << id << "', " << e << ", " << e / 2 << ", 1000, "
-      << sql_real(r.episodes[e]) << ", 0)";
+      << sql_real(r.episodes[e]) << ", " << (r.episodes_truncated ? 1 : 0) << ")";
     exec(q.str());
   }
   exec("COMMIT");

@@ -20,7 +20,9 @@ struct SyntheticRun {
   std::string status = "finished";   // runs.status
   std::string failure_reason;        // runs.failure_reason
   std::vector<double> mean_returns;  // iterations.mean_return per iteration (NaN: text 'NaN')
-  std::vector<double> episodes;      // episodes.return in completion order (NaN: text 'NaN')
+  std::vector<double> episodes;      // episodes.return in completion order (NaN: text 'NaN'),
+                                     // two per iteration, 1000 steps long
+  bool episodes_truncated = false;   // episodes.truncated of every episode
   bool diagnostics = false;          // write train and heldout diagnostics every 2 iterations
   std::string config_toml = "step = \"ppo\"\nclip_eps = 0.2\n";  // runs.config_toml
   std::string config_hash;                            // runs.config_hash ("" = "cfg-<algo>")
