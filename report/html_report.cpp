@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "report/score_definitions_section.h"
 #include "report/standing_section.h"
 #include "report/table_render.h"
 #include "report/text_format.h"
@@ -43,6 +44,22 @@ std::string inline_svg(const std::string& path) {
 }
 
 // The values as "a, b", or "-" for none.
+// A table of plain texts (escaped) with the given id, header and rows.
+std::string text_table(const std::string& id, const std::vector<std::string>& columns,
+                       const std::vector<std::vector<std::string>>& rows) {
+  std::ostringstream o;
+  o << "<table id=\"" << id << "\">\n<thead><tr>";
+  for (const std::string& c : columns) o << "<th>" << html_escape(c) << "</th>";
+  o << "</tr></thead>\n<tbody>\n";
+  for (const auto& row : rows) {
+    o << "<tr>";
+    for (const std::string& cell : row) o << "<td>" << html_escape(cell) << "</td>";
+    o << "</tr>\n";
+  }
+  o << "</tbody>\n</table>\n";
+  return o.str();
+}
+
 std::string joined(const std::vector<std::string>& values) {
   std::string out;
   for (const std::string& x : values) out += (out.empty() ? "" : ", ") + x;
@@ -155,17 +172,16 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
     }
     o << "</ul>\n";
   }
+  if (!r.score_definitions.empty()) {
+    o << "<h2>Score definitions</h2>\n<p>" << html_escape(score_definitions_intro(r)) << "</p>\n"
+      << text_table("score-definitions", score_definitions_columns(r), score_definitions_rows(r));
+    const std::string counts = score_definitions_counts(r);
+    if (!counts.empty()) o << "<p>" << html_escape(counts) << "</p>\n";
+  }
   if (!r.standing.empty()) {
     o << "<h2>Standing still (a local optimum)</h2>\n<p>" << html_escape(standing_intro(r))
-      << "</p>\n<table id=\"standing\">\n<thead><tr>";
-    for (const std::string& c : standing_columns()) o << "<th>" << html_escape(c) << "</th>";
-    o << "</tr></thead>\n<tbody>\n";
-    for (const auto& row : standing_rows(r)) {
-      o << "<tr>";
-      for (const std::string& cell : row) o << "<td>" << html_escape(cell) << "</td>";
-      o << "</tr>\n";
-    }
-    o << "</tbody>\n</table>\n";
+      << "</p>\n"
+      << text_table("standing", standing_columns(), standing_rows(r));
   }
 
   if (!r.claims.empty()) {

@@ -4,59 +4,13 @@
 
 #include <fmt/format.h>
 
+#include "report/score_definitions_section.h"
 #include "report/standing_section.h"
 #include "report/text_format.h"
 
 namespace codelevel::report {
 
 namespace {
-
-// The "Score definitions" section: every cell with data under each definition, with its verdict.
-std::string score_definitions_markdown(const StudyReport& r) {
-  if (r.score_definitions.empty()) return "";
-  const Study& d = r.results->study;
-  std::ostringstream o;
-  o << "\n## Score definitions\n\nThe paper does not state its per-agent score. The same agents "
-       "under each definition: final5 (mean of the last 5 iterations' mean episode return), max "
-       "(the best iteration's mean episode return), last100 (mean return of the last 100 "
-       "episodes); mean [95% CI] (n)"
-    << (r.paper ? ", and the verdict against the paper's CI" : "") << ".\n\n| "
-    << (d.grid.empty() && !d.design ? "Step" : "Cell") << " | Task";
-  for (const ScoreDefinition& def : r.score_definitions) o << " | " << stats::score_name(def.score);
-  if (r.paper) o << " | paper";
-  o << " |\n|---|---";
-  for (std::size_t i = 0; i < r.score_definitions.size(); ++i) o << "|---";
-  o << (r.paper ? "|---|\n" : "|\n");
-  for (const TableRow& row : r.rows) {
-    for (std::size_t e = 0; e < row.columns.size() && e < d.envs.size(); ++e) {
-      const int idx = row.columns[e];
-      if (idx < 0) continue;
-      const CellSummary& main = r.summaries[static_cast<std::size_t>(idx)];
-      if (!main.mean && !main.excluded) continue;
-      o << "| " << md_cell(row.label) << " | " << d.envs[e];
-      for (const ScoreDefinition& def : r.score_definitions) {
-        o << " | " << cell_summary_text(def.summaries[static_cast<std::size_t>(idx)]);
-        const auto& cmp = def.comparisons[static_cast<std::size_t>(idx)];
-        if (cmp) o << ", " << verdict_text(cmp->verdict);
-      }
-      if (r.paper) {
-        const auto& paper = r.paper_cells[static_cast<std::size_t>(idx)];
-        o << " | " << (paper ? paper_cell_text(*paper) : "-");
-      }
-      o << " |\n";
-    }
-  }
-  if (r.paper) {
-    o << "\nCIs overlapping the paper's:";
-    for (std::size_t i = 0; i < r.score_definitions.size(); ++i) {
-      const ScoreDefinition& def = r.score_definitions[i];
-      o << (i ? ";" : "") << " " << stats::score_name(def.score) << " " << def.consistent << "/"
-        << def.compared;
-    }
-    o << ".\n";
-  }
-  return o.str();
-}
 
 // The "Differences from the paper and what was tested" section (empty if no cell differs).
 std::string explained_differences_markdown(const StudyReport& r) {
@@ -215,7 +169,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
   }
   o << "\n" << r.summary_line() << "\n";
   if (r.attribution) o << render_attribution_markdown(*r.attribution);
-  o << score_definitions_markdown(r);
+  o << render_score_definitions_markdown(r);
   o << explained_differences_markdown(r);
   o << render_standing_markdown(r);
 

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fixtures.h"
+#include "report/html_report.h"
 #include "report/study_report.h"
 #include "report/table_render.h"
 #include "results/study_results.h"
@@ -81,6 +82,15 @@ TEST(ScoreDefinitions, EveryCellUnderEachDefinitionAgainstThePaper) {
                     "final5 7/8, max 8/8, last100 7/8; the definitions disagree"),
             std::string::npos)
       << md;
+  // The HTML report shows the same rows.
+  const std::string html = render_html(r, nullptr);
+  EXPECT_NE(html.find("<table id=\"score-definitions\">"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td>PPO-M</td><td>Hopper-v2</td><td>1000 [1000, 1000] (n=2), ours "
+                      "lower</td><td>2146 [2142, 2150] (n=2), CIs overlap</td>"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<p>CIs overlapping the paper&#39;s: final5 7/8; max 8/8; last100 7/8.</p>"),
+            std::string::npos);
 }
 
 TEST(ScoreDefinitions, OnlyWhenDeclared) {

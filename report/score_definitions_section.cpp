@@ -1,0 +1,83 @@
+#include "report/score_definitions_section.h"
+
+#include <sstream>
+
+#include "report/text_format.h"
+
+namespace codelevel::report {
+
+std::string score_definitions_intro(const StudyReport& r) {
+  return std::string(
+             "The paper does not state its per-agent score. The same agents under each "
+             "definition: final5 (mean of the last 5 iterations' mean episode return), max (the "
+             "best iteration's mean episode return), last100 (mean return of the last 100 "
+             "episodes); mean [95% CI] (n)") +
+         (r.paper ? ", and the verdict against the paper's CI" : "") + ".";
+}
+
+std::vector<std::string> score_definitions_columns(const StudyReport& r) {
+  const Study& d = r.results->study;
+  std::vector<std::string> columns = {d.grid.empty() && !d.design ? "Step" : "Cell", "Task"};
+  for (const ScoreDefinition& def : r.score_definitions) {
+    columns.emplace_back(stats::score_name(def.score));
+  }
+  if (r.paper) columns.emplace_back("paper");
+  return columns;
+}
+
+std::vector<std::vector<std::string>> score_definitions_rows(const StudyReport& r) {
+  const Study& d = r.results->study;
+  std::vector<std::vector<std::string>> rows;
+  for (const TableRow& row : r.rows) {
+    for (std::size_t e = 0; e < row.columns.size() && e < d.envs.size(); ++e) {
+      const int idx = row.columns[e];
+      if (idx < 0) continue;
+      const std::size_t i = static_cast<std::size_t>(idx);
+      const CellSummary& main = r.summaries[i];
+      if (!main.mean && !main.excluded) continue;
+      std::vector<std::string> cells = {row.label, d.envs[e]};
+      for (const ScoreDefinition& def : r.score_definitions) {
+        std::string text = cell_summary_text(def.summaries[i]);
+        if (def.comparisons[i]) text += ", " + verdict_text(def.comparisons[i]->verdict);
+        cells.push_back(std::move(text));
+      }
+      if (r.paper) cells.push_back(r.paper_cells[i] ? paper_cell_text(*r.paper_cells[i]) : "-");
+      rows.push_back(std::move(cells));
+    }
+  }
+  return rows;
+}
+
+std::string score_definitions_counts(const StudyReport& r) {
+  if (!r.paper) return "";
+  std::ostringstream o;
+  o << "CIs overlapping the paper's:";
+  for (std::size_t i = 0; i < r.score_definitions.size(); ++i) {
+    const ScoreDefinition& def = r.score_definitions[i];
+    o << (i ? ";" : "") << " " << stats::score_name(def.score) << " " << def.consistent << "/"
+      << def.compared;
+  }
+  o << ".";
+  return o.str();
+}
+
+std::string render_score_definitions_markdown(const StudyReport& r) {
+  if (r.score_definitions.empty()) return "";
+  std::ostringstream o;
+  o << "\n## Score definitions\n\n" << score_definitions_intro(r) << "\n\n|";
+  const std::vector<std::string> columns = score_definitions_columns(r);
+  for (const std::string& c : columns) o << " " << c << " |";
+  o << "\n|";
+  for (std::size_t i = 0; i < columns.size(); ++i) o << "---|";
+  o << "\n";
+  for (const auto& row : score_definitions_rows(r)) {
+    o << "|";
+    for (const std::string& cell : row) o << " " << md_cell(cell) << " |";
+    o << "\n";
+  }
+  const std::string counts = score_definitions_counts(r);
+  if (!counts.empty()) o << "\n" << counts << "\n";
+  return o.str();
+}
+
+}  // namespace codelevel::report
