@@ -15,7 +15,7 @@ double mean_of(const std::vector<double>& v) {
 
 }  // namespace
 
-bool episode_stands(const EpisodeRecord& episode, double max_reward_per_step) {
+bool episode_stands(const StoredEpisode& episode, double max_reward_per_step) {
   return episode.truncated && episode.length > 0 &&
          episode.ret / static_cast<double>(episode.length) < max_reward_per_step;
 }
@@ -29,15 +29,20 @@ StandingAgent classify_standing(const AgentRun& run, double score, double max_re
   std::vector<int> standing(static_cast<std::size_t>(iterations), 0);
   int window_finished = 0;
   int window_standing = 0;
-  for (const EpisodeRecord& e : run.episodes) {
+  // The iterations table counts every finished episode; the episodes on record may be fewer
+  // (exported results keep the last 100 and every truncated one, and every standing episode is a
+  // truncated one), so the counts come from it when it covers the run.
+  const bool counted = run.episodes_per_iteration.size() == finished.size();
+  if (counted) finished = run.episodes_per_iteration;
+  for (const StoredEpisode& e : run.episodes) {
     if (e.iteration < 0 || e.iteration >= iterations) continue;
     const bool stands = episode_stands(e, max_reward_per_step);
-    ++finished[static_cast<std::size_t>(e.iteration)];
+    if (!counted) ++finished[static_cast<std::size_t>(e.iteration)];
     standing[static_cast<std::size_t>(e.iteration)] += stands ? 1 : 0;
-    if (e.iteration >= iterations - kStandingWindow) {
-      ++window_finished;
-      window_standing += stands ? 1 : 0;
-    }
+    if (e.iteration >= iterations - kStandingWindow) window_standing += stands ? 1 : 0;
+  }
+  for (int i = std::max(0, iterations - kStandingWindow); i < iterations; ++i) {
+    window_finished += finished[static_cast<std::size_t>(i)];
   }
   int spell = 0;
   std::optional<int> spell_start;

@@ -63,9 +63,10 @@ struct StandingCell {
 };
 
 // True if the episode counts as standing under `max_reward_per_step`.
-bool episode_stands(const EpisodeRecord& episode, double max_reward_per_step);
+bool episode_stands(const StoredEpisode& episode, double max_reward_per_step);
 
-// Classifies one agent (its score is `score`).
+// Classifies one agent (its score is `score`). The episodes finished per iteration come from
+// run.episodes_per_iteration when it has one entry per iteration, else from run.episodes.
 StandingAgent classify_standing(const AgentRun& run, double score, double max_reward_per_step);
 
 // The standing analysis of every cell of `results` whose task is in `bounds` (env id -> max reward

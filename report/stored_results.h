@@ -14,7 +14,7 @@ using results::AgentRun;
 using results::Cell;
 using results::CellResults;
 using results::DiagnosticPoint;
-using results::EpisodeRecord;
+using results::StoredEpisode;
 using results::load_study_results;
 using results::Study;
 using results::StudyDesign;

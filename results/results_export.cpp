@@ -41,7 +41,10 @@ const std::vector<std::string> kMembershipColumns = {"study", "cell", "replicate
 // cpu_seconds is empty for runs trained before store format 3 (not measured).
 const std::vector<std::string> kTimingColumns = {"run_id", "seconds", "cpu_seconds", "host"};
 
-// The episodes kept per run: what the last100 score needs.
+// The episodes kept per run: the last ones, what the last100 score needs, plus every episode that
+// reached the time limit (truncated), so that the standing-still analysis of a report
+// (report/standing_agents.h, whose standing episodes are truncated ones) reads the same from the
+// exported results as from the store: a few hundred per run.
 constexpr int kEpisodesKept = 100;
 
 std::string header(const std::vector<std::string>& cols) { return csv_record(cols); }
@@ -98,8 +101,9 @@ ExportSummary export_results(const std::string& store_path, const std::vector<st
           "SELECT iteration, env_steps, mean_return, episodes FROM iterations WHERE run_id = ? "
           "ORDER BY iteration");
   Stmt ep(db,
-          "SELECT idx, iteration, length, return, truncated FROM (SELECT * FROM episodes "
-          "WHERE run_id = ? ORDER BY idx DESC LIMIT ?) ORDER BY idx");
+          "SELECT idx, iteration, length, return, truncated, "
+          "idx > (SELECT max(idx) FROM episodes WHERE run_id = ?1) - ?2 AS recent FROM episodes "
+          "WHERE run_id = ?1 AND (truncated = 1 OR recent) ORDER BY idx");
   Stmt dg(db,
           "SELECT iteration, batch, mean_kl, max_kl, max_ratio FROM diagnostics WHERE run_id = ? "
           "ORDER BY iteration, batch");
@@ -120,7 +124,7 @@ ExportSummary export_results(const std::string& store_path, const std::vector<st
     ep.reset();
     ep.bind(1, id).bind(2, kEpisodesKept);
     while (ep.step()) {
-      last.push_back(ep.real(3));
+      if (ep.int64(5) != 0) last.push_back(ep.real(3));
       episodes +=
           csv_record({id, int_text(ep.int64(0)), int_text(ep.int64(1)), int_text(ep.int64(2)),
                       exact_number(ep.real(3)), int_text(ep.int64(4))});

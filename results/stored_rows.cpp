@@ -2,6 +2,8 @@
 
 #include <cstdio>
 #include <cstring>
+#include <optional>
+#include <set>
 
 #include "results/store_connection.h"
 
@@ -66,8 +68,15 @@ bool compare_table(const StoredTable& stored, const StoredTable& recomputed, int
   const auto a = rows_of(stored, iteration);
   auto b = rows_of(recomputed, iteration);
   if (stored.name == "episodes") {
+    // Below the contiguous tail only some episodes are stored (exported results: the truncated
+    // ones); the others are not stored.
+    std::set<std::int64_t> kept;
+    for (const auto* r : a) {
+      if ((*r)[1].integer < first_idx) kept.insert((*r)[1].integer);
+    }
     std::erase_if(b, [&](const std::vector<StoredValue>* r) {
-      const bool absent = (*r)[1].integer < first_idx;
+      const std::int64_t i = (*r)[1].integer;
+      const bool absent = i < first_idx && !kept.contains(i);
       if (absent) out.not_stored += static_cast<std::int64_t>(r->size());
       return absent;
     });
@@ -121,9 +130,16 @@ StoredRows read_stored_rows(const Store& store, const std::string& run_id, int i
                           "SELECT iteration, idx, length, return, truncated FROM episodes "
                           "WHERE run_id = ? AND iteration < ? ORDER BY idx",
                           run_id, iterations);
-  Stmt first(db, "SELECT coalesce(min(idx), 0) FROM episodes WHERE run_id = ?");
-  first.bind(1, run_id);
-  if (first.step()) r.first_episode_idx = first.int64(0);
+  // The start of the contiguous tail of stored episodes (0 for a sweep's own runs).
+  Stmt idx(db, "SELECT idx FROM episodes WHERE run_id = ? ORDER BY idx DESC");
+  idx.bind(1, run_id);
+  std::optional<std::int64_t> tail;
+  while (idx.step()) {
+    const std::int64_t i = idx.int64(0);
+    if (tail && i != *tail - 1) break;
+    tail = i;
+  }
+  r.first_episode_idx = tail.value_or(0);
   return r;
 }
 

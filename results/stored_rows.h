@@ -3,8 +3,9 @@
 // diagnostics rows and its episodes rows, as Store::update_run writes them. Two sets of rows are
 // compared bit for bit, iteration by iteration. A store need not hold every value: runs brought
 // in by `codelevel import` lack the per-iteration losses, entropy, learning rates and TRPO step
-// (NULL) and the episodes before their last 100 (reference/results/README.md). Those values are
-// "not stored" and counted, not compared; a sweep's own rows are never NULL and start at episode 0.
+// (NULL) and, before their last 100 episodes, every episode that did not reach the time limit
+// (reference/results/README.md). Those values are "not stored" and counted, not compared; a
+// sweep's own rows are never NULL and start at episode 0.
 #pragma once
 
 #include <cstdint>
@@ -36,7 +37,8 @@ struct StoredRows {
   StoredTable iterations;
   StoredTable diagnostics;
   StoredTable episodes;
-  std::int64_t first_episode_idx = 0;  // the lowest idx the run has stored (0 if none)
+  std::int64_t first_episode_idx = 0;  // start of the contiguous tail of stored idx (0 if none);
+                                       // below it only the stored ones are compared
 };
 
 // The outcome of comparing stored rows with recomputed ones.

@@ -206,7 +206,7 @@ StudyResults load_study_results(const std::string& store_path, const Study& file
 
   {
     Stmt s = prepare(h, store_path,
-                     "SELECT env_steps, mean_return FROM iterations WHERE run_id = ? "
+                     "SELECT env_steps, mean_return, episodes FROM iterations WHERE run_id = ? "
                      "ORDER BY iteration");
     for (auto& [id, run] : by_id) {
       s.reset();
@@ -214,6 +214,7 @@ StudyResults load_study_results(const std::string& store_path, const Study& file
       while (s.step()) {
         run->env_steps.push_back(s.int64(0));
         run->mean_returns.push_back(real_column(s, 1));
+        run->episodes_per_iteration.push_back(static_cast<int>(s.int64(2)));
       }
     }
   }
@@ -233,18 +234,20 @@ StudyResults load_study_results(const std::string& store_path, const Study& file
   }
   {
     Stmt s = prepare(h, store_path,
-                     "SELECT iteration, length, return, truncated FROM episodes WHERE run_id = ? "
-                     "ORDER BY idx");
+                     "SELECT iteration, length, return, truncated, idx FROM episodes WHERE "
+                     "run_id = ? ORDER BY idx");
     for (auto& [id, run] : by_id) {
       s.reset();
       s.bind(1, id);
       while (s.step()) {
         run->episodes.push_back({static_cast<int>(s.int64(0)), static_cast<int>(s.int64(1)),
-                                 real_column(s, 2), s.int64(3) != 0});
+                                 real_column(s, 2), s.int64(3) != 0, static_cast<int>(s.int64(4))});
       }
-      const std::size_t first = run->episodes.size() > 100 ? run->episodes.size() - 100 : 0;
-      for (std::size_t i = first; i < run->episodes.size(); ++i) {
-        run->last_episode_returns.push_back(run->episodes[i].ret);
+      // Exported results keep the last 100 episodes and every truncated one (results_export.h):
+      // the last 100 by completion index are the last 100 either way.
+      const int count = run->episodes.empty() ? 0 : run->episodes.back().idx + 1;
+      for (const StoredEpisode& e : run->episodes) {
+        if (e.idx >= count - 100) run->last_episode_returns.push_back(e.ret);
       }
     }
   }

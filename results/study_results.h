@@ -25,30 +25,34 @@ struct DiagnosticPoint {
 };
 
 // One finished episode of a run (the store's episodes table).
-struct EpisodeRecord {
+struct StoredEpisode {
   int iteration = 0;       // training iteration it finished in (0-based)
   int length = 0;          // env steps
   double ret = 0.0;        // true (unscaled) return
   bool truncated = false;  // reached the time limit (not terminated)
+  int idx = 0;             // completion index within the run (0-based)
 };
 
 // One finished agent.
 struct AgentRun {
-  std::string run_id;                                // store run id
-  int replicate = 0;                                 // agent index within the cell
-  std::int64_t seed = 0;                             // agent seed
-  std::string config_hash;                           // configuration hash
-  std::string config_toml;                           // fully resolved configuration
-  std::string numerics_version;                      // numerics version ("foreign..." if not ours)
-  std::string algo;                                  // runs.algo (a foreign run's own name)
-  std::string env;                                   // runs.env (a foreign run's own task)
-  double seconds = 0.0;                              // training wall time [s] (0 if not recorded)
-  std::optional<double> cpu_seconds;                 // training thread CPU time [s] (absent: not
-                                                     // measured, trained before store format 3)
-  std::vector<long long> env_steps;                  // per iteration: env steps so far
-  std::vector<double> mean_returns;                  // per iteration: mean return (-1 = none)
-  std::vector<double> last_episode_returns;          // last <= 100 episodes, oldest first
-  std::vector<EpisodeRecord> episodes;               // every finished episode, oldest first
+  std::string run_id;                        // store run id
+  int replicate = 0;                         // agent index within the cell
+  std::int64_t seed = 0;                     // agent seed
+  std::string config_hash;                   // configuration hash
+  std::string config_toml;                   // fully resolved configuration
+  std::string numerics_version;              // numerics version ("foreign..." if not ours)
+  std::string algo;                          // runs.algo (a foreign run's own name)
+  std::string env;                           // runs.env (a foreign run's own task)
+  double seconds = 0.0;                      // training wall time [s] (0 if not recorded)
+  std::optional<double> cpu_seconds;         // training thread CPU time [s] (absent: not
+                                             // measured, trained before store format 3)
+  std::vector<long long> env_steps;          // per iteration: env steps so far
+  std::vector<double> mean_returns;          // per iteration: mean return (-1 = none)
+  std::vector<double> last_episode_returns;  // last <= 100 episodes, oldest first
+  // The run's finished episodes on record, oldest first: every one from a training store; from
+  // exported results (results/results_export.h) the last 100 and every truncated one.
+  std::vector<StoredEpisode> episodes;
+  std::vector<int> episodes_per_iteration;  // per iteration: episodes finished (iterations table)
   std::vector<DiagnosticPoint> train_diagnostics;    // diagnostics on the train batch
   std::vector<DiagnosticPoint> heldout_diagnostics;  // diagnostics on the heldout batch
 };

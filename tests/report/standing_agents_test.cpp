@@ -15,9 +15,9 @@
 namespace codelevel::report {
 namespace {
 
-EpisodeRecord stand(int iteration) { return {iteration, 1000, 1000.0, true}; }
-EpisodeRecord fall(int iteration) { return {iteration, 200, 400.0, false}; }
-EpisodeRecord hop(int iteration) { return {iteration, 1000, 2500.0, true}; }
+StoredEpisode stand(int iteration) { return {iteration, 1000, 1000.0, true}; }
+StoredEpisode fall(int iteration) { return {iteration, 200, 400.0, false}; }
+StoredEpisode hop(int iteration) { return {iteration, 1000, 2500.0, true}; }
 
 TEST(StandingAgents, AnEpisodeStandsOnlyAtTheTimeLimitBelowTheBound) {
   EXPECT_TRUE(episode_stands({0, 1000, 1499.0, true}, 1.5));
@@ -55,6 +55,50 @@ TEST(StandingAgents, ClassifiesAnAgentByItsLastIterationsAndFindsTheOnset) {
   EXPECT_FALSE(h.at_end);
   EXPECT_FALSE(h.onset.has_value());
   EXPECT_EQ(h.longest_spell, 7);  // iterations 0-6
+}
+
+// Exported results keep only the last episodes and every truncated one; with the iterations'
+// episode counts the classification is the same as from every episode.
+TEST(StandingAgents, TruncatedEpisodesAndTheIterationCountsClassifyAsEveryEpisodeDoes) {
+  AgentRun full;
+  full.mean_returns.assign(30, 0.0);
+  full.episodes_per_iteration.assign(30, 0);
+  int idx = 0;
+  for (int i = 0; i < 30; ++i) {
+    // Iterations 0-9 fall (5 short episodes), 10-14 stand, 15-17 stand once and fall twice (not
+    // standing: 1 of 3), 18-29 stand.
+    std::vector<StoredEpisode> here;
+    if (i < 10) here.assign(5, fall(i));
+    if ((i >= 10 && i < 15) || i >= 18) here = {stand(i), stand(i)};
+    if (i >= 15 && i < 18) here = {stand(i), fall(i), fall(i)};
+    for (StoredEpisode& e : here) {
+      e.idx = idx++;
+      full.episodes.push_back(e);
+      ++full.episodes_per_iteration[static_cast<std::size_t>(i)];
+    }
+  }
+  AgentRun exported = full;
+  exported.episodes.clear();
+  for (const StoredEpisode& e : full.episodes) {
+    if (e.truncated || e.idx >= idx - 4) exported.episodes.push_back(e);
+  }
+  ASSERT_LT(exported.episodes.size(), full.episodes.size());
+  AgentRun uncounted = full;
+  uncounted.episodes_per_iteration.clear();
+  for (const AgentRun* run : {&full, &exported, &uncounted}) {
+    const StandingAgent a = classify_standing(*run, 0.0, 1.5);
+    EXPECT_TRUE(a.at_end);
+    ASSERT_TRUE(a.onset.has_value());
+    EXPECT_EQ(*a.onset, 18);
+    EXPECT_EQ(a.longest_spell, 12);
+  }
+  // Without the counts, the exported episodes alone would see iterations 15-17 as standing (their
+  // falls are not on record), and the spell would start at 10.
+  AgentRun exported_uncounted = exported;
+  exported_uncounted.episodes_per_iteration.clear();
+  const StandingAgent u = classify_standing(exported_uncounted, 0.0, 1.5);
+  EXPECT_EQ(*u.onset, 10);
+  EXPECT_EQ(u.longest_spell, 20);
 }
 
 AgentRun agent(int replicate, double score, bool standing) {

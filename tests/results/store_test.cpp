@@ -173,6 +173,34 @@ TEST(Store, RecordsCpuSecondsAndExportsThem) {
   EXPECT_EQ(*b.find_run(id)->cpu_seconds, 1.25);
 }
 
+// The export keeps each run's last 100 episodes and every earlier one that reached the time
+// limit: a run of 150 episodes (idx = return = 0..149, every 10th truncated) exports idx 50-149
+// and the truncated 0, 10, 20, 30, 40; its last100 score stays the mean of 50..149 = 99.5.
+TEST(Store, ExportKeepsTheLast100EpisodesAndEveryTruncatedOne) {
+  TempDir dir;
+  Store store = Store::open_or_create(dir / "r.db");
+  const std::string id = finished_run(store, 1.0);
+  RunUpdate u;
+  u.run_id = id;
+  u.first_episode_index = 0;
+  for (int e = 0; e < 150; ++e) u.episodes.push_back({e / 50, 10, double(e), e % 10 == 0});
+  u.status = "finished";
+  u.iterations_done = 3;
+  store.update_run(u);
+  export_results(dir / "r.db", {"c"}, dir / "out");
+  import_results(dir / "out", dir / "b.db");
+  Store b = Store::open_existing(dir / "b.db", false);
+  Stmt q(store_connection(b), "SELECT idx FROM episodes WHERE run_id = ? ORDER BY idx");
+  q.bind(1, id);
+  std::vector<std::int64_t> kept;
+  while (q.step()) kept.push_back(q.int64(0));
+  std::vector<std::int64_t> want = {0, 10, 20, 30, 40};
+  for (int e = 50; e < 150; ++e) want.push_back(e);
+  EXPECT_EQ(kept, want);
+  EXPECT_NE(read_file(dir / "out/runs.csv").find(",99.5\n"), std::string::npos)
+      << read_file(dir / "out/runs.csv");
+}
+
 TEST(Store, RunWithoutCpuTimeDoesNotCalibrate) {
   TempDir dir;
   Store store = Store::open_or_create(dir / "r.db");
