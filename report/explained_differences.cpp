@@ -262,7 +262,27 @@ std::string explained_conclusion(const ExplainedDifference& d) {
          joined(untestable);
   }
   if (!not_run.empty()) s += "; not yet run: " + joined(not_run);
+  if (!d.other_scores.empty()) {
+    std::vector<std::string> verdicts;
+    for (const auto& [score, verdict] : d.other_scores) {
+      verdicts.push_back(std::string(stats::score_name(score)) + " " + verdict_text(verdict));
+    }
+    s += "; the same agents under the other score definitions: " + joined(verdicts);
+  }
   return s + ".";
+}
+
+void add_other_scores(ExplainedDifferences& explained, const std::vector<CellSummary>& summaries,
+                      const std::vector<ScoreDefinition>& definitions, stats::Score score) {
+  for (ExplainedDifference& d : explained.cells) {
+    for (std::size_t i = 0; i < summaries.size(); ++i) {
+      if (summaries[i].cell != d.ours.cell) continue;
+      for (const ScoreDefinition& def : definitions) {
+        if (def.score == score || i >= def.comparisons.size() || !def.comparisons[i]) continue;
+        d.other_scores.emplace_back(def.score, def.comparisons[i]->verdict);
+      }
+    }
+  }
 }
 
 }  // namespace codelevel::report

@@ -15,11 +15,13 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "report/cell_summary.h"
 #include "report/explains_declaration.h"
 #include "report/paper_comparison.h"
+#include "report/score_definitions.h"
 #include "report/stored_results.h"
 #include "stats/bootstrap.h"
 #include "stats/hypothesis_tests.h"
@@ -55,6 +57,9 @@ struct ExplainedDifference {
   PaperComparison vs_paper;           // its verdict (ours higher or lower) and difference
   std::vector<ExplainStudy> studies;  // the studies that explain it, by name
   double alpha = 0.05;                // Welch p below this moves the score
+  // The same agents' verdict against the paper under the other score definitions (the report's
+  // "scores" aggregate; empty if not declared), in score_definition_order().
+  std::vector<std::pair<stats::Score, Verdict>> other_scores;
 };
 
 // Every differing cell of a table, and notes on declarations naming a cell it lacks.
@@ -62,6 +67,11 @@ struct ExplainedDifferences {
   std::vector<ExplainedDifference> cells;  // in the order of the table's summaries
   std::vector<std::string> notes;          // one sentence each
 };
+
+// Fills each differing cell's other_scores from the report's score definitions (`definitions`,
+// per cell as `summaries`), skipping the definition `score` the table uses.
+void add_other_scores(ExplainedDifferences& explained, const std::vector<CellSummary>& summaries,
+                      const std::vector<ScoreDefinition>& definitions, stats::Score score);
 
 // The differing cells of `results` (`summaries` and `comparisons` as build_report computes them)
 // and what their linked studies tested, scored with `score` and CIs from `params`; Welch p <

@@ -383,6 +383,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   }
   if (r.declaration.has_aggregate("scores")) {
     r.score_definitions = score_definitions(results, r.paper_cells, options.bootstrap);
+    add_other_scores(r.explained, r.summaries, r.score_definitions, options.score);
   }
   if (!r.declaration.standing.empty()) {
     r.standing =

@@ -183,6 +183,26 @@ TEST(ExplainedDifferences, ADifferingCellWithoutALinkedStudyHasNoCandidate) {
   EXPECT_FALSE(holds(md, "- trpo-plus/Hopper-v2:"));
 }
 
+// With the "scores" aggregate the closing line also gives the same agents' verdicts under the
+// other score definitions: trpo/Hopper-v2's max (1543 + offset + 6) and last100 (episode returns
+// 1543..1562, mean 1552.5) are both below the paper's CI too.
+TEST(ExplainedDifferences, TheClosingLineGivesTheOtherScoreDefinitions) {
+  std::string toml = synth_study_toml();
+  const std::string from = "aggregates = [\"aai\", \"acli\", \"rliable\"]";
+  ASSERT_NE(toml.find(from), std::string::npos);
+  toml.replace(toml.find(from), from.size(),
+               "aggregates = [\"aai\", \"acli\", \"rliable\", \"scores\"]");
+  const auto b = build_synthetic_report("explain-scores", toml, fill_table);
+  const ExplainedDifference* d = difference(b->report, "trpo/Hopper-v2");
+  ASSERT_NE(d, nullptr);
+  ASSERT_EQ(d->other_scores.size(), 2u);
+  EXPECT_EQ(d->other_scores[0].first, stats::Score::max);
+  EXPECT_EQ(d->other_scores[1].second, Verdict::lower);
+  EXPECT_EQ(explained_conclusion(*d),
+            "trpo/Hopper-v2: no candidate tested yet; the same agents under the other score "
+            "definitions: max ours lower, last100 ours lower.");
+}
+
 TEST(ExplainedDifferences, CandidatesThatDoNotMoveTheScoreLeaveItUnexplained) {
   const auto b =
       build_synthetic_report("explain-unexplained", synth_study_toml(), [](SyntheticStore& st) {
