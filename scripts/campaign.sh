@@ -31,7 +31,7 @@ export CODELEVEL_DATA_DIR="$frozen/data"
 # A new machine (or session) starts from the shipped results: import them once, so finished runs
 # of the same numerics version are reused instead of retrained.
 if [ ! -f "$dir/store.db" ]; then
-  for shipped in reference/results/quick reference/results/tables; do
+  for shipped in reference/results/quick reference/results/tables reference/results/attribution; do
     if [ -f "$shipped/runs.csv" ]; then
       "$frozen/codelevel" import "$shipped" --into "$dir/store.db" >>"$dir/campaign.log" 2>&1
     fi

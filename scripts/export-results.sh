@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Exports the campaign's finished runs (scripts/campaign.sh) into reference/results/ as text, to be
-# committed: quick/ (the main job's reference distribution) and tables/ (table2 + table3 and the
-# explain-* studies of their differences, their shared cells written once), then regenerates their committed reports (scripts/regenerate-reports.sh).
+# committed: quick/ (the main job's reference distribution), tables/ (table2 + table3 and the
+# explain-* studies of their differences, their shared cells written once) and attribution/ (the
+# fractional-factorial study), then regenerates their committed reports
+# (scripts/regenerate-reports.sh).
 # Safe while the campaign runs (the store is read, never written).
 #
 # Usage: scripts/export-results.sh [CODELEVEL_BINARY] [CAMPAIGN_DIR]
@@ -26,6 +28,14 @@ if [ ${#studies[@]} -gt 0 ]; then
   if [ "$(wc -l <reference/results/tables/runs.csv)" -le 1 ]; then
     echo "no finished table2/table3 run yet: reference/results/tables not written"
     rm -rf reference/results/tables
+  fi
+fi
+# The attribution study (issue 14), its design points on every task trained so far.
+if has_study attribution; then
+  "$bin" export --store "$store" --study attribution --out reference/results/attribution
+  if [ "$(wc -l <reference/results/attribution/runs.csv)" -le 1 ]; then
+    echo "no finished attribution run yet: reference/results/attribution not written"
+    rm -rf reference/results/attribution
   fi
 fi
 ./scripts/regenerate-reports.sh "$bin"
