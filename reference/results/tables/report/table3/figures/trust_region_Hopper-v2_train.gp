@@ -7,20 +7,24 @@ set xlabel 'iteration'
 set autoscale xfix
 set title 'mean reward'
 set ylabel 'mean episode return'
-plot 'trust_region_Hopper-v2_train_reward.dat' index 0 using 1:2 with lines lw 0.8 lc rgb '#ff7f0e' title 'PPO-M (16 agents)'
+plot 'trust_region_Hopper-v2_train_reward.dat' index 0 using 1:2 with lines lw 0.8 lc rgb '#ff7f0e' title 'PPO-M (16 agents)', \
+     'trust_region_Hopper-v2_train_reward.dat' index 1 using 1:2 with lines lw 0.8 lc rgb '#2ca02c' title 'PPO-NoClip (16 agents)'
 set title 'max ratio'
 set ylabel 'max_i {/Symbol p}_{new}/{/Symbol p}_{old}'
 set logscale y
 plot 'trust_region_Hopper-v2_train_diag.dat' index 0 using 1:2 with lines lw 0.8 lc rgb '#ff7f0e' notitle, \
+     'trust_region_Hopper-v2_train_diag.dat' index 1 using 1:2 with lines lw 0.8 lc rgb '#2ca02c' notitle, \
      1.2 with lines dt 2 lc rgb 'black' lw 2 title '1+eps = 1.2'
 unset logscale y
 set title 'mean KL'
 set ylabel 'mean_i KL(old||new)'
-plot 'trust_region_Hopper-v2_train_diag.dat' index 0 using 1:3 with lines lw 0.8 lc rgb '#ff7f0e' notitle
+plot 'trust_region_Hopper-v2_train_diag.dat' index 0 using 1:3 with lines lw 0.8 lc rgb '#ff7f0e' notitle, \
+     'trust_region_Hopper-v2_train_diag.dat' index 1 using 1:3 with lines lw 0.8 lc rgb '#2ca02c' notitle
 set title 'max KL vs mean KL'
 set xlabel 'mean KL'
 set ylabel 'max KL'
 set logscale xy
-plot 'trust_region_Hopper-v2_train_diag.dat' index 0 using 3:4 with points pt 7 ps 0.35 lc rgb '#ff7f0e' notitle
+plot 'trust_region_Hopper-v2_train_diag.dat' index 0 using 3:4 with points pt 7 ps 0.35 lc rgb '#ff7f0e' notitle, \
+     'trust_region_Hopper-v2_train_diag.dat' index 1 using 3:4 with points pt 7 ps 0.35 lc rgb '#2ca02c' notitle
 unset logscale xy
 unset multiplot
