@@ -18,7 +18,8 @@ std::string cell_summary_text(const CellSummary& s) {
 }
 
 double agent_score(const AgentRun& run, stats::Score score) {
-  return stats::compute_score(score, stats::AgentCurve{run.mean_returns, run.last_episode_returns});
+  const std::vector<double> last = results::last_episode_returns(run);
+  return stats::compute_score(score, stats::AgentCurve{run.mean_returns, last});
 }
 
 std::uint64_t cell_seed(std::uint64_t report_seed, const std::string& name) {

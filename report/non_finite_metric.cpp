@@ -16,11 +16,12 @@ std::optional<std::string> non_finite_metric(const AgentRun& run) {
              std::to_string(i);
     }
   }
-  const std::size_t n = run.last_episode_returns.size();
+  const std::vector<double> last = results::last_episode_returns(run);
+  const std::size_t n = last.size();
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(run.last_episode_returns[i])) {
-      return "episode return = " + non_finite_text(run.last_episode_returns[i]) + " in the " +
-             std::to_string(n - i) + "th-last episode";
+    if (!std::isfinite(last[i])) {
+      return "episode return = " + non_finite_text(last[i]) + " in the " + std::to_string(n - i) +
+             "th-last episode";
     }
   }
   for (const auto* list : {&run.train_diagnostics, &run.heldout_diagnostics}) {

@@ -64,17 +64,9 @@ std::string score_definitions_counts(const StudyReport& r) {
 std::string render_score_definitions_markdown(const StudyReport& r) {
   if (r.score_definitions.empty()) return "";
   std::ostringstream o;
-  o << "\n## Score definitions\n\n" << score_definitions_intro(r) << "\n\n|";
-  const std::vector<std::string> columns = score_definitions_columns(r);
-  for (const std::string& c : columns) o << " " << c << " |";
-  o << "\n|";
-  for (std::size_t i = 0; i < columns.size(); ++i) o << "---|";
-  o << "\n";
-  for (const auto& row : score_definitions_rows(r)) {
-    o << "|";
-    for (const std::string& cell : row) o << " " << md_cell(cell) << " |";
-    o << "\n";
-  }
+  o << "\n## Score definitions\n\n"
+    << score_definitions_intro(r) << "\n\n"
+    << md_table(score_definitions_columns(r), score_definitions_rows(r));
   const std::string counts = score_definitions_counts(r);
   if (!counts.empty()) o << "\n" << counts << "\n";
   return o.str();

@@ -3,17 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "stats/bootstrap.h"
+
 namespace codelevel::report {
-
-namespace {
-
-double mean_of(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
-
-}  // namespace
 
 bool episode_stands(const StoredEpisode& episode, double max_reward_per_step) {
   return episode.truncated && episode.length > 0 &&
@@ -91,8 +83,8 @@ std::vector<StandingCell> standing_cells(
     if (c.agents.empty()) continue;
     const int n = static_cast<int>(c.agents.size());
     c.fraction = stats::wilson_interval(c.at_end, n, confidence);
-    if (!standing.empty()) c.mean_standing = mean_of(standing);
-    if (!moving.empty()) c.mean_moving = mean_of(moving);
+    if (!standing.empty()) c.mean_standing = stats::mean_of(standing);
+    if (!moving.empty()) c.mean_moving = stats::mean_of(moving);
     if (c.mean_standing && c.mean_moving) {
       const double gap = std::abs(*c.mean_moving - *c.mean_standing);
       const double p = c.fraction.value;

@@ -89,16 +89,9 @@ std::vector<std::vector<std::string>> standing_rows(const StudyReport& r) {
 std::string render_standing_markdown(const StudyReport& r) {
   if (r.standing.empty()) return "";
   std::ostringstream o;
-  o << "\n## Standing still (a local optimum)\n\n" << standing_intro(r) << "\n\n|";
-  for (const std::string& c : standing_columns()) o << " " << c << " |";
-  o << "\n|";
-  for (std::size_t i = 0; i < standing_columns().size(); ++i) o << "---|";
-  o << "\n";
-  for (const auto& row : standing_rows(r)) {
-    o << "|";
-    for (const std::string& cell : row) o << " " << md_cell(cell) << " |";
-    o << "\n";
-  }
+  o << "\n## Standing still (a local optimum)\n\n"
+    << standing_intro(r) << "\n\n"
+    << md_table(standing_columns(), standing_rows(r));
   return o.str();
 }
 

@@ -312,18 +312,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   r.summaries = summarize_cells(results, options.score, options.bootstrap);
   for (const CellSummary& s : r.summaries) r.provenance.push_back(cell_provenance(*s.cell));
   r.numerics_versions = numerics_versions(r.provenance);
-  for (const CellResults& c : results.cells) {
-    for (const AgentRun& run : c.finished) {
-      ++r.compute.runs;
-      r.compute.wall_hours += run.seconds / 3600.0;
-      if (run.cpu_seconds) {
-        ++r.compute.runs_with_cpu;
-        r.compute.cpu_hours += *run.cpu_seconds / 3600.0;
-      } else {
-        r.compute.unmeasured_wall_hours += run.seconds / 3600.0;
-      }
-    }
-  }
+  r.compute = compute_spent(results);
   r.agents_per_estimate = agents_per_estimate(r.summaries);
   if (r.declaration.attribution) {
     r.attribution = build_attribution(results, r.summaries, options.score);
@@ -548,6 +537,23 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
         list + ".");
   }
   return r;
+}
+
+ComputeSpent compute_spent(const StudyResults& results) {
+  ComputeSpent c;
+  for (const CellResults& cell : results.cells) {
+    for (const AgentRun& run : cell.finished) {
+      ++c.runs;
+      c.wall_hours += run.seconds / 3600.0;
+      if (run.cpu_seconds) {
+        ++c.runs_with_cpu;
+        c.cpu_hours += *run.cpu_seconds / 3600.0;
+      } else {
+        c.unmeasured_wall_hours += run.seconds / 3600.0;
+      }
+    }
+  }
+  return c;
 }
 
 std::string compute_text(const ComputeSpent& c) {

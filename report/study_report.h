@@ -82,6 +82,9 @@ struct ComputeSpent {
   double unmeasured_wall_hours = 0.0;  // wall time of the agents without a CPU time [h]
 };
 
+// The training compute of every finished agent of `results`.
+ComputeSpent compute_spent(const StudyResults& results);
+
 // One line of what `compute` spent ("96 finished agents; training CPU time 1.07 core-hours ...").
 std::string compute_text(const ComputeSpent& compute);
 

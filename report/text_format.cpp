@@ -138,4 +138,19 @@ std::string md_cell(std::string_view text) {
   return out;
 }
 
+std::string md_table(const std::vector<std::string>& columns,
+                     const std::vector<std::vector<std::string>>& rows) {
+  std::string out = "|";
+  for (const std::string& c : columns) out += " " + md_cell(c) + " |";
+  out += "\n|";
+  for (std::size_t i = 0; i < columns.size(); ++i) out += "---|";
+  out += "\n";
+  for (const auto& row : rows) {
+    out += "|";
+    for (const std::string& cell : row) out += " " + md_cell(cell) + " |";
+    out += "\n";
+  }
+  return out;
+}
+
 }  // namespace codelevel::report

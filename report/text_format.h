@@ -4,6 +4,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace codelevel::report {
 
@@ -42,5 +43,9 @@ std::string csv_field(std::string_view text);
 
 // Text with '|' escaped for a Markdown table cell.
 std::string md_cell(std::string_view text);
+
+// A Markdown table: the header row, the separator and one line per row (cells escaped by md_cell).
+std::string md_table(const std::vector<std::string>& columns,
+                     const std::vector<std::vector<std::string>>& rows);
 
 }  // namespace codelevel::report

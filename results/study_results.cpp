@@ -243,15 +243,18 @@ StudyResults load_study_results(const std::string& store_path, const Study& file
         run->episodes.push_back({static_cast<int>(s.int64(0)), static_cast<int>(s.int64(1)),
                                  real_column(s, 2), s.int64(3) != 0, static_cast<int>(s.int64(4))});
       }
-      // Exported results keep the last 100 episodes and every truncated one (results_export.h):
-      // the last 100 by completion index are the last 100 either way.
-      const int count = run->episodes.empty() ? 0 : run->episodes.back().idx + 1;
-      for (const StoredEpisode& e : run->episodes) {
-        if (e.idx >= count - 100) run->last_episode_returns.push_back(e.ret);
-      }
     }
   }
   return r;
+}
+
+std::vector<double> last_episode_returns(const AgentRun& run) {
+  std::vector<double> out;
+  const int count = run.episodes.empty() ? 0 : run.episodes.back().idx + 1;
+  for (const StoredEpisode& e : run.episodes) {
+    if (e.idx >= count - 100) out.push_back(e.ret);
+  }
+  return out;
 }
 
 }  // namespace codelevel::results

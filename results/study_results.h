@@ -35,20 +35,19 @@ struct StoredEpisode {
 
 // One finished agent.
 struct AgentRun {
-  std::string run_id;                        // store run id
-  int replicate = 0;                         // agent index within the cell
-  std::int64_t seed = 0;                     // agent seed
-  std::string config_hash;                   // configuration hash
-  std::string config_toml;                   // fully resolved configuration
-  std::string numerics_version;              // numerics version ("foreign..." if not ours)
-  std::string algo;                          // runs.algo (a foreign run's own name)
-  std::string env;                           // runs.env (a foreign run's own task)
-  double seconds = 0.0;                      // training wall time [s] (0 if not recorded)
-  std::optional<double> cpu_seconds;         // training thread CPU time [s] (absent: not
-                                             // measured, trained before store format 3)
-  std::vector<long long> env_steps;          // per iteration: env steps so far
-  std::vector<double> mean_returns;          // per iteration: mean return (-1 = none)
-  std::vector<double> last_episode_returns;  // last <= 100 episodes, oldest first
+  std::string run_id;                 // store run id
+  int replicate = 0;                  // agent index within the cell
+  std::int64_t seed = 0;              // agent seed
+  std::string config_hash;            // configuration hash
+  std::string config_toml;            // fully resolved configuration
+  std::string numerics_version;       // numerics version ("foreign..." if not ours)
+  std::string algo;                   // runs.algo (a foreign run's own name)
+  std::string env;                    // runs.env (a foreign run's own task)
+  double seconds = 0.0;               // training wall time [s] (0 if not recorded)
+  std::optional<double> cpu_seconds;  // training thread CPU time [s] (absent: not
+                                      // measured, trained before store format 3)
+  std::vector<long long> env_steps;   // per iteration: env steps so far
+  std::vector<double> mean_returns;   // per iteration: mean return (-1 = none)
   // The run's finished episodes on record, oldest first: every one from a training store; from
   // exported results (results/results_export.h) the last 100 and every truncated one.
   std::vector<StoredEpisode> episodes;
@@ -56,6 +55,10 @@ struct AgentRun {
   std::vector<DiagnosticPoint> train_diagnostics;    // diagnostics on the train batch
   std::vector<DiagnosticPoint> heldout_diagnostics;  // diagnostics on the heldout batch
 };
+
+// The returns of the run's last (at most) 100 episodes by completion index, oldest first: what the
+// last100 score reads (exported results keep these and every truncated episode).
+std::vector<double> last_episode_returns(const AgentRun& run);
 
 // The runs of one cell.
 struct CellResults {
