@@ -51,10 +51,11 @@ for milestone in "16 8" "32 16" "48 24" "64 32" "80 80"; do
   set -- $milestone
   for t in table2 table3; do run --study $t --only-envs Hopper-v2,Walker2d-v2 --only-agents "$1"; done
   # The attribution study (issue 14) runs beside the reproduction: after the first Hopper-v2 and
-  # Walker2d-v2 milestone, its 128 Hopper-v2 design points (1 agent each); Walker2d-v2 after the
-  # second.
+  # Walker2d-v2 milestone, its 128 Hopper-v2 design points (1 agent each); its 128 Walker2d-v2
+  # points after the first Humanoid-v2 milestone, so that both tasks' attributions are complete
+  # before the second milestone starts.
   [ "$1" = 16 ] && run --study attribution --only-envs Hopper-v2
-  [ "$1" = 32 ] && run --study attribution --only-envs Walker2d-v2
   for t in table2 table3; do run --study $t --only-envs Humanoid-v2 --only-agents "$2"; done
+  [ "$1" = 16 ] && run --study attribution --only-envs Walker2d-v2
 done
 echo "== $(date -u +%FT%TZ) campaign complete" >>"$dir/campaign.log"
