@@ -137,13 +137,18 @@ std::string method_sentence(const stats::FactorialEffects& fx) {
       fx.effects.size(), num(fx.simultaneous_margin, dec));
 }
 
-const stats::EffectEstimate* main_effect(const stats::FactorialEffects& fx, int factor) {
+// The estimate whose column holds `word` (a main effect or 2FI), or null.
+const stats::EffectEstimate* effect_of(const stats::FactorialEffects& fx, stats::EffectWord word) {
   for (const stats::EffectEstimate& e : fx.effects) {
     for (stats::EffectWord w : e.alias.effects) {
-      if (w == (stats::EffectWord{1} << factor)) return &e;
+      if (w == word) return &e;
     }
   }
   return nullptr;
+}
+
+const stats::EffectEstimate* main_effect(const stats::FactorialEffects& fx, int factor) {
+  return effect_of(fx, stats::EffectWord{1} << factor);
 }
 
 TextTable factors_table(const StudyDesign& d) {
@@ -316,6 +321,111 @@ std::string missing_sentence(const AttributionTask& t, int runs) {
       runs - t.points_scored, runs, list);
 }
 
+std::string interval_text(const stats::EffectEstimate& e, int dec) {
+  return signed_num(e.estimate, dec) + " [" + signed_num(e.lo, dec) + ", " + signed_num(e.hi, dec) +
+         "]";
+}
+
+// The main effects of the other factors at each level of the clip, analysed half by half.
+std::vector<ClipHalf> clip_halves(const StudyDesign& d,
+                                  const std::vector<std::vector<double>>& responses) {
+  const int c = clip_factor(d);
+  if (c < 0 || c >= d.design.base || d.design.factors < 2) return {};
+  std::vector<ClipHalf> out;
+  for (int level : {1, -1}) {
+    ClipHalf h;
+    h.half = stats::half_fraction(d.design, c, level);
+    h.effects = stats::estimate_effects(h.half.design, stats::half_responses(h.half, responses));
+    h.main = stats::half_main_effects(h.half, h.effects);
+    out.push_back(std::move(h));
+  }
+  return out;
+}
+
+std::string clip_level_text(const StudyDesign& d, const ClipHalf& h) {
+  const auto& f = d.factors[static_cast<std::size_t>(h.half.given)];
+  return f.key + " = " + (h.half.level > 0 ? f.high : f.low);
+}
+
+// Rows: the other factors by |effect| in the first half (the clip's high level).
+TextTable clip_halves_table(const StudyDesign& d, const AttributionTask& t, const std::string& id) {
+  const ClipHalf& on = t.given_clip[0];
+  const ClipHalf& off = t.given_clip[1];
+  const int c = on.half.given;
+  TextTable tab{
+      id,
+      {"rank", "factor", clip_level_text(d, on) + ": main effect [95% CI]", "distinguishable",
+       clip_level_text(d, off) + ": main effect [95% CI]", "distinguishable",
+       d.factors[static_cast<std::size_t>(c)].key + " × factor, full design [95% CI]"},
+      {}};
+  std::vector<std::pair<double, int>> order;
+  for (std::size_t i = 0; i < on.main.size(); ++i) {
+    order.emplace_back(-std::abs(on.main[i].estimate), static_cast<int>(i));
+  }
+  std::stable_sort(order.begin(), order.end());
+  const int dec_on = decimals_for(on.effects.standard_error);
+  const int dec_off = decimals_for(off.effects.standard_error);
+  const int dec_full = decimals_for(t.effects->standard_error);
+  int rank = 0;
+  for (const auto& [neg, i] : order) {
+    const int f = stats::full_factor_of(c, i);
+    const stats::EffectEstimate* ix =
+        effect_of(*t.effects, (stats::EffectWord{1} << c) | (stats::EffectWord{1} << f));
+    const stats::EffectEstimate& a = on.main[static_cast<std::size_t>(i)];
+    const stats::EffectEstimate& b = off.main[static_cast<std::size_t>(i)];
+    tab.rows.push_back(
+        {std::to_string(++rank),
+         std::string(1, stats::factor_letter(f)) + " " + d.factors[static_cast<std::size_t>(f)].key,
+         interval_text(a, dec_on), verdict(a), interval_text(b, dec_off), verdict(b),
+         ix ? interval_text(*ix, dec_full) : "-"});
+  }
+  return tab;
+}
+
+std::string clip_halves_design_sentence(const StudyDesign& d, const AttributionTask& t) {
+  const ClipHalf& on = t.given_clip[0];
+  const stats::FractionalFactorial& x = on.half.design;
+  std::string words = "I";
+  for (stats::EffectWord w : x.defining_relation()) {
+    words += " = " + stats::word_letters(stats::full_word_of(on.half, w));
+  }
+  const bool clear = x.resolution() >= 4;
+  return fmt::format(
+      "Within each level of PPO's ratio clip: the {} design points at {} form a 2^({}-{}) "
+      "fractional factorial of resolution {} over the other {} factors ({}, in the letters "
+      "above), and so do the {} at {}. Each main effect below is the mean score of one half's "
+      "points at the factor's high level minus the mean at its low level, with a CI from that "
+      "half's points alone, so a different spread of scores with and without the clip does not "
+      "blur it; {}. The two columns differ by twice the clip × factor interaction of the full "
+      "design (last column).",
+      x.runs(), clip_level_text(d, on), x.factors, x.added(),
+      stats::resolution_roman(x.resolution()), x.factors, words == "I" ? "a full factorial" : words,
+      x.runs(), clip_level_text(d, t.given_clip[1]),
+      clear ? "at this resolution each is aliased only with interactions of three or more factors"
+            : "at this resolution main effects are aliased with two-factor interactions, so "
+              "read each as the sum of its alias chain");
+}
+
+std::string clip_halves_verdict_sentence(const StudyDesign& d, const ClipHalf& h) {
+  const int dec = decimals_for(h.effects.standard_error);
+  std::vector<const stats::EffectEstimate*> yes;
+  for (const stats::EffectEstimate& e : h.main) {
+    if (e.distinguishable) yes.push_back(&e);
+  }
+  std::stable_sort(yes.begin(), yes.end(), [](const auto* a, const auto* b) {
+    return std::abs(a->estimate) > std::abs(b->estimate);
+  });
+  std::string list;
+  for (const stats::EffectEstimate* e : yes) {
+    list += (list.empty() ? "" : "; ") + effect_name(d, e->alias.effects[0]) + " " +
+            interval_text(*e, dec);
+  }
+  return fmt::format(
+      "With {}, the factors whose main effect is distinguishable from zero, by "
+      "|effect|: {}.",
+      clip_level_text(d, h), list.empty() ? "none (every CI contains 0)" : list);
+}
+
 std::string intro(const AttributionAnalysis& a) {
   return fmt::format(
       "Each effect is the mean {} score of the design points at a factor's high level minus the "
@@ -368,7 +478,10 @@ std::optional<AttributionAnalysis> build_attribution(const StudyResults& results
           t.missing.push_back(cell_string(want));
         }
       }
-      if (t.missing.empty()) t.effects = stats::estimate_effects(a.design.design, responses);
+      if (t.missing.empty()) {
+        t.effects = stats::estimate_effects(a.design.design, responses);
+        t.given_clip = clip_halves(a.design, responses);
+      }
       a.tasks.push_back(std::move(t));
     }
   }
@@ -394,6 +507,14 @@ std::string render_attribution_markdown(const AttributionAnalysis& a) {
     o << "Main effects:\n\n" << markdown_table(main_effects_table(d, fx, "")) << "\n";
     o << "All main effects and two-factor interactions, by |effect|:\n\n"
       << markdown_table(effects_table(d, fx, "")) << "\n";
+    if (!t.given_clip.empty()) {
+      o << clip_halves_design_sentence(d, t) << "\n\n"
+        << markdown_table(clip_halves_table(d, t, "")) << "\n";
+      for (const ClipHalf& h : t.given_clip) {
+        o << clip_halves_verdict_sentence(d, h) << " In the " << clip_level_text(d, h) << " half, "
+          << method_sentence(h.effects) << "\n\n";
+      }
+    }
     o << "Figures: [half-normal plot](figures/"
       << attribution_figure_id("halfnormal", t.algo, t.env) << ".svg), [Pareto chart](figures/"
       << attribution_figure_id("pareto", t.algo, t.env) << ".svg) (written with --out).\n";
@@ -426,6 +547,17 @@ std::string render_attribution_html(const AttributionAnalysis& a) {
     o << "<h4>Main effects</h4>\n" << html_table(main_effects_table(d, fx, "main-effects-" + tag));
     o << "<h4>All main effects and two-factor interactions, by |effect|</h4>\n"
       << html_table(effects_table(d, fx, "effects-" + tag));
+    if (!t.given_clip.empty()) {
+      o << "<h4>Within each level of PPO's ratio clip</h4>\n<p>"
+        << html_escape(clip_halves_design_sentence(d, t)) << "</p>\n"
+        << html_table(clip_halves_table(d, t, "clip-halves-" + tag));
+      for (const ClipHalf& h : t.given_clip) {
+        o << "<p>"
+          << html_escape(clip_halves_verdict_sentence(d, h) + " In the " + clip_level_text(d, h) +
+                         " half, " + method_sentence(h.effects))
+          << "</p>\n";
+      }
+    }
     o << "<p>Figures: <a href=\"#fig-" << attribution_figure_id("halfnormal", t.algo, t.env)
       << "\">half-normal plot</a>, <a href=\"#fig-"
       << attribution_figure_id("pareto", t.algo, t.env) << "\">Pareto chart</a>.</p>\n";
@@ -438,26 +570,33 @@ std::string render_attribution_html(const AttributionAnalysis& a) {
 std::string render_attribution_csv(const AttributionAnalysis& a) {
   std::ostringstream o;
   o << "algo,env,score,letters,effect,aliases,estimate,ci_lo,ci_hi,distinguishable,simultaneous,"
-       "standard_error,df,error_method,confidence\n";
+       "standard_error,df,error_method,confidence,given\n";
+  const auto row = [&](const AttributionTask& t, const stats::FactorialEffects& fx,
+                       const stats::EffectEstimate& e, const std::string& given) {
+    std::string aliases;
+    for (std::size_t i = 1; i < e.alias.effects.size(); ++i) {
+      aliases += (aliases.empty() ? "" : " = ") + stats::word_letters(e.alias.effects[i]);
+    }
+    o << csv_field(t.algo) << "," << csv_field(t.env) << "," << stats::score_name(a.score) << ","
+      << letters_of(e.alias) << ","
+      << csv_field(e.alias.effects.empty() ? "higher-order"
+                                           : effect_name(a.design, e.alias.effects[0]))
+      << "," << csv_field(aliases) << "," << fmt_exact(e.estimate) << "," << fmt_exact(e.lo) << ","
+      << fmt_exact(e.hi) << "," << (e.distinguishable ? "true" : "false") << ","
+      << (e.simultaneous ? "true" : "false") << "," << fmt_exact(fx.standard_error) << ","
+      << fmt_exact(fx.df) << "," << stats::effect_error_method_name(fx.method) << ","
+      << fmt_exact(fx.confidence) << "," << csv_field(given) << "\n";
+  };
   for (const AttributionTask& t : a.tasks) {
     if (!t.effects) continue;
     const stats::FactorialEffects& fx = *t.effects;
     for (const auto* list : {&fx.effects, &fx.higher}) {
-      for (const stats::EffectEstimate& e : *list) {
-        std::string aliases;
-        for (std::size_t i = 1; i < e.alias.effects.size(); ++i) {
-          aliases += (aliases.empty() ? "" : " = ") + stats::word_letters(e.alias.effects[i]);
-        }
-        o << csv_field(t.algo) << "," << csv_field(t.env) << "," << stats::score_name(a.score)
-          << "," << letters_of(e.alias) << ","
-          << csv_field(e.alias.effects.empty() ? "higher-order"
-                                               : effect_name(a.design, e.alias.effects[0]))
-          << "," << csv_field(aliases) << "," << fmt_exact(e.estimate) << "," << fmt_exact(e.lo)
-          << "," << fmt_exact(e.hi) << "," << (e.distinguishable ? "true" : "false") << ","
-          << (e.simultaneous ? "true" : "false") << "," << fmt_exact(fx.standard_error) << ","
-          << fmt_exact(fx.df) << "," << stats::effect_error_method_name(fx.method) << ","
-          << fmt_exact(fx.confidence) << "\n";
-      }
+      for (const stats::EffectEstimate& e : *list) row(t, fx, e, "");
+    }
+    for (const ClipHalf& h : t.given_clip) {
+      std::string given = clip_level_text(a.design, h);
+      given.erase(std::remove(given.begin(), given.end(), ' '), given.end());
+      for (const stats::EffectEstimate& e : h.main) row(t, h.effects, e, given);
     }
   }
   return o.str();

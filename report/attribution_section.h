@@ -2,7 +2,9 @@
 // design (factors and levels, generators, resolution, aliases up to two-factor interactions,
 // design matrix) and, per (algorithm, env), the main effects and two-factor interactions of the
 // per-agent score with 95% CIs (stats/factorial_effects.h), sorted by |effect|, which of them are
-// distinguishable from zero, and PPO's ratio clip (the clip_eps factor) beside the optimizations.
+// distinguishable from zero, and PPO's ratio clip (the clip_eps factor) beside the optimizations;
+// and, when the clip is a base factor, the other factors' main effects within each level of the
+// clip, each half of the design analysed as a design of its own (stats/half_fraction.h).
 #pragma once
 
 #include <optional>
@@ -12,9 +14,18 @@
 #include "report/cell_summary.h"
 #include "report/stored_results.h"
 #include "stats/factorial_effects.h"
+#include "stats/half_fraction.h"
 #include "stats/scores.h"
 
 namespace codelevel::report {
+
+// The main effects of the other factors within one level of PPO's ratio clip.
+struct ClipHalf {
+  stats::HalfFraction half;                 // the design points at this level of clip_eps
+  stats::FactorialEffects effects;          // every effect of the half, with its own error
+  std::vector<stats::EffectEstimate> main;  // per half factor: its main effect in these points,
+                                            // words over the full design's factors
+};
 
 // The effects of one (algorithm, env).
 struct AttributionTask {
@@ -23,6 +34,8 @@ struct AttributionTask {
   int points_scored = 0;                           // design points with at least one score
   std::vector<std::string> missing;                // cells without a score, in design order
   std::optional<stats::FactorialEffects> effects;  // absent unless every point has a score
+  std::vector<ClipHalf> given_clip;  // clip on, then off; empty without effects or when clip_eps
+                                     // is not a base factor of the design
 };
 
 // The attribution analysis of a design study.

@@ -90,10 +90,41 @@ TEST(AttributionReport, EffectsOfASyntheticDesignStudy) {
   EXPECT_NE(md.find("Aliases up to two-factor interactions"), std::string::npos);
   EXPECT_NE(md.find("| PPO run 2 (+--+) |"), std::string::npos) << md;
   EXPECT_NE(md.find("| Cell | Hopper-v2 |"), std::string::npos);
+  // Within each level of the clip (A): value_clipping's effect is 2 (-80 + 50) = -60 with the
+  // clip and 2 (-80 - 50) = -260 without; each half is a 2^(3-1) design (D = BC) of 4 points with
+  // 2 agents, SE = (2/4) sqrt(200 * 4 / 2) = 10 on 4 df, margin t(0.975, 4) * 10 = 27.8.
+  ASSERT_EQ(t.given_clip.size(), 2u);
+  EXPECT_EQ(t.given_clip[0].half.level, 1);
+  EXPECT_NEAR(t.given_clip[0].effects.standard_error, 10.0, 1e-9);
+  EXPECT_NEAR(t.given_clip[0].main[0].estimate, -60.0, 1e-9);
+  EXPECT_NEAR(t.given_clip[1].main[0].estimate, -260.0, 1e-9);
+  EXPECT_NEAR(t.given_clip[1].main[0].lo, -260.0 - 27.764, 1e-3);
+  EXPECT_NE(md.find("the 4 design points at clip_eps = 0.2 form a 2^(3-1) fractional factorial "
+                    "of resolution III over the other 3 factors (I = BCD, in the letters above), "
+                    "and so do the 4 at clip_eps = 1e+32."),
+            std::string::npos)
+      << md;
+  EXPECT_NE(
+      md.find(
+          "| 1 | B value_clipping | -60 [-88, -32] | yes (also simultaneously) | -260 [-288, -232] "
+          "| yes (also simultaneously) | "
+          "+100.0 [+83.7, +116.3] |"),
+      std::string::npos)
+      << md;
+  EXPECT_NE(md.find("With clip_eps = 1e+32, the factors whose main effect is distinguishable from "
+                    "zero, by |effect|: value_clipping -260 [-288, -232]. In the clip_eps = 1e+32 "
+                    "half, 95% CIs "
+                    "from the agents' variance within each design point (2 to 2 agents per point; "
+                    "pooled, 4 df)"),
+            std::string::npos)
+      << md;
   const std::string csv = render_attribution_csv(*rep.attribution);
   EXPECT_NE(csv.find("ppo,Hopper-v2,final5,AB,clip_eps × value_clipping,CD,100,"),
             std::string::npos)
       << csv;
+  EXPECT_NE(csv.find("\nppo,Hopper-v2,final5,B,value_clipping,CD,-260,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",replicates,0.95,clip_eps=1e+32\n"), std::string::npos) << csv;
+  EXPECT_EQ(csv.find(",-0,"), std::string::npos) << csv;
 }
 
 TEST(AttributionReport, MissingDesignPointsAreNamedAndNoEffectsComputed) {
