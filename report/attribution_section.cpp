@@ -54,7 +54,9 @@ std::string html_table(const TextTable& t) {
 // What the low and high level of a known factor mean.
 std::string level_meaning(const std::string& key) {
   static const std::map<std::string, std::string> kMeaning = {
-      {"clip_eps", "PPO's ratio clip: off = no clipping (1e32, as PPO-NoClip), on = PPO's 0.2"},
+      {"clip_eps",
+       "PPO's ratio clip: off = no clipping (1e32, PPO-NoClip's value, but at PPO's learning rates "
+       "and settings, not PPO-NoClip's grid-searched ones), on = PPO's 0.2"},
       {"value_clipping", "1. value-function clipping: off as PPO-M, on as PPO's base config"},
       {"reward_scaling", "2. reward scaling: none (PPO-M) or by the running return's std (PPO)"},
       {"initialization", "3. xavier (PPO-M) or orthogonal with layer scaling (PPO)"},
