@@ -51,11 +51,13 @@ for milestone in "16 8" "32 16" "48 24" "64 32" "80 80"; do
   set -- $milestone
   for t in table2 table3; do run --study $t --only-envs Hopper-v2,Walker2d-v2 --only-agents "$1"; done
   # The attribution study (issue 14) runs beside the reproduction: after the first Hopper-v2 and
-  # Walker2d-v2 milestone, its 128 Hopper-v2 design points (1 agent each); its 128 Walker2d-v2
-  # points after the first Humanoid-v2 milestone, so that both tasks' attributions are complete
-  # before the second milestone starts.
-  [ "$1" = 16 ] && run --study attribution --only-envs Hopper-v2
+  # Walker2d-v2 milestone, its 128 Hopper-v2 design points (1 agent each), then its 128
+  # Walker2d-v2 points (one sweep per task, so that Hopper-v2's finish first), both before the
+  # first Humanoid-v2 milestone starts.
+  if [ "$1" = 16 ]; then
+    run --study attribution --only-envs Hopper-v2
+    run --study attribution --only-envs Walker2d-v2
+  fi
   for t in table2 table3; do run --study $t --only-envs Humanoid-v2 --only-agents "$2"; done
-  [ "$1" = 16 ] && run --study attribution --only-envs Walker2d-v2
 done
 echo "== $(date -u +%FT%TZ) campaign complete" >>"$dir/campaign.log"
