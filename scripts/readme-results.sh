@@ -35,6 +35,20 @@ protocol_lines() {
   grep -E '^- (Numbers|Study):' "$1" || true
 }
 
+# Per task of the attribution report: PPO's clip's main effect and the optimizations whose main
+# effect with the clip on is distinguishable from zero (or why effects are not computed yet).
+attribution_lines() {
+  awk '/^## Attribution/ {on = 1; next}
+       on && /^## / {exit}
+       on && /^### / {task = substr($0, 5); next}
+       on && task != "" && (/^PPO.s ratio clip \(/ || /^With clip_eps = 0\.2,/ || /^Effects not computed:/) {
+         s = $0
+         sub(/ In the clip_eps.*/, "", s)
+         sub(/ \(the design needs all of them\): .*/, ".", s)
+         print "- " task ": " s
+       }' "$1"
+}
+
 block() {
   echo "$begin"
   local any=0
@@ -56,6 +70,14 @@ block() {
     echo
     results_section "$rep"
   done
+  local attr=reference/results/attribution/report/attribution/report.md
+  if [ -f "$attr" ]; then
+    any=1
+    echo
+    echo "**Attribution of PPO's clip and its nine optimizations** (beyond the paper; 2^(10-3) design, 1 agent per point, paper budget), from [\`$attr\`]($attr):"
+    echo
+    attribution_lines "$attr"
+  fi
   [ "$any" = 1 ] || { echo; echo "No shipped results yet."; }
   echo
   echo "$end"
