@@ -311,6 +311,19 @@ TextTable matrix_table(const StudyDesign& d) {
   return t;
 }
 
+// Why the failed points among the missing ones will not score by resuming the sweep ("" if none).
+std::string failed_sentence(const AttributionTask& t) {
+  if (t.failed.empty()) return "";
+  std::string list;
+  for (const std::string& f : t.failed) list += (list.empty() ? "" : "; ") + f;
+  return fmt::format(
+      " {} of them will not score by resuming the sweep, since no agent of theirs is left to "
+      "train (a rerun with the same seeds fails the same way): {}. A second agent per point "
+      "(--agents 2) lets such a point score from its other agent, or the design must be read "
+      "without it.",
+      t.failed.size(), list);
+}
+
 std::string missing_sentence(const AttributionTask& t, int runs) {
   std::string list;
   for (std::size_t i = 0; i < t.missing.size() && i < 5; ++i) {
@@ -318,9 +331,10 @@ std::string missing_sentence(const AttributionTask& t, int runs) {
   }
   if (t.missing.size() > 5) list += fmt::format(", and {} more", t.missing.size() - 5);
   return fmt::format(
-      "Effects not computed: {} of {} design points have no score yet (the design needs all of "
-      "them): {}.",
-      runs - t.points_scored, runs, list);
+             "Effects not computed: {} of {} design points have no score yet (the design needs "
+             "all of them): {}.",
+             runs - t.points_scored, runs, list) +
+         failed_sentence(t);
 }
 
 std::string interval_text(const stats::EffectEstimate& e, int dec) {
@@ -465,7 +479,7 @@ std::optional<AttributionAnalysis> build_attribution(const StudyResults& results
   const auto points = design_points(a.design);
   for (const std::string& algo : study.algos) {
     for (const std::string& env : study.envs) {
-      AttributionTask t{algo, env, 0, {}, {}};
+      AttributionTask t{algo, env, 0, {}, {}, {}};
       std::vector<std::vector<double>> responses(points.size());
       for (std::size_t r = 0; r < points.size(); ++r) {
         const Cell want{algo, env, points[r]};
@@ -478,6 +492,18 @@ std::optional<AttributionAnalysis> build_attribution(const StudyResults& results
           ++t.points_scored;
         } else {
           t.missing.push_back(cell_string(want));
+          if (found != nullptr && found->cell->unfinished == 0 &&
+              (found->cell->failed > 0 || found->excluded || found->no_score > 0)) {
+            std::string why = found->excluded ? *found->excluded : "";
+            if (found->no_score > 0) {
+              why += fmt::format("{}{} finished without an episode", why.empty() ? "" : ", ",
+                                 found->no_score);
+            }
+            for (const std::string& reason : found->cell->failure_reasons) {
+              why += (why.empty() ? "" : ", ") + reason;
+            }
+            t.failed.push_back(cell_string(want) + " (" + why + ")");
+          }
         }
       }
       if (t.missing.empty()) {

@@ -33,6 +33,8 @@ struct AttributionTask {
   std::string env;                                 // env id
   int points_scored = 0;                           // design points with at least one score
   std::vector<std::string> missing;                // cells without a score, in design order
+  std::vector<std::string> failed;                 // of those, the cells whose every run failed
+                                                   // or was excluded: "cell (reason)"
   std::optional<stats::FactorialEffects> effects;  // absent unless every point has a score
   std::vector<ClipHalf> given_clip;  // clip on, then off; empty without effects or when clip_eps
                                      // is not a base factor of the design

@@ -43,8 +43,15 @@ attribution_lines() {
        on && /^### / {task = substr($0, 5); next}
        on && task != "" && (/^PPO.s ratio clip \(/ || /^With clip_eps = 0\.2,/ || /^Effects not computed:/) {
          s = $0
+         failed = ""
+         if (match(s, / [0-9]+ of them will not score/)) {
+           failed = substr(s, RSTART + 1, RLENGTH - 1)
+           sub(/ of them will not score/, "", failed)
+           failed = " " failed " of them failed and will not score on resuming."
+         }
          sub(/ In the clip_eps.*/, "", s)
          sub(/ \(the design needs all of them\): .*/, ".", s)
+         s = s failed
          print "- " task ": " s
        }' "$1"
 }

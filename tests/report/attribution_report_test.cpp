@@ -22,7 +22,8 @@ using testing::SyntheticStore;
 // Two agents per point, final5 = 1000 + 200 A - 80 B + 50 AB +- 10: effects A = +400, B = -160,
 // AB = CD = +100, the rest 0; the +-10 give a within-point variance of 200, so
 // SE = (2/8) sqrt(200 * 8 / 2) = 7.07 on 8 df.
-void fill_design(SyntheticStore& store, const std::string& toml, bool skip_last) {
+void fill_design(SyntheticStore& store, const std::string& toml, bool skip_last,
+                 bool fail_last = false) {
   store.add_study("dsn", toml);
   const results::Study s = results::parse_study(toml, "dsn.toml");
   const auto points = results::design_points(*s.design);
@@ -41,6 +42,10 @@ void fill_design(SyntheticStore& store, const std::string& toml, bool skip_last)
       run.replicate = rep;
       const double y = 1000.0 + 200.0 * a - 80.0 * b + 50.0 * a * b + (rep == 0 ? -10.0 : 10.0);
       run.mean_returns.assign(6, y);
+      if (fail_last && r + 1 == points.size()) {
+        run.status = "failed";
+        run.failure_reason = "non-finite policy loss at iteration 3";
+      }
       store.add_run(run);
     }
   }
@@ -147,6 +152,48 @@ TEST(AttributionReport, MissingDesignPointsAreNamedAndNoEffectsComputed) {
   EXPECT_NE(md.find("ppo/Hopper-v2/clip_eps=0.2/value_clipping=true/reward_scaling=returns/"
                     "activation=tanh"),
             std::string::npos);
+}
+
+TEST(AttributionReport, FailedDesignPointsAreNamedAsNotScoringOnResume) {
+  const std::string dir = testing::temp_dir("attr-failed");
+  const std::string toml = design_study_toml(2, 12288, "");
+  testing::write_text(dir + "/dsn.toml", toml);
+  {
+    SyntheticStore store(dir + "/r.db");
+    fill_design(store, toml, false, true);
+  }
+  const StudyResults results = load_study_results(dir + "/r.db", dir + "/dsn.toml");
+  const StudyReport rep = build_report(results, ReportOptions{});
+  ASSERT_TRUE(rep.attribution);
+  const AttributionTask& t = rep.attribution->tasks[0];
+  EXPECT_FALSE(t.effects);
+  EXPECT_EQ(t.points_scored, 7);
+  ASSERT_EQ(t.failed.size(), 1u);
+  const std::string md = render_markdown(rep);
+  EXPECT_NE(md.find("Effects not computed: 1 of 8 design points have no score yet"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("1 of them will not score by resuming the sweep, since no agent of theirs is "
+                    "left to train (a rerun with the same seeds fails the same way): "
+                    "ppo/Hopper-v2/clip_eps=0.2/value_clipping=true/reward_scaling=returns/"
+                    "activation=tanh (non-finite policy loss at iteration 3)."),
+            std::string::npos)
+      << md;
+}
+
+TEST(AttributionReport, PendingDesignPointsAreNotCalledFailed) {
+  const std::string dir = testing::temp_dir("attr-pending");
+  const std::string toml = design_study_toml(2, 12288, "");
+  testing::write_text(dir + "/dsn.toml", toml);
+  {
+    SyntheticStore store(dir + "/r.db");
+    fill_design(store, toml, true);
+  }
+  const StudyResults results = load_study_results(dir + "/r.db", dir + "/dsn.toml");
+  const StudyReport rep = build_report(results, ReportOptions{});
+  ASSERT_TRUE(rep.attribution);
+  EXPECT_TRUE(rep.attribution->tasks[0].failed.empty());
+  EXPECT_EQ(render_markdown(rep).find("will not score"), std::string::npos);
 }
 
 }  // namespace
