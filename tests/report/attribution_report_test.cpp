@@ -51,16 +51,29 @@ void fill_design(SyntheticStore& store, const std::string& toml, bool skip_last,
   }
 }
 
-TEST(AttributionReport, EffectsOfASyntheticDesignStudy) {
-  const std::string dir = testing::temp_dir("attr");
+// The results of a synthetic store of the design study (filled by fill_design) and their report.
+struct DesignReport {
+  StudyResults results;
+  StudyReport report;
+};
+
+// Writes the study and its store into a new temp dir `name` and builds the report.
+DesignReport design_report(const std::string& name, bool skip_last, bool fail_last) {
+  const std::string dir = testing::temp_dir(name);
   const std::string toml = design_study_toml(2, 12288, "");
   testing::write_text(dir + "/dsn.toml", toml);
   {
     SyntheticStore store(dir + "/r.db");
-    fill_design(store, toml, false);
+    fill_design(store, toml, skip_last, fail_last);
   }
-  const StudyResults results = load_study_results(dir + "/r.db", dir + "/dsn.toml");
-  const StudyReport rep = build_report(results, ReportOptions{});
+  DesignReport d{load_study_results(dir + "/r.db", dir + "/dsn.toml"), {}};
+  d.report = build_report(d.results, ReportOptions{});
+  return d;
+}
+
+TEST(AttributionReport, EffectsOfASyntheticDesignStudy) {
+  const DesignReport d = design_report("attr", false, false);
+  const StudyReport& rep = d.report;
   ASSERT_TRUE(rep.attribution);
   ASSERT_EQ(rep.attribution->tasks.size(), 1u);
   const AttributionTask& t = rep.attribution->tasks[0];
@@ -133,15 +146,8 @@ TEST(AttributionReport, EffectsOfASyntheticDesignStudy) {
 }
 
 TEST(AttributionReport, MissingDesignPointsAreNamedAndNoEffectsComputed) {
-  const std::string dir = testing::temp_dir("attr-missing");
-  const std::string toml = design_study_toml(2, 12288, "");
-  testing::write_text(dir + "/dsn.toml", toml);
-  {
-    SyntheticStore store(dir + "/r.db");
-    fill_design(store, toml, true);
-  }
-  const StudyResults results = load_study_results(dir + "/r.db", dir + "/dsn.toml");
-  const StudyReport rep = build_report(results, ReportOptions{});
+  const DesignReport d = design_report("attr-missing", true, false);
+  const StudyReport& rep = d.report;
   ASSERT_TRUE(rep.attribution);
   EXPECT_FALSE(rep.attribution->tasks[0].effects);
   EXPECT_EQ(rep.attribution->tasks[0].points_scored, 7);
@@ -155,15 +161,8 @@ TEST(AttributionReport, MissingDesignPointsAreNamedAndNoEffectsComputed) {
 }
 
 TEST(AttributionReport, FailedDesignPointsAreNamedAsNotScoringOnResume) {
-  const std::string dir = testing::temp_dir("attr-failed");
-  const std::string toml = design_study_toml(2, 12288, "");
-  testing::write_text(dir + "/dsn.toml", toml);
-  {
-    SyntheticStore store(dir + "/r.db");
-    fill_design(store, toml, false, true);
-  }
-  const StudyResults results = load_study_results(dir + "/r.db", dir + "/dsn.toml");
-  const StudyReport rep = build_report(results, ReportOptions{});
+  const DesignReport d = design_report("attr-failed", false, true);
+  const StudyReport& rep = d.report;
   ASSERT_TRUE(rep.attribution);
   const AttributionTask& t = rep.attribution->tasks[0];
   EXPECT_FALSE(t.effects);
@@ -182,15 +181,8 @@ TEST(AttributionReport, FailedDesignPointsAreNamedAsNotScoringOnResume) {
 }
 
 TEST(AttributionReport, PendingDesignPointsAreNotCalledFailed) {
-  const std::string dir = testing::temp_dir("attr-pending");
-  const std::string toml = design_study_toml(2, 12288, "");
-  testing::write_text(dir + "/dsn.toml", toml);
-  {
-    SyntheticStore store(dir + "/r.db");
-    fill_design(store, toml, true);
-  }
-  const StudyResults results = load_study_results(dir + "/r.db", dir + "/dsn.toml");
-  const StudyReport rep = build_report(results, ReportOptions{});
+  const DesignReport d = design_report("attr-pending", true, false);
+  const StudyReport& rep = d.report;
   ASSERT_TRUE(rep.attribution);
   EXPECT_TRUE(rep.attribution->tasks[0].failed.empty());
   EXPECT_EQ(render_markdown(rep).find("will not score"), std::string::npos);
