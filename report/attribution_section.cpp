@@ -1,7 +1,9 @@
 #include "report/attribution_section.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <sstream>
 
@@ -10,6 +12,7 @@
 #include "report/attribution_figures.h"
 #include "report/stored_results.h"
 #include "report/text_format.h"
+#include "stats/bootstrap.h"
 
 namespace codelevel::report {
 
@@ -442,6 +445,125 @@ std::string clip_halves_verdict_sentence(const StudyDesign& d, const ClipHalf& h
       clip_level_text(d, h), list.empty() ? "none (every CI contains 0)" : list);
 }
 
+// The mean point score at each combination of the levels of factors x < y (order: both low, only
+// y high, only x high, both high), over the design points where `keep` holds; with the count
+// of points per combination.
+struct PairMeans {
+  std::array<double, 4> mean{};
+  std::array<int, 4> points{};
+};
+
+PairMeans pair_means(const StudyDesign& d, const std::vector<double>& point_means, int x, int y,
+                     const std::function<bool(int)>& keep) {
+  PairMeans m;
+  std::array<double, 4> sum{};
+  for (int r = 0; r < d.design.runs(); ++r) {
+    if (!keep(r)) continue;
+    const int k = (d.design.level(r, x) > 0 ? 2 : 0) + (d.design.level(r, y) > 0 ? 1 : 0);
+    sum[static_cast<std::size_t>(k)] += point_means[static_cast<std::size_t>(r)];
+    ++m.points[static_cast<std::size_t>(k)];
+  }
+  for (std::size_t k = 0; k < 4; ++k) {
+    m.mean[k] = m.points[k] > 0 ? sum[k] / m.points[k] : std::nan("");
+  }
+  return m;
+}
+
+// The two factors of a two-factor word (x < y), or nullopt.
+std::optional<std::pair<int, int>> factor_pair(stats::EffectWord w) {
+  std::vector<int> f;
+  for (int i = 0; i < 64 && w >> i; ++i) {
+    if ((w >> i) & 1) f.push_back(i);
+  }
+  if (f.size() != 2) return std::nullopt;
+  return std::make_pair(f[0], f[1]);
+}
+
+// The two-factor interactions of the full design that are distinguishable from zero, as mean
+// scores at the four level combinations of their pair, over all points and, for a pair without
+// the clip, over the points with the clip on.
+TextTable interaction_means_table(const StudyDesign& d, const AttributionTask& t,
+                                  const std::string& id) {
+  TextTable tab{id,
+                {"effect", "estimate [95% CI]", "points", "both low", "second high only",
+                 "first high only", "both high"},
+                {}};
+  const int clip = clip_factor(d);
+  const int dec = decimals_for(t.effects->standard_error);
+  for (const stats::EffectEstimate& e : t.effects->effects) {
+    if (!e.distinguishable || e.alias.effects.empty()) continue;
+    const auto pair = factor_pair(e.alias.effects[0]);
+    if (!pair) continue;
+    const auto [x, y] = *pair;
+    const auto row = [&](const std::string& name, const std::string& estimate,
+                         const std::function<bool(int)>& keep, const std::string& where) {
+      const PairMeans m = pair_means(d, t.point_means, x, y, keep);
+      const int n = m.points[0] + m.points[1] + m.points[2] + m.points[3];
+      std::vector<std::string> cells{name, estimate,
+                                     fmt::format("{} ({} per cell){}", n, m.points[0], where)};
+      for (std::size_t k = 0; k < 4; ++k) cells.push_back(num(m.mean[k], dec));
+      tab.rows.push_back(std::move(cells));
+    };
+    const std::string name = stats::word_letters(e.alias.effects[0]) + " " +
+                             effect_name(d, e.alias.effects[0]) +
+                             (e.alias.effects.size() > 1 ? " (= " + aliases_of(d, e) + ")" : "");
+    row(
+        name, interval_text(e, dec), [](int) { return true; }, "");
+    if (clip >= 0 && x != clip && y != clip) {
+      const auto& c = d.factors[static_cast<std::size_t>(clip)];
+      row(
+          "", "", [&](int r) { return d.design.level(r, clip) > 0; },
+          ", " + c.key + " = " + c.high);
+    }
+  }
+  return tab;
+}
+
+// The distinguishable interactions of two factors other than the clip, read with the clip on:
+// "Interactions with clip_eps = 0.2: X × Y (+e [lo, hi]): mean score a with both low, ..." ("" if
+// none or the design has no clip factor).
+std::string clip_on_interactions_sentence(const StudyDesign& d, const AttributionTask& t) {
+  const int clip = clip_factor(d);
+  if (clip < 0) return "";
+  const auto& c = d.factors[static_cast<std::size_t>(clip)];
+  const int dec = decimals_for(t.effects->standard_error);
+  std::string list;
+  for (const stats::EffectEstimate& e : t.effects->effects) {
+    if (!e.distinguishable || e.alias.effects.empty()) continue;
+    const auto pair = factor_pair(e.alias.effects[0]);
+    if (!pair || pair->first == clip || pair->second == clip) continue;
+    const auto [x, y] = *pair;
+    const PairMeans m =
+        pair_means(d, t.point_means, x, y, [&](int r) { return d.design.level(r, clip) > 0; });
+    const std::string& nx = d.factors[static_cast<std::size_t>(x)].key;
+    const std::string& ny = d.factors[static_cast<std::size_t>(y)].key;
+    list += fmt::format(
+        "{}{} ({} in the full design): mean score {} with both off, {} with {} only, {} with {} "
+        "only, {} with both",
+        list.empty() ? "" : "; ", effect_name(d, e.alias.effects[0]), interval_text(e, dec),
+        num(m.mean[0], dec), num(m.mean[1], dec), ny, num(m.mean[2], dec), nx, num(m.mean[3], dec));
+  }
+  if (list.empty()) return "";
+  return "Interactions with " + c.key + " = " + c.high + ": " + list + ".";
+}
+
+std::string interaction_means_sentence(const StudyDesign& d) {
+  const int clip = clip_factor(d);
+  std::string s =
+      "Each two-factor interaction distinguishable from zero, read as the mean score of the "
+      "design points at each combination of its two factors' levels (first and second in the "
+      "letters' order; each point's score is the mean over its agents): an interaction is half "
+      "the difference between the second factor's effect with the first high and with it low. ";
+  if (clip >= 0) {
+    s += fmt::format(
+        "For a pair without {0}, a second row gives the same means over the points with {0} = {1} "
+        "only (PPO's clip on).",
+        d.factors[static_cast<std::size_t>(clip)].key,
+        d.factors[static_cast<std::size_t>(clip)].high);
+  }
+  return s;
+}
+
 std::string intro(const AttributionAnalysis& a) {
   return fmt::format(
       "Each effect is the mean {} score of the design points at a factor's high level minus the "
@@ -479,7 +601,7 @@ std::optional<AttributionAnalysis> build_attribution(const StudyResults& results
   const auto points = design_points(a.design);
   for (const std::string& algo : study.algos) {
     for (const std::string& env : study.envs) {
-      AttributionTask t{algo, env, 0, {}, {}, {}};
+      AttributionTask t{algo, env, 0, {}, {}, {}, {}, {}};
       std::vector<std::vector<double>> responses(points.size());
       for (std::size_t r = 0; r < points.size(); ++r) {
         const Cell want{algo, env, points[r]};
@@ -507,6 +629,7 @@ std::optional<AttributionAnalysis> build_attribution(const StudyResults& results
         }
       }
       if (t.missing.empty()) {
+        for (const std::vector<double>& y : responses) t.point_means.push_back(stats::mean_of(y));
         t.effects = stats::estimate_effects(a.design.design, responses);
         t.given_clip = clip_halves(a.design, responses);
       }
@@ -542,6 +665,12 @@ std::string render_attribution_markdown(const AttributionAnalysis& a) {
         o << clip_halves_verdict_sentence(d, h) << " In the " << clip_level_text(d, h) << " half, "
           << method_sentence(h.effects) << "\n\n";
       }
+    }
+    const TextTable ix = interaction_means_table(d, t, "");
+    if (!ix.rows.empty()) {
+      o << interaction_means_sentence(d) << "\n\n" << markdown_table(ix) << "\n";
+      const std::string on = clip_on_interactions_sentence(d, t);
+      if (!on.empty()) o << on << "\n\n";
     }
     o << "Figures: [half-normal plot](figures/"
       << attribution_figure_id("halfnormal", t.algo, t.env) << ".svg), [Pareto chart](figures/"
@@ -585,6 +714,14 @@ std::string render_attribution_html(const AttributionAnalysis& a) {
                          " half, " + method_sentence(h.effects))
           << "</p>\n";
       }
+    }
+    const TextTable ix = interaction_means_table(d, t, "interaction-means-" + tag);
+    if (!ix.rows.empty()) {
+      o << "<h4>Interactions as mean scores</h4>\n<p>" << html_escape(interaction_means_sentence(d))
+        << "</p>\n"
+        << html_table(ix);
+      const std::string on = clip_on_interactions_sentence(d, t);
+      if (!on.empty()) o << "<p class=\"clip-interactions\">" << html_escape(on) << "</p>\n";
     }
     o << "<p>Figures: <a href=\"#fig-" << attribution_figure_id("halfnormal", t.algo, t.env)
       << "\">half-normal plot</a>, <a href=\"#fig-"

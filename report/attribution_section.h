@@ -38,6 +38,8 @@ struct AttributionTask {
   std::optional<stats::FactorialEffects> effects;  // absent unless every point has a score
   std::vector<ClipHalf> given_clip;  // clip on, then off; empty without effects or when clip_eps
                                      // is not a base factor of the design
+  std::vector<double> point_means;   // per design point (standard order): the mean score over
+                                     // its agents; empty without effects
 };
 
 // The attribution analysis of a design study.

@@ -35,13 +35,14 @@ protocol_lines() {
   grep -E '^- (Numbers|Study):' "$1" || true
 }
 
-# Per task of the attribution report: PPO's clip's main effect and the optimizations whose main
-# effect with the clip on is distinguishable from zero (or why effects are not computed yet).
+# Per task of the attribution report: PPO's clip's main effect, the optimizations whose main
+# effect with the clip on is distinguishable from zero, and the distinguishable interactions of
+# two optimizations read with the clip on (or why effects are not computed yet).
 attribution_lines() {
   awk '/^## Attribution/ {on = 1; next}
        on && /^## / {exit}
        on && /^### / {task = substr($0, 5); next}
-       on && task != "" && (/^PPO.s ratio clip \(/ || /^With clip_eps = 0\.2,/ || /^Effects not computed:/) {
+       on && task != "" && (/^PPO.s ratio clip \(/ || /^With clip_eps = 0\.2,/ || /^Interactions with clip_eps = 0\.2:/ || /^Effects not computed:/) {
          s = $0
          failed = ""
          if (match(s, / [0-9]+ of them will not score/)) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <string>
 
 #include "design_study.h"
@@ -22,8 +23,10 @@ using testing::SyntheticStore;
 // Two agents per point, final5 = 1000 + 200 A - 80 B + 50 AB +- 10: effects A = +400, B = -160,
 // AB = CD = +100, the rest 0; the +-10 give a within-point variance of 200, so
 // SE = (2/8) sqrt(200 * 8 / 2) = 7.07 on 8 df.
+// `response` replaces that mean response (levels of A, B, C as +-1) where given.
 void fill_design(SyntheticStore& store, const std::string& toml, bool skip_last,
-                 bool fail_last = false) {
+                 bool fail_last = false,
+                 const std::function<double(int, int, int)>& response = nullptr) {
   store.add_study("dsn", toml);
   const results::Study s = results::parse_study(toml, "dsn.toml");
   const auto points = results::design_points(*s.design);
@@ -31,6 +34,7 @@ void fill_design(SyntheticStore& store, const std::string& toml, bool skip_last,
     if (skip_last && r + 1 == points.size()) continue;
     const int a = s.design->design.level(static_cast<int>(r), 0);
     const int b = s.design->design.level(static_cast<int>(r), 1);
+    const int c = s.design->design.level(static_cast<int>(r), 2);
     std::string cell = "ppo/Hopper-v2";
     for (const auto& [k, v] : points[r]) cell += "/" + k + "=" + v;
     for (int rep = 0; rep < 2; ++rep) {
@@ -40,7 +44,9 @@ void fill_design(SyntheticStore& store, const std::string& toml, bool skip_last,
       run.algo = "ppo";
       run.env = "Hopper-v2";
       run.replicate = rep;
-      const double y = 1000.0 + 200.0 * a - 80.0 * b + 50.0 * a * b + (rep == 0 ? -10.0 : 10.0);
+      const double mean =
+          response ? response(a, b, c) : 1000.0 + 200.0 * a - 80.0 * b + 50.0 * a * b;
+      const double y = mean + (rep == 0 ? -10.0 : 10.0);
       run.mean_returns.assign(6, y);
       if (fail_last && r + 1 == points.size()) {
         run.status = "failed";
@@ -58,13 +64,15 @@ struct DesignReport {
 };
 
 // Writes the study and its store into a new temp dir `name` and builds the report.
-DesignReport design_report(const std::string& name, bool skip_last, bool fail_last) {
+DesignReport design_report(const std::string& name, bool skip_last, bool fail_last,
+                           const std::function<double(int, int, int)>& response = nullptr,
+                           const std::string& study_toml = "") {
   const std::string dir = testing::temp_dir(name);
-  const std::string toml = design_study_toml(2, 12288, "");
+  const std::string toml = study_toml.empty() ? design_study_toml(2, 12288, "") : study_toml;
   testing::write_text(dir + "/dsn.toml", toml);
   {
     SyntheticStore store(dir + "/r.db");
-    fill_design(store, toml, skip_last, fail_last);
+    fill_design(store, toml, skip_last, fail_last, response);
   }
   DesignReport d{load_study_results(dir + "/r.db", dir + "/dsn.toml"), {}};
   d.report = build_report(d.results, ReportOptions{});
@@ -103,6 +111,14 @@ TEST(AttributionReport, EffectsOfASyntheticDesignStudy) {
                     "simultaneously) | CD (reward_scaling × activation) |"),
             std::string::npos)
       << md;
+  // AB as mean scores: (A-, B-) 1000 - 200 + 80 + 50 = 930, (A-, B+) 670, (A+, B-) 1230,
+  // (A+, B+) 1170; 8 points, 2 per combination; no second row, since the pair holds the clip.
+  EXPECT_NE(md.find("| AB clip_eps × value_clipping (= CD (reward_scaling × activation)) | +100.0 "
+                    "[+83.7, +116.3] | 8 (2 per cell) | 930.0 | 670.0 | 1230.0 | 1170.0 |\n\n"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find(", clip_eps = 0.2 |"), std::string::npos) << md;
+  EXPECT_EQ(md.find("Interactions with clip_eps"), std::string::npos) << md;
   EXPECT_NE(md.find("the agents' variance within each design point (2 to 2 agents per point"),
             std::string::npos);
   EXPECT_NE(md.find("Aliases up to two-factor interactions"), std::string::npos);
@@ -143,6 +159,31 @@ TEST(AttributionReport, EffectsOfASyntheticDesignStudy) {
   EXPECT_NE(csv.find("\nppo,Hopper-v2,final5,B,value_clipping,CD,-260,"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",replicates,0.95,clip_eps=1e+32\n"), std::string::npos) << csv;
   EXPECT_EQ(csv.find(",-0,"), std::string::npos) << csv;
+}
+
+TEST(AttributionReport, AnInteractionWithoutTheClipIsAlsoReadWithTheClipOn) {
+  // The full 2^4 factorial of the same factors, 1000 + 200 A + 100 BC: BC = +200, unaliased;
+  // SE = (2/16) sqrt(200 * 16 / 2) = 5 on 16 df, margin t(0.975, 16) * 5 = 10.6. Over all points
+  // (B, C) = (-, -) 1100, (-, +) 900, (+, -) 900, (+, +) 1100; with the clip on (A+) 200 more
+  // each, 8 points, 2 per combination.
+  std::string toml = design_study_toml(2, 12288, "");
+  const std::string generators = "generators = [\"D = ABC\"]";
+  toml.replace(toml.find(generators), generators.size(), "runs = 16");
+  const DesignReport d = design_report(
+      "attr-ix", false, false,
+      [](int a, int b, int c) { return 1000.0 + 200.0 * a + 100.0 * b * c; }, toml);
+  const std::string md = render_markdown(d.report);
+  EXPECT_NE(md.find("| BC value_clipping × reward_scaling | +200.0 [+189.4, +210.6] | 16 (4 per "
+                    "cell) | 1100.0 | 900.0 | 900.0 | 1100.0 |\n|  |  | 8 (2 per cell), clip_eps = "
+                    "0.2 | 1300.0 | 1100.0 | 1100.0 | 1300.0 |\n"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Interactions with clip_eps = 0.2: value_clipping × reward_scaling (+200.0 "
+                    "[+189.4, +210.6] in the full design): mean score 1300.0 with both off, "
+                    "1100.0 with reward_scaling only, 1100.0 with value_clipping only, 1300.0 with "
+                    "both.\n"),
+            std::string::npos)
+      << md;
 }
 
 TEST(AttributionReport, MissingDesignPointsAreNamedAndNoEffectsComputed) {
