@@ -9,6 +9,7 @@
 
 #include "design_study.h"
 #include "fixtures.h"
+#include "report/html_report.h"
 #include "report/study_report.h"
 #include "report/table_render.h"
 #include "results/study.h"
@@ -184,6 +185,15 @@ TEST(AttributionReport, AnInteractionWithoutTheClipIsAlsoReadWithTheClipOn) {
                     "both.\n"),
             std::string::npos)
       << md;
+  const std::string html = render_html(d.report, nullptr);
+  EXPECT_NE(html.find("<table id=\"interaction-means-ppo-Hopper-v2\">"), std::string::npos);
+  EXPECT_NE(html.find("<tr><td></td><td></td><td>8 (2 per cell), clip_eps = 0.2</td><td>1300.0</td>"
+                      "<td>1100.0</td><td>1100.0</td><td>1300.0</td></tr>"),
+            std::string::npos)
+      << html;
+  EXPECT_NE(html.find("<p class=\"clip-interactions\">Interactions with clip_eps = 0.2: "
+                      "value_clipping × reward_scaling"),
+            std::string::npos);
 }
 
 TEST(AttributionReport, MissingDesignPointsAreNamedAndNoEffectsComputed) {
