@@ -135,11 +135,22 @@ std::string method_sentence(const stats::FactorialEffects& fx) {
           fx.error_contrasts, fx.df);
       break;
   }
+  std::string check;
+  if (fx.method == stats::EffectErrorMethod::higher_order_contrasts) {
+    check = fmt::format(
+        " As a check of that assumption, Lenth's pseudo standard error of all {} contrasts, "
+        "which does not make it, is {} ({:.2f} times the pooled one; well below 1 would mean that "
+        "some higher-order interactions are active and inflate the pooled error, so that the CIs "
+        "are conservative).",
+        fx.effects.size() + fx.higher.size(), num(fx.lenth_pse, dec),
+        fx.standard_error > 0.0 ? fx.lenth_pse / fx.standard_error : 0.0);
+  }
   return fmt::format(
-      "{:g}% CIs from {}: standard error {} per effect, CI half-width (margin) {}; the "
-      "simultaneous margin over all {} effects (Sidak) is {}.",
-      fx.confidence * 100.0, how, num(fx.standard_error, dec), num(fx.margin, dec),
-      fx.effects.size(), num(fx.simultaneous_margin, dec));
+             "{:g}% CIs from {}: standard error {} per effect, CI half-width (margin) {}; the "
+             "simultaneous margin over all {} effects (Sidak) is {}.",
+             fx.confidence * 100.0, how, num(fx.standard_error, dec), num(fx.margin, dec),
+             fx.effects.size(), num(fx.simultaneous_margin, dec)) +
+         check;
 }
 
 // The estimate whose column holds `word` (a main effect or 2FI), or null.

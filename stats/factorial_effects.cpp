@@ -32,6 +32,16 @@ bool by_magnitude(const EffectEstimate& a, const EffectEstimate& b) {
 
 }  // namespace
 
+double lenth_pseudo_standard_error(const std::vector<double>& abs_contrasts) {
+  if (abs_contrasts.empty()) return 0.0;
+  const double s0 = 1.5 * median(abs_contrasts);
+  std::vector<double> trimmed;
+  for (double a : abs_contrasts) {
+    if (a < 2.5 * s0) trimmed.push_back(a);
+  }
+  return trimmed.empty() ? 0.0 : 1.5 * median(trimmed);
+}
+
 std::string_view effect_error_method_name(EffectErrorMethod method) {
   switch (method) {
     case EffectErrorMethod::replicates:
@@ -97,6 +107,7 @@ FactorialEffects estimate_effects(const FractionalFactorial& design,
     abs_all.push_back(std::abs(e.estimate));
     if (e.alias.effects.empty()) higher_sq.push_back(e.estimate * e.estimate);
   }
+  out.lenth_pse = lenth_pseudo_standard_error(abs_all);
   if (out.replicates_min >= 2) {
     out.method = EffectErrorMethod::replicates;
     out.df = within_df;
@@ -111,12 +122,7 @@ FactorialEffects estimate_effects(const FractionalFactorial& design,
     out.error_contrasts = static_cast<int>(higher_sq.size());
   } else {
     out.method = EffectErrorMethod::lenth_pse;
-    const double s0 = 1.5 * median(abs_all);
-    std::vector<double> trimmed;
-    for (double a : abs_all) {
-      if (a < 2.5 * s0) trimmed.push_back(a);
-    }
-    out.standard_error = trimmed.empty() ? 0.0 : 1.5 * median(trimmed);
+    out.standard_error = lenth_pseudo_standard_error(abs_all);
     out.df = static_cast<double>(abs_all.size()) / 3.0;
     out.error_contrasts = static_cast<int>(abs_all.size());
   }

@@ -56,10 +56,13 @@ struct FactorialEffects {
   double standard_error = 0.0;                              // SE of every contrast, response units
   double df = 0.0;                                          // degrees of freedom of the t quantile
   double margin = 0.0;                                      // CI half-width t * SE, response units
-  double simultaneous_margin = 0.0;     // Sidak-adjusted half-width over the reported effects
-  int error_contrasts = 0;              // contrasts behind the error (pooled or Lenth), else 0
-  int replicates_min = 0;               // fewest values in a run
-  int replicates_max = 0;               // most values in a run
+  double simultaneous_margin = 0.0;  // Sidak-adjusted half-width over the reported effects
+  int error_contrasts = 0;           // contrasts behind the error (pooled or Lenth), else 0
+  double lenth_pse = 0.0;  // Lenth's pseudo standard error of all N - 1 contrasts, whatever the
+                           // method (a check of the pooled error: it assumes nothing about
+                           // higher-order interactions), response units
+  int replicates_min = 0;  // fewest values in a run
+  int replicates_max = 0;  // most values in a run
   std::vector<EffectEstimate> effects;  // columns with a main effect or 2FI, by |estimate| desc
   std::vector<EffectEstimate> higher;   // columns with only longer interactions, by |estimate| desc
 };
@@ -70,6 +73,10 @@ struct FactorialEffects {
 FactorialEffects estimate_effects(const FractionalFactorial& design,
                                   const std::vector<std::vector<double>>& responses,
                                   double confidence = 0.95);
+
+// Lenth's pseudo standard error of contrasts with absolute values `abs_contrasts`: s0 = 1.5
+// median, then 1.5 median of those below 2.5 s0 (0 if none or empty).
+double lenth_pseudo_standard_error(const std::vector<double>& abs_contrasts);
 
 // The half-normal plotting position of the i-th smallest (0-based) of m absolute contrasts:
 // Phi^-1(0.5 + 0.5 (i + 0.5) / m).

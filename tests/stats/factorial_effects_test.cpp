@@ -145,6 +145,22 @@ TEST(FactorialEffects, NullCoverage) {
   }
 }
 
+// Lenth's PSE trims contrasts above 2.5 s0: |c| = 1, 2, 3, 4, 100; s0 = 1.5 * 3 = 4.5, the 100
+// is trimmed (>= 11.25), PSE = 1.5 * median(1, 2, 3, 4) = 3.75. Empty: 0.
+TEST(FactorialEffects, LenthPseudoStandardErrorTrimsActiveContrasts) {
+  EXPECT_DOUBLE_EQ(lenth_pseudo_standard_error({4, 1, 100, 3, 2}), 3.75);
+  EXPECT_DOUBLE_EQ(lenth_pseudo_standard_error({}), 0.0);
+}
+
+// The PSE is computed whatever the method: with replicates it is still Lenth's of the contrasts
+// (2^2 of y = 1, 2, 3, 5 twice, +-0.5: the same contrasts as above, PSE 2.25).
+TEST(FactorialEffects, LenthPseudoStandardErrorBesideTheReplicateError) {
+  const FactorialEffects fx =
+      estimate_effects(full_factorial(2), {{0.5, 1.5}, {1.5, 2.5}, {2.5, 3.5}, {4.5, 5.5}});
+  EXPECT_EQ(fx.method, EffectErrorMethod::replicates);
+  EXPECT_DOUBLE_EQ(fx.lenth_pse, 2.25);
+}
+
 TEST(FactorialEffects, InputErrors) {
   const FractionalFactorial d = full_factorial(2);
   EXPECT_THROW(estimate_effects(d, {{1}, {2}, {3}}), InputError);
