@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
-#include <functional>
 #include <map>
 #include <sstream>
 
@@ -457,22 +457,23 @@ std::string clip_halves_verdict_sentence(const StudyDesign& d, const ClipHalf& h
 }
 
 // The mean point score at each combination of the levels of factors x < y (order: both low, only
-// y high, only x high, both high), over the design points where `keep` holds; with the count
-// of points per combination.
+// y high, only x high, both high), over every design point or, if `given` >= 0, over those with
+// factor `given` high; with the count of points per combination.
 struct PairMeans {
   std::array<double, 4> mean{};
   std::array<int, 4> points{};
 };
 
 PairMeans pair_means(const StudyDesign& d, const std::vector<double>& point_means, int x, int y,
-                     const std::function<bool(int)>& keep) {
+                     int given) {
   PairMeans m;
   std::array<double, 4> sum{};
   for (int r = 0; r < d.design.runs(); ++r) {
-    if (!keep(r)) continue;
-    const int k = (d.design.level(r, x) > 0 ? 2 : 0) + (d.design.level(r, y) > 0 ? 1 : 0);
-    sum[static_cast<std::size_t>(k)] += point_means[static_cast<std::size_t>(r)];
-    ++m.points[static_cast<std::size_t>(k)];
+    if (given >= 0 && d.design.level(r, given) < 0) continue;
+    const auto k = static_cast<std::size_t>((d.design.level(r, x) > 0 ? 2 : 0) +
+                                            (d.design.level(r, y) > 0 ? 1 : 0));
+    sum[k] += point_means[static_cast<std::size_t>(r)];
+    ++m.points[k];
   }
   for (std::size_t k = 0; k < 4; ++k) {
     m.mean[k] = m.points[k] > 0 ? sum[k] / m.points[k] : std::nan("");
@@ -480,81 +481,89 @@ PairMeans pair_means(const StudyDesign& d, const std::vector<double>& point_mean
   return m;
 }
 
-// The two factors of a two-factor word (x < y), or nullopt.
-std::optional<std::pair<int, int>> factor_pair(stats::EffectWord w) {
-  std::vector<int> f;
-  for (int i = 0; i < 64 && w >> i; ++i) {
-    if ((w >> i) & 1) f.push_back(i);
+// A distinguishable two-factor interaction read as mean scores.
+struct InteractionRead {
+  const stats::EffectEstimate* effect = nullptr;  // its estimate in the full design
+  int x = 0;                                      // first factor (lower letter)
+  int y = 0;                                      // second factor
+  PairMeans all;                                  // over every design point
+  std::optional<PairMeans> clip_on;               // over the points with the clip on, for a
+                                                  // pair without the clip
+};
+
+// Every two-factor interaction of the full design distinguishable from zero (by |effect|), read
+// by the first pair of its alias chain.
+std::vector<InteractionRead> interaction_reads(const StudyDesign& d, const AttributionTask& t) {
+  const int clip = clip_factor(d);
+  std::vector<InteractionRead> out;
+  for (const stats::EffectEstimate& e : t.effects->effects) {
+    if (!e.distinguishable || e.alias.effects.empty()) continue;
+    const stats::EffectWord w = e.alias.effects[0];
+    if (stats::word_length(w) != 2) continue;
+    InteractionRead r;
+    r.effect = &e;
+    r.x = std::countr_zero(w);
+    r.y = std::countr_zero(w & (w - 1));
+    r.all = pair_means(d, t.point_means, r.x, r.y, -1);
+    if (clip >= 0 && r.x != clip && r.y != clip) {
+      r.clip_on = pair_means(d, t.point_means, r.x, r.y, clip);
+    }
+    out.push_back(r);
   }
-  if (f.size() != 2) return std::nullopt;
-  return std::make_pair(f[0], f[1]);
+  return out;
 }
 
-// The two-factor interactions of the full design that are distinguishable from zero, as mean
-// scores at the four level combinations of their pair, over all points and, for a pair without
-// the clip, over the points with the clip on.
+// The interaction reads as a table: a row over all points and, for a pair without the clip, a
+// row with the clip on.
 TextTable interaction_means_table(const StudyDesign& d, const AttributionTask& t,
+                                  const std::vector<InteractionRead>& reads,
                                   const std::string& id) {
   TextTable tab{id,
                 {"effect", "estimate [95% CI]", "points", "both low", "second high only",
                  "first high only", "both high"},
                 {}};
-  const int clip = clip_factor(d);
   const int dec = decimals_for(t.effects->standard_error);
-  for (const stats::EffectEstimate& e : t.effects->effects) {
-    if (!e.distinguishable || e.alias.effects.empty()) continue;
-    const auto pair = factor_pair(e.alias.effects[0]);
-    if (!pair) continue;
-    const auto [x, y] = *pair;
-    const auto row = [&](const std::string& name, const std::string& estimate,
-                         const std::function<bool(int)>& keep, const std::string& where) {
-      const PairMeans m = pair_means(d, t.point_means, x, y, keep);
-      const int n = m.points[0] + m.points[1] + m.points[2] + m.points[3];
-      std::vector<std::string> cells{name, estimate,
-                                     fmt::format("{} ({} per cell){}", n, m.points[0], where)};
-      for (std::size_t k = 0; k < 4; ++k) cells.push_back(num(m.mean[k], dec));
-      tab.rows.push_back(std::move(cells));
-    };
+  const auto row = [&](const std::string& name, const std::string& estimate, const PairMeans& m,
+                       const std::string& where) {
+    const int n = m.points[0] + m.points[1] + m.points[2] + m.points[3];
+    std::vector<std::string> cells{name, estimate,
+                                   fmt::format("{} ({} per cell){}", n, m.points[0], where)};
+    for (std::size_t k = 0; k < 4; ++k) cells.push_back(num(m.mean[k], dec));
+    tab.rows.push_back(std::move(cells));
+  };
+  for (const InteractionRead& r : reads) {
+    const stats::EffectEstimate& e = *r.effect;
     const std::string name = stats::word_letters(e.alias.effects[0]) + " " +
                              effect_name(d, e.alias.effects[0]) +
                              (e.alias.effects.size() > 1 ? " (= " + aliases_of(d, e) + ")" : "");
-    row(
-        name, interval_text(e, dec), [](int) { return true; }, "");
-    if (clip >= 0 && x != clip && y != clip) {
-      const auto& c = d.factors[static_cast<std::size_t>(clip)];
-      row(
-          "", "", [&](int r) { return d.design.level(r, clip) > 0; },
-          ", " + c.key + " = " + c.high);
+    row(name, interval_text(e, dec), r.all, "");
+    if (r.clip_on) {
+      const auto& c = d.factors[static_cast<std::size_t>(clip_factor(d))];
+      row("", "", *r.clip_on, ", " + c.key + " = " + c.high);
     }
   }
   return tab;
 }
 
-// The distinguishable interactions of two factors other than the clip, read with the clip on:
-// "Interactions with clip_eps = 0.2: X × Y (+e [lo, hi]): mean score a with both low, ..." ("" if
-// none or the design has no clip factor).
-std::string clip_on_interactions_sentence(const StudyDesign& d, const AttributionTask& t) {
-  const int clip = clip_factor(d);
-  if (clip < 0) return "";
-  const auto& c = d.factors[static_cast<std::size_t>(clip)];
+// The interactions of two optimizations read with the clip on: "Interactions with clip_eps =
+// 0.2: X × Y (+e [lo, hi] in the full design): mean score a with both off, ..." ("" if none).
+std::string clip_on_interactions_sentence(const StudyDesign& d, const AttributionTask& t,
+                                          const std::vector<InteractionRead>& reads) {
   const int dec = decimals_for(t.effects->standard_error);
   std::string list;
-  for (const stats::EffectEstimate& e : t.effects->effects) {
-    if (!e.distinguishable || e.alias.effects.empty()) continue;
-    const auto pair = factor_pair(e.alias.effects[0]);
-    if (!pair || pair->first == clip || pair->second == clip) continue;
-    const auto [x, y] = *pair;
-    const PairMeans m =
-        pair_means(d, t.point_means, x, y, [&](int r) { return d.design.level(r, clip) > 0; });
-    const std::string& nx = d.factors[static_cast<std::size_t>(x)].key;
-    const std::string& ny = d.factors[static_cast<std::size_t>(y)].key;
+  for (const InteractionRead& r : reads) {
+    if (!r.clip_on) continue;
+    const PairMeans& m = *r.clip_on;
     list += fmt::format(
         "{}{} ({} in the full design): mean score {} with both off, {} with {} only, {} with {} "
         "only, {} with both",
-        list.empty() ? "" : "; ", effect_name(d, e.alias.effects[0]), interval_text(e, dec),
-        num(m.mean[0], dec), num(m.mean[1], dec), ny, num(m.mean[2], dec), nx, num(m.mean[3], dec));
+        list.empty() ? "" : "; ", effect_name(d, r.effect->alias.effects[0]),
+        interval_text(*r.effect, dec), num(m.mean[0], dec), num(m.mean[1], dec),
+        d.factors[static_cast<std::size_t>(r.y)].key, num(m.mean[2], dec),
+        d.factors[static_cast<std::size_t>(r.x)].key, num(m.mean[3], dec));
   }
   if (list.empty()) return "";
+  const auto& c = d.factors[static_cast<std::size_t>(clip_factor(d))];
   return "Interactions with " + c.key + " = " + c.high + ": " + list + ".";
 }
 
@@ -677,10 +686,11 @@ std::string render_attribution_markdown(const AttributionAnalysis& a) {
           << method_sentence(h.effects) << "\n\n";
       }
     }
-    const TextTable ix = interaction_means_table(d, t, "");
-    if (!ix.rows.empty()) {
-      o << interaction_means_sentence(d) << "\n\n" << markdown_table(ix) << "\n";
-      const std::string on = clip_on_interactions_sentence(d, t);
+    const std::vector<InteractionRead> reads = interaction_reads(d, t);
+    if (!reads.empty()) {
+      o << interaction_means_sentence(d) << "\n\n"
+        << markdown_table(interaction_means_table(d, t, reads, "")) << "\n";
+      const std::string on = clip_on_interactions_sentence(d, t, reads);
       if (!on.empty()) o << on << "\n\n";
     }
     o << "Figures: [half-normal plot](figures/"
@@ -726,12 +736,12 @@ std::string render_attribution_html(const AttributionAnalysis& a) {
           << "</p>\n";
       }
     }
-    const TextTable ix = interaction_means_table(d, t, "interaction-means-" + tag);
-    if (!ix.rows.empty()) {
+    const std::vector<InteractionRead> reads = interaction_reads(d, t);
+    if (!reads.empty()) {
       o << "<h4>Interactions as mean scores</h4>\n<p>" << html_escape(interaction_means_sentence(d))
         << "</p>\n"
-        << html_table(ix);
-      const std::string on = clip_on_interactions_sentence(d, t);
+        << html_table(interaction_means_table(d, t, reads, "interaction-means-" + tag));
+      const std::string on = clip_on_interactions_sentence(d, t, reads);
       if (!on.empty()) o << "<p class=\"clip-interactions\">" << html_escape(on) << "</p>\n";
     }
     o << "<p>Figures: <a href=\"#fig-" << attribution_figure_id("halfnormal", t.algo, t.env)
