@@ -4,6 +4,8 @@
 //       ++ 2 v_log_std                                   (Fisher of log sigma is 2 I per state)
 //       + damping * v.
 // J_i v is a forward-mode JVP through the mean net, J_i^T (.) a backward pass (VJP).
+// With the policy's paper-era math (sigma_as_variance, v = exp(log_std) read as the variance) the
+// same Hessian is diag(1/v) in the mean block and 1/2 I for log_std.
 #pragma once
 
 #include "algos/gaussian_policy.h"
@@ -28,7 +30,8 @@ class FisherVectorProduct {
  private:
   const GaussianPolicy& policy_;
   GaussianPolicyWorkspace ws_;
-  Vector inv_var_scaled_;  // 1 / (m sigma^2), act_dim
+  Vector inv_var_scaled_;  // 1 / (m sigma^2), act_dim (1 / (m v) with [P]'s math)
+  Real log_std_fisher_;    // Fisher of log_std per state: 2 ([M]) or 1/2 ([P])
   Real damping_;
 };
 

@@ -27,7 +27,11 @@ Real GaussianPolicy::sample(const Eigen::Ref<const Vector>& obs, Rng& rng,
   for (int j = 0; j < act_dim(); ++j)
     action(j) = single_.output()(j, 0) + std::exp(ls(j)) * rng.normal();
   Real lp = 0;
-  diag_gaussian_log_prob(single_.output(), ls, action, Eigen::Map<Vector>(&lp, 1));
+  if (sigma_as_variance_) {
+    paper_gaussian_log_prob(single_.output(), ls, action, Eigen::Map<Vector>(&lp, 1));
+  } else {
+    diag_gaussian_log_prob(single_.output(), ls, action, Eigen::Map<Vector>(&lp, 1));
+  }
   return lp;
 }
 
@@ -57,7 +61,21 @@ void GaussianPolicy::compute_mean(const Eigen::Ref<const Matrix>& obs, Matrix& m
 void GaussianPolicy::log_prob(const GaussianPolicyWorkspace& ws,
                               const Eigen::Ref<const Matrix>& actions,
                               Eigen::Ref<Vector> out) const {
-  diag_gaussian_log_prob(ws.mean(), log_std(), actions, out);
+  if (sigma_as_variance_) {
+    paper_gaussian_log_prob(ws.mean(), log_std(), actions, out);
+  } else {
+    diag_gaussian_log_prob(ws.mean(), log_std(), actions, out);
+  }
+}
+
+void GaussianPolicy::kl(const Eigen::Ref<const Matrix>& old_mean,
+                        const Eigen::Ref<const Vector>& old_log_std,
+                        const GaussianPolicyWorkspace& ws, Eigen::Ref<Vector> out) const {
+  if (sigma_as_variance_) {
+    paper_gaussian_kl(old_mean, old_log_std, ws.mean(), log_std(), out);
+  } else {
+    diag_gaussian_kl(old_mean, old_log_std, ws.mean(), log_std(), out);
+  }
 }
 
 void GaussianPolicy::weighted_log_prob_gradient(GaussianPolicyWorkspace& ws,
@@ -65,8 +83,22 @@ void GaussianPolicy::weighted_log_prob_gradient(GaussianPolicyWorkspace& ws,
                                                 const Eigen::Ref<const Vector>& weights,
                                                 Real entropy_weight,
                                                 Eigen::Ref<Vector> grad) const {
-  // d log pi / d mu = (a - mu) / sigma^2 ; d log pi / d log sigma = z^2 - 1, z = (a - mu)/sigma.
   const auto ls = log_std();
+  if (sigma_as_variance_) {
+    // [P], v = exp(log_std): d log pi / d mu = (a - mu) / v ;
+    // d log pi / d log_std = 1/2 (a - mu)^2 / v - 1 ; d H / d log_std = 1/2.
+    const auto inv_v = (-ls.array()).exp();
+    ws.d_mean = actions - ws.mean();
+    ws.d_log_std.setConstant(Real(0.5) * entropy_weight - weights.sum());
+    for (Eigen::Index i = 0; i < ws.d_mean.cols(); ++i) {
+      auto col = ws.d_mean.col(i).array();
+      ws.d_log_std.array() += (Real(0.5) * weights(i)) * col.square() * inv_v;
+      col *= weights(i) * inv_v;
+    }
+    backward(ws, ws.d_mean, ws.d_log_std, grad);
+    return;
+  }
+  // d log pi / d mu = (a - mu) / sigma^2 ; d log pi / d log sigma = z^2 - 1, z = (a - mu)/sigma.
   const auto inv_var = (Real(-2) * ls.array()).exp();
   ws.d_mean = actions - ws.mean();  // (a - mu)
   ws.d_log_std.setConstant(entropy_weight - weights.sum());
@@ -82,10 +114,22 @@ void GaussianPolicy::kl_gradient(GaussianPolicyWorkspace& ws,
                                  const Eigen::Ref<const Matrix>& old_mean,
                                  const Eigen::Ref<const Vector>& old_log_std,
                                  Eigen::Ref<Vector> grad) const {
-  // KL(p||q), q = pi_theta: dKL/dmu_q = (mu_q - mu_p)/s_q^2 ;
-  // dKL/dlog s_q = 1 - (s_p^2 + (mu_q - mu_p)^2) / s_q^2.
   const Real inv_n = Real(1) / static_cast<Real>(ws.batch());
   const auto ls = log_std();
+  if (sigma_as_variance_) {
+    // [P] KL(p||q), v = exp(log_std): dKL/dmu_q = (mu_q - mu_p)/v_q ;
+    // dKL/dlog_std_q = 1/2 [1 - (v_p + (mu_q - mu_p)^2) / v_q].
+    const auto inv_v = (-ls.array()).exp();
+    ws.d_mean = ws.mean() - old_mean;
+    ws.d_log_std = (Real(0.5) * (Real(1) - old_log_std.array().exp() * inv_v) -
+                    Real(0.5) * inv_n * ws.d_mean.array().square().rowwise().sum() * inv_v)
+                       .matrix();
+    for (Eigen::Index i = 0; i < ws.d_mean.cols(); ++i) ws.d_mean.col(i).array() *= inv_v * inv_n;
+    backward(ws, ws.d_mean, ws.d_log_std, grad);
+    return;
+  }
+  // KL(p||q), q = pi_theta: dKL/dmu_q = (mu_q - mu_p)/s_q^2 ;
+  // dKL/dlog s_q = 1 - (s_p^2 + (mu_q - mu_p)^2) / s_q^2.
   const auto inv_var = (Real(-2) * ls.array()).exp();
   ws.d_mean = ws.mean() - old_mean;
   const Real n = static_cast<Real>(ws.batch());

@@ -1,6 +1,8 @@
 // CtsPolicy of [M]: a mean MLP obs -> 64 -> 64 -> act (tanh) plus a state-independent log_std
 // (init 0), packed in ONE flat parameter vector: [mean-net params..., log_std (act_dim)].
 // Optimisers, gradient clipping, CG and TRPO all operate on that flat vector (params()).
+// Its log-likelihood, entropy and KL are [M]'s (diag_gaussian.h) unless sigma_as_variance is set,
+// which gives the paper-era code's (paper_era_gaussian.h); sampling is the same in both.
 #pragma once
 
 #include <vector>
@@ -8,6 +10,7 @@
 #include "algos/diag_gaussian.h"
 #include "algos/initialization.h"
 #include "algos/mlp.h"
+#include "algos/paper_era_gaussian.h"
 #include "algos/real.h"
 #include "common/rng.h"
 
@@ -53,6 +56,11 @@ class GaussianPolicy {
     return {params_.data() + net_.num_params(), act_dim()};
   }
 
+  // Selects the paper-era ([P]) math that treats exp(log_std) as the variance (true) or [M]'s.
+  void set_sigma_as_variance(bool on) { sigma_as_variance_ = on; }
+  // Whether the paper-era math is selected.
+  bool sigma_as_variance() const { return sigma_as_variance_; }
+
   // Initialises the mean net (orthogonal: sqrt2 hidden, 0.01 head; xavier; normal) and sets
   // log_std = 0.
   void initialize(InitScheme scheme, Rng& rng);
@@ -74,7 +82,14 @@ class GaussianPolicy {
   void log_prob(const GaussianPolicyWorkspace& ws, const Eigen::Ref<const Matrix>& actions,
                 Eigen::Ref<Vector> out) const;
   // Entropy (nats) of the current policy (state-independent).
-  Real entropy() const { return diag_gaussian_entropy(log_std()); }
+  Real entropy() const {
+    return sigma_as_variance_ ? paper_gaussian_entropy(log_std())
+                              : diag_gaussian_entropy(log_std());
+  }
+  // Per-state KL(old || pi_theta) (batch) under the last forward pass in ws; old_mean is
+  // act_dim x ws.batch().
+  void kl(const Eigen::Ref<const Matrix>& old_mean, const Eigen::Ref<const Vector>& old_log_std,
+          const GaussianPolicyWorkspace& ws, Eigen::Ref<Vector> out) const;
 
   // Gradient w.r.t. params() of  sum_i w_i log pi(a_i | s_i) + entropy_weight * H, using the last
   // forward pass in ws. weights and actions have ws.batch() columns. grad has num_params().
@@ -95,7 +110,8 @@ class GaussianPolicy {
  private:
   Mlp net_;
   Vector params_;
-  MlpWorkspace single_;  // batch-1 workspace for sample()/mean_action()
+  MlpWorkspace single_;             // batch-1 workspace for sample()/mean_action()
+  bool sigma_as_variance_ = false;  // [P] Gaussian math (see set_sigma_as_variance)
 };
 
 }  // namespace codelevel

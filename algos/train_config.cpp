@@ -21,14 +21,22 @@ using FieldRef =
     std::variant<bool*, int*, double*, std::string*, std::vector<int>*, PolicyStep*, KlSchedule*,
                  OptimizerKind*, RewardScalingMode*, InitScheme*, Activation*>;
 
+// A late key was added after stored runs existed: the canonical form omits it while it holds its
+// default, and a canonical text without it reads as the default, so adding it changes no stored
+// configuration's hash, seed or run id.
 struct Field {
   const char* key;
   std::function<FieldRef(TrainConfig&)> ref;
+  bool late = false;
 };
 
 #define CL_FIELD(name, expr)                                   \
   Field {                                                      \
     name, [](TrainConfig& c) -> FieldRef { return &(c.expr); } \
+  }
+#define CL_LATE_FIELD(name, expr)                                    \
+  Field {                                                            \
+    name, [](TrainConfig& c) -> FieldRef { return &(c.expr); }, true \
   }
 
 // Every configurable key, in canonical (printing and hashing) order.
@@ -72,10 +80,12 @@ const std::vector<Field>& fields() {
       CL_FIELD("welford_first_sample_quirk", welford_first_sample_quirk),
       CL_FIELD("push_terminal_observation", push_terminal_observation),
       CL_FIELD("diagnostics_every", diagnostics_every),
+      CL_LATE_FIELD("sigma_as_variance", sigma_as_variance),
   };
   return table;
 }
 #undef CL_FIELD
+#undef CL_LATE_FIELD
 
 const Field* find_field(const std::string& key) {
   for (const auto& f : fields()) {
@@ -371,6 +381,7 @@ TrainConfig parse_config_toml(const std::string& text, const std::string& source
   TrainConfig c;
   for (const auto& f : fields()) {
     const toml::node* node = t.get(f.key);
+    if (node == nullptr && f.late) continue;  // omitted at its default
     if (node == nullptr) throw InputError(source + ": configuration lacks key '" + f.key + "'");
     FieldRef r = f.ref(c);
     if (!set_from_toml(r, *node)) {
@@ -390,9 +401,13 @@ TrainConfig parse_config_toml(const std::string& text, const std::string& source
 
 std::string to_toml(const TrainConfig& config) {
   TrainConfig copy = config;
+  TrainConfig defaults;
   std::string out;
-  for (const auto& f : fields())
-    out += std::string(f.key) + " = " + format_value(f.ref(copy)) + "\n";
+  for (const auto& f : fields()) {
+    const std::string value = format_value(f.ref(copy));
+    if (f.late && value == format_value(f.ref(defaults))) continue;
+    out += std::string(f.key) + " = " + value + "\n";
+  }
   return out;
 }
 

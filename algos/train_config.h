@@ -53,6 +53,10 @@ struct TrainConfig {
   // the reset observation, as the released Env.step filters every returned state ([M]); false
   // skips it (codelevel before this switch).
   bool push_terminal_observation = true;
+  // The paper-era Gaussian ([P] models.py): log-likelihood, entropy and KL read exp(log_std) as
+  // the variance while actions are still sampled with it as the std (algorithms.md §9); false is
+  // [M]'s correct math. Added after the campaign started: a late key (train_config.cpp).
+  bool sigma_as_variance = false;
 
   // Diagnostics: trust-region stats on the train batch and a heldout batch every k iterations
   // (0 = off). The heldout batch is extra env steps not counted in the budget.
@@ -70,10 +74,12 @@ TrainConfig resolve_config(const std::string& algo, const std::string& env,
 void apply_override(TrainConfig& config, const std::string& key_value);
 
 // Reads a fully resolved configuration back from its canonical TOML (to_toml's output, e.g.
-// runs.config_toml); every key must be present. Throws InputError naming `source` and the line.
+// runs.config_toml); every key must be present, except that a missing late key is its default.
+// Throws InputError naming `source` and the line.
 TrainConfig parse_config_toml(const std::string& text, const std::string& source);
 
-// The configuration as TOML text, every key, in a fixed order (the canonical form).
+// The configuration as TOML text, every key in a fixed order (the canonical form), except that a
+// late key (sigma_as_variance) appears only when it differs from its default.
 std::string to_toml(const TrainConfig& config);
 
 // Hex digest (16 digits) of the canonical TOML; identifies a configuration.

@@ -61,6 +61,7 @@ Trainer::Trainer(const TrainConfig& config, std::uint64_t seed)
   task_->seed(derive_seed(seed, "env_reset"));
   Rng init_rng(derive_seed(seed, "init"));
   const InitScheme scheme = config.opt.initialization;
+  policy_.set_sigma_as_variance(config.sigma_as_variance);
   policy_.initialize(scheme, init_rng);
   value_.initialize(scheme, init_rng);
   policy_opt_ = Optimizer(config.policy_optimizer, policy_.num_params(),
@@ -282,7 +283,7 @@ IterationMetrics Trainer::run_iteration() {
     m.diagnostics.heldout = trust_region_stats(policy_, heldout_.obs, heldout_.actions,
                                                heldout_.log_probs, heldout_old_mean, old_log_std);
   }
-  m.entropy = policy_.entropy();
+  m.entropy = diag_gaussian_entropy(policy_.log_std());  // of the sampling distribution
   m.mean_std = policy_.log_std().array().exp().mean();
   ++iteration_;
   return m;

@@ -49,7 +49,7 @@ struct IterationMetrics {
   int episodes = 0;              // episodes counted in mean_return
   double policy_loss = 0.0;      // PPO: mean minibatch loss of the last epoch; TRPO: -surrogate
   double value_loss = 0.0;       // mean minibatch value loss of the last value epoch
-  double entropy = 0.0;          // policy entropy after the update (nats)
+  double entropy = 0.0;          // entropy of the sampling distribution after the update (nats)
   double mean_std = 0.0;         // mean action std after the update
   double policy_lr = 0.0;        // policy learning rate used (PPO)
   double value_lr = 0.0;         // value learning rate used

@@ -107,7 +107,7 @@ TrpoResult trpo_step(GaussianPolicy& policy, const Eigen::Ref<const Matrix>& obs
     policy.forward(ws);
     policy.log_prob(ws, actions, log_probs);
     last_s = surrogate(log_probs, old_log_probs, adv);
-    diag_gaussian_kl(mean0, log_std0, ws.mean(), policy.log_std(), kl);
+    policy.kl(mean0, log_std0, ws, kl);
     last_kl = kl.mean();
     ++res.tries;
     return trpo_candidate_improvement(last_s, s0, last_kl, config.max_kl);

@@ -28,7 +28,10 @@ TrustRegionStats trust_region_stats(const GaussianPolicy& new_policy,
   Vector lp(obs.cols());
   new_policy.log_prob(ws, actions, lp);
   TrustRegionStats s;
-  kl_mean_max(old_mean, old_log_std, ws.mean(), new_policy.log_std(), s.mean_kl, s.max_kl);
+  Vector kl(obs.cols());
+  new_policy.kl(old_mean, old_log_std, ws, kl);  // the KL the policy's own math defines
+  s.mean_kl = kl.mean();
+  s.max_kl = kl.maxCoeff();
   s.max_ratio = max_probability_ratio(lp, sample_log_probs);
   return s;
 }

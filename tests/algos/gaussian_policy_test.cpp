@@ -41,12 +41,14 @@ TEST(DiagGaussian, HandComputedLogProbEntropyKl) {
   EXPECT_NEAR(kl.cwiseAbs().maxCoeff(), 0.0, tol(1e-15));
 }
 
-class PolicyFixture : public ::testing::Test {
+// Parameter: sigma_as_variance (false = [M]'s math, true = the paper-era code's).
+class PolicyFixture : public ::testing::TestWithParam<bool> {
  protected:
   PolicyFixture() : pol(3, 2, {5, 4}) {
     Rng rng(21);
     pol.params() = random_vector(pol.num_params(), rng, 0.6);
     pol.log_std() << -0.3, 0.4;
+    pol.set_sigma_as_variance(GetParam());
     obs = random_matrix(3, 7, rng);
     actions = random_matrix(2, 7, rng);
     weights = random_vector(7, rng);
@@ -56,7 +58,7 @@ class PolicyFixture : public ::testing::Test {
   Vector weights;
 };
 
-TEST_F(PolicyFixture, WeightedLogProbGradientMatchesFiniteDifferences) {
+TEST_P(PolicyFixture, WeightedLogProbGradientMatchesFiniteDifferences) {
   const Real c = 0.37;
   auto f = [&](const Vector& q) {
     GaussianPolicy p2 = pol;
@@ -76,7 +78,7 @@ TEST_F(PolicyFixture, WeightedLogProbGradientMatchesFiniteDifferences) {
   EXPECT_GT(g.tail(2).norm(), 1e-3);
 }
 
-TEST_F(PolicyFixture, KlGradientMatchesFiniteDifferences) {
+TEST_P(PolicyFixture, KlGradientMatchesFiniteDifferences) {
   Rng rng(4);
   const Matrix old_mean = random_matrix(2, 7, rng);
   Vector old_ls(2);
@@ -84,10 +86,10 @@ TEST_F(PolicyFixture, KlGradientMatchesFiniteDifferences) {
   auto f = [&](const Vector& q) {
     GaussianPolicy p2 = pol;
     p2.params() = q;
-    Matrix m;
-    p2.compute_mean(obs, m);
+    GaussianPolicyWorkspace ws;
+    p2.forward(obs, ws);
     Vector kl(7);
-    diag_gaussian_kl(old_mean, old_ls, m, p2.log_std(), kl);
+    p2.kl(old_mean, old_ls, ws, kl);
     return kl.mean();
   };
   GaussianPolicyWorkspace ws;
@@ -97,7 +99,7 @@ TEST_F(PolicyFixture, KlGradientMatchesFiniteDifferences) {
   EXPECT_LT(max_rel_error(g, numeric_gradient(f, pol.params())), fd_tol(1e-7));
 }
 
-TEST_F(PolicyFixture, SampleLogProbConsistentWithBatchLogProb) {
+TEST_P(PolicyFixture, SampleLogProbConsistentWithBatchLogProb) {
   Rng rng(8);
   Vector a(2);
   const Real lp = pol.sample(obs.col(0), rng, a);
@@ -110,6 +112,11 @@ TEST_F(PolicyFixture, SampleLogProbConsistentWithBatchLogProb) {
   pol.mean_action(obs.col(0), m);
   EXPECT_LT((m - ws.mean().col(0)).norm(), tol(1e-15));
 }
+
+INSTANTIATE_TEST_SUITE_P(BothGaussianForms, PolicyFixture, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& info) {
+                           return info.param ? "SigmaAsVariance" : "Released";
+                         });
 
 TEST(GaussianPolicy, RolloutLogProbsEqualMinibatchLogProbsBitForBit) {
   // Humanoid-v2's shapes: log-probs recorded one sample at a time (the rollout) equal those of

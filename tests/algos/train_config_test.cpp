@@ -1,8 +1,13 @@
 // Preset resolution and --set overrides: the paper's per-(algorithm, env) values, errors naming
 // the bad key or value, and the canonical TOML / hash.
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
 #include <gtest/gtest.h>
 
 #include "algos/train_config.h"
+#include "common/data_path.h"
 #include "common/error.h"
 
 namespace codelevel {
@@ -109,6 +114,44 @@ TEST(TrainConfigToml, CanonicalTomlRoundTrips) {
   EXPECT_THROW(parse_config_toml(no_gamma, "x"), InputError);
   EXPECT_THROW(parse_config_toml(text + "bogus = 1\n", "x"), InputError);
   EXPECT_THROW(parse_config_toml("algo = [\n", "x"), InputError);
+}
+
+// A late key (sigma_as_variance) is in the canonical form only when set, so it leaves every
+// stored configuration's text and hash as they were, and reads back either way.
+TEST(TrainConfigToml, LateKeyAppearsOnlyWhenSet) {
+  const TrainConfig c = resolve_config("trpo", "Walker2d-v2", {});
+  EXPECT_FALSE(c.sigma_as_variance);
+  EXPECT_EQ(to_toml(c).find("sigma_as_variance"), std::string::npos);
+  const TrainConfig p = resolve_config("trpo", "Walker2d-v2", {"sigma_as_variance=true"});
+  const std::string text = to_toml(p);
+  EXPECT_NE(text.find("sigma_as_variance = true\n"), std::string::npos);
+  EXPECT_NE(config_hash(p), config_hash(c));
+  EXPECT_TRUE(parse_config_toml(text, "x").sigma_as_variance);
+  EXPECT_FALSE(parse_config_toml(to_toml(c), "x").sigma_as_variance);
+  EXPECT_THROW(parse_config_toml(
+                   text.substr(0, text.find("sigma_as_variance")) + "sigma_as_variance = 1\n", "x"),
+               InputError);
+}
+
+// Every configuration shipped in reference/results/ still reads back to its own text and hash
+// (its file name): no key added since changes a stored run's identity.
+TEST(TrainConfigToml, ShippedConfigurationsKeepTheirHashes) {
+  int checked = 0;
+  for (const char* set : {"quick", "tables", "attribution"}) {
+    const std::filesystem::path dir =
+        data_path(std::string("reference/results/") + set + "/configs");
+    ASSERT_TRUE(std::filesystem::is_directory(dir)) << dir;
+    for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+      std::ifstream in(entry.path());
+      const std::string text((std::istreambuf_iterator<char>(in)),
+                             std::istreambuf_iterator<char>());
+      const TrainConfig c = parse_config_toml(text, entry.path().string());
+      EXPECT_EQ(to_toml(c), text) << entry.path();
+      EXPECT_EQ(config_hash(c), entry.path().stem().string()) << entry.path();
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 100);
 }
 
 }  // namespace

@@ -34,12 +34,14 @@ TEST(ConjugateGradient, Spd3x3MatchesExactSolution) {
   EXPECT_GT((x - exact).norm(), 1e-2);
 }
 
-class FvpFixture : public ::testing::Test {
+// Parameter: sigma_as_variance (false = [M]'s math, true = the paper-era code's).
+class FvpFixture : public ::testing::TestWithParam<bool> {
  protected:
   FvpFixture() : pol(3, 2, {6, 5}) {
     Rng rng(44);
     pol.params() = random_vector(pol.num_params(), rng, 0.5);
     pol.log_std() << -0.4, 0.25;
+    pol.set_sigma_as_variance(GetParam());
     obs = random_matrix(3, 9, rng);
     v = random_vector(pol.num_params(), rng);
   }
@@ -48,7 +50,7 @@ class FvpFixture : public ::testing::Test {
   Vector v;
 };
 
-TEST_F(FvpFixture, MatchesFiniteDifferenceOfKlGradient) {
+TEST_P(FvpFixture, MatchesFiniteDifferenceOfKlGradient) {
   // F v = d/dh grad_theta mean KL(pi_theta0 || pi_{theta0 + h v}) at h = 0.
   Matrix mean0;
   pol.compute_mean(obs, mean0);
@@ -72,9 +74,13 @@ TEST_F(FvpFixture, MatchesFiniteDifferenceOfKlGradient) {
     EXPECT_LT((fv - (fd + damping * v)).cwiseAbs().maxCoeff(), fd_tol(1e-7)) << damping;
   }
   EXPECT_GT(fd.norm(), 1e-2);
+  // The log_std block: the Fisher of log sigma is 2 I per state, of [P]'s log v 1/2 I.
+  const int a = pol.act_dim();
+  const Real log_std_fisher = GetParam() ? 0.5 : 2.0;
+  EXPECT_LT((fd.tail(a) - log_std_fisher * v.tail(a)).cwiseAbs().maxCoeff(), fd_tol(1e-7));
 }
 
-TEST_F(FvpFixture, IsSymmetricPositiveDefinite) {
+TEST_P(FvpFixture, IsSymmetricPositiveDefinite) {
   FisherVectorProduct fvp(pol, obs, 0.1);
   Rng rng(2);
   const Vector u = random_vector(pol.num_params(), rng);
@@ -84,6 +90,11 @@ TEST_F(FvpFixture, IsSymmetricPositiveDefinite) {
   EXPECT_NEAR(u.dot(fv), v.dot(fu), tol(1e-12));
   EXPECT_GT(v.dot(fv), 0.1 * v.squaredNorm() - 1e-12);
 }
+
+INSTANTIATE_TEST_SUITE_P(BothGaussianForms, FvpFixture, ::testing::Bool(),
+                         [](const ::testing::TestParamInfo<bool>& info) {
+                           return info.param ? "SigmaAsVariance" : "Released";
+                         });
 
 TEST(TrpoLineSearch, FullStepRejectedHalfStepAccepted) {
   // S0 = 1, delta = 0.01, expected improvement of the full step = 1.
