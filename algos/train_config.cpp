@@ -81,6 +81,7 @@ const std::vector<Field>& fields() {
       CL_FIELD("push_terminal_observation", push_terminal_observation),
       CL_FIELD("diagnostics_every", diagnostics_every),
       CL_LATE_FIELD("sigma_as_variance", sigma_as_variance),
+      CL_LATE_FIELD("value_clip_signed_max", value_clip_signed_max),
   };
   return table;
 }

@@ -57,6 +57,9 @@ struct TrainConfig {
   // the variance while actions are still sampled with it as the std (algorithms.md §9); false is
   // [M]'s correct math. Added after the campaign started: a late key (train_config.cpp).
   bool sigma_as_variance = false;
+  // The paper-era value-clipping loss ([P] value_loss_gae): the larger signed residual, squared,
+  // instead of the larger squared residual ([M]); acts only with value_clipping on. A late key.
+  bool value_clip_signed_max = false;
 
   // Diagnostics: trust-region stats on the train batch and a heldout batch every k iterations
   // (0 = off). The heldout batch is extra env steps not counted in the budget.
@@ -79,7 +82,8 @@ void apply_override(TrainConfig& config, const std::string& key_value);
 TrainConfig parse_config_toml(const std::string& text, const std::string& source);
 
 // The configuration as TOML text, every key in a fixed order (the canonical form), except that a
-// late key (sigma_as_variance) appears only when it differs from its default.
+// late key (sigma_as_variance, value_clip_signed_max) appears only when it differs from its
+// default.
 std::string to_toml(const TrainConfig& config);
 
 // Hex digest (16 digits) of the canonical TOML; identifies a configuration.

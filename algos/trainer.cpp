@@ -52,8 +52,9 @@ Trainer::Trainer(const TrainConfig& config, std::uint64_t seed)
                      !config.reward_return_reset, config.welford_first_sample_quirk),
       ppo_loss_(PpoLossConfig{static_cast<Real>(config.clip_eps),
                               static_cast<Real>(config.entropy_coeff)}),
-      value_loss_(
-          ValueLossConfig{config.opt.value_clipping, static_cast<Real>(config.opt.value_clip_eps)}),
+      value_loss_(ValueLossConfig{config.opt.value_clipping,
+                                  static_cast<Real>(config.opt.value_clip_eps),
+                                  config.value_clip_signed_max}),
       sampling_rng_(derive_seed(seed, "policy_sampling")),
       shuffle_rng_(derive_seed(seed, "minibatch_shuffle")),
       fisher_rng_(derive_seed(seed, "fisher_subsample")) {

@@ -79,7 +79,8 @@ ValueLossResult ValueLoss::compute(const ValueFunction& vf, Real* grad) {
       const Real vclip = vo + std::clamp(diff, -config_.clip_eps, config_.clip_eps);
       const Real res_clipped = vclip - vt;
       const Real sq_clipped = res_clipped * res_clipped;
-      if (sq_clipped > sq) {
+      const bool clipped_wins = config_.signed_max ? res_clipped > res_unclipped : sq_clipped > sq;
+      if (clipped_wins) {
         // Clipped branch wins; its derivative is zero when the clamp is active.
         const bool clamp_active = diff < -config_.clip_eps || diff > config_.clip_eps;
         dv = clamp_active ? Real(0) : Real(2) * res_clipped;

@@ -2,6 +2,7 @@
 //   clipping on:  max((V - V_targ)^2, (V_clip - V_targ)^2),
 //                 V_clip = V_old + clamp(V - V_old, -clip_eps, clip_eps)
 //   clipping off: (V - V_targ)^2
+//   [P] (signed_max): max(V - V_targ, V_clip - V_targ)^2
 // averaged over samples with not_done = 1 only (done transitions are dropped). No 0.5 factor.
 // V_targ = V_old + raw GAE advantage; V_old = the value net's prediction before the value step.
 #pragma once
@@ -18,6 +19,9 @@ namespace codelevel {
 struct ValueLossConfig {
   bool clip = true;     // value clipping on/off
   Real clip_eps = 0.2;  // epsilon_v ([M] clip_val_eps; [P] used the policy clip_eps instead)
+  // [P]'s bug: keep the larger SIGNED residual max(V - V_targ, V_clip - V_targ), then square it,
+  // instead of the larger squared residual ([M]). Only acts with clip on.
+  bool signed_max = false;
 };
 
 // Value and diagnostics of one evaluation.

@@ -116,8 +116,8 @@ TEST(TrainConfigToml, CanonicalTomlRoundTrips) {
   EXPECT_THROW(parse_config_toml("algo = [\n", "x"), InputError);
 }
 
-// A late key (sigma_as_variance) is in the canonical form only when set, so it leaves every
-// stored configuration's text and hash as they were, and reads back either way.
+// A late key (sigma_as_variance, value_clip_signed_max) is in the canonical form only when set, so
+// it leaves every stored configuration's text and hash as they were, and reads back either way.
 TEST(TrainConfigToml, LateKeyAppearsOnlyWhenSet) {
   const TrainConfig c = resolve_config("trpo", "Walker2d-v2", {});
   EXPECT_FALSE(c.sigma_as_variance);
@@ -128,6 +128,11 @@ TEST(TrainConfigToml, LateKeyAppearsOnlyWhenSet) {
   EXPECT_NE(config_hash(p), config_hash(c));
   EXPECT_TRUE(parse_config_toml(text, "x").sigma_as_variance);
   EXPECT_FALSE(parse_config_toml(to_toml(c), "x").sigma_as_variance);
+  const TrainConfig v = resolve_config("ppo", "Hopper-v2", {"value_clip_signed_max=true"});
+  EXPECT_NE(to_toml(v).find("value_clip_signed_max = true\n"), std::string::npos);
+  EXPECT_TRUE(parse_config_toml(to_toml(v), "x").value_clip_signed_max);
+  EXPECT_EQ(to_toml(resolve_config("ppo", "Hopper-v2", {})).find("value_clip_signed_max"),
+            std::string::npos);
   EXPECT_THROW(parse_config_toml(
                    text.substr(0, text.find("sigma_as_variance")) + "sigma_as_variance = 1\n", "x"),
                InputError);

@@ -44,6 +44,31 @@ TEST(ValueLoss, HandComputedWithAndWithoutClipping) {
   EXPECT_NEAR(plain.loss_only(vf, obs, targets, old_v, nd).loss, 1.0, tol(1e-14));
 }
 
+TEST(ValueLoss, PaperEraSignedMaxKeepsTheLargerSignedResidual) {
+  ValueFunction vf = constant_value_net();  // V = 1
+  const Matrix obs = Matrix::Ones(2, 3);
+  Vector targets(3), old_v(3), nd(3);
+  targets << 2.0, 0.0, 1.5;
+  old_v << 0.5, 1.1, 2.0;
+  nd << 1, 1, 1;
+  Vector g(vf.num_params());
+  const int bias = vf.net().bias_offset(1);
+  // Residuals (unclipped, clipped): s1 (-1, -1.3), s2 (1, 1), s3 (-0.5, +0.3), Vclip = 0.7, 1, 1.8.
+  ValueLoss released({true, 0.2, false});
+  auto r = released.evaluate(vf, obs, targets, old_v, nd, g);
+  // Larger square: s1 clipped 1.69 (clamp active, no gradient), s2 1, s3 unclipped 0.25.
+  EXPECT_NEAR(r.loss, (1.69 + 1.0 + 0.25) / 3, tol(1e-14));
+  EXPECT_NEAR(g(bias), (0.0 + 2.0 - 1.0) / 3, tol(1e-14));
+  ValueLoss paper({true, 0.2, true});
+  r = paper.evaluate(vf, obs, targets, old_v, nd, g);
+  // Larger signed residual: s1 unclipped -1 -> 1, s2 1, s3 clipped +0.3 -> 0.09 (clamp active).
+  EXPECT_NEAR(r.loss, (1.0 + 1.0 + 0.09) / 3, tol(1e-14));
+  EXPECT_NEAR(g(bias), (-2.0 + 2.0 + 0.0) / 3, tol(1e-14));
+  ValueLoss paper_off({false, 0.2, true});  // acts only with clipping on
+  r = paper_off.evaluate(vf, obs, targets, old_v, nd, g);
+  EXPECT_NEAR(r.loss, (1.0 + 1.0 + 0.25) / 3, tol(1e-14));
+}
+
 TEST(ValueLoss, AllDoneGivesZero) {
   ValueFunction vf = constant_value_net();
   Vector targets = Vector::Constant(2, 3.0), old_v = Vector::Zero(2), nd = Vector::Zero(2);
