@@ -1,5 +1,6 @@
 #include "report/explained_differences.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -11,6 +12,7 @@
 #include "common/error.h"
 #include "report/text_format.h"
 #include "results/registered_studies.h"
+#include "stats/power.h"
 
 namespace codelevel::report {
 
@@ -80,6 +82,9 @@ std::map<std::string, Link> links_of(const StudyResults& table, std::vector<std:
   return out;
 }
 
+// The power at which a comparison's detectable difference is stated.
+constexpr double kDetectionPower = 0.8;
+
 // The results of a linked study: its runs in the store, or its cells without runs.
 std::shared_ptr<const StudyResults> results_of(const Link& l, const std::string& store_path) {
   if (l.has_runs) {
@@ -113,6 +118,9 @@ void compare_with_table(ExplainCell& c, const CellSummary& ours, stats::Score sc
   if (!c.summary.ci || baseline.size() < kMinAgentsForCi) return;
   c.baseline_mean = stats::mean_of(baseline);
   c.welch = stats::welch_t_test(c.summary.scores, baseline);
+  c.min_detectable = stats::welch_power(stats::arm_from_sample(c.summary.scores),
+                                        stats::arm_from_sample(baseline), alpha, kDetectionPower)
+                         .min_detectable;
   c.diff = c.summary.ci->mean - c.baseline_mean;
   c.rel_diff = c.baseline_mean != 0.0 ? c.diff / std::abs(c.baseline_mean) : NAN;
   c.moved = c.shared_runs == 0 && c.welch->p_value < alpha;
@@ -220,27 +228,35 @@ std::string explain_cell_text(const ExplainCell& c) {
     return s + fmt::format("; not tested against {} (n={}): fewer than 2 agents on a side", against,
                            c.baseline_agents);
   }
-  s += fmt::format("; vs {}, {} (n={}): {} ({}), Welch t-test p = {:.3g}", against,
-                   fmt_int(c.baseline_mean), c.baseline_agents, fmt_signed_int(c.diff),
-                   fmt_percent(c.rel_diff), c.welch->p_value);
+  s += fmt::format(
+      "; vs {}, {} (n={}): {} ({}), Welch t-test p = {:.3g} (detects {} with {:g}% power)", against,
+      fmt_int(c.baseline_mean), c.baseline_agents, fmt_signed_int(c.diff), fmt_percent(c.rel_diff),
+      c.welch->p_value, fmt_int(c.min_detectable), kDetectionPower * 100.0);
   return s + (c.moved ? ": moved the score" : "");
 }
 
 std::string explained_conclusion(const ExplainedDifference& d) {
   const std::string cell = cell_string(d.ours.cell->key);
   std::vector<std::string> toward, away, still, not_run, untestable;
+  double detect_lo = INFINITY, detect_hi = 0.0;  // over the comparisons of `still`
   for (const ExplainStudy& s : d.studies) {
     bool tested = false, to = false, from = false, ran = false;
+    double lo = INFINITY, hi = 0.0;
     const std::vector<const ExplainCell*> cells = testing_cells(s);
     for (const ExplainCell* c : cells) {
       ran = ran || !c->summary.cell->finished.empty();
       tested = tested || c->welch.has_value();
       if (c->moved) (std::signbit(c->diff) != std::signbit(d.vs_paper.diff) ? to : from) = true;
+      if (c->welch) lo = std::min(lo, c->min_detectable), hi = std::max(hi, c->min_detectable);
     }
     const std::string& what = s.declaration.candidate;
     if (to) toward.push_back(what);
     if (from) away.push_back(what);
-    if (tested && !to && !from) still.push_back(what);
+    if (tested && !to && !from) {
+      still.push_back(what);
+      detect_lo = std::min(detect_lo, lo);
+      detect_hi = std::max(detect_hi, hi);
+    }
     if (!tested) (ran || cells.empty() ? untestable : not_run).push_back(what);
   }
   const std::string p = fmt::format("Welch p < {:g}", d.alpha);
@@ -255,6 +271,22 @@ std::string explained_conclusion(const ExplainedDifference& d) {
          (away.empty() ? "" : " toward the paper's value") + "): " + joined(tested);
   } else {
     s += "no candidate tested yet";
+  }
+  if (!still.empty()) {
+    const std::string range =
+        fmt_int(detect_lo) == fmt_int(detect_hi)
+            ? fmt_int(detect_lo)
+            : fmt_int(detect_lo) + " (to " + fmt_int(detect_hi) + ", by candidate)";
+    s += fmt::format("; with {:g}% power {} detect differences of at least {}",
+                     kDetectionPower * 100.0,
+                     still.size() == 1 ? "its comparisons" : "their comparisons", range);
+    s +=
+        detect_lo > std::abs(d.vs_paper.diff)
+            ? fmt::format(
+                  ", so none is powered for an effect the size of the difference to the paper ({})",
+                  fmt_signed_int(d.vs_paper.diff))
+            : fmt::format(", and the difference to the paper is {}",
+                          fmt_signed_int(d.vs_paper.diff));
   }
   if (!away.empty()) s += "; moved away from the paper's value by changing " + joined(away);
   if (!untestable.empty()) {

@@ -1,14 +1,15 @@
 // What was tested about the cells of a paper table whose 95% CI excludes the paper's: for each such
 // cell, the targeted studies that declare they explain it ([report] explains,
 // report/explains_declaration.h) and, per cell of theirs, the mean [CI], the verdict against the
-// paper's CI and a two-sided Welch t-test against the table's own cell; then which candidates
-// moved the score distinguishably. The linked studies are found in the table's store (its
-// registered studies) and in reference/studies/ (a study file no run of which is in the store is
-// listed as not yet run). A registered study's declaration is its study file's
-// (reference/studies/<name>.toml, as `codelevel report --study <name>` reads it), else the
-// definition the store holds. A linked cell that shares runs (the same run ids) with the table's
-// cell runs the table's own configuration: it is tested against the table cell's other agents
-// only (independent samples) and never counts as a candidate's effect.
+// paper's CI and a two-sided Welch t-test against the table's own cell with the smallest
+// difference it detects with 80% power; then which candidates moved the score distinguishably,
+// and, for those that did not, how large an effect their comparisons could have missed. The linked
+// studies are found in the table's store (its registered studies) and in reference/studies/ (a
+// study file no run of which is in the store is listed as not yet run). A registered study's
+// declaration is its study file's (reference/studies/<name>.toml, as `codelevel report --study
+// <name>` reads it), else the definition the store holds. A linked cell that shares runs (the same
+// run ids) with the table's cell runs the table's own configuration: it is tested against the table
+// cell's other agents only (independent samples) and never counts as a candidate's effect.
 #pragma once
 
 #include <cstddef>
@@ -40,6 +41,9 @@ struct ExplainCell {
   double diff = 0.0;                        // summary mean - baseline_mean, score units
   double rel_diff = 0.0;                    // diff / |baseline_mean|
   bool moved = false;  // welch p < alpha and no shared run: the candidate moved the score
+  // Smallest true difference to those agents that the Welch test at alpha detects with 80%
+  // power (stats::welch_power), score units; set with welch.
+  double min_detectable = 0.0;
 };
 
 // One linked study and its cells.
@@ -92,12 +96,14 @@ std::string difference_text(const ExplainedDifference& d);
 std::string explain_study_text(const ExplainStudy& s);
 
 // A linked cell: its mean [CI] (n) and verdict against the paper's CI, its shared runs, and its
-// difference to the table's cell with the Welch test; "not yet run" without a finished run.
+// difference to the table's cell with the Welch test and its 80%-power detectable difference;
+// "not yet run" without a finished run.
 std::string explain_cell_text(const ExplainCell& c);
 
 // The computed closing line of a differing cell: the candidates that moved the score toward or
-// away from the paper's value, or "unexplained by the tested candidates" with their list, those
-// not yet run; "no candidate tested yet" without a linked study.
+// away from the paper's value, or "unexplained by the tested candidates" with their list and the
+// range of differences their comparisons detect with 80% power, those not yet run; "no
+// candidate tested yet" without a linked study.
 std::string explained_conclusion(const ExplainedDifference& d);
 
 }  // namespace codelevel::report

@@ -136,6 +136,9 @@ TEST(ExplainedDifferences, ALinkedCellThatMovesTheScoreExplainsTheDifference) {
   EXPECT_NEAR(shared.welch->df, 6.0, 1e-9);
   EXPECT_NEAR(shared.welch->p_value, 0.0015474, 1e-6);
   EXPECT_FALSE(shared.moved);  // p < 0.05, but the table's own configuration
+  // Both arms s^2 = 8000/3 over 4 agents: se = sqrt(2 * 8000/12) = 36.515, df 6;
+  // (t_{0.975,6} + t_{0.8,6}) se = (2.4469 + 0.9057) * 36.515 = 122.4.
+  EXPECT_NEAR(shared.min_detectable, 122.4, 0.1);
 
   const ExplainCell& variant = s.cells[1];
   EXPECT_EQ(variant.shared_runs, 0u);
@@ -147,6 +150,9 @@ TEST(ExplainedDifferences, ALinkedCellThatMovesTheScoreExplainsTheDifference) {
   EXPECT_NEAR(variant.welch->df, 9.980989, 1e-5);
   EXPECT_NEAR(variant.welch->p_value, 0.0117838, 1e-6);
   EXPECT_TRUE(variant.moved);
+  // se^2 = 8000/12 + 96000/56 = 2380.95 (se 48.795), df 9.981;
+  // (t_{0.975} + t_{0.8}) se = (2.2285 + 0.8792) * 48.795 = 151.6.
+  EXPECT_NEAR(variant.min_detectable, 151.6, 0.2);
   ASSERT_TRUE(variant.vs_paper);
   EXPECT_EQ(variant.vs_paper->verdict, Verdict::higher);
   EXPECT_NEAR(variant.vs_paper->diff, 450.0, 1e-9);
@@ -161,11 +167,13 @@ TEST(ExplainedDifferences, ALinkedCellThatMovesTheScoreExplainsTheDifference) {
   EXPECT_TRUE(holds(md,
                     "; vs the paper's CI: ours higher, +500 (+17.9%); shares 4 of its 4 "
                     "runs with the table's cell (its configuration); vs the table cell's "
-                    "other agents, 3491 (n=4): -200 (-5.7%), Welch t-test p = 0.00155\n"));
+                    "other agents, 3491 (n=4): -200 (-5.7%), Welch t-test p = 0.00155 (detects "
+                    "122 with 80% power)\n"));
   EXPECT_TRUE(holds(md, "    - trpo/Walker2d-v2/push_terminal_observation=false: 3241 ["));
   EXPECT_TRUE(holds(md,
                     "; vs the paper's CI: ours higher, +450 (+16.1%); vs the table's cell, "
-                    "3391 (n=8): -150 (-4.4%), Welch t-test p = 0.0118: moved the score\n"));
+                    "3391 (n=8): -150 (-4.4%), Welch t-test p = 0.0118 (detects 152 with 80% "
+                    "power): moved the score\n"));
   EXPECT_TRUE(holds(render_html(r, nullptr), "<b>trpo/Walker2d-v2: moved toward the paper"));
 }
 
@@ -227,9 +235,36 @@ TEST(ExplainedDifferences, CandidatesThatDoNotMoveTheScoreLeaveItUnexplained) {
             "trpo/Walker2d-v2/reward_scaling=false: not yet run");
   EXPECT_EQ(explained_conclusion(*d),
             "trpo/Walker2d-v2: unexplained by the tested candidates (no Welch p < 0.05): "
-            "candidate B; not yet run: candidate C.");
+            "candidate B; with 80% power its comparisons detect differences of at least 152, and "
+            "the difference to the paper is +600; not yet run: candidate C.");
   EXPECT_TRUE(holds(render_markdown(b->report),
-                    "vs the table's cell, 3391 (n=8): +10 (+0.3%), Welch t-test p = 0.842\n"));
+                    "vs the table's cell, 3391 (n=8): +10 (+0.3%), Welch t-test p = 0.842 (detects "
+                    "152 with 80% power)\n"));
+}
+
+// A candidate whose agents spread so widely that its comparison could not detect an effect the
+// size of the table's difference to the paper is said to be underpowered, not just "unexplained".
+TEST(ExplainedDifferences, AnUnderpoweredCandidateIsSaidToBeUnderpowered) {
+  const auto b = build_synthetic_report("explain-wide", synth_study_toml(), [](SyntheticStore& st) {
+    fill_table(st);
+    add_explain(st, "explain-w", "welford_first_sample_quirk", "candidate W",
+                {2400, 3000, 3800, 4400});
+  });
+  const ExplainedDifference* d = difference(b->report, kTableCell);
+  ASSERT_NE(d, nullptr);
+  const ExplainCell& variant = d->studies.at(0).cells.at(1);
+  EXPECT_FALSE(variant.moved);
+  // s^2 = 2.32e6 / 3 over 4 agents beside the table's 8: se 441.6, df about 3.05, so
+  // (t_{0.975} + t_{0.8}) se is above 1500, far beyond the +600 to the paper.
+  EXPECT_GT(variant.min_detectable, 1500.0);
+  const std::string line = explained_conclusion(*d);
+  EXPECT_TRUE(holds(line,
+                    "unexplained by the tested candidates (no Welch p < 0.05): candidate W; "
+                    "with 80% power its comparisons detect differences of at least "))
+      << line;
+  EXPECT_TRUE(holds(
+      line, ", so none is powered for an effect the size of the difference to the paper (+600)."))
+      << line;
 }
 
 TEST(ExplainedDifferences, MovingTheScoreAwayFromThePaperDoesNotExplainIt) {
