@@ -412,6 +412,18 @@ std::string to_toml(const TrainConfig& config) {
   return out;
 }
 
+std::string late_keys_at_default(const TrainConfig& config) {
+  TrainConfig copy = config;
+  TrainConfig defaults;
+  std::string out;
+  for (const auto& f : fields()) {
+    const std::string value = format_value(f.ref(copy));
+    if (f.late && value == format_value(f.ref(defaults)))
+      out += std::string(f.key) + " = " + value + "\n";
+  }
+  return out;
+}
+
 std::string config_hash(const TrainConfig& config) {
   char buf[20];
   std::snprintf(buf, sizeof(buf), "%016llx",

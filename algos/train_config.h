@@ -86,6 +86,9 @@ TrainConfig parse_config_toml(const std::string& text, const std::string& source
 // default.
 std::string to_toml(const TrainConfig& config);
 
+// The late keys that to_toml omits because they hold their defaults, one "key = value" line each.
+std::string late_keys_at_default(const TrainConfig& config);
+
 // Hex digest (16 digits) of the canonical TOML; identifies a configuration.
 std::string config_hash(const TrainConfig& config);
 

@@ -1,6 +1,7 @@
 // `codelevel config show --algo A --env E [--set k=v ...]`: the fully resolved configuration.
 #include <boost/program_options.hpp>
 #include <iostream>
+#include <sstream>
 
 #include "algos/real.h"
 #include "algos/train_config.h"
@@ -41,6 +42,12 @@ int run_config(const Args& args) {
             << "# code version " << code_version() << " (networks in " << real_precision_name()
             << "; a build option, not a config key)\n"
             << to_toml(c);
+  const std::string late = late_keys_at_default(c);
+  if (!late.empty()) {
+    std::cout << "# late keys at their defaults (left out of the canonical form and the hash):\n";
+    std::istringstream lines(late);
+    for (std::string line; std::getline(lines, line);) std::cout << "# " << line << "\n";
+  }
   return 0;
 }
 

@@ -128,6 +128,8 @@ TEST(TrainConfigToml, LateKeyAppearsOnlyWhenSet) {
   EXPECT_NE(config_hash(p), config_hash(c));
   EXPECT_TRUE(parse_config_toml(text, "x").sigma_as_variance);
   EXPECT_FALSE(parse_config_toml(to_toml(c), "x").sigma_as_variance);
+  EXPECT_EQ(late_keys_at_default(c), "sigma_as_variance = false\nvalue_clip_signed_max = false\n");
+  EXPECT_EQ(late_keys_at_default(p), "value_clip_signed_max = false\n");
   const TrainConfig v = resolve_config("ppo", "Hopper-v2", {"value_clip_signed_max=true"});
   EXPECT_NE(to_toml(v).find("value_clip_signed_max = true\n"), std::string::npos);
   EXPECT_TRUE(parse_config_toml(to_toml(v), "x").value_clip_signed_max);

@@ -270,5 +270,25 @@ TEST(Cli, SlurmScriptRunsShards) {
   EXPECT_EQ(digests(dir / "m.db"), digests(dir / "local.db"));
 }
 
+// `config show` prints the canonical form, and lists the late keys that it leaves out at their
+// defaults as comments, so every key stays discoverable.
+TEST(Cli, ConfigShowListsLateKeysAtTheirDefaults) {
+  const auto shown = codelevel("config show --algo trpo --env Walker2d-v2");
+  ASSERT_EQ(shown.status, 0) << shown.out;
+  EXPECT_NE(shown.out.find("# codelevel resolved configuration, hash b490572bbcadebbf\n"),
+            std::string::npos)
+      << shown.out;
+  EXPECT_NE(shown.out.find("# late keys at their defaults (left out of the canonical form and "
+                              "the hash):\n# sigma_as_variance = false\n"
+                              "# value_clip_signed_max = false\n"),
+            std::string::npos)
+      << shown.out;
+  const auto set =
+      codelevel("config show --algo trpo --env Walker2d-v2 --set sigma_as_variance=true");
+  ASSERT_EQ(set.status, 0) << set.out;
+  EXPECT_NE(set.out.find("\nsigma_as_variance = true\n"), std::string::npos) << set.out;
+  EXPECT_EQ(set.out.find("# sigma_as_variance"), std::string::npos) << set.out;
+}
+
 }  // namespace
 }  // namespace codelevel::harness
