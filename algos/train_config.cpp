@@ -400,29 +400,27 @@ TrainConfig parse_config_toml(const std::string& text, const std::string& source
   return c;
 }
 
-std::string to_toml(const TrainConfig& config) {
+namespace {
+
+// "key = value" lines, in canonical order, of the keys of the canonical form (late_defaults =
+// false) or of the late keys it omits because they hold their defaults (true).
+std::string field_lines(const TrainConfig& config, bool late_defaults) {
   TrainConfig copy = config;
   TrainConfig defaults;
   std::string out;
   for (const auto& f : fields()) {
     const std::string value = format_value(f.ref(copy));
-    if (f.late && value == format_value(f.ref(defaults))) continue;
-    out += std::string(f.key) + " = " + value + "\n";
+    const bool late_default = f.late && value == format_value(f.ref(defaults));
+    if (late_default == late_defaults) out += std::string(f.key) + " = " + value + "\n";
   }
   return out;
 }
 
-std::string late_keys_at_default(const TrainConfig& config) {
-  TrainConfig copy = config;
-  TrainConfig defaults;
-  std::string out;
-  for (const auto& f : fields()) {
-    const std::string value = format_value(f.ref(copy));
-    if (f.late && value == format_value(f.ref(defaults)))
-      out += std::string(f.key) + " = " + value + "\n";
-  }
-  return out;
-}
+}  // namespace
+
+std::string to_toml(const TrainConfig& config) { return field_lines(config, false); }
+
+std::string late_keys_at_default(const TrainConfig& config) { return field_lines(config, true); }
 
 std::string config_hash(const TrainConfig& config) {
   char buf[20];
