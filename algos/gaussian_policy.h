@@ -81,7 +81,8 @@ class GaussianPolicy {
   // Log-probs (batch) of actions (act_dim x batch) under the last forward pass in ws.
   void log_prob(const GaussianPolicyWorkspace& ws, const Eigen::Ref<const Matrix>& actions,
                 Eigen::Ref<Vector> out) const;
-  // Entropy (nats) of the current policy (state-independent).
+  // Entropy (nats, state-independent) as the policy's math defines it: the true entropy of the
+  // sampling distribution ([M]) or, with sigma_as_variance, [P]'s formula.
   Real entropy() const {
     return sigma_as_variance_ ? paper_gaussian_entropy(log_std())
                               : diag_gaussian_entropy(log_std());
