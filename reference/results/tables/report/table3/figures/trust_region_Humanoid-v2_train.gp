@@ -8,23 +8,27 @@ set autoscale xfix
 set title 'mean reward'
 set ylabel 'mean episode return'
 plot 'trust_region_Humanoid-v2_train_reward.dat' index 0 using 1:2 with lines lw 0.8 lc rgb '#1f77b4' title 'PPO (8 agents)', \
-     'trust_region_Humanoid-v2_train_reward.dat' index 1 using 1:2 with lines lw 0.8 lc rgb '#ff7f0e' title 'PPO-M (8 agents)'
+     'trust_region_Humanoid-v2_train_reward.dat' index 1 using 1:2 with lines lw 0.8 lc rgb '#ff7f0e' title 'PPO-M (8 agents)', \
+     'trust_region_Humanoid-v2_train_reward.dat' index 2 using 1:2 with lines lw 0.8 lc rgb '#2ca02c' title 'PPO-NoClip (1 agents)'
 set title 'max ratio'
 set ylabel 'max_i {/Symbol p}_{new}/{/Symbol p}_{old}'
 set logscale y
 plot 'trust_region_Humanoid-v2_train_diag.dat' index 0 using 1:2 with lines lw 0.8 lc rgb '#1f77b4' notitle, \
      'trust_region_Humanoid-v2_train_diag.dat' index 1 using 1:2 with lines lw 0.8 lc rgb '#ff7f0e' notitle, \
+     'trust_region_Humanoid-v2_train_diag.dat' index 2 using 1:2 with lines lw 0.8 lc rgb '#2ca02c' notitle, \
      1.2 with lines dt 2 lc rgb 'black' lw 2 title '1+eps = 1.2'
 unset logscale y
 set title 'mean KL'
 set ylabel 'mean_i KL(old||new)'
 plot 'trust_region_Humanoid-v2_train_diag.dat' index 0 using 1:3 with lines lw 0.8 lc rgb '#1f77b4' notitle, \
-     'trust_region_Humanoid-v2_train_diag.dat' index 1 using 1:3 with lines lw 0.8 lc rgb '#ff7f0e' notitle
+     'trust_region_Humanoid-v2_train_diag.dat' index 1 using 1:3 with lines lw 0.8 lc rgb '#ff7f0e' notitle, \
+     'trust_region_Humanoid-v2_train_diag.dat' index 2 using 1:3 with lines lw 0.8 lc rgb '#2ca02c' notitle
 set title 'max KL vs mean KL'
 set xlabel 'mean KL'
 set ylabel 'max KL'
 set logscale xy
 plot 'trust_region_Humanoid-v2_train_diag.dat' index 0 using 3:4 with points pt 7 ps 0.35 lc rgb '#1f77b4' notitle, \
-     'trust_region_Humanoid-v2_train_diag.dat' index 1 using 3:4 with points pt 7 ps 0.35 lc rgb '#ff7f0e' notitle
+     'trust_region_Humanoid-v2_train_diag.dat' index 1 using 3:4 with points pt 7 ps 0.35 lc rgb '#ff7f0e' notitle, \
+     'trust_region_Humanoid-v2_train_diag.dat' index 2 using 3:4 with points pt 7 ps 0.35 lc rgb '#2ca02c' notitle
 unset logscale xy
 unset multiplot
