@@ -2,16 +2,6 @@
 
 namespace codelevel {
 
-void kl_mean_max(const Eigen::Ref<const Matrix>& old_mean,
-                 const Eigen::Ref<const Vector>& old_log_std,
-                 const Eigen::Ref<const Matrix>& new_mean,
-                 const Eigen::Ref<const Vector>& new_log_std, Real& mean_kl, Real& max_kl) {
-  Vector kl(old_mean.cols());
-  diag_gaussian_kl(old_mean, old_log_std, new_mean, new_log_std, kl);
-  mean_kl = kl.mean();
-  max_kl = kl.maxCoeff();
-}
-
 Real max_probability_ratio(const Eigen::Ref<const Vector>& new_log_probs,
                            const Eigen::Ref<const Vector>& sample_log_probs) {
   return std::exp((new_log_probs - sample_log_probs).maxCoeff());

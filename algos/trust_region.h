@@ -15,12 +15,6 @@ struct TrustRegionStats {
   Real max_ratio = 0;  // max_i exp(logp_new - logp_sample)
 };
 
-// Mean and max of KL(old || new) over the columns of the mean matrices (act_dim x n).
-void kl_mean_max(const Eigen::Ref<const Matrix>& old_mean,
-                 const Eigen::Ref<const Vector>& old_log_std,
-                 const Eigen::Ref<const Matrix>& new_mean,
-                 const Eigen::Ref<const Vector>& new_log_std, Real& mean_kl, Real& max_kl);
-
 // max_i exp(new_log_probs_i - sample_log_probs_i).
 Real max_probability_ratio(const Eigen::Ref<const Vector>& new_log_probs,
                            const Eigen::Ref<const Vector>& sample_log_probs);

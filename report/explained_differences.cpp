@@ -165,7 +165,11 @@ ExplainedDifferences explain_differences(
         (comparisons[i]->verdict != Verdict::higher && comparisons[i]->verdict != Verdict::lower)) {
       continue;
     }
-    ExplainedDifference d{summaries[i], *comparisons[i], {}, alpha};
+    ExplainedDifference d{.ours = summaries[i],
+                          .vs_paper = *comparisons[i],
+                          .studies = {},
+                          .alpha = alpha,
+                          .other_scores = {}};
     const std::string cell = cell_string(summaries[i].cell->key);
     for (const auto& [name, l] : links) {
       if (l.declaration.cell != cell) continue;

@@ -206,18 +206,11 @@ TEST(Trpo, NoAcceptedStepRestoresParameters) {
   EXPECT_EQ(pr.pol.params(), theta0);
 }
 
-TEST(TrustRegion, MaxRatioAndKlStats) {
+TEST(TrustRegion, MaxRatio) {
   Vector lp_new(3), lp_old(3);
   lp_new << 0.0, 0.5, -1.0;
   lp_old << 0.1, 0.0, -1.0;
   EXPECT_NEAR(max_probability_ratio(lp_new, lp_old), std::exp(0.5), tol(1e-15));
-  Matrix m_old = Matrix::Zero(1, 2), m_new(1, 2);
-  m_new << 0.0, 2.0;
-  Vector ls = Vector::Zero(1);
-  Real mean = 0, max = 0;
-  kl_mean_max(m_old, ls, m_new, ls, mean, max);
-  EXPECT_NEAR(max, 2.0, tol(1e-15));  // 1/2 * 2^2
-  EXPECT_NEAR(mean, 1.0, tol(1e-15));
 }
 
 }  // namespace
