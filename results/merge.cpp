@@ -101,7 +101,7 @@ MergeSummary merge_stores(const std::vector<std::string>& sources, const std::st
                    "VALUES (?, ?, ?, ?)");
           while (sr.step()) {
             ins.reset();
-            ins.bind(1, name).bind(2, sr.text(0)).bind(3, sr.text(1)).bind(4, sr.int64(2)).run();
+            ins.bind_all(name, sr.text(0), sr.text(1), sr.int64(2)).run();
           }
         }
       }

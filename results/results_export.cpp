@@ -122,7 +122,7 @@ ExportSummary export_results(const std::string& store_path, const std::vector<st
     }
     std::vector<double> last;
     ep.reset();
-    ep.bind(1, id).bind(2, kEpisodesKept);
+    ep.bind_all(id, kEpisodesKept);
     while (ep.step()) {
       if (ep.int64(5) != 0) last.push_back(ep.real(3));
       episodes +=
@@ -440,7 +440,7 @@ ImportSummary import_results(const std::string& dir_text, const std::string& sto
         continue;
       }
       Stmt ins(db, "INSERT INTO studies (name, definition, created_at) VALUES (?, ?, ?)");
-      ins.bind(1, name).bind(2, text).bind(3, utc_now()).run();
+      ins.bind_all(name, text, utc_now()).run();
       ++summary.studies_added;
     }
     for (const auto& [id, r] : runs) {
@@ -488,18 +488,9 @@ ImportSummary import_results(const std::string& dir_text, const std::string& sto
                "config_toml, code_version, numerics_version, status, failure_reason, host, "
                "seconds, iterations_done, cpu_seconds) "
                "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
-      ins.bind(1, id)
-          .bind(2, r.owner_study)
-          .bind(3, r.cell)
-          .bind(4, r.replicate)
-          .bind(5, r.algo)
-          .bind(6, r.env)
-          .bind(7, static_cast<std::int64_t>(r.seed))
-          .bind(8, r.config_hash)
-          .bind(9, r.config_toml)
-          .bind(10, r.code_version)
-          .bind(11, r.numerics_version)
-          .bind(12, r.status);
+      ins.bind_all(id, r.owner_study, r.cell, r.replicate, r.algo, r.env,
+                   static_cast<std::int64_t>(r.seed), r.config_hash, r.config_toml, r.code_version,
+                   r.numerics_version, r.status);
       if (r.status == "failed") {
         ins.bind(13, r.failure_reason);
       } else {
@@ -515,45 +506,28 @@ ImportSummary import_results(const std::string& dir_text, const std::string& sto
               "VALUES (?, ?, ?, ?, ?)");
       for (const auto& x : r.iterations) {
         it.reset();
-        it.bind(1, id)
-            .bind(2, x.iteration)
-            .bind(3, x.env_steps)
-            .bind(4, x.mean_return)
-            .bind(5, x.episodes)
-            .run();
+        it.bind_all(id, x.iteration, x.env_steps, x.mean_return, x.episodes).run();
       }
       Stmt ep(db,
               "INSERT INTO episodes (run_id, idx, iteration, length, return, truncated) "
               "VALUES (?, ?, ?, ?, ?, ?)");
       for (const auto& x : r.episodes) {
         ep.reset();
-        ep.bind(1, id)
-            .bind(2, x.idx)
-            .bind(3, x.iteration)
-            .bind(4, x.length)
-            .bind(5, x.ret)
-            .bind(6, x.truncated)
-            .run();
+        ep.bind_all(id, x.idx, x.iteration, x.length, x.ret, x.truncated).run();
       }
       Stmt dg(db,
               "INSERT INTO diagnostics (run_id, iteration, batch, mean_kl, max_kl, max_ratio) "
               "VALUES (?, ?, ?, ?, ?, ?)");
       for (const auto& x : r.diagnostics) {
         dg.reset();
-        dg.bind(1, id)
-            .bind(2, x.iteration)
-            .bind(3, x.batch)
-            .bind(4, x.mean_kl)
-            .bind(5, x.max_kl)
-            .bind(6, x.max_ratio)
-            .run();
+        dg.bind_all(id, x.iteration, x.batch, x.mean_kl, x.max_kl, x.max_ratio).run();
       }
     }
     Stmt m(db,
            "INSERT OR IGNORE INTO study_runs (study, run_id, cell, replicate) VALUES (?, ?, ?, ?)");
     for (const Member& x : members) {
       m.reset();
-      m.bind(1, x.study).bind(2, x.run_id).bind(3, x.cell).bind(4, x.replicate).run();
+      m.bind_all(x.study, x.run_id, x.cell, x.replicate).run();
     }
     tx.commit();
   } catch (...) {

@@ -75,7 +75,7 @@ std::vector<RunDigest> store_digests(const Store& store, const std::string& stud
          "SELECT run_id, study, cell, replicate, status FROM runs "
          "WHERE ? = '' OR run_id IN (SELECT run_id FROM study_runs WHERE study = ?) "
          "ORDER BY run_id");
-  s.bind(1, study).bind(2, study);
+  s.bind_all(study, study);
   while (s.step()) {
     RunDigest d;
     d.run_id = s.text(0);

@@ -54,7 +54,7 @@ std::vector<StoredRunRecord> timed_finished_runs(const Store& store, const std::
   Stmt q(store_connection(store),
          "SELECT algo, env, seconds, iterations_done, config_toml, cpu_seconds FROM runs WHERE "
          "status = 'finished' AND host = ? AND numerics_version = ? AND cpu_seconds > 0");
-  q.bind(1, host).bind(2, numerics);
+  q.bind_all(host, numerics);
   while (q.step()) {
     StoredRunRecord r;
     r.algo = q.text(0);

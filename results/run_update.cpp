@@ -52,7 +52,7 @@ void Store::update_run(const RunUpdate& u) {
     if (m.has_diagnostics) {
       for (const auto& b : diagnostics_batches()) {
         dg.reset();
-        dg.bind(1, u.run_id).bind(2, m.iteration).bind(3, std::string(b.name));
+        dg.bind_all(u.run_id, m.iteration, std::string(b.name));
         int c = 4;
         for (const auto& f : diagnostics_fields())
           dg.bind(c++, static_cast<double>(f.value(b.stats(m))));
@@ -66,12 +66,8 @@ void Store::update_run(const RunUpdate& u) {
   for (std::size_t i = 0; i < u.episodes.size(); ++i) {
     const auto& e = u.episodes[i];
     ep.reset();
-    ep.bind(1, u.run_id)
-        .bind(2, u.first_episode_index + static_cast<int>(i))
-        .bind(3, e.iteration)
-        .bind(4, e.length)
-        .bind(5, e.ret)
-        .bind(6, e.truncated ? 1 : 0)
+    ep.bind_all(u.run_id, u.first_episode_index + static_cast<int>(i), e.iteration, e.length, e.ret,
+                e.truncated ? 1 : 0)
         .run();
   }
   Stmt s(db_,

@@ -63,6 +63,13 @@ class Stmt {
   Stmt& bind_blob(int i, const std::string& bytes);
   // Binds an optional double (null when empty).
   Stmt& bind(int i, std::optional<double> v) { return v ? bind(i, *v) : bind_null(i); }
+  // Binds `v...` to parameters 1, 2, ... in order.
+  template <typename... Args>
+  Stmt& bind_all(const Args&... v) {
+    int i = 0;
+    (bind(++i, v), ...);
+    return *this;
+  }
 
   // Steps once: true if a row is available, false when done.
   bool step();

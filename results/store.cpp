@@ -129,13 +129,13 @@ Store Store::open_or_create(const std::string& path) {
     Transaction tx(db);
     db.exec(store_schema_sql());
     Stmt meta(db, "INSERT OR REPLACE INTO meta (key, value) VALUES (?, ?)");
-    meta.bind(1, std::string("format")).bind(2, std::string(kStoreFormat)).run();
+    meta.bind_all(std::string("format"), std::string(kStoreFormat)).run();
     meta.reset();
-    meta.bind(1, std::string("created_by")).bind(2, std::string(code_version())).run();
+    meta.bind_all(std::string("created_by"), std::string(code_version())).run();
     meta.reset();
-    meta.bind(1, std::string("created_at")).bind(2, utc_now()).run();
+    meta.bind_all(std::string("created_at"), utc_now()).run();
     meta.reset();
-    meta.bind(1, std::string("numerics_version")).bind(2, numerics_version()).run();
+    meta.bind_all(std::string("numerics_version"), numerics_version()).run();
     tx.commit();
   }  // the last connection's close checkpoints the WAL into `tmp` and removes it
   // link() never replaces `path`; on file systems without hard links fall back to rename().
@@ -166,10 +166,10 @@ void Store::register_study(const Study& study, const std::vector<RunIdentity>& p
   }
   if (!old) {
     Stmt s(db_, "INSERT INTO studies (name, definition, created_at) VALUES (?, ?, ?)");
-    s.bind(1, study.name).bind(2, definition).bind(3, utc_now()).run();
+    s.bind_all(study.name, definition, utc_now()).run();
   } else if (*old != definition) {
     Stmt s(db_, "UPDATE studies SET definition = ? WHERE name = ?");
-    s.bind(1, definition).bind(2, study.name).run();
+    s.bind_all(definition, study.name).run();
   }
   {
     Stmt del(db_, "DELETE FROM study_runs WHERE study = ?");
@@ -177,7 +177,7 @@ void Store::register_study(const Study& study, const std::vector<RunIdentity>& p
     Stmt ins(db_, "INSERT INTO study_runs (study, run_id, cell, replicate) VALUES (?, ?, ?, ?)");
     for (const auto& r : plan) {
       ins.reset();
-      ins.bind(1, r.study).bind(2, r.run_id).bind(3, r.cell).bind(4, r.replicate).run();
+      ins.bind_all(r.study, r.run_id, r.cell, r.replicate).run();
     }
   }
   Stmt ins(db_,
@@ -186,17 +186,9 @@ void Store::register_study(const Study& study, const std::vector<RunIdentity>& p
            "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, 'pending')");
   for (const auto& r : mine) {
     ins.reset();
-    ins.bind(1, r.run_id)
-        .bind(2, r.study)
-        .bind(3, r.cell)
-        .bind(4, r.replicate)
-        .bind(5, r.algo)
-        .bind(6, r.env)
-        .bind(7, static_cast<std::int64_t>(r.seed))
-        .bind(8, r.config_hash)
-        .bind(9, r.config_toml)
-        .bind(10, std::string(code_version()))
-        .bind(11, numerics_version())
+    ins.bind_all(r.run_id, r.study, r.cell, r.replicate, r.algo, r.env,
+                 static_cast<std::int64_t>(r.seed), r.config_hash, r.config_toml,
+                 std::string(code_version()), numerics_version())
         .run();
   }
   tx.commit();
@@ -232,12 +224,12 @@ void Store::start_run(const std::string& run_id, const std::string& host, bool f
            "failure_reason = NULL, seconds = 0, cpu_seconds = 0, iterations_done = 0, "
            "checkpoint = NULL "
            "WHERE run_id = ?");
-    s.bind(1, host).bind(2, utc_now()).bind(3, run_id).run();
+    s.bind_all(host, utc_now(), run_id).run();
   } else {
     Stmt s(db_,
            "UPDATE runs SET status = 'running', host = ?, "
            "started_at = coalesce(started_at, ?) WHERE run_id = ?");
-    s.bind(1, host).bind(2, utc_now()).bind(3, run_id).run();
+    s.bind_all(host, utc_now(), run_id).run();
   }
   tx.commit();
 }

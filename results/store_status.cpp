@@ -12,7 +12,7 @@ std::vector<CellStatus> cell_status(const Store& store, const std::string& study
          "sum(r.status = 'pending'), sum(r.run_id IS NULL) "
          "FROM study_runs sr LEFT JOIN runs r ON r.run_id = sr.run_id "
          "WHERE ? = '' OR sr.study = ? GROUP BY sr.study, sr.cell ORDER BY sr.study, ord");
-  s.bind(1, study).bind(2, study);
+  s.bind_all(study, study);
   std::vector<CellStatus> out;
   while (s.step()) {
     CellStatus c;
@@ -36,7 +36,7 @@ std::vector<RunStatusRow> run_rows(const Store& store, const std::string& study)
          "coalesce(r.failure_reason, ''), coalesce(r.host, ''), r.iterations_done, "
          "coalesce(r.seconds, 0) FROM study_runs sr JOIN runs r ON r.run_id = sr.run_id "
          "WHERE ? = '' OR sr.study = ? ORDER BY sr.study, sr.rowid");
-  s.bind(1, study).bind(2, study);
+  s.bind_all(study, study);
   std::vector<RunStatusRow> out;
   while (s.step()) {
     RunStatusRow r;

@@ -16,7 +16,7 @@ StoredTable read_table(const Db& db, const std::string& name, const std::string&
   StoredTable t;
   t.name = name;
   Stmt s(db, sql);
-  s.bind(1, run_id).bind(2, iterations);
+  s.bind_all(run_id, iterations);
   for (int c = 0; c < s.columns(); ++c) t.columns.push_back(sqlite3_column_name(s.get(), c));
   while (s.step()) {
     std::vector<StoredValue> row(static_cast<std::size_t>(s.columns()));
