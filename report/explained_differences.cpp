@@ -239,10 +239,42 @@ std::string explain_cell_text(const ExplainCell& c) {
   return s + (c.moved ? ": moved the score" : "");
 }
 
+// Sum of squared deviations from the mean and its degrees of freedom (n - 1), for pooling.
+void add_spread(const std::vector<double>& x, double& ss, double& df) {
+  if (x.size() < 2) return;
+  const double m = stats::mean_of(x);
+  for (double v : x) ss += (v - m) * (v - m);
+  df += static_cast<double>(x.size()) - 1.0;
+}
+
+// How many agents a candidate arm would need to detect the difference to the paper against the
+// table's cell with kDetectionPower, planning with `sd` (score units); empty below 2 agents.
+std::string agents_needed(const ExplainedDifference& d, double sd) {
+  if (d.ours.scores.size() < kMinAgentsForCi) return "";
+  const stats::ArmSummary table = stats::arm_from_sample(d.ours.scores);
+  const int n = stats::agents_to_detect(d.vs_paper.diff, sd, table, d.alpha, kDetectionPower);
+  if (n == 0) {
+    const int each = stats::equal_arms_to_detect(d.vs_paper.diff, sd, d.alpha, kDetectionPower);
+    return fmt::format(
+        "; at the pooled sd {} of the table's and the candidates' agents no candidate arm would be "
+        "against the table cell's {} agents alone (their standard error is too large): {}",
+        fmt_int(sd), table.n,
+        each > 0
+            ? fmt::format("the table's cell and a candidate would need about {} agents each", each)
+            : std::string("no feasible number of agents would be"));
+  }
+  return fmt::format(
+      "; at the pooled sd {} of the table's and the candidates' agents, a candidate arm would "
+      "need about {} agents against the table cell's {} to be",
+      fmt_int(sd), n, table.n);
+}
+
 std::string explained_conclusion(const ExplainedDifference& d) {
   const std::string cell = cell_string(d.ours.cell->key);
   std::vector<std::string> toward, away, still, not_run, untestable;
   double detect_lo = INFINITY, detect_hi = 0.0;  // over the comparisons of `still`
+  double ss = 0.0, df = 0.0;  // pooled spread of the table's cell and the cells of `still`
+  add_spread(d.ours.scores, ss, df);
   for (const ExplainStudy& s : d.studies) {
     bool tested = false, to = false, from = false, ran = false;
     double lo = INFINITY, hi = 0.0;
@@ -258,6 +290,7 @@ std::string explained_conclusion(const ExplainedDifference& d) {
     if (from) away.push_back(what);
     if (tested && !to && !from) {
       still.push_back(what);
+      for (const ExplainCell* c : cells) add_spread(c->summary.scores, ss, df);
       detect_lo = std::min(detect_lo, lo);
       detect_hi = std::max(detect_hi, hi);
     }
@@ -284,13 +317,14 @@ std::string explained_conclusion(const ExplainedDifference& d) {
     s += fmt::format("; with {:g}% power {} detect differences of at least {}",
                      kDetectionPower * 100.0,
                      still.size() == 1 ? "its comparisons" : "their comparisons", range);
-    s +=
-        detect_lo > std::abs(d.vs_paper.diff)
-            ? fmt::format(
-                  ", so none is powered for an effect the size of the difference to the paper ({})",
-                  fmt_signed_int(d.vs_paper.diff))
-            : fmt::format(", and the difference to the paper is {}",
-                          fmt_signed_int(d.vs_paper.diff));
+    if (detect_lo > std::abs(d.vs_paper.diff)) {
+      s += fmt::format(
+          ", so none is powered for an effect the size of the difference to the paper ({})",
+          fmt_signed_int(d.vs_paper.diff));
+      s += agents_needed(d, std::sqrt(ss / df));
+    } else {
+      s += fmt::format(", and the difference to the paper is {}", fmt_signed_int(d.vs_paper.diff));
+    }
   }
   if (!away.empty()) s += "; moved away from the paper's value by changing " + joined(away);
   if (!untestable.empty()) {

@@ -108,4 +108,46 @@ WelchPower welch_power(const ArmSummary& a, const ArmSummary& b, double alpha, d
   return w;
 }
 
+namespace {
+
+// The fewest n in [2, max_agents] with detects(n), for a `detects` that once true stays true as n
+// grows (min_detectable falls with n: smaller se, more df); 0 if none.
+template <typename Detects>
+int fewest_agents(int max_agents, Detects detects) {
+  if (!detects(max_agents)) return 0;
+  int lo = 1, hi = max_agents;  // detects(hi); no n <= lo detects
+  while (hi - lo > 1) {
+    const int mid = lo + (hi - lo) / 2;
+    (mid >= 2 && detects(mid) ? hi : lo) = mid;
+  }
+  return hi;
+}
+
+void check_planning(double effect, double sd, int max_agents) {
+  if (!std::isfinite(effect) || !std::isfinite(sd) || sd < 0.0 || max_agents < 2) {
+    throw InputError(
+        "power analysis: planning agents needs a finite effect, a finite sd >= 0 and at least 2 "
+        "agents");
+  }
+}
+
+}  // namespace
+
+int agents_to_detect(double effect, double sd, const ArmSummary& b, double alpha, double power,
+                     int max_agents) {
+  check_planning(effect, sd, max_agents);
+  return fewest_agents(max_agents, [&](int n) {
+    const ArmSummary a{b.mean, sd * sd / n, n - 1.0, n};
+    return welch_power(a, b, alpha, power).min_detectable <= std::abs(effect);
+  });
+}
+
+int equal_arms_to_detect(double effect, double sd, double alpha, double power, int max_agents) {
+  check_planning(effect, sd, max_agents);
+  return fewest_agents(max_agents, [&](int n) {
+    const ArmSummary a{0.0, sd * sd / n, n - 1.0, n};
+    return welch_power(a, a, alpha, power).min_detectable <= std::abs(effect);
+  });
+}
+
 }  // namespace codelevel::stats

@@ -59,4 +59,17 @@ WelchPower welch_power(const ArmSummary& a, const ArmSummary& b, double alpha, d
 // to detect a true difference `effect` (header formula; 1 if se = 0 and effect != 0).
 double welch_power_at(double effect, double se, double df, double alpha);
 
+// The fewest agents a new arm with per-agent standard deviation `sd` (score units) needs for its
+// Welch comparison with arm `b` to detect a true difference `effect` with `power` at level `alpha`
+// (min_detectable <= |effect|, df n - 1); 0 if more than `max_agents` would be needed, as when
+// b's own standard error alone is too large. Throws codelevel::InputError for invalid inputs.
+int agents_to_detect(double effect, double sd, const ArmSummary& b, double alpha, double power,
+                     int max_agents = 100000);
+
+// The fewest agents per arm two equal arms with per-agent standard deviation `sd` (score units)
+// need to detect a true difference `effect` with `power` at level `alpha`; 0 if more than
+// `max_agents`. Throws codelevel::InputError for invalid inputs.
+int equal_arms_to_detect(double effect, double sd, double alpha, double power,
+                         int max_agents = 100000);
+
 }  // namespace codelevel::stats

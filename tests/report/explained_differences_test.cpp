@@ -16,11 +16,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "common/error.h"
 #include "fixtures.h"
 #include "report/html_report.h"
 #include "report/table_render.h"
+#include "stats/power.h"
 
 namespace codelevel::report {
 namespace {
@@ -262,8 +264,45 @@ TEST(ExplainedDifferences, AnUnderpoweredCandidateIsSaidToBeUnderpowered) {
                     "unexplained by the tested candidates (no Welch p < 0.05): candidate W; "
                     "with 80% power its comparisons detect differences of at least "))
       << line;
-  EXPECT_TRUE(holds(
-      line, ", so none is powered for an effect the size of the difference to the paper (+600)."))
+  // Pooled over the table's 8 final5 scores (3231..3351 and 3431..3551, ss 96000) and the
+  // candidate's 4 (ss 2.32e6): sd sqrt(2.416e6 / 10) = 491.5. Against the table's arm (se2
+  // 117.1^2 / 8), 8 agents detect 600 ((2.37 + 0.90) x 178.6 = 584), 7 do not (3.30 x 190.3 =
+  // 628).
+  EXPECT_TRUE(holds(line,
+                    ", so none is powered for an effect the size of the difference to the paper "
+                    "(+600); at the pooled sd 492 of the table's and the candidates' agents, a "
+                    "candidate arm would need about 8 agents against the table cell's 8 to be."))
+      << line;
+}
+
+TEST(ExplainedDifferences, ATableCellTooSpreadForAnyCandidateSaysBothArmsMustGrow) {
+  // The table's cell: 3331, 3371, 3411, 3451 and 3391 -+ 1100, -+ 550 (mean 3391, +600 to the
+  // paper; ss 3.033e6, sd 658.2, se 232.7). Even an exact candidate detects only (t_{0.975,7} +
+  // t_{0.8,7}) se = (2.365 + 0.896) x 232.7 = 759 > 600. The candidate: 3091, 3291, 3491, 3691
+  // (ss 2e5, p = 1). Pooled sd sqrt(3.233e6 / 10) = 568.6.
+  const auto b =
+      build_synthetic_report("explain-spread", synth_study_toml(), [](SyntheticStore& st) {
+        fill_synth(st, [](const std::string& algo, const std::string& env) {
+          return algo == "trpo" && env == "Walker2d-v2" ? 3391.0 : paper_mean(algo, env);
+        });
+        const double spread[4] = {-1100, -550, 550, 1100};
+        for (int r = 0; r < 4; ++r) {
+          add_agent(st, "trpo", "Walker2d-v2", 4 + r, std::vector<double>(5, 3391.0 + spread[r]));
+        }
+        add_explain(st, "explain-s", "welford_first_sample_quirk", "candidate S",
+                    {3091, 3291, 3491, 3691});
+      });
+  const ExplainedDifference* d = difference(b->report, kTableCell);
+  ASSERT_NE(d, nullptr);
+  const std::string line = explained_conclusion(*d);
+  const int each = stats::equal_arms_to_detect(600.0, std::sqrt(3.233e6 / 10.0), 0.05, 0.8);
+  EXPECT_GT(each, 8);
+  EXPECT_TRUE(holds(line,
+                    "(+600); at the pooled sd 569 of the table's and the candidates' agents no "
+                    "candidate arm would be against the table cell's 8 agents alone (their "
+                    "standard error is too large): the table's cell and a candidate would need "
+                    "about " +
+                        std::to_string(each) + " agents each."))
       << line;
 }
 

@@ -86,5 +86,39 @@ TEST(Power, ZeroStandardErrorIsExact) {
   EXPECT_THROW(welch_power({3.0, 0.0, 3.0, 4}, {3.0, 0.0, 3.0, 4}, 1.5), InputError);
 }
 
+TEST(Power, AgentsToDetectAgainstAKnownMean) {
+  // b known exactly: n must satisfy (t_{0.975,n-1} + t_{0.8,n-1}) / sqrt(n) <= 1 (sd 1, effect
+  // 1). n = 10: (2.2622 + 0.8834) / 3.1623 = 0.995; n = 9: (2.3060 + 0.8889) / 3 = 1.065.
+  const ArmSummary known{0.0, 0.0, kInf, 0};
+  EXPECT_EQ(agents_to_detect(1.0, 1.0, known, 0.05, 0.8), 10);
+  EXPECT_EQ(agents_to_detect(-1.0, 1.0, known, 0.05, 0.8), 10);  // the sign does not matter
+  EXPECT_EQ(agents_to_detect(100.0, 1.0, known, 0.05, 0.8), 2);
+}
+
+TEST(Power, AgentsToDetectIsTheFewestThatDetect) {
+  const ArmSummary b{3149.0, 600.0 * 600.0 / 32.0, 31.0, 32};
+  const int n = agents_to_detect(358.0, 600.0, b, 0.05, 0.8);
+  ASSERT_GT(n, 2);
+  const auto detectable = [&](int m) {
+    return welch_power({3149.0, 600.0 * 600.0 / m, m - 1.0, m}, b, 0.05).min_detectable;
+  };
+  EXPECT_LE(detectable(n), 358.0);
+  EXPECT_GT(detectable(n - 1), 358.0);
+}
+
+TEST(Power, AgentsToDetectSaysWhenNoArmIsEnough) {
+  // b's own se is 1: even an exact new arm detects only (1.96 + 0.84) * 1 = 2.80 > 2.
+  EXPECT_EQ(agents_to_detect(2.0, 1.0, {0.0, 1.0, kInf, 0}, 0.05, 0.8), 0);
+  EXPECT_THROW(agents_to_detect(NAN, 1.0, {0.0, 0.0, kInf, 0}, 0.05, 0.8), InputError);
+  EXPECT_THROW(agents_to_detect(1.0, -1.0, {0.0, 0.0, kInf, 0}, 0.05, 0.8), InputError);
+}
+
+TEST(Power, EqualArmsToDetectGivesTheSeedCountsOfColasEtAl) {
+  EXPECT_EQ(equal_arms_to_detect(1.0, 1.0, 0.05, 0.8), 17);
+  EXPECT_EQ(equal_arms_to_detect(2.0, 1.0, 0.05, 0.8), 6);
+  EXPECT_EQ(equal_arms_to_detect(0.5, 1.0, 0.05, 0.8), 64);
+  EXPECT_EQ(equal_arms_to_detect(0.001, 1.0, 0.05, 0.8, 1000), 0);
+}
+
 }  // namespace
 }  // namespace codelevel::stats
