@@ -2,7 +2,8 @@
 # Writes the results block near the top of README.md (between the `results:begin` and
 # `results:end` markers) from the committed reports of the shipped results: the "Results" table of
 # reference/results/tables/report/table2/report.md and .../table3/report.md (the paper's budget,
-# ours with n per cell beside the paper's) and of reference/results/quick/report/quick/report.md.
+# ours with n per cell beside the paper's, and the closing line of each differing cell's causes) and
+# of reference/results/quick/report/quick/report.md.
 # Nothing in the block is typed by hand. scripts/regenerate-reports.sh calls this after it has
 # regenerated the reports; tests/harness/readme_results_test.cpp runs it with --check.
 #
@@ -33,6 +34,14 @@ results_section() {
 # The report's "Numbers:" and "Study:" lines (score definition, CI method, agents and budget).
 protocol_lines() {
   grep -E '^- (Numbers|Study):' "$1" || true
+}
+
+# The closing line of each differing cell in the report's "Differences from the paper and what
+# was tested" (what the targeted studies found about its cause), one bullet each.
+differences_lines() {
+  awk '/^## Differences from the paper/ {on = 1; next}
+       on && /^## / {exit}
+       on && /^  \*\*.*\*\*$/ {s = $0; sub(/^  /, "", s); print "- Why it differs: " s}' "$1"
 }
 
 # Per task of the attribution report: PPO's clip's main effect, the optimizations whose main
@@ -77,6 +86,12 @@ block() {
     protocol_lines "$rep"
     echo
     results_section "$rep"
+    local why
+    why=$(differences_lines "$rep")
+    if [ -n "$why" ]; then
+      echo
+      echo "$why"
+    fi
   done
   local attr=reference/results/attribution/report/attribution/report.md
   if [ -f "$attr" ]; then
