@@ -143,6 +143,8 @@ std::string joined(const std::vector<std::string>& items) {
 
 }  // namespace
 
+bool differs(Verdict v) { return v == Verdict::higher || v == Verdict::lower; }
+
 ExplainedDifferences explain_differences(
     const StudyResults& results, const std::vector<CellSummary>& summaries,
     const std::vector<std::optional<PaperComparison>>& comparisons, stats::Score score,
@@ -161,10 +163,14 @@ ExplainedDifferences explain_differences(
     }
   }
   for (std::size_t i = 0; i < summaries.size(); ++i) {
-    if (!comparisons[i] ||
-        (comparisons[i]->verdict != Verdict::higher && comparisons[i]->verdict != Verdict::lower)) {
-      continue;
-    }
+    if (!comparisons[i]) continue;
+    // A cell a study declares it explains stays listed once its CI overlaps the paper's (it
+    // differed at fewer agents), so what was tested about it stays in the report.
+    const std::string name = cell_string(summaries[i].cell->key);
+    const bool declared = std::any_of(links.begin(), links.end(), [&](const auto& kv) {
+      return kv.second.declaration.cell == name;
+    });
+    if (!differs(comparisons[i]->verdict) && !declared) continue;
     ExplainedDifference d{.ours = summaries[i],
                           .vs_paper = *comparisons[i],
                           .studies = {},
@@ -190,8 +196,9 @@ ExplainedDifferences explain_differences(
 
 std::string explained_differences_method(double alpha) {
   return fmt::format(
-      "Each cell whose {0:g}% CI excludes the paper's, with the studies that declare they explain "
-      "it ([report] explains) and each of their cells: mean [{0:g}% CI] (n), its verdict against "
+      "Each cell whose {0:g}% CI excludes the paper's, and each cell a study declares it explains "
+      "([report] explains) after its CI has come to overlap the paper's, with those studies and "
+      "each of their cells: mean [{0:g}% CI] (n), its verdict against "
       "the paper's CI, and its difference to this table's cell with a two-sided Welch t-test (p < "
       "{1:g} counts as moving the score, not corrected for the number of cells tested). A cell "
       "that shares runs with the table's cell runs the table's own configuration: it is tested "
@@ -298,6 +305,22 @@ std::string explained_conclusion(const ExplainedDifference& d) {
   }
   const std::string p = fmt::format("Welch p < {:g}", d.alpha);
   std::string s = cell + ": ";
+  if (!differs(d.vs_paper.verdict)) {
+    // No difference is left to explain: say so, and what the studies found.
+    s += fmt::format("{} now ({}), so no difference is left to explain",
+                     verdict_text(d.vs_paper.verdict), fmt_signed_int(d.vs_paper.diff));
+    std::vector<std::string> tested = still;
+    tested.insert(tested.end(), away.begin(), away.end());
+    if (!toward.empty()) s += "; toward the paper's value (" + p + "): " + joined(toward);
+    if (!tested.empty())
+      s += "; tested without moving the score toward it (no " + p + "): " + joined(tested);
+    if (!untestable.empty() || !not_run.empty()) {
+      std::vector<std::string> rest = untestable;
+      rest.insert(rest.end(), not_run.begin(), not_run.end());
+      s += "; not tested: " + joined(rest);
+    }
+    return s + ".";
+  }
   if (!toward.empty()) {
     s += "moved toward the paper's value (" + p + ") by changing " + joined(toward);
     if (!still.empty()) s += "; not distinguishably by changing " + joined(still);

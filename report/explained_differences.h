@@ -66,7 +66,11 @@ struct ExplainedDifference {
   std::vector<std::pair<stats::Score, Verdict>> other_scores;
 };
 
-// Every differing cell of a table, and notes on declarations naming a cell it lacks.
+// Whether a verdict is a difference from the paper (ours higher or lower).
+bool differs(Verdict v);
+
+// Every differing cell of a table and every cell a study declares it explains, and notes on
+// declarations naming a cell the table lacks.
 struct ExplainedDifferences {
   std::vector<ExplainedDifference> cells;  // in the order of the table's summaries
   std::vector<std::string> notes;          // one sentence each

@@ -41,7 +41,7 @@ protocol_lines() {
 differences_lines() {
   awk '/^## Differences from the paper/ {on = 1; next}
        on && /^## / {exit}
-       on && /^  \*\*.*\*\*$/ {s = $0; sub(/^  /, "", s); print "- Why it differs: " s}' "$1"
+       on && /^  \*\*.*\*\*$/ {s = $0; sub(/^  /, "", s); print "- What was tested: " s}' "$1"
 }
 
 # Per task of the attribution report: PPO's clip's main effect, the optimizations whose main

@@ -306,6 +306,24 @@ TEST(ExplainedDifferences, ATableCellTooSpreadForAnyCandidateSaysBothArmsMustGro
       << line;
 }
 
+TEST(ExplainedDifferences, ADeclaredCellStaysListedOnceItsCiOverlapsThePaper) {
+  // Every cell at the paper's mean (trpo/Walker2d-v2: 2731, 2771, 2811, 2851, mean 2791); the
+  // candidate's 2691, 2791, 2891, 2991 (mean 2841) does not move it (p far above 0.05).
+  const auto b = build_synthetic_report("explain-now", synth_study_toml(), [](SyntheticStore& st) {
+    fill_synth(st);
+    add_explain(st, "explain-n", "welford_first_sample_quirk", "candidate N",
+                {2691, 2791, 2891, 2991});
+  });
+  ASSERT_EQ(b->report.explained.cells.size(), 1u);
+  const ExplainedDifference& d = b->report.explained.cells[0];
+  EXPECT_EQ(d.vs_paper.verdict, Verdict::overlap);
+  EXPECT_FALSE(d.studies.at(0).cells.at(1).moved);
+  EXPECT_EQ(explained_conclusion(d),
+            "trpo/Walker2d-v2: CIs overlap now (+0), so no difference is left to explain; tested "
+            "without moving the score toward it (no Welch p < 0.05): candidate N.");
+  EXPECT_TRUE(holds(section(b->report), "- trpo/Walker2d-v2: ours 2791")) << section(b->report);
+}
+
 TEST(ExplainedDifferences, MovingTheScoreAwayFromThePaperDoesNotExplainIt) {
   // 3481, 3521, 3561, 3601 (mean 3541) vs the 8: +150, t = +3.074, p = 0.0118, away from 2791.
   const auto b = build_synthetic_report("explain-away", synth_study_toml(), [](SyntheticStore& st) {

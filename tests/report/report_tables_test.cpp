@@ -86,7 +86,7 @@ Synthetic Table 2 check
 
 ## Differences from the paper and what was tested
 
-Each cell whose 95% CI excludes the paper's, with the studies that declare they explain it ([report] explains) and each of their cells: mean [95% CI] (n), its verdict against the paper's CI, and its difference to this table's cell with a two-sided Welch t-test (p < 0.05 counts as moving the score, not corrected for the number of cells tested). A cell that shares runs with the table's cell runs the table's own configuration: it is tested against the table cell's other agents only (independent samples) and does not count as a candidate's effect.
+Each cell whose 95% CI excludes the paper's, and each cell a study declares it explains ([report] explains) after its CI has come to overlap the paper's, with those studies and each of their cells: mean [95% CI] (n), its verdict against the paper's CI, and its difference to this table's cell with a two-sided Welch t-test (p < 0.05 counts as moving the score, not corrected for the number of cells tested). A cell that shares runs with the table's cell runs the table's own configuration: it is tested against the table cell's other agents only (independent samples) and does not count as a candidate's effect.
 
 - trpo/Walker2d-v2: ours 2991 [2951, 3031] (n=4), paper 2791 [2709, 2873]: ours higher, +200 (+7.2%)
 
