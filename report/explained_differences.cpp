@@ -305,10 +305,23 @@ std::string explained_conclusion(const ExplainedDifference& d) {
   }
   const std::string p = fmt::format("Welch p < {:g}", d.alpha);
   std::string s = cell + ": ";
-  if (!differs(d.vs_paper.verdict)) {
+  const bool separated = d.vs_paper_test && d.vs_paper_test->p_value < d.alpha;
+  if (!differs(d.vs_paper.verdict) && separated) {
+    // The CIs overlap but the means still differ: the difference stays open.
+    const stats::WelchPower& w = *d.vs_paper_test;
+    s += fmt::format(
+        "{} now, but a Welch test against the paper's mean and CI still separates them ({} [{}, "
+        "{}], p = {:.2g}); ",
+        verdict_text(d.vs_paper.verdict), fmt_signed_int(w.diff), fmt_signed_int(w.ci_lo),
+        fmt_signed_int(w.ci_hi), w.p_value);
+  } else if (!differs(d.vs_paper.verdict)) {
     // No difference is left to explain: say so, and what the studies found.
-    s += fmt::format("{} now ({}), so no difference is left to explain",
-                     verdict_text(d.vs_paper.verdict), fmt_signed_int(d.vs_paper.diff));
+    s += fmt::format("{} now ({}){}, so no difference is left to explain",
+                     verdict_text(d.vs_paper.verdict), fmt_signed_int(d.vs_paper.diff),
+                     d.vs_paper_test ? fmt::format(" and a Welch test against the paper's mean and "
+                                                   "CI does not separate them (p = {:.2g})",
+                                                   d.vs_paper_test->p_value)
+                                     : std::string());
     std::vector<std::string> tested = still;
     tested.insert(tested.end(), away.begin(), away.end());
     if (!toward.empty()) s += "; toward the paper's value (" + p + "): " + joined(toward);

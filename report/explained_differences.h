@@ -26,6 +26,7 @@
 #include "report/stored_results.h"
 #include "stats/bootstrap.h"
 #include "stats/hypothesis_tests.h"
+#include "stats/power.h"
 #include "stats/scores.h"
 
 namespace codelevel::report {
@@ -64,6 +65,9 @@ struct ExplainedDifference {
   // The same agents' verdict against the paper under the other score definitions (the report's
   // "scores" aggregate; empty if not declared), in score_definition_order().
   std::vector<std::pair<stats::Score, Verdict>> other_scores;
+  // The Welch test of our agents against the paper's published mean and CI (the regression
+  // check's; absent without one): it can separate the means while the two CIs still overlap.
+  std::optional<stats::WelchPower> vs_paper_test;
 };
 
 // Whether a verdict is a difference from the paper (ours higher or lower).

@@ -385,6 +385,11 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
     r.paper_check =
         check_against_paper(r.summaries, r.paper_cells, d, *r.paper, *r.tolerance, alpha);
     r.paper_check_cells = check_cells(r.summaries, *r.paper_check);
+    for (ExplainedDifference& e : r.explained.cells) {
+      for (const CellCheck& c : r.paper_check->cells) {
+        if (c.cell == cell_string(e.ours.cell->key)) e.vs_paper_test = c.test;
+      }
+    }
   }
   if (options.reference && r.tolerance) {
     r.reference_summaries = summarize_cells(*options.reference, options.score, options.bootstrap);

@@ -322,6 +322,26 @@ TEST(ExplainedDifferences, ADeclaredCellStaysListedOnceItsCiOverlapsThePaper) {
             "trpo/Walker2d-v2: CIs overlap now (+0), so no difference is left to explain; tested "
             "without moving the score toward it (no Welch p < 0.05): candidate N.");
   EXPECT_TRUE(holds(section(b->report), "- trpo/Walker2d-v2: ours 2791")) << section(b->report);
+
+  // With the regression check's Welch test against the paper's mean and CI: overlapping CIs
+  // whose means the test does not separate leave nothing to explain; a separating test keeps the
+  // difference open, and the line goes on as for a differing cell.
+  ExplainedDifference e = d;
+  stats::WelchPower w;
+  w.diff = 272.0;
+  w.ci_lo = 30.0;
+  w.ci_hi = 514.0;
+  w.p_value = 0.3;
+  e.vs_paper_test = w;
+  EXPECT_TRUE(holds(explained_conclusion(e),
+                    "trpo/Walker2d-v2: CIs overlap now (+0) and a Welch test against the paper's "
+                    "mean and CI does not separate them (p = 0.3), so no difference is left to "
+                    "explain; tested without moving"));
+  e.vs_paper_test->p_value = 0.029;
+  EXPECT_TRUE(holds(explained_conclusion(e),
+                    "trpo/Walker2d-v2: CIs overlap now, but a Welch test against the paper's mean "
+                    "and CI still separates them (+272 [+30, +514], p = 0.029); unexplained by the "
+                    "tested candidates (no Welch p < 0.05): candidate N; with 80% power"));
 }
 
 TEST(ExplainedDifferences, MovingTheScoreAwayFromThePaperDoesNotExplainIt) {

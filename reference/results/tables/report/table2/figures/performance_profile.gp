@@ -13,6 +13,6 @@ plot 'performance_profile.dat' index 0 using 1:3:4 with filledcurves fc rgb '#1f
      'performance_profile.dat' index 1 using 1:3:4 with filledcurves fc rgb '#ff7f0e' notitle, \
      'performance_profile.dat' index 1 using 1:2 with steps lc rgb '#ff7f0e' lw 2 title 'PPO-M (53 agents)', \
      'performance_profile.dat' index 2 using 1:3:4 with filledcurves fc rgb '#d62728' notitle, \
-     'performance_profile.dat' index 2 using 1:2 with steps lc rgb '#d62728' lw 2 title 'TRPO (52 agents)', \
+     'performance_profile.dat' index 2 using 1:2 with steps lc rgb '#d62728' lw 2 title 'TRPO (53 agents)', \
      'performance_profile.dat' index 3 using 1:3:4 with filledcurves fc rgb '#9467bd' notitle, \
-     'performance_profile.dat' index 3 using 1:2 with steps lc rgb '#9467bd' lw 2 title 'TRPO+ (52 agents)'
+     'performance_profile.dat' index 3 using 1:2 with steps lc rgb '#9467bd' lw 2 title 'TRPO+ (53 agents)'
