@@ -246,12 +246,13 @@ std::string explain_cell_text(const ExplainCell& c) {
   return s + (c.moved ? ": moved the score" : "");
 }
 
-// Sum of squared deviations from the mean and its degrees of freedom (n - 1), for pooling.
+// Adds x's sum of squared deviations from its mean and its degrees of freedom (n - 1), for
+// pooling (from stats::arm_from_sample: se2 = ss / (n - 1) / n).
 void add_spread(const std::vector<double>& x, double& ss, double& df) {
   if (x.size() < 2) return;
-  const double m = stats::mean_of(x);
-  for (double v : x) ss += (v - m) * (v - m);
-  df += static_cast<double>(x.size()) - 1.0;
+  const stats::ArmSummary a = stats::arm_from_sample(x);
+  ss += a.se2 * a.n * a.df;
+  df += a.df;
 }
 
 // How many agents a candidate arm would need to detect the difference to the paper against the
