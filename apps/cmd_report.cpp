@@ -57,7 +57,8 @@ int run_report(const Args& args) {
   po::options_description desc(
       "codelevel report: tables, figures and an HTML report of a study, compared with the "
       "paper");
-  std::string store, study, score, out_dir, reference_store, ci = "percentile", generator;
+  std::string store, study, score, out_dir, reference_store, ci = "percentile", generator,
+                                                             family_wise = "holm";
   std::vector<std::string> formats;
   int resamples = 1000;
   std::uint64_t seed = 0;
@@ -86,6 +87,10 @@ int run_report(const Args& args) {
       "tolerance", po::value(&tolerance),
       "with --check: the relative minimum effect to detect (e.g. 0.15), instead of the study's "
       "[tolerance] relative")(
+      "family-wise", po::value(&family_wise)->default_value("holm"),
+      "the regression checks (--check and the report section): holm (default: a check's cells are "
+      "one family, Holm's step-down keeps "
+      "the chance of any false REGRESSION <= 1 - confidence) | none (each cell tested alone)")(
       "reference-store", po::value(&reference_store),
       "with --check: a result store of the same study and protocol to compare with, cell by "
       "cell")("resamples", po::value(&resamples)->default_value(1000), "bootstrap resamples")(
@@ -127,6 +132,7 @@ int run_report(const Args& args) {
   stats::validate(opt.bootstrap);
   opt.store_label = store;
   opt.generator_version = vm.count("generator") ? generator : code_version();
+  opt.family_wise = report::parse_family_wise(family_wise);
   if (vm.count("tolerance")) {
     if (!(tolerance > 0.0 && std::isfinite(tolerance))) {
       throw InputError("--tolerance must be a positive number, got " + std::to_string(tolerance));

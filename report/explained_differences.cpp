@@ -306,23 +306,42 @@ std::string explained_conclusion(const ExplainedDifference& d) {
   }
   const std::string p = fmt::format("Welch p < {:g}", d.alpha);
   std::string s = cell + ": ";
-  const bool separated = d.vs_paper_test && d.vs_paper_test->p_value < d.alpha;
+  const bool holm = d.vs_paper_test && d.vs_paper_family > 0;
+  const bool separated =
+      d.vs_paper_test && (holm ? d.vs_paper_adjusted_p : d.vs_paper_test->p_value) < d.alpha;
+  // "p = 0.024", and under Holm ", Holm-adjusted over the 12 cells checked p = 0.29".
+  const auto p_text = [&d, holm] {
+    std::string t = fmt::format("p = {:.2g}", d.vs_paper_test->p_value);
+    if (holm) {
+      t += fmt::format(", Holm-adjusted over the {} cells checked p = {:.2g}", d.vs_paper_family,
+                       d.vs_paper_adjusted_p);
+    }
+    return t;
+  };
   if (!differs(d.vs_paper.verdict) && separated) {
     // The CIs overlap but the means still differ: the difference stays open.
     const stats::WelchPower& w = *d.vs_paper_test;
     s += fmt::format(
         "{} now, but a Welch test against the paper's mean and CI still separates them ({} [{}, "
-        "{}], p = {:.2g}); ",
+        "{}], {}); ",
         verdict_text(d.vs_paper.verdict), fmt_signed_int(w.diff), fmt_signed_int(w.ci_lo),
-        fmt_signed_int(w.ci_hi), w.p_value);
+        fmt_signed_int(w.ci_hi), p_text());
   } else if (!differs(d.vs_paper.verdict)) {
     // No difference is left to explain: say so, and what the studies found.
+    std::string test;
+    if (d.vs_paper_test && d.vs_paper_test->p_value < d.alpha) {
+      test = fmt::format(
+          " and a Welch test against the paper's mean and CI separates them only before the "
+          "correction for the {} cells checked ({})",
+          d.vs_paper_family, p_text());
+    } else if (d.vs_paper_test) {
+      test = fmt::format(
+          " and a Welch test against the paper's mean and CI does not separate "
+          "them ({})",
+          p_text());
+    }
     s += fmt::format("{} now ({}){}, so no difference is left to explain",
-                     verdict_text(d.vs_paper.verdict), fmt_signed_int(d.vs_paper.diff),
-                     d.vs_paper_test ? fmt::format(" and a Welch test against the paper's mean and "
-                                                   "CI does not separate them (p = {:.2g})",
-                                                   d.vs_paper_test->p_value)
-                                     : std::string());
+                     verdict_text(d.vs_paper.verdict), fmt_signed_int(d.vs_paper.diff), test);
     std::vector<std::string> tested = still;
     tested.insert(tested.end(), away.begin(), away.end());
     if (!toward.empty()) s += "; toward the paper's value (" + p + "): " + joined(toward);

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstddef>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -68,6 +69,10 @@ struct ExplainedDifference {
   // The Welch test of our agents against the paper's published mean and CI (the regression
   // check's; absent without one): it can separate the means while the two CIs still overlap.
   std::optional<stats::WelchPower> vs_paper_test;
+  // That test's Holm-adjusted p over the regression check's family of `vs_paper_family` cells
+  // (NaN, family 0, when the check tests each cell alone): it decides "separates them".
+  double vs_paper_adjusted_p = std::numeric_limits<double>::quiet_NaN();
+  int vs_paper_family = 0;
 };
 
 // Whether a verdict is a difference from the paper (ours higher or lower).

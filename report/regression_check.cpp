@@ -6,6 +6,9 @@
 
 #include <fmt/format.h>
 
+#include "common/error.h"
+#include "stats/multiple_testing.h"
+
 namespace codelevel::report {
 
 namespace {
@@ -27,6 +30,8 @@ std::optional<CellCheck> own_side(const CellSummary& s) {
   c.reference_mean = kNaN;
   c.tolerance = kNaN;
   c.power_at_tolerance = kNaN;
+  c.adjusted_p = kNaN;
+  c.min_detectable = kNaN;
   if (s.excluded) {
     c.outcome = CheckOutcome::regression;
     c.reason = "diverged: " + *s.excluded;
@@ -57,7 +62,8 @@ std::optional<CellCheck> own_side(const CellSummary& s) {
   return std::nullopt;
 }
 
-// The check of a cell whose arms both exist.
+// The check of a cell whose arms both exist; its outcome is decided with the rest of its family
+// (decide_family).
 CellCheck compare(const CellSummary& s, const stats::ArmSummary& reference,
                   double relative_tolerance, double alpha, double power) {
   CellCheck c;
@@ -65,24 +71,40 @@ CellCheck compare(const CellSummary& s, const stats::ArmSummary& reference,
   c.ours_mean = *s.mean;
   c.reference_mean = reference.mean;
   c.tolerance = relative_tolerance * std::abs(reference.mean);
-  const stats::WelchPower w =
-      stats::welch_power(stats::arm_from_sample(s.scores), reference, alpha, power);
-  c.test = w;
-  c.power_at_tolerance = stats::welch_power_at(c.tolerance, w.se, w.df, alpha);
-  c.outcome = classify(w, c.tolerance);
-  switch (c.outcome) {
-    case CheckOutcome::regression:
-      c.reason = std::string(w.diff < 0 ? "ours lower" : "ours higher") +
-                 ", and the CI of the difference is not within the tolerance";
-      break;
-    case CheckOutcome::consistent:
-      c.reason = "no difference beyond the tolerance, adequately powered";
-      break;
-    case CheckOutcome::inconclusive:
-      c.reason = "underpowered: these agents cannot detect the tolerance with 80% power";
-      break;
-  }
+  c.test = stats::welch_power(stats::arm_from_sample(s.scores), reference, alpha, power);
   return c;
+}
+
+// Decides the outcome of every cell with both arms, as one family (regression_check.h).
+void decide_family(RegressionCheck& r) {
+  std::vector<double> p;
+  for (const CellCheck& c : r.cells) p.push_back(c.test ? c.test->p_value : kNaN);
+  r.family = stats::family_size(p);
+  const bool holm = r.family_wise == FamilyWise::holm;
+  const std::vector<double> adjusted = holm ? stats::holm_adjusted(p) : p;
+  r.power_alpha = holm && r.family > 1 ? r.alpha / r.family : r.alpha;
+  for (std::size_t i = 0; i < r.cells.size(); ++i) {
+    CellCheck& c = r.cells[i];
+    if (!c.test) continue;
+    const stats::WelchPower& w = *c.test;
+    c.adjusted_p = adjusted[i];
+    c.min_detectable = stats::min_detectable_at(w.se, w.df, r.power_alpha, r.power);
+    c.power_at_tolerance = stats::welch_power_at(c.tolerance, w.se, w.df, r.power_alpha);
+    const bool detected = holm ? c.adjusted_p < r.alpha : (w.ci_lo > 0.0 || w.ci_hi < 0.0);
+    c.outcome = classify(w, c.tolerance, detected, c.min_detectable);
+    switch (c.outcome) {
+      case CheckOutcome::regression:
+        c.reason = std::string(w.diff < 0 ? "ours lower" : "ours higher") +
+                   ", and the CI of the difference is not within the tolerance";
+        break;
+      case CheckOutcome::consistent:
+        c.reason = "no difference beyond the tolerance, adequately powered";
+        break;
+      case CheckOutcome::inconclusive:
+        c.reason = "underpowered: these agents cannot detect the tolerance with 80% power";
+        break;
+    }
+  }
 }
 
 CellCheck not_comparable(const CellSummary& s, const std::string& reason) {
@@ -94,6 +116,8 @@ CellCheck not_comparable(const CellSummary& s, const std::string& reason) {
   c.reference_mean = kNaN;
   c.tolerance = kNaN;
   c.power_at_tolerance = kNaN;
+  c.adjusted_p = kNaN;
+  c.min_detectable = kNaN;
   return c;
 }
 
@@ -137,22 +161,36 @@ int RegressionCheck::count(CheckOutcome o) const {
                                         [o](const CellCheck& c) { return c.outcome == o; }));
 }
 
+std::string family_wise_id(FamilyWise f) { return f == FamilyWise::holm ? "holm" : "none"; }
+
+FamilyWise parse_family_wise(const std::string& id) {
+  if (id == "holm") return FamilyWise::holm;
+  if (id == "none") return FamilyWise::none;
+  throw InputError("unknown family-wise correction '" + id + "' (expected holm or none)");
+}
+
 CheckOutcome classify(const stats::WelchPower& w, double tolerance) {
-  const bool detected = w.ci_lo > 0.0 || w.ci_hi < 0.0;
+  return classify(w, tolerance, w.ci_lo > 0.0 || w.ci_hi < 0.0, w.min_detectable);
+}
+
+CheckOutcome classify(const stats::WelchPower& w, double tolerance, bool detected,
+                      double min_detectable) {
   const bool within = w.ci_lo > -tolerance && w.ci_hi < tolerance;
   if (detected && !within) return CheckOutcome::regression;
-  return w.min_detectable <= tolerance ? CheckOutcome::consistent : CheckOutcome::inconclusive;
+  return min_detectable <= tolerance ? CheckOutcome::consistent : CheckOutcome::inconclusive;
 }
 
 RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
                                     const std::vector<std::optional<stats::PaperCell>>& paper_cells,
                                     const Study& study, const stats::PaperTable& paper,
-                                    double relative_tolerance, double alpha) {
+                                    double relative_tolerance, double alpha,
+                                    FamilyWise family_wise) {
   RegressionCheck r;
   r.reference = "the paper (" + paper.source + ")";
   r.reference_short = "paper";
   r.relative_tolerance = relative_tolerance;
   r.alpha = alpha;
+  r.family_wise = family_wise;
   if (paper.steps && *paper.steps != study.steps) {
     r.protocol_differences.push_back(
         fmt::format("budget {} env steps per agent, the paper's {}", study.steps, *paper.steps));
@@ -189,18 +227,21 @@ RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
             : stats::ArmSummary{p.mean, 0.0, std::numeric_limits<double>::infinity(), 0};
     r.cells.push_back(compare(s, arm, relative_tolerance, alpha, r.power));
   }
+  decide_family(r);
   return r;
 }
 
 RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, const Study& study,
                                         const std::vector<CellSummary>& reference,
                                         const Study& reference_study, const std::string& label,
-                                        double relative_tolerance, double alpha) {
+                                        double relative_tolerance, double alpha,
+                                        FamilyWise family_wise) {
   RegressionCheck r;
   r.reference = "reference store " + label;
   r.reference_short = "reference";
   r.relative_tolerance = relative_tolerance;
   r.alpha = alpha;
+  r.family_wise = family_wise;
   if (study.steps != reference_study.steps) {
     r.protocol_differences.push_back(fmt::format(
         "budget {} env steps per agent, the reference's {}", study.steps, reference_study.steps));
@@ -260,6 +301,7 @@ RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, co
     r.cells.push_back(
         compare(s, stats::arm_from_sample(ref->scores), relative_tolerance, alpha, r.power));
   }
+  decide_family(r);
   return r;
 }
 

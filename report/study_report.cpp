@@ -382,12 +382,17 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   const double alpha = 1.0 - options.bootstrap.confidence;
   r.tolerance = options.tolerance ? options.tolerance : d.tolerance;
   if (r.paper && r.tolerance) {
-    r.paper_check =
-        check_against_paper(r.summaries, r.paper_cells, d, *r.paper, *r.tolerance, alpha);
+    r.paper_check = check_against_paper(r.summaries, r.paper_cells, d, *r.paper, *r.tolerance,
+                                        alpha, options.family_wise);
     r.paper_check_cells = check_cells(r.summaries, *r.paper_check);
     for (ExplainedDifference& e : r.explained.cells) {
       for (const CellCheck& c : r.paper_check->cells) {
-        if (c.cell == cell_string(e.ours.cell->key)) e.vs_paper_test = c.test;
+        if (c.cell != cell_string(e.ours.cell->key)) continue;
+        e.vs_paper_test = c.test;
+        if (r.paper_check->family_wise == FamilyWise::holm && r.paper_check->family > 1) {
+          e.vs_paper_adjusted_p = c.adjusted_p;
+          e.vs_paper_family = r.paper_check->family;
+        }
       }
     }
   }
@@ -395,7 +400,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
     r.reference_summaries = summarize_cells(*options.reference, options.score, options.bootstrap);
     r.reference_check =
         check_against_reference(r.summaries, d, r.reference_summaries, options.reference->study,
-                                options.reference_label, *r.tolerance, alpha);
+                                options.reference_label, *r.tolerance, alpha, options.family_wise);
   }
   if (r.declaration.has_aggregate("rliable")) {
     r.aggregates = build_aggregates(r.summaries, d, r.paper, options.bootstrap);

@@ -41,6 +41,7 @@ struct ReportOptions {
                                               // the study's [tolerance] relative
   const StudyResults* reference = nullptr;    // reference store's results to check against
   std::string reference_label;                // how the reference store is named
+  FamilyWise family_wise = FamilyWise::holm;  // how each check's cells are tested together
   int max_curve_points = 100;                 // learning curves are thinned to about this many
                                               // points (iterations)
 };

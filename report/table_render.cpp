@@ -68,13 +68,18 @@ std::string check_cell_line(const RegressionCheck& check, const CellCheck& c) {
   std::string s = c.cell + ": " + check_outcome_text(c.outcome) + ": " + c.reason;
   if (!c.test) return s;
   const stats::WelchPower& w = *c.test;
+  const bool holm = check.family_wise == FamilyWise::holm && check.family > 1;
   s += fmt::format("; ours {} vs {} {}, difference {} [{}, {}] ({:g}% CI), p = {:.3g}",
                    fmt_int(c.ours_mean), check.reference_short, fmt_int(c.reference_mean),
                    fmt_signed_int(w.diff), fmt_signed_int(w.ci_lo), fmt_signed_int(w.ci_hi),
                    (1.0 - check.alpha) * 100.0, w.p_value);
+  if (holm) s += fmt::format(", Holm-adjusted p = {:.3g}", c.adjusted_p);
   s += fmt::format(
-      "; smallest detectable difference {} (tolerance {}), power {:.2f} at the tolerance",
-      fmt_int(w.min_detectable), fmt_int(c.tolerance), c.power_at_tolerance);
+      "; smallest detectable difference {}{} (tolerance {}), power {:.2f} at the "
+      "tolerance",
+      fmt_int(c.min_detectable),
+      holm ? fmt::format(" at level {:.2g}", check.power_alpha) : std::string(),
+      fmt_int(c.tolerance), c.power_at_tolerance);
   return s;
 }
 
@@ -84,6 +89,18 @@ std::vector<std::string> check_header_lines(const RegressionCheck& c) {
       "check against {}: tolerance {:g}% of the reference mean as the minimum effect to detect; "
       "two-sided Welch test at alpha {:g}, {:g}% power required",
       c.reference, c.relative_tolerance * 100.0, c.alpha, c.power * 100.0));
+  if (c.family_wise == FamilyWise::holm && c.family > 1) {
+    out.push_back(fmt::format(
+        "family-wise: the {} cells compared are one family (Holm's step-down): a cell differs "
+        "when its Holm-adjusted p < {:g}, so the chance of any false REGRESSION is <= {:g}; the "
+        "power is required at the Bonferroni level {:g}/{} = {:.2g}, a lower bound on Holm's",
+        c.family, c.alpha, c.alpha, c.alpha, c.family, c.power_alpha));
+  } else if (c.family_wise == FamilyWise::none && c.family > 1) {
+    out.push_back(fmt::format(
+        "family-wise: none (--family-wise none): each of the {} cells compared is tested alone at "
+        "alpha {:g}, so a false REGRESSION somewhere is more likely than {:g}",
+        c.family, c.alpha, c.alpha));
+  }
   for (const std::string& p : c.protocol_differences) out.push_back("protocol difference: " + p);
   for (const std::string& p : c.protocol_notes) out.push_back("protocol note: " + p);
   return out;
@@ -373,7 +390,7 @@ std::string render_csv(const StudyReport& r) {
   o << "kind,study,reduced,cell,algo,env,grid,score,agents,failed,unfinished,no_score,mean,"
        "ci_lo,ci_hi,ci_method,confidence,resamples,seed,paper_mean,paper_ci_lo,paper_ci_hi,"
        "paper_recomputed,verdict,verdict_reason,diff,rel_diff,tolerance,check,check_reason,"
-       "min_detectable_diff,power_at_tolerance\n";
+       "min_detectable_diff,power_at_tolerance,check_p,check_adjusted_p\n";
   const std::string method_conf = fmt::format("{},{},{}", stats::ci_method_name(b.method),
                                               fmt_exact(b.confidence), b.resamples);
   const std::string tol = r.tolerance ? fmt_exact(*r.tolerance) : "";
@@ -410,10 +427,12 @@ std::string render_csv(const StudyReport& r) {
     o << "," << tol << ",";
     if (const CellCheck* chk = r.paper_check_of(i)) {
       o << check_outcome_id(chk->outcome) << "," << csv_field(chk->reason) << ","
-        << (chk->test ? fmt_exact(chk->test->min_detectable) : "") << ","
-        << (chk->test ? fmt_exact(chk->power_at_tolerance) : "");
+        << (chk->test ? fmt_exact(chk->min_detectable) : "") << ","
+        << (chk->test ? fmt_exact(chk->power_at_tolerance) : "") << ","
+        << (chk->test ? fmt_exact(chk->test->p_value) : "") << ","
+        << (chk->test ? fmt_exact(chk->adjusted_p) : "");
     } else {
-      o << ",,,";
+      o << ",,,,,";
     }
     o << "\n";
   }
@@ -433,7 +452,7 @@ std::string render_csv(const StudyReport& r) {
     } else {
       o << ",";
     }
-    o << ",,,,,\n";
+    o << ",,,,,,,\n";
   }
   const auto stat_row = [&](const std::string& kind, const std::string& cell,
                             const std::string& algo, const std::optional<stats::StatCi>& v,
@@ -447,7 +466,7 @@ std::string render_csv(const StudyReport& r) {
     } else {
       o << ",,," << method_conf << ",";
     }
-    o << ",,,,,,,,,,,,,\n";
+    o << ",,,,,,,,,,,,,,,\n";
   };
   for (const AlgoAggregate& g : r.aggregates.algos) {
     stat_row("iqm", "iqm/" + g.algo, g.algo, g.iqm, g.agents);

@@ -104,8 +104,14 @@ WelchPower welch_power(const ArmSummary& a, const ArmSummary& b, double alpha, d
   } else {
     w.p_value = 2.0 * t_cdf(-std::abs(w.diff) / w.se, w.df);
   }
-  w.min_detectable = (w.critical + t_quantile(power, w.df)) * w.se;
+  w.min_detectable = min_detectable_at(w.se, w.df, alpha, power);
   return w;
+}
+
+double min_detectable_at(double se, double df, double alpha, double power) {
+  check_level(alpha, "alpha");
+  check_level(power, "power");
+  return (t_quantile(1.0 - alpha / 2.0, df) + t_quantile(power, df)) * se;
 }
 
 namespace {

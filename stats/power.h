@@ -55,6 +55,11 @@ struct WelchPower {
 // min_detectable. Throws codelevel::InputError for invalid levels or non-finite arms.
 WelchPower welch_power(const ArmSummary& a, const ArmSummary& b, double alpha, double power = 0.8);
 
+// The smallest difference the level-alpha two-sided test with standard error `se` and `df`
+// degrees of freedom detects with `power`: (t_{1-alpha/2, df} + t_{power, df}) se, score units.
+// Throws codelevel::InputError for invalid levels.
+double min_detectable_at(double se, double df, double alpha, double power);
+
 // Power of the level-alpha two-sided test with standard error `se` and `df` degrees of freedom
 // to detect a true difference `effect` (header formula; 1 if se = 0 and effect != 0).
 double welch_power_at(double effect, double se, double df, double alpha);

@@ -148,6 +148,22 @@ TEST(RegressionCheckCli, ToleranceOptionStandsInForAStudyWithoutOne) {
   EXPECT_EQ(r.status, 2) << r.err;
 }
 
+TEST(RegressionCheckCli, FamilyWiseModeIsNamedInTheCheckAndAnUnknownOneIsRejected) {
+  const Paths p = setup("family", paper_budget_toml());
+  const std::string store = make_store(p.dir + "/ours.db", paper_budget_toml(), 40, 40);
+  auto r = run_split(check_args(p, store));
+  EXPECT_NE(r.out.find("family-wise: the 8 cells compared are one family (Holm's step-down)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("Holm-adjusted p = "), std::string::npos) << r.out;
+  r = run_split(check_args(p, store, "--family-wise none"));
+  EXPECT_NE(r.out.find("family-wise: none"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("Holm-adjusted"), std::string::npos) << r.out;
+  r = run_split(check_args(p, store, "--family-wise bonferroni"));
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find("unknown family-wise correction 'bonferroni'"), std::string::npos) << r.err;
+}
+
 TEST(RegressionCheckCli, HelpDocumentsExitCodesAndShowsConfidenceAsTyped) {
   const auto r = run_split("report --help");
   EXPECT_EQ(r.status, 0);

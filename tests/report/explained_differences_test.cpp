@@ -342,6 +342,22 @@ TEST(ExplainedDifferences, ADeclaredCellStaysListedOnceItsCiOverlapsThePaper) {
                     "trpo/Walker2d-v2: CIs overlap now, but a Welch test against the paper's mean "
                     "and CI still separates them (+272 [+30, +514], p = 0.029); unexplained by the "
                     "tested candidates (no Welch p < 0.05): candidate N; with 80% power"));
+  // Under the check's Holm correction over 12 cells the adjusted p decides: 0.29 leaves nothing
+  // to explain and says the raw test separated them only before the correction; 0.012 keeps it
+  // open.
+  e.vs_paper_family = 12;
+  e.vs_paper_adjusted_p = 0.29;
+  EXPECT_TRUE(holds(explained_conclusion(e),
+                    "trpo/Walker2d-v2: CIs overlap now (+0) and a Welch test against the paper's "
+                    "mean and CI separates them only before the correction for the 12 cells "
+                    "checked (p = 0.029, Holm-adjusted over the 12 cells checked p = 0.29), so no "
+                    "difference is left to explain; tested without moving"));
+  e.vs_paper_test->p_value = 0.001;
+  e.vs_paper_adjusted_p = 0.012;
+  EXPECT_TRUE(holds(explained_conclusion(e),
+                    "trpo/Walker2d-v2: CIs overlap now, but a Welch test against the paper's mean "
+                    "and CI still separates them (+272 [+30, +514], p = 0.001, Holm-adjusted over "
+                    "the 12 cells checked p = 0.012); unexplained by the tested candidates"));
 }
 
 TEST(ExplainedDifferences, MovingTheScoreAwayFromThePaperDoesNotExplainIt) {

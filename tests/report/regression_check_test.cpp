@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/error.h"
 #include "fixtures.h"
 #include "report/regression_check.h"
 #include "report/study_report.h"
@@ -119,6 +120,75 @@ TEST(RegressionCheck, ReferenceCellWithAnotherConfigurationIsNotCompared) {
   EXPECT_NEAR(w.test->df, 6.0, 1e-9);
   EXPECT_NEAR(w.test->min_detectable, 122.4, 0.5);
   EXPECT_EQ(check_exit_status(r.checks()), 4);
+}
+
+// The synthetic study with trpo/Walker2d-v2 shifted by `shift` from the paper's mean.
+StudyResults shifted(const std::string& tag, double shift) {
+  const std::string dir = testing::temp_dir(tag);
+  testing::write_text(dir + "/synth.toml", testing::synth_paper_budget_toml());
+  {
+    SyntheticStore st(dir + "/results.db");
+    testing::fill_synth(
+        st,
+        [shift](const std::string& a, const std::string& e) {
+          return testing::paper_mean(a, e) + (a == "trpo" && e == "Walker2d-v2" ? shift : 0.0);
+        },
+        nullptr, testing::synth_paper_budget_toml());
+  }
+  return load_study_results(dir + "/results.db", dir + "/synth.toml");
+}
+
+TEST(RegressionCheck, HolmKeepsOneSmallPValueAmongEightCellsFromARegression) {
+  // +130 with se 49.2 (31 df): p ~ 0.013 alone; the other 7 cells sit on the paper's means
+  // (p = 1), so the Holm-adjusted p is 8 p ~ 0.10. A 2% tolerance (56) makes the per-cell rule
+  // call it a regression (CI ~ [+30, +230]).
+  const StudyResults results = shifted("holm-small", 130.0);
+  ReportOptions opt;
+  opt.tolerance = 0.02;
+  opt.family_wise = FamilyWise::none;
+  const StudyReport alone = build_report(results, opt);
+  const CellCheck& a = cell(*alone.paper_check, "trpo/Walker2d-v2");
+  ASSERT_TRUE(a.test.has_value());
+  EXPECT_LT(a.test->p_value, 0.05);
+  EXPECT_EQ(a.outcome, CheckOutcome::regression);
+  EXPECT_DOUBLE_EQ(a.adjusted_p, a.test->p_value);
+  EXPECT_DOUBLE_EQ(a.min_detectable, a.test->min_detectable);
+  EXPECT_EQ(check_exit_status(alone.checks()), 1);
+
+  opt.family_wise = FamilyWise::holm;
+  const StudyReport family = build_report(results, opt);
+  EXPECT_EQ(family.paper_check->family, 8);
+  EXPECT_NEAR(family.paper_check->power_alpha, 0.05 / 8, 1e-15);  // alpha = 1 - 0.95
+  const CellCheck& h = cell(*family.paper_check, "trpo/Walker2d-v2");
+  EXPECT_NEAR(h.adjusted_p, 8.0 * h.test->p_value, 1e-12);
+  EXPECT_GT(h.adjusted_p, 0.05);
+  EXPECT_EQ(h.outcome, CheckOutcome::inconclusive);
+  // The power it needs is at level 0.05/8: more than the cell alone needs.
+  EXPECT_GT(h.min_detectable, h.test->min_detectable);
+  EXPECT_NEAR(h.min_detectable, stats::min_detectable_at(h.test->se, h.test->df, 0.05 / 8, 0.8),
+              1e-9);
+  EXPECT_EQ(check_exit_status(family.checks()), 4);
+}
+
+TEST(RegressionCheck, HolmStillFlagsALargeDifference) {
+  // +400 with se 49.2: p ~ 1e-9, far below 0.05 / 8.
+  const StudyResults results = shifted("holm-large", 400.0);
+  const StudyReport r = build_report(results, ReportOptions{});
+  const CellCheck& c = cell(*r.paper_check, "trpo/Walker2d-v2");
+  EXPECT_LT(c.adjusted_p, 0.05);
+  EXPECT_EQ(c.outcome, CheckOutcome::regression);
+  EXPECT_EQ(check_exit_status(r.checks()), 1);
+}
+
+TEST(RegressionCheck, UnknownFamilyWiseModeIsRejectedByName) {
+  EXPECT_EQ(parse_family_wise("holm"), FamilyWise::holm);
+  EXPECT_EQ(parse_family_wise("none"), FamilyWise::none);
+  try {
+    parse_family_wise("bonferroni");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("'bonferroni'"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -51,6 +51,16 @@ TEST(Power, KnownVariancesUseTheNormal) {
   EXPECT_NEAR(welch_power_at(w.min_detectable, 2.0, kInf, 0.05), 0.8 + 9.6056e-07, 1e-10);
 }
 
+TEST(Power, SmallestDetectableDifferenceAtABonferroniLevel) {
+  // 12 cells tested together at family-wise 0.05: level 0.05 / 12, z_{1 - 0.05/24} = 2.86526.
+  EXPECT_NEAR(min_detectable_at(2.0, kInf, 0.05 / 12.0, 0.8),
+              (2.8652602385321333 + 0.8416212335729144) * 2.0, 1e-9);
+  EXPECT_DOUBLE_EQ(min_detectable_at(2.0, kInf, 0.05, 0.8),
+                   welch_power({10.0, 4.0, kInf, 0}, {0.0, 0.0, kInf, 0}, 0.05).min_detectable);
+  EXPECT_THROW(min_detectable_at(2.0, kInf, 0.0, 0.8), InputError);
+  EXPECT_THROW(min_detectable_at(2.0, kInf, 0.05, 1.0), InputError);
+}
+
 TEST(Power, WelchSatterthwaiteDegreesOfFreedomAndTQuantiles) {
   // se2 2 (df 4) and 1 (df 9): nu = 3^2 / (2^2/4 + 1^2/9) = 8.1.
   const WelchPower w = welch_power({5.0, 2.0, 4.0, 5}, {0.0, 1.0, 9.0, 10}, 0.05);
