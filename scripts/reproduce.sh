@@ -57,5 +57,5 @@ elif [ "$rc" -eq 1 ]; then
   echo "reproduces the suite's reference: NO: a regression against the reference (numerics $ours, reference $theirs); see report-out/quick/check.txt"
   exit 1
 else
-  echo "reproduces the suite's reference: INCONCLUSIVE: this build computes other numbers ($ours; reference $theirs), so no run can be compared bit for bit, and nothing is inconsistent but these agents cannot detect a 15% difference with 80% power in every cell; see report-out/quick/check.txt"
+  echo "reproduces the suite's reference: INCONCLUSIVE: this build computes other numbers ($ours; reference $theirs), so no run can be compared bit for bit, and nothing is inconsistent but these agents cannot detect a 15% difference with 80% power (at the check's family-wise level, Holm over its cells) in every cell; see report-out/quick/check.txt"
 fi
