@@ -9,10 +9,10 @@
 #include <sstream>
 
 #include <fmt/format.h>
-#include <toml++/toml.h>
 
 #include "common/error.h"
 #include "report/attribution_figures.h"
+#include "report/run_config.h"
 #include "report/text_format.h"
 
 namespace codelevel::report {
@@ -56,33 +56,6 @@ std::string terminal(int w, int h) {
 void write_file(const fs::path& p, const std::string& text) {
   std::ofstream out(p);
   out << text;
-}
-
-// The run's configuration table; a config that is not TOML is an InputError naming the run.
-toml::table run_config(const AgentRun& run) {
-  try {
-    return toml::parse(run.config_toml);
-  } catch (const toml::parse_error& e) {
-    throw InputError("run " + run.run_id +
-                     ": its stored configuration is not TOML: " + std::string(e.description()));
-  }
-}
-
-// The number `key` of the run's configuration (absent if the key is); a non-number is an
-// InputError naming the run and the key.
-std::optional<double> config_number(const AgentRun& run, const char* key) {
-  const toml::table t = run_config(run);
-  if (!t.contains(key)) return std::nullopt;
-  if (const auto v = t[key].value<double>()) return *v;
-  throw InputError("run " + run.run_id + ": configuration key '" + key + "' is not a number");
-}
-
-// The string `key` of the run's configuration ("" if absent); a non-string is an InputError.
-std::string config_string(const AgentRun& run, const char* key) {
-  const toml::table t = run_config(run);
-  if (!t.contains(key)) return "";
-  if (const auto v = t[key].value<std::string>()) return *v;
-  throw InputError("run " + run.run_id + ": configuration key '" + key + "' is not a string");
 }
 
 struct Pending {

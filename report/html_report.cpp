@@ -13,6 +13,7 @@
 #include "report/standing_section.h"
 #include "report/table_render.h"
 #include "report/text_format.h"
+#include "report/trust_region_section.h"
 
 namespace codelevel::report {
 
@@ -182,6 +183,15 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
     o << "<h2>Standing still (a local optimum)</h2>\n<p>" << html_escape(standing_intro(r))
       << "</p>\n"
       << text_table("standing", standing_columns(), standing_rows(r));
+  }
+  if (!r.trust_region.cells.empty()) {
+    o << "<h2>Trust regions (paper Figure 2)</h2>\n<p>" << html_escape(trust_region_intro(r))
+      << "</p>\n"
+      << text_table("trust-region", trust_region_columns(), trust_region_rows(r));
+    o << "<ul id=\"trust-region-claims\">\n";
+    for (const std::string& line : trust_region_claim_lines(r, false))
+      o << "<li>" << html_escape(line) << "</li>\n";
+    o << "</ul>\n";
   }
 
   if (!r.claims.empty()) {

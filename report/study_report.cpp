@@ -374,6 +374,9 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
     r.score_definitions = score_definitions(results, r.paper_cells, options.bootstrap);
     add_other_scores(r.explained, r.summaries, r.score_definitions, options.score);
   }
+  if (r.declaration.has_figure(FigureKind::trust_region)) {
+    r.trust_region = trust_region_summary(r.summaries, d.envs, options.bootstrap);
+  }
   if (!r.declaration.standing.empty()) {
     r.standing =
         standing_cells(results, r.summaries, r.declaration.standing, r.paper_cells, options.score,

@@ -23,6 +23,7 @@
 #include "report/standing_agents.h"
 #include "report/stored_results.h"
 #include "report/study_aggregates.h"
+#include "report/trust_region_claims.h"
 #include "report/verdict.h"
 #include "stats/aai_acli.h"
 #include "stats/bootstrap.h"
@@ -107,8 +108,9 @@ struct StudyReport {
   std::vector<std::string> metric_names;  // declared "aai"/"acli", in order: the metric rows
   std::vector<MetricRow> metrics;         // per env, one row per metric_names entry
   std::vector<ScoreDefinition> score_definitions;  // declared "scores": per definition
-  std::vector<StandingCell> standing;              // declared "standing": per cell of its tasks
-  std::vector<ClaimCheck> claims;                  // the declared claims, per claim per env
+  TrustRegionSummary trust_region;     // declared trust_region figure: the paper's Figure 2 claims
+  std::vector<StandingCell> standing;  // declared "standing": per cell of its tasks
+  std::vector<ClaimCheck> claims;      // the declared claims, per claim per env
   std::vector<AblationPanels> ablations;   // per declared ablation figure, algorithm and env
   std::vector<EnvCurves> learning_curves;  // per env, if declared and the table has <= 10 rows
   std::optional<AttributionAnalysis> attribution;  // effects of a study with a [design]

@@ -7,6 +7,7 @@
 #include "report/score_definitions_section.h"
 #include "report/standing_section.h"
 #include "report/text_format.h"
+#include "report/trust_region_section.h"
 
 namespace codelevel::report {
 
@@ -189,6 +190,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
   o << render_score_definitions_markdown(r);
   o << explained_differences_markdown(r);
   o << render_standing_markdown(r);
+  o << render_trust_region_markdown(r);
 
   if (!r.claims.empty()) {
     o << "\n## Claims of the paper\n\n";

@@ -1,0 +1,262 @@
+#include "report/trust_region_claims.h"
+
+#include <algorithm>
+#include <cmath>
+#include <initializer_list>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "report/run_config.h"
+#include "report/text_format.h"
+
+namespace codelevel::report {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kMajority = 0.5;    // "most measurements": a share above one half
+constexpr double kNoClipEps = 10.0;  // clip_eps at or above this is PPO-NoClip's "no clipping"
+
+// The mean of the finite `values` and its bootstrap CI from stream `name`.
+AgentMean agent_mean(const std::vector<double>& values, const stats::BootstrapParams& params,
+                     const std::string& name) {
+  std::vector<double> v;
+  for (double x : values) {
+    if (std::isfinite(x)) v.push_back(x);
+  }
+  AgentMean m;
+  m.agents = static_cast<int>(v.size());
+  m.value = v.empty() ? kNaN : stats::mean_of(v);
+  if (v.size() >= kMinAgentsForCi) {
+    stats::BootstrapParams p = params;
+    p.seed = cell_seed(params.seed, name);
+    m.ci = stats::bootstrap_mean_ci(v, p);
+  }
+  return m;
+}
+
+// The first run of the env's cells (no grid, not excluded) that satisfies `pick`.
+template <typename Pick>
+const AgentRun* first_run(const std::vector<CellSummary>& summaries, const std::string& env,
+                          Pick pick) {
+  for (const CellSummary& s : summaries) {
+    const CellResults& c = *s.cell;
+    if (c.key.env != env || !c.key.grid.empty() || s.excluded || c.finished.empty()) continue;
+    if (pick(c)) return &c.finished.front();
+  }
+  return nullptr;
+}
+
+// 1 + eps of the env's PPO cells (NaN: none, or only PPO-NoClip's unbounded clip).
+double ratio_bound_of(const std::vector<CellSummary>& summaries, const std::string& env) {
+  const AgentRun* run = first_run(summaries, env, [](const CellResults& c) {
+    const AgentRun& r = c.finished.front();
+    const auto eps = config_number(r, "clip_eps");
+    return config_string(r, "step") == "ppo" && eps && *eps < kNoClipEps;
+  });
+  return run ? 1.0 + *config_number(*run, "clip_eps") : kNaN;
+}
+
+// delta of the env's TRPO cell (else of any TRPO-step cell; NaN: none).
+double kl_bound_of(const std::vector<CellSummary>& summaries, const std::string& env) {
+  const AgentRun* run = first_run(summaries, env, [](const CellResults& c) {
+    return c.key.algo == "trpo" && config_number(c.finished.front(), "max_kl");
+  });
+  if (run == nullptr) {
+    run = first_run(summaries, env, [](const CellResults& c) {
+      return config_string(c.finished.front(), "step") == "trpo" &&
+             config_number(c.finished.front(), "max_kl");
+    });
+  }
+  return run ? *config_number(*run, "max_kl") : kNaN;
+}
+
+// Whether a mean's CI lies above `threshold` (holds), below it (reversed), or neither.
+Resolution side_of(const AgentMean& m, double threshold) {
+  if (!m.ci) return Resolution::not_resolved;
+  if (m.ci->lo > threshold) return Resolution::holds;
+  if (m.ci->hi < threshold) return Resolution::reversed;
+  return Resolution::not_resolved;
+}
+
+// A TRPO-step cell's own delta (absent for a PPO-step cell or a cell without finished runs).
+std::optional<double> own_kl_bound(const CellResults& c) {
+  if (c.finished.empty() || config_string(c.finished.front(), "step") != "trpo")
+    return std::nullopt;
+  return config_number(c.finished.front(), "max_kl");
+}
+
+// Every part holds: holds; any reversed: reversed; else not resolved.
+Resolution all_of(const std::vector<Resolution>& parts) {
+  if (parts.empty()) return Resolution::not_resolved;
+  if (std::find(parts.begin(), parts.end(), Resolution::reversed) != parts.end())
+    return Resolution::reversed;
+  return std::all_of(parts.begin(), parts.end(),
+                     [](Resolution r) { return r == Resolution::holds; })
+             ? Resolution::holds
+             : Resolution::not_resolved;
+}
+
+}  // namespace
+
+std::string agent_mean_text(const AgentMean& m, const char* format) {
+  if (!std::isfinite(m.value)) return "-";
+  std::string s = fmt::format(fmt::runtime(format), m.value);
+  if (m.ci) {
+    s += " [" + fmt::format(fmt::runtime(format), m.ci->lo) + ", " +
+         fmt::format(fmt::runtime(format), m.ci->hi) + "]";
+  }
+  return s;
+}
+
+TrustRegionAgent trust_region_agent(std::span<const DiagnosticPoint> points, int iterations,
+                                    double ratio_bound, double kl_bound) {
+  TrustRegionAgent a;
+  a.points = static_cast<int>(points.size());
+  double sum[3] = {0, 0, 0};
+  int n[3] = {0, 0, 0};
+  for (const DiagnosticPoint& p : points) {
+    if (p.max_ratio > ratio_bound) ++a.above_ratio;
+    if (p.mean_kl <= kl_bound) ++a.within_kl;
+    const int third = iterations > 0 ? std::clamp(3 * p.iteration / iterations, 0, 2) : 0;
+    sum[third] += p.mean_kl;
+    ++n[third];
+  }
+  const double count = static_cast<double>(a.points);
+  a.ratio_share = a.points > 0 ? a.above_ratio / count : kNaN;
+  a.kl_share = a.points > 0 && !std::isnan(kl_bound) ? a.within_kl / count : kNaN;
+  for (int t = 0; t < 3; ++t) a.kl_thirds[t] = n[t] > 0 ? sum[t] / n[t] : kNaN;
+  return a;
+}
+
+TrustRegionSummary trust_region_summary(const std::vector<CellSummary>& summaries,
+                                        const std::vector<std::string>& envs,
+                                        const stats::BootstrapParams& params) {
+  TrustRegionSummary out;
+  for (const std::string& env : envs) {
+    const double ratio_bound = ratio_bound_of(summaries, env);
+    if (std::isnan(ratio_bound)) continue;
+    const double kl_bound = kl_bound_of(summaries, env);  // TRPO's, for the PPO-step cells
+    const std::size_t first_cell = out.cells.size();
+    for (std::size_t i = 0; i < summaries.size(); ++i) {
+      const CellSummary& s = summaries[i];
+      const CellResults& c = *s.cell;
+      if (c.key.env != env || !c.key.grid.empty() || s.excluded) continue;
+      for (const char* batch : {"train", "heldout"}) {
+        TrustRegionCell tc;
+        tc.summary = i;
+        tc.batch = batch;
+        tc.ratio_bound = ratio_bound;
+        tc.kl_bound = own_kl_bound(c).value_or(kl_bound);
+        std::vector<double> ratio, kl, third[3], up, mid_first, mid_last;
+        for (const AgentRun& run : c.finished) {
+          const auto& pts = tc.batch == "train" ? run.train_diagnostics : run.heldout_diagnostics;
+          if (pts.empty()) continue;
+          const TrustRegionAgent a = trust_region_agent(
+              pts, static_cast<int>(run.mean_returns.size()), ratio_bound, kl_bound);
+          ++tc.agents;
+          tc.points += a.points;
+          tc.above_ratio += a.above_ratio;
+          tc.within_kl += a.within_kl;
+          for (const DiagnosticPoint& p : pts) tc.max_mean_kl = std::max(tc.max_mean_kl, p.mean_kl);
+          ratio.push_back(a.ratio_share);
+          kl.push_back(a.kl_share);
+          for (int t = 0; t < 3; ++t) third[t].push_back(a.kl_thirds[t]);
+          up.push_back(a.kl_thirds[2] - a.kl_thirds[0]);
+          mid_first.push_back(a.kl_thirds[1] - a.kl_thirds[0]);
+          mid_last.push_back(a.kl_thirds[1] - a.kl_thirds[2]);
+        }
+        if (tc.agents == 0) continue;
+        const std::string stream = "trust-region/" + cell_string(c.key) + "/" + tc.batch + "/";
+        tc.ratio_share = agent_mean(ratio, params, stream + "ratio-share");
+        tc.kl_share = agent_mean(kl, params, stream + "kl-share");
+        for (int t = 0; t < 3; ++t) {
+          tc.kl_third[t] = agent_mean(third[t], params, stream + "kl-third-" + std::to_string(t));
+        }
+        tc.kl_last_minus_first = agent_mean(up, params, stream + "kl-last-minus-first");
+        tc.kl_middle_minus_first = agent_mean(mid_first, params, stream + "kl-middle-minus-first");
+        tc.kl_middle_minus_last = agent_mean(mid_last, params, stream + "kl-middle-minus-last");
+        out.cells.push_back(tc);
+      }
+    }
+    // The train-batch cell of algorithm `algo` on this env, if any.
+    const auto train = [&](const char* algo) -> const TrustRegionCell* {
+      for (std::size_t k = first_cell; k < out.cells.size(); ++k) {
+        const TrustRegionCell& tc = out.cells[k];
+        if (tc.batch == "train" && summaries[tc.summary].cell->key.algo == algo) return &tc;
+      }
+      return nullptr;
+    };
+    // A "most measurements" claim over the train cells of `algos`: each cell's share (`share`,
+    // with `count` of its measurements `what`) must lie above one half.
+    const auto share_claim = [&](std::initializer_list<const char*> algos, const std::string& text,
+                                 const AgentMean TrustRegionCell::*share,
+                                 int TrustRegionCell::*count, const std::string& what) {
+      std::vector<Resolution> parts;
+      std::string detail;
+      for (const char* algo : algos) {
+        const TrustRegionCell* tc = train(algo);
+        if (tc == nullptr) continue;
+        parts.push_back(side_of(tc->*share, kMajority));
+        detail +=
+            fmt::format("{}{} {} ({} agents, {} of {} measurements {})", detail.empty() ? "" : "; ",
+                        algo_display_name(algo), agent_mean_text(tc->*share), tc->agents,
+                        tc->*count, tc->points, what);
+      }
+      if (!parts.empty()) {
+        out.claims.push_back(
+            {env, text, all_of(parts), "share of each agent's measurements: " + detail});
+      }
+    };
+    const std::string bound = fmt::format("{:g}", ratio_bound);
+    share_claim({"ppo", "ppo-m", "trpo"},
+                "PPO, PPO-M and TRPO keep no ratio trust region (max ratio > " + bound +
+                    " in most measurements)",
+                &TrustRegionCell::ratio_share, &TrustRegionCell::above_ratio, "above " + bound);
+    if (std::isnan(kl_bound)) continue;
+    const std::string delta = fmt::format("{:g}", kl_bound);
+    if (const TrustRegionCell* tc = train("trpo")) {
+      const std::string own = fmt::format("{:g}", tc->kl_bound);
+      out.claims.push_back(
+          {env, "TRPO keeps its mean-KL trust region (mean KL <= " + own + " in every measurement)",
+           tc->within_kl == tc->points ? Resolution::holds : Resolution::reversed,
+           fmt::format("{} of {} measurements of {} agents within {}; the largest mean KL {:.3g}",
+                       tc->within_kl, tc->points, tc->agents, own, tc->max_mean_kl)});
+    }
+    share_claim(
+        {"ppo", "ppo-m"},
+        "PPO and PPO-M keep the mean KL within TRPO's bound " + delta + " (in most measurements)",
+        &TrustRegionCell::kl_share, &TrustRegionCell::within_kl, "within " + delta);
+    if (const TrustRegionCell* tc = train("ppo-m")) {
+      out.claims.push_back(
+          {env, "PPO-M's mean KL trends up over training (last third above the first)",
+           side_of(tc->kl_last_minus_first, 0.0),
+           fmt::format("mean KL by third {} / {} / {}; last minus first {} ({} agents)",
+                       agent_mean_text(tc->kl_third[0], "{:.3g}"),
+                       agent_mean_text(tc->kl_third[1], "{:.3g}"),
+                       agent_mean_text(tc->kl_third[2], "{:.3g}"),
+                       agent_mean_text(tc->kl_last_minus_first, "{:+.3g}"),
+                       tc->kl_last_minus_first.agents)});
+    }
+    if (const TrustRegionCell* tc = train("ppo")) {
+      out.claims.push_back(
+          {env,
+           "PPO's mean KL peaks mid-training, then falls (middle third above the first and the "
+           "last)",
+           all_of(
+               {side_of(tc->kl_middle_minus_first, 0.0), side_of(tc->kl_middle_minus_last, 0.0)}),
+           fmt::format("mean KL by third {} / {} / {}; middle minus first {}, middle minus last {} "
+                       "({} agents)",
+                       agent_mean_text(tc->kl_third[0], "{:.3g}"),
+                       agent_mean_text(tc->kl_third[1], "{:.3g}"),
+                       agent_mean_text(tc->kl_third[2], "{:.3g}"),
+                       agent_mean_text(tc->kl_middle_minus_first, "{:+.3g}"),
+                       agent_mean_text(tc->kl_middle_minus_last, "{:+.3g}"),
+                       tc->kl_middle_minus_first.agents)});
+    }
+  }
+  return out;
+}
+
+}  // namespace codelevel::report

@@ -1,0 +1,104 @@
+// The trust-region statistics of one agent against hand-computed shares and thirds, and the
+// paper's Figure 2 claims on the synthetic store, whose diagnostics (iterations 0, 2, 4, 6, 8 of
+// 10) have mean KL 0.001 (i + 1) and max ratio 1.1 + 0.05 i in every agent.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "fixtures.h"
+#include "report/trust_region_claims.h"
+#include "report/trust_region_section.h"
+
+namespace codelevel::report {
+namespace {
+
+using testing::SyntheticStore;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+TEST(TrustRegionClaims, OneAgentsSharesAndThirds) {
+  // 60 iterations: iterations 0 and 10 fall in the first third (3 t / 60 < 1), 20 and 30 in the
+  // middle, 40 and 50 in the last.
+  const std::vector<DiagnosticPoint> pts = {{0, 0.01, 0.1, 1.1},   {10, 0.03, 0.1, 1.3},
+                                            {20, 0.05, 0.1, 1.25}, {30, 0.07, 0.1, 1.2},
+                                            {40, 0.02, 0.1, 1.5},  {50, 0.08, 0.1, 1.19}};
+  const TrustRegionAgent a = trust_region_agent(pts, 60, 1.2, 0.05);
+  EXPECT_EQ(a.points, 6);
+  EXPECT_EQ(a.above_ratio, 3);  // 1.3, 1.25, 1.5; 1.2 itself is not above 1.2
+  EXPECT_DOUBLE_EQ(a.ratio_share, 0.5);
+  EXPECT_EQ(a.within_kl, 4);  // 0.01, 0.03, 0.05 (the bound itself), 0.02
+  EXPECT_DOUBLE_EQ(a.kl_share, 4.0 / 6.0);
+  EXPECT_NEAR(a.kl_thirds[0], 0.02, 1e-15);
+  EXPECT_NEAR(a.kl_thirds[1], 0.06, 1e-15);
+  EXPECT_NEAR(a.kl_thirds[2], 0.05, 1e-15);
+
+  const TrustRegionAgent no_bound = trust_region_agent(pts, 60, 1.2, kNaN);
+  EXPECT_TRUE(std::isnan(no_bound.kl_share));
+  const TrustRegionAgent none = trust_region_agent({}, 60, 1.2, 0.05);
+  EXPECT_TRUE(std::isnan(none.ratio_share));
+  EXPECT_TRUE(std::isnan(none.kl_thirds[0]));
+}
+
+const TrustRegionClaim& claim(const TrustRegionSummary& s, const std::string& env,
+                              const std::string& starts) {
+  for (const TrustRegionClaim& c : s.claims) {
+    if (c.env == env && c.claim.rfind(starts, 0) == 0) return c;
+  }
+  throw std::runtime_error("no claim '" + starts + "' on " + env);
+}
+
+TEST(TrustRegionClaims, FigureTwoClaimsOnTheSyntheticStore) {
+  const auto b =
+      testing::build_synthetic_report("trust-claims", testing::synth_study_toml(),
+                                      [](SyntheticStore& st) { testing::fill_synth(st); });
+  const TrustRegionSummary& s = b->report.trust_region;
+  // 4 cells x 2 tasks x 2 batches, every agent with 5 measurements.
+  ASSERT_EQ(s.cells.size(), 16u);
+  int above = 0;
+  for (int i : {0, 2, 4, 6, 8}) above += 1.1 + 0.05 * i > 1.2 ? 1 : 0;
+  for (const TrustRegionCell& c : s.cells) {
+    EXPECT_EQ(c.agents, 4);
+    EXPECT_EQ(c.points, 20);
+    EXPECT_EQ(c.above_ratio, 4 * above);
+    EXPECT_DOUBLE_EQ(c.ratio_bound, 1.2);  // clip_eps 0.2 of the PPO cells
+    EXPECT_DOUBLE_EQ(c.kl_bound, 0.07);    // max_kl of the TRPO cells (own and the task's)
+    EXPECT_EQ(c.within_kl, 20);
+    // Thirds of 10 iterations: {0, 2}, {4, 6}, {8}.
+    EXPECT_NEAR(c.kl_third[0].value, 0.002, 1e-15);
+    EXPECT_NEAR(c.kl_third[1].value, 0.006, 1e-15);
+    EXPECT_NEAR(c.kl_third[2].value, 0.009, 1e-15);
+  }
+  for (const char* env : {"Walker2d-v2", "Hopper-v2"}) {
+    EXPECT_EQ(claim(s, env, "PPO, PPO-M and TRPO keep no ratio trust region").status,
+              Resolution::holds);
+    const TrustRegionClaim& trpo = claim(s, env, "TRPO keeps its mean-KL trust region");
+    EXPECT_EQ(trpo.status, Resolution::holds);
+    EXPECT_NE(trpo.detail.find("20 of 20 measurements of 4 agents within 0.07"), std::string::npos)
+        << trpo.detail;
+    EXPECT_EQ(claim(s, env, "PPO and PPO-M keep the mean KL within").status, Resolution::holds);
+    // Last minus first third +0.007 in every agent: the CI [0.007, 0.007] lies above 0.
+    EXPECT_EQ(claim(s, env, "PPO-M's mean KL trends up").status, Resolution::holds);
+    // Middle minus last -0.003: the KL does not fall after mid-training.
+    EXPECT_EQ(claim(s, env, "PPO's mean KL peaks mid-training").status, Resolution::reversed);
+  }
+  const std::string md = render_trust_region_markdown(b->report);
+  EXPECT_NE(md.find("## Trust regions (paper Figure 2)"), std::string::npos);
+  EXPECT_NE(md.find("| PPO-M | Walker2d-v2 | train | 4 | 20 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("on Hopper-v2: **reversed**"), std::string::npos) << md;
+}
+
+TEST(TrustRegionClaims, NoSectionWithoutDiagnostics) {
+  const auto b = testing::build_synthetic_report(
+      "trust-none", testing::synth_study_toml(), [](SyntheticStore& st) {
+        st.add_study("synth", testing::synth_study_toml());
+        testing::add_agent(st, "ppo", "Walker2d-v2", 0, std::vector<double>(10, 3000.0));
+      });
+  EXPECT_TRUE(b->report.trust_region.cells.empty());
+  EXPECT_TRUE(b->report.trust_region.claims.empty());
+  EXPECT_EQ(render_trust_region_markdown(b->report), "");
+}
+
+}  // namespace
+}  // namespace codelevel::report
