@@ -44,6 +44,25 @@ differences_lines() {
        on && /^  \*\*.*\*\*$/ {s = $0; sub(/^  /, "", s); print "- What was tested: " s}' "$1"
 }
 
+# The count of the paper's Figure 2 claims by verdict in the report's "Trust regions" section,
+# one bullet (nothing if the report has no such section).
+trust_region_line() {
+  awk '/^## Trust regions/ {on = 1; next}
+       on && /^## / {exit}
+       on && /^- / {
+         n++
+         if ($0 ~ /: \*\*holds\*\*: /) h++
+         else if ($0 ~ /: \*\*reversed\*\*: /) r++
+         else u++
+         t = $0; sub(/.* on /, "", t); sub(/: \*\*.*/, "", t)
+         if (!(t in seen)) { seen[t] = 1; tasks = tasks (tasks == "" ? "" : ", ") t }
+       }
+       END {
+         if (n > 0)
+           printf "- Trust regions (paper Figure 2), checked on the stored diagnostics: %d of %d claims hold, %d reversed, %d not resolved (%s); the report'"'"'s section \"Trust regions\" has each with its numbers.\n", h, n, r + 0, u + 0, tasks
+       }' "$1"
+}
+
 # Per task of the attribution report: PPO's clip's main effect, the optimizations whose main
 # effect with the clip on is distinguishable from zero, and the distinguishable interactions of
 # two optimizations read with the clip on (or why effects are not computed yet).
@@ -88,6 +107,11 @@ block() {
     results_section "$rep"
     local why
     why=$(differences_lines "$rep")
+    if [ "$dir" = tables/report/table2 ]; then
+      local tr
+      tr=$(trust_region_line "$rep")
+      why=$(printf '%s\n%s' "$why" "$tr" | sed '/^$/d')
+    fi
     if [ -n "$why" ]; then
       echo
       echo "$why"
