@@ -98,6 +98,85 @@ Resolution all_of(const std::vector<Resolution>& parts) {
              : Resolution::not_resolved;
 }
 
+// The claims on one task from its cells' statistics on `batch` (the header's list).
+std::vector<TrustRegionClaim> env_claims(const std::vector<CellSummary>& summaries,
+                                         std::span<const TrustRegionCell> cells,
+                                         const std::string& env, double ratio_bound,
+                                         double kl_bound, const std::string& batch) {
+  std::vector<TrustRegionClaim> out;
+  // The cell of algorithm `algo` on `batch`, if any.
+  const auto train = [&](const char* algo) -> const TrustRegionCell* {
+    for (const TrustRegionCell& tc : cells) {
+      if (tc.batch == batch && summaries[tc.summary].cell->key.algo == algo) return &tc;
+    }
+    return nullptr;
+  };
+  // A "most measurements" claim over the train cells of `algos`: each cell's share (`share`,
+  // with `count` of its measurements `what`) must lie above one half.
+  const auto share_claim = [&](std::initializer_list<const char*> algos, const std::string& text,
+                               const AgentMean TrustRegionCell::*share, int TrustRegionCell::*count,
+                               const std::string& what) {
+    std::vector<Resolution> parts;
+    std::string detail;
+    for (const char* algo : algos) {
+      const TrustRegionCell* tc = train(algo);
+      if (tc == nullptr) continue;
+      parts.push_back(side_of(tc->*share, kMajority));
+      detail += fmt::format("{}{} {} ({} agents, {} of {} measurements {})",
+                            detail.empty() ? "" : "; ", algo_display_name(algo),
+                            agent_mean_text(tc->*share), tc->agents, tc->*count, tc->points, what);
+    }
+    if (!parts.empty()) {
+      out.push_back({env, text, all_of(parts), "share of each agent's measurements: " + detail});
+    }
+  };
+  const std::string bound = fmt::format("{:g}", ratio_bound);
+  share_claim({"ppo", "ppo-m", "trpo"},
+              "PPO, PPO-M and TRPO keep no ratio trust region (max ratio > " + bound +
+                  " in most measurements)",
+              &TrustRegionCell::ratio_share, &TrustRegionCell::above_ratio, "above " + bound);
+  if (std::isnan(kl_bound)) return out;
+  const std::string delta = fmt::format("{:g}", kl_bound);
+  if (const TrustRegionCell* tc = train("trpo")) {
+    const std::string own = fmt::format("{:g}", tc->kl_bound);
+    out.push_back(
+        {env, "TRPO keeps its mean-KL trust region (mean KL <= " + own + " in every measurement)",
+         tc->within_kl == tc->points ? Resolution::holds : Resolution::reversed,
+         fmt::format("{} of {} measurements of {} agents within {}; the largest mean KL {:.3g}",
+                     tc->within_kl, tc->points, tc->agents, own, tc->max_mean_kl)});
+  }
+  share_claim(
+      {"ppo", "ppo-m"},
+      "PPO and PPO-M keep the mean KL within TRPO's bound " + delta + " (in most measurements)",
+      &TrustRegionCell::kl_share, &TrustRegionCell::within_kl, "within " + delta);
+  if (const TrustRegionCell* tc = train("ppo-m")) {
+    out.push_back({env, "PPO-M's mean KL trends up over training (last third above the first)",
+                   side_of(tc->kl_last_minus_first, 0.0),
+                   fmt::format("mean KL by third {} / {} / {}; last minus first {} ({} agents)",
+                               agent_mean_text(tc->kl_third[0], "{:.3g}"),
+                               agent_mean_text(tc->kl_third[1], "{:.3g}"),
+                               agent_mean_text(tc->kl_third[2], "{:.3g}"),
+                               agent_mean_text(tc->kl_last_minus_first, "{:+.3g}"),
+                               tc->kl_last_minus_first.agents)});
+  }
+  if (const TrustRegionCell* tc = train("ppo")) {
+    out.push_back(
+        {env,
+         "PPO's mean KL peaks mid-training, then falls (middle third above the first and the "
+         "last)",
+         all_of({side_of(tc->kl_middle_minus_first, 0.0), side_of(tc->kl_middle_minus_last, 0.0)}),
+         fmt::format("mean KL by third {} / {} / {}; middle minus first {}, middle minus last {} "
+                     "({} agents)",
+                     agent_mean_text(tc->kl_third[0], "{:.3g}"),
+                     agent_mean_text(tc->kl_third[1], "{:.3g}"),
+                     agent_mean_text(tc->kl_third[2], "{:.3g}"),
+                     agent_mean_text(tc->kl_middle_minus_first, "{:+.3g}"),
+                     agent_mean_text(tc->kl_middle_minus_last, "{:+.3g}"),
+                     tc->kl_middle_minus_first.agents)});
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string agent_mean_text(const AgentMean& m, const char* format) {
@@ -108,6 +187,36 @@ std::string agent_mean_text(const AgentMean& m, const char* format) {
          fmt::format(fmt::runtime(format), m.ci->hi) + "]";
   }
   return s;
+}
+
+// "The heldout batch gives the same verdicts": every claim of `train` against its heldout twin.
+TrustRegionClaim heldout_agreement(const std::string& env,
+                                   const std::vector<TrustRegionClaim>& train,
+                                   const std::vector<TrustRegionClaim>& heldout) {
+  TrustRegionClaim c{env,
+                     "The heldout batch gives the same verdicts (the paper: little qualitative "
+                     "difference)",
+                     Resolution::holds, ""};
+  int compared = 0;
+  std::string differ;
+  for (const TrustRegionClaim& t : train) {
+    for (const TrustRegionClaim& h : heldout) {
+      if (h.claim != t.claim) continue;
+      ++compared;
+      if (h.status == t.status) continue;
+      const bool opposite = (h.status == Resolution::holds && t.status == Resolution::reversed) ||
+                            (h.status == Resolution::reversed && t.status == Resolution::holds);
+      if (opposite) c.status = Resolution::reversed;
+      if (!opposite && c.status == Resolution::holds) c.status = Resolution::not_resolved;
+      differ += fmt::format("{}{} (train {}, heldout {})", differ.empty() ? "" : "; ", t.claim,
+                            resolution_text(t.status), resolution_text(h.status));
+    }
+  }
+  if (compared == 0) c.status = Resolution::not_resolved;
+  c.detail = differ.empty() ? fmt::format("{} of {} claims have the same verdict on both batches",
+                                          compared, compared)
+                            : "differs: " + differ;
+  return c;
 }
 
 TrustRegionAgent trust_region_agent(std::span<const DiagnosticPoint> points, int iterations,
@@ -180,81 +289,16 @@ TrustRegionSummary trust_region_summary(const std::vector<CellSummary>& summarie
         out.cells.push_back(tc);
       }
     }
-    // The train-batch cell of algorithm `algo` on this env, if any.
-    const auto train = [&](const char* algo) -> const TrustRegionCell* {
-      for (std::size_t k = first_cell; k < out.cells.size(); ++k) {
-        const TrustRegionCell& tc = out.cells[k];
-        if (tc.batch == "train" && summaries[tc.summary].cell->key.algo == algo) return &tc;
-      }
-      return nullptr;
-    };
-    // A "most measurements" claim over the train cells of `algos`: each cell's share (`share`,
-    // with `count` of its measurements `what`) must lie above one half.
-    const auto share_claim = [&](std::initializer_list<const char*> algos, const std::string& text,
-                                 const AgentMean TrustRegionCell::*share,
-                                 int TrustRegionCell::*count, const std::string& what) {
-      std::vector<Resolution> parts;
-      std::string detail;
-      for (const char* algo : algos) {
-        const TrustRegionCell* tc = train(algo);
-        if (tc == nullptr) continue;
-        parts.push_back(side_of(tc->*share, kMajority));
-        detail +=
-            fmt::format("{}{} {} ({} agents, {} of {} measurements {})", detail.empty() ? "" : "; ",
-                        algo_display_name(algo), agent_mean_text(tc->*share), tc->agents,
-                        tc->*count, tc->points, what);
-      }
-      if (!parts.empty()) {
-        out.claims.push_back(
-            {env, text, all_of(parts), "share of each agent's measurements: " + detail});
-      }
-    };
-    const std::string bound = fmt::format("{:g}", ratio_bound);
-    share_claim({"ppo", "ppo-m", "trpo"},
-                "PPO, PPO-M and TRPO keep no ratio trust region (max ratio > " + bound +
-                    " in most measurements)",
-                &TrustRegionCell::ratio_share, &TrustRegionCell::above_ratio, "above " + bound);
-    if (std::isnan(kl_bound)) continue;
-    const std::string delta = fmt::format("{:g}", kl_bound);
-    if (const TrustRegionCell* tc = train("trpo")) {
-      const std::string own = fmt::format("{:g}", tc->kl_bound);
-      out.claims.push_back(
-          {env, "TRPO keeps its mean-KL trust region (mean KL <= " + own + " in every measurement)",
-           tc->within_kl == tc->points ? Resolution::holds : Resolution::reversed,
-           fmt::format("{} of {} measurements of {} agents within {}; the largest mean KL {:.3g}",
-                       tc->within_kl, tc->points, tc->agents, own, tc->max_mean_kl)});
+    const std::span<const TrustRegionCell> cells(out.cells.data() + first_cell,
+                                                 out.cells.size() - first_cell);
+    std::vector<TrustRegionClaim> train =
+        env_claims(summaries, cells, env, ratio_bound, kl_bound, "train");
+    const std::vector<TrustRegionClaim> heldout =
+        env_claims(summaries, cells, env, ratio_bound, kl_bound, "heldout");
+    if (!train.empty() && !heldout.empty()) {
+      train.push_back(heldout_agreement(env, train, heldout));
     }
-    share_claim(
-        {"ppo", "ppo-m"},
-        "PPO and PPO-M keep the mean KL within TRPO's bound " + delta + " (in most measurements)",
-        &TrustRegionCell::kl_share, &TrustRegionCell::within_kl, "within " + delta);
-    if (const TrustRegionCell* tc = train("ppo-m")) {
-      out.claims.push_back(
-          {env, "PPO-M's mean KL trends up over training (last third above the first)",
-           side_of(tc->kl_last_minus_first, 0.0),
-           fmt::format("mean KL by third {} / {} / {}; last minus first {} ({} agents)",
-                       agent_mean_text(tc->kl_third[0], "{:.3g}"),
-                       agent_mean_text(tc->kl_third[1], "{:.3g}"),
-                       agent_mean_text(tc->kl_third[2], "{:.3g}"),
-                       agent_mean_text(tc->kl_last_minus_first, "{:+.3g}"),
-                       tc->kl_last_minus_first.agents)});
-    }
-    if (const TrustRegionCell* tc = train("ppo")) {
-      out.claims.push_back(
-          {env,
-           "PPO's mean KL peaks mid-training, then falls (middle third above the first and the "
-           "last)",
-           all_of(
-               {side_of(tc->kl_middle_minus_first, 0.0), side_of(tc->kl_middle_minus_last, 0.0)}),
-           fmt::format("mean KL by third {} / {} / {}; middle minus first {}, middle minus last {} "
-                       "({} agents)",
-                       agent_mean_text(tc->kl_third[0], "{:.3g}"),
-                       agent_mean_text(tc->kl_third[1], "{:.3g}"),
-                       agent_mean_text(tc->kl_third[2], "{:.3g}"),
-                       agent_mean_text(tc->kl_middle_minus_first, "{:+.3g}"),
-                       agent_mean_text(tc->kl_middle_minus_last, "{:+.3g}"),
-                       tc->kl_middle_minus_first.agents)});
-    }
+    out.claims.insert(out.claims.end(), train.begin(), train.end());
   }
   return out;
 }

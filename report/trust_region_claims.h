@@ -22,6 +22,9 @@
 //   - PPO-M's mean KL trends up: last third minus first third, CI above 0;
 //   - PPO's mean KL peaks mid-training: middle minus first and middle minus last third, both
 //     CIs above 0 (either below 0 reverses it).
+// and, where the heldout batch has measurements too, that it gives every one of these the same
+// verdict (the paper: "little qualitative difference"; a verdict that flips between holds and
+// reversed reverses it, any other change leaves it not resolved).
 #pragma once
 
 #include <optional>
@@ -93,6 +96,12 @@ struct TrustRegionSummary {
   std::vector<TrustRegionCell> cells;  // by env, then cell, train before heldout
   std::vector<TrustRegionClaim> claims;
 };
+
+// The claim "the heldout batch gives the same verdicts" on `env`: each claim of `train` against
+// the heldout claim of the same text (header comment; not resolved if none is compared).
+TrustRegionClaim heldout_agreement(const std::string& env,
+                                   const std::vector<TrustRegionClaim>& train,
+                                   const std::vector<TrustRegionClaim>& heldout);
 
 // The trust-region section of `summaries` (cells of one study); empty if no cell has
 // measurements or no task has a PPO cell (no ratio bound).

@@ -118,10 +118,12 @@ From the stored trust-region diagnostics (measured every diagnostics_every itera
 - PPO and PPO-M keep the mean KL within TRPO's bound 0.07 (in most measurements) on Walker2d-v2: **holds**: share of each agent's measurements: PPO 1.00 [1.00, 1.00] (4 agents, 20 of 20 measurements within 0.07); PPO-M 1.00 [1.00, 1.00] (4 agents, 20 of 20 measurements within 0.07)
 - PPO-M's mean KL trends up over training (last third above the first) on Walker2d-v2: **holds**: mean KL by third 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009]; last minus first +0.007 [+0.007, +0.007] (4 agents)
 - PPO's mean KL peaks mid-training, then falls (middle third above the first and the last) on Walker2d-v2: **reversed**: mean KL by third 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009]; middle minus first +0.004 [+0.004, +0.004], middle minus last -0.003 [-0.003, -0.003] (4 agents)
+- The heldout batch gives the same verdicts (the paper: little qualitative difference) on Walker2d-v2: **holds**: 5 of 5 claims have the same verdict on both batches
 - PPO, PPO-M and TRPO keep no ratio trust region (max ratio > 1.2 in most measurements) on Hopper-v2: **holds**: share of each agent's measurements: PPO 0.80 [0.80, 0.80] (4 agents, 16 of 20 measurements above 1.2); TRPO 0.80 [0.80, 0.80] (4 agents, 16 of 20 measurements above 1.2)
 - TRPO keeps its mean-KL trust region (mean KL <= 0.07 in every measurement) on Hopper-v2: **holds**: 20 of 20 measurements of 4 agents within 0.07; the largest mean KL 0.009
 - PPO and PPO-M keep the mean KL within TRPO's bound 0.07 (in most measurements) on Hopper-v2: **holds**: share of each agent's measurements: PPO 1.00 [1.00, 1.00] (4 agents, 20 of 20 measurements within 0.07)
 - PPO's mean KL peaks mid-training, then falls (middle third above the first and the last) on Hopper-v2: **reversed**: mean KL by third 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009]; middle minus first +0.004 [+0.004, +0.004], middle minus last -0.003 [-0.003, -0.003] (4 agents)
+- The heldout batch gives the same verdicts (the paper: little qualitative difference) on Hopper-v2: **holds**: 4 of 4 claims have the same verdict on both batches
 
 ## Claims of the paper
 

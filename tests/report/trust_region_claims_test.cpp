@@ -83,10 +83,31 @@ TEST(TrustRegionClaims, FigureTwoClaimsOnTheSyntheticStore) {
     // Middle minus last -0.003: the KL does not fall after mid-training.
     EXPECT_EQ(claim(s, env, "PPO's mean KL peaks mid-training").status, Resolution::reversed);
   }
+  // Both batches hold the same measurements here, so all 5 claims agree.
+  const TrustRegionClaim& same = claim(s, "Walker2d-v2", "The heldout batch gives the same");
+  EXPECT_EQ(same.status, Resolution::holds);
+  EXPECT_EQ(same.detail, "5 of 5 claims have the same verdict on both batches");
   const std::string md = render_trust_region_markdown(b->report);
   EXPECT_NE(md.find("## Trust regions (paper Figure 2)"), std::string::npos);
   EXPECT_NE(md.find("| PPO-M | Walker2d-v2 | train | 4 | 20 |"), std::string::npos) << md;
   EXPECT_NE(md.find("on Hopper-v2: **reversed**"), std::string::npos) << md;
+}
+
+TEST(TrustRegionClaims, HeldoutAgreementFlipsOnlyOnOppositeVerdicts) {
+  using R = Resolution;
+  const std::vector<TrustRegionClaim> train = {{"T", "a", R::holds, ""}, {"T", "b", R::holds, ""}};
+  std::vector<TrustRegionClaim> heldout = {{"T", "a", R::holds, ""},
+                                           {"T", "b", R::not_resolved, ""}};
+  TrustRegionClaim c = heldout_agreement("T", train, heldout);
+  EXPECT_EQ(c.status, R::not_resolved);
+  EXPECT_EQ(c.detail, "differs: b (train holds, heldout not resolved)");
+  heldout[1].status = R::reversed;
+  EXPECT_EQ(heldout_agreement("T", train, heldout).status, R::reversed);
+  heldout[1].status = R::holds;
+  c = heldout_agreement("T", train, heldout);
+  EXPECT_EQ(c.status, R::holds);
+  EXPECT_EQ(c.detail, "2 of 2 claims have the same verdict on both batches");
+  EXPECT_EQ(heldout_agreement("T", train, {}).status, R::not_resolved);
 }
 
 TEST(TrustRegionClaims, NoSectionWithoutDiagnostics) {
