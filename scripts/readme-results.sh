@@ -54,7 +54,7 @@ trust_region_line() {
          if ($0 ~ /: \*\*holds\*\*: /) h++
          else if ($0 ~ /: \*\*reversed\*\*: /) r++
          else u++
-         t = $0; sub(/.* on /, "", t); sub(/: \*\*.*/, "", t)
+         t = $0; sub(/: \*\*(holds|reversed|not resolved)\*\*: .*/, "", t); sub(/.* on /, "", t)
          if (!(t in seen)) { seen[t] = 1; tasks = tasks (tasks == "" ? "" : ", ") t }
        }
        END {
