@@ -32,6 +32,7 @@ std::optional<CellCheck> own_side(const CellSummary& s) {
   c.power_at_tolerance = kNaN;
   c.adjusted_p = kNaN;
   c.min_detectable = kNaN;
+  c.ours_sd = kNaN;
   if (s.excluded) {
     c.outcome = CheckOutcome::regression;
     c.reason = "diverged: " + *s.excluded;
@@ -71,7 +72,10 @@ CellCheck compare(const CellSummary& s, const stats::ArmSummary& reference,
   c.ours_mean = *s.mean;
   c.reference_mean = reference.mean;
   c.tolerance = relative_tolerance * std::abs(reference.mean);
-  c.test = stats::welch_power(stats::arm_from_sample(s.scores), reference, alpha, power);
+  const stats::ArmSummary ours = stats::arm_from_sample(s.scores);
+  c.test = stats::welch_power(ours, reference, alpha, power);
+  c.ours_sd = std::sqrt(ours.se2 * ours.n);
+  c.reference_arm = reference;
   return c;
 }
 
@@ -92,6 +96,10 @@ void decide_family(RegressionCheck& r) {
     c.power_at_tolerance = stats::welch_power_at(c.tolerance, w.se, w.df, r.power_alpha);
     const bool detected = holm ? c.adjusted_p < r.alpha : (w.ci_lo > 0.0 || w.ci_hi < 0.0);
     c.outcome = classify(w, c.tolerance, detected, c.min_detectable);
+    if (c.outcome == CheckOutcome::inconclusive) {
+      c.agents_needed =
+          stats::agents_to_detect(c.tolerance, c.ours_sd, c.reference_arm, r.power_alpha, r.power);
+    }
     switch (c.outcome) {
       case CheckOutcome::regression:
         c.reason = std::string(w.diff < 0 ? "ours lower" : "ours higher") +
@@ -118,6 +126,7 @@ CellCheck not_comparable(const CellSummary& s, const std::string& reason) {
   c.power_at_tolerance = kNaN;
   c.adjusted_p = kNaN;
   c.min_detectable = kNaN;
+  c.ours_sd = kNaN;
   return c;
 }
 

@@ -68,10 +68,16 @@ struct CellCheck {
   double tolerance = 0.0;                 // delta, score units (NaN if no reference mean)
   double power_at_tolerance = 0.0;        // power at delta, at the decision's power level
                                           // (alpha, or alpha/m under Holm; NaN if no test)
-  double adjusted_p = 0.0;      // Holm-adjusted p over the check's family (the test's own p
-                                // without family-wise control; NaN if no test)
-  double min_detectable = 0.0;  // smallest difference detected with 80% power at the decision's
-                                // power level, score units (NaN if no test)
+  double adjusted_p = 0.0;          // Holm-adjusted p over the check's family (the test's own p
+                                    // without family-wise control; NaN if no test)
+  double min_detectable = 0.0;      // smallest difference detected with 80% power at the decision's
+                                    // power level, score units (NaN if no test)
+  double ours_sd = 0.0;             // sd of our agents' scores, score units (NaN if no test)
+  stats::ArmSummary reference_arm;  // the reference's arm (when there is a test)
+  // Inconclusive for want of power: how many agents of ours, at our spread, would detect the
+  // tolerance at the decision's power level against this reference arm (0: no number would, the
+  // reference's own standard error is too large; -1: not computed).
+  int agents_needed = -1;
 };
 
 // Every cell of a study checked against one reference.

@@ -81,6 +81,16 @@ std::string check_cell_line(const RegressionCheck& check, const CellCheck& c) {
       fmt_int(c.min_detectable),
       holm ? fmt::format(" at level {:.2g}", check.power_alpha) : std::string(),
       fmt_int(c.tolerance), c.power_at_tolerance);
+  if (c.agents_needed > 0) {
+    s += fmt::format("; about {} agents of ours at this spread (sd {}) would detect it",
+                     c.agents_needed, fmt_int(c.ours_sd));
+  } else if (c.agents_needed == 0) {
+    s += fmt::format(
+        "; no number of our agents would detect it against the {}'s {} (its own standard error "
+        "is too large)",
+        check.reference_short,
+        c.reference_arm.n > 0 ? fmt::format("{} agents", c.reference_arm.n) : std::string("arm"));
+  }
   return s;
 }
 

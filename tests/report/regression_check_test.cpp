@@ -10,6 +10,7 @@
 #include "fixtures.h"
 #include "report/regression_check.h"
 #include "report/study_report.h"
+#include "report/table_render.h"
 #include "results/study_results.h"
 
 namespace codelevel::report {
@@ -168,6 +169,36 @@ TEST(RegressionCheck, HolmKeepsOneSmallPValueAmongEightCellsFromARegression) {
   EXPECT_NEAR(h.min_detectable, stats::min_detectable_at(h.test->se, h.test->df, 0.05 / 8, 0.8),
               1e-9);
   EXPECT_EQ(check_exit_status(family.checks()), 4);
+  // No number of our agents detects 56 at level 0.05/8: the paper arm's own se (164 / 3.92 =
+  // 41.8) alone gives a smallest detectable difference of about 3.6 x 41.8 = 150.
+  EXPECT_EQ(h.agents_needed, 0);
+  EXPECT_EQ(a.agents_needed, -1);  // a regression needs no more agents
+}
+
+TEST(RegressionCheck, AnUnderpoweredCellSaysHowManyAgentsWouldDo) {
+  // The same +130 cell with a 6% tolerance (167.5): still not detected under Holm, and 4 agents
+  // cannot detect 167.5 at level 0.05/8 (about 187), but more agents at the same sd would.
+  const StudyResults results = shifted("holm-agents", 130.0);
+  ReportOptions opt;
+  opt.tolerance = 0.06;
+  const StudyReport r = build_report(results, opt);
+  const CellCheck& h = cell(*r.paper_check, "trpo/Walker2d-v2");
+  EXPECT_EQ(h.outcome, CheckOutcome::inconclusive);
+  EXPECT_NEAR(h.ours_sd, std::sqrt(8000.0 / 3.0), 1e-9);  // offsets -60, -20, 20, 60
+  ASSERT_GT(h.agents_needed, 4);
+  // The fewest n whose comparison with the paper's arm detects the tolerance at level 0.05/8.
+  const auto detectable = [&](int n) {
+    const stats::ArmSummary a{0.0, h.ours_sd * h.ours_sd / n, n - 1.0, n};
+    return stats::welch_power(a, h.reference_arm, r.paper_check->power_alpha, 0.8).min_detectable;
+  };
+  EXPECT_LE(detectable(h.agents_needed), h.tolerance);
+  EXPECT_GT(detectable(h.agents_needed - 1), h.tolerance);
+  EXPECT_NE(check_cell_line(*r.paper_check, h)
+                .find("; about " + std::to_string(h.agents_needed) +
+                      " agents of ours at this "
+                      "spread (sd 52) would detect it"),
+            std::string::npos)
+      << check_cell_line(*r.paper_check, h);
 }
 
 TEST(RegressionCheck, HolmStillFlagsALargeDifference) {
