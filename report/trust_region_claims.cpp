@@ -113,42 +113,51 @@ std::vector<TrustRegionClaim> env_claims(const std::vector<CellSummary>& summari
   };
   // A "most measurements" claim over the train cells of `algos`: each cell's share (`share`,
   // with `count` of its measurements `what`) must lie above one half.
-  const auto share_claim = [&](std::initializer_list<const char*> algos, const std::string& text,
+  // A "most measurements" claim over the cells of `algos` that have measurements, named by them
+  // ("PPO, PPO-M and TRPO keep" + `predicate`): each cell's share (`share`, with `count` of its
+  // measurements `what`) must lie above one half.
+  const auto share_claim = [&](std::initializer_list<const char*> algos,
+                               const std::string& predicate,
                                const AgentMean TrustRegionCell::*share, int TrustRegionCell::*count,
                                const std::string& what) {
     std::vector<Resolution> parts;
+    std::vector<std::string> names;
     std::string detail;
     for (const char* algo : algos) {
       const TrustRegionCell* tc = train(algo);
       if (tc == nullptr) continue;
       parts.push_back(side_of(tc->*share, kMajority));
+      names.push_back(algo_display_name(algo));
       detail += fmt::format("{}{} {} ({} agents, {} of {} measurements {})",
                             detail.empty() ? "" : "; ", algo_display_name(algo),
                             agent_mean_text(tc->*share), tc->agents, tc->*count, tc->points, what);
     }
-    if (!parts.empty()) {
-      out.push_back({env, text, all_of(parts), "share of each agent's measurements: " + detail});
+    if (parts.empty()) return;
+    std::string subject;
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      subject += (k == 0 ? "" : k + 1 == names.size() ? " and " : ", ") + names[k];
     }
+    out.push_back({env, subject + (names.size() == 1 ? " keeps" : " keep") + predicate,
+                   all_of(parts), "share of each agent's measurements: " + detail});
   };
   const std::string bound = fmt::format("{:g}", ratio_bound);
   share_claim({"ppo", "ppo-m", "trpo"},
-              "PPO, PPO-M and TRPO keep no ratio trust region (max ratio > " + bound +
-                  " in most measurements)",
+              " no ratio trust region (max ratio > " + bound + " in most measurements)",
               &TrustRegionCell::ratio_share, &TrustRegionCell::above_ratio, "above " + bound);
-  if (std::isnan(kl_bound)) return out;
-  const std::string delta = fmt::format("{:g}", kl_bound);
-  if (const TrustRegionCell* tc = train("trpo")) {
-    const std::string own = fmt::format("{:g}", tc->kl_bound);
-    out.push_back(
-        {env, "TRPO keeps its mean-KL trust region (mean KL <= " + own + " in every measurement)",
-         tc->within_kl == tc->points ? Resolution::holds : Resolution::reversed,
-         fmt::format("{} of {} measurements of {} agents within {}; the largest mean KL {:.3g}",
-                     tc->within_kl, tc->points, tc->agents, own, tc->max_mean_kl)});
+  if (!std::isnan(kl_bound)) {
+    const std::string delta = fmt::format("{:g}", kl_bound);
+    if (const TrustRegionCell* tc = train("trpo")) {
+      const std::string own = fmt::format("{:g}", tc->kl_bound);
+      out.push_back(
+          {env, "TRPO keeps its mean-KL trust region (mean KL <= " + own + " in every measurement)",
+           tc->within_kl == tc->points ? Resolution::holds : Resolution::reversed,
+           fmt::format("{} of {} measurements of {} agents within {}; the largest mean KL {:.3g}",
+                       tc->within_kl, tc->points, tc->agents, own, tc->max_mean_kl)});
+    }
+    share_claim({"ppo", "ppo-m"},
+                " the mean KL within TRPO's bound " + delta + " (in most measurements)",
+                &TrustRegionCell::kl_share, &TrustRegionCell::within_kl, "within " + delta);
   }
-  share_claim(
-      {"ppo", "ppo-m"},
-      "PPO and PPO-M keep the mean KL within TRPO's bound " + delta + " (in most measurements)",
-      &TrustRegionCell::kl_share, &TrustRegionCell::within_kl, "within " + delta);
   if (const TrustRegionCell* tc = train("ppo-m")) {
     out.push_back({env, "PPO-M's mean KL trends up over training (last third above the first)",
                    side_of(tc->kl_last_minus_first, 0.0),

@@ -110,6 +110,25 @@ TEST(TrustRegionClaims, HeldoutAgreementFlipsOnlyOnOppositeVerdicts) {
   EXPECT_EQ(heldout_agreement("T", train, {}).status, R::not_resolved);
 }
 
+TEST(TrustRegionClaims, WithoutATrpoCellOnlyTheKlBoundClaimsAreLeftOut) {
+  const auto b = testing::build_synthetic_report(
+      "trust-no-trpo", testing::synth_study_toml(), [](SyntheticStore& st) {
+        testing::fill_synth(st, testing::paper_mean, [](const std::string& a, const std::string&) {
+          return a.rfind("trpo", 0) == 0;
+        });
+      });
+  const TrustRegionSummary& s = b->report.trust_region;
+  EXPECT_TRUE(std::isnan(s.cells.at(0).kl_bound));
+  std::vector<std::string> walker;
+  for (const TrustRegionClaim& c : s.claims) {
+    if (c.env == "Walker2d-v2") walker.push_back(c.claim.substr(0, c.claim.find(" (")));
+  }
+  const std::vector<std::string> expected = {
+      "PPO and PPO-M keep no ratio trust region", "PPO-M's mean KL trends up over training",
+      "PPO's mean KL peaks mid-training, then falls", "The heldout batch gives the same verdicts"};
+  EXPECT_EQ(walker, expected);
+}
+
 TEST(TrustRegionClaims, NoSectionWithoutDiagnostics) {
   const auto b = testing::build_synthetic_report(
       "trust-none", testing::synth_study_toml(), [](SyntheticStore& st) {
