@@ -58,17 +58,11 @@ double ratio_bound_of(const std::vector<CellSummary>& summaries, const std::stri
   return run ? 1.0 + *config_number(*run, "clip_eps") : kNaN;
 }
 
-// delta of the env's TRPO cell (else of any TRPO-step cell; NaN: none).
+// delta of the env's TRPO cell (NaN: none).
 double kl_bound_of(const std::vector<CellSummary>& summaries, const std::string& env) {
   const AgentRun* run = first_run(summaries, env, [](const CellResults& c) {
     return c.key.algo == "trpo" && config_number(c.finished.front(), "max_kl");
   });
-  if (run == nullptr) {
-    run = first_run(summaries, env, [](const CellResults& c) {
-      return config_string(c.finished.front(), "step") == "trpo" &&
-             config_number(c.finished.front(), "max_kl");
-    });
-  }
   return run ? *config_number(*run, "max_kl") : kNaN;
 }
 
@@ -237,6 +231,7 @@ TrustRegionAgent trust_region_agent(std::span<const DiagnosticPoint> points, int
   for (const DiagnosticPoint& p : points) {
     if (p.max_ratio > ratio_bound) ++a.above_ratio;
     if (p.mean_kl <= kl_bound) ++a.within_kl;
+    a.max_mean_kl = std::max(a.max_mean_kl, p.mean_kl);
     const int third = iterations > 0 ? std::clamp(3 * p.iteration / iterations, 0, 2) : 0;
     sum[third] += p.mean_kl;
     ++n[third];
@@ -277,7 +272,7 @@ TrustRegionSummary trust_region_summary(const std::vector<CellSummary>& summarie
           tc.points += a.points;
           tc.above_ratio += a.above_ratio;
           tc.within_kl += a.within_kl;
-          for (const DiagnosticPoint& p : pts) tc.max_mean_kl = std::max(tc.max_mean_kl, p.mean_kl);
+          tc.max_mean_kl = std::max(tc.max_mean_kl, a.max_mean_kl);
           ratio.push_back(a.ratio_share);
           kl.push_back(a.kl_share);
           for (int t = 0; t < 3; ++t) third[t].push_back(a.kl_thirds[t]);

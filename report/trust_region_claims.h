@@ -46,6 +46,7 @@ struct TrustRegionAgent {
   double kl_share = 0.0;            // share with mean KL <= kl_bound, in [0, 1] (NaN: no bound)
   int above_ratio = 0;              // measurements with max ratio > ratio_bound
   int within_kl = 0;                // measurements with mean KL <= kl_bound
+  double max_mean_kl = 0.0;         // the largest mean KL of any measurement
   double kl_thirds[3] = {0, 0, 0};  // mean KL in the first, middle, last third (NaN: none there)
 };
 
