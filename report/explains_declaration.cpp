@@ -3,6 +3,7 @@
 #include <toml++/toml.h>
 
 #include "common/error.h"
+#include "report/report_section.h"
 
 namespace codelevel::report {
 
@@ -23,14 +24,7 @@ bool is_table_cell(const std::string& cell) {
 }  // namespace
 
 std::optional<ExplainsDeclaration> explains_declaration(const Study& s) {
-  if (!s.report_toml) return std::nullopt;
-  toml::table root;
-  try {
-    root = toml::parse(*s.report_toml, s.source);
-  } catch (const toml::parse_error& e) {
-    throw InputError("study " + s.source +
-                     ": [report] malformed TOML: " + std::string(e.description()));
-  }
+  const toml::table root = parse_report_section(s);
   const toml::node* node = root.at_path("report.explains").node();
   if (node == nullptr) return std::nullopt;
   const toml::table* t = node->as_table();

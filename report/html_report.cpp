@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "report/registered_hypotheses_section.h"
 #include "report/score_definitions_section.h"
 #include "report/standing_section.h"
 #include "report/table_render.h"
@@ -192,6 +193,16 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
     for (const std::string& line : trust_region_claim_lines(r, false))
       o << "<li>" << html_escape(line) << "</li>\n";
     o << "</ul>\n";
+  }
+  if (!r.hypotheses.empty()) {
+    o << "<h2>Registered hypotheses (tested on held-out agents)</h2>\n<p>"
+      << html_escape(hypotheses_intro(r)) << "</p>\n";
+    for (const HypothesisResult& h : r.hypotheses) {
+      o << "<p>" << html_escape(hypothesis_heading(h)) << "</p>\n"
+        << text_table(fmt::format("hypothesis-{}", h.declaration.id), hypothesis_columns(),
+                      hypothesis_rows(h))
+        << "<p><b>" << html_escape(hypothesis_verdict(h, false)) << "</b></p>\n";
+    }
   }
 
   if (!r.claims.empty()) {

@@ -6,6 +6,7 @@
 #include <toml++/toml.h>
 
 #include "common/error.h"
+#include "report/report_section.h"
 
 namespace codelevel::report {
 
@@ -156,12 +157,7 @@ ReportDeclaration default_report_declaration(const Study& study) {
 
 ReportDeclaration report_declaration(const Study& s) {
   if (!s.report_toml) return default_report_declaration(s);
-  toml::table root;
-  try {
-    root = toml::parse(*s.report_toml, s.source);
-  } catch (const toml::parse_error& e) {
-    fail(s, "malformed TOML: " + std::string(e.description()));
-  }
+  const toml::table root = parse_report_section(s);
   const toml::table* t = root["report"].as_table();
   if (t == nullptr) fail(s, "must be a table");
   ReportDeclaration d;
@@ -200,9 +196,12 @@ ReportDeclaration report_declaration(const Study& s) {
       for (const toml::node& f : *a) d.figures.push_back(parse_figure(s, *f.as_table()));
     } else if (name == "explains") {
       d.explains = explains_declaration(s);
+    } else if (name == "hypothesis") {
+      d.hypotheses = hypothesis_declarations(s);
     } else {
       fail(s, "unknown key '" + name +
-                  "' (known: claims, aggregates, attribution, standing, figure, explains)");
+                  "' (known: claims, aggregates, attribution, standing, figure, explains, "
+                  "hypothesis)");
     }
   }
   for (const std::string& a : {std::string("aai"), std::string("acli")}) {

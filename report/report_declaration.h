@@ -10,6 +10,9 @@
 //   explains = { study = "table2", cell = "trpo/Walker2d-v2", candidate = "..." }
 //                                                   # the paper-table cell a targeted study
 //                                                   # explains (report/explains_declaration.h)
+//   [[report.hypothesis]]                           # a registered hypothesis, tested on agents
+//   id = "..."                                      # trained after it was registered
+//                                                   # (report/hypothesis_declaration.h)
 //   [[report.figure]]
 //   kind = "ablation"                               # learning_curves | performance_profile |
 //   lr_axis = "policy_lr"                           # trust_region | ablation | attribution
@@ -26,6 +29,7 @@
 
 #include "report/claim_registry.h"
 #include "report/explains_declaration.h"
+#include "report/hypothesis_declaration.h"
 #include "report/stored_results.h"
 
 namespace codelevel::report {
@@ -54,6 +58,8 @@ struct ReportDeclaration {
   std::vector<FigureDeclaration> figures;  // in declared order
   // The paper-table cell this study explains ([report] explains), if it declares one.
   std::optional<ExplainsDeclaration> explains;
+  // The registered hypotheses ([[report.hypothesis]]), in declared order; one family.
+  std::vector<HypothesisDeclaration> hypotheses;
 
   // True if `name` is among the aggregates.
   bool has_aggregate(const std::string& name) const;

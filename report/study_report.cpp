@@ -383,6 +383,9 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
                        r.paper ? stats::stated_agents(*r.paper) : 0, options.bootstrap.confidence);
   }
   const double alpha = 1.0 - options.bootstrap.confidence;
+  if (r.paper && !r.declaration.hypotheses.empty()) {
+    r.hypotheses = test_hypotheses(results, r.declaration.hypotheses, *r.paper, alpha);
+  }
   r.tolerance = options.tolerance ? options.tolerance : d.tolerance;
   if (r.paper && r.tolerance) {
     r.paper_check = check_against_paper(r.summaries, r.paper_cells, d, *r.paper, *r.tolerance,

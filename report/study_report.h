@@ -17,6 +17,7 @@
 #include "report/explained_differences.h"
 #include "report/learning_curves.h"
 #include "report/paper_comparison.h"
+#include "report/registered_hypotheses.h"
 #include "report/regression_check.h"
 #include "report/report_declaration.h"
 #include "report/score_definitions.h"
@@ -111,8 +112,9 @@ struct StudyReport {
   TrustRegionSummary trust_region;     // declared trust_region figure: the paper's Figure 2 claims
   std::vector<StandingCell> standing;  // declared "standing": per cell of its tasks
   std::vector<ClaimCheck> claims;      // the declared claims, per claim per env
-  std::vector<AblationPanels> ablations;   // per declared ablation figure, algorithm and env
-  std::vector<EnvCurves> learning_curves;  // per env, if declared and the table has <= 10 rows
+  std::vector<HypothesisResult> hypotheses;  // the registered hypotheses, tested (declared order)
+  std::vector<AblationPanels> ablations;     // per declared ablation figure, algorithm and env
+  std::vector<EnvCurves> learning_curves;    // per env, if declared and the table has <= 10 rows
   std::optional<AttributionAnalysis> attribution;  // effects of a study with a [design]
   std::vector<std::string> notes;                  // honesty notes, one sentence each
   int compared = 0;    // cells with data (a mean, or excluded) and a paper value

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "report/registered_hypotheses_section.h"
 #include "report/score_definitions_section.h"
 #include "report/standing_section.h"
 #include "report/text_format.h"
@@ -201,6 +202,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
   o << explained_differences_markdown(r);
   o << render_standing_markdown(r);
   o << render_trust_region_markdown(r);
+  o << render_hypotheses_markdown(r);
 
   if (!r.claims.empty()) {
     o << "\n## Claims of the paper\n\n";

@@ -1,0 +1,157 @@
+#include "report/registered_hypotheses.h"
+
+#include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
+
+#include "common/error.h"
+#include "report/cell_summary.h"
+#include "stats/multiple_testing.h"
+#include "stats/scores.h"
+
+namespace codelevel::report {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The finite scores of `cell`'s agents whose replicate is in [from, to).
+std::vector<double> group_scores(const CellResults* cell, stats::Score score, int from, int to) {
+  std::vector<double> out;
+  if (cell == nullptr) return out;
+  for (const AgentRun& run : cell->finished) {
+    if (run.replicate < from || run.replicate >= to) continue;
+    const double v = agent_score(run, score);
+    if (std::isfinite(v)) out.push_back(v);
+  }
+  return out;
+}
+
+AgentGroup group_of(const std::vector<double>& scores) {
+  AgentGroup g;
+  g.n = static_cast<int>(scores.size());
+  if (!scores.empty()) g.mean = stats::mean_of(scores);
+  return g;
+}
+
+// Mean over cells of (group mean / paper mean - 1), if every cell has the group.
+std::optional<double> relative(const std::vector<HypothesisCell>& cells,
+                               AgentGroup HypothesisCell::*group) {
+  double sum = 0.0;
+  for (const HypothesisCell& c : cells) {
+    const AgentGroup& g = c.*group;
+    if (!g.mean || c.paper.mean == 0.0) return std::nullopt;
+    sum += *g.mean / c.paper.mean - 1.0;
+  }
+  return cells.empty() ? std::nullopt : std::optional<double>(sum / cells.size());
+}
+
+HypothesisResult test_one(const StudyResults& results, const HypothesisDeclaration& h,
+                          const stats::PaperTable& paper, double alpha) {
+  HypothesisResult r;
+  r.declaration = h;
+  r.alpha = alpha;
+  const int from = h.held_out_from, to = h.held_out_from + h.held_out_agents;
+  std::vector<std::string> short_cells;
+  for (const std::string& name : h.cells) {
+    const std::size_t slash = name.find('/');
+    const std::string algo = name.substr(0, slash), env = name.substr(slash + 1);
+    HypothesisCell c;
+    c.cell = name;
+    try {
+      c.paper = paper.cell(algo, env);
+    } catch (const InputError& e) {
+      throw InputError("study " + results.file_study.source + ": [report] hypothesis '" + h.id +
+                       "': cell '" + name + "' has no paper value (" + e.what() + ")");
+    }
+    const CellResults* cell = results.find(algo, env);
+    const std::vector<double> held = group_scores(cell, h.score, from, to);
+    c.suggested = group_of(group_scores(cell, h.score, 0, from));
+    c.held_out = group_of(held);
+    c.later = group_of(group_scores(cell, h.score, to, std::numeric_limits<int>::max()));
+    if (c.held_out.n < h.held_out_agents) {
+      short_cells.push_back(fmt::format("{} has {} of {}", name, c.held_out.n, h.held_out_agents));
+    } else {
+      const stats::ArmSummary ours = stats::arm_from_sample(held);
+      const stats::ArmSummary theirs =
+          c.paper.ci_lo && c.paper.ci_hi
+              ? stats::arm_from_published_ci(c.paper.mean, *c.paper.ci_lo, *c.paper.ci_hi,
+                                             paper.confidence, stats::stated_agents(paper))
+              : stats::ArmSummary{c.paper.mean, 0.0, std::numeric_limits<double>::infinity(), 0};
+      c.test = stats::welch_power(ours, theirs, alpha);
+      c.p = stats::one_sided_p(c.test->diff, c.test->se, c.test->df, h.above);
+    }
+    r.cells.push_back(std::move(c));
+  }
+  r.suggested_relative = relative(r.cells, &HypothesisCell::suggested);
+  r.held_out_relative = relative(r.cells, &HypothesisCell::held_out);
+  if (paper.steps && *paper.steps != results.study.steps) {
+    r.status = HypothesisStatus::not_comparable;
+    r.reason = fmt::format("the study's budget is {} env steps per agent, the paper's {}",
+                           results.study.steps, *paper.steps);
+    return r;
+  }
+  r.testable = short_cells.empty();
+  if (r.testable) {
+    std::vector<double> p;
+    for (const HypothesisCell& c : r.cells) p.push_back(*c.p);
+    r.combined = stats::stouffer(p);
+  } else {
+    std::string list;
+    for (const std::string& s : short_cells) list += (list.empty() ? "" : ", ") + s;
+    r.reason =
+        fmt::format("waiting for held-out agents (replicates {}-{}): {}", from, to - 1, list);
+  }
+  return r;
+}
+
+}  // namespace
+
+const char* hypothesis_status_name(HypothesisStatus status) {
+  switch (status) {
+    case HypothesisStatus::pending:
+      return "pending";
+    case HypothesisStatus::confirmed:
+      return "confirmed";
+    case HypothesisStatus::not_confirmed:
+      return "not confirmed";
+    case HypothesisStatus::not_comparable:
+      return "not comparable";
+  }
+  return "?";
+}
+
+std::vector<HypothesisResult> test_hypotheses(const StudyResults& results,
+                                              const std::vector<HypothesisDeclaration>& declared,
+                                              const stats::PaperTable& paper, double alpha) {
+  std::vector<HypothesisResult> out;
+  for (const HypothesisDeclaration& h : declared) out.push_back(test_one(results, h, paper, alpha));
+  const int family = static_cast<int>(out.size());
+  bool all_testable = true;
+  std::vector<double> p;
+  for (HypothesisResult& r : out) {
+    r.family = family;
+    all_testable = all_testable && r.testable;
+    p.push_back(r.combined ? r.combined->p : kNaN);
+  }
+  if (!all_testable) {
+    for (HypothesisResult& r : out) {
+      if (r.status == HypothesisStatus::not_comparable) continue;
+      if (r.testable) {
+        r.reason = "tested once every hypothesis of its family has its held-out agents";
+      }
+    }
+    return out;
+  }
+  const std::vector<double> adjusted = stats::holm_adjusted(p);
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    HypothesisResult& r = out[i];
+    if (r.status == HypothesisStatus::not_comparable) continue;
+    r.adjusted_p = adjusted[i];
+    r.status = adjusted[i] < alpha ? HypothesisStatus::confirmed : HypothesisStatus::not_confirmed;
+  }
+  return out;
+}
+
+}  // namespace codelevel::report

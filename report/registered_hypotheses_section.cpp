@@ -1,0 +1,116 @@
+#include "report/registered_hypotheses_section.h"
+
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "report/text_format.h"
+
+namespace codelevel::report {
+
+namespace {
+
+std::string replicates(int from, int to) {
+  return from + 1 == to ? fmt::format("agent {}", from) : fmt::format("agents {}-{}", from, to - 1);
+}
+
+std::string group_text(const AgentGroup& g, const stats::PaperCell& paper) {
+  if (!g.mean) return "- (n=0)";
+  return fmt::format("{} (n={}), {}", fmt_int(*g.mean), g.n,
+                     paper.mean != 0.0 ? fmt_percent(*g.mean / paper.mean - 1.0) : "-");
+}
+
+std::string cell_label(const std::string& cell) {
+  const std::size_t slash = cell.find('/');
+  return algo_display_name(cell.substr(0, slash)) + " " + cell.substr(slash + 1);
+}
+
+}  // namespace
+
+std::string hypotheses_intro(const StudyReport& r) {
+  const double alpha = r.hypotheses.empty() ? 0.05 : r.hypotheses.front().alpha;
+  return fmt::format(
+      "Patterns noticed in earlier agents, registered (in the study file, committed) before the "
+      "agents that test them were trained, and tested on those held-out agents only. Per cell: "
+      "the held-out agents' mean against the paper's mean with a one-sided Welch test (the "
+      "paper's standard error from its {:g}% CI and stated agent count); per hypothesis: "
+      "Stouffer's combination of its cells' one-sided p; the {} registered hypotheses are one "
+      "family (Holm, level {:g}). Each cell shows the agents that suggested the pattern, the "
+      "held-out agents and any later agents (mean, n, and relative difference to the paper); "
+      "only the held-out agents enter the test.",
+      r.paper ? r.paper->confidence * 100.0 : 95.0, r.hypotheses.size(), alpha);
+}
+
+std::string hypothesis_heading(const HypothesisResult& h) {
+  const HypothesisDeclaration& d = h.declaration;
+  return fmt::format(
+      "{}: {} (tested: ours {} the paper's mean, score {}, on the held-out {} of "
+      "each cell; registered {}).",
+      d.id, d.statement, d.above ? "above" : "below", stats::score_name(d.score),
+      replicates(d.held_out_from, d.held_out_from + d.held_out_agents), d.registered);
+}
+
+const std::vector<std::string>& hypothesis_columns() {
+  static const std::vector<std::string> columns = {"Cell",
+                                                   "paper",
+                                                   "agents that suggested it",
+                                                   "held-out agents (the test)",
+                                                   "difference [95% CI]",
+                                                   "one-sided p",
+                                                   "later agents"};
+  return columns;
+}
+
+std::vector<std::vector<std::string>> hypothesis_rows(const HypothesisResult& h) {
+  std::vector<std::vector<std::string>> rows;
+  for (const HypothesisCell& c : h.cells) {
+    const std::string paper = c.paper.ci_lo && c.paper.ci_hi
+                                  ? fmt_mean_ci(c.paper.mean, *c.paper.ci_lo, *c.paper.ci_hi)
+                                  : fmt_int(c.paper.mean);
+    rows.push_back({cell_label(c.cell), paper, group_text(c.suggested, c.paper),
+                    group_text(c.held_out, c.paper),
+                    c.test
+                        ? fmt::format("{} [{}, {}]", fmt_signed_int(c.test->diff),
+                                      fmt_signed_int(c.test->ci_lo), fmt_signed_int(c.test->ci_hi))
+                        : "-",
+                    c.p ? fmt::format("{:.2g}", *c.p) : "-", group_text(c.later, c.paper)});
+  }
+  return rows;
+}
+
+std::string hypothesis_verdict(const HypothesisResult& h, bool markdown) {
+  const std::string b = markdown ? "**" : "";
+  std::string pattern;
+  if (h.suggested_relative) {
+    pattern = fmt::format(
+        "; mean relative difference to the paper {} among the agents that "
+        "suggested it",
+        fmt_percent(*h.suggested_relative));
+    if (h.held_out_relative) {
+      pattern += fmt::format(", {} among the held-out agents", fmt_percent(*h.held_out_relative));
+    }
+  }
+  if (h.status == HypothesisStatus::pending || h.status == HypothesisStatus::not_comparable) {
+    return fmt::format("{}{}{}: {}{}.", b, hypothesis_status_name(h.status), b, h.reason, pattern);
+  }
+  return fmt::format(
+      "{}{}{}: Stouffer Z = {:.2f} over {} cells, combined one-sided p = {:.2g}, "
+      "Holm-adjusted p = {:.2g} ({} {:g}){}.",
+      b, hypothesis_status_name(h.status), b, h.combined->z, h.combined->k, h.combined->p,
+      *h.adjusted_p, h.status == HypothesisStatus::confirmed ? "<" : ">=", h.alpha, pattern);
+}
+
+std::string render_hypotheses_markdown(const StudyReport& r) {
+  if (r.hypotheses.empty()) return "";
+  std::ostringstream o;
+  o << "\n## Registered hypotheses (tested on held-out agents)\n\n" << hypotheses_intro(r) << "\n";
+  for (const HypothesisResult& h : r.hypotheses) {
+    o << "\n"
+      << hypothesis_heading(h) << "\n\n"
+      << md_table(hypothesis_columns(), hypothesis_rows(h)) << "\n"
+      << hypothesis_verdict(h, true) << "\n";
+  }
+  return o.str();
+}
+
+}  // namespace codelevel::report

@@ -1,0 +1,231 @@
+// Registered hypotheses (report/hypothesis_declaration.h, report/registered_hypotheses.h): the
+// declaration's validation, the split of a cell's agents by replicate, the per-cell one-sided
+// tests, Stouffer's combination and Holm over the family, against hand-computed values.
+#include "report/registered_hypotheses.h"
+
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+#include "report/hypothesis_declaration.h"
+#include "results/study.h"
+
+namespace codelevel::report {
+namespace {
+
+const char* kStudy = R"(name = "h"
+paper_table = "table2"
+agents = 8
+steps = 999424
+envs = ["Walker2d-v2", "Hopper-v2"]
+algos = ["ppo", "trpo"]
+)";
+
+const char* kOne = R"([report]
+[[report.hypothesis]]
+id = "trpo-above"
+statement = "TRPO scores above the paper"
+cells = ["trpo/Walker2d-v2", "trpo/Hopper-v2"]
+direction = "above"
+score = "final5"
+held_out_from = 2
+held_out_agents = 2
+registered = "today"
+)";
+
+std::vector<HypothesisDeclaration> declare(const std::string& study, const std::string& report) {
+  return hypothesis_declarations(results::parse_study(study + report, "h.toml"));
+}
+
+std::string error_of(const std::string& report, const std::string& study = kStudy) {
+  try {
+    declare(study, report);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  text.replace(text.find(from), from.size(), to);
+  return text;
+}
+
+TEST(HypothesisDeclaration, ReadsEveryKey) {
+  const std::vector<HypothesisDeclaration> h = declare(kStudy, kOne);
+  ASSERT_EQ(h.size(), 1u);
+  EXPECT_EQ(h[0].id, "trpo-above");
+  EXPECT_EQ(h[0].cells, (std::vector<std::string>{"trpo/Walker2d-v2", "trpo/Hopper-v2"}));
+  EXPECT_TRUE(h[0].above);
+  EXPECT_EQ(h[0].score, stats::Score::final5);
+  EXPECT_EQ(h[0].held_out_from, 2);
+  EXPECT_EQ(h[0].held_out_agents, 2);
+  EXPECT_EQ(h[0].registered, "today");
+  EXPECT_TRUE(declare(kStudy, "").empty());
+}
+
+TEST(HypothesisDeclaration, EveryBadEntryIsAnErrorNamingTheFile) {
+  const std::string one = kOne;
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {replaced(one, "direction = \"above\"", "direction = \"up\""), "'direction' must be"},
+      {replaced(one, "trpo/Hopper-v2", "ppo-m/Hopper-v2"), "cell 'ppo-m/Hopper-v2' is not"},
+      {replaced(one, "trpo/Hopper-v2", "trpo/Walker2d-v2"), "named twice"},
+      {replaced(one, "held_out_agents = 2", "held_out_agents = 1"), "'held_out_agents' must be"},
+      {replaced(one, "held_out_from = 2", "held_out_from = -1"), "'held_out_from' must be"},
+      {replaced(one, "score = \"final5\"", "score = \"best\""), "best"},
+      {replaced(one, "score = \"final5\"\n", ""), "missing 'score'"},
+      {replaced(one, "registered = \"today\"", "registered = \"\""), "'registered' must be"},
+      {replaced(one, "id = \"trpo-above\"", "id = \"x\"\nseed = 3"), "unknown key 'seed'"},
+      {one + replaced(one, "[report]\n", ""), "id 'trpo-above' used twice"},
+  };
+  for (const auto& [report, message] : bad) {
+    const std::string e = error_of(report);
+    EXPECT_NE(e.find("study h.toml: [report] hypothesis"), std::string::npos) << e;
+    EXPECT_NE(e.find(message), std::string::npos) << e << "\nexpected: " << message;
+  }
+  const std::string no_paper = error_of(kOne, replaced(kStudy, "paper_table = \"table2\"\n", ""));
+  EXPECT_NE(no_paper.find("needs the study's paper_table"), std::string::npos) << no_paper;
+}
+
+// A finished agent whose final5 score is `score` (5 iterations at that mean return).
+AgentRun agent(int replicate, double score) {
+  AgentRun a;
+  a.replicate = replicate;
+  for (int i = 0; i < 5; ++i) {
+    a.env_steps.push_back(2048LL * (i + 1));
+    a.mean_returns.push_back(score);
+  }
+  return a;
+}
+
+// trpo/Walker2d-v2 (paper 100, no CI): replicates 0-1 score 150, 170; held-out 2-3 score 110,
+// 130; replicate 4 scores 999. trpo/Hopper-v2 (paper 200): held-out 190, 200 (no others).
+// ppo/Hopper-v2 (paper 200): `ppo_held_out` as its replicates 2, 3, ...
+StudyResults results_of(const std::vector<double>& ppo_held_out) {
+  StudyResults r;
+  r.file_study.source = "h.toml";
+  r.study.steps = 999424;
+  CellResults w, h, p;
+  w.key = {"trpo", "Walker2d-v2", {}};
+  for (const auto& [rep, s] :
+       std::vector<std::pair<int, double>>{{0, 150}, {1, 170}, {2, 110}, {3, 130}, {4, 999}}) {
+    w.finished.push_back(agent(rep, s));
+  }
+  h.key = {"trpo", "Hopper-v2", {}};
+  h.finished = {agent(2, 190), agent(3, 200)};
+  p.key = {"ppo", "Hopper-v2", {}};
+  for (std::size_t i = 0; i < ppo_held_out.size(); ++i) {
+    p.finished.push_back(agent(2 + static_cast<int>(i), ppo_held_out[i]));
+  }
+  r.cells = {w, h, p};
+  return r;
+}
+
+stats::PaperTable paper() {
+  stats::PaperTable t;
+  t.confidence = 0.95;
+  t.agents = ">= 80";
+  t.steps = 999424;
+  t.results["trpo"]["Walker2d-v2"] = {100.0, std::nullopt, std::nullopt};
+  t.results["trpo"]["Hopper-v2"] = {200.0, std::nullopt, std::nullopt};
+  t.results["ppo"]["Hopper-v2"] = {200.0, std::nullopt, std::nullopt};
+  return t;
+}
+
+// ppo/Hopper-v2 held out, below the paper.
+HypothesisDeclaration ppo_below() {
+  HypothesisDeclaration d;
+  d.id = "ppo-below";
+  d.statement = "PPO scores below the paper";
+  d.cells = {"ppo/Hopper-v2"};
+  d.above = false;
+  d.held_out_from = 2;
+  d.held_out_agents = 2;
+  d.registered = "today";
+  return d;
+}
+
+// The paper's means have no CI (se 0), so each cell is a one-sample t-test with df 1:
+// Walker2d-v2 mean 120, se sqrt(200 / 2) = 10, t = 2, p = 1/2 - atan(2)/pi = 0.1475836;
+// Hopper-v2 mean 195, se 5, t = -1, p = 3/4. Stouffer: Z = (Phi^-1(0.8524164) + Phi^-1(0.25)) /
+// sqrt(2) = 0.2633008, p = 0.3961594. ppo/Hopper-v2 held out 190, 200 below 200: p = 1/4.
+// Holm over the two: 0.25 -> 0.5, 0.396 -> max(0.5, 0.396) = 0.5; neither is confirmed.
+TEST(RegisteredHypotheses, TestsTheHeldOutAgentsOnlyAndAdjustsOverTheFamily) {
+  const StudyResults data = results_of({190, 200});
+  const std::vector<HypothesisDeclaration> declared = {declare(kStudy, kOne)[0], ppo_below()};
+  const std::vector<HypothesisResult> r = test_hypotheses(data, declared, paper(), 0.05);
+  ASSERT_EQ(r.size(), 2u);
+  const HypothesisResult& h = r[0];
+  ASSERT_EQ(h.cells.size(), 2u);
+  EXPECT_EQ(h.cells[0].suggested.n, 2);
+  EXPECT_DOUBLE_EQ(*h.cells[0].suggested.mean, 160.0);
+  EXPECT_EQ(h.cells[0].held_out.n, 2);
+  EXPECT_DOUBLE_EQ(*h.cells[0].held_out.mean, 120.0);
+  EXPECT_EQ(h.cells[0].later.n, 1);
+  EXPECT_DOUBLE_EQ(*h.cells[0].later.mean, 999.0);
+  EXPECT_EQ(h.cells[1].suggested.n, 0);
+  EXPECT_NEAR(h.cells[0].test->diff, 20.0, 1e-12);
+  EXPECT_NEAR(h.cells[0].test->se, 10.0, 1e-12);
+  EXPECT_NEAR(*h.cells[0].p, 0.14758361765043326, 1e-12);
+  EXPECT_NEAR(*h.cells[1].p, 0.75, 1e-12);
+  ASSERT_TRUE(h.combined);
+  EXPECT_NEAR(h.combined->z, 0.2633008033906932, 1e-9);
+  EXPECT_NEAR(h.combined->p, 0.3961593702573173, 1e-9);
+  EXPECT_NEAR(*r[1].cells[0].p, 0.25, 1e-12);
+  EXPECT_NEAR(*h.adjusted_p, 0.5, 1e-9);
+  EXPECT_NEAR(*r[1].adjusted_p, 0.5, 1e-9);
+  EXPECT_EQ(h.status, HypothesisStatus::not_confirmed);
+  EXPECT_EQ(r[1].status, HypothesisStatus::not_confirmed);
+  EXPECT_EQ(h.family, 2);
+  // Relative differences: the Hopper-v2 cell has no agent before replicate 2, so the suggesting
+  // agents give none; held out: (120 / 100 - 1 + 195 / 200 - 1) / 2 = 0.0875.
+  EXPECT_FALSE(h.suggested_relative);
+  EXPECT_NEAR(*h.held_out_relative, 0.0875, 1e-12);
+}
+
+TEST(RegisteredHypotheses, AClearHeldOutDifferenceIsConfirmed) {
+  // ppo/Hopper-v2 held out 100, 102 below 200: t = -98, p ~ 0.003 at df 1; Holm over two.
+  const StudyResults data = results_of({100, 102});
+  const std::vector<HypothesisDeclaration> declared = {declare(kStudy, kOne)[0], ppo_below()};
+  const std::vector<HypothesisResult> r = test_hypotheses(data, declared, paper(), 0.05);
+  EXPECT_EQ(r[1].status, HypothesisStatus::confirmed);
+  EXPECT_LT(*r[1].adjusted_p, 0.05);
+  EXPECT_EQ(r[0].status, HypothesisStatus::not_confirmed);
+}
+
+TEST(RegisteredHypotheses, WaitsForEveryHeldOutAgentOfTheFamily) {
+  // ppo/Hopper-v2 has 1 of its 2 held-out agents: that hypothesis is pending, and so is the other
+  // (testable, but its family is not complete), with no adjusted p.
+  const StudyResults data = results_of({190});
+  const std::vector<HypothesisDeclaration> declared = {declare(kStudy, kOne)[0], ppo_below()};
+  const std::vector<HypothesisResult> r = test_hypotheses(data, declared, paper(), 0.05);
+  EXPECT_EQ(r[1].status, HypothesisStatus::pending);
+  EXPECT_NE(r[1].reason.find("ppo/Hopper-v2 has 1 of 2"), std::string::npos) << r[1].reason;
+  EXPECT_FALSE(r[1].adjusted_p);
+  EXPECT_EQ(r[0].status, HypothesisStatus::pending);
+  EXPECT_TRUE(r[0].testable);
+  EXPECT_FALSE(r[0].adjusted_p);
+}
+
+TEST(RegisteredHypotheses, AnotherBudgetIsNotComparable) {
+  StudyResults data = results_of({190, 200});
+  data.study.steps = 20480;
+  const std::vector<HypothesisResult> r =
+      test_hypotheses(data, {declare(kStudy, kOne)[0]}, paper(), 0.05);
+  EXPECT_EQ(r[0].status, HypothesisStatus::not_comparable);
+  EXPECT_NE(r[0].reason.find("20480"), std::string::npos);
+}
+
+TEST(RegisteredHypotheses, ACellWithoutAPaperValueIsAnError) {
+  stats::PaperTable t = paper();
+  t.results["trpo"].erase("Hopper-v2");
+  EXPECT_THROW(test_hypotheses(results_of({190, 200}), {declare(kStudy, kOne)[0]}, t, 0.05),
+               InputError);
+}
+
+}  // namespace
+}  // namespace codelevel::report
