@@ -82,14 +82,14 @@ std::string hypothesis_verdict(const HypothesisResult& h, bool markdown) {
   const std::string b = markdown ? "**" : "";
   std::string pattern;
   if (h.suggested_relative) {
-    pattern = fmt::format(
-        "; mean relative difference to the paper {} among the agents that "
-        "suggested it",
-        fmt_percent(*h.suggested_relative));
-    if (h.held_out_relative) {
-      pattern += fmt::format(", {} among the held-out agents", fmt_percent(*h.held_out_relative));
-    }
+    pattern =
+        fmt::format("{} among the agents that suggested it", fmt_percent(*h.suggested_relative));
   }
+  if (h.held_out_relative) {
+    pattern += fmt::format("{}{} among the held-out agents", pattern.empty() ? "" : ", ",
+                           fmt_percent(*h.held_out_relative));
+  }
+  if (!pattern.empty()) pattern = "; mean relative difference to the paper " + pattern;
   if (h.status == HypothesisStatus::pending || h.status == HypothesisStatus::not_comparable) {
     return fmt::format("{}{}{}: {}{}.", b, hypothesis_status_name(h.status), b, h.reason, pattern);
   }

@@ -3,7 +3,8 @@
 # `results:end` markers) from the committed reports of the shipped results: the "Results" table of
 # reference/results/tables/report/table2/report.md and .../table3/report.md (the paper's budget,
 # ours with n per cell beside the paper's, and the closing line of each differing cell's causes) and
-# of reference/results/quick/report/quick/report.md.
+# of reference/results/quick/report/quick/report.md, with Table 2's Figure 2 claim counts and the
+# verdicts of its registered hypotheses.
 # Nothing in the block is typed by hand. scripts/regenerate-reports.sh calls this after it has
 # regenerated the reports; tests/harness/readme_results_test.cpp runs it with --check.
 #
@@ -63,6 +64,26 @@ trust_region_line() {
        }' "$1"
 }
 
+# The verdict of each registered hypothesis in the report's "Registered hypotheses" section, one
+# bullet (nothing if the report registers none).
+hypotheses_line() {
+  awk '/^## Registered hypotheses/ {on = 1; next}
+       on && /^## / {exit}
+       on && /^[A-Za-z0-9_.-]+: / {id = $0; sub(/: .*/, "", id); next}
+       on && /^\*\*(pending|confirmed|not confirmed|not comparable)\*\*: / {
+         v = $0; sub(/^\*\*/, "", v); sub(/\*\*: .*/, "", v)
+         adj = ""
+         if (match($0, /Holm-adjusted p = [^ ]+ /)) {
+           adj = substr($0, RSTART, RLENGTH - 1); adj = " (" adj ")"
+         }
+         out = out (out == "" ? "" : "; ") id " **" v "**" adj
+       }
+       END {
+         if (out != "")
+           printf "- Registered hypotheses, tested only on agents trained after they were registered: %s; the report'"'"'s section \"Registered hypotheses\" has the cells and the test.\n", out
+       }' "$1"
+}
+
 # Per task of the attribution report: PPO's clip's main effect, the optimizations whose main
 # effect with the clip on is distinguishable from zero, and the distinguishable interactions of
 # two optimizations read with the clip on (or why effects are not computed yet).
@@ -110,7 +131,8 @@ block() {
     if [ "$dir" = tables/report/table2 ]; then
       local tr
       tr=$(trust_region_line "$rep")
-      why=$(printf '%s\n%s' "$why" "$tr" | sed '/^$/d')
+      hy=$(hypotheses_line "$rep")
+      why=$(printf '%s\n%s\n%s' "$why" "$tr" "$hy" | sed '/^$/d')
     fi
     if [ -n "$why" ]; then
       echo

@@ -12,6 +12,7 @@
 
 #include "common/error.h"
 #include "report/hypothesis_declaration.h"
+#include "report/registered_hypotheses_section.h"
 #include "results/study.h"
 
 namespace codelevel::report {
@@ -195,6 +196,28 @@ TEST(RegisteredHypotheses, AClearHeldOutDifferenceIsConfirmed) {
   EXPECT_EQ(r[1].status, HypothesisStatus::confirmed);
   EXPECT_LT(*r[1].adjusted_p, 0.05);
   EXPECT_EQ(r[0].status, HypothesisStatus::not_confirmed);
+}
+
+// The section's texts for the first test's data: each cell's groups and test, and the verdict.
+TEST(RegisteredHypotheses, SectionPrintsTheGroupsTheTestAndTheVerdict) {
+  const std::vector<HypothesisDeclaration> declared = {declare(kStudy, kOne)[0], ppo_below()};
+  const std::vector<HypothesisResult> r =
+      test_hypotheses(results_of({190, 200}), declared, paper(), 0.05);
+  const std::vector<std::vector<std::string>> rows = hypothesis_rows(r[0]);
+  ASSERT_EQ(rows.size(), 2u);
+  // TRPO Walker2d-v2: paper 100; 160 (n=2) +60%; held out 120 (n=2) +20%, difference +20 with
+  // CI 20 +- t_{0.975, 1} 10 = 20 +- 127.06; one-sided p 0.15; later 999 (n=1). The held-out
+  // relative difference 0.0875 is stored just below 0.0875, so it prints as +8.7%.
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"TRPO Walker2d-v2", "100", "160 (n=2), +60.0%",
+                                               "120 (n=2), +20.0%", "+20 [-107, +147]", "0.15",
+                                               "999 (n=1), +899.0%"}));
+  EXPECT_EQ(rows[1][2], "- (n=0)");
+  EXPECT_EQ(hypothesis_verdict(r[0], true),
+            "**not confirmed**: Stouffer Z = 0.26 over 2 cells, combined one-sided p = 0.4, "
+            "Holm-adjusted p = 0.5 (>= 0.05); mean relative difference to the paper +8.7% among "
+            "the held-out agents.");
+  EXPECT_NE(hypothesis_heading(r[0]).find("on the held-out agents 2-3 of each cell"),
+            std::string::npos);
 }
 
 TEST(RegisteredHypotheses, WaitsForEveryHeldOutAgentOfTheFamily) {
