@@ -29,16 +29,20 @@ std::string cell_label(const std::string& cell) {
 
 std::string hypotheses_intro(const StudyReport& r) {
   const double alpha = r.hypotheses.empty() ? 0.05 : r.hypotheses.front().alpha;
+  const std::string family =
+      r.hypotheses.size() == 1
+          ? fmt::format("the study registers one hypothesis (level {:g})", alpha)
+          : fmt::format("the {} registered hypotheses are one family (Holm, level {:g})",
+                        r.hypotheses.size(), alpha);
   return fmt::format(
-      "Patterns noticed in earlier agents, registered (in the study file, committed) before the "
-      "agents that test them were trained, and tested on those held-out agents only. Per cell: "
-      "the held-out agents' mean against the paper's mean with a one-sided Welch test (the "
+      "Patterns noticed in earlier agents, registered in the study file before the agents that "
+      "test them were trained (each says when), and tested on those held-out agents only. Per "
+      "cell: the held-out agents' mean against the paper's mean with a one-sided Welch test (the "
       "paper's standard error from its {:g}% CI and stated agent count); per hypothesis: "
-      "Stouffer's combination of its cells' one-sided p; the {} registered hypotheses are one "
-      "family (Holm, level {:g}). Each cell shows the agents that suggested the pattern, the "
-      "held-out agents and any later agents (mean, n, and relative difference to the paper); "
-      "only the held-out agents enter the test.",
-      r.paper ? r.paper->confidence * 100.0 : 95.0, r.hypotheses.size(), alpha);
+      "Stouffer's combination of its cells' one-sided p; {}. Each cell shows the agents that "
+      "suggested the pattern, the held-out agents and any later agents (mean, n, and relative "
+      "difference to the paper); only the held-out agents enter the test.",
+      r.paper ? r.paper->confidence * 100.0 : 95.0, family);
 }
 
 std::string hypothesis_heading(const HypothesisResult& h) {
