@@ -74,12 +74,7 @@ HypothesisResult test_one(const StudyResults& results, const HypothesisDeclarati
       short_cells.push_back(fmt::format("{} has {} of {}", name, c.held_out.n, h.held_out_agents));
     } else {
       const stats::ArmSummary ours = stats::arm_from_sample(held);
-      const stats::ArmSummary theirs =
-          c.paper.ci_lo && c.paper.ci_hi
-              ? stats::arm_from_published_ci(c.paper.mean, *c.paper.ci_lo, *c.paper.ci_hi,
-                                             paper.confidence, stats::stated_agents(paper))
-              : stats::ArmSummary{c.paper.mean, 0.0, std::numeric_limits<double>::infinity(), 0};
-      c.test = stats::welch_power(ours, theirs, alpha);
+      c.test = stats::welch_power(ours, stats::paper_cell_arm(paper, c.paper), alpha);
       c.p = stats::one_sided_p(c.test->diff, c.test->se, c.test->df, h.above);
     }
     r.cells.push_back(std::move(c));

@@ -214,7 +214,6 @@ RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
                                ", which this study does not run");
   }
   r.protocol_notes.push_back("score: the paper does not state its per-agent score");
-  const int agents = stats::stated_agents(paper);
   for (std::size_t i = 0; i < ours.size(); ++i) {
     const CellSummary& s = ours[i];
     if (auto own = own_side(s)) {
@@ -229,12 +228,8 @@ RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
       r.cells.push_back(not_comparable(s, "not comparable: " + join(r.protocol_differences)));
       continue;
     }
-    const stats::PaperCell& p = *paper_cells[i];
-    const stats::ArmSummary arm =
-        p.ci_lo && p.ci_hi
-            ? stats::arm_from_published_ci(p.mean, *p.ci_lo, *p.ci_hi, paper.confidence, agents)
-            : stats::ArmSummary{p.mean, 0.0, std::numeric_limits<double>::infinity(), 0};
-    r.cells.push_back(compare(s, arm, relative_tolerance, alpha, r.power));
+    r.cells.push_back(compare(s, stats::paper_cell_arm(paper, *paper_cells[i]), relative_tolerance,
+                              alpha, r.power));
   }
   decide_family(r);
   return r;

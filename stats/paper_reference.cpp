@@ -1,6 +1,7 @@
 #include "stats/paper_reference.h"
 
 #include <filesystem>
+#include <limits>
 #include <string>
 
 #include <toml++/toml.h>
@@ -112,6 +113,14 @@ int stated_agents(const PaperTable& table) {
     }
   }
   return n;
+}
+
+ArmSummary paper_cell_arm(const PaperTable& table, const PaperCell& cell) {
+  if (cell.ci_lo && cell.ci_hi) {
+    return arm_from_published_ci(cell.mean, *cell.ci_lo, *cell.ci_hi, table.confidence,
+                                 stated_agents(table));
+  }
+  return ArmSummary{cell.mean, 0.0, std::numeric_limits<double>::infinity(), 0};
 }
 
 CellMeans paper_cell_means(const PaperTable& table, std::string_view env) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "stats/aai_acli.h"
+#include "stats/power.h"
 
 namespace codelevel::stats {
 
@@ -47,6 +48,11 @@ CellMeans paper_cell_means(const PaperTable& table, std::string_view env);
 
 // The agent count of `agents` text (">= 80" -> 80); 0 if it holds no number.
 int stated_agents(const PaperTable& table);
+
+// The arm of one published cell for a Welch comparison (stats/power.h): from its CI at the table's
+// confidence and stated agent count (arm_from_published_ci), or, for a cell printed without a CI,
+// its mean with no standard error (se2 0, df infinity).
+ArmSummary paper_cell_arm(const PaperTable& table, const PaperCell& cell);
 
 // Loads a results table. A missing or malformed file, or a missing / non-numeric field, throws
 // codelevel::InputError naming the file and, where toml++ knows it, the line.

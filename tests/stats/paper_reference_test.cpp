@@ -1,5 +1,6 @@
 #include "stats/paper_reference.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -142,6 +143,22 @@ TEST(PaperReference, MissingOrWrongFieldNamesIt) {
   expect_input_error([&] { load_paper_table(outside); }, {outside, "outside"});
   const std::string no_source = write_temp("no_source.toml", "agents = \"x\"\n");
   expect_input_error([&] { load_paper_table(no_source); }, {no_source, "'source'"});
+}
+
+// A printed cell 100 [90, 110] at 95% from ">= 80" agents: se = 20 / (2 * 1.959964) = 5.102135,
+// df 79; a cell without a CI has no standard error.
+TEST(PaperReference, ACellsArmComesFromItsCiAndTheStatedAgents) {
+  PaperTable t;
+  t.confidence = 0.95;
+  t.agents = ">= 80";
+  const ArmSummary a = paper_cell_arm(t, PaperCell{100.0, 90.0, 110.0});
+  EXPECT_DOUBLE_EQ(a.mean, 100.0);
+  EXPECT_NEAR(std::sqrt(a.se2), 5.102135, 1e-6);
+  EXPECT_DOUBLE_EQ(a.df, 79.0);
+  EXPECT_EQ(a.n, 80);
+  const ArmSummary b = paper_cell_arm(t, PaperCell{100.0, std::nullopt, std::nullopt});
+  EXPECT_DOUBLE_EQ(b.se2, 0.0);
+  EXPECT_TRUE(std::isinf(b.df));
 }
 
 }  // namespace
