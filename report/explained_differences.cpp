@@ -265,15 +265,16 @@ std::string agents_needed(const ExplainedDifference& d, double sd) {
     const int each = stats::equal_arms_to_detect(d.vs_paper.diff, sd, d.alpha, kDetectionPower);
     return fmt::format(
         "; at the pooled sd {} of the table's and the candidates' agents no candidate arm would be "
-        "against the table cell's {} agents alone (their standard error is too large): {}",
+        "powered for it against the table cell's {} agents alone (their standard error is too "
+        "large): {}",
         fmt_int(sd), table.n,
         each > 0
             ? fmt::format("the table's cell and a candidate would need about {} agents each", each)
-            : std::string("no feasible number of agents would be"));
+            : std::string("no feasible number of agents would be powered for it"));
   }
   return fmt::format(
       "; at the pooled sd {} of the table's and the candidates' agents, a candidate arm would "
-      "need about {} agents against the table cell's {} to be",
+      "need about {} agents against the table cell's {} to be powered for it",
       fmt_int(sd), n, table.n);
 }
 

@@ -268,10 +268,12 @@ TEST(ExplainedDifferences, AnUnderpoweredCandidateIsSaidToBeUnderpowered) {
   // candidate's 4 (ss 2.32e6): sd sqrt(2.416e6 / 10) = 491.5. Against the table's arm (se2
   // 117.1^2 / 8), 8 agents detect 600 ((2.37 + 0.90) x 178.6 = 584), 7 do not (3.30 x 190.3 =
   // 628).
-  EXPECT_TRUE(holds(line,
-                    ", so none is powered for an effect the size of the difference to the paper "
-                    "(+600); at the pooled sd 492 of the table's and the candidates' agents, a "
-                    "candidate arm would need about 8 agents against the table cell's 8 to be."))
+  EXPECT_TRUE(
+      holds(line,
+            ", so none is powered for an effect the size of the difference to the paper "
+            "(+600); at the pooled sd 492 of the table's and the candidates' agents, a "
+            "candidate arm would need about 8 agents against the table cell's 8 to be powered "
+            "for it."))
       << line;
 }
 
@@ -299,7 +301,8 @@ TEST(ExplainedDifferences, ATableCellTooSpreadForAnyCandidateSaysBothArmsMustGro
   EXPECT_GT(each, 8);
   EXPECT_TRUE(holds(line,
                     "(+600); at the pooled sd 569 of the table's and the candidates' agents no "
-                    "candidate arm would be against the table cell's 8 agents alone (their "
+                    "candidate arm would be powered for it against the table cell's 8 agents alone "
+                    "(their "
                     "standard error is too large): the table's cell and a candidate would need "
                     "about " +
                         std::to_string(each) + " agents each."))
