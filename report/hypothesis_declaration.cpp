@@ -61,6 +61,8 @@ HypothesisDeclaration parse_one(const Study& s, const toml::table& t) {
       h.statement = text(s, value, name);
     } else if (name == "registered") {
       h.registered = text(s, value, name);
+    } else if (name == "family") {
+      h.family = text(s, value, name);
     } else if (name == "direction") {
       const std::string d = text(s, value, name);
       if (d != "above" && d != "below") {
@@ -91,7 +93,7 @@ HypothesisDeclaration parse_one(const Study& s, const toml::table& t) {
     } else {
       fail(s, "unknown key '" + name +
                   "' (known: id, statement, cells, direction, score, held_out_from, "
-                  "held_out_agents, registered)");
+                  "held_out_agents, registered, family)");
     }
   }
   for (const char* key : {"id", "statement", "cells", "registered"}) {

@@ -9,6 +9,7 @@
 //   held_out_from = 32                             # the test's agents: replicates
 //   held_out_agents = 16                           #   held_out_from .. held_out_from + 15
 //   registered = "2026-12-22, commit 298e508"      # when, and where the record is
+//   family = "session-13"                          # optional: hypotheses Holm-adjusted together
 // The report tests it on the held-out agents only (report/registered_hypotheses.h).
 #pragma once
 
@@ -30,6 +31,10 @@ struct HypothesisDeclaration {
   int held_out_from = 0;    // first replicate (0-based agent index) of the test's agents
   int held_out_agents = 0;  // number of consecutive replicates the test uses (>= 2)
   std::string registered;   // when it was registered and where the record is (free text)
+  // The family it is Holm-adjusted with: the study's hypotheses with the same name ("" if not
+  // declared). A hypothesis registered after others were tested goes in a family of its own, so
+  // that it cannot change their adjusted p.
+  std::string family;
 };
 
 // The `hypothesis` entries of `study`'s [report], in declared order (none if it has none); throws

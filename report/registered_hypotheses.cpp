@@ -1,5 +1,6 @@
 #include "report/registered_hypotheses.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -122,29 +123,40 @@ std::vector<HypothesisResult> test_hypotheses(const StudyResults& results,
                                               const stats::PaperTable& paper, double alpha) {
   std::vector<HypothesisResult> out;
   for (const HypothesisDeclaration& h : declared) out.push_back(test_one(results, h, paper, alpha));
-  const int family = static_cast<int>(out.size());
-  bool all_testable = true;
-  std::vector<double> p;
-  for (HypothesisResult& r : out) {
-    r.family = family;
-    all_testable = all_testable && r.testable;
-    p.push_back(r.combined ? r.combined->p : kNaN);
-  }
-  if (!all_testable) {
-    for (HypothesisResult& r : out) {
-      if (r.status == HypothesisStatus::not_comparable) continue;
-      if (r.testable) {
-        r.reason = "tested once every hypothesis of its family has its held-out agents";
-      }
+  // Each family (the hypotheses with the same declared `family`) is decided on its own.
+  std::vector<std::string> families;
+  for (const HypothesisDeclaration& h : declared) {
+    if (std::find(families.begin(), families.end(), h.family) == families.end()) {
+      families.push_back(h.family);
     }
-    return out;
   }
-  const std::vector<double> adjusted = stats::holm_adjusted(p);
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    HypothesisResult& r = out[i];
-    if (r.status == HypothesisStatus::not_comparable) continue;
-    r.adjusted_p = adjusted[i];
-    r.status = adjusted[i] < alpha ? HypothesisStatus::confirmed : HypothesisStatus::not_confirmed;
+  for (const std::string& name : families) {
+    std::vector<HypothesisResult*> members;
+    for (HypothesisResult& r : out) {
+      if (r.declaration.family == name) members.push_back(&r);
+    }
+    bool all_testable = true;
+    std::vector<double> p;
+    for (HypothesisResult* r : members) {
+      r->family = static_cast<int>(members.size());
+      all_testable = all_testable && r->testable;
+      p.push_back(r->combined ? r->combined->p : kNaN);
+    }
+    if (!all_testable) {
+      for (HypothesisResult* r : members) {
+        if (r->testable) {
+          r->reason = "tested once every hypothesis of its family has its held-out agents";
+        }
+      }
+      continue;
+    }
+    const std::vector<double> adjusted = stats::holm_adjusted(p);
+    for (std::size_t i = 0; i < members.size(); ++i) {
+      HypothesisResult& r = *members[i];
+      r.adjusted_p = adjusted[i];
+      r.status =
+          adjusted[i] < alpha ? HypothesisStatus::confirmed : HypothesisStatus::not_confirmed;
+    }
   }
   return out;
 }

@@ -7,8 +7,8 @@
 // has all of them with a score: per cell, Welch's comparison of their mean with the paper's mean
 // (its standard error from the paper's CI and stated agent count, as the regression check does)
 // and its one-sided p in the declared direction (stats/combined_evidence.h); per hypothesis,
-// Stouffer's combination of its cells' p. The declared hypotheses of a study are one family: once
-// all of them are testable, each combined p is Holm-adjusted over the family (stats/
+// Stouffer's combination of its cells' p. The hypotheses with the same declared `family` are one
+// family: once all of them are testable, each combined p is Holm-adjusted over the family (stats/
 // multiple_testing.h) and a hypothesis is confirmed if its adjusted p < alpha. The other agents
 // are shown beside the test, never in it.
 #pragma once
@@ -57,7 +57,7 @@ struct HypothesisResult {
   bool testable = false;                          // every cell has all its held-out agents
   std::optional<stats::StoufferResult> combined;  // when testable
   std::optional<double> adjusted_p;               // Holm over the family, when all are testable
-  int family = 0;                                 // hypotheses in the family
+  int family = 0;                                 // hypotheses in its family
   double alpha = 0.05;                            // family-wise level
   HypothesisStatus status = HypothesisStatus::pending;
   std::string reason;  // why pending or not comparable ("" otherwise)

@@ -1,5 +1,6 @@
 #include "report/registered_hypotheses_section.h"
 
+#include <algorithm>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -29,11 +30,22 @@ std::string cell_label(const std::string& cell) {
 
 std::string hypotheses_intro(const StudyReport& r) {
   const double alpha = r.hypotheses.empty() ? 0.05 : r.hypotheses.front().alpha;
+  std::vector<std::string> names;
+  for (const HypothesisResult& h : r.hypotheses) {
+    if (std::find(names.begin(), names.end(), h.declaration.family) == names.end()) {
+      names.push_back(h.declaration.family);
+    }
+  }
   const std::string family =
       r.hypotheses.size() == 1
           ? fmt::format("the study registers one hypothesis (level {:g})", alpha)
-          : fmt::format("the {} registered hypotheses are one family (Holm, level {:g})",
-                        r.hypotheses.size(), alpha);
+      : names.size() == 1
+          ? fmt::format("the {} registered hypotheses are one family (Holm, level {:g})",
+                        r.hypotheses.size(), alpha)
+          : fmt::format(
+                "the {} registered hypotheses form {} families, each Holm-adjusted on "
+                "its own (level {:g})",
+                r.hypotheses.size(), names.size(), alpha);
   return fmt::format(
       "Patterns noticed in earlier agents, registered in the study file before the agents that "
       "test them were trained (each says when), and tested on those held-out agents only. Per "
@@ -49,9 +61,10 @@ std::string hypothesis_heading(const HypothesisResult& h) {
   const HypothesisDeclaration& d = h.declaration;
   return fmt::format(
       "{}: {} (tested: ours {} the paper's mean, score {}, on the held-out {} of "
-      "each cell; registered {}).",
+      "each cell; registered {}{}).",
       d.id, d.statement, d.above ? "above" : "below", stats::score_name(d.score),
-      replicates(d.held_out_from, d.held_out_from + d.held_out_agents), d.registered);
+      replicates(d.held_out_from, d.held_out_from + d.held_out_agents), d.registered,
+      d.family.empty() ? std::string() : fmt::format("; family {}", d.family));
 }
 
 const std::vector<std::string>& hypothesis_columns() {

@@ -80,6 +80,8 @@ TEST(HypothesisDeclaration, EveryBadEntryIsAnErrorNamingTheFile) {
       {replaced(one, "score = \"final5\"", "score = \"best\""), "best"},
       {replaced(one, "score = \"final5\"\n", ""), "missing 'score'"},
       {replaced(one, "registered = \"today\"", "registered = \"\""), "'registered' must be"},
+      {replaced(one, "registered = \"today\"", "registered = \"today\"\nfamily = 2"),
+       "'family' must be"},
       {replaced(one, "id = \"trpo-above\"", "id = \"x\"\nseed = 3"), "unknown key 'seed'"},
       {one + replaced(one, "[report]\n", ""), "id 'trpo-above' used twice"},
   };
@@ -232,6 +234,25 @@ TEST(RegisteredHypotheses, WaitsForEveryHeldOutAgentOfTheFamily) {
   EXPECT_EQ(r[0].status, HypothesisStatus::pending);
   EXPECT_TRUE(r[0].testable);
   EXPECT_FALSE(r[0].adjusted_p);
+}
+
+// A hypothesis declared in a family of its own is adjusted alone: the first test's two keep their
+// Holm-adjusted 0.5, and ppo/Hopper-v2 below the paper again (p 1/4) keeps its own p.
+TEST(RegisteredHypotheses, AFamilyOfItsOwnLeavesTheOthersAdjustedP) {
+  HypothesisDeclaration later = ppo_below();
+  later.id = "ppo-below-again";
+  later.family = "later";
+  const std::vector<HypothesisDeclaration> declared = {declare(kStudy, kOne)[0], ppo_below(),
+                                                       later};
+  const std::vector<HypothesisResult> r =
+      test_hypotheses(results_of({190, 200}), declared, paper(), 0.05);
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_NEAR(*r[0].adjusted_p, 0.5, 1e-9);
+  EXPECT_NEAR(*r[1].adjusted_p, 0.5, 1e-9);
+  EXPECT_NEAR(*r[2].adjusted_p, 0.25, 1e-9);
+  EXPECT_EQ(r[0].family, 2);
+  EXPECT_EQ(r[2].family, 1);
+  EXPECT_NE(hypothesis_heading(r[2]).find("; family later)."), std::string::npos);
 }
 
 TEST(RegisteredHypotheses, AnotherBudgetIsNotComparable) {
