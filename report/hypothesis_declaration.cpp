@@ -43,15 +43,11 @@ void check_cell(const Study& s, const std::string& id, const std::string& cell) 
     fail(s, "'" + id + "': cell '" + cell +
                 "' is not '<algo>/<env>' with an algorithm and a task of the study");
   }
-  if (!s.grid.empty() || s.design) {
-    fail(s, "'" + id + "': the study has grid axes or a design, so '" + cell + "' is not one cell");
-  }
 }
 
 HypothesisDeclaration parse_one(const Study& s, const toml::table& t) {
   HypothesisDeclaration h;
   std::set<std::string> seen;
-  bool has_direction = false, has_score = false, has_from = false, has_agents = false;
   for (const auto& [key, value] : t) {
     const std::string name(key.str());
     seen.insert(name);
@@ -69,20 +65,16 @@ HypothesisDeclaration parse_one(const Study& s, const toml::table& t) {
         fail(s, "'direction' must be \"above\" or \"below\", got '" + d + "'");
       }
       h.above = d == "above";
-      has_direction = true;
     } else if (name == "score") {
       try {
         h.score = stats::parse_score(text(s, value, name));
       } catch (const InputError& e) {
         fail(s, e.what());
       }
-      has_score = true;
     } else if (name == "held_out_from") {
       h.held_out_from = count(s, value, name, 0);
-      has_from = true;
     } else if (name == "held_out_agents") {
       h.held_out_agents = count(s, value, name, 2);
-      has_agents = true;
     } else if (name == "cells") {
       const toml::array* a = value.as_array();
       if (a == nullptr || a->empty()) fail(s, "'cells' must be a non-empty array of strings");
@@ -96,13 +88,14 @@ HypothesisDeclaration parse_one(const Study& s, const toml::table& t) {
                   "held_out_agents, registered, family)");
     }
   }
-  for (const char* key : {"id", "statement", "cells", "registered"}) {
-    if (!seen.count(key)) fail(s, std::string("missing '") + key + "'");
+  for (const char* key : {"id", "statement", "cells", "direction", "score", "held_out_from",
+                          "held_out_agents", "registered"}) {
+    if (!seen.count(key)) fail(s, "'" + h.id + "': missing '" + key + "'");
   }
-  if (!has_direction) fail(s, "'" + h.id + "': missing 'direction'");
-  if (!has_score) fail(s, "'" + h.id + "': missing 'score'");
-  if (!has_from) fail(s, "'" + h.id + "': missing 'held_out_from'");
-  if (!has_agents) fail(s, "'" + h.id + "': missing 'held_out_agents'");
+  if (!s.grid.empty() || s.design) {
+    fail(s, "'" + h.id +
+                "': the study has grid axes or a design, so its cells are not '<algo>/<env>'");
+  }
   for (std::size_t i = 0; i < h.cells.size(); ++i) {
     check_cell(s, h.id, h.cells[i]);
     if (std::find(h.cells.begin(), h.cells.begin() + static_cast<long>(i), h.cells[i]) !=

@@ -88,8 +88,7 @@ HypothesisResult test_one(const StudyResults& results, const HypothesisDeclarati
                            results.study.steps, *paper.steps);
     return r;
   }
-  r.testable = short_cells.empty();
-  if (r.testable) {
+  if (short_cells.empty()) {
     std::vector<double> p;
     for (const HypothesisCell& c : r.cells) p.push_back(*c.p);
     r.combined = stats::stouffer(p);
@@ -139,12 +138,12 @@ std::vector<HypothesisResult> test_hypotheses(const StudyResults& results,
     std::vector<double> p;
     for (HypothesisResult* r : members) {
       r->family = static_cast<int>(members.size());
-      all_testable = all_testable && r->testable;
+      all_testable = all_testable && r->combined.has_value();
       p.push_back(r->combined ? r->combined->p : kNaN);
     }
     if (!all_testable) {
       for (HypothesisResult* r : members) {
-        if (r->testable) {
+        if (r->combined) {
           r->reason = "tested once every hypothesis of its family has its held-out agents";
         }
       }

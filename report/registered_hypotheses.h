@@ -53,12 +53,12 @@ enum class HypothesisStatus {
 // One hypothesis and its test.
 struct HypothesisResult {
   HypothesisDeclaration declaration;
-  std::vector<HypothesisCell> cells;              // in declared order
-  bool testable = false;                          // every cell has all its held-out agents
-  std::optional<stats::StoufferResult> combined;  // when testable
-  std::optional<double> adjusted_p;               // Holm over the family, when all are testable
-  int family = 0;                                 // hypotheses in its family
-  double alpha = 0.05;                            // family-wise level
+  std::vector<HypothesisCell> cells;  // in declared order
+  // Present once every cell has all its held-out agents (and the budget is the paper's).
+  std::optional<stats::StoufferResult> combined;
+  std::optional<double> adjusted_p;  // Holm over the family, once all of it has `combined`
+  int family = 0;                    // hypotheses in its family
+  double alpha = 0.05;               // family-wise level
   HypothesisStatus status = HypothesisStatus::pending;
   std::string reason;  // why pending or not comparable ("" otherwise)
   // Mean over cells of (group mean / paper mean - 1), when every cell has the group: the

@@ -112,9 +112,10 @@ std::string hypothesis_verdict(const HypothesisResult& h, bool markdown) {
   }
   return fmt::format(
       "{}{}{}: Stouffer Z = {:.2f} over {} cells, combined one-sided p = {:.2g}, "
-      "Holm-adjusted p = {:.2g} ({} {:g}){}.",
+      "Holm-adjusted p = {:.2g} ({}{} {:g}){}.",
       b, hypothesis_status_name(h.status), b, h.combined->z, h.combined->k, h.combined->p,
-      *h.adjusted_p, h.status == HypothesisStatus::confirmed ? "<" : ">=", h.alpha, pattern);
+      *h.adjusted_p, h.family > 1 ? fmt::format("family of {}, ", h.family) : std::string(),
+      h.status == HypothesisStatus::confirmed ? "<" : ">=", h.alpha, pattern);
 }
 
 std::string render_hypotheses_markdown(const StudyReport& r) {

@@ -216,7 +216,8 @@ TEST(RegisteredHypotheses, SectionPrintsTheGroupsTheTestAndTheVerdict) {
   EXPECT_EQ(rows[1][2], "- (n=0)");
   EXPECT_EQ(hypothesis_verdict(r[0], true),
             "**not confirmed**: Stouffer Z = 0.26 over 2 cells, combined one-sided p = 0.4, "
-            "Holm-adjusted p = 0.5 (>= 0.05); mean relative difference to the paper +8.7% among "
+            "Holm-adjusted p = 0.5 (family of 2, >= 0.05); mean relative difference to the paper "
+            "+8.7% among "
             "the held-out agents.");
   EXPECT_NE(hypothesis_heading(r[0]).find("on the held-out agents 2-3 of each cell"),
             std::string::npos);
@@ -232,7 +233,7 @@ TEST(RegisteredHypotheses, WaitsForEveryHeldOutAgentOfTheFamily) {
   EXPECT_NE(r[1].reason.find("ppo/Hopper-v2 has 1 of 2"), std::string::npos) << r[1].reason;
   EXPECT_FALSE(r[1].adjusted_p);
   EXPECT_EQ(r[0].status, HypothesisStatus::pending);
-  EXPECT_TRUE(r[0].testable);
+  EXPECT_TRUE(r[0].combined);
   EXPECT_FALSE(r[0].adjusted_p);
 }
 
