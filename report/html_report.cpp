@@ -151,13 +151,22 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
       if (!r.paper) continue;
       const std::string p =
           m ? paper_metric_text(m->paper_printed, m->paper_misprinted, m->paper_recomputed) : "-";
-      o << "<td>" << p << "</td><td>" << (m && m->diff ? fmt_signed_int(*m->diff) : "-") << "</td>";
+      o << "<td>" << p << "</td>";
+      if (m && m->verdict != Verdict::not_resolved) {
+        o << "<td class=\"" << verdict_id(m->verdict) << "\">"
+          << html_escape(metric_comparison_text(*m)) << "</td>";
+      } else {
+        o << "<td>" << (m ? html_escape(metric_comparison_text(*m)) : "-") << "</td>";
+      }
     }
     o << "</tr>\n";
   }
   o << "</tbody>\n</table>\n<p id=\"summary\">" << html_escape(r.summary_line()) << "</p>\n";
+  if (const std::string m = r.metrics_line(); !m.empty()) {
+    o << "<p id=\"metrics-summary\">" << html_escape(m) << "</p>\n";
+  }
   if (r.attribution) o << render_attribution_html(*r.attribution);
-  if (!r.explained.cells.empty()) {
+  if (!r.explained.cells.empty() || !r.metric_differences.empty()) {
     o << "<h2>Differences from the paper and what was tested</h2>\n<p>"
       << html_escape(explained_differences_method(1.0 - r.options.bootstrap.confidence))
       << "</p>\n<ul id=\"explained\">\n";
@@ -173,6 +182,22 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
       o << "</ul>\n<p><b>" << html_escape(explained_conclusion(e)) << "</b></p></li>\n";
     }
     o << "</ul>\n";
+    if (!r.metric_differences.empty()) {
+      const double alpha = 1.0 - r.options.bootstrap.confidence;
+      const int compared = metrics_compared(r.metrics);
+      o << "<p>" << html_escape(metric_differences_method(alpha))
+        << "</p>\n<ul id=\"metric-differences\">\n";
+      for (const MetricDifference& d : r.metric_differences) {
+        o << "<li>" << html_escape(metric_difference_text(d)) << "\n<ul>\n<li>"
+          << html_escape(metric_contrasts_text(d)) << "</li>\n";
+        for (const ContrastPart& p : d.parts) {
+          o << "<li>" << html_escape(contrast_part_text(p, d)) << "</li>\n";
+        }
+        o << "<li>" << html_escape(contrast_test_text(d, *r.paper)) << "</li>\n</ul>\n<p><b>"
+          << html_escape(metric_difference_conclusion(d, compared)) << "</b></p></li>\n";
+      }
+      o << "</ul>\n";
+    }
   }
   if (!r.score_definitions.empty()) {
     o << "<h2>Score definitions</h2>\n<p>" << html_escape(score_definitions_intro(r)) << "</p>\n"

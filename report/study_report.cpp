@@ -113,13 +113,6 @@ void check_pair_claim(StudyReport& r, const ClaimSpec& claim) {
 }
 
 // The four cells AAI and ACLI combine, on one env.
-struct MetricCells {
-  const CellSummary* ppo = nullptr;
-  const CellSummary* ppo_m = nullptr;
-  const CellSummary* trpo = nullptr;
-  const CellSummary* trpo_plus = nullptr;
-};
-
 MetricCells metric_cells(const StudyReport& r, const std::string& env) {
   return {find_summary(r, "ppo", env), find_summary(r, "ppo-m", env), find_summary(r, "trpo", env),
           find_summary(r, "trpo-plus", env)};
@@ -173,6 +166,11 @@ std::map<std::string, std::optional<stats::AaiAcliCi>> build_metrics(StudyReport
       if (row.ours && row.paper_printed) {
         row.diff = row.ours->value - *row.paper_printed;
         if (*row.paper_printed != 0.0) row.rel_diff = *row.diff / std::abs(*row.paper_printed);
+        row.verdict = metric_verdict(*row.ours, *row.paper_printed);
+        const double alpha = 1.0 - r.options.bootstrap.confidence;
+        if (auto d = metric_difference(row, c, *r.paper, alpha)) {
+          r.metric_differences.push_back(std::move(*d));
+        }
       }
       if (row.paper_misprinted) {
         const std::string name = metric == "aai" ? "AAI" : "ACLI";
@@ -280,6 +278,25 @@ std::string StudyReport::number_label() const {
       "(no CI below 2 agents)",
       stats::score_name(options.score), score_description(options.score), b.confidence * 100.0,
       stats::ci_method_name(b.method), b.resamples, b.seed);
+}
+
+std::string StudyReport::metrics_line() const {
+  int compared = 0, inside = 0, above = 0, below = 0;
+  for (const MetricRow& m : metrics) {
+    if (m.verdict == Verdict::not_resolved) continue;
+    ++compared;
+    inside += m.verdict == Verdict::overlap;
+    above += m.verdict == Verdict::higher;
+    below += m.verdict == Verdict::lower;
+  }
+  if (compared == 0) return "";
+  std::string names;
+  for (const std::string& m : metric_names)
+    names += std::string(names.empty() ? "" : "/") + (m == "aai" ? "AAI" : "ACLI");
+  return fmt::format(
+      "{}: {}/{} of the paper's printed values inside our {:g}% CIs (the paper prints them without "
+      "a CI); {} ours higher, {} ours lower.",
+      names, inside, compared, options.bootstrap.confidence * 100.0, above, below);
 }
 
 const MetricRow* StudyReport::metric(const std::string& name, const std::string& env) const {

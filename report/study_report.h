@@ -16,6 +16,7 @@
 #include "report/cell_summary.h"
 #include "report/explained_differences.h"
 #include "report/learning_curves.h"
+#include "report/metric_comparison.h"
 #include "report/paper_comparison.h"
 #include "report/registered_hypotheses.h"
 #include "report/regression_check.h"
@@ -53,18 +54,6 @@ struct TableRow {
   std::string label;         // printed row label, e.g. "PPO" or "PPO (policy_lr=1e-05)"
   std::string algo;          // algorithm id
   std::vector<int> columns;  // per env in study order: index into StudyReport::summaries
-};
-
-// AAI or ACLI of one env: ours with CI, the paper's printed and recomputed values.
-struct MetricRow {
-  std::string metric;                      // "aai" or "acli"
-  std::string env;                         // env id
-  std::optional<stats::StatCi> ours;       // absent unless all four cells have a CI (>= 2 agents)
-  std::optional<double> paper_printed;     // as printed in the paper table
-  std::optional<double> paper_recomputed;  // from the paper's printed (rounded) means
-  bool paper_misprinted = false;           // printed and recomputed differ by 1 or more
-  std::optional<double> diff;              // ours minus the paper's printed value
-  std::optional<double> rel_diff;          // diff / |paper printed| (absent if printed is 0)
 };
 
 // One claim checked.
@@ -108,6 +97,8 @@ struct StudyReport {
   ComputeSpent compute;                                      // of every finished agent
   std::vector<std::string> metric_names;  // declared "aai"/"acli", in order: the metric rows
   std::vector<MetricRow> metrics;         // per env, one row per metric_names entry
+  // The metrics whose printed value lies outside our CI, decomposed into their cells.
+  std::vector<MetricDifference> metric_differences;
   std::vector<ScoreDefinition> score_definitions;  // declared "scores": per definition
   TrustRegionSummary trust_region;     // declared trust_region figure: the paper's Figure 2 claims
   std::vector<StandingCell> standing;  // declared "standing": per cell of its tasks
@@ -136,6 +127,9 @@ struct StudyReport {
 
   // The one-line agreement summary ("11/12 cells consistent with the paper ...").
   std::string summary_line() const;
+  // The metrics' agreement line ("AAI/ACLI: 5/6 of the paper's printed values inside our 95%
+  // CIs ..."); "" without a metric compared with a printed value.
+  std::string metrics_line() const;
   // The score / CI label every number carries ("final5 score; mean over agents [95% percentile
   // bootstrap CI, 1000 resamples, per-cell seeds from report seed 0]").
   std::string number_label() const;

@@ -16,10 +16,11 @@ namespace {
 
 // The "Differences from the paper and what was tested" section (empty if no cell differs).
 std::string explained_differences_markdown(const StudyReport& r) {
-  if (r.explained.cells.empty()) return "";
+  if (r.explained.cells.empty() && r.metric_differences.empty()) return "";
+  const double alpha = 1.0 - r.options.bootstrap.confidence;
   std::ostringstream o;
   o << "\n## Differences from the paper and what was tested\n\n"
-    << explained_differences_method(1.0 - r.options.bootstrap.confidence) << "\n";
+    << explained_differences_method(alpha) << "\n";
   for (const ExplainedDifference& d : r.explained.cells) {
     o << "\n- " << md_cell(difference_text(d)) << "\n";
     for (const ExplainStudy& s : d.studies) {
@@ -27,6 +28,16 @@ std::string explained_differences_markdown(const StudyReport& r) {
       for (const ExplainCell& c : s.cells) o << "    - " << md_cell(explain_cell_text(c)) << "\n";
     }
     o << "\n  **" << md_cell(explained_conclusion(d)) << "**\n";
+  }
+  if (r.metric_differences.empty()) return o.str();
+  o << "\n" << metric_differences_method(alpha) << "\n";
+  const int compared = metrics_compared(r.metrics);
+  for (const MetricDifference& d : r.metric_differences) {
+    o << "\n- " << md_cell(metric_difference_text(d)) << "\n";
+    o << "  - " << md_cell(metric_contrasts_text(d)) << "\n";
+    for (const ContrastPart& p : d.parts) o << "  - " << md_cell(contrast_part_text(p, d)) << "\n";
+    o << "  - " << md_cell(contrast_test_text(d, *r.paper)) << "\n";
+    o << "\n  **" << md_cell(metric_difference_conclusion(d, compared)) << "**\n";
   }
   return o.str();
 }
@@ -184,7 +195,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
         << (m && m->ours ? fmt_mean_ci(m->ours->value, m->ours->lo, m->ours->hi) : "missing");
       if (!r.paper) continue;
       o << " | " << (m ? metric_paper_text(*m) : "-") << " | ";
-      o << (m && m->diff ? fmt_signed_int(*m->diff) : "-");
+      o << (m ? metric_comparison_text(*m) : "-");
     }
     o << " |\n";
   }
@@ -197,6 +208,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
     o << " |\n";
   }
   o << "\n" << r.summary_line() << "\n";
+  if (const std::string m = r.metrics_line(); !m.empty()) o << "\n" << m << "\n";
   if (r.attribution) o << render_attribution_markdown(*r.attribution);
   o << render_score_definitions_markdown(r);
   o << explained_differences_markdown(r);
@@ -386,6 +398,10 @@ std::string render_latex(const StudyReport& r) {
         o << " & " << (m ? tex_escape(metric_paper_text(*m)) : "---") << " & ";
         if (m && m->diff) {
           o << "$" << fmt_signed_int(*m->diff) << "$";
+          if (m->verdict != Verdict::not_resolved) {
+            o << " (" << (m->verdict == Verdict::overlap ? "in our CI" : verdict_text(m->verdict))
+              << ")";
+          }
         } else {
           o << "---";
         }
@@ -460,7 +476,8 @@ std::string render_csv(const StudyReport& r) {
       o << ",,," << method_conf << ",";
     }
     o << "," << (m.paper_printed ? fmt_exact(*m.paper_printed) : "") << ",,,"
-      << (m.paper_recomputed ? fmt_exact(*m.paper_recomputed) : "") << ",,,";
+      << (m.paper_recomputed ? fmt_exact(*m.paper_recomputed) : "") << ","
+      << (m.verdict != Verdict::not_resolved ? verdict_id(m.verdict) : "") << ",,";
     if (m.diff) {
       o << fmt_exact(*m.diff) << "," << (m.rel_diff ? fmt_exact(*m.rel_diff) : "");
     } else {

@@ -38,11 +38,15 @@ protocol_lines() {
 }
 
 # The closing line of each differing cell in the report's "Differences from the paper and what
-# was tested" (what the targeted studies found about its cause), one bullet each.
+# was tested" (what the targeted studies found about its cause), and of each AAI/ACLI outside our
+# CI (the cells its difference comes from), one bullet each.
 differences_lines() {
   awk '/^## Differences from the paper/ {on = 1; next}
        on && /^## / {exit}
-       on && /^  \*\*.*\*\*$/ {s = $0; sub(/^  /, "", s); print "- What was tested: " s}' "$1"
+       on && /^  \*\*.*\*\*$/ {
+         s = $0; sub(/^  /, "", s)
+         print (s ~ /^\*\*(AAI|ACLI)\// ? "- What it comes from: " : "- What was tested: ") s
+       }' "$1"
 }
 
 # The count of the paper's Figure 2 claims by verdict in the report's "Trust regions" section,

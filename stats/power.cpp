@@ -63,6 +63,24 @@ ArmSummary arm_from_published_ci(double mean, double lo, double hi, double confi
   return {mean, se * se, agents > 1 ? agents - 1.0 : kInf, agents};
 }
 
+ArmSummary contrast_arm(const ArmSummary& a, const ArmSummary& b) {
+  for (const ArmSummary* arm : {&a, &b}) {
+    if (!std::isfinite(arm->mean) || !std::isfinite(arm->se2) || arm->se2 < 0.0 ||
+        !(arm->df > 0.0)) {
+      throw InputError(
+          "power analysis: a contrast's arm has a non-finite mean or variance, or "
+          "df <= 0");
+    }
+  }
+  const double se2 = a.se2 + b.se2;
+  // Terms with infinite df (a known variance) contribute nothing to the denominator.
+  double denom = 0.0;
+  for (const ArmSummary* arm : {&a, &b}) {
+    if (std::isfinite(arm->df)) denom += arm->se2 * arm->se2 / arm->df;
+  }
+  return {a.mean - b.mean, se2, denom > 0.0 ? se2 * se2 / denom : kInf, 0};
+}
+
 double welch_power_at(double effect, double se, double df, double alpha) {
   check_level(alpha, "alpha");
   if (se == 0.0) return effect != 0.0 ? 1.0 : alpha;
@@ -83,19 +101,11 @@ WelchPower welch_power(const ArmSummary& a, const ArmSummary& b, double alpha, d
   WelchPower w;
   w.alpha = alpha;
   w.power = power;
-  w.diff = a.mean - b.mean;
-  const double se2 = a.se2 + b.se2;
-  w.se = std::sqrt(se2);
-  if (se2 == 0.0) {
-    w.df = kInf;
-  } else {
-    // Terms with infinite df (a known variance) contribute nothing to the denominator.
-    double denom = 0.0;
-    for (const ArmSummary* arm : {&a, &b}) {
-      if (std::isfinite(arm->df)) denom += arm->se2 * arm->se2 / arm->df;
-    }
-    w.df = denom > 0.0 ? se2 * se2 / denom : kInf;
-  }
+  // The difference of the means is the contrast a - b: its se2 and Welch-Satterthwaite df.
+  const ArmSummary c = contrast_arm(a, b);
+  w.diff = c.mean;
+  w.se = std::sqrt(c.se2);
+  w.df = c.df;
   w.critical = t_quantile(1.0 - alpha / 2.0, w.df);
   w.ci_lo = w.diff - w.critical * w.se;
   w.ci_hi = w.diff + w.critical * w.se;

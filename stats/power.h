@@ -36,6 +36,13 @@ ArmSummary arm_from_sample(std::span<const double> scores);
 // codelevel::InputError for non-finite values, hi < lo, or confidence outside (0, 1).
 ArmSummary arm_from_published_ci(double mean, double lo, double hi, double confidence, int agents);
 
+// The arm of the difference a - b of two independent arms' means (a contrast, e.g. PPO - PPO-M):
+// mean a - b, se2 a + b, and the Welch-Satterthwaite df (a.se2 + b.se2)^2 / (a.se2^2 / a.df +
+// b.se2^2 / b.df), terms with infinite df contributing nothing (infinity if both do); n 0. Two
+// such contrasts compared by welch_power give the four-arm Welch-Satterthwaite test. Throws
+// codelevel::InputError for a non-finite mean or variance, a negative variance, or df <= 0.
+ArmSummary contrast_arm(const ArmSummary& a, const ArmSummary& b);
+
 // Welch's comparison of two arms and its power.
 struct WelchPower {
   double diff = 0.0;            // mean_a - mean_b, score units

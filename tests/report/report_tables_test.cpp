@@ -79,10 +79,12 @@ Synthetic Table 2 check
 | PPO-M | 2735 [2695, 2775] (n=4) | 2735 [2602, 2866] | CIs overlap, +0 (+0.0%) | missing | 2142 [2008, 2279] | - |
 | TRPO | 2991 [2951, 3031] (n=4) | 2791 [2709, 2873] | ours higher, +200 (+7.2%) | 2043 [2003, 2083] (n=4) | 2043 [1948, 2136] | CIs overlap, +0 (+0.0%) |
 | TRPO+ | 3050 [3000, 3090] (n=4) | 3050 [2976, 3126] | CIs overlap, +0 (+0.0%) | 2466 [2426, 2506] (n=4) | 2466 [2381, 2549] | CIs overlap, +0 (+0.0%) |
-| AAI | 256 [216, 322] | 242 | +14 | missing | 99 | - |
-| ACLI | 557 [497, 617] | 557 | +0 | missing | 421 (recomputed 423) | - |
+| AAI | 256 [216, 322] | 242 | paper's value in our CI, +14 (+5.8%) | missing | 99 | - |
+| ACLI | 557 [497, 617] | 557 | paper's value in our CI, +0 (+0.0%) | missing | 421 (recomputed 423) | - |
 
 6/7 cells consistent with the paper (95% CIs overlap); 1 ours higher, 0 ours lower; 1 of 8 cells missing.
+
+AAI/ACLI: 2/2 of the paper's printed values inside our 95% CIs (the paper prints them without a CI); 0 ours higher, 0 ours lower.
 
 ## Differences from the paper and what was tested
 
@@ -184,8 +186,8 @@ cell,synth,true,trpo/Walker2d-v2,trpo,Walker2d-v2,,final5,4,0,0,0,2991,2951,3031
 cell,synth,true,trpo/Hopper-v2,trpo,Hopper-v2,,final5,4,0,0,0,2043,2003,2083,percentile,0.95,1000,16227169190908849435,2043,1948,2136,,overlap,,0,0,0.15,inconclusive,"not comparable: budget 20480 env steps per agent, the paper's 999424",,,,
 cell,synth,true,trpo-plus/Walker2d-v2,trpo-plus,Walker2d-v2,,final5,4,0,0,0,3050,3000,3090,percentile,0.95,1000,5014955975842690244,3050,2976,3126,,overlap,,0,0,0.15,inconclusive,"not comparable: budget 20480 env steps per agent, the paper's 999424",,,,
 cell,synth,true,trpo-plus/Hopper-v2,trpo-plus,Hopper-v2,,final5,4,0,0,0,2466,2426,2506,percentile,0.95,1000,14118883622924350007,2466,2381,2549,,overlap,,0,0,0.15,inconclusive,"not comparable: budget 20480 env steps per agent, the paper's 999424",,,,
-aai,synth,true,aai/Walker2d-v2,,Walker2d-v2,,final5,,,,,256,216,322,percentile,0.95,1000,8433324188791116708,242,,,242,,,14,0.05785123966942149,,,,,,,
-acli,synth,true,acli/Walker2d-v2,,Walker2d-v2,,final5,,,,,557,497,617,percentile,0.95,1000,8433324188791116708,557,,,557,,,0,0,,,,,,,
+aai,synth,true,aai/Walker2d-v2,,Walker2d-v2,,final5,,,,,256,216,322,percentile,0.95,1000,8433324188791116708,242,,,242,overlap,,14,0.05785123966942149,,,,,,,
+acli,synth,true,acli/Walker2d-v2,,Walker2d-v2,,final5,,,,,557,497,617,percentile,0.95,1000,8433324188791116708,557,,,557,overlap,,0,0,,,,,,,
 aai,synth,true,aai/Hopper-v2,,Hopper-v2,,final5,,,,,,,,percentile,0.95,1000,,99,,,99,,,,,,,,,,,
 acli,synth,true,acli/Hopper-v2,,Hopper-v2,,final5,,,,,,,,percentile,0.95,1000,,421,,,423,,,,,,,,,,,
 iqm,synth,true,iqm/ppo,ppo,,,final5,8,,,,1,0.9869076911844556,1.0140339493443329,percentile,0.95,1000,7347288557334602577,,,,,,,,,,,,,,,

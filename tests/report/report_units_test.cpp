@@ -104,7 +104,7 @@ TEST(LatexTable, BooktabsLayoutLikeThePaper) {
         "4 agents per estimate", "\\textbf{Reduced protocol.}",
         "percentile bootstrap CIs, 1000 "
         "resamples, seed 0",
-        "ACLI & 557 & $+0$ & 421 (recomputed 423) & $+2$ \\\\\n"}) {
+        "ACLI & 557 & $+0$ (in our CI) & 421 (recomputed 423) & $+2$ (in our CI) \\\\\n"}) {
     EXPECT_NE(tex.find(want), std::string::npos) << want << "\n---\n" << tex;
   }
 }

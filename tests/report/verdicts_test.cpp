@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "fixtures.h"
+#include "report/html_report.h"
 #include "report/study_report.h"
 #include "report/table_render.h"
 #include "results/study_results.h"
@@ -104,6 +105,44 @@ TEST(Verdicts, OneAgentCellHasNoCiAndIsNotCountedConsistent) {
     }
   }
   EXPECT_EQ(md.find("Some cells have 1 agents"), std::string::npos) << md;
+}
+
+TEST(Verdicts, AnAcliOutsideOurCiIsDecomposedIntoItsCells) {
+  // Walker2d-v2: PPO 100 below the paper and PPO-M 100 above, each inside the paper's CI; so ACLI
+  // |PPO - PPO-M| = 357 with a narrow CI that excludes the printed 557.
+  auto b = build(
+      "acli-outside",
+      [](const std::string& a, const std::string& e) {
+        const double shift = e != "Walker2d-v2" ? 0.0
+                             : a == "ppo"       ? -100.0
+                             : a == "ppo-m"     ? 100.0
+                                                : 0.0;
+        return testing::paper_mean(a, e) + shift;
+      },
+      nullptr);
+  const MetricRow* acli = b->report.metric("acli", "Walker2d-v2");
+  ASSERT_NE(acli, nullptr);
+  EXPECT_EQ(acli->verdict, Verdict::lower);
+  // AAI moves too: |PPO - TRPO+| = 142 against the printed 242; both are decomposed, AAI first.
+  ASSERT_EQ(b->report.metric_differences.size(), 2u);
+  EXPECT_EQ(b->report.metric_differences[0].row.metric, "aai");
+  const MetricDifference& d = b->report.metric_differences[1];
+  EXPECT_EQ(d.row.metric, "acli");
+  EXPECT_EQ(d.parts[0].vs_paper.verdict, Verdict::overlap);
+  EXPECT_EQ(d.parts[1].vs_paper.verdict, Verdict::overlap);
+  EXPECT_NEAR(d.test.diff, -200.0, 1e-9);
+  const std::string md = render_markdown(b->report);
+  EXPECT_NE(md.find("| ours lower, -200 (-35.9%) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("of the paper's printed values inside our 95% CIs"), std::string::npos) << md;
+  EXPECT_NE(md.find("- ACLI/Walker2d-v2: ours 357 ["), std::string::npos) << md;
+  EXPECT_NE(md.find("**ACLI/Walker2d-v2: comes from PPO (-100, CIs overlap) and PPO-M (+100, CIs "
+                    "overlap): our PPO - PPO-M differs from the paper's by PPO's difference minus "
+                    "PPO-M's, -100 - (+100) = -200, while neither cell's CI excludes the paper's"),
+            std::string::npos)
+      << md;
+  const std::string html = render_html(b->report, nullptr);
+  EXPECT_NE(html.find("<ul id=\"metric-differences\">"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"lower\">ours lower, -200 (-35.9%)</td>"), std::string::npos);
 }
 
 }  // namespace

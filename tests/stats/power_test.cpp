@@ -37,6 +37,26 @@ TEST(Power, ArmFromAPublishedCi) {
   EXPECT_THROW(arm_from_published_ci(1, 2, 0, 0.95, 80), InputError);
 }
 
+TEST(Power, ContrastArmIsTheDifferenceWithWelchSatterthwaiteDf) {
+  const ArmSummary a{10.0, 4.0, 3.0, 4};
+  const ArmSummary b{4.0, 1.0, 9.0, 10};
+  const ArmSummary c = contrast_arm(a, b);
+  EXPECT_DOUBLE_EQ(c.mean, 6.0);
+  EXPECT_DOUBLE_EQ(c.se2, 5.0);
+  EXPECT_NEAR(c.df, 225.0 / 49.0, 1e-12);  // 25 / (16/3 + 1/9)
+  EXPECT_EQ(c.n, 0);
+  // Two contrasts compared give the four-arm Welch-Satterthwaite df: (sum v)^2 / sum v^2 / df.
+  const ArmSummary d = contrast_arm({7.0, 2.0, 4.0, 5}, {5.0, 3.0, kInf, 0});
+  EXPECT_NEAR(d.df, 25.0 / 1.0, 1e-12);  // the known variance adds nothing: 25 / (4/4)
+  const WelchPower w = welch_power(c, d, 0.05);
+  EXPECT_DOUBLE_EQ(w.diff, 4.0);
+  EXPECT_DOUBLE_EQ(w.se, std::sqrt(10.0));
+  EXPECT_NEAR(w.df, 100.0 / (16.0 / 3.0 + 1.0 / 9.0 + 4.0 / 4.0), 1e-12);
+  EXPECT_TRUE(std::isinf(contrast_arm({1.0, 0.0, kInf, 0}, {0.0, 0.0, kInf, 0}).df));
+  EXPECT_THROW(contrast_arm({1.0, -1.0, 3.0, 4}, b), InputError);
+  EXPECT_THROW(contrast_arm(a, {kInf, 1.0, 3.0, 4}), InputError);
+}
+
 TEST(Power, KnownVariancesUseTheNormal) {
   const ArmSummary a{10.0, 4.0, kInf, 0}, b{0.0, 0.0, kInf, 0};
   const WelchPower w = welch_power(a, b, 0.05);

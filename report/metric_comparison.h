@@ -1,0 +1,121 @@
+// AAI and ACLI (stats/aai_acli.h) against the paper's printed values. The paper prints a point
+// value for each, no CI, so a metric is consistent with the paper when that value lies inside our
+// bootstrap CI. A printed value outside our CI is decomposed into the cells it is made of: each
+// metric is the larger of two absolute contrasts (ACLI: |PPO - PPO-M| and |TRPO+ - TRPO|), so the
+// paper's value is one contrast a - b of its printed means, and the same contrast of ours differs
+// from it by a's difference to the paper minus b's. Each cell's own verdict against the paper's CI
+// says whether the metric's difference comes from one differing cell or from cells that each agree
+// with the paper; a two-sided Welch test of our contrast against the paper's (its standard errors
+// from its CIs and stated agent count, stats::paper_cell_arm) counts the paper's own uncertainty,
+// which the point comparison leaves out.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "report/cell_summary.h"
+#include "report/paper_comparison.h"
+#include "stats/bootstrap.h"
+#include "stats/paper_reference.h"
+#include "stats/power.h"
+
+namespace codelevel::report {
+
+// AAI or ACLI of one env: ours with CI, the paper's printed and recomputed values.
+struct MetricRow {
+  std::string metric;                      // "aai" or "acli"
+  std::string env;                         // env id
+  std::optional<stats::StatCi> ours;       // absent unless all four cells have a CI (>= 2 agents)
+  std::optional<double> paper_printed;     // as printed in the paper table
+  std::optional<double> paper_recomputed;  // from the paper's printed (rounded) means
+  bool paper_misprinted = false;           // printed and recomputed differ by 1 or more
+  std::optional<double> diff;              // ours minus the paper's printed value
+  std::optional<double> rel_diff;          // diff / |paper printed| (absent if printed is 0)
+  // The printed value against our CI: overlap if it lies inside it, higher if our CI lies above
+  // it, lower if below; not_resolved without both (or with a non-finite end).
+  Verdict verdict = Verdict::not_resolved;
+};
+
+// The four cells a metric combines on one env (each nullptr if the table lacks it).
+struct MetricCells {
+  const CellSummary* ppo = nullptr;
+  const CellSummary* ppo_m = nullptr;
+  const CellSummary* trpo = nullptr;
+  const CellSummary* trpo_plus = nullptr;
+
+  // The cell of algorithm `algo` ("ppo", "ppo-m", "trpo", "trpo-plus"), or nullptr.
+  const CellSummary* of(const std::string& algo) const;
+};
+
+// The two contrasts of a metric, as (a, b) algorithm ids of a - b: AAI (ppo, trpo-plus) and
+// (ppo-m, trpo); ACLI (ppo, ppo-m) and (trpo-plus, trpo). Throws codelevel::InputError for
+// another metric id.
+std::array<std::pair<std::string, std::string>, 2> metric_contrasts(const std::string& metric);
+
+// The printed value against our CI (MetricRow::verdict).
+Verdict metric_verdict(const stats::StatCi& ours, double printed);
+
+// The metrics compared with a printed value (verdict not not_resolved).
+int metrics_compared(const std::vector<MetricRow>& metrics);
+
+// The table's "vs paper" text of a metric: "paper's value in our CI, -140 (-57.9%)", "ours lower,
+// -418 (-75.0%)"; the difference alone, or "-", when ours or the printed value is missing.
+std::string metric_comparison_text(const MetricRow& m);
+
+// One cell of the paper's contrast a - b against the paper's cell.
+struct ContrastPart {
+  std::string algo;          // algorithm id
+  int sign = 1;              // +1 for a, -1 for b: how its difference enters the contrast's
+  CellSummary ours;          // our cell (cell pointer owned by the StudyResults)
+  PaperComparison vs_paper;  // against the paper's cell (its CI)
+};
+
+// A metric whose printed value lies outside our CI, decomposed into its cells.
+struct MetricDifference {
+  MetricRow row;  // the metric (ours, printed value, verdict ours higher or lower)
+  // The metric's two contrasts |a - b|, as metric_contrasts orders them: ours and the paper's
+  // (from its printed means), score units.
+  std::array<double, 2> ours_contrasts{};
+  std::array<double, 2> paper_contrasts{};
+  int paper_max = 0;  // which contrast attains the paper's value (0 or 1; the first on a tie)
+  int ours_max = 0;   // which attains ours
+  // The paper's contrast, oriented so that the paper's a - b >= 0: its cells a then b.
+  std::array<ContrastPart, 2> parts;
+  stats::WelchPower test;  // our a - b against the paper's, at alpha, paper arms from its CIs
+};
+
+// The decomposition of `row` (verdict ours higher or lower) over `cells` (all four with >= 2
+// agents) and the paper's table; nothing if the verdict is not a difference, or a cell is missing
+// (ours or the paper's). `alpha` is the test's level.
+std::optional<MetricDifference> metric_difference(const MetricRow& row, const MetricCells& cells,
+                                                  const stats::PaperTable& paper, double alpha);
+
+// "ACLI/Walker2d-v2: ours 139 [38, 442], paper 557 (printed without a CI): ours lower, -418
+// (-75.0%)".
+std::string metric_difference_text(const MetricDifference& d);
+
+// The metric's definition with both contrasts, ours and the paper's: "ACLI = max{|PPO - PPO-M|,
+// |TRPO+ - TRPO|}: ours max{139, 63}, the paper's max{557, 423} (from its printed means)".
+std::string metric_contrasts_text(const MetricDifference& d);
+
+// One cell of the contrast: "PPO: ours 3086 [2847, 3339] (n=48), paper 3292 [3157, 3426]: CIs
+// overlap, -206 (-6.3%); enters PPO - PPO-M with +".
+std::string contrast_part_text(const ContrastPart& p, const MetricDifference& d);
+
+// The Welch test of the contrast: "PPO - PPO-M: ours +139, the paper's +557: -418 [-806, -30]
+// (95% CI), Welch t-test p = 0.035 (the paper's standard errors from its CIs and 80 agents)".
+std::string contrast_test_text(const MetricDifference& d, const stats::PaperTable& paper);
+
+// The computed closing line: which cells the difference comes from and their verdicts, the
+// arithmetic of the contrast, and whether our contrast differs from the paper's once its own
+// uncertainty is counted, with the Bonferroni bound over the `compared` metrics (min(1, p x
+// compared), valid whichever of them are tested).
+std::string metric_difference_conclusion(const MetricDifference& d, int compared);
+
+// How the section reads the metrics' decompositions, one paragraph.
+std::string metric_differences_method(double alpha);
+
+}  // namespace codelevel::report

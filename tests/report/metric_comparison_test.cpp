@@ -1,0 +1,185 @@
+// AAI/ACLI against the paper's printed values: the point-in-CI verdict, and the decomposition of a
+// value outside our CI into the cells of the paper's contrast, with a Welch test of our contrast
+// against the paper's, on hand-computed numbers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+#include "report/metric_comparison.h"
+
+namespace codelevel::report {
+namespace {
+
+// A cell summary of `scores` with the CI [lo, hi] (no cell behind it: the texts never need one).
+CellSummary summary(std::vector<double> scores, double lo, double hi) {
+  CellSummary s;
+  s.scores = std::move(scores);
+  double mean = 0.0;
+  for (double v : s.scores) mean += v;
+  mean /= static_cast<double>(s.scores.size());
+  s.mean = mean;
+  stats::MeanCi ci;
+  ci.mean = mean;
+  ci.lo = lo;
+  ci.hi = hi;
+  ci.n = s.scores.size();
+  s.ci = ci;
+  return s;
+}
+
+stats::StatCi stat(double value, double lo, double hi) {
+  stats::StatCi c;
+  c.value = value;
+  c.lo = lo;
+  c.hi = hi;
+  return c;
+}
+
+// A paper table of the four cells on "E", printed without CIs unless `ppo_se` > 0 (then PPO's CI
+// is 20 +- 1.959964 ppo_se at 95% from 80 agents).
+stats::PaperTable paper(double trpo_plus, double ppo_se = 0.0) {
+  stats::PaperTable t;
+  t.confidence = 0.95;
+  t.agents = ">= 80";
+  const double z = 1.959963984540054;
+  t.results["ppo"]["E"] = ppo_se > 0.0
+                              ? stats::PaperCell{20.0, 20.0 - z * ppo_se, 20.0 + z * ppo_se}
+                              : stats::PaperCell{20.0, std::nullopt, std::nullopt};
+  t.results["ppo-m"]["E"] = {4.0, std::nullopt, std::nullopt};
+  t.results["trpo"]["E"] = {5.0, std::nullopt, std::nullopt};
+  t.results["trpo-plus"]["E"] = {trpo_plus, std::nullopt, std::nullopt};
+  return t;
+}
+
+MetricRow row(const std::string& metric, double ours, double lo, double hi, double printed) {
+  MetricRow m;
+  m.metric = metric;
+  m.env = "E";
+  m.ours = stat(ours, lo, hi);
+  m.paper_printed = printed;
+  m.diff = ours - printed;
+  m.rel_diff = m.diff.value() / std::abs(printed);
+  m.verdict = metric_verdict(*m.ours, printed);
+  return m;
+}
+
+TEST(MetricComparison, ThePrintedValueAgainstOurCi) {
+  EXPECT_EQ(metric_verdict(stat(9, 5, 12), 12.0), Verdict::overlap);  // an end is inside
+  EXPECT_EQ(metric_verdict(stat(9, 5, 12), 16.0), Verdict::lower);
+  EXPECT_EQ(metric_verdict(stat(9, 5, 12), 4.0), Verdict::higher);
+  EXPECT_EQ(metric_verdict(stat(9, NAN, 12), 4.0), Verdict::not_resolved);
+  EXPECT_EQ(metric_comparison_text(row("acli", 9, 5, 12, 16)), "ours lower, -7 (-43.8%)");
+  EXPECT_EQ(metric_comparison_text(row("acli", 9, 5, 12, 10)),
+            "paper's value in our CI, -1 (-10.0%)");
+  MetricRow none;
+  EXPECT_EQ(metric_comparison_text(none), "-");
+  std::vector<MetricRow> rows = {row("aai", 9, 5, 12, 10), row("acli", 9, 5, 12, 16), none};
+  EXPECT_EQ(metrics_compared(rows), 2);
+  EXPECT_THROW(metric_contrasts("iqm"), InputError);
+}
+
+TEST(MetricComparison, AValueOutsideOurCiIsItsCellsDifferences) {
+  // Ours: PPO {10, 14} (mean 12, se^2 4, df 1), PPO-M {3, 3} (se^2 0), TRPO 6, TRPO+ 7.
+  const CellSummary ppo = summary({10, 14}, 10, 14);
+  const CellSummary ppo_m = summary({3, 3}, 3, 3);
+  const CellSummary trpo = summary({5, 7}, 5, 7);
+  const CellSummary trpo_plus = summary({6, 8}, 6, 8);
+  const MetricCells cells{&ppo, &ppo_m, &trpo, &trpo_plus};
+  // ACLI: ours max{|12 - 3|, |7 - 6|} = 9; the paper's max{|20 - 4|, |15 - 5|} = 16, outside.
+  const stats::PaperTable t = paper(15.0);
+  const std::optional<MetricDifference> d =
+      metric_difference(row("acli", 9, 5, 12, 16), cells, t, 0.05);
+  ASSERT_TRUE(d);
+  EXPECT_DOUBLE_EQ(d->ours_contrasts[0], 9.0);
+  EXPECT_DOUBLE_EQ(d->ours_contrasts[1], 1.0);
+  EXPECT_DOUBLE_EQ(d->paper_contrasts[0], 16.0);
+  EXPECT_DOUBLE_EQ(d->paper_contrasts[1], 10.0);
+  EXPECT_EQ(d->paper_max, 0);
+  EXPECT_EQ(d->ours_max, 0);
+  EXPECT_EQ(d->parts[0].algo, "ppo");
+  EXPECT_EQ(d->parts[0].sign, 1);
+  EXPECT_EQ(d->parts[1].algo, "ppo-m");
+  EXPECT_EQ(d->parts[1].sign, -1);
+  EXPECT_EQ(d->parts[0].vs_paper.verdict, Verdict::lower);  // [10, 14] below the point 20
+  EXPECT_EQ(d->parts[1].vs_paper.verdict, Verdict::lower);  // [3, 3] below 4
+  EXPECT_DOUBLE_EQ(d->parts[0].vs_paper.diff, -8.0);
+  EXPECT_DOUBLE_EQ(d->parts[1].vs_paper.diff, -1.0);
+  // (12 - 3) - (20 - 4) = -7 with se 2 (only PPO's se^2 4 is nonzero) and df 1 (Cauchy):
+  // p = 1 - 2 atan(3.5) / pi.
+  EXPECT_DOUBLE_EQ(d->test.diff, -7.0);
+  EXPECT_DOUBLE_EQ(d->test.se, 2.0);
+  EXPECT_NEAR(d->test.df, 1.0, 1e-12);
+  EXPECT_NEAR(d->test.p_value, 1.0 - 2.0 * std::atan(3.5) / std::numbers::pi, 1e-9);
+  EXPECT_EQ(metric_contrasts_text(*d),
+            "ACLI = max{|PPO - PPO-M|, |TRPO+ - TRPO|}: ours max{9, 1}, the paper's max{16, 10} "
+            "(from its printed means)");
+  EXPECT_EQ(contrast_part_text(d->parts[1], *d),
+            "PPO-M: ours 3 [3, 3] (n=2), paper 4: ours lower, -1 (-25.0%); enters PPO - PPO-M "
+            "with -");
+  const std::string c = metric_difference_conclusion(*d, 6);
+  EXPECT_NE(c.find("ACLI/E: comes from PPO (-8, ours lower) and PPO-M (-1, ours lower)"),
+            std::string::npos)
+      << c;
+  EXPECT_NE(c.find("-8 - (-1) = -7"), std::string::npos) << c;
+  EXPECT_EQ(c.find("neither cell"), std::string::npos) << c;
+  EXPECT_NE(c.find("is consistent with the paper's (Welch t-test p = 0.177; Bonferroni over the "
+                   "6 metrics compared: 1)"),
+            std::string::npos)
+      << c;
+}
+
+TEST(MetricComparison, ThePapersSideCarriesItsCiAndTheContrastIsOriented) {
+  const CellSummary ppo = summary({10, 14}, 10, 14);
+  const CellSummary ppo_m = summary({3, 3}, 3, 3);
+  const CellSummary trpo = summary({19, 21}, 19, 21);  // ours max{|12 - 7|, |3 - 20|}: the second
+  const CellSummary trpo_plus = summary({6, 8}, 6, 8);
+  const MetricCells cells{&ppo, &ppo_m, &trpo, &trpo_plus};
+  // AAI: the paper's max{|20 - 30|, |4 - 5|} = 10 at PPO - TRPO+, which the paper has negative,
+  // so the contrast is TRPO+ - PPO. PPO's CI gives its se 2 (df 79).
+  const stats::PaperTable t = paper(30.0, 2.0);
+  const std::optional<MetricDifference> d =
+      metric_difference(row("aai", 17, 12, 19, 10), cells, t, 0.05);
+  ASSERT_TRUE(d);
+  EXPECT_EQ(d->paper_max, 0);
+  EXPECT_EQ(d->ours_max, 1);
+  EXPECT_EQ(d->parts[0].algo, "trpo-plus");
+  EXPECT_EQ(d->parts[1].algo, "ppo");
+  // Ours 7 - 12 = -5, the paper's 30 - 20 = 10: -15, se^2 1 + 4 + 0 + 4 = 9; df 81 / (1 + 16 +
+  // 16/79).
+  EXPECT_DOUBLE_EQ(d->test.diff, -15.0);
+  EXPECT_DOUBLE_EQ(d->test.se, 3.0);
+  EXPECT_NEAR(d->test.df, 81.0 / (17.0 + 16.0 / 79.0), 1e-9);
+  const std::string c = metric_difference_conclusion(*d, 1);
+  EXPECT_NE(c.find("ours attains its value at |PPO-M - TRPO|"), std::string::npos) << c;
+  EXPECT_EQ(c.find("Bonferroni"), std::string::npos) << c;
+  EXPECT_NE(
+      contrast_test_text(*d, t).find("the paper's standard errors from its CIs and 80 agents"),
+      std::string::npos);
+}
+
+TEST(MetricComparison, NoDecompositionInsideTheCiOrWithoutACell) {
+  const CellSummary ppo = summary({10, 14}, 10, 14);
+  const CellSummary ppo_m = summary({3, 3}, 3, 3);
+  const CellSummary trpo = summary({5, 7}, 5, 7);
+  const CellSummary one = summary({7}, 7, 7);
+  const stats::PaperTable t = paper(15.0);
+  EXPECT_FALSE(metric_difference(row("acli", 9, 5, 17, 16), {&ppo, &ppo_m, &trpo, &ppo}, t, 0.05));
+  EXPECT_FALSE(
+      metric_difference(row("acli", 9, 5, 12, 16), {&ppo, &ppo_m, &trpo, nullptr}, t, 0.05));
+  CellSummary no_ci = one;
+  no_ci.ci.reset();
+  EXPECT_FALSE(
+      metric_difference(row("acli", 9, 5, 12, 16), {&ppo, &ppo_m, &trpo, &no_ci}, t, 0.05));
+  stats::PaperTable missing = t;
+  missing.results.erase("trpo");
+  EXPECT_FALSE(
+      metric_difference(row("acli", 9, 5, 12, 16), {&ppo, &ppo_m, &trpo, &ppo}, missing, 0.05));
+}
+
+}  // namespace
+}  // namespace codelevel::report
