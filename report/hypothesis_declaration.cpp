@@ -71,6 +71,12 @@ HypothesisDeclaration parse_one(const Study& s, const toml::table& t) {
       } catch (const InputError& e) {
         fail(s, e.what());
       }
+    } else if (name == "test") {
+      const std::string t = text(s, value, name);
+      if (t != "cells" && t != "contrast") {
+        fail(s, "'test' must be \"cells\" or \"contrast\", got '" + t + "'");
+      }
+      h.contrast = t == "contrast";
     } else if (name == "held_out_from") {
       h.held_out_from = count(s, value, name, 0);
     } else if (name == "held_out_agents") {
@@ -85,7 +91,7 @@ HypothesisDeclaration parse_one(const Study& s, const toml::table& t) {
     } else {
       fail(s, "unknown key '" + name +
                   "' (known: id, statement, cells, direction, score, held_out_from, "
-                  "held_out_agents, registered, family)");
+                  "held_out_agents, registered, family, test)");
     }
   }
   for (const char* key : {"id", "statement", "cells", "direction", "score", "held_out_from",
@@ -95,6 +101,10 @@ HypothesisDeclaration parse_one(const Study& s, const toml::table& t) {
   if (!s.grid.empty() || s.design) {
     fail(s, "'" + h.id +
                 "': the study has grid axes or a design, so its cells are not '<algo>/<env>'");
+  }
+  if (h.contrast && h.cells.size() != 2) {
+    fail(s, "'" + h.id + "': a contrast test needs exactly two cells (cells[0] - cells[1]), got " +
+                std::to_string(h.cells.size()));
   }
   for (std::size_t i = 0; i < h.cells.size(); ++i) {
     check_cell(s, h.id, h.cells[i]);

@@ -10,6 +10,9 @@
 //   held_out_agents = 16                           #   held_out_from .. held_out_from + 15
 //   registered = "2026-12-22, commit 298e508"      # when, and where the record is
 //   family = "session-13"                          # optional: hypotheses Holm-adjusted together
+//   test = "cells"                                 # optional: each cell against the paper
+//                                                  # ("cells", the default), or "contrast":
+//                                                  # cells[0] - cells[1] against the paper's
 // The report tests it on the held-out agents only (report/registered_hypotheses.h).
 #pragma once
 
@@ -35,13 +38,17 @@ struct HypothesisDeclaration {
   // declared). A hypothesis registered after others were tested goes in a family of its own, so
   // that it cannot change their adjusted p.
   std::string family;
+  // True ("contrast"): the test is of the difference cells[0] - cells[1] (exactly two cells)
+  // against the paper's same difference; false ("cells"): of each cell against the paper's mean.
+  bool contrast = false;
 };
 
 // The `hypothesis` entries of `study`'s [report], in declared order (none if it has none); throws
 // InputError naming study.source for a non-array, an unknown or missing key, a wrong type, an id
 // used twice, a cell that is not a grid-free cell of the study (or is named twice), a direction
-// other than "above"/"below", an unknown score, held_out_from < 0, held_out_agents < 2, or a
-// study without a paper table.
+// other than "above"/"below", an unknown score, held_out_from < 0, held_out_agents < 2, a test
+// other than "cells"/"contrast", a contrast of other than two cells, or a study without a paper
+// table.
 std::vector<HypothesisDeclaration> hypothesis_declarations(const Study& study);
 
 }  // namespace codelevel::report

@@ -8,6 +8,7 @@
 
 #include "common/error.h"
 #include "report/cell_summary.h"
+#include "report/text_format.h"
 #include "stats/multiple_testing.h"
 #include "stats/scores.h"
 
@@ -48,6 +49,47 @@ std::optional<double> relative(const std::vector<HypothesisCell>& cells,
   return cells.empty() ? std::nullopt : std::optional<double>(sum / cells.size());
 }
 
+// The difference of a group's two cell means, if both cells have the group.
+std::optional<double> difference(const HypothesisCell& a, const HypothesisCell& b,
+                                 AgentGroup HypothesisCell::*group) {
+  const AgentGroup& ga = a.*group;
+  const AgentGroup& gb = b.*group;
+  if (!ga.mean || !gb.mean) return std::nullopt;
+  return *ga.mean - *gb.mean;
+}
+
+// The contrast cells[0] - cells[1] of `h` per group, and its test once both cells have all their
+// held-out agents.
+HypothesisContrast contrast_of(const StudyResults& results, const HypothesisDeclaration& h,
+                               const std::vector<HypothesisCell>& cells,
+                               const stats::PaperTable& paper, double alpha) {
+  const HypothesisCell& a = cells[0];
+  const HypothesisCell& b = cells[1];
+  const auto algo_env = [](const std::string& cell) {
+    const std::size_t slash = cell.find('/');
+    return std::pair{cell.substr(0, slash), cell.substr(slash + 1)};
+  };
+  const auto [algo_a, env_a] = algo_env(a.cell);
+  const auto [algo_b, env_b] = algo_env(b.cell);
+  HypothesisContrast c;
+  c.label = algo_display_name(algo_a) + (env_a == env_b ? "" : " " + env_a) + " - " +
+            algo_display_name(algo_b) + " " + env_b;
+  c.paper = a.paper.mean - b.paper.mean;
+  c.suggested = difference(a, b, &HypothesisCell::suggested);
+  c.held_out = difference(a, b, &HypothesisCell::held_out);
+  c.later = difference(a, b, &HypothesisCell::later);
+  if (!a.test || !b.test) return c;
+  const int from = h.held_out_from, to = h.held_out_from + h.held_out_agents;
+  const stats::ArmSummary ours = stats::contrast_arm(
+      stats::arm_from_sample(group_scores(results.find(algo_a, env_a), h.score, from, to)),
+      stats::arm_from_sample(group_scores(results.find(algo_b, env_b), h.score, from, to)));
+  const stats::ArmSummary theirs = stats::contrast_arm(stats::paper_cell_arm(paper, a.paper),
+                                                       stats::paper_cell_arm(paper, b.paper));
+  c.test = stats::welch_power(ours, theirs, alpha);
+  c.p = stats::one_sided_p(c.test->diff, c.test->se, c.test->df, h.above);
+  return c;
+}
+
 HypothesisResult test_one(const StudyResults& results, const HypothesisDeclaration& h,
                           const stats::PaperTable& paper, double alpha) {
   HypothesisResult r;
@@ -80,8 +122,17 @@ HypothesisResult test_one(const StudyResults& results, const HypothesisDeclarati
     }
     r.cells.push_back(std::move(c));
   }
-  r.suggested_relative = relative(r.cells, &HypothesisCell::suggested);
-  r.held_out_relative = relative(r.cells, &HypothesisCell::held_out);
+  if (h.contrast) {
+    r.contrast = contrast_of(results, h, r.cells, paper, alpha);
+    const HypothesisContrast& c = *r.contrast;
+    if (c.paper != 0.0) {
+      if (c.suggested) r.suggested_relative = (*c.suggested - c.paper) / std::abs(c.paper);
+      if (c.held_out) r.held_out_relative = (*c.held_out - c.paper) / std::abs(c.paper);
+    }
+  } else {
+    r.suggested_relative = relative(r.cells, &HypothesisCell::suggested);
+    r.held_out_relative = relative(r.cells, &HypothesisCell::held_out);
+  }
   if (paper.steps && *paper.steps != results.study.steps) {
     r.status = HypothesisStatus::not_comparable;
     r.reason = fmt::format("the study's budget is {} env steps per agent, the paper's {}",
@@ -90,7 +141,11 @@ HypothesisResult test_one(const StudyResults& results, const HypothesisDeclarati
   }
   if (short_cells.empty()) {
     std::vector<double> p;
-    for (const HypothesisCell& c : r.cells) p.push_back(*c.p);
+    if (r.contrast) {
+      p.push_back(*r.contrast->p);
+    } else {
+      for (const HypothesisCell& c : r.cells) p.push_back(*c.p);
+    }
     r.combined = stats::stouffer(p);
   } else {
     std::string list;

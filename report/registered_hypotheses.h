@@ -7,7 +7,10 @@
 // has all of them with a score: per cell, Welch's comparison of their mean with the paper's mean
 // (its standard error from the paper's CI and stated agent count, as the regression check does)
 // and its one-sided p in the declared direction (stats/combined_evidence.h); per hypothesis,
-// Stouffer's combination of its cells' p. The hypotheses with the same declared `family` are one
+// Stouffer's combination of its cells' p. A contrast hypothesis (test = "contrast") is instead
+// tested on the difference of its two cells' held-out means against the paper's difference of
+// the same cells (Welch with the four arms, stats::contrast_arm): that one-sided p is its
+// combined p; its cells are shown beside it. The hypotheses with the same declared `family` are one
 // family: once all of them are testable, each combined p is Holm-adjusted over the family (stats/
 // multiple_testing.h) and a hypothesis is confirmed if its adjusted p < alpha. The other agents
 // are shown beside the test, never in it.
@@ -42,6 +45,17 @@ struct HypothesisCell {
   std::optional<double> p;                // one-sided p in the declared direction
 };
 
+// The difference cells[0] - cells[1] of a contrast hypothesis, per group of agents.
+struct HypothesisContrast {
+  std::string label;                      // "PPO - PPO-M Walker2d-v2"
+  double paper = 0.0;                     // the paper's difference of the two means, score units
+  std::optional<double> suggested;        // ours among the agents that suggested it (both cells)
+  std::optional<double> held_out;         // ours among the held-out agents
+  std::optional<double> later;            // ours among later agents
+  std::optional<stats::WelchPower> test;  // held-out difference vs the paper's (when testable)
+  std::optional<double> p;                // one-sided p in the declared direction
+};
+
 // Where a hypothesis stands.
 enum class HypothesisStatus {
   pending,        // some cell lacks held-out agents, or another of the family is pending
@@ -53,7 +67,8 @@ enum class HypothesisStatus {
 // One hypothesis and its test.
 struct HypothesisResult {
   HypothesisDeclaration declaration;
-  std::vector<HypothesisCell> cells;  // in declared order
+  std::vector<HypothesisCell> cells;           // in declared order
+  std::optional<HypothesisContrast> contrast;  // a contrast hypothesis's difference
   // Present once every cell has all its held-out agents (and the budget is the paper's).
   std::optional<stats::StoufferResult> combined;
   std::optional<double> adjusted_p;  // Holm over the family, once all of it has `combined`
@@ -61,8 +76,9 @@ struct HypothesisResult {
   double alpha = 0.05;               // family-wise level
   HypothesisStatus status = HypothesisStatus::pending;
   std::string reason;  // why pending or not comparable ("" otherwise)
-  // Mean over cells of (group mean / paper mean - 1), when every cell has the group: the
-  // direction and size of the pattern among the agents that suggested it and the held-out ones.
+  // Mean over cells of (group mean / paper mean - 1), when every cell has the group (for a
+  // contrast: (its difference - the paper's) / |the paper's|): the direction and size of the
+  // pattern among the agents that suggested it and the held-out ones.
   std::optional<double> suggested_relative;
   std::optional<double> held_out_relative;
 };

@@ -1,6 +1,7 @@
 #include "report/registered_hypotheses_section.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -51,7 +52,10 @@ std::string hypotheses_intro(const StudyReport& r) {
       "test them were trained (each says when), and tested on those held-out agents only. Per "
       "cell: the held-out agents' mean against the paper's mean with a one-sided Welch test (the "
       "paper's standard error from its {:g}% CI and stated agent count); per hypothesis: "
-      "Stouffer's combination of its cells' one-sided p; {}. Each cell shows the agents that "
+      "Stouffer's combination of its cells' one-sided p, or, for a hypothesis about the "
+      "difference of two cells, the one-sided Welch test of that difference in the held-out "
+      "agents against the paper's difference of the same cells; {}. Each cell shows the agents "
+      "that "
       "suggested the pattern, the held-out agents and any later agents (mean, n, and relative "
       "difference to the paper); only the held-out agents enter the test.",
       r.paper ? r.paper->confidence * 100.0 : 95.0, family);
@@ -59,10 +63,14 @@ std::string hypotheses_intro(const StudyReport& r) {
 
 std::string hypothesis_heading(const HypothesisResult& h) {
   const HypothesisDeclaration& d = h.declaration;
+  const std::string what =
+      h.contrast ? fmt::format("our {} {} the paper's difference", h.contrast->label,
+                               d.above ? "above" : "below")
+                 : fmt::format("ours {} the paper's mean", d.above ? "above" : "below");
   return fmt::format(
-      "{}: {} (tested: ours {} the paper's mean, score {}, on the held-out {} of "
-      "each cell; registered {}{}).",
-      d.id, d.statement, d.above ? "above" : "below", stats::score_name(d.score),
+      "{}: {} (tested: {}, score {}, on the held-out {} of each cell; registered "
+      "{}{}).",
+      d.id, d.statement, what, stats::score_name(d.score),
       replicates(d.held_out_from, d.held_out_from + d.held_out_agents), d.registered,
       d.family.empty() ? std::string() : fmt::format("; family {}", d.family));
 }
@@ -92,6 +100,23 @@ std::vector<std::vector<std::string>> hypothesis_rows(const HypothesisResult& h)
                         : "-",
                     c.p ? fmt::format("{:.2g}", *c.p) : "-", group_text(c.later, c.paper)});
   }
+  if (h.contrast) {
+    const HypothesisContrast& c = *h.contrast;
+    const auto group = [&](const std::optional<double>& v, AgentGroup HypothesisCell::*g) {
+      if (!v) return std::string("-");
+      return fmt::format("{} (n={} and {}), {}", fmt_signed_int(*v), (h.cells[0].*g).n,
+                         (h.cells[1].*g).n,
+                         c.paper != 0.0 ? fmt_percent((*v - c.paper) / std::abs(c.paper)) : "-");
+    };
+    rows.push_back(
+        {c.label + " (the test)", fmt_signed_int(c.paper),
+         group(c.suggested, &HypothesisCell::suggested),
+         group(c.held_out, &HypothesisCell::held_out),
+         c.test ? fmt::format("{} [{}, {}]", fmt_signed_int(c.test->diff),
+                              fmt_signed_int(c.test->ci_lo), fmt_signed_int(c.test->ci_hi))
+                : "-",
+         c.p ? fmt::format("{:.2g}", *c.p) : "-", group(c.later, &HypothesisCell::later)});
+  }
   return rows;
 }
 
@@ -106,16 +131,23 @@ std::string hypothesis_verdict(const HypothesisResult& h, bool markdown) {
     pattern += fmt::format("{}{} among the held-out agents", pattern.empty() ? "" : ", ",
                            fmt_percent(*h.held_out_relative));
   }
-  if (!pattern.empty()) pattern = "; mean relative difference to the paper " + pattern;
+  if (!pattern.empty()) {
+    const char* lead = h.contrast ? "; the difference relative to the paper's "
+                                  : "; mean relative difference to the paper ";
+    pattern = lead + pattern;
+  }
   if (h.status == HypothesisStatus::pending || h.status == HypothesisStatus::not_comparable) {
     return fmt::format("{}{}{}: {}{}.", b, hypothesis_status_name(h.status), b, h.reason, pattern);
   }
-  return fmt::format(
-      "{}{}{}: Stouffer Z = {:.2f} over {} cells, combined one-sided p = {:.2g}, "
-      "Holm-adjusted p = {:.2g} ({}{} {:g}){}.",
-      b, hypothesis_status_name(h.status), b, h.combined->z, h.combined->k, h.combined->p,
-      *h.adjusted_p, h.family > 1 ? fmt::format("family of {}, ", h.family) : std::string(),
-      h.status == HypothesisStatus::confirmed ? "<" : ">=", h.alpha, pattern);
+  const std::string evidence =
+      h.contrast ? fmt::format("one-sided Welch t-test of {} against the paper's, p = {:.2g}",
+                               h.contrast->label, h.combined->p)
+                 : fmt::format("Stouffer Z = {:.2f} over {} cells, combined one-sided p = {:.2g}",
+                               h.combined->z, h.combined->k, h.combined->p);
+  return fmt::format("{}{}{}: {}, Holm-adjusted p = {:.2g} ({}{} {:g}){}.", b,
+                     hypothesis_status_name(h.status), b, evidence, *h.adjusted_p,
+                     h.family > 1 ? fmt::format("family of {}, ", h.family) : std::string(),
+                     h.status == HypothesisStatus::confirmed ? "<" : ">=", h.alpha, pattern);
 }
 
 std::string render_hypotheses_markdown(const StudyReport& r) {

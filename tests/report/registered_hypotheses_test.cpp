@@ -84,6 +84,12 @@ TEST(HypothesisDeclaration, EveryBadEntryIsAnErrorNamingTheFile) {
        "'family' must be"},
       {replaced(one, "id = \"trpo-above\"", "id = \"x\"\nseed = 3"), "unknown key 'seed'"},
       {one + replaced(one, "[report]\n", ""), "id 'trpo-above' used twice"},
+      {replaced(one, "registered = \"today\"", "registered = \"today\"\ntest = \"pairs\""),
+       "'test' must be \"cells\" or \"contrast\", got 'pairs'"},
+      {replaced(
+           replaced(one, "registered = \"today\"", "registered = \"today\"\ntest = \"contrast\""),
+           "\"trpo/Hopper-v2\"]", "\"trpo/Hopper-v2\", \"ppo/Hopper-v2\"]"),
+       "a contrast test needs exactly two cells (cells[0] - cells[1]), got 3"},
   };
   for (const auto& [report, message] : bad) {
     const std::string e = error_of(report);
@@ -254,6 +260,55 @@ TEST(RegisteredHypotheses, AFamilyOfItsOwnLeavesTheOthersAdjustedP) {
   EXPECT_EQ(r[0].family, 2);
   EXPECT_EQ(r[2].family, 1);
   EXPECT_NE(hypothesis_heading(r[2]).find("; family later)."), std::string::npos);
+}
+
+// A contrast: TRPO Walker2d-v2 - PPO Hopper-v2, above the paper's 100 - 200 = -100. Held out:
+// 120 (se^2 100, df 1) - 101 (agents 101, 101: se^2 0) = +19; the paper's means have no CI, so
+// the difference +119 has se 10 and df 1: t = 11.9, one-sided p = 1/2 - atan(11.9)/pi.
+TEST(RegisteredHypotheses, AContrastIsTestedOnTheDifferenceOfItsTwoCells) {
+  HypothesisDeclaration d = declare(kStudy, kOne)[0];
+  d.id = "walker-over-hopper";
+  d.cells = {"trpo/Walker2d-v2", "ppo/Hopper-v2"};
+  d.contrast = true;
+  const std::vector<HypothesisResult> r =
+      test_hypotheses(results_of({101, 101}), {d}, paper(), 0.05);
+  ASSERT_EQ(r.size(), 1u);
+  const HypothesisResult& h = r[0];
+  ASSERT_TRUE(h.contrast);
+  EXPECT_EQ(h.contrast->label, "TRPO Walker2d-v2 - PPO Hopper-v2");
+  EXPECT_DOUBLE_EQ(h.contrast->paper, -100.0);
+  EXPECT_FALSE(h.contrast->suggested);  // PPO Hopper-v2 has no agent before replicate 2
+  EXPECT_DOUBLE_EQ(*h.contrast->held_out, 19.0);
+  ASSERT_TRUE(h.contrast->test);
+  EXPECT_DOUBLE_EQ(h.contrast->test->diff, 119.0);
+  EXPECT_DOUBLE_EQ(h.contrast->test->se, 10.0);
+  EXPECT_NEAR(h.contrast->test->df, 1.0, 1e-12);
+  const double p = 0.5 - std::atan(11.9) / std::acos(-1.0);
+  EXPECT_NEAR(*h.contrast->p, p, 1e-12);
+  ASSERT_TRUE(h.combined);
+  EXPECT_EQ(h.combined->k, 1);
+  EXPECT_NEAR(h.combined->p, p, 1e-9);  // the contrast's p, not the cells' combination
+  EXPECT_NEAR(*h.adjusted_p, p, 1e-9);
+  EXPECT_EQ(h.status, HypothesisStatus::confirmed);
+  EXPECT_NEAR(*h.held_out_relative, 1.19, 1e-12);  // (19 - (-100)) / 100
+  const std::vector<std::vector<std::string>> rows = hypothesis_rows(h);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[2], (std::vector<std::string>{"TRPO Walker2d-v2 - PPO Hopper-v2 (the test)",
+                                               "-100", "-", "+19 (n=2 and 2), +119.0%",
+                                               "+119 [-8, +246]", "0.027", "-"}));
+  EXPECT_EQ(hypothesis_verdict(h, true),
+            "**confirmed**: one-sided Welch t-test of TRPO Walker2d-v2 - PPO Hopper-v2 against the "
+            "paper's, p = 0.027, Holm-adjusted p = 0.027 (< 0.05); the difference relative to the "
+            "paper's +119.0% among the held-out agents.");
+  EXPECT_NE(hypothesis_heading(h).find("tested: our TRPO Walker2d-v2 - PPO Hopper-v2 above the "
+                                       "paper's difference, score final5"),
+            std::string::npos)
+      << hypothesis_heading(h);
+  // One cell short of its held-out agents: pending, no test.
+  const std::vector<HypothesisResult> short_of =
+      test_hypotheses(results_of({101}), {d}, paper(), 0.05);
+  EXPECT_EQ(short_of[0].status, HypothesisStatus::pending);
+  EXPECT_FALSE(short_of[0].contrast->test);
 }
 
 TEST(RegisteredHypotheses, AnotherBudgetIsNotComparable) {
