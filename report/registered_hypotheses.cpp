@@ -118,7 +118,9 @@ HypothesisResult test_one(const StudyResults& results, const HypothesisDeclarati
     } else {
       const stats::ArmSummary ours = stats::arm_from_sample(held);
       c.test = stats::welch_power(ours, stats::paper_cell_arm(paper, c.paper), alpha);
-      c.p = stats::one_sided_p(c.test->diff, c.test->se, c.test->df, h.above);
+      // In a contrast cells[0] - cells[1], the second cell moves the difference the other way.
+      const bool above = h.contrast && !r.cells.empty() ? !h.above : h.above;
+      c.p = stats::one_sided_p(c.test->diff, c.test->se, c.test->df, above);
     }
     r.cells.push_back(std::move(c));
   }

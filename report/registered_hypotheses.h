@@ -42,7 +42,8 @@ struct HypothesisCell {
   AgentGroup held_out;                    // the test's replicates
   AgentGroup later;                       // replicates from held_out_from + held_out_agents on
   std::optional<stats::WelchPower> test;  // held-out agents vs the paper (when testable)
-  std::optional<double> p;                // one-sided p in the declared direction
+  std::optional<double> p;  // one-sided p in the declared direction (for the second cell of a
+                            // contrast, the opposite one: the direction it moves the difference)
 };
 
 // The difference cells[0] - cells[1] of a contrast hypothesis, per group of agents.

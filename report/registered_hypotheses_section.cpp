@@ -54,10 +54,10 @@ std::string hypotheses_intro(const StudyReport& r) {
       "paper's standard error from its {:g}% CI and stated agent count); per hypothesis: "
       "Stouffer's combination of its cells' one-sided p, or, for a hypothesis about the "
       "difference of two cells, the one-sided Welch test of that difference in the held-out "
-      "agents against the paper's difference of the same cells; {}. Each cell shows the agents "
-      "that "
-      "suggested the pattern, the held-out agents and any later agents (mean, n, and relative "
-      "difference to the paper); only the held-out agents enter the test.",
+      "agents against the paper's difference of the same cells (each cell's p then in the "
+      "direction it moves the difference); {}. Each cell shows the agents that suggested the "
+      "pattern, the held-out agents and any later agents (mean, n, and relative difference to "
+      "the paper); only the held-out agents enter the test.",
       r.paper ? r.paper->confidence * 100.0 : 95.0, family);
 }
 

@@ -14,7 +14,8 @@ namespace codelevel::report {
 
 namespace {
 
-// The "Differences from the paper and what was tested" section (empty if no cell differs).
+// The "Differences from the paper and what was tested" section (empty if no cell and no AAI/ACLI
+// differs).
 std::string explained_differences_markdown(const StudyReport& r) {
   if (r.explained.cells.empty() && r.metric_differences.empty()) return "";
   const double alpha = 1.0 - r.options.bootstrap.confidence;

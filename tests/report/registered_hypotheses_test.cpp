@@ -288,6 +288,10 @@ TEST(RegisteredHypotheses, AContrastIsTestedOnTheDifferenceOfItsTwoCells) {
   ASSERT_TRUE(h.combined);
   EXPECT_EQ(h.combined->k, 1);
   EXPECT_NEAR(h.combined->p, p, 1e-9);  // the contrast's p, not the cells' combination
+  // Each cell's p in the direction it moves the difference: TRPO Walker2d-v2 above its 100 (t =
+  // 2, df 1), PPO Hopper-v2 below its 200 (101 with se 0: p 0).
+  EXPECT_NEAR(*h.cells[0].p, 0.14758361765043326, 1e-12);
+  EXPECT_DOUBLE_EQ(*h.cells[1].p, 0.0);
   EXPECT_NEAR(*h.adjusted_p, p, 1e-9);
   EXPECT_EQ(h.status, HypothesisStatus::confirmed);
   EXPECT_NEAR(*h.held_out_relative, 1.19, 1e-12);  // (19 - (-100)) / 100
