@@ -30,6 +30,26 @@ std::vector<double> group_scores(const CellResults* cell, stats::Score score, in
   return out;
 }
 
+// The held-out agents of `cell` (replicates in [from, to)) that cannot enter the test: each failed
+// run, and each finished agent without a finite score.
+std::vector<std::string> lost_agents(const std::string& name, const CellResults* cell,
+                                     stats::Score score, int from, int to) {
+  std::vector<std::string> out;
+  if (cell == nullptr) return out;
+  for (int replicate : cell->failed_replicates) {
+    if (replicate >= from && replicate < to) {
+      out.push_back(fmt::format("{} replicate {} failed", name, replicate));
+    }
+  }
+  for (const AgentRun& run : cell->finished) {
+    if (run.replicate < from || run.replicate >= to) continue;
+    if (!std::isfinite(agent_score(run, score))) {
+      out.push_back(fmt::format("{} replicate {} has no finite score", name, run.replicate));
+    }
+  }
+  return out;
+}
+
 AgentGroup group_of(const std::vector<double>& scores) {
   AgentGroup g;
   g.n = static_cast<int>(scores.size());
@@ -97,6 +117,7 @@ HypothesisResult test_one(const StudyResults& results, const HypothesisDeclarati
   r.alpha = alpha;
   const int from = h.held_out_from, to = h.held_out_from + h.held_out_agents;
   std::vector<std::string> short_cells;
+  std::vector<std::string> lost;
   for (const std::string& name : h.cells) {
     const std::size_t slash = name.find('/');
     const std::string algo = name.substr(0, slash), env = name.substr(slash + 1);
@@ -110,6 +131,7 @@ HypothesisResult test_one(const StudyResults& results, const HypothesisDeclarati
     }
     const CellResults* cell = results.find(algo, env);
     const std::vector<double> held = group_scores(cell, h.score, from, to);
+    for (std::string& l : lost_agents(name, cell, h.score, from, to)) lost.push_back(std::move(l));
     c.suggested = group_of(group_scores(cell, h.score, 0, from));
     c.held_out = group_of(held);
     c.later = group_of(group_scores(cell, h.score, to, std::numeric_limits<int>::max()));
@@ -141,6 +163,16 @@ HypothesisResult test_one(const StudyResults& results, const HypothesisDeclarati
                            results.study.steps, *paper.steps);
     return r;
   }
+  if (!lost.empty()) {
+    std::string list;
+    for (const std::string& l : lost) list += (list.empty() ? "" : ", ") + l;
+    r.status = HypothesisStatus::not_testable;
+    r.reason = fmt::format(
+        "held-out agents lost: {}; the registration fixed replicates {}-{}, so the test cannot "
+        "run as registered",
+        list, from, to - 1);
+    return r;
+  }
   if (short_cells.empty()) {
     std::vector<double> p;
     if (r.contrast) {
@@ -170,6 +202,8 @@ const char* hypothesis_status_name(HypothesisStatus status) {
       return "not confirmed";
     case HypothesisStatus::not_comparable:
       return "not comparable";
+    case HypothesisStatus::not_testable:
+      return "not testable";
   }
   return "?";
 }
@@ -187,10 +221,14 @@ std::vector<HypothesisResult> test_hypotheses(const StudyResults& results,
     }
   }
   for (const std::string& name : families) {
+    // A hypothesis that lost held-out agents leaves its family: the others are adjusted without it.
     std::vector<HypothesisResult*> members;
     for (HypothesisResult& r : out) {
-      if (r.declaration.family == name) members.push_back(&r);
+      if (r.declaration.family == name && r.status != HypothesisStatus::not_testable) {
+        members.push_back(&r);
+      }
     }
+    if (members.empty()) continue;
     bool all_testable = true;
     std::vector<double> p;
     for (HypothesisResult* r : members) {

@@ -13,7 +13,9 @@
 // combined p; its cells are shown beside it. The hypotheses with the same declared `family` are one
 // family: once all of them are testable, each combined p is Holm-adjusted over the family (stats/
 // multiple_testing.h) and a hypothesis is confirmed if its adjusted p < alpha. The other agents
-// are shown beside the test, never in it.
+// are shown beside the test, never in it. A held-out agent that failed (or finished without a
+// finite score) makes its hypothesis not testable: the registration fixed its agents, and neither
+// waiting nor replacing them would be the registered test.
 #pragma once
 
 #include <optional>
@@ -59,10 +61,12 @@ struct HypothesisContrast {
 
 // Where a hypothesis stands.
 enum class HypothesisStatus {
-  pending,        // some cell lacks held-out agents, or another of the family is pending
-  confirmed,      // Holm-adjusted combined p < alpha
-  not_confirmed,  // tested: adjusted p >= alpha
-  not_comparable  // the study's budget differs from the paper's
+  pending,         // some cell lacks held-out agents, or another of the family is pending
+  confirmed,       // Holm-adjusted combined p < alpha
+  not_confirmed,   // tested: adjusted p >= alpha
+  not_comparable,  // the study's budget differs from the paper's
+  not_testable     // a held-out agent failed or has no finite score: the registered test
+                   // cannot run; it leaves its family (the others are adjusted without it)
 };
 
 // One hypothesis and its test.

@@ -136,7 +136,8 @@ std::string hypothesis_verdict(const HypothesisResult& h, bool markdown) {
                                   : "; mean relative difference to the paper ";
     pattern = lead + pattern;
   }
-  if (h.status == HypothesisStatus::pending || h.status == HypothesisStatus::not_comparable) {
+  if (h.status == HypothesisStatus::pending || h.status == HypothesisStatus::not_comparable ||
+      h.status == HypothesisStatus::not_testable) {
     return fmt::format("{}{}{}: {}{}.", b, hypothesis_status_name(h.status), b, h.reason, pattern);
   }
   const std::string evidence =

@@ -161,6 +161,7 @@ StudyResults load_study_results(const std::string& store_path, const Study& file
       const std::string status = s.text(7);
       if (status == "failed") {
         ++target->failed;
+        target->failed_replicates.push_back(static_cast<int>(s.int64(2)));
         const std::string reason = s.text(8);
         if (std::find(target->failure_reasons.begin(), target->failure_reasons.end(), reason) ==
             target->failure_reasons.end()) {

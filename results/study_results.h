@@ -68,6 +68,7 @@ struct CellResults {
   int failed = 0;                            // runs with status 'failed'
   int unfinished = 0;                        // runs 'pending' or 'running'
   std::vector<std::string> failure_reasons;  // distinct failure reasons
+  std::vector<int> failed_replicates;        // replicate of each failed run, ascending
 };
 
 // A study's results as read from a store.

@@ -74,7 +74,7 @@ hypotheses_line() {
   awk '/^## Registered hypotheses/ {on = 1; next}
        on && /^## / {exit}
        on && /^[A-Za-z0-9_.-]+: / {id = $0; sub(/: .*/, "", id); next}
-       on && /^\*\*(pending|confirmed|not confirmed|not comparable)\*\*: / {
+       on && /^\*\*(pending|confirmed|not confirmed|not comparable|not testable)\*\*: / {
          v = $0; sub(/^\*\*/, "", v); sub(/\*\*: .*/, "", v)
          adj = ""
          if (match($0, /Holm-adjusted p = [^ ]+ /)) {

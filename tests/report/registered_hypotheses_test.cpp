@@ -315,6 +315,38 @@ TEST(RegisteredHypotheses, AContrastIsTestedOnTheDifferenceOfItsTwoCells) {
   EXPECT_FALSE(short_of[0].contrast->test);
 }
 
+// ppo/Hopper-v2's held-out replicate 3 failed: its hypothesis is not testable for good, and the
+// other hypothesis of the family is adjusted alone (its combined p 0.396, family of 1).
+TEST(RegisteredHypotheses, ALostHeldOutAgentMakesItNotTestableAndLeavesTheFamily) {
+  StudyResults data = results_of({190});
+  data.cells[2].failed = 1;
+  data.cells[2].failed_replicates = {3};
+  const std::vector<HypothesisDeclaration> declared = {declare(kStudy, kOne)[0], ppo_below()};
+  std::vector<HypothesisResult> r = test_hypotheses(data, declared, paper(), 0.05);
+  EXPECT_EQ(r[1].status, HypothesisStatus::not_testable);
+  EXPECT_NE(r[1].reason.find("held-out agents lost: ppo/Hopper-v2 replicate 3 failed"),
+            std::string::npos)
+      << r[1].reason;
+  EXPECT_FALSE(r[1].adjusted_p);
+  EXPECT_EQ(r[0].status, HypothesisStatus::not_confirmed);
+  EXPECT_EQ(r[0].family, 1);
+  EXPECT_NEAR(*r[0].adjusted_p, 0.3961593702573173, 1e-9);
+  EXPECT_EQ(hypothesis_verdict(r[1], true).rfind("**not testable**: held-out agents lost", 0), 0u);
+  // A finished held-out agent without a finite score is lost too; a failed run outside the
+  // held-out replicates is not.
+  StudyResults nan = results_of({190});
+  nan.cells[2].finished.push_back(agent(3, std::numeric_limits<double>::quiet_NaN()));
+  r = test_hypotheses(nan, declared, paper(), 0.05);
+  EXPECT_EQ(r[1].status, HypothesisStatus::not_testable);
+  EXPECT_NE(r[1].reason.find("ppo/Hopper-v2 replicate 3 has no finite score"), std::string::npos)
+      << r[1].reason;
+  StudyResults early = results_of({190, 200});
+  early.cells[2].failed = 1;
+  early.cells[2].failed_replicates = {0};
+  r = test_hypotheses(early, declared, paper(), 0.05);
+  EXPECT_EQ(r[1].status, HypothesisStatus::not_confirmed);
+}
+
 TEST(RegisteredHypotheses, AnotherBudgetIsNotComparable) {
   StudyResults data = results_of({190, 200});
   data.study.steps = 20480;

@@ -232,6 +232,7 @@ TEST(StudyResults, FailedAndUnfinishedRunsAreCountedNotScored) {
   ASSERT_NE(c, nullptr);
   EXPECT_EQ(c->finished.size(), 4u);
   EXPECT_EQ(c->failed, 1);
+  EXPECT_EQ(c->failed_replicates, std::vector<int>{10});
   EXPECT_EQ(c->unfinished, 2);
   EXPECT_NE(render_csv(l->report).find("ppo/Hopper-v2,ppo,Hopper-v2,,final5,4,1,2,0,2513,"),
             std::string::npos);
