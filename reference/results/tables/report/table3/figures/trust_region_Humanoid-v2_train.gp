@@ -9,7 +9,7 @@ set title 'mean reward'
 set ylabel 'mean episode return'
 plot 'trust_region_Humanoid-v2_train_reward.dat' index 0 using 1:2 with lines lw 0.8 lc rgb '#1f77b4' title 'PPO (20 agents)', \
      'trust_region_Humanoid-v2_train_reward.dat' index 1 using 1:2 with lines lw 0.8 lc rgb '#ff7f0e' title 'PPO-M (20 agents)', \
-     'trust_region_Humanoid-v2_train_reward.dat' index 2 using 1:2 with lines lw 0.8 lc rgb '#2ca02c' title 'PPO-NoClip (16 agents)'
+     'trust_region_Humanoid-v2_train_reward.dat' index 2 using 1:2 with lines lw 0.8 lc rgb '#2ca02c' title 'PPO-NoClip (20 agents)'
 set title 'max ratio'
 set ylabel 'max_i {/Symbol p}_{new}/{/Symbol p}_{old}'
 set logscale y
