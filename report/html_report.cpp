@@ -142,7 +142,7 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
     o << "</tr>\n";
   }
   for (const std::string& metric : r.metric_names) {
-    o << "<tr><td>" << (metric == "aai" ? "AAI" : "ACLI") << "</td>";
+    o << "<tr><td>" << metric_display_name(metric) << "</td>";
     for (const std::string& env : d.envs) {
       const MetricRow* m = r.metric(metric, env);
       o << "<td>"

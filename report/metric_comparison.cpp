@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 
 #include <fmt/format.h>
 
@@ -12,8 +11,6 @@
 namespace codelevel::report {
 
 namespace {
-
-std::string metric_label(const std::string& metric) { return metric == "aai" ? "AAI" : "ACLI"; }
 
 // "PPO - PPO-M" of the contrast (a, b).
 std::string contrast_label(const std::string& a, const std::string& b) {
@@ -28,6 +25,10 @@ std::string diff_text(const MetricRow& m) {
 }
 
 }  // namespace
+
+std::string metric_display_name(const std::string& metric) {
+  return metric == "aai" ? "AAI" : "ACLI";
+}
 
 const CellSummary* MetricCells::of(const std::string& algo) const {
   if (algo == "ppo") return ppo;
@@ -79,7 +80,7 @@ std::optional<MetricDifference> metric_difference(const MetricRow& row, const Me
   for (const auto& [a, b] : contrasts) {
     for (const std::string& algo : {a, b}) {
       const CellSummary* s = cells.of(algo);
-      if (!s || !s->ci || s->scores.size() < 2) return std::nullopt;
+      if (!s || !s->ci) return std::nullopt;  // a CI needs >= 2 agents
       if (!paper.results.count(algo) || !paper.results.at(algo).count(row.env)) {
         return std::nullopt;
       }
@@ -117,9 +118,10 @@ std::optional<MetricDifference> metric_difference(const MetricRow& row, const Me
 
 std::string metric_difference_text(const MetricDifference& d) {
   const MetricRow& m = d.row;
-  return fmt::format("{}/{}: ours {}, paper {} (printed without a CI): {}", metric_label(m.metric),
-                     m.env, fmt_mean_ci(m.ours->value, m.ours->lo, m.ours->hi),
-                     fmt_int(*m.paper_printed), metric_comparison_text(m));
+  return fmt::format("{}/{}: ours {}, paper {} (printed without a CI): {}",
+                     metric_display_name(m.metric), m.env,
+                     fmt_mean_ci(m.ours->value, m.ours->lo, m.ours->hi), fmt_int(*m.paper_printed),
+                     metric_comparison_text(m));
 }
 
 std::string metric_contrasts_text(const MetricDifference& d) {
@@ -127,7 +129,7 @@ std::string metric_contrasts_text(const MetricDifference& d) {
   return fmt::format(
       "{} = max{{|{}|, |{}|}}: ours max{{{}, {}}}, the paper's max{{{}, {}}} (from "
       "its printed means)",
-      metric_label(d.row.metric), contrast_label(contrasts[0].first, contrasts[0].second),
+      metric_display_name(d.row.metric), contrast_label(contrasts[0].first, contrasts[0].second),
       contrast_label(contrasts[1].first, contrasts[1].second), fmt_int(d.ours_contrasts[0]),
       fmt_int(d.ours_contrasts[1]), fmt_int(d.paper_contrasts[0]), fmt_int(d.paper_contrasts[1]));
 }
@@ -160,7 +162,7 @@ std::string metric_difference_conclusion(const MetricDifference& d, int compared
   std::string s = fmt::format(
       "{}/{}: comes from {} ({}, {}) and {} ({}, {}): our {} differs from the paper's by {}'s "
       "difference minus {}'s, {} - ({}) = {}",
-      metric_label(d.row.metric), d.row.env, algo_display_name(a.algo),
+      metric_display_name(d.row.metric), d.row.env, algo_display_name(a.algo),
       fmt_signed_int(a.vs_paper.diff), verdict_text(a.vs_paper.verdict), algo_display_name(b.algo),
       fmt_signed_int(b.vs_paper.diff), verdict_text(b.vs_paper.verdict), contrast,
       algo_display_name(a.algo), algo_display_name(b.algo), fmt_signed_int(a.vs_paper.diff),

@@ -39,6 +39,9 @@ struct MetricRow {
   Verdict verdict = Verdict::not_resolved;
 };
 
+// The metric's printed name: "AAI" for "aai", "ACLI" for "acli".
+std::string metric_display_name(const std::string& metric);
+
 // The four cells a metric combines on one env (each nullptr if the table lacks it).
 struct MetricCells {
   const CellSummary* ppo = nullptr;

@@ -78,11 +78,11 @@ std::optional<double> difference(const HypothesisCell& a, const HypothesisCell& 
   return *ga.mean - *gb.mean;
 }
 
-// The contrast cells[0] - cells[1] of `h` per group, and its test once both cells have all their
-// held-out agents.
-HypothesisContrast contrast_of(const StudyResults& results, const HypothesisDeclaration& h,
-                               const std::vector<HypothesisCell>& cells,
-                               const stats::PaperTable& paper, double alpha) {
+// The contrast cells[0] - cells[1] of a hypothesis per group, and its test (in direction `above`)
+// once both cells have all their held-out agents; `held` is each cell's held-out scores.
+HypothesisContrast contrast_of(const std::vector<HypothesisCell>& cells,
+                               const std::vector<std::vector<double>>& held,
+                               const stats::PaperTable& paper, bool above, double alpha) {
   const HypothesisCell& a = cells[0];
   const HypothesisCell& b = cells[1];
   const auto algo_env = [](const std::string& cell) {
@@ -99,14 +99,12 @@ HypothesisContrast contrast_of(const StudyResults& results, const HypothesisDecl
   c.held_out = difference(a, b, &HypothesisCell::held_out);
   c.later = difference(a, b, &HypothesisCell::later);
   if (!a.test || !b.test) return c;
-  const int from = h.held_out_from, to = h.held_out_from + h.held_out_agents;
-  const stats::ArmSummary ours = stats::contrast_arm(
-      stats::arm_from_sample(group_scores(results.find(algo_a, env_a), h.score, from, to)),
-      stats::arm_from_sample(group_scores(results.find(algo_b, env_b), h.score, from, to)));
+  const stats::ArmSummary ours =
+      stats::contrast_arm(stats::arm_from_sample(held[0]), stats::arm_from_sample(held[1]));
   const stats::ArmSummary theirs = stats::contrast_arm(stats::paper_cell_arm(paper, a.paper),
                                                        stats::paper_cell_arm(paper, b.paper));
   c.test = stats::welch_power(ours, theirs, alpha);
-  c.p = stats::one_sided_p(c.test->diff, c.test->se, c.test->df, h.above);
+  c.p = stats::one_sided_p(c.test->diff, c.test->se, c.test->df, above);
   return c;
 }
 
@@ -118,6 +116,7 @@ HypothesisResult test_one(const StudyResults& results, const HypothesisDeclarati
   const int from = h.held_out_from, to = h.held_out_from + h.held_out_agents;
   std::vector<std::string> short_cells;
   std::vector<std::string> lost;
+  std::vector<std::vector<double>> held_scores;  // per cell, its held-out agents' scores
   for (const std::string& name : h.cells) {
     const std::size_t slash = name.find('/');
     const std::string algo = name.substr(0, slash), env = name.substr(slash + 1);
@@ -145,9 +144,10 @@ HypothesisResult test_one(const StudyResults& results, const HypothesisDeclarati
       c.p = stats::one_sided_p(c.test->diff, c.test->se, c.test->df, above);
     }
     r.cells.push_back(std::move(c));
+    held_scores.push_back(held);
   }
   if (h.contrast) {
-    r.contrast = contrast_of(results, h, r.cells, paper, alpha);
+    r.contrast = contrast_of(r.cells, held_scores, paper, h.above, alpha);
     const HypothesisContrast& c = *r.contrast;
     if (c.paper != 0.0) {
       if (c.suggested) r.suggested_relative = (*c.suggested - c.paper) / std::abs(c.paper);

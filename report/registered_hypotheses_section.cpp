@@ -141,10 +141,11 @@ std::string hypothesis_verdict(const HypothesisResult& h, bool markdown) {
     return fmt::format("{}{}{}: {}{}.", b, hypothesis_status_name(h.status), b, h.reason, pattern);
   }
   const std::string evidence =
-      h.contrast ? fmt::format("one-sided Welch t-test of {} against the paper's, p = {:.2g}",
-                               h.contrast->label, h.combined->p)
-                 : fmt::format("Stouffer Z = {:.2f} over {} cells, combined one-sided p = {:.2g}",
-                               h.combined->z, h.combined->k, h.combined->p);
+      h.contrast
+          ? fmt::format("one-sided Welch t-test of {} against the paper's, p = {:.2g}",
+                        h.contrast->label, h.combined->p)
+          : fmt::format("Stouffer Z = {:.2f} over {} cell{}, combined one-sided p = {:.2g}",
+                        h.combined->z, h.combined->k, h.combined->k == 1 ? "" : "s", h.combined->p);
   return fmt::format("{}{}{}: {}, Holm-adjusted p = {:.2g} ({}{} {:g}){}.", b,
                      hypothesis_status_name(h.status), b, evidence, *h.adjusted_p,
                      h.family > 1 ? fmt::format("family of {}, ", h.family) : std::string(),

@@ -173,7 +173,7 @@ std::map<std::string, std::optional<stats::AaiAcliCi>> build_metrics(StudyReport
         }
       }
       if (row.paper_misprinted) {
-        const std::string name = metric == "aai" ? "AAI" : "ACLI";
+        const std::string name = metric_display_name(metric);
         r.notes.push_back(fmt::format(
             "The paper's printed {} {} {} cannot be reproduced from its own table: its printed "
             "(rounded) means give {}, and since each mean is rounded to an integer the value "
@@ -281,18 +281,17 @@ std::string StudyReport::number_label() const {
 }
 
 std::string StudyReport::metrics_line() const {
-  int compared = 0, inside = 0, above = 0, below = 0;
+  const int compared = metrics_compared(metrics);
+  if (compared == 0) return "";
+  int inside = 0, above = 0, below = 0;
   for (const MetricRow& m : metrics) {
-    if (m.verdict == Verdict::not_resolved) continue;
-    ++compared;
     inside += m.verdict == Verdict::overlap;
     above += m.verdict == Verdict::higher;
     below += m.verdict == Verdict::lower;
   }
-  if (compared == 0) return "";
   std::string names;
   for (const std::string& m : metric_names)
-    names += std::string(names.empty() ? "" : "/") + (m == "aai" ? "AAI" : "ACLI");
+    names += (names.empty() ? "" : "/") + metric_display_name(m);
   return fmt::format(
       "{}: {}/{} of the paper's printed values inside our {:g}% CIs (the paper prints them without "
       "a CI); {} ours higher, {} ours lower.",

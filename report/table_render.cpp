@@ -189,7 +189,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
     o << " |\n";
   }
   for (const std::string& metric : r.metric_names) {
-    o << "| " << (metric == "aai" ? "AAI" : "ACLI");
+    o << "| " << metric_display_name(metric);
     for (const std::string& env : d.envs) {
       const MetricRow* m = r.metric(metric, env);
       o << " | "
@@ -349,7 +349,7 @@ std::string render_latex(const StudyReport& r) {
   if (!r.metric_names.empty()) {
     o << "\\midrule\n";
     for (const std::string& metric : r.metric_names) {
-      o << (metric == "aai" ? "AAI" : "ACLI");
+      o << metric_display_name(metric);
       for (const std::string& env : d.envs) {
         const MetricRow* m = r.metric(metric, env);
         o << " & "
@@ -393,7 +393,7 @@ std::string render_latex(const StudyReport& r) {
   if (!r.metric_names.empty()) {
     o << "\\midrule\n";
     for (const std::string& metric : r.metric_names) {
-      o << (metric == "aai" ? "AAI" : "ACLI");
+      o << metric_display_name(metric);
       for (const std::string& env : d.envs) {
         const MetricRow* m = r.metric(metric, env);
         o << " & " << (m ? tex_escape(metric_paper_text(*m)) : "---") << " & ";

@@ -67,9 +67,7 @@ ArmSummary contrast_arm(const ArmSummary& a, const ArmSummary& b) {
   for (const ArmSummary* arm : {&a, &b}) {
     if (!std::isfinite(arm->mean) || !std::isfinite(arm->se2) || arm->se2 < 0.0 ||
         !(arm->df > 0.0)) {
-      throw InputError(
-          "power analysis: a contrast's arm has a non-finite mean or variance, or "
-          "df <= 0");
+      throw InputError("power analysis: an arm has a non-finite mean or variance, or df <= 0");
     }
   }
   const double se2 = a.se2 + b.se2;
@@ -92,16 +90,11 @@ double welch_power_at(double effect, double se, double df, double alpha) {
 WelchPower welch_power(const ArmSummary& a, const ArmSummary& b, double alpha, double power) {
   check_level(alpha, "alpha");
   check_level(power, "power");
-  for (const ArmSummary* arm : {&a, &b}) {
-    if (!std::isfinite(arm->mean) || !std::isfinite(arm->se2) || arm->se2 < 0.0 ||
-        !(arm->df > 0.0)) {
-      throw InputError("power analysis: an arm has a non-finite mean or variance, or df <= 0");
-    }
-  }
   WelchPower w;
   w.alpha = alpha;
   w.power = power;
-  // The difference of the means is the contrast a - b: its se2 and Welch-Satterthwaite df.
+  // The difference of the means is the contrast a - b: its se2 and Welch-Satterthwaite df (and
+  // the check of both arms).
   const ArmSummary c = contrast_arm(a, b);
   w.diff = c.mean;
   w.se = std::sqrt(c.se2);
