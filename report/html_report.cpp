@@ -11,6 +11,7 @@
 
 #include "report/registered_hypotheses_section.h"
 #include "report/score_definitions_section.h"
+#include "report/score_spread_section.h"
 #include "report/standing_section.h"
 #include "report/table_render.h"
 #include "report/text_format.h"
@@ -99,7 +100,7 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
   o << "</ul>\n";
 
   o << "<h2>Results</h2>\n<table id=\"results\">\n<thead><tr><th>"
-    << (d.grid.empty() && !d.design ? "Step" : "Cell") << "</th>";
+    << row_header_label(d) << "</th>";
   for (const std::string& env : d.envs) {
     o << "<th>" << html_escape(env) << "</th>";
     if (r.paper) o << "<th>paper</th><th>vs paper</th>";
@@ -204,6 +205,11 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
       << text_table("score-definitions", score_definitions_columns(r), score_definitions_rows(r));
     const std::string counts = score_definitions_counts(r);
     if (!counts.empty()) o << "<p>" << html_escape(counts) << "</p>\n";
+  }
+  if (!r.spreads.empty()) {
+    o << "<h2>Spread between agents</h2>\n<p>" << html_escape(score_spread_intro(r)) << "</p>\n"
+      << text_table("score-spread", score_spread_columns(r), score_spread_rows(r)) << "<p>"
+      << html_escape(score_spread_counts(r)) << "</p>\n";
   }
   if (!r.standing.empty()) {
     o << "<h2>Standing still (a local optimum)</h2>\n<p>" << html_escape(standing_intro(r))

@@ -17,7 +17,7 @@ std::string score_definitions_intro(const StudyReport& r) {
 
 std::vector<std::string> score_definitions_columns(const StudyReport& r) {
   const Study& d = r.results->study;
-  std::vector<std::string> columns = {d.grid.empty() && !d.design ? "Step" : "Cell", "Task"};
+  std::vector<std::string> columns = {row_header_label(d), "Task"};
   for (const ScoreDefinition& def : r.score_definitions) {
     columns.emplace_back(stats::score_name(def.score));
   }
@@ -28,22 +28,20 @@ std::vector<std::string> score_definitions_columns(const StudyReport& r) {
 std::vector<std::vector<std::string>> score_definitions_rows(const StudyReport& r) {
   const Study& d = r.results->study;
   std::vector<std::vector<std::string>> rows;
-  for (const TableRow& row : r.rows) {
-    for (std::size_t e = 0; e < row.columns.size() && e < d.envs.size(); ++e) {
-      const int idx = row.columns[e];
-      if (idx < 0) continue;
-      const std::size_t i = static_cast<std::size_t>(idx);
-      const CellSummary& main = r.summaries[i];
-      if (!main.mean && !main.excluded) continue;
-      std::vector<std::string> cells = {row.label, d.envs[e]};
-      for (const ScoreDefinition& def : r.score_definitions) {
-        std::string text = cell_summary_text(def.summaries[i]);
-        if (def.comparisons[i]) text += ", " + verdict_text(def.comparisons[i]->verdict);
-        cells.push_back(std::move(text));
-      }
-      if (r.paper) cells.push_back(r.paper_cells[i] ? paper_cell_text(*r.paper_cells[i]) : "-");
-      rows.push_back(std::move(cells));
+  for (const TableCell& t : r.table_cells()) {
+    const CellSummary& main = r.summaries[t.summary];
+    if (!main.mean && !main.excluded) continue;
+    std::vector<std::string> cells = {t.row->label, d.envs[t.env]};
+    for (const ScoreDefinition& def : r.score_definitions) {
+      std::string text = cell_summary_text(def.summaries[t.summary]);
+      if (def.comparisons[t.summary])
+        text += ", " + verdict_text(def.comparisons[t.summary]->verdict);
+      cells.push_back(std::move(text));
     }
+    if (r.paper) {
+      cells.push_back(r.paper_cells[t.summary] ? paper_cell_text(*r.paper_cells[t.summary]) : "-");
+    }
+    rows.push_back(std::move(cells));
   }
   return rows;
 }

@@ -270,6 +270,21 @@ std::string StudyReport::summary_line() const {
   return s + ".";
 }
 
+std::string row_header_label(const Study& study) {
+  return study.grid.empty() && !study.design ? "Step" : "Cell";
+}
+
+std::vector<TableCell> StudyReport::table_cells() const {
+  std::vector<TableCell> out;
+  const std::size_t envs = results->study.envs.size();
+  for (const TableRow& row : rows) {
+    for (std::size_t e = 0; e < row.columns.size() && e < envs; ++e) {
+      if (row.columns[e] >= 0) out.push_back({&row, e, static_cast<std::size_t>(row.columns[e])});
+    }
+  }
+  return out;
+}
+
 std::string StudyReport::number_label() const {
   const stats::BootstrapParams& b = options.bootstrap;
   return fmt::format(
@@ -389,6 +404,10 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   if (r.declaration.has_aggregate("scores")) {
     r.score_definitions = score_definitions(results, r.paper_cells, options.bootstrap);
     add_other_scores(r.explained, r.summaries, r.score_definitions, options.score);
+    if (r.paper) {
+      r.spreads = score_spreads(r.score_definitions, r.paper_cells, stats::stated_agents(*r.paper),
+                                r.paper->confidence, options.score, options.bootstrap);
+    }
   }
   if (r.declaration.has_figure(FigureKind::trust_region)) {
     r.trust_region = trust_region_summary(r.summaries, d.envs, options.bootstrap);

@@ -22,6 +22,7 @@
 #include "report/regression_check.h"
 #include "report/report_declaration.h"
 #include "report/score_definitions.h"
+#include "report/score_spread.h"
 #include "report/standing_agents.h"
 #include "report/stored_results.h"
 #include "report/study_aggregates.h"
@@ -55,6 +56,17 @@ struct TableRow {
   std::string algo;          // algorithm id
   std::vector<int> columns;  // per env in study order: index into StudyReport::summaries
 };
+
+// A cell of the results table in table order: its row, its env column and its summary.
+struct TableCell {
+  const TableRow* row = nullptr;  // the row (owned by the StudyReport)
+  std::size_t env = 0;            // index into the study's envs
+  std::size_t summary = 0;        // index into StudyReport::summaries
+};
+
+// The header of the table's first column: "Step" for a study of plain algorithms, "Cell" for one
+// with a grid or a design.
+std::string row_header_label(const Study& study);
 
 // One claim checked.
 struct ClaimCheck {
@@ -100,6 +112,7 @@ struct StudyReport {
   // The metrics whose printed value lies outside our CI, decomposed into their cells.
   std::vector<MetricDifference> metric_differences;
   std::vector<ScoreDefinition> score_definitions;  // declared "scores": per definition
+  std::vector<SpreadCell> spreads;  // declared "scores" and a paper: per cell with a paper CI
   TrustRegionSummary trust_region;     // declared trust_region figure: the paper's Figure 2 claims
   std::vector<StandingCell> standing;  // declared "standing": per cell of its tasks
   std::vector<ClaimCheck> claims;      // the declared claims, per claim per env
@@ -125,6 +138,8 @@ struct StudyReport {
   std::vector<int> paper_check_cells;              // per summary: index into paper_check->cells
                                                    // of its cell's check (-1: none)
 
+  // Every cell of the table with a summary, row by row and env by env within a row.
+  std::vector<TableCell> table_cells() const;
   // The one-line agreement summary ("11/12 cells consistent with the paper ...").
   std::string summary_line() const;
   // The metrics' agreement line ("AAI/ACLI: 5/6 of the paper's printed values inside our 95%

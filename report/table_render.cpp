@@ -6,6 +6,7 @@
 
 #include "report/registered_hypotheses_section.h"
 #include "report/score_definitions_section.h"
+#include "report/score_spread_section.h"
 #include "report/standing_section.h"
 #include "report/text_format.h"
 #include "report/trust_region_section.h"
@@ -163,7 +164,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
       << r.paper->bootstrap_resamples << "-sample bootstrap, " << r.paper->confidence * 100.0
       << "% CIs.\n";
   }
-  o << "\n## Results\n\n| " << (d.grid.empty() && !d.design ? "Step" : "Cell");
+  o << "\n## Results\n\n| " << row_header_label(d);
   for (const std::string& env : d.envs) {
     o << " | " << env;
     if (r.paper) o << " | paper | vs paper";
@@ -212,6 +213,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
   if (const std::string m = r.metrics_line(); !m.empty()) o << "\n" << m << "\n";
   if (r.attribution) o << render_attribution_markdown(*r.attribution);
   o << render_score_definitions_markdown(r);
+  o << render_score_spread_markdown(r);
   o << explained_differences_markdown(r);
   o << render_standing_markdown(r);
   o << render_trust_region_markdown(r);
@@ -325,7 +327,7 @@ std::string render_latex(const StudyReport& r) {
   }
   o << ".}\n{\\begin{sc}\n\\begin{tabular}{@{}l" << std::string(cols, 'c') << "@{}}\n\\toprule\n";
   o << " & \\multicolumn{" << cols << "}{c}{MuJoCo Task} \\\\\n"
-    << (d.grid.empty() && !d.design ? "Step" : "Cell");
+    << row_header_label(d);
   for (const std::string& env : d.envs) o << " & " << tex_escape(env);
   o << " \\\\\n\\midrule\n";
   for (const TableRow& row : r.rows) {

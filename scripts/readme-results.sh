@@ -68,6 +68,17 @@ trust_region_line() {
        }' "$1"
 }
 
+# The count line of the report's "Spread between agents" section (our per-agent sd against the
+# lower bound of the paper's), one bullet (nothing if the report has no such section).
+spread_line() {
+  awk '/^## Spread between agents/ {on = 1; next}
+       on && /^## / {exit}
+       on && /^Our per-agent sd against/ {
+         s = $0; sub(/^Our/, "our", s); sub(/\.$/, "", s)
+         printf "- Spread between agents: %s; the report'"'"'s section \"Spread between agents\" has each cell.\n", s
+       }' "$1"
+}
+
 # The verdict of each registered hypothesis in the report's "Registered hypotheses" section, one
 # bullet (nothing if the report registers none).
 hypotheses_line() {
@@ -132,6 +143,7 @@ block() {
     results_section "$rep"
     local why
     why=$(differences_lines "$rep")
+    why=$(printf '%s\n%s' "$why" "$(spread_line "$rep")" | sed '/^$/d')
     if [ "$dir" = tables/report/table2 ]; then
       local tr
       tr=$(trust_region_line "$rep")

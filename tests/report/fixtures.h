@@ -40,6 +40,14 @@ kind = "trust_region"
 )";
 }
 
+// `toml` (a synth_study_toml()) whose report also declares the "scores" aggregate.
+inline std::string with_scores_aggregate(std::string toml) {
+  const std::string from = "aggregates = [\"aai\", \"acli\", \"rliable\"]";
+  toml.replace(toml.find(from), from.size(),
+               "aggregates = [\"aai\", \"acli\", \"rliable\", \"scores\"]");
+  return toml;
+}
+
 // Paper Table 2 mean of (algo, env) for the two synthetic tasks.
 inline double paper_mean(const std::string& algo, const std::string& env) {
   const bool w = env == "Walker2d-v2";

@@ -34,15 +34,8 @@ std::unique_ptr<testing::BuiltReport> build(const std::string& tag, const std::s
   });
 }
 
-std::string with_scores(std::string toml) {
-  const std::string from = "aggregates = [\"aai\", \"acli\", \"rliable\"]";
-  toml.replace(toml.find(from), from.size(),
-               "aggregates = [\"aai\", \"acli\", \"rliable\", \"scores\"]");
-  return toml;
-}
-
 TEST(ScoreDefinitions, EveryCellUnderEachDefinitionAgainstThePaper) {
-  const auto b = build("scores", with_scores(testing::synth_study_toml()));
+  const auto b = build("scores", testing::with_scores_aggregate(testing::synth_study_toml()));
   const StudyReport& r = b->report;
   ASSERT_EQ(r.score_definitions.size(), 3u);
   EXPECT_EQ(r.score_definitions[0].score, stats::Score::final5);

@@ -1,0 +1,123 @@
+#include "report/score_spread_section.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "report/text_format.h"
+
+namespace codelevel::report {
+
+namespace {
+
+// The verdict of our sd against the paper's bound, in the table's words.
+std::string spread_verdict_text(Verdict v) {
+  switch (v) {
+    case Verdict::higher:
+      return "above";
+    case Verdict::lower:
+      return "below";
+    case Verdict::overlap:
+      return "bound in our CI";
+    case Verdict::not_resolved:
+      break;
+  }
+  return "not resolved";
+}
+
+}  // namespace
+
+std::string score_spread_intro(const StudyReport& r) {
+  const int agents = r.spreads.empty() ? 0 : r.spreads.front().paper_agents;
+  const stats::BootstrapParams& b = r.options.bootstrap;
+  return fmt::format(
+      "The paper trains {} agents per estimate (more, it says, for some high-variance cases) and "
+      "prints {:g}% CIs, so each CI gives the standard error of its mean, se = (hi - lo) / (2 z), "
+      "and a lower bound on its per-agent standard deviation, se x sqrt({}) (the sd itself with "
+      "exactly {} agents). Ours, from the same agents under each score definition: sd (n - 1) "
+      "[{:g}% {} bootstrap CI, {} resamples] (n), and whether its CI lies above the paper's "
+      "bound, below it, or holds it. Above it, either the paper's cell came from more agents than "
+      "{} (the last column: how many at our {} sd, (sd / se)^2) or its agents' scores spread less "
+      "than ours (another score definition, or agents that behave more alike). Below it, our "
+      "agents spread less than the paper's can.",
+      r.paper ? r.paper->agents : std::to_string(agents),
+      r.paper ? r.paper->confidence * 100.0 : 95.0, agents, agents, b.confidence * 100.0,
+      stats::ci_method_name(b.method), b.resamples, agents, stats::score_name(r.options.score));
+}
+
+std::vector<std::string> score_spread_columns(const StudyReport& r) {
+  const Study& d = r.results->study;
+  std::vector<std::string> columns = {row_header_label(d), "Task", "paper's sd, at least"};
+  for (const ScoreDefinition& def : r.score_definitions) {
+    columns.push_back(std::string(stats::score_name(def.score)) + " sd");
+  }
+  columns.push_back(fmt::format("paper's agents at our {} sd", stats::score_name(r.options.score)));
+  return columns;
+}
+
+std::vector<std::vector<std::string>> score_spread_rows(const StudyReport& r) {
+  const Study& d = r.results->study;
+  std::vector<std::vector<std::string>> rows;
+  for (const TableCell& t : r.table_cells()) {
+    const auto it = std::find_if(r.spreads.begin(), r.spreads.end(),
+                                 [&](const SpreadCell& c) { return c.summary == t.summary; });
+    if (it == r.spreads.end()) continue;
+    std::vector<std::string> cells = {t.row->label, d.envs[t.env], fmt_int(it->paper_sd_bound)};
+    for (const auto& est : it->ours) {
+      cells.push_back(est ? fmt::format("{} (n={}), {}",
+                                        fmt_mean_ci(est->sd.value, est->sd.lo, est->sd.hi), est->n,
+                                        spread_verdict_text(est->verdict))
+                          : "-");
+    }
+    cells.push_back(it->agents_at_our_sd ? fmt_int(*it->agents_at_our_sd) : "-");
+    rows.push_back(std::move(cells));
+  }
+  return rows;
+}
+
+std::string score_spread_counts(const StudyReport& r) {
+  if (r.spreads.empty()) return "";
+  std::ostringstream o;
+  o << "Our per-agent sd against the lower bound of the paper's:";
+  for (std::size_t k = 0; k < r.score_definitions.size(); ++k) {
+    int resolved = 0, above = 0, below = 0;
+    for (const SpreadCell& c : r.spreads) {
+      if (k >= c.ours.size() || !c.ours[k] || c.ours[k]->verdict == Verdict::not_resolved) {
+        continue;
+      }
+      ++resolved;
+      above += c.ours[k]->verdict == Verdict::higher;
+      below += c.ours[k]->verdict == Verdict::lower;
+    }
+    o << (k ? ";" : "") << " " << stats::score_name(r.score_definitions[k].score) << " above in "
+      << above << "/" << resolved << " cells, below in " << below;
+  }
+  std::vector<double> needed;
+  for (const SpreadCell& c : r.spreads) {
+    if (c.agents_at_our_sd) needed.push_back(*c.agents_at_our_sd);
+  }
+  if (!needed.empty()) {
+    std::sort(needed.begin(), needed.end());
+    const std::size_t m = needed.size();
+    const double median = m % 2 ? needed[m / 2] : (needed[m / 2 - 1] + needed[m / 2]) / 2.0;
+    o << "; at our " << stats::score_name(r.options.score) << " sd the paper's CIs would come from "
+      << fmt_int(needed.front()) << " to " << fmt_int(needed.back()) << " agents (median "
+      << fmt_int(median) << ") against its stated "
+      << (r.paper ? r.paper->agents : std::to_string(r.spreads.front().paper_agents));
+  }
+  o << ".";
+  return o.str();
+}
+
+std::string render_score_spread_markdown(const StudyReport& r) {
+  if (r.spreads.empty()) return "";
+  std::ostringstream o;
+  o << "\n## Spread between agents\n\n"
+    << score_spread_intro(r) << "\n\n"
+    << md_table(score_spread_columns(r), score_spread_rows(r)) << "\n"
+    << score_spread_counts(r) << "\n";
+  return o.str();
+}
+
+}  // namespace codelevel::report
