@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "report/text_format.h"
+#include "stats/bootstrap.h"
 
 namespace codelevel::report {
 
@@ -99,8 +100,7 @@ std::string score_spread_counts(const StudyReport& r) {
   }
   if (!needed.empty()) {
     std::sort(needed.begin(), needed.end());
-    const std::size_t m = needed.size();
-    const double median = m % 2 ? needed[m / 2] : (needed[m / 2 - 1] + needed[m / 2]) / 2.0;
+    const double median = stats::quantile_sorted(needed, 0.5);
     o << "; at our " << stats::score_name(r.options.score) << " sd the paper's CIs would come from "
       << fmt_int(needed.front()) << " to " << fmt_int(needed.back()) << " agents (median "
       << fmt_int(median) << ") against its stated "
