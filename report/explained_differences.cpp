@@ -141,6 +141,24 @@ std::string joined(const std::vector<std::string>& items) {
   return out;
 }
 
+// Why `study`'s grid cannot act on a cell whose configuration has the inert switches `inert`:
+// every axis toggles one of them (the reason; with several axes "<key>: <reason>" joined by "; ");
+// absent otherwise.
+std::optional<std::string> seeds_only_reason(const Study& study,
+                                             const std::vector<InertSwitch>& inert) {
+  if (study.grid.empty()) return std::nullopt;
+  std::string why;
+  for (const StudyGridAxis& axis : study.grid) {
+    const auto it = std::find_if(inert.begin(), inert.end(),
+                                 [&](const InertSwitch& w) { return w.key == axis.key; });
+    if (it == inert.end()) return std::nullopt;
+    why += (why.empty() ? "" : "; ") + axis.key + ": " + it->reason;
+  }
+  // One axis: its reason alone (the study names its candidate).
+  if (study.grid.size() == 1) why = why.substr(study.grid.front().key.size() + 2);
+  return why;
+}
+
 }  // namespace
 
 bool differs(Verdict v) { return v == Verdict::higher || v == Verdict::lower; }
@@ -174,12 +192,17 @@ ExplainedDifferences explain_differences(
     ExplainedDifference d{.ours = summaries[i],
                           .vs_paper = *comparisons[i],
                           .studies = {},
+                          .inert = {},
                           .alpha = alpha,
                           .other_scores = {}};
+    if (!summaries[i].cell->finished.empty()) {
+      d.inert = inert_switches(summaries[i].cell->finished.front());
+    }
     const std::string cell = cell_string(summaries[i].cell->key);
     for (const auto& [name, l] : links) {
       if (l.declaration.cell != cell) continue;
-      ExplainStudy s{l.declaration, name, l.registered, results_of(l, results.store_path), {}};
+      ExplainStudy s{l.declaration, name, l.registered, results_of(l, results.store_path), {}, {}};
+      s.seeds_only = seeds_only_reason(s.results->study, d.inert);
       for (const CellSummary& summary : summarize_cells(*s.results, score, params)) {
         ExplainCell c;
         c.summary = summary;
@@ -214,8 +237,13 @@ std::string difference_text(const ExplainedDifference& d) {
 }
 
 std::string explain_study_text(const ExplainStudy& s) {
-  return s.name + (s.registered ? "" : " (not in the store)") + ", testing " +
-         s.declaration.candidate;
+  std::string t =
+      s.name + (s.registered ? "" : " (not in the store)") + ", testing " + s.declaration.candidate;
+  if (s.seeds_only) {
+    t += " -- which cannot act on this cell (" + *s.seeds_only +
+         "), so its cells differ in seeds only and it is no test of the candidate";
+  }
+  return t;
 }
 
 std::string explain_cell_text(const ExplainCell& c) {
@@ -284,7 +312,13 @@ std::string explained_conclusion(const ExplainedDifference& d) {
   double detect_lo = INFINITY, detect_hi = 0.0;  // over the comparisons of `still`
   double ss = 0.0, df = 0.0;  // pooled spread of the table's cell and the cells of `still`
   add_spread(d.ours.scores, ss, df);
+  std::vector<std::string> inert;  // candidates that cannot act on the cell's configuration
   for (const ExplainStudy& s : d.studies) {
+    if (s.seeds_only) {
+      inert.push_back(s.declaration.candidate + " (its study " + s.name +
+                      " compares seeds only: " + *s.seeds_only + ")");
+      continue;
+    }
     bool tested = false, to = false, from = false, ran = false;
     double lo = INFINITY, hi = 0.0;
     const std::vector<const ExplainCell*> cells = testing_cells(s);
@@ -305,6 +339,17 @@ std::string explained_conclusion(const ExplainedDifference& d) {
     }
     if (!tested) (ran || cells.empty() ? untestable : not_run).push_back(what);
   }
+  for (const InertSwitch& w : d.inert) {
+    const bool studied =
+        std::any_of(d.studies.begin(), d.studies.end(), [&](const ExplainStudy& s) {
+          return s.seeds_only &&
+                 std::any_of(s.results->study.grid.begin(), s.results->study.grid.end(),
+                             [&](const StudyGridAxis& a) { return a.key == w.key; });
+        });
+    if (!studied) inert.push_back(w.candidate + " (not tested: " + w.reason + ")");
+  }
+  const std::string inert_clause =
+      inert.empty() ? "" : "; cannot act on this cell's configuration: " + joined(inert);
   const std::string p = fmt::format("Welch p < {:g}", d.alpha);
   std::string s = cell + ": ";
   const bool holm = d.vs_paper_test && d.vs_paper_family > 0;
@@ -353,7 +398,7 @@ std::string explained_conclusion(const ExplainedDifference& d) {
       rest.insert(rest.end(), not_run.begin(), not_run.end());
       s += "; not tested: " + joined(rest);
     }
-    return s + ".";
+    return s + inert_clause + ".";
   }
   if (!toward.empty()) {
     s += "moved toward the paper's value (" + p + ") by changing " + joined(toward);
@@ -389,6 +434,7 @@ std::string explained_conclusion(const ExplainedDifference& d) {
          joined(untestable);
   }
   if (!not_run.empty()) s += "; not yet run: " + joined(not_run);
+  s += inert_clause;
   if (!d.other_scores.empty()) {
     std::vector<std::string> verdicts;
     for (const auto& [score, verdict] : d.other_scores) {

@@ -22,6 +22,7 @@
 
 #include "report/cell_summary.h"
 #include "report/explains_declaration.h"
+#include "report/inert_switches.h"
 #include "report/paper_comparison.h"
 #include "report/score_definitions.h"
 #include "report/stored_results.h"
@@ -55,6 +56,10 @@ struct ExplainStudy {
   bool registered = false;                      // the store registers it (else: its file only)
   std::shared_ptr<const StudyResults> results;  // its runs (no runs: every cell empty)
   std::vector<ExplainCell> cells;               // every cell it defines, in study order
+  // Why its grid cannot act on the table's cell (report/inert_switches.h), when every axis of it
+  // toggles a switch that cannot act there: its cells then differ in seeds only, and it is no
+  // test of its candidate. Absent otherwise.
+  std::optional<std::string> seeds_only;
 };
 
 // One cell of the table whose CI excludes the paper's.
@@ -62,6 +67,7 @@ struct ExplainedDifference {
   CellSummary ours;                   // the table's cell
   PaperComparison vs_paper;           // its verdict (ours higher or lower) and difference
   std::vector<ExplainStudy> studies;  // the studies that explain it, by name
+  std::vector<InertSwitch> inert;     // the switches that cannot act on its configuration
   double alpha = 0.05;                // Welch p below this moves the score
   // The same agents' verdict against the paper under the other score definitions (the report's
   // "scores" aggregate; empty if not declared), in score_definition_order().
@@ -116,7 +122,8 @@ std::string explain_cell_text(const ExplainCell& c);
 // The computed closing line of a differing cell: the candidates that moved the score toward or
 // away from the paper's value, or "unexplained by the tested candidates" with their list and the
 // range of differences their comparisons detect with 80% power, those not yet run; "no
-// candidate tested yet" without a linked study.
+// candidate tested yet" without a linked study; and the candidates that cannot act on its
+// configuration (a study of one compares seeds only and counts as no test).
 std::string explained_conclusion(const ExplainedDifference& d);
 
 }  // namespace codelevel::report

@@ -34,4 +34,11 @@ std::string config_string(const AgentRun& run, const char* key) {
   throw InputError("run " + run.run_id + ": configuration key '" + key + "' is not a string");
 }
 
+std::optional<bool> config_bool(const AgentRun& run, const char* key) {
+  const toml::table t = run_config(run);
+  if (!t.contains(key)) return std::nullopt;
+  if (const auto* v = t[key].as_boolean()) return v->get();
+  throw InputError("run " + run.run_id + ": configuration key '" + key + "' is not a boolean");
+}
+
 }  // namespace codelevel::report

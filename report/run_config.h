@@ -1,6 +1,6 @@
-// Reading a stored run's resolved configuration (runs.config_toml) from the report: a number or a
-// string by key. A configuration that is not TOML, or a key of another type, is an InputError
-// naming the run.
+// Reading a stored run's resolved configuration (runs.config_toml) from the report: a number, a
+// string or a boolean by key. A configuration that is not TOML, or a key of another type, is an
+// InputError naming the run.
 #pragma once
 
 #include <optional>
@@ -15,5 +15,8 @@ std::optional<double> config_number(const AgentRun& run, const char* key);
 
 // The string `key` of the run's configuration ("" if absent).
 std::string config_string(const AgentRun& run, const char* key);
+
+// The boolean `key` of the run's configuration (absent if the key is).
+std::optional<bool> config_bool(const AgentRun& run, const char* key);
 
 }  // namespace codelevel::report

@@ -203,5 +203,33 @@ TEST(TrainerSwitches, TrpoIgnoresGradientClipping) {
   EXPECT_TRUE(run(tiny("trpo"), 4) == run(tiny("trpo", {"gradient_clipping=0.001"}), 4));
 }
 
+// The switches that cannot act on a configuration (report/inert_candidates.h states these rules
+// in the reports): the return reset and the first-sample quirk without return-based reward
+// scaling, the terminal-observation push without observation normalization.
+TEST(TrainerSwitches, ReturnResetIsInertWithoutReturnScaling) {
+  EXPECT_TRUE(run(tiny("trpo"), 4) == run(tiny("trpo", {"reward_return_reset=false"}), 4));
+  EXPECT_TRUE(run(tiny("ppo", {"reward_scaling=rewards"}), 4) ==
+              run(tiny("ppo", {"reward_scaling=rewards", "reward_return_reset=false"}), 4));
+}
+
+TEST(TrainerSwitches, TerminalPushIsInertWithoutObservationNormalization) {
+  const std::vector<std::string> off = {"observation_normalization=false"};
+  std::vector<std::string> toggled = off;
+  toggled.push_back("push_terminal_observation=false");
+  EXPECT_TRUE(run(tiny("trpo", off), 4) == run(tiny("trpo", toggled), 4));
+  // With normalization on it acts (the trpo preset normalises observations).
+  EXPECT_FALSE(run(tiny("trpo"), 4) == run(tiny("trpo", {"push_terminal_observation=false"}), 4));
+}
+
+// The quirk sets the variance after one sample to mean^2. Observations are normalised after the
+// push, so the first one is (x - mean) / sd = 0 whatever its sd; reward scaling by rewards likewise
+// gives (r - mean) / sd + mean = r. Only scaling by returns divides by the one-sample sd itself.
+TEST(TrainerSwitches, FirstSampleQuirkIsInertWithoutReturnScaling) {
+  EXPECT_TRUE(run(tiny("trpo"), 4) == run(tiny("trpo", {"welford_first_sample_quirk=false"}), 4));
+  EXPECT_TRUE(run(tiny("ppo", {"reward_scaling=rewards"}), 4) ==
+              run(tiny("ppo", {"reward_scaling=rewards", "welford_first_sample_quirk=false"}), 4));
+  EXPECT_FALSE(run(tiny("ppo"), 4) == run(tiny("ppo", {"welford_first_sample_quirk=false"}), 4));
+}
+
 }  // namespace
 }  // namespace codelevel

@@ -244,6 +244,51 @@ TEST(ExplainedDifferences, CandidatesThatDoNotMoveTheScoreLeaveItUnexplained) {
                     "152 with 80% power)\n"));
 }
 
+// A study whose only axis toggles a switch that cannot act on the table cell's configuration
+// (report/inert_switches.h: the first-sample quirk without reward scaling by returns) compares
+// seeds, not its candidate: it is listed as such and counts as no test; the return reset, inert
+// there too and without a study, is named as not tested.
+TEST(ExplainedDifferences, AStudyOfASwitchThatCannotActComparesSeedsOnly) {
+  const auto b =
+      build_synthetic_report("explain-inert", synth_study_toml(), [](SyntheticStore& st) {
+        fill_table(st);
+        add_explain(st, "explain-b", "welford_first_sample_quirk", "candidate B",
+                    {3341, 3381, 3421, 3461});
+        st.set_config("trpo", "Walker2d-v2",
+                      "step = \"trpo\"\nreward_scaling = \"none\"\n"
+                      "observation_normalization = true\n");
+      });
+  const ExplainedDifference* d = difference(b->report, kTableCell);
+  ASSERT_NE(d, nullptr);
+  ASSERT_EQ(d->inert.size(), 2u);
+  EXPECT_EQ(d->inert[0].key, "reward_return_reset");
+  EXPECT_EQ(d->inert[1].key, "welford_first_sample_quirk");
+  ASSERT_EQ(d->studies.size(), 1u);
+  const std::string why = "it acts only with reward_scaling = \"returns\"; this cell runs \"none\"";
+  ASSERT_TRUE(d->studies[0].seeds_only);
+  EXPECT_EQ(*d->studies[0].seeds_only, why);
+  EXPECT_EQ(explain_study_text(d->studies[0]),
+            "explain-b, testing candidate B -- which cannot act on this cell (" + why +
+                "), so its cells differ in seeds only and it is no test of the candidate");
+  EXPECT_EQ(explained_conclusion(*d),
+            "trpo/Walker2d-v2: no candidate tested yet; cannot act on this cell's configuration: "
+            "candidate B (its study explain-b compares seeds only: " +
+                why + "), the reward-scaling return reset (not tested: " + why + ").");
+  // Another cell's configuration, where the switch acts: the same study is a test again.
+  const auto acts =
+      build_synthetic_report("explain-acts", synth_study_toml(), [](SyntheticStore& st) {
+        fill_table(st);
+        add_explain(st, "explain-b", "welford_first_sample_quirk", "candidate B",
+                    {3341, 3381, 3421, 3461});
+        st.set_config("trpo", "Walker2d-v2", "step = \"trpo\"\nreward_scaling = \"returns\"\n");
+      });
+  const ExplainedDifference* e = difference(acts->report, kTableCell);
+  ASSERT_NE(e, nullptr);
+  EXPECT_TRUE(e->inert.empty());
+  EXPECT_FALSE(e->studies.at(0).seeds_only);
+  EXPECT_TRUE(holds(explained_conclusion(*e), "unexplained by the tested candidates"));
+}
+
 // A candidate whose agents spread so widely that its comparison could not detect an effect the
 // size of the table's difference to the paper is said to be underpowered, not just "unexplained".
 TEST(ExplainedDifferences, AnUnderpoweredCandidateIsSaidToBeUnderpowered) {

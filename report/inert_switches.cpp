@@ -1,0 +1,27 @@
+#include "report/inert_switches.h"
+
+#include <fmt/format.h>
+
+#include "report/run_config.h"
+
+namespace codelevel::report {
+
+std::vector<InertSwitch> inert_switches(const AgentRun& run) {
+  std::vector<InertSwitch> out;
+  const std::string scaling = config_string(run, "reward_scaling");
+  if (!scaling.empty() && scaling != "returns") {
+    const std::string why = fmt::format(
+        "it acts only with reward_scaling = \"returns\"; this cell runs \"{}\"", scaling);
+    out.push_back({"reward_return_reset", "the reward-scaling return reset", why});
+    out.push_back(
+        {"welford_first_sample_quirk", "the running statistics' first-sample variance quirk", why});
+  }
+  if (config_bool(run, "observation_normalization") == false) {
+    out.push_back({"push_terminal_observation",
+                   "the terminal-observation push into the observation normaliser",
+                   "it acts only with observation_normalization = true; this cell runs false"});
+  }
+  return out;
+}
+
+}  // namespace codelevel::report

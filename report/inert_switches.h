@@ -1,0 +1,31 @@
+// Switches of the suite that are candidate causes of a difference from the paper but cannot act
+// on a given configuration: each needs a setting the configuration does not have. A study that
+// toggles only such switches on a cell compares seeds, not the candidate. The rules, proven bit
+// for bit on short runs by tests/algos/trainer_test.cpp (TrainerSwitches.*IsInert*):
+// - reward_return_reset acts only with reward_scaling = "returns" (no running return otherwise);
+// - welford_first_sample_quirk (the one-sample variance mean^2) acts only with reward_scaling =
+//   "returns": observations are normalised after their push, so the first is (x - mean) / sd = 0
+//   whatever sd is, and scaling by rewards gives (r - mean) / sd + mean = r likewise;
+// - push_terminal_observation acts only with observation_normalization = true.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/stored_results.h"
+
+namespace codelevel::report {
+
+// A switch that cannot act on a configuration.
+struct InertSwitch {
+  std::string key;        // its configuration key, e.g. "reward_return_reset"
+  std::string candidate;  // the candidate it tests, e.g. "the reward-scaling return reset"
+  std::string reason;     // e.g. "it acts only with reward_scaling = \"returns\"; this cell runs
+                          // \"none\""
+};
+
+// The switches that cannot act on `run`'s configuration (its stored config_toml), in the order
+// of the header comment.
+std::vector<InertSwitch> inert_switches(const AgentRun& run);
+
+}  // namespace codelevel::report

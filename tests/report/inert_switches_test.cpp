@@ -1,0 +1,61 @@
+// The switches that cannot act on a configuration (report/inert_switches.h), on hand-written
+// configurations; tests/algos/trainer_test.cpp proves each rule bit for bit on short runs.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+#include "report/inert_switches.h"
+
+namespace codelevel::report {
+namespace {
+
+std::vector<std::string> keys(const std::string& config_toml) {
+  AgentRun run;
+  run.run_id = "r0";
+  run.config_toml = config_toml;
+  std::vector<std::string> out;
+  for (const InertSwitch& w : inert_switches(run)) out.push_back(w.key);
+  return out;
+}
+
+TEST(InertSwitches, FromTheResolvedConfiguration) {
+  // The trpo preset: no reward scaling, observations normalised.
+  EXPECT_EQ(keys("reward_scaling = \"none\"\nobservation_normalization = true\n"),
+            (std::vector<std::string>{"reward_return_reset", "welford_first_sample_quirk"}));
+  // The ppo preset: every switch acts.
+  EXPECT_TRUE(keys("reward_scaling = \"returns\"\nobservation_normalization = true\n").empty());
+  // Scaling by rewards keeps no running return and no one-sample divisor; no normaliser.
+  EXPECT_EQ(keys("reward_scaling = \"rewards\"\nobservation_normalization = false\n"),
+            (std::vector<std::string>{"reward_return_reset", "welford_first_sample_quirk",
+                                      "push_terminal_observation"}));
+  // Keys absent (an old or foreign configuration): nothing is claimed.
+  EXPECT_TRUE(keys("step = \"trpo\"\n").empty());
+}
+
+TEST(InertSwitches, ReasonsNameTheSetting) {
+  AgentRun run;
+  run.config_toml = "reward_scaling = \"returns\"\nobservation_normalization = false\n";
+  const auto w = inert_switches(run);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].candidate, "the terminal-observation push into the observation normaliser");
+  EXPECT_EQ(w[0].reason,
+            "it acts only with observation_normalization = true; this cell runs false");
+}
+
+TEST(InertSwitches, AMistypedKeyIsAnInputErrorNamingTheRun) {
+  AgentRun run;
+  run.run_id = "run-7";
+  run.config_toml = "reward_scaling = \"none\"\nobservation_normalization = 1\n";
+  try {
+    inert_switches(run);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("run-7"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("observation_normalization"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace codelevel::report
