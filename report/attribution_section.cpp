@@ -65,7 +65,8 @@ std::string level_meaning(const std::string& key) {
       {"initialization", "3. xavier (PPO-M) or orthogonal with layer scaling (PPO)"},
       {"lr_annealing", "4. Adam learning-rate annealing: off (PPO-M), on (PPO)"},
       {"reward_clipping",
-       "5. reward clipping after scaling: off (PPO-M), on (PPO); acts only with reward scaling"},
+       "5. reward clipping after scaling: off (PPO-M), on (PPO); acts only with reward scaling, "
+       "and then only on a scaled reward beyond the bound"},
       {"observation_normalization",
        "6. running z-score of observations: off (neither PPO nor PPO-M), on (both)"},
       {"observation_clipping",
