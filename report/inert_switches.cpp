@@ -16,10 +16,17 @@ std::vector<InertSwitch> inert_switches(const AgentRun& run) {
     out.push_back(
         {"welford_first_sample_quirk", "the running statistics' first-sample variance quirk", why});
   }
+  if (scaling == "none") {
+    out.push_back({"reward_clipping", "the reward clipping",
+                   "it clips scaled rewards only, so it acts only with reward scaling; this cell "
+                   "runs reward_scaling = \"none\""});
+  }
   if (config_bool(run, "observation_normalization") == false) {
+    const std::string why =
+        "it acts only with observation_normalization = true; this cell runs false";
     out.push_back({"push_terminal_observation",
-                   "the terminal-observation push into the observation normaliser",
-                   "it acts only with observation_normalization = true; this cell runs false"});
+                   "the terminal-observation push into the observation normaliser", why});
+    out.push_back({"observation_clipping", "the observation clipping", why});
   }
   return out;
 }

@@ -6,7 +6,10 @@
 // - welford_first_sample_quirk (the one-sample variance mean^2) acts only with reward_scaling =
 //   "returns": observations are normalised after their push, so the first is (x - mean) / sd = 0
 //   whatever sd is, and scaling by rewards gives (r - mean) / sd + mean = r likewise;
-// - push_terminal_observation acts only with observation_normalization = true.
+// - reward_clipping acts only with reward scaling ("returns" or "rewards"): raw rewards are never
+//   clipped;
+// - push_terminal_observation and observation_clipping act only with observation_normalization =
+//   true (raw observations are neither pushed nor clipped).
 #pragma once
 
 #include <string>

@@ -205,7 +205,8 @@ TEST(TrainerSwitches, TrpoIgnoresGradientClipping) {
 
 // The switches that cannot act on a configuration (report/inert_candidates.h states these rules
 // in the reports): the return reset and the first-sample quirk without return-based reward
-// scaling, the terminal-observation push without observation normalization.
+// scaling, the reward clipping without reward scaling, the terminal-observation push and the
+// observation clipping without observation normalization.
 TEST(TrainerSwitches, ReturnResetIsInertWithoutReturnScaling) {
   EXPECT_TRUE(run(tiny("trpo"), 4) == run(tiny("trpo", {"reward_return_reset=false"}), 4));
   EXPECT_TRUE(run(tiny("ppo", {"reward_scaling=rewards"}), 4) ==
@@ -219,6 +220,19 @@ TEST(TrainerSwitches, TerminalPushIsInertWithoutObservationNormalization) {
   EXPECT_TRUE(run(tiny("trpo", off), 4) == run(tiny("trpo", toggled), 4));
   // With normalization on it acts (the trpo preset normalises observations).
   EXPECT_FALSE(run(tiny("trpo"), 4) == run(tiny("trpo", {"push_terminal_observation=false"}), 4));
+}
+
+TEST(TrainerSwitches, ClippingsAreInertWithoutTheirScaling) {
+  // The trpo preset scales no rewards and has reward_clipping off; clipping raw rewards at 0.5
+  // would bind on nearly every step if it acted.
+  EXPECT_TRUE(run(tiny("trpo"), 4) == run(tiny("trpo", {"reward_clipping=0.5"}), 4));
+  const std::vector<std::string> raw = {"observation_normalization=false"};
+  std::vector<std::string> clipped = raw;
+  clipped.push_back("observation_clipping=0.1");
+  EXPECT_TRUE(run(tiny("trpo", raw), 4) == run(tiny("trpo", clipped), 4));
+  // With their scaling on, the same bounds act.
+  EXPECT_FALSE(run(tiny("ppo"), 4) == run(tiny("ppo", {"reward_clipping=0.5"}), 4));
+  EXPECT_FALSE(run(tiny("trpo"), 4) == run(tiny("trpo", {"observation_clipping=0.1"}), 4));
 }
 
 // The quirk sets the variance after one sample to mean^2. Observations are normalised after the

@@ -260,9 +260,10 @@ TEST(ExplainedDifferences, AStudyOfASwitchThatCannotActComparesSeedsOnly) {
       });
   const ExplainedDifference* d = difference(b->report, kTableCell);
   ASSERT_NE(d, nullptr);
-  ASSERT_EQ(d->inert.size(), 2u);
+  ASSERT_EQ(d->inert.size(), 3u);
   EXPECT_EQ(d->inert[0].key, "reward_return_reset");
   EXPECT_EQ(d->inert[1].key, "welford_first_sample_quirk");
+  EXPECT_EQ(d->inert[2].key, "reward_clipping");
   ASSERT_EQ(d->studies.size(), 1u);
   const std::string why = "it acts only with reward_scaling = \"returns\"; this cell runs \"none\"";
   ASSERT_TRUE(d->studies[0].seeds_only);
@@ -273,7 +274,9 @@ TEST(ExplainedDifferences, AStudyOfASwitchThatCannotActComparesSeedsOnly) {
   EXPECT_EQ(explained_conclusion(*d),
             "trpo/Walker2d-v2: no candidate tested yet; cannot act on this cell's configuration: "
             "candidate B (its study explain-b compares seeds only: " +
-                why + "), the reward-scaling return reset (not tested: " + why + ").");
+                why + "), the reward-scaling return reset (not tested: " + why +
+                "), the reward clipping (not tested: it clips scaled rewards only, so it acts "
+                "only with reward scaling; this cell runs reward_scaling = \"none\").");
   // Another cell's configuration, where the switch acts: the same study is a test again.
   const auto acts =
       build_synthetic_report("explain-acts", synth_study_toml(), [](SyntheticStore& st) {

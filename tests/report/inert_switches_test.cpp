@@ -23,13 +23,14 @@ std::vector<std::string> keys(const std::string& config_toml) {
 TEST(InertSwitches, FromTheResolvedConfiguration) {
   // The trpo preset: no reward scaling, observations normalised.
   EXPECT_EQ(keys("reward_scaling = \"none\"\nobservation_normalization = true\n"),
-            (std::vector<std::string>{"reward_return_reset", "welford_first_sample_quirk"}));
+            (std::vector<std::string>{"reward_return_reset", "welford_first_sample_quirk",
+                                      "reward_clipping"}));
   // The ppo preset: every switch acts.
   EXPECT_TRUE(keys("reward_scaling = \"returns\"\nobservation_normalization = true\n").empty());
   // Scaling by rewards keeps no running return and no one-sample divisor; no normaliser.
   EXPECT_EQ(keys("reward_scaling = \"rewards\"\nobservation_normalization = false\n"),
             (std::vector<std::string>{"reward_return_reset", "welford_first_sample_quirk",
-                                      "push_terminal_observation"}));
+                                      "push_terminal_observation", "observation_clipping"}));
   // Keys absent (an old or foreign configuration): nothing is claimed.
   EXPECT_TRUE(keys("step = \"trpo\"\n").empty());
 }
@@ -38,7 +39,8 @@ TEST(InertSwitches, ReasonsNameTheSetting) {
   AgentRun run;
   run.config_toml = "reward_scaling = \"returns\"\nobservation_normalization = false\n";
   const auto w = inert_switches(run);
-  ASSERT_EQ(w.size(), 1u);
+  ASSERT_EQ(w.size(), 2u);
+  EXPECT_EQ(w[1].key, "observation_clipping");
   EXPECT_EQ(w[0].candidate, "the terminal-observation push into the observation normaliser");
   EXPECT_EQ(w[0].reason,
             "it acts only with observation_normalization = true; this cell runs false");
