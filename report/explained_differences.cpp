@@ -346,7 +346,9 @@ std::string explained_conclusion(const ExplainedDifference& d) {
                  std::any_of(s.results->study.grid.begin(), s.results->study.grid.end(),
                              [&](const StudyGridAxis& a) { return a.key == w.key; });
         });
-    if (!studied) inert.push_back(w.candidate + " (not tested: " + w.reason + ")");
+    if (!studied && w.paper_candidate) {
+      inert.push_back(w.candidate + " (not tested: " + w.reason + ")");
+    }
   }
   const std::string inert_clause =
       inert.empty() ? "" : "; cannot act on this cell's configuration: " + joined(inert);

@@ -123,7 +123,8 @@ std::string explain_cell_text(const ExplainCell& c);
 // away from the paper's value, or "unexplained by the tested candidates" with their list and the
 // range of differences their comparisons detect with 80% power, those not yet run; "no
 // candidate tested yet" without a linked study; and the candidates that cannot act on its
-// configuration (a study of one compares seeds only and counts as no test).
+// configuration (a study of one compares seeds only and counts as no test; an inert switch
+// without a study is named only if it is a paper candidate, InertSwitch::paper_candidate).
 std::string explained_conclusion(const ExplainedDifference& d);
 
 }  // namespace codelevel::report

@@ -8,6 +8,7 @@
 //   whatever sd is, and scaling by rewards gives (r - mean) / sd + mean = r likewise;
 // - reward_clipping acts only with reward scaling ("returns" or "rewards"): raw rewards are never
 //   clipped;
+// - gradient_clipping acts only with step = "ppo" (TrainerSwitches.TrpoIgnoresGradientClipping);
 // - push_terminal_observation and observation_clipping act only with observation_normalization =
 //   true (raw observations are neither pushed nor clipped).
 #pragma once
@@ -25,6 +26,10 @@ struct InertSwitch {
   std::string candidate;  // the candidate it tests, e.g. "the reward-scaling return reset"
   std::string reason;     // e.g. "it acts only with reward_scaling = \"returns\"; this cell runs
                           // \"none\""
+  // A switch on which the paper's code may differ from ours (a released-code behaviour or a
+  // paper-era one): a report names it as an untested candidate when it cannot act. The others
+  // (the clippings, TRPO's unread gradient clipping) only mark a study of them as seeds only.
+  bool paper_candidate = false;
 };
 
 // The switches that cannot act on `run`'s configuration (its stored config_toml), in the order

@@ -260,10 +260,13 @@ TEST(ExplainedDifferences, AStudyOfASwitchThatCannotActComparesSeedsOnly) {
       });
   const ExplainedDifference* d = difference(b->report, kTableCell);
   ASSERT_NE(d, nullptr);
-  ASSERT_EQ(d->inert.size(), 3u);
+  // The clipping and TRPO's unread gradient clipping are inert too, but no paper candidate: not
+  // named.
+  ASSERT_EQ(d->inert.size(), 4u);
   EXPECT_EQ(d->inert[0].key, "reward_return_reset");
   EXPECT_EQ(d->inert[1].key, "welford_first_sample_quirk");
   EXPECT_EQ(d->inert[2].key, "reward_clipping");
+  EXPECT_EQ(d->inert[3].key, "gradient_clipping");
   ASSERT_EQ(d->studies.size(), 1u);
   const std::string why = "it acts only with reward_scaling = \"returns\"; this cell runs \"none\"";
   ASSERT_TRUE(d->studies[0].seeds_only);
@@ -274,9 +277,7 @@ TEST(ExplainedDifferences, AStudyOfASwitchThatCannotActComparesSeedsOnly) {
   EXPECT_EQ(explained_conclusion(*d),
             "trpo/Walker2d-v2: no candidate tested yet; cannot act on this cell's configuration: "
             "candidate B (its study explain-b compares seeds only: " +
-                why + "), the reward-scaling return reset (not tested: " + why +
-                "), the reward clipping (not tested: it clips scaled rewards only, so it acts "
-                "only with reward scaling; this cell runs reward_scaling = \"none\").");
+                why + "), the reward-scaling return reset (not tested: " + why + ").");
   // Another cell's configuration, where the switch acts: the same study is a test again.
   const auto acts =
       build_synthetic_report("explain-acts", synth_study_toml(), [](SyntheticStore& st) {
@@ -287,7 +288,8 @@ TEST(ExplainedDifferences, AStudyOfASwitchThatCannotActComparesSeedsOnly) {
       });
   const ExplainedDifference* e = difference(acts->report, kTableCell);
   ASSERT_NE(e, nullptr);
-  EXPECT_TRUE(e->inert.empty());
+  ASSERT_EQ(e->inert.size(), 1u);  // TRPO's unread gradient clipping only
+  EXPECT_EQ(e->inert[0].key, "gradient_clipping");
   EXPECT_FALSE(e->studies.at(0).seeds_only);
   EXPECT_TRUE(holds(explained_conclusion(*e), "unexplained by the tested candidates"));
 }

@@ -31,8 +31,12 @@ TEST(InertSwitches, FromTheResolvedConfiguration) {
   EXPECT_EQ(keys("reward_scaling = \"rewards\"\nobservation_normalization = false\n"),
             (std::vector<std::string>{"reward_return_reset", "welford_first_sample_quirk",
                                       "push_terminal_observation", "observation_clipping"}));
+  // The TRPO step never reads the gradient clipping.
+  EXPECT_EQ(
+      keys("step = \"trpo\"\nreward_scaling = \"returns\"\nobservation_normalization = true\n"),
+      std::vector<std::string>{"gradient_clipping"});
   // Keys absent (an old or foreign configuration): nothing is claimed.
-  EXPECT_TRUE(keys("step = \"trpo\"\n").empty());
+  EXPECT_TRUE(keys("algo = \"trpo\"\n").empty());
 }
 
 TEST(InertSwitches, ReasonsNameTheSetting) {
@@ -41,6 +45,8 @@ TEST(InertSwitches, ReasonsNameTheSetting) {
   const auto w = inert_switches(run);
   ASSERT_EQ(w.size(), 2u);
   EXPECT_EQ(w[1].key, "observation_clipping");
+  EXPECT_TRUE(w[0].paper_candidate);
+  EXPECT_FALSE(w[1].paper_candidate);
   EXPECT_EQ(w[0].candidate, "the terminal-observation push into the observation normaliser");
   EXPECT_EQ(w[0].reason,
             "it acts only with observation_normalization = true; this cell runs false");
