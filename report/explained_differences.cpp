@@ -10,6 +10,7 @@
 
 #include "common/data_path.h"
 #include "common/error.h"
+#include "report/run_config.h"
 #include "report/text_format.h"
 #include "results/registered_studies.h"
 #include "stats/power.h"
@@ -141,21 +142,31 @@ std::string joined(const std::vector<std::string>& items) {
   return out;
 }
 
-// Why `study`'s grid cannot act on a cell whose configuration has the inert switches `inert`:
-// every axis toggles one of them (the reason; with several axes "<key>: <reason>" joined by "; ");
-// absent otherwise.
-std::optional<std::string> seeds_only_reason(const Study& study,
+// Why the cells of `study` cannot differ from the table's cell `table` but in seeds: every
+// configuration key by which a cell's runs differ from the table cell's is a switch that cannot
+// act on either configuration (report/inert_switches.h). The reason of that switch, or, with
+// several, "<key>: <reason>" joined by "; "; absent if some key can act, if no cell differs from
+// the table's configuration at all, or if nothing has run.
+std::optional<std::string> seeds_only_reason(const ExplainStudy& study, const CellResults& table,
                                              const std::vector<InertSwitch>& inert) {
-  if (study.grid.empty()) return std::nullopt;
-  std::string why;
-  for (const StudyGridAxis& axis : study.grid) {
-    const auto it = std::find_if(inert.begin(), inert.end(),
-                                 [&](const InertSwitch& w) { return w.key == axis.key; });
-    if (it == inert.end()) return std::nullopt;
-    why += (why.empty() ? "" : "; ") + axis.key + ": " + it->reason;
+  if (table.finished.empty()) return std::nullopt;
+  const AgentRun& base = table.finished.front();
+  std::map<std::string, std::string> reasons;  // differing key -> why it cannot act
+  for (const ExplainCell& c : study.cells) {
+    if (c.summary.cell->finished.empty()) continue;
+    const AgentRun& run = c.summary.cell->finished.front();
+    const std::vector<InertSwitch> own = inert_switches(run);
+    for (const std::string& key : differing_config_keys(base, run)) {
+      const auto is = [&](const InertSwitch& w) { return w.key == key; };
+      const auto it = std::find_if(inert.begin(), inert.end(), is);
+      if (it == inert.end() || std::none_of(own.begin(), own.end(), is)) return std::nullopt;
+      reasons[key] = it->reason;
+    }
   }
-  // One axis: its reason alone (the study names its candidate).
-  if (study.grid.size() == 1) why = why.substr(study.grid.front().key.size() + 2);
+  if (reasons.empty()) return std::nullopt;
+  if (reasons.size() == 1) return reasons.begin()->second;
+  std::string why;
+  for (const auto& [key, reason] : reasons) why += (why.empty() ? "" : "; ") + key + ": " + reason;
   return why;
 }
 
@@ -202,7 +213,6 @@ ExplainedDifferences explain_differences(
     for (const auto& [name, l] : links) {
       if (l.declaration.cell != cell) continue;
       ExplainStudy s{l.declaration, name, l.registered, results_of(l, results.store_path), {}, {}};
-      s.seeds_only = seeds_only_reason(s.results->study, d.inert);
       for (const CellSummary& summary : summarize_cells(*s.results, score, params)) {
         ExplainCell c;
         c.summary = summary;
@@ -210,6 +220,7 @@ ExplainedDifferences explain_differences(
         compare_with_table(c, d.ours, score, alpha);
         s.cells.push_back(std::move(c));
       }
+      s.seeds_only = seeds_only_reason(s, *summaries[i].cell, d.inert);
       d.studies.push_back(std::move(s));
     }
     out.cells.push_back(std::move(d));

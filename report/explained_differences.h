@@ -56,9 +56,9 @@ struct ExplainStudy {
   bool registered = false;                      // the store registers it (else: its file only)
   std::shared_ptr<const StudyResults> results;  // its runs (no runs: every cell empty)
   std::vector<ExplainCell> cells;               // every cell it defines, in study order
-  // Why its grid cannot act on the table's cell (report/inert_switches.h), when every axis of it
-  // toggles a switch that cannot act there: its cells then differ in seeds only, and it is no
-  // test of its candidate. Absent otherwise.
+  // Why its cells cannot differ from the table's cell but in seeds (report/inert_switches.h):
+  // their runs' configurations differ from the table cell's only in switches that cannot act on
+  // either, so it is no test of its candidate. Absent otherwise.
   std::optional<std::string> seeds_only;
 };
 

@@ -1,5 +1,9 @@
 #include "report/run_config.h"
 
+#include <map>
+#include <set>
+#include <sstream>
+
 #include <toml++/toml.h>
 
 #include "common/error.h"
@@ -39,6 +43,31 @@ std::optional<bool> config_bool(const AgentRun& run, const char* key) {
   if (!t.contains(key)) return std::nullopt;
   if (const auto* v = t[key].as_boolean()) return v->get();
   throw InputError("run " + run.run_id + ": configuration key '" + key + "' is not a boolean");
+}
+
+std::vector<std::string> differing_config_keys(const AgentRun& a, const AgentRun& b) {
+  // Stored configurations are canonical (to_toml): one "key = value" line per key, so the value
+  // texts compare as the values do.
+  const auto lines = [](const AgentRun& run) {
+    run_config(run);  // a configuration that is not TOML is an error naming the run
+    std::map<std::string, std::string> out;
+    std::istringstream in(run.config_toml);
+    for (std::string line; std::getline(in, line);) {
+      const auto eq = line.find(" = ");
+      if (eq != std::string::npos) out[line.substr(0, eq)] = line.substr(eq + 3);
+    }
+    return out;
+  };
+  const auto la = lines(a), lb = lines(b);
+  std::set<std::string> keys;
+  for (const auto& [k, v] : la) {
+    const auto it = lb.find(k);
+    if (it == lb.end() || it->second != v) keys.insert(k);
+  }
+  for (const auto& [k, v] : lb) {
+    if (la.count(k) == 0) keys.insert(k);
+  }
+  return {keys.begin(), keys.end()};
 }
 
 }  // namespace codelevel::report

@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "report/stored_results.h"
 
@@ -18,5 +19,8 @@ std::string config_string(const AgentRun& run, const char* key);
 
 // The boolean `key` of the run's configuration (absent if the key is).
 std::optional<bool> config_bool(const AgentRun& run, const char* key);
+
+// The keys whose values differ between two runs' configurations (or that only one has), sorted.
+std::vector<std::string> differing_config_keys(const AgentRun& a, const AgentRun& b);
 
 }  // namespace codelevel::report

@@ -249,15 +249,22 @@ TEST(ExplainedDifferences, CandidatesThatDoNotMoveTheScoreLeaveItUnexplained) {
 // seeds, not its candidate: it is listed as such and counts as no test; the return reset, inert
 // there too and without a study, is named as not tested.
 TEST(ExplainedDifferences, AStudyOfASwitchThatCannotActComparesSeedsOnly) {
-  const auto b =
-      build_synthetic_report("explain-inert", synth_study_toml(), [](SyntheticStore& st) {
-        fill_table(st);
-        add_explain(st, "explain-b", "welford_first_sample_quirk", "candidate B",
-                    {3341, 3381, 3421, 3461});
-        st.set_config("trpo", "Walker2d-v2",
-                      "step = \"trpo\"\nreward_scaling = \"none\"\n"
-                      "observation_normalization = true\n");
-      });
+  // The table cell's configuration, and the study's quirk=false cell's: the same but the quirk.
+  const std::string config =
+      "step = \"trpo\"\nreward_scaling = \"none\"\nobservation_normalization = true\n";
+  const std::string variant = kTableCell + "/welford_first_sample_quirk=false";
+  auto fill = [&](const std::string& table_config, const std::string& variant_config) {
+    return [=](SyntheticStore& st) {
+      fill_table(st);
+      add_explain(st, "explain-b", "welford_first_sample_quirk", "candidate B",
+                  {3341, 3381, 3421, 3461});
+      st.set_config(kTableCell, table_config);
+      st.set_config(variant, variant_config);
+    };
+  };
+  const auto b = build_synthetic_report("explain-inert", synth_study_toml(),
+                                        fill(config + "welford_first_sample_quirk = true\n",
+                                             config + "welford_first_sample_quirk = false\n"));
   const ExplainedDifference* d = difference(b->report, kTableCell);
   ASSERT_NE(d, nullptr);
   // The clipping and TRPO's unread gradient clipping are inert too, but no paper candidate: not
@@ -278,20 +285,23 @@ TEST(ExplainedDifferences, AStudyOfASwitchThatCannotActComparesSeedsOnly) {
             "trpo/Walker2d-v2: no candidate tested yet; cannot act on this cell's configuration: "
             "candidate B (its study explain-b compares seeds only: " +
                 why + "), the reward-scaling return reset (not tested: " + why + ").");
-  // Another cell's configuration, where the switch acts: the same study is a test again.
-  const auto acts =
-      build_synthetic_report("explain-acts", synth_study_toml(), [](SyntheticStore& st) {
-        fill_table(st);
-        add_explain(st, "explain-b", "welford_first_sample_quirk", "candidate B",
-                    {3341, 3381, 3421, 3461});
-        st.set_config("trpo", "Walker2d-v2", "step = \"trpo\"\nreward_scaling = \"returns\"\n");
-      });
+  // Scaling by returns, where the quirk acts: the same study is a test again.
+  const std::string returns = "step = \"trpo\"\nreward_scaling = \"returns\"\n";
+  const auto acts = build_synthetic_report("explain-acts", synth_study_toml(),
+                                           fill(returns + "welford_first_sample_quirk = true\n",
+                                                returns + "welford_first_sample_quirk = false\n"));
   const ExplainedDifference* e = difference(acts->report, kTableCell);
   ASSERT_NE(e, nullptr);
   ASSERT_EQ(e->inert.size(), 1u);  // TRPO's unread gradient clipping only
   EXPECT_EQ(e->inert[0].key, "gradient_clipping");
   EXPECT_FALSE(e->studies.at(0).seeds_only);
   EXPECT_TRUE(holds(explained_conclusion(*e), "unexplained by the tested candidates"));
+  // A cell that also differs in a key that acts (here the budget) is a test, not seeds only.
+  const auto budget = build_synthetic_report(
+      "explain-budget", synth_study_toml(),
+      fill(config + "welford_first_sample_quirk = true\niterations = 10\n",
+           config + "welford_first_sample_quirk = false\niterations = 12\n"));
+  EXPECT_FALSE(difference(budget->report, kTableCell)->studies.at(0).seeds_only);
 }
 
 // A candidate whose agents spread so widely that its comparison could not detect an effect the

@@ -7,6 +7,7 @@
 
 #include "common/error.h"
 #include "report/inert_switches.h"
+#include "report/run_config.h"
 
 namespace codelevel::report {
 namespace {
@@ -50,6 +51,14 @@ TEST(InertSwitches, ReasonsNameTheSetting) {
   EXPECT_EQ(w[0].candidate, "the terminal-observation push into the observation normaliser");
   EXPECT_EQ(w[0].reason,
             "it acts only with observation_normalization = true; this cell runs false");
+}
+
+TEST(InertSwitches, DifferingConfigKeysOfTwoRuns) {
+  AgentRun a, b;
+  a.config_toml = "step = \"trpo\"\nmax_kl = 0.04\nhidden_sizes = [64, 64]\nx = true\n";
+  b.config_toml = "step = \"trpo\"\nmax_kl = 0.07\nhidden_sizes = [64, 64]\ny = 1\n";
+  EXPECT_EQ(differing_config_keys(a, b), (std::vector<std::string>{"max_kl", "x", "y"}));
+  EXPECT_TRUE(differing_config_keys(a, a).empty());
 }
 
 TEST(InertSwitches, AMistypedKeyIsAnInputErrorNamingTheRun) {

@@ -49,14 +49,11 @@ void SyntheticStore::exec(const std::string& sql) {
   }
 }
 
-void SyntheticStore::set_config(const std::string& algo, const std::string& env,
-                                const std::string& config_toml) {
+void SyntheticStore::set_config(const std::string& cell, const std::string& config_toml) {
   sqlite3_stmt* s = nullptr;
-  sqlite3_prepare_v2(db_, "UPDATE runs SET config_toml = ? WHERE algo = ? AND env = ?", -1, &s,
-                     nullptr);
+  sqlite3_prepare_v2(db_, "UPDATE runs SET config_toml = ? WHERE cell = ?", -1, &s, nullptr);
   sqlite3_bind_text(s, 1, config_toml.c_str(), -1, SQLITE_TRANSIENT);
-  sqlite3_bind_text(s, 2, algo.c_str(), -1, SQLITE_TRANSIENT);
-  sqlite3_bind_text(s, 3, env.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(s, 2, cell.c_str(), -1, SQLITE_TRANSIENT);
   if (sqlite3_step(s) != SQLITE_DONE) throw std::runtime_error("sqlite: set_config failed");
   sqlite3_finalize(s);
 }

@@ -48,9 +48,9 @@ class SyntheticStore {
   // study_runs rows is read through them: a run may belong to several studies).
   void add_study_run(const std::string& study, const std::string& run_id, const std::string& cell,
                      int replicate);
-  // Sets runs.config_toml of every run of `algo` on `env` (the resolved configuration reports
-  // read, e.g. report/inert_switches.h).
-  void set_config(const std::string& algo, const std::string& env, const std::string& config_toml);
+  // Sets runs.config_toml of every run stored as `cell` (runs.cell; the resolved configuration
+  // reports read, e.g. report/inert_switches.h).
+  void set_config(const std::string& cell, const std::string& config_toml);
 
  private:
   void exec(const std::string& sql);
