@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "report/attribution_figures.h"
+#include "report/inert_switches.h"
 #include "report/stored_results.h"
 #include "report/text_format.h"
 #include "stats/bootstrap.h"
@@ -546,6 +547,30 @@ TextTable interaction_means_table(const StudyDesign& d, const AttributionTask& t
   return tab;
 }
 
+// For a pair whose one factor cannot act at the other's level (report/inert_switches.h): "; with
+// X = low, Y cannot act, so "Y only" runs the configuration of "both off": their difference, d,
+// is the noise and imbalance of these means" (and the same with the roles swapped); "" if none.
+std::string inert_pair_note(const StudyDesign& d, int x, int y, const PairMeans& m, int dec) {
+  std::string out;
+  const auto note = [&](const results::StudyDesignFactor& off, const results::StudyDesignFactor& on,
+                        double only, double none) {
+    const auto inert = inert_switches({{off.key, off.low}, {on.key, on.high}});
+    if (std::none_of(inert.begin(), inert.end(),
+                     [&](const InertSwitch& w) { return w.key == on.key; })) {
+      return;
+    }
+    out += fmt::format(
+        "; with {} = {}, {} cannot act, so \"{} only\" runs the configuration of \"both off\": "
+        "their difference, {}, is the noise and imbalance of these means",
+        off.key, off.low, on.key, on.key, signed_num(only - none, dec));
+  };
+  const auto& fx = d.factors[static_cast<std::size_t>(x)];
+  const auto& fy = d.factors[static_cast<std::size_t>(y)];
+  note(fx, fy, m.mean[1], m.mean[0]);
+  note(fy, fx, m.mean[2], m.mean[0]);
+  return out;
+}
+
 // The interactions of two optimizations read with the clip on: "Interactions with clip_eps =
 // 0.2: X × Y (+e [lo, hi] in the full design): mean score a with both off, ..." ("" if none).
 std::string clip_on_interactions_sentence(const StudyDesign& d, const AttributionTask& t,
@@ -562,6 +587,7 @@ std::string clip_on_interactions_sentence(const StudyDesign& d, const Attributio
         interval_text(*r.effect, dec), num(m.mean[0], dec), num(m.mean[1], dec),
         d.factors[static_cast<std::size_t>(r.y)].key, num(m.mean[2], dec),
         d.factors[static_cast<std::size_t>(r.x)].key, num(m.mean[3], dec));
+    list += inert_pair_note(d, r.x, r.y, m, dec);
   }
   if (list.empty()) return "";
   const auto& c = d.factors[static_cast<std::size_t>(clip_factor(d))];

@@ -1,5 +1,7 @@
 #include "report/inert_switches.h"
 
+#include <map>
+
 #include <fmt/format.h>
 
 #include "report/run_config.h"
@@ -7,8 +9,24 @@
 namespace codelevel::report {
 
 std::vector<InertSwitch> inert_switches(const AgentRun& run) {
+  std::map<std::string, std::string> values;
+  if (const std::string v = config_string(run, "reward_scaling"); !v.empty()) {
+    values["reward_scaling"] = v;
+  }
+  if (const std::string v = config_string(run, "step"); !v.empty()) values["step"] = v;
+  if (const auto v = config_bool(run, "observation_normalization")) {
+    values["observation_normalization"] = *v ? "true" : "false";
+  }
+  return inert_switches(values);
+}
+
+std::vector<InertSwitch> inert_switches(const std::map<std::string, std::string>& values) {
+  const auto value = [&](const char* key) {
+    const auto it = values.find(key);
+    return it == values.end() ? std::string() : it->second;
+  };
   std::vector<InertSwitch> out;
-  const std::string scaling = config_string(run, "reward_scaling");
+  const std::string scaling = value("reward_scaling");
   if (!scaling.empty() && scaling != "returns") {
     const std::string why = fmt::format(
         "it acts only with reward_scaling = \"returns\"; this cell runs \"{}\"", scaling);
@@ -22,13 +40,13 @@ std::vector<InertSwitch> inert_switches(const AgentRun& run) {
                    "runs reward_scaling = \"none\"",
                    false});
   }
-  if (config_string(run, "step") == "trpo") {
+  if (value("step") == "trpo") {
     out.push_back({"gradient_clipping", "the gradient clipping",
                    "the TRPO step never reads it, as the released code; this cell runs step = "
                    "\"trpo\"",
                    false});
   }
-  if (config_bool(run, "observation_normalization") == false) {
+  if (value("observation_normalization") == "false") {
     const std::string why =
         "it acts only with observation_normalization = true; this cell runs false";
     out.push_back({"push_terminal_observation",

@@ -13,6 +13,7 @@
 //   true (raw observations are neither pushed nor clipped).
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -35,5 +36,9 @@ struct InertSwitch {
 // The switches that cannot act on `run`'s configuration (its stored config_toml), in the order
 // of the header comment.
 std::vector<InertSwitch> inert_switches(const AgentRun& run);
+
+// The same from configuration values as `--set` writes them (key -> "none", "false", "trpo"): a
+// rule whose deciding key is absent does not fire.
+std::vector<InertSwitch> inert_switches(const std::map<std::string, std::string>& values);
 
 }  // namespace codelevel::report

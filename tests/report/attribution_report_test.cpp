@@ -196,6 +196,34 @@ TEST(AttributionReport, AnInteractionWithoutTheClipIsAlsoReadWithTheClipOn) {
             std::string::npos);
 }
 
+// A pair whose second factor cannot act at the first's low level (report/inert_switches.h): the
+// observation clipping without observation normalization. The same scores as above with B =
+// observation_normalization and C = observation_clipping: with the clip on, "observation_clipping
+// only" (B-, C+) averages 1100 and "both off" 1300, though the two run one configuration.
+TEST(AttributionReport, APairWithAnInertLevelSaysItsTwoCellsRunOneConfiguration) {
+  std::string toml = design_study_toml(2, 12288, "");
+  const auto swap = [&](const std::string& from, const std::string& to) {
+    toml.replace(toml.find(from), from.size(), to);
+  };
+  swap("generators = [\"D = ABC\"]", "runs = 16");
+  swap("key = \"value_clipping\"", "key = \"observation_normalization\"");
+  swap("key = \"reward_scaling\"\nlevels = [\"none\", \"returns\"]",
+       "key = \"observation_clipping\"\nlevels = [-1.0, 10.0]");
+  const DesignReport d = design_report(
+      "attr-inert", false, false,
+      [](int a, int b, int c) { return 1000.0 + 200.0 * a + 100.0 * b * c; }, toml);
+  const std::string md = render_markdown(d.report);
+  EXPECT_NE(md.find("Interactions with clip_eps = 0.2: observation_normalization × "
+                    "observation_clipping (+200.0 [+189.4, +210.6] in the full design): mean score "
+                    "1300.0 with both off, 1100.0 with observation_clipping only, 1100.0 with "
+                    "observation_normalization only, 1300.0 with both; with "
+                    "observation_normalization = false, observation_clipping cannot act, so "
+                    "\"observation_clipping only\" runs the configuration of \"both off\": their "
+                    "difference, -200.0, is the noise and imbalance of these means.\n"),
+            std::string::npos)
+      << md;
+}
+
 TEST(AttributionReport, MissingDesignPointsAreNamedAndNoEffectsComputed) {
   const DesignReport d = design_report("attr-missing", true, false);
   const StudyReport& rep = d.report;

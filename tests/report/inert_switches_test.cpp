@@ -2,6 +2,7 @@
 // configurations; tests/algos/trainer_test.cpp proves each rule bit for bit on short runs.
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -51,6 +52,21 @@ TEST(InertSwitches, ReasonsNameTheSetting) {
   EXPECT_EQ(w[0].candidate, "the terminal-observation push into the observation normaliser");
   EXPECT_EQ(w[0].reason,
             "it acts only with observation_normalization = true; this cell runs false");
+}
+
+TEST(InertSwitches, FromValuesAsSetWritesThem) {
+  const auto keys_of = [](const std::map<std::string, std::string>& values) {
+    std::vector<std::string> out;
+    for (const InertSwitch& w : inert_switches(values)) out.push_back(w.key);
+    return out;
+  };
+  EXPECT_EQ(keys_of({{"observation_normalization", "false"}, {"observation_clipping", "10"}}),
+            (std::vector<std::string>{"push_terminal_observation", "observation_clipping"}));
+  EXPECT_EQ(keys_of({{"reward_scaling", "none"}}),
+            (std::vector<std::string>{"reward_return_reset", "welford_first_sample_quirk",
+                                      "reward_clipping"}));
+  // A rule whose deciding key is absent does not fire.
+  EXPECT_TRUE(keys_of({{"lr_annealing", "false"}, {"reward_clipping", "10"}}).empty());
 }
 
 TEST(InertSwitches, DifferingConfigKeysOfTwoRuns) {
