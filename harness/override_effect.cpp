@@ -90,7 +90,8 @@ OverridePlan plan_override_effect(const OverrideOptions& o) {
   if (candidates.empty()) {
     std::string filter;
     for (const auto& kv : o.where) filter += (filter.empty() ? " with " : ", ") + kv;
-    throw InputError(where + " has no run of this build's numerics version '" + raw + "'" + filter +
+    const std::string version = "'" + mine + "'" + (raw != mine ? " (raw '" + raw + "')" : "");
+    throw InputError(where + " has no run of this build's numerics version " + version + filter +
                      " that the overrides change");
   }
   // N per (algo, env), in the store's order (algo, env, replicate, cell, run id).

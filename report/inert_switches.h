@@ -1,14 +1,14 @@
-// Switches of the suite that are candidate causes of a difference from the paper but cannot act
-// on a given configuration: each needs a setting the configuration does not have. A study that
-// toggles only such switches on a cell compares seeds, not the candidate. The rules, proven bit
-// for bit on short runs by tests/algos/trainer_test.cpp (TrainerSwitches.*IsInert*):
+// Switches of the suite that cannot act on a given configuration: each needs a setting the
+// configuration does not have. A study that toggles only such switches on a cell compares seeds,
+// not its candidate. The rules, proven bit for bit on short runs by tests/algos/trainer_test.cpp
+// (TrainerSwitches.*Inert*, TrainerSwitches.TrpoIgnoresGradientClipping):
 // - reward_return_reset acts only with reward_scaling = "returns" (no running return otherwise);
 // - welford_first_sample_quirk (the one-sample variance mean^2) acts only with reward_scaling =
 //   "returns": observations are normalised after their push, so the first is (x - mean) / sd = 0
 //   whatever sd is, and scaling by rewards gives (r - mean) / sd + mean = r likewise;
 // - reward_clipping acts only with reward scaling ("returns" or "rewards"): raw rewards are never
 //   clipped;
-// - gradient_clipping acts only with step = "ppo" (TrainerSwitches.TrpoIgnoresGradientClipping);
+// - gradient_clipping acts only with step = "ppo" (the TRPO step never reads it);
 // - push_terminal_observation and observation_clipping act only with observation_normalization =
 //   true (raw observations are neither pushed nor clipped).
 #pragma once
