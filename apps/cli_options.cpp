@@ -1,5 +1,6 @@
 #include "apps/cli_options.h"
 
+#include <charconv>
 #include <iostream>
 
 namespace po = boost::program_options;
@@ -20,6 +21,18 @@ bool parse_or_help(const po::options_description& desc,
   }
   po::notify(vm);
   return true;
+}
+
+void validate(boost::any& out, const std::vector<std::string>& values, Seed*, int) {
+  const std::string& text = po::validators::get_single_string(values);
+  Seed seed;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, seed.value);
+  // from_chars takes no '+' sign; it does take a '-' sign for an unsigned type only to fail.
+  if (text.empty() || ec != std::errc() || ptr != end) {
+    throw po::invalid_option_value(text);
+  }
+  out = seed;
 }
 
 void StudyOverrideFlags::add_to(po::options_description& desc) {

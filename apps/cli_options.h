@@ -1,6 +1,7 @@
 // Command-line plumbing shared by the codelevel subcommands.
 #pragma once
 
+#include <boost/any.hpp>
 #include <boost/program_options.hpp>
 #include <cstdint>
 #include <string>
@@ -20,6 +21,16 @@ bool parse_or_help(const boost::program_options::options_description& desc, cons
 bool parse_or_help(const boost::program_options::options_description& desc,
                    const boost::program_options::positional_options_description& pos,
                    const Args& args, boost::program_options::variables_map& vm);
+
+// A --seed value: a decimal integer in [0, 2^64 - 1]. Boost reads "-3" into an unsigned integer
+// as 2^64 - 3; a Seed option rejects a sign, or anything but digits, as an invalid argument.
+struct Seed {
+  std::uint64_t value = 0;  // the seed
+};
+
+// Parses a Seed option's text for Boost.Program_options (found by argument-dependent lookup);
+// throws invalid_option_value, whose message names the option and the argument.
+void validate(boost::any& out, const std::vector<std::string>& values, Seed*, int);
 
 // The study-override flags shared by `sweep` and `slurm`: --agents --steps --envs --algos --set.
 struct StudyOverrideFlags {

@@ -53,7 +53,7 @@ int run_physics_limit(const Args& args) {
       "bare mj_step loop of the same model; prints trainer / physics (one core, this thread)");
   std::string algo, env;
   int iterations = 0, repeats = 3;
-  std::uint64_t seed = 0;
+  Seed seed_flag;
   std::vector<std::string> sets;
   desc.add_options()("help,h", "show this help")("algo", po::value(&algo)->default_value("ppo"),
                                                  "preset: ppo | ppo-m | ppo-noclip | trpo | ...")(
@@ -61,10 +61,11 @@ int run_physics_limit(const Args& args) {
       "iterations", po::value(&iterations),
       "training iterations per repeat (default: 10, Humanoid 4)")(
       "repeats", po::value(&repeats)->default_value(3), "repetitions; medians are reported")(
-      "seed", po::value(&seed)->default_value(0), "agent seed")(
+      "seed", po::value(&seed_flag)->default_value(Seed{}, "0"), "agent seed")(
       "set", po::value(&sets)->composing(), "config override key=value (repeatable)");
   po::variables_map vm;
   if (!parse_or_help(desc, args, vm)) return 0;
+  const std::uint64_t seed = seed_flag.value;
   if (iterations <= 0) iterations = task_info(env).bench_iterations;
   if (repeats < 1) throw InputError("--repeats must be >= 1");
   sets.push_back("iterations=" + std::to_string(iterations));

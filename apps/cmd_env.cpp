@@ -36,7 +36,7 @@ int env_replay(const Args& args) {
   std::string env, actions, out;
   int steps = 1000;
   double noise = -1.0;
-  std::uint64_t seed = 0;
+  Seed seed;
   desc.add_options()("help,h", "show this help")("env", po::value(&env)->required(),
                                                  "env id (codelevel env list)")(
       "actions", po::value(&actions)->required(),
@@ -49,7 +49,7 @@ int env_replay(const Args& args) {
   if (!parse_or_help(desc, args, vm)) return 0;
   if (steps < 0) throw InputError("--steps must be >= 0, got " + std::to_string(steps));
   auto task = make_task(env);
-  task->seed(seed);
+  task->seed(seed.value);
   if (vm.count("reset-noise")) {
     if (!(noise >= 0.0)) throw InputError("--reset-noise must be >= 0");
     task->set_reset_noise(noise);

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <optional>
 
+#include "apps/cli_options.h"
 #include "apps/commands.h"
 #include "common/data_path.h"
 #include "common/error.h"
@@ -61,7 +62,7 @@ int run_report(const Args& args) {
                                                              family_wise = "holm";
   std::vector<std::string> formats;
   int resamples = 1000;
-  std::uint64_t seed = 0;
+  Seed seed;
   double confidence = 0.95;
   double tolerance = 0.0;
   desc.add_options()("help,h", "show this help")("store", po::value(&store)->required(),
@@ -94,7 +95,7 @@ int run_report(const Args& args) {
       "reference-store", po::value(&reference_store),
       "with --check: a result store of the same study and protocol to compare with, cell by "
       "cell")("resamples", po::value(&resamples)->default_value(1000), "bootstrap resamples")(
-      "seed", po::value(&seed)->default_value(0), "bootstrap seed")(
+      "seed", po::value(&seed)->default_value(Seed{}, "0"), "bootstrap seed")(
       "ci", po::value(&ci)->default_value("percentile"), "CI method: percentile | bca")(
       "confidence", po::value(&confidence)->default_value(0.95, "0.95"),
       "CI coverage; the --check test level is 1 - confidence")("no-figures",
@@ -126,7 +127,7 @@ int run_report(const Args& args) {
   report::ReportOptions opt;
   opt.score = stats::parse_score(score.empty() ? results.study.score : score);
   opt.bootstrap.resamples = resamples;
-  opt.bootstrap.seed = seed;
+  opt.bootstrap.seed = seed.value;
   opt.bootstrap.confidence = confidence;
   opt.bootstrap.method = stats::parse_ci_method(ci);
   stats::validate(opt.bootstrap);

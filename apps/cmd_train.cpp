@@ -88,7 +88,7 @@ int run_train(const Args& args) {
       "DIR/summary.toml; the scores are final5 (mean of the last 5 iterations' mean return) and\n"
       "max (max over iterations)");
   std::string algo, env, out;
-  std::uint64_t seed = 0;
+  Seed seed_flag;
   std::int64_t steps = -1;
   std::vector<std::string> sets;
   bool quiet = false, resume = false;
@@ -96,7 +96,7 @@ int run_train(const Args& args) {
   desc.add_options()("help,h", "show this help")("algo", po::value(&algo)->required(),
                                                  "ppo | ppo-m | ppo-noclip | trpo | trpo-plus")(
       "env", po::value(&env)->required(), "env id (codelevel env list)")(
-      "seed", po::value(&seed), "agent seed (default 0); every random stream derives from it")(
+      "seed", po::value(&seed_flag), "agent seed (default 0); every random stream derives from it")(
       "steps", po::value(&steps),
       "env-step budget; iterations = steps / steps_per_iteration (default: the preset's 488)")(
       "set", po::value(&sets)->composing(), "override any config key: --set key=value")(
@@ -108,6 +108,7 @@ int run_train(const Args& args) {
       "quiet,q", po::bool_switch(&quiet), "no progress line");
   po::variables_map vm;
   if (!parse_or_help(desc, args, vm)) return 0;
+  const std::uint64_t seed = seed_flag.value;
   const TrainConfig config = harness::budgeted_config(
       algo, env, sets, vm.count("steps") ? std::optional<std::int64_t>(steps) : std::nullopt,
       "--steps");

@@ -61,6 +61,22 @@ TEST(CliErrors, ConfigAndTrain) {
   expect_one_line_error("train --algo ppo --env Hopper-v2 --steps 10 --out /tmp/x", "--steps");
 }
 
+// A seed is a decimal integer in [0, 2^64 - 1]: a sign used to wrap (-3 ran seed 2^64 - 3), so
+// every --seed rejects it, and the largest seed is accepted.
+TEST(CliErrors, SeedsTakeNoSign) {
+  for (const char* seed : {"-3", "+3", "3x", "1e3", "18446744073709551616"}) {
+    const std::string s = std::string(" --seed ") + seed;
+    expect_one_line_error("train --algo ppo --env Hopper-v2 --out /tmp/never" + s, "--seed");
+    expect_one_line_error("env replay --env Hopper-v2 --actions zero --steps 1" + s, "--seed");
+    expect_one_line_error("bench physics-limit --iterations 1 --repeats 1" + s, "--seed");
+    expect_one_line_error("report --store /nonexistent.db --study quick" + s, "--seed");
+  }
+  const Result r =
+      run("env replay --env Hopper-v2 --actions zero --steps 1 --seed 18446744073709551615");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("\n1,"), std::string::npos) << r.output;  // the row of step 1
+}
+
 TEST(EnvReplay, CsvHeaderRowsAndPrecision) {
   const std::string out = ::testing::TempDir() + "/replay.csv";
   const Result r = run("env replay --env Hopper-v4 --actions sin --reset-noise 0 --out " + out);
