@@ -20,7 +20,7 @@ struct CellStatus {
   int failed = 0;
   int running = 0;  // running, or interrupted by kill -9 (resumes on the next sweep)
   int pending = 0;  // not started, or interrupted with a checkpoint
-  int absent = 0;   // planned but not in this store (another shard's)
+  int absent = 0;   // planned but not in this store (not swept yet, or in another shard's)
 };
 
 // One stored run, for listings.
