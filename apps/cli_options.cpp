@@ -3,6 +3,9 @@
 #include <charconv>
 #include <iostream>
 
+#include "harness/run_plan.h"
+#include "report/report_declaration.h"
+
 namespace po = boost::program_options;
 
 namespace codelevel::cli {
@@ -33,6 +36,12 @@ void validate(boost::any& out, const std::vector<std::string>& values, Seed*, in
     throw po::invalid_option_value(text);
   }
   out = seed;
+}
+
+results::Study load_study_to_train(const std::string& study_arg) {
+  results::Study study = results::load_study(study_arg, harness::check_config_value);
+  report::report_declaration(study);
+  return study;
 }
 
 void StudyOverrideFlags::add_to(po::options_description& desc) {

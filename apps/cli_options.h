@@ -32,6 +32,11 @@ struct Seed {
 // throws invalid_option_value, whose message names the option and the argument.
 void validate(boost::any& out, const std::vector<std::string>& values, Seed*, int);
 
+// Loads a study to train (sweep, slurm): its file and every configuration value, and its [report]
+// section, so that a bad entry of what its report will read is an InputError before any training
+// rather than after it (report/report_declaration.h).
+results::Study load_study_to_train(const std::string& study_arg);
+
 // The study-override flags shared by `sweep` and `slurm`: --agents --steps --envs --algos --set.
 struct StudyOverrideFlags {
   int agents = 0;                 // agents per cell

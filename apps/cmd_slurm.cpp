@@ -96,7 +96,7 @@ int run_slurm(const Args& args) {
   if (checkpoint_every < 1) throw InputError("--checkpoint-every must be >= 1");
 
   // Validate everything now, so a bad study fails here rather than in N tasks.
-  results::Study study = results::load_study(study_arg, harness::check_config_value);
+  results::Study study = load_study_to_train(study_arg);
   results::apply_overrides(study, flags.overrides(vm));
   harness::SlurmJob job;
   job.sweep_args = flags.sweep_args(vm);

@@ -75,7 +75,7 @@ int run_sweep(const Args& args) {
   po::variables_map vm;
   if (!parse_or_help(desc, args, vm)) return 0;
 
-  results::Study study = results::load_study(study_arg, harness::check_config_value);
+  results::Study study = load_study_to_train(study_arg);
   results::apply_overrides(study, flags.overrides(vm));
 
   harness::SweepOptions opt;

@@ -9,6 +9,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "../harness/harness_test_util.h"
 #include "harness/run_plan.h"
@@ -105,6 +107,28 @@ TEST(InputValidation, IterationsCannotBeSet) {
   expect_input_error(testing::codelevel(std::string(kTinyTrain) +
                                         " --steps 512 --set iterations=100 --out " + dir / "o"),
                      "'iterations'");
+}
+
+// A bad [report] entry used to pass `sweep` and `slurm` and fail only `report`, after the
+// training; now both refuse the study before they create a store or a job.
+TEST(InputValidation, SweepAndSlurmCheckTheReportSection) {
+  TempDir dir;
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"[report]\naggregats = [\"aai\"]\n", "unknown key 'aggregats'"},
+      {"[report]\naggregates = [\"nope\"]\n", "unknown aggregate 'nope'"},
+      {"[[report.figure]]\nkind = \"nope\"\n", "unknown figure kind 'nope'"}};
+  for (const auto& [section, needle] : bad) {
+    write_file(dir / "t.toml", testing::tiny_study("t", 1) + section);
+    expect_input_error(
+        testing::codelevel("sweep --study " + dir / "t.toml" + " --store " + dir / "x.db"), needle);
+    EXPECT_FALSE(std::filesystem::exists(dir / "x.db")) << section;
+    expect_input_error(testing::codelevel("slurm --study " + dir / "t.toml" + " --shards 2"),
+                       needle);
+  }
+  write_file(dir / "t.toml",
+             testing::tiny_study("t", 1) + "[report]\naggregates = [\"rliable\", \"scores\"]\n");
+  const auto good = testing::codelevel("slurm --study " + dir / "t.toml" + " --shards 2");
+  EXPECT_EQ(good.status, 0) << good.out;
 }
 
 TEST(InputValidation, StoredDefinitionWithANewlineDescriptionParses) {
