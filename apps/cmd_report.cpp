@@ -58,8 +58,8 @@ int run_report(const Args& args) {
   po::options_description desc(
       "codelevel report: tables, figures and an HTML report of a study, compared with the "
       "paper");
-  std::string store, study, score, out_dir, reference_store, ci = "percentile", generator,
-                                                             family_wise = "holm";
+  std::string store, study, score, out_dir, reference_store, reference_study,
+      ci = "percentile", generator, family_wise = "holm";
   std::vector<std::string> formats;
   int resamples = 1000;
   Seed seed;
@@ -92,9 +92,13 @@ int run_report(const Args& args) {
       "the regression checks (--check and the report section): holm (default: a check's cells are "
       "one family, Holm's step-down keeps "
       "the chance of any false REGRESSION <= 1 - confidence) | none (each cell tested alone)")(
+      "reference-study", po::value(&reference_study),
+      "with --reference-store: the study of that store whose cells are compared (default: "
+      "--study), e.g. table2 for runs of another implementation (codelevel convert)")(
       "reference-store", po::value(&reference_store),
-      "with --check: a result store of the same study and protocol to compare with, cell by "
-      "cell")("resamples", po::value(&resamples)->default_value(1000), "bootstrap resamples")(
+      "with --check: a result store to compare with, cell by cell (its study: "
+      "--reference-study)")("resamples", po::value(&resamples)->default_value(1000),
+                            "bootstrap resamples")(
       "seed", po::value(&seed)->default_value(Seed{}, "0"), "bootstrap seed")(
       "ci", po::value(&ci)->default_value("percentile"), "CI method: percentile | bca")(
       "confidence", po::value(&confidence)->default_value(0.95, "0.95"),
@@ -105,7 +109,8 @@ int run_report(const Args& args) {
   po::store(po::command_line_parser(args).options(desc).run(), vm);
   if (vm.count("help")) {
     std::cout << "usage: codelevel report --store FILE --study NAME|PATH.toml [--score S] "
-                 "[--format md|tex|csv|html] [--out DIR] [--check [--reference-store FILE]]\n"
+                 "[--format md|tex|csv|html] [--out DIR] [--check [--reference-store FILE "
+                 "[--reference-study S]]]\n"
               << desc
               << "\nexit status 0 = done (with --check: every cell consistent and adequately "
                  "powered), 1 = --check found a regression, 2 = bad input, 4 = --check found "
@@ -140,6 +145,9 @@ int run_report(const Args& args) {
     }
     opt.tolerance = tolerance;
   }
+  if (!reference_study.empty() && reference_store.empty()) {
+    throw InputError("--reference-study is used with --reference-store; add --reference-store");
+  }
   if (vm.count("check") && !opt.tolerance && !results.study.tolerance) {
     throw InputError("study '" + results.study.name +
                      "' sets no [tolerance] relative and no --tolerance is given, so --check has "
@@ -155,7 +163,9 @@ int run_report(const Args& args) {
   }
   std::optional<report::StudyResults> reference;
   if (!reference_store.empty()) {
-    reference = report::load_study_results(reference_store, study, harness::check_config_value);
+    reference = report::load_study_results(reference_store,
+                                           reference_study.empty() ? study : reference_study,
+                                           harness::check_config_value);
     opt.reference = &*reference;
     opt.reference_label = reference_store;
   }

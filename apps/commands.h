@@ -42,6 +42,9 @@ int run_export(const Args& args);
 // codelevel import: exported runs into a store.
 int run_import(const Args& args);
 
+// codelevel convert: another implementation's episode logs as a results directory.
+int run_convert(const Args& args);
+
 // `codelevel numerics verify ...`
 int run_numerics(const Args& args);
 

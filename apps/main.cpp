@@ -29,6 +29,8 @@ const std::map<std::string, Command>& commands() {
       {"slurm", {codelevel::cli::run_slurm, "write a Slurm array job running a study's shards"}},
       {"export", {codelevel::cli::run_export, "write a store's finished runs as text (CSV)"}},
       {"import", {codelevel::cli::run_import, "load exported runs into a store"}},
+      {"convert",
+       {codelevel::cli::run_convert, "another implementation's episode logs as importable runs"}},
       {"merge", {codelevel::cli::run_merge, "combine result stores (e.g. Slurm shards)"}},
       {"bench", {codelevel::cli::run_bench, "physics-limit ratio, micro-benchmarks, PyTorch peer"}},
       {"report", {codelevel::cli::run_report, "tables, figures, HTML of a study vs the paper"}},

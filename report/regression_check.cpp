@@ -289,6 +289,21 @@ RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, co
       r.cells.push_back(not_comparable(s, "not comparable: " + join(r.protocol_differences)));
       continue;
     }
+    // Runs of another implementation (codelevel convert) have no configuration of ours: their
+    // cell is compared with the reference's as one implementation with another, at the same
+    // budget (checked above), and the check says so.
+    const bool foreign =
+        std::all_of(s.cell->finished.begin(), s.cell->finished.end(),
+                    [](const AgentRun& a) { return a.numerics_version.rfind("foreign", 0) == 0; });
+    if (foreign) {
+      r.protocol_notes.push_back(cell_string(s.cell->key) +
+                                 ": runs of another implementation, compared with the "
+                                 "reference's runs of this cell at the same budget; their "
+                                 "configuration is their own");
+      r.cells.push_back(
+          compare(s, stats::arm_from_sample(ref->scores), relative_tolerance, alpha, r.power));
+      continue;
+    }
     std::vector<std::string> ours_hashes, ref_hashes;
     for (const AgentRun& a : s.cell->finished) ours_hashes.push_back(a.config_hash);
     for (const AgentRun& a : ref->cell->finished) ref_hashes.push_back(a.config_hash);

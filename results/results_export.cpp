@@ -146,35 +146,45 @@ ExportSummary export_results(const std::string& store_path, const std::vector<st
     ++summary.runs;
   }
 
-  // Written beside the target and swapped in whole.
+  replace_directory(out_dir, [&](const fs::path& partial) {
+    std::error_code ec;
+    fs::create_directories(partial / "configs", ec);
+    if (!fs::is_directory(partial / "configs")) {
+      throw InputError("export: cannot create '" + (partial / "configs").string() + "'");
+    }
+    for (const auto& [name, text] : definitions) {
+      write_text((partial / "studies" / (name + ".toml")).string(), text);
+      ++summary.studies;
+    }
+    for (const auto& [hash, text] : configs) {
+      write_text((partial / "configs" / (hash + ".toml")).string(), text);
+    }
+    write_text((partial / "study_runs.csv").string(), membership);
+    write_text((partial / "runs.csv").string(), runs);
+    write_text((partial / "timing.csv").string(), timing);
+    write_gzip((partial / "iterations.csv.gz").string(), iterations);
+    write_gzip((partial / "episodes.csv.gz").string(), episodes);
+    write_gzip((partial / "diagnostics.csv.gz").string(), diagnostics);
+  });
+  return summary;
+}
+
+void replace_directory(const std::string& out_dir,
+                       const std::function<void(const fs::path& partial)>& fill) {
   const fs::path out = fs::path(out_dir);
   const fs::path partial = out.string() + ".partial";
   std::error_code ec;
   fs::remove_all(partial, ec);
   fs::create_directories(partial / "studies", ec);
-  fs::create_directories(partial / "configs", ec);
-  if (!fs::is_directory(partial / "configs")) {
-    throw InputError("export: cannot create '" + partial.string() + "'");
+  if (!fs::is_directory(partial / "studies")) {
+    throw InputError("cannot create '" + (partial / "studies").string() + "'");
   }
-  for (const auto& [name, text] : definitions) {
-    write_text((partial / "studies" / (name + ".toml")).string(), text);
-    ++summary.studies;
-  }
-  for (const auto& [hash, text] : configs) {
-    write_text((partial / "configs" / (hash + ".toml")).string(), text);
-  }
-  write_text((partial / "study_runs.csv").string(), membership);
-  write_text((partial / "runs.csv").string(), runs);
-  write_text((partial / "timing.csv").string(), timing);
-  write_gzip((partial / "iterations.csv.gz").string(), iterations);
-  write_gzip((partial / "episodes.csv.gz").string(), episodes);
-  write_gzip((partial / "diagnostics.csv.gz").string(), diagnostics);
+  fill(partial);
   const fs::path old = out.string() + ".old";
   fs::remove_all(old, ec);
   if (fs::exists(out)) fs::rename(out, old);
   fs::rename(partial, out);
   fs::remove_all(old, ec);
-  return summary;
 }
 
 namespace {

@@ -6,6 +6,8 @@
 // identical, and refusing conflicting duplicates as `merge` does.
 #pragma once
 
+#include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +26,11 @@ struct ExportSummary {
 // (replacing its previous content atomically). Throws InputError naming a missing store or study.
 ExportSummary export_results(const std::string& store_path, const std::vector<std::string>& studies,
                              const std::string& out_dir);
+
+// Writes a results directory whole: `fill` writes into out_dir.partial, which then replaces
+// out_dir (an earlier out_dir is kept until the swap); throws InputError if it cannot be created.
+void replace_directory(const std::string& out_dir,
+                       const std::function<void(const std::filesystem::path& partial)>& fill);
 
 // What an import did.
 struct ImportSummary {

@@ -12,6 +12,7 @@
 
 #include "../harness/harness_test_util.h"
 #include "cli_run.h"
+#include "expect_input_error.h"
 #include "results/store.h"
 
 namespace codelevel::harness {
@@ -186,12 +187,7 @@ TEST(Cli, TrainResumeAfterKillIsBitIdentical) {
   EXPECT_NE(other.out.find("another configuration"), std::string::npos) << other.out;
 }
 
-// Expects exit status 2 and a one-line error containing `needle`.
-void expect_input_error(const testing::ProcResult& r, const std::string& needle) {
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find(needle), std::string::npos) << r.out;
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
-}
+using testing::expect_input_error;
 
 TEST(Cli, BadInputsAreOneLineErrorsAndStoresStayIntact) {
   TempDir dir;
@@ -279,8 +275,8 @@ TEST(Cli, ConfigShowListsLateKeysAtTheirDefaults) {
             std::string::npos)
       << shown.out;
   EXPECT_NE(shown.out.find("# late keys at their defaults (left out of the canonical form and "
-                              "the hash):\n# sigma_as_variance = false\n"
-                              "# value_clip_signed_max = false\n"),
+                           "the hash):\n# sigma_as_variance = false\n"
+                           "# value_clip_signed_max = false\n"),
             std::string::npos)
       << shown.out;
   const auto set =

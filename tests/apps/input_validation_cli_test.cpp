@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "../harness/harness_test_util.h"
+#include "expect_input_error.h"
 #include "harness/run_plan.h"
 #include "results/store.h"
 #include "results/study.h"
@@ -26,12 +27,7 @@ using testing::input_error_of;
 using testing::TempDir;
 using testing::write_file;
 
-// Expects exit status 2 and a one-line error containing `needle`.
-void expect_input_error(const testing::ProcResult& r, const std::string& needle) {
-  EXPECT_EQ(r.status, 2) << r.out;
-  EXPECT_NE(r.out.find(needle), std::string::npos) << r.out;
-  EXPECT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1) << r.out;
-}
+using testing::expect_input_error;
 
 const char* kTinyTrain =
     "train --algo ppo --env Hopper-v2 --set steps_per_iteration=256 --set num_minibatches=4 "
