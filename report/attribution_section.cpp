@@ -547,10 +547,50 @@ TextTable interaction_means_table(const StudyDesign& d, const AttributionTask& t
   return tab;
 }
 
+// The two-factor interactions that share the column of x and y's interaction in the points with
+// the clip on (the design's words that hold the clip, with it removed: in the attribution design
+// H = ABCG makes GH = BC there), each with its effect over those points: the mean score of the
+// points whose two factors are at the same level minus that of the points where they differ.
+struct ClipOnAlias {
+  int u = 0, v = 0;     // its factors
+  double effect = 0.0;  // its effect over the points with the clip on
+};
+std::vector<ClipOnAlias> clip_on_aliases(const StudyDesign& d,
+                                         const std::vector<double>& point_means, int x, int y) {
+  const int clip = clip_factor(d);
+  std::vector<ClipOnAlias> out;
+  if (clip < 0) return out;
+  const stats::EffectWord clip_bit = stats::EffectWord{1} << clip;
+  const stats::EffectWord pair = (stats::EffectWord{1} << x) | (stats::EffectWord{1} << y);
+  for (stats::EffectWord word : d.design.defining_relation()) {
+    if ((word & clip_bit) == 0) continue;
+    const stats::EffectWord alias = pair ^ (word & ~clip_bit);
+    if (stats::word_length(alias) != 2) continue;
+    ClipOnAlias a;
+    a.u = std::countr_zero(alias);
+    a.v = std::countr_zero(alias & (alias - 1));
+    std::array<double, 2> sum{};
+    std::array<int, 2> n{};
+    for (int r = 0; r < d.design.runs(); ++r) {
+      if (d.design.level(r, clip) < 0) continue;
+      const std::size_t same = d.design.sign(r, alias) > 0 ? 0 : 1;
+      sum[same] += point_means[static_cast<std::size_t>(r)];
+      ++n[same];
+    }
+    a.effect = sum[0] / n[0] - sum[1] / n[1];
+    out.push_back(a);
+  }
+  return out;
+}
+
 // For a pair whose one factor cannot act at the other's level (report/inert_switches.h): "; with
-// X = low, Y cannot act, so "Y only" runs the configuration of "both off": their difference, d,
-// is the noise and imbalance of these means" (and the same with the roles swapped); "" if none.
-std::string inert_pair_note(const StudyDesign& d, int x, int y, const PairMeans& m, int dec) {
+// X = low, Y cannot act, so "Y only" runs the configuration of "both off": ..." and why their
+// means differ: the two groups are other design points, and where the pair's interaction shares
+// its column with another two-factor interaction in these points (clip_on_aliases), the groups
+// differ in that pair's levels; else their difference is the noise and imbalance of the means.
+// The same with the roles swapped; "" if neither applies.
+std::string inert_pair_note(const StudyDesign& d, const std::vector<double>& point_means, int x,
+                            int y, const PairMeans& m, int dec) {
   std::string out;
   const auto note = [&](const results::StudyDesignFactor& off, const results::StudyDesignFactor& on,
                         double only, double none) {
@@ -560,15 +600,93 @@ std::string inert_pair_note(const StudyDesign& d, int x, int y, const PairMeans&
       return;
     }
     out += fmt::format(
-        "; with {} = {}, {} cannot act, so \"{} only\" runs the configuration of \"both off\": "
-        "their difference, {}, is the noise and imbalance of these means",
-        off.key, off.low, on.key, on.key, signed_num(only - none, dec));
+        "; with {} = {}, {} cannot act, so \"{} only\" runs the configuration of \"both off\" (at "
+        "other design points)",
+        off.key, off.low, on.key, on.key);
+    std::string aliases;
+    for (const ClipOnAlias& a : clip_on_aliases(d, point_means, x, y)) {
+      const auto& fu = d.factors[static_cast<std::size_t>(a.u)];
+      const auto& fv = d.factors[static_cast<std::size_t>(a.v)];
+      aliases +=
+          fmt::format("{}{} × {} (its effect over these points {})", aliases.empty() ? "" : " and ",
+                      fu.key, fv.key, signed_num(a.effect, dec));
+    }
+    if (aliases.empty()) {
+      out += fmt::format(": their difference, {}, is the noise and imbalance of these means",
+                         signed_num(only - none, dec));
+      return;
+    }
+    const auto& c = d.factors[static_cast<std::size_t>(clip_factor(d))];
+    out += fmt::format(
+        ": with {} = {} this pair's interaction shares its column with {}, so the two groups "
+        "hold different combinations of those factors' levels, and their difference, {}, is "
+        "that interaction's and the noise of these means, not {}'s",
+        c.key, c.high, aliases, signed_num(only - none, dec), on.key);
   };
   const auto& fx = d.factors[static_cast<std::size_t>(x)];
   const auto& fy = d.factors[static_cast<std::size_t>(y)];
   note(fx, fy, m.mean[1], m.mean[0]);
   note(fy, fx, m.mean[2], m.mean[0]);
   return out;
+}
+
+// Each distinguishable interaction of a pair whose second factor cannot act at the first's low
+// level (report/inert_switches.h): there the second factor's conditional effect is 0, so the
+// pair's own interaction equals the second factor's main effect (both are half its effect at the
+// first's high level), and whatever the two estimates differ by belongs to the longer effects
+// their columns hold. "Interactions an inert switch fixes: X × Y (XY e [lo, hi]) and Y's main
+// effect (Y e [lo, hi]) are one effect: ..." ("" if none). The difference of two orthogonal
+// contrasts of equal standard error has sqrt(2) times their margin.
+std::string inert_interactions_sentence(const StudyDesign& d, const AttributionTask& t,
+                                        const std::vector<InteractionRead>& reads) {
+  const int dec = decimals_for(t.effects->standard_error);
+  std::string list;
+  for (const InteractionRead& r : reads) {
+    for (const auto [x, y] : {std::pair{r.x, r.y}, std::pair{r.y, r.x}}) {
+      const auto& fx = d.factors[static_cast<std::size_t>(x)];
+      const auto& fy = d.factors[static_cast<std::size_t>(y)];
+      const auto inert = inert_switches({{fx.key, fx.low}, {fy.key, fy.high}});
+      if (std::none_of(inert.begin(), inert.end(),
+                       [&](const InertSwitch& w) { return w.key == fy.key; })) {
+        continue;
+      }
+      const stats::EffectWord main = stats::EffectWord{1} << y;
+      const auto it = std::find_if(t.effects->effects.begin(), t.effects->effects.end(),
+                                   [&](const stats::EffectEstimate& e) {
+                                     return !e.alias.effects.empty() && e.alias.effects[0] == main;
+                                   });
+      if (it == t.effects->effects.end()) continue;
+      const double diff = r.effect->estimate - it->estimate;
+      const double margin = std::sqrt(2.0) * t.effects->margin;
+      std::string longer;
+      int named = 0;
+      for (stats::EffectWord w : d.design.aliases(r.effect->alias.effects[0])) {
+        if (stats::word_length(w) != 3 || named == 3) continue;
+        longer += (longer.empty() ? "" : ", ") + stats::word_letters(w) + " " + effect_name(d, w);
+        ++named;
+      }
+      const bool zero = diff - margin <= 0.0 && diff + margin >= 0.0;
+      const bool shared =
+          !d.design.aliases(r.effect->alias.effects[0]).empty() || !d.design.aliases(main).empty();
+      list += fmt::format(
+          "{}{} ({} {}) and {}'s main effect ({} {}) are one effect: {} cannot act with {} = {}, "
+          "which makes both half its effect with {} = {}; the difference of their estimates, {} "
+          "[{}, {}], {}",
+          list.empty() ? "" : "; ", effect_name(d, r.effect->alias.effects[0]),
+          stats::word_letters(r.effect->alias.effects[0]), interval_text(*r.effect, dec), fy.key,
+          stats::word_letters(main), interval_text(*it, dec), fy.key, fx.key, fx.low, fx.key,
+          fx.high, signed_num(diff, dec), signed_num(diff - margin, dec),
+          signed_num(diff + margin, dec),
+          zero ? std::string("is not distinguishable from zero")
+          : shared
+              ? "belongs to the interactions of three or more factors that their columns hold" +
+                    (longer.empty() ? "" : " (the interaction's: " + longer + ")")
+              : "is shared with no other effect in this design, so these scores contradict "
+                "that " +
+                    fy.key + " cannot act there");
+    }
+  }
+  return list.empty() ? "" : "Interactions an inert switch fixes: " + list + ".";
 }
 
 // The interactions of two optimizations read with the clip on: "Interactions with clip_eps =
@@ -587,7 +705,7 @@ std::string clip_on_interactions_sentence(const StudyDesign& d, const Attributio
         interval_text(*r.effect, dec), num(m.mean[0], dec), num(m.mean[1], dec),
         d.factors[static_cast<std::size_t>(r.y)].key, num(m.mean[2], dec),
         d.factors[static_cast<std::size_t>(r.x)].key, num(m.mean[3], dec));
-    list += inert_pair_note(d, r.x, r.y, m, dec);
+    list += inert_pair_note(d, t.point_means, r.x, r.y, m, dec);
   }
   if (list.empty()) return "";
   const auto& c = d.factors[static_cast<std::size_t>(clip_factor(d))];
@@ -719,6 +837,8 @@ std::string render_attribution_markdown(const AttributionAnalysis& a) {
         << markdown_table(interaction_means_table(d, t, reads, "")) << "\n";
       const std::string on = clip_on_interactions_sentence(d, t, reads);
       if (!on.empty()) o << on << "\n\n";
+      const std::string fixed = inert_interactions_sentence(d, t, reads);
+      if (!fixed.empty()) o << fixed << "\n\n";
     }
     o << "Figures: [half-normal plot](figures/"
       << attribution_figure_id("halfnormal", t.algo, t.env) << ".svg), [Pareto chart](figures/"
@@ -770,6 +890,10 @@ std::string render_attribution_html(const AttributionAnalysis& a) {
         << html_table(interaction_means_table(d, t, reads, "interaction-means-" + tag));
       const std::string on = clip_on_interactions_sentence(d, t, reads);
       if (!on.empty()) o << "<p class=\"clip-interactions\">" << html_escape(on) << "</p>\n";
+      const std::string fixed = inert_interactions_sentence(d, t, reads);
+      if (!fixed.empty()) {
+        o << "<p class=\"inert-interactions\">" << html_escape(fixed) << "</p>\n";
+      }
     }
     o << "<p>Figures: <a href=\"#fig-" << attribution_figure_id("halfnormal", t.algo, t.env)
       << "\">half-normal plot</a>, <a href=\"#fig-"

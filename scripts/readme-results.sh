@@ -100,13 +100,14 @@ hypotheses_line() {
 }
 
 # Per task of the attribution report: PPO's clip's main effect, the optimizations whose main
-# effect with the clip on is distinguishable from zero, and the distinguishable interactions of
-# two optimizations read with the clip on (or why effects are not computed yet).
+# effect with the clip on is distinguishable from zero, the distinguishable interactions of two
+# optimizations read with the clip on, those an inert switch fixes (or why effects are not
+# computed yet).
 attribution_lines() {
   awk '/^## Attribution/ {on = 1; next}
        on && /^## / {exit}
        on && /^### / {task = substr($0, 5); next}
-       on && task != "" && (/^PPO.s ratio clip \(/ || /^With clip_eps = 0\.2,/ || /^Interactions with clip_eps = 0\.2:/ || /^Effects not computed:/) {
+       on && task != "" && (/^PPO.s ratio clip \(/ || /^With clip_eps = 0\.2,/ || /^Interactions with clip_eps = 0\.2:/ || /^Interactions an inert switch fixes:/ || /^Effects not computed:/) {
          s = $0
          failed = ""
          if (match(s, / [0-9]+ of them will not score/)) {

@@ -24,18 +24,21 @@ using testing::SyntheticStore;
 // Two agents per point, final5 = 1000 + 200 A - 80 B + 50 AB +- 10: effects A = +400, B = -160,
 // AB = CD = +100, the rest 0; the +-10 give a within-point variance of 200, so
 // SE = (2/8) sqrt(200 * 8 / 2) = 7.07 on 8 df.
-// `response` replaces that mean response (levels of A, B, C as +-1) where given.
+// `response` replaces that mean response where given: the levels (+-1) of every factor, in
+// letter order.
+using Response = std::function<double(const std::vector<int>& levels)>;
 void fill_design(SyntheticStore& store, const std::string& toml, bool skip_last,
-                 bool fail_last = false,
-                 const std::function<double(int, int, int)>& response = nullptr) {
+                 bool fail_last = false, const Response& response = nullptr) {
   store.add_study("dsn", toml);
   const results::Study s = results::parse_study(toml, "dsn.toml");
   const auto points = results::design_points(*s.design);
   for (std::size_t r = 0; r < points.size(); ++r) {
     if (skip_last && r + 1 == points.size()) continue;
-    const int a = s.design->design.level(static_cast<int>(r), 0);
-    const int b = s.design->design.level(static_cast<int>(r), 1);
-    const int c = s.design->design.level(static_cast<int>(r), 2);
+    std::vector<int> levels;
+    for (int f = 0; f < s.design->design.factors; ++f) {
+      levels.push_back(s.design->design.level(static_cast<int>(r), f));
+    }
+    const int a = levels[0], b = levels[1];
     std::string cell = "ppo/Hopper-v2";
     for (const auto& [k, v] : points[r]) cell += "/" + k + "=" + v;
     for (int rep = 0; rep < 2; ++rep) {
@@ -46,7 +49,7 @@ void fill_design(SyntheticStore& store, const std::string& toml, bool skip_last,
       run.env = "Hopper-v2";
       run.replicate = rep;
       const double mean =
-          response ? response(a, b, c) : 1000.0 + 200.0 * a - 80.0 * b + 50.0 * a * b;
+          response ? response(levels) : 1000.0 + 200.0 * a - 80.0 * b + 50.0 * a * b;
       const double y = mean + (rep == 0 ? -10.0 : 10.0);
       run.mean_returns.assign(6, y);
       if (fail_last && r + 1 == points.size()) {
@@ -66,8 +69,7 @@ struct DesignReport {
 
 // Writes the study and its store into a new temp dir `name` and builds the report.
 DesignReport design_report(const std::string& name, bool skip_last, bool fail_last,
-                           const std::function<double(int, int, int)>& response = nullptr,
-                           const std::string& study_toml = "") {
+                           const Response& response = nullptr, const std::string& study_toml = "") {
   const std::string dir = testing::temp_dir(name);
   const std::string toml = study_toml.empty() ? design_study_toml(2, 12288, "") : study_toml;
   testing::write_text(dir + "/dsn.toml", toml);
@@ -172,7 +174,7 @@ TEST(AttributionReport, AnInteractionWithoutTheClipIsAlsoReadWithTheClipOn) {
   toml.replace(toml.find(generators), generators.size(), "runs = 16");
   const DesignReport d = design_report(
       "attr-ix", false, false,
-      [](int a, int b, int c) { return 1000.0 + 200.0 * a + 100.0 * b * c; }, toml);
+      [](const std::vector<int>& l) { return 1000.0 + 200.0 * l[0] + 100.0 * l[1] * l[2]; }, toml);
   const std::string md = render_markdown(d.report);
   EXPECT_NE(md.find("| BC value_clipping × reward_scaling | +200.0 [+189.4, +210.6] | 16 (4 per "
                     "cell) | 1100.0 | 900.0 | 900.0 | 1100.0 |\n|  |  | 8 (2 per cell), clip_eps = "
@@ -211,15 +213,78 @@ TEST(AttributionReport, APairWithAnInertLevelSaysItsTwoCellsRunOneConfiguration)
        "key = \"observation_clipping\"\nlevels = [-1.0, 10.0]");
   const DesignReport d = design_report(
       "attr-inert", false, false,
-      [](int a, int b, int c) { return 1000.0 + 200.0 * a + 100.0 * b * c; }, toml);
+      [](const std::vector<int>& l) { return 1000.0 + 200.0 * l[0] + 100.0 * l[1] * l[2]; }, toml);
   const std::string md = render_markdown(d.report);
   EXPECT_NE(md.find("Interactions with clip_eps = 0.2: observation_normalization × "
                     "observation_clipping (+200.0 [+189.4, +210.6] in the full design): mean score "
                     "1300.0 with both off, 1100.0 with observation_clipping only, 1100.0 with "
                     "observation_normalization only, 1300.0 with both; with "
                     "observation_normalization = false, observation_clipping cannot act, so "
-                    "\"observation_clipping only\" runs the configuration of \"both off\": their "
-                    "difference, -200.0, is the noise and imbalance of these means.\n"),
+                    "\"observation_clipping only\" runs the configuration of \"both off\" (at "
+                    "other design points): their difference, -200.0, is the noise and imbalance "
+                    "of these means.\n"),
+            std::string::npos)
+      << md;
+  // In a full factorial no other effect shares the interaction's column, so an interaction
+  // beyond observation_clipping's main effect (0 here) contradicts the rule.
+  EXPECT_NE(md.find("Interactions an inert switch fixes: observation_normalization × "
+                    "observation_clipping (BC +200.0 [+189.4, +210.6]) and observation_clipping's "
+                    "main effect (C "),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("the difference of their estimates, +200.0 [+185.0, +215.0], is shared with "
+                    "no other effect in this design, so these scores contradict that "
+                    "observation_clipping cannot act there.\n"),
+            std::string::npos)
+      << md;
+}
+
+// The Hopper-v2 case of the attribution study in small: a 2^(5-1) design E = ABCD with B =
+// observation_normalization, C = observation_clipping, D = value_clipping, E = reward_scaling,
+// and scores 1000 + 200 A + 100 (1 + A) D E (value_clipping x reward_scaling acts only with the
+// clip on: DE and ADE are +200 each). In the full design BC's column also holds ADE, so BC reads
+// +200 although observation_clipping never acts; with the clip on BC = DE, whose effect there is
+// +400, and "observation_clipping only" (B-, C+: DE = -1) averages 400 below "both off" (DE = +1).
+TEST(AttributionReport, AnInertPairNamesTheInteractionItsColumnHolds) {
+  std::string toml = design_study_toml(2, 12288, "");
+  const auto swap = [&](const std::string& from, const std::string& to) {
+    toml.replace(toml.find(from), from.size(), to);
+  };
+  swap("generators = [\"D = ABC\"]", "generators = [\"E = ABCD\"]");
+  swap("key = \"value_clipping\"", "key = \"observation_normalization\"");
+  swap("key = \"reward_scaling\"\nlevels = [\"none\", \"returns\"]",
+       "key = \"observation_clipping\"\nlevels = [-1.0, 10.0]");
+  swap("key = \"activation\"\nlevels = [\"relu\", \"tanh\"]",
+       "key = \"value_clipping\"\nlevels = [false, true]\n[[design.factor]]\n"
+       "key = \"reward_scaling\"\nlevels = [\"none\", \"returns\"]");
+  const DesignReport d = design_report(
+      "attr-alias", false, false,
+      [](const std::vector<int>& l) {
+        return 1000.0 + 200.0 * l[0] + 100.0 * (1 + l[0]) * l[3] * l[4];
+      },
+      toml);
+  const std::string md = render_markdown(d.report);
+  EXPECT_NE(md.find("mean score 1400.0 with both off, 1000.0 with observation_clipping only, "
+                    "1000.0 with observation_normalization only, 1400.0 with both; with "
+                    "observation_normalization = false, observation_clipping cannot act, so "
+                    "\"observation_clipping only\" runs the configuration of \"both off\" (at "
+                    "other design points): with clip_eps = 0.2 this pair's interaction shares its "
+                    "column with value_clipping × reward_scaling (its effect over these points "
+                    "+400.0), so the two groups hold different combinations of those factors' "
+                    "levels, and their difference, -400.0, is that interaction's and the noise of "
+                    "these means, not observation_clipping's"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("Interactions an inert switch fixes: observation_normalization × "
+                    "observation_clipping (BC +200.0 [+189.4, +210.6])"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("which makes both half its effect with observation_normalization = true; the "
+                    "difference of their estimates, +200.0 [+185.0, +215.0]"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("], belongs to the interactions of three or more factors that their columns "
+                    "hold (the interaction's: ADE clip_eps × value_clipping × reward_scaling).\n"),
             std::string::npos)
       << md;
 }
