@@ -111,6 +111,30 @@ void check_name(const std::string& name, const std::string& option) {
   }
 }
 
+// --out is replaced whole: refuse a directory that holds anything but an earlier conversion (a
+// results directory of ours, a store's export, would be lost).
+void check_replaceable(const std::string& out_dir) {
+  std::error_code ec;
+  if (!fs::exists(out_dir, ec)) return;
+  const auto refuse = [&](const std::string& why) {
+    throw InputError("--out '" + out_dir + "' " + why +
+                     "; convert replaces its --out whole, so give a new directory");
+  };
+  if (!fs::is_directory(out_dir, ec)) refuse("is not a directory");
+  if (fs::is_empty(out_dir, ec)) return;
+  const fs::path runs = fs::path(out_dir) / "runs.csv";
+  if (!fs::exists(runs) || fs::exists(fs::path(out_dir) / "configs")) {
+    refuse("holds files that are not an earlier conversion");
+  }
+  const CsvTable t = parse_csv(read_maybe_gzip(runs.string()), runs.string());
+  const int v = t.column("numerics_version", false);
+  for (const auto& record : t.records) {
+    if (v < 0 || record[v].rfind("foreign", 0) != 0) {
+      refuse("holds runs of ours, not an earlier conversion");
+    }
+  }
+}
+
 }  // namespace
 
 ForeignFormat parse_foreign_format(const std::string& text, const std::string& option) {
@@ -176,6 +200,7 @@ ForeignSummary convert_foreign_runs(const ForeignConversion& c) {
     throw InputError("--time-limit must be >= 0, got " + std::to_string(c.time_limit));
   }
   if (c.out_dir.empty()) throw InputError("--out must not be empty");
+  check_replaceable(c.out_dir);
 
   Study s;
   s.name = c.study;

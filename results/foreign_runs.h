@@ -74,9 +74,11 @@ struct ForeignSummary {
   int iterations = 0;         // iterations per run
 };
 
-// Writes out_dir/{studies/<study>.toml, runs.csv, study_runs.csv, iterations.csv, episodes.csv}.
-// A run's seed is its replicate (the files do not say theirs); every episode is kept. Throws
-// InputError naming the option or file on bad input, before anything is written.
+// Writes out_dir/{studies/<study>.toml, runs.csv, study_runs.csv, iterations.csv, episodes.csv},
+// replacing out_dir whole; an out_dir that holds anything but an earlier conversion (e.g. an
+// export of ours) is refused. A run's seed is its replicate (the files do not say theirs); every
+// episode is kept. Throws InputError naming the option or file on bad input, before anything is
+// written.
 ForeignSummary convert_foreign_runs(const ForeignConversion& conversion);
 
 }  // namespace codelevel::results

@@ -161,6 +161,20 @@ TEST(ForeignRuns, ConversionWritesAStudyAndItsRuns) {
             std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(dir / "out/runs.csv"));
   c.files.pop_back();
+  // An earlier conversion is replaced; a results directory of ours or other files are not.
+  EXPECT_EQ(convert_foreign_runs(c).runs, 2);
+  std::filesystem::create_directories(dir / "ours");
+  std::filesystem::create_directories(dir / "other");
+  write_file(dir / "ours/runs.csv", "run_id,numerics_version\nx,0b9d92bb6e86+float32\n");
+  c.out_dir = dir / "ours";
+  EXPECT_NE(input_error_of([&] { convert_foreign_runs(c); }).find("holds runs of ours"),
+            std::string::npos);
+  write_file(dir / "other/notes.txt", "mine");
+  c.out_dir = dir / "other";
+  EXPECT_NE(input_error_of([&] { convert_foreign_runs(c); }).find("not an earlier conversion"),
+            std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir / "other/notes.txt"));
+  c.out_dir = dir / "out";
   c.study = "a/b";
   EXPECT_NE(input_error_of([&] { convert_foreign_runs(c); }).find("--study 'a/b'"),
             std::string::npos);
