@@ -594,6 +594,10 @@ ComputeSpent compute_spent(const StudyResults& results) {
   ComputeSpent c;
   for (const CellResults& cell : results.cells) {
     for (const AgentRun& run : cell.finished) {
+      if (run.numerics_version.rfind("foreign", 0) == 0) {
+        ++c.foreign_runs;
+        continue;
+      }
       ++c.runs;
       c.wall_hours += run.seconds / 3600.0;
       if (run.cpu_seconds) {
@@ -608,7 +612,14 @@ ComputeSpent compute_spent(const StudyResults& results) {
 }
 
 std::string compute_text(const ComputeSpent& c) {
-  if (c.runs == 0) return "no finished agent";
+  const std::string foreign =
+      c.foreign_runs == 0
+          ? ""
+          : fmt::format(
+                "{} finished agents of another implementation (their training time is "
+                "not on record)",
+                c.foreign_runs);
+  if (c.runs == 0) return foreign.empty() ? "no finished agent" : foreign;
   std::string s =
       fmt::format("{} finished agents; training CPU time {:.2f} core-hours", c.runs, c.cpu_hours);
   if (c.runs_with_cpu < c.runs) {
@@ -617,7 +628,8 @@ std::string compute_text(const ComputeSpent& c) {
         "{:.2f} h of wall time)",
         c.runs_with_cpu, c.runs - c.runs_with_cpu, c.unmeasured_wall_hours);
   }
-  return s + fmt::format("; wall time {:.2f} h summed over the agents", c.wall_hours);
+  s += fmt::format("; wall time {:.2f} h summed over the agents", c.wall_hours);
+  return foreign.empty() ? s : s + "; and " + foreign;
 }
 
 }  // namespace codelevel::report

@@ -84,6 +84,7 @@ struct ComputeSpent {
   double cpu_hours = 0.0;              // training thread CPU time of runs_with_cpu [core-hours]
   double wall_hours = 0.0;             // training wall time of all finished agents [h]
   double unmeasured_wall_hours = 0.0;  // wall time of the agents without a CPU time [h]
+  int foreign_runs = 0;  // finished agents of another implementation (no training time of ours)
 };
 
 // The training compute of every finished agent of `results`.
@@ -112,7 +113,7 @@ struct StudyReport {
   // The metrics whose printed value lies outside our CI, decomposed into their cells.
   std::vector<MetricDifference> metric_differences;
   std::vector<ScoreDefinition> score_definitions;  // declared "scores": per definition
-  std::vector<SpreadCell> spreads;  // declared "scores" and a paper: per cell with a paper CI
+  std::vector<SpreadCell> spreads;     // declared "scores" and a paper: per cell with a paper CI
   TrustRegionSummary trust_region;     // declared trust_region figure: the paper's Figure 2 claims
   std::vector<StandingCell> standing;  // declared "standing": per cell of its tasks
   std::vector<ClaimCheck> claims;      // the declared claims, per claim per env

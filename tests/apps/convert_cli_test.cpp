@@ -54,6 +54,10 @@ TEST(ConvertCommand, ForeignRunsAreImportedReportedAndCheckedAgainstOurCell) {
   EXPECT_NE(md.out.find("holds foreign runs, not trained by codelevel: sb3-ppo on Hopper-v4"),
             std::string::npos)
       << md.out;
+  EXPECT_NE(md.out.find("- Compute: 2 finished agents of another implementation (their training "
+                        "time is not on record).\n"),
+            std::string::npos)
+      << md.out;
 
   const auto check = codelevel("report --store " + dir / "theirs.db --study " + study +
                                " --check --tolerance 0.15 --reference-store " +
