@@ -2,10 +2,12 @@
 // results directory that `codelevel import` loads (results/foreign_runs.h).
 #include <boost/program_options.hpp>
 #include <cstdio>
+#include <filesystem>
 
 #include "algos/train_config.h"
 #include "apps/cli_options.h"
 #include "apps/commands.h"
+#include "common/data_path.h"
 #include "common/error.h"
 #include "results/foreign_runs.h"
 
@@ -42,8 +44,10 @@ int run_convert(const Args& args) {
       "an episode this long reached the time limit (0: none did)")(
       "paper-table", po::value(&c.paper_table), "the study's paper_table (table2, table3)")(
       "study", po::value(&c.study)->required(), "the study's name")(
-      "out", po::value(&c.out_dir)->required(), "the results directory (replaced whole)")(
-      "files", po::value(&c.files)->composing(), "input files (positional), one per agent");
+      "out", po::value(&c.out_dir)->required(),
+      "the results directory, replaced whole (refused if it holds anything but an earlier "
+      "conversion)")("files", po::value(&c.files)->composing(),
+                     "input files (positional), one per agent");
   po::positional_options_description pos;
   pos.add("files", -1);
   po::variables_map vm;
@@ -51,6 +55,12 @@ int run_convert(const Args& args) {
   c.format = results::parse_foreign_format(format, "--format");
   // The cell must be one of ours: a preset and env id that resolve to a configuration.
   resolve_config(c.algo, c.env, {});
+  if (!c.paper_table.empty() && (c.paper_table.find('/') != std::string::npos ||
+                                 !std::filesystem::is_regular_file(
+                                     data_path("reference/paper/" + c.paper_table + ".toml")))) {
+    throw InputError("--paper-table '" + c.paper_table +
+                     "': no such paper table in reference/paper/");
+  }
   const results::ForeignSummary s = results::convert_foreign_runs(c);
   std::printf("converted %d file(s), %lld episodes, into %d iterations of %d env steps each: %s\n",
               s.runs, static_cast<long long>(s.episodes), s.iterations, c.steps_per_iteration,

@@ -1,8 +1,8 @@
 #include "results/foreign_runs.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <limits>
 
 #include "common/error.h"
 #include "results/csv_text.h"
@@ -99,18 +99,6 @@ std::vector<ForeignEpisode> read_cleanrl(const CsvTable& t) {
   return out;
 }
 
-// A study name as parse_study accepts it, or an InputError naming `option`.
-void check_name(const std::string& name, const std::string& option) {
-  bool ok = !name.empty();
-  for (char c : name) {
-    ok = ok && (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.');
-  }
-  if (!ok) {
-    throw InputError(option + " '" + name +
-                     "' must be non-empty letters, digits, '-', '_' and '.' only");
-  }
-}
-
 // --out is replaced whole: refuse a directory that holds anything but an earlier conversion (a
 // results directory of ours, a store's export, would be lost).
 void check_replaceable(const std::string& out_dir) {
@@ -185,7 +173,6 @@ std::vector<ForeignIteration> bin_foreign_episodes(const std::vector<ForeignEpis
 }
 
 ForeignSummary convert_foreign_runs(const ForeignConversion& c) {
-  check_name(c.study, "--study");
   if (c.files.empty()) throw InputError("convert: no input files");
   if (c.implementation.empty()) throw InputError("--implementation must not be empty");
   if (c.steps < 1) throw InputError("--steps must be >= 1, got " + std::to_string(c.steps));
@@ -214,7 +201,8 @@ ForeignSummary convert_foreign_runs(const ForeignConversion& c) {
   s.envs = {c.env};
   s.algos = {c.algo};
   const std::string definition = study_to_toml(s);
-  parse_study(definition, "--study " + c.study);  // the names and counts as a study file has them
+  // The name, cell and counts as a study file must have them (an InputError names --study).
+  parse_study(definition, "--study '" + c.study + "'");
 
   const std::string version = "foreign:" + c.implementation;
   const std::string cell = c.algo + "/" + c.env;

@@ -96,6 +96,8 @@ TEST(ConvertCommand, ForeignRunsAreImportedReportedAndCheckedAgainstOurCell) {
                 dir / "bad " + dir / "m0.csv"),
       "'ppq'");
   expect_input_error(codelevel(base + dir / "nope.csv"), "nope.csv");
+  expect_input_error(codelevel(base + "--paper-table table9 " + dir / "m0.csv"),
+                     "--paper-table 'table9': no such paper table");
   expect_input_error(codelevel(base), "no input files");
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
 }
