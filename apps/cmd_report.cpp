@@ -163,9 +163,15 @@ int run_report(const Args& args) {
   }
   std::optional<report::StudyResults> reference;
   if (!reference_store.empty()) {
-    reference = report::load_study_results(reference_store,
-                                           reference_study.empty() ? study : reference_study,
-                                           harness::check_config_value);
+    try {
+      reference = report::load_study_results(reference_store,
+                                             reference_study.empty() ? study : reference_study,
+                                             harness::check_config_value);
+    } catch (const InputError& e) {
+      throw InputError(
+          std::string(reference_study.empty() ? "--reference-store: " : "--reference-study: ") +
+          e.what());
+    }
     opt.reference = &*reference;
     opt.reference_label = reference_store;
   }

@@ -73,10 +73,13 @@ TEST(ConvertCommand, ForeignRunsAreImportedReportedAndCheckedAgainstOurCell) {
   EXPECT_NE(check.out.find("vs reference"), std::string::npos) << check.out;
 
   // Without --reference-study the reference store has no study 'theirs'.
-  const auto same_name =
-      codelevel("report --store " + dir / "theirs.db --study " + study +
-                " --check --tolerance 0.15 --reference-store " + dir / "ours.db");
-  EXPECT_EQ(same_name.status, 2) << same_name.out;
+  expect_input_error(codelevel("report --store " + dir / "theirs.db --study " + study +
+                               " --check --tolerance 0.15 --reference-store " + dir / "ours.db"),
+                     "--reference-store: ");
+  expect_input_error(codelevel("report --store " + dir / "theirs.db --study " + study +
+                               " --check --tolerance 0.15 --reference-store " +
+                               dir / "ours.db --reference-study nope"),
+                     "--reference-study: unknown study 'nope'");
   expect_input_error(codelevel("report --store " + dir / "theirs.db --study " + study +
                                " --check --tolerance 0.15 --reference-study t"),
                      "--reference-study is used with --reference-store");
