@@ -2,15 +2,23 @@
 // results directory that `import` loads and `report` labels as foreign; `report --check
 // --reference-store --reference-study` compares them with our runs of the same cell at the same
 // budget (it used to call every foreign cell not comparable, its configuration hash being empty);
-// bad input is one line and exit 2 (the reading and binning: tests/results/foreign_runs_test.cpp).
+// bad input is one line and exit 2; and our own runs' episodes, converted, give our own iterations
+// bit for bit (the reading and binning on hand values: tests/results/foreign_runs_test.cpp).
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "../harness/harness_test_util.h"
 #include "expect_input_error.h"
+#include "results/csv_text.h"
+#include "results/sqlite.h"
+#include "results/store.h"
+#include "results/store_connection.h"
 
 namespace codelevel::harness {
 namespace {
@@ -103,6 +111,72 @@ TEST(ConvertCommand, ForeignRunsAreImportedReportedAndCheckedAgainstOurCell) {
                      "--paper-table 'table9': no such paper table");
   expect_input_error(codelevel(base), "no input files");
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
+}
+
+// Per iteration of a stored run: env_steps, mean_return, episodes.
+std::vector<std::tuple<std::int64_t, double, std::int64_t>> iterations_of(const std::string& db,
+                                                                          const std::string& id) {
+  results::Store s = results::Store::open_existing(db, false);
+  results::Stmt q(results::store_connection(s),
+                  "SELECT env_steps, mean_return, episodes FROM iterations WHERE run_id = ? "
+                  "ORDER BY iteration");
+  q.bind(1, id);
+  std::vector<std::tuple<std::int64_t, double, std::int64_t>> out;
+  while (q.step()) out.emplace_back(q.int64(0), q.real(1), q.int64(2));
+  return out;
+}
+
+// The binning's oracle: our own runs' episodes written as CleanRL CSV come back as our own
+// iterations, bit for bit. Our rollouts start new episodes every iteration (an unfinished one is
+// dropped), so an episode ends at 256 k plus the lengths of the episodes of iteration k so far,
+// inside (256 k, 256 (k + 1)]; its return is written in shortest round-trip decimal.
+TEST(ConvertCommand, OurOwnRunsComeBackBitForBit) {
+  TempDir dir;
+  write_file(dir / "t.toml", tiny_study("t", 2, 2560, "\"ppo\""));
+  ASSERT_EQ(codelevel("sweep --study " + dir / "t.toml" + " --store " + dir / "ours.db -q").status,
+            0);
+  std::vector<std::string> ids, files;
+  {
+    results::Store s = results::Store::open_existing(dir / "ours.db", false);
+    results::Stmt runs(results::store_connection(s),
+                       "SELECT run_id FROM study_runs WHERE study = 't' ORDER BY replicate");
+    while (runs.step()) ids.push_back(runs.text(0));
+    for (std::size_t r = 0; r < ids.size(); ++r) {
+      results::Stmt q(
+          results::store_connection(s),
+          "SELECT iteration, length, return FROM episodes WHERE run_id = ? ORDER BY idx");
+      q.bind(1, ids[r]);
+      std::string csv = "global_step,episodic_return,episodic_length\n";
+      std::int64_t iteration = -1, within = 0;
+      while (q.step()) {
+        if (q.int64(0) != iteration) iteration = q.int64(0), within = 0;
+        within += q.int64(1);
+        csv += std::to_string(iteration * 256 + within) + "," + results::exact_number(q.real(2)) +
+               "," + std::to_string(q.int64(1)) + "\n";
+      }
+      files.push_back(dir / ("c" + std::to_string(r) + ".csv"));
+      write_file(files.back(), csv);
+    }
+  }
+  ASSERT_EQ(ids.size(), 2u);
+  const auto conv = codelevel(
+      "convert --format cleanrl --algo ppo --env Hopper-v2 --implementation self --steps 2560 "
+      "--steps-per-iteration 256 --study back --out " +
+      dir / "back " + files[0] + " " + files[1]);
+  ASSERT_EQ(conv.status, 0) << conv.out;
+  ASSERT_EQ(codelevel("import " + dir / "back --into " + dir / "back.db").status, 0);
+  for (std::size_t r = 0; r < ids.size(); ++r) {
+    const auto ours = iterations_of(dir / "ours.db", ids[r]);
+    const auto back = iterations_of(dir / "back.db", "back-" + std::to_string(r));
+    ASSERT_EQ(ours.size(), 10u);
+    ASSERT_EQ(back.size(), ours.size());
+    for (std::size_t k = 0; k < ours.size(); ++k) {
+      EXPECT_EQ(std::get<0>(back[k]), std::get<0>(ours[k])) << r << " " << k;
+      EXPECT_EQ(std::get<2>(back[k]), std::get<2>(ours[k])) << r << " " << k;
+      const double a = std::get<1>(ours[k]), b = std::get<1>(back[k]);
+      EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << r << " " << k << ": " << a << " " << b;
+    }
+  }
 }
 
 }  // namespace
