@@ -30,6 +30,7 @@ int run_config(const Args& args) {
   po::variables_map vm;
   po::store(po::command_line_parser(Args(args.begin() + (args[0] == "show"), args.end()))
                 .options(desc)
+                .positional(po::positional_options_description())
                 .run(),
             vm);
   if (vm.count("help") || args[0] != "show") {

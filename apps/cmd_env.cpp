@@ -84,7 +84,10 @@ int run_env(const Args& args) {
     std::cout << usage;
     return args.empty() ? 2 : 0;
   }
-  if (args[0] == "list") return env_list();
+  if (args[0] == "list") {
+    if (args.size() > 1) throw InputError("env list takes no arguments, got '" + args[1] + "'");
+    return env_list();
+  }
   if (args[0] == "replay") return env_replay(Args(args.begin() + 1, args.end()));
   throw InputError("unknown env subcommand '" + args[0] + "' (list, replay)");
 }

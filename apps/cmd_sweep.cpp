@@ -85,6 +85,10 @@ int run_sweep(const Args& args) {
   opt.checkpoint_every = checkpoint_every;
   opt.retry_failed = retry;
   opt.progress = !quiet;
+  if (!(progress_every > 0.0)) {
+    throw InputError("--progress-every must be a positive number of seconds, got " +
+                     std::to_string(progress_every));
+  }
   opt.progress_period = progress_every;
   opt.print_plan = print_plan;
   if (vm.count("only-agents")) opt.only_agents = only_agents;

@@ -53,6 +53,14 @@ TEST(CliErrors, MalformedActionFiles) {
                         "/nonexistent.csv");
 }
 
+// Stray arguments and impossible periods used to be ignored.
+TEST(CliErrors, StrayArgumentsAndBadPeriods) {
+  expect_one_line_error("env list extra", "env list takes no arguments, got 'extra'");
+  expect_one_line_error("config show --algo ppo --env Hopper-v2 extra", "positional");
+  expect_one_line_error("sweep --study quick --store /tmp/never.db --progress-every -1",
+                        "--progress-every must be a positive number of seconds");
+}
+
 TEST(CliErrors, ConfigAndTrain) {
   expect_one_line_error("config show --algo ppo3 --env Hopper-v2", "'ppo3'");
   expect_one_line_error("config show --algo ppo --env Hopper-v2 --set bogus_key=1", "'bogus_key'");
