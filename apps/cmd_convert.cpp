@@ -42,7 +42,8 @@ int run_convert(const Args& args) {
       "env steps per iteration of the binning (ours: 2048)")(
       "time-limit", po::value(&c.time_limit)->default_value(1000),
       "an episode this long reached the time limit (0: none did)")(
-      "paper-table", po::value(&c.paper_table), "the study's paper_table (table2, table3)")(
+      "paper-table", po::value(&c.paper_table),
+      "the study's paper_table (a table of reference/paper/, e.g. table2)")(
       "study", po::value(&c.study)->required(), "the study's name")(
       "out", po::value(&c.out_dir)->required(),
       "the results directory, replaced whole (refused if it holds anything but an earlier "
