@@ -1,4 +1,5 @@
 #include "report/regression_check.h"
+#include "results/run_identity.h"
 
 #include <algorithm>
 #include <cmath>
@@ -292,9 +293,9 @@ RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, co
     // Runs of another implementation (codelevel convert) have no configuration of ours: their
     // cell is compared with the reference's as one implementation with another, at the same
     // budget (checked above), and the check says so.
-    const bool foreign =
-        std::all_of(s.cell->finished.begin(), s.cell->finished.end(),
-                    [](const AgentRun& a) { return a.numerics_version.rfind("foreign", 0) == 0; });
+    const bool foreign = std::all_of(
+        s.cell->finished.begin(), s.cell->finished.end(),
+        [](const AgentRun& a) { return results::is_foreign_version(a.numerics_version); });
     if (foreign) {
       r.protocol_notes.push_back(cell_string(s.cell->key) +
                                  ": runs of another implementation, compared with the "

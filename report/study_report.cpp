@@ -1,4 +1,5 @@
 #include "report/study_report.h"
+#include "results/run_identity.h"
 
 #include <algorithm>
 #include <cmath>
@@ -549,7 +550,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
     const CellProvenance& p = r.provenance[i];
     std::set<std::string> foreign;
     for (const AgentRun& a : s.cell->finished) {
-      if (a.numerics_version.rfind("foreign", 0) == 0) {
+      if (results::is_foreign_version(a.numerics_version)) {
         foreign.insert(fmt::format("{} on {} ({}, {} env steps)", a.algo, a.env, a.numerics_version,
                                    a.env_steps.empty() ? 0 : a.env_steps.back()));
       }
@@ -594,7 +595,7 @@ ComputeSpent compute_spent(const StudyResults& results) {
   ComputeSpent c;
   for (const CellResults& cell : results.cells) {
     for (const AgentRun& run : cell.finished) {
-      if (run.numerics_version.rfind("foreign", 0) == 0) {
+      if (results::is_foreign_version(run.numerics_version)) {
         ++c.foreign_runs;
         continue;
       }

@@ -1,4 +1,5 @@
 #include "results/foreign_runs.h"
+#include "results/run_identity.h"
 
 #include <algorithm>
 #include <cmath>
@@ -117,7 +118,7 @@ void check_replaceable(const std::string& out_dir) {
   const CsvTable t = parse_csv(read_maybe_gzip(runs.string()), runs.string());
   const int v = t.column("numerics_version", false);
   for (const auto& record : t.records) {
-    if (v < 0 || record[v].rfind("foreign", 0) != 0) {
+    if (v < 0 || !is_foreign_version(record[v])) {
       refuse("holds runs of ours, not an earlier conversion");
     }
   }

@@ -321,7 +321,7 @@ ImportSummary import_results(const std::string& dir_text, const std::string& sto
       throw InputError(where(rt, i) + ": seed '" + st + "' is not an unsigned integer");
     }
     r.seed = seed;
-    r.foreign = r.numerics_version.rfind("foreign", 0) == 0;
+    r.foreign = is_foreign_version(r.numerics_version);
     if (!r.foreign) {
       const fs::path cfg = dir / "configs" / (r.config_hash + ".toml");
       if (r.config_hash.empty() || !fs::exists(cfg)) {

@@ -30,6 +30,11 @@ struct RunIdentity {
 // value, budget): derive_seed(fnv1a64("codelevel-agent/" + config_hash), "replicate#" +
 // replicate). Independent of the study's name, so studies sharing a cell share its runs.
 std::uint64_t agent_seed(const std::string& config_hash, int replicate);
+// Whether a numerics version marks runs of another implementation ("foreign..."; imported or
+// converted, never trained by codelevel: reference/results/README.md).
+inline bool is_foreign_version(const std::string& numerics_version) {
+  return numerics_version.rfind("foreign", 0) == 0;
+}
 
 // The run identity "<config_hash>-<seed>-<numerics_version>".
 std::string make_run_id(const std::string& config_hash, std::uint64_t seed,

@@ -30,6 +30,13 @@ using testing::write_file;
 
 using testing::expect_input_error;
 
+// Writes study t (ppo on Hopper-v2, 2 agents, 10 iterations of 256 steps) to dir/t.toml and sweeps
+// it into dir/ours.db; returns the sweep's exit status.
+int sweep_ours(const TempDir& dir) {
+  write_file(dir / "t.toml", tiny_study("t", 2, 2560, "\"ppo\""));
+  return codelevel("sweep --study " + dir / "t.toml" + " --store " + dir / "ours.db -q").status;
+}
+
 // A monitor file of episodes of `length` steps and returns 10, 11, 12, ... over 2560 steps.
 std::string monitor(int length, double first_return) {
   std::string s = "#{\"t_start\": 0, \"env_id\": \"Hopper-v4\"}\nr,l,t\n";
@@ -41,9 +48,7 @@ std::string monitor(int length, double first_return) {
 
 TEST(ConvertCommand, ForeignRunsAreImportedReportedAndCheckedAgainstOurCell) {
   TempDir dir;
-  write_file(dir / "t.toml", tiny_study("t", 2, 2560, "\"ppo\""));
-  ASSERT_EQ(codelevel("sweep --study " + dir / "t.toml" + " --store " + dir / "ours.db -q").status,
-            0);
+  ASSERT_EQ(sweep_ours(dir), 0);
   write_file(dir / "m0.csv", monitor(20, 10));
   write_file(dir / "m1.csv", monitor(32, 14));
   const auto conv = codelevel(
@@ -132,9 +137,7 @@ std::vector<std::tuple<std::int64_t, double, std::int64_t>> iterations_of(const 
 // inside (256 k, 256 (k + 1)]; its return is written in shortest round-trip decimal.
 TEST(ConvertCommand, OurOwnRunsComeBackBitForBit) {
   TempDir dir;
-  write_file(dir / "t.toml", tiny_study("t", 2, 2560, "\"ppo\""));
-  ASSERT_EQ(codelevel("sweep --study " + dir / "t.toml" + " --store " + dir / "ours.db -q").status,
-            0);
+  ASSERT_EQ(sweep_ours(dir), 0);
   std::vector<std::string> ids, files;
   {
     results::Store s = results::Store::open_existing(dir / "ours.db", false);
