@@ -3,6 +3,7 @@
 #include <charconv>
 #include <iostream>
 
+#include "common/error.h"
 #include "harness/run_plan.h"
 #include "report/report_declaration.h"
 
@@ -14,10 +15,33 @@ bool parse_or_help(const po::options_description& desc, const Args& args, po::va
   return parse_or_help(desc, po::positional_options_description(), args, vm);
 }
 
+po::parsed_options parse_command_line(const po::options_description& desc,
+                                      const po::positional_options_description& pos,
+                                      const Args& args) {
+  try {
+    return po::command_line_parser(args).options(desc).positional(pos).run();
+  } catch (const po::too_many_positional_options_error&) {
+    // Without pos every positional argument is collected as unrecognized, in order; the first one
+    // beyond the pos.max_total_count() that pos takes is the stray one.
+    const po::parsed_options bare = po::command_line_parser(args).options(desc).run();
+    const std::vector<std::string> positional =
+        po::collect_unrecognized(bare.options, po::include_positional);
+    const std::size_t allowed = pos.max_total_count();
+    if (positional.size() <= allowed) throw;
+    throw InputError(allowed == 0
+                         ? "unexpected argument '" + positional[allowed] +
+                               "' (this command takes options only; see --help)"
+                         : "unexpected argument '" + positional[allowed] +
+                               "' (this command takes " + std::to_string(allowed) +
+                               (allowed == 1 ? " positional argument" : " positional arguments") +
+                               "; see --help)");
+  }
+}
+
 bool parse_or_help(const po::options_description& desc,
                    const po::positional_options_description& pos, const Args& args,
                    po::variables_map& vm) {
-  po::store(po::command_line_parser(args).options(desc).positional(pos).run(), vm);
+  po::store(parse_command_line(desc, pos, args), vm);
   if (vm.count("help")) {
     std::cout << desc << '\n';
     return false;

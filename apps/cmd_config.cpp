@@ -5,6 +5,7 @@
 
 #include "algos/real.h"
 #include "algos/train_config.h"
+#include "apps/cli_options.h"
 #include "apps/commands.h"
 #include "common/data_path.h"
 #include "common/error.h"
@@ -28,10 +29,8 @@ int run_config(const Args& args) {
       "env", po::value(&env)->required(), "env id (codelevel env list)")(
       "set", po::value(&sets)->composing(), "override any key: --set key=value (repeatable)");
   po::variables_map vm;
-  po::store(po::command_line_parser(Args(args.begin() + (args[0] == "show"), args.end()))
-                .options(desc)
-                .positional(po::positional_options_description())
-                .run(),
+  po::store(cli::parse_command_line(desc, po::positional_options_description(),
+                                    Args(args.begin() + (args[0] == "show"), args.end())),
             vm);
   if (vm.count("help") || args[0] != "show") {
     std::cout << desc << '\n';

@@ -106,7 +106,7 @@ int run_report(const Args& args) {
                                                                "with --out: skip the figures")(
       "no-render", "with --out: write figure data and gnuplot scripts but do not run gnuplot");
   po::variables_map vm;
-  po::store(po::command_line_parser(args).options(desc).run(), vm);
+  po::store(cli::parse_command_line(desc, po::positional_options_description(), args), vm);
   if (vm.count("help")) {
     std::cout << "usage: codelevel report --store FILE --study NAME|PATH.toml [--score S] "
                  "[--format md|tex|csv|html] [--out DIR] [--check [--reference-store FILE "

@@ -56,7 +56,13 @@ TEST(CliErrors, MalformedActionFiles) {
 // Stray arguments and impossible periods used to be ignored.
 TEST(CliErrors, StrayArgumentsAndBadPeriods) {
   expect_one_line_error("env list extra", "env list takes no arguments, got 'extra'");
-  expect_one_line_error("config show --algo ppo --env Hopper-v2 extra", "positional");
+  expect_one_line_error("config show --algo ppo --env Hopper-v2 extra",
+                        "unexpected argument 'extra' (this command takes options only");
+  expect_one_line_error("report --store /tmp/never.db --study quick stray",
+                        "unexpected argument 'stray'");
+  expect_one_line_error("import --into /tmp/never.db /tmp/dir-one /tmp/dir-two",
+                        "unexpected argument '/tmp/dir-two' (this command takes 1 positional "
+                        "argument");
   expect_one_line_error("sweep --study quick --store /tmp/never.db --progress-every -1",
                         "--progress-every must be a positive number of seconds");
 }
