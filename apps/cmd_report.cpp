@@ -2,6 +2,7 @@
 // figures and an HTML report of one study's results, compared with the paper; `--check` makes it
 // a powered regression check against the paper and/or `--reference-store` (exit 0 consistent
 // and powered, 1 regression, 4 inconclusive; report/regression_check.h).
+#include <fmt/format.h>
 #include <boost/program_options.hpp>
 #include <cmath>
 #include <filesystem>
@@ -127,6 +128,14 @@ int run_report(const Args& args) {
                            : std::vector<std::string>{"md", "tex", "csv", "html"};
   }
 
+  // The option values are checked before the store is read, each error naming its option.
+  if (resamples < 1) throw InputError(fmt::format("--resamples must be >= 1, got {}", resamples));
+  if (!(confidence > 0.0 && confidence < 1.0)) {
+    throw InputError(fmt::format("--confidence must be in (0, 1), got {}", confidence));
+  }
+  if (vm.count("tolerance") && !(tolerance > 0.0 && std::isfinite(tolerance))) {
+    throw InputError(fmt::format("--tolerance must be a positive number, got {}", tolerance));
+  }
   const report::StudyResults results =
       report::load_study_results(store, study, harness::check_config_value);
   report::ReportOptions opt;
@@ -140,9 +149,6 @@ int run_report(const Args& args) {
   opt.generator_version = vm.count("generator") ? generator : code_version();
   opt.family_wise = report::parse_family_wise(family_wise);
   if (vm.count("tolerance")) {
-    if (!(tolerance > 0.0 && std::isfinite(tolerance))) {
-      throw InputError("--tolerance must be a positive number, got " + std::to_string(tolerance));
-    }
     opt.tolerance = tolerance;
   }
   if (!reference_study.empty() && reference_store.empty()) {

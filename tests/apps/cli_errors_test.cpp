@@ -60,6 +60,13 @@ TEST(CliErrors, StrayArgumentsAndBadPeriods) {
                         "unexpected argument 'extra' (this command takes options only");
   expect_one_line_error("report --store /tmp/never.db --study quick stray",
                         "unexpected argument 'stray'");
+  // Option values are checked before the store is opened (this store does not exist).
+  expect_one_line_error("report --store /tmp/never.db --study quick --confidence 1.5",
+                        "--confidence must be in (0, 1), got 1.5");
+  expect_one_line_error("report --store /tmp/never.db --study quick --resamples 0",
+                        "--resamples must be >= 1, got 0");
+  expect_one_line_error("report --store /tmp/never.db --study quick --tolerance -0.1",
+                        "--tolerance must be a positive number, got -0.1");
   expect_one_line_error("import --into /tmp/never.db /tmp/dir-one /tmp/dir-two",
                         "unexpected argument '/tmp/dir-two' (this command takes 1 positional "
                         "argument");
