@@ -300,7 +300,8 @@ RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, co
       r.protocol_notes.push_back(cell_string(s.cell->key) +
                                  ": runs of another implementation, compared with the "
                                  "reference's runs of this cell at the same budget; their "
-                                 "configuration is their own");
+                                 "configuration is their own, and \"ours\" below means "
+                                 "these runs");
       r.cells.push_back(
           compare(s, stats::arm_from_sample(ref->scores), relative_tolerance, alpha, r.power));
       continue;

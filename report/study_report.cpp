@@ -560,7 +560,8 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
       for (const std::string& f : foreign) what += (what.empty() ? "" : "; ") + f;
       r.notes.push_back(fmt::format(
           "Cell {} holds foreign runs, not trained by codelevel: {}. They are compared as this "
-          "cell's counterpart; their algorithm, task and budget are their own.",
+          "cell's counterpart; their algorithm, task and budget are their own, and where this "
+          "report says \"ours\" of this cell it means these runs.",
           cell_string(s.cell->key), what));
     }
     if (p.config_hashes.size() > 1) {

@@ -67,6 +67,9 @@ TEST(ConvertCommand, ForeignRunsAreImportedReportedAndCheckedAgainstOurCell) {
   EXPECT_NE(md.out.find("holds foreign runs, not trained by codelevel: sb3-ppo on Hopper-v4"),
             std::string::npos)
       << md.out;
+  EXPECT_NE(md.out.find("where this report says \"ours\" of this cell it means these runs"),
+            std::string::npos)
+      << md.out;
   EXPECT_NE(md.out.find("- Compute: 2 finished agents of another implementation (their training "
                         "time is not on record).\n"),
             std::string::npos)
@@ -78,7 +81,8 @@ TEST(ConvertCommand, ForeignRunsAreImportedReportedAndCheckedAgainstOurCell) {
                                dir / "t.toml --no-figures --out " + dir / "rep");
   EXPECT_NE(check.status, 2) << check.out;
   EXPECT_NE(check.out.find("ppo/Hopper-v2: runs of another implementation, compared with the "
-                           "reference's runs of this cell at the same budget"),
+                           "reference's runs of this cell at the same budget; their "
+                           "configuration is their own, and \"ours\" below means these runs"),
             std::string::npos)
       << check.out;
   EXPECT_EQ(check.out.find("ppo/Hopper-v2: INCONCLUSIVE: not comparable"), std::string::npos)
