@@ -12,4 +12,4 @@ plot 'learning_Hopper-v2.dat' index 0 using 1:3:4 with filledcurves fc rgb '#1f7
      'learning_Hopper-v2.dat' index 1 using 1:3:4 with filledcurves fc rgb '#ff7f0e' notitle, \
      'learning_Hopper-v2.dat' index 1 using 1:2 with lines lc rgb '#ff7f0e' lw 2 title 'PPO-M (n=80)', \
      'learning_Hopper-v2.dat' index 2 using 1:3:4 with filledcurves fc rgb '#2ca02c' notitle, \
-     'learning_Hopper-v2.dat' index 2 using 1:2 with lines lc rgb '#2ca02c' lw 2 title 'PPO-NoClip (n=66)'
+     'learning_Hopper-v2.dat' index 2 using 1:2 with lines lc rgb '#2ca02c' lw 2 title 'PPO-NoClip (n=80)'
