@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "report/published_section.h"
 #include "report/registered_hypotheses_section.h"
 #include "report/score_definitions_section.h"
 #include "report/score_spread_section.h"
@@ -99,8 +100,8 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
   }
   o << "</ul>\n";
 
-  o << "<h2>Results</h2>\n<table id=\"results\">\n<thead><tr><th>"
-    << row_header_label(d) << "</th>";
+  o << "<h2>Results</h2>\n<table id=\"results\">\n<thead><tr><th>" << row_header_label(d)
+    << "</th>";
   for (const std::string& env : d.envs) {
     o << "<th>" << html_escape(env) << "</th>";
     if (r.paper) o << "<th>paper</th><th>vs paper</th>";
@@ -281,6 +282,15 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
       }
       o << "</ul>\n";
     }
+  }
+  if (!r.published.empty()) {
+    o << "<h2>Other implementations' published numbers</h2>\n<p>" << html_escape(published_intro(r))
+      << "</p>\n"
+      << text_table("published", published_columns(), published_rows_text(r))
+      << "<ul id=\"published-sources\">\n";
+    for (const std::string& line : published_citations(r))
+      o << "<li>" << html_escape(line) << "</li>\n";
+    o << "</ul>\n";
   }
   for (const RegressionCheck* c : r.checks()) {
     const bool paper = r.paper_check && c == &*r.paper_check;

@@ -94,6 +94,40 @@ FigureDeclaration parse_figure(const Study& s, const toml::table& t) {
   return f;
 }
 
+// The sources named by `published`, from the suite's file, each reporting a cell of the study.
+std::vector<stats::PublishedSource> published_sources(const Study& s, const toml::node& node) {
+  const std::vector<std::string> ids = strings(s, node, "published");
+  if (ids.empty()) fail(s, "'published' is empty");
+  if (!s.grid.empty() || s.design) {
+    fail(s,
+         "'published' compares cells of a preset on a task; this study's cells have grid "
+         "values");
+  }
+  const std::vector<stats::PublishedSource> known = stats::load_published_sources();
+  std::vector<stats::PublishedSource> out;
+  for (const std::string& id : ids) {
+    const auto it = std::find_if(known.begin(), known.end(),
+                                 [&](const stats::PublishedSource& x) { return x.id == id; });
+    if (it == known.end()) {
+      fail(s, "published: unknown source '" + id + "' (known: " +
+                  known_list(known, [](const stats::PublishedSource& x) { return x.id; }) + ")");
+    }
+    if (std::any_of(out.begin(), out.end(),
+                    [&](const stats::PublishedSource& x) { return x.id == id; })) {
+      fail(s, "published: source '" + id + "' named twice");
+    }
+    bool reports_a_cell = false;
+    for (const auto& [algo, envs] : it->results) {
+      for (const auto& entry : envs) {
+        reports_a_cell |= has(s.algos, algo) && has(s.envs, entry.first);
+      }
+    }
+    if (!reports_a_cell) fail(s, "published: source '" + id + "' reports no cell of the study");
+    out.push_back(*it);
+  }
+  return out;
+}
+
 std::map<std::string, double> standing_bounds(const Study& s, const toml::node& node) {
   const toml::table* t = node.as_table();
   if (t == nullptr || t->empty()) {
@@ -198,10 +232,12 @@ ReportDeclaration report_declaration(const Study& s) {
       d.explains = explains_declaration(s);
     } else if (name == "hypothesis") {
       d.hypotheses = hypothesis_declarations(s);
+    } else if (name == "published") {
+      d.published = published_sources(s, node);
     } else {
       fail(s, "unknown key '" + name +
                   "' (known: claims, aggregates, attribution, standing, figure, explains, "
-                  "hypothesis)");
+                  "hypothesis, published)");
     }
   }
   for (const std::string& a : {std::string("aai"), std::string("acli")}) {

@@ -10,6 +10,8 @@
 //   explains = { study = "table2", cell = "trpo/Walker2d-v2", candidate = "..." }
 //                                                   # the paper-table cell a targeted study
 //                                                   # explains (report/explains_declaration.h)
+//   published = ["tianshou-ppo-trpo-v3"]            # other implementations' published numbers
+//                                                   # (stats/published_numbers.h), by source id
 //   [[report.hypothesis]]                           # a registered hypothesis, tested on agents
 //   id = "..."                                      # trained after it was registered
 //                                                   # (report/hypothesis_declaration.h)
@@ -31,6 +33,7 @@
 #include "report/explains_declaration.h"
 #include "report/hypothesis_declaration.h"
 #include "report/stored_results.h"
+#include "stats/published_numbers.h"
 
 namespace codelevel::report {
 
@@ -58,6 +61,9 @@ struct ReportDeclaration {
   std::vector<FigureDeclaration> figures;  // in declared order
   // The paper-table cell this study explains ([report] explains), if it declares one.
   std::optional<ExplainsDeclaration> explains;
+  // Other implementations' published numbers ([report] published), in declared order; each
+  // reports at least one cell of the study.
+  std::vector<stats::PublishedSource> published;
   // The registered hypotheses ([[report.hypothesis]]), in declared order; one family.
   std::vector<HypothesisDeclaration> hypotheses;
 

@@ -410,6 +410,9 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
                                 r.paper->confidence, options.score, options.bootstrap);
     }
   }
+  if (!r.declaration.published.empty()) {
+    r.published = published_rows(results, r.declaration.published, options.bootstrap);
+  }
   if (r.declaration.has_figure(FigureKind::trust_region)) {
     r.trust_region = trust_region_summary(r.summaries, d.envs, options.bootstrap);
   }

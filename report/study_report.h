@@ -18,6 +18,7 @@
 #include "report/learning_curves.h"
 #include "report/metric_comparison.h"
 #include "report/paper_comparison.h"
+#include "report/published_comparison.h"
 #include "report/registered_hypotheses.h"
 #include "report/regression_check.h"
 #include "report/report_declaration.h"
@@ -113,10 +114,11 @@ struct StudyReport {
   // The metrics whose printed value lies outside our CI, decomposed into their cells.
   std::vector<MetricDifference> metric_differences;
   std::vector<ScoreDefinition> score_definitions;  // declared "scores": per definition
-  std::vector<SpreadCell> spreads;     // declared "scores" and a paper: per cell with a paper CI
-  TrustRegionSummary trust_region;     // declared trust_region figure: the paper's Figure 2 claims
-  std::vector<StandingCell> standing;  // declared "standing": per cell of its tasks
-  std::vector<ClaimCheck> claims;      // the declared claims, per claim per env
+  std::vector<SpreadCell> spreads;      // declared "scores" and a paper: per cell with a paper CI
+  std::vector<PublishedRow> published;  // declared "published": per source and cell it reports
+  TrustRegionSummary trust_region;      // declared trust_region figure: the paper's Figure 2 claims
+  std::vector<StandingCell> standing;   // declared "standing": per cell of its tasks
+  std::vector<ClaimCheck> claims;       // the declared claims, per claim per env
   std::vector<HypothesisResult> hypotheses;  // the registered hypotheses, tested (declared order)
   std::vector<AblationPanels> ablations;     // per declared ablation figure, algorithm and env
   std::vector<EnvCurves> learning_curves;    // per env, if declared and the table has <= 10 rows

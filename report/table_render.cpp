@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "report/published_section.h"
 #include "report/registered_hypotheses_section.h"
 #include "report/score_definitions_section.h"
 #include "report/score_spread_section.h"
@@ -253,6 +254,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
       }
     }
   }
+  o << render_published_markdown(r);
   for (const RegressionCheck* c : r.checks()) {
     o << "\n## Regression check against "
       << (r.paper_check && c == &*r.paper_check ? "the paper" : "the reference store") << "\n\n";
@@ -326,8 +328,7 @@ std::string render_latex(const StudyReport& r) {
     o << "; agents per estimate in parentheses";
   }
   o << ".}\n{\\begin{sc}\n\\begin{tabular}{@{}l" << std::string(cols, 'c') << "@{}}\n\\toprule\n";
-  o << " & \\multicolumn{" << cols << "}{c}{MuJoCo Task} \\\\\n"
-    << row_header_label(d);
+  o << " & \\multicolumn{" << cols << "}{c}{MuJoCo Task} \\\\\n" << row_header_label(d);
   for (const std::string& env : d.envs) o << " & " << tex_escape(env);
   o << " \\\\\n\\midrule\n";
   for (const TableRow& row : r.rows) {

@@ -8,76 +8,21 @@
 
 #include "common/data_path.h"
 #include "common/error.h"
+#include "stats/data_file.h"
 
 namespace codelevel::stats {
 
 namespace {
 
-// Throws InputError "paper reference FILE: MSG (line N)".
-[[noreturn]] void fail(const std::string& file, const toml::node* where, const std::string& msg) {
-  std::string m = "paper reference file " + file + ": " + msg;
-  if (where != nullptr && where->source().begin.line > 0) {
-    m += " (line " + std::to_string(where->source().begin.line) + ")";
-  }
-  throw InputError(m);
-}
+using data_file::fail;
+using data_file::need;
+using data_file::need_number;
+using data_file::need_string;
+using data_file::need_strings;
+using data_file::need_table;
 
-toml::table parse(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw InputError("paper reference file " + path + ": not found or not a regular file");
-  }
-  try {
-    return toml::parse_file(path);
-  } catch (const toml::parse_error& e) {
-    throw InputError("paper reference file " + path + ": malformed TOML at line " +
-                     std::to_string(e.source().begin.line) + ": " + std::string(e.description()));
-  }
-}
-
-const toml::node& need(const std::string& file, const toml::table& t, std::string_view key,
-                       const std::string& where) {
-  const toml::node* n = t.get(key);
-  if (n == nullptr) fail(file, &t, "missing key '" + where + std::string(key) + "'");
-  return *n;
-}
-
-const toml::table& need_table(const std::string& file, const toml::table& t, std::string_view key,
-                              const std::string& where) {
-  const toml::node& n = need(file, t, key, where);
-  if (!n.is_table()) fail(file, &n, "'" + where + std::string(key) + "' is not a table");
-  return *n.as_table();
-}
-
-std::string need_string(const std::string& file, const toml::table& t, std::string_view key,
-                        const std::string& where = "") {
-  const toml::node& n = need(file, t, key, where);
-  if (!n.is_string()) fail(file, &n, "'" + where + std::string(key) + "' is not a string");
-  return *n.value<std::string>();
-}
-
-double need_number(const std::string& file, const toml::table& t, std::string_view key,
-                   const std::string& where = "") {
-  const toml::node& n = need(file, t, key, where);
-  if (!n.is_number()) fail(file, &n, "'" + where + std::string(key) + "' is not a number");
-  return *n.value<double>();
-}
-
-std::vector<std::string> need_strings(const std::string& file, const toml::table& t,
-                                      std::string_view key) {
-  const toml::node& n = need(file, t, key, "");
-  std::string name = "'";
-  name.append(key).append("'");
-  const toml::array* a = n.as_array();
-  if (a == nullptr) fail(file, &n, name + " is not an array");
-  std::vector<std::string> out;
-  for (const toml::node& e : *a) {
-    if (!e.is_string()) fail(file, &e, name + " holds a non-string");
-    out.push_back(*e.value<std::string>());
-  }
-  if (out.empty()) fail(file, &n, name + " is empty");
-  return out;
-}
+// The label of every error about the file at `path`.
+std::string label_of(const std::string& path) { return "paper reference file " + path; }
 
 }  // namespace
 
@@ -129,35 +74,36 @@ CellMeans paper_cell_means(const PaperTable& table, std::string_view env) {
 }
 
 PaperTable load_paper_table(const std::string& path) {
-  const toml::table root = parse(path);
+  const std::string label = label_of(path);
+  const toml::table root = data_file::parse(label, path);
   PaperTable t;
   t.file = path;
-  t.source = need_string(path, root, "source");
-  t.agents = need_string(path, root, "agents");
-  t.bootstrap_resamples = static_cast<int>(need_number(path, root, "bootstrap_resamples"));
-  t.confidence = need_number(path, root, "confidence");
-  t.envs = need_strings(path, root, "envs");
-  t.algorithms = need_strings(path, root, "algorithms");
+  t.source = need_string(label, root, "source");
+  t.agents = need_string(label, root, "agents");
+  t.bootstrap_resamples = static_cast<int>(need_number(label, root, "bootstrap_resamples"));
+  t.confidence = need_number(label, root, "confidence");
+  t.envs = need_strings(label, root, "envs");
+  t.algorithms = need_strings(label, root, "algorithms");
   if (const toml::node* steps = root.get("steps")) {
     if (!steps->is_integer() || *steps->value<std::int64_t>() <= 0) {
-      fail(path, steps, "'steps' is not a positive integer");
+      fail(label, steps, "'steps' is not a positive integer");
     }
     t.steps = *steps->value<std::int64_t>();
   }
 
-  const toml::table& results = need_table(path, root, "results", "");
+  const toml::table& results = need_table(label, root, "results", "");
   for (const std::string& alg : t.algorithms) {
-    const toml::table& row = need_table(path, results, alg, "results.");
+    const toml::table& row = need_table(label, results, alg, "results.");
     for (const std::string& env : t.envs) {
       const std::string where = "results." + alg + "." + env + ".";
-      const toml::table& c = need_table(path, row, env, "results." + alg + ".");
+      const toml::table& c = need_table(label, row, env, "results." + alg + ".");
       PaperCell cell;
-      cell.mean = need_number(path, c, "mean", where);
+      cell.mean = need_number(label, c, "mean", where);
       if (c.contains("ci_lo") || c.contains("ci_hi")) {
-        cell.ci_lo = need_number(path, c, "ci_lo", where);
-        cell.ci_hi = need_number(path, c, "ci_hi", where);
+        cell.ci_lo = need_number(label, c, "ci_lo", where);
+        cell.ci_hi = need_number(label, c, "ci_hi", where);
         if (!(*cell.ci_lo <= cell.mean && cell.mean <= *cell.ci_hi)) {
-          fail(path, &c, "'" + where + "' mean lies outside [ci_lo, ci_hi]");
+          fail(label, &c, "'" + where + "' mean lies outside [ci_lo, ci_hi]");
         }
       }
       t.results[alg][env] = cell;
@@ -168,17 +114,17 @@ PaperTable load_paper_table(const std::string& path) {
     for (const auto& [metric, node] : *printed) {
       const toml::table* m = node.as_table();
       if (m == nullptr)
-        fail(path, &node, "'printed." + std::string(metric.str()) + "' is not a table");
+        fail(label, &node, "'printed." + std::string(metric.str()) + "' is not a table");
       for (const std::string& env : t.envs) {
         t.printed[std::string(metric.str())][env] =
-            need_number(path, *m, env, "printed." + std::string(metric.str()) + ".");
+            need_number(label, *m, env, "printed." + std::string(metric.str()) + ".");
       }
     }
   }
   if (const toml::table* base = root["baselines_ppo"].as_table()) {
     for (const auto& [env, node] : *base) {
       if (!node.is_number())
-        fail(path, &node, "'baselines_ppo." + std::string(env.str()) + "' is not a number");
+        fail(label, &node, "'baselines_ppo." + std::string(env.str()) + "' is not a number");
       t.baselines_ppo[std::string(env.str())] = *node.value<double>();
     }
   }
@@ -216,30 +162,31 @@ std::optional<double> PaperHyperparameters::number(std::string_view env, std::st
 }
 
 PaperHyperparameters load_paper_hyperparameters(const std::string& path) {
-  const toml::table root = parse(path);
+  const std::string label = label_of(path);
+  const toml::table root = data_file::parse(label, path);
   PaperHyperparameters h;
   h.file = path;
-  h.source = need_string(path, root, "source");
-  h.envs = need_strings(path, root, "envs");
-  h.algorithms = need_strings(path, root, "algorithms");
-  const toml::node& rows_node = need(path, root, "rows", "");
+  h.source = need_string(label, root, "source");
+  h.envs = need_strings(label, root, "envs");
+  h.algorithms = need_strings(label, root, "algorithms");
+  const toml::node& rows_node = need(label, root, "rows", "");
   const toml::array* rows = rows_node.as_array();
-  if (rows == nullptr) fail(path, &rows_node, "'rows' is not an array");
+  if (rows == nullptr) fail(label, &rows_node, "'rows' is not an array");
   for (const toml::node& r : *rows) {
     const toml::table* rt = r.as_table();
-    if (rt == nullptr) fail(path, &r, "'rows' holds a non-table");
+    if (rt == nullptr) fail(label, &r, "'rows' holds a non-table");
     h.rows.push_back(
-        {need_string(path, *rt, "id", "rows[]."), need_string(path, *rt, "label", "rows[].")});
+        {need_string(label, *rt, "id", "rows[]."), need_string(label, *rt, "label", "rows[].")});
   }
 
   for (const std::string& env : h.envs) {
-    const toml::table& et = need_table(path, root, env, "");
-    h.env_source[env] = need_string(path, et, "source", env + ".");
+    const toml::table& et = need_table(label, root, env, "");
+    h.env_source[env] = need_string(label, et, "source", env + ".");
     for (const std::string& alg : h.algorithms) {
-      const toml::table& at = need_table(path, et, alg, env + ".");
+      const toml::table& at = need_table(label, et, alg, env + ".");
       const std::string where = env + "." + alg + ".";
       for (const HyperRow& row : h.rows) {
-        const toml::node& n = need(path, at, row.id, where);
+        const toml::node& n = need(label, at, row.id, where);
         HyperValue v;
         if (n.is_number()) {
           v = *n.value<double>();
@@ -248,12 +195,12 @@ PaperHyperparameters load_paper_hyperparameters(const std::string& path) {
         } else if (const toml::array* a = n.as_array()) {
           std::vector<double> list;
           for (const toml::node& e : *a) {
-            if (!e.is_number()) fail(path, &e, "'" + where + row.id + "' holds a non-number");
+            if (!e.is_number()) fail(label, &e, "'" + where + row.id + "' holds a non-number");
             list.push_back(*e.value<double>());
           }
           v = std::move(list);
         } else {
-          fail(path, &n, "'" + where + row.id + "' is not a number, string or list");
+          fail(label, &n, "'" + where + row.id + "' is not a number, string or list");
         }
         h.values[env][alg][row.id] = std::move(v);
       }

@@ -118,6 +118,53 @@ TEST(ReportDeclaration, BadEntriesAreOneLineErrorsNamingTheStudy) {
   }
 }
 
+// Other implementations' published numbers: sources of the suite's file that report a cell of
+// a study without grid values.
+TEST(ReportDeclaration, PublishedSourcesAreKnownAndReportACellOfTheStudy) {
+  const std::string base = R"(name = "p"
+agents = 2
+steps = 4096
+envs = ["Walker2d-v2"]
+algos = ["ppo-m", "trpo"]
+)";
+  const auto parse = [&](const std::string& toml) {
+    return report_declaration(results::parse_study(toml, "p.toml"));
+  };
+  const ReportDeclaration d = parse(base + "[report]\npublished = [\"tianshou-ppo-trpo-v3\"]\n");
+  ASSERT_EQ(d.published.size(), 1u);
+  EXPECT_EQ(d.published[0].id, "tianshou-ppo-trpo-v3");
+  EXPECT_EQ(d.published[0].score, stats::Score::max);
+
+  const auto error = [&](const std::string& toml) -> std::string {
+    try {
+      parse(toml);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::pair<std::string, std::string> cases[] = {
+      {base + "[report]\npublished = [\"sb3\"]\n",
+       "study p.toml: [report] published: unknown source 'sb3' (known: "
+       "openrlbenchmark-cleanrl-ppo, openrlbenchmark-baselines-ppo2, cleanrl-ppo-v4, "
+       "tianshou-ppo-trpo-v3)"},
+      {base + "[report]\npublished = [\"tianshou-ppo-trpo-v3\", \"tianshou-ppo-trpo-v3\"]\n",
+       "source 'tianshou-ppo-trpo-v3' named twice"},
+      {base + "[report]\npublished = [\"cleanrl-ppo-v4\"]\n",
+       "published: source 'cleanrl-ppo-v4' reports no cell of the study"},
+      {base + "[report]\npublished = []\n", "'published' is empty"},
+      {base + "[report]\npublished = \"cleanrl-ppo-v4\"\n", "must be an array of strings"},
+      {std::string(kBase) + "[report]\npublished = [\"cleanrl-ppo-v4\"]\n",
+       "study p.toml: [report] 'published' compares cells of a preset on a task; this study's "
+       "cells have grid values"},
+  };
+  for (const auto& [toml, want] : cases) {
+    const std::string e = error(toml);
+    EXPECT_NE(e.find(want), std::string::npos) << toml << " -> " << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+}
+
 TEST(ReportDeclaration, EveryShippedStudyDeclaresAValidReport) {
   for (const char* name : {"table2", "table3", "ablation", "quick", "trust-region", "attribution",
                            "attribution-quick"}) {

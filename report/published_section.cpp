@@ -1,0 +1,81 @@
+#include "report/published_section.h"
+
+#include <cmath>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "report/text_format.h"
+
+namespace codelevel::report {
+
+namespace {
+
+const char* place_text(PublishedPlace p) {
+  switch (p) {
+    case PublishedPlace::inside:
+      return "in our CI";
+    case PublishedPlace::above:
+      return "above our CI";
+    case PublishedPlace::below:
+      return "below our CI";
+    case PublishedPlace::no_ci:
+      return "no CI of ours";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string published_intro(const StudyReport&) {
+  return "Numbers that other implementations publish for these tasks "
+         "(reference/published/other-implementations.toml), beside this report's agents under the "
+         "score definition nearest to each source's metric: mean [95% CI] (n). Their protocols "
+         "differ from ours and from the paper's (task versions, seeds, budget, evaluation, their "
+         "own code-level choices), and their sd over a few seeds is no CI of their mean, so a row "
+         "is context, not a test: the last column says only where their mean lies against our "
+         "CI.";
+}
+
+std::vector<std::string> published_columns() {
+  return {"Source",     "Implementation", "Cell",
+          "their runs", "their metric",   "theirs: mean ± sd (seeds)",
+          "ours",       "theirs - ours"};
+}
+
+std::vector<std::vector<std::string>> published_rows_text(const StudyReport& r) {
+  std::vector<std::vector<std::string>> rows;
+  for (const PublishedRow& p : r.published) {
+    const stats::PublishedSource& src = r.declaration.published[p.source];
+    const double diff = p.theirs.mean - *p.ours.mean;
+    rows.push_back(
+        {src.id, src.implementation, algo_display_name(p.algo) + " " + p.env,
+         fmt::format("{} tasks, {} seeds, {} env steps", src.env_version, src.seeds, src.steps),
+         fmt::format("{} (ours: {})", src.metric, stats::score_name(src.score)),
+         fmt::format("{} ± {} ({})", fmt_int(p.theirs.mean), fmt_int(p.theirs.sd), src.seeds),
+         cell_summary_text(p.ours),
+         fmt::format("{} ({}), {}", fmt_signed_int(diff),
+                     fmt_percent(diff / std::abs(*p.ours.mean)), place_text(p.place))});
+  }
+  return rows;
+}
+
+std::vector<std::string> published_citations(const StudyReport& r) {
+  std::vector<std::string> lines;
+  for (const stats::PublishedSource& s : r.declaration.published) {
+    lines.push_back(s.id + ": " + s.implementation + "; " + s.citation);
+  }
+  return lines;
+}
+
+std::string render_published_markdown(const StudyReport& r) {
+  if (r.published.empty()) return "";
+  std::ostringstream o;
+  o << "\n## Other implementations' published numbers\n\n"
+    << published_intro(r) << "\n\n"
+    << md_table(published_columns(), published_rows_text(r)) << "\nSources:\n\n";
+  for (const std::string& line : published_citations(r)) o << "- " << line << "\n";
+  return o.str();
+}
+
+}  // namespace codelevel::report

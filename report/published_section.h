@@ -1,0 +1,28 @@
+// The "Other implementations' published numbers" section of a report
+// (report/published_comparison.h): its text, table columns and rows, and the sources' citations,
+// shared by the Markdown and HTML renderers.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/study_report.h"
+
+namespace codelevel::report {
+
+// The paragraph above the table.
+std::string published_intro(const StudyReport& report);
+
+// The table's column headers.
+std::vector<std::string> published_columns();
+
+// One row of texts per column for each published number beside our cell, in report order.
+std::vector<std::vector<std::string>> published_rows_text(const StudyReport& report);
+
+// One line per declared source: "id: implementation; citation".
+std::vector<std::string> published_citations(const StudyReport& report);
+
+// The section in Markdown, or "" if the report has no published rows.
+std::string render_published_markdown(const StudyReport& report);
+
+}  // namespace codelevel::report
