@@ -286,8 +286,8 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
   if (!r.published.empty()) {
     o << "<h2>Other implementations' published numbers</h2>\n<p>" << html_escape(published_intro(r))
       << "</p>\n"
-      << text_table("published", published_columns(), published_rows_text(r))
-      << "<ul id=\"published-sources\">\n";
+      << text_table("published", published_columns(), published_rows_text(r)) << "<p>"
+      << html_escape(published_counts(r)) << "</p>\n<ul id=\"published-sources\">\n";
     for (const std::string& line : published_citations(r))
       o << "<li>" << html_escape(line) << "</li>\n";
     o << "</ul>\n";

@@ -60,6 +60,19 @@ std::vector<std::vector<std::string>> published_rows_text(const StudyReport& r) 
   return rows;
 }
 
+std::string published_counts(const StudyReport& r) {
+  int in = 0, above = 0, below = 0;
+  for (const PublishedRow& p : r.published) {
+    in += p.place == PublishedPlace::inside;
+    above += p.place == PublishedPlace::above;
+    below += p.place == PublishedPlace::below;
+  }
+  return fmt::format(
+      "Other implementations' published means against our CIs (nearest score definition): {} of "
+      "{} in our CI, {} above, {} below.",
+      in, r.published.size(), above, below);
+}
+
 std::vector<std::string> published_citations(const StudyReport& r) {
   std::vector<std::string> lines;
   for (const stats::PublishedSource& s : r.declaration.published) {
@@ -73,7 +86,8 @@ std::string render_published_markdown(const StudyReport& r) {
   std::ostringstream o;
   o << "\n## Other implementations' published numbers\n\n"
     << published_intro(r) << "\n\n"
-    << md_table(published_columns(), published_rows_text(r)) << "\nSources:\n\n";
+    << md_table(published_columns(), published_rows_text(r)) << "\n"
+    << published_counts(r) << "\n\nSources:\n\n";
   for (const std::string& line : published_citations(r)) o << "- " << line << "\n";
   return o.str();
 }

@@ -19,6 +19,9 @@ std::vector<std::string> published_columns();
 // One row of texts per column for each published number beside our cell, in report order.
 std::vector<std::vector<std::string>> published_rows_text(const StudyReport& report);
 
+// The line under the table: how many published means lie in, above and below our CIs.
+std::string published_counts(const StudyReport& report);
+
 // One line per declared source: "id: implementation; citation".
 std::vector<std::string> published_citations(const StudyReport& report);
 

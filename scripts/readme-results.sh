@@ -79,6 +79,17 @@ spread_line() {
        }' "$1"
 }
 
+# The count line of the report's "Other implementations' published numbers" section, one bullet
+# (nothing if the report declares no published numbers).
+published_line() {
+  awk '/^## Other implementations/ {on = 1; next}
+       on && /^## / {exit}
+       on && /^Other implementations.* published means against our CIs/ {
+         s = $0; sub(/\.$/, "", s)
+         printf "- %s; context, not a test (their protocols differ): the report'"'"'s section \"Other implementations'"'"' published numbers\" has each with its source.\n", s
+       }' "$1"
+}
+
 # The verdict of each registered hypothesis in the report's "Registered hypotheses" section, one
 # bullet (nothing if the report registers none).
 hypotheses_line() {
@@ -149,7 +160,8 @@ block() {
       local tr
       tr=$(trust_region_line "$rep")
       hy=$(hypotheses_line "$rep")
-      why=$(printf '%s\n%s\n%s' "$why" "$tr" "$hy" | sed '/^$/d')
+      pu=$(published_line "$rep")
+      why=$(printf '%s\n%s\n%s\n%s' "$why" "$tr" "$hy" "$pu" | sed '/^$/d')
     fi
     if [ -n "$why" ]; then
       echo

@@ -67,6 +67,10 @@ TEST(PublishedComparison, TheirNumbersBesideOursUnderTheNearestScore) {
   EXPECT_NE(md.find("| 2159 ± 302 (3) | 2523 [2523, 2523] (n=4) | -364 (-14.4%), below our CI |"),
             std::string::npos)
       << md;
+  EXPECT_NE(md.find("\nOther implementations' published means against our CIs (nearest score "
+                    "definition): 1 of 6 in our CI, 4 above, 1 below.\n"),
+            std::string::npos)
+      << md;
   EXPECT_NE(md.find("- tianshou-ppo-trpo-v3: Tianshou PPO and TRPO; thu-ml/tianshou"),
             std::string::npos)
       << md;
