@@ -347,7 +347,8 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
     const CellProvenance& p = r.provenance[i];
     std::string seeds;
     for (const std::int64_t seed : p.seeds) {
-      seeds += (seeds.empty() ? "" : " ") + std::to_string(seed);
+      if (!seeds.empty()) seeds += ' ';
+      seeds += std::to_string(seed);
     }
     o << "<tr><td>" << html_escape(cell_string(c.key)) << "</td><td>" << c.finished.size()
       << "</td><td>" << c.failed << "</td><td>" << c.unfinished << "</td><td><small>"
