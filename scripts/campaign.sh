@@ -49,8 +49,10 @@ run() {
 for n in 8 16 32; do run --study quick --agents 32 --only-agents $n; done
 # From milestone 4 on, Hopper-v2/Walker2d-v2 reach the paper's 80 agents before Humanoid-v2 goes
 # past 24 (a Humanoid-v2 agent costs 4-6 times a Hopper-v2 one, and the registered contrast
-# ppo-gain-below-paper-walker settles only at 80): "64 24" trains no Humanoid-v2 agent.
-for milestone in "16 8" "32 16" "48 24" "64 24" "80 32" "80 80"; do
+# ppo-gain-below-paper-walker settles only at 80): "64 24" trains no Humanoid-v2 agent. Past 32,
+# the five Humanoid-v2 cells go to 80 in steps of 16 agents, so that every cell grows evenly
+# (one step costs about 9 CPU core-hours).
+for milestone in "16 8" "32 16" "48 24" "64 24" "80 32" "80 48" "80 64" "80 80"; do
   set -- $milestone
   for t in table2 table3; do run --study $t --only-envs Hopper-v2,Walker2d-v2 --only-agents "$1"; done
   # The attribution study (issue 14) runs beside the reproduction: after the first Hopper-v2 and
