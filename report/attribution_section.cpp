@@ -642,7 +642,7 @@ std::string inert_interactions_sentence(const StudyDesign& d, const AttributionT
   const int dec = decimals_for(t.effects->standard_error);
   std::string list;
   for (const InteractionRead& r : reads) {
-    for (const auto [x, y] : {std::pair{r.x, r.y}, std::pair{r.y, r.x}}) {
+    for (const auto& [x, y] : {std::pair{r.x, r.y}, std::pair{r.y, r.x}}) {
       const auto& fx = d.factors[static_cast<std::size_t>(x)];
       const auto& fy = d.factors[static_cast<std::size_t>(y)];
       const auto inert = inert_switches({{fx.key, fx.low}, {fy.key, fy.high}});

@@ -96,7 +96,7 @@ std::shared_ptr<const StudyResults> results_of(const Link& l, const std::string&
   r->file_study = l.study;
   r->store_path = store_path;
   for (Cell& k : results::study_cells(l.study)) {
-    r->cells.push_back({std::move(k), "", {}, 0, 0, {}});
+    r->cells.push_back({std::move(k), "", {}, 0, 0, {}, {}});
   }
   return r;
 }
@@ -200,12 +200,10 @@ ExplainedDifferences explain_differences(
       return kv.second.declaration.cell == name;
     });
     if (!differs(comparisons[i]->verdict) && !declared) continue;
-    ExplainedDifference d{.ours = summaries[i],
-                          .vs_paper = *comparisons[i],
-                          .studies = {},
-                          .inert = {},
-                          .alpha = alpha,
-                          .other_scores = {}};
+    ExplainedDifference d;
+    d.ours = summaries[i];
+    d.vs_paper = *comparisons[i];
+    d.alpha = alpha;
     if (!summaries[i].cell->finished.empty()) {
       d.inert = inert_switches(summaries[i].cell->finished.front());
     }

@@ -24,14 +24,14 @@ std::string fmt_int(double value) {
 std::string fmt_signed_int(double value) {
   if (std::isnan(value)) return "-";
   const double r = std::round(value);
-  return (r >= 0.0 ? "+" : "") + fmt::format("{:.0f}", r == 0.0 ? 0.0 : r);
+  return fmt::format("{}{:.0f}", r >= 0.0 ? "+" : "", r == 0.0 ? 0.0 : r);
 }
 
 std::string fmt_percent(double fraction) {
   if (!std::isfinite(fraction)) return "-";
   double p = std::round(fraction * 1000.0) / 10.0;
   if (p == 0.0) p = 0.0;
-  return (p >= 0.0 ? "+" : "") + fmt::format("{:.1f}%", p);
+  return fmt::format("{}{:.1f}%", p >= 0.0 ? "+" : "", p);
 }
 
 std::string fmt_exact(double value) {
@@ -141,13 +141,13 @@ std::string md_cell(std::string_view text) {
 std::string md_table(const std::vector<std::string>& columns,
                      const std::vector<std::vector<std::string>>& rows) {
   std::string out = "|";
-  for (const std::string& c : columns) out += " " + md_cell(c) + " |";
+  for (const std::string& c : columns) out += fmt::format(" {} |", md_cell(c));
   out += "\n|";
   for (std::size_t i = 0; i < columns.size(); ++i) out += "---|";
   out += "\n";
   for (const auto& row : rows) {
     out += "|";
-    for (const std::string& cell : row) out += " " + md_cell(cell) + " |";
+    for (const std::string& cell : row) out += fmt::format(" {} |", md_cell(cell));
     out += "\n";
   }
   return out;

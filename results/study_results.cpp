@@ -126,7 +126,7 @@ StudyResults load_study_results(const std::string& store_path, const Study& file
 
   std::map<std::string, CellResults*> cell_of_store;  // cell name -> its cell of the study
   for (Cell& k : study_cells(r.study))
-    r.cells.push_back(CellResults{std::move(k), "", {}, 0, 0, {}});
+    r.cells.push_back(CellResults{std::move(k), "", {}, 0, 0, {}, {}});
   for (CellResults& c : r.cells) cell_of_store[cell_string(c.key)] = &c;
 
   std::map<std::string, AgentRun*> by_id;

@@ -58,11 +58,20 @@ TEST(RegressionCheck, ClassifyDetectedOutsideToleranceIsARegression) {
   EXPECT_NEAR(known_se_test(10.0).min_detectable, 28.0158, 1e-4);
 }
 
+// A cell's check with only its name and outcome.
+CellCheck cell_check(const std::string& cell, CheckOutcome outcome) {
+  CellCheck c;
+  c.cell = cell;
+  c.outcome = outcome;
+  return c;
+}
+
 TEST(RegressionCheck, ExitStatusIsOneForARegressionElseFourForInconclusive) {
   RegressionCheck ok, reg, inc;
-  ok.cells = {CellCheck{"a", CheckOutcome::consistent}};
-  reg.cells = {CellCheck{"a", CheckOutcome::consistent}, CellCheck{"b", CheckOutcome::regression}};
-  inc.cells = {CellCheck{"a", CheckOutcome::inconclusive}};
+  ok.cells = {cell_check("a", CheckOutcome::consistent)};
+  reg.cells = {cell_check("a", CheckOutcome::consistent),
+               cell_check("b", CheckOutcome::regression)};
+  inc.cells = {cell_check("a", CheckOutcome::inconclusive)};
   EXPECT_EQ(check_exit_status({&ok}), 0);
   EXPECT_EQ(check_exit_status({&ok, &inc}), 4);
   EXPECT_EQ(check_exit_status({&inc, &reg}), 1);
