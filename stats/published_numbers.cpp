@@ -5,6 +5,7 @@
 #include <toml++/toml.h>
 
 #include "common/data_path.h"
+#include "common/error.h"
 #include "stats/data_file.h"
 
 namespace codelevel::stats {
@@ -36,12 +37,11 @@ PublishedSource parse_source(const std::string& label, const toml::table& t) {
   }
   s.steps = *steps.value<std::int64_t>();
   const toml::node& score = need(label, t, "score", where);
-  const std::string score_text = need_string(label, t, "score", where);
-  if (score_text != "final5" && score_text != "max" && score_text != "last100") {
-    fail(label, &score,
-         "'" + where + "score' is '" + score_text + "' (expected final5, max or last100)");
+  try {
+    s.score = parse_score(need_string(label, t, "score", where));
+  } catch (const InputError& e) {
+    fail(label, &score, "'" + where + "score': " + e.what());
   }
-  s.score = parse_score(score_text);
   const toml::table& results = need_table(label, t, "results", where);
   for (const auto& [algo, row_node] : results) {
     const std::string row_where = where + "results." + std::string(algo.str()) + ".";

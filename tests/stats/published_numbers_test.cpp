@@ -80,7 +80,7 @@ TEST(PublishedNumbers, ReadsASourceAndNamesEveryBadEntry) {
       {with("seeds = 3", "seeds = 0"), "'source x.seeds' is not a positive integer (line 6)"},
       {with("steps = 1000000", "steps = 1.5"), "'source x.steps' is not a positive integer"},
       {with("score = \"last100\"", "score = \"best\""),
-       "'source x.score' is 'best' (expected final5, max or last100) (line 8)"},
+       "'source x.score': unknown score 'best' (expected final5, max or last100) (line 8)"},
       {with("sd = 300", "sd = -1"), "'source x.results.ppo.Hopper-v2.sd' is negative (line 11)"},
       {with("mean = 2000", "mean = \"high\""),
        "'source x.results.ppo.Hopper-v2.mean' is not a number"},
