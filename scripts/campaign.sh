@@ -31,7 +31,8 @@ export CODELEVEL_DATA_DIR="$frozen/data"
 # A new machine (or session) starts from the shipped results: import them once, so finished runs
 # of the same numerics version are reused instead of retrained.
 if [ ! -f "$dir/store.db" ]; then
-  for shipped in reference/results/quick reference/results/tables reference/results/attribution; do
+  for shipped in reference/results/quick reference/results/tables reference/results/attribution \
+    reference/results/ablation; do
     if [ -f "$shipped/runs.csv" ]; then
       "$frozen/codelevel" import "$shipped" --into "$dir/store.db" >>"$dir/campaign.log" 2>&1
     fi
@@ -52,7 +53,7 @@ for n in 8 16 32; do run --study quick --agents 32 --only-agents $n; done
 # ppo-gain-below-paper-walker settles only at 80): "64 24" trains no Humanoid-v2 agent. Past 32,
 # the five Humanoid-v2 cells go to 80 in steps of 16 agents, so that every cell grows evenly
 # (one step costs about 9 CPU core-hours).
-for milestone in "16 8" "32 16" "48 24" "64 24" "80 32" "80 48" "80 64" "80 80"; do
+for milestone in "16 8" "32 16" "48 24" "64 24" "80 32"; do
   set -- $milestone
   for t in table2 table3; do run --study $t --only-envs Hopper-v2,Walker2d-v2 --only-agents "$1"; done
   # The attribution study (issue 14) runs beside the reproduction: after the first Hopper-v2 and
@@ -65,4 +66,18 @@ for milestone in "16 8" "32 16" "48 24" "64 24" "80 32" "80 48" "80 64" "80 80";
   fi
   for t in table2 table3; do run --study $t --only-envs Humanoid-v2 --only-agents "$2"; done
 done
+# Issue "The whole paper", in its order. Paper Figure 2 and its appendix figures (the trust-region
+# study, Hopper-v2 included; 50 of its runs are table2's), then Figure 1 on Walker2d-v2 (its
+# claims registered in reference/studies/ablation.toml before its agents), then the
+# terminal-observation push study's Humanoid-v2 cells at 16 agents, then the five Humanoid-v2
+# cells of the tables to 48, 64 and 80 agents in steps of 16, then Figure 1 on Humanoid-v2, then
+# the push study's Hopper-v2/Walker2d-v2 cells at 16 agents.
+run --study trust-region
+run --study ablation --only-envs Walker2d-v2
+run --study push-terminal --only-envs Humanoid-v2 --only-agents 16
+for n in 48 64 80; do
+  for t in table2 table3; do run --study $t --only-envs Humanoid-v2 --only-agents "$n"; done
+done
+run --study ablation --only-envs Humanoid-v2
+run --study push-terminal --only-envs Hopper-v2,Walker2d-v2 --only-agents 16
 echo "== $(date -u +%FT%TZ) campaign complete" >>"$dir/campaign.log"
