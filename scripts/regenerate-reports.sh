@@ -4,7 +4,8 @@
 # temporary store and writes reference/results/<dir>/report/<study>/report.md (plus its figures)
 # with `codelevel report`. tests/apps/shipped_reports_test.cpp checks that the committed
 # report.md files are what this command produces from the committed results. It then rewrites the
-# results block of README.md from them (scripts/readme-results.sh).
+# results block of README.md from them (scripts/readme-results.sh) and BENCHMARKS.md's
+# reproduction block from the shipped results (scripts/benchmarks-reproduction.sh).
 #
 # Usage: scripts/regenerate-reports.sh [CODELEVEL_BINARY]
 set -euo pipefail
@@ -34,3 +35,4 @@ for dir in reference/results/*/; do
 done
 # The README's results block is made from the reports just written.
 ./scripts/readme-results.sh
+./scripts/benchmarks-reproduction.sh
