@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Exports the campaign's finished runs (scripts/campaign.sh) into reference/results/ as text, to be
-# committed: quick/ (the main job's reference distribution), tables/ (table2 + table3 and the
-# explain-* studies of their differences, their shared cells written once) and attribution/ (the
-# fractional-factorial study), then regenerates their committed reports
+# committed: quick/ (the main job's reference distribution), tables/ (table2 + table3, the
+# trust-region and push-terminal studies and the explain-* studies of their differences, their
+# shared cells written once), attribution/ (the fractional-factorial study) and ablation/ (paper
+# Figure 1), then regenerates their committed reports
 # (scripts/regenerate-reports.sh).
 # Safe while the campaign runs (the store is read, never written).
 #
@@ -20,7 +21,11 @@ studies=()
 # The tables and the targeted studies that explain their differences (reference/studies/explain-*).
 explain=()
 for f in reference/studies/explain-*.toml; do [ -f "$f" ] && explain+=("$(basename "$f" .toml)"); done
-for s in table2 table3 "${explain[@]}"; do has_study "$s" && studies+=(--study "$s"); done
+# The trust-region study (paper Figure 2) and the terminal-observation push study share most of
+# their runs with the tables, so they travel with them.
+for s in table2 table3 trust-region push-terminal "${explain[@]}"; do
+  has_study "$s" && studies+=(--study "$s")
+done
 if [ ${#studies[@]} -gt 0 ]; then
   "$bin" export --store "$store" "${studies[@]}" --out reference/results/tables
   # Nothing finished yet (the first table runs are still training): ship nothing rather than an
@@ -36,6 +41,14 @@ if has_study attribution; then
   if [ "$(wc -l <reference/results/attribution/runs.csv)" -le 1 ]; then
     echo "no finished attribution run yet: reference/results/attribution not written"
     rm -rf reference/results/attribution
+  fi
+fi
+# The ablation study (paper Figure 1), its cells on every task trained so far.
+if has_study ablation; then
+  "$bin" export --store "$store" --study ablation --out reference/results/ablation
+  if [ "$(wc -l <reference/results/ablation/runs.csv)" -le 1 ]; then
+    echo "no finished ablation run yet: reference/results/ablation not written"
+    rm -rf reference/results/ablation
   fi
 fi
 ./scripts/regenerate-reports.sh "$bin"
