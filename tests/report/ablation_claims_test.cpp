@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "report/ablation_claims_section.h"
 #include "stats/hypothesis_tests.h"
 
 namespace codelevel::report {
@@ -84,6 +85,25 @@ TEST(AblationClaims, IntervalReselectsTheBestLrAndIsReproducible) {
   EXPECT_GE(a[0].ci.lo, 5.0 - 16.0);
   EXPECT_LE(a[0].ci.hi, 32.0 - 0.0);
   EXPECT_LT(a[0].ci.lo, a[0].ci.hi);
+}
+
+TEST(AblationClaims, SectionSaysEachVerdictWithItsNumbers) {
+  AblationTask humanoid = walker();
+  humanoid.env = "Humanoid-v2";
+  humanoid.cells.pop_back();  // a cell not trained at all
+  const stats::BootstrapParams params{2000, 0.95, 7, stats::CiMethod::percentile};
+  const auto claims = ablation_claims({walker(), humanoid}, kToggles, params);
+  const std::string md = render_ablation_claims_markdown(claims);
+  EXPECT_NE(md.find("## Figure 1's registered claims"), std::string::npos) << md;
+  EXPECT_NE(md.find("Holm over all 4 claims at 0.05"), std::string::npos) << md;
+  EXPECT_NE(md.find("- a on Walker2d-v2: **"), std::string::npos) << md;
+  EXPECT_NE(md.find("On minus off: +18 ["), std::string::npos) << md;
+  EXPECT_NE(md.find("(4 vs 4 agents)"), std::string::npos) << md;
+  EXPECT_NE(md.find("The best combination has b = y."), std::string::npos) << md;
+  EXPECT_NE(md.find("- b on Humanoid-v2: **not tested**. 7 of 8 cells have 2 agents."),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(render_ablation_claims_markdown({}), "");
 }
 
 }  // namespace

@@ -1,0 +1,63 @@
+#include "report/ablation_claims_section.h"
+
+#include <fmt/format.h>
+
+#include "report/text_format.h"
+
+namespace codelevel::report {
+namespace {
+
+std::string verdict_text(AblationOutcome o) {
+  switch (o) {
+    case AblationOutcome::holds:
+      return "holds";
+    case AblationOutcome::not_shown:
+      return "not shown";
+    case AblationOutcome::not_tested:
+      return "not tested";
+  }
+  return "";
+}
+
+std::string fmt_p(double p) { return fmt::format("{:.3g}", p); }
+
+}  // namespace
+
+std::string ablation_claims_intro(const std::vector<AblationClaim>& claims) {
+  return fmt::format(
+      "Registered in the study file before its agents were trained. Per task and optimization: "
+      "the best-lr agents with it on minus those with it off. The interval is a 95% bootstrap "
+      "that chooses the best lr again in every resample. The test is Welch's, two-sided, Holm "
+      "over all {} claims at {:g}.",
+      claims.size(), kAblationClaimAlpha);
+}
+
+std::vector<std::string> ablation_claim_lines(const std::vector<AblationClaim>& claims,
+                                              bool markdown) {
+  const std::string b = markdown ? "**" : "";
+  std::vector<std::string> lines;
+  for (const AblationClaim& c : claims) {
+    std::string line =
+        fmt::format("{} on {}: {}{}{}. ", c.toggle.key, c.env, b, verdict_text(c.outcome), b);
+    if (c.outcome == AblationOutcome::not_tested) {
+      line += fmt::format("{} of {} cells have 2 agents.", c.cells_ready, c.cells_expected);
+    } else {
+      line += fmt::format("On minus off: {} [{}, {}] ({} vs {} agents), Holm p = {}. ",
+                          fmt_signed_int(c.effect), fmt_signed_int(c.ci.lo),
+                          fmt_signed_int(c.ci.hi), c.n_on, c.n_off, fmt_p(c.holm_p));
+      line += fmt::format("The best combination has {} = {}.", c.toggle.key,
+                          c.best_has_on ? c.toggle.on : c.toggle.off);
+    }
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+std::string render_ablation_claims_markdown(const std::vector<AblationClaim>& claims) {
+  if (claims.empty()) return "";
+  std::string o = "## Figure 1's registered claims\n\n" + ablation_claims_intro(claims) + "\n\n";
+  for (const std::string& line : ablation_claim_lines(claims, true)) o += "- " + line + "\n";
+  return o + "\n";
+}
+
+}  // namespace codelevel::report
