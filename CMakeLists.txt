@@ -35,6 +35,18 @@ elseif(NOT CODELEVEL_PRECISION STREQUAL "float32")
   message(FATAL_ERROR "CODELEVEL_PRECISION must be float32 or float64, not '${CODELEVEL_PRECISION}'")
 endif()
 
+# Coverage-guided fuzz targets of the parsers of outside input (tests/fuzz), built with clang's
+# libFuzzer in a build directory of their own; every library is instrumented and sanitized then.
+option(CODELEVEL_FUZZ "Build the libFuzzer targets fuzz_* (clang only)" OFF)
+if(CODELEVEL_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "CODELEVEL_FUZZ needs clang (-DCMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(mujoco 2.2 REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Boost 1.74 REQUIRED COMPONENTS program_options)
@@ -60,3 +72,6 @@ add_subdirectory(bench)
 enable_testing()
 include(GoogleTest)
 add_subdirectory(tests)
+if(CODELEVEL_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -143,8 +143,10 @@ Study parse_study(const std::string& toml_text, const std::string& source,
   bool have_name = false, have_agents = false, have_steps = false, have_envs = false,
        have_algos = false;
   const toml::node* design_node = nullptr;
-  for (const auto& [k, node] : root) {
+  for (const auto& [k, entry] : root) {
     const std::string key(k.str());
+    // A named reference, not the structured binding: lambdas capture it under clang 14 too.
+    const toml::node& node = entry;
     auto need_string = [&]() -> std::string {
       if (!node.is_string()) study_fail(source, &node, "'" + key + "' must be a string");
       return *node.value<std::string>();

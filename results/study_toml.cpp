@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "common/error.h"
 
 namespace codelevel::results {
@@ -18,7 +20,11 @@ std::string study_scalar_text(const std::string& source, const toml::node& n,
                               const std::string& what) {
   if (const auto* s = n.as_string()) return s->get();
   if (const auto* i = n.as_integer()) return std::to_string(i->get());
-  if (const auto* f = n.as_floating_point()) return fmt::format("{}", f->get());
+  if (const auto* f = n.as_floating_point()) {
+    // -0.0 keeps its point: "-0" would read back as the integer 0 and lose the sign.
+    if (f->get() == 0.0 && std::signbit(f->get())) return "-0.0";
+    return fmt::format("{}", f->get());
+  }
   if (const auto* b = n.as_boolean()) return b->get() ? "true" : "false";
   study_fail(source, &n, what + " is not a string, number or boolean");
 }

@@ -27,3 +27,8 @@ codelevel_test_folder(report codelevel_report)
 # of the harness and report tests are shared from their folders.
 codelevel_test_folder(apps codelevel_harness codelevel_report)
 target_sources(apps_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/report/synthetic_store.cpp)
+# The fuzz targets' corpora replayed through their entry functions (tests/fuzz; the libFuzzer
+# mains themselves are built only with CODELEVEL_FUZZ=ON).
+codelevel_test_folder(fuzz codelevel_harness codelevel_report)
+target_compile_definitions(fuzz_tests PRIVATE
+  CODELEVEL_FUZZ_DIR="${CMAKE_CURRENT_SOURCE_DIR}/fuzz")

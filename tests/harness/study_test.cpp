@@ -62,6 +62,24 @@ values = ["returns", "none"]
   EXPECT_EQ(back.grid[0].values, s.grid[0].values);
 }
 
+// A float -0.0 keeps its sign through the canonical form (as "-0", an integer, it read back as 0:
+// found by fuzz_study).
+TEST(Study, NegativeZeroIsAFixedPointOfTheCanonicalForm) {
+  const Study s = parse_study(R"(name = "z"
+agents = 1
+steps = 2048
+envs = ["Hopper-v2"]
+algos = ["ppo"]
+[[grid]]
+key = "observation_clipping"
+values = [-0.0, 0, 10.0]
+)",
+                              "z.toml");
+  EXPECT_EQ(s.grid[0].values, (std::vector<std::string>{"-0.0", "0", "10"}));
+  const std::string canonical = study_to_toml(s);
+  EXPECT_EQ(study_to_toml(parse_study(canonical, "back")), canonical);
+}
+
 TEST(Study, ErrorsNameFileAndLine) {
   EXPECT_NE(error_of("name = \"x\"\nagents = 3\nsteps = [\n").find("s.toml:"), std::string::npos);
   const std::string bad_line = error_of("name = \"x\"\nagents = 3\nsteps = 10\nenvs = [oops]\n");
