@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "common/rng.h"
 #include "stats/hypothesis_tests.h"
@@ -59,6 +60,41 @@ GridContrast compare_arms(const std::string& algo, const std::string& env, Contr
                                                  stats::arm_from_sample(c.baseline.scores), 0.05);
   c.min_detectable = w.min_detectable;
   return c;
+}
+
+std::vector<GridContrast> grid_contrasts(const std::vector<CellSummary>& summaries,
+                                         const Study& study, const std::string& key,
+                                         const std::string& baseline,
+                                         const stats::BootstrapParams& params) {
+  std::vector<GridContrast> out;
+  for (const std::string& algo : study.algos) {
+    for (const std::string& env : study.envs) {
+      // The cells of this algorithm and task, grouped by their grid values other than `key`.
+      std::map<std::string, std::pair<ContrastArm, ContrastArm>> groups;
+      std::vector<std::string> order;
+      for (const CellSummary& s : summaries) {
+        const Cell& k = s.cell->key;
+        if (k.algo != algo || k.env != env) continue;
+        std::string rest, level;
+        for (const auto& [g, v] : k.grid) {
+          if (g == key) {
+            level = v;
+          } else {
+            rest += g + "=" + v + "/";
+          }
+        }
+        if (!groups.count(rest)) order.push_back(rest);
+        ContrastArm arm{cell_string(k), s.excluded ? std::vector<double>{} : s.scores};
+        auto& pair = groups[rest];
+        (level == baseline ? pair.first : pair.second) = std::move(arm);
+      }
+      for (const std::string& rest : order) {
+        auto& [b, o] = groups[rest];
+        out.push_back(compare_arms(algo, env, std::move(b), std::move(o), params));
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace codelevel::report

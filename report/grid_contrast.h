@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "report/cell_summary.h"
 #include "stats/bootstrap.h"
 
 namespace codelevel::report {
@@ -42,5 +43,13 @@ double upper_tail(std::vector<double> scores);
 // ("contrast/<algo>/<env>/<statistic>").
 GridContrast compare_arms(const std::string& algo, const std::string& env, ContrastArm baseline,
                           ContrastArm other, const stats::BootstrapParams& params);
+
+// Every algorithm and task of `study` with its two cells that differ only in grid key `key`
+// compared, the cell with `key` = `baseline` as the baseline; in the study's algorithm and env
+// order. Cells without agents (not trained yet) give an arm with no scores.
+std::vector<GridContrast> grid_contrasts(const std::vector<CellSummary>& summaries,
+                                         const Study& study, const std::string& key,
+                                         const std::string& baseline,
+                                         const stats::BootstrapParams& params);
 
 }  // namespace codelevel::report

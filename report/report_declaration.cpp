@@ -146,6 +146,37 @@ std::map<std::string, double> standing_bounds(const Study& s, const toml::node& 
   return out;
 }
 
+// [report] contrast = { key = K, baseline = V }: K a two-valued grid axis of the study, V one of
+// its values (a string or a boolean).
+std::pair<std::string, std::string> contrast_declaration(const Study& s, const toml::node& node) {
+  const toml::table* t = node.as_table();
+  if (t == nullptr) fail(s, "'contrast' must be a table { key = \"...\", baseline = \"...\" }");
+  std::optional<std::string> key, baseline;
+  for (const auto& [k, v] : *t) {
+    const std::string name(k.str());
+    if (name == "key" && v.is_string()) {
+      key = *v.value<std::string>();
+    } else if (name == "baseline" && (v.is_string() || v.is_boolean())) {
+      baseline = v.is_string() ? *v.value<std::string>()
+                               : std::string(*v.value<bool>() ? "true" : "false");
+    } else {
+      fail(s, "contrast: unknown or malformed entry '" + name + "' (known: key, baseline)");
+    }
+  }
+  if (!key || !baseline) fail(s, "contrast needs both 'key' and 'baseline'");
+  const auto axis = std::find_if(s.grid.begin(), s.grid.end(),
+                                 [&](const StudyGridAxis& g) { return g.key == *key; });
+  if (axis == s.grid.end()) fail(s, "contrast: key '" + *key + "' is not a grid key");
+  if (axis->values.size() != 2) {
+    fail(s, "contrast: grid key '" + *key + "' has " + std::to_string(axis->values.size()) +
+                " values (a contrast needs exactly 2)");
+  }
+  if (!has(axis->values, *baseline)) {
+    fail(s, "contrast: baseline '" + *baseline + "' is not a value of grid key '" + *key + "'");
+  }
+  return {*key, *baseline};
+}
+
 }  // namespace
 
 const char* figure_kind_name(FigureKind kind) {
@@ -234,10 +265,12 @@ ReportDeclaration report_declaration(const Study& s) {
       d.hypotheses = hypothesis_declarations(s);
     } else if (name == "published") {
       d.published = published_sources(s, node);
+    } else if (name == "contrast") {
+      d.contrast = contrast_declaration(s, node);
     } else {
       fail(s, "unknown key '" + name +
                   "' (known: claims, aggregates, attribution, standing, figure, explains, "
-                  "hypothesis, published)");
+                  "hypothesis, published, contrast)");
     }
   }
   for (const std::string& a : {std::string("aai"), std::string("acli")}) {

@@ -66,6 +66,9 @@ struct ReportDeclaration {
   std::vector<stats::PublishedSource> published;
   // The registered hypotheses ([[report.hypothesis]]), in declared order; one family.
   std::vector<HypothesisDeclaration> hypotheses;
+  // Two levels of a two-valued grid axis compared cell by cell ([report] contrast = { key = K,
+  // baseline = V }; report/grid_contrast.h): the key and its baseline value, if declared.
+  std::optional<std::pair<std::string, std::string>> contrast;
 
   // True if `name` is among the aggregates.
   bool has_aggregate(const std::string& name) const;

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "report/grid_contrast_section.h"
 #include "stats/hypothesis_tests.h"
 
 namespace codelevel::report {
@@ -43,6 +44,20 @@ TEST(GridContrast, AnArmWithFewerThanTwoAgentsIsNotCompared) {
   const GridContrast c =
       compare_arms("ppo", "Hopper-v2", {"a/true", {1, 2, 3}}, {"a/false", {5}}, kParams);
   EXPECT_FALSE(c.compared);
+}
+
+TEST(GridContrast, SectionRowsSayTheNumbersAndWhatIsNotTrained) {
+  const std::vector<GridContrast> c = {
+      compare_arms("ppo-m", "Humanoid-v2", {"ppo-m/Humanoid-v2/push=true", {1, 2, 3, 4}},
+                   {"ppo-m/Humanoid-v2/push=false", {0, 2, 4, 6, 8}}, kParams),
+      compare_arms("trpo", "Walker2d-v2", {"trpo/Walker2d-v2/push=true", {1, 2, 3}},
+                   {"trpo/Walker2d-v2/push=false", {}}, kParams)};
+  const std::string md = render_grid_contrast_markdown("push", "true", c, 0.95);
+  EXPECT_NE(md.find("## push = false against true"), std::string::npos) << md;
+  EXPECT_NE(md.find("| PPO-M | Humanoid-v2 | 4 / 5 | +2 ["), std::string::npos) << md;
+  EXPECT_NE(md.find("| TRPO | Walker2d-v2 | 3 / 0 | fewer than 2 agents |"), std::string::npos)
+      << md;
+  EXPECT_EQ(render_grid_contrast_markdown("push", "true", {}, 0.95), "");
 }
 
 }  // namespace

@@ -215,5 +215,33 @@ TEST(ReportDeclaration, BadExplainsIsAOneLineErrorNamingTheFileAndKey) {
             "study d.toml: [report] explains: study 'd' is this study");
 }
 
+// Two levels of a two-valued grid axis compared cell by cell (report/grid_contrast.h).
+TEST(ReportDeclaration, ContrastNamesATwoValuedGridKeyAndOneOfItsValues) {
+  const ReportDeclaration d =
+      declare("[report]\ncontrast = { key = \"lr_annealing\", baseline = true }\n");
+  ASSERT_TRUE(d.contrast.has_value());
+  EXPECT_EQ(d.contrast->first, "lr_annealing");
+  EXPECT_EQ(d.contrast->second, "true");
+  EXPECT_FALSE(declare("[report]\naggregates = []\n").contrast.has_value());
+  const std::pair<std::string, std::string> cases[] = {
+      {"[report]\ncontrast = { key = \"policy_lr\", baseline = \"1e-05\" }\n",
+       "contrast: grid key 'policy_lr' has 3 values (a contrast needs exactly 2)"},
+      {"[report]\ncontrast = { key = \"clip_eps\", baseline = true }\n",
+       "contrast: key 'clip_eps' is not a grid key"},
+      {"[report]\ncontrast = { key = \"lr_annealing\", baseline = \"yes\" }\n",
+       "contrast: baseline 'yes' is not a value of grid key 'lr_annealing'"},
+      {"[report]\ncontrast = { key = \"lr_annealing\" }\n",
+       "contrast needs both 'key' and 'baseline'"},
+      {"[report]\ncontrast = { key = \"lr_annealing\", base = true }\n",
+       "contrast: unknown or malformed entry 'base' (known: key, baseline)"},
+      {"[report]\ncontrast = \"lr_annealing\"\n", "'contrast' must be a table"},
+  };
+  for (const auto& [report, want] : cases) {
+    const std::string e = error_of(report);
+    EXPECT_NE(e.find("study d.toml: [report] "), std::string::npos) << report << " -> " << e;
+    EXPECT_NE(e.find(want), std::string::npos) << report << " -> " << e;
+  }
+}
+
 }  // namespace
 }  // namespace codelevel::report

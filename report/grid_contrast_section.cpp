@@ -1,0 +1,77 @@
+#include "report/grid_contrast_section.h"
+
+#include <fmt/format.h>
+
+#include "report/text_format.h"
+
+namespace codelevel::report {
+namespace {
+
+// The level of a contrast's other arm: the text after "<key>=" in its cell string.
+std::string other_level(const std::string& key, const std::vector<GridContrast>& contrasts) {
+  for (const GridContrast& c : contrasts) {
+    const std::string needle = key + "=";
+    const auto at = c.other.cell.find(needle);
+    if (at == std::string::npos) continue;
+    const auto end = c.other.cell.find('/', at);
+    return c.other.cell.substr(at + needle.size(),
+                               end == std::string::npos ? end : end - at - needle.size());
+  }
+  return "the other level";
+}
+
+std::string signed_ci(const stats::StatCi& c) {
+  return fmt::format("{} [{}, {}]", fmt_signed_int(c.value), fmt_signed_int(c.lo),
+                     fmt_signed_int(c.hi));
+}
+
+}  // namespace
+
+std::string grid_contrast_heading(const std::string& key, const std::string& baseline,
+                                  const std::vector<GridContrast>& contrasts) {
+  return fmt::format("{} = {} against {}", key, other_level(key, contrasts), baseline);
+}
+
+std::string grid_contrast_intro(const std::string& baseline, double confidence) {
+  return fmt::format(
+      "Per algorithm and task: the other level minus the baseline ({}). Intervals: {:g}% "
+      "percentile bootstrap, each arm resampled on its own. Spread: the ratio of the sds. Upper "
+      "tail: the 90th percentile. Detectable: the smallest mean difference these agents detect "
+      "with 80% power (Welch, alpha 0.05).",
+      baseline, confidence * 100);
+}
+
+std::vector<std::string> grid_contrast_columns(const std::string& baseline) {
+  return {"Step",      "Task",      fmt::format("agents ({} / other)", baseline),
+          "mean diff", "sd ratio",  "p90 diff",
+          "Welch p",   "detectable"};
+}
+
+std::vector<std::vector<std::string>> grid_contrast_rows(
+    const std::vector<GridContrast>& contrasts) {
+  std::vector<std::vector<std::string>> rows;
+  for (const GridContrast& c : contrasts) {
+    const std::string n = fmt::format("{} / {}", c.baseline.scores.size(), c.other.scores.size());
+    if (!c.compared) {
+      rows.push_back(
+          {algo_display_name(c.algo), c.env, n, "fewer than 2 agents", "-", "-", "-", "-"});
+      continue;
+    }
+    rows.push_back({algo_display_name(c.algo), c.env, n, signed_ci(c.mean_diff),
+                    fmt_ratio_ci(c.sd_ratio.value, c.sd_ratio.lo, c.sd_ratio.hi),
+                    signed_ci(c.p90_diff), fmt::format("{:.3g}", c.welch_p),
+                    fmt_int(c.min_detectable)});
+  }
+  return rows;
+}
+
+std::string render_grid_contrast_markdown(const std::string& key, const std::string& baseline,
+                                          const std::vector<GridContrast>& contrasts,
+                                          double confidence) {
+  if (contrasts.empty()) return "";
+  return "## " + grid_contrast_heading(key, baseline, contrasts) + "\n\n" +
+         grid_contrast_intro(baseline, confidence) + "\n\n" +
+         md_table(grid_contrast_columns(baseline), grid_contrast_rows(contrasts)) + "\n";
+}
+
+}  // namespace codelevel::report

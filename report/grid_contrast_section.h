@@ -1,0 +1,32 @@
+// The section of a report that compares two levels of a grid axis cell by cell
+// ([report] contrast, report/grid_contrast.h): its intro, table columns and rows, shared by the
+// Markdown and HTML renderers.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "report/grid_contrast.h"
+
+namespace codelevel::report {
+
+// The section's heading: "<key> = <other> against <baseline>".
+std::string grid_contrast_heading(const std::string& key, const std::string& baseline,
+                                  const std::vector<GridContrast>& contrasts);
+
+// The paragraph above the table (what is compared, the intervals, the power).
+std::string grid_contrast_intro(const std::string& baseline, double confidence);
+
+// The table's column headers.
+std::vector<std::string> grid_contrast_columns(const std::string& baseline);
+
+// One row of texts per contrast.
+std::vector<std::vector<std::string>> grid_contrast_rows(
+    const std::vector<GridContrast>& contrasts);
+
+// The section in Markdown, or "" if there are no contrasts.
+std::string render_grid_contrast_markdown(const std::string& key, const std::string& baseline,
+                                          const std::vector<GridContrast>& contrasts,
+                                          double confidence);
+
+}  // namespace codelevel::report
