@@ -4,7 +4,8 @@
 # and compares the run with the suite's shipped reference (reference/results/quick, the same
 # protocol at up to 32 agents per cell): bit for bit where this build has the reference's numerics
 # version (the same seeds give the same runs), otherwise with the report's powered regression
-# check. The last line says whether this build reproduces the reference.
+# check (scripts/check-verdict.sh). The last line says whether this build reproduces the reference;
+# a report that fails or crashes is an error, never a verdict.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
@@ -28,6 +29,10 @@ rc=$?
 set -e
 grep -v '^report: wrote' report-out/quick/check.txt || true
 echo "report: report-out/quick/ (open report.html)"
+case "$rc" in
+  0 | 1 | 4) ;;
+  *) exec ./scripts/check-verdict.sh "$rc" - - ;;  # an error or a crash of the report
+esac
 
 if [ ${#ref_flags[@]} -eq 0 ]; then
   echo "reproduces the suite's reference: NOT CHECKED (no shipped reference in $ref_dir)"
@@ -51,11 +56,6 @@ if [ "$differing" -gt 0 ]; then
   exit 1
 elif [ "$shared" -gt 0 ] && [ "$shared" -eq "$mine" ]; then
   echo "reproduces the suite's reference: YES: all $shared runs are bit-identical to the shipped reference runs (numerics version $ours)"
-elif [ "$rc" -eq 0 ]; then
-  echo "reproduces the suite's reference: YES (statistically): every cell is consistent with the reference and the check is adequately powered (numerics $ours, reference $theirs)"
-elif [ "$rc" -eq 1 ]; then
-  echo "reproduces the suite's reference: NO: a regression against the reference (numerics $ours, reference $theirs); see report-out/quick/check.txt"
-  exit 1
 else
-  echo "reproduces the suite's reference: INCONCLUSIVE: this build computes other numbers ($ours; reference $theirs), so no run can be compared bit for bit, and nothing is inconsistent but these agents cannot detect a 15% difference with 80% power (at the check's family-wise level, Holm over its cells) in every cell; see report-out/quick/check.txt"
+  exec ./scripts/check-verdict.sh "$rc" "$ours" "$theirs"
 fi

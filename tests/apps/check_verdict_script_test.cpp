@@ -1,0 +1,46 @@
+// The main job's verdict from the report's exit status (scripts/check-verdict.sh, called by
+// scripts/reproduce.sh): 0, 1 and 4 are the check's answers; any other status (a usage error, an
+// abort) is an error with that status, never a verdict.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "cli_run.h"
+#include "common/data_path.h"
+
+namespace {
+
+using codelevel::testing::Result;
+
+// The verdict script run with report status `rc`.
+Result verdict(const std::string& rc) {
+  return codelevel::testing::run_shell("'" + codelevel::data_path("scripts/check-verdict.sh") +
+                                       "' " + rc + " ours-v theirs-v");
+}
+
+TEST(CheckVerdictScript, TheCheckStatusesAreVerdicts) {
+  const Result yes = verdict("0");
+  EXPECT_EQ(yes.status, 0) << yes.output;
+  EXPECT_NE(yes.output.find("reproduces the suite's reference: YES (statistically)"),
+            std::string::npos)
+      << yes.output;
+  const Result no = verdict("1");
+  EXPECT_EQ(no.status, 1) << no.output;
+  EXPECT_NE(no.output.find("reproduces the suite's reference: NO"), std::string::npos) << no.output;
+  const Result inconclusive = verdict("4");
+  EXPECT_EQ(inconclusive.status, 0) << inconclusive.output;
+  EXPECT_NE(inconclusive.output.find("reproduces the suite's reference: INCONCLUSIVE"),
+            std::string::npos)
+      << inconclusive.output;
+}
+
+TEST(CheckVerdictScript, AReportErrorOrCrashIsAnErrorWithItsStatus) {
+  for (const std::string rc : {"2", "134", "3"}) {
+    const Result r = verdict(rc);
+    EXPECT_EQ(r.status, std::stoi(rc)) << r.output;
+    EXPECT_EQ(r.output, "reproduces the suite's reference: ERROR: report exited " + rc +
+                            "; see report-out/quick/check.txt\n");
+  }
+}
+
+}  // namespace
