@@ -1,11 +1,12 @@
 // `codelevel env list` and `codelevel env replay`.
 #include <boost/program_options.hpp>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "apps/cli_options.h"
 #include "apps/commands.h"
+#include "common/atomic_file.h"
 #include "common/error.h"
 #include "envs/action_sequence.h"
 #include "envs/replay.h"
@@ -59,9 +60,9 @@ int env_replay(const Args& args) {
   if (out.empty()) {
     write_replay_csv(task->info(), rows, std::cout);
   } else {
-    std::ofstream f(out);
-    if (!f) throw InputError("cannot write '" + out + "'");
-    write_replay_csv(task->info(), rows, f);
+    std::ostringstream csv;
+    write_replay_csv(task->info(), rows, csv);
+    write_file_atomically(out, csv.str());
   }
   double ret = 0;
   for (const auto& r : rows) ret += r.result.reward;

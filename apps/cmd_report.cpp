@@ -6,14 +6,15 @@
 #include <boost/program_options.hpp>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <optional>
 
 #include "apps/cli_options.h"
 #include "apps/commands.h"
+#include "common/atomic_file.h"
 #include "common/data_path.h"
 #include "common/error.h"
+#include "common/printable.h"
 #include "harness/run_plan.h"
 #include "report/figures.h"
 #include "report/html_report.h"
@@ -46,10 +47,11 @@ std::vector<std::string> split_formats(const std::vector<std::string>& given) {
   return out;
 }
 
+// Writes one report file whole (temporary name, then rename; FileWriteError on failure) and says
+// so; report.md and report.html get their stored strings' control characters escaped.
 void write_text(const std::filesystem::path& p, const std::string& text) {
-  std::ofstream out(p);
-  if (!out) throw InputError("cannot write " + p.string());
-  out << text;
+  const std::string ext = p.extension().string();
+  write_file_atomically(p.string(), ext == ".md" || ext == ".html" ? printable_lines(text) : text);
   std::cerr << "report: wrote " << p.string() << "\n";
 }
 

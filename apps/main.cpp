@@ -11,6 +11,7 @@
 #include "common/allocator.h"
 #include "common/data_path.h"
 #include "common/error.h"
+#include "common/printable.h"
 
 namespace {
 
@@ -73,19 +74,26 @@ int main(int argc, char** argv) {
   auto it = commands().find(name);
   if (it == commands().end()) {
     std::fprintf(stderr, "codelevel: error: unknown command '%s' (see codelevel --help)\n",
-                 name.c_str());
+                 codelevel::printable(name).c_str());
     return 2;
   }
+  // One line per error, whatever the message echoes (file contents, stored strings, arguments):
+  // its control characters are escaped (common/printable.h).
+  const auto print_error = [&](const char* what) {
+    std::fprintf(stderr, "codelevel %s: error: %s\n", name.c_str(),
+                 codelevel::printable(what).c_str());
+  };
   try {
     return it->second.run(codelevel::cli::Args(argv + 2, argv + argc));
   } catch (const codelevel::InputError& e) {
-    std::fprintf(stderr, "codelevel %s: error: %s\n", name.c_str(), e.what());
+    print_error(e.what());
     return 2;
   } catch (const boost::program_options::error& e) {
-    std::fprintf(stderr, "codelevel %s: error: %s\n", name.c_str(), e.what());
+    print_error(e.what());
     return 2;
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "codelevel %s: error: %s\n", name.c_str(), e.what());
+    // FileWriteError (disk full, ulimit -f, I/O error), StoreError, bad_alloc: the machine failed.
+    print_error(e.what());
     return 1;
   }
 }

@@ -3,11 +3,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iterator>
+#include <sstream>
 #include <type_traits>
 #include <variant>
 
 #include "algos/iteration_fields.h"
+#include "common/atomic_file.h"
 #include "common/data_path.h"
 #include "common/error.h"
 #include "harness/checkpoint_seal.h"
@@ -19,6 +22,25 @@ std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof(buf), "%.17g", v);
   return buf;
+}
+
+// `text` as a TOML basic string: quoted, with quotes, backslashes and control characters escaped.
+std::string toml_basic_string(const std::string& text) {
+  std::string out = "\"";
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += ch;
+    } else if (c < 0x20 || c == 0x7F) {
+      char buf[8];
+      std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+      out += buf;
+    } else {
+      out += ch;
+    }
+  }
+  return out + "\"";
 }
 
 }  // namespace
@@ -41,12 +63,11 @@ RunFiles::RunFiles(const std::string& dir, const TrainConfig& config, std::uint6
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError("cannot create output directory '" + dir + "': " + ec.message());
-  std::ofstream cfg(dir + "/config.toml");
-  if (!cfg) throw InputError("cannot write '" + dir + "/config.toml'");
-  cfg << "# seed = " << seed << ", config hash " << hash_ << ", code " << code_version() << "\n"
-      << to_toml(config);
-  metrics_.open(dir + "/metrics.csv");
-  metrics_ << iteration_csv_header() << '\n';
+  write_file_atomically(dir + "/config.toml", "# seed = " + std::to_string(seed) +
+                                                  ", config hash " + hash_ + ", code " +
+                                                  code_version() + "\n" + to_toml(config));
+  metrics_.open(dir + "/metrics.csv", true);
+  metrics_.append(iteration_csv_header() + '\n');
 }
 
 std::vector<double> RunFiles::resume_metrics(int iterations) {
@@ -79,27 +100,15 @@ std::vector<double> RunFiles::resume_metrics(int iterations) {
                      " rows, the checkpoint is at iteration " + std::to_string(iterations));
   }
   in.close();
-  {
-    std::ofstream out(path + ".tmp");
-    out << header << '\n';
-    for (const auto& r : rows) out << r << '\n';
-    if (!out) throw InputError("cannot write '" + path + ".tmp'");
-  }
-  std::filesystem::rename(path + ".tmp", path);
-  metrics_.open(path, std::ios::app);
+  std::string kept = header + '\n';
+  for (const auto& r : rows) kept += r + '\n';
+  write_file_atomically(path, kept);
+  metrics_.open(path, false);
   return returns;
 }
 
 void RunFiles::write_checkpoint(const std::string& bytes) {
-  const std::string path = dir_ + "/checkpoint.bin";
-  {
-    std::ofstream out(path + ".tmp", std::ios::binary | std::ios::trunc);
-    const std::string sealed = harness::seal_checkpoint(bytes);
-    out.write(sealed.data(), static_cast<std::streamsize>(sealed.size()));
-    out.flush();
-    if (!out) throw InputError("cannot write '" + path + ".tmp'");
-  }
-  std::filesystem::rename(path + ".tmp", path);
+  write_file_atomically(dir_ + "/checkpoint.bin", harness::seal_checkpoint(bytes));
 }
 
 std::string RunFiles::read_checkpoint() const {
@@ -112,48 +121,53 @@ std::string RunFiles::read_checkpoint() const {
 }
 
 void RunFiles::append_iteration(const IterationMetrics& m) {
+  std::ostringstream row;
   const char* sep = "";
   for (const auto& f : iteration_fields()) {
-    metrics_ << sep;
+    row << sep;
     sep = ",";
     std::visit(
         [&](auto* p) {
           if constexpr (std::is_same_v<decltype(p), const double*>) {
-            metrics_ << num(*p);
+            row << num(*p);
           } else {
-            metrics_ << *p;
+            row << *p;
           }
         },
         f.value(m));
   }
   for (const auto& b : diagnostics_batches()) {
     for (const auto& f : diagnostics_fields()) {
-      metrics_ << ',';
-      if (m.has_diagnostics) metrics_ << num(f.value(b.stats(m)));
+      row << ',';
+      if (m.has_diagnostics) row << num(f.value(b.stats(m)));
     }
   }
-  metrics_ << '\n' << std::flush;
+  row << '\n';
+  metrics_.append(row.str());
 }
 
 void RunFiles::write_episodes(const std::vector<EpisodeRecord>& episodes) {
-  std::ofstream f(dir_ + "/episodes.csv");
-  f << "iteration,length,return,truncated\n";
+  std::string text = "iteration,length,return,truncated\n";
   for (const auto& e : episodes) {
-    f << e.iteration << ',' << e.length << ',' << num(e.ret) << ',' << int(e.truncated) << '\n';
+    text += std::to_string(e.iteration) + ',' + std::to_string(e.length) + ',' + num(e.ret) + ',' +
+            std::to_string(int(e.truncated)) + '\n';
   }
+  write_file_atomically(dir_ + "/episodes.csv", text);
 }
 
 void RunFiles::write_summary(double final5, double max_score, double seconds) {
-  std::ofstream f(dir_ + "/summary.toml");
-  f << "status = \"finished\"\nseed = " << seed_ << "\nconfig_hash = \"" << hash_
-    << "\"\ncode_version = \"" << code_version() << "\"\nfinal5 = " << num(final5)
-    << "\nmax = " << num(max_score) << "\nseconds = " << num(seconds) << "\n";
+  write_file_atomically(dir_ + "/summary.toml",
+                        "status = \"finished\"\nseed = " + std::to_string(seed_) +
+                            "\nconfig_hash = \"" + hash_ + "\"\ncode_version = \"" +
+                            code_version() + "\"\nfinal5 = " + num(final5) +
+                            "\nmax = " + num(max_score) + "\nseconds = " + num(seconds) + "\n");
 }
 
 void RunFiles::write_failure(const std::string& reason) {
-  std::ofstream f(dir_ + "/summary.toml");
-  f << "status = \"failed\"\nseed = " << seed_ << "\nconfig_hash = \"" << hash_
-    << "\"\ncode_version = \"" << code_version() << "\"\nreason = \"" << reason << "\"\n";
+  write_file_atomically(dir_ + "/summary.toml",
+                        "status = \"failed\"\nseed = " + std::to_string(seed_) +
+                            "\nconfig_hash = \"" + hash_ + "\"\ncode_version = \"" +
+                            code_version() + "\"\nreason = " + toml_basic_string(reason) + "\n");
 }
 
 void RunFiles::iteration_done(const Trainer&, const IterationMetrics& m) { append_iteration(m); }
@@ -163,11 +177,15 @@ void RunFiles::checkpoint(const Trainer& trainer) {
 }
 
 void RunFiles::finished(const Trainer& trainer) {
+  metrics_.close();
   checkpoint(trainer);
   write_episodes(trainer.episodes());
 }
 
-void RunFiles::failed(const Trainer&, const std::string& reason, int) { write_failure(reason); }
+void RunFiles::failed(const Trainer&, const std::string& reason, int) {
+  metrics_.close();
+  write_failure(reason);
+}
 
 void RunFiles::interrupted(const Trainer&) {}
 

@@ -1,17 +1,19 @@
 // The files `codelevel train` writes into its output directory (documented in README.md).
 #pragma once
 
-#include <fstream>
 #include <string>
 #include <vector>
 
 #include "algos/trainer.h"
+#include "common/append_file.h"
 #include "harness/agent_driver.h"
 
 namespace codelevel::cli {
 
 // Writer of one run directory: config.toml, metrics.csv, episodes.csv, summary.toml, and
-// checkpoint.bin (with --checkpoint-every); the RunSink of `codelevel train`.
+// checkpoint.bin (with --checkpoint-every); the RunSink of `codelevel train`. Every file but the
+// growing metrics.csv is written whole under a temporary name and renamed into place; every write
+// is checked, a failed one throws FileWriteError naming the file (common/file_write_error.h).
 class RunFiles : public harness::RunSink {
  public:
   // Creates `dir` and writes config.toml and the metrics.csv header. With `resume`, the directory
@@ -27,7 +29,7 @@ class RunFiles : public harness::RunSink {
   // The Trainer::checkpoint() bytes of checkpoint.bin; throws InputError naming the file if it is
   // missing, truncated or fails its checksum.
   std::string read_checkpoint() const;
-  // Appends one iteration's row to metrics.csv (flushed).
+  // Appends one iteration's row to metrics.csv (written at once).
   void append_iteration(const IterationMetrics& m);
   // Writes every completed episode to episodes.csv.
   void write_episodes(const std::vector<EpisodeRecord>& episodes);
@@ -53,7 +55,7 @@ class RunFiles : public harness::RunSink {
   std::string dir_;
   std::string hash_;
   std::uint64_t seed_;
-  std::ofstream metrics_;
+  AppendFile metrics_;
   bool checkpointing_ = false;
 };
 

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
 
+#include "common/atomic_file.h"
 #include "report/text_format.h"
 
 namespace codelevel::report {
@@ -29,8 +29,7 @@ std::string gq(const std::string& s) {
 }
 
 void write_file(const fs::path& p, const std::string& text) {
-  std::ofstream out(p);
-  out << text;
+  write_file_atomically(p.string(), text);
 }
 
 std::string letters(const stats::EffectEstimate& e) {

@@ -4,12 +4,12 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include <fmt/format.h>
 
+#include "common/atomic_file.h"
 #include "common/error.h"
 #include "report/attribution_figures.h"
 #include "report/run_config.h"
@@ -54,8 +54,7 @@ std::string terminal(int w, int h) {
 }
 
 void write_file(const fs::path& p, const std::string& text) {
-  std::ofstream out(p);
-  out << text;
+  write_file_atomically(p.string(), text);
 }
 
 struct Pending {

@@ -1,7 +1,11 @@
 #include "results/read_only_open.h"
 
 #include <cctype>
+#include <cstring>
 #include <filesystem>
+#include <stdexcept>
+
+#include "common/file_write_error.h"
 
 namespace codelevel::results {
 namespace {
@@ -41,11 +45,31 @@ std::string file_uri(const std::string& path) {
   return out;
 }
 
+// Throws for a first read that failed on the machine, not on the file (an I/O error, a full disk,
+// a file-size limit): not a StoreError, which callers report as bad input. SQLite writes the WAL
+// index <store>-shm even to read, so a file-size limit below its 32 KiB fails there.
+void throw_if_machine_failed(sqlite3* db, const std::string& path, int rc) {
+  if (rc != SQLITE_IOERR && rc != SQLITE_FULL && rc != SQLITE_NOMEM) return;
+  const int extended = sqlite3_extended_errcode(db);
+  const int os_error = sqlite3_system_errno(db);
+  const std::string message = sqlite3_errmsg(db);
+  sqlite3_close_v2(db);
+  if (os_error != 0 && (extended == SQLITE_IOERR_SHMSIZE || extended == SQLITE_IOERR_SHMOPEN ||
+                        extended == SQLITE_IOERR_SHMMAP || rc == SQLITE_FULL)) {
+    throw FileWriteError("cannot write '" + path + "-shm' (the WAL index SQLite needs to read " +
+                         "the store '" + path + "'): " + std::strerror(os_error));
+  }
+  throw std::runtime_error(
+      "store '" + path + "': cannot read: " + message +
+      (os_error != 0 ? std::string(" (") + std::strerror(os_error) + ")" : ""));
+}
+
 }  // namespace
 
 sqlite3* open_read_only_handle(const std::string& path) {
   sqlite3* db = open_handle(path, path, SQLITE_OPEN_READONLY);
   const int rc = probe(db);
+  throw_if_machine_failed(db, path, rc);
   // Readable, or an error (not a database, corrupt, ...) the caller's first query reports.
   if (rc != SQLITE_READONLY && rc != SQLITE_CANTOPEN) return db;
   const std::string message = sqlite3_errmsg(db);

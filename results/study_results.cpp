@@ -8,6 +8,7 @@
 #include <set>
 
 #include "common/error.h"
+#include "common/printable.h"
 #include "results/read_only_open.h"
 #include "results/sqlite.h"
 #include "results/store_schema.h"
@@ -162,7 +163,7 @@ StudyResults load_study_results(const std::string& store_path, const Study& file
       if (status == "failed") {
         ++target->failed;
         target->failed_replicates.push_back(static_cast<int>(s.int64(2)));
-        const std::string reason = s.text(8);
+        const std::string reason = printable(s.text(8));  // echoed on one line by reports
         if (std::find(target->failure_reasons.begin(), target->failure_reasons.end(), reason) ==
             target->failure_reasons.end()) {
           target->failure_reasons.push_back(reason);
