@@ -62,6 +62,7 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& options,
     results::Store::validate_file(options.store_path);
   results::StoreLock lock(options.store_path);
   results::Store store = results::Store::open_or_create(options.store_path);
+  lock.lock_store_file();  // a store created just now: lock it by its identity too
   const std::optional<FileIdentity> store_identity = file_identity(options.store_path);
   store.register_study(study, run_identities(plan), run_identities(mine));
 
