@@ -2,8 +2,10 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include "common/error.h"
+#include "results/cell_versions.h"
 #include "results/run_digest.h"
 #include "results/store.h"
 #include "results/store_connection.h"
@@ -76,6 +78,7 @@ MergeSummary merge_stores(const std::vector<std::string>& sources, const std::st
     Store dst = Store::open_or_create(target);
     const Db& d = store_connection(dst);
     Transaction tx(d);
+    std::set<std::string> studies;  // the studies of the sources
     for (const auto& path : sources) {
       Store src = Store::open_existing(path, false);
       const Db& s = store_connection(src);
@@ -83,6 +86,7 @@ MergeSummary merge_stores(const std::vector<std::string>& sources, const std::st
         Stmt q(s, "SELECT name, definition FROM studies ORDER BY name");
         while (q.step()) {
           const std::string name = q.text(0), def = q.text(1);
+          studies.insert(name);
           Stmt t(d, "SELECT definition FROM studies WHERE name = ?");
           t.bind(1, name);
           if (t.step()) {
@@ -139,6 +143,8 @@ MergeSummary merge_stores(const std::vector<std::string>& sources, const std::st
                        " conflicting duplicate run(s) with different results, first " + conflict +
                        "; nothing was written to '" + target + "'");
     }
+    // A cell of the merged store holds runs of one numerics version.
+    check_cell_members(stored_cell_members(d, studies, ""), "merge");
     tx.commit();
   } catch (...) {
     if (!existed) {  // do not leave a half-made new target behind

@@ -1,7 +1,9 @@
 // `codelevel merge`: combines stores (e.g. the per-shard stores of a Slurm array job) into one.
 // Every source is validated read-only first. A run present in several stores must be identical
 // (run_digest) once finished or failed; a finished/failed copy replaces a pending/running one.
-// A conflicting duplicate (or conflicting study definition) aborts the merge with nothing written.
+// A conflicting duplicate (or conflicting study definition), or a cell that would list runs of two
+// numerics versions that are not recorded as equivalent (results/cell_versions.h), aborts the
+// merge with nothing written.
 #pragma once
 
 #include <string>
