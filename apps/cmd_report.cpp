@@ -78,10 +78,12 @@ int run_report(const Args& args) {
       "out", po::value(&out_dir), "write report.md, table.tex, table.csv, report.html, figures/")(
       "check",
       "regression check of every cell against the paper (published mean and CI) and, with "
-      "--reference-store, against the same cell of that store (Welch test on per-agent scores); "
-      "the study's [tolerance] relative is the minimum effect to detect. Exit status 0: every "
-      "cell consistent and adequately powered (80% power at the tolerance); 1: a regression (a "
-      "cell inconsistent beyond the tolerance, a diverged run, or all runs failed); 4: nothing "
+      "--reference-store, against the same cell of that store (permutation tests on per-agent "
+      "scores, per cell and of all cells together; the paper: Welch); the study's [tolerance] "
+      "relative is the smallest difference that counts. Exit status 0: nothing detected and the "
+      "check powered (80% power at the tolerance: per cell against the paper, for every cell "
+      "shifted together against a store); 1: a regression (a cell or all cells together "
+      "inconsistent beyond the tolerance, a diverged run, or all runs failed); 4: nothing "
       "inconsistent but something inconclusive (underpowered, fewer than 2 agents, no reference "
       "cell, or a protocol difference such as another budget). Prints per cell the smallest "
       "difference its agents can detect")(

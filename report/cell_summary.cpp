@@ -43,10 +43,12 @@ std::vector<CellSummary> summarize_cells(const StudyResults& results, stats::Sco
         ++s.no_score;
       } else {
         s.scores.push_back(v);
+        s.score_runs.push_back(&run);
       }
     }
     if (s.excluded) {
       s.scores.clear();
+      s.score_runs.clear();
       s.no_score = 0;
     } else if (!s.scores.empty()) {
       s.mean = stats::mean_of(s.scores);

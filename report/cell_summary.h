@@ -20,9 +20,11 @@ inline constexpr std::size_t kMinAgentsForCi = 2;
 
 // The scores of one cell's agents and their mean's CI.
 struct CellSummary {
-  const CellResults* cell = nullptr;    // the cell (owned by the StudyResults)
-  std::vector<double> scores;           // per agent with a defined score, by replicate
-  int no_score = 0;                     // finished agents whose score is undefined (no episode)
+  const CellResults* cell = nullptr;  // the cell (owned by the StudyResults)
+  std::vector<double> scores;         // per agent with a defined score, by replicate
+  int no_score = 0;                   // finished agents whose score is undefined (no episode)
+  // The run of each entry of `scores`.
+  std::vector<const AgentRun*> score_runs;
   std::optional<std::string> excluded;  // why the cell is left out: every run with a non-finite
                                         // metric ("run ID (replicate 2) has ...; run ..."), else
                                         // absent

@@ -302,6 +302,10 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
       o << "<li class=\"" << check_outcome_id(cell.outcome) << "\">"
         << html_escape(check_cell_line(*c, cell)) << "</li>\n";
     }
+    if (c->omnibus) {
+      o << "<li class=\"" << check_outcome_id(c->omnibus->outcome) << "\">"
+        << html_escape(check_omnibus_line(*c)) << "</li>\n";
+    }
     o << "</ul>\n";
   }
   const std::string missing = render_missing(r);

@@ -8,7 +8,9 @@
 #include <fmt/format.h>
 
 #include "common/error.h"
+#include "report/diverged_run.h"
 #include "stats/multiple_testing.h"
+#include "stats/permutation_shift.h"
 
 namespace codelevel::report {
 
@@ -22,8 +24,9 @@ std::string join(const std::vector<std::string>& v) {
   return out;
 }
 
-// The verdict on our side alone, if it decides the cell: a diverged run or all runs failed is a
-// regression; no agent, no score or fewer than 2 agents is inconclusive.
+// The verdict on our side alone, if it decides the cell: a diverged run (finished with a
+// non-finite metric, or failed as diverged) or all runs failed is a regression; no agent, no score
+// or fewer than 2 agents is inconclusive.
 std::optional<CellCheck> own_side(const CellSummary& s) {
   CellCheck c;
   c.cell = cell_string(s.cell->key);
@@ -37,6 +40,17 @@ std::optional<CellCheck> own_side(const CellSummary& s) {
   if (s.excluded) {
     c.outcome = CheckOutcome::regression;
     c.reason = "diverged: " + *s.excluded;
+    return c;
+  }
+  if (const std::vector<std::string> diverged = divergence_reasons(*s.cell); !diverged.empty()) {
+    std::string replicates;
+    for (int r : s.cell->failed_replicates) {
+      replicates += (replicates.empty() ? "" : ", ") + std::to_string(r);
+    }
+    c.outcome = CheckOutcome::regression;
+    c.reason = fmt::format("diverged: {} failed run{} (replicate{} {}): {}", s.cell->failed,
+                           s.cell->failed == 1 ? "" : "s", s.cell->failed == 1 ? "" : "s",
+                           replicates, join(diverged));
     return c;
   }
   if (s.cell->finished.empty()) {
@@ -116,6 +130,109 @@ void decide_family(RegressionCheck& r) {
   }
 }
 
+// The check of a cell against a reference store's independent agents `reference` (at least 2);
+// its outcome is decided with the rest of its family (decide_permutation_family).
+CellCheck compare_permutation(const CellSummary& s, const std::vector<double>& reference,
+                              int left_out, double relative_tolerance, std::uint64_t seed) {
+  CellCheck c;
+  c.cell = cell_string(s.cell->key);
+  c.ours_mean = *s.mean;
+  c.reference_mean = stats::mean_of(reference);
+  c.tolerance = relative_tolerance * std::abs(c.reference_mean);
+  c.reference_arm = stats::arm_from_sample(reference);
+  const stats::ArmSummary ours = stats::arm_from_sample(s.scores);
+  c.ours_sd = std::sqrt(ours.se2 * ours.n);
+  PermutationCell p;
+  p.test = stats::permutation_test(s.scores, reference, kCheckPermutations,
+                                   cell_seed(seed, "check/" + c.cell));
+  p.reference_left_out = left_out;
+  c.permutation = std::move(p);
+  return c;
+}
+
+// The omnibus of the cells with a permutation test (regression_check.h).
+OmnibusCheck decide_omnibus(const RegressionCheck& r, double level) {
+  std::vector<const stats::PermutationTest*> tests;
+  std::vector<double> means;
+  for (const CellCheck& c : r.cells) {
+    if (!c.permutation) continue;
+    tests.push_back(&c.permutation->test);
+    means.push_back(std::abs(c.reference_mean));
+  }
+  OmnibusCheck o;
+  o.alpha = level;
+  o.test = stats::combine_permutation_tests(tests);
+  double scale = 0.0;
+  for (std::size_t k = 0; k < tests.size(); ++k) scale += o.test.weights[k] * means[k];
+  const double rho = r.relative_tolerance;
+  if (o.test.tests == 0 || !(scale > 0.0)) {
+    o.outcome = CheckOutcome::inconclusive;
+    o.reason = "no cell has a spread of scores to test";
+    o.shift = o.ci_lo = o.ci_hi = o.power = kNaN;
+    return o;
+  }
+  o.shift = o.test.statistic / scale;
+  const double c = stats::shift_critical(o.test.null, r.alpha) / scale;
+  o.ci_lo = o.shift - c;
+  o.ci_hi = o.shift + c;
+  o.power = std::min(stats::shift_power(o.test.null, rho * scale, level),
+                     stats::shift_power(o.test.null, -rho * scale, level));
+  const bool detected = o.test.p_value < level;
+  const bool within = o.ci_lo > -rho && o.ci_hi < rho;
+  if (detected && !within) {
+    o.outcome = CheckOutcome::regression;
+    o.reason = std::string(o.shift < 0 ? "ours lower" : "ours higher") +
+               " in all cells together, and the CI of the common shift is not within the "
+               "tolerance";
+  } else if (o.power >= r.power) {
+    o.outcome = CheckOutcome::consistent;
+    o.reason = "no common shift beyond the tolerance, adequately powered";
+  } else {
+    o.outcome = CheckOutcome::inconclusive;
+    o.reason =
+        "underpowered: these agents cannot detect every cell shifted by the tolerance "
+        "with 80% power";
+  }
+  return o;
+}
+
+// Decides the outcome of every cell with a permutation test, as one family, and of all of them
+// together (regression_check.h).
+void decide_permutation_family(RegressionCheck& r) {
+  std::vector<double> p;
+  for (const CellCheck& c : r.cells)
+    p.push_back(c.permutation ? c.permutation->test.p_value : kNaN);
+  r.family = stats::family_size(p);
+  const bool holm = r.family_wise == FamilyWise::holm;
+  const std::vector<double> adjusted = holm ? stats::holm_adjusted(p) : p;
+  r.cell_alpha = holm ? r.alpha / 2.0 : r.alpha;
+  r.power_alpha = holm && r.family > 1 ? r.cell_alpha / r.family : r.cell_alpha;
+  for (std::size_t i = 0; i < r.cells.size(); ++i) {
+    CellCheck& c = r.cells[i];
+    if (!c.permutation) continue;
+    PermutationCell& pc = *c.permutation;
+    const std::vector<double>& null = pc.test.null_diffs;
+    const double crit = stats::shift_critical(null, r.alpha);
+    pc.ci_lo = pc.test.diff - crit;
+    pc.ci_hi = pc.test.diff + crit;
+    c.adjusted_p = adjusted[i];
+    c.min_detectable = stats::shift_min_detectable(null, r.power_alpha, r.power);
+    c.power_at_tolerance = std::min(stats::shift_power(null, c.tolerance, r.power_alpha),
+                                    stats::shift_power(null, -c.tolerance, r.power_alpha));
+    const bool detected = c.adjusted_p < r.cell_alpha;
+    const bool within = pc.ci_lo > -c.tolerance && pc.ci_hi < c.tolerance;
+    if (detected && !within) {
+      c.outcome = CheckOutcome::regression;
+      c.reason = std::string(pc.test.diff < 0 ? "ours lower" : "ours higher") +
+                 ", and the CI of the difference is not within the tolerance";
+    } else {
+      c.outcome = CheckOutcome::consistent;
+      c.reason = "no difference beyond the tolerance detected";
+    }
+  }
+  if (r.family > 0) r.omnibus = decide_omnibus(r, holm ? r.alpha / 2.0 : r.alpha);
+}
+
 CellCheck not_comparable(const CellSummary& s, const std::string& reason) {
   CellCheck c;
   c.cell = cell_string(s.cell->key);
@@ -141,6 +258,27 @@ std::string env_list_difference(const std::vector<std::string>& a,
 }
 
 }  // namespace
+
+std::vector<double> independent_reference_scores(const CellSummary& ours,
+                                                 const CellSummary& reference, int* left_out) {
+  const auto shared = [&](const AgentRun& x) {
+    return std::any_of(
+        ours.cell->finished.begin(), ours.cell->finished.end(), [&](const AgentRun& a) {
+          return a.run_id == x.run_id || (a.config_hash == x.config_hash && a.seed == x.seed);
+        });
+  };
+  std::vector<double> out;
+  int dropped = 0;
+  for (std::size_t i = 0; i < reference.scores.size(); ++i) {
+    if (shared(*reference.score_runs[i])) {
+      ++dropped;
+    } else {
+      out.push_back(reference.scores[i]);
+    }
+  }
+  if (left_out != nullptr) *left_out = dropped;
+  return out;
+}
 
 std::string check_outcome_text(CheckOutcome o) {
   switch (o) {
@@ -236,12 +374,34 @@ RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
   return r;
 }
 
+namespace {
+
+// The cell's permutation test against the reference agents independent of ours
+// (independent_reference_scores), or not comparable when fewer than 2 are.
+CellCheck compare_independent(const CellSummary& s, const CellSummary& ref,
+                              double relative_tolerance, std::uint64_t seed) {
+  int left_out = 0;
+  const std::vector<double> independent = independent_reference_scores(s, ref, &left_out);
+  if (independent.size() < kMinAgentsForCi) {
+    return not_comparable(
+        s, left_out > 0 ? fmt::format("the reference cell has fewer than 2 agents ({}) besides "
+                                      "the {} with our runs or their seeds",
+                                      independent.size(), left_out)
+                        : fmt::format("the reference cell has fewer than 2 agents ({})",
+                                      independent.size()));
+  }
+  return compare_permutation(s, independent, left_out, relative_tolerance, seed);
+}
+
+}  // namespace
+
 RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, const Study& study,
                                         const std::vector<CellSummary>& reference,
                                         const Study& reference_study, const std::string& label,
                                         double relative_tolerance, double alpha,
-                                        FamilyWise family_wise) {
+                                        FamilyWise family_wise, std::uint64_t seed) {
   RegressionCheck r;
+  r.permutation = true;
   r.reference = "reference store " + label;
   r.reference_short = "reference";
   r.relative_tolerance = relative_tolerance;
@@ -281,11 +441,6 @@ RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, co
       r.cells.push_back(not_comparable(s, "the reference cell is excluded: " + *ref->excluded));
       continue;
     }
-    if (ref->scores.size() < kMinAgentsForCi) {
-      r.cells.push_back(not_comparable(
-          s, fmt::format("the reference cell has fewer than 2 agents ({})", ref->scores.size())));
-      continue;
-    }
     if (!r.protocol_differences.empty()) {
       r.cells.push_back(not_comparable(s, "not comparable: " + join(r.protocol_differences)));
       continue;
@@ -302,8 +457,7 @@ RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, co
                                  "reference's runs of this cell at the same budget; their "
                                  "configuration is their own, and \"ours\" below means "
                                  "these runs");
-      r.cells.push_back(
-          compare(s, stats::arm_from_sample(ref->scores), relative_tolerance, alpha, r.power));
+      r.cells.push_back(compare_independent(s, *ref, relative_tolerance, seed));
       continue;
     }
     std::vector<std::string> ours_hashes, ref_hashes;
@@ -319,10 +473,9 @@ RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, co
                  " here, " + join(ref_hashes) + " in the reference)"));
       continue;
     }
-    r.cells.push_back(
-        compare(s, stats::arm_from_sample(ref->scores), relative_tolerance, alpha, r.power));
+    r.cells.push_back(compare_independent(s, *ref, relative_tolerance, seed));
   }
-  decide_family(r);
+  decide_permutation_family(r);
   return r;
 }
 
@@ -330,7 +483,9 @@ int check_exit_status(const std::vector<const RegressionCheck*>& checks) {
   bool inconclusive = false;
   for (const RegressionCheck* c : checks) {
     if (c->count(CheckOutcome::regression) > 0) return 1;
-    inconclusive = inconclusive || c->count(CheckOutcome::inconclusive) > 0;
+    if (c->omnibus && c->omnibus->outcome == CheckOutcome::regression) return 1;
+    inconclusive = inconclusive || c->count(CheckOutcome::inconclusive) > 0 ||
+                   (c->omnibus && c->omnibus->outcome == CheckOutcome::inconclusive);
   }
   return inconclusive ? 4 : 0;
 }

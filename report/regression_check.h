@@ -1,40 +1,99 @@
-// `report --check` as a powered regression check of every cell against a reference: the paper's
+// `report --check` as a regression check of every cell against a reference: the paper's
 // published mean and CI, or the same cell of a reference store (per-agent scores on both sides).
+// The tolerance delta = relative tolerance x |reference mean| is the smallest difference that
+// counts: a difference detected but shown to lie inside (-delta, delta) is not a regression.
 //
-// Per cell, Welch's comparison of our mean with the reference's (stats/power.h) at level
-// alpha = 1 - confidence, with the tolerance delta = relative tolerance x |reference mean| as the
-// minimum effect to detect:
+// Against a reference store, the question is one line (kCheckQuestion): is any cell, or are all
+// cells together, shifted by more than the tolerance? The test is built for 2 to 8 agents of ours
+// against a reference of about 30:
+//   - The reference arm of a cell leaves out every reference run with the run id of one of ours,
+//     or with our run's configuration hash and seed (the seed derives from the configuration and
+//     the replicate, so this is our replicate): the same seed is the same run on the same
+//     numerics, and a subset of the reference checked against the whole of it would be compared
+//     with itself.
+//   - Per cell, a two-sided permutation test of the difference in means (stats/permutation_test.h,
+//     kCheckPermutations Monte-Carlo permutations from the stream cell_seed(report seed, "check/"
+//     + cell)). It holds its level at any number of agents whatever the scores' distribution
+//     (H0: ours and the reference's agents come from one distribution). Measured on the shipped
+//     quick reference by subset resampling (scripts/check-calibration.sh, 1000 subsets per n),
+//     the rule this check used before (Welch's test per cell, Holm at alpha) raised a false
+//     REGRESSION in 47% of 2-agent, 24% of 3-agent and 13% of 4-agent checks; this check in
+//     3.8%, 4.7%, 3.7% and 2.8% at 2, 3, 4 and 8 agents. A t-test with the reference's sd for
+//     both arms (exact only for normal scores) gave 5.2-6.8% at 2 to 8 agents in a one-off
+//     measurement (Holm at alpha, 2000 subsets), so it was not chosen.
+//   - All cells together (the omnibus): a permutation test of S = the sum of the cells'
+//     standardised differences (stats/combined_permutation_test.h), and the common shift it
+//     estimates, r = S / sum_k w_k |reference mean_k| (a fraction of the reference means), with
+//     the CI r +- c(alpha) / sum_k w_k |reference mean_k| from S's permutation distribution.
+//   - Levels: the cells (Holm over the m cells with both arms) and the omnibus each get alpha/2,
+//     alpha = 1 - confidence, so the chance of any false REGRESSION in the check is <= alpha.
+//     CIs, power and smallest detectable differences come from the permutation distributions
+//     under the shift model (stats/permutation_shift.h): a cell's at the Bonferroni level
+//     alpha/2/m, the omnibus's at alpha/2.
+//   - REGRESSION   a cell or the omnibus whose difference is detected (Holm-adjusted p < alpha/2;
+//                  the omnibus: p < alpha/2) and whose (1 - alpha) CI is not inside the tolerance;
+//                  also a cell of ours with a diverged run (a finished run with a non-finite
+//                  metric, or a failed run whose failure reason is a divergence,
+//                  report/diverged_run.h), or whose runs all failed.
+//   - consistent   a cell with both arms and no regression. Its smallest detectable difference
+//                  with 80% power is printed, not required: against a 32-agent reference most
+//                  cells cannot be powered for the tolerance alone at alpha/2/m.
+//   - INCONCLUSIVE a cell that cannot be compared (fewer than 2 agents, no reference cell or
+//                  fewer than 2 reference agents besides our seeds, no finished agent, a
+//                  different configuration, a protocol difference such as the budget), or the
+//                  omnibus without 80% power against every cell shifted by the tolerance in one
+//                  direction (the worse of the two).
+// So exit 0 says: nothing is detected, every cell is compared, and a shift of every cell by the
+// tolerance would have been detected with probability >= 80% (the omnibus's power; min(power,
+// 1 - alpha/2) once the CI rule is counted, as below). On the shipped quick reference the stated
+// power matched the measured rate of detecting a synthetic 15% shift of every cell: 0.73 stated
+// vs 0.72 measured at 2 agents, 0.88 vs 0.91 at 3, 0.95 vs 0.95 at 4, 1.00 vs 1.00 at 8.
+//
+// Against the paper (only a mean and CI, no agents): Welch's comparison of our mean with the
+// paper's (stats/power.h) at level alpha, per cell:
 //   - REGRESSION   the (1 - alpha) CI of the difference excludes 0 and does not lie inside
-//                  (-delta, delta): a difference is detected and not shown to be within the
-//                  tolerance. Also: a cell of ours with a diverged run (non-finite metric), or
-//                  whose runs all failed.
+//                  (-delta, delta); or a diverged run, or all runs failed, as above.
 //   - consistent   not a regression, and the smallest difference these agents detect with 80%
 //                  power is <= delta. Then a true difference of delta is flagged with
 //                  probability >= 80%: the rule flags |diff| > max(c se, delta - c se), which a
 //                  difference of delta exceeds with probability >= min(power(delta), 1 - alpha/2).
 //   - INCONCLUSIVE not a regression, but underpowered (smallest detectable difference > delta),
-//                  or not comparable: fewer than 2 agents, no reference cell, no finished agent,
-//                  a different configuration, or a protocol difference (budget).
-// The cells of one check are one family of tests (default, FamilyWise::holm): "a difference is
-// detected" means the Holm-adjusted p of the cell (over the m cells with both arms) is < alpha,
-// so that the chance of any false REGRESSION in the check stays <= alpha however many cells it
-// has; the power a cell needs to be consistent is then required at the Bonferroni level alpha/m
-// (a lower bound on its power under Holm), and the tolerance is still judged by the cell's own
-// (1 - alpha) CI. FamilyWise::none tests every cell alone at alpha (the per-cell rule above).
-// The paper arm: se = CI width / (2 z_{0.975}), df = the stated agent count - 1 (">= 80": 79).
-// Exit status of the check: 1 if any cell is a regression, else 4 if any is inconclusive, else 0.
+//                  or not comparable, as above.
+// Its cells are one family (default, FamilyWise::holm): "a difference is detected" means the
+// Holm-adjusted p of the cell (over the m cells with both arms) is < alpha, so that the chance of
+// any false REGRESSION in the check stays <= alpha however many cells it has; the power a cell
+// needs to be consistent is then required at the Bonferroni level alpha/m (a lower bound on its
+// power under Holm), and the tolerance is still judged by the cell's own (1 - alpha) CI.
+// FamilyWise::none tests every cell alone at alpha (the per-cell rule above; against a reference
+// store, every cell and the omnibus at alpha). With few agents of ours Welch's test is
+// anti-conservative (above); the paper check keeps it, having no agents to permute, and the
+// shipped tables compare 37 to 80 agents per cell with it. The paper arm: se = CI width / (2
+// z_{0.975}), df = the stated agent count - 1 (">= 80": 79). Exit status of the check: 1 if any
+// cell or omnibus is a regression, else 4 if any is inconclusive, else 0.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <cstdint>
+
 #include "report/cell_summary.h"
 #include "report/stored_results.h"
+#include "stats/combined_permutation_test.h"
 #include "stats/paper_reference.h"
+#include "stats/permutation_test.h"
 #include "stats/power.h"
 
 namespace codelevel::report {
+
+// Monte-Carlo permutations per cell of a check against a reference store.
+inline constexpr int kCheckPermutations = 9999;
+
+// The question a check against a reference store answers, as its output states it.
+inline constexpr const char* kCheckQuestion =
+    "is any cell, or are all cells together, shifted by more than the tolerance? (consistent "
+    "needs 80% power against every cell shifted by the tolerance)";
 
 // How the cells of one check are tested together.
 enum class FamilyWise {
@@ -57,6 +116,26 @@ std::string check_outcome_text(CheckOutcome o);
 // The outcome's id for CSV ("consistent", "regression", "inconclusive").
 std::string check_outcome_id(CheckOutcome o);
 
+// A cell's permutation test against a reference store's agents.
+struct PermutationCell {
+  stats::PermutationTest test;  // ours (arm a) against the reference arm (arm b)
+  double ci_lo = 0.0;           // (1 - alpha) CI of the difference, shift model, score units
+  double ci_hi = 0.0;
+  int reference_left_out = 0;  // reference agents left out: one of our runs, or its seed
+};
+
+// The test of all cells of a check against a reference store together.
+struct OmnibusCheck {
+  CheckOutcome outcome = CheckOutcome::inconclusive;
+  std::string reason;                   // why, one phrase
+  stats::CombinedPermutationTest test;  // S over the cells with both arms
+  double alpha = 0.0;                   // its level (alpha/2 under Holm)
+  double shift = 0.0;                   // common shift r, a fraction of the reference means
+  double ci_lo = 0.0;                   // (1 - alpha) CI of r
+  double ci_hi = 0.0;
+  double power = 0.0;  // power against every cell shifted by the tolerance, the worse direction
+};
+
 // One cell checked against one reference.
 struct CellCheck {
   std::string cell;  // cell string
@@ -74,6 +153,7 @@ struct CellCheck {
                                     // power level, score units (NaN if no test)
   double ours_sd = 0.0;             // sd of our agents' scores, score units (NaN if no test)
   stats::ArmSummary reference_arm;  // the reference's arm (when there is a test)
+  std::optional<PermutationCell> permutation;  // the test against a reference store
   // Inconclusive for want of power: how many agents of ours, at our spread, would detect the
   // tolerance at the decision's power level against this reference arm (0: no number would, the
   // reference's own standard error is too large; -1: not computed).
@@ -93,6 +173,9 @@ struct RegressionCheck {
   std::vector<std::string> protocol_differences;  // make every cell not comparable
   std::vector<std::string> protocol_notes;        // named differences that do not block
   std::vector<CellCheck> cells;                   // one per cell of ours, in cell order
+  bool permutation = false;                       // a reference store's check (permutation tests)
+  double cell_alpha = 0.05;             // level of the cells' tests (alpha/2 with an omnibus)
+  std::optional<OmnibusCheck> omnibus;  // all cells together (reference store, cells compared)
 
   // Cells with outcome `o`.
   int count(CheckOutcome o) const;
@@ -117,14 +200,23 @@ RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
                                     FamilyWise family_wise = FamilyWise::holm);
 
 // Checks every cell of `ours` against the same cell (same algo, env and grid values) of a reference
-// store's summaries `reference` of `reference_study`; `label` names the store.
+// store's summaries `reference` of `reference_study`; `label` names the store; `seed` is the
+// report seed the permutation streams derive from.
 RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, const Study& study,
                                         const std::vector<CellSummary>& reference,
                                         const Study& reference_study, const std::string& label,
                                         double relative_tolerance, double alpha,
-                                        FamilyWise family_wise = FamilyWise::holm);
+                                        FamilyWise family_wise = FamilyWise::holm,
+                                        std::uint64_t seed = 0);
 
-// Exit status of a set of checks: 1 if any regression, else 4 if anything inconclusive, else 0.
+// The reference agents' scores of `reference` that are independent of `ours`: all but those of a
+// run with the run id of one of ours, or with our run's configuration hash and seed; `left_out`
+// receives how many were left out.
+std::vector<double> independent_reference_scores(const CellSummary& ours,
+                                                 const CellSummary& reference, int* left_out);
+
+// Exit status of a set of checks: 1 if any regression (a cell or an omnibus), else 4 if anything
+// is inconclusive, else 0.
 int check_exit_status(const std::vector<const RegressionCheck*>& checks);
 
 }  // namespace codelevel::report

@@ -443,9 +443,9 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   }
   if (options.reference && r.tolerance) {
     r.reference_summaries = summarize_cells(*options.reference, options.score, options.bootstrap);
-    r.reference_check =
-        check_against_reference(r.summaries, d, r.reference_summaries, options.reference->study,
-                                options.reference_label, *r.tolerance, alpha, options.family_wise);
+    r.reference_check = check_against_reference(
+        r.summaries, d, r.reference_summaries, options.reference->study, options.reference_label,
+        *r.tolerance, alpha, options.family_wise, options.bootstrap.seed);
   }
   if (r.declaration.has_aggregate("rliable")) {
     r.aggregates = build_aggregates(r.summaries, d, r.paper, options.bootstrap);

@@ -82,6 +82,25 @@ std::string claim_text(const ClaimCheck& c) {
 
 std::string check_cell_line(const RegressionCheck& check, const CellCheck& c) {
   std::string s = c.cell + ": " + check_outcome_text(c.outcome) + ": " + c.reason;
+  if (c.permutation) {
+    const PermutationCell& p = *c.permutation;
+    const bool holm = check.family_wise == FamilyWise::holm && check.family > 1;
+    s += fmt::format(
+        "; ours {} vs {} {} ({} agents{}), difference {} [{}, {}] ({:g}% CI), permutation p = "
+        "{:.3g}",
+        fmt_int(c.ours_mean), check.reference_short, fmt_int(c.reference_mean), p.test.n_b,
+        p.reference_left_out > 0
+            ? fmt::format("; {} with our runs or their seeds left out", p.reference_left_out)
+            : std::string(),
+        fmt_signed_int(p.test.diff), fmt_signed_int(p.ci_lo), fmt_signed_int(p.ci_hi),
+        (1.0 - check.alpha) * 100.0, p.test.p_value);
+    if (holm) s += fmt::format(", Holm-adjusted p = {:.3g}", c.adjusted_p);
+    s += fmt::format(
+        "; smallest detectable difference {} at level {:.2g} (tolerance {}), power {:.2f} at the "
+        "tolerance",
+        fmt_int(c.min_detectable), check.power_alpha, fmt_int(c.tolerance), c.power_at_tolerance);
+    return s;
+  }
   if (!c.test) return s;
   const stats::WelchPower& w = *c.test;
   const bool holm = check.family_wise == FamilyWise::holm && check.family > 1;
@@ -109,8 +128,52 @@ std::string check_cell_line(const RegressionCheck& check, const CellCheck& c) {
   return s;
 }
 
+std::string check_omnibus_line(const RegressionCheck& c) {
+  if (!c.omnibus) return "";
+  const OmnibusCheck& o = *c.omnibus;
+  std::string s = fmt::format("all {} cells together: {}: {}", o.test.tests,
+                              check_outcome_text(o.outcome), o.reason);
+  if (!std::isfinite(o.shift)) return s;
+  return s + fmt::format(
+                 "; common shift {} [{}, {}] of the reference means ({:g}% CI), permutation p = "
+                 "{:.3g}; power {:.2f} against every cell shifted by {:g}% at level {:g} ({:g}% "
+                 "required)",
+                 fmt_percent(o.shift), fmt_percent(o.ci_lo), fmt_percent(o.ci_hi),
+                 (1.0 - c.alpha) * 100.0, o.test.p_value, o.power, c.relative_tolerance * 100.0,
+                 o.alpha, c.power * 100.0);
+}
+
 std::vector<std::string> check_header_lines(const RegressionCheck& c) {
   std::vector<std::string> out;
+  if (c.permutation) {
+    out.push_back(
+        fmt::format("check against {}: question: {}; tolerance {:g}% of the reference "
+                    "mean",
+                    c.reference, kCheckQuestion, c.relative_tolerance * 100.0));
+    out.push_back(fmt::format(
+        "test: per cell, a two-sided permutation test of the difference in means ({} "
+        "permutations, seeded from the cell name) against the reference's agents without our "
+        "runs' seeds; all cells together, a permutation test of the sum of the cells' "
+        "standardised differences; CIs and power from the permutation distributions (shift "
+        "model)",
+        kCheckPermutations));
+    if (c.family_wise == FamilyWise::holm) {
+      out.push_back(fmt::format(
+          "family-wise: the {} cells compared are one family (Holm's step-down) at {:g} and all "
+          "cells together are tested at {:g}, so the chance of any false REGRESSION is <= {:g}; "
+          "a cell's power is given at the Bonferroni level {:g}/{} = {:.2g}",
+          c.family, c.cell_alpha, c.alpha / 2.0, c.alpha, c.cell_alpha, c.family, c.power_alpha));
+    } else {
+      out.push_back(fmt::format(
+          "family-wise: none (--family-wise none): each of the {} cells compared, and all cells "
+          "together, is tested alone at alpha {:g}, so a false REGRESSION somewhere is more "
+          "likely than {:g}",
+          c.family, c.alpha, c.alpha));
+    }
+    for (const std::string& p : c.protocol_differences) out.push_back("protocol difference: " + p);
+    for (const std::string& p : c.protocol_notes) out.push_back("protocol note: " + p);
+    return out;
+  }
   out.push_back(fmt::format(
       "check against {}: tolerance {:g}% of the reference mean as the minimum effect to detect; "
       "two-sided Welch test at alpha {:g}, {:g}% power required",
@@ -261,6 +324,7 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
     for (const std::string& line : check_header_lines(*c)) o << "- " << line << "\n";
     o << "\n";
     for (const CellCheck& cell : c->cells) o << "- " << md_cell(check_cell_line(*c, cell)) << "\n";
+    if (c->omnibus) o << "- " << md_cell(check_omnibus_line(*c)) << "\n";
   }
   const std::string missing = render_missing(r);
   if (!missing.empty()) {
@@ -516,13 +580,19 @@ std::string render_csv(const StudyReport& r) {
 std::string render_check(const StudyReport& r) {
   std::string out;
   int total = 0, regressions = 0, inconclusive = 0;
+  bool omnibus_regression = false, omnibus_underpowered = false;
   const auto checks = r.checks();
   for (const RegressionCheck* c : checks) {
     for (const std::string& line : check_header_lines(*c)) out += line + "\n";
     for (const CellCheck& cell : c->cells) out += "  " + check_cell_line(*c, cell) + "\n";
+    if (c->omnibus) out += "  " + check_omnibus_line(*c) + "\n";
     total += static_cast<int>(c->cells.size());
     regressions += c->count(CheckOutcome::regression);
     inconclusive += c->count(CheckOutcome::inconclusive);
+    omnibus_regression =
+        omnibus_regression || (c->omnibus && c->omnibus->outcome == CheckOutcome::regression);
+    omnibus_underpowered =
+        omnibus_underpowered || (c->omnibus && c->omnibus->outcome == CheckOutcome::inconclusive);
   }
   const std::string cells =
       checks.size() > 1 ? fmt::format("{} cell checks against {} references", total, checks.size())
@@ -530,14 +600,15 @@ std::string render_check(const StudyReport& r) {
   switch (check_exit_status(checks)) {
     case 1:
       out += fmt::format(
-          "check: REGRESSION, {} of {} inconsistent beyond the tolerance, {} inconclusive\n",
-          regressions, cells, inconclusive);
+          "check: REGRESSION, {} of {} inconsistent beyond the tolerance{}, {} inconclusive\n",
+          regressions, cells, omnibus_regression ? ", and all cells together" : "", inconclusive);
       break;
     case 4:
       out += fmt::format(
           "check: INCONCLUSIVE, nothing inconsistent but {} of {} inconclusive (underpowered or "
-          "not comparable)\n",
-          inconclusive, cells);
+          "not comparable){}\n",
+          inconclusive, cells,
+          omnibus_underpowered ? "; all cells together underpowered for the tolerance" : "");
       break;
     default:
       out += fmt::format("check: OK, {} consistent and adequately powered\n", cells);

@@ -43,4 +43,7 @@ std::vector<std::string> check_header_lines(const RegressionCheck& c);
 // One cell of a check as one line.
 std::string check_cell_line(const RegressionCheck& check, const CellCheck& c);
 
+// The check's line for all its cells together (its omnibus), or "" if it has none.
+std::string check_omnibus_line(const RegressionCheck& c);
+
 }  // namespace codelevel::report

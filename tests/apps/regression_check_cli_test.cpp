@@ -23,22 +23,40 @@ std::string no_paper_toml() {
 }
 
 // A store of study `toml` ("synth") where cell (algo, env) has agents with final5 scores
-// center(algo, env) + spread * z_r, z_r evenly spaced in [-1, 1] for r < agents.
+// center(algo, env) + spread * z_r, z_r evenly spaced in [-1, 1] for r < agents; agent r has seed
+// seed_base + r (another seed_base: other runs, as another build trains them).
 std::string make_store(const std::string& path, const std::string& toml, int agents, double spread,
                        const std::function<double(const std::string&, const std::string&)>& center =
-                           testing::paper_mean) {
+                           testing::paper_mean,
+                       long long seed_base = 1000) {
   SyntheticStore st(path);
   st.add_study("synth", toml);
   for (const char* algo : {"ppo", "ppo-m", "trpo", "trpo-plus"}) {
     for (const char* env : {"Walker2d-v2", "Hopper-v2"}) {
       for (int r = 0; r < agents; ++r) {
         const double z = agents > 1 ? -1.0 + 2.0 * r / (agents - 1) : 0.0;
-        testing::add_agent(st, algo, env, r,
-                           std::vector<double>(10, center(algo, env) + spread * z));
+        testing::SyntheticRun run;
+        run.study = "synth";
+        run.cell = std::string(algo) + "/" + env;
+        run.algo = algo;
+        run.env = env;
+        run.replicate = r;
+        run.seed = seed_base + r;
+        run.run_id =
+            testing::synthetic_run_id("synth", run.cell, r) + "-" + std::to_string(seed_base);
+        run.mean_returns = std::vector<double>(10, center(algo, env) + spread * z);
+        for (int e = 0; e < 20; ++e) run.episodes.push_back(1000.0 + e);
+        st.add_run(run);
       }
     }
   }
   return path;
+}
+
+// The reference store of the reference-store tests: seeds from 5000, none of ours.
+std::string make_reference(const std::string& path, const std::string& toml, int agents,
+                           double spread) {
+  return make_store(path, toml, agents, spread, testing::paper_mean, 5000);
 }
 
 struct Paths {
@@ -91,7 +109,7 @@ TEST(RegressionCheckCli, ReducedBudgetIsAProtocolDifferenceNotAPass) {
 
 TEST(RegressionCheckCli, AgainstAReferenceStoreExitCodesAreZeroOneAndFour) {
   const Paths p = setup("ref", no_paper_toml());
-  const std::string ref = make_store(p.dir + "/ref.db", no_paper_toml(), 12, 100);
+  const std::string ref = make_reference(p.dir + "/ref.db", no_paper_toml(), 12, 100);
   // Consistent and powered: the same distribution, 12 agents on each side.
   const std::string same = make_store(p.dir + "/same.db", no_paper_toml(), 12, 100);
   auto r = run_split(check_args(p, same, "--reference-store '" + ref + "'"));
@@ -107,11 +125,14 @@ TEST(RegressionCheckCli, AgainstAReferenceStoreExitCodesAreZeroOneAndFour) {
   r = run_split(check_args(p, worse, "--reference-store '" + ref + "'"));
   EXPECT_EQ(r.status, 1) << r.out << r.err;
   EXPECT_NE(r.err.find("trpo/Walker2d-v2: REGRESSION"), std::string::npos) << r.err;
-  // Two agents with a wide spread cannot detect a 15% difference: inconclusive, not a pass.
-  const std::string few = make_store(p.dir + "/few.db", no_paper_toml(), 2, 900);
-  r = run_split(check_args(p, few, "--reference-store '" + ref + "'"));
+  // Against a reference as widely spread, two agents cannot detect every cell shifted by 15%:
+  // inconclusive, not a pass.
+  const std::string wide = make_reference(p.dir + "/wide.db", no_paper_toml(), 12, 2000);
+  const std::string few = make_store(p.dir + "/few.db", no_paper_toml(), 2, 2000);
+  r = run_split(check_args(p, few, "--reference-store '" + wide + "'"));
   EXPECT_EQ(r.status, 4) << r.out << r.err;
   EXPECT_NE(r.err.find("INCONCLUSIVE"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("all cells together underpowered"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("smallest detectable difference"), std::string::npos) << r.err;
 }
 
@@ -119,7 +140,7 @@ TEST(RegressionCheckCli, ReferenceStoreWithAnotherBudgetIsNamedNotCompared) {
   const Paths p = setup("ref-budget", no_paper_toml());
   std::string other = no_paper_toml();
   other.replace(other.find("steps = 20480"), 13, "steps = 40960");
-  const std::string ref = make_store(p.dir + "/ref.db", other, 12, 100);
+  const std::string ref = make_store(p.dir + "/ref.db", other, 12, 100, testing::paper_mean, 5000);
   const std::string ours = make_store(p.dir + "/ours.db", no_paper_toml(), 12, 100);
   const auto r = run_split(check_args(p, ours, "--reference-store '" + ref + "'"));
   EXPECT_EQ(r.status, 4) << r.out << r.err;
@@ -133,7 +154,7 @@ TEST(RegressionCheckCli, ToleranceOptionStandsInForAStudyWithoutOne) {
   std::string toml = no_paper_toml();
   toml.erase(toml.find("[tolerance]"));
   const Paths p = setup("tol", toml);
-  const std::string ref = make_store(p.dir + "/ref.db", toml, 12, 100);
+  const std::string ref = make_store(p.dir + "/ref.db", toml, 12, 100, testing::paper_mean, 5000);
   const std::string ours = make_store(p.dir + "/ours.db", toml, 12, 100);
   const std::string refs = "--reference-store '" + ref + "'";
   auto r = run_split(check_args(p, ours, refs));

@@ -67,12 +67,13 @@ inline std::string synth_paper_budget_toml() {
 // Fills `store` with the synthetic study: per agent r, 10 iterations with mean return
 // target + offset_r + 3 (i - 7), so final5 = target + offset_r; offsets -60, -20, 20, 60.
 // `target(algo, env)` gives the cell's target (default: the paper's mean); `skip(algo, env)`
-// leaves a cell out; `study_toml` is the definition stored as run.
+// leaves a cell out; `study_toml` is the definition stored as run; agent r has seed
+// seed_base + r (and, unless seed_base is 1000, a run id of its own: another set of runs).
 inline void fill_synth(
     SyntheticStore& store,
     const std::function<double(const std::string&, const std::string&)>& target = paper_mean,
     const std::function<bool(const std::string&, const std::string&)>& skip = nullptr,
-    const std::string& study_toml = synth_study_toml()) {
+    const std::string& study_toml = synth_study_toml(), long long seed_base = 1000) {
   store.add_study("synth", study_toml);
   const double offsets[4] = {-60, -20, 20, 60};
   for (const char* algo : {"ppo", "ppo-m", "trpo", "trpo-plus"}) {
@@ -85,6 +86,10 @@ inline void fill_synth(
         run.algo = algo;
         run.env = env;
         run.replicate = r;
+        run.seed = seed_base + r;
+        if (seed_base != 1000) {
+          run.run_id = synthetic_run_id(run.study, run.cell, r) + "-" + std::to_string(seed_base);
+        }
         for (int i = 0; i < 10; ++i) {
           run.mean_returns.push_back(target(algo, env) + offsets[r] + 3.0 * (i - 7));
         }

@@ -1,6 +1,7 @@
 // The regression check's cells, built in process: the paper arm from the published CI, the
 // tolerance in score units, and the reasons a cell is inconclusive (one agent, another
-// configuration in the reference store) or a regression (a diverged run).
+// configuration in the reference store) or a regression (a diverged run). The check against a
+// reference store itself: tests/report/reference_check_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -25,15 +26,18 @@ const CellCheck& cell(const RegressionCheck& c, const std::string& name) {
   throw std::runtime_error("no check of " + name);
 }
 
-// The synthetic study at the paper's budget, with `extra` runs and cells `skip` left out.
+// The synthetic study at the paper's budget, with `extra` runs and cells `skip` left out; agent r
+// has seed seed_base + r.
 StudyResults load(const std::string& tag,
                   const std::function<bool(const std::string&, const std::string&)>& skip,
-                  const std::function<void(SyntheticStore&)>& extra, std::string* path = nullptr) {
+                  const std::function<void(SyntheticStore&)>& extra, std::string* path = nullptr,
+                  long long seed_base = 1000) {
   const std::string dir = testing::temp_dir(tag);
   testing::write_text(dir + "/synth.toml", testing::synth_paper_budget_toml());
   {
     SyntheticStore st(dir + "/results.db");
-    testing::fill_synth(st, testing::paper_mean, skip, testing::synth_paper_budget_toml());
+    testing::fill_synth(st, testing::paper_mean, skip, testing::synth_paper_budget_toml(),
+                        seed_base);
     if (extra) extra(st);
   }
   if (path) *path = dir + "/results.db";
@@ -103,7 +107,8 @@ TEST(RegressionCheck, ReferenceCellWithAnotherConfigurationIsNotCompared) {
           run.mean_returns = std::vector<double>(10, 2513.0 + 40 * r);
           st.add_run(run);
         }
-      });
+      },
+      nullptr, 5000);
   ReportOptions opt;
   opt.reference = &reference;
   opt.reference_label = "ref.db";
@@ -115,11 +120,14 @@ TEST(RegressionCheck, ReferenceCellWithAnotherConfigurationIsNotCompared) {
                           "reference)"),
             std::string::npos)
       << c.reason;
-  // 4 agents a side, sd 51.6: se 36.5 with 6 df, so (2.447 + 0.906) x 36.5 = 122 <= 0.15 x 3292.
+  // The same 4 scores a side from other seeds: a difference of 0, which every permutation's
+  // reaches, so p = (1 + B) / (B + 1) = 1; no reference agent shares a seed with ours.
   const CellCheck& w = cell(*r.reference_check, "ppo/Walker2d-v2");
   EXPECT_EQ(w.outcome, CheckOutcome::consistent);
-  EXPECT_NEAR(w.test->df, 6.0, 1e-9);
-  EXPECT_NEAR(w.test->min_detectable, 122.4, 0.5);
+  ASSERT_TRUE(w.permutation.has_value());
+  EXPECT_EQ(w.permutation->test.n_b, 4);
+  EXPECT_EQ(w.permutation->reference_left_out, 0);
+  EXPECT_DOUBLE_EQ(w.permutation->test.p_value, 1.0);
   EXPECT_EQ(check_exit_status(r.checks()), 4);
 }
 

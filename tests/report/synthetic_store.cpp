@@ -89,7 +89,8 @@ void SyntheticStore::add_study_run(const std::string& study, const std::string& 
 }
 
 std::string SyntheticStore::add_run(const SyntheticRun& r) {
-  const std::string id = synthetic_run_id(r.study, r.cell, r.replicate);
+  const std::string id =
+      r.run_id.empty() ? synthetic_run_id(r.study, r.cell, r.replicate) : r.run_id;
   sqlite3_stmt* s = nullptr;
   sqlite3_prepare_v2(db_,
                      "INSERT INTO runs (run_id, study, cell, replicate, algo, env, seed, "
@@ -102,7 +103,7 @@ std::string SyntheticStore::add_run(const SyntheticRun& r) {
   sqlite3_bind_int(s, 4, r.replicate);
   sqlite3_bind_text(s, 5, r.algo.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s, 6, r.env.c_str(), -1, SQLITE_TRANSIENT);
-  sqlite3_bind_int(s, 7, 1000 + r.replicate);
+  sqlite3_bind_int64(s, 7, r.seed.value_or(1000 + r.replicate));
   const std::string hash = r.config_hash.empty() ? "cfg-" + r.algo : r.config_hash;
   sqlite3_bind_text(s, 8, hash.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(s, 9, r.config_toml.c_str(), -1, SQLITE_TRANSIENT);

@@ -12,13 +12,15 @@ namespace codelevel::report::testing {
 
 // One synthetic agent.
 struct SyntheticRun {
-  std::string study;                 // runs.study
-  std::string cell;                  // runs.cell
-  std::string algo;                  // runs.algo
-  std::string env;                   // runs.env
-  int replicate = 0;                 // runs.replicate
-  std::string status = "finished";   // runs.status
-  std::string failure_reason;        // runs.failure_reason
+  std::string study;                // runs.study
+  std::string cell;                 // runs.cell
+  std::string algo;                 // runs.algo
+  std::string env;                  // runs.env
+  int replicate = 0;                // runs.replicate
+  std::optional<long long> seed;    // runs.seed (absent: 1000 + replicate)
+  std::string run_id;               // runs.run_id ("" = synthetic_run_id of study, cell, replicate)
+  std::string status = "finished";  // runs.status
+  std::string failure_reason;       // runs.failure_reason
   std::vector<double> mean_returns;  // iterations.mean_return per iteration (NaN: text 'NaN')
   std::vector<double> episodes;      // episodes.return in completion order (NaN: text 'NaN'),
                                      // two per iteration, 1000 steps long
