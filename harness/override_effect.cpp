@@ -32,7 +32,14 @@ std::optional<std::pair<std::string, std::string>> where_identity(const std::str
 
 OverridePlan plan_override_effect(const OverrideOptions& o) {
   if (o.overrides.empty()) throw InputError("--set: at least one key=value override is needed");
-  for (const auto& kv : o.overrides) check_key_value(kv, "--set");
+  for (const auto& kv : o.overrides) {
+    check_key_value(kv, "--set");
+    if (kv.substr(0, kv.find('=')) == "iterations") {
+      throw InputError("--set " + kv +
+                       ": 'iterations' cannot be overridden: a run's iterations are its steps / "
+                       "steps_per_iteration (--iterations K chooses how many are compared)");
+    }
+  }
   for (const auto& kv : o.where) check_key_value(kv, "--where");
   if (o.iterations && *o.iterations < 1) {
     throw InputError("--iterations must be at least 1, got " + std::to_string(*o.iterations));

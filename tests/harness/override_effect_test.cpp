@@ -106,6 +106,11 @@ TEST_F(NumericsVerify, OverrideBadInputIsAOneLineErrorNamingIt) {
   EXPECT_EQ(error(override_options(store, {"x=1"}, {"=3"})), "--where '=3': expected key=value");
   EXPECT_NE(error(override_options(store, {"no_such_key=1"})).find("no_such_key"),
             std::string::npos);
+  // A run's iterations derive from its steps: they are not an override (it was accepted).
+  EXPECT_NE(error(override_options(store, {"iterations=2"}))
+                .find("--set iterations=2: 'iterations' cannot be overridden"),
+            std::string::npos)
+      << error(override_options(store, {"iterations=2"}));
   OverrideOptions deep = override_options(store, {"reward_clipping=-1"});
   deep.iterations = 50;
   EXPECT_NE(error(deep).find("--iterations 50: none of the"), std::string::npos) << error(deep);
