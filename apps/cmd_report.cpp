@@ -17,6 +17,7 @@
 #include "common/printable.h"
 #include "harness/run_plan.h"
 #include "report/figures.h"
+#include "report/foreign_standing.h"
 #include "report/html_report.h"
 #include "report/regression_check.h"
 #include "report/study_report.h"
@@ -228,6 +229,10 @@ int run_report(const Args& args) {
   if (vm.count("check")) {
     const int status = report::check_exit_status(rep.checks());
     (status == 0 ? std::cout : std::cerr) << report::render_check(rep);
+    if (reference) {
+      (status == 0 ? std::cout : std::cerr) << report::foreign_standing_text(
+          report::foreign_standings(results, *reference, opt.score), opt.score);
+    }
     return status;
   }
   return 0;

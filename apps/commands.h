@@ -39,6 +39,9 @@ int run_merge(const Args& args);
 // codelevel export: a store's finished runs as text.
 int run_export(const Args& args);
 
+// codelevel export-scores: a study's per-agent scores and curves in the ecosystem's shapes.
+int run_export_scores(const Args& args);
+
 // codelevel import: exported runs into a store.
 int run_import(const Args& args);
 

@@ -56,7 +56,7 @@ TEST(ConvertCommand, ForeignRunsAreImportedReportedAndCheckedAgainstOurCell) {
       "--run-env Hopper-v4 --steps 2560 --steps-per-iteration 256 --study theirs --out " +
       dir / "conv " + dir / "m0.csv " + dir / "m1.csv");
   ASSERT_EQ(conv.status, 0) << conv.out;
-  EXPECT_NE(conv.out.find("converted 2 file(s), 208 episodes, into 10 iterations"),
+  EXPECT_NE(conv.out.find("converted 2 file(s) as 2 agent(s), 208 episodes, into 10 iterations"),
             std::string::npos)
       << conv.out;
   ASSERT_EQ(codelevel("import " + dir / "conv --into " + dir / "theirs.db").status, 0);
@@ -119,6 +119,22 @@ TEST(ConvertCommand, ForeignRunsAreImportedReportedAndCheckedAgainstOurCell) {
   expect_input_error(codelevel(base + "--paper-table table9 " + dir / "m0.csv"),
                      "--paper-table 'table9': no such paper table");
   expect_input_error(codelevel(base), "no input files");
+  // A Walker2d-v2 cell for a Hopper-v4 file, an empty file, neither budget, a bad --group-by.
+  expect_input_error(
+      codelevel("convert --format monitor --algo ppo --env Walker2d-v2 --implementation x "
+                "--steps 2560 --study s --out " +
+                dir / "bad " + dir / "m0.csv"),
+      "m0.csv: its header's env_id is 'Hopper-v4', another task than --env 'Walker2d-v2'");
+  write_file(dir / "empty.csv", "#{\"t_start\": 0, \"env_id\": \"Hopper-v4\"}\r\nr,l,t\r\n");
+  expect_input_error(codelevel(base + dir / "empty.csv"),
+                     "empty.csv: no episode (an empty log is not a finished run)");
+  expect_input_error(
+      codelevel("convert --format monitor --algo ppo --env Hopper-v2 --implementation x --study "
+                "s --out " +
+                dir / "bad " + dir / "m0.csv"),
+      "--steps (their budget) or --cut-at-steps (the budget compared) is required");
+  expect_input_error(codelevel(base + "--group-by env " + dir / "m0.csv"),
+                     "unknown --group-by 'env'");
   EXPECT_FALSE(std::filesystem::exists(dir / "bad"));
 }
 

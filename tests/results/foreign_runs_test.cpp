@@ -63,7 +63,8 @@ TEST(ForeignRuns, EpisodesAreBinnedByTheirEndStep) {
   EXPECT_EQ(iteration_of, (std::vector<std::int64_t>{0, 0, 2, 2}));
   const std::string late =
       input_error_of([&] { bin_foreign_episodes(eps, 560, 256, "m.csv", iteration_of); });
-  EXPECT_NE(late.find("m.csv: an episode ends at env step 566, after the budget --steps 560"),
+  EXPECT_NE(late.find("m.csv: an episode ends at env step 566, after the budget --steps 560 (a "
+                      "longer run? --cut-at-steps 560 drops the episodes after it)"),
             std::string::npos)
       << late;
 }
@@ -116,7 +117,7 @@ TEST(ForeignRuns, BadFilesAreNamedWithTheirLine) {
             std::string::npos);
   EXPECT_NE(input_error_of([] {
               parse_foreign_format("sb3", "--format");
-            }).find("unknown --format 'sb3' (monitor, cleanrl)"),
+            }).find("unknown --format 'sb3' (monitor, cleanrl, tensorboard, wandb, sb3-progress"),
             std::string::npos);
 }
 
