@@ -9,6 +9,8 @@
 
 #include <fmt/format.h>
 
+#include "report/ablation_claims_section.h"
+#include "report/grid_contrast_section.h"
 #include "report/published_section.h"
 #include "report/registered_hypotheses_section.h"
 #include "report/score_definitions_section.h"
@@ -225,6 +227,20 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
     for (const std::string& line : trust_region_claim_lines(r, false))
       o << "<li>" << html_escape(line) << "</li>\n";
     o << "</ul>\n";
+  }
+  if (!r.ablation_claims.empty()) {
+    o << "<h2>Figure 1's registered claims</h2>\n<p>"
+      << html_escape(ablation_claims_intro(r.ablation_claims))
+      << "</p>\n<ul id=\"ablation-claims\">\n";
+    for (const std::string& line : ablation_claim_lines(r.ablation_claims, false))
+      o << "<li>" << html_escape(line) << "</li>\n";
+    o << "</ul>\n";
+  }
+  if (r.declaration.contrast && !r.contrasts.empty()) {
+    const auto& [key, baseline] = *r.declaration.contrast;
+    o << "<h2>" << html_escape(grid_contrast_heading(key, baseline, r.contrasts)) << "</h2>\n<p>"
+      << html_escape(grid_contrast_intro(baseline, r.options.bootstrap.confidence)) << "</p>\n"
+      << text_table("contrast", grid_contrast_columns(baseline), grid_contrast_rows(r.contrasts));
   }
   if (!r.hypotheses.empty()) {
     o << "<h2>Registered hypotheses (tested on held-out agents)</h2>\n<p>"

@@ -1,4 +1,5 @@
 #include "report/study_report.h"
+
 #include "results/run_identity.h"
 
 #include <algorithm>
@@ -9,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "common/data_path.h"
+#include "report/ablation_tasks.h"
 #include "report/text_format.h"
 #include "stats/hypothesis_tests.h"
 
@@ -471,6 +473,14 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
         if (!a.best.empty()) r.ablations.push_back(std::move(a));
       }
     }
+    if (r.ablation_claims.empty()) {
+      r.ablation_claims = ablation_claims(ablation_tasks(r.summaries, d, fig),
+                                          ablation_toggles(d, fig), options.bootstrap);
+    }
+  }
+  if (r.declaration.contrast) {
+    r.contrasts = grid_contrasts(r.summaries, d, r.declaration.contrast->first,
+                                 r.declaration.contrast->second, options.bootstrap);
   }
 
   // Notes: say where the protocol differs from the paper's.

@@ -10,11 +10,13 @@
 #include <string>
 #include <vector>
 
+#include "report/ablation_claims.h"
 #include "report/ablation_panels.h"
 #include "report/attribution_section.h"
 #include "report/cell_provenance.h"
 #include "report/cell_summary.h"
 #include "report/explained_differences.h"
+#include "report/grid_contrast.h"
 #include "report/learning_curves.h"
 #include "report/metric_comparison.h"
 #include "report/paper_comparison.h"
@@ -119,9 +121,12 @@ struct StudyReport {
   TrustRegionSummary trust_region;      // declared trust_region figure: the paper's Figure 2 claims
   std::vector<StandingCell> standing;   // declared "standing": per cell of its tasks
   std::vector<ClaimCheck> claims;       // the declared claims, per claim per env
-  std::vector<HypothesisResult> hypotheses;  // the registered hypotheses, tested (declared order)
-  std::vector<AblationPanels> ablations;     // per declared ablation figure, algorithm and env
-  std::vector<EnvCurves> learning_curves;    // per env, if declared and the table has <= 10 rows
+  std::vector<HypothesisResult> hypotheses;    // the registered hypotheses, tested (declared order)
+  std::vector<AblationPanels> ablations;       // per declared ablation figure, algorithm and env
+  std::vector<AblationClaim> ablation_claims;  // paper Figure 1's registered claims (first
+                                               // declared ablation figure), every task
+  std::vector<GridContrast> contrasts;         // declared [report] contrast: per algo and task
+  std::vector<EnvCurves> learning_curves;      // per env, if declared and the table has <= 10 rows
   std::optional<AttributionAnalysis> attribution;  // effects of a study with a [design]
   std::vector<std::string> notes;                  // honesty notes, one sentence each
   int compared = 0;    // cells with data (a mean, or excluded) and a paper value

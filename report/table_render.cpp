@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "report/ablation_claims_section.h"
+#include "report/grid_contrast_section.h"
 #include "report/published_section.h"
 #include "report/registered_hypotheses_section.h"
 #include "report/score_definitions_section.h"
@@ -281,6 +283,13 @@ std::string render_markdown(const StudyReport& r, const FigureSet* figures) {
   o << explained_differences_markdown(r);
   o << render_standing_markdown(r);
   o << render_trust_region_markdown(r);
+  o << render_ablation_claims_markdown(r.ablation_claims);
+  if (r.declaration.contrast) {
+    o << "\n"
+      << render_grid_contrast_markdown(r.declaration.contrast->first,
+                                       r.declaration.contrast->second, r.contrasts,
+                                       r.options.bootstrap.confidence);
+  }
   o << render_hypotheses_markdown(r);
 
   if (!r.claims.empty()) {
