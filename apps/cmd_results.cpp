@@ -9,6 +9,7 @@
 #include "common/error.h"
 #include "harness/run_plan.h"
 #include "results/results_export.h"
+#include "results/results_import.h"
 
 namespace po = boost::program_options;
 
@@ -18,7 +19,8 @@ int run_export(const Args& args) {
   po::options_description desc(
       "codelevel export --store S --study NAME [--study NAME2 ...] --out DIR: write the finished\n"
       "and failed runs of the studies as compact text (CSV, gzip) plus their definitions as run;\n"
-      "runs shared by several studies are written once. DIR is replaced whole. No checkpoints;\n"
+      "runs shared by several studies are written once. DIR is replaced whole, in one step: it\n"
+      "must be missing, empty or an earlier export (and not hold the store). No checkpoints;\n"
       "wall times only in timing.csv. Format: reference/results/README.md");
   std::string store, out;
   std::vector<std::string> studies;

@@ -1,17 +1,14 @@
-// `codelevel export` and `codelevel import`: a store's results as compact, diffable text (format
-// in reference/results/README.md), so results can be reviewed in a diff, shipped with the code
-// and rebuilt into a store on any machine. Export writes the finished and failed runs of the named
-// studies (no checkpoints, no pending runs; wall times apart in timing.csv); import loads such a
-// directory into a store in one transaction, never touching runs that are already there and
-// identical, and refusing conflicting duplicates as `merge` does.
+// `codelevel export`: a store's results as compact, diffable text (format in
+// reference/results/README.md), so results can be reviewed in a diff, shipped with the code and
+// rebuilt into a store on any machine (results/results_import.h). Export writes the finished and
+// failed runs of the named studies (no checkpoints, no pending runs; wall times apart in
+// timing.csv).
 #pragma once
 
-#include <filesystem>
-#include <functional>
 #include <string>
 #include <vector>
 
-#include "results/study_design.h"
+#include "results/output_directory.h"
 
 namespace codelevel::results {
 
@@ -22,30 +19,12 @@ struct ExportSummary {
   int iterations = 0;  // iteration rows written
 };
 
-// Writes the finished and failed runs of `studies` in the store at `store_path` to `out_dir`
-// (replacing its previous content atomically). Throws InputError naming a missing store or study.
+// Writes the finished and failed runs of `studies` in the store at `store_path` to `out_dir`,
+// replacing an earlier results directory there in one step (results/output_directory.h). Throws
+// InputError naming a missing store or study, or an `out_dir` that is anything but missing, empty
+// or an earlier results directory, or that holds the store; FileWriteError if a file cannot be
+// written (nothing is left of the new directory then).
 ExportSummary export_results(const std::string& store_path, const std::vector<std::string>& studies,
                              const std::string& out_dir);
-
-// Writes a results directory whole: `fill` writes into out_dir.partial, which then replaces
-// out_dir (an earlier out_dir is kept until the swap); throws InputError if it cannot be created.
-void replace_directory(const std::string& out_dir,
-                       const std::function<void(const std::filesystem::path& partial)>& fill);
-
-// What an import did.
-struct ImportSummary {
-  int studies_added = 0;   // study definitions new to the store
-  int runs_added = 0;      // runs new to the store
-  int runs_identical = 0;  // runs already there with the same results (left untouched)
-  int runs_replaced = 0;   // pending/running store runs replaced by a finished/failed copy
-};
-
-// Loads an exported directory into the store at `store_path` (created if missing). Everything is
-// validated before anything is written; a malformed file, a run whose finished copy in the store
-// differs, or a study whose stored definition differs is an InputError and the store is left as
-// it was (a store created by this import is removed). `check` validates the design factors of the
-// study definitions as parse_study does (results/study_design.h).
-ImportSummary import_results(const std::string& dir, const std::string& store_path,
-                             const ConfigValueCheck& check = {});
 
 }  // namespace codelevel::results

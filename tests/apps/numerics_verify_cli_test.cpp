@@ -13,6 +13,7 @@
 #include "common/numerics_version.h"
 #include "harness/numerics_verify.h"
 #include "results/results_export.h"
+#include "results/results_import.h"
 #include "results/store.h"
 
 namespace codelevel::harness {

@@ -11,6 +11,7 @@
 #include "common/numerics_version.h"
 #include "harness/run_plan.h"
 #include "results/results_export.h"
+#include "results/results_import.h"
 #include "results/run_records.h"
 #include "results/run_update.h"
 #include "results/store.h"
