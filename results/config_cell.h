@@ -7,6 +7,7 @@
 // algos/train_config.h) fits any value that no configuration of the same study sets explicitly.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,10 +26,16 @@ struct RunConfig {
   std::string env;    // its env
 };
 
+// The configuration layer's own reading of a configuration text, for the caller that can resolve
+// one (the command passes config_hash(parse_config_toml(text, source)), algos/train_config.h):
+// its hash, or an InputError naming `source` if it is no valid configuration.
+using ConfigHashOf = std::function<std::string(const std::string& text, const std::string& source)>;
+
 // Checks the text of DIR/configs/<hash>.toml; throws InputError naming `source` (and the line)
-// unless it hashes to `hash`, is TOML and sets algo and env as strings.
+// unless it hashes to `hash`, is TOML and sets algo and env as strings, and, given `hash_of`,
+// unless the configuration it reads hashes to `hash` too (the text is canonical and valid).
 RunConfig check_run_config(const std::string& text, const std::string& hash,
-                           const std::string& source);
+                           const std::string& source, const ConfigHashOf& hash_of = {});
 
 // Whether the configuration value `node` is what the --set text `text` sets (a grid value or
 // study `set` value): booleans true/1 and false/0, numbers by value, strings as text, integer

@@ -67,6 +67,10 @@ std::vector<fs::path> ResultsDir::files_in(const fs::path& relative,
   std::vector<fs::path> out;
   for (const auto& e : fs::directory_iterator(d)) {
     if (e.path().extension() != extension) continue;
+    const std::string name = e.path().filename().string();
+    if (const std::string p = plain_text_problem(name); !p.empty()) {
+      throw InputError("results: the file name " + shown(e.path()) + " " + p);
+    }
     out.push_back(*file(relative / e.path().filename()));
   }
   std::sort(out.begin(), out.end());

@@ -151,7 +151,12 @@ std::map<std::string, ImportedStudy> read_studies(const ResultsDir& dir,
   std::map<std::string, ImportedStudy> studies;
   for (const fs::path& f : dir.files_in("studies", ".toml")) {
     const std::string text = read_maybe_gzip(f.string());
-    ImportedStudy s{parse_study(text, f.string(), check), "", {}};
+    ImportedStudy s;
+    try {
+      s.study = parse_study(text, f.string(), check);
+    } catch (const InputError& e) {  // its messages quote values as they are
+      throw InputError(escaped_text(e.what()));
+    }
     check_plain_toml(toml::parse(text, f.string()), f.string(), "");
     if (!is_study_name(s.study.name)) {
       throw InputError(escaped_text(f.string()) + ": study name " + q(s.study.name) +
@@ -171,7 +176,8 @@ std::map<std::string, ImportedStudy> read_studies(const ResultsDir& dir,
 
 // Reads and checks runs.csv and the configurations of our runs.
 std::map<std::string, ImportedRun> read_runs(const ResultsDir& dir,
-                                             std::map<std::string, RunConfig>& configs) {
+                                             std::map<std::string, RunConfig>& configs,
+                                             const ConfigHashOf& hash_of) {
   std::map<std::string, ImportedRun> runs;
   const CsvTable rt = read_table(dir, "runs.csv", true);
   const int c_id = rt.column("run_id"), c_algo = rt.column("algo"), c_env = rt.column("env"),
@@ -238,7 +244,7 @@ std::map<std::string, ImportedRun> read_runs(const ResultsDir& dir,
         }
         found = configs
                     .emplace(r.config_hash, check_run_config(read_maybe_gzip(cfg->string()),
-                                                             r.config_hash, cfg->string()))
+                                                             r.config_hash, cfg->string(), hash_of))
                     .first;
       }
       const RunConfig& c = found->second;
@@ -477,11 +483,11 @@ void insert_run(const Db& db, const ImportedRun& r) {
 }  // namespace
 
 ImportSummary import_results(const std::string& dir_text, const std::string& store_path,
-                             const ConfigValueCheck& check) {
+                             const ConfigValueCheck& check, const ConfigHashOf& hash_of) {
   const ResultsDir dir(dir_text);
   const std::map<std::string, ImportedStudy> studies = read_studies(dir, check);
   std::map<std::string, RunConfig> configs;  // config hash -> configuration
-  std::map<std::string, ImportedRun> runs = read_runs(dir, configs);
+  std::map<std::string, ImportedRun> runs = read_runs(dir, configs, hash_of);
   const std::vector<Member> members = read_members(dir, studies, runs, configs);
   read_rows(dir, runs);
   std::vector<CellMember> cell_members;

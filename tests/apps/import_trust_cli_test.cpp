@@ -422,6 +422,20 @@ TEST_F(ImportTrust, ControlCharactersAndNonUtf8AreRefusedAndNeverEchoedRaw) {
   r = import_into(dir_ / "d.db");
   expect_input_error(r, "the value of 'description' 'tiny \\x1b[2J study' holds the control");
   EXPECT_EQ(r.out.find('\x1b'), std::string::npos);
+  // A study file whose name holds one, and a study name the study check quotes.
+  fs::remove_all(x());
+  fs::copy(*base_ / "clean", x(), fs::copy_options::recursive);
+  fs::rename(x() + "/studies/ex.toml", x() + "/studies/e\x1bx.toml");
+  r = import_into(dir_ / "d.db");
+  expect_input_error(r, "the file name '");
+  EXPECT_EQ(r.out.find('\x1b'), std::string::npos);
+  fs::rename(x() + "/studies/e\x1bx.toml", x() + "/studies/ex.toml");
+  def = read_file(x() + "/studies/ex.toml");
+  def.replace(def.find("name = \"ex\""), 11, "name = \"e\\u001bx\"");
+  write_file(x() + "/studies/ex.toml", def);
+  r = import_into(dir_ / "d.db");
+  expect_input_error(r, "e\\x1bx");
+  EXPECT_EQ(r.out.find('\x1b'), std::string::npos);
   // A line feed in a description is text a sweep accepts (the report shows it), so it imports.
   def = read_file(*base_ / "clean/studies/ex.toml");
   def.replace(def.find("tiny test study"), 15, "two\\nlines");
