@@ -1,12 +1,11 @@
 #include "harness/numerics_record.h"
 
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "common/atomic_file.h"
 #include "common/error.h"
 
 namespace codelevel::harness {
@@ -77,22 +76,7 @@ NumericsEquivalence record_numerics_equivalence(const std::string& path,
   text += "\n[[equivalent]]\nversion = " + toml_string(entry.version) +
           "\nsame_as = " + toml_string(entry.same_as) + "\nproof = " + toml_string(entry.proof) +
           "\n";
-  const std::string tmp = path + ".recording";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      const std::string why = std::strerror(errno);
-      std::filesystem::remove(tmp, ec);
-      throw InputError("equivalence file '" + path + "': cannot write '" + tmp + "': " + why);
-    }
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const std::string why = std::strerror(errno);
-    std::filesystem::remove(tmp, ec);
-    throw InputError("equivalence file '" + path + "': cannot replace it: " + why);
-  }
+  write_file_atomically(path, text);  // FileWriteError naming the file if it cannot be written
   const auto back = load_numerics_equivalences(path);
   if (canonical_numerics_version(entry.version, back) != entry.same_as) {
     throw InputError("equivalence file '" + path + "': the recorded entry does not read back");
