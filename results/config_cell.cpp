@@ -41,7 +41,7 @@ std::string q(const std::string& text) { return "'" + escaped_text(text) + "'"; 
 }  // namespace
 
 RunConfig check_run_config(const std::string& text, const std::string& hash,
-                           const std::string& source, const ConfigHashOf& hash_of) {
+                           const std::string& source, const ConfigReader& reader) {
   char digest[20];
   std::snprintf(digest, sizeof digest, "%016llx", static_cast<unsigned long long>(fnv1a64(text)));
   if (hash != digest) {
@@ -63,15 +63,19 @@ RunConfig check_run_config(const std::string& text, const std::string& hash,
   }
   c.algo = algo->get();
   c.env = env->get();
-  if (hash_of) {
-    std::string read;
+  if (reader) {
+    ConfigReading read;
     try {
-      read = hash_of(text, source);
+      read = reader(text, source);
+      c.table = toml::parse(read.values, source);
     } catch (const InputError& e) {
       throw InputError(escaped_text(e.what()));
+    } catch (const toml::parse_error& e) {
+      throw InputError(source + ": the configuration layer's values are no TOML: " +
+                       escaped_text(std::string(e.description())));
     }
-    if (read != hash) {
-      throw InputError(source + ": the configuration it sets hashes to " + escaped_text(read) +
+    if (read.hash != hash) {
+      throw InputError(source + ": the configuration it sets hashes to " + escaped_text(read.hash) +
                        ", not to its name " + q(hash) + " (its text is not the canonical form)");
     }
   }

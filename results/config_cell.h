@@ -3,8 +3,9 @@
 // config_hash computes it) and parse as TOML with its algo and env; the cell a run is listed in
 // must be the cell of its study that its configuration is: the cell's algorithm and task, each of
 // its grid (or design) values, the study's `set` values and its budget. The results layer cannot
-// resolve presets (algos/), so a late key that a configuration omits (it holds its default,
-// algos/train_config.h) fits any value that no configuration of the same study sets explicitly.
+// resolve configurations (algos/): without a ConfigReader from the caller, a late key that a
+// configuration omits (it holds its default, algos/train_config.h) fits any value that no
+// configuration of the same study sets explicitly.
 #pragma once
 
 #include <functional>
@@ -21,21 +22,30 @@ namespace codelevel::results {
 // One parsed configuration.
 struct RunConfig {
   std::string text;   // as in the file (runs.config_toml)
-  toml::table table;  // parsed
+  toml::table table;  // parsed (with a ConfigReader: every key)
   std::string algo;   // its algo
   std::string env;    // its env
 };
 
-// The configuration layer's own reading of a configuration text, for the caller that can resolve
-// one (the command passes config_hash(parse_config_toml(text, source)), algos/train_config.h):
-// its hash, or an InputError naming `source` if it is no valid configuration.
-using ConfigHashOf = std::function<std::string(const std::string& text, const std::string& source)>;
+// The configuration layer's reading of a configuration text (for the caller that can resolve one,
+// algos/train_config.h): the hash of the configuration it sets (config_hash(parse_config_toml))
+// and every key's value as TOML, the late keys that the canonical text omits at their defaults
+// included (to_toml + late_keys_at_default).
+struct ConfigReading {
+  std::string hash;
+  std::string values;
+};
+
+// Reads `text`; throws InputError naming `source` if it is no valid configuration.
+using ConfigReader =
+    std::function<ConfigReading(const std::string& text, const std::string& source)>;
 
 // Checks the text of DIR/configs/<hash>.toml; throws InputError naming `source` (and the line)
-// unless it hashes to `hash`, is TOML and sets algo and env as strings, and, given `hash_of`,
-// unless the configuration it reads hashes to `hash` too (the text is canonical and valid).
+// unless it hashes to `hash`, is TOML and sets algo and env as strings, and, given `reader`,
+// unless the configuration it sets hashes to `hash` too (the text is valid and canonical). With a
+// reader, the configuration's table holds every key (cells are then matched exactly).
 RunConfig check_run_config(const std::string& text, const std::string& hash,
-                           const std::string& source, const ConfigHashOf& hash_of = {});
+                           const std::string& source, const ConfigReader& reader = {});
 
 // Whether the configuration value `node` is what the --set text `text` sets (a grid value or
 // study `set` value): booleans true/1 and false/0, numbers by value, strings as text, integer

@@ -177,7 +177,7 @@ std::map<std::string, ImportedStudy> read_studies(const ResultsDir& dir,
 // Reads and checks runs.csv and the configurations of our runs.
 std::map<std::string, ImportedRun> read_runs(const ResultsDir& dir,
                                              std::map<std::string, RunConfig>& configs,
-                                             const ConfigHashOf& hash_of) {
+                                             const ConfigReader& reader) {
   std::map<std::string, ImportedRun> runs;
   const CsvTable rt = read_table(dir, "runs.csv", true);
   const int c_id = rt.column("run_id"), c_algo = rt.column("algo"), c_env = rt.column("env"),
@@ -244,7 +244,7 @@ std::map<std::string, ImportedRun> read_runs(const ResultsDir& dir,
         }
         found = configs
                     .emplace(r.config_hash, check_run_config(read_maybe_gzip(cfg->string()),
-                                                             r.config_hash, cfg->string(), hash_of))
+                                                             r.config_hash, cfg->string(), reader))
                     .first;
       }
       const RunConfig& c = found->second;
@@ -483,11 +483,11 @@ void insert_run(const Db& db, const ImportedRun& r) {
 }  // namespace
 
 ImportSummary import_results(const std::string& dir_text, const std::string& store_path,
-                             const ConfigValueCheck& check, const ConfigHashOf& hash_of) {
+                             const ConfigValueCheck& check, const ConfigReader& reader) {
   const ResultsDir dir(dir_text);
   const std::map<std::string, ImportedStudy> studies = read_studies(dir, check);
   std::map<std::string, RunConfig> configs;  // config hash -> configuration
-  std::map<std::string, ImportedRun> runs = read_runs(dir, configs, hash_of);
+  std::map<std::string, ImportedRun> runs = read_runs(dir, configs, reader);
   const std::vector<Member> members = read_members(dir, studies, runs, configs);
   read_rows(dir, runs);
   std::vector<CellMember> cell_members;

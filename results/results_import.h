@@ -26,9 +26,10 @@ struct ImportSummary {
 // store differs in any table, or a study whose stored definition differs is an InputError naming
 // the file and line, and the store is left as it was (a store created by this import is
 // removed). `check` validates the design factors of the study definitions as parse_study does
-// (results/study_design.h); `hash_of`, if given, reads each configuration as the configuration
-// layer does, which must give its hash (results/config_cell.h).
+// (results/study_design.h); `reader`, if given, reads each configuration as the configuration
+// layer does: it must give the configuration's hash, and its values decide the cell exactly
+// (results/config_cell.h).
 ImportSummary import_results(const std::string& dir, const std::string& store_path,
-                             const ConfigValueCheck& check = {}, const ConfigHashOf& hash_of = {});
+                             const ConfigValueCheck& check = {}, const ConfigReader& reader = {});
 
 }  // namespace codelevel::results

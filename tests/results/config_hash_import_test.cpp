@@ -1,7 +1,8 @@
 // Import with the configuration layer's reading of each configuration (results/config_cell.h's
-// ConfigHashOf, config_hash(parse_config_toml(text))): a configuration whose text hashes to its
-// name but is not the canonical text of the configuration it sets is refused, and every shipped
-// configuration passes.
+// ConfigReader: config_hash(parse_config_toml(text)) and every key's value): a configuration
+// whose text hashes to its name but is not the canonical text of the configuration it sets is
+// refused, a late key at its default decides the cell exactly, and every shipped configuration
+// passes.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -31,9 +32,10 @@ using testing::read_file;
 using testing::TempDir;
 using testing::write_file;
 
-// The configuration layer's hash of a configuration text.
-std::string layer_hash(const std::string& text, const std::string& source) {
-  return config_hash(parse_config_toml(text, source));
+// The configuration layer's reading of a configuration text.
+ConfigReading layer_reading(const std::string& text, const std::string& source) {
+  const TrainConfig c = parse_config_toml(text, source);
+  return {config_hash(c), to_toml(c) + late_keys_at_default(c)};
 }
 
 // Exports a store holding ppo #0 of a tiny study, finished after 3 iterations, to DIR/out.
@@ -58,7 +60,7 @@ std::string export_one_run(const TempDir& dir) {
   return plan[0].run_id;
 }
 
-TEST(ConfigHashImport, NonCanonicalConfigurationTextIsRefusedByTheLayersHash) {
+TEST(ConfigHashImport, NonCanonicalConfigurationTextIsRefusedByTheLayersReading) {
   TempDir dir;
   const std::string id = export_one_run(dir);
   const std::string hash = id.substr(0, 16);
@@ -93,14 +95,37 @@ TEST(ConfigHashImport, NonCanonicalConfigurationTextIsRefusedByTheLayersHash) {
   // The results layer alone cannot tell; the configuration layer can.
   EXPECT_EQ(input_error_of([&] { import_results(dir / "out", dir / "a.db"); }), "");
   const std::string e =
-      input_error_of([&] { import_results(dir / "out", dir / "b.db", {}, layer_hash); });
+      input_error_of([&] { import_results(dir / "out", dir / "b.db", {}, layer_reading); });
   EXPECT_NE(e.find(std::string(forged) + ".toml: the configuration it sets hashes to " + hash),
             std::string::npos)
       << e;
   EXPECT_FALSE(fs::exists(dir / "b.db"));
 }
 
-TEST(ConfigHashImport, ShippedConfigurationsPassTheLayersHash) {
+TEST(ConfigHashImport, ALateKeyAtItsDefaultDecidesTheCellExactly) {
+  const std::string text = to_toml(resolve_config("trpo", "Walker2d-v2", {}));
+  ASSERT_EQ(text.find("sigma_as_variance"), std::string::npos);  // omitted at its default
+  char hash[20];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(fnv1a64(text)));
+  Study s = parse_study(
+      "name = \"g\"\ndescription = \"d\"\nagents = 1\nsteps = 999424\nenvs = [\"Walker2d-v2\"]\n"
+      "algos = [\"trpo\"]\n[[grid]]\nkey = \"sigma_as_variance\"\nvalues = [false, true]\n",
+      "g.toml");
+  const Cell on{"trpo", "Walker2d-v2", {{"sigma_as_variance", "true"}}};
+  const Cell off{"trpo", "Walker2d-v2", {{"sigma_as_variance", "false"}}};
+  // Alone, the results layer cannot tell which value the omitted key holds.
+  const RunConfig guessed = check_run_config(text, hash, "c.toml");
+  EXPECT_EQ(StudyCellFit(s, {&guessed}).mismatch(guessed, on), "");
+  // The configuration layer's values can.
+  const RunConfig read = check_run_config(text, hash, "c.toml", layer_reading);
+  const StudyCellFit fit(s, {&read});
+  EXPECT_EQ(fit.mismatch(read, off), "");
+  EXPECT_NE(fit.mismatch(read, on).find("has sigma_as_variance = 'false', the cell 'true'"),
+            std::string::npos)
+      << fit.mismatch(read, on);
+}
+
+TEST(ConfigHashImport, ShippedConfigurationsPassTheLayersReading) {
   int checked = 0;
   for (const auto& e : fs::recursive_directory_iterator(data_path("reference/results"))) {
     if (e.path().parent_path().filename() != "configs" || e.path().extension() != ".toml") {
@@ -108,7 +133,7 @@ TEST(ConfigHashImport, ShippedConfigurationsPassTheLayersHash) {
     }
     const std::string path = e.path().string();
     EXPECT_EQ(input_error_of([&] {
-                check_run_config(read_file(path), e.path().stem().string(), path, layer_hash);
+                check_run_config(read_file(path), e.path().stem().string(), path, layer_reading);
               }),
               "")
         << path;
