@@ -25,6 +25,15 @@ struct StudyTotal {
   int complete_cells = 0;    // cells whose every planned run finished or failed
 };
 
+// "8/12 cells complete, 788/960 agents finished[, 3 failed]": the study against its plan.
+std::string progress_text(const StudyTotal& t) {
+  std::string s = std::to_string(t.complete_cells) + "/" + std::to_string(t.cells) +
+                  " cells complete, " + std::to_string(t.runs.finished) + "/" +
+                  std::to_string(t.runs.planned) + " agents finished";
+  if (t.runs.failed > 0) s += ", " + std::to_string(t.runs.failed) + " failed";
+  return s;
+}
+
 // Sums a study's cells.
 StudyTotal study_total(const std::vector<results::CellStatus>& cells) {
   StudyTotal t;
@@ -82,13 +91,13 @@ int run_status(const Args& args) {
   if (summary) {
     int width = 5;
     for (const auto& name : order) width = std::max<int>(width, static_cast<int>(name.size()));
-    std::printf("store %s\n  %-*s %7s %8s %6s %7s %7s %6s   cells complete\n", store.c_str(), width,
+    std::printf("store %s\n  %-*s %7s %8s %6s %7s %7s %6s   progress\n", store.c_str(), width,
                 "study", "planned", "finished", "failed", "running", "pending", "absent");
     for (const auto& name : order) {
       const StudyTotal t = study_total(by_study[name]);
-      std::printf("  %-*s %7d %8d %6d %7d %7d %6d   %d/%d\n", width, name.c_str(), t.runs.planned,
+      std::printf("  %-*s %7d %8d %6d %7d %7d %6d   %s\n", width, name.c_str(), t.runs.planned,
                   t.runs.finished, t.runs.failed, t.runs.running, t.runs.pending, t.runs.absent,
-                  t.complete_cells, t.cells);
+                  progress_text(t).c_str());
     }
   }
   for (const auto& name : summary ? std::vector<std::string>() : order) {
@@ -103,9 +112,9 @@ int run_status(const Args& args) {
                   c.failed, c.running, c.pending, c.absent);
     }
     const StudyTotal t = study_total(study_cells);
-    std::printf("  %-*s %7d %8d %6d %7d %7d %6d   %d/%d cells complete\n", width, "total",
-                t.runs.planned, t.runs.finished, t.runs.failed, t.runs.running, t.runs.pending,
-                t.runs.absent, t.complete_cells, t.cells);
+    std::printf("  %-*s %7d %8d %6d %7d %7d %6d   %s\n", width, "total", t.runs.planned,
+                t.runs.finished, t.runs.failed, t.runs.running, t.runs.pending, t.runs.absent,
+                progress_text(t).c_str());
   }
   for (const auto& name : order) {
     const int stale = results::superseded_runs(s, name);
@@ -116,8 +125,8 @@ int run_status(const Args& args) {
   }
   std::printf(
       "(running = in flight or killed; a sweep resumes it from its last checkpoint;\n"
-      " absent = planned by the study but not in this store: not swept yet (sweep --only-agents,\n"
-      " --only-envs) or in another shard's store)\n");
+      " absent = planned by the study (its agents per cell) but not in this store: not swept yet\n"
+      " (sweep --only-agents, --only-envs), in another shard's store, or not exported)\n");
   if (runs) {
     for (const auto& r : results::run_rows(s, study)) {
       std::printf("%s %s#%d seed %llu %s %d it %.1f s %s %s%s\n", r.study.c_str(), r.cell.c_str(),

@@ -1,8 +1,67 @@
 #include "results/store_status.h"
 
+#include <algorithm>
+#include <map>
+#include <optional>
+
+#include "results/cell.h"
 #include "results/store_connection.h"
+#include "results/study.h"
 
 namespace codelevel::results {
+namespace {
+
+// The stored definition of `study`, or none when the store has none that parses.
+std::optional<Study> stored_definition(const Db& db, const std::string& study) {
+  Stmt d(db, "SELECT definition FROM studies WHERE name = ?");
+  d.bind(1, study);
+  if (!d.step()) return std::nullopt;
+  try {
+    return parse_study(d.text(0), "store study '" + study + "'");
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+// The cells of one study in `rows` completed by its plan: each counted at least at the
+// definition's agents per cell (the missing ones absent), the plan's cells without a row added,
+// plan order first.
+std::vector<CellStatus> against_plan(std::vector<CellStatus> rows, const Study& plan) {
+  std::map<std::string, std::size_t> index;
+  const std::vector<Cell> cells = study_cells(plan);
+  for (std::size_t i = 0; i < cells.size(); ++i) index.emplace(cell_string(cells[i]), i);
+  std::vector<std::optional<CellStatus>> ordered(cells.size());
+  std::vector<CellStatus> extra;
+  for (CellStatus& c : rows) {
+    const auto it = index.find(c.cell);
+    if (it == index.end()) {
+      extra.push_back(std::move(c));
+      continue;
+    }
+    if (c.planned < plan.agents) {
+      c.absent += plan.agents - c.planned;
+      c.planned = plan.agents;
+    }
+    ordered[it->second] = std::move(c);
+  }
+  std::vector<CellStatus> out;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    if (ordered[i]) {
+      out.push_back(std::move(*ordered[i]));
+      continue;
+    }
+    CellStatus c;
+    c.study = plan.name;
+    c.cell = cell_string(cells[i]);
+    c.planned = plan.agents;
+    c.absent = plan.agents;
+    out.push_back(std::move(c));
+  }
+  for (CellStatus& c : extra) out.push_back(std::move(c));
+  return out;
+}
+
+}  // namespace
 
 std::vector<CellStatus> cell_status(const Store& store, const std::string& study) {
   const Db& db = store_connection(store);
@@ -26,7 +85,19 @@ std::vector<CellStatus> cell_status(const Store& store, const std::string& study
     c.absent = static_cast<int>(s.int64(8));
     out.push_back(std::move(c));
   }
-  return out;
+  // Each study's cells against its plan, studies in the order the rows gave them.
+  std::vector<CellStatus> planned;
+  for (std::size_t i = 0; i < out.size();) {
+    std::size_t j = i;
+    while (j < out.size() && out[j].study == out[i].study) ++j;
+    std::vector<CellStatus> rows(out.begin() + static_cast<std::ptrdiff_t>(i),
+                                 out.begin() + static_cast<std::ptrdiff_t>(j));
+    const std::optional<Study> plan = stored_definition(db, out[i].study);
+    if (plan) rows = against_plan(std::move(rows), *plan);
+    planned.insert(planned.end(), rows.begin(), rows.end());
+    i = j;
+  }
+  return planned;
 }
 
 std::vector<RunStatusRow> run_rows(const Store& store, const std::string& study) {

@@ -1,6 +1,8 @@
-// Progress of the studies in a store, per cell (`codelevel status`): planned runs from
-// study_runs, and how many of them are finished, failed, running, pending, or not in this store
-// (e.g. another shard's).
+// Progress of the studies in a store, per cell (`codelevel status`): the runs the study's plan
+// holds (its definition as run: every cell x its agents per cell; a store made by import holds
+// study_runs rows only for the runs it was given, so the plan is read from the definition, not
+// counted from those rows), and how many of them are finished, failed, running, pending, or not
+// in this store (not swept yet, another shard's, or not exported).
 #pragma once
 
 #include <string>
@@ -15,7 +17,7 @@ namespace codelevel::results {
 struct CellStatus {
   std::string study;
   std::string cell;
-  int planned = 0;
+  int planned = 0;  // the study's agents per cell (or more, if study_runs lists more)
   int finished = 0;
   int failed = 0;
   int running = 0;  // running, or interrupted by kill -9 (resumes on the next sweep)
@@ -32,7 +34,8 @@ struct RunStatusRow {
   double seconds = 0.0;
 };
 
-// Per-cell counts of `study` (every study if empty), in plan order.
+// Per-cell counts of `study` (every study if empty), in plan order; a cell of the plan with no
+// row in study_runs is counted with every agent absent.
 std::vector<CellStatus> cell_status(const Store& store, const std::string& study);
 
 // Every run of `study`'s current plan that is in the store, in plan order.

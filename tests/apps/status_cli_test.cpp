@@ -1,6 +1,8 @@
 // `codelevel status`: each study's table is as wide as its own cells (a study with long cell
 // names does not widen another's), --summary prints one line per study, and "absent" counts the
-// planned runs that are not in the store (here: not swept yet, sweep --only-agents).
+// planned runs that are not in the store (here: not swept yet, sweep --only-agents); a store made
+// by import counts against the study's plan (its agents per cell), not against the runs it was
+// given, so an unfinished study is not called complete.
 #include <gtest/gtest.h>
 
 #include <sstream>
@@ -57,19 +59,50 @@ TEST(StatusCommand, EachStudyHasItsOwnWidthAndSummaryHasOneLinePerStudy) {
   const std::string long_row = line_starting(
       all.out, "  ppo/Hopper-v2/observation_normalization=false/push_terminal_observation=true ");
   EXPECT_NE(long_row, "") << all.out;
-  EXPECT_NE(all.out.find("absent = planned by the study but not in this store: not swept yet"),
-            std::string::npos)
+  EXPECT_NE(
+      all.out.find("absent = planned by the study (its agents per cell) but not in this store"),
+      std::string::npos)
       << all.out;
 
   const auto summary = codelevel("status --store " + store + " --summary");
   ASSERT_EQ(summary.status, 0) << summary.out;
-  EXPECT_EQ(line_starting(summary.out, "  long "),
-            "  long        2        2      0       0       0      0   2/2")
+  EXPECT_EQ(
+      line_starting(summary.out, "  long "),
+      "  long        2        2      0       0       0      0   2/2 cells complete, 2/2 agents "
+      "finished")
       << summary.out;
-  EXPECT_EQ(line_starting(summary.out, "  short "),
-            "  short       2        1      0       0       0      1   0/1")
+  EXPECT_EQ(
+      line_starting(summary.out, "  short "),
+      "  short       2        1      0       0       0      1   0/1 cells complete, 1/2 agents "
+      "finished")
       << summary.out;
   EXPECT_EQ(summary.out.find("ppo/Hopper-v2"), std::string::npos) << summary.out;
+}
+
+// The shipped store's case (issue 36, item 6): an export holds only the finished runs, so an
+// imported store's study_runs lists 1 of a cell's 3 agents and used to say "1/1 cells complete".
+TEST(StatusCommand, AnImportedUnfinishedStudyCountsAgainstItsPlan) {
+  TempDir dir;
+  write_file(dir / "s.toml", tiny_study("s", 3, 768, "\"ppo\", \"trpo\""));
+  ASSERT_EQ(codelevel("sweep --study " + dir / "s.toml --only-agents 1 --store " + dir / "a.db -q")
+                .status,
+            0);
+  ASSERT_EQ(codelevel("export --store " + dir / "a.db --study s --out " + dir / "x").status, 0);
+  ASSERT_EQ(codelevel("import " + dir / "x --into " + dir / "b.db").status, 0);
+  const auto st = codelevel("status --store " + dir / "b.db");
+  ASSERT_EQ(st.status, 0) << st.out;
+  EXPECT_EQ(line_starting(st.out, "  ppo/Hopper-v2 "),
+            "  ppo/Hopper-v2        3        1      0       0       0      2")
+      << st.out;
+  EXPECT_EQ(line_starting(st.out, "  total "),
+            "  total                6        2      0       0       0      4   0/2 cells complete, "
+            "2/6 agents finished")
+      << st.out;
+  const auto summary = codelevel("status --store " + dir / "b.db --summary");
+  EXPECT_EQ(line_starting(summary.out, "  s "),
+            "  s           6        2      0       0       0      4   0/2 cells complete, 2/6 "
+            "agents finished")
+      << summary.out;
 }
 
 }  // namespace
