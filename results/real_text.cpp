@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
 #include "results/csv_text.h"
 
@@ -17,16 +18,19 @@ void bind_real(Stmt& s, int i, double v) {
 
 std::string real_text(double v) { return exact_number(v == 0.0 ? 0.0 : v); }
 
-std::string stored_real_text(const Stmt& s, int c) {
-  const int type = sqlite3_column_type(s.get(), c);
-  if (type == SQLITE_NULL) return "NULL";
-  if (type != SQLITE_TEXT) return real_text(s.real(c));
+double stored_real(const Stmt& s, int c) {
+  if (sqlite3_column_type(s.get(), c) != SQLITE_TEXT) return s.real(c);
   const std::string t = s.text(c);
   double v = 0;
-  if (parse_exact_number(t, v)) return real_text(v);
+  if (parse_exact_number(t, v)) return v;
   char* end = nullptr;
   v = std::strtod(t.c_str(), &end);
-  return !t.empty() && end == t.c_str() + t.size() ? real_text(v) : "text '" + t + "'";
+  return !t.empty() && end == t.c_str() + t.size() ? v : std::numeric_limits<double>::quiet_NaN();
+}
+
+std::string stored_real_text(const Stmt& s, int c) {
+  if (sqlite3_column_type(s.get(), c) == SQLITE_NULL) return "NULL";
+  return real_text(stored_real(s, c));
 }
 
 }  // namespace codelevel::results

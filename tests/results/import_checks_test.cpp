@@ -4,6 +4,7 @@
 // columns (whole directories: tests/apps/import_trust_cli_test.cpp).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 
 #include "common/error.h"
@@ -166,6 +167,10 @@ TEST(RealText, NanIsStoredAsTextAndReadBack) {
   std::vector<std::string> got;
   while (q.step()) got.push_back(stored_real_text(q, 0));
   EXPECT_EQ(got, (std::vector<std::string>{"1.5", "0", "inf", "nan", "-nan"}));
+  Stmt t(db, "SELECT v FROM t WHERE rowid = 4");
+  ASSERT_TRUE(t.step());
+  EXPECT_TRUE(std::isnan(stored_real(t, 0)));
+  EXPECT_EQ(t.real(0), 0.0);  // what sqlite3_column_double makes of the text
 }
 
 }  // namespace
