@@ -27,10 +27,12 @@ const char* place_text(PublishedPlace p) {
 
 }  // namespace
 
-std::string published_intro(const StudyReport&) {
+std::string published_intro(const StudyReport& r) {
   return "Numbers that other implementations publish for these tasks "
          "(reference/published/other-implementations.toml), beside this report's agents under the "
-         "score definition nearest to each source's metric: mean [95% CI] (n). Their protocols "
+         "score definition nearest to each source's metric: mean [" +
+         fmt::format("{:g}", r.options.bootstrap.confidence * 100.0) +
+         "% CI] (n). Their protocols "
          "differ from ours and from the paper's (task versions, seeds, budget, evaluation, their "
          "own code-level choices), and their sd over a few seeds is no CI of their mean, so a row "
          "is context, not a test: the last column says only where their mean lies against our "

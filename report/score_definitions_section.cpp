@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "report/text_format.h"
 
 namespace codelevel::report {
@@ -11,7 +13,8 @@ std::string score_definitions_intro(const StudyReport& r) {
              "The paper does not state its per-agent score. The same agents under each "
              "definition: final5 (mean of the last 5 iterations' mean episode return), max (the "
              "best iteration's mean episode return), last100 (mean return of the last 100 "
-             "episodes); mean [95% CI] (n)") +
+             "episodes); mean [") +
+         fmt::format("{:g}", r.options.bootstrap.confidence * 100.0) + "% CI] (n)" +
          (r.paper ? ", and the verdict against the paper's CI" : "") + ".";
 }
 

@@ -262,8 +262,13 @@ std::vector<std::optional<stats::PaperCell>> paper_cells(const StudyReport& r) {
 
 std::string StudyReport::summary_line() const {
   if (!paper) return "No paper table to compare with.";
-  std::string s =
-      fmt::format("{}/{} cells consistent with the paper (95% CIs overlap)", consistent, compared);
+  const double ours = options.bootstrap.confidence * 100.0;
+  const double theirs = paper->confidence * 100.0;
+  std::string s = fmt::format(
+      "{}/{} cells consistent with the paper ({})", consistent, compared,
+      ours == theirs
+          ? fmt::format("{:g}% CIs overlap", ours)
+          : fmt::format("our {:g}% CIs and the paper's {:g}% CIs overlap", ours, theirs));
   s += fmt::format("; {} ours higher, {} ours lower", higher, lower);
   if (unresolved > 0) {
     s += fmt::format("; {} not resolved (fewer than 2 agents, or a diverged run)", unresolved);

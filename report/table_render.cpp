@@ -133,7 +133,7 @@ std::string check_cell_line(const RegressionCheck& check, const CellCheck& c) {
 std::string check_omnibus_line(const RegressionCheck& c) {
   if (!c.omnibus) return "";
   const OmnibusCheck& o = *c.omnibus;
-  std::string s = fmt::format("all {} cells together: {}: {}", o.test.tests,
+  std::string s = fmt::format("all cells together ({} compared): {}: {}", o.test.tests,
                               check_outcome_text(o.outcome), o.reason);
   if (!std::isfinite(o.shift)) return s;
   return s + fmt::format(

@@ -197,7 +197,7 @@ TEST(ReferenceCheck, SameDistributionIsConsistentAndPoweredByAllCellsTogether) {
   EXPECT_EQ(check_exit_status(c->report.checks()), 0);
   const std::string text = render_check(c->report);
   EXPECT_NE(text.find(std::string("question: ") + kCheckQuestion), std::string::npos) << text;
-  EXPECT_NE(text.find("all 6 cells together: consistent"), std::string::npos) << text;
+  EXPECT_NE(text.find("all cells together (6 compared): consistent"), std::string::npos) << text;
 }
 
 TEST(ReferenceCheck, EveryCellShiftedIsFoundByAllCellsTogetherThoughNoCellAlone) {

@@ -1,0 +1,49 @@
+// The confidence printed beside intervals follows --confidence (ReportOptions::bootstrap): the
+// summary line against the paper names both levels when they differ, and the score-definition and
+// published-numbers sections name ours; at the default 0.95 the text is as the committed reports
+// have it.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "fixtures.h"
+#include "report/published_section.h"
+#include "report/score_definitions_section.h"
+#include "report/study_report.h"
+
+namespace codelevel::report {
+namespace {
+
+// The synthetic study (paper table2, scores aggregate) reported at `confidence`.
+std::unique_ptr<testing::BuiltReport> report_at(const std::string& tag, double confidence) {
+  const std::string toml = testing::with_scores_aggregate(testing::synth_study_toml());
+  auto b = testing::build_synthetic_report(tag, toml, [&](testing::SyntheticStore& st) {
+    testing::fill_synth(st, testing::paper_mean, nullptr, toml);
+  });
+  ReportOptions opt;
+  opt.bootstrap.confidence = confidence;
+  b->report = build_report(b->results, opt);
+  return b;
+}
+
+TEST(ConfidenceLabel, NinetyPercentIsPrintedAsNinetyAndThePapersStaysNinetyFive) {
+  const auto b = report_at("confidence-90", 0.90);
+  const std::string summary = b->report.summary_line();
+  EXPECT_NE(summary.find("(our 90% CIs and the paper's 95% CIs overlap)"), std::string::npos)
+      << summary;
+  EXPECT_NE(score_definitions_intro(b->report).find("mean [90% CI] (n)"), std::string::npos)
+      << score_definitions_intro(b->report);
+  EXPECT_NE(published_intro(b->report).find("mean [90% CI] (n)"), std::string::npos)
+      << published_intro(b->report);
+}
+
+TEST(ConfidenceLabel, TheDefaultKeepsTheCommittedText) {
+  const auto b = report_at("confidence-95", 0.95);
+  EXPECT_NE(b->report.summary_line().find("cells consistent with the paper (95% CIs overlap)"),
+            std::string::npos)
+      << b->report.summary_line();
+  EXPECT_NE(score_definitions_intro(b->report).find("mean [95% CI] (n)"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace codelevel::report
