@@ -13,7 +13,17 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 # -march=native makes Eigen use AVX-512/FMA. Results are bit-identical run to run on one build and
 # machine; a build without it (OFF) computes slightly different floating-point values.
 option(CODELEVEL_NATIVE "Compile with -march=native" ON)
-if(CODELEVEL_NATIVE)
+# A portable target instead (e.g. -DCODELEVEL_TARGET=x86-64-v3: AVX2/FMA, no AVX-512), for
+# cluster nodes older than the build machine, where a -march=native binary can die with an illegal
+# instruction. It is part of the numerics version (its flags and instruction set), so its runs
+# never mix with a native build's. Empty (the default) leaves CODELEVEL_NATIVE in charge.
+set(CODELEVEL_TARGET "" CACHE STRING "-march target instead of native, e.g. x86-64-v3")
+if(CODELEVEL_TARGET)
+  if(NOT CODELEVEL_TARGET MATCHES "^[A-Za-z0-9_.-]+$")
+    message(FATAL_ERROR "CODELEVEL_TARGET '${CODELEVEL_TARGET}' is not a -march name")
+  endif()
+  add_compile_options(-march=${CODELEVEL_TARGET})
+elseif(CODELEVEL_NATIVE)
   add_compile_options(-march=native)
 endif()
 add_compile_options(-Wall -Wextra)

@@ -62,6 +62,10 @@ int print_estimate(const results::Study& study, const std::vector<harness::Plann
       "x that = %.2f core-hours\n",
       harness::duration_text(wall).c_str(), shards, cpus, shards, cpus,
       shards * cpus * wall / 3600.0);
+  std::printf(
+      "suggested --time %s (1.5 x the slowest task's wall time, whole hours, at least 1; without "
+      "--time the script asks for %s, and a task stopped by its limit resumes when resubmitted)\n",
+      harness::suggested_slurm_time(wall).c_str(), harness::kDefaultSlurmTime);
   return 0;
 }
 
@@ -74,7 +78,9 @@ int run_slurm(const Args& args) {
       "  codelevel merge DIR/shard-*-of-N.db --into results.db\n"
       "--estimate: the runs left (after reuse of the shard stores in DIR), their predicted\n"
       "core-hours and the wall time of the array job, without writing anything");
-  std::string study_arg, out_dir = ".", time_limit, partition;
+  std::string study_arg, out_dir = ".", time_limit = harness::kDefaultSlurmTime, partition, mem,
+                         account, qos;
+  std::vector<std::string> sbatch_lines;
   int shards = 0, cpus = 1, checkpoint_every = 10;
   StudyOverrideFlags flags;
   EstimateFlags estimate;
@@ -84,9 +90,16 @@ int run_slurm(const Args& args) {
   flags.add_to(desc);
   desc.add_options()("cpus-per-task", po::value(&cpus),
                      "CPUs per array task = sweep --jobs (default 1)")(
-      "dir", po::value(&out_dir), "directory for shard stores and logs (default .)")(
-      "time", po::value(&time_limit), "Slurm --time limit per task, e.g. 24:00:00")(
-      "partition", po::value(&partition), "Slurm partition")(
+      "dir", po::value(&out_dir),
+      "directory for shard stores and logs, created if missing (default .)")(
+      "time", po::value(&time_limit),
+      "Slurm --time limit per task (default 24:00:00; --estimate suggests one)")(
+      "partition", po::value(&partition), "Slurm partition")("mem", po::value(&mem),
+                                                             "Slurm --mem per task, e.g. 4G")(
+      "account", po::value(&account), "Slurm --account to charge")("qos", po::value(&qos),
+                                                                   "Slurm --qos")(
+      "sbatch-line", po::value(&sbatch_lines)->composing(),
+      "an extra #SBATCH option, e.g. '--gres=gpu:1' or '--constraint=avx2' (repeatable)")(
       "checkpoint-every", po::value(&checkpoint_every), "sweep --checkpoint-every (default 10)");
   estimate.add_to(desc);
   po::variables_map vm;
@@ -116,14 +129,22 @@ int run_slurm(const Args& args) {
   job.study_name = study.name;
   job.shards = shards;
   job.cpus_per_task = cpus;
-  if (!std::filesystem::is_directory(out_dir, ec)) {
-    throw InputError("--dir '" + out_dir + "' is not a directory");
-  }
   job.out_dir = std::filesystem::absolute(out_dir).lexically_normal().string();
   while (job.out_dir.size() > 1 && job.out_dir.back() == '/') job.out_dir.pop_back();
+  // --estimate writes nothing: a missing --dir holds no shard store yet.
   if (estimate.estimate) return print_estimate(study, plan, shards, cpus, job.out_dir, estimate);
   job.time_limit = time_limit;
   job.partition = partition;
+  job.mem = mem;
+  job.account = account;
+  job.qos = qos;
+  job.sbatch_lines = sbatch_lines;
+  harness::validate_slurm_job(job);
+  if (std::filesystem::exists(out_dir, ec) && !std::filesystem::is_directory(out_dir, ec)) {
+    throw InputError("--dir '" + out_dir + "' is not a directory");
+  }
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) throw InputError("--dir '" + out_dir + "' cannot be created: " + ec.message());
   if (const char* d = std::getenv("CODELEVEL_DATA_DIR"); d != nullptr && *d != '\0') {
     job.data_dir = std::filesystem::absolute(d).string();
   }

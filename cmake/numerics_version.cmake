@@ -10,8 +10,9 @@
 #   reference/presets/*.toml   the hyperparameter presets
 # then one line per build parameter passed in: PRECISION (network scalar), COMPILER (id and
 # version), FLAGS (the flags that reach every compile: CMAKE_CXX_FLAGS, the build type's flags and
-# the global compile options, -march=native among them), TARGET (with -march=native: the compiler's
-# predefined macros for this CPU, i.e. its instruction-set extensions; "portable" otherwise),
+# the global compile options, -march=native or -march=<CODELEVEL_TARGET> among them), TARGET (with
+# -march=native or a CODELEVEL_TARGET such as x86-64-v3: the compiler's predefined macros for that
+# target, i.e. its instruction-set extensions; "portable" without -march),
 # EIGEN (Eigen's version), MUJOCO (MuJoCo's version). ARCH (the -march name) is printed, not hashed.
 #
 # Usage: cmake -DSRC=<source dir> [-DOUT=<file.cpp>] -DPRECISION=... -DCOMPILER=... -DFLAGS=...

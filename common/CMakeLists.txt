@@ -21,8 +21,15 @@ string(JOIN " " CODELEVEL_NUMERICS_FLAGS ${_flags})
 set(CODELEVEL_NUMERICS_COMPILER "${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}")
 set(CODELEVEL_NUMERICS_TARGET "portable")
 set(CODELEVEL_NUMERICS_ARCH "portable")
-if(CODELEVEL_NATIVE)
-  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -march=native -dM -E -x c++ /dev/null
+# The -march the build compiles for: CODELEVEL_TARGET (CMakeLists.txt) or native.
+set(_march "")
+if(CODELEVEL_TARGET)
+  set(_march ${CODELEVEL_TARGET})
+elseif(CODELEVEL_NATIVE)
+  set(_march native)
+endif()
+if(_march)
+  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -march=${_march} -dM -E -x c++ /dev/null
                   OUTPUT_VARIABLE _macros ERROR_QUIET)
   string(REGEX MATCHALL "#define __[A-Z0-9_]+__ 1" _defs "${_macros}")
   list(FILTER _defs INCLUDE REGEX
@@ -30,10 +37,14 @@ if(CODELEVEL_NATIVE)
   list(SORT _defs)
   string(REGEX REPLACE "#define __([A-Z0-9_]+)__ 1" "\\1" _isa "${_defs}")
   string(JOIN "," CODELEVEL_NUMERICS_TARGET ${_isa})
-  execute_process(COMMAND ${CMAKE_CXX_COMPILER} -march=native -Q --help=target
-                  OUTPUT_VARIABLE _target ERROR_QUIET)
-  string(REGEX MATCH "-march=[ \t]+([A-Za-z0-9_.-]+)" _m "${_target}")
-  set(CODELEVEL_NUMERICS_ARCH "native (${CMAKE_MATCH_1})")
+  if(_march STREQUAL "native")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -march=native -Q --help=target
+                    OUTPUT_VARIABLE _target ERROR_QUIET)
+    string(REGEX MATCH "-march=[ \t]+([A-Za-z0-9_.-]+)" _m "${_target}")
+    set(CODELEVEL_NUMERICS_ARCH "native (${CMAKE_MATCH_1})")
+  else()
+    set(CODELEVEL_NUMERICS_ARCH "${_march}")
+  endif()
 endif()
 set(CODELEVEL_NUMERICS_ARGS -DSRC=${CMAKE_SOURCE_DIR} -DPRECISION=${CODELEVEL_PRECISION}
     "-DCOMPILER=${CODELEVEL_NUMERICS_COMPILER}" "-DFLAGS=${CODELEVEL_NUMERICS_FLAGS}"

@@ -1,6 +1,9 @@
 #include "harness/slurm_script.h"
 
+#include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <regex>
 #include <sstream>
 #include <string_view>
@@ -70,6 +73,24 @@ bool is_slurm_time(const std::string& t) {
   return t == "INFINITE" || t == "UNLIMITED" || std::regex_match(t, kTime);
 }
 
+bool is_slurm_memory(const std::string& m) {
+  static const std::regex kMemory(R"(\d{1,12}[KMGT]?)");
+  return std::regex_match(m, kMemory);
+}
+
+std::string suggested_slurm_time(double seconds) {
+  const double s = std::max(seconds, 0.0) * 1.5;
+  const long hours = std::max(1L, static_cast<long>(std::ceil(s / 3600.0)));
+  const long days = hours / 24;
+  char text[32];
+  if (days > 0) {
+    std::snprintf(text, sizeof text, "%ld-%02ld:00:00", days, hours % 24);
+  } else {
+    std::snprintf(text, sizeof text, "%02ld:00:00", hours);
+  }
+  return text;
+}
+
 void validate_slurm_job(const SlurmJob& job) {
   if (job.shards < 1) throw InputError("--shards must be >= 1, got " + std::to_string(job.shards));
   if (job.cpus_per_task < 1) {
@@ -83,6 +104,22 @@ void validate_slurm_job(const SlurmJob& job) {
   }
   if (!job.partition.empty()) {
     require_charset("--partition", job.partition, "-_.,", "letters, digits, '-', '_', '.', ','");
+  }
+  if (!job.mem.empty() && !is_slurm_memory(job.mem)) {
+    throw InputError("--mem '" + printable(job.mem) +
+                     "' is not a Slurm memory size (a whole number with K, M, G or T, e.g. 4G)");
+  }
+  if (!job.account.empty()) {
+    require_charset("--account", job.account, "-_.", "letters, digits, '-', '_', '.'");
+  }
+  if (!job.qos.empty()) require_charset("--qos", job.qos, "-_.", "letters, digits, '-', '_', '.'");
+  for (const std::string& line : job.sbatch_lines) {
+    reject_control_characters("--sbatch-line", line);
+    if (line.rfind("-", 0) != 0) {
+      throw InputError("--sbatch-line '" + line +
+                       "' is not an sbatch option (it must start with '-', e.g. --gres=gpu:1; "
+                       "'#SBATCH ' is written before it)");
+    }
   }
   reject_control_characters("--dir", job.out_dir);
   for (char c : job.out_dir) {
@@ -119,6 +156,10 @@ std::string slurm_script(const SlurmJob& job) {
   o << "#SBATCH --signal=B:TERM@120\n";
   if (!job.time_limit.empty()) o << "#SBATCH --time=" << job.time_limit << "\n";
   if (!job.partition.empty()) o << "#SBATCH --partition=" << job.partition << "\n";
+  if (!job.mem.empty()) o << "#SBATCH --mem=" << job.mem << "\n";
+  if (!job.account.empty()) o << "#SBATCH --account=" << job.account << "\n";
+  if (!job.qos.empty()) o << "#SBATCH --qos=" << job.qos << "\n";
+  for (const std::string& line : job.sbatch_lines) o << "#SBATCH " << line << "\n";
   o << "set -euo pipefail\n";
   if (!job.data_dir.empty()) o << "export CODELEVEL_DATA_DIR=" << shell_quote(job.data_dir) << "\n";
   o << "K=\"${SLURM_ARRAY_TASK_ID:?not running as a Slurm array task}\"\n";
