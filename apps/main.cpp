@@ -1,9 +1,12 @@
 // The codelevel command: dispatches to subcommands.
 #include <boost/program_options/errors.hpp>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <functional>
+#include <iostream>
 #include <map>
 #include <string>
 
@@ -87,7 +90,14 @@ int main(int argc, char** argv) {
                  codelevel::printable(what).c_str());
   };
   try {
-    return it->second.run(codelevel::cli::Args(argv + 2, argv + argc));
+    const int status = it->second.run(codelevel::cli::Args(argv + 2, argv + argc));
+    // What went to standard output (a report, a CSV, a job script) is checked like any file.
+    std::cout.flush();
+    if (!std::cout || std::fflush(stdout) != 0 || std::ferror(stdout)) {
+      print_error((std::string("cannot write standard output: ") + std::strerror(errno)).c_str());
+      return 1;
+    }
+    return status;
   } catch (const codelevel::InputError& e) {
     print_error(e.what());
     return 2;

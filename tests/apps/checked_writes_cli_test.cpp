@@ -1,7 +1,7 @@
 // Every file a command writes is checked (issue 31): under a file-size limit (`ulimit -f`,
 // SIGXFSZ ignored so the write fails with EFBIG) or on a full disk, `train`, `report`,
-// `env replay` exit 1 naming the file and leave no partial file behind
-// (common/atomic_file.h); reading a store under the limit says what failed.
+// `env replay` (to a file or to standard output) exit 1 naming the file and leave no partial file
+// behind (common/atomic_file.h); reading a store under the limit says what failed.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -82,6 +82,15 @@ TEST(CheckedWrites, ReportUnderAFileSizeLimitFailsAndSaysWhy) {
 TEST(CheckedWrites, EnvReplayToAFullDiskFails) {
   const auto full = codelevel("env replay --env Hopper-v2 --actions zero --out /dev/full");
   EXPECT_EQ(full.status, 1) << full.out;
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
+  // Standard output is checked too (it was not: exit 0).
+  const auto out = ::codelevel::testing::capture_stdout(
+      std::string("'") + CODELEVEL_BINARY +
+      "' env replay --env Hopper-v2 --actions zero 2>&1 >/dev/full");
+  EXPECT_EQ(out.status, 1) << out.output;
+  EXPECT_NE(out.output.find("cannot write standard output: No space left on device"),
+            std::string::npos)
+      << out.output;
   TempDir dir;
   const auto r =
       codelevel_limited(4, "env replay --env Hopper-v2 --actions sin --out " + dir / "r.csv");
