@@ -217,7 +217,7 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
   if (!r.standing.empty()) {
     o << "<h2>Standing still (a local optimum)</h2>\n<p>" << html_escape(standing_intro(r))
       << "</p>\n"
-      << text_table("standing", standing_columns(), standing_rows(r));
+      << text_table("standing", standing_columns(r), standing_rows(r));
   }
   if (!r.trust_region.cells.empty()) {
     o << "<h2>Trust regions (paper Figure 2)</h2>\n<p>" << html_escape(trust_region_intro(r))
@@ -247,7 +247,7 @@ std::string render_html(const StudyReport& r, const FigureSet* figures) {
       << html_escape(hypotheses_intro(r)) << "</p>\n";
     for (const HypothesisResult& h : r.hypotheses) {
       o << "<p>" << html_escape(hypothesis_heading(h)) << "</p>\n"
-        << text_table(fmt::format("hypothesis-{}", h.declaration.id), hypothesis_columns(),
+        << text_table(fmt::format("hypothesis-{}", h.declaration.id), hypothesis_columns(h),
                       hypothesis_rows(h))
         << "<p><b>" << html_escape(hypothesis_verdict(h, false)) << "</b></p>\n";
     }

@@ -75,15 +75,14 @@ std::string hypothesis_heading(const HypothesisResult& h) {
       d.family.empty() ? std::string() : fmt::format("; family {}", d.family));
 }
 
-const std::vector<std::string>& hypothesis_columns() {
-  static const std::vector<std::string> columns = {"Cell",
-                                                   "paper",
-                                                   "agents that suggested it",
-                                                   "held-out agents (the test)",
-                                                   "difference [95% CI]",
-                                                   "one-sided p",
-                                                   "later agents"};
-  return columns;
+std::vector<std::string> hypothesis_columns(const HypothesisResult& h) {
+  return {"Cell",
+          "paper",
+          "agents that suggested it",
+          "held-out agents (the test)",
+          fmt::format("difference [{:g}% CI]", (1.0 - h.alpha) * 100.0),
+          "one-sided p",
+          "later agents"};
 }
 
 std::vector<std::vector<std::string>> hypothesis_rows(const HypothesisResult& h) {
@@ -159,7 +158,7 @@ std::string render_hypotheses_markdown(const StudyReport& r) {
   for (const HypothesisResult& h : r.hypotheses) {
     o << "\n"
       << hypothesis_heading(h) << "\n\n"
-      << md_table(hypothesis_columns(), hypothesis_rows(h)) << "\n"
+      << md_table(hypothesis_columns(h), hypothesis_rows(h)) << "\n"
       << hypothesis_verdict(h, true) << "\n";
   }
   return o.str();

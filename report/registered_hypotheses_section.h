@@ -15,8 +15,8 @@ std::string hypotheses_intro(const StudyReport& report);
 // The heading line of one hypothesis: its statement, registration and held-out agents.
 std::string hypothesis_heading(const HypothesisResult& hypothesis);
 
-// The columns of a hypothesis's table.
-const std::vector<std::string>& hypothesis_columns();
+// The columns of a hypothesis's table (its CI at the hypothesis's level, 1 - alpha).
+std::vector<std::string> hypothesis_columns(const HypothesisResult& hypothesis);
 
 // One row of texts per hypothesis_columns() for each cell of `hypothesis`.
 std::vector<std::vector<std::string>> hypothesis_rows(const HypothesisResult& hypothesis);

@@ -56,18 +56,18 @@ std::string standing_intro(const StudyReport& r) {
   return o.str();
 }
 
-const std::vector<std::string>& standing_columns() {
-  static const std::vector<std::string> columns = {"Cell",
-                                                   "Task",
-                                                   "agents",
-                                                   "standing at the end: fraction [95% CI]",
-                                                   "onset iterations",
-                                                   "stood",
-                                                   "score, standing",
-                                                   "score, others",
-                                                   "count's sd: ours / paper's",
-                                                   "paper's mean as a fraction"};
-  return columns;
+std::vector<std::string> standing_columns(const StudyReport& r) {
+  return {"Cell",
+          "Task",
+          "agents",
+          fmt::format("standing at the end: fraction [{:g}% CI]",
+                      r.options.bootstrap.confidence * 100.0),
+          "onset iterations",
+          "stood",
+          "score, standing",
+          "score, others",
+          "count's sd: ours / paper's",
+          "paper's mean as a fraction"};
 }
 
 std::vector<std::vector<std::string>> standing_rows(const StudyReport& r) {
@@ -91,7 +91,7 @@ std::string render_standing_markdown(const StudyReport& r) {
   std::ostringstream o;
   o << "\n## Standing still (a local optimum)\n\n"
     << standing_intro(r) << "\n\n"
-    << md_table(standing_columns(), standing_rows(r));
+    << md_table(standing_columns(r), standing_rows(r));
   return o.str();
 }
 

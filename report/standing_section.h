@@ -12,8 +12,8 @@ namespace codelevel::report {
 // The paragraph above the table (definitions, bounds, what the columns mean).
 std::string standing_intro(const StudyReport& report);
 
-// The table's column headers.
-const std::vector<std::string>& standing_columns();
+// The table's column headers (the fraction's CI at the report's confidence).
+std::vector<std::string> standing_columns(const StudyReport& report);
 
 // One row of texts per standing_columns() for each analysed cell, in report order.
 std::vector<std::vector<std::string>> standing_rows(const StudyReport& report);

@@ -1,14 +1,16 @@
 // The confidence printed beside intervals follows --confidence (ReportOptions::bootstrap): the
-// summary line against the paper names both levels when they differ, and the score-definition and
-// published-numbers sections name ours; at the default 0.95 the text is as the committed reports
-// have it.
+// summary line against the paper names both levels when they differ, and the score-definition,
+// published-numbers, standing and registered-hypotheses sections name ours; at the default 0.95
+// the text is as the committed reports have it.
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "fixtures.h"
 #include "report/published_section.h"
+#include "report/registered_hypotheses_section.h"
 #include "report/score_definitions_section.h"
+#include "report/standing_section.h"
 #include "report/study_report.h"
 
 namespace codelevel::report {
@@ -43,6 +45,19 @@ TEST(ConfidenceLabel, TheDefaultKeepsTheCommittedText) {
             std::string::npos)
       << b->report.summary_line();
   EXPECT_NE(score_definitions_intro(b->report).find("mean [95% CI] (n)"), std::string::npos);
+}
+
+TEST(ConfidenceLabel, StandingAndHypothesisColumnsNameTheirLevel) {
+  StudyReport r;
+  r.options.bootstrap.confidence = 0.9;
+  EXPECT_EQ(standing_columns(r)[3], "standing at the end: fraction [90% CI]");
+  r.options.bootstrap.confidence = 0.95;
+  EXPECT_EQ(standing_columns(r)[3], "standing at the end: fraction [95% CI]");
+  HypothesisResult h;
+  h.alpha = 1.0 - 0.9;
+  EXPECT_EQ(hypothesis_columns(h)[4], "difference [90% CI]");
+  h.alpha = 1.0 - 0.95;
+  EXPECT_EQ(hypothesis_columns(h)[4], "difference [95% CI]");
 }
 
 }  // namespace
