@@ -164,8 +164,9 @@ TEST(Plan, CellsSeedsAndIds) {
 }
 
 TEST(Plan, ShippedStudies) {
-  const std::map<std::string, std::size_t> runs = {
-      {"table2", 960}, {"table3", 720}, {"ablation", 640}, {"trust-region", 60}, {"quick", 40}};
+  const std::map<std::string, std::size_t> runs = {{"table2", 960},   {"table3", 720},
+                                                   {"ablation", 640}, {"trust-region", 90},
+                                                   {"quick", 40},     {"push-terminal", 2400}};
   for (const auto& [name, n] : runs) {
     const Study s = load_study(name);
     EXPECT_EQ(plan_study(s).size(), n) << name;
@@ -180,6 +181,30 @@ TEST(Plan, ShippedStudies) {
   EXPECT_EQ(abl[0].cell,
             "ppo/Humanoid-v2/value_clipping=true/reward_scaling=returns/"
             "initialization=orthogonal/lr_annealing=true/policy_lr=1e-05");
+}
+
+// The push study's push_terminal_observation = true cells are the tables' own cells (the
+// released code's default), so they share their runs: same configuration hash, same seeds.
+TEST(Plan, PushStudySharesItsBaselineCellsWithTheTables) {
+  std::map<std::string, std::string> table;  // algo/env -> config hash
+  for (const char* name : {"table2", "table3"}) {
+    for (const auto& r : plan_study(load_study(name))) table[r.algo + "/" + r.env] = r.config_hash;
+  }
+  std::size_t shared = 0, other = 0;
+  for (const auto& r : plan_study(load_study("push-terminal"))) {
+    const auto it = table.find(r.algo + "/" + r.env);
+    ASSERT_NE(it, table.end()) << r.cell;
+    if (r.cell.find("push_terminal_observation=true") != std::string::npos) {
+      EXPECT_EQ(r.config_hash, it->second) << r.cell;
+      ++shared;
+    } else {
+      EXPECT_NE(r.config_hash, it->second) << r.cell;
+      EXPECT_FALSE(r.config.push_terminal_observation) << r.cell;
+      ++other;
+    }
+  }
+  EXPECT_EQ(shared, 1200u);
+  EXPECT_EQ(other, 1200u);
 }
 
 }  // namespace
