@@ -7,6 +7,7 @@
 #include "apps/cli_options.h"
 #include "apps/commands.h"
 #include "common/error.h"
+#include "harness/config_reading.h"
 #include "harness/run_plan.h"
 #include "results/results_export.h"
 #include "results/results_import.h"
@@ -50,8 +51,8 @@ int run_import(const Args& args) {
   pos.add("dir", 1);
   po::variables_map vm;
   if (!parse_or_help(desc, pos, args, vm)) return 0;
-  const results::ImportSummary s =
-      results::import_results(dir, target, harness::check_config_value);
+  const results::ImportSummary s = results::import_results(dir, target, harness::check_config_value,
+                                                           harness::read_config_for_import);
   std::printf(
       "imported %s into %s: %d studies added, %d runs added, %d identical runs untouched, %d "
       "unfinished runs replaced\n",

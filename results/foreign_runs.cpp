@@ -11,6 +11,7 @@
 #include "results/foreign_fields.h"
 #include "results/monitor_header.h"
 #include "results/results_export.h"
+#include "results/results_names.h"
 #include "results/study.h"
 #include "results/tensorboard_csv.h"
 #include "results/wandb_export.h"
@@ -246,6 +247,13 @@ std::vector<ForeignIteration> bin_foreign_episodes(const std::vector<ForeignEpis
 ForeignSummary convert_foreign_runs(const ForeignConversion& c) {
   if (c.files.empty()) throw InputError("convert: no input files");
   if (c.implementation.empty()) throw InputError("--implementation must not be empty");
+  // A converted run's id is "<study>-<agent>"; it must never have the shape of one of ours, which
+  // import refuses for a foreign run (results/results_names.h).
+  if (has_our_run_id_shape(c.study + "-0")) {
+    throw InputError("--study '" + c.study +
+                     "': its runs' ids '<study>-<agent>' would have the shape of our run ids "
+                     "(<16 hex digits>-<seed>-...); choose another name");
+  }
   if (c.steps < 0 || (c.steps == 0 && c.cut_at_steps == 0)) {
     throw InputError("--steps must be >= 1, got " + std::to_string(c.steps));
   }

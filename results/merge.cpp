@@ -76,6 +76,7 @@ MergeSummary merge_stores(const std::vector<std::string>& sources, const std::st
   int conflicts = 0;
   try {
     Store dst = Store::open_or_create(target);
+    if (!existed) lock.lock_store_file();
     const Db& d = store_connection(dst);
     Transaction tx(d);
     std::set<std::string> studies;  // the studies of the sources

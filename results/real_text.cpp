@@ -1,7 +1,6 @@
 #include "results/real_text.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 
 #include "results/csv_text.h"
@@ -22,10 +21,7 @@ double stored_real(const Stmt& s, int c) {
   if (sqlite3_column_type(s.get(), c) != SQLITE_TEXT) return s.real(c);
   const std::string t = s.text(c);
   double v = 0;
-  if (parse_exact_number(t, v)) return v;
-  char* end = nullptr;
-  v = std::strtod(t.c_str(), &end);
-  return !t.empty() && end == t.c_str() + t.size() ? v : std::numeric_limits<double>::quiet_NaN();
+  return parse_exact_number(t, v) ? v : std::numeric_limits<double>::quiet_NaN();
 }
 
 std::string stored_real_text(const Stmt& s, int c) {

@@ -12,9 +12,9 @@ namespace codelevel::results {
 // Binds `v` to parameter `i`: a REAL, or for a NaN its text.
 void bind_real(Stmt& s, int i, double v);
 
-// Column `c` of the current row as a double: a REAL as stored, a text ("nan", "NaN", "-nan", "inf")
-// as the number it spells (NaN if it spells none); sqlite3_column_double would read such a text
-// as 0.
+// Column `c` of the current row as a double: a REAL as stored, a text ("nan", "NaN", "-nan", "inf",
+// a decimal) as the number it spells, else NaN (hexadecimal text such as "0x10" spells none);
+// sqlite3_column_double would read such a text as 0 (or 16).
 double stored_real(const Stmt& s, int c);
 
 // `v` as exact text in the form the store gives it back: exact_number, except that a zero has no

@@ -35,6 +35,10 @@ namespace fs = std::filesystem;
 namespace codelevel::results {
 namespace {
 
+// The most a configuration file may hold once decompressed: our configurations are about 1 KB, so
+// 1 MiB bounds what thousands of them can take (read_maybe_gzip's own bound is per file, 256 MiB).
+constexpr std::size_t kMaxConfigBytes = std::size_t{1} << 20;
+
 // A value as a message shows it: quoted, control characters and bytes that are not UTF-8 escaped.
 std::string q(const std::string& text) { return "'" + escaped_text(text) + "'"; }
 
@@ -243,8 +247,9 @@ std::map<std::string, ImportedRun> read_runs(const ResultsDir& dir,
               escaped_text((dir.path() / "configs" / (r.config_hash + ".toml")).string()));
         }
         found = configs
-                    .emplace(r.config_hash, check_run_config(read_maybe_gzip(cfg->string()),
-                                                             r.config_hash, cfg->string(), reader))
+                    .emplace(r.config_hash,
+                             check_run_config(read_maybe_gzip(cfg->string(), kMaxConfigBytes),
+                                              r.config_hash, cfg->string(), reader))
                     .first;
       }
       const RunConfig& c = found->second;
@@ -505,6 +510,7 @@ ImportSummary import_results(const std::string& dir_text, const std::string& sto
   ImportSummary summary;
   try {
     Store store = Store::open_or_create(store_path);
+    if (!existed) lock.lock_store_file();
     const Db& db = store_connection(store);
     Transaction tx(db);
     std::set<std::string> names;

@@ -10,6 +10,7 @@
 #include "common/error.h"
 #include "common/printable.h"
 #include "results/read_only_open.h"
+#include "results/real_text.h"
 #include "results/sqlite.h"
 #include "results/store_schema.h"
 
@@ -27,15 +28,9 @@ Stmt prepare(const Db& db, const std::string& path, const std::string& sql) {
   }
 }
 
-// A REAL column: a number as stored; text ('NaN', 'inf', or anything SQLite could not convert)
-// as strtod reads it, NaN if it is not a number, so the report sees it as non-finite, never as 0.
-double real_column(const Stmt& s, int i) {
-  if (sqlite3_column_type(s.get(), i) != SQLITE_TEXT) return s.real(i);
-  const std::string t = s.text(i);
-  char* end = nullptr;
-  const double v = std::strtod(t.c_str(), &end);
-  return !t.empty() && end == t.c_str() + t.size() ? v : std::numeric_limits<double>::quiet_NaN();
-}
+// A REAL column: a number as stored; text ('NaN', 'inf', a decimal) as the number it spells, NaN
+// if it spells none (results/real_text.h), so the report sees it as non-finite, never as 0.
+double real_column(const Stmt& s, int i) { return stored_real(s, i); }
 
 // Opens the store read-only (also in read-only directories) and checks its format.
 Db open_store(const std::string& path) {

@@ -179,6 +179,12 @@ TEST(ForeignRuns, ConversionWritesAStudyAndItsRuns) {
   c.study = "a/b";
   EXPECT_NE(input_error_of([&] { convert_foreign_runs(c); }).find("--study 'a/b'"),
             std::string::npos);
+  // A study whose runs' ids "<study>-<agent>" would look like ours is refused before any file.
+  c.study = "0123456789abcdef-42";
+  EXPECT_NE(input_error_of([&] {
+              convert_foreign_runs(c);
+            }).find("--study '0123456789abcdef-42': its runs' ids"),
+            std::string::npos);
 }
 
 }  // namespace

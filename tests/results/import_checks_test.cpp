@@ -173,5 +173,20 @@ TEST(RealText, NanIsStoredAsTextAndReadBack) {
   EXPECT_EQ(t.real(0), 0.0);  // what sqlite3_column_double makes of the text
 }
 
+// A text in a REAL column spells a number only as a decimal, inf or nan: hexadecimal "0x10" (which
+// strtod reads as 16) and words are NaN, so a report sees them as non-finite.
+TEST(RealText, HexadecimalAndOtherTextAreNoNumber) {
+  Db db(":memory:", SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE);
+  Stmt q(db, "SELECT '0x10', '2.5', 'NaN', '-inf', 'ten', ' 1', '1e999'");
+  ASSERT_TRUE(q.step());
+  EXPECT_TRUE(std::isnan(stored_real(q, 0)));
+  EXPECT_EQ(stored_real(q, 1), 2.5);
+  EXPECT_TRUE(std::isnan(stored_real(q, 2)));
+  EXPECT_EQ(stored_real(q, 3), -std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isnan(stored_real(q, 4)));
+  EXPECT_TRUE(std::isnan(stored_real(q, 5)));
+  EXPECT_TRUE(std::isnan(stored_real(q, 6)));
+}
+
 }  // namespace
 }  // namespace codelevel::results
