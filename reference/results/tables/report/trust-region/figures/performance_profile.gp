@@ -1,0 +1,16 @@
+set terminal svg size 760,480 dynamic enhanced font 'Helvetica,12' background rgb 'white'
+set output 'performance_profile.svg'
+set title 'Performance profiles over 3 tasks' noenhanced
+set xlabel 'normalised score {/Symbol t}'
+set ylabel 'fraction of agents with score > {/Symbol t}'
+set grid
+set yrange [0:1]
+set autoscale xfix
+set key right top noenhanced
+set style fill transparent solid 0.2 noborder
+plot 'performance_profile.dat' index 0 using 1:3:4 with filledcurves fc rgb '#1f77b4' notitle, \
+     'performance_profile.dat' index 0 using 1:2 with steps lc rgb '#1f77b4' lw 2 title 'PPO (30 agents)', \
+     'performance_profile.dat' index 1 using 1:3:4 with filledcurves fc rgb '#ff7f0e' notitle, \
+     'performance_profile.dat' index 1 using 1:2 with steps lc rgb '#ff7f0e' lw 2 title 'PPO-M (30 agents)', \
+     'performance_profile.dat' index 2 using 1:3:4 with filledcurves fc rgb '#d62728' notitle, \
+     'performance_profile.dat' index 2 using 1:2 with steps lc rgb '#d62728' lw 2 title 'TRPO (30 agents)'
