@@ -1,33 +1,18 @@
 #include "common/printable.h"
 
+#include <cstdint>
 #include <cstdio>
+
+#include "common/utf8.h"
 
 namespace codelevel {
 namespace {
 
-// The length of the valid UTF-8 sequence at `s[i]` (2..4), or 0 if there is none.
+// The length of the valid UTF-8 sequence at `s[i]` (2..4 for a non-ASCII byte), or 0 if there is
+// none (common/utf8.h).
 std::size_t utf8_length(std::string_view s, std::size_t i) {
-  const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
-  const unsigned char c = byte(i);
-  std::size_t n = 0;
-  unsigned min = 0;
-  unsigned cp = 0;
-  if (c >= 0xC2 && c <= 0xDF) {
-    n = 2, min = 0x80, cp = c & 0x1F;
-  } else if (c >= 0xE0 && c <= 0xEF) {
-    n = 3, min = 0x800, cp = c & 0x0F;
-  } else if (c >= 0xF0 && c <= 0xF4) {
-    n = 4, min = 0x10000, cp = c & 0x07;
-  } else {
-    return 0;
-  }
-  if (i + n > s.size()) return 0;
-  for (std::size_t k = 1; k < n; ++k) {
-    if ((byte(i + k) & 0xC0) != 0x80) return 0;
-    cp = (cp << 6) | (byte(i + k) & 0x3F);
-  }
-  if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
-  return n;
+  std::uint32_t code = 0;
+  return utf8_sequence(s, i, code);
 }
 
 std::string escaped(std::string_view text, bool keep_lines) {
