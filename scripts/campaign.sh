@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# The reproduction campaign (issue "The reproduction"): trains, at low priority and resumably, the
-# quick reference (32 agents) and the union of table2 and table3 in milestones: 16 agents per
-# Hopper-v2/Walker2d-v2 cell and 8 per Humanoid-v2 cell, then 32 and 16, then onwards to the
-# paper's 80, with the attribution study's design points between milestones. Cells shared by the two tables are trained once (runs are identified by their
-# configuration). Rerun the script to resume; every finished run stays in the store, and a new
+# The reproduction campaign (issues "The reproduction" and "The whole paper"): trains, at low
+# priority and resumably, the quick reference (32 agents) and the union of table2 and table3 in
+# milestones (16 agents per Hopper-v2/Walker2d-v2 cell and 8 per Humanoid-v2 cell, then 32 and
+# 16, on to 80 and 32), with the attribution study's design points between milestones; then the
+# trust-region study, Figure 1's ablation study, the terminal-observation push study and the
+# Humanoid-v2 cells to 80 (the order is below). Cells shared by studies are trained once (runs
+# are identified by their configuration). Rerun the script to resume; every finished run stays in the store, and a new
 # machine starts by importing the shipped results (reference/results/) into a new store.
 #
 # Usage: scripts/campaign.sh [CODELEVEL_BINARY] [CAMPAIGN_DIR]
