@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -60,6 +62,28 @@ std::string string_list(const std::vector<std::string>& v) {
   std::string out = "[";
   for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + quoted(v[i]);
   return out + "]";
+}
+
+// Fails unless every key of a table under `n` is a bare TOML key (letters, digits, '-', '_'): the
+// formatter that writes the [report] section into the canonical form does not quote keys.
+void require_bare_keys(const std::string& source, const toml::node& n, const std::string& path) {
+  if (const toml::array* a = n.as_array()) {
+    for (const toml::node& e : *a) require_bare_keys(source, e, path);
+  }
+  const toml::table* t = n.as_table();
+  if (t == nullptr) return;
+  for (const auto& [k, value] : *t) {
+    const std::string key(k.str());
+    const bool bare = !key.empty() && std::all_of(key.begin(), key.end(), [](char c) {
+      return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+    });
+    if (!bare) {
+      study_fail(
+          source, &value,
+          "key '" + key + "' in '" + path + "' may only contain letters, digits, '-' and '_'");
+    }
+    require_bare_keys(source, value, path + "." + key);
+  }
 }
 
 // A grid value as TOML: numbers and booleans bare, everything else quoted.
@@ -229,6 +253,7 @@ Study parse_study(const std::string& toml_text, const std::string& source,
       design_node = &node;
     } else if (key == "report") {
       if (!node.is_table()) study_fail(source, &node, "'report' must be a table");
+      require_bare_keys(source, node, "report");
       std::ostringstream text;
       text << toml::toml_formatter(toml::table{{"report", *node.as_table()}},
                                    toml::format_flags::allow_unicode_strings);

@@ -80,6 +80,22 @@ values = [-0.0, 0, 10.0]
   EXPECT_EQ(study_to_toml(parse_study(canonical, "back")), canonical);
 }
 
+// A [report] key the canonical form could not write back (its formatter leaves keys unquoted) is
+// an error naming it (found by fuzz_study: standing = { "H'pper-v2" = 1.5 }).
+TEST(Study, ReportKeysMustBeBare) {
+  const std::string head =
+      "name = \"r\"\nagents = 1\nsteps = 2048\nenvs = [\"Hopper-v2\"]\n"
+      "algos = [\"ppo\"]\n[report]\n";
+  EXPECT_NE(error_of(head + "standing = { \"H'pper-v2\" = 1.5 }\n")
+                .find("s.toml:7: key 'H'pper-v2' in 'report.standing' may only contain"),
+            std::string::npos);
+  EXPECT_NE(error_of(head + "[[report.figure]]\n\"a b\" = 1\n").find("'report.figure'"),
+            std::string::npos);
+  const Study s = parse_study(head + "standing = { \"Hopper-v2\" = 1.5 }\n", "s.toml");
+  const std::string canonical = study_to_toml(s);
+  EXPECT_EQ(study_to_toml(parse_study(canonical, "back")), canonical);
+}
+
 TEST(Study, ErrorsNameFileAndLine) {
   EXPECT_NE(error_of("name = \"x\"\nagents = 3\nsteps = [\n").find("s.toml:"), std::string::npos);
   const std::string bad_line = error_of("name = \"x\"\nagents = 3\nsteps = 10\nenvs = [oops]\n");
