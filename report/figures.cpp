@@ -365,6 +365,10 @@ FigureSet write_figures(const StudyReport& report, const FigureOptions& options)
           "cd '" + dir.string() + "' && gnuplot '" + p.script + "' >'" + p.figure.id + ".log' 2>&1";
       p.figure.rendered = std::system(cmd.c_str()) == 0 && fs::exists(p.figure.svg_path);
       ok += p.figure.rendered;
+      // gnuplot's messages are kept only when it said something.
+      std::error_code ec;
+      const fs::path log = dir / (p.figure.id + ".log");
+      if (fs::file_size(log, ec) == 0 && !ec) fs::remove(log, ec);
     }
     set.status =
         fmt::format("figures: {}/{} rendered by gnuplot into {}", ok, pending.size(), dir.string());

@@ -1,5 +1,6 @@
 // The report's figures, drawn by gnuplot as SVG: for each figure a data file and a .gp script
-// are written into the output directory and gnuplot is run there if it is installed. Only the
+// are written into the output directory and gnuplot is run there if it is installed (its messages
+// go to <figure>.log, which is removed when empty). Only the
 // figures the study declares ([report] figure, report/report_declaration.h) are drawn, in that
 // order, from the numbers the report model already holds:
 //   - learning curves: per env, the mean over agents of the per-iteration mean return with a

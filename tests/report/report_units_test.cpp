@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 
@@ -195,6 +196,18 @@ toggles = ["value_clipping"]
   EXPECT_EQ(sum_false, 2);
   EXPECT_GT(min_true, 950);
   EXPECT_LT(max_false, 850);
+  // Rendered, every figure has its SVG and no empty file is left beside it (gnuplot's log is
+  // removed when it said nothing).
+  if (!gnuplot_available()) GTEST_SKIP() << "gnuplot is not installed";
+  fo.out_dir = dir + "/rendered";
+  fo.run_gnuplot = true;
+  for (const Figure& f : write_figures(l->report, fo).figures) {
+    EXPECT_TRUE(f.rendered) << f.id;
+    EXPECT_GT(std::filesystem::file_size(f.svg_path), 0u) << f.id;
+  }
+  for (const auto& e : std::filesystem::directory_iterator(fo.out_dir)) {
+    EXPECT_GT(e.file_size(), 0u) << e.path();
+  }
 }
 
 TEST(StudyResults, OverridesThatShrinkTheStudyAreLabelledReduced) {
