@@ -23,7 +23,8 @@ struct ImportedRun {
   std::uint64_t seed = 0;
   int iterations_done = 0;
   double seconds = 0.0;
-  std::optional<double> cpu_seconds;  // none: not measured
+  std::optional<double> cpu_seconds;    // none: not measured
+  std::string started_at, finished_at;  // UTC "YYYY-MM-DDTHH:MM:SSZ"; "" if not recorded
   bool foreign = false;
   std::string owner_study, cell;  // first membership row
   int replicate = 0;

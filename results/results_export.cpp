@@ -39,8 +39,11 @@ const std::vector<std::string> kEpisodeColumns = {"run_id", "idx",    "iteration
 const std::vector<std::string> kDiagnosticColumns = {"run_id",  "iteration", "batch",
                                                      "mean_kl", "max_kl",    "max_ratio"};
 const std::vector<std::string> kMembershipColumns = {"study", "cell", "replicate", "run_id"};
-// cpu_seconds is empty for runs trained before store format 3 (not measured).
-const std::vector<std::string> kTimingColumns = {"run_id", "seconds", "cpu_seconds", "host"};
+// cpu_seconds is empty for runs trained before store format 3 (not measured); started_at and
+// finished_at (UTC, "YYYY-MM-DDTHH:MM:SSZ") are empty where the store has none (runs imported from
+// an export without them).
+const std::vector<std::string> kTimingColumns = {"run_id", "seconds",    "cpu_seconds",
+                                                 "host",   "started_at", "finished_at"};
 
 // The episodes kept per run: the last ones, what the last100 score needs, plus every episode that
 // reached the time limit (truncated), so that the standing-still analysis of a report
@@ -96,7 +99,8 @@ ExportSummary export_results(const std::string& store_path, const std::vector<st
   Stmt r(db,
          "SELECT algo, env, seed, config_hash, config_toml, numerics_version, code_version, "
          "status, coalesce(failure_reason, ''), iterations_done, coalesce(seconds, 0), "
-         "coalesce(host, ''), cpu_seconds FROM runs WHERE run_id = ?");
+         "coalesce(host, ''), cpu_seconds, coalesce(started_at, ''), coalesce(finished_at, '') "
+         "FROM runs WHERE run_id = ?");
   Stmt it(db,
           "SELECT iteration, env_steps, mean_return, episodes FROM iterations WHERE run_id = ? "
           "ORDER BY iteration");
@@ -141,8 +145,9 @@ ExportSummary export_results(const std::string& store_path, const std::vector<st
         {id, r.text(0), r.text(1), seed_text(r.int64(2)), hash, r.text(5), r.text(6), r.text(7),
          r.text(8), int_text(r.int64(9)), score_text(stats::score_final5(returns)),
          score_text(stats::score_max(returns)), score_text(stats::score_last100(last))});
-    timing += csv_record(
-        {id, exact_number(r.real(10)), r.is_null(12) ? "" : exact_number(r.real(12)), r.text(11)});
+    timing +=
+        csv_record({id, exact_number(r.real(10)), r.is_null(12) ? "" : exact_number(r.real(12)),
+                    r.text(11), r.text(13), r.text(14)});
     ++summary.runs;
   }
 

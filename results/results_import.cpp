@@ -1,6 +1,7 @@
 #include "results/results_import.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <climits>
 #include <cmath>
@@ -77,6 +78,26 @@ double seconds_field(const CsvTable& t, std::size_t i, int col) {
   if (!std::isfinite(v) || v < 0) {
     throw InputError(where(t, i) + ": " + t.header[col] + " " + q(t.records[i][col]) +
                      " is not a time in seconds (finite, >= 0)");
+  }
+  return v;
+}
+
+// Field `col` of record `i` as a UTC time as the store writes it, "YYYY-MM-DDTHH:MM:SSZ" (digits
+// and ranges checked), or "" if empty.
+std::string utc_time_field(const CsvTable& t, std::size_t i, int col) {
+  const std::string& v = t.records[i][col];
+  if (v.empty()) return v;
+  static constexpr char kShape[] = "dddd-dd-ddTdd:dd:ddZ";
+  bool ok = v.size() == sizeof kShape - 1;
+  for (std::size_t k = 0; ok && k < v.size(); ++k) {
+    ok = kShape[k] == 'd' ? std::isdigit(static_cast<unsigned char>(v[k])) != 0 : v[k] == kShape[k];
+  }
+  const auto num = [&](std::size_t at, std::size_t n) { return std::stoi(v.substr(at, n)); };
+  ok = ok && num(5, 2) >= 1 && num(5, 2) <= 12 && num(8, 2) >= 1 && num(8, 2) <= 31 &&
+       num(11, 2) <= 23 && num(14, 2) <= 59 && num(17, 2) <= 60;
+  if (!ok) {
+    throw InputError(where(t, i) + ": " + t.header[col] + " " + q(v) +
+                     " is not a UTC time YYYY-MM-DDTHH:MM:SSZ");
   }
   return v;
 }
@@ -420,7 +441,8 @@ void read_rows(const ResultsDir& dir, std::map<std::string, ImportedRun>& runs) 
   const CsvTable tt = read_table(dir, "timing.csv", false);
   if (!tt.header.empty()) {
     const int t_id = tt.column("run_id"), t_s = tt.column("seconds"),
-              t_h = tt.column("host", false), t_c = tt.column("cpu_seconds", false);
+              t_h = tt.column("host", false), t_c = tt.column("cpu_seconds", false),
+              t_start = tt.column("started_at", false), t_end = tt.column("finished_at", false);
     std::set<std::string> timed;
     for (std::size_t i = 0; i < tt.records.size(); ++i) {
       ImportedRun& r = run_of(runs, tt, i, t_id);
@@ -430,6 +452,12 @@ void read_rows(const ResultsDir& dir, std::map<std::string, ImportedRun>& runs) 
       r.seconds = seconds_field(tt, i, t_s);
       if (t_h >= 0) r.host = tt.records[i][t_h];
       if (t_c >= 0 && !tt.records[i][t_c].empty()) r.cpu_seconds = seconds_field(tt, i, t_c);
+      if (t_start >= 0) r.started_at = utc_time_field(tt, i, t_start);
+      if (t_end >= 0) r.finished_at = utc_time_field(tt, i, t_end);
+      if (!r.started_at.empty() && !r.finished_at.empty() && r.finished_at < r.started_at) {
+        throw InputError(where(tt, i) + ": run " + q(r.run_id) + " finished at " + r.finished_at +
+                         ", before it started at " + r.started_at);
+      }
     }
   }
 }
@@ -439,8 +467,8 @@ void insert_run(const Db& db, const ImportedRun& r) {
   Stmt ins(db,
            "INSERT INTO runs (run_id, study, cell, replicate, algo, env, seed, config_hash, "
            "config_toml, code_version, numerics_version, status, failure_reason, host, "
-           "seconds, iterations_done, cpu_seconds) "
-           "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+           "seconds, iterations_done, cpu_seconds, started_at, finished_at) "
+           "VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
   ins.bind_all(r.run_id, r.owner_study, r.cell, r.replicate, r.algo, r.env,
                static_cast<std::int64_t>(r.seed), r.config_hash, r.config_toml, r.code_version,
                r.numerics_version, r.status);
@@ -452,8 +480,15 @@ void insert_run(const Db& db, const ImportedRun& r) {
   ins.bind(14, r.host.empty() ? std::string("imported") : r.host)
       .bind(15, r.seconds)
       .bind(16, r.iterations_done)
-      .bind(17, r.cpu_seconds)
-      .run();
+      .bind(17, r.cpu_seconds);
+  for (const auto& [i, t] : {std::pair{18, &r.started_at}, std::pair{19, &r.finished_at}}) {
+    if (t->empty()) {
+      ins.bind_null(i);
+    } else {
+      ins.bind(i, *t);
+    }
+  }
+  ins.run();
   Stmt it(db,
           "INSERT INTO iterations (run_id, iteration, env_steps, mean_return, episodes) "
           "VALUES (?, ?, ?, ?, ?)");

@@ -166,12 +166,39 @@ TEST(Store, RecordsCpuSecondsAndExportsThem) {
   EXPECT_EQ(timed[0].cpu_seconds, 1.25);
   EXPECT_EQ(timed[0].seconds, 4.5);
   export_results(dir / "r.db", {"c"}, dir / "out");
-  EXPECT_NE(read_file(dir / "out/timing.csv").find("run_id,seconds,cpu_seconds,host\n"),
+  const std::string timing = read_file(dir / "out/timing.csv");
+  EXPECT_NE(timing.find("run_id,seconds,cpu_seconds,host,started_at,finished_at\n"),
             std::string::npos);
   import_results(dir / "out", dir / "b.db");
   Store b = Store::open_existing(dir / "b.db", false);
   ASSERT_TRUE(b.find_run(id)->cpu_seconds.has_value());
   EXPECT_EQ(*b.find_run(id)->cpu_seconds, 1.25);
+  // When each run was trained travels with it, so anyone can check that held-out agents were
+  // trained after a hypothesis was registered.
+  const auto times = [](const std::string& path, const std::string& run) {
+    Db db(path, SQLITE_OPEN_READONLY);
+    Stmt q(db, "SELECT started_at, finished_at FROM runs WHERE run_id = ?");
+    q.bind(1, run);
+    return q.step() ? q.text(0) + " " + q.text(1) : std::string();
+  };
+  const std::string trained = times(dir / "r.db", id);
+  ASSERT_EQ(trained.size(), 41u) << trained;  // "YYYY-MM-DDTHH:MM:SSZ YYYY-MM-DDTHH:MM:SSZ"
+  EXPECT_EQ(times(dir / "b.db", id), trained);
+  EXPECT_NE(timing.find(trained.substr(0, 20) + "," + trained.substr(21) + "\n"), std::string::npos)
+      << timing;
+  // A time that is not one is refused, naming the file and line.
+  std::string bad = timing;
+  bad.replace(bad.find(trained.substr(0, 20)), 20, "2026-13-01T00:00:00Z");
+  write_file(dir / "out/timing.csv", bad);
+  try {
+    import_results(dir / "out", dir / "c.db");
+    ADD_FAILURE() << "a month 13 imported";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("timing.csv:2: started_at '2026-13-01T00:00:00Z' is not a "
+                                         "UTC time YYYY-MM-DDTHH:MM:SSZ"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // The export keeps each run's last 100 episodes and every earlier one that reached the time
