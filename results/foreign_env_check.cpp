@@ -1,15 +1,18 @@
 #include "results/foreign_env_check.h"
 
-#include <regex>
-
 #include "common/error.h"
 
 namespace codelevel::results {
 
+// Without std::regex: libstdc++'s matcher recurses once per character, so a long env_id from a
+// stranger's header overflowed the stack (found by fuzz_foreign_runs).
 std::string env_family(const std::string& env_id) {
-  static const std::regex kVersion(R"((.*)-v\d+)");
-  std::smatch m;
-  return std::regex_match(env_id, m, kVersion) ? m[1].str() : env_id;
+  const std::size_t v = env_id.rfind("-v");
+  if (v == std::string::npos || v + 2 == env_id.size()) return env_id;
+  for (std::size_t i = v + 2; i < env_id.size(); ++i) {
+    if (env_id[i] < '0' || env_id[i] > '9') return env_id;
+  }
+  return env_id.substr(0, v);
 }
 
 void check_foreign_env(const std::string& file_env, const std::string& run_env,

@@ -103,6 +103,11 @@ TEST(ForeignLogsAsTheyCome, AWrongEnvIdIsRefusedNamingTheFileAndBothIds) {
   EXPECT_EQ(runs.records[0][runs.column("env")], "Hopper-v3");
   EXPECT_EQ(env_family("Walker2d-v3"), "Walker2d");
   EXPECT_EQ(env_family("HopperBulletEnv-v0"), "HopperBulletEnv");
+  EXPECT_EQ(env_family("a-v1-v2"), "a-v1");
+  EXPECT_EQ(env_family("Hopper-v3x"), "Hopper-v3x");
+  EXPECT_EQ(env_family("Hopper-v"), "Hopper-v");
+  // A header's env_id of any length (a recursive regex overflowed the stack at about 25 KB).
+  EXPECT_EQ(env_family(std::string(1 << 20, 'a') + "-v3"), std::string(1 << 20, 'a'));
 }
 
 TEST(ForeignLogsAsTheyCome, AnEmptyLogAndOverflowingReturnsAreRefused) {
