@@ -25,7 +25,7 @@ for t in "${targets[@]}"; do
   mkdir -p "$work" "$artifacts"
   echo "== fuzz_$t for ${seconds}s"
   nice -n 5 "build-fuzz/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -rss_limit_mb=1024 \
-    -timeout=10 -max_len=65536 -print_final_stats=1 -artifact_prefix="$artifacts/" \
+    -timeout=10 -max_len=65536 -len_control=0 -print_final_stats=1 -artifact_prefix="$artifacts/" \
     "$work" "tests/fuzz/corpus/$t" || status=1
 done
 exit $status
