@@ -22,19 +22,6 @@ using testing::read_file;
 using testing::TempDir;
 using testing::write_file;
 
-// Sweeps the tiny study "tiny" (one ppo agent) into `store`.
-void sweep_tiny(const TempDir& dir, const std::string& store) {
-  write_file(dir / "tiny.toml", testing::tiny_study("tiny", 1, 768, "\"ppo\""));
-  const auto r = codelevel("sweep --study " + dir / "tiny.toml" + " --store " + store + " -q");
-  ASSERT_EQ(r.status, 0) << r.out;
-}
-
-// Runs codelevel with `args` in a shell whose file-size limit is `blocks` 512-byte blocks.
-testing::ProcResult codelevel_limited(int blocks, const std::string& args) {
-  return testing::run_shell("sh -c \"ulimit -f " + std::to_string(blocks) + "; exec '" +
-                            CODELEVEL_BINARY + "' " + args + "\"");
-}
-
 TEST(CheckedWrites, TrainUnderAFileSizeLimitFailsWithoutPartialFiles) {
   TempDir dir;
   const std::string train =
@@ -43,7 +30,8 @@ TEST(CheckedWrites, TrainUnderAFileSizeLimitFailsWithoutPartialFiles) {
   for (const auto& [blocks, steps, file] :
        {std::tuple{1, 768, "config.toml"}, std::tuple{2, 4096, "metrics.csv"}}) {
     const std::string out = dir / ("run" + std::to_string(blocks));
-    const auto r = codelevel_limited(blocks, train + std::to_string(steps) + " --out " + out);
+    const auto r =
+        testing::codelevel_with_file_limit(blocks, train + std::to_string(steps) + " --out " + out);
     EXPECT_EQ(r.status, 1) << r.out;
     EXPECT_NE(r.out.find("cannot write '" + out + "/" + file + "': File too large"),
               std::string::npos)
@@ -58,19 +46,19 @@ TEST(CheckedWrites, TrainUnderAFileSizeLimitFailsWithoutPartialFiles) {
 
 TEST(CheckedWrites, ReportUnderAFileSizeLimitFailsAndSaysWhy) {
   TempDir dir;
-  sweep_tiny(dir, dir / "r.db");
+  testing::sweep_one_agent(dir, dir / "r.db");
   const std::string args = "report --store " + dir / "r.db" + " --study " + dir / "tiny.toml" +
                            " --no-figures --out " + dir / "rep";
   // Reading a store writes its WAL index: the limit stops that, and the error says so (it said
   // "not a codelevel store").
-  const auto shm = codelevel_limited(1, args);
+  const auto shm = testing::codelevel_with_file_limit(1, args);
   EXPECT_EQ(shm.status, 1) << shm.out;
   EXPECT_NE(shm.out.find("cannot write '" + dir / "r.db-shm' (the WAL index"), std::string::npos)
       << shm.out;
   EXPECT_EQ(shm.out.find("not a codelevel store"), std::string::npos) << shm.out;
   // With the index in place, the store is read and the report's first file fails.
   const Store reader = Store::open_existing(dir / "r.db", false);
-  const auto r = codelevel_limited(1, args);
+  const auto r = testing::codelevel_with_file_limit(1, args);
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("cannot write '" + dir / "rep/report.md': File too large"),
             std::string::npos)
@@ -92,8 +80,8 @@ TEST(CheckedWrites, EnvReplayToAFullDiskFails) {
             std::string::npos)
       << out.output;
   TempDir dir;
-  const auto r =
-      codelevel_limited(4, "env replay --env Hopper-v2 --actions sin --out " + dir / "r.csv");
+  const auto r = testing::codelevel_with_file_limit(
+      4, "env replay --env Hopper-v2 --actions sin --out " + dir / "r.csv");
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("cannot write '" + dir / "r.csv'"), std::string::npos) << r.out;
   EXPECT_FALSE(fs::exists(dir / "r.csv"));

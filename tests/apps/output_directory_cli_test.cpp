@@ -22,19 +22,6 @@ using testing::read_file;
 using testing::TempDir;
 using testing::write_file;
 
-// Sweeps the tiny study "tiny" (one ppo agent) into `store`.
-void sweep_tiny(const TempDir& dir, const std::string& store) {
-  write_file(dir / "tiny.toml", testing::tiny_study("tiny", 1, 768, "\"ppo\""));
-  const auto r = codelevel("sweep --study " + dir / "tiny.toml" + " --store " + store + " -q");
-  ASSERT_EQ(r.status, 0) << r.out;
-}
-
-// Runs codelevel with `args` in a shell whose file-size limit is `blocks` 512-byte blocks.
-testing::ProcResult codelevel_limited(int blocks, const std::string& args) {
-  return testing::run_shell("sh -c \"ulimit -f " + std::to_string(blocks) + "; exec '" +
-                            CODELEVEL_BINARY + "' " + args + "\"");
-}
-
 // The names in `dir` that start with `prefix`.
 std::vector<std::string> names_starting(const std::string& dir, const std::string& prefix) {
   std::vector<std::string> out;
@@ -55,7 +42,7 @@ std::string monitor() {
 TEST(OutputDirectory, ExportRefusesAnOutThatHoldsTheStore) {
   TempDir dir;
   fs::create_directories(dir / "proj");
-  sweep_tiny(dir, dir / "proj/results.db");
+  testing::sweep_one_agent(dir, dir / "proj/results.db");
   const auto r = codelevel("export --store " + dir / "proj/results.db" + " --study tiny --out " +
                            dir / "proj");
   EXPECT_EQ(r.status, 2) << r.out;
@@ -76,7 +63,7 @@ TEST(OutputDirectory, ExportRefusesAnOutThatHoldsTheStore) {
 
 TEST(OutputDirectory, ExportAndConvertRefuseAnythingButAnEarlierResultsDirectory) {
   TempDir dir;
-  sweep_tiny(dir, dir / "r.db");
+  testing::sweep_one_agent(dir, dir / "r.db");
   const std::string ex = "export --store " + dir / "r.db" + " --study tiny --out ";
   fs::create_directories(dir / "theirs");
   write_file(dir / "theirs/notes.txt", "mine");
@@ -106,7 +93,7 @@ TEST(OutputDirectory, ExportAndConvertRefuseAnythingButAnEarlierResultsDirectory
 
 TEST(OutputDirectory, PartialAndOldDirectoriesOfOthersAreLeftAlone) {
   TempDir dir;
-  sweep_tiny(dir, dir / "r.db");
+  testing::sweep_one_agent(dir, dir / "r.db");
   for (const char* d : {"ex.partial", "ex.old"}) {
     fs::create_directories(dir / d);
     write_file(dir / (std::string(d) + "/keep"), d);
@@ -124,7 +111,7 @@ TEST(OutputDirectory, PartialAndOldDirectoriesOfOthersAreLeftAlone) {
 
 TEST(OutputDirectory, ATrailingSlashNamesTheDirectory) {
   TempDir dir;
-  sweep_tiny(dir, dir / "r.db");
+  testing::sweep_one_agent(dir, dir / "r.db");
   write_file(dir / "m0.csv", monitor());
   for (int i = 0; i < 2; ++i) {
     const auto e =
@@ -147,13 +134,13 @@ TEST(OutputDirectory, ATrailingSlashNamesTheDirectory) {
 
 TEST(OutputDirectory, ADiskFullExportLeavesTheEarlierExportAndNothingBesideIt) {
   TempDir dir;
-  sweep_tiny(dir, dir / "r.db");
+  testing::sweep_one_agent(dir, dir / "r.db");
   const std::string args = "export --store " + dir / "r.db" + " --study tiny --out " + dir / "ex";
   ASSERT_EQ(codelevel(args).status, 0);
   const std::string runs = read_file(dir / "ex/runs.csv");
   // A reader keeps the store's WAL index (32 KiB) in place, so the export can read under the limit.
   const Store reader = Store::open_existing(dir / "r.db", false);
-  const auto r = codelevel_limited(1, args);
+  const auto r = testing::codelevel_with_file_limit(1, args);
   EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("cannot write '" + dir / "ex.partial-"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("File too large"), std::string::npos) << r.out;

@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "cli_run.h"
 #include "common/error.h"
 #include "results/run_digest.h"
@@ -98,6 +100,20 @@ inline ProcResult run_shell(const std::string& cmd) {
 inline ProcResult codelevel(const std::string& args) {
   const ::codelevel::testing::Result r = ::codelevel::testing::run(args);
   return {r.status, r.output};
+}
+
+// Sweeps the tiny study "tiny" (one ppo agent, written to DIR/tiny.toml) into `store`.
+inline void sweep_one_agent(const TempDir& dir, const std::string& store) {
+  write_file(dir / "tiny.toml", tiny_study("tiny", 1, 768, "\"ppo\""));
+  const ProcResult r =
+      codelevel("sweep --study " + dir / "tiny.toml" + " --store " + store + " -q");
+  ASSERT_EQ(r.status, 0) << r.out;
+}
+
+// Runs codelevel with `args` in a shell whose file-size limit is `blocks` 512-byte blocks.
+inline ProcResult codelevel_with_file_limit(int blocks, const std::string& args) {
+  return run_shell("sh -c \"ulimit -f " + std::to_string(blocks) + "; exec '" + CODELEVEL_BINARY +
+                   "' " + args + "\"");
 }
 
 // run_id -> (status, digest) of every run in a store.
