@@ -4,7 +4,7 @@
 # and compares the run with the suite's shipped reference (reference/results/quick, the same
 # protocol at up to 32 agents per cell): bit for bit where this build has the reference's numerics
 # version (the same seeds give the same runs), otherwise with the report's powered regression
-# check (scripts/check-verdict.sh). The last line says whether this build reproduces the reference;
+# check (scripts/reference-verdict.sh, then scripts/check-verdict.sh). The last line says whether this build reproduces the reference;
 # a report that fails or crashes is an error, never a verdict.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -40,22 +40,5 @@ if [ ${#ref_flags[@]} -eq 0 ]; then
 fi
 ours=$($B version | awk '$1 == "numerics" {print $2}')
 theirs=$(awk -F, 'NR == 2 {print $6}' "$ref_dir/runs.csv")
-# Runs of this study that the reference also holds (same configuration, seed and numerics version)
-# and how many of their iterations differ in any stored value.
-read -r mine shared differing < <(sqlite3 -separator ' ' results/quick.db "
-  ATTACH 'results/quick-reference.db' AS ref;
-  SELECT (SELECT count(*) FROM study_runs m JOIN runs r USING (run_id)
-          WHERE m.study = 'quick' AND r.status = 'finished'),
-         (SELECT count(*) FROM study_runs m JOIN runs r USING (run_id) JOIN ref.runs f USING (run_id)
-          WHERE m.study = 'quick' AND r.status = 'finished' AND f.status = 'finished'),
-         (SELECT count(*) FROM iterations i JOIN ref.iterations j USING (run_id, iteration)
-          WHERE i.mean_return IS NOT j.mean_return OR i.episodes IS NOT j.episodes
-             OR i.env_steps IS NOT j.env_steps);")
-if [ "$differing" -gt 0 ]; then
-  echo "reproduces the suite's reference: NO: $differing iterations of the $shared runs shared with the reference differ bit for bit although the numerics version ($ours) is the same"
-  exit 1
-elif [ "$shared" -gt 0 ] && [ "$shared" -eq "$mine" ]; then
-  echo "reproduces the suite's reference: YES: all $shared runs are bit-identical to the shipped reference runs (numerics version $ours)"
-else
-  exec ./scripts/check-verdict.sh "$rc" "$ours" "$theirs"
-fi
+exec ./scripts/reference-verdict.sh results/quick.db quick results/quick-reference.db "$rc" \
+  "$ours" "$theirs"
