@@ -38,7 +38,7 @@ std::string study_file(const std::string& name) {
 
 // Every study that declares it explains a cell of `table`: the store's registered studies, then
 // the study files of reference/studies/ that the store does not register, by name.
-std::map<std::string, Link> links_of(const StudyResults& table, std::vector<std::string>& notes) {
+std::map<std::string, Link> links_of(const StudyResults& table, std::vector<Note>& notes) {
   std::map<std::string, Link> out;
   const auto add = [&](Study study, bool registered, bool has_runs) {
     std::optional<ExplainsDeclaration> d = explains_declaration(study);
@@ -63,10 +63,7 @@ std::map<std::string, Link> links_of(const StudyResults& table, std::vector<std:
       definition =
           results::parse_study(r.definition, table.store_path + ":studies[" + r.name + "]");
     } catch (const InputError& e) {
-      notes.push_back(fmt::format(
-          "The store's definition of study {} does not parse ({}), so it is not read for a "
-          "[report] explains.",
-          r.name, e.what()));
+      notes.push_back(UnparsedStudyNote{r.name, e.what()});
       continue;
     }
     add(std::move(*definition), true, r.has_runs);
@@ -186,9 +183,7 @@ ExplainedDifferences explain_differences(
   }
   for (const auto& [name, l] : links) {
     if (summary_of.count(l.declaration.cell) == 0) {
-      out.notes.push_back(fmt::format(
-          "Study {} declares that it explains cell {} of this study, which has no such cell.", name,
-          l.declaration.cell));
+      out.notes.push_back(ExplainsMissingCellNote{name, l.declaration.cell});
     }
   }
   for (std::size_t i = 0; i < summaries.size(); ++i) {

@@ -25,6 +25,7 @@
 #include "report/explains_declaration.h"
 #include "report/inert_switches.h"
 #include "report/paper_comparison.h"
+#include "report/report_note.h"
 #include "report/score_definitions.h"
 #include "report/stored_results.h"
 #include "stats/bootstrap.h"
@@ -89,7 +90,7 @@ bool differs(Verdict v);
 // declarations naming a cell the table lacks.
 struct ExplainedDifferences {
   std::vector<ExplainedDifference> cells;  // in the order of the table's summaries
-  std::vector<std::string> notes;          // one sentence each
+  std::vector<Note> notes;                 // declarations it cannot read or match
 };
 
 // Fills each differing cell's other_scores from the report's score definitions (`definitions`,

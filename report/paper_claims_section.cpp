@@ -1,10 +1,13 @@
 #include "report/paper_claims_section.h"
 
+#include "report/vocabulary.h"
+
 namespace codelevel::report {
 
 doc::Text claim_line(const ClaimCheck& c) {
-  return doc::Text(c.claim + " on " + c.env + ": ") + doc::strong(resolution_text(c.status)) +
-         doc::Text((c.reason.empty() ? "" : " (" + c.reason + ")") + ": " + c.detail);
+  const std::string reason = claim_reason_text(c.reason);
+  return doc::Text(c.spec->text + " on " + c.env + ": ") + doc::strong(resolution_text(c.status)) +
+         doc::Text((reason.empty() ? "" : " (" + reason + ")") + ": " + claim_detail_text(c));
 }
 
 std::vector<doc::Block> paper_claims_section(const StudyReport& r) {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "report/text_format.h"
+#include "report/vocabulary.h"
 
 namespace codelevel::report {
 
@@ -40,7 +41,7 @@ std::vector<doc::Block> front_matter(const StudyReport& r) {
                                  "reduced", "reduced"});
   }
   doc::List labels{.id = "labels"};
-  labels.items.push_back({"Numbers: " + r.number_label() + "."});
+  labels.items.push_back({"Numbers: " + number_label(r) + "."});
   labels.items.push_back(
       {"Study: " + std::to_string(d.agents) + " agents per cell requested, " +
        std::to_string(d.steps) + " env steps per agent; definition " +
@@ -119,8 +120,8 @@ std::vector<doc::Block> results_section(const StudyReport& r) {
   }
   doc::Section s{.title = "Results", .id = "results-section"};
   s.blocks.push_back(std::move(t));
-  s.blocks.push_back(doc::Paragraph{r.summary_line(), "summary"});
-  if (const std::string m = r.metrics_line(); !m.empty()) {
+  s.blocks.push_back(doc::Paragraph{summary_line(r), "summary"});
+  if (const std::string m = metrics_line(r); !m.empty()) {
     s.blocks.push_back(doc::Paragraph{m, "metrics-summary"});
   }
   return {std::move(s)};

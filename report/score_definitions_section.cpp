@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "report/text_format.h"
+#include "report/vocabulary.h"
 
 namespace codelevel::report {
 

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "report/text_format.h"
+#include "report/vocabulary.h"
 #include "stats/bootstrap.h"
 
 namespace codelevel::report {

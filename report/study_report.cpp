@@ -22,18 +22,6 @@ namespace {
 // Learning curves are drawn for tables of at most this many rows (more lines are unreadable).
 constexpr std::size_t kMaxLearningCurveRows = 10;
 
-std::string score_description(stats::Score s) {
-  switch (s) {
-    case stats::Score::final5:
-      return "mean of the last 5 iterations' mean episode return";
-    case stats::Score::max:
-      return "max over iterations of the mean episode return";
-    case stats::Score::last100:
-      return "mean return of the last 100 completed episodes";
-  }
-  return "";
-}
-
 const CellSummary* find_summary(const StudyReport& r, const std::string& algo,
                                 const std::string& env) {
   for (const CellSummary& s : r.summaries) {
@@ -41,8 +29,6 @@ const CellSummary* find_summary(const StudyReport& r, const std::string& algo,
   }
   return nullptr;
 }
-
-std::string ci_text(double v, double lo, double hi) { return fmt_mean_ci(v, lo, hi); }
 
 // A design point's row label: "PPO run 3 (+-+-...)", signs of the factors in letter order.
 std::string design_row_label(const std::string& algo, const StudyDesign& design,
@@ -54,41 +40,34 @@ std::string design_row_label(const std::string& algo, const StudyDesign& design,
   return algo_display_name(algo) + fmt::format(" run {} ({})", run + 1, signs);
 }
 
-// Why a claim on `cells` cannot be checked ("missing cells", "too few agents"), with the cells.
+// Records the cells of `cells` a claim cannot use (no mean; a mean without a CI) in `c`, and
+// why; false if every cell has a CI.
 bool claim_inputs_missing(ClaimCheck& c,
                           const std::vector<std::pair<std::string, const CellSummary*>>& cells) {
-  std::string missing, few;
   for (const auto& [name, s] : cells) {
     if (s == nullptr || !s->mean) {
-      missing += (missing.empty() ? "" : ", ") + name +
-                 (s != nullptr && s->excluded ? " (excluded: a diverged run)" : "");
+      c.missing.push_back({name, s != nullptr && s->excluded.has_value(), 0});
     } else if (!s->ci) {
-      few += (few.empty() ? "" : ", ") + name + fmt::format(" (n={})", s->scores.size());
+      c.few.push_back({name, false, s->scores.size()});
     }
   }
-  if (missing.empty() && few.empty()) return false;
+  if (c.missing.empty() && c.few.empty()) return false;
   c.status = Resolution::not_resolved;
-  if (!missing.empty()) {
-    c.reason = "missing cells";
-    c.detail = missing + (few.empty() ? "" : "; fewer than 2 agents: " + few);
-  } else {
-    c.reason = "too few agents";
-    c.detail = "fewer than 2 agents: " + few;
-  }
+  c.reason = c.missing.empty() ? ClaimReason::too_few_agents : ClaimReason::missing_cells;
   return true;
 }
 
-// The reason text of a resolution from two CIs.
-std::string ci_reason(Resolution r) {
+// The reason of a resolution from two CIs.
+ClaimReason ci_reason(Resolution r) {
   switch (r) {
     case Resolution::holds:
-      return "CIs disjoint";
+      return ClaimReason::cis_disjoint;
     case Resolution::reversed:
-      return "CIs disjoint, the other way";
+      return ClaimReason::cis_disjoint_reversed;
     case Resolution::not_resolved:
-      return "CIs overlap";
+      return ClaimReason::cis_overlap;
   }
-  return "";
+  return ClaimReason::none;
 }
 
 // "a > b" style claims between two algorithms' means on every env: holds if a's CI lies above
@@ -97,21 +76,19 @@ std::string ci_reason(Resolution r) {
 void check_pair_claim(StudyReport& r, const ClaimSpec& claim) {
   const std::string &a = claim.a, &b = claim.b;
   for (const std::string& env : r.results->study.envs) {
-    ClaimCheck c{claim.text, env, Resolution::not_resolved, "", ""};
+    ClaimCheck c{.spec = &claim, .env = env};
     const CellSummary* sa = find_summary(r, a, env);
     const CellSummary* sb = find_summary(r, b, env);
     if (claim_inputs_missing(c, {{a + "/" + env, sa}, {b + "/" + env, sb}})) {
       r.claims.push_back(c);
       continue;
     }
-    const double ma = sa->ci->mean, mb = sb->ci->mean;
     c.status = order_of(sa->ci->lo, sa->ci->hi, sb->ci->lo, sb->ci->hi);
     c.reason = ci_reason(c.status);
-    c.detail = algo_display_name(a) + " " + ci_text(ma, sa->ci->lo, sa->ci->hi) + " vs " +
-               algo_display_name(b) + " " + ci_text(mb, sb->ci->lo, sb->ci->hi) + ", difference " +
-               fmt_signed_int(ma - mb);
+    c.higher = {sa->ci->mean, sa->ci->lo, sa->ci->hi};
+    c.lower = {sb->ci->mean, sb->ci->lo, sb->ci->hi};
     const stats::WelchResult w = stats::welch_t_test(sa->scores, sb->scores);
-    if (!std::isnan(w.p_value)) c.detail += fmt::format("; Welch t-test p = {:.3g}", w.p_value);
+    if (!std::isnan(w.p_value)) c.welch_p = w.p_value;
     r.claims.push_back(c);
   }
 }
@@ -186,14 +163,8 @@ std::map<std::string, std::optional<stats::AaiAcliProjection>> build_metrics(Stu
         }
       }
       if (row.paper_misprinted) {
-        const std::string name = metric_display_name(metric);
-        r.notes.push_back(fmt::format(
-            "The paper's printed {} {} {} cannot be reproduced from its own table: its printed "
-            "(rounded) means give {}, and since each mean is rounded to an integer the value "
-            "from unrounded means lies in ({}, {}); the printed cell is a typo or was computed "
-            "from other data. We compare with the printed value and show the recomputed one.",
-            env, name, fmt_int(*row.paper_printed), fmt_int(*row.paper_recomputed),
-            fmt_int(*row.paper_recomputed - 1.0), fmt_int(*row.paper_recomputed + 1.0)));
+        r.notes.push_back(
+            MisprintedMetricNote{env, metric, *row.paper_printed, *row.paper_recomputed});
       }
       r.metrics.push_back(row);
     }
@@ -207,22 +178,21 @@ std::map<std::string, std::optional<stats::AaiAcliProjection>> build_metrics(Stu
 void check_acli_claim(StudyReport& r, const ClaimSpec& claim,
                       const std::map<std::string, std::optional<stats::AaiAcliProjection>>& cis) {
   for (const std::string& env : r.results->study.envs) {
-    ClaimCheck c{claim.text, env, Resolution::not_resolved, "", ""};
+    ClaimCheck c{.spec = &claim, .env = env};
     const auto it = cis.find(env);
     if (it != cis.end() && it->second) {
       const stats::AaiAcliProjection& ci = *it->second;
       c.status = order_of(ci.acli.lo, ci.acli.hi, ci.aai.lo, ci.aai.hi);
       c.reason = ci_reason(c.status);
-      c.detail = fmt::format(
-          "ACLI {} vs AAI {} (each interval {:.1f}%, so that both hold together at {:g}%)",
-          ci_text(ci.acli.value, ci.acli.lo, ci.acli.hi),
-          ci_text(ci.aai.value, ci.aai.lo, ci.aai.hi), ci.aai.confidence * 100.0,
-          r.options.bootstrap.confidence * 100.0);
+      c.higher = {ci.acli.value, ci.acli.lo, ci.acli.hi};
+      c.lower = {ci.aai.value, ci.aai.lo, ci.aai.hi};
+      c.interval_confidence = ci.aai.confidence;
+      c.joint_confidence = r.options.bootstrap.confidence;
       const MetricRow* aai = r.metric("aai", env);
       const MetricRow* acli = r.metric("acli", env);
       if (aai && acli && aai->paper_printed && acli->paper_printed) {
-        c.detail += "; paper: ACLI " + fmt_int(*acli->paper_printed) + ", AAI " +
-                    fmt_int(*aai->paper_printed);
+        c.paper_higher = *acli->paper_printed;
+        c.paper_lower = *aai->paper_printed;
       }
     } else {
       const MetricCells m = metric_cells(r, env);
@@ -230,8 +200,6 @@ void check_acli_claim(StudyReport& r, const ClaimSpec& claim,
                                {"ppo-m/" + env, m.ppo_m},
                                {"trpo/" + env, m.trpo},
                                {"trpo-plus/" + env, m.trpo_plus}});
-      c.detail =
-          "needs PPO, PPO-M, TRPO and TRPO+ with >= 2 agents each on " + env + "; " + c.detail;
     }
     r.claims.push_back(c);
   }
@@ -275,28 +243,6 @@ std::vector<std::optional<stats::PaperCell>> paper_cells(const StudyReport& r) {
 
 }  // namespace
 
-std::string StudyReport::summary_line() const {
-  if (!paper) return "No paper table to compare with.";
-  const double ours = options.bootstrap.confidence * 100.0;
-  const double theirs = paper->confidence * 100.0;
-  std::string s = fmt::format(
-      "{}/{} cells consistent with the paper ({})", consistent, compared,
-      ours == theirs
-          ? fmt::format("{:g}% CIs overlap", ours)
-          : fmt::format("our {:g}% CIs and the paper's {:g}% CIs overlap", ours, theirs));
-  s += fmt::format("; {} ours higher, {} ours lower", higher, lower);
-  if (unresolved > 0) {
-    s += fmt::format("; {} not resolved (fewer than 2 agents, or a diverged run)", unresolved);
-  }
-  const std::size_t missing = results->missing().size();
-  if (missing > 0) s += fmt::format("; {} of {} cells missing", missing, results->cells.size());
-  return s + ".";
-}
-
-std::string row_header_label(const Study& study) {
-  return study.grid.empty() && !study.design ? "Step" : "Cell";
-}
-
 std::vector<TableCell> StudyReport::table_cells() const {
   std::vector<TableCell> out;
   const std::size_t envs = results->study.envs.size();
@@ -306,36 +252,6 @@ std::vector<TableCell> StudyReport::table_cells() const {
     }
   }
   return out;
-}
-
-std::string StudyReport::number_label() const {
-  const stats::BootstrapParams& b = options.bootstrap;
-  return fmt::format(
-      "score {} ({}) per agent; each cell: mean over agents [{:g}% {} bootstrap CI, {} "
-      "resamples, seed derived from report seed {} and the cell name] and the number of agents "
-      "(no CI below 2 agents)",
-      stats::score_name(options.score), score_description(options.score), b.confidence * 100.0,
-      stats::ci_method_name(b.method), b.resamples, b.seed);
-}
-
-std::string StudyReport::metrics_line() const {
-  const int compared = metrics_compared(metrics);
-  if (compared == 0) return "";
-  int inside = 0, above = 0, below = 0;
-  for (const MetricRow& m : metrics) {
-    inside += m.verdict == Verdict::overlap;
-    above += m.verdict == Verdict::higher;
-    below += m.verdict == Verdict::lower;
-  }
-  std::string names;
-  for (const std::string& m : metric_names)
-    names += (names.empty() ? "" : "/") + metric_display_name(m);
-  return fmt::format(
-      "{}: {}/{} of the paper's printed values inside our {:g}% CIs (the paper prints them without "
-      "a CI); {} ours higher, {} ours lower. Each of these CIs projects Welch intervals of the "
-      "metric's two contrasts, each at {:.1f}%; a bootstrap of the maximum under-covers.",
-      names, inside, compared, options.bootstrap.confidence * 100.0, above, below,
-      std::sqrt(options.bootstrap.confidence) * 100.0);
 }
 
 const MetricRow* StudyReport::metric(const std::string& name, const std::string& env) const {
@@ -514,130 +430,69 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   r.reduced = d.reduced;
   if (results.definition_from_store) {
     const Study& f = results.file_study;
-    std::string what;
-    if (d.agents < f.agents)
-      what += fmt::format(", {} agents per cell (file: {})", d.agents, f.agents);
-    if (d.steps < f.steps) what += fmt::format(", {} env steps (file: {})", d.steps, f.steps);
-    if (d.envs.size() < f.envs.size()) what += ", fewer tasks than the file";
-    if (d.algos.size() < f.algos.size()) what += ", fewer algorithms than the file";
-    if (!what.empty()) {
+    ReducedOverridesNote n{.source = f.source};
+    if (d.agents < f.agents) {
+      n.agents = d.agents;
+      n.file_agents = f.agents;
+    }
+    if (d.steps < f.steps) {
+      n.steps = d.steps;
+      n.file_steps = f.steps;
+    }
+    n.fewer_envs = d.envs.size() < f.envs.size();
+    n.fewer_algos = d.algos.size() < f.algos.size();
+    if (n.agents > 0 || n.steps > 0 || n.fewer_envs || n.fewer_algos) {
       r.reduced = true;
-      r.notes.push_back("Reduced protocol: the store's study was run with overrides of " +
-                        f.source + what.substr(1) + ".");
+      r.notes.push_back(std::move(n));
     }
   }
-  if (d.reduced) {
-    r.notes.push_back(
-        "Reduced protocol: this study runs fewer agents and/or env steps than the paper; its "
-        "numbers are not a reproduction of the paper's tables.");
-  }
+  if (d.reduced) r.notes.push_back(ReducedStudyNote{});
   if (r.paper) {
-    r.notes.push_back(
-        fmt::format("The paper does not state which per-agent score its tables use; ours use {}.",
-                    stats::score_name(options.score)));
-    std::string by_score;
-    bool differ = false;
+    r.notes.push_back(ScoreUnstatedNote{options.score});
+    ScoreAgreementNote by_score;
     for (const ScoreDefinition& def : r.score_definitions) {
       if (def.compared == 0) continue;
-      by_score += fmt::format("{}{} {}/{}", by_score.empty() ? "" : ", ",
-                              stats::score_name(def.score), def.consistent, def.compared);
-      differ = differ || def.consistent != r.score_definitions.front().consistent;
+      by_score.scores.push_back({def.score, def.consistent, def.compared});
+      by_score.differ = by_score.differ || def.consistent != r.score_definitions.front().consistent;
     }
-    if (!by_score.empty()) {
-      r.notes.push_back(fmt::format(
-          "Cells whose CI overlaps the paper's, by score definition (same agents): {}{}.", by_score,
-          differ ? "; the definitions disagree, so the choice of score alone moves the verdicts"
-                 : "; every definition gives the same count"));
-    }
+    if (!by_score.scores.empty()) r.notes.push_back(std::move(by_score));
     if (!r.agents_per_estimate.empty() && r.agents_per_estimate.front() < 80) {
-      r.notes.push_back(fmt::format(
-          "Some cells have {} agents, fewer than the paper's {} per estimate, so their CIs are "
-          "wider.",
-          r.agents_per_estimate.front(), r.paper->agents));
+      r.notes.push_back(FewerAgentsNote{r.agents_per_estimate.front(), r.paper->agents});
     }
   }
-  {
-    std::string single;
-    int singles = 0;
-    for (const CellSummary& s : r.summaries) {
-      if (s.mean && !s.ci) {
-        single += (single.empty() ? "" : ", ") + cell_string(s.cell->key);
-        ++singles;
-      }
-    }
-    if (singles > 0 && singles <= 3) {
-      r.notes.push_back(
-          "Cells with 1 agent have a mean but no CI. They are neither compared nor "
-          "counted as consistent: " +
-          single + ".");
-    } else if (singles > 3) {
-      r.notes.push_back(fmt::format(
-          "{} cells have 1 agent: a mean but no CI. They are neither compared nor counted as "
-          "consistent. The last section gives every cell's agents.",
-          singles));
-    }
-  }
+  SingleAgentCellsNote singles;
   for (const CellSummary& s : r.summaries) {
-    if (s.excluded) {
-      r.notes.push_back("Cell " + cell_string(s.cell->key) + " is left out: " + *s.excluded +
-                        ". The harness stores such runs as failed; this store holds it as "
-                        "finished.");
-    }
+    if (s.mean && !s.ci) singles.cells.push_back(cell_string(s.cell->key));
   }
-  if (!r.aggregates.reason.empty()) {
-    r.notes.push_back("No aggregates across tasks: " + r.aggregates.reason + ".");
+  if (!singles.cells.empty()) r.notes.push_back(std::move(singles));
+  for (const CellSummary& s : r.summaries) {
+    if (s.excluded) r.notes.push_back(ExcludedCellNote{cell_string(s.cell->key), *s.excluded});
   }
-  if (r.paper) {
-    if (options.bootstrap.method != stats::CiMethod::percentile) {
-      r.notes.push_back("CIs use the " +
-                        std::string(stats::ci_method_name(options.bootstrap.method)) +
-                        " method; the paper states only a 1000-sample bootstrap.");
-    }
+  if (!r.aggregates.reason.empty()) r.notes.push_back(NoAggregatesNote{r.aggregates.reason});
+  if (r.paper && options.bootstrap.method != stats::CiMethod::percentile) {
+    r.notes.push_back(CiMethodNote{options.bootstrap.method});
   }
   for (std::size_t i = 0; i < r.summaries.size(); ++i) {
     const CellSummary& s = r.summaries[i];
     const CellProvenance& p = r.provenance[i];
-    std::set<std::string> foreign;
+    const std::string cell = cell_string(s.cell->key);
+    ForeignRunsNote foreign{.cell = cell};
     for (const AgentRun& a : s.cell->finished) {
       if (results::is_foreign_version(a.numerics_version)) {
-        foreign.insert(fmt::format("{} on {} ({}, {} env steps)", a.algo, a.env, a.numerics_version,
-                                   a.env_steps.empty() ? 0 : a.env_steps.back()));
+        foreign.runs.push_back(
+            {a.algo, a.env, a.numerics_version, a.env_steps.empty() ? 0 : a.env_steps.back()});
       }
     }
-    if (!foreign.empty()) {
-      std::string what;
-      for (const std::string& f : foreign) what += (what.empty() ? "" : "; ") + f;
-      r.notes.push_back(fmt::format(
-          "Cell {} holds foreign runs, not trained by codelevel: {}. They are compared as this "
-          "cell's counterpart; their algorithm, task and budget are their own, and where this "
-          "report says \"ours\" of this cell it means these runs.",
-          cell_string(s.cell->key), what));
-    }
+    if (!foreign.runs.empty()) r.notes.push_back(std::move(foreign));
     if (p.config_hashes.size() > 1) {
-      r.notes.push_back(fmt::format("Cell {} mixes {} configurations (config hashes differ).",
-                                    cell_string(s.cell->key), p.config_hashes.size()));
+      r.notes.push_back(MixedConfigsNote{cell, p.config_hashes.size()});
     }
     if (p.numerics_versions.size() > 1) {
-      std::string names;
-      for (const std::string& v : p.numerics_versions) names += (names.empty() ? "" : ", ") + v;
-      r.notes.push_back(fmt::format(
-          "Cell {} mixes agents of {} numerics versions ({}): code that may compute other numbers.",
-          cell_string(s.cell->key), p.numerics_versions.size(), names));
+      r.notes.push_back(MixedNumericsNote{cell, p.numerics_versions});
     }
-    if (s.no_score > 0) {
-      r.notes.push_back(fmt::format(
-          "Cell {}: {} finished agents have no {} score (no episode finished) and are left out.",
-          cell_string(s.cell->key), s.no_score, stats::score_name(options.score)));
-    }
+    if (s.no_score > 0) r.notes.push_back(UnscoredAgentsNote{cell, s.no_score, options.score});
   }
-  if (!results.extra_cells.empty()) {
-    std::string list;
-    for (const std::string& c : results.extra_cells) list += (list.empty() ? "" : ", ") + c;
-    r.notes.push_back(
-        "The store has runs of this study in cells the definition does not list "
-        "(ignored): " +
-        list + ".");
-  }
+  if (!results.extra_cells.empty()) r.notes.push_back(ExtraCellsNote{results.extra_cells});
   return r;
 }
 
@@ -660,27 +515,6 @@ ComputeSpent compute_spent(const StudyResults& results) {
     }
   }
   return c;
-}
-
-std::string compute_text(const ComputeSpent& c) {
-  const std::string foreign =
-      c.foreign_runs == 0
-          ? ""
-          : fmt::format(
-                "{} finished agents of another implementation (their training time is "
-                "not on record)",
-                c.foreign_runs);
-  if (c.runs == 0) return foreign.empty() ? "no finished agent" : foreign;
-  std::string s =
-      fmt::format("{} finished agents; training CPU time {:.2f} core-hours", c.runs, c.cpu_hours);
-  if (c.runs_with_cpu < c.runs) {
-    s += fmt::format(
-        " over the {} with a recorded CPU time ({} trained before it was recorded: "
-        "{:.2f} h of wall time)",
-        c.runs_with_cpu, c.runs - c.runs_with_cpu, c.unmeasured_wall_hours);
-  }
-  s += fmt::format("; wall time {:.2f} h summed over the agents", c.wall_hours);
-  return foreign.empty() ? s : s + "; and " + foreign;
 }
 
 }  // namespace codelevel::report

@@ -15,6 +15,7 @@
 #include "report/attribution_section.h"
 #include "report/cell_provenance.h"
 #include "report/cell_summary.h"
+#include "report/claim_registry.h"
 #include "report/explained_differences.h"
 #include "report/foreign_standing.h"
 #include "report/grid_contrast.h"
@@ -25,6 +26,7 @@
 #include "report/registered_hypotheses.h"
 #include "report/regression_check.h"
 #include "report/report_declaration.h"
+#include "report/report_note.h"
 #include "report/score_definitions.h"
 #include "report/score_spread.h"
 #include "report/standing_agents.h"
@@ -68,17 +70,50 @@ struct TableCell {
   std::size_t summary = 0;        // index into StudyReport::summaries
 };
 
-// The header of the table's first column: "Step" for a study of plain algorithms, "Cell" for one
-// with a grid or a design.
+// The header of the table's first column ("Step" or "Cell"; its words are in
+// report/vocabulary.cpp, which declares it too).
 std::string row_header_label(const Study& study);
 
-// One claim checked.
+// Why a claim has its verdict.
+enum class ClaimReason {
+  none,                   // no reason (a claim without the inputs it names)
+  cis_disjoint,           // the CIs do not overlap, the claimed way
+  cis_disjoint_reversed,  // the CIs do not overlap, the other way
+  cis_overlap,            // the CIs overlap
+  missing_cells,          // a cell has no mean (absent, or excluded)
+  too_few_agents,         // a cell has a mean but fewer than 2 agents (no CI)
+};
+
+// A cell a claim needs but cannot use.
+struct ClaimInput {
+  std::string cell;        // "algo/env"
+  bool excluded = false;   // missing: its cell is excluded (a diverged run)
+  std::size_t agents = 0;  // too few: its agents with a score
+};
+
+// An estimate a claim compares: a value and its CI [score units or AAI/ACLI units].
+struct ClaimEstimate {
+  double value = 0.0;  // mean (or metric value)
+  double lo = 0.0;     // CI lower end
+  double hi = 0.0;     // CI upper end
+};
+
+// One claim checked on one env.
 struct ClaimCheck {
-  std::string claim;  // e.g. "ACLI > AAI"
-  std::string env;    // env id
+  const ClaimSpec* spec = nullptr;  // the claim (registry entry)
+  std::string env;                  // env id
   Resolution status = Resolution::not_resolved;
-  std::string reason;  // why: "CIs disjoint", "CIs overlap", "too few agents", "missing cells"
-  std::string detail;  // the numbers behind the verdict, or the cells that are missing
+  ClaimReason reason = ClaimReason::none;
+  // Resolved by the CIs: the claimed-higher and claimed-lower estimates (ci_above: algorithms
+  // spec->a and spec->b; acli_above_aai: ACLI and AAI).
+  ClaimEstimate higher, lower;
+  std::optional<double> welch_p;       // ci_above: Welch t-test p value of the two cells
+  double interval_confidence = 0.0;    // acli_above_aai: each interval's level, in (0, 1)
+  double joint_confidence = 0.0;       // acli_above_aai: both hold together, in (0, 1)
+  std::optional<double> paper_higher;  // acli_above_aai: the paper's printed ACLI
+  std::optional<double> paper_lower;   // acli_above_aai: the paper's printed AAI
+  std::vector<ClaimInput> missing;     // cells without a mean
+  std::vector<ClaimInput> few;         // cells with a mean and no CI
 };
 
 // The training compute of a study's finished agents (runs.cpu_seconds and runs.seconds).
@@ -93,9 +128,6 @@ struct ComputeSpent {
 
 // The training compute of every finished agent of `results`.
 ComputeSpent compute_spent(const StudyResults& results);
-
-// One line of what `compute` spent ("96 finished agents; training CPU time 1.07 core-hours ...").
-std::string compute_text(const ComputeSpent& compute);
 
 // A whole report.
 struct StudyReport {
@@ -129,12 +161,12 @@ struct StudyReport {
   std::vector<GridContrast> contrasts;         // declared [report] contrast: per algo and task
   std::vector<EnvCurves> learning_curves;      // per env, if declared and the table has <= 10 rows
   std::optional<AttributionAnalysis> attribution;  // effects of a study with a [design]
-  std::vector<std::string> notes;                  // honesty notes, one sentence each
-  int compared = 0;    // cells with data (a mean, or excluded) and a paper value
-  int consistent = 0;  // of those, CIs overlap
-  int higher = 0;      // of those, ours higher
-  int lower = 0;       // of those, ours lower
-  int unresolved = 0;  // of those, not resolved (fewer than 2 agents, or excluded)
+  std::vector<Note> notes;  // where the protocol or data differ from the paper's, in order
+  int compared = 0;         // cells with data (a mean, or excluded) and a paper value
+  int consistent = 0;       // of those, CIs overlap
+  int higher = 0;           // of those, ours higher
+  int lower = 0;            // of those, ours lower
+  int unresolved = 0;       // of those, not resolved (fewer than 2 agents, or excluded)
   // The cells whose CI excludes the paper's and what their linked studies tested.
   ExplainedDifferences explained;
   bool reduced =
@@ -151,14 +183,9 @@ struct StudyReport {
 
   // Every cell of the table with a summary, row by row and env by env within a row.
   std::vector<TableCell> table_cells() const;
-  // The one-line agreement summary ("11/12 cells consistent with the paper ...").
+  // The one-line agreement summary: report/vocabulary.h's summary_line(*this), kept as a member
+  // for the callers that do not include the vocabulary.
   std::string summary_line() const;
-  // The metrics' agreement line ("AAI/ACLI: 5/6 of the paper's printed values inside our 95%
-  // CIs ..."); "" without a metric compared with a printed value.
-  std::string metrics_line() const;
-  // The score / CI label every number carries ("final5 score; mean over agents [95% percentile
-  // bootstrap CI, 1000 resamples, per-cell seeds from report seed 0]").
-  std::string number_label() const;
   // The regression checks computed (paper, then reference store), for check_exit_status.
   std::vector<const RegressionCheck*> checks() const;
   // The metric row of `metric` on `env`, or nullptr.

@@ -22,6 +22,7 @@
 #include "fixtures.h"
 #include "report/html_report.h"
 #include "report/table_render.h"
+#include "report/vocabulary.h"
 #include "stats/power.h"
 
 namespace codelevel::report {
@@ -481,7 +482,14 @@ TEST(ExplainedDifferences, ADeclarationNamingACellTheTableLacksIsANote) {
         toml.replace(toml.find("cell = \"trpo/Walker2d-v2\""), 25, "cell = \"trpo/Walker2d-v3\"");
         st.add_study("explain-d", toml);
       });
-  const std::vector<std::string>& notes = b->report.notes;
+  std::vector<std::string> notes;
+  for (const Note& n : b->report.notes) {
+    if (const auto* m = std::get_if<ExplainsMissingCellNote>(&n)) {
+      EXPECT_EQ(m->study, "explain-d");
+      EXPECT_EQ(m->cell, "trpo/Walker2d-v3");
+    }
+    notes.push_back(note_text(n));
+  }
   EXPECT_NE(std::find(notes.begin(), notes.end(),
                       "Study explain-d declares that it explains cell trpo/Walker2d-v3 of this "
                       "study, which has no such cell."),

@@ -14,6 +14,7 @@
 #include "report/regression_check.h"
 #include "report/study_report.h"
 #include "report/table_render.h"
+#include "report/vocabulary.h"
 #include "results/study_results.h"
 
 namespace codelevel::report {
@@ -173,7 +174,8 @@ toggles = ["value_clipping"]
   const FigureSet set = write_figures(l->report, fo);
   ASSERT_EQ(set.figures.size(), 2u);  // learning curves + ablation (no diagnostics)
   EXPECT_EQ(set.figures[1].id, "ablation_ppo_Walker2d-v2");
-  EXPECT_NE(set.figures[1].caption.find("Combinations of the other grid axes with agents: 2."), std::string::npos);
+  EXPECT_NE(set.figures[1].caption.find("Combinations of the other grid axes with agents: 2."),
+            std::string::npos);
   EXPECT_NE(set.figures[1].caption.find("Their 4 agents"), std::string::npos);
   // Blocks: value_clipping=true, then =false; scores 990, 1010 (true) and 790, 810 (false).
   std::istringstream in(testing::read_text(dir + "/fig/ablation_ppo_Walker2d-v2.dat"));
@@ -226,11 +228,14 @@ TEST(StudyResults, OverridesThatShrinkTheStudyAreLabelledReduced) {
   }
   auto l = load(dir + "/r.db", dir + "/synth.toml");
   EXPECT_TRUE(l->report.reduced);
-  bool noted = false;
-  for (const std::string& n : l->report.notes) {
-    noted = noted || n.find("4 agents per cell (file: 80)") != std::string::npos;
+  const ReducedOverridesNote* reduced = nullptr;
+  for (const Note& n : l->report.notes) {
+    if (const auto* o = std::get_if<ReducedOverridesNote>(&n)) reduced = o;
   }
-  EXPECT_TRUE(noted);
+  ASSERT_NE(reduced, nullptr);
+  EXPECT_EQ(reduced->agents, 4);
+  EXPECT_EQ(reduced->file_agents, 80);
+  EXPECT_NE(note_text(*reduced).find("4 agents per cell (file: 80)"), std::string::npos);
   EXPECT_NE(render_markdown(l->report).find("(reduced protocol)"), std::string::npos);
 }
 

@@ -1,0 +1,300 @@
+#include "report/vocabulary.h"
+
+#include <cmath>
+#include <set>
+
+#include <fmt/format.h>
+
+#include "report/metric_comparison.h"
+#include "report/text_format.h"
+
+namespace codelevel::report {
+
+namespace {
+
+// `items` joined with `sep`.
+std::string joined(const std::vector<std::string>& items, const std::string& sep) {
+  std::string out;
+  for (const std::string& s : items) out += (out.empty() ? "" : sep) + s;
+  return out;
+}
+
+// What a per-agent score measures.
+std::string score_description(stats::Score s) {
+  switch (s) {
+    case stats::Score::final5:
+      return "mean of the last 5 iterations' mean episode return";
+    case stats::Score::max:
+      return "max over iterations of the mean episode return";
+    case stats::Score::last100:
+      return "mean return of the last 100 completed episodes";
+  }
+  return "";
+}
+
+// At most this many single-agent cells are named in their note; more are counted.
+constexpr std::size_t kMaxNamedSingleCells = 3;
+
+std::string text(const UnparsedStudyNote& n) {
+  return fmt::format(
+      "The store's definition of study {} does not parse ({}), so it is not read for a "
+      "[report] explains.",
+      n.study, n.error);
+}
+
+std::string text(const ExplainsMissingCellNote& n) {
+  return fmt::format(
+      "Study {} declares that it explains cell {} of this study, which has no such cell.", n.study,
+      n.cell);
+}
+
+std::string text(const MisprintedMetricNote& n) {
+  return fmt::format(
+      "The paper's printed {} {} {} cannot be reproduced from its own table: its printed "
+      "(rounded) means give {}, and since each mean is rounded to an integer the value "
+      "from unrounded means lies in ({}, {}); the printed cell is a typo or was computed "
+      "from other data. We compare with the printed value and show the recomputed one.",
+      n.env, metric_display_name(n.metric), fmt_int(n.printed), fmt_int(n.recomputed),
+      fmt_int(n.recomputed - 1.0), fmt_int(n.recomputed + 1.0));
+}
+
+std::string text(const ReducedOverridesNote& n) {
+  std::string what;
+  if (n.agents > 0) what += fmt::format(", {} agents per cell (file: {})", n.agents, n.file_agents);
+  if (n.steps > 0) what += fmt::format(", {} env steps (file: {})", n.steps, n.file_steps);
+  if (n.fewer_envs) what += ", fewer tasks than the file";
+  if (n.fewer_algos) what += ", fewer algorithms than the file";
+  return "Reduced protocol: the store's study was run with overrides of " + n.source +
+         what.substr(1) + ".";
+}
+
+std::string text(const ReducedStudyNote&) {
+  return "Reduced protocol: this study runs fewer agents and/or env steps than the paper; its "
+         "numbers are not a reproduction of the paper's tables.";
+}
+
+std::string text(const ScoreUnstatedNote& n) {
+  return fmt::format("The paper does not state which per-agent score its tables use; ours use {}.",
+                     stats::score_name(n.score));
+}
+
+std::string text(const ScoreAgreementNote& n) {
+  std::string by_score;
+  for (const ScoreAgreement& a : n.scores) {
+    by_score += fmt::format("{}{} {}/{}", by_score.empty() ? "" : ", ", stats::score_name(a.score),
+                            a.consistent, a.compared);
+  }
+  return fmt::format(
+      "Cells whose CI overlaps the paper's, by score definition (same agents): {}{}.", by_score,
+      n.differ ? "; the definitions disagree, so the choice of score alone moves the verdicts"
+               : "; every definition gives the same count");
+}
+
+std::string text(const FewerAgentsNote& n) {
+  return fmt::format(
+      "Some cells have {} agents, fewer than the paper's {} per estimate, so their CIs are wider.",
+      n.agents, n.paper_agents);
+}
+
+std::string text(const SingleAgentCellsNote& n) {
+  if (n.cells.size() <= kMaxNamedSingleCells) {
+    return "Cells with 1 agent have a mean but no CI. They are neither compared nor counted as "
+           "consistent: " +
+           joined(n.cells, ", ") + ".";
+  }
+  return fmt::format(
+      "{} cells have 1 agent: a mean but no CI. They are neither compared nor counted as "
+      "consistent. The last section gives every cell's agents.",
+      n.cells.size());
+}
+
+std::string text(const ExcludedCellNote& n) {
+  return "Cell " + n.cell + " is left out: " + n.reason +
+         ". The harness stores such runs as failed; this store holds it as finished.";
+}
+
+std::string text(const NoAggregatesNote& n) {
+  return "No aggregates across tasks: " + n.reason + ".";
+}
+
+std::string text(const CiMethodNote& n) {
+  return "CIs use the " + std::string(stats::ci_method_name(n.method)) +
+         " method; the paper states only a 1000-sample bootstrap.";
+}
+
+std::string text(const ForeignRunsNote& n) {
+  std::set<std::string> runs;
+  for (const ForeignRun& f : n.runs) {
+    runs.insert(fmt::format("{} on {} ({}, {} env steps)", f.algo, f.env, f.version, f.env_steps));
+  }
+  return fmt::format(
+      "Cell {} holds foreign runs, not trained by codelevel: {}. They are compared as this "
+      "cell's counterpart; their algorithm, task and budget are their own, and where this "
+      "report says \"ours\" of this cell it means these runs.",
+      n.cell, joined({runs.begin(), runs.end()}, "; "));
+}
+
+std::string text(const MixedConfigsNote& n) {
+  return fmt::format("Cell {} mixes {} configurations (config hashes differ).", n.cell, n.configs);
+}
+
+std::string text(const MixedNumericsNote& n) {
+  return fmt::format(
+      "Cell {} mixes agents of {} numerics versions ({}): code that may compute other numbers.",
+      n.cell, n.versions.size(), joined(n.versions, ", "));
+}
+
+std::string text(const UnscoredAgentsNote& n) {
+  return fmt::format(
+      "Cell {}: {} finished agents have no {} score (no episode finished) and are left out.",
+      n.cell, n.agents, stats::score_name(n.score));
+}
+
+std::string text(const ExtraCellsNote& n) {
+  return "The store has runs of this study in cells the definition does not list (ignored): " +
+         joined(n.cells, ", ") + ".";
+}
+
+// The cells a claim lacks: "a, b (excluded: a diverged run)" and "c (n=1)".
+std::string missing_text(const ClaimCheck& c) {
+  std::vector<std::string> missing, few;
+  for (const ClaimInput& m : c.missing) {
+    missing.push_back(m.cell + (m.excluded ? " (excluded: a diverged run)" : ""));
+  }
+  for (const ClaimInput& f : c.few) few.push_back(f.cell + fmt::format(" (n={})", f.agents));
+  if (!missing.empty()) {
+    return joined(missing, ", ") +
+           (few.empty() ? "" : "; fewer than 2 agents: " + joined(few, ", "));
+  }
+  if (!few.empty()) return "fewer than 2 agents: " + joined(few, ", ");
+  return "";
+}
+
+}  // namespace
+
+std::string note_text(const Note& note) {
+  return std::visit([](const auto& n) { return text(n); }, note);
+}
+
+std::string claim_reason_text(ClaimReason reason) {
+  switch (reason) {
+    case ClaimReason::none:
+      return "";
+    case ClaimReason::cis_disjoint:
+      return "CIs disjoint";
+    case ClaimReason::cis_disjoint_reversed:
+      return "CIs disjoint, the other way";
+    case ClaimReason::cis_overlap:
+      return "CIs overlap";
+    case ClaimReason::missing_cells:
+      return "missing cells";
+    case ClaimReason::too_few_agents:
+      return "too few agents";
+  }
+  return "";
+}
+
+std::string claim_detail_text(const ClaimCheck& c) {
+  const bool by_cis = c.missing.empty() && c.few.empty() && c.reason != ClaimReason::none;
+  if (c.spec->computation == ClaimComputation::acli_above_aai) {
+    if (!by_cis) {
+      return "needs PPO, PPO-M, TRPO and TRPO+ with >= 2 agents each on " + c.env + "; " +
+             missing_text(c);
+    }
+    std::string s = fmt::format(
+        "ACLI {} vs AAI {} (each interval {:.1f}%, so that both hold together at {:g}%)",
+        fmt_mean_ci(c.higher.value, c.higher.lo, c.higher.hi),
+        fmt_mean_ci(c.lower.value, c.lower.lo, c.lower.hi), c.interval_confidence * 100.0,
+        c.joint_confidence * 100.0);
+    if (c.paper_higher && c.paper_lower) {
+      s += "; paper: ACLI " + fmt_int(*c.paper_higher) + ", AAI " + fmt_int(*c.paper_lower);
+    }
+    return s;
+  }
+  if (!by_cis) return missing_text(c);
+  std::string s = algo_display_name(c.spec->a) + " " +
+                  fmt_mean_ci(c.higher.value, c.higher.lo, c.higher.hi) + " vs " +
+                  algo_display_name(c.spec->b) + " " +
+                  fmt_mean_ci(c.lower.value, c.lower.lo, c.lower.hi) + ", difference " +
+                  fmt_signed_int(c.higher.value - c.lower.value);
+  if (c.welch_p) s += fmt::format("; Welch t-test p = {:.3g}", *c.welch_p);
+  return s;
+}
+
+std::string summary_line(const StudyReport& r) {
+  if (!r.paper) return "No paper table to compare with.";
+  const double ours = r.options.bootstrap.confidence * 100.0;
+  const double theirs = r.paper->confidence * 100.0;
+  std::string s = fmt::format(
+      "{}/{} cells consistent with the paper ({})", r.consistent, r.compared,
+      ours == theirs
+          ? fmt::format("{:g}% CIs overlap", ours)
+          : fmt::format("our {:g}% CIs and the paper's {:g}% CIs overlap", ours, theirs));
+  s += fmt::format("; {} ours higher, {} ours lower", r.higher, r.lower);
+  if (r.unresolved > 0) {
+    s += fmt::format("; {} not resolved (fewer than 2 agents, or a diverged run)", r.unresolved);
+  }
+  const std::size_t missing = r.results->missing().size();
+  if (missing > 0) s += fmt::format("; {} of {} cells missing", missing, r.results->cells.size());
+  return s + ".";
+}
+
+std::string StudyReport::summary_line() const { return report::summary_line(*this); }
+
+std::string metrics_line(const StudyReport& r) {
+  const int compared = metrics_compared(r.metrics);
+  if (compared == 0) return "";
+  int inside = 0, above = 0, below = 0;
+  for (const MetricRow& m : r.metrics) {
+    inside += m.verdict == Verdict::overlap;
+    above += m.verdict == Verdict::higher;
+    below += m.verdict == Verdict::lower;
+  }
+  std::string names;
+  for (const std::string& m : r.metric_names) {
+    names += (names.empty() ? "" : "/") + metric_display_name(m);
+  }
+  return fmt::format(
+      "{}: {}/{} of the paper's printed values inside our {:g}% CIs (the paper prints them without "
+      "a CI); {} ours higher, {} ours lower. Each of these CIs projects Welch intervals of the "
+      "metric's two contrasts, each at {:.1f}%; a bootstrap of the maximum under-covers.",
+      names, inside, compared, r.options.bootstrap.confidence * 100.0, above, below,
+      std::sqrt(r.options.bootstrap.confidence) * 100.0);
+}
+
+std::string number_label(const StudyReport& r) {
+  const stats::BootstrapParams& b = r.options.bootstrap;
+  return fmt::format(
+      "score {} ({}) per agent; each cell: mean over agents [{:g}% {} bootstrap CI, {} "
+      "resamples, seed derived from report seed {} and the cell name] and the number of agents "
+      "(no CI below 2 agents)",
+      stats::score_name(r.options.score), score_description(r.options.score), b.confidence * 100.0,
+      stats::ci_method_name(b.method), b.resamples, b.seed);
+}
+
+std::string compute_text(const ComputeSpent& c) {
+  const std::string foreign =
+      c.foreign_runs == 0
+          ? ""
+          : fmt::format(
+                "{} finished agents of another implementation (their training time is "
+                "not on record)",
+                c.foreign_runs);
+  if (c.runs == 0) return foreign.empty() ? "no finished agent" : foreign;
+  std::string s =
+      fmt::format("{} finished agents; training CPU time {:.2f} core-hours", c.runs, c.cpu_hours);
+  if (c.runs_with_cpu < c.runs) {
+    s += fmt::format(
+        " over the {} with a recorded CPU time ({} trained before it was recorded: "
+        "{:.2f} h of wall time)",
+        c.runs_with_cpu, c.runs - c.runs_with_cpu, c.unmeasured_wall_hours);
+  }
+  s += fmt::format("; wall time {:.2f} h summed over the agents", c.wall_hours);
+  return foreign.empty() ? s : s + "; and " + foreign;
+}
+
+std::string row_header_label(const Study& study) {
+  return study.grid.empty() && !study.design ? "Step" : "Cell";
+}
+
+}  // namespace codelevel::report

@@ -1,0 +1,40 @@
+// The report's English: the one place where the words of its notes, claim reasons and details,
+// agreement lines and labels are written. The analysis (build_report and its parts) computes
+// typed values; the section builders turn them into text with these functions.
+#pragma once
+
+#include <string>
+
+#include "report/report_note.h"
+#include "report/study_report.h"
+
+namespace codelevel::report {
+
+// One note as one or more sentences, ending in a full stop.
+std::string note_text(const Note& note);
+
+// Why a claim has its verdict ("CIs disjoint", "missing cells", ...; "" for ClaimReason::none).
+std::string claim_reason_text(ClaimReason reason);
+
+// The numbers behind a claim's verdict, or the cells it lacks ("PPO 1 [0, 2] vs ...").
+std::string claim_detail_text(const ClaimCheck& claim);
+
+// The one-line agreement summary ("11/12 cells consistent with the paper ...").
+std::string summary_line(const StudyReport& report);
+
+// The metrics' agreement line ("AAI/ACLI: 5/6 of the paper's printed values inside our 95% CIs
+// ..."); "" without a metric compared with a printed value.
+std::string metrics_line(const StudyReport& report);
+
+// The score / CI label every number carries ("score final5 (mean of the last 5 iterations' ...)
+// per agent; each cell: mean over agents [95% percentile bootstrap CI, ...]").
+std::string number_label(const StudyReport& report);
+
+// One line of what `compute` spent ("96 finished agents; training CPU time 1.07 core-hours ...").
+std::string compute_text(const ComputeSpent& compute);
+
+// The header of the table's first column: "Step" for a study of plain algorithms, "Cell" for one
+// with a grid or a design.
+std::string row_header_label(const Study& study);
+
+}  // namespace codelevel::report
