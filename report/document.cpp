@@ -1,5 +1,7 @@
 #include "report/document.h"
 
+#include "report/text_format.h"
+
 namespace codelevel::report::doc {
 
 Text& Text::operator+=(std::string plain) {
@@ -56,6 +58,33 @@ Text link(std::string text, std::string href) {
 Text operator+(Text a, const Text& b) {
   a += b;
   return a;
+}
+
+Cell number_cell(double value, NumberFormat format) {
+  Cell c;
+  c.number = Number{value, format};
+  return c;
+}
+
+std::string format_number(const Number& number) {
+  switch (number.format) {
+    case NumberFormat::integer:
+      return fmt_int(number.value);
+    case NumberFormat::signed_integer:
+      return fmt_signed_int(number.value);
+    case NumberFormat::percent:
+      return fmt_percent(number.value);
+    case NumberFormat::sig3:
+      return fmt_sig3(number.value);
+    case NumberFormat::exact:
+      return fmt_exact(number.value);
+  }
+  return fmt_exact(number.value);
+}
+
+Text cell_text(const Cell& cell) {
+  if (!cell.text.empty() || !cell.number) return cell.text;
+  return Text(format_number(*cell.number));
 }
 
 Table text_table(std::string id, std::vector<std::string> columns,

@@ -1,10 +1,11 @@
 // A report as a typed document: sections of paragraphs, lists, tables, figures and collapsed
 // details, with inline text runs (plain, strong, code, link). Section builders make one
 // (report/report_document.h); renderers format one (report/markdown_renderer.h,
-// report/html_renderer.h) and know no section. The ids and classes are hints for HTML (anchors,
-// colours) that the Markdown renderer ignores.
+// report/html_renderer.h, report/latex_renderer.h, report/csv_renderer.h) and know no section. The
+// ids and classes are hints for HTML (anchors, colours) that the Markdown renderer ignores.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <variant>
@@ -79,12 +80,37 @@ struct List {
   bool loose = false;           // items separated by blank lines (Markdown)
 };
 
+// How the report prints a typed number (report/text_format.h); CSV writes it unrounded.
+enum class NumberFormat {
+  integer,         // rounded to an integer, as the paper prints scores ("3292"; "-" for NaN)
+  signed_integer,  // a signed difference rounded to an integer ("+9")
+  percent,         // a fraction as a signed percentage with one decimal ("+0.3%")
+  sig3,            // 3 significant digits (p values, ratios)
+  exact,           // the shortest text that reads back to the same double ("" for NaN)
+};
+
+// A number a cell shows: its full-precision value and how the report rounds it.
+struct Number {
+  double value = 0.0;                         // in the unit its column names (NaN: none)
+  NumberFormat format = NumberFormat::exact;  // printed precision in Markdown, HTML and LaTeX
+};
+
 // One table cell.
 struct Cell {
-  Text text;              // its words
-  std::string css_class;  // HTML class ("" none)
-  std::string data_cell;  // HTML data-cell attribute: the study cell it shows ("" none)
+  Text text;                     // its words; with `number` and no words, the number as formatted
+  std::string css_class;         // HTML class ("" none)
+  std::string data_cell;         // HTML data-cell attribute: the study cell it shows ("" none)
+  std::optional<Number> number;  // the value the words round, for CSV (none: words only)
 };
+
+// A cell that shows `value` in `format` (CSV: unrounded).
+Cell number_cell(double value, NumberFormat format = NumberFormat::exact);
+
+// A number as the report prints it in `format` (fmt_int, fmt_signed_int, fmt_percent, ...).
+std::string format_number(const Number& number);
+
+// The words a renderer shows for `cell`: its text, or its number formatted if it has no text.
+Text cell_text(const Cell& cell);
 
 // A table with one header row.
 struct Table {

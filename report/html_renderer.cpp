@@ -82,7 +82,7 @@ struct BlockRenderer {
       for (const doc::Cell& c : row) {
         out += "<td" + attributes("", c.css_class);
         if (!c.data_cell.empty()) out += " data-cell=\"" + html_escape(c.data_cell) + "\"";
-        out += ">" + html_text(c.text) + "</td>";
+        out += ">" + html_text(doc::cell_text(c)) + "</td>";
       }
       out += "</tr>\n";
     }

@@ -37,7 +37,7 @@ struct BlockRenderer {
     out += " \\\\\n\\midrule\n";
     for (const std::vector<doc::Cell>& row : t.rows) {
       for (std::size_t i = 0; i < row.size(); ++i) {
-        out += (i ? " & " : "") + latex_text(row[i].text);
+        out += (i ? " & " : "") + latex_text(doc::cell_text(row[i]));
       }
       out += " \\\\\n";
     }

@@ -37,7 +37,7 @@ struct BlockRenderer {
     for (const std::vector<doc::Cell>& row : t.rows) {
       std::vector<std::string> texts;
       texts.reserve(row.size());
-      for (const doc::Cell& c : row) texts.push_back(markdown_text(c.text));
+      for (const doc::Cell& c : row) texts.push_back(markdown_text(doc::cell_text(c)));
       rows.push_back(std::move(texts));
     }
     out += md_table(t.columns, rows);

@@ -4,8 +4,10 @@
 
 #include <fmt/format.h>
 
+#include "report/csv_renderer.h"
 #include "report/markdown_renderer.h"
 #include "report/report_document.h"
+#include "report/results_data_table.h"
 #include "report/text_format.h"
 
 namespace codelevel::report {
@@ -285,108 +287,7 @@ std::string render_latex(const StudyReport& r) {
   return o.str();
 }
 
-std::string render_csv(const StudyReport& r) {
-  const Study& d = r.results->study;
-  const stats::BootstrapParams& b = r.options.bootstrap;
-  std::ostringstream o;
-  o << "kind,study,reduced,cell,algo,env,grid,score,agents,failed,unfinished,no_score,mean,"
-       "ci_lo,ci_hi,ci_method,confidence,resamples,seed,paper_mean,paper_ci_lo,paper_ci_hi,"
-       "paper_recomputed,verdict,verdict_reason,diff,rel_diff,tolerance,check,check_reason,"
-       "min_detectable_diff,power_at_tolerance,check_p,check_adjusted_p\n";
-  const std::string method_conf = fmt::format("{},{},{}", stats::ci_method_name(b.method),
-                                              fmt_exact(b.confidence), b.resamples);
-  const std::string tol = r.tolerance ? fmt_exact(*r.tolerance) : "";
-  const std::string head = csv_field(d.name) + "," + (r.reduced ? "true" : "false") + ",";
-  for (std::size_t i = 0; i < r.summaries.size(); ++i) {
-    const CellSummary& s = r.summaries[i];
-    const Cell& k = s.cell->key;
-    o << "cell," << head << csv_field(cell_string(k)) << "," << csv_field(k.algo) << ","
-      << csv_field(k.env) << "," << csv_field(grid_label(k)) << ","
-      << stats::score_name(r.options.score) << "," << s.scores.size() << "," << s.cell->failed
-      << "," << s.cell->unfinished << "," << s.no_score << ",";
-    o << (s.mean ? fmt_exact(*s.mean) : "") << ",";
-    if (s.ci) {
-      o << fmt_exact(s.ci->lo) << "," << fmt_exact(s.ci->hi);
-    } else {
-      o << ",";
-    }
-    o << "," << method_conf << "," << s.seed << ",";
-    const auto& c = r.comparisons[i];
-    if (r.paper_cells[i]) {
-      const stats::PaperCell& p = *r.paper_cells[i];
-      o << fmt_exact(p.mean) << "," << (p.ci_lo ? fmt_exact(*p.ci_lo) : "") << ","
-        << (p.ci_hi ? fmt_exact(*p.ci_hi) : "");
-    } else {
-      o << ",,";
-    }
-    o << ",,";
-    if (c) {
-      o << verdict_id(c->verdict) << "," << csv_field(c->reason) << "," << fmt_exact(c->diff) << ","
-        << fmt_exact(c->rel_diff);
-    } else {
-      o << ",,,";
-    }
-    o << "," << tol << ",";
-    if (const CellCheck* chk = r.paper_check_of(i)) {
-      o << check_outcome_id(chk->outcome) << "," << csv_field(chk->reason) << ","
-        << (chk->test ? fmt_exact(chk->min_detectable) : "") << ","
-        << (chk->test ? fmt_exact(chk->power_at_tolerance) : "") << ","
-        << (chk->test ? fmt_exact(chk->test->p_value) : "") << ","
-        << (chk->test ? fmt_exact(chk->adjusted_p) : "");
-    } else {
-      o << ",,,,,";
-    }
-    o << "\n";
-  }
-  for (const MetricRow& m : r.metrics) {
-    o << m.metric << "," << head << m.metric << "/" << csv_field(m.env) << ",," << csv_field(m.env)
-      << ",," << stats::score_name(r.options.score) << ",,,,,";
-    // AAI/ACLI intervals are projections of Welch contrast intervals: no resamples, no seed.
-    const std::string projection =
-        "projection-welch," + fmt_exact(m.ours ? m.ours->confidence : b.confidence) + ",0";
-    if (m.ours) {
-      o << fmt_exact(m.ours->value) << "," << fmt_exact(m.ours->lo) << "," << fmt_exact(m.ours->hi)
-        << "," << projection << ",";
-    } else {
-      o << ",,," << projection << ",";
-    }
-    o << "," << (m.paper_printed ? fmt_exact(*m.paper_printed) : "") << ",,,"
-      << (m.paper_recomputed ? fmt_exact(*m.paper_recomputed) : "") << ","
-      << (m.verdict != Verdict::not_resolved ? verdict_id(m.verdict) : "") << ",,";
-    if (m.diff) {
-      o << fmt_exact(*m.diff) << "," << (m.rel_diff ? fmt_exact(*m.rel_diff) : "");
-    } else {
-      o << ",";
-    }
-    o << ",,,,,,,\n";
-  }
-  const auto stat_row = [&](const std::string& kind, const std::string& cell,
-                            const std::string& algo, const std::optional<stats::StatCi>& v,
-                            int agents) {
-    o << kind << "," << head << csv_field(cell) << "," << csv_field(algo) << ",,,"
-      << stats::score_name(r.options.score) << "," << (agents > 0 ? std::to_string(agents) : "")
-      << ",,,,";
-    if (v) {
-      o << fmt_exact(v->value) << "," << fmt_exact(v->lo) << "," << fmt_exact(v->hi) << ","
-        << stats::ci_method_name(v->method) << "," << fmt_exact(v->confidence) << ","
-        << v->resamples << "," << v->seed;
-    } else {
-      o << ",,," << stats::ci_method_name(b.method) << "," << fmt_exact(b.confidence) << ","
-        << r.aggregates.resamples << ",";
-    }
-    o << ",,,,,,,,,,,,,,,\n";
-  };
-  for (const AlgoAggregate& g : r.aggregates.algos) {
-    stat_row("iqm", "iqm/" + g.algo, g.algo, g.iqm, g.agents);
-    stat_row("mean_normalised", "mean/" + g.algo, g.algo, g.mean, g.agents);
-    stat_row("median_normalised", "median/" + g.algo, g.algo, g.median, g.agents);
-    stat_row("optimality_gap", "optimality-gap/" + g.algo, g.algo, g.optimality_gap, g.agents);
-  }
-  for (const ImprovementPair& p : r.aggregates.pairs) {
-    stat_row("probability_of_improvement", "poi/" + p.x + "/" + p.y, p.x + ">" + p.y, p.poi, 0);
-  }
-  return o.str();
-}
+std::string render_csv(const StudyReport& r) { return render_csv(results_data_table(r)); }
 
 std::string render_check(const StudyReport& r) {
   std::string out;

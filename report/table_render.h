@@ -22,7 +22,8 @@ std::string render_markdown(const StudyReport& report, const FigureSet* figures 
 // paper. Needs \usepackage{booktabs}.
 std::string render_latex(const StudyReport& report);
 
-// CSV, one row per cell and per AAI/ACLI value, every number unrounded.
+// CSV, one row per cell, per AAI/ACLI value and per aggregate, every number unrounded: the
+// results data table (report/results_data_table.h) by the CSV renderer (report/csv_renderer.h).
 std::string render_csv(const StudyReport& report);
 
 // The --check outcome as text: per reference its tolerance, protocol differences and one line

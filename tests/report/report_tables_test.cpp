@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "fixtures.h"
+#include "report/results_data_table.h"
 #include "report/study_report.h"
 #include "report/table_render.h"
 #include "results/study_results.h"
@@ -319,6 +320,22 @@ TEST(ReportTables, CsvSnapshot) {
   const std::string csv = render_csv(b->report);
   dump_on_mismatch("csv", kExpectedCsv, csv);
   EXPECT_EQ(csv, kExpectedCsv);
+}
+
+// The data table behind the CSV: every row one cell per column, numbers typed (the snapshot
+// above is its CSV rendering).
+TEST(ReportTables, ResultsDataTableHasTypedNumbersInEveryRow) {
+  auto b = build_synth("data-table");
+  const doc::Table t = results_data_table(b->report);
+  ASSERT_EQ(t.columns.size(), 34u);
+  EXPECT_EQ(t.columns[12], "mean");
+  ASSERT_FALSE(t.rows.empty());
+  for (const std::vector<doc::Cell>& row : t.rows) EXPECT_EQ(row.size(), t.columns.size());
+  const std::vector<doc::Cell>& first = t.rows.front();
+  EXPECT_EQ(first[0].text.plain(), "cell");
+  ASSERT_TRUE(first[12].number.has_value());
+  EXPECT_EQ(first[12].number->value, *b->report.summaries[0].mean);
+  EXPECT_EQ(first[12].number->format, doc::NumberFormat::integer);
 }
 
 }  // namespace
