@@ -23,6 +23,7 @@
 #include "apps/cli_options.h"
 #include "apps/commands.h"
 #include "bench/physics_limit/physics_limit.h"
+#include "common/algorithm_id.h"
 #include "common/data_path.h"
 #include "common/error.h"
 #include "envs/task.h"
@@ -55,8 +56,9 @@ int run_physics_limit(const Args& args) {
   int iterations = 0, repeats = 3;
   Seed seed_flag;
   std::vector<std::string> sets;
-  desc.add_options()("help,h", "show this help")("algo", po::value(&algo)->default_value("ppo"),
-                                                 "preset: ppo | ppo-m | ppo-noclip | trpo | ...")(
+  desc.add_options()("help,h", "show this help")(
+      "algo", po::value(&algo)->default_value(algorithm_id_text(AlgorithmId::kPpo)),
+      "preset: ppo | ppo-m | ppo-noclip | trpo | ...")(
       "env", po::value(&env)->default_value("Hopper-v2"), "env id")(
       "iterations", po::value(&iterations),
       "training iterations per repeat (default: 10, Humanoid 4)")(

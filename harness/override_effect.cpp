@@ -4,6 +4,7 @@
 #include <map>
 
 #include "algos/train_config.h"
+#include "common/algorithm_id.h"
 #include "common/error.h"
 #include "common/numerics_version.h"
 #include "results/run_records.h"
@@ -50,7 +51,7 @@ OverridePlan plan_override_effect(const OverrideOptions& o) {
   if (o.jobs < 1) throw InputError("--jobs must be at least 1, got " + std::to_string(o.jobs));
   // Unknown keys and bad values fail here, before the store is read.
   {
-    TrainConfig probe = resolve_config("ppo", "Hopper-v2", {});
+    TrainConfig probe = resolve_config(algorithm_id_text(AlgorithmId::kPpo), "Hopper-v2", {});
     for (const auto& kv : o.overrides) apply_override(probe, kv);
     for (const auto& kv : o.where) {
       if (!where_identity(kv)) apply_override(probe, kv);

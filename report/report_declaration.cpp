@@ -5,6 +5,7 @@
 
 #include <toml++/toml.h>
 
+#include "common/algorithm_id.h"
 #include "common/error.h"
 #include "report/report_section.h"
 
@@ -280,7 +281,8 @@ ReportDeclaration report_declaration(const Study& s) {
   }
   for (const std::string& a : {std::string("aai"), std::string("acli")}) {
     if (!d.has_aggregate(a)) continue;
-    for (const char* algo : {"ppo", "ppo-m", "trpo", "trpo-plus"}) {
+    for (AlgorithmId id : kTableOneAlgorithms) {
+      const std::string algo = algorithm_id_text(id);
       if (!has(s.algos, algo)) {
         fail(s,
              "aggregate '" + a + "' needs algorithm '" + algo + "', which the study does not run");

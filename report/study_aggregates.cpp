@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "common/algorithm_id.h"
 #include "common/data_path.h"
 #include "common/error.h"
 #include "report/text_format.h"
@@ -130,8 +131,9 @@ StudyAggregates build_aggregates(const std::vector<CellSummary>& summaries, cons
     }
     double one = NAN;
     std::string source;
-    if (paper && paper->results.count("ppo") && paper->results.at("ppo").count(env)) {
-      one = paper->cell("ppo", env).mean;
+    const std::string ppo = algorithm_id_text(AlgorithmId::kPpo);
+    if (paper && paper->results.count(ppo) && paper->results.at(ppo).count(env)) {
+      one = paper->cell(ppo, env).mean;
       source = "the paper's PPO mean";
     } else {
       for (const std::string& algo : study.algos) {
@@ -198,9 +200,12 @@ StudyAggregates build_aggregates(const std::vector<CellSummary>& summaries, cons
     }
   }
 
-  const std::pair<const char*, const char*> pairs[] = {
-      {"trpo-plus", "trpo"}, {"ppo", "ppo-m"}, {"ppo-noclip", "ppo-m"}};
-  for (const auto& [x, y] : pairs) {
+  const std::pair<AlgorithmId, AlgorithmId> pairs[] = {
+      {AlgorithmId::kTrpoPlus, AlgorithmId::kTrpo},
+      {AlgorithmId::kPpo, AlgorithmId::kPpoM},
+      {AlgorithmId::kPpoNoClip, AlgorithmId::kPpoM}};
+  for (const auto& [x_id, y_id] : pairs) {
+    const std::string x = algorithm_id_text(x_id), y = algorithm_id_text(y_id);
     const bool has_x = std::find(study.algos.begin(), study.algos.end(), x) != study.algos.end();
     const bool has_y = std::find(study.algos.begin(), study.algos.end(), y) != study.algos.end();
     if (!has_x || !has_y) continue;
@@ -210,7 +215,7 @@ StudyAggregates build_aggregates(const std::vector<CellSummary>& summaries, cons
     const auto sy = task_scores(summaries, y, study.envs, ry);
     if (sx && sy) {
       p.poi = stats::probability_of_improvement_ci(
-          *sx, *sy, seeded(params, options.resamples, std::string("poi/") + x + "/" + y));
+          *sx, *sy, seeded(params, options.resamples, "poi/" + x + "/" + y));
     } else {
       p.reason = !rx.empty() ? rx : ry;
     }

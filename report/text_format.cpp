@@ -1,18 +1,17 @@
 #include "report/text_format.h"
 
 #include <cmath>
+#include <optional>
 
 #include <fmt/format.h>
+
+#include "common/algorithm_id.h"
 
 namespace codelevel::report {
 
 std::string algo_display_name(std::string_view algo) {
-  if (algo == "ppo") return "PPO";
-  if (algo == "ppo-m") return "PPO-M";
-  if (algo == "ppo-noclip") return "PPO-NoClip";
-  if (algo == "trpo") return "TRPO";
-  if (algo == "trpo-plus") return "TRPO+";
-  return std::string(algo);
+  const std::optional<AlgorithmId> id = find_algorithm_id(algo);
+  return std::string(id ? algorithm_display_name(*id) : algo);
 }
 
 std::string fmt_int(double value) {

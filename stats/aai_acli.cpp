@@ -5,13 +5,12 @@
 #include <cmath>
 #include <string>
 
+#include "common/algorithm_id.h"
 #include "common/error.h"
 
 namespace codelevel::stats {
 
 namespace {
-
-constexpr std::array<const char*, 4> kCellNames = {"ppo", "ppo-m", "trpo", "trpo-plus"};
 
 CellMeans means_of_strata(const Strata& s) {
   return {mean_of(s[0]), mean_of(s[1]), mean_of(s[2]), mean_of(s[3])};
@@ -38,11 +37,12 @@ AaiAcliCi aai_acli_ci(const CellSamples& samples, const BootstrapParams& params)
   Strata strata;
   for (std::size_t c = 0; c < cells.size(); ++c) {
     if (cells[c].empty()) {
-      throw InputError(std::string("AAI/ACLI: cell '") + kCellNames[c] + "' has no agents");
+      throw InputError("AAI/ACLI: cell '" + algorithm_id_text(kTableOneAlgorithms[c]) +
+                       "' has no agents");
     }
     for (double v : cells[c]) {
       if (!std::isfinite(v)) {
-        throw InputError(std::string("AAI/ACLI: cell '") + kCellNames[c] +
+        throw InputError("AAI/ACLI: cell '" + algorithm_id_text(kTableOneAlgorithms[c]) +
                          "' holds a non-finite score (an agent without a score, or diverged)");
       }
     }

@@ -6,6 +6,7 @@
 
 #include <toml++/toml.h>
 
+#include "common/algorithm_id.h"
 #include "common/data_path.h"
 #include "common/error.h"
 #include "stats/data_file.h"
@@ -69,8 +70,9 @@ ArmSummary paper_cell_arm(const PaperTable& table, const PaperCell& cell) {
 }
 
 CellMeans paper_cell_means(const PaperTable& table, std::string_view env) {
-  return {table.cell("ppo", env).mean, table.cell("ppo-m", env).mean, table.cell("trpo", env).mean,
-          table.cell("trpo-plus", env).mean};
+  const auto mean = [&](AlgorithmId a) { return table.cell(algorithm_id_string(a), env).mean; };
+  return {mean(AlgorithmId::kPpo), mean(AlgorithmId::kPpoM), mean(AlgorithmId::kTrpo),
+          mean(AlgorithmId::kTrpoPlus)};
 }
 
 PaperTable load_paper_table(const std::string& path) {
