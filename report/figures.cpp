@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <regex>
 #include <sstream>
 
@@ -15,46 +14,15 @@
 #include "common/error.h"
 #include "report/attribution_figures.h"
 #include "report/forest_plot.h"
-#include "report/run_config.h"
+#include "report/gnuplot_text.h"
 #include "report/text_format.h"
+#include "report/trust_region_figure.h"
 
 namespace codelevel::report {
 
 namespace {
 
 namespace fs = std::filesystem;
-
-const char* kPalette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
-                          "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
-
-std::string color_for(const std::string& algo, std::size_t fallback) {
-  if (algo == "ppo") return kPalette[0];
-  if (algo == "ppo-m") return kPalette[1];
-  if (algo == "ppo-noclip") return kPalette[2];
-  if (algo == "trpo") return kPalette[3];
-  if (algo == "trpo-plus") return kPalette[4];
-  return kPalette[(5 + fallback) % 10];
-}
-
-std::string safe_name(const std::string& s) {
-  std::string out;
-  for (char c : s)
-    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '_';
-  return out;
-}
-
-// A single-quoted gnuplot string.
-std::string gq(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
-std::string terminal(int w, int h) {
-  return fmt::format(
-      "set terminal svg size {},{} dynamic enhanced font 'Helvetica,12' background rgb 'white'\n",
-      w, h);
-}
 
 void write_file(const fs::path& p, const std::string& text) {
   write_file_atomically(p.string(), text);
@@ -122,26 +90,27 @@ std::optional<Pending> learning_curves(const StudyReport& r, const EnvCurves& cu
     }
     data << "\n\n";
     series.emplace_back(c.label + fmt::format(" (n={})", c.summary->cell->finished.size()),
-                        color_for(c.algo, k++));
+                        algo_color(c.algo, k++));
   }
   if (series.empty()) return std::nullopt;
-  const std::string id = "learning_" + safe_name(env);
+  const std::string id = "learning_" + figure_file_stem(env);
   write_file(dir / (id + ".dat"), data.str());
   std::ostringstream gp;
   const StepAxis axis = step_axis(max_steps);
   const std::string x = fmt::format("($1/{:g})", axis.scale);
-  gp << terminal(640, 420) << "set output " << gq(id + ".svg") << "\n";
-  gp << "set title " << gq(env + ": mean over agents of the per-iteration mean return")
+  gp << svg_terminal(640, 420) << "set output " << gnuplot_quote(id + ".svg") << "\n";
+  gp << "set title " << gnuplot_quote(env + ": mean over agents of the per-iteration mean return")
      << " noenhanced\n";
   gp << "set xlabel 'env steps'\nset ylabel 'mean episode return'\nset grid\n"
      << step_axis_script(axis);
   gp << "set key left top noenhanced font ',11'\nset style fill transparent solid 0.2 noborder\n";
   gp << "plot ";
   for (std::size_t i = 0; i < series.size(); ++i) {
-    gp << (i ? ", \\\n     " : "") << gq(id + ".dat") << " index " << i << " using " << x
-       << ":3:4 with filledcurves fc rgb " << gq(series[i].second) << " notitle, \\\n     "
-       << gq(id + ".dat") << " index " << i << " using " << x << ":2 with lines lc rgb "
-       << gq(series[i].second) << " lw 2 title " << gq(series[i].first);
+    gp << (i ? ", \\\n     " : "") << gnuplot_quote(id + ".dat") << " index " << i << " using " << x
+       << ":3:4 with filledcurves fc rgb " << gnuplot_quote(series[i].second)
+       << " notitle, \\\n     " << gnuplot_quote(id + ".dat") << " index " << i << " using " << x
+       << ":2 with lines lc rgb " << gnuplot_quote(series[i].second) << " lw 2 title "
+       << gnuplot_quote(series[i].first);
   }
   gp << "\n";
   write_file(dir / (id + ".gp"), gp.str());
@@ -154,109 +123,6 @@ std::optional<Pending> learning_curves(const StudyReport& r, const EnvCurves& cu
                   r.options.bootstrap.confidence * 100,
                   stats::ci_method_name(r.options.bootstrap.method), r.options.bootstrap.resamples,
                   r.options.bootstrap.seed, r.options.max_curve_points),
-      (dir / (id + ".svg")).string(), false};
-  return Pending{f, id + ".gp"};
-}
-
-// Paper Figure 2 for one env and batch.
-std::optional<Pending> trust_region(const StudyReport& r, const std::string& env,
-                                    const std::string& batch, const FigureOptions& opt,
-                                    const fs::path& dir) {
-  std::ostringstream reward, diag;
-  struct S {
-    std::string label, color;
-  };
-  std::vector<S> series;
-  double eps = NAN, trpo_kl = NAN;
-  std::size_t k = 0;
-  for (const CellSummary& s : r.summaries) {
-    const CellResults& cell = *s.cell;
-    if (cell.key.env != env || !cell.key.grid.empty() || s.excluded) continue;
-    int drawn = 0;
-    std::ostringstream rb, db;
-    for (const AgentRun& a : cell.finished) {
-      const auto& pts = batch == "heldout" ? a.heldout_diagnostics : a.train_diagnostics;
-      if (pts.empty()) continue;
-      if (drawn >= opt.max_agents_per_cell) break;
-      ++drawn;
-      for (const DiagnosticPoint& p : pts) {
-        db << p.iteration << ' ' << p.max_ratio << ' ' << p.mean_kl << ' ' << p.max_kl << '\n';
-      }
-      db << '\n';
-      for (std::size_t i = 0; i < a.mean_returns.size(); ++i) {
-        if (a.mean_returns[i] != stats::kNoEpisodeSentinel)
-          rb << i << ' ' << a.mean_returns[i] << '\n';
-      }
-      rb << '\n';
-    }
-    if (drawn == 0) continue;
-    const AgentRun& first = cell.finished[0];
-    const std::string step = config_string(first, "step");
-    if (step == "ppo" && std::isnan(eps)) {
-      const auto e = config_number(first, "clip_eps");
-      if (e && *e < 10.0) eps = *e;
-    }
-    if (step == "trpo" && std::isnan(trpo_kl)) {
-      if (const auto m = config_number(first, "max_kl")) trpo_kl = *m;
-    }
-    reward << "# " << cell_string(cell.key) << "\n" << rb.str() << "\n";
-    diag << "# " << cell_string(cell.key) << "\n" << db.str() << "\n";
-    series.push_back(S{fmt::format("{} ({} agents)", algo_display_name(cell.key.algo), drawn),
-                       color_for(cell.key.algo, k++)});
-  }
-  if (series.empty()) return std::nullopt;
-  const std::string id = "trust_region_" + safe_name(env) + "_" + batch;
-  write_file(dir / (id + "_reward.dat"), reward.str());
-  write_file(dir / (id + "_diag.dat"), diag.str());
-  const std::string rd = gq(id + "_reward.dat"), dd = gq(id + "_diag.dat");
-  auto plot = [&](const std::string& file, const std::string& cols, const std::string& extra,
-                  bool titled, const std::string& style = "lines lw 0.8") {
-    std::ostringstream p;
-    p << "plot ";
-    for (std::size_t i = 0; i < series.size(); ++i) {
-      p << (i ? ", \\\n     " : "") << file << " index " << i << " using " << cols << " with "
-        << style << " lc rgb " << gq(series[i].color)
-        << (titled ? " title " + gq(series[i].label) : std::string(" notitle"));
-    }
-    p << extra << "\n";
-    return p.str();
-  };
-  std::ostringstream gp;
-  gp << terminal(1700, 460) << "set output " << gq(id + ".svg") << "\n";
-  gp << "set multiplot layout 1,4 title "
-     << gq(env + ": trust-region diagnostics, " + batch + " batch") << " noenhanced\n";
-  gp << "set grid\nset key top left noenhanced font ',9'\nset xlabel 'iteration'\nset autoscale "
-        "xfix\n";
-  gp << "set title 'mean reward'\nset ylabel 'mean episode return'\n" << plot(rd, "1:2", "", true);
-  gp << "set title 'max ratio'\nset ylabel 'max_i {/Symbol p}_{new}/{/Symbol p}_{old}'\nset "
-        "logscale y\n";
-  const std::string eps_line =
-      std::isnan(eps)
-          ? ""
-          : fmt::format(", \\\n     {} with lines dt 2 lc rgb 'black' lw 2 title '1+eps = {}'",
-                        1.0 + eps, 1.0 + eps);
-  gp << plot(dd, "1:2", eps_line, false) << "unset logscale y\n";
-  const std::string kl_line =
-      std::isnan(trpo_kl)
-          ? ""
-          : fmt::format(", \\\n     {} with lines dt 3 lc rgb 'black' lw 1.5 title 'TRPO bound {}'",
-                        trpo_kl, trpo_kl);
-  gp << "set title 'mean KL'\nset ylabel 'mean_i KL(old||new)'\n"
-     << plot(dd, "1:3", kl_line, false);
-  gp << "set title 'max KL vs mean KL'\nset xlabel 'mean KL'\nset ylabel 'max KL'\nset logscale "
-        "xy\n"
-     << plot(dd, "3:4", "", false, "points pt 7 ps 0.35") << "unset logscale xy\nunset multiplot\n";
-  write_file(dir / (id + ".gp"), gp.str());
-  Figure f{
-      id, "Trust region (paper Figure 2), " + env + ", " + batch + " batch",
-      fmt::format("Each line is one agent (at most {} per cell). Left: mean episode return "
-                  "per iteration. Then, at each diagnostics iteration, measured on the {} "
-                  "batch after the policy step: the maximum probability ratio (dotted: "
-                  "the PPO clip 1+eps), the mean KL(old||new) (dotted: the TRPO bound), and "
-                  "the max KL against the mean KL (log-log, one point per agent and diagnostics "
-                  "iteration). Colours as in the left panel's key. The paper's captions say it "
-                  "measured every 25 steps; ours are every diagnostics_every iterations.",
-                  opt.max_agents_per_cell, batch),
       (dir / (id + ".svg")).string(), false};
   return Pending{f, id + ".gp"};
 }
@@ -278,26 +144,27 @@ Pending ablation(const StudyReport& r, const AblationPanels& a, const fs::path& 
       data << "\n\n";
     }
   }
-  const std::string id = "ablation_" + safe_name(a.algo) + "_" + safe_name(a.env);
+  const std::string id = "ablation_" + figure_file_stem(a.algo) + "_" + figure_file_stem(a.env);
   write_file(dir / (id + ".dat"), data.str());
   std::ostringstream gp;
   const int cols = static_cast<int>(a.panels.size());
-  gp << terminal(std::max(500, 460 * cols), 420) << "set output " << gq(id + ".svg") << "\n";
+  gp << svg_terminal(std::max(500, 460 * cols), 420) << "set output " << gnuplot_quote(id + ".svg")
+     << "\n";
   gp << "set multiplot layout 1," << cols << " title "
-     << gq(algo_display_name(a.algo) + " on " + a.env + ": agents' " +
-           std::string(stats::score_name(r.options.score)) + " scores by toggle (best " +
-           a.lr_axis + " per combination)")
+     << gnuplot_quote(algo_display_name(a.algo) + " on " + a.env + ": agents' " +
+                      std::string(stats::score_name(r.options.score)) + " scores by toggle (best " +
+                      a.lr_axis + " per combination)")
      << " noenhanced\n";
   gp << "set style fill transparent solid 0.45 noborder\nset boxwidth " << width * 0.95 << "\n";
   gp << "set grid ytics\nset key top left noenhanced\nset offsets 0, 0, graph 0.3, 0\n"
         "set yrange [0:*]\nset xlabel 'score'\nset ylabel 'agents'\n";
   int block = 0;
   for (const AblationPanel& p : a.panels) {
-    gp << "set title " << gq(p.toggle) << " noenhanced\nplot ";
+    gp << "set title " << gnuplot_quote(p.toggle) << " noenhanced\nplot ";
     for (std::size_t v = 0; v < p.values.size(); ++v) {
-      gp << (v ? ", " : "") << gq(id + ".dat") << " index " << block++
-         << " using 1:2 with boxes lc rgb " << gq(kPalette[v % 10]) << " title "
-         << gq(p.toggle + "=" + p.values[v]);
+      gp << (v ? ", " : "") << gnuplot_quote(id + ".dat") << " index " << block++
+         << " using 1:2 with boxes lc rgb " << gnuplot_quote(kFigurePalette[v % 10]) << " title "
+         << gnuplot_quote(p.toggle + "=" + p.values[v]);
     }
     gp << "\n";
   }
@@ -327,23 +194,25 @@ std::optional<Pending> performance_profile(const StudyReport& r, const fs::path&
     }
     data << "\n\n";
     series.emplace_back(algo_display_name(g.algo) + fmt::format(" ({} agents)", g.agents),
-                        color_for(g.algo, k++));
+                        algo_color(g.algo, k++));
   }
   if (series.empty()) return std::nullopt;
   const std::string id = "performance_profile";
   write_file(dir / (id + ".dat"), data.str());
   std::ostringstream gp;
-  gp << terminal(760, 480) << "set output " << gq(id + ".svg") << "\n";
-  gp << "set title " << gq("Performance profiles over " + std::to_string(a.envs.size()) + " tasks")
+  gp << svg_terminal(760, 480) << "set output " << gnuplot_quote(id + ".svg") << "\n";
+  gp << "set title "
+     << gnuplot_quote("Performance profiles over " + std::to_string(a.envs.size()) + " tasks")
      << " noenhanced\n";
   gp << "set xlabel 'normalised score {/Symbol t}'\nset ylabel 'fraction of agents with score > "
         "{/Symbol t}'\nset grid\nset yrange [0:1]\nset autoscale xfix\n";
   gp << "set key right top noenhanced\nset style fill transparent solid 0.2 noborder\nplot ";
   for (std::size_t i = 0; i < series.size(); ++i) {
-    gp << (i ? ", \\\n     " : "") << gq(id + ".dat") << " index " << i
-       << " using 1:3:4 with filledcurves fc rgb " << gq(series[i].second) << " notitle, \\\n     "
-       << gq(id + ".dat") << " index " << i << " using 1:2 with steps lc rgb "
-       << gq(series[i].second) << " lw 2 title " << gq(series[i].first);
+    gp << (i ? ", \\\n     " : "") << gnuplot_quote(id + ".dat") << " index " << i
+       << " using 1:3:4 with filledcurves fc rgb " << gnuplot_quote(series[i].second)
+       << " notitle, \\\n     " << gnuplot_quote(id + ".dat") << " index " << i
+       << " using 1:2 with steps lc rgb " << gnuplot_quote(series[i].second) << " lw 2 title "
+       << gnuplot_quote(series[i].first);
   }
   gp << "\n";
   write_file(dir / (id + ".gp"), gp.str());
@@ -409,7 +278,7 @@ std::string pdf_script(const std::string& svg_script, const std::string& pdf_nam
     at = m.position(0) + m.length(0);
   }
   out += svg_script.substr(at);
-  return std::regex_replace(out, output_line, "set output " + gq(pdf_name));
+  return std::regex_replace(out, output_line, "set output " + gnuplot_quote(pdf_name));
 }
 
 FigureSet write_figures(const StudyReport& report, const FigureOptions& options) {
@@ -432,7 +301,12 @@ FigureSet write_figures(const StudyReport& report, const FigureOptions& options)
       case FigureKind::trust_region:
         for (const std::string& env : d.envs) {
           for (const char* batch : {"train", "heldout"}) {
-            if (auto p = trust_region(report, env, batch, options, dir)) pending.push_back(*p);
+            const TrustRegionPanels panels =
+                build_trust_region_panels(report.summaries, env, batch);
+            if (panels.series.empty()) continue;
+            TrustRegionFigure f = write_trust_region_figure(
+                panels, std::string(stats::score_name(report.options.score)), dir.string());
+            pending.push_back(Pending{std::move(f.figure), std::move(f.script)});
           }
         }
         break;

@@ -8,7 +8,8 @@
 //   - learning curves: per env, the mean over agents of the per-iteration mean return with a
 //     bootstrap band, one line per table row (report/learning_curves.h);
 //   - paper Figure 2 (trust region): per env and diagnostics batch, mean reward, max ratio with
-//     the 1+eps line, mean KL (with the TRPO bound), max KL against mean KL, each agent a line;
+//     the 1+eps line, mean KL (with the TRPO bound), max KL against mean KL, as the median and
+//     interquartile band over agents with three agents' own lines (report/trust_region_figure.h);
 //   - paper Figure 1 (ablation): per env, for every declared toggle, the distribution of agents'
 //     scores with the toggle on and off, taking the best value of the declared lr_axis per
 //     combination (report/ablation_panels.h);
@@ -44,9 +45,8 @@ struct FigureSet {
 
 // Options of write_figures.
 struct FigureOptions {
-  std::string out_dir;           // data, scripts and SVGs go here (created if missing)
-  int max_agents_per_cell = 20;  // Figure 2 draws at most this many agents per cell
-  bool run_gnuplot = true;       // false: write data and scripts only
+  std::string out_dir;      // data, scripts and SVGs go here (created if missing)
+  bool run_gnuplot = true;  // false: write data and scripts only
 };
 
 // True if a `gnuplot` executable is on PATH.
