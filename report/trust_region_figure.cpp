@@ -318,23 +318,29 @@ TrustRegionFigure write_trust_region_figure(const TrustRegionPanels& panels,
 
   std::size_t shown = 0;
   for (const TrustRegionSeries& s : panels.series) shown = std::max(shown, s.shown.size());
+  // The diagnostics interval, from the first series' first two diagnostics iterations.
+  const std::vector<BandPoint>& d = panels.series.front().max_ratio;
+  const std::string every =
+      d.size() >= 2 ? fmt::format("every {} iterations", d[1].iteration - d[0].iteration)
+                    : std::string("every diagnostics_every iterations");
   std::string bounds;
   if (panels.clip_eps)
     bounds += fmt::format(" Dashed: the PPO clip 1+eps = {}.", bound_text(1.0 + *panels.clip_eps));
   if (panels.trpo_max_kl)
-    bounds += fmt::format(" Dotted: the TRPO bound delta = {} on the mean KL.",
-                          bound_text(*panels.trpo_max_kl));
+    bounds += fmt::format(
+        " Dotted: the TRPO bound delta = {} on the mean KL (vertical in the last panel).",
+        bound_text(*panels.trpo_max_kl));
   Figure f{
       id, "Trust region (paper Figure 2), " + panels.env + ", " + panels.batch + " batch",
       fmt::format("Per algorithm, over its agents (n in the key): the median (thick line) and the "
                   "interquartile band. Thin lines are {} agents of each algorithm: those at "
                   "the 25th, 50th and 75th percentile of {} score. Top left: mean episode "
                   "return per iteration. The other panels are measured on the {} batch "
-                  "after the policy step, every diagnostics_every iterations. They show the "
+                  "after the policy step, {}. They show the "
                   "max probability ratio (log scale), the mean KL(old||new) and the max KL "
                   "against the mean KL (log-log, every agent and diagnostics iteration).{} "
                   "The paper measured every 25 steps.",
-                  shown, score_name, panels.batch, bounds),
+                  shown, score_name, panels.batch, every, bounds),
       (fs::path(dir) / (id + ".svg")).string(), false};
   return TrustRegionFigure{f, id + ".gp"};
 }
