@@ -5,8 +5,6 @@
 #include <initializer_list>
 #include <limits>
 
-#include <fmt/format.h>
-
 #include "report/run_config.h"
 #include "report/text_format.h"
 
@@ -97,128 +95,88 @@ std::vector<TrustRegionClaim> env_claims(const std::vector<CellSummary>& summari
                                          std::span<const TrustRegionCell> cells,
                                          const std::string& env, double ratio_bound,
                                          double kl_bound, const std::string& batch) {
+  using Kind = TrustRegionClaimKind;
   std::vector<TrustRegionClaim> out;
   // The cell of algorithm `algo` on `batch`, if any.
-  const auto train = [&](const char* algo) -> const TrustRegionCell* {
+  const auto on_batch = [&](const char* algo) -> const TrustRegionCell* {
     for (const TrustRegionCell& tc : cells) {
       if (tc.batch == batch && summaries[tc.summary].cell->key.algo == algo) return &tc;
     }
     return nullptr;
   };
-  // A "most measurements" claim over the train cells of `algos`: each cell's share (`share`,
-  // with `count` of its measurements `what`) must lie above one half.
-  // A "most measurements" claim over the cells of `algos` that have measurements, named by them
-  // ("PPO, PPO-M and TRPO keep" + `predicate`): each cell's share (`share`, with `count` of its
-  // measurements `what`) must lie above one half.
-  const auto share_claim = [&](std::initializer_list<const char*> algos,
-                               const std::string& predicate,
-                               const AgentMean TrustRegionCell::*share, int TrustRegionCell::*count,
-                               const std::string& what) {
+  // A "most measurements" claim over the cells of `algos` that have measurements: each cell's
+  // share (`share`, with `count` of its measurements) must lie above one half.
+  const auto share_claim = [&](Kind kind, std::initializer_list<const char*> algos, double bound,
+                               const AgentMean TrustRegionCell::*share,
+                               int TrustRegionCell::*count) {
+    TrustRegionClaim c{.env = env, .id = {kind, {}, bound}};
     std::vector<Resolution> parts;
-    std::vector<std::string> names;
-    std::string detail;
     for (const char* algo : algos) {
-      const TrustRegionCell* tc = train(algo);
+      const TrustRegionCell* tc = on_batch(algo);
       if (tc == nullptr) continue;
       parts.push_back(side_of(tc->*share, kMajority));
-      names.push_back(algo_display_name(algo));
-      detail += fmt::format("{}{} {} ({} agents, {} of {} measurements {})",
-                            detail.empty() ? "" : "; ", algo_display_name(algo),
-                            agent_mean_text(tc->*share), tc->agents, tc->*count, tc->points, what);
+      c.id.algos.push_back(algo);
+      c.shares.push_back({algo, tc->*share, tc->agents, tc->*count, tc->points});
     }
     if (parts.empty()) return;
-    std::string subject;
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      subject += (k == 0 ? "" : k + 1 == names.size() ? " and " : ", ") + names[k];
-    }
-    out.push_back({env, subject + (names.size() == 1 ? " keeps" : " keep") + predicate,
-                   all_of(parts), "share of each agent's measurements: " + detail});
+    c.status = all_of(parts);
+    out.push_back(std::move(c));
   };
-  const std::string bound = fmt::format("{:g}", ratio_bound);
-  share_claim({"ppo", "ppo-m", "trpo"},
-              " no ratio trust region (max ratio > " + bound + " in most measurements)",
-              &TrustRegionCell::ratio_share, &TrustRegionCell::above_ratio, "above " + bound);
+  share_claim(Kind::no_ratio_region, {"ppo", "ppo-m", "trpo"}, ratio_bound,
+              &TrustRegionCell::ratio_share, &TrustRegionCell::above_ratio);
   if (!std::isnan(kl_bound)) {
-    const std::string delta = fmt::format("{:g}", kl_bound);
-    if (const TrustRegionCell* tc = train("trpo")) {
-      const std::string own = fmt::format("{:g}", tc->kl_bound);
-      out.push_back(
-          {env, "TRPO keeps its mean-KL trust region (mean KL <= " + own + " in every measurement)",
-           tc->within_kl == tc->points ? Resolution::holds : Resolution::reversed,
-           fmt::format("{} of {} measurements of {} agents within {}; the largest mean KL {:.3g}",
-                       tc->within_kl, tc->points, tc->agents, own, tc->max_mean_kl)});
+    if (const TrustRegionCell* tc = on_batch("trpo")) {
+      TrustRegionClaim c{.env = env, .id = {Kind::trpo_kl_region, {"trpo"}, tc->kl_bound}};
+      c.status = tc->within_kl == tc->points ? Resolution::holds : Resolution::reversed;
+      c.within = tc->within_kl;
+      c.points = tc->points;
+      c.agents = tc->agents;
+      c.max_mean_kl = tc->max_mean_kl;
+      out.push_back(std::move(c));
     }
-    share_claim({"ppo", "ppo-m"},
-                " the mean KL within TRPO's bound " + delta + " (in most measurements)",
-                &TrustRegionCell::kl_share, &TrustRegionCell::within_kl, "within " + delta);
+    share_claim(Kind::kl_within_trpo, {"ppo", "ppo-m"}, kl_bound, &TrustRegionCell::kl_share,
+                &TrustRegionCell::within_kl);
   }
-  if (const TrustRegionCell* tc = train("ppo-m")) {
-    out.push_back({env, "PPO-M's mean KL trends up over training (last third above the first)",
-                   side_of(tc->kl_last_minus_first, 0.0),
-                   fmt::format("mean KL by third {} / {} / {}; last minus first {} ({} agents)",
-                               agent_mean_text(tc->kl_third[0], "{:.3g}"),
-                               agent_mean_text(tc->kl_third[1], "{:.3g}"),
-                               agent_mean_text(tc->kl_third[2], "{:.3g}"),
-                               agent_mean_text(tc->kl_last_minus_first, "{:+.3g}"),
-                               tc->kl_last_minus_first.agents)});
+  if (const TrustRegionCell* tc = on_batch("ppo-m")) {
+    TrustRegionClaim c{.env = env, .id = {Kind::ppo_m_kl_trend, {"ppo-m"}, 0.0}};
+    c.status = side_of(tc->kl_last_minus_first, 0.0);
+    std::copy(std::begin(tc->kl_third), std::end(tc->kl_third), c.kl_third);
+    c.contrast = tc->kl_last_minus_first;
+    out.push_back(std::move(c));
   }
-  if (const TrustRegionCell* tc = train("ppo")) {
-    out.push_back(
-        {env,
-         "PPO's mean KL peaks mid-training, then falls (middle third above the first and the "
-         "last)",
-         all_of({side_of(tc->kl_middle_minus_first, 0.0), side_of(tc->kl_middle_minus_last, 0.0)}),
-         fmt::format("mean KL by third {} / {} / {}; middle minus first {}, middle minus last {} "
-                     "({} agents)",
-                     agent_mean_text(tc->kl_third[0], "{:.3g}"),
-                     agent_mean_text(tc->kl_third[1], "{:.3g}"),
-                     agent_mean_text(tc->kl_third[2], "{:.3g}"),
-                     agent_mean_text(tc->kl_middle_minus_first, "{:+.3g}"),
-                     agent_mean_text(tc->kl_middle_minus_last, "{:+.3g}"),
-                     tc->kl_middle_minus_first.agents)});
+  if (const TrustRegionCell* tc = on_batch("ppo")) {
+    TrustRegionClaim c{.env = env, .id = {Kind::ppo_kl_peak, {"ppo"}, 0.0}};
+    c.status =
+        all_of({side_of(tc->kl_middle_minus_first, 0.0), side_of(tc->kl_middle_minus_last, 0.0)});
+    std::copy(std::begin(tc->kl_third), std::end(tc->kl_third), c.kl_third);
+    c.contrast = tc->kl_middle_minus_first;
+    c.second_contrast = tc->kl_middle_minus_last;
+    out.push_back(std::move(c));
   }
   return out;
 }
 
 }  // namespace
 
-std::string agent_mean_text(const AgentMean& m, const char* format) {
-  if (!std::isfinite(m.value)) return "-";
-  std::string s = fmt::format(fmt::runtime(format), m.value);
-  if (m.ci) {
-    s += " [" + fmt::format(fmt::runtime(format), m.ci->lo) + ", " +
-         fmt::format(fmt::runtime(format), m.ci->hi) + "]";
-  }
-  return s;
-}
-
 // "The heldout batch gives the same verdicts": every claim of `train` against its heldout twin.
 TrustRegionClaim heldout_agreement(const std::string& env,
                                    const std::vector<TrustRegionClaim>& train,
                                    const std::vector<TrustRegionClaim>& heldout) {
-  TrustRegionClaim c{env,
-                     "The heldout batch gives the same verdicts (the paper: little qualitative "
-                     "difference)",
-                     Resolution::holds, ""};
-  int compared = 0;
-  std::string differ;
+  TrustRegionClaim c{.env = env, .id = {TrustRegionClaimKind::heldout_agreement, {}, 0.0}};
+  c.status = Resolution::holds;
   for (const TrustRegionClaim& t : train) {
     for (const TrustRegionClaim& h : heldout) {
-      if (h.claim != t.claim) continue;
-      ++compared;
+      if (!(h.id == t.id)) continue;
+      ++c.compared;
       if (h.status == t.status) continue;
       const bool opposite = (h.status == Resolution::holds && t.status == Resolution::reversed) ||
                             (h.status == Resolution::reversed && t.status == Resolution::holds);
       if (opposite) c.status = Resolution::reversed;
       if (!opposite && c.status == Resolution::holds) c.status = Resolution::not_resolved;
-      differ += fmt::format("{}{} (train {}, heldout {})", differ.empty() ? "" : "; ", t.claim,
-                            resolution_text(t.status), resolution_text(h.status));
+      c.flips.push_back({t.id, t.status, h.status});
     }
   }
-  if (compared == 0) c.status = Resolution::not_resolved;
-  c.detail = differ.empty() ? fmt::format("{} of {} claims have the same verdict on both batches",
-                                          compared, compared)
-                            : "differs: " + differ;
+  if (c.compared == 0) c.status = Resolution::not_resolved;
   return c;
 }
 

@@ -61,10 +61,6 @@ struct AgentMean {
   int agents = 0;                   // agents behind the mean
 };
 
-// "0.98 [0.95, 1.00]" in `format` (a fmt spec such as "{:.2f}"), the value alone without a CI,
-// "-" without agents.
-std::string agent_mean_text(const AgentMean& m, const char* format = "{:.2f}");
-
 // One cell on one batch.
 struct TrustRegionCell {
   std::size_t summary = 0;   // index into StudyReport::summaries
@@ -84,12 +80,58 @@ struct TrustRegionCell {
   AgentMean kl_middle_minus_last;   // per agent: middle third - last third
 };
 
-// One claim on one task.
+// Which of the paper's claims (the header's list).
+enum class TrustRegionClaimKind {
+  no_ratio_region,    // PPO, PPO-M and TRPO exceed 1 + eps in most measurements
+  trpo_kl_region,     // TRPO's mean KL stays within its delta in every measurement
+  kl_within_trpo,     // PPO and PPO-M keep the mean KL within TRPO's delta in most measurements
+  ppo_m_kl_trend,     // PPO-M's mean KL: last third above the first
+  ppo_kl_peak,        // PPO's mean KL: middle third above the first and the last
+  heldout_agreement,  // the heldout batch gives every claim the same verdict
+};
+
+// What a claim says, as its verdicts are matched across batches: its kind, the algorithms it
+// names (share claims: those with measurements, in the header's order) and its bound.
+struct TrustRegionClaimId {
+  TrustRegionClaimKind kind = TrustRegionClaimKind::no_ratio_region;
+  std::vector<std::string> algos;  // algorithm ids named
+  double bound = 0.0;              // no_ratio_region: 1 + eps; trpo_kl_region: TRPO's own delta;
+                                   // kl_within_trpo: the task's TRPO delta; 0 otherwise
+  bool operator==(const TrustRegionClaimId&) const = default;
+};
+
+// One cell's share in a "most measurements" claim.
+struct TrustRegionShare {
+  std::string algo;  // algorithm id
+  AgentMean share;   // mean over agents of the share of its measurements, in [0, 1]
+  int agents = 0;    // agents with measurements
+  int count = 0;     // measurements above the ratio bound (or within the KL bound)
+  int points = 0;    // measurements
+};
+
+// A claim whose heldout verdict differs from its train verdict.
+struct TrustRegionFlip {
+  TrustRegionClaimId claim;  // the claim
+  Resolution train = Resolution::not_resolved;
+  Resolution heldout = Resolution::not_resolved;
+};
+
+// One claim on one task, with the numbers behind its verdict.
 struct TrustRegionClaim {
-  std::string env;    // task
-  std::string claim;  // as printed
+  std::string env;  // task
+  TrustRegionClaimId id;
   Resolution status = Resolution::not_resolved;
-  std::string detail;  // the numbers behind the verdict
+  std::vector<TrustRegionShare> shares;  // no_ratio_region, kl_within_trpo: per named cell
+  int within = 0;                        // trpo_kl_region: measurements with mean KL <= bound
+  int points = 0;                        // trpo_kl_region: measurements
+  int agents = 0;                        // trpo_kl_region: agents with measurements
+  double max_mean_kl = 0.0;              // trpo_kl_region: the largest mean KL [nats]
+  AgentMean kl_third[3];                 // trends: mean KL, first / middle / last third [nats]
+  // ppo_m_kl_trend: last minus first third; ppo_kl_peak: middle minus first third [nats].
+  AgentMean contrast;
+  AgentMean second_contrast;           // ppo_kl_peak: middle minus last third [nats]
+  int compared = 0;                    // heldout_agreement: claims on both batches
+  std::vector<TrustRegionFlip> flips;  // heldout_agreement: those whose verdict differs
 };
 
 // The section: every cell with measurements, and the claims.
@@ -99,7 +141,7 @@ struct TrustRegionSummary {
 };
 
 // The claim "the heldout batch gives the same verdicts" on `env`: each claim of `train` against
-// the heldout claim of the same text (header comment; not resolved if none is compared).
+// the heldout claim of the same id (header comment; not resolved if none is compared).
 TrustRegionClaim heldout_agreement(const std::string& env,
                                    const std::vector<TrustRegionClaim>& train,
                                    const std::vector<TrustRegionClaim>& heldout);

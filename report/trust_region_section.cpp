@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "report/text_format.h"
+#include "report/vocabulary.h"
 
 namespace codelevel::report {
 
@@ -74,8 +75,9 @@ std::vector<doc::Block> trust_region_section(const StudyReport& r) {
   if (!r.trust_region.claims.empty()) {
     doc::List claims{.id = "trust-region-claims"};
     for (const TrustRegionClaim& c : r.trust_region.claims) {
-      claims.items.push_back({doc::Text(c.claim + " on " + c.env + ": ") +
-                              doc::strong(resolution_text(c.status)) + doc::Text(": " + c.detail)});
+      claims.items.push_back({doc::Text(trust_region_claim_text(c.id) + " on " + c.env + ": ") +
+                              doc::strong(resolution_text(c.status)) +
+                              doc::Text(": " + trust_region_detail_text(c))});
     }
     s.blocks.push_back(std::move(claims));
   }

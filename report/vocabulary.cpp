@@ -170,7 +170,108 @@ std::string missing_text(const ClaimCheck& c) {
   return "";
 }
 
+// "PPO, PPO-M and TRPO" of algorithm ids.
+std::string algo_list(const std::vector<std::string>& algos) {
+  std::string out;
+  for (std::size_t k = 0; k < algos.size(); ++k) {
+    out += (k == 0 ? "" : k + 1 == algos.size() ? " and " : ", ") + algo_display_name(algos[k]);
+  }
+  return out;
+}
+
+// "keeps" after one name, "keep" after several.
+std::string keep_verb(const TrustRegionClaimId& c) {
+  return c.algos.size() == 1 ? " keeps" : " keep";
+}
+
+// A share claim's detail: each named cell's share and counts (`what`: "above 1.2").
+std::string shares_text(const TrustRegionClaim& c, const std::string& what) {
+  std::string detail;
+  for (const TrustRegionShare& s : c.shares) {
+    detail += fmt::format("{}{} {} ({} agents, {} of {} measurements {})",
+                          detail.empty() ? "" : "; ", algo_display_name(s.algo),
+                          agent_mean_text(s.share), s.agents, s.count, s.points, what);
+  }
+  return "share of each agent's measurements: " + detail;
+}
+
+// "mean KL by third a / b / c".
+std::string thirds_text(const TrustRegionClaim& c) {
+  return fmt::format("mean KL by third {} / {} / {}", agent_mean_text(c.kl_third[0], "{:.3g}"),
+                     agent_mean_text(c.kl_third[1], "{:.3g}"),
+                     agent_mean_text(c.kl_third[2], "{:.3g}"));
+}
+
 }  // namespace
+
+std::string agent_mean_text(const AgentMean& m, const char* format) {
+  if (!std::isfinite(m.value)) return "-";
+  std::string s = fmt::format(fmt::runtime(format), m.value);
+  if (m.ci) {
+    s += " [" + fmt::format(fmt::runtime(format), m.ci->lo) + ", " +
+         fmt::format(fmt::runtime(format), m.ci->hi) + "]";
+  }
+  return s;
+}
+
+std::string trust_region_claim_text(const TrustRegionClaimId& c) {
+  switch (c.kind) {
+    case TrustRegionClaimKind::no_ratio_region:
+      return algo_list(c.algos) + keep_verb(c) +
+             fmt::format(" no ratio trust region (max ratio > {:g} in most measurements)", c.bound);
+    case TrustRegionClaimKind::trpo_kl_region:
+      return fmt::format(
+          "TRPO keeps its mean-KL trust region (mean KL <= {:g} in every measurement)", c.bound);
+    case TrustRegionClaimKind::kl_within_trpo:
+      return algo_list(c.algos) + keep_verb(c) +
+             fmt::format(" the mean KL within TRPO's bound {:g} (in most measurements)", c.bound);
+    case TrustRegionClaimKind::ppo_m_kl_trend:
+      return "PPO-M's mean KL trends up over training (last third above the first)";
+    case TrustRegionClaimKind::ppo_kl_peak:
+      return "PPO's mean KL peaks mid-training, then falls (middle third above the first and the "
+             "last)";
+    case TrustRegionClaimKind::heldout_agreement:
+      return "The heldout batch gives the same verdicts (the paper: little qualitative "
+             "difference)";
+  }
+  return "";
+}
+
+std::string trust_region_detail_text(const TrustRegionClaim& c) {
+  switch (c.id.kind) {
+    case TrustRegionClaimKind::no_ratio_region:
+      return shares_text(c, fmt::format("above {:g}", c.id.bound));
+    case TrustRegionClaimKind::trpo_kl_region:
+      return fmt::format(
+          "{} of {} measurements of {} agents within {:g}; the largest mean KL {:.3g}", c.within,
+          c.points, c.agents, c.id.bound, c.max_mean_kl);
+    case TrustRegionClaimKind::kl_within_trpo:
+      return shares_text(c, fmt::format("within {:g}", c.id.bound));
+    case TrustRegionClaimKind::ppo_m_kl_trend:
+      return thirds_text(c) + fmt::format("; last minus first {} ({} agents)",
+                                          agent_mean_text(c.contrast, "{:+.3g}"),
+                                          c.contrast.agents);
+    case TrustRegionClaimKind::ppo_kl_peak:
+      return thirds_text(c) +
+             fmt::format("; middle minus first {}, middle minus last {} ({} agents)",
+                         agent_mean_text(c.contrast, "{:+.3g}"),
+                         agent_mean_text(c.second_contrast, "{:+.3g}"), c.contrast.agents);
+    case TrustRegionClaimKind::heldout_agreement: {
+      if (c.flips.empty()) {
+        return fmt::format("{} of {} claims have the same verdict on both batches", c.compared,
+                           c.compared);
+      }
+      std::string differ;
+      for (const TrustRegionFlip& f : c.flips) {
+        differ += fmt::format("{}{} (train {}, heldout {})", differ.empty() ? "" : "; ",
+                              trust_region_claim_text(f.claim), resolution_text(f.train),
+                              resolution_text(f.heldout));
+      }
+      return "differs: " + differ;
+    }
+  }
+  return "";
+}
 
 std::string note_text(const Note& note) {
   return std::visit([](const auto& n) { return text(n); }, note);

@@ -7,6 +7,7 @@
 
 #include "report/report_note.h"
 #include "report/study_report.h"
+#include "report/trust_region_claims.h"
 
 namespace codelevel::report {
 
@@ -18,6 +19,16 @@ std::string claim_reason_text(ClaimReason reason);
 
 // The numbers behind a claim's verdict, or the cells it lacks ("PPO 1 [0, 2] vs ...").
 std::string claim_detail_text(const ClaimCheck& claim);
+
+// "0.98 [0.95, 1.00]" in `format` (a fmt spec such as "{:.2f}"), the value alone without a CI,
+// "-" without agents.
+std::string agent_mean_text(const AgentMean& mean, const char* format = "{:.2f}");
+
+// A trust-region claim as printed ("PPO, PPO-M and TRPO keep no ratio trust region (...)").
+std::string trust_region_claim_text(const TrustRegionClaimId& claim);
+
+// The numbers behind a trust-region claim's verdict.
+std::string trust_region_detail_text(const TrustRegionClaim& claim);
 
 // The one-line agreement summary ("11/12 cells consistent with the paper ...").
 std::string summary_line(const StudyReport& report);

@@ -11,6 +11,7 @@
 #include "report/markdown_renderer.h"
 #include "report/trust_region_claims.h"
 #include "report/trust_region_section.h"
+#include "report/vocabulary.h"
 
 namespace codelevel::report {
 namespace {
@@ -45,7 +46,7 @@ TEST(TrustRegionClaims, OneAgentsSharesAndThirds) {
 const TrustRegionClaim& claim(const TrustRegionSummary& s, const std::string& env,
                               const std::string& starts) {
   for (const TrustRegionClaim& c : s.claims) {
-    if (c.env == env && c.claim.rfind(starts, 0) == 0) return c;
+    if (c.env == env && trust_region_claim_text(c.id).rfind(starts, 0) == 0) return c;
   }
   throw std::runtime_error("no claim '" + starts + "' on " + env);
 }
@@ -76,8 +77,13 @@ TEST(TrustRegionClaims, FigureTwoClaimsOnTheSyntheticStore) {
               Resolution::holds);
     const TrustRegionClaim& trpo = claim(s, env, "TRPO keeps its mean-KL trust region");
     EXPECT_EQ(trpo.status, Resolution::holds);
-    EXPECT_NE(trpo.detail.find("20 of 20 measurements of 4 agents within 0.07"), std::string::npos)
-        << trpo.detail;
+    EXPECT_EQ(trpo.within, 20);
+    EXPECT_EQ(trpo.points, 20);
+    EXPECT_EQ(trpo.agents, 4);
+    EXPECT_DOUBLE_EQ(trpo.id.bound, 0.07);
+    EXPECT_NE(trust_region_detail_text(trpo).find("20 of 20 measurements of 4 agents within 0.07"),
+              std::string::npos)
+        << trust_region_detail_text(trpo);
     EXPECT_EQ(claim(s, env, "PPO and PPO-M keep the mean KL within").status, Resolution::holds);
     // Last minus first third +0.007 in every agent: the CI [0.007, 0.007] lies above 0.
     EXPECT_EQ(claim(s, env, "PPO-M's mean KL trends up").status, Resolution::holds);
@@ -87,7 +93,9 @@ TEST(TrustRegionClaims, FigureTwoClaimsOnTheSyntheticStore) {
   // Both batches hold the same measurements here, so all 5 claims agree.
   const TrustRegionClaim& same = claim(s, "Walker2d-v2", "The heldout batch gives the same");
   EXPECT_EQ(same.status, Resolution::holds);
-  EXPECT_EQ(same.detail, "5 of 5 claims have the same verdict on both batches");
+  EXPECT_EQ(same.compared, 5);
+  EXPECT_TRUE(same.flips.empty());
+  EXPECT_EQ(trust_region_detail_text(same), "5 of 5 claims have the same verdict on both batches");
   const std::string md = render_markdown(trust_region_section(b->report));
   EXPECT_NE(md.find("## Trust regions (paper Figure 2)"), std::string::npos);
   EXPECT_NE(md.find("| PPO-M | Walker2d-v2 | train | 4 | 20 |"), std::string::npos) << md;
@@ -96,18 +104,34 @@ TEST(TrustRegionClaims, FigureTwoClaimsOnTheSyntheticStore) {
 
 TEST(TrustRegionClaims, HeldoutAgreementFlipsOnlyOnOppositeVerdicts) {
   using R = Resolution;
-  const std::vector<TrustRegionClaim> train = {{"T", "a", R::holds, ""}, {"T", "b", R::holds, ""}};
-  std::vector<TrustRegionClaim> heldout = {{"T", "a", R::holds, ""},
-                                           {"T", "b", R::not_resolved, ""}};
+  using K = TrustRegionClaimKind;
+  // Two claims, "a" (PPO-M's trend) and "b" (PPO's peak), on task T.
+  const auto make = [](K kind, const char* algo, R status) {
+    return TrustRegionClaim{.env = "T", .id = {kind, {algo}, 0.0}, .status = status};
+  };
+  const std::vector<TrustRegionClaim> train = {make(K::ppo_m_kl_trend, "ppo-m", R::holds),
+                                               make(K::ppo_kl_peak, "ppo", R::holds)};
+  std::vector<TrustRegionClaim> heldout = {make(K::ppo_m_kl_trend, "ppo-m", R::holds),
+                                           make(K::ppo_kl_peak, "ppo", R::not_resolved)};
   TrustRegionClaim c = heldout_agreement("T", train, heldout);
   EXPECT_EQ(c.status, R::not_resolved);
-  EXPECT_EQ(c.detail, "differs: b (train holds, heldout not resolved)");
+  EXPECT_EQ(c.compared, 2);
+  ASSERT_EQ(c.flips.size(), 1u);
+  EXPECT_EQ(c.flips[0].claim.kind, K::ppo_kl_peak);
+  EXPECT_EQ(c.flips[0].train, R::holds);
+  EXPECT_EQ(c.flips[0].heldout, R::not_resolved);
+  EXPECT_EQ(trust_region_detail_text(c),
+            "differs: PPO's mean KL peaks mid-training, then falls (middle third above the first "
+            "and the last) (train holds, heldout not resolved)");
   heldout[1].status = R::reversed;
   EXPECT_EQ(heldout_agreement("T", train, heldout).status, R::reversed);
   heldout[1].status = R::holds;
   c = heldout_agreement("T", train, heldout);
   EXPECT_EQ(c.status, R::holds);
-  EXPECT_EQ(c.detail, "2 of 2 claims have the same verdict on both batches");
+  EXPECT_EQ(trust_region_detail_text(c), "2 of 2 claims have the same verdict on both batches");
+  // A claim naming other algorithms or another bound is another claim: not compared.
+  heldout[1].id.algos = {"ppo-m"};
+  EXPECT_EQ(heldout_agreement("T", train, heldout).compared, 1);
   EXPECT_EQ(heldout_agreement("T", train, {}).status, R::not_resolved);
 }
 
@@ -122,7 +146,8 @@ TEST(TrustRegionClaims, WithoutATrpoCellOnlyTheKlBoundClaimsAreLeftOut) {
   EXPECT_TRUE(std::isnan(s.cells.at(0).kl_bound));
   std::vector<std::string> walker;
   for (const TrustRegionClaim& c : s.claims) {
-    if (c.env == "Walker2d-v2") walker.push_back(c.claim.substr(0, c.claim.find(" (")));
+    const std::string text = trust_region_claim_text(c.id);
+    if (c.env == "Walker2d-v2") walker.push_back(text.substr(0, text.find(" (")));
   }
   const std::vector<std::string> expected = {
       "PPO and PPO-M keep no ratio trust region", "PPO-M's mean KL trends up over training",
