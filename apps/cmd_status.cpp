@@ -10,6 +10,7 @@
 #include "apps/commands.h"
 #include "common/error.h"
 #include "results/run_digest.h"
+#include "results/run_status.h"
 #include "results/store.h"
 #include "results/store_status.h"
 
@@ -136,7 +137,7 @@ int run_status(const Args& args) {
     }
   } else {
     for (const auto& r : results::run_rows(s, study)) {
-      if (r.status == "failed") {
+      if (results::is_status(r.status, results::RunStatus::kFailed)) {
         std::printf("failed %s#%d (seed %llu): %s\n", r.cell.c_str(), r.replicate, r.seed,
                     r.failure_reason.c_str());
       }

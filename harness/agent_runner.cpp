@@ -10,6 +10,7 @@
 #include "common/thread_cpu_time.h"
 #include "harness/agent_driver.h"
 #include "harness/checkpoint_seal.h"
+#include "results/run_status.h"
 
 namespace codelevel::harness {
 namespace {
@@ -36,12 +37,18 @@ class StoreSink : public RunSink {
     batch_.iterations.push_back(m);
     if (progress_) progress_->add_work(work_per_iteration_, true);
   }
-  void checkpoint(const Trainer& trainer) override { flush(trainer, "running", true); }
-  void finished(const Trainer& trainer) override { flush(trainer, "finished", false); }
-  void interrupted(const Trainer& trainer) override { flush(trainer, "pending", true); }
+  void checkpoint(const Trainer& trainer) override {
+    flush(trainer, results::RunStatus::kRunning, true);
+  }
+  void finished(const Trainer& trainer) override {
+    flush(trainer, results::RunStatus::kFinished, false);
+  }
+  void interrupted(const Trainer& trainer) override {
+    flush(trainer, results::RunStatus::kPending, true);
+  }
   void failed(const Trainer& trainer, const std::string& reason, int iterations_kept) override {
     // The rows of the iterations completed before this one stay; the checkpoint is dropped.
-    batch_.status = "failed";
+    batch_.status = results::run_status_text(results::RunStatus::kFailed);
     batch_.failure_reason = reason;
     const auto& eps = trainer.episodes();
     batch_.first_episode_index = static_cast<int>(episodes_stored_);
@@ -65,8 +72,8 @@ class StoreSink : public RunSink {
     if (!base_cpu_seconds_) return std::nullopt;
     return *base_cpu_seconds_ + (thread_cpu_seconds() - cpu_start_);
   }
-  void flush(const Trainer& trainer, const std::string& status, bool with_checkpoint) {
-    batch_.status = status;
+  void flush(const Trainer& trainer, results::RunStatus status, bool with_checkpoint) {
+    batch_.status = results::run_status_text(status);
     const auto& eps = trainer.episodes();
     batch_.first_episode_index = static_cast<int>(episodes_stored_);
     batch_.episodes.assign(eps.begin() + static_cast<std::ptrdiff_t>(episodes_stored_), eps.end());
@@ -98,7 +105,7 @@ AgentOutcome refuse_resume(Store& store, const PlannedRun& run, const StoredRun&
                            SweepProgress* progress) {
   RunUpdate failed;
   failed.run_id = run.run_id;
-  failed.status = "failed";
+  failed.status = results::run_status_text(results::RunStatus::kFailed);
   failed.failure_reason = "cannot resume run " + run.run_id + ": " + problem +
                           " (not resumed; --retry-failed trains it from scratch)";
   failed.iterations_done = stored.iterations_done;
@@ -118,14 +125,15 @@ AgentOutcome run_agent(Store& store, const PlannedRun& run, const AgentOptions& 
                        const std::atomic<bool>& stop, SweepProgress* progress) {
   const std::int64_t total_work = options.work_per_iteration * run.config.iterations;
   const auto stored = store.find_run(run.run_id);
-  if (stored && stored->status == "finished") {
+  if (stored && results::is_status(stored->status, results::RunStatus::kFinished)) {
     if (progress) {
       progress->add_work(total_work, false);
       progress->run_ended(run.cell, false, true, false);
     }
     return {AgentResult::kAlreadyFinished, ""};
   }
-  if (stored && stored->status == "failed" && !options.retry_failed) {
+  if (stored && results::is_status(stored->status, results::RunStatus::kFailed) &&
+      !options.retry_failed) {
     if (progress) {
       progress->add_work(total_work, false);
       progress->run_ended(run.cell, false, false, true);
@@ -141,7 +149,7 @@ AgentOutcome run_agent(Store& store, const PlannedRun& run, const AgentOptions& 
   // mismatch, other configuration, or rows that disagree with it) is never replaced silently by a
   // fresh start: the run is recorded as failed with the reason, and --retry-failed trains it from
   // scratch.
-  const bool resumable = stored && stored->status != "failed";
+  const bool resumable = stored && !results::is_status(stored->status, results::RunStatus::kFailed);
   if (resumable && !stored->checkpoint && stored->iterations_done > 0) {
     return refuse_resume(store, run, *stored,
                          "the store has " + std::to_string(stored->iterations_done) +

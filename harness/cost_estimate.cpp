@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "common/numerics_version.h"
+#include "results/run_status.h"
 
 namespace codelevel::harness {
 namespace {
@@ -58,11 +59,11 @@ CostEstimate estimate_cost(const std::vector<PlannedRun>& runs,
     const results::Store* store = slot < static_cast<int>(stores.size()) ? stores[slot] : nullptr;
     const std::optional<results::StoredRun> stored =
         store != nullptr ? store->find_run(r.run_id) : std::nullopt;
-    if (stored && stored->status == "finished") {
+    if (stored && results::is_status(stored->status, results::RunStatus::kFinished)) {
       ++e.reused;
       continue;
     }
-    if (stored && stored->status == "failed") {
+    if (stored && results::is_status(stored->status, results::RunStatus::kFailed)) {
       if (!options.retry_failed) {
         ++e.failed_skipped;
         continue;

@@ -13,6 +13,7 @@
 #include "common/numerics_version.h"
 #include "harness/divergence_check.h"
 #include "results/run_records.h"
+#include "results/run_status.h"
 #include "results/run_update.h"
 
 namespace codelevel::harness {
@@ -119,7 +120,7 @@ VerifyResult verify_run(const VerifyTarget& target, int iterations) {
     Trainer trainer(config, target.seed);
     results::RunUpdate u;
     u.run_id = target.run_id;
-    u.status = "running";
+    u.status = results::run_status_text(results::RunStatus::kRunning);
     for (; completed < iterations && !trainer.finished(); ++completed) {
       IterationMetrics m;
       try {

@@ -17,6 +17,7 @@
 #include "harness/file_identity.h"
 #include "harness/run_plan.h"
 #include "harness/sweep_progress.h"
+#include "results/run_status.h"
 #include "results/store.h"
 #include "results/store_lock.h"
 
@@ -71,7 +72,7 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& options,
     for (const auto& r : mine) {
       const auto stored = store.find_run(r.run_id);
       std::string mark;
-      if (stored && stored->status == "finished") {
+      if (stored && results::is_status(stored->status, results::RunStatus::kFinished)) {
         mark = stored->owner_study == study.name
                    ? " (finished: reused)"
                    : " (finished: reused from study " + stored->owner_study + ")";
@@ -112,8 +113,9 @@ SweepSummary run_sweep(const Study& study, const SweepOptions& options,
   // them at once, so the progress line counts them and its ETA covers only what is left to train.
   std::stable_partition(order.begin(), order.end(), [&](const PlannedRun* r) {
     const auto stored = store.find_run(r->run_id);
-    return stored &&
-           (stored->status == "finished" || (stored->status == "failed" && !options.retry_failed));
+    return stored && (results::is_status(stored->status, results::RunStatus::kFinished) ||
+                      (results::is_status(stored->status, results::RunStatus::kFailed) &&
+                       !options.retry_failed));
   });
 
   SweepSummary summary;

@@ -12,6 +12,7 @@
 #include "results/monitor_header.h"
 #include "results/results_export.h"
 #include "results/results_names.h"
+#include "results/run_status.h"
 #include "results/study.h"
 #include "results/tensorboard_csv.h"
 #include "results/wandb_export.h"
@@ -360,7 +361,8 @@ ForeignSummary convert_foreign_runs(const ForeignConversion& c) {
                                 : !a.env_id.empty() ? a.env_id
                                                     : c.env;
     runs += csv_record({id, c.implementation, run_env, std::to_string(r), "", version, provenance,
-                        "finished", std::to_string(its.size()), score(stats::score_final5(returns)),
+                        std::string(run_status_text(RunStatus::kFinished)),
+                        std::to_string(its.size()), score(stats::score_final5(returns)),
                         score(stats::score_max(returns)), score(stats::score_last100(last))});
     members += csv_record({c.study, cell, std::to_string(r), id});
     ++summary.runs;

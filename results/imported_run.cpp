@@ -6,6 +6,7 @@
 #include "results/csv_text.h"
 #include "results/plain_text.h"
 #include "results/real_text.h"
+#include "results/run_status.h"
 
 namespace codelevel::results {
 namespace {
@@ -21,7 +22,7 @@ std::string runs_row_difference(const Db& db, const ImportedRun& r) {
          "config_hash, config_toml, numerics_version FROM runs WHERE run_id = ?");
   s.bind(1, r.run_id);
   if (!s.step()) return "not in the store";
-  const std::string reason = r.status == "failed" ? r.failure_reason : "";
+  const std::string reason = is_status(r.status, RunStatus::kFailed) ? r.failure_reason : "";
   const std::pair<std::string, std::pair<std::string, std::string>> fields[] = {
       {"status", {s.text(0), r.status}},
       {"failure_reason", {s.text(1), reason}},

@@ -7,6 +7,7 @@
 #include "common/error.h"
 #include "results/cell_versions.h"
 #include "results/run_digest.h"
+#include "results/run_status.h"
 #include "results/store.h"
 #include "results/store_connection.h"
 #include "results/store_lock.h"
@@ -53,8 +54,6 @@ void copy_run(const Db& src, const Db& dst, const std::string& run_id) {
     copy_rows(src, dst, t, "run_id", run_id);
   }
 }
-
-bool terminal(const std::string& status) { return status == "finished" || status == "failed"; }
 
 }  // namespace
 
@@ -121,7 +120,7 @@ MergeSummary merge_stores(const std::vector<std::string>& sources, const std::st
           continue;
         }
         const std::string have = t.text(0);
-        if (terminal(status) && terminal(have)) {
+        if (is_terminal(status) && is_terminal(have)) {
           if (run_digest(src, id) == run_digest(dst, id)) {
             ++summary.runs_identical;
           } else {
@@ -130,7 +129,7 @@ MergeSummary merge_stores(const std::vector<std::string>& sources, const std::st
                          status + " in '" + path + "', " + have + " in the target)";
             }
           }
-        } else if (terminal(status)) {
+        } else if (is_terminal(status)) {
           delete_run(d, id);
           copy_run(s, d, id);
           ++summary.runs_replaced;

@@ -25,6 +25,7 @@
 #include "results/results_dir.h"
 #include "results/results_names.h"
 #include "results/run_identity.h"
+#include "results/run_status.h"
 #include "results/sqlite.h"
 #include "results/store.h"
 #include "results/store_connection.h"
@@ -225,7 +226,7 @@ std::map<std::string, ImportedRun> read_runs(const ResultsDir& dir,
     if (r.run_id.empty() || r.algo.empty() || r.env.empty() || r.numerics_version.empty()) {
       throw InputError(r.source + ": run_id, algo, env and numerics_version must be set");
     }
-    if (r.status != "finished" && r.status != "failed") {
+    if (!is_terminal(r.status)) {
       throw InputError(r.source + ": status " + q(r.status) + " (must be finished or failed)");
     }
     r.iterations_done = static_cast<int>(int_field(rt, i, c_done, 0, 100000000));
@@ -472,7 +473,7 @@ void insert_run(const Db& db, const ImportedRun& r) {
   ins.bind_all(r.run_id, r.owner_study, r.cell, r.replicate, r.algo, r.env,
                static_cast<std::int64_t>(r.seed), r.config_hash, r.config_toml, r.code_version,
                r.numerics_version, r.status);
-  if (r.status == "failed") {
+  if (is_status(r.status, RunStatus::kFailed)) {
     ins.bind(13, r.failure_reason);
   } else {
     ins.bind_null(13);
@@ -571,7 +572,7 @@ ImportSummary import_results(const std::string& dir_text, const std::string& sto
         continue;
       }
       const std::string status = s.text(0);
-      if (status != "finished" && status != "failed") {
+      if (!is_terminal(status)) {
         action[id] = Action::replace;
         continue;
       }

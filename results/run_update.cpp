@@ -4,6 +4,7 @@
 #include <variant>
 
 #include "algos/iteration_fields.h"
+#include "results/run_status.h"
 #include "results/store_connection.h"
 
 namespace codelevel::results {
@@ -74,7 +75,7 @@ void Store::update_run(const RunUpdate& u) {
          "UPDATE runs SET status = ?, failure_reason = ?, checkpoint = ?, iterations_done = ?, "
          "seconds = ?, cpu_seconds = ?, finished_at = ? WHERE run_id = ?");
   s.bind(1, u.status);
-  if (u.status == "failed") {
+  if (is_status(u.status, RunStatus::kFailed)) {
     s.bind(2, u.failure_reason);
   } else {
     s.bind_null(2);
@@ -85,7 +86,7 @@ void Store::update_run(const RunUpdate& u) {
     s.bind_null(3);
   }
   s.bind(4, u.iterations_done).bind(5, u.seconds).bind(6, u.cpu_seconds);
-  if (u.status == "finished" || u.status == "failed") {
+  if (is_terminal(u.status)) {
     s.bind(7, utc_now());
   } else {
     s.bind_null(7);

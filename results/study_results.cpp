@@ -11,6 +11,7 @@
 #include "common/printable.h"
 #include "results/read_only_open.h"
 #include "results/real_text.h"
+#include "results/run_status.h"
 #include "results/sqlite.h"
 #include "results/store_schema.h"
 
@@ -157,7 +158,7 @@ StudyResults load_study_results(const std::string& store_path, const Study& file
       target->store_cell = cell;
       const std::string status = s.text(7);
       target->starts.push_back({static_cast<int>(s.int64(2)), status, s.text(13)});
-      if (status == "failed") {
+      if (is_status(status, RunStatus::kFailed)) {
         ++target->failed;
         target->failed_replicates.push_back(static_cast<int>(s.int64(2)));
         const std::string reason = printable(s.text(8));  // echoed on one line by reports
@@ -167,7 +168,7 @@ StudyResults load_study_results(const std::string& store_path, const Study& file
         }
         continue;
       }
-      if (status != "finished") {
+      if (!is_status(status, RunStatus::kFinished)) {
         ++target->unfinished;
         continue;
       }
