@@ -1,6 +1,10 @@
 // codelevel_interval_coverage --scores NAME=scores.csv [--scores NAME=...] [--datasets 1000]
 //     [--resamples 1000] [--bt-resamples 1000] [--confidence 0.95] [--score final5] [--seed 1]
-//     [--shipped-intervals] [--only-sd]
+//     [--shipped-intervals] [--only-sd] [--only-added]
+//     [--random-scores reference/random-policy-scores.toml] [--agg-datasets 500]
+//     [--agg-resamples 1000] [--profile-resamples 2000]
+//     [--runs STUDY=EXPORT_DIR] [--runs-datasets 500] [--no-curves] [--no-trust-region]
+//     [--attribution scores.csv --attribution-study study.toml] [--attribution-datasets 2000]
 //
 // The coverage of every interval the table reports print that is a function of per-agent scores,
 // measured by simulation from the shipped data. Each cell's agents (the rows of an
@@ -15,8 +19,13 @@
 // is an interval that holds the true value. With --only-sd only the cell sd rows are measured (on
 // the same simulated data sets, so their numbers equal those of a full run). A cell
 // already measured from an earlier --scores file (same algorithm and task) is not measured again.
-// Prints a Markdown table: coverage, its binomial standard error, data sets, mean width. With
-// --shipped-intervals it simulates nothing and prints the shipped agents' AAI/ACLI projection
+// With --random-scores it also measures the rliable aggregates as the reports print them now
+// (stats/rliable_aggregates.h) and the performance-profile bands; with --runs the learning-curve
+// bands and trust-region intervals of a study's whole runs (run_coverage.h); with --attribution
+// the attribution effect CIs (attribution_coverage.h). --only-added skips the
+// score-based rows above (cell means and sds, AAI/ACLI, the pooled aggregates).
+// Prints a Markdown table: coverage, its binomial standard error, data sets, mean width, a note.
+// With --shipped-intervals it simulates nothing and prints the shipped agents' AAI/ACLI projection
 // intervals instead.
 #include <fmt/format.h>
 
@@ -34,18 +43,26 @@
 #include <utility>
 #include <vector>
 
+#include "bench/interval_coverage/attribution_coverage.h"
+#include "bench/interval_coverage/run_coverage.h"
+#include "bench/interval_coverage/tally.h"
 #include "common/error.h"
 #include "common/rng.h"
 #include "stats/aai_acli.h"
 #include "stats/aggregates.h"
 #include "stats/bootstrap.h"
 #include "stats/contrast_ci.h"
+#include "stats/data_file.h"
 #include "stats/max_abs_contrast_ci.h"
 #include "stats/paper_reference.h"
+#include "stats/rliable_aggregates.h"
 #include "stats/sd_ci.h"
 
 namespace cl = codelevel;
 namespace st = codelevel::stats;
+namespace cb = codelevel::bench;
+using codelevel::bench::Tallies;
+using codelevel::bench::Tally;
 
 namespace {
 
@@ -59,6 +76,22 @@ struct Options {
   std::uint64_t seed = 1;     // seed of the simulation streams
   bool shipped_only = false;  // print the shipped agents' AAI/ACLI intervals, no simulation
   bool only_sd = false;       // measure the cell sd intervals only
+  // Whole-run intervals (bench/interval_coverage/run_coverage.h): uncompressed export directory
+  // and the study of it whose learning-curve bands and trust-region intervals are measured.
+  std::string runs_dir, runs_study;
+  int runs_datasets = 500;  // simulated data sets of the whole-run intervals
+  bool curves = true, trust_region = true;
+  // rliable aggregates as the reports print them now (stats/rliable_aggregates.h): the
+  // random-policy scores file; empty: not measured.
+  std::string random_scores;
+  int agg_datasets = 500;        // simulated data sets of the rliable rows
+  int agg_resamples = 1000;      // replicates of each aggregate CI (the reports: 50,000)
+  int profile_resamples = 2000;  // replicates of each performance-profile band (as the reports)
+  bool only_added = false;       // skip the score-based rows measured before (cell, AAI, pooled)
+  // The attribution effect CIs (bench/interval_coverage/attribution_coverage.h): the study's
+  // scores.csv and its TOML; empty: not measured.
+  std::string attribution_scores, attribution_study;
+  int attribution_datasets = 2000;  // simulated studies per task
 };
 
 Options parse(int argc, char** argv) {
@@ -71,6 +104,12 @@ Options parse(int argc, char** argv) {
     }
     if (a == "--only-sd") {
       o.only_sd = true;
+      continue;
+    }
+    if (a == "--no-curves" || a == "--no-trust-region" || a == "--only-added") {
+      (a == "--no-curves"         ? o.curves
+       : a == "--no-trust-region" ? o.trust_region
+                                  : o.only_added) = a == "--only-added";
       continue;
     }
     if (i + 1 >= argc) throw cl::InputError("option " + a + " needs a value");
@@ -91,11 +130,34 @@ Options parse(int argc, char** argv) {
       o.score = v;
     } else if (a == "--seed") {
       o.seed = std::stoull(v);
+    } else if (a == "--runs") {
+      const auto eq = v.find('=');
+      if (eq == std::string::npos) throw cl::InputError("--runs needs STUDY=DIR, got " + v);
+      o.runs_study = v.substr(0, eq);
+      o.runs_dir = v.substr(eq + 1);
+    } else if (a == "--attribution") {
+      o.attribution_scores = v;
+    } else if (a == "--attribution-study") {
+      o.attribution_study = v;
+    } else if (a == "--attribution-datasets") {
+      o.attribution_datasets = std::stoi(v);
+    } else if (a == "--runs-datasets") {
+      o.runs_datasets = std::stoi(v);
+    } else if (a == "--random-scores") {
+      o.random_scores = v;
+    } else if (a == "--agg-datasets") {
+      o.agg_datasets = std::stoi(v);
+    } else if (a == "--agg-resamples") {
+      o.agg_resamples = std::stoi(v);
+    } else if (a == "--profile-resamples") {
+      o.profile_resamples = std::stoi(v);
     } else {
       throw cl::InputError("unknown option " + a);
     }
   }
-  if (o.scores.empty()) throw cl::InputError("give at least one --scores NAME=PATH");
+  if (o.scores.empty() && o.runs_dir.empty() && o.attribution_scores.empty()) {
+    throw cl::InputError("give at least one --scores NAME=PATH or --runs STUDY=DIR");
+  }
   if (o.datasets < 1) throw cl::InputError("--datasets must be at least 1");
   return o;
 }
@@ -167,38 +229,6 @@ double pooled_mean(const st::Strata& s) {
   for (const auto& t : s) sum += std::accumulate(t.begin(), t.end(), 0.0), n += t.size();
   return sum / static_cast<double>(n);
 }
-
-// Hits and widths of one interval kind on one target.
-struct Tally {
-  std::string kind, study, target;
-  double truth = 0.0;  // the true value, in the statistic's units
-  int hits = 0, total = 0;
-  double width_sum = 0.0;  // sum of hi - lo, the statistic's units
-  void add(double lo, double hi) {
-    ++total;
-    hits += (lo <= truth && truth <= hi) ? 1 : 0;
-    width_sum += hi - lo;
-  }
-};
-
-class Tallies {
- public:
-  Tally& at(const std::string& kind, const std::string& study, const std::string& target,
-            double truth) {
-    const std::string key = kind + "|" + study + "|" + target;
-    auto it = index_.find(key);
-    if (it == index_.end()) {
-      it = index_.emplace(key, rows_.size()).first;
-      rows_.push_back({kind, study, target, truth});
-    }
-    return rows_[it->second];
-  }
-  const std::vector<Tally>& rows() const { return rows_; }
-
- private:
-  std::map<std::string, std::size_t> index_;
-  std::vector<Tally> rows_;
-};
 
 std::vector<double> resample(const std::vector<double>& truth, cl::Rng& rng) {
   std::vector<double> out(truth.size());
@@ -373,7 +403,144 @@ void simulate_study(const Options& o, const std::string& study, const StudyScore
   }
 }
 
+// The random-policy score of each task (the 0 of the rliable normalisation), from `path`
+// (reference/random-policy-scores.toml's [env."<task>"] mean_return).
+std::array<double, 3> random_scores(const std::string& path) {
+  const toml::table f = st::data_file::parse("random-policy scores", path);
+  const toml::table& env = st::data_file::need_table("random-policy scores", f, "env", "");
+  std::array<double, 3> out{};
+  for (std::size_t t = 0; t < kTasks.size(); ++t) {
+    const toml::table& e =
+        st::data_file::need_table("random-policy scores", env, kTasks[t], "env.");
+    out[t] = st::data_file::need_number("random-policy scores", e, "mean_return", kTasks[t]);
+  }
+  return out;
+}
+
+// The rliable aggregates as the reports print them now (stats/rliable_aggregates.h: tasks
+// weighted equally, random-policy normalisation, stratified bootstrap) and the performance-profile
+// bands (51 thresholds from 0 to the truth's top normalised score rounded up to 0.1, as
+// report/study_aggregates.cpp places them), on the same simulated data sets as simulate_study.
+void simulate_rliable(const Options& o, const std::string& study, const StudyScores& truth,
+                      std::set<std::string>& done, Tallies& tallies) {
+  const auto full = [&](const std::string& algo) {
+    const auto a = truth.find(algo);
+    return a != truth.end() && std::all_of(kTasks.begin(), kTasks.end(), [&](const auto& t) {
+             return a->second.count(t) && a->second.at(t).size() >= 2;
+           });
+  };
+  std::vector<std::string> algos;
+  for (const auto& a : kAlgos) {
+    if (full(a) && !done.count(a)) algos.push_back(a);
+  }
+  if (algos.empty()) return;
+  const st::PaperTable paper = st::load_paper_table2();
+  const std::array<double, 3> random = random_scores(o.random_scores);
+  std::vector<st::TaskAnchors> anchors;
+  for (std::size_t t = 0; t < kTasks.size(); ++t) {
+    anchors.push_back({random[t], paper.cell("ppo", kTasks[t]).mean});
+  }
+  const auto strata = [&](const StudyScores& d, const std::string& algo) {
+    st::Strata s;
+    for (const auto& t : kTasks) s.push_back(d.at(algo).at(t));
+    return st::normalize_task_scores(s, anchors);
+  };
+  double top = 0.0;
+  for (const auto& a : algos) {
+    for (const auto& t : strata(truth, a))
+      top = std::max(top, *std::max_element(t.begin(), t.end()));
+  }
+  constexpr int kThresholds = 51;
+  std::vector<double> taus;
+  const double tau_max = std::ceil(top * 10.0) / 10.0;
+  for (int k = 0; k < kThresholds; ++k) taus.push_back(tau_max * k / (kThresholds - 1));
+  const std::array<const char*, 4> names = {"IQM", "mean", "median", "optimality gap"};
+  std::map<std::string, std::vector<int>> profile_hits;  // algo -> per-threshold hits
+  std::map<std::string, int> profile_all;                // algo -> data sets covering every tau
+  std::map<std::string, double> profile_width;
+  for (int r = 0; r < o.agg_datasets; ++r) {
+    const std::uint64_t rep_seed = cl::derive_seed(o.seed, study + "/dataset/" + std::to_string(r));
+    cl::Rng rng(rep_seed);
+    StudyScores sim;
+    for (const auto& [algo, by_task] : truth) {
+      for (const auto& [task, v] : by_task) sim[algo][task] = resample(v, rng);
+    }
+    for (const auto& algo : algos) {
+      const st::Strata tn = strata(truth, algo), sn = strata(sim, algo);
+      st::BootstrapParams p;
+      p.resamples = o.agg_resamples;
+      p.confidence = o.confidence;
+      p.seed = cl::derive_seed(rep_seed, "rliable/" + algo);
+      const st::RliableAggregates g = st::rliable_aggregates(sn, p);
+      const std::array<double, 4> truths = {st::equal_weight_iqm(tn), st::equal_weight_mean(tn),
+                                            st::median_of_task_means(tn), st::optimality_gap(tn)};
+      const std::array<const st::StatCi*, 4> cis = {&g.iqm, &g.mean, &g.median, &g.optimality_gap};
+      for (std::size_t k = 0; k < names.size(); ++k) {
+        tallies.at(std::string("rliable ") + names[k] + ", percentile", study, algo, truths[k])
+            .add(cis[k]->lo, cis[k]->hi);
+      }
+      st::BootstrapParams pp = p;
+      pp.resamples = o.profile_resamples;
+      pp.seed = cl::derive_seed(rep_seed, "profile/" + algo);
+      auto& hits = profile_hits[algo];
+      hits.resize(taus.size(), 0);
+      bool every = true;
+      for (std::size_t k = 0; k < taus.size(); ++k) {
+        const double tau = taus[k];
+        const auto stat = [tau](const st::Strata& x) {
+          return st::equal_weight_fraction_above(x, tau);
+        };
+        const st::StatCi ci = st::stratified_bootstrap_ci(sn, stat, pp);
+        const double tv = stat(tn);
+        const bool hit = ci.lo <= tv && tv <= ci.hi;
+        hits[k] += hit ? 1 : 0;
+        every = every && hit;
+        profile_width[algo] += ci.hi - ci.lo;
+      }
+      profile_all[algo] += every ? 1 : 0;
+    }
+    for (const auto& [x, y] : std::vector<std::pair<std::string, std::string>>{
+             {"trpo-plus", "trpo"}, {"ppo", "ppo-m"}, {"ppo-noclip", "ppo-m"}}) {
+      if (std::find(algos.begin(), algos.end(), x) == algos.end() || !full(y)) continue;
+      const auto raw = [&](const StudyScores& d, const std::string& a) {
+        st::Strata s;
+        for (const auto& t : kTasks) s.push_back(d.at(a).at(t));
+        return s;
+      };
+      st::BootstrapParams p;
+      p.resamples = o.agg_resamples;
+      p.confidence = o.confidence;
+      p.seed = cl::derive_seed(rep_seed, "poi/" + x + "/" + y);
+      const st::StatCi poi = st::probability_of_improvement_ci(raw(sim, x), raw(sim, y), p);
+      tallies
+          .at("rliable P(X > Y), percentile", study, x + " > " + y,
+              st::probability_of_improvement(raw(truth, x), raw(truth, y)))
+          .add(poi.lo, poi.hi);
+    }
+  }
+  for (const auto& algo : algos) {
+    const auto& hits = profile_hits[algo];
+    const auto lowest = std::min_element(hits.begin(), hits.end());
+    Tally& pw = tallies.at("performance-profile band, pointwise (all thresholds)", study, algo,
+                           std::numeric_limits<double>::quiet_NaN());
+    for (int h : hits) pw.hits += h, pw.total += o.agg_datasets;
+    pw.datasets = o.agg_datasets;
+    pw.width_sum = profile_width[algo];
+    pw.note = fmt::format("{} thresholds 0-{:.1f}; lowest {:.3f} at tau = {:.2f}", taus.size(),
+                          tau_max, static_cast<double>(*lowest) / o.agg_datasets,
+                          taus[static_cast<std::size_t>(lowest - hits.begin())]);
+    Tally& si = tallies.at("performance-profile band, simultaneous", study, algo,
+                           std::numeric_limits<double>::quiet_NaN());
+    si.hits = profile_all[algo];
+    si.total = o.agg_datasets;
+    si.width_sum = profile_width[algo] / static_cast<double>(taus.size());
+    si.note = fmt::format("every one of {} thresholds covers", taus.size());
+    done.insert(algo);
+  }
+}
+
 std::string fmt_value(double v) {
+  if (std::isnan(v)) return "-";
   return std::abs(v) >= 10.0 ? fmt::format("{:.0f}", v) : fmt::format("{:.3g}", v);
 }
 
@@ -419,25 +586,49 @@ int main(int argc, char** argv) {
   try {
     const Options o = parse(argc, argv);
     Tallies tallies;
-    std::set<std::string> done_cells, done_aggregates;
+    std::set<std::string> done_cells, done_aggregates, done_rliable;
     for (const auto& [study, path] : o.scores) {
       const StudyScores d = read_scores(path, o.score);
       if (o.shipped_only) {
         print_shipped_intervals(o, study, d);
         continue;
       }
-      simulate_study(o, study, d, done_cells, done_aggregates, tallies);
+      if (!o.only_added) simulate_study(o, study, d, done_cells, done_aggregates, tallies);
+      if (!o.random_scores.empty()) simulate_rliable(o, study, d, done_rliable, tallies);
+    }
+    if (!o.shipped_only && !o.runs_dir.empty()) {
+      cb::RunCoverageOptions r;
+      r.export_dir = o.runs_dir;
+      r.study = o.runs_study;
+      r.datasets = o.runs_datasets;
+      r.resamples = o.resamples;
+      r.confidence = o.confidence;
+      r.seed = o.seed;
+      r.curves = o.curves;
+      r.trust_region = o.trust_region;
+      cb::simulate_runs(r, tallies);
+    }
+    if (!o.shipped_only && !o.attribution_scores.empty()) {
+      cb::AttributionCoverageOptions a;
+      a.scores = o.attribution_scores;
+      a.study_file = o.attribution_study;
+      a.score = o.score;
+      a.datasets = o.attribution_datasets;
+      a.confidence = o.confidence;
+      a.seed = o.seed;
+      cb::simulate_attribution(a, tallies);
     }
     if (o.shipped_only) return 0;
     std::cout << fmt::format(
         "| interval | study | target | truth | nominal | coverage | binomial se | data sets | mean "
-        "width |\n|---|---|---|---|---|---|---|---|---|\n");
+        "width | note |\n|---|---|---|---|---|---|---|---|---|---|\n");
     for (const Tally& t : tallies.rows()) {
       const double p = static_cast<double>(t.hits) / t.total;
-      std::cout << fmt::format("| {} | {} | {} | {} | {:.2f} | {:.3f} | {:.3f} | {} | {} |\n",
+      const int sets = t.datasets > 0 ? t.datasets : t.total;
+      std::cout << fmt::format("| {} | {} | {} | {} | {:.2f} | {:.3f} | {:.3f} | {} | {} | {} |\n",
                                t.kind, t.study, t.target, fmt_value(t.truth), o.confidence, p,
-                               std::sqrt(p * (1.0 - p) / t.total), t.total,
-                               fmt_value(t.width_sum / t.total));
+                               std::sqrt(p * (1.0 - p) / sets), sets,
+                               fmt_value(t.width_sum / t.total), t.note);
     }
     return 0;
   } catch (const std::exception& e) {
