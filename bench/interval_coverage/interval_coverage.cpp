@@ -5,6 +5,7 @@
 //     [--agg-resamples 1000] [--profile-resamples 2000]
 //     [--runs STUDY=EXPORT_DIR] [--runs-datasets 500] [--no-curves] [--no-trust-region]
 //     [--attribution scores.csv --attribution-study study.toml] [--attribution-datasets 2000]
+//     [--verdicts] [--verdict-datasets 1000] [--paper-agents 80]
 //
 // The coverage of every interval the table reports print that is a function of per-agent scores,
 // measured by simulation from the shipped data. Each cell's agents (the rows of an
@@ -22,11 +23,12 @@
 // With --random-scores it also measures the rliable aggregates as the reports print them now
 // (stats/rliable_aggregates.h) and the performance-profile bands; with --runs the learning-curve
 // bands and trust-region intervals of a study's whole runs (run_coverage.h); with --attribution
-// the attribution effect CIs (attribution_coverage.h). --only-added skips the
+// the attribution effect CIs (attribution_coverage.h); with --verdicts the error rates of the
+// verdicts against the paper and of the claims (verdict_error_rates.h). --only-added skips the
 // score-based rows above (cell means and sds, AAI/ACLI, the pooled aggregates).
-// Prints a Markdown table: coverage, its binomial standard error, data sets, mean width, a note.
-// With --shipped-intervals it simulates nothing and prints the shipped agents' AAI/ACLI projection
-// intervals instead.
+// Prints a Markdown table: coverage, its binomial standard error, data sets, mean width, a note
+// (a verdict row's "coverage" is the verdict's rate). With --shipped-intervals it simulates nothing
+// and prints the shipped agents' AAI/ACLI projection intervals instead.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -46,6 +48,7 @@
 #include "bench/interval_coverage/attribution_coverage.h"
 #include "bench/interval_coverage/run_coverage.h"
 #include "bench/interval_coverage/tally.h"
+#include "bench/interval_coverage/verdict_error_rates.h"
 #include "common/error.h"
 #include "common/rng.h"
 #include "stats/aai_acli.h"
@@ -92,6 +95,10 @@ struct Options {
   // scores.csv and its TOML; empty: not measured.
   std::string attribution_scores, attribution_study;
   int attribution_datasets = 2000;  // simulated studies per task
+  // The verdicts' error rates (bench/interval_coverage/verdict_error_rates.h).
+  bool verdicts = false;
+  int verdict_datasets = 1000;  // simulated data sets per verdict
+  int paper_agents = 80;        // agents behind a simulated paper cell
 };
 
 Options parse(int argc, char** argv) {
@@ -104,6 +111,10 @@ Options parse(int argc, char** argv) {
     }
     if (a == "--only-sd") {
       o.only_sd = true;
+      continue;
+    }
+    if (a == "--verdicts") {
+      o.verdicts = true;
       continue;
     }
     if (a == "--no-curves" || a == "--no-trust-region" || a == "--only-added") {
@@ -141,6 +152,10 @@ Options parse(int argc, char** argv) {
       o.attribution_study = v;
     } else if (a == "--attribution-datasets") {
       o.attribution_datasets = std::stoi(v);
+    } else if (a == "--verdict-datasets") {
+      o.verdict_datasets = std::stoi(v);
+    } else if (a == "--paper-agents") {
+      o.paper_agents = std::stoi(v);
     } else if (a == "--runs-datasets") {
       o.runs_datasets = std::stoi(v);
     } else if (a == "--random-scores") {
@@ -587,6 +602,7 @@ int main(int argc, char** argv) {
     const Options o = parse(argc, argv);
     Tallies tallies;
     std::set<std::string> done_cells, done_aggregates, done_rliable;
+    std::vector<std::string> done_verdicts;
     for (const auto& [study, path] : o.scores) {
       const StudyScores d = read_scores(path, o.score);
       if (o.shipped_only) {
@@ -595,6 +611,15 @@ int main(int argc, char** argv) {
       }
       if (!o.only_added) simulate_study(o, study, d, done_cells, done_aggregates, tallies);
       if (!o.random_scores.empty()) simulate_rliable(o, study, d, done_rliable, tallies);
+      if (o.verdicts) {
+        cb::VerdictOptions v;
+        v.datasets = o.verdict_datasets;
+        v.resamples = o.resamples;
+        v.confidence = o.confidence;
+        v.paper_agents = o.paper_agents;
+        v.seed = o.seed;
+        cb::simulate_verdicts(v, study, d, done_verdicts, tallies);
+      }
     }
     if (!o.shipped_only && !o.runs_dir.empty()) {
       cb::RunCoverageOptions r;

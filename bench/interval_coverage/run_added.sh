@@ -2,7 +2,8 @@
 # Measures the intervals added to the coverage benchmark after run.sh's table (RESULTS.md, "The
 # remaining intervals"): the rliable aggregates and performance-profile bands as the reports
 # print them now, the learning-curve bands and trust-region intervals of table2 and quick, and
-# the attribution effect CIs.
+# the attribution effect CIs; then the error rates of the verdicts against the paper and of the
+# claims (RESULTS.md, "The verdicts' error rates").
 # Usage: bench/interval_coverage/run_added.sh [WORK_DIR]   (from the repository root, after
 # building the targets codelevel and codelevel_interval_coverage in build/).
 set -euo pipefail
@@ -41,3 +42,6 @@ nice -n 5 "$bin" --runs "quick=$work/runs-quick" --runs-datasets 500 "${common[@
 nice -n 5 "$bin" --attribution "$work/attribution/scores.csv" \
   --attribution-study reference/results/attribution/studies/attribution.toml \
   --attribution-datasets 2000 "${common[@]}" | tail -n +3
+# The verdicts' error rates (2000 data sets each).
+nice -n 5 "$bin" "${scores[@]}" --only-added --verdicts --verdict-datasets 2000 "${common[@]}" |
+  tail -n +3

@@ -1,0 +1,217 @@
+#include "bench/interval_coverage/verdict_error_rates.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <optional>
+
+#include "common/rng.h"
+#include "report/metric_comparison.h"
+#include "report/paper_comparison.h"
+#include "report/verdict.h"
+#include "stats/aai_acli.h"
+#include "stats/bootstrap.h"
+#include "stats/max_abs_contrast_ci.h"
+
+namespace codelevel::bench {
+
+namespace {
+
+namespace st = codelevel::stats;
+
+const std::array<std::string, 3> kTasks = {"Walker2d-v2", "Hopper-v2", "Humanoid-v2"};
+const std::array<std::string, 5> kAlgos = {"ppo", "ppo-m", "trpo", "trpo-plus", "ppo-noclip"};
+
+std::vector<double> redraw(const std::vector<double>& v, std::size_t n, Rng& rng) {
+  std::vector<double> out(n);
+  for (double& x : out) x = v[static_cast<std::size_t>(rng.below(v.size()))];
+  return out;
+}
+
+st::MeanCi mean_ci(const std::vector<double>& v, const VerdictOptions& o, std::uint64_t seed) {
+  st::BootstrapParams p;
+  p.resamples = o.resamples;
+  p.confidence = o.confidence;
+  p.seed = seed;
+  return st::bootstrap_mean_ci(v, p);
+}
+
+std::vector<double> shifted(std::vector<double> v, double by) {
+  for (double& x : v) x += by;
+  return v;
+}
+
+// The four cells of a task in AAI/ACLI order, with cell `k` shifted by `s` (score units).
+std::array<std::vector<double>, 4> ablation_cells(const ScoresByCell& d, const std::string& task,
+                                                  int k = -1, double s = 0.0) {
+  std::array<std::vector<double>, 4> c = {d.at("ppo").at(task), d.at("ppo-m").at(task),
+                                          d.at("trpo").at(task), d.at("trpo-plus").at(task)};
+  if (k >= 0) c[static_cast<std::size_t>(k)] = shifted(c[static_cast<std::size_t>(k)], s);
+  return c;
+}
+
+st::CellMeans means_of(const std::array<std::vector<double>, 4>& c) {
+  return st::cell_means(st::CellSamples{c[0], c[1], c[2], c[3]});
+}
+
+// The (cell, shift) of smallest |shift| with ACLI = AAI in the shifted cells' means (bisection
+// over shifts within +-2 |ACLI - AAI| per cell), or nullopt.
+std::optional<std::pair<int, double>> equalising_shift(const ScoresByCell& d,
+                                                       const std::string& task) {
+  const auto gap = [&](int k, double s) {
+    const st::CellMeans m = means_of(ablation_cells(d, task, k, s));
+    return st::acli(m) - st::aai(m);
+  };
+  const double g0 = gap(-1, 0.0);
+  const double range = 2.0 * std::abs(g0) + 1.0;
+  std::optional<std::pair<int, double>> best;
+  for (int k = 0; k < 4; ++k) {
+    for (const double dir : {-1.0, 1.0}) {
+      // Scan outwards for a sign change, then bisect.
+      constexpr int kSteps = 400;
+      double prev_s = 0.0, prev_g = g0;
+      for (int i = 1; i <= kSteps; ++i) {
+        const double s = dir * range * i / kSteps;
+        const double g = gap(k, s);
+        if ((prev_g > 0) != (g > 0)) {
+          double a = prev_s, b = s;
+          for (int it = 0; it < 60; ++it) {
+            const double mid = 0.5 * (a + b);
+            ((gap(k, mid) > 0) == (prev_g > 0) ? a : b) = mid;
+          }
+          const double root = 0.5 * (a + b);
+          if (!best || std::abs(root) < std::abs(best->second)) best = {{k, root}};
+          break;
+        }
+        prev_s = s;
+        prev_g = g;
+      }
+    }
+  }
+  return best;
+}
+
+// The note of every verdict row: its "coverage" column is the verdict's rate.
+constexpr const char* kRateNote =
+    "rate of the verdict (coverage column); stated: at most 1 - nominal";
+
+const char* const kCellNames[] = {"PPO", "PPO-M", "TRPO", "TRPO+"};
+
+}  // namespace
+
+void simulate_verdicts(const VerdictOptions& o, const std::string& study, const ScoresByCell& truth,
+                       std::vector<std::string>& done, Tallies& tallies) {
+  const auto has = [&](const std::string& a, const std::string& t) {
+    const auto i = truth.find(a);
+    return i != truth.end() && i->second.count(t) && i->second.at(t).size() >= 2;
+  };
+  const auto seen = [&](const std::string& key) {
+    return std::find(done.begin(), done.end(), key) != done.end();
+  };
+  // Cells against the paper.
+  for (const auto& algo : kAlgos) {
+    for (const auto& task : kTasks) {
+      const std::string key = algo + "/" + task;
+      if (!has(algo, task) || seen(key)) continue;
+      done.push_back(key);
+      const std::vector<double>& v = truth.at(algo).at(task);
+      const std::string name = algo + " " + task;
+      const st::MeanCi shipped = mean_ci(v, o, derive_seed(o.seed, "shipped/" + name));
+      Tally& unc = tallies.at("vs paper: ours higher or lower (false alarm), both sides redrawn",
+                              study, name, NAN);
+      Tally& cond = tallies.at("vs paper: ours higher or lower (false alarm), our shipped agents",
+                               study, name, NAN);
+      unc.note = cond.note = kRateNote;
+      for (int r = 0; r < o.datasets; ++r) {
+        const std::uint64_t seed =
+            derive_seed(o.seed, study + "/verdict/" + name + "/" + std::to_string(r));
+        Rng rng(seed);
+        const std::vector<double> ours = redraw(v, v.size(), rng);
+        const std::vector<double> theirs = redraw(v, static_cast<std::size_t>(o.paper_agents), rng);
+        const st::MeanCi p = mean_ci(theirs, o, derive_seed(seed, "paper"));
+        const st::MeanCi u = mean_ci(ours, o, derive_seed(seed, "ours"));
+        st::PaperCell cell;
+        cell.mean = std::round(p.mean);
+        cell.ci_lo = std::round(p.lo);
+        cell.ci_hi = std::round(p.hi);
+        const auto alarm = [&](const st::MeanCi& c) {
+          return report::compare_with_paper(c.mean, c.lo, c.hi, cell).verdict !=
+                 report::Verdict::overlap;
+        };
+        unc.add_hit(alarm(u), u.hi - u.lo);
+        cond.add_hit(alarm(shipped), shipped.hi - shipped.lo);
+      }
+    }
+  }
+  // AAI/ACLI against a paper value from its own simulated agents, and the claims under a null.
+  const bool ablation = std::all_of(kAlgos.begin(), kAlgos.begin() + 4, [&](const auto& a) {
+    return std::all_of(kTasks.begin(), kTasks.end(), [&](const auto& t) { return has(a, t); });
+  });
+  if (!ablation || seen("ablation")) return;
+  done.push_back("ablation");
+  st::MaxAbsContrastParams mp;
+  mp.confidence = o.confidence;
+  st::MaxAbsContrastParams claim_p;
+  claim_p.confidence = std::sqrt(o.confidence);
+  for (const auto& task : kTasks) {
+    const auto cells = ablation_cells(truth, task);
+    Tally& aai_t = tallies.at("vs paper: AAI ours higher or lower (false alarm)", study, task,
+                              st::aai(means_of(cells)));
+    Tally& acli_t = tallies.at("vs paper: ACLI ours higher or lower (false alarm)", study, task,
+                               st::acli(means_of(cells)));
+    // TRPO+ shifted to TRPO's mean: "TRPO+ > TRPO" is false with equality.
+    const double to_trpo = st::mean_of(cells[2]) - st::mean_of(cells[3]);
+    Tally& trpo_t =
+        tallies.at("claim TRPO+ > TRPO holds under equal means (false)", study, task, 0.0);
+    const auto eq = equalising_shift(truth, task);
+    std::optional<std::reference_wrapper<Tally>> acli_null;
+    if (eq) {
+      acli_null = tallies.at(
+          fmt::format("claim ACLI > AAI holds under ACLI = AAI (false; {} shifted {:+.0f})",
+                      kCellNames[eq->first], eq->second),
+          study, task, 0.0);
+    }
+    aai_t.note = acli_t.note = trpo_t.note = kRateNote;
+    if (acli_null) acli_null->get().note = kRateNote;
+    const auto eq_cells = eq ? ablation_cells(truth, task, eq->first, eq->second) : cells;
+    for (int r = 0; r < o.datasets; ++r) {
+      const std::uint64_t seed =
+          derive_seed(o.seed, study + "/verdict/ablation/" + task + "/" + std::to_string(r));
+      Rng rng(seed);
+      std::array<std::vector<double>, 4> ours, theirs, null_c, null_eq;
+      for (std::size_t k = 0; k < 4; ++k) {
+        ours[k] = redraw(cells[k], cells[k].size(), rng);
+        theirs[k] = redraw(cells[k], static_cast<std::size_t>(o.paper_agents), rng);
+        null_eq[k] = redraw(eq_cells[k], eq_cells[k].size(), rng);
+      }
+      null_c = ours;
+      null_c[3] = redraw(shifted(cells[3], to_trpo), cells[3].size(), rng);
+      const st::CellMeans pm = means_of(theirs);
+      const st::AaiAcliProjection ci =
+          st::aai_acli_projection_ci(st::CellSamples{ours[0], ours[1], ours[2], ours[3]}, mp);
+      const auto outside = [](const st::MaxAbsContrastCi& m, double printed) {
+        st::StatCi s;
+        s.value = m.value;
+        s.lo = m.lo;
+        s.hi = m.hi;
+        return report::metric_verdict(s, std::round(printed)) != report::Verdict::overlap;
+      };
+      aai_t.add_hit(outside(ci.aai, st::aai(pm)), ci.aai.hi - ci.aai.lo);
+      acli_t.add_hit(outside(ci.acli, st::acli(pm)), ci.acli.hi - ci.acli.lo);
+      const st::MeanCi a = mean_ci(null_c[3], o, derive_seed(seed, "trpo-plus"));
+      const st::MeanCi b = mean_ci(null_c[2], o, derive_seed(seed, "trpo"));
+      trpo_t.add_hit(report::order_of(a.lo, a.hi, b.lo, b.hi) == report::Resolution::holds);
+      if (acli_null) {
+        const st::AaiAcliProjection c = st::aai_acli_projection_ci(
+            st::CellSamples{null_eq[0], null_eq[1], null_eq[2], null_eq[3]}, claim_p);
+        acli_null->get().add_hit(report::order_of(c.acli.lo, c.acli.hi, c.aai.lo, c.aai.hi) ==
+                                 report::Resolution::holds);
+      }
+    }
+  }
+}
+
+}  // namespace codelevel::bench
