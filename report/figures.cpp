@@ -12,6 +12,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "report/ablation_figure.h"
 #include "report/attribution_figures.h"
 #include "report/forest_plot.h"
 #include "report/gnuplot_text.h"
@@ -124,58 +125,6 @@ std::optional<Pending> learning_curves(const StudyReport& r, const EnvCurves& cu
                   stats::ci_method_name(r.options.bootstrap.method), r.options.bootstrap.resamples,
                   r.options.bootstrap.seed, r.options.max_curve_points),
       (dir / (id + ".svg")).string(), false};
-  return Pending{f, id + ".gp"};
-}
-
-// Paper Figure 1 for one algorithm on one env: one panel per declared toggle, on and off, over
-// the agents of the best-lr cells (report/ablation_panels.h).
-Pending ablation(const StudyReport& r, const AblationPanels& a, const fs::path& dir) {
-  const int bins = 20;
-  const double width = a.hi > a.lo ? (a.hi - a.lo) / bins : 1.0;
-  std::ostringstream data;
-  for (const AblationPanel& p : a.panels) {
-    for (std::size_t v = 0; v < p.values.size(); ++v) {
-      std::vector<int> count(bins, 0);
-      for (double x : p.scores[v]) {
-        ++count[std::clamp(static_cast<int>((x - a.lo) / width), 0, bins - 1)];
-      }
-      data << "# " << p.toggle << "=" << p.values[v] << "\n";
-      for (int b = 0; b < bins; ++b) data << a.lo + (b + 0.5) * width << ' ' << count[b] << '\n';
-      data << "\n\n";
-    }
-  }
-  const std::string id = "ablation_" + figure_file_stem(a.algo) + "_" + figure_file_stem(a.env);
-  write_file(dir / (id + ".dat"), data.str());
-  std::ostringstream gp;
-  const int cols = static_cast<int>(a.panels.size());
-  gp << svg_terminal(std::max(500, 460 * cols), 420) << "set output " << gnuplot_quote(id + ".svg")
-     << "\n";
-  gp << "set multiplot layout 1," << cols << " title "
-     << gnuplot_quote(algo_display_name(a.algo) + " on " + a.env + ": agents' " +
-                      std::string(stats::score_name(r.options.score)) + " scores by toggle (best " +
-                      a.lr_axis + " per combination)")
-     << " noenhanced\n";
-  gp << "set style fill transparent solid 0.45 noborder\nset boxwidth " << width * 0.95 << "\n";
-  gp << "set grid ytics\nset key top left noenhanced\nset offsets 0, 0, graph 0.3, 0\n"
-        "set yrange [0:*]\nset xlabel 'score'\nset ylabel 'agents'\n";
-  int block = 0;
-  for (const AblationPanel& p : a.panels) {
-    gp << "set title " << gnuplot_quote(p.toggle) << " noenhanced\nplot ";
-    for (std::size_t v = 0; v < p.values.size(); ++v) {
-      gp << (v ? ", " : "") << gnuplot_quote(id + ".dat") << " index " << block++
-         << " using 1:2 with boxes lc rgb " << gnuplot_quote(kFigurePalette[v % 10]) << " title "
-         << gnuplot_quote(p.toggle + "=" + p.values[v]);
-    }
-    gp << "\n";
-  }
-  gp << "unset multiplot\n";
-  write_file(dir / (id + ".gp"), gp.str());
-  Figure f{id, "Ablation (paper Figure 1), " + algo_display_name(a.algo) + " on " + a.env,
-           fmt::format("Combinations of the other grid axes with agents: {}. Each takes the {} "
-                       "with the best mean score over its agents. Their {} agents, split by each "
-                       "toggle, in 20 bins of their {} score.",
-                       a.best.size(), a.lr_axis, a.agents, stats::score_name(r.options.score)),
-           (dir / (id + ".svg")).string(), false};
   return Pending{f, id + ".gp"};
 }
 
@@ -312,7 +261,10 @@ FigureSet write_figures(const StudyReport& report, const FigureOptions& options)
         break;
       case FigureKind::ablation:
         for (const AblationPanels& a : report.ablations) {
-          if (a.figure == i) pending.push_back(ablation(report, a, dir));
+          if (a.figure != i) continue;
+          AblationFigure f = write_ablation_figure(
+              a, std::string(stats::score_name(report.options.score)), dir.string());
+          pending.push_back(Pending{std::move(f.figure), std::move(f.script)});
         }
         break;
       case FigureKind::attribution:

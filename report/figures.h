@@ -12,7 +12,7 @@
 //     interquartile band over agents with three agents' own lines (report/trust_region_figure.h);
 //   - paper Figure 1 (ablation): per env, for every declared toggle, the distribution of agents'
 //     scores with the toggle on and off, taking the best value of the declared lr_axis per
-//     combination (report/ablation_panels.h);
+//     combination (report/ablation_panels.h, drawn by report/ablation_figure.h);
 //   - performance profiles (rliable): per algorithm, the fraction of agents above each
 //     normalised score, with a stratified bootstrap band (report/study_aggregates.h);
 //   - paper table (forest plots): every cell's mean and CI beside the paper's, and AAI/ACLI

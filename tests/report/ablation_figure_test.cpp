@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "fixtures.h"
+#include "report/ablation_figure.h"
 #include "report/figures.h"
 #include "report/stored_results.h"
 #include "report/study_report.h"
@@ -118,6 +119,17 @@ std::string grid_value(const Cell& k, const std::string& key) {
   return "";
 }
 
+TEST(AblationFigure, TogglesAreNamedByTheSwitchCatalog) {
+  EXPECT_EQ(toggle_title("value_clipping"), "Value clipping");
+  EXPECT_EQ(toggle_title("initialization"), "Orthogonal initialization");
+  EXPECT_EQ(toggle_title("policy_lr"), "policy_lr");  // no switch
+  EXPECT_EQ(toggle_level("value_clipping", "true"), "on");
+  EXPECT_EQ(toggle_level("reward_scaling", "none"), "off");
+  EXPECT_EQ(toggle_level("reward_scaling", "rewards"), "rewards");  // neither level
+  EXPECT_EQ(toggle_level("gradient_clipping", "0.50"), "on");       // as numbers
+  EXPECT_EQ(toggle_level("policy_lr", "1e-05"), "1e-05");
+}
+
 TEST(AblationFigure, FourTogglePanelsEachTheBestPolicyLrPerCombination) {
   const std::string dir = testing::temp_dir("fig1");
   const auto l = load_fig1(dir);
@@ -160,13 +172,31 @@ TEST(AblationFigure, FourTogglePanelsEachTheBestPolicyLrPerCombination) {
   EXPECT_NE(set.figures[0].caption.find("the policy_lr with the best mean score"),
             std::string::npos);
   const std::string gp = testing::read_text(dir + "/fig/ablation_ppo_Walker2d-v2.gp");
-  EXPECT_NE(gp.find("set multiplot layout 1,4 "), std::string::npos) << gp;
+  // One row of four panels at a paper's text width, titled by the switch names in declared
+  // order, each key with n per level (8 combinations x 2 agents on, the same off).
+  EXPECT_NE(gp.find("set terminal svg size 672,255 "), std::string::npos) << gp;
   std::size_t at = 0;
-  for (const char* t : kToggles) {
+  for (const char* t : {"Value clipping", "Reward scaling", "Orthogonal initialization",
+                        "Learning-rate annealing"}) {
     at = gp.find(std::string("set title '") + t + "'", at);
     EXPECT_NE(at, std::string::npos) << t << " panel missing or out of order\n" << gp;
+    const std::size_t on = gp.find("title 'on (n=16)'", at),
+                      off = gp.find("title 'off (n=16)'", at);
+    EXPECT_NE(on, std::string::npos) << t;
+    EXPECT_LT(on, off) << t;
   }
   EXPECT_EQ(gp.find("set title 'policy_lr'"), std::string::npos);
+  EXPECT_NE(gp.find("set xlabel 'max score (episode return)'"), std::string::npos) << gp;
+  // Max scores span 1040 (1000 + 50 - 10) to 2560 (2500 + 50 + 10): ticks every 500 (a quarter
+  // of 1520, rounded up to 1, 2 or 5 x 10^k) from 1000 to 3000, in thousands.
+  EXPECT_NE(gp.find("set xtics ('1k' 1000, '1.5k' 1500, '2k' 2000, '2.5k' 2500, '3k' 3000)\n"
+                    "set xrange [1000:3000]\n"),
+            std::string::npos)
+      << gp;
+  EXPECT_NE(set.figures[0].caption.find("reward_scaling: on = returns, off = none"),
+            std::string::npos)
+      << set.figures[0].caption;
+  EXPECT_EQ(set.figures[0].caption.find("value_clipping: on"), std::string::npos);
 }
 
 }  // namespace

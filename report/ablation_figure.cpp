@@ -1,0 +1,182 @@
+#include "report/ablation_figure.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "common/atomic_file.h"
+#include "harness/switch_catalog.h"
+#include "report/gnuplot_text.h"
+#include "report/text_format.h"
+
+namespace codelevel::report {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr int kBins = 20;        // histogram bins over the agents' score range
+constexpr int kWidth = 672;      // canvas width [SVG px at 96 px/in]: a paper's text width, 7 in
+constexpr int kRowHeight = 215;  // height of one row of panels [SVG px]
+constexpr int kMaxColumns = 4;   // panels per row (the paper's four optimizations)
+
+// True if `a` and `b` name the same level: equal numbers when both are numbers, else equal text.
+bool same_level(const std::string& a, std::string_view b) {
+  const std::string bs(b);
+  char *ea = nullptr, *eb = nullptr;
+  const double x = std::strtod(a.c_str(), &ea), y = std::strtod(bs.c_str(), &eb);
+  if (!a.empty() && !bs.empty() && *ea == '\0' && *eb == '\0') return x == y;
+  return a == bs;
+}
+
+// Ticks of a score axis from `lo` to `hi` [episode return]: about four, in thousands ("2k") when
+// the range reaches 2000.
+std::string score_axis(double lo, double hi) {
+  const double raw = std::max(hi - lo, 1e-9) / 4.0;
+  const double p10 = std::pow(10.0, std::floor(std::log10(raw)));
+  double tic = 10.0 * p10;
+  for (double f : {1.0, 2.0, 5.0}) {
+    if (f * p10 >= raw * (1 - 1e-9)) {
+      tic = f * p10;
+      break;
+    }
+  }
+  const double from = std::floor(lo / tic) * tic, to = std::ceil(hi / tic) * tic;
+  const bool k = std::max(std::abs(from), std::abs(to)) >= 2000.0;
+  std::string tics;
+  const int n = static_cast<int>(std::lround((to - from) / tic));
+  for (int i = 0; i <= n; ++i) {
+    const double x = from + i * tic;
+    const std::string text = x == 0.0 ? std::string("0")
+                             : k      ? fmt::format("{:g}k", x / 1000.0)
+                                      : fmt::format("{:g}", x);
+    tics += fmt::format("{}'{}' {:g}", i ? ", " : "", text, x);
+  }
+  return fmt::format("set xtics ({})\nset xrange [{:g}:{:g}]\n", tics, from,
+                     to > from ? to : from + tic);
+}
+
+// The colour of level `label` at position `v`: on blue, off orange, others from the palette.
+std::string level_color(const std::string& label, std::size_t v) {
+  if (label == "on") return kFigurePalette[0];
+  if (label == "off") return kFigurePalette[1];
+  return kFigurePalette[(2 + v) % 10];
+}
+
+}  // namespace
+
+std::string toggle_title(const std::string& key) {
+  const harness::SwitchEntry* s = harness::find_switch(key);
+  if (s == nullptr) return key;
+  std::string out(s->name);
+  if (!out.empty()) out[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(out[0])));
+  return out;
+}
+
+std::string toggle_level(const std::string& key, const std::string& value) {
+  const harness::SwitchEntry* s = harness::find_switch(key);
+  if (s != nullptr && !s->levels.on.empty() && same_level(value, s->levels.on)) return "on";
+  if (s != nullptr && !s->levels.off.empty() && same_level(value, s->levels.off)) return "off";
+  return value;
+}
+
+AblationFigure write_ablation_figure(const AblationPanels& a, const std::string& score_name,
+                                     const std::string& dir) {
+  const double width = a.hi > a.lo ? (a.hi - a.lo) / kBins : 1.0;
+  const double lo = a.hi > a.lo ? a.lo : a.lo - 0.5 * kBins;
+  std::ostringstream data;
+  int top = 1;  // the highest bin count [agents]
+  for (const AblationPanel& p : a.panels) {
+    for (std::size_t v = 0; v < p.values.size(); ++v) {
+      std::vector<int> count(kBins, 0);
+      for (double x : p.scores[v]) {
+        ++count[std::clamp(static_cast<int>((x - lo) / width), 0, kBins - 1)];
+      }
+      top = std::max(top, *std::max_element(count.begin(), count.end()));
+      data << "# " << p.toggle << "=" << p.values[v] << ": bin centre [score], agents\n";
+      for (int b = 0; b < kBins; ++b) data << lo + (b + 0.5) * width << ' ' << count[b] << '\n';
+      data << "\n\n";
+    }
+  }
+  const std::string id = "ablation_" + figure_file_stem(a.algo) + "_" + figure_file_stem(a.env);
+  write_file_atomically((fs::path(dir) / (id + ".dat")).string(), data.str());
+
+  const int panels = static_cast<int>(a.panels.size());
+  const int columns = std::clamp(panels, 1, kMaxColumns);
+  const int rows = std::max(1, (panels + columns - 1) / columns);
+  const int height = 40 + kRowHeight * rows;
+  // Plot areas in screen fractions: 62 px on the left for the y label and ticks, 34 px between
+  // panels; per row 58 px above (title and key) and 40 px below (ticks and the shared x label).
+  const double left = 62.0 / kWidth, right = 1.0 - 10.0 / kWidth, gap = 34.0 / kWidth;
+  const double panel_w = (right - left - gap * (columns - 1)) / columns;
+  std::ostringstream gp;
+  gp << svg_terminal(kWidth, height) << "set encoding utf8\nset output "
+     << gnuplot_quote(id + ".svg") << "\n";
+  gp << "set multiplot title "
+     << gnuplot_quote(fmt::format("{} on {}: best {} per combination", algo_display_name(a.algo),
+                                  a.env, a.lr_axis))
+     << " noenhanced font ',12'\n";
+  gp << "set style fill transparent solid 0.5 noborder\nset boxwidth " << width * 0.95 << "\n";
+  gp << "set grid ytics lc rgb '#dddddd'\nset border 3\nset tics nomirror\nset tics font ',10'\n"
+        "set key top left Left reverse noenhanced samplen 1 font ',10' spacing 1.1\n"
+     << fmt::format("set yrange [0:{}]\n", static_cast<int>(std::ceil(top * 1.45)))
+     << score_axis(lo, lo + kBins * width) << "set xlabel "
+     << gnuplot_quote(score_name + " score (episode return)")
+     << " noenhanced offset 0,0.7 font ',10'\n";
+  gp << "set label 99 " << gnuplot_quote("agents")
+     << " at screen 0.018, screen 0.5 center rotate by 90 font ',11'\n";
+  int block = 0;
+  for (int k = 0; k < panels; ++k) {
+    const AblationPanel& p = a.panels[k];
+    const int row = k / columns, column = k % columns;
+    const double x0 = left + column * (panel_w + gap);
+    const double row_top = 1.0 - (40.0 + row * kRowHeight) / height;
+    gp << fmt::format(
+        "set lmargin at screen {:.4f}\nset rmargin at screen {:.4f}\nset tmargin at screen "
+        "{:.4f}\nset bmargin at screen {:.4f}\n",
+        x0, x0 + panel_w, row_top - 28.0 / height, row_top - (kRowHeight - 42.0) / height);
+    gp << "set title " << gnuplot_quote(toggle_title(p.toggle))
+       << " noenhanced offset 0,-0.4 font ',11'\nplot ";
+    for (std::size_t v = 0; v < p.values.size(); ++v) {
+      const std::string level = toggle_level(p.toggle, p.values[v]);
+      gp << (v ? ", \\\n     " : "") << gnuplot_quote(id + ".dat") << " index " << block++
+         << " using 1:2 with boxes lc rgb " << gnuplot_quote(level_color(level, v)) << " title "
+         << gnuplot_quote(fmt::format("{} (n={})", level, p.scores[v].size()));
+    }
+    gp << "\n";
+    if (k == 0) gp << "unset label 99\n";
+  }
+  gp << "unset multiplot\n";
+  write_file_atomically((fs::path(dir) / (id + ".gp")).string(), gp.str());
+
+  std::string levels;
+  for (const AblationPanel& p : a.panels) {
+    std::string on, off;
+    for (const std::string& v : p.values) {
+      const std::string level = toggle_level(p.toggle, v);
+      if (level == "on") on = v;
+      if (level == "off") off = v;
+    }
+    if (!on.empty() && !off.empty() && (on != "true" || off != "false")) {
+      levels +=
+          fmt::format("{}{}: on = {}, off = {}", levels.empty() ? "" : "; ", p.toggle, on, off);
+    }
+  }
+  Figure f{id, "Ablation (paper Figure 1), " + algo_display_name(a.algo) + " on " + a.env,
+           fmt::format("Combinations of the other grid axes with agents: {}. Each takes the {} "
+                       "with the best mean score over its agents. Their {} agents, split by each "
+                       "toggle, in 20 bins of their {} score. Blue: the optimization on; "
+                       "orange: off; n per colour in each key.{}",
+                       a.best.size(), a.lr_axis, a.agents, score_name,
+                       levels.empty() ? std::string() : " Levels: " + levels + "."),
+           (fs::path(dir) / (id + ".svg")).string(), false};
+  return AblationFigure{f, id + ".gp"};
+}
+
+}  // namespace codelevel::report
