@@ -5,12 +5,13 @@
 #include <bit>
 #include <cmath>
 #include <map>
-#include <sstream>
 
 #include <fmt/format.h>
 
 #include "harness/switch_catalog.h"
+#include "report/attribution_effects_table.h"
 #include "report/attribution_figures.h"
+#include "report/csv_renderer.h"
 #include "report/inert_switches.h"
 #include "report/stored_results.h"
 #include "report/text_format.h"
@@ -904,38 +905,7 @@ std::vector<doc::Block> attribution_section(const AttributionAnalysis& a) {
 }
 
 std::string render_attribution_csv(const AttributionAnalysis& a) {
-  std::ostringstream o;
-  o << "algo,env,score,letters,effect,aliases,estimate,ci_lo,ci_hi,distinguishable,simultaneous,"
-       "standard_error,df,error_method,confidence,given\n";
-  const auto row = [&](const AttributionTask& t, const stats::FactorialEffects& fx,
-                       const stats::EffectEstimate& e, const std::string& given) {
-    std::string aliases;
-    for (std::size_t i = 1; i < e.alias.effects.size(); ++i) {
-      aliases += (aliases.empty() ? "" : " = ") + stats::word_letters(e.alias.effects[i]);
-    }
-    o << csv_field(t.algo) << "," << csv_field(t.env) << "," << stats::score_name(a.score) << ","
-      << letters_of(e.alias) << ","
-      << csv_field(e.alias.effects.empty() ? "higher-order"
-                                           : effect_name(a.design, e.alias.effects[0]))
-      << "," << csv_field(aliases) << "," << fmt_exact(e.estimate) << "," << fmt_exact(e.lo) << ","
-      << fmt_exact(e.hi) << "," << (e.distinguishable ? "true" : "false") << ","
-      << (e.simultaneous ? "true" : "false") << "," << fmt_exact(fx.standard_error) << ","
-      << fmt_exact(fx.df) << "," << stats::effect_error_method_name(fx.method) << ","
-      << fmt_exact(fx.confidence) << "," << csv_field(given) << "\n";
-  };
-  for (const AttributionTask& t : a.tasks) {
-    if (!t.effects) continue;
-    const stats::FactorialEffects& fx = *t.effects;
-    for (const auto* list : {&fx.effects, &fx.higher}) {
-      for (const stats::EffectEstimate& e : *list) row(t, fx, e, "");
-    }
-    for (const ClipHalf& h : t.given_clip) {
-      std::string given = clip_level_text(a.design, h);
-      given.erase(std::remove(given.begin(), given.end(), ' '), given.end());
-      for (const stats::EffectEstimate& e : h.main) row(t, h.effects, e, given);
-    }
-  }
-  return o.str();
+  return render_csv(attribution_effects_table(a));
 }
 
 }  // namespace codelevel::report
