@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "algos/config_options.h"
 #include "common/numerics_version.h"
 #include "results/run_status.h"
 
@@ -170,7 +171,7 @@ CostEstimate estimate_cost(const std::vector<PlannedRun>& runs,
           fmt("%.2f", learned_rollout_factor(k.first, k.second)) +
           " for a learning policy), value " + fmt("%.3f", 1e6 * c.value_per_sample_epoch) +
           " us per sample-epoch, " +
-          (k.first == "ppo"
+          (k.first == option_name(PolicyStep::kPpo)
                ? "policy " + fmt("%.3f", 1e6 * c.policy_per_unit) + " us per sample-epoch"
                : "TRPO step " + fmt("%.3f", 1e6 * c.policy_per_unit) + " us per sample"));
     }

@@ -7,6 +7,7 @@
 
 #include <unistd.h>
 
+#include "algos/config_options.h"
 #include "algos/trainer.h"
 #include "common/numerics_version.h"
 #include "common/thread_cpu_time.h"
@@ -124,7 +125,8 @@ std::int64_t simulated_env_steps(const TrainConfig& config, int from, int to) {
 
 double learned_rollout_factor(const std::string& step, const std::string& env) {
   const TaskInfo& info = task_info(env);
-  return step == "trpo" ? info.rollout_factor_trpo : info.rollout_factor_ppo;
+  return step == option_name(PolicyStep::kTrpo) ? info.rollout_factor_trpo
+                                                : info.rollout_factor_ppo;
 }
 
 double predicted_seconds(const StepCost& cost, const TrainConfig& config, int from, int to) {
