@@ -1,6 +1,8 @@
 // The figures of the attribution section (report/attribution_section.h), drawn by gnuplot as SVG
-// like the report's other figures: per (algorithm, env) a half-normal plot of all N - 1 contrasts
-// and a Pareto chart of the main effects and two-factor interactions.
+// like the report's other figures, at a paper's text width: per (algorithm, env) a half-normal
+// plot of all N - 1 contrasts, its largest effects numbered and named on the plot, and a Pareto
+// chart of the largest main effects and two-factor interactions, one bar per effect named by its
+// switches, the distinguishable ones with their signed value.
 #pragma once
 
 #include <string>
@@ -15,6 +17,12 @@ struct AttributionFigure {
   Figure figure;       // id, title, caption, SVG path (not rendered yet)
   std::string script;  // .gp file name
 };
+
+// The name of effect `e` on the plots: its first main effect or two-factor interaction by switch
+// names (harness/switch_catalog.h; a factor that is no switch by its key) joined by " × ", e.g.
+// "value clipping × reward scaling", with "(+N aliased)" when its column holds N more; a column
+// holding only longer interactions as "3FI+ column" and its letters.
+std::string effect_label(const StudyDesign& design, const stats::EffectEstimate& e);
 
 // The figure id of `kind` ("halfnormal" or "pareto") for one algorithm and env.
 std::string attribution_figure_id(const std::string& kind, const std::string& algo,
