@@ -204,6 +204,41 @@ std::string thirds_text(const TrustRegionClaim& c) {
 
 }  // namespace
 
+std::string verdict_text(Verdict v) {
+  switch (v) {
+    case Verdict::overlap:
+      return "CIs overlap";
+    case Verdict::higher:
+      return "ours higher";
+    case Verdict::lower:
+      return "ours lower";
+    case Verdict::not_resolved:
+      return "not resolved";
+  }
+  return "";
+}
+
+std::string comparison_text(const PaperComparison& c) {
+  std::string s = verdict_text(c.verdict) + (c.reason.empty() ? "" : " (" + c.reason + ")");
+  if (std::isfinite(c.diff)) {
+    s += ", " + fmt_signed_int(c.diff) + " (" + fmt_percent(c.rel_diff) + ")";
+  }
+  return s;
+}
+
+std::string paper_cell_text(const stats::PaperCell& paper) {
+  if (paper.ci_lo && paper.ci_hi) return fmt_mean_ci(paper.mean, *paper.ci_lo, *paper.ci_hi);
+  return fmt_int(paper.mean);
+}
+
+std::string paper_metric_text(std::optional<double> printed, bool misprinted,
+                              std::optional<double> recomputed) {
+  if (!printed) return "-";
+  std::string s = fmt_int(*printed);
+  if (misprinted && recomputed) s += " (recomputed " + fmt_int(*recomputed) + ")";
+  return s;
+}
+
 std::string agent_mean_text(const AgentMean& m, const char* format) {
   if (!std::isfinite(m.value)) return "-";
   std::string s = fmt::format(fmt::runtime(format), m.value);

@@ -20,6 +20,9 @@ std::string claim_reason_text(ClaimReason reason);
 // The numbers behind a claim's verdict, or the cells it lacks ("PPO 1 [0, 2] vs ...").
 std::string claim_detail_text(const ClaimCheck& claim);
 
+// verdict_text, comparison_text, paper_cell_text and paper_metric_text are declared in
+// report/paper_comparison.h (for the callers that do not include this file) and written here.
+
 // "0.98 [0.95, 1.00]" in `format` (a fmt spec such as "{:.2f}"), the value alone without a CI,
 // "-" without agents.
 std::string agent_mean_text(const AgentMean& mean, const char* format = "{:.2f}");
