@@ -1,4 +1,5 @@
-// The "Figures" section: whether gnuplot drew them, then each figure with its title and caption
+// The "Figures" section: whether gnuplot drew them, how to redraw one by hand from the .dat and
+// .gp kept beside it, then each figure with its title and caption
 // (report/figures.h).
 #pragma once
 
