@@ -56,10 +56,13 @@ int run_physics_limit(const Args& args) {
   int iterations = 0, repeats = 3;
   Seed seed_flag;
   std::vector<std::string> sets;
+  std::string presets = "preset:";
+  for (AlgorithmId a : kAllAlgorithms) {
+    presets += (a == kAllAlgorithms.front() ? " " : " | ") + algorithm_id_text(a);
+  }
   desc.add_options()("help,h", "show this help")(
       "algo", po::value(&algo)->default_value(algorithm_id_text(AlgorithmId::kPpo)),
-      "preset: ppo | ppo-m | ppo-noclip | trpo | ...")(
-      "env", po::value(&env)->default_value("Hopper-v2"), "env id")(
+      presets.c_str())("env", po::value(&env)->default_value("Hopper-v2"), "env id")(
       "iterations", po::value(&iterations),
       "training iterations per repeat (default: 10, Humanoid 4)")(
       "repeats", po::value(&repeats)->default_value(3), "repetitions; medians are reported")(
