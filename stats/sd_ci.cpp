@@ -39,6 +39,8 @@ double bonett_centre(std::vector<double> sorted) {
 
 }  // namespace
 
+bool bonett_below_level(const SdCi& ci) { return ci.kurtosis >= kBonettHeavyTailKurtosis; }
+
 std::size_t bonett_min_sample(double confidence) {
   const double z = two_sided_z(confidence, "a sample");
   return std::max<std::size_t>(3, static_cast<std::size_t>(std::floor(z)) + 1);

@@ -61,6 +61,26 @@ TEST(BonettSdCi, EqualValuesGiveAZeroWidthInterval) {
   EXPECT_TRUE(std::isnan(ci.kurtosis));
 }
 
+TEST(BonettSdCi, FlagsHeavyTailedSamplesAtTheMeasuredThreshold) {
+  // Nine zeros and a 10: mean 1, sum of squares 9 + 81 = 90; trim 1 / (2 sqrt(6)) = 0.204 cuts 2
+  // values from each end, so m = 0 and sum (y - m)^4 = 10^4; gamma4 = 10 * 10^4 / 90^2 = 12.35.
+  const std::vector<double> outlier = {0, 0, 0, 0, 0, 0, 0, 0, 0, 10};
+  const SdCi heavy = bonett_sd_ci(outlier, 0.95);
+  EXPECT_NEAR(heavy.kurtosis, 1e5 / 8100.0, 1e-12);
+  EXPECT_TRUE(bonett_below_level(heavy));
+  // 1..10: mean 5.5, sum of squares 82.5, m = mean of 3..8 = 5.5, sum (y - m)^4 = 2 (4.5^4 + 3.5^4
+  // + 2.5^4 + 1.5^4 + 0.5^4) = 1208.625; gamma4 = 10 * 1208.625 / 82.5^2 = 1.7757.
+  const std::vector<double> even = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10};
+  const SdCi light = bonett_sd_ci(even, 0.95);
+  EXPECT_NEAR(light.kurtosis, 12086.25 / 6806.25, 1e-12);
+  EXPECT_FALSE(bonett_below_level(light));
+  // At the threshold itself the flag is set; an all-equal sample (kurtosis NaN) is not flagged.
+  SdCi at;
+  at.kurtosis = kBonettHeavyTailKurtosis;
+  EXPECT_TRUE(bonett_below_level(at));
+  EXPECT_FALSE(bonett_below_level(bonett_sd_ci(std::vector<double>{2, 2, 2, 2}, 0.95)));
+}
+
 TEST(BonettSdCi, ScalesWithTheData) {
   const std::vector<double> y = {3.0, 8.0, 1.0, 9.0, 4.0, 12.0, 7.0};
   std::vector<double> scaled;
