@@ -57,19 +57,18 @@ std::vector<StartedAgent> started_held_out(const StudyResults& results,
   return out;
 }
 
-// Why `declared[i]`'s family declaration is not honoured, or "" if it is (or none is declared):
-// it is honoured only if its registered_at precedes the start of every held-out agent of it and
-// of each hypothesis not registered after it, and every such start is on record.
-std::string family_note(const StudyResults& results,
-                        const std::vector<HypothesisDeclaration>& declared, std::size_t i,
-                        const StartOf& start_of) {
+// Why `declared[i]`'s family declaration is not honoured (kind none if it is, or none is
+// declared): it is honoured only if its registered_at precedes the start of every held-out agent
+// of it and of each hypothesis not registered after it, and every such start is on record.
+FamilyNote family_note(const StudyResults& results,
+                       const std::vector<HypothesisDeclaration>& declared, std::size_t i,
+                       const StartOf& start_of) {
   const HypothesisDeclaration& h = declared[i];
-  if (h.family.empty()) return "";
-  const std::string lead = fmt::format("Its family {} is not honoured", h.family);
-  const std::string tail = "; it is adjusted with the study's family.";
+  FamilyNote n{.family = h.family, .registered_at = h.registered_at};
+  if (h.family.empty()) return n;
   if (h.registered_at.empty()) {
-    return lead + ", as it has no registered_at to show it preceded the held-out agents' " +
-           "training" + tail;
+    n.kind = FamilyNoteKind::no_registered_at;
+    return n;
   }
   std::set<std::pair<std::string, int>> seen;
   std::optional<StartedAgent> earliest;
@@ -86,17 +85,15 @@ std::string family_note(const StudyResults& results,
     }
   }
   if (earliest && earliest->started_at < h.registered_at) {
-    return fmt::format("{}: registered at {}, after held-out agent {} of {} started ({}){}", lead,
-                       h.registered_at, earliest->replicate, earliest->cell, earliest->started_at,
-                       tail);
+    n.kind = FamilyNoteKind::started_before;
+    n.cell = earliest->cell;
+    n.replicate = earliest->replicate;
+    n.started_at = earliest->started_at;
+  } else if (unknown > 0) {
+    n.kind = FamilyNoteKind::unknown_starts;
+    n.unknown = unknown;
   }
-  if (unknown > 0) {
-    return fmt::format(
-        "{}: the store has no start time for {} trained held-out agent{} of it or of earlier "
-        "hypotheses, so it cannot show that the registration ({}) came first{}",
-        lead, unknown, unknown == 1 ? "" : "s", h.registered_at, tail);
-  }
-  return "";
+  return n;
 }
 
 // The finite scores of `cell`'s agents whose replicate is in [from, to).
@@ -113,20 +110,16 @@ std::vector<double> group_scores(const CellResults* cell, stats::Score score, in
 
 // The held-out agents of `cell` (replicates in [from, to)) that cannot enter the test: each failed
 // run, and each finished agent without a finite score.
-std::vector<std::string> lost_agents(const std::string& name, const CellResults* cell,
-                                     stats::Score score, int from, int to) {
-  std::vector<std::string> out;
+std::vector<LostAgent> lost_agents(const std::string& name, const CellResults* cell,
+                                   stats::Score score, int from, int to) {
+  std::vector<LostAgent> out;
   if (cell == nullptr) return out;
   for (int replicate : cell->failed_replicates) {
-    if (replicate >= from && replicate < to) {
-      out.push_back(fmt::format("{} replicate {} failed", name, replicate));
-    }
+    if (replicate >= from && replicate < to) out.push_back({name, replicate, true});
   }
   for (const AgentRun& run : cell->finished) {
     if (run.replicate < from || run.replicate >= to) continue;
-    if (!std::isfinite(agent_score(run, score))) {
-      out.push_back(fmt::format("{} replicate {} has no finite score", name, run.replicate));
-    }
+    if (!std::isfinite(agent_score(run, score))) out.push_back({name, run.replicate, false});
   }
   return out;
 }
@@ -197,8 +190,10 @@ HypothesisResult test_one(const StudyResults& results, const HypothesisDeclarati
   r.declaration = h;
   r.alpha = alpha;
   const int from = h.held_out_from, to = h.held_out_from + h.held_out_agents;
-  std::vector<std::string> short_cells;
-  std::vector<std::string> lost;
+  r.reason.from = from;
+  r.reason.to = to;
+  std::vector<ShortCell> short_cells;
+  std::vector<LostAgent> lost;
   std::vector<std::vector<double>> held_scores;  // per cell, its held-out agents' scores
   for (const std::string& name : h.cells) {
     const std::size_t slash = name.find('/');
@@ -213,12 +208,12 @@ HypothesisResult test_one(const StudyResults& results, const HypothesisDeclarati
     }
     const CellResults* cell = results.find(algo, env);
     const std::vector<double> held = group_scores(cell, h.score, from, to);
-    for (std::string& l : lost_agents(name, cell, h.score, from, to)) lost.push_back(std::move(l));
+    for (LostAgent& l : lost_agents(name, cell, h.score, from, to)) lost.push_back(std::move(l));
     c.suggested = group_of(group_scores(cell, h.score, 0, from));
     c.held_out = group_of(held);
     c.later = group_of(group_scores(cell, h.score, to, std::numeric_limits<int>::max()));
     if (c.held_out.n < h.held_out_agents) {
-      short_cells.push_back(fmt::format("{} has {} of {}", name, c.held_out.n, h.held_out_agents));
+      short_cells.push_back({name, c.held_out.n, h.held_out_agents});
     } else {
       const stats::ArmSummary ours = stats::arm_from_sample(held);
       c.test = stats::welch_power(ours, stats::paper_cell_arm(paper, c.paper), alpha);
@@ -242,27 +237,25 @@ HypothesisResult test_one(const StudyResults& results, const HypothesisDeclarati
   }
   if (paper.steps && *paper.steps != results.study.steps) {
     r.status = HypothesisStatus::not_comparable;
-    r.reason = fmt::format("the study's budget is {} env steps per agent, the paper's {}",
-                           results.study.steps, *paper.steps);
+    r.reason.kind = HypothesisReason::budget_differs;
+    r.reason.study_steps = results.study.steps;
+    r.reason.paper_steps = *paper.steps;
     return r;
   }
   if (!lost.empty()) {
-    std::string list;
-    for (const std::string& l : lost) list += (list.empty() ? "" : ", ") + l;
     r.status = HypothesisStatus::not_testable;
-    r.reason = fmt::format(
-        "held-out agents lost: {}; the registration fixed replicates {}-{}, so the test cannot "
-        "run as registered",
-        list, from, to - 1);
+    r.reason.kind = HypothesisReason::agents_lost;
+    r.reason.lost = std::move(lost);
     return r;
   }
   for (const StartedAgent& a : started) {
     if (!h.registered_at.empty() && !a.started_at.empty() && a.started_at < h.registered_at) {
       r.status = HypothesisStatus::not_testable;
-      r.reason = fmt::format(
-          "held-out agent {} of {} started at {}, before the registration ({}), so the test is "
-          "not on agents trained after it",
-          a.replicate, a.cell, a.started_at, h.registered_at);
+      r.reason.kind = HypothesisReason::started_before;
+      r.reason.cell = a.cell;
+      r.reason.replicate = a.replicate;
+      r.reason.started_at = a.started_at;
+      r.reason.registered_at = h.registered_at;
       return r;
     }
   }
@@ -286,10 +279,8 @@ HypothesisResult test_one(const StudyResults& results, const HypothesisDeclarati
     }
     r.combined = e;
   } else {
-    std::string list;
-    for (const std::string& s : short_cells) list += (list.empty() ? "" : ", ") + s;
-    r.reason =
-        fmt::format("waiting for held-out agents (replicates {}-{}): {}", from, to - 1, list);
+    r.reason.kind = HypothesisReason::waiting_for_agents;
+    r.reason.short_cells = std::move(short_cells);
   }
   return r;
 }
@@ -326,11 +317,12 @@ std::vector<HypothesisResult> test_hypotheses(const StudyResults& results,
   }
   // Each hypothesis's family: its declared one if honoured, else the study's (""); each family's
   // level, the smallest alpha its members registered.
-  std::vector<std::string> family_of, notes;
+  std::vector<std::string> family_of;
+  std::vector<FamilyNote> notes;
   std::map<std::string, double> level;
   for (std::size_t i = 0; i < declared.size(); ++i) {
     notes.push_back(family_note(results, declared, i, start_of));
-    family_of.push_back(notes.back().empty() ? declared[i].family : "");
+    family_of.push_back(notes.back().kind == FamilyNoteKind::none ? declared[i].family : "");
     const auto [at, fresh] = level.emplace(family_of.back(), declared[i].alpha);
     if (!fresh) at->second = std::min(at->second, declared[i].alpha);
   }
@@ -365,7 +357,7 @@ std::vector<HypothesisResult> test_hypotheses(const StudyResults& results,
     if (!all_testable) {
       for (HypothesisResult* r : members) {
         if (r->combined) {
-          r->reason = "tested once every hypothesis of its family has its held-out agents";
+          r->reason.kind = HypothesisReason::waiting_for_family;
         }
       }
       continue;

@@ -30,6 +30,7 @@
 // the registered test.
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -98,6 +99,64 @@ enum class HypothesisStatus {
                    // others are adjusted without it)
 };
 
+// Why a hypothesis's declared family is not honoured.
+enum class FamilyNoteKind {
+  none,              // no family declared, or it is honoured
+  no_registered_at,  // the registration has no registered_at
+  started_before,    // a held-out agent started before the registration
+  unknown_starts,    // some trained held-out agents have no start time on record
+};
+
+// Why its declared family is not honoured, with the agent or count that decides it.
+struct FamilyNote {
+  FamilyNoteKind kind = FamilyNoteKind::none;
+  std::string family;         // the declared family
+  std::string registered_at;  // its registration time (UTC, as declared)
+  std::string cell;           // started_before: the earliest held-out agent's cell
+  int replicate = 0;          // started_before: its replicate
+  std::string started_at;     // started_before: its start (UTC, as stored)
+  int unknown = 0;            // unknown_starts: trained held-out agents without a start time
+};
+
+// Why a hypothesis is pending, not comparable or not testable.
+enum class HypothesisReason {
+  none,                // tested (or no reason)
+  budget_differs,      // the study's env-step budget is not the paper's
+  agents_lost,         // held-out agents failed or have no finite score
+  started_before,      // a held-out agent started before the registration
+  waiting_for_agents,  // cells still lack held-out agents
+  waiting_for_family,  // tested, but its family waits for another hypothesis's agents
+};
+
+// A held-out agent that cannot enter the test.
+struct LostAgent {
+  std::string cell;     // "algo/env"
+  int replicate = 0;    // its replicate
+  bool failed = false;  // true: its run failed; false: finished without a finite score
+};
+
+// A cell still waiting for held-out agents.
+struct ShortCell {
+  std::string cell;  // "algo/env"
+  int has = 0;       // held-out agents with a score
+  int needs = 0;     // held-out agents registered
+};
+
+// The numbers behind a HypothesisReason.
+struct HypothesisWhy {
+  HypothesisReason kind = HypothesisReason::none;
+  std::int64_t study_steps = 0;        // budget_differs: the study's env steps per agent
+  std::int64_t paper_steps = 0;        // budget_differs: the paper's
+  int from = 0;                        // held-out replicates from (inclusive)
+  int to = 0;                          // held-out replicates to (exclusive)
+  std::vector<LostAgent> lost;         // agents_lost
+  std::string cell;                    // started_before: the agent's cell
+  int replicate = 0;                   // started_before: its replicate
+  std::string started_at;              // started_before: its start (UTC, as stored)
+  std::string registered_at;           // started_before: the registration time
+  std::vector<ShortCell> short_cells;  // waiting_for_agents
+};
+
 // One hypothesis and its test.
 struct HypothesisResult {
   HypothesisDeclaration declaration;
@@ -108,11 +167,10 @@ struct HypothesisResult {
   std::optional<double> adjusted_p;  // Holm over the family, once all of it has `combined`
   int family = 0;                    // hypotheses in its family
   std::string family_name;           // its declared family if honoured, "" (the study's) if not
-  // Why its declared family is not honoured, one sentence ("" if none is declared or it is).
-  std::string family_note;
-  double alpha = 0.05;  // family-wise level: its family's registered alpha
+  FamilyNote family_note;            // why its declared family is not honoured (kind none: it is)
+  double alpha = 0.05;               // family-wise level: its family's registered alpha
   HypothesisStatus status = HypothesisStatus::pending;
-  std::string reason;  // why pending or not comparable ("" otherwise)
+  HypothesisWhy reason;  // why pending, not comparable or not testable (kind none otherwise)
   // Mean over cells of (group mean / paper mean - 1), when every cell has the group (for a
   // contrast: (its difference - the paper's) / |the paper's|): the direction and size of the
   // pattern among the agents that suggested it and the held-out ones.

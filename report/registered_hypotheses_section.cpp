@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "report/text_format.h"
+#include "report/vocabulary.h"
 
 namespace codelevel::report {
 
@@ -42,7 +43,7 @@ std::vector<doc::Block> hypotheses_intro(const StudyReport& r) {
     const bool cells = !h.declaration.contrast && h.declaration.cells.size() > 1;
     stouffer = stouffer || (cells && h.declaration.combine == CellCombination::stouffer);
     all = all || (cells && h.declaration.combine == CellCombination::all);
-    not_honoured = not_honoured || !h.family_note.empty();
+    not_honoured = not_honoured || h.family_note.kind != FamilyNoteKind::none;
   }
   const std::string level = levels.size() == 1 ? fmt::format("level {:g}", levels.front())
                                                : std::string("each at its registered level");
@@ -179,7 +180,8 @@ doc::ListItem hypothesis_verdict(const HypothesisResult& h) {
   doc::ListItem verdict;
   if (h.status == HypothesisStatus::pending || h.status == HypothesisStatus::not_comparable ||
       h.status == HypothesisStatus::not_testable) {
-    verdict.text = doc::strong(hypothesis_status_name(h.status)) + doc::Text(": " + h.reason + ".");
+    verdict.text = doc::strong(hypothesis_status_name(h.status)) +
+                   doc::Text(": " + hypothesis_reason_text(h) + ".");
   } else {
     const HypothesisEvidence& e = *h.combined;
     verdict.text = doc::strong(hypothesis_status_name(h.status)) +
@@ -214,7 +216,9 @@ doc::ListItem hypothesis_verdict(const HypothesisResult& h) {
                                                     : "Mean relative difference to the paper",
                                          pattern)});
   }
-  if (!h.family_note.empty()) verdict.items.push_back({h.family_note});
+  if (h.family_note.kind != FamilyNoteKind::none) {
+    verdict.items.push_back({family_note_text(h.family_note)});
+  }
   return verdict;
 }
 

@@ -357,6 +357,66 @@ std::string claim_detail_text(const ClaimCheck& c) {
   return s;
 }
 
+std::string hypothesis_reason_text(const HypothesisResult& h) {
+  const HypothesisWhy& w = h.reason;
+  switch (w.kind) {
+    case HypothesisReason::none:
+      return "";
+    case HypothesisReason::budget_differs:
+      return fmt::format("the study's budget is {} env steps per agent, the paper's {}",
+                         w.study_steps, w.paper_steps);
+    case HypothesisReason::agents_lost: {
+      std::vector<std::string> lost;
+      for (const LostAgent& a : w.lost) {
+        lost.push_back(fmt::format("{} replicate {} {}", a.cell, a.replicate,
+                                   a.failed ? "failed" : "has no finite score"));
+      }
+      return fmt::format(
+          "held-out agents lost: {}; the registration fixed replicates {}-{}, so the test cannot "
+          "run as registered",
+          joined(lost, ", "), w.from, w.to - 1);
+    }
+    case HypothesisReason::started_before:
+      return fmt::format(
+          "held-out agent {} of {} started at {}, before the registration ({}), so the test is "
+          "not on agents trained after it",
+          w.replicate, w.cell, w.started_at, w.registered_at);
+    case HypothesisReason::waiting_for_agents: {
+      std::vector<std::string> cells;
+      for (const ShortCell& c : w.short_cells) {
+        cells.push_back(fmt::format("{} has {} of {}", c.cell, c.has, c.needs));
+      }
+      return fmt::format("waiting for held-out agents (replicates {}-{}): {}", w.from, w.to - 1,
+                         joined(cells, ", "));
+    }
+    case HypothesisReason::waiting_for_family:
+      return "tested once every hypothesis of its family has its held-out agents";
+  }
+  return "";
+}
+
+std::string family_note_text(const FamilyNote& n) {
+  const std::string lead = fmt::format("Its family {} is not honoured", n.family);
+  const std::string tail = "; it is adjusted with the study's family.";
+  switch (n.kind) {
+    case FamilyNoteKind::none:
+      return "";
+    case FamilyNoteKind::no_registered_at:
+      return lead +
+             ", as it has no registered_at to show it preceded the held-out agents' training" +
+             tail;
+    case FamilyNoteKind::started_before:
+      return fmt::format("{}: registered at {}, after held-out agent {} of {} started ({}){}", lead,
+                         n.registered_at, n.replicate, n.cell, n.started_at, tail);
+    case FamilyNoteKind::unknown_starts:
+      return fmt::format(
+          "{}: the store has no start time for {} trained held-out agent{} of it or of earlier "
+          "hypotheses, so it cannot show that the registration ({}) came first{}",
+          lead, n.unknown, n.unknown == 1 ? "" : "s", n.registered_at, tail);
+  }
+  return "";
+}
+
 std::string summary_line(const StudyReport& r) {
   if (!r.paper) return "No paper table to compare with.";
   const double ours = r.options.bootstrap.confidence * 100.0;

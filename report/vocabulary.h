@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "report/registered_hypotheses.h"
 #include "report/report_note.h"
 #include "report/study_report.h"
 #include "report/trust_region_claims.h"
@@ -32,6 +33,13 @@ std::string trust_region_claim_text(const TrustRegionClaimId& claim);
 
 // The numbers behind a trust-region claim's verdict.
 std::string trust_region_detail_text(const TrustRegionClaim& claim);
+
+// Why a hypothesis is pending, not comparable or not testable, one clause without a full stop
+// ("waiting for held-out agents (replicates 4-7): ppo/Hopper-v2 has 1 of 4"; "" for none).
+std::string hypothesis_reason_text(const HypothesisResult& hypothesis);
+
+// Why a hypothesis's declared family is not honoured, one sentence ("" if it is).
+std::string family_note_text(const FamilyNote& note);
 
 // The one-line agreement summary ("11/12 cells consistent with the paper ...").
 std::string summary_line(const StudyReport& report);

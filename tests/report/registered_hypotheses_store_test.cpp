@@ -15,6 +15,7 @@
 #include "fixtures.h"
 #include "report/registered_hypotheses.h"
 #include "report/study_report.h"
+#include "report/vocabulary.h"
 #include "synthetic_store.h"
 
 namespace codelevel::report {
@@ -132,12 +133,12 @@ TEST(RegisteredHypothesesStore, AFamilyDeclaredBeforeTheStoredStartsIsHonouredIn
   ASSERT_EQ(r.hypotheses.size(), 2u);
   EXPECT_EQ(r.hypotheses[0].family_name, "");
   EXPECT_EQ(r.hypotheses[1].family_name, "own");
-  EXPECT_EQ(r.hypotheses[1].family_note, "");
+  EXPECT_EQ(family_note_text(r.hypotheses[1].family_note), "");
   EXPECT_EQ(r.hypotheses[0].family, 1);
   EXPECT_EQ(r.hypotheses[1].family, 1);
   for (const HypothesisResult& h : r.hypotheses) {
-    EXPECT_TRUE(h.combined.has_value()) << h.declaration.id << ": " << h.reason;
-    EXPECT_NE(h.status, HypothesisStatus::not_testable) << h.reason;
+    EXPECT_TRUE(h.combined.has_value()) << h.declaration.id << ": " << hypothesis_reason_text(h);
+    EXPECT_NE(h.status, HypothesisStatus::not_testable) << hypothesis_reason_text(h);
   }
 
   // A held-out agent of the earlier hypothesis started before "second" was registered.
@@ -146,7 +147,7 @@ TEST(RegisteredHypothesesStore, AFamilyDeclaredBeforeTheStoredStartsIsHonouredIn
        "replicate = 2");
   r = report_of(dir, results);
   EXPECT_EQ(r.hypotheses[1].family_name, "");
-  EXPECT_EQ(r.hypotheses[1].family_note,
+  EXPECT_EQ(family_note_text(r.hypotheses[1].family_note),
             "Its family own is not honoured: registered at 2026-12-22T10:30:00Z, after held-out "
             "agent 2 of trpo/Walker2d-v2 started (2026-12-22T10:15:00Z); it is adjusted with the "
             "study's family.");
@@ -159,10 +160,11 @@ TEST(RegisteredHypothesesStore, AFamilyDeclaredBeforeTheStoredStartsIsHonouredIn
        "UPDATE runs SET started_at = NULL WHERE cell = 'ppo/Hopper-v2' AND replicate = 3");
   r = report_of(dir, results);
   EXPECT_EQ(r.hypotheses[1].family_name, "");
-  EXPECT_NE(r.hypotheses[1].family_note.find("the store has no start time for 1 trained held-out "
-                                             "agent of it or of earlier hypotheses"),
+  EXPECT_NE(family_note_text(r.hypotheses[1].family_note)
+                .find("the store has no start time for 1 trained held-out "
+                      "agent of it or of earlier hypotheses"),
             std::string::npos)
-      << r.hypotheses[1].family_note;
+      << family_note_text(r.hypotheses[1].family_note);
   EXPECT_EQ(r.hypotheses[1].family, 2);
 }
 

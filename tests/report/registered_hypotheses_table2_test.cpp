@@ -9,6 +9,7 @@
 
 #include "report/hypothesis_declaration.h"
 #include "report/registered_hypotheses.h"
+#include "report/vocabulary.h"
 #include "results/study.h"
 #include "stats/paper_reference.h"
 
@@ -86,20 +87,21 @@ TEST(Table2Hypotheses, RegisteredAfterTheHeldOutAgentsOfOthersTheyAreOneFamilyOf
       data, declared, paper, starts("2026-12-22T11:00:00Z", "2026-12-22T15:00:00Z"));
   ASSERT_EQ(r.size(), 4u);
   for (const HypothesisResult& h : r) {
-    ASSERT_TRUE(h.combined) << h.declaration.id << ": " << h.reason;
+    ASSERT_TRUE(h.combined) << h.declaration.id << ": " << hypothesis_reason_text(h);
     EXPECT_EQ(h.family, 4);
     EXPECT_EQ(h.family_name, "");
     EXPECT_EQ(h.status, HypothesisStatus::not_confirmed) << h.declaration.id;
   }
-  EXPECT_EQ(r[0].family_note, "");
-  EXPECT_EQ(r[2].family_note,
+  EXPECT_EQ(family_note_text(r[0].family_note), "");
+  EXPECT_EQ(family_note_text(r[2].family_note),
             "Its family walker-after-32-47 is not honoured: registered at 2026-12-22T12:33:59Z, "
             "after held-out agent 32 of ppo-m/Walker2d-v2 started (2026-12-22T11:00:00Z); it is "
             "adjusted with the study's family.");
-  EXPECT_NE(r[3].family_note.find("Its family walker-gain-after-48 is not honoured: registered at "
-                                  "2026-12-22T14:05:43Z, after held-out agent 32"),
+  EXPECT_NE(family_note_text(r[3].family_note)
+                .find("Its family walker-gain-after-48 is not honoured: registered at "
+                      "2026-12-22T14:05:43Z, after held-out agent 32"),
             std::string::npos)
-      << r[3].family_note;
+      << family_note_text(r[3].family_note);
   // minimal-above-paper-walker: both Walker2d-v2 cells must be above, so its p is the larger.
   EXPECT_DOUBLE_EQ(r[2].combined->p, std::max(*r[2].cells[0].p, *r[2].cells[1].p));
   EXPECT_GT(*r[2].cells[0].p, 0.09);
@@ -116,7 +118,8 @@ TEST(Table2Hypotheses, RegisteredAfterTheHeldOutAgentsOfOthersTheyAreOneFamilyOf
   // order: the same single family.
   r = test_hypotheses(data, declared, paper, std::vector<RunStart>{});
   for (const HypothesisResult& h : r) EXPECT_EQ(h.family, 4);
-  EXPECT_NE(r[2].family_note.find("the store has no start time for"), std::string::npos);
+  EXPECT_NE(family_note_text(r[2].family_note).find("the store has no start time for"),
+            std::string::npos);
   EXPECT_NEAR(*r[3].adjusted_p, 4 * p4, 1e-12);
 
   // Had every held-out agent been started after the last registration, the declared families

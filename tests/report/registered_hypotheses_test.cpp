@@ -5,6 +5,7 @@
 // held-out agents were started) and the registered level. The four hypotheses of table2 are in
 // registered_hypotheses_table2_test.cpp.
 #include "report/registered_hypotheses.h"
+#include "report/vocabulary.h"
 
 #include <cmath>
 #include <limits>
@@ -354,7 +355,8 @@ TEST(RegisteredHypotheses, WaitsForEveryHeldOutAgentOfTheFamily) {
   const std::vector<HypothesisDeclaration> declared = {declare(kStudy, kOne)[0], ppo_below()};
   const std::vector<HypothesisResult> r = test_hypotheses(data, declared, paper(), kNoStarts);
   EXPECT_EQ(r[1].status, HypothesisStatus::pending);
-  EXPECT_NE(r[1].reason.find("ppo/Hopper-v2 has 1 of 2"), std::string::npos) << r[1].reason;
+  EXPECT_NE(hypothesis_reason_text(r[1]).find("ppo/Hopper-v2 has 1 of 2"), std::string::npos)
+      << hypothesis_reason_text(r[1]);
   EXPECT_FALSE(r[1].adjusted_p);
   EXPECT_EQ(r[0].status, HypothesisStatus::pending);
   EXPECT_TRUE(r[0].combined);
@@ -425,9 +427,15 @@ TEST(RegisteredHypotheses, ALostHeldOutAgentMakesItNotTestableAndLeavesTheFamily
   const std::vector<HypothesisDeclaration> declared = {declare(kStudy, kOne)[0], ppo_below()};
   std::vector<HypothesisResult> r = test_hypotheses(data, declared, paper(), kNoStarts);
   EXPECT_EQ(r[1].status, HypothesisStatus::not_testable);
-  EXPECT_NE(r[1].reason.find("held-out agents lost: ppo/Hopper-v2 replicate 3 failed"),
-            std::string::npos)
-      << r[1].reason;
+  ASSERT_EQ(r[1].reason.kind, HypothesisReason::agents_lost);
+  ASSERT_EQ(r[1].reason.lost.size(), 1u);
+  EXPECT_EQ(r[1].reason.lost[0].cell, "ppo/Hopper-v2");
+  EXPECT_EQ(r[1].reason.lost[0].replicate, 3);
+  EXPECT_TRUE(r[1].reason.lost[0].failed);
+  EXPECT_NE(
+      hypothesis_reason_text(r[1]).find("held-out agents lost: ppo/Hopper-v2 replicate 3 failed"),
+      std::string::npos)
+      << hypothesis_reason_text(r[1]);
   EXPECT_FALSE(r[1].adjusted_p);
   EXPECT_EQ(r[0].status, HypothesisStatus::not_confirmed);
   EXPECT_EQ(r[0].family, 1);
@@ -439,8 +447,9 @@ TEST(RegisteredHypotheses, ALostHeldOutAgentMakesItNotTestableAndLeavesTheFamily
   nan.cells[2].finished.push_back(agent(3, std::numeric_limits<double>::quiet_NaN()));
   r = test_hypotheses(nan, declared, paper(), kNoStarts);
   EXPECT_EQ(r[1].status, HypothesisStatus::not_testable);
-  EXPECT_NE(r[1].reason.find("ppo/Hopper-v2 replicate 3 has no finite score"), std::string::npos)
-      << r[1].reason;
+  EXPECT_NE(hypothesis_reason_text(r[1]).find("ppo/Hopper-v2 replicate 3 has no finite score"),
+            std::string::npos)
+      << hypothesis_reason_text(r[1]);
   StudyResults early = results_of({190, 200});
   early.cells[2].failed = 1;
   early.cells[2].failed_replicates = {0};
@@ -475,7 +484,7 @@ TEST(RegisteredHypotheses, ADeclaredFamilyIsHonouredOnlyIfRegisteredBeforeHeldOu
   const std::vector<RunStart> starts = starts_at("2026-12-22T11:00:00Z", "2026-12-22T12:00:00Z");
   std::vector<HypothesisResult> r = test_hypotheses(data, {first, later}, paper(), starts);
   EXPECT_EQ(r[1].family_name, "later");
-  EXPECT_EQ(r[1].family_note, "");
+  EXPECT_EQ(family_note_text(r[1].family_note), "");
   EXPECT_EQ(r[0].family, 1);
   EXPECT_EQ(r[1].family, 1);
   EXPECT_NEAR(*r[0].adjusted_p, 0.75, 1e-9);
@@ -485,7 +494,7 @@ TEST(RegisteredHypotheses, ADeclaredFamilyIsHonouredOnlyIfRegisteredBeforeHeldOu
   later.registered_at = "2026-12-22T11:30:00Z";
   r = test_hypotheses(data, {first, later}, paper(), starts);
   EXPECT_EQ(r[1].family_name, "");
-  EXPECT_EQ(r[1].family_note,
+  EXPECT_EQ(family_note_text(r[1].family_note),
             "Its family later is not honoured: registered at 2026-12-22T11:30:00Z, after held-out "
             "agent 2 of trpo/Walker2d-v2 started (2026-12-22T11:00:00Z); it is adjusted with the "
             "study's family.");
@@ -497,26 +506,29 @@ TEST(RegisteredHypotheses, ADeclaredFamilyIsHonouredOnlyIfRegisteredBeforeHeldOu
             std::string::npos);
   const doc::ListItem verdict = hypothesis_verdict(r[1]);
   ASSERT_FALSE(verdict.items.empty());
-  EXPECT_EQ(verdict.items.back().text.plain(), r[1].family_note);
+  EXPECT_EQ(verdict.items.back().text.plain(), family_note_text(r[1].family_note));
 
   // The trpo agents finished, but the store has no start for them.
   later.registered_at = "2026-12-22T10:30:00Z";
   r = test_hypotheses(data, {first, later}, paper(), starts_at("", "2026-12-22T12:00:00Z"));
   EXPECT_EQ(r[1].family_name, "");
-  EXPECT_NE(r[1].family_note.find("the store has no start time for 4 trained held-out agents of "
-                                  "it or of earlier hypotheses"),
+  EXPECT_NE(family_note_text(r[1].family_note)
+                .find("the store has no start time for 4 trained held-out agents of "
+                      "it or of earlier hypotheses"),
             std::string::npos)
-      << r[1].family_note;
+      << family_note_text(r[1].family_note);
   EXPECT_EQ(r[1].family, 2);
   // Finished agents absent from the starts count as started at an unknown time.
   r = test_hypotheses(data, {first, later}, paper(), kNoStarts);
-  EXPECT_NE(r[1].family_note.find("no start time for 6 trained held-out agents"), std::string::npos)
-      << r[1].family_note;
+  EXPECT_NE(family_note_text(r[1].family_note).find("no start time for 6 trained held-out agents"),
+            std::string::npos)
+      << family_note_text(r[1].family_note);
 
   later.registered_at.clear();
   r = test_hypotheses(data, {first, later}, paper(), starts);
-  EXPECT_NE(r[1].family_note.find("as it has no registered_at"), std::string::npos)
-      << r[1].family_note;
+  EXPECT_NE(family_note_text(r[1].family_note).find("as it has no registered_at"),
+            std::string::npos)
+      << family_note_text(r[1].family_note);
   EXPECT_EQ(r[1].family, 2);
 }
 
@@ -544,7 +556,7 @@ TEST(RegisteredHypotheses, OnlyHeldOutAgentsOfItAndOfEarlierHypothesesCount) {
   EXPECT_EQ(r[0].family_name, "own");
   EXPECT_NEAR(*r[0].adjusted_p, 0.25, 1e-9);
   EXPECT_EQ(r[1].status, HypothesisStatus::not_testable);
-  EXPECT_EQ(r[1].reason,
+  EXPECT_EQ(hypothesis_reason_text(r[1]),
             "held-out agent 0 of trpo/Walker2d-v2 started at 2026-12-22T09:00:00Z, before the "
             "registration (2026-12-23T10:00:00Z), so the test is not on agents trained after it");
 }
@@ -581,7 +593,9 @@ TEST(RegisteredHypotheses, AnotherBudgetIsNotComparable) {
   const std::vector<HypothesisResult> r =
       test_hypotheses(data, {declare(kStudy, kOne)[0]}, paper(), kNoStarts);
   EXPECT_EQ(r[0].status, HypothesisStatus::not_comparable);
-  EXPECT_NE(r[0].reason.find("20480"), std::string::npos);
+  EXPECT_EQ(r[0].reason.kind, HypothesisReason::budget_differs);
+  EXPECT_EQ(r[0].reason.study_steps, 20480);
+  EXPECT_NE(hypothesis_reason_text(r[0]).find("20480"), std::string::npos);
 }
 
 TEST(RegisteredHypotheses, ACellWithoutAPaperValueIsAnError) {
