@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
 # Renders a codelevel HTML report in headless Chromium and checks the page's content (the DOM
 # after parsing and layout): the results table, the paper comparison, the claims, the aggregates,
-# the regression check, the inline SVG figures. Builds a small synthetic store with sqlite3 if no
-# report is given.
+# the regression check, the inline SVG figures. Every figure the HTML names must load: a script
+# appended to a copy of the page measures each figure's inline SVG after layout (its size, its
+# drawn bounding box and its marks must be non-empty), and its SVG (and PDF, when the report says
+# it drew PDFs) in figures/ must be non-empty files. Builds a small synthetic store with sqlite3
+# if no report is given.
 #   scripts/render-report-test.sh [REPORT.html]     (default: a synthetic report built here)
+#   SHOTS=DIR scripts/render-report-test.sh ...     also writes DIR/<figure>.png, a headless
+#                                                   Chromium screenshot of each figure's SVG
 # Needs: a built codelevel (build-report/ or build/, or $CODELEVEL), sqlite3; installs chromium
 # with apt-get if it is missing. Exit 0 when every check passes.
 set -euo pipefail
@@ -49,6 +54,12 @@ kind = "learning_curves"
 
 [[report.figure]]
 kind = "performance_profile"
+
+[[report.figure]]
+kind = "trust_region"
+
+[[report.figure]]
+kind = "paper_table"
 TOML
   {
     cat results/schema.sql
@@ -79,10 +90,36 @@ TOML
   html="$work/out/report.html"
 fi
 
-chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
-  --disable-background-networking --disable-component-update --disable-sync \
-  --user-data-dir="$(mktemp -d -p "$work")" --dump-dom "file://$(realpath "$html")" \
-  >"$work/dom.html" 2>"$work/chromium.log"
+# A copy of the page with a script at the end of its body that measures every figure after
+# layout: "FIGURE <id> <width>x<height> bbox=<w>x<h> marks=<n>", or "FIGURE <id> no-svg".
+cp "$html" "$work/page.html"
+cat >>"$work/page.html" <<'JS'
+<script>
+(() => {
+  const out = [];
+  for (const f of document.querySelectorAll('figure[id^="fig-"]')) {
+    const svg = f.querySelector('svg');
+    if (!svg) { out.push('FIGURE ' + f.id + ' no-svg'); continue; }
+    const r = svg.getBoundingClientRect();
+    let b = {width: 0, height: 0};
+    try { b = svg.getBBox(); } catch (e) {}
+    const marks = svg.querySelectorAll('path, polyline, polygon, circle, rect, line, use').length;
+    out.push('FIGURE ' + f.id + ' ' + Math.round(r.width) + 'x' + Math.round(r.height) +
+             ' bbox=' + Math.round(b.width) + 'x' + Math.round(b.height) + ' marks=' + marks);
+  }
+  const pre = document.createElement('pre');
+  pre.id = 'figure-check';
+  pre.textContent = out.join('\n');
+  document.body.appendChild(pre);
+})();
+</script>
+JS
+chromium_run() {  # chromium_run ARGS...: headless Chromium with a throwaway profile
+  chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run \
+    --disable-background-networking --disable-component-update --disable-sync \
+    --user-data-dir="$(mktemp -d -p "$work")" "$@" 2>>"$work/chromium.log"
+}
+chromium_run --dump-dom "file://$work/page.html" >"$work/dom.html"
 
 fail=0
 check() {  # check DESCRIPTION PATTERN: the rendered DOM must contain PATTERN (grep -E)
@@ -109,6 +146,35 @@ check "configuration per cell" "<table id=\"cells\">"
 if grep -q "rendered by gnuplot" "$work/dom.html"; then
   check "inline SVG figure" "<svg"
   check "performance profile figure" "<figure id=\"fig-performance_profile\">"
+  # Every figure the HTML names loads, is laid out and draws something; its files are non-empty.
+  figdir="$(dirname "$(realpath "$html")")/figures"
+  pdfs=0
+  grep -qE "with a PDF beside [1-9]" "$work/dom.html" && pdfs=1
+  named=$(grep -oE '<figure id="fig-[^"]+"' "$html" | sed 's/.*id="fig-//; s/"$//')
+  checked=0
+  for id in $named; do
+    line=$(grep -oE "FIGURE fig-$id ([0-9]+x[0-9]+ bbox=[0-9]+x[0-9]+ marks=[0-9]+|no-svg)" \
+      "$work/dom.html" || true)
+    if [[ "$line" =~ ([0-9]+)x([0-9]+)\ bbox=([0-9]+)x([0-9]+)\ marks=([0-9]+) ]] &&
+      [ "${BASH_REMATCH[1]}" -gt 0 ] && [ "${BASH_REMATCH[2]}" -gt 0 ] &&
+      [ "${BASH_REMATCH[3]}" -gt 0 ] && [ "${BASH_REMATCH[4]}" -gt 0 ] &&
+      [ "${BASH_REMATCH[5]}" -ge 5 ] && [ -s "$figdir/$id.svg" ] &&
+      { [ $pdfs -eq 0 ] || [ -s "$figdir/$id.pdf" ]; }; then
+      checked=$((checked + 1))
+    else
+      echo "FAIL: figure $id loads and is non-empty (${line:-not measured}; svg $( [ -s "$figdir/$id.svg" ] && echo ok || echo missing), pdf $( [ -s "$figdir/$id.pdf" ] && echo ok || echo missing))"
+      fail=1
+    fi
+    if [ -n "${SHOTS:-}" ] && [ -s "$figdir/$id.svg" ]; then
+      mkdir -p "$SHOTS"
+      size=$(grep -m1 -oE 'viewBox="0 0 [0-9]+ [0-9]+"' "$figdir/$id.svg" | awk '{print $3 "," $4}' | tr -d '"')
+      chromium_run --screenshot="$(realpath -m "$SHOTS")/$id.png" --window-size="${size:-800,600}" \
+        "file://$figdir/$id.svg" >/dev/null
+    fi
+  done
+  total=$(echo "$named" | grep -c . || true)
+  echo "$([ "$checked" -eq "$total" ] && [ "$total" -gt 0 ] && echo "ok:  " || echo "FAIL:") every figure loads and is non-empty ($checked of $total, PDFs $([ $pdfs -eq 1 ] && echo checked || echo 'not drawn'))"
+  [ "$checked" -eq "$total" ] && [ "$total" -gt 0 ] || fail=1
 fi
 end=$(date +%s.%N)
 printf 'render-report-test: %s in %.1f s (chromium %s)\n' "$([ $fail -eq 0 ] && echo passed || echo FAILED)" \
