@@ -8,7 +8,8 @@
 
 namespace codelevel::report {
 
-// The paper's printed name of an algorithm id (ppo -> PPO, trpo-plus -> TRPO+); unknown ids as is.
+// The paper's printed name of an algorithm id (ppo -> PPO, trpo-plus -> TRPO+; common/
+// algorithm_id.h); any other id (a foreign implementation's cell) as is.
 std::string algo_display_name(std::string_view algo);
 
 // A value rounded to an integer as the paper prints it ("3292"; "-" for NaN; no "-0").
