@@ -4,6 +4,7 @@
 #include <limits>
 #include <string>
 
+#include <boost/math/distributions/non_central_t.hpp>
 #include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
 
@@ -25,6 +26,33 @@ double t_quantile(double p, double df) {
 double t_cdf(double x, double df) {
   if (!std::isfinite(df)) return boost::math::cdf(boost::math::normal(), x);
   return boost::math::cdf(boost::math::students_t(df), x);
+}
+
+// P(T > c) + P(T < -c) for T noncentral t with `df` degrees of freedom and noncentrality
+// `delta` >= 0 (the normal shifted by delta for infinite df): the exact power of the two-sided
+// level test with critical value c when the true difference is delta standard errors.
+double two_sided_power(double c, double df, double delta) {
+  if (!std::isfinite(df)) {
+    const boost::math::normal z;
+    return boost::math::cdf(boost::math::complement(z, c - delta)) +
+           boost::math::cdf(z, -c - delta);
+  }
+  if (delta == 0.0) return 2.0 * t_cdf(-c, df);
+  const boost::math::non_central_t t(df, delta);
+  return boost::math::cdf(boost::math::complement(t, c)) + boost::math::cdf(t, -c);
+}
+
+// The noncentrality delta >= 0 at which two_sided_power(c, df, delta) = power (it rises with
+// delta from alpha to 1): bisection to 1e-12 relative width.
+double delta_for_power(double c, double df, double power) {
+  double lo = 0.0, hi = c + t_quantile(power, df);  // the shifted-t value: a lower bound
+  while (two_sided_power(c, df, hi) < power) hi *= 2.0;
+  if (two_sided_power(c, df, lo) >= power) return 0.0;
+  while (hi - lo > 1e-12 * hi) {
+    const double mid = 0.5 * (lo + hi);
+    (two_sided_power(c, df, mid) < power ? lo : hi) = mid;
+  }
+  return hi;
 }
 
 void check_level(double level, const char* name) {
@@ -83,8 +111,7 @@ double welch_power_at(double effect, double se, double df, double alpha) {
   check_level(alpha, "alpha");
   if (se == 0.0) return effect != 0.0 ? 1.0 : alpha;
   const double c = t_quantile(1.0 - alpha / 2.0, df);
-  const double shift = std::abs(effect) / se;
-  return 1.0 - t_cdf(c - shift, df) + t_cdf(-c - shift, df);
+  return two_sided_power(c, df, std::abs(effect) / se);
 }
 
 WelchPower welch_power(const ArmSummary& a, const ArmSummary& b, double alpha, double power) {
@@ -114,7 +141,8 @@ WelchPower welch_power(const ArmSummary& a, const ArmSummary& b, double alpha, d
 double min_detectable_at(double se, double df, double alpha, double power) {
   check_level(alpha, "alpha");
   check_level(power, "power");
-  return (t_quantile(1.0 - alpha / 2.0, df) + t_quantile(power, df)) * se;
+  if (se == 0.0) return 0.0;
+  return delta_for_power(t_quantile(1.0 - alpha / 2.0, df), df, power) * se;
 }
 
 namespace {

@@ -7,12 +7,14 @@
 // se = sqrt(se2_a + se2_b) and the Welch-Satterthwaite df
 //   nu = se^4 / (se2_a^2 / df_a + se2_b^2 / df_b)
 // the level-alpha two-sided test has critical value c = t_{1-alpha/2, nu}; the CI of the
-// difference is diff +- c se; the power to detect a true difference e is (shifted-t
-// approximation, both tails)
-//   power(e) = 1 - T_nu(c - e/se) + T_nu(-c - e/se),
-// and the smallest difference detected with power p is (c + t_{p, nu}) se (the far tail
-// neglected, so the power there is at least p). Colas et al.'s type-II error
-// beta = T_nu(t_{1-alpha, nu} - e/se) is the one-sided version of the same approximation.
+// difference is diff +- c se; the power to detect a true difference e is the noncentral t's
+// (both tails; boost::math::non_central_t)
+//   power(e) = P(T'_{nu, delta} > c) + P(T'_{nu, delta} < -c),  delta = |e| / se,
+// exact for equal variances (pooled df) and the usual approximation for Welch's test (Welch df);
+// the normal shifted by delta for infinite nu. The smallest difference detected with power p is
+// delta_p se with power(delta_p se) = p (bisection), so the power there is p, not less. (Up to
+// 2026-12-24 it was the shifted-t approximation (c + t_{p, nu}) se of Colas et al., which at
+// small nu promises more power than the test has: 79.7% where it said 80%.)
 #pragma once
 
 #include <span>
@@ -52,8 +54,8 @@ struct WelchPower {
   double ci_lo = 0.0;           // diff - c se: lower end of the (1 - alpha) CI of the difference
   double ci_hi = 0.0;           // diff + c se
   double p_value = 0.0;         // two-sided p of "equal means" (1 if se = 0 and diff = 0, else 0)
-  double min_detectable = 0.0;  // (c + t_{power, df}) se: smallest difference detected with
-                                // the requested power, score units
+  double min_detectable = 0.0;  // smallest difference detected with the requested power
+                                // (noncentral t, header formula), score units
   double alpha = 0.0;           // test level
   double power = 0.0;           // the power min_detectable refers to
 };
@@ -63,12 +65,14 @@ struct WelchPower {
 WelchPower welch_power(const ArmSummary& a, const ArmSummary& b, double alpha, double power = 0.8);
 
 // The smallest difference the level-alpha two-sided test with standard error `se` and `df`
-// degrees of freedom detects with `power`: (t_{1-alpha/2, df} + t_{power, df}) se, score units.
-// Throws codelevel::InputError for invalid levels.
+// degrees of freedom detects with `power`: delta se with welch_power_at(delta se) = power (the
+// noncentral t's, header formula), score units; 0 if se = 0. Throws codelevel::InputError for
+// invalid levels.
 double min_detectable_at(double se, double df, double alpha, double power);
 
 // Power of the level-alpha two-sided test with standard error `se` and `df` degrees of freedom
-// to detect a true difference `effect` (header formula; 1 if se = 0 and effect != 0).
+// to detect a true difference `effect` (noncentral t, header formula; 1 if se = 0 and effect !=
+// 0).
 double welch_power_at(double effect, double se, double df, double alpha);
 
 // The fewest agents a new arm with per-agent standard deviation `sd` (score units) needs for its

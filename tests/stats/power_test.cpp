@@ -65,10 +65,14 @@ TEST(Power, KnownVariancesUseTheNormal) {
   EXPECT_TRUE(std::isinf(w.df));
   EXPECT_NEAR(w.critical, 1.959963984540054, 1e-12);
   EXPECT_NEAR(w.ci_lo, 10.0 - 2.0 * 1.959963984540054, 1e-9);
-  EXPECT_NEAR(w.min_detectable, (1.959963984540054 + 0.8416212335729143) * 2.0, 1e-9);
   EXPECT_NEAR(w.p_value, 5.733031437583878e-07, 1e-18);  // 2 (1 - Phi(5))
-  // At the smallest detectable difference the power is 0.8 plus the far tail Phi(-2c - z_0.8).
-  EXPECT_NEAR(welch_power_at(w.min_detectable, 2.0, kInf, 0.05), 0.8 + 9.6056e-07, 1e-10);
+  // The smallest detectable difference has power exactly 0.8, both tails counted: a little below
+  // (c + z_0.8) se, whose power is 0.8 plus the far tail Phi(-2c - z_0.8) = 9.6056e-07.
+  EXPECT_NEAR(welch_power_at(w.min_detectable, 2.0, kInf, 0.05), 0.8, 1e-10);
+  EXPECT_NEAR(welch_power_at((1.959963984540054 + 0.8416212335729143) * 2.0, 2.0, kInf, 0.05),
+              0.8 + 9.6056e-07, 1e-10);
+  EXPECT_LT(w.min_detectable, (1.959963984540054 + 0.8416212335729143) * 2.0);
+  EXPECT_GT(w.min_detectable, (1.959963984540054 + 0.8416212335729143) * 2.0 - 1e-5);
 }
 
 TEST(Power, SmallestDetectableDifferenceAtABonferroniLevel) {
@@ -90,7 +94,33 @@ TEST(Power, WelchSatterthwaiteDegreesOfFreedomAndTQuantiles) {
   const WelchPower v = welch_power({1.0, 1.0, 10.0, 11}, {0.0, 0.0, kInf, 0}, 0.05);
   EXPECT_NEAR(v.df, 10.0, 1e-12);
   EXPECT_NEAR(v.critical, 2.228139, 1e-6);
-  EXPECT_NEAR(v.min_detectable, 2.228139 + 0.879058, 1e-5);
+  // The noncentral t's delta with power 0.8 (mpmath, see NoncentralTPower...): 3.1099681, above
+  // the shifted-t 2.228139 + 0.879058 = 3.107197, whose power is only 0.7993.
+  EXPECT_NEAR(v.min_detectable, 3.1099681015776226, 1e-8);
+}
+
+// Oracle values computed independently with mpmath 1.3.0 at 30 digits (Python, no scipy here):
+// P(T' <= t) = integral over x in (0, inf) of Phi(t sqrt(x / nu) - delta) f_chi2(x; nu) dx
+// (mp.quad split at nu/4, nu, 4 nu), the central t quantile as the root of the same CDF at
+// delta = 0, power = 1 - P(T' <= c) + P(T' <= -c). The n = 17, d = 1 case is R's
+// power.t.test(n = 17, delta = 1) = 0.8070367 (Colas et al.'s seed count).
+TEST(Power, NoncentralTPowerMatchesNumericalIntegration) {
+  EXPECT_NEAR(welch_power_at(3.0, 1.0, 10.0, 0.05), 0.77140143535128861, 1e-9);
+  EXPECT_NEAR(welch_power_at(4.0, 1.0, 4.0, 0.05), 0.8432964389085798, 1e-9);
+  EXPECT_NEAR(welch_power_at(1.0, std::sqrt(2.0 / 17.0), 32.0, 0.05), 0.80703671514721985, 1e-9);
+  EXPECT_NEAR(min_detectable_at(1.0, 4.0, 0.05, 0.8), 3.7610595538250203, 1e-8);
+  EXPECT_NEAR(min_detectable_at(2.0, 10.0, 0.05, 0.8), 2.0 * 3.1099681015776226, 2e-8);
+}
+
+TEST(Power, PowerAtTheSmallestDetectableDifferenceIsThePromisedPower) {
+  // The shifted-t rule (c + t_{0.8}) se gave 0.7913 at 4 df and 0.7993 at 10 df (mpmath).
+  for (const double df : {2.0, 4.0, 10.0, 40.0, 1000.0}) {
+    for (const double alpha : {0.05, 0.05 / 8.0}) {
+      const double d = min_detectable_at(3.0, df, alpha, 0.8);
+      EXPECT_NEAR(welch_power_at(d, 3.0, df, alpha), 0.8, 1e-9) << df << " " << alpha;
+    }
+  }
+  EXPECT_EQ(min_detectable_at(0.0, 10.0, 0.05, 0.8), 0.0);
 }
 
 // Power of two equal arms of n agents with unit sd against an effect of `effect` sd.
@@ -117,8 +147,8 @@ TEST(Power, ZeroStandardErrorIsExact) {
 }
 
 TEST(Power, AgentsToDetectAgainstAKnownMean) {
-  // b known exactly: n must satisfy (t_{0.975,n-1} + t_{0.8,n-1}) / sqrt(n) <= 1 (sd 1, effect
-  // 1). n = 10: (2.2622 + 0.8834) / 3.1623 = 0.995; n = 9: (2.3060 + 0.8889) / 3 = 1.065.
+  // b known exactly: the one-sample t-test of n agents (sd 1, effect 1, noncentrality sqrt(n)).
+  // R's power.t.test(type = "one.sample", delta = 1): n = 10 0.8031, n = 9 0.7592.
   const ArmSummary known{0.0, 0.0, kInf, 0};
   EXPECT_EQ(agents_to_detect(1.0, 1.0, known, 0.05, 0.8), 10);
   EXPECT_EQ(agents_to_detect(-1.0, 1.0, known, 0.05, 0.8), 10);  // the sign does not matter
