@@ -1,5 +1,7 @@
 #include "report/explained_differences_section.h"
 
+#include "report/vocabulary.h"
+
 namespace codelevel::report {
 
 std::vector<doc::Block> explained_differences_section(const StudyReport& r) {

@@ -68,10 +68,6 @@ Verdict metric_verdict(const stats::StatCi& ours, double printed);
 // The metrics compared with a printed value (verdict not not_resolved).
 int metrics_compared(const std::vector<MetricRow>& metrics);
 
-// The table's "vs paper" text of a metric: "paper's value in our CI, -140 (-57.9%)", "ours lower,
-// -418 (-75.0%)"; the difference alone, or "-", when ours or the printed value is missing.
-std::string metric_comparison_text(const MetricRow& m);
-
 // One cell of the paper's contrast a - b against the paper's cell.
 struct ContrastPart {
   std::string algo;          // algorithm id
@@ -99,32 +95,5 @@ struct MetricDifference {
 // (ours or the paper's). `alpha` is the test's level.
 std::optional<MetricDifference> metric_difference(const MetricRow& row, const MetricCells& cells,
                                                   const stats::PaperTable& paper, double alpha);
-
-// "ACLI/Walker2d-v2: ours 139 [38, 442], paper 557 (printed without a CI): ours lower, -418
-// (-75.0%)".
-std::string metric_difference_text(const MetricDifference& d);
-
-// The metric's definition with both contrasts, ours and the paper's: "ACLI = max{|PPO - PPO-M|,
-// |TRPO+ - TRPO|}: ours max{139, 63}, the paper's max{557, 423} (from its printed means)".
-std::string metric_contrasts_text(const MetricDifference& d);
-
-// One cell of the contrast: "PPO: ours 3086 [2847, 3339] (n=48), paper 3292 [3157, 3426]: CIs
-// overlap, -206 (-6.3%); enters PPO - PPO-M with +".
-std::string contrast_part_text(const ContrastPart& p, const MetricDifference& d);
-
-// The Welch test of the contrast: "PPO - PPO-M: ours +139, the paper's +557: -418 [-806, -30]
-// (95% CI), Welch t-test p = 0.035 (the paper's standard errors from its CIs and 80 agents)".
-std::string contrast_test_text(const MetricDifference& d, const stats::PaperTable& paper);
-
-// The computed verdict, a short strong line naming the cells the difference comes from and their
-// verdicts ("ACLI/E: comes from PPO (-8, ours lower) and PPO-M (-1, ours lower)."), with nested
-// items: the arithmetic of the contrast, that neither cell's CI excludes the paper's (if so), that
-// ours attains its value at the other contrast (if so), and whether our contrast differs from the
-// paper's once its own uncertainty is counted, with the Bonferroni bound over the `compared`
-// metrics (min(1, p x compared), valid whichever of them are tested).
-doc::ListItem metric_difference_conclusion(const MetricDifference& d, int compared);
-
-// How the section reads the metrics' decompositions, one paragraph.
-std::string metric_differences_method(double alpha);
 
 }  // namespace codelevel::report

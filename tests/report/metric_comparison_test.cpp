@@ -11,6 +11,7 @@
 
 #include "common/error.h"
 #include "report/metric_comparison.h"
+#include "report/vocabulary.h"
 
 namespace codelevel::report {
 namespace {
