@@ -149,12 +149,12 @@ std::optional<Pending> performance_profile(const StudyReport& r, const fs::path&
   const std::string id = "performance_profile";
   write_file(dir / (id + ".dat"), data.str());
   std::ostringstream gp;
-  gp << svg_terminal(760, 480) << "set output " << gnuplot_quote(id + ".svg") << "\n";
+  gp << svg_terminal(672, 440) << "set output " << gnuplot_quote(id + ".svg") << "\n";
   gp << "set title "
      << gnuplot_quote("Performance profiles over " + std::to_string(a.envs.size()) + " tasks")
      << " noenhanced\n";
-  gp << "set xlabel 'normalised score {/Symbol t}'\nset ylabel 'fraction of agents with score > "
-        "{/Symbol t}'\nset grid\nset yrange [0:1]\nset autoscale xfix\n";
+  gp << "set encoding utf8\nset xlabel 'normalised score τ'\nset ylabel 'fraction of agents "
+        "with score > τ'\nset grid\nset yrange [0:1]\nset autoscale xfix\n";
   gp << "set key right top noenhanced\nset style fill transparent solid 0.2 noborder\nplot ";
   for (std::size_t i = 0; i < series.size(); ++i) {
     gp << (i ? ", \\\n     " : "") << gnuplot_quote(id + ".dat") << " index " << i

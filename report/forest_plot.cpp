@@ -24,6 +24,10 @@ const char* kPaper = "#d95f02";  // orange: the paper's
 constexpr int kWidth = 320;
 // Height of one row of a forest plot [SVG px].
 constexpr int kRowHeight = 24;
+// Space between two panels [SVG px]: the upper one's tick labels and the lower one's title.
+constexpr int kGap = 30;
+// Width of one character of a row label at the tick font (10 px Helvetica) [SVG px], generous.
+constexpr double kLabelCharWidth = 5.8;
 
 // A single-quoted gnuplot string.
 std::string gq(const std::string& s) {
@@ -103,18 +107,24 @@ std::string panel_script(const std::string& id, const std::vector<Panel>& panels
   int rows = 0;
   for (const Panel& p : panels) rows += static_cast<int>(p.rows.size());
   const int titles = panels.size() > 1 ? static_cast<int>(panels.size()) : 0;
-  const int height = 66 + 50 + kRowHeight * rows + 22 * titles + 18 * (panels.size() - 1);
+  const int height = 66 + 58 + kRowHeight * rows + 22 * titles + kGap * (panels.size() - 1);
   std::ostringstream gp;
   gp << "set terminal svg size " << kWidth << ',' << height
      << " dynamic enhanced font 'Helvetica,11' background rgb 'white'\n";
   gp << "set output " << gq(id + ".svg") << "\n";
   // Fractions of the canvas: the top 66 px hold the key (three rows), the bottom the x label.
-  const double top = 1.0 - 66.0 / height, bottom = 45.0 / height;
-  const double gap = 18.0 / height;
+  const double top = 1.0 - 66.0 / height, bottom = 52.0 / height;
+  const double gap = static_cast<double>(kGap) / height;
   gp << "set multiplot\n";
   gp << "set grid xtics lc rgb '#dddddd'\nset border 3\nset tics nomirror\nset ytics scale 0\n";
   gp << "set bars 0.6\nset tics font ',10'\n";
-  gp << "set lmargin at screen 0.30\nset rmargin at screen 0.96\n";
+  // The left margin holds the longest row label (with its " *").
+  std::size_t longest = 0;
+  for (const Panel& p : panels) {
+    for (const Row& r : p.rows) longest = std::max(longest, r.label.size() + (r.differs ? 2 : 0));
+  }
+  const double left = std::clamp((kLabelCharWidth * longest + 14.0) / kWidth, 0.2, 0.5);
+  gp << fmt::format("set lmargin at screen {:.3f}\nset rmargin at screen 0.96\n", left);
   // Each panel's height is proportional to its rows, titles above each of several panels.
   const double usable = top - bottom - gap * (panels.size() - 1);
   const double per_row = usable / (rows + titles * 22.0 / kRowHeight);
