@@ -148,9 +148,10 @@ TEST(ExplainedDifferences, ALinkedCellThatMovesTheScoreExplainsTheDifference) {
   EXPECT_NEAR(shared.welch->df, 6.0, 1e-9);
   EXPECT_NEAR(shared.welch->p_value, 0.0015474, 1e-6);
   EXPECT_FALSE(shared.moved);  // p < 0.05, but the table's own configuration
-  // Both arms s^2 = 8000/3 over 4 agents: se = sqrt(2 * 8000/12) = 36.515, df 6;
-  // (t_{0.975,6} + t_{0.8,6}) se = (2.4469 + 0.9057) * 36.515 = 122.4.
-  EXPECT_NEAR(shared.min_detectable, 122.4, 0.1);
+  // Both arms s^2 = 8000/3 over 4 agents: se = sqrt(2 * 8000/12) = 36.515, df 6; the noncentral
+  // t's delta with power 0.8 at t_{0.975,6} = 2.4469 is 3.36689 (mpmath numerical integration,
+  // as tests/stats/power_test.cpp), so 3.36689 * 36.515 = 122.94 (the shifted t gave 122.4).
+  EXPECT_NEAR(shared.min_detectable, 122.9416, 1e-3);
 
   const ExplainCell& variant = s.cells[1];
   EXPECT_EQ(variant.shared_runs, 0u);
@@ -181,7 +182,7 @@ TEST(ExplainedDifferences, ALinkedCellThatMovesTheScoreExplainsTheDifference) {
                     ". Against the paper's CI: ours higher, +500 (+17.9%). Shares 4 of its 4 "
                     "runs with the table's cell (its configuration). Against the table cell's "
                     "other agents, 3491 (n=4): -200 (-5.7%), Welch t-test p = 0.00155 (detects "
-                    "122 with 80% power).\n"));
+                    "123 with 80% power).\n"));
   EXPECT_TRUE(holds(md, "    - trpo/Walker2d-v2/push_terminal_observation=false: 3241 ["));
   EXPECT_TRUE(holds(md,
                     ". Against the paper's CI: ours higher, +450 (+16.1%). Against the table's "
