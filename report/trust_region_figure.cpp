@@ -24,6 +24,9 @@ namespace fs = std::filesystem;
 // Canvas of the figure [SVG px at 96 px/in]: a paper's text width (7 in), two rows of two panels.
 constexpr int kWidth = 672;
 constexpr int kHeight = 560;
+// Most agents per algorithm in the max-KL-vs-mean-KL scatter (the first by replicate): 80 agents
+// make a blot and a 1.5 MB SVG.
+constexpr std::size_t kScatterAgents = 20;
 
 // The diagnostics of `run` on `batch`.
 const std::vector<DiagnosticPoint>& diagnostics(const AgentRun& run, const std::string& batch) {
@@ -170,9 +173,10 @@ TrustRegionFigure write_trust_region_figure(const TrustRegionPanels& panels,
            << m.q1 << ' ' << m.q3 << ' ' << x.median << ' ' << x.q1 << ' ' << x.q3 << '\n';
     }
     b.diag = end_block();
-    data << "# " << s.algo << ": mean KL, max KL of every agent and diagnostics iteration\n";
-    for (const AgentRun* a : s.agents) {
-      for (const DiagnosticPoint& p : diagnostics(*a, panels.batch)) {
+    data << "# " << s.algo << ": mean KL, max KL of the first " << kScatterAgents
+         << " agents at every diagnostics iteration\n";
+    for (std::size_t k = 0; k < std::min(s.agents.size(), kScatterAgents); ++k) {
+      for (const DiagnosticPoint& p : diagnostics(*s.agents[k], panels.batch)) {
         if (p.mean_kl > 0 && p.max_kl > 0) data << p.mean_kl << ' ' << p.max_kl << '\n';
       }
     }
@@ -212,7 +216,8 @@ TrustRegionFigure write_trust_region_figure(const TrustRegionPanels& panels,
       for (const auto& [rb, db] : blocks[k].shown) {
         sep();
         p << file << " index " << (reward ? rb : db) << " using 1:" << agent_col
-          << " with lines lw 0.8 lc rgb " << gnuplot_quote(translucent(c, 150)) << " notitle";
+          << " with lines lw 0.8 lc rgb " << gnuplot_quote(translucent(c, reward ? 110 : 150))
+          << " notitle";
       }
     }
     for (std::size_t k = 0; k < panels.series.size(); ++k) {
@@ -338,9 +343,10 @@ TrustRegionFigure write_trust_region_figure(const TrustRegionPanels& panels,
                   "return per iteration. The other panels are measured on the {} batch "
                   "after the policy step, {}. They show the "
                   "max probability ratio (log scale), the mean KL(old||new) and the max KL "
-                  "against the mean KL (log-log, every agent and diagnostics iteration).{} "
+                  "against the mean KL (log-log; every diagnostics iteration of at most {} agents "
+                  "per algorithm, the first by replicate).{} "
                   "The paper measured every 25 steps.",
-                  shown, score_name, panels.batch, every, bounds),
+                  shown, score_name, panels.batch, every, kScatterAgents, bounds),
       (fs::path(dir) / (id + ".svg")).string(), false};
   return TrustRegionFigure{f, id + ".gp"};
 }
