@@ -179,7 +179,7 @@ TEST(ReportCli, OutDirHoldsEveryFormatAndTheFigures) {
   for (const char* f : {"report.md", "report.tex", "table.tex", "table.csv", "report.html",
                         "figures/learning_Hopper-v2.gp", "figures/learning_Hopper-v2.dat",
                         "figures/trust_region_Hopper-v2_train.gp",
-                        "figures/trust_region_Walker2d-v2_heldout_diag.dat"}) {
+                        "figures/trust_region_Walker2d-v2_heldout.dat"}) {
     EXPECT_TRUE(fs::exists(out + "/" + f)) << f;
   }
   const std::string html = testing::read_text(out + "/report.html");
