@@ -157,7 +157,8 @@ AttributionFigure pareto(const AttributionAnalysis& a, const AttributionTask& t,
                       " score, episode return)")
      << " noenhanced\nset grid xtics lc rgb '#dddddd'\nset border 3\nset tics nomirror\n"
      << "set ytics scale 0 font ',10' noenhanced\nset key bottom right noenhanced font ',11'\n"
-     << "set style fill solid 0.85 noborder\nset lmargin at screen 0.5\nset rmargin at screen "
+     << "set style fill solid 0.85 noborder\nset style textbox opaque noborder margins 1,1\n"
+     << "set lmargin at screen 0.5\nset rmargin at screen "
         "0.97\n"
      << fmt::format("set yrange [{}:0.4]\nset xrange [0:*]\n", n + 0.6)
      << "set offsets 0, graph 0.1, 0, 0\n";
@@ -171,7 +172,7 @@ AttributionFigure pareto(const AttributionAnalysis& a, const AttributionTask& t,
      << " using ($2/2):1:(0):2:($1-0.4):($1+0.4):4:ytic(3) with boxxyerror lc rgb variable "
         "notitle, \\\n     "
      << gnuplot_quote(id + ".dat")
-     << " using 2:1:5 with labels left offset 0.4,0 font ',10' notitle, \\\n     "
+     << " using 2:1:5 with labels left offset 0.4,0 boxed font ',10' notitle, \\\n     "
      << gnuplot_quote(id + ".dat") << " using (" << fmt::format("{:.17g}", fx.simultaneous_margin)
      << "):1 with points ps 0 notitle, \\\n"
      << "     keyentry with lines dt 2 lc rgb 'black' lw 1.5 title 'margin (CI half-width)', \\\n"
