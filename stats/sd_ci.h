@@ -37,20 +37,21 @@ struct SdCi {
 };
 
 // The kurtosis estimate (SdCi::kurtosis) at and above which Bonett's interval is measured to fall
-// below its level. On the shipped Table 2/3 cells (bench/interval_coverage/RESULTS.md, 2000 data
-// sets each, nominal 0.95) the cells with an estimate below 6 (1.8-4.6) cover 0.916-0.954, and the
-// two at 9.4 and 10.9 (PPO-NoClip Hopper-v2 and Humanoid-v2) cover 0.802 and 0.868; on synthetic
-// data (tests/stats/sd_ci_test.cpp) kurtosis 3 (normal) covers 0.94-0.95, 6 (Laplace) 0.92,
-// 8.3-9 (t(5), lognormal(0, 0.5), a 9:1 normal scale mixture) 0.85-0.91. A bootstrap-t on log s^2
-// does not repair the shipped cells (0.789 and 0.904, the latter 5 times as wide): their misses
-// are data sets that drew none of the one or two extreme agents, and no interval formed from such
-// a sample knows of them.
-inline constexpr double kBonettHeavyTailKurtosis = 6.0;
+// below its level. On the shipped Table 2/3 cells under the three score definitions (45 cells,
+// bench/interval_coverage/RESULTS.md, 2000 data sets each, nominal 0.95) the 28 with an estimate
+// below 5 cover 0.903-0.954, and the 17 at 5 or more (5.0-49.3) cover 0.612-0.941 (final5: the
+// two PPO-NoClip cells at 9.4 and 10.9 cover 0.802 and 0.868). On synthetic data
+// (tests/stats/sd_ci_test.cpp) kurtosis 3 (normal) covers 0.94-0.95, 6 (Laplace) 0.92, 8.3-9
+// (t(5), lognormal(0, 0.5), a 9:1 normal scale mixture) 0.85-0.91. A bootstrap-t on log s^2 does
+// not repair the PPO-NoClip cells (0.789 and 0.904, the latter 5 times as wide): their misses are
+// data sets that drew none of the one or two extreme agents, and no interval formed from such a
+// sample knows of them.
+inline constexpr double kBonettHeavyTailKurtosis = 5.0;
 
 // The measured coverage of Bonett's interval on the shipped cells at or above
 // kBonettHeavyTailKurtosis (the lowest and highest of them, nominal 0.95).
-inline constexpr double kBonettHeavyTailCoverageLow = 0.802;
-inline constexpr double kBonettHeavyTailCoverageHigh = 0.868;
+inline constexpr double kBonettHeavyTailCoverageLow = 0.612;
+inline constexpr double kBonettHeavyTailCoverageHigh = 0.941;
 
 // Whether `ci` came from a sample whose kurtosis estimate is at least kBonettHeavyTailKurtosis,
 // where the interval's coverage is measured below its level (false for s = 0, kurtosis NaN).
