@@ -8,6 +8,7 @@
 #include "report/text_format.h"
 #include "report/vocabulary.h"
 #include "stats/bootstrap.h"
+#include "stats/sd_ci.h"
 
 namespace codelevel::report {
 
@@ -26,6 +27,11 @@ std::string spread_verdict_text(Verdict v) {
       break;
   }
   return "not resolved";
+}
+
+// Whether an estimate's sample is heavy-tailed enough that its CI is measured below its level.
+bool below_level(const SpreadEstimate& e) {
+  return stats::bonett_below_level(stats::SdCi{.kurtosis = e.kurtosis});
 }
 
 }  // namespace
@@ -69,10 +75,13 @@ std::vector<std::vector<std::string>> score_spread_rows(const StudyReport& r) {
     if (it == r.spreads.end()) continue;
     std::vector<std::string> cells = {t.row->label, d.envs[t.env], fmt_int(it->paper_sd_bound)};
     for (const auto& est : it->ours) {
-      cells.push_back(est ? fmt::format("{} (n={}), {}",
-                                        fmt_mean_ci(est->sd.value, est->sd.lo, est->sd.hi), est->n,
-                                        spread_verdict_text(est->verdict))
-                          : "-");
+      cells.push_back(
+          est ? fmt::format("{} (n={}), {}{}", fmt_mean_ci(est->sd.value, est->sd.lo, est->sd.hi),
+                            est->n, spread_verdict_text(est->verdict),
+                            below_level(*est) ? fmt::format("; kurtosis {:.1f}: CI below its level",
+                                                            est->kurtosis)
+                                              : "")
+              : "-");
     }
     cells.push_back(it->agents_at_our_sd ? fmt_int(*it->agents_at_our_sd) : "-");
     rows.push_back(std::move(cells));
@@ -120,6 +129,18 @@ std::vector<doc::Block> score_spread_section(const StudyReport& r) {
   s.blocks.push_back(
       doc::text_table("score-spread", score_spread_columns(r), score_spread_rows(r)));
   s.blocks.push_back(doc::Paragraph{score_spread_counts(r)});
+  const bool flagged = std::any_of(r.spreads.begin(), r.spreads.end(), [](const SpreadCell& c) {
+    return std::any_of(c.ours.begin(), c.ours.end(),
+                       [](const auto& e) { return e && below_level(*e); });
+  });
+  if (flagged) {
+    s.blocks.push_back(doc::Paragraph{fmt::format(
+        "A cell marked \"CI below its level\" has a kurtosis estimate of at least {:g}. On the "
+        "shipped cells with such kurtosis Bonett's CI covered {:.2f}-{:.2f} at nominal 0.95 "
+        "(BENCHMARKS.md, interval coverage). Its verdict is not at the stated level.",
+        stats::kBonettHeavyTailKurtosis, stats::kBonettHeavyTailCoverageLow,
+        stats::kBonettHeavyTailCoverageHigh)});
+  }
   return {std::move(s)};
 }
 

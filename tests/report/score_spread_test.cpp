@@ -163,5 +163,28 @@ TEST(ScoreSpread, RenderedInMarkdownAndHtml) {
   EXPECT_EQ(render_markdown(off->report).find("## Spread between agents"), std::string::npos);
 }
 
+TEST(ScoreSpread, HeavyTailedCellsAreMarkedBelowTheirLevel) {
+  // The synthetic cells have kurtosis 1.64 (above): nothing is marked. A cell whose estimate is
+  // at stats::kBonettHeavyTailKurtosis or more is marked beside its sd, and a note says why.
+  const std::string toml = testing::with_scores_aggregate(testing::synth_study_toml());
+  auto b = testing::build_synthetic_report("spread-heavy", toml, [&](testing::SyntheticStore& st) {
+    testing::fill_synth(st, testing::paper_mean, nullptr, toml);
+  });
+  const std::string plain = render_markdown(b->report);
+  EXPECT_EQ(plain.find("CI below its level"), std::string::npos) << plain;
+  ASSERT_TRUE(b->report.spreads[0].ours[0]);
+  b->report.spreads[0].ours[0]->kurtosis = 9.4;
+  const std::string md = render_markdown(b->report);
+  EXPECT_NE(md.find("| PPO | Walker2d-v2 | 614 | 52 [20, 267] (n=4), below; kurtosis 9.4: CI below "
+                    "its level |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("A cell marked \"CI below its level\" has a kurtosis estimate of at least 5. "
+                    "On the shipped cells with such kurtosis Bonett's CI covered 0.61-0.94 at "
+                    "nominal 0.95"),
+            std::string::npos)
+      << md;
+}
+
 }  // namespace
 }  // namespace codelevel::report
