@@ -119,8 +119,9 @@ std::optional<Pending> learning_curves(const StudyReport& r, const EnvCurves& cu
       id, "Learning curves, " + env,
       fmt::format("Mean over agents of each iteration's mean episode return against env "
                   "steps (iterations where no episode finished are skipped per agent), "
-                  "with a {:g}% {} bootstrap band ({} resamples, seed {}) at about {} "
-                  "points per curve.",
+                  "with a pointwise {:g}% {} bootstrap band ({} resamples, seed {}) at about {} "
+                  "points per curve. Pointwise: each point's interval alone, not the whole "
+                  "curve at once.",
                   r.options.bootstrap.confidence * 100,
                   stats::ci_method_name(r.options.bootstrap.method), r.options.bootstrap.resamples,
                   r.options.bootstrap.seed, r.options.max_curve_points),
@@ -170,14 +171,16 @@ std::optional<Pending> performance_profile(const StudyReport& r, const fs::path&
     norm += (t ? "; " : "") + a.envs[t] + ": random " + fmt_int(a.random[t]) + ", reference " +
             fmt_int(a.one[t]);
   }
-  Figure f{id, "Performance profiles (rliable)",
-           fmt::format("For each threshold tau, the mean over tasks of each task's fraction of "
-                       "agents whose normalised {} score exceeds tau. The band is a {:g}% "
-                       "stratified bootstrap ({} resamples, agents resampled within each task). "
-                       "Normalised score = (score - random) / (reference - random) ({}).",
-                       stats::score_name(r.options.score), r.options.bootstrap.confidence * 100,
-                       a.profile_resamples, norm),
-           (dir / (id + ".svg")).string(), false};
+  Figure f{
+      id, "Performance profiles (rliable)",
+      fmt::format("For each threshold tau, the mean over tasks of each task's fraction of "
+                  "agents whose normalised {} score exceeds tau. The band is a pointwise {:g}% "
+                  "stratified bootstrap ({} resamples, agents resampled within each task): "
+                  "each threshold's interval alone, not the whole profile at once. "
+                  "Normalised score = (score - random) / (reference - random) ({}).",
+                  stats::score_name(r.options.score), r.options.bootstrap.confidence * 100,
+                  a.profile_resamples, norm),
+      (dir / (id + ".svg")).string(), false};
   return Pending{f, id + ".gp"};
 }
 
