@@ -24,6 +24,7 @@
 #include "report/report_document.h"
 #include "report/study_report.h"
 #include "report/table_render.h"
+#include "report/vocabulary.h"
 #include "results/study_results.h"
 
 namespace po = boost::program_options;
@@ -232,7 +233,7 @@ int run_report(const Args& args) {
       }
     }
     if (want) write_text(dir / "report.html", report::render_html(rep, figs ? &*figs : nullptr));
-    std::cerr << "report: " << rep.summary_line() << "\n";
+    std::cerr << "report: " << report::summary_line(rep) << "\n";
   }
   if (vm.count("check")) {
     const int status = report::check_exit_status(rep.checks());

@@ -12,6 +12,7 @@
 #include "common/error.h"
 #include "report/run_config.h"
 #include "report/text_format.h"
+#include "report/vocabulary.h"
 #include "results/registered_studies.h"
 #include "stats/power.h"
 

@@ -21,10 +21,6 @@ enum class Verdict {
   not_resolved,  // no CI to compare (reason in PaperComparison::reason)
 };
 
-// The verdict's text ("CIs overlap", "ours higher", "ours lower", "not resolved"; its words are
-// in report/vocabulary.cpp).
-std::string verdict_text(Verdict v);
-
 // The verdict's id for CSV and HTML classes ("overlap", "higher", "lower", "unresolved").
 std::string verdict_id(Verdict v);
 
@@ -46,18 +42,6 @@ PaperComparison compare_with_paper(double mean, double lo, double hi,
 // difference of the means.
 PaperComparison unresolved_comparison(double mean, const stats::PaperCell& paper,
                                       const std::string& reason);
-
-// The verdict with its reason and the difference: "ours higher, +358 (+12.8%)", "not resolved
-// (fewer than 2 agents), +287 (+11.4%)" (words in report/vocabulary.cpp).
-std::string comparison_text(const PaperComparison& c);
-
-// The paper's printed cell: "mean [lo, hi]", or "mean" where it prints no CI (vocabulary.cpp).
-std::string paper_cell_text(const stats::PaperCell& paper);
-
-// A printed AAI/ACLI value ("-" if none), with the value recomputed from the paper's own means
-// when the printed one disagrees with them: "421 (recomputed 423)" (vocabulary.cpp).
-std::string paper_metric_text(std::optional<double> printed, bool misprinted,
-                              std::optional<double> recomputed);
 
 // A cell summary against the paper's cell: compare_with_paper on its CI, else not resolved
 // ("excluded: a diverged run", "fewer than 2 agents"); absent if the cell has neither a mean nor

@@ -70,10 +70,6 @@ struct TableCell {
   std::size_t summary = 0;        // index into StudyReport::summaries
 };
 
-// The header of the table's first column ("Step" or "Cell"; its words are in
-// report/vocabulary.cpp, which declares it too).
-std::string row_header_label(const Study& study);
-
 // Why a claim has its verdict.
 enum class ClaimReason {
   none,                   // no reason (a claim without the inputs it names)
@@ -183,9 +179,6 @@ struct StudyReport {
 
   // Every cell of the table with a summary, row by row and env by env within a row.
   std::vector<TableCell> table_cells() const;
-  // The one-line agreement summary: report/vocabulary.h's summary_line(*this), kept as a member
-  // for the callers that do not include the vocabulary.
-  std::string summary_line() const;
   // The regression checks computed (paper, then reference store), for check_exit_status.
   std::vector<const RegressionCheck*> checks() const;
   // The metric row of `metric` on `env`, or nullptr.

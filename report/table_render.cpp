@@ -9,6 +9,7 @@
 #include "report/report_document.h"
 #include "report/results_data_table.h"
 #include "report/text_format.h"
+#include "report/vocabulary.h"
 
 namespace codelevel::report {
 
@@ -233,7 +234,7 @@ std::string render_latex(const StudyReport& r) {
 
   o << "\n\\begin{table}[t]\n\\centering\n\\caption{Study " << tex_escape(d.name)
     << " against the paper: the paper's value and ours minus the paper's. "
-    << tex_escape(r.summary_line()) << "}\n{\\begin{sc}\n\\begin{tabular}{@{}l";
+    << tex_escape(summary_line(r)) << "}\n{\\begin{sc}\n\\begin{tabular}{@{}l";
   for (std::size_t i = 0; i < cols; ++i) o << "cc";
   o << "@{}}\n\\toprule\n";
   for (const std::string& env : d.envs) o << " & \\multicolumn{2}{c}{" << tex_escape(env) << "}";

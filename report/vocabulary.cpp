@@ -448,8 +448,6 @@ std::string summary_line(const StudyReport& r) {
   return s + ".";
 }
 
-std::string StudyReport::summary_line() const { return report::summary_line(*this); }
-
 std::string metrics_line(const StudyReport& r) {
   const int compared = metrics_compared(r.metrics);
   if (compared == 0) return "";

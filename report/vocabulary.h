@@ -3,6 +3,7 @@
 // typed values; the section builders turn them into text with these functions.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "report/document.h"
@@ -23,8 +24,20 @@ std::string claim_reason_text(ClaimReason reason);
 // The numbers behind a claim's verdict, or the cells it lacks ("PPO 1 [0, 2] vs ...").
 std::string claim_detail_text(const ClaimCheck& claim);
 
-// verdict_text, comparison_text, paper_cell_text and paper_metric_text are declared in
-// report/paper_comparison.h (for the callers that do not include this file) and written here.
+// The verdict's text ("CIs overlap", "ours higher", "ours lower", "not resolved").
+std::string verdict_text(Verdict v);
+
+// The verdict with its reason and the difference: "ours higher, +358 (+12.8%)", "not resolved
+// (fewer than 2 agents), +287 (+11.4%)".
+std::string comparison_text(const PaperComparison& c);
+
+// The paper's printed cell: "mean [lo, hi]", or "mean" where it prints no CI.
+std::string paper_cell_text(const stats::PaperCell& paper);
+
+// A printed AAI/ACLI value ("-" if none), with the value recomputed from the paper's own means
+// when the printed one disagrees with them: "421 (recomputed 423)".
+std::string paper_metric_text(std::optional<double> printed, bool misprinted,
+                              std::optional<double> recomputed);
 
 // "0.98 [0.95, 1.00]" in `format` (a fmt spec such as "{:.2f}"), the value alone without a CI,
 // "-" without agents.

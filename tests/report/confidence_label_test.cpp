@@ -12,6 +12,7 @@
 #include "report/score_definitions_section.h"
 #include "report/standing_section.h"
 #include "report/study_report.h"
+#include "report/vocabulary.h"
 
 namespace codelevel::report {
 namespace {
@@ -30,7 +31,7 @@ std::unique_ptr<testing::BuiltReport> report_at(const std::string& tag, double c
 
 TEST(ConfidenceLabel, NinetyPercentIsPrintedAsNinetyAndThePapersStaysNinetyFive) {
   const auto b = report_at("confidence-90", 0.90);
-  const std::string summary = b->report.summary_line();
+  const std::string summary = summary_line(b->report);
   EXPECT_NE(summary.find("(our 90% CIs and the paper's 95% CIs overlap)"), std::string::npos)
       << summary;
   EXPECT_NE(score_definitions_intro(b->report).find("mean [90% CI] (n)"), std::string::npos)
@@ -41,9 +42,9 @@ TEST(ConfidenceLabel, NinetyPercentIsPrintedAsNinetyAndThePapersStaysNinetyFive)
 
 TEST(ConfidenceLabel, TheDefaultKeepsTheCommittedText) {
   const auto b = report_at("confidence-95", 0.95);
-  EXPECT_NE(b->report.summary_line().find("cells consistent with the paper (95% CIs overlap)"),
+  EXPECT_NE(summary_line(b->report).find("cells consistent with the paper (95% CIs overlap)"),
             std::string::npos)
-      << b->report.summary_line();
+      << summary_line(b->report);
   EXPECT_NE(score_definitions_intro(b->report).find("mean [95% CI] (n)"), std::string::npos);
 }
 
