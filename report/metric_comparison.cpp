@@ -25,6 +25,50 @@ std::array<std::pair<std::string, std::string>, 2> metric_contrasts(const std::s
   throw InputError("report: unknown metric '" + metric + "' (expected aai or acli)");
 }
 
+const stats::ArmSummary& MetricArms::of(const std::string& algo) const {
+  if (algo == "ppo") return ppo;
+  if (algo == "ppo-m") return ppo_m;
+  if (algo == "trpo") return trpo;
+  if (algo == "trpo-plus") return trpo_plus;
+  throw InputError("report: unknown algorithm '" + algo + "' in a metric's cells");
+}
+
+MetricVsPaper metric_vs_paper(const std::string& metric, const MetricArms& ours,
+                              const MetricArms& paper, double confidence) {
+  if (!(confidence > 0.0 && confidence < 1.0)) {
+    throw InputError("report: the metric test's confidence must lie in (0, 1)");
+  }
+  const auto contrasts = metric_contrasts(metric);
+  const double alpha = 1.0 - stats::sidak_level(confidence, 2);
+  MetricVsPaper t;
+  t.confidence = confidence;
+  for (int i = 0; i < 2; ++i) {
+    const auto& [a, b] = contrasts[i];
+    const stats::WelchPower w =
+        stats::welch_power(stats::contrast_arm(ours.of(a), ours.of(b)),
+                           stats::contrast_arm(paper.of(a), paper.of(b)), alpha);
+    ContrastVsPaper& c = t.contrasts[i];
+    c.ours = ours.of(a).mean - ours.of(b).mean;
+    c.paper = paper.of(a).mean - paper.of(b).mean;
+    c.orientation = c.paper < 0.0 ? -1 : 1;
+    c.diff = c.orientation * w.diff;
+    c.lo = c.orientation > 0 ? w.ci_lo : -w.ci_hi;
+    c.hi = c.orientation > 0 ? w.ci_hi : -w.ci_lo;
+    c.se = w.se;
+    c.df = w.df;
+  }
+  t.lo = std::min(t.contrasts[0].lo, t.contrasts[1].lo);
+  t.hi = std::max(t.contrasts[0].hi, t.contrasts[1].hi);
+  return t;
+}
+
+Verdict metric_vs_paper_verdict(const MetricVsPaper& t) {
+  if (!std::isfinite(t.lo) || !std::isfinite(t.hi)) return Verdict::not_resolved;
+  if (t.lo > 0.0) return Verdict::higher;
+  if (t.hi < 0.0) return Verdict::lower;
+  return Verdict::overlap;
+}
+
 Verdict metric_verdict(const stats::StatCi& ours, double printed) {
   if (!std::isfinite(ours.lo) || !std::isfinite(ours.hi) || !std::isfinite(printed)) {
     return Verdict::not_resolved;

@@ -1,6 +1,9 @@
-// AAI and ACLI (stats/aai_acli.h) against the paper's printed values. The paper prints a point
-// value for each, no CI, so a metric is consistent with the paper when that value lies inside our
-// bootstrap CI. A printed value outside our CI is decomposed into the cells it is made of: each
+// AAI and ACLI (stats/aai_acli.h) against the paper's. The paper prints a point value for each,
+// no CI, but its cells' CIs give the sampling error of its value. The verdict tests our metric
+// minus the paper's (metric_vs_paper): both sides' errors count, so a paper drawn from our own
+// distribution is called different in at most 1 - confidence of data sets (the printed value
+// against our CI alone was wrong in 6.4-6.6% on Humanoid-v2 at 95%; bench/interval_coverage).
+// A metric called different is decomposed into the cells it is made of: each
 // metric is the larger of two absolute contrasts (ACLI: |PPO - PPO-M| and |TRPO+ - TRPO|), so the
 // paper's value is one contrast a - b of its printed means, and the same contrast of ours differs
 // from it by a's difference to the paper minus b's. Each cell's own verdict against the paper's CI
@@ -26,6 +29,52 @@
 
 namespace codelevel::report {
 
+// One contrast a - b of a metric, ours minus the paper's, oriented by the paper's sign.
+struct ContrastVsPaper {
+  double ours = 0.0;    // our a - b, score units
+  double paper = 0.0;   // the paper's a - b from its printed means, score units
+  int orientation = 1;  // sign of the paper's a - b (+1 on 0): |c| = orientation * c there
+  double diff = 0.0;    // orientation * (ours - paper): our |a - b| minus the paper's when
+                        // ours has the paper's sign, score units
+  double lo = 0.0;      // lower end of diff's Welch interval (four arms), score units
+  double hi = 0.0;      // upper end, score units
+  double se = 0.0;      // standard error of diff, score units
+  double df = 0.0;      // Welch-Satterthwaite degrees of freedom (dimensionless)
+};
+
+// Our metric minus the paper's: the projection of its two contrasts' difference intervals.
+// M = max(|c1|, |c2|) of ours minus that of the paper's lies between the smaller and the larger
+// of the differences |c_i| ours minus the paper's (with j the paper's maximum, M_o - M_p >=
+// |c_j|_o - |c_j|_p; with k ours, M_o - M_p <= |c_k|_o - |c_k|_p). So [min lo_i, max hi_i]
+// holds the metric's difference when both contrast intervals, each at sqrt(confidence) (Sidak),
+// hold theirs.
+struct MetricVsPaper {
+  std::array<ContrastVsPaper, 2> contrasts;  // in metric_contrasts order
+  double lo = 0.0;                           // min of the contrasts' lo, score units
+  double hi = 0.0;                           // max of the contrasts' hi, score units
+  double confidence = 0.0;  // simultaneous level of the two intervals (each sqrt of it)
+};
+
+// The four cells of a metric as Welch arms (stats/power.h), ours or the paper's.
+struct MetricArms {
+  stats::ArmSummary ppo, ppo_m, trpo, trpo_plus;
+
+  // The arm of algorithm `algo` ("ppo", "ppo-m", "trpo", "trpo-plus"); throws
+  // codelevel::InputError for another id.
+  const stats::ArmSummary& of(const std::string& algo) const;
+};
+
+// Our metric `metric` ("aai"/"acli") minus the paper's, each contrast's difference a Welch
+// interval at sqrt(confidence) with the four arms ours a, b and the paper's a, b (the paper's
+// from its CIs, stats::paper_cell_arm). Throws codelevel::InputError for another metric id,
+// confidence outside (0, 1) or a non-finite arm.
+MetricVsPaper metric_vs_paper(const std::string& metric, const MetricArms& ours,
+                              const MetricArms& paper, double confidence);
+
+// The verdict of metric_vs_paper: higher if lo > 0, lower if hi < 0, overlap otherwise;
+// not_resolved if an end is not finite.
+Verdict metric_vs_paper_verdict(const MetricVsPaper& t);
+
 // AAI or ACLI of one env: ours with CI, the paper's printed and recomputed values.
 struct MetricRow {
   std::string metric;                 // "aai" or "acli"
@@ -37,9 +86,10 @@ struct MetricRow {
   std::optional<double> paper_recomputed;             // from the paper's printed (rounded) means
   bool paper_misprinted = false;                      // printed and recomputed differ by 1 or more
   std::optional<double> diff;                         // ours minus the paper's printed value
-  std::optional<double> rel_diff;  // diff / |paper printed| (absent if printed is 0)
-  // The printed value against our CI: overlap if it lies inside it, higher if our CI lies above
-  // it, lower if below; not_resolved without both (or with a non-finite end).
+  std::optional<double> rel_diff;         // diff / |paper printed| (absent if printed is 0)
+  std::optional<MetricVsPaper> vs_paper;  // our metric minus the paper's, from the four cells
+  // metric_vs_paper_verdict of vs_paper: overlap (consistent), higher, lower; not_resolved
+  // without ours, a printed value and the paper's four cells.
   Verdict verdict = Verdict::not_resolved;
 };
 
@@ -62,7 +112,8 @@ struct MetricCells {
 // another metric id.
 std::array<std::pair<std::string, std::string>, 2> metric_contrasts(const std::string& metric);
 
-// The printed value against our CI (MetricRow::verdict).
+// A point value against a CI: overlap if inside it, higher if the CI lies above it, lower if
+// below; not_resolved with a non-finite end (the spread section's sd against the paper's bound).
 Verdict metric_verdict(const stats::StatCi& ours, double printed);
 
 // The metrics compared with a printed value (verdict not not_resolved).
@@ -76,7 +127,7 @@ struct ContrastPart {
   PaperComparison vs_paper;  // against the paper's cell (its CI)
 };
 
-// A metric whose printed value lies outside our CI, decomposed into its cells.
+// A metric whose test against the paper's finds a difference, decomposed into its cells.
 struct MetricDifference {
   MetricRow row;  // the metric (ours, printed value, verdict ours higher or lower)
   // The metric's two contrasts |a - b|, as metric_contrasts orders them: ours and the paper's

@@ -156,7 +156,18 @@ std::map<std::string, std::optional<stats::AaiAcliProjection>> build_metrics(Stu
       if (row.ours && row.paper_printed) {
         row.diff = row.ours->value - *row.paper_printed;
         if (*row.paper_printed != 0.0) row.rel_diff = *row.diff / std::abs(*row.paper_printed);
-        row.verdict = metric_verdict(*row.ours, *row.paper_printed);
+        if (paper_means) {
+          const auto arms = [&](auto arm) {
+            return MetricArms{arm("ppo"), arm("ppo-m"), arm("trpo"), arm("trpo-plus")};
+          };
+          const MetricArms ours =
+              arms([&](const char* a) { return stats::arm_from_sample(c.of(a)->scores); });
+          const MetricArms paper = arms([&](const char* a) {
+            return stats::paper_cell_arm(*r.paper, r.paper->cell(a, env));
+          });
+          row.vs_paper = metric_vs_paper(metric, ours, paper, confidence);
+          row.verdict = metric_vs_paper_verdict(*row.vs_paper);
+        }
         const double alpha = 1.0 - r.options.bootstrap.confidence;
         if (auto d = metric_difference(row, c, *r.paper, alpha)) {
           r.metric_differences.push_back(std::move(*d));

@@ -462,10 +462,14 @@ std::string metrics_line(const StudyReport& r) {
     names += (names.empty() ? "" : "/") + metric_display_name(m);
   }
   return fmt::format(
-      "{}: {}/{} of the paper's printed values inside our {:g}% CIs (the paper prints them without "
-      "a CI); {} ours higher, {} ours lower. Each of these CIs projects Welch intervals of the "
-      "metric's two contrasts, each at {:.1f}%; a bootstrap of the maximum under-covers.",
+      "{}: {}/{} consistent with the paper's at {:g}%; {} ours higher, {} ours lower. Each "
+      "verdict tests ours minus the paper's, counting both sides' sampling error. It projects "
+      "Welch intervals of the two contrasts' differences (ours minus the paper's, each at "
+      "{:.1f}%; the paper's standard errors from its cells' CIs). Each of our CIs projects Welch "
+      "intervals of the metric's two contrasts, each at {:.1f}%; a bootstrap of the maximum "
+      "under-covers.",
       names, inside, compared, r.options.bootstrap.confidence * 100.0, above, below,
+      std::sqrt(r.options.bootstrap.confidence) * 100.0,
       std::sqrt(r.options.bootstrap.confidence) * 100.0);
 }
 
@@ -508,7 +512,7 @@ std::string metric_comparison_text(const MetricRow& m) {
   if (!m.diff) return "-";
   switch (m.verdict) {
     case Verdict::overlap:
-      return "paper's value in our CI, " + diff_text(m);
+      return "consistent with the paper's, " + diff_text(m);
     case Verdict::higher:
     case Verdict::lower:
       return verdict_text(m.verdict) + ", " + diff_text(m);
@@ -591,10 +595,11 @@ doc::ListItem metric_difference_conclusion(const MetricDifference& d, int compar
 
 std::string metric_differences_method(double alpha) {
   return fmt::format(
-      "Each AAI or ACLI whose printed value lies outside our {0:g}% CI is decomposed below (the "
-      "paper prints these without a CI). Each is the larger of two absolute contrasts of cell "
-      "means, and the paper's value is one of them, a - b. The same contrast of ours differs from "
-      "it by a's difference to the paper minus b's. Each cell is shown against the paper's CI. Our "
+      "Each AAI or ACLI whose test against the paper's finds a difference at {0:g}% is "
+      "decomposed below (the paper prints these without a CI). Each is the larger of two "
+      "absolute contrasts of cell means, and the paper's value is one of them, a - b. The same "
+      "contrast of ours differs from it by a's difference to the paper minus b's. Each cell is "
+      "shown against the paper's CI. Our "
       "contrast is tested against the paper's with a two-sided Welch t-test whose paper-side "
       "standard errors come from its CIs (p < {1:g} counts as a difference).",
       (1.0 - alpha) * 100.0, alpha);

@@ -56,8 +56,8 @@ std::string hypothesis_reason_text(const HypothesisResult& hypothesis);
 // Why a hypothesis's declared family is not honoured, one sentence ("" if it is).
 std::string family_note_text(const FamilyNote& note);
 
-// The table's "vs paper" text of a metric: "paper's value in our CI, -140 (-57.9%)", "ours lower,
-// -418 (-75.0%)"; the difference alone, or "-", when ours or the printed value is missing.
+// The table's "vs paper" text of a metric: "consistent with the paper's, -140 (-57.9%)", "ours
+// lower, -418 (-75.0%)"; the difference alone, or "-", when ours or the printed value is missing.
 std::string metric_comparison_text(const MetricRow& m);
 
 // "ACLI/Walker2d-v2: ours 139 [38, 442], paper 557 (printed without a CI): ours lower, -418
@@ -90,8 +90,8 @@ std::string metric_differences_method(double alpha);
 // The one-line agreement summary ("11/12 cells consistent with the paper ...").
 std::string summary_line(const StudyReport& report);
 
-// The metrics' agreement line ("AAI/ACLI: 5/6 of the paper's printed values inside our 95% CIs
-// ..."); "" without a metric compared with a printed value.
+// The metrics' agreement line ("AAI/ACLI: 5/6 consistent with the paper's at 95% ..."); "" without
+// a metric compared with a printed value.
 std::string metrics_line(const StudyReport& report);
 
 // The score / CI label every number carries ("score final5 (mean of the last 5 iterations' ...)

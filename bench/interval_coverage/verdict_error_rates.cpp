@@ -15,6 +15,8 @@
 #include "stats/aai_acli.h"
 #include "stats/bootstrap.h"
 #include "stats/max_abs_contrast_ci.h"
+#include "stats/paper_reference.h"
+#include "stats/power.h"
 
 namespace codelevel::bench {
 
@@ -152,8 +154,9 @@ void simulate_verdicts(const VerdictOptions& o, const std::string& study, const 
   });
   if (!ablation || seen("ablation")) return;
   done.push_back("ablation");
-  st::MaxAbsContrastParams mp;
-  mp.confidence = o.confidence;
+  st::PaperTable paper_table;
+  paper_table.agents = ">= " + std::to_string(o.paper_agents);
+  paper_table.confidence = o.confidence;
   st::MaxAbsContrastParams claim_p;
   claim_p.confidence = std::sqrt(o.confidence);
   for (const auto& task : kTasks) {
@@ -189,18 +192,26 @@ void simulate_verdicts(const VerdictOptions& o, const std::string& study, const 
       }
       null_c = ours;
       null_c[3] = redraw(shifted(cells[3], to_trpo), cells[3].size(), rng);
-      const st::CellMeans pm = means_of(theirs);
-      const st::AaiAcliProjection ci =
-          st::aai_acli_projection_ci(st::CellSamples{ours[0], ours[1], ours[2], ours[3]}, mp);
-      const auto outside = [](const st::MaxAbsContrastCi& m, double printed) {
-        st::StatCi s;
-        s.value = m.value;
-        s.lo = m.lo;
-        s.hi = m.hi;
-        return report::metric_verdict(s, std::round(printed)) != report::Verdict::overlap;
+      // The paper's side as the report reads it: each cell printed as its rounded mean and
+      // 1000-sample bootstrap CI, its arm from that CI and the stated 80 agents.
+      std::array<st::ArmSummary, 4> paper_arms, our_arms;
+      for (std::size_t k = 0; k < 4; ++k) {
+        const st::MeanCi p = mean_ci(theirs[k], o, derive_seed(seed, "paper/" + std::to_string(k)));
+        const st::PaperCell cell{std::round(p.mean), std::round(p.lo), std::round(p.hi)};
+        paper_arms[k] = st::paper_cell_arm(paper_table, cell);
+        our_arms[k] = st::arm_from_sample(ours[k]);
+      }
+      const report::MetricArms pa{paper_arms[0], paper_arms[1], paper_arms[2], paper_arms[3]};
+      const report::MetricArms oa{our_arms[0], our_arms[1], our_arms[2], our_arms[3]};
+      const auto differs = [&](const std::string& metric) {
+        const report::MetricVsPaper t = report::metric_vs_paper(metric, oa, pa, o.confidence);
+        return std::pair{report::metric_vs_paper_verdict(t) != report::Verdict::overlap,
+                         t.hi - t.lo};
       };
-      aai_t.add_hit(outside(ci.aai, st::aai(pm)), ci.aai.hi - ci.aai.lo);
-      acli_t.add_hit(outside(ci.acli, st::acli(pm)), ci.acli.hi - ci.acli.lo);
+      const auto [aai_hit, aai_w] = differs("aai");
+      const auto [acli_hit, acli_w] = differs("acli");
+      aai_t.add_hit(aai_hit, aai_w);
+      acli_t.add_hit(acli_hit, acli_w);
       const st::MeanCi a = mean_ci(null_c[3], o, derive_seed(seed, "trpo-plus"));
       const st::MeanCi b = mean_ci(null_c[2], o, derive_seed(seed, "trpo"));
       trpo_t.add_hit(report::order_of(a.lo, a.hi, b.lo, b.hi) == report::Resolution::holds);

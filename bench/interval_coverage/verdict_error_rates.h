@@ -7,8 +7,9 @@
 //     1000-sample percentile bootstrap of the mean (the paper: "95% confidence intervals computed
 //     via a 1000-sample bootstrap"); our side either redrawn at our n (unconditional) or our
 //     shipped agents (conditional on them);
-//   - AAI/ACLI "ours higher / lower" (the paper's printed value outside our projection CI): the
-//     paper's value is the metric of its simulated cells' means.
+//   - AAI/ACLI "ours higher / lower" (report::metric_vs_paper: the projection of the two
+//     contrasts' difference intervals, ours minus the paper's, excludes 0): the paper's cells
+//     are simulated as above, printed rounded, and read through their CIs and 80 agents.
 // The claims, under a null on which the claim is false with equality:
 //   - "TRPO+ > TRPO" holds when the two cells' percentile CIs are disjoint, TRPO+ above: TRPO+'s
 //     agents shifted to TRPO's mean;

@@ -1,9 +1,11 @@
-// AAI/ACLI against the paper's printed values: the point-in-CI verdict, and the decomposition of a
-// value outside our CI into the cells of the paper's contrast, with a Welch test of our contrast
-// against the paper's, on hand-computed numbers.
+// AAI/ACLI against the paper's: the test of ours minus the paper's (the projection of the two
+// contrasts' difference intervals), the point-in-CI rule, and the decomposition of a difference
+// into the cells of the paper's contrast, with a Welch test of our contrast against the paper's, on
+// hand-computed numbers.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <string>
@@ -76,12 +78,71 @@ TEST(MetricComparison, ThePrintedValueAgainstOurCi) {
   EXPECT_EQ(metric_verdict(stat(9, NAN, 12), 4.0), Verdict::not_resolved);
   EXPECT_EQ(metric_comparison_text(row("acli", 9, 5, 12, 16)), "ours lower, -7 (-43.8%)");
   EXPECT_EQ(metric_comparison_text(row("acli", 9, 5, 12, 10)),
-            "paper's value in our CI, -1 (-10.0%)");
+            "consistent with the paper's, -1 (-10.0%)");
   MetricRow none;
   EXPECT_EQ(metric_comparison_text(none), "-");
   std::vector<MetricRow> rows = {row("aai", 9, 5, 12, 10), row("acli", 9, 5, 12, 16), none};
   EXPECT_EQ(metrics_compared(rows), 2);
   EXPECT_THROW(metric_contrasts("iqm"), InputError);
+}
+
+// An arm with a known standard error (df infinity, so Welch's critical value is z).
+stats::ArmSummary arm(double mean, double se2) {
+  return {mean, se2, std::numeric_limits<double>::infinity(), 0};
+}
+
+TEST(MetricComparison, OursMinusThePapersProjectsTheContrastDifferences) {
+  // AAI's contrasts PPO - TRPO+ and PPO-M - TRPO. At confidence 0.9025 each interval is at
+  // sqrt(0.9025) = 0.95, so its half-width is z = 1.959964 times its se.
+  const double z = 1.959963984540054;
+  const MetricArms ours{arm(100, 9), arm(30, 3), arm(40, 6), arm(60, 7)};
+  const MetricArms paper{arm(90, 5), arm(20, 4), arm(45, 3), arm(70, 4)};
+  const MetricVsPaper t = metric_vs_paper("aai", ours, paper, 0.9025);
+  // First: ours 40, the paper's 20, diff 20, se sqrt(9 + 7 + 5 + 4) = 5.
+  EXPECT_DOUBLE_EQ(t.contrasts[0].ours, 40.0);
+  EXPECT_DOUBLE_EQ(t.contrasts[0].paper, 20.0);
+  EXPECT_EQ(t.contrasts[0].orientation, 1);
+  EXPECT_DOUBLE_EQ(t.contrasts[0].diff, 20.0);
+  EXPECT_DOUBLE_EQ(t.contrasts[0].se, 5.0);
+  EXPECT_NEAR(t.contrasts[0].lo, 20.0 - 5.0 * z, 1e-9);
+  EXPECT_NEAR(t.contrasts[0].hi, 20.0 + 5.0 * z, 1e-9);
+  EXPECT_TRUE(std::isinf(t.contrasts[0].df));
+  // Second: ours -10, the paper's -25, oriented by the paper's sign: |ours| - |paper's| = -15,
+  // se sqrt(3 + 6 + 4 + 3) = 4, interval [-15 - 4z, -15 + 4z] = [-22.84, -7.16].
+  EXPECT_EQ(t.contrasts[1].orientation, -1);
+  EXPECT_DOUBLE_EQ(t.contrasts[1].diff, -15.0);
+  EXPECT_NEAR(t.contrasts[1].lo, -15.0 - 4.0 * z, 1e-9);
+  EXPECT_NEAR(t.contrasts[1].hi, -15.0 + 4.0 * z, 1e-9);
+  // AAI: ours max{40, 10} = 40, the paper's max{20, 25} = 25; 15 lies in [-22.84, 29.80].
+  EXPECT_NEAR(t.lo, -22.839855938, 1e-8);
+  EXPECT_NEAR(t.hi, 29.799819923, 1e-8);
+  EXPECT_DOUBLE_EQ(t.confidence, 0.9025);
+  EXPECT_EQ(metric_vs_paper_verdict(t), Verdict::overlap);
+  // Our PPO-M at 10 and the paper's at 40: second ours -30, the paper's -5, so |-30| - |-5| = 25
+  // with interval [25 - 4z, 25 + 4z] = [17.16, 32.84].
+  const MetricArms ours_high{arm(100, 9), arm(10, 3), arm(40, 6), arm(60, 7)};
+  const MetricArms paper_low{arm(90, 5), arm(40, 4), arm(45, 3), arm(70, 4)};
+  const MetricVsPaper h = metric_vs_paper("aai", ours_high, paper_low, 0.9025);
+  EXPECT_DOUBLE_EQ(h.contrasts[1].diff, 25.0);
+  EXPECT_NEAR(h.contrasts[1].lo, 25.0 - 4.0 * z, 1e-9);
+  EXPECT_NEAR(h.lo, 20.0 - 5.0 * z, 1e-9);  // both contrasts' differences above 0
+  EXPECT_EQ(metric_vs_paper_verdict(h), Verdict::higher);
+  // The same data with the sides swapped: ours 20 vs 40 and |-5| vs |-30|, both below 0.
+  const MetricVsPaper l = metric_vs_paper("aai", paper_low, ours_high, 0.9025);
+  EXPECT_EQ(l.contrasts[1].orientation, -1);
+  EXPECT_DOUBLE_EQ(l.contrasts[1].diff, -25.0);
+  EXPECT_NEAR(l.hi, -20.0 + 5.0 * z, 1e-9);
+  EXPECT_EQ(metric_vs_paper_verdict(l), Verdict::lower);
+  // ACLI takes PPO - PPO-M and TRPO+ - TRPO: ours 70 and 20, the paper's 70 and 25.
+  const MetricVsPaper a = metric_vs_paper("acli", ours, paper, 0.9025);
+  EXPECT_DOUBLE_EQ(a.contrasts[0].diff, 0.0);
+  EXPECT_DOUBLE_EQ(a.contrasts[1].diff, -5.0);
+  EXPECT_NEAR(a.contrasts[0].se, std::sqrt(9.0 + 3.0 + 5.0 + 4.0), 1e-12);
+  MetricVsPaper nan = t;
+  nan.hi = NAN;
+  EXPECT_EQ(metric_vs_paper_verdict(nan), Verdict::not_resolved);
+  EXPECT_THROW(metric_vs_paper("aai", ours, paper, 1.0), InputError);
+  EXPECT_THROW(metric_vs_paper("iqm", ours, paper, 0.95), InputError);
 }
 
 TEST(MetricComparison, AValueOutsideOurCiIsItsCellsDifferences) {

@@ -80,12 +80,12 @@ Synthetic Table 2 check
 | PPO-M | 2735 [2695, 2775] (n=4) | 2735 [2602, 2866] | CIs overlap, +0 (+0.0%) | missing | 2142 [2008, 2279] | - |
 | TRPO | 2991 [2951, 3031] (n=4) | 2791 [2709, 2873] | ours higher, +200 (+7.2%) | 2043 [2003, 2083] (n=4) | 2043 [1948, 2136] | CIs overlap, +0 (+0.0%) |
 | TRPO+ | 3050 [3000, 3090] (n=4) | 3050 [2976, 3126] | CIs overlap, +0 (+0.0%) | 2466 [2426, 2506] (n=4) | 2466 [2381, 2549] | CIs overlap, +0 (+0.0%) |
-| AAI | 256 [148, 364] | 242 | paper's value in our CI, +14 (+5.8%) | missing | 99 | - |
-| ACLI | 557 [449, 665] | 557 | paper's value in our CI, +0 (+0.0%) | missing | 421 (recomputed 423) | - |
+| AAI | 256 [148, 364] | 242 | consistent with the paper's, +14 (+5.8%) | missing | 99 | - |
+| ACLI | 557 [449, 665] | 557 | consistent with the paper's, +0 (+0.0%) | missing | 421 (recomputed 423) | - |
 
 6/7 cells consistent with the paper (95% CIs overlap); 1 ours higher, 0 ours lower; 1 of 8 cells missing.
 
-AAI/ACLI: 2/2 of the paper's printed values inside our 95% CIs (the paper prints them without a CI); 0 ours higher, 0 ours lower. Each of these CIs projects Welch intervals of the metric's two contrasts, each at 97.5%; a bootstrap of the maximum under-covers.
+AAI/ACLI: 2/2 consistent with the paper's at 95%; 0 ours higher, 0 ours lower. Each verdict tests ours minus the paper's, counting both sides' sampling error. It projects Welch intervals of the two contrasts' differences (ours minus the paper's, each at 97.5%; the paper's standard errors from its cells' CIs). Each of our CIs projects Welch intervals of the metric's two contrasts, each at 97.5%; a bootstrap of the maximum under-covers.
 
 ## Differences from the paper and what was tested
 

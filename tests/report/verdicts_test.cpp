@@ -108,14 +108,16 @@ TEST(Verdicts, OneAgentCellHasNoCiAndIsNotCountedConsistent) {
 }
 
 TEST(Verdicts, AnAcliOutsideOurCiIsDecomposedIntoItsCells) {
-  // Walker2d-v2: PPO 100 below the paper and PPO-M 100 above, each inside the paper's CI; so ACLI
-  // |PPO - PPO-M| = 357 with a narrow CI that excludes the printed 557.
+  // Walker2d-v2: PPO 150 below the paper and PPO-M 150 above, each inside the paper's CI, and
+  // TRPO+ 200 below. ACLI's contrasts: |PPO - PPO-M| 257 against the paper's 557, |TRPO+ - TRPO|
+  // 59 against 259. Both differences exclude 0 with the paper's errors, so ours is lower.
   auto b = build(
       "acli-outside",
       [](const std::string& a, const std::string& e) {
         const double shift = e != "Walker2d-v2" ? 0.0
-                             : a == "ppo"       ? -100.0
-                             : a == "ppo-m"     ? 100.0
+                             : a == "ppo"       ? -150.0
+                             : a == "ppo-m"     ? 150.0
+                             : a == "trpo-plus" ? -200.0
                                                 : 0.0;
         return testing::paper_mean(a, e) + shift;
       },
@@ -123,8 +125,8 @@ TEST(Verdicts, AnAcliOutsideOurCiIsDecomposedIntoItsCells) {
   const MetricRow* acli = b->report.metric("acli", "Walker2d-v2");
   ASSERT_NE(acli, nullptr);
   EXPECT_EQ(acli->verdict, Verdict::lower);
-  // AAI moves too (|PPO - TRPO+| = 142 against the printed 242), but its interval, the projection
-  // of its two contrasts' intervals, still holds 242: only ACLI is decomposed.
+  // AAI moves too (|PPO - TRPO+| 292 against 242, |PPO-M - TRPO| 94 against 56), but its second
+  // contrast's difference (-150 oriented) and its first (+50) straddle 0: only ACLI is decomposed.
   const MetricRow* aai = b->report.metric("aai", "Walker2d-v2");
   ASSERT_NE(aai, nullptr);
   EXPECT_EQ(aai->verdict, Verdict::overlap);
@@ -133,21 +135,25 @@ TEST(Verdicts, AnAcliOutsideOurCiIsDecomposedIntoItsCells) {
   EXPECT_EQ(d.row.metric, "acli");
   EXPECT_EQ(d.parts[0].vs_paper.verdict, Verdict::overlap);
   EXPECT_EQ(d.parts[1].vs_paper.verdict, Verdict::overlap);
-  EXPECT_NEAR(d.test.diff, -200.0, 1e-9);
+  EXPECT_NEAR(d.test.diff, -300.0, 1e-9);
+  ASSERT_TRUE(acli->vs_paper);
+  EXPECT_NEAR(acli->vs_paper->contrasts[0].diff, -300.0, 1e-9);
+  EXPECT_NEAR(acli->vs_paper->contrasts[1].diff, -200.0, 1e-9);
+  EXPECT_LT(acli->vs_paper->hi, 0.0);
   const std::string md = render_markdown(b->report);
-  EXPECT_NE(md.find("| ours lower, -200 (-35.9%) |"), std::string::npos) << md;
-  EXPECT_NE(md.find("of the paper's printed values inside our 95% CIs"), std::string::npos) << md;
-  EXPECT_NE(md.find("- ACLI/Walker2d-v2: ours 357 ["), std::string::npos) << md;
-  EXPECT_NE(md.find("  - **ACLI/Walker2d-v2: comes from PPO (-100, CIs overlap) and PPO-M (+100, "
+  EXPECT_NE(md.find("| ours lower, -300 (-53.9%) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("consistent with the paper's at 95%"), std::string::npos) << md;
+  EXPECT_NE(md.find("- ACLI/Walker2d-v2: ours 257 ["), std::string::npos) << md;
+  EXPECT_NE(md.find("  - **ACLI/Walker2d-v2: comes from PPO (-150, CIs overlap) and PPO-M (+150, "
                     "CIs overlap).**\n"
                     "    - Our PPO - PPO-M differs from the paper's by PPO's difference minus "
-                    "PPO-M's: -100 - (+100) = -200.\n"
+                    "PPO-M's: -150 - (+150) = -300.\n"
                     "    - Neither cell's CI excludes the paper's.\n"),
             std::string::npos)
       << md;
   const std::string html = render_html(b->report, nullptr);
   EXPECT_NE(html.find("<ul id=\"metric-differences\">"), std::string::npos);
-  EXPECT_NE(html.find("<td class=\"lower\">ours lower, -200 (-35.9%)</td>"), std::string::npos);
+  EXPECT_NE(html.find("<td class=\"lower\">ours lower, -300 (-53.9%)</td>"), std::string::npos);
 }
 
 }  // namespace
