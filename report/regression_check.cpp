@@ -5,8 +5,6 @@
 #include <cmath>
 #include <limits>
 
-#include <fmt/format.h>
-
 #include "common/error.h"
 #include "report/diverged_run.h"
 #include "stats/multiple_testing.h"
@@ -17,12 +15,6 @@ namespace codelevel::report {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string join(const std::vector<std::string>& v) {
-  std::string out;
-  for (const std::string& x : v) out += (out.empty() ? "" : ", ") + x;
-  return out;
-}
 
 // The verdict on our side alone, if it decides the cell: a diverged run (finished with a
 // non-finite metric, or failed as diverged) or all runs failed is a regression; no agent, no score
@@ -39,40 +31,35 @@ std::optional<CellCheck> own_side(const CellSummary& s) {
   c.ours_sd = kNaN;
   if (s.excluded) {
     c.outcome = CheckOutcome::regression;
-    c.reason = "diverged: " + *s.excluded;
+    c.reason.kind = CheckReason::diverged;
+    c.reason.excluded = *s.excluded;
     return c;
   }
-  if (const std::vector<std::string> diverged = divergence_reasons(*s.cell); !diverged.empty()) {
-    std::string replicates;
-    for (int r : s.cell->failed_replicates) {
-      replicates += (replicates.empty() ? "" : ", ") + std::to_string(r);
-    }
+  if (std::vector<std::string> diverged = divergence_reasons(*s.cell); !diverged.empty()) {
     c.outcome = CheckOutcome::regression;
-    c.reason = fmt::format("diverged: {} failed run{} (replicate{} {}): {}", s.cell->failed,
-                           s.cell->failed == 1 ? "" : "s", s.cell->failed == 1 ? "" : "s",
-                           replicates, join(diverged));
+    c.reason.kind = CheckReason::diverged_failed;
+    c.reason.agents = s.cell->failed;
+    c.reason.replicates = s.cell->failed_replicates;
+    c.reason.failures = std::move(diverged);
     return c;
   }
   if (s.cell->finished.empty()) {
-    std::string reasons;
-    for (const std::string& r : s.cell->failure_reasons) {
-      reasons += (reasons.empty() ? "" : "; ") + (r.empty() ? "no reason recorded" : r);
-    }
     if (s.cell->failed > 0) {
       c.outcome = CheckOutcome::regression;
-      c.reason = fmt::format("no finished agent, {} failed ({})", s.cell->failed, reasons);
+      c.reason.kind = CheckReason::all_failed;
+      c.reason.agents = s.cell->failed;
+      c.reason.failures = s.cell->failure_reasons;
     } else {
       c.outcome = CheckOutcome::inconclusive;
-      c.reason =
-          s.cell->unfinished > 0
-              ? fmt::format("no finished agent yet ({} pending or running)", s.cell->unfinished)
-              : "no runs in the store";
+      c.reason.kind = s.cell->unfinished > 0 ? CheckReason::none_finished : CheckReason::no_runs;
+      c.reason.agents = s.cell->unfinished;
     }
     return c;
   }
   if (s.scores.size() < kMinAgentsForCi) {
     c.outcome = CheckOutcome::inconclusive;
-    c.reason = fmt::format("fewer than 2 agents with a score ({})", s.scores.size());
+    c.reason.kind = CheckReason::too_few_scores;
+    c.reason.agents = static_cast<int>(s.scores.size());
     return c;
   }
   return std::nullopt;
@@ -117,14 +104,14 @@ void decide_family(RegressionCheck& r) {
     }
     switch (c.outcome) {
       case CheckOutcome::regression:
-        c.reason = std::string(w.diff < 0 ? "ours lower" : "ours higher") +
-                   ", and the CI of the difference is not within the tolerance";
+        c.reason.kind = CheckReason::beyond_tolerance;
+        c.reason.lower = w.diff < 0;
         break;
       case CheckOutcome::consistent:
-        c.reason = "no difference beyond the tolerance, adequately powered";
+        c.reason.kind = CheckReason::within_tolerance;
         break;
       case CheckOutcome::inconclusive:
-        c.reason = "underpowered: these agents cannot detect the tolerance with 80% power";
+        c.reason.kind = CheckReason::underpowered;
         break;
     }
   }
@@ -167,7 +154,7 @@ OmnibusCheck decide_omnibus(const RegressionCheck& r, double level) {
   const double rho = r.relative_tolerance;
   if (o.test.tests == 0 || !(scale > 0.0)) {
     o.outcome = CheckOutcome::inconclusive;
-    o.reason = "no cell has a spread of scores to test";
+    o.reason = OmnibusReason::no_spread;
     o.shift = o.ci_lo = o.ci_hi = o.power = kNaN;
     return o;
   }
@@ -181,17 +168,14 @@ OmnibusCheck decide_omnibus(const RegressionCheck& r, double level) {
   const bool within = o.ci_lo > -rho && o.ci_hi < rho;
   if (detected && !within) {
     o.outcome = CheckOutcome::regression;
-    o.reason = std::string(o.shift < 0 ? "ours lower" : "ours higher") +
-               " in all cells together, and the CI of the common shift is not within the "
-               "tolerance";
+    o.reason = OmnibusReason::beyond_tolerance;
+    o.lower = o.shift < 0;
   } else if (o.power >= r.power) {
     o.outcome = CheckOutcome::consistent;
-    o.reason = "no common shift beyond the tolerance, adequately powered";
+    o.reason = OmnibusReason::within_tolerance;
   } else {
     o.outcome = CheckOutcome::inconclusive;
-    o.reason =
-        "underpowered: these agents cannot detect every cell shifted by the tolerance "
-        "with 80% power";
+    o.reason = OmnibusReason::underpowered;
   }
   return o;
 }
@@ -223,21 +207,22 @@ void decide_permutation_family(RegressionCheck& r) {
     const bool within = pc.ci_lo > -c.tolerance && pc.ci_hi < c.tolerance;
     if (detected && !within) {
       c.outcome = CheckOutcome::regression;
-      c.reason = std::string(pc.test.diff < 0 ? "ours lower" : "ours higher") +
-                 ", and the CI of the difference is not within the tolerance";
+      c.reason.kind = CheckReason::beyond_tolerance;
+      c.reason.lower = pc.test.diff < 0;
     } else {
       c.outcome = CheckOutcome::consistent;
-      c.reason = "no difference beyond the tolerance detected";
+      c.reason.kind = CheckReason::none_detected;
     }
   }
   if (r.family > 0) r.omnibus = decide_omnibus(r, holm ? r.alpha / 2.0 : r.alpha);
 }
 
-CellCheck not_comparable(const CellSummary& s, const std::string& reason) {
+// An inconclusive cell that is not compared, for `reason`.
+CellCheck not_comparable(const CellSummary& s, CheckWhy reason) {
   CellCheck c;
   c.cell = cell_string(s.cell->key);
   c.outcome = CheckOutcome::inconclusive;
-  c.reason = reason;
+  c.reason = std::move(reason);
   c.ours_mean = s.mean.value_or(kNaN);
   c.reference_mean = kNaN;
   c.tolerance = kNaN;
@@ -248,13 +233,30 @@ CellCheck not_comparable(const CellSummary& s, const std::string& reason) {
   return c;
 }
 
-std::string env_list_difference(const std::vector<std::string>& a,
-                                const std::vector<std::string>& b) {
+// An inconclusive cell that is not compared, for a reason without numbers.
+CellCheck not_comparable(const CellSummary& s, CheckReason kind) {
+  CheckWhy why;
+  why.kind = kind;
+  return not_comparable(s, std::move(why));
+}
+
+// The tasks of `a` that `b` lacks, in `a`'s order.
+std::vector<std::string> env_list_difference(const std::vector<std::string>& a,
+                                             const std::vector<std::string>& b) {
   std::vector<std::string> out;
   for (const std::string& x : a) {
     if (std::find(b.begin(), b.end(), x) == b.end()) out.push_back(x);
   }
-  return join(out);
+  return out;
+}
+
+// Notes `kind` naming `envs`, if there are any.
+void note_envs(RegressionCheck& r, ProtocolNoteKind kind, std::vector<std::string> envs) {
+  if (envs.empty()) return;
+  ProtocolNote n;
+  n.kind = kind;
+  n.envs = std::move(envs);
+  r.protocol_notes.push_back(std::move(n));
 }
 
 }  // namespace
@@ -278,18 +280,6 @@ std::vector<double> independent_reference_scores(const CellSummary& ours,
   }
   if (left_out != nullptr) *left_out = dropped;
   return out;
-}
-
-std::string check_outcome_text(CheckOutcome o) {
-  switch (o) {
-    case CheckOutcome::consistent:
-      return "consistent";
-    case CheckOutcome::regression:
-      return "REGRESSION";
-    case CheckOutcome::inconclusive:
-      return "INCONCLUSIVE";
-  }
-  return "";
 }
 
 std::string check_outcome_id(CheckOutcome o) {
@@ -334,25 +324,19 @@ RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
                                     double relative_tolerance, double alpha,
                                     FamilyWise family_wise) {
   RegressionCheck r;
-  r.reference = "the paper (" + paper.source + ")";
-  r.reference_short = "paper";
+  r.against = CheckReference::paper;
+  r.reference_name = paper.source;
   r.relative_tolerance = relative_tolerance;
   r.alpha = alpha;
   r.family_wise = family_wise;
   if (paper.steps && *paper.steps != study.steps) {
-    r.protocol_differences.push_back(
-        fmt::format("budget {} env steps per agent, the paper's {}", study.steps, *paper.steps));
+    r.protocol_differences.push_back({study.steps, *paper.steps});
   } else if (!paper.steps) {
-    r.protocol_notes.push_back("the paper table states no budget, so it is not compared");
+    r.protocol_notes.push_back({.kind = ProtocolNoteKind::budget_unstated});
   }
-  if (const std::string extra = env_list_difference(study.envs, paper.envs); !extra.empty()) {
-    r.protocol_notes.push_back("task set: the paper table has no " + extra);
-  }
-  if (const std::string more = env_list_difference(paper.envs, study.envs); !more.empty()) {
-    r.protocol_notes.push_back("task set: the paper also reports " + more +
-                               ", which this study does not run");
-  }
-  r.protocol_notes.push_back("score: the paper does not state its per-agent score");
+  note_envs(r, ProtocolNoteKind::envs_missing, env_list_difference(study.envs, paper.envs));
+  note_envs(r, ProtocolNoteKind::envs_extra, env_list_difference(paper.envs, study.envs));
+  r.protocol_notes.push_back({.kind = ProtocolNoteKind::score_unstated});
   for (std::size_t i = 0; i < ours.size(); ++i) {
     const CellSummary& s = ours[i];
     if (auto own = own_side(s)) {
@@ -360,11 +344,11 @@ RegressionCheck check_against_paper(const std::vector<CellSummary>& ours,
       continue;
     }
     if (!paper_cells[i]) {
-      r.cells.push_back(not_comparable(s, "the paper has no value for this cell"));
+      r.cells.push_back(not_comparable(s, CheckReason::no_paper_value));
       continue;
     }
     if (!r.protocol_differences.empty()) {
-      r.cells.push_back(not_comparable(s, "not comparable: " + join(r.protocol_differences)));
+      r.cells.push_back(not_comparable(s, CheckReason::protocol_differs));
       continue;
     }
     r.cells.push_back(compare(s, stats::paper_cell_arm(paper, *paper_cells[i]), relative_tolerance,
@@ -383,12 +367,11 @@ CellCheck compare_independent(const CellSummary& s, const CellSummary& ref,
   int left_out = 0;
   const std::vector<double> independent = independent_reference_scores(s, ref, &left_out);
   if (independent.size() < kMinAgentsForCi) {
-    return not_comparable(
-        s, left_out > 0 ? fmt::format("the reference cell has fewer than 2 agents ({}) besides "
-                                      "the {} with our runs or their seeds",
-                                      independent.size(), left_out)
-                        : fmt::format("the reference cell has fewer than 2 agents ({})",
-                                      independent.size()));
+    CheckWhy why;
+    why.kind = CheckReason::too_few_reference;
+    why.agents = static_cast<int>(independent.size());
+    why.left_out = left_out;
+    return not_comparable(s, std::move(why));
   }
   return compare_permutation(s, independent, left_out, relative_tolerance, seed);
 }
@@ -402,27 +385,21 @@ RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, co
                                         FamilyWise family_wise, std::uint64_t seed) {
   RegressionCheck r;
   r.permutation = true;
-  r.reference = "reference store " + label;
-  r.reference_short = "reference";
+  r.against = CheckReference::store;
+  r.reference_name = label;
   r.relative_tolerance = relative_tolerance;
   r.alpha = alpha;
   r.family_wise = family_wise;
   if (study.steps != reference_study.steps) {
-    r.protocol_differences.push_back(fmt::format(
-        "budget {} env steps per agent, the reference's {}", study.steps, reference_study.steps));
+    r.protocol_differences.push_back({study.steps, reference_study.steps});
   }
-  if (const std::string extra = env_list_difference(study.envs, reference_study.envs);
-      !extra.empty()) {
-    r.protocol_notes.push_back("task set: the reference has no " + extra);
-  }
-  if (const std::string more = env_list_difference(reference_study.envs, study.envs);
-      !more.empty()) {
-    r.protocol_notes.push_back("task set: the reference also runs " + more);
-  }
+  note_envs(r, ProtocolNoteKind::envs_missing,
+            env_list_difference(study.envs, reference_study.envs));
+  note_envs(r, ProtocolNoteKind::envs_extra, env_list_difference(reference_study.envs, study.envs));
   if (study.score != reference_study.score) {
-    r.protocol_notes.push_back("score: the reference study's default is " + reference_study.score +
-                               ", this study's " + study.score +
-                               "; both sides are scored alike from their stored curves");
+    r.protocol_notes.push_back({.kind = ProtocolNoteKind::score_differs,
+                                .score = study.score,
+                                .reference_score = reference_study.score});
   }
   for (const CellSummary& s : ours) {
     if (auto own = own_side(s)) {
@@ -434,15 +411,18 @@ RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, co
       if (x.cell->key == s.cell->key) ref = &x;
     }
     if (ref == nullptr || ref->cell->finished.empty()) {
-      r.cells.push_back(not_comparable(s, "the reference store has no agents in this cell"));
+      r.cells.push_back(not_comparable(s, CheckReason::no_reference_agents));
       continue;
     }
     if (ref->excluded) {
-      r.cells.push_back(not_comparable(s, "the reference cell is excluded: " + *ref->excluded));
+      CheckWhy why;
+      why.kind = CheckReason::reference_excluded;
+      why.excluded = *ref->excluded;
+      r.cells.push_back(not_comparable(s, std::move(why)));
       continue;
     }
     if (!r.protocol_differences.empty()) {
-      r.cells.push_back(not_comparable(s, "not comparable: " + join(r.protocol_differences)));
+      r.cells.push_back(not_comparable(s, CheckReason::protocol_differs));
       continue;
     }
     // Runs of another implementation (codelevel convert) have no configuration of ours: their
@@ -452,11 +432,8 @@ RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, co
         s.cell->finished.begin(), s.cell->finished.end(),
         [](const AgentRun& a) { return results::is_foreign_version(a.numerics_version); });
     if (foreign) {
-      r.protocol_notes.push_back(cell_string(s.cell->key) +
-                                 ": runs of another implementation, compared with the "
-                                 "reference's runs of this cell at the same budget; their "
-                                 "configuration is their own, and \"ours\" below means "
-                                 "these runs");
+      r.protocol_notes.push_back(
+          {.kind = ProtocolNoteKind::foreign_runs, .cell = cell_string(s.cell->key)});
       r.cells.push_back(compare_independent(s, *ref, relative_tolerance, seed));
       continue;
     }
@@ -468,9 +445,11 @@ RegressionCheck check_against_reference(const std::vector<CellSummary>& ours, co
     std::sort(ref_hashes.begin(), ref_hashes.end());
     ref_hashes.erase(std::unique(ref_hashes.begin(), ref_hashes.end()), ref_hashes.end());
     if (ours_hashes != ref_hashes) {
-      r.cells.push_back(not_comparable(
-          s, "not comparable: the configuration differs (config hash " + join(ours_hashes) +
-                 " here, " + join(ref_hashes) + " in the reference)"));
+      CheckWhy why;
+      why.kind = CheckReason::configuration_differs;
+      why.ours_hashes = std::move(ours_hashes);
+      why.reference_hashes = std::move(ref_hashes);
+      r.cells.push_back(not_comparable(s, std::move(why)));
       r.cells.back().configuration_differs = true;
       continue;
     }

@@ -2,10 +2,12 @@
 // published mean and CI, or the same cell of a reference store (per-agent scores on both sides).
 // The tolerance delta = relative tolerance x |reference mean| is the smallest difference that
 // counts: a difference detected but shown to lie inside (-delta, delta) is not a regression.
+// Its reasons, protocol differences and notes are typed values (CheckWhy, OmnibusReason,
+// ProtocolDifference, ProtocolNote); report/vocabulary.h writes their English.
 //
-// Against a reference store, the question is one line (kCheckQuestion): is any cell, or are all
-// cells together, shifted by more than the tolerance? The test is built for 2 to 8 agents of ours
-// against a reference of about 30:
+// Against a reference store, the question is one line (kCheckQuestion in report/vocabulary.h):
+// is any cell, or are all cells together, shifted by more than the tolerance? The test is built for
+// 2 to 8 agents of ours against a reference of about 30:
 //   - The reference arm of a cell leaves out every reference run with the run id of one of ours,
 //     or with our run's configuration hash and seed (the seed derives from the configuration and
 //     the replicate, so this is our replicate): the same seed is the same run on the same
@@ -90,10 +92,11 @@ namespace codelevel::report {
 // Monte-Carlo permutations per cell of a check against a reference store.
 inline constexpr int kCheckPermutations = 9999;
 
-// The question a check against a reference store answers, as its output states it.
-inline constexpr const char* kCheckQuestion =
-    "is any cell, or are all cells together, shifted by more than the tolerance? (consistent "
-    "needs 80% power against every cell shifted by the tolerance)";
+// What a check compares with.
+enum class CheckReference {
+  paper,  // the paper table's published means and CIs
+  store,  // a reference store's agents
+};
 
 // How the cells of one check are tested together.
 enum class FamilyWise {
@@ -110,11 +113,78 @@ FamilyWise parse_family_wise(const std::string& id);
 // Outcome of checking one cell against one reference.
 enum class CheckOutcome { consistent, regression, inconclusive };
 
-// The outcome's text ("consistent", "REGRESSION", "INCONCLUSIVE").
-std::string check_outcome_text(CheckOutcome o);
-
 // The outcome's id for CSV ("consistent", "regression", "inconclusive").
 std::string check_outcome_id(CheckOutcome o);
+
+// Why a cell of a check has its outcome.
+enum class CheckReason {
+  none,                   // no reason (a cell not yet decided)
+  diverged,               // a finished run of ours diverged (CellSummary::excluded)
+  diverged_failed,        // failed runs of ours whose failure reason is a divergence
+  all_failed,             // no finished agent of ours, and some failed
+  none_finished,          // no finished agent of ours yet, some pending or running
+  no_runs,                // no run of ours in the store
+  too_few_scores,         // fewer than 2 agents of ours with a score
+  no_paper_value,         // the paper has no value for this cell
+  protocol_differs,       // the check's protocol differences (RegressionCheck) block it
+  no_reference_agents,    // the reference store has no finished agent in this cell
+  reference_excluded,     // the reference cell is excluded (a diverged run)
+  configuration_differs,  // our configuration hashes are not the reference's
+  too_few_reference,      // fewer than 2 reference agents independent of ours
+  beyond_tolerance,       // a difference detected whose CI is not within the tolerance
+  within_tolerance,       // against the paper: nothing beyond the tolerance, adequately powered
+  underpowered,           // against the paper: the agents cannot detect the tolerance
+  none_detected,          // against a store: no difference beyond the tolerance detected
+};
+
+// The numbers behind a CheckReason.
+struct CheckWhy {
+  CheckReason kind = CheckReason::none;
+  std::string excluded;  // diverged, reference_excluded: the cell's CellSummary::excluded
+  // diverged_failed, all_failed: runs failed; none_finished: runs pending or running;
+  // too_few_scores: agents with a score; too_few_reference: independent reference agents
+  int agents = 0;
+  int left_out = 0;                           // too_few_reference: reference agents left out
+  std::vector<int> replicates;                // diverged_failed: the failed runs' replicates
+  std::vector<std::string> failures;          // diverged_failed: the divergence reasons;
+                                              // all_failed: every stored reason ("": none)
+  std::vector<std::string> ours_hashes;       // configuration_differs: ours, sorted, distinct
+  std::vector<std::string> reference_hashes;  // configuration_differs: the reference's
+  bool lower = false;                         // beyond_tolerance: ours below the reference
+};
+
+// Why the omnibus of a check has its outcome.
+enum class OmnibusReason {
+  no_spread,         // no cell has a spread of scores to test
+  beyond_tolerance,  // the common shift is detected and its CI is not within the tolerance
+  within_tolerance,  // no common shift beyond the tolerance, adequately powered
+  underpowered,      // without 80% power against every cell shifted by the tolerance
+};
+
+// A difference of protocol that makes every cell not comparable: the env-step budget.
+struct ProtocolDifference {
+  std::int64_t steps = 0;            // env steps per agent, this study
+  std::int64_t reference_steps = 0;  // env steps per agent, the reference
+};
+
+// A named difference of protocol that does not block the comparison.
+enum class ProtocolNoteKind {
+  budget_unstated,  // the paper table states no budget
+  envs_missing,     // the reference lacks some of this study's tasks
+  envs_extra,       // the reference has tasks this study does not run
+  score_unstated,   // the paper does not state its per-agent score
+  score_differs,    // the reference study's default score is another
+  foreign_runs,     // a cell of ours holds runs of another implementation
+};
+
+// One protocol note of a check.
+struct ProtocolNote {
+  ProtocolNoteKind kind = ProtocolNoteKind::score_unstated;
+  std::vector<std::string> envs;  // envs_missing, envs_extra: the tasks, in study order
+  std::string score;              // score_differs: this study's default score
+  std::string reference_score;    // score_differs: the reference study's
+  std::string cell;               // foreign_runs: the cell
+};
 
 // A cell's permutation test against a reference store's agents.
 struct PermutationCell {
@@ -127,7 +197,8 @@ struct PermutationCell {
 // The test of all cells of a check against a reference store together.
 struct OmnibusCheck {
   CheckOutcome outcome = CheckOutcome::inconclusive;
-  std::string reason;                   // why, one phrase
+  OmnibusReason reason = OmnibusReason::no_spread;  // why
+  bool lower = false;                   // beyond_tolerance: the common shift is negative
   stats::CombinedPermutationTest test;  // S over the cells with both arms
   double alpha = 0.0;                   // its level (alpha/2 under Holm)
   double shift = 0.0;                   // common shift r, a fraction of the reference means
@@ -140,7 +211,7 @@ struct OmnibusCheck {
 struct CellCheck {
   std::string cell;  // cell string
   CheckOutcome outcome = CheckOutcome::inconclusive;
-  std::string reason;                     // why, one phrase ("fewer than 2 agents", ...)
+  CheckWhy reason;                        // why
   std::optional<stats::WelchPower> test;  // the comparison, when both arms exist
   double ours_mean = 0.0;                 // our mean, score units (NaN if none)
   double reference_mean = 0.0;            // the reference's mean, score units (NaN if none)
@@ -163,18 +234,18 @@ struct CellCheck {
 
 // Every cell of a study checked against one reference.
 struct RegressionCheck {
-  std::string reference;                      // "the paper (<source>)" or "reference store <path>"
-  std::string reference_short;                // "paper" or "reference", in per-cell lines
-  double relative_tolerance = 0.0;            // the study's [tolerance] relative
-  double alpha = 0.05;                        // test level, 1 - confidence
-  double power = 0.8;                         // required power at the tolerance
+  CheckReference against = CheckReference::paper;  // what the cells are compared with
+  std::string reference_name;       // the paper table's source, or the reference store's label
+  double relative_tolerance = 0.0;  // the study's [tolerance] relative
+  double alpha = 0.05;              // test level, 1 - confidence
+  double power = 0.8;               // required power at the tolerance
   FamilyWise family_wise = FamilyWise::holm;  // how the cells are tested together
   int family = 0;                             // m: cells with both arms, tested together
   double power_alpha = 0.05;  // level the required power holds at: alpha, or alpha/m
-  std::vector<std::string> protocol_differences;  // make every cell not comparable
-  std::vector<std::string> protocol_notes;        // named differences that do not block
-  std::vector<CellCheck> cells;                   // one per cell of ours, in cell order
-  bool permutation = false;                       // a reference store's check (permutation tests)
+  std::vector<ProtocolDifference> protocol_differences;  // make every cell not comparable
+  std::vector<ProtocolNote> protocol_notes;              // named differences that do not block
+  std::vector<CellCheck> cells;                          // one per cell of ours, in cell order
+  bool permutation = false;             // a reference store's check (permutation tests)
   double cell_alpha = 0.05;             // level of the cells' tests (alpha/2 with an omnibus)
   std::optional<OmnibusCheck> omnibus;  // all cells together (reference store, cells compared)
 

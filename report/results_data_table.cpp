@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "report/text_format.h"
+#include "report/vocabulary.h"
 
 namespace codelevel::report {
 
@@ -108,7 +109,8 @@ doc::Table results_data_table(const StudyReport& r) {
     }
     row.push_back(opt_number(r.tolerance, NumberFormat::percent));
     if (const CellCheck* chk = r.paper_check_of(i)) {
-      row.insert(row.end(), {{check_outcome_id(chk->outcome)}, {chk->reason}});
+      row.insert(row.end(), {{check_outcome_id(chk->outcome)},
+                             {check_reason_text(*r.paper_check, chk->reason)}});
       if (chk->test) {
         row.insert(row.end(), {doc::number_cell(chk->min_detectable, NumberFormat::integer),
                                doc::number_cell(chk->power_at_tolerance, NumberFormat::sig3),

@@ -15,7 +15,7 @@ namespace codelevel::report {
 
 CheckItem check_cell_item(const RegressionCheck& check, const CellCheck& c) {
   CheckItem item{doc::Text(c.cell + ": ") + doc::strong(check_outcome_text(c.outcome)) +
-                     doc::Text(": " + c.reason),
+                     doc::Text(": " + check_reason_text(check, c.reason)),
                  {}};
   const bool holm = check.family_wise == FamilyWise::holm && check.family > 1;
   const std::string ci = fmt::format("({:g}% CI)", (1.0 - check.alpha) * 100.0);
@@ -23,7 +23,7 @@ CheckItem check_cell_item(const RegressionCheck& check, const CellCheck& c) {
     const PermutationCell& p = *c.permutation;
     item.facts.push_back(fmt::format(
         "ours {} vs {} {} ({} agents{}), difference {} [{}, {}] {}", fmt_int(c.ours_mean),
-        check.reference_short, fmt_int(c.reference_mean), p.test.n_b,
+        check_reference_short_text(check), fmt_int(c.reference_mean), p.test.n_b,
         p.reference_left_out > 0
             ? fmt::format("; {} with our runs or their seeds left out", p.reference_left_out)
             : std::string(),
@@ -40,7 +40,7 @@ CheckItem check_cell_item(const RegressionCheck& check, const CellCheck& c) {
   if (!c.test) return item;
   const stats::WelchPower& w = *c.test;
   item.facts.push_back(fmt::format("ours {} vs {} {}, difference {} [{}, {}] {}",
-                                   fmt_int(c.ours_mean), check.reference_short,
+                                   fmt_int(c.ours_mean), check_reference_short_text(check),
                                    fmt_int(c.reference_mean), fmt_signed_int(w.diff),
                                    fmt_signed_int(w.ci_lo), fmt_signed_int(w.ci_hi), ci));
   item.facts.push_back(
@@ -59,7 +59,7 @@ CheckItem check_cell_item(const RegressionCheck& check, const CellCheck& c) {
     item.facts.push_back(fmt::format(
         "no number of our agents would detect it against the {}'s {} (its own standard error is "
         "too large)",
-        check.reference_short,
+        check_reference_short_text(check),
         c.reference_arm.n > 0 ? fmt::format("{} agents", c.reference_arm.n) : std::string("arm")));
   }
   return item;
@@ -69,7 +69,8 @@ std::optional<CheckItem> check_omnibus_item(const RegressionCheck& c) {
   if (!c.omnibus) return std::nullopt;
   const OmnibusCheck& o = *c.omnibus;
   CheckItem item{doc::Text(fmt::format("all cells together ({} compared): ", o.test.tests)) +
-                     doc::strong(check_outcome_text(o.outcome)) + doc::Text(": " + o.reason),
+                     doc::strong(check_outcome_text(o.outcome)) +
+                     doc::Text(": " + omnibus_reason_text(o)),
                  {}};
   if (!std::isfinite(o.shift)) return item;
   item.facts.push_back(fmt::format("common shift {} [{}, {}] of the reference means ({:g}% CI)",
@@ -87,7 +88,7 @@ std::vector<CheckItem> check_header_items(const RegressionCheck& c) {
   const bool holm = c.family_wise == FamilyWise::holm;
   if (c.permutation) {
     out.push_back(
-        {"check against " + c.reference,
+        {"check against " + check_reference_text(c),
          {std::string("question: ") + kCheckQuestion,
           fmt::format("tolerance {:g}% of the reference mean", c.relative_tolerance * 100.0)}});
     out.push_back(
@@ -116,7 +117,7 @@ std::vector<CheckItem> check_header_items(const RegressionCheck& c) {
                                   c.family, c.alpha, c.alpha)}});
     }
   } else {
-    out.push_back({"check against " + c.reference,
+    out.push_back({"check against " + check_reference_text(c),
                    {fmt::format("tolerance {:g}% of the reference mean as the minimum effect to "
                                 "detect",
                                 c.relative_tolerance * 100.0),
@@ -139,10 +140,12 @@ std::vector<CheckItem> check_header_items(const RegressionCheck& c) {
                                   c.family, c.alpha, c.alpha)}});
     }
   }
-  for (const std::string& p : c.protocol_differences) {
-    out.push_back({"protocol difference: " + p, {}});
+  for (const ProtocolDifference& p : c.protocol_differences) {
+    out.push_back({"protocol difference: " + protocol_difference_text(c, p), {}});
   }
-  for (const std::string& p : c.protocol_notes) out.push_back({"protocol note: " + p, {}});
+  for (const ProtocolNote& p : c.protocol_notes) {
+    out.push_back({"protocol note: " + protocol_note_text(c, p), {}});
+  }
   return out;
 }
 

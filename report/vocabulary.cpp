@@ -605,4 +605,135 @@ std::string metric_differences_method(double alpha) {
       (1.0 - alpha) * 100.0, alpha);
 }
 
+std::string check_outcome_text(CheckOutcome o) {
+  switch (o) {
+    case CheckOutcome::consistent:
+      return "consistent";
+    case CheckOutcome::regression:
+      return "REGRESSION";
+    case CheckOutcome::inconclusive:
+      return "INCONCLUSIVE";
+  }
+  return "";
+}
+
+std::string check_reference_text(const RegressionCheck& check) {
+  return check.against == CheckReference::paper ? "the paper (" + check.reference_name + ")"
+                                                : "reference store " + check.reference_name;
+}
+
+std::string check_reference_short_text(const RegressionCheck& check) {
+  return check.against == CheckReference::paper ? "paper" : "reference";
+}
+
+std::string check_reason_text(const RegressionCheck& check, const CheckWhy& w) {
+  const std::string side = w.lower ? "ours lower" : "ours higher";
+  switch (w.kind) {
+    case CheckReason::none:
+      return "";
+    case CheckReason::diverged:
+      return "diverged: " + w.excluded;
+    case CheckReason::diverged_failed: {
+      std::vector<std::string> replicates;
+      for (int r : w.replicates) replicates.push_back(std::to_string(r));
+      const char* plural = w.agents == 1 ? "" : "s";
+      return fmt::format("diverged: {} failed run{} (replicate{} {}): {}", w.agents, plural, plural,
+                         joined(replicates, ", "), joined(w.failures, ", "));
+    }
+    case CheckReason::all_failed: {
+      std::vector<std::string> reasons;
+      for (const std::string& r : w.failures) {
+        reasons.push_back(r.empty() ? "no reason recorded" : r);
+      }
+      return fmt::format("no finished agent, {} failed ({})", w.agents, joined(reasons, "; "));
+    }
+    case CheckReason::none_finished:
+      return fmt::format("no finished agent yet ({} pending or running)", w.agents);
+    case CheckReason::no_runs:
+      return "no runs in the store";
+    case CheckReason::too_few_scores:
+      return fmt::format("fewer than 2 agents with a score ({})", w.agents);
+    case CheckReason::no_paper_value:
+      return "the paper has no value for this cell";
+    case CheckReason::protocol_differs: {
+      std::vector<std::string> differences;
+      for (const ProtocolDifference& d : check.protocol_differences) {
+        differences.push_back(protocol_difference_text(check, d));
+      }
+      return "not comparable: " + joined(differences, ", ");
+    }
+    case CheckReason::no_reference_agents:
+      return "the reference store has no agents in this cell";
+    case CheckReason::reference_excluded:
+      return "the reference cell is excluded: " + w.excluded;
+    case CheckReason::configuration_differs:
+      return fmt::format(
+          "not comparable: the configuration differs (config hash {} here, {} in the reference)",
+          joined(w.ours_hashes, ", "), joined(w.reference_hashes, ", "));
+    case CheckReason::too_few_reference:
+      return w.left_out > 0
+                 ? fmt::format(
+                       "the reference cell has fewer than 2 agents ({}) besides the {} "
+                       "with our runs or their seeds",
+                       w.agents, w.left_out)
+                 : fmt::format("the reference cell has fewer than 2 agents ({})", w.agents);
+    case CheckReason::beyond_tolerance:
+      return side + ", and the CI of the difference is not within the tolerance";
+    case CheckReason::within_tolerance:
+      return "no difference beyond the tolerance, adequately powered";
+    case CheckReason::underpowered:
+      return "underpowered: these agents cannot detect the tolerance with 80% power";
+    case CheckReason::none_detected:
+      return "no difference beyond the tolerance detected";
+  }
+  return "";
+}
+
+std::string omnibus_reason_text(const OmnibusCheck& o) {
+  switch (o.reason) {
+    case OmnibusReason::no_spread:
+      return "no cell has a spread of scores to test";
+    case OmnibusReason::beyond_tolerance:
+      return std::string(o.lower ? "ours lower" : "ours higher") +
+             " in all cells together, and the CI of the common shift is not within the tolerance";
+    case OmnibusReason::within_tolerance:
+      return "no common shift beyond the tolerance, adequately powered";
+    case OmnibusReason::underpowered:
+      return "underpowered: these agents cannot detect every cell shifted by the tolerance with "
+             "80% power";
+  }
+  return "";
+}
+
+std::string protocol_difference_text(const RegressionCheck& check, const ProtocolDifference& d) {
+  return fmt::format("budget {} env steps per agent, the {}'s {}", d.steps,
+                     check_reference_short_text(check), d.reference_steps);
+}
+
+std::string protocol_note_text(const RegressionCheck& check, const ProtocolNote& n) {
+  const bool paper = check.against == CheckReference::paper;
+  const std::string envs = joined(n.envs, ", ");
+  switch (n.kind) {
+    case ProtocolNoteKind::budget_unstated:
+      return "the paper table states no budget, so it is not compared";
+    case ProtocolNoteKind::envs_missing:
+      return std::string("task set: ") + (paper ? "the paper table" : "the reference") +
+             " has no " + envs;
+    case ProtocolNoteKind::envs_extra:
+      return paper ? "task set: the paper also reports " + envs + ", which this study does not run"
+                   : "task set: the reference also runs " + envs;
+    case ProtocolNoteKind::score_unstated:
+      return "score: the paper does not state its per-agent score";
+    case ProtocolNoteKind::score_differs:
+      return "score: the reference study's default is " + n.reference_score + ", this study's " +
+             n.score + "; both sides are scored alike from their stored curves";
+    case ProtocolNoteKind::foreign_runs:
+      return n.cell +
+             ": runs of another implementation, compared with the reference's runs of this cell "
+             "at the same budget; their configuration is their own, and \"ours\" below means "
+             "these runs";
+  }
+  return "";
+}
+
 }  // namespace codelevel::report

@@ -105,4 +105,32 @@ std::string compute_text(const ComputeSpent& compute);
 // with a grid or a design.
 std::string row_header_label(const Study& study);
 
+// The question a check against a reference store answers, as its output states it.
+inline constexpr const char* kCheckQuestion =
+    "is any cell, or are all cells together, shifted by more than the tolerance? (consistent "
+    "needs 80% power against every cell shifted by the tolerance)";
+
+// A check outcome's text ("consistent", "REGRESSION", "INCONCLUSIVE").
+std::string check_outcome_text(CheckOutcome o);
+
+// What a check compares with: "the paper (<source>)" or "reference store <label>".
+std::string check_reference_text(const RegressionCheck& check);
+
+// The reference as the per-cell lines name it: "paper" or "reference".
+std::string check_reference_short_text(const RegressionCheck& check);
+
+// Why a cell of `check` has its outcome, one phrase ("fewer than 2 agents with a score (1)",
+// "not comparable: budget 204800 env steps per agent, the paper's 1000000", ...).
+std::string check_reason_text(const RegressionCheck& check, const CheckWhy& why);
+
+// Why a check's cells together have their outcome, one phrase ("underpowered: these agents cannot
+// detect every cell shifted by the tolerance with 80% power").
+std::string omnibus_reason_text(const OmnibusCheck& omnibus);
+
+// A protocol difference of `check`: "budget 204800 env steps per agent, the reference's 102400".
+std::string protocol_difference_text(const RegressionCheck& check, const ProtocolDifference& d);
+
+// A protocol note of `check`: "task set: the reference also runs Humanoid-v2", ...
+std::string protocol_note_text(const RegressionCheck& check, const ProtocolNote& note);
+
 }  // namespace codelevel::report

@@ -12,6 +12,7 @@
 #include "report/regression_check.h"
 #include "report/study_report.h"
 #include "report/table_render.h"
+#include "report/vocabulary.h"
 #include "results/study_results.h"
 #include "synthetic_store.h"
 
@@ -168,7 +169,10 @@ TEST(ReferenceCheck, AFailedRunThatDivergedIsARegressionOtherFailuresAreNot) {
   const auto c = check(dir, ours, ref);
   const CellCheck& d = c->cell("ppo-noclip/Walker2d-v2");
   EXPECT_EQ(d.outcome, CheckOutcome::regression);
-  EXPECT_EQ(d.reason,
+  EXPECT_EQ(d.reason.kind, CheckReason::diverged_failed);
+  EXPECT_EQ(d.reason.agents, 1);
+  EXPECT_EQ(d.reason.replicates, std::vector<int>{4});
+  EXPECT_EQ(check_reason_text(*c->report.reference_check, d.reason),
             "diverged: 1 failed run (replicate 4): non-finite mean_return (inf) at iteration 3");
   // A run that could not be resumed is no divergence: its cell is compared on its finished runs.
   EXPECT_EQ(c->cell("ppo/Walker2d-v2").outcome, CheckOutcome::consistent);

@@ -12,6 +12,7 @@
 #include "report/regression_check.h"
 #include "report/study_report.h"
 #include "report/table_render.h"
+#include "report/vocabulary.h"
 #include "results/study_results.h"
 
 namespace codelevel::report {
@@ -80,12 +81,17 @@ TEST(RegressionCheck, OneAgentIsInconclusiveAndADivergedRunIsARegression) {
   const StudyReport r = build_report(results, ReportOptions{});
   const CellCheck& one = cell(*r.paper_check, "ppo/Hopper-v2");
   EXPECT_EQ(one.outcome, CheckOutcome::inconclusive);
-  EXPECT_EQ(one.reason, "fewer than 2 agents with a score (1)");
+  EXPECT_EQ(one.reason.kind, CheckReason::too_few_scores);
+  EXPECT_EQ(one.reason.agents, 1);
+  EXPECT_EQ(check_reason_text(*r.paper_check, one.reason), "fewer than 2 agents with a score (1)");
   const CellCheck& diverged = cell(*r.paper_check, "trpo/Hopper-v2");
   EXPECT_EQ(diverged.outcome, CheckOutcome::regression);
-  EXPECT_NE(diverged.reason.find("(replicate 1) has mean_return = +infinity at iteration 9"),
+  EXPECT_EQ(diverged.reason.kind, CheckReason::diverged);
+  const std::string diverged_text = check_reason_text(*r.paper_check, diverged.reason);
+  EXPECT_EQ(diverged_text.rfind("diverged: ", 0), 0u) << diverged_text;
+  EXPECT_NE(diverged_text.find("(replicate 1) has mean_return = +infinity at iteration 9"),
             std::string::npos)
-      << diverged.reason;
+      << diverged_text;
   EXPECT_EQ(check_exit_status(r.checks()), 1);
 }
 
@@ -116,10 +122,12 @@ TEST(RegressionCheck, ReferenceCellWithAnotherConfigurationIsNotCompared) {
   ASSERT_TRUE(r.reference_check.has_value());
   const CellCheck& c = cell(*r.reference_check, "ppo/Hopper-v2");
   EXPECT_EQ(c.outcome, CheckOutcome::inconclusive);
-  EXPECT_NE(c.reason.find("the configuration differs (config hash cfg-ppo here, cfg-other in the "
-                          "reference)"),
-            std::string::npos)
-      << c.reason;
+  EXPECT_EQ(c.reason.kind, CheckReason::configuration_differs);
+  EXPECT_EQ(c.reason.ours_hashes, std::vector<std::string>{"cfg-ppo"});
+  EXPECT_EQ(c.reason.reference_hashes, std::vector<std::string>{"cfg-other"});
+  EXPECT_EQ(check_reason_text(*r.reference_check, c.reason),
+            "not comparable: the configuration differs (config hash cfg-ppo here, cfg-other in "
+            "the reference)");
   // The same 4 scores a side from other seeds: a difference of 0, which every permutation's
   // reaches, so p = (1 + B) / (B + 1) = 1; no reference agent shares a seed with ours.
   const CellCheck& w = cell(*r.reference_check, "ppo/Walker2d-v2");

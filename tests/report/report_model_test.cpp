@@ -161,8 +161,9 @@ TEST(ReportModel, EachCellsCheckAgainstThePaper) {
     ASSERT_NE(r.paper_check_of(i), nullptr) << i;
     EXPECT_EQ(r.paper_check_of(i)->cell, cell_string(r.summaries[i].cell->key));
   }
-  EXPECT_EQ(r.paper_check_of(1)->reason, "fewer than 2 agents with a score (1)");
-  EXPECT_EQ(r.paper_check_of(3)->reason, "no runs in the store");
+  EXPECT_EQ(r.paper_check_of(1)->reason.kind, CheckReason::too_few_scores);
+  EXPECT_EQ(r.paper_check_of(1)->reason.agents, 1);
+  EXPECT_EQ(r.paper_check_of(3)->reason.kind, CheckReason::no_runs);
   EXPECT_EQ(r.paper_check_of(8), nullptr);
 
   // Without a tolerance there is no check, and no cell has one.
