@@ -7,6 +7,7 @@
 
 #include "report/run_config.h"
 #include "report/text_format.h"
+#include "stats/share_mean_ci.h"
 
 namespace codelevel::report {
 
@@ -30,6 +31,29 @@ AgentMean agent_mean(const std::vector<double>& values, const stats::BootstrapPa
     stats::BootstrapParams p = params;
     p.seed = cell_seed(params.seed, name);
     m.ci = stats::bootstrap_mean_ci(v, p);
+  }
+  return m;
+}
+
+// The mean of the finite per-agent shares in `values` and its Wilson interval over agents
+// (stats/share_mean_ci.h): a bootstrap returns [1, 1] when every agent sits at 1.
+AgentMean share_mean(const std::vector<double>& values, double confidence) {
+  std::vector<double> v;
+  for (double x : values) {
+    if (std::isfinite(x)) v.push_back(x);
+  }
+  AgentMean m;
+  m.agents = static_cast<int>(v.size());
+  m.value = v.empty() ? kNaN : stats::mean_of(v);
+  if (v.size() >= kMinAgentsForCi) {
+    const stats::ProportionCi w = stats::share_mean_ci(v, confidence);
+    stats::MeanCi ci;
+    ci.mean = w.value;
+    ci.lo = w.lo;
+    ci.hi = w.hi;
+    ci.confidence = confidence;
+    ci.n = v.size();
+    m.ci = ci;
   }
   return m;
 }
@@ -240,8 +264,8 @@ TrustRegionSummary trust_region_summary(const std::vector<CellSummary>& summarie
         }
         if (tc.agents == 0) continue;
         const std::string stream = "trust-region/" + cell_string(c.key) + "/" + tc.batch + "/";
-        tc.ratio_share = agent_mean(ratio, params, stream + "ratio-share");
-        tc.kl_share = agent_mean(kl, params, stream + "kl-share");
+        tc.ratio_share = share_mean(ratio, params.confidence);
+        tc.kl_share = share_mean(kl, params.confidence);
         for (int t = 0; t < 3; ++t) {
           tc.kl_third[t] = agent_mean(third[t], params, stream + "kl-third-" + std::to_string(t));
         }

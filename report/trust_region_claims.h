@@ -10,8 +10,11 @@
 //                for a PPO-step cell the max_kl of the task's TRPO cell;
 //   KL by third  its mean KL over the measurements in the first, middle and last third of its
 //                iterations (iteration t of T falls in third floor(3 t / T)).
-// Per cell: the mean over agents of each with a percentile/BCa bootstrap CI over agents (the
-// report's method, seed cell_seed(report seed, "trust-region/<cell>/<batch>/<statistic>")).
+// Per cell: the mean over agents of each. The two shares get Wilson's score interval with the
+// agents as trials (stats/share_mean_ci.h; a bootstrap gave [1, 1] when every agent sat at 1
+// and covered a share of 0.999 in 0.618 of data sets). The KL thirds and their differences get a
+// percentile/BCa bootstrap CI over agents (the report's method, seed cell_seed(report seed,
+// "trust-region/<cell>/<batch>/<statistic>")).
 //
 // The claims, on the train batch (the paper's Figure 2):
 //   - no ratio trust region: PPO, PPO-M and TRPO exceed 1 + eps in most measurements (each
@@ -57,7 +60,7 @@ TrustRegionAgent trust_region_agent(std::span<const DiagnosticPoint> points, int
 // A mean over agents with its CI (absent below kMinAgentsForCi agents).
 struct AgentMean {
   double value = 0.0;               // mean over agents (NaN: no agent)
-  std::optional<stats::MeanCi> ci;  // bootstrap CI over agents
+  std::optional<stats::MeanCi> ci;  // CI over agents: Wilson for shares, else bootstrap
   int agents = 0;                   // agents behind the mean
 };
 

@@ -19,7 +19,8 @@ std::string trust_region_intro(const StudyReport& r) {
       "mean KL(old || new) stays within delta. Delta is a TRPO-step cell's own max_kl; for a "
       "PPO-step cell, it is max_kl of the task's TRPO cell. The third is its mean KL over the "
       "first, middle and last third of its iterations. Each cell shows the mean over agents "
-      "[{:g}% {} bootstrap CI over agents].",
+      "[{:g}% CI over agents: Wilson score interval with the agents as trials for the two shares, "
+      "{} bootstrap for the KL thirds].",
       r.options.bootstrap.confidence * 100.0, stats::ci_method_name(r.options.bootstrap.method));
 }
 

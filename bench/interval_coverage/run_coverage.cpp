@@ -16,6 +16,7 @@
 #include "stats/bootstrap.h"
 #include "stats/data_file.h"
 #include "stats/scores.h"
+#include "stats/share_mean_ci.h"
 
 namespace codelevel::bench {
 
@@ -260,6 +261,11 @@ void simulate_trust_region(const RunCoverageOptions& o, const std::vector<Cell>&
           Rng rng(seed);
           std::vector<double> v(all.size());
           for (double& x : v) x = all[static_cast<std::size_t>(rng.below(all.size()))];
+          if (s < 2) {  // the two shares: the report's Wilson interval over agents
+            const st::ProportionCi w = st::share_mean_ci(v, o.confidence);
+            t.add(w.lo, w.hi);
+            continue;
+          }
           st::BootstrapParams p;
           p.resamples = o.resamples;
           p.confidence = o.confidence;

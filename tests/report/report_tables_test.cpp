@@ -102,36 +102,36 @@ A cell that shares runs with the table's cell runs the table's own configuration
 
 ## Trust regions (paper Figure 2)
 
-The stored trust-region diagnostics are measured every diagnostics_every iterations, on the train batch and on a heldout batch of the same policy. Per agent, the table has three measures. The first is the share of its measurements whose max ratio pi_new / pi_sample exceeds 1 + eps (eps: clip_eps of the task's PPO cells). The second is the share whose mean KL(old || new) stays within delta. Delta is a TRPO-step cell's own max_kl; for a PPO-step cell, it is max_kl of the task's TRPO cell. The third is its mean KL over the first, middle and last third of its iterations. Each cell shows the mean over agents [95% percentile bootstrap CI over agents].
+The stored trust-region diagnostics are measured every diagnostics_every iterations, on the train batch and on a heldout batch of the same policy. Per agent, the table has three measures. The first is the share of its measurements whose max ratio pi_new / pi_sample exceeds 1 + eps (eps: clip_eps of the task's PPO cells). The second is the share whose mean KL(old || new) stays within delta. Delta is a TRPO-step cell's own max_kl; for a PPO-step cell, it is max_kl of the task's TRPO cell. The third is its mean KL over the first, middle and last third of its iterations. Each cell shows the mean over agents [95% CI over agents: Wilson score interval with the agents as trials for the two shares, percentile bootstrap for the KL thirds].
 
 The paper's claims (section 5 and Figure 2, on Humanoid-v2, with appendix plots for the other tasks) are checked on the train batch of every task with diagnostics. A share claim holds when its CI lies above 1/2 ("most measurements"). A trend holds when the CI of the difference of thirds lies above 0. A CI on the other side reverses the claim.
 
 | Cell | Task | batch | agents | measurements | max ratio > 1 + eps: share | mean KL <= delta: share | mean KL: first / middle / last third |
 |---|---|---|---|---|---|---|---|
-| PPO | Walker2d-v2 | train | 4 | 20 | 0.80 [0.80, 0.80] (1 + eps = 1.2) | 1.00 [1.00, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
-| PPO | Walker2d-v2 | heldout | 4 | 20 | 0.80 [0.80, 0.80] (1 + eps = 1.2) | 1.00 [1.00, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
-| PPO-M | Walker2d-v2 | train | 4 | 20 | 0.80 [0.80, 0.80] (1 + eps = 1.2) | 1.00 [1.00, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
-| PPO-M | Walker2d-v2 | heldout | 4 | 20 | 0.80 [0.80, 0.80] (1 + eps = 1.2) | 1.00 [1.00, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
-| TRPO | Walker2d-v2 | train | 4 | 20 | 0.80 [0.80, 0.80] (1 + eps = 1.2) | 1.00 [1.00, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
-| TRPO | Walker2d-v2 | heldout | 4 | 20 | 0.80 [0.80, 0.80] (1 + eps = 1.2) | 1.00 [1.00, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
-| TRPO+ | Walker2d-v2 | train | 4 | 20 | 0.80 [0.80, 0.80] (1 + eps = 1.2) | 1.00 [1.00, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
-| TRPO+ | Walker2d-v2 | heldout | 4 | 20 | 0.80 [0.80, 0.80] (1 + eps = 1.2) | 1.00 [1.00, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
-| PPO | Hopper-v2 | train | 4 | 20 | 0.80 [0.80, 0.80] (1 + eps = 1.2) | 1.00 [1.00, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
-| PPO | Hopper-v2 | heldout | 4 | 20 | 0.80 [0.80, 0.80] (1 + eps = 1.2) | 1.00 [1.00, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
-| TRPO | Hopper-v2 | train | 4 | 20 | 0.80 [0.80, 0.80] (1 + eps = 1.2) | 1.00 [1.00, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
-| TRPO | Hopper-v2 | heldout | 4 | 20 | 0.80 [0.80, 0.80] (1 + eps = 1.2) | 1.00 [1.00, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
-| TRPO+ | Hopper-v2 | train | 4 | 20 | 0.80 [0.80, 0.80] (1 + eps = 1.2) | 1.00 [1.00, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
-| TRPO+ | Hopper-v2 | heldout | 4 | 20 | 0.80 [0.80, 0.80] (1 + eps = 1.2) | 1.00 [1.00, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
+| PPO | Walker2d-v2 | train | 4 | 20 | 0.80 [0.34, 0.97] (1 + eps = 1.2) | 1.00 [0.51, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
+| PPO | Walker2d-v2 | heldout | 4 | 20 | 0.80 [0.34, 0.97] (1 + eps = 1.2) | 1.00 [0.51, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
+| PPO-M | Walker2d-v2 | train | 4 | 20 | 0.80 [0.34, 0.97] (1 + eps = 1.2) | 1.00 [0.51, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
+| PPO-M | Walker2d-v2 | heldout | 4 | 20 | 0.80 [0.34, 0.97] (1 + eps = 1.2) | 1.00 [0.51, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
+| TRPO | Walker2d-v2 | train | 4 | 20 | 0.80 [0.34, 0.97] (1 + eps = 1.2) | 1.00 [0.51, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
+| TRPO | Walker2d-v2 | heldout | 4 | 20 | 0.80 [0.34, 0.97] (1 + eps = 1.2) | 1.00 [0.51, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
+| TRPO+ | Walker2d-v2 | train | 4 | 20 | 0.80 [0.34, 0.97] (1 + eps = 1.2) | 1.00 [0.51, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
+| TRPO+ | Walker2d-v2 | heldout | 4 | 20 | 0.80 [0.34, 0.97] (1 + eps = 1.2) | 1.00 [0.51, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
+| PPO | Hopper-v2 | train | 4 | 20 | 0.80 [0.34, 0.97] (1 + eps = 1.2) | 1.00 [0.51, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
+| PPO | Hopper-v2 | heldout | 4 | 20 | 0.80 [0.34, 0.97] (1 + eps = 1.2) | 1.00 [0.51, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
+| TRPO | Hopper-v2 | train | 4 | 20 | 0.80 [0.34, 0.97] (1 + eps = 1.2) | 1.00 [0.51, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
+| TRPO | Hopper-v2 | heldout | 4 | 20 | 0.80 [0.34, 0.97] (1 + eps = 1.2) | 1.00 [0.51, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
+| TRPO+ | Hopper-v2 | train | 4 | 20 | 0.80 [0.34, 0.97] (1 + eps = 1.2) | 1.00 [0.51, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
+| TRPO+ | Hopper-v2 | heldout | 4 | 20 | 0.80 [0.34, 0.97] (1 + eps = 1.2) | 1.00 [0.51, 1.00] (delta = 0.07) | 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009] |
 
-- PPO, PPO-M and TRPO keep no ratio trust region (max ratio > 1.2 in most measurements) on Walker2d-v2: **holds**: share of each agent's measurements: PPO 0.80 [0.80, 0.80] (4 agents, 16 of 20 measurements above 1.2); PPO-M 0.80 [0.80, 0.80] (4 agents, 16 of 20 measurements above 1.2); TRPO 0.80 [0.80, 0.80] (4 agents, 16 of 20 measurements above 1.2)
+- PPO, PPO-M and TRPO keep no ratio trust region (max ratio > 1.2 in most measurements) on Walker2d-v2: **not resolved**: share of each agent's measurements: PPO 0.80 [0.34, 0.97] (4 agents, 16 of 20 measurements above 1.2); PPO-M 0.80 [0.34, 0.97] (4 agents, 16 of 20 measurements above 1.2); TRPO 0.80 [0.34, 0.97] (4 agents, 16 of 20 measurements above 1.2)
 - TRPO keeps its mean-KL trust region (mean KL <= 0.07 in every measurement) on Walker2d-v2: **holds**: 20 of 20 measurements of 4 agents within 0.07; the largest mean KL 0.009
-- PPO and PPO-M keep the mean KL within TRPO's bound 0.07 (in most measurements) on Walker2d-v2: **holds**: share of each agent's measurements: PPO 1.00 [1.00, 1.00] (4 agents, 20 of 20 measurements within 0.07); PPO-M 1.00 [1.00, 1.00] (4 agents, 20 of 20 measurements within 0.07)
+- PPO and PPO-M keep the mean KL within TRPO's bound 0.07 (in most measurements) on Walker2d-v2: **holds**: share of each agent's measurements: PPO 1.00 [0.51, 1.00] (4 agents, 20 of 20 measurements within 0.07); PPO-M 1.00 [0.51, 1.00] (4 agents, 20 of 20 measurements within 0.07)
 - PPO-M's mean KL trends up over training (last third above the first) on Walker2d-v2: **holds**: mean KL by third 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009]; last minus first +0.007 [+0.007, +0.007] (4 agents)
 - PPO's mean KL peaks mid-training, then falls (middle third above the first and the last) on Walker2d-v2: **reversed**: mean KL by third 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009]; middle minus first +0.004 [+0.004, +0.004], middle minus last -0.003 [-0.003, -0.003] (4 agents)
 - The heldout batch gives the same verdicts (the paper: little qualitative difference) on Walker2d-v2: **holds**: 5 of 5 claims have the same verdict on both batches
-- PPO and TRPO keep no ratio trust region (max ratio > 1.2 in most measurements) on Hopper-v2: **holds**: share of each agent's measurements: PPO 0.80 [0.80, 0.80] (4 agents, 16 of 20 measurements above 1.2); TRPO 0.80 [0.80, 0.80] (4 agents, 16 of 20 measurements above 1.2)
+- PPO and TRPO keep no ratio trust region (max ratio > 1.2 in most measurements) on Hopper-v2: **not resolved**: share of each agent's measurements: PPO 0.80 [0.34, 0.97] (4 agents, 16 of 20 measurements above 1.2); TRPO 0.80 [0.34, 0.97] (4 agents, 16 of 20 measurements above 1.2)
 - TRPO keeps its mean-KL trust region (mean KL <= 0.07 in every measurement) on Hopper-v2: **holds**: 20 of 20 measurements of 4 agents within 0.07; the largest mean KL 0.009
-- PPO keeps the mean KL within TRPO's bound 0.07 (in most measurements) on Hopper-v2: **holds**: share of each agent's measurements: PPO 1.00 [1.00, 1.00] (4 agents, 20 of 20 measurements within 0.07)
+- PPO keeps the mean KL within TRPO's bound 0.07 (in most measurements) on Hopper-v2: **holds**: share of each agent's measurements: PPO 1.00 [0.51, 1.00] (4 agents, 20 of 20 measurements within 0.07)
 - PPO's mean KL peaks mid-training, then falls (middle third above the first and the last) on Hopper-v2: **reversed**: mean KL by third 0.002 [0.002, 0.002] / 0.006 [0.006, 0.006] / 0.009 [0.009, 0.009]; middle minus first +0.004 [+0.004, +0.004], middle minus last -0.003 [-0.003, -0.003] (4 agents)
 - The heldout batch gives the same verdicts (the paper: little qualitative difference) on Hopper-v2: **holds**: 4 of 4 claims have the same verdict on both batches
 

@@ -67,14 +67,24 @@ TEST(TrustRegionClaims, FigureTwoClaimsOnTheSyntheticStore) {
     EXPECT_DOUBLE_EQ(c.ratio_bound, 1.2);  // clip_eps 0.2 of the PPO cells
     EXPECT_DOUBLE_EQ(c.kl_bound, 0.07);    // max_kl of the TRPO cells (own and the task's)
     EXPECT_EQ(c.within_kl, 20);
+    // Every agent's KL share is 1: Wilson's interval with 4 agents as trials, [4 / (4 + z^2), 1]
+    // = [0.510109, 1], not the bootstrap's [1, 1].
+    ASSERT_TRUE(c.kl_share.ci);
+    EXPECT_DOUBLE_EQ(c.kl_share.value, 1.0);
+    EXPECT_NEAR(c.kl_share.ci->lo, 0.5101091635, 1e-9);
+    EXPECT_DOUBLE_EQ(c.kl_share.ci->hi, 1.0);
+    ASSERT_TRUE(c.ratio_share.ci);
+    EXPECT_LT(c.ratio_share.ci->lo, c.ratio_share.ci->hi);
     // Thirds of 10 iterations: {0, 2}, {4, 6}, {8}.
     EXPECT_NEAR(c.kl_third[0].value, 0.002, 1e-15);
     EXPECT_NEAR(c.kl_third[1].value, 0.006, 1e-15);
     EXPECT_NEAR(c.kl_third[2].value, 0.009, 1e-15);
   }
   for (const char* env : {"Walker2d-v2", "Hopper-v2"}) {
+    // Every agent's ratio share is above / 5 (0.6 here); Wilson's interval with 4 agents as
+    // trials reaches below 1/2, so the claim is not resolved on 4 agents.
     EXPECT_EQ(claim(s, env, "PPO, PPO-M and TRPO keep no ratio trust region").status,
-              Resolution::holds);
+              Resolution::not_resolved);
     const TrustRegionClaim& trpo = claim(s, env, "TRPO keeps its mean-KL trust region");
     EXPECT_EQ(trpo.status, Resolution::holds);
     EXPECT_EQ(trpo.within, 20);
