@@ -134,12 +134,6 @@ std::vector<const ExplainCell*> testing_cells(const ExplainStudy& s) {
   return out;
 }
 
-std::string joined(const std::vector<std::string>& items) {
-  std::string out;
-  for (const std::string& x : items) out += (out.empty() ? "" : ", ") + x;
-  return out;
-}
-
 // Why the cells of `study` cannot differ from the table's cell `table` but in seeds: every
 // configuration key by which a cell's runs differ from the table cell's is a switch that cannot
 // act on either configuration (report/inert_switches.h). The reason of that switch, or, with
@@ -298,56 +292,18 @@ void add_spread(const std::vector<double>& x, double& ss, double& df) {
   df += a.df;
 }
 
-// How many agents a candidate arm would need to detect the difference to the paper against the
-// table's cell with kDetectionPower, planning with `sd` (score units), as sentences after a
-// space; empty below 2 agents.
-std::string agents_needed(const ExplainedDifference& d, double sd) {
-  if (d.ours.scores.size() < kMinAgentsForCi) return "";
-  const stats::ArmSummary table = stats::arm_from_sample(d.ours.scores);
-  const int n = stats::agents_to_detect(d.vs_paper.diff, sd, table, d.alpha, kDetectionPower);
-  if (n == 0) {
-    const int each = stats::equal_arms_to_detect(d.vs_paper.diff, sd, d.alpha, kDetectionPower);
-    return fmt::format(
-        " At the pooled sd {} of the table's and the candidates' agents, no candidate arm would be "
-        "powered for it against the table cell's {} agents alone (their standard error is too "
-        "large). {}",
-        fmt_int(sd), table.n,
-        each > 0
-            ? fmt::format("The table's cell and a candidate would need about {} agents each.", each)
-            : std::string("No feasible number of agents would be powered for it."));
-  }
-  return fmt::format(
-      " At the pooled sd {} of the table's and the candidates' agents, a candidate arm would need "
-      "about {} agents against the table cell's {} to be powered for it.",
-      fmt_int(sd), n, table.n);
-}
-
-// `text` with its first letter upper-case.
-std::string capitalised(std::string text) {
-  if (!text.empty() && text[0] >= 'a' && text[0] <= 'z') text[0] = static_cast<char>(text[0] - 32);
-  return text;
-}
-
-// A list item `label` with one nested item per name.
-doc::ListItem group(std::string label, const std::vector<std::string>& names) {
-  doc::ListItem g{std::move(label)};
-  for (const std::string& name : names) g.items.push_back({name});
-  return g;
-}
-
 }  // namespace
 
-doc::ListItem explained_conclusion(const ExplainedDifference& d) {
-  const std::string cell = cell_string(d.ours.cell->key);
-  std::vector<std::string> toward, away, still, not_run, untestable;
-  double detect_lo = INFINITY, detect_hi = 0.0;  // over the comparisons of `still`
+ExplainedConclusion conclude_explained(const ExplainedDifference& d) {
+  ExplainedConclusion e;
+  e.cell = cell_string(d.ours.cell->key);
+  e.detection_power = kDetectionPower;
+  e.table_agents = d.ours.scores.size();
   double ss = 0.0, df = 0.0;  // pooled spread of the table's cell and the cells of `still`
   add_spread(d.ours.scores, ss, df);
-  std::vector<std::string> inert;  // candidates that cannot act on the cell's configuration
   for (const ExplainStudy& s : d.studies) {
     if (s.seeds_only) {
-      inert.push_back(s.declaration.candidate + " (its study " + s.name +
-                      " compares seeds only: " + *s.seeds_only + ")");
+      e.inert.push_back({s.declaration.candidate, s.name, *s.seeds_only});
       continue;
     }
     bool tested = false, to = false, from = false, ran = false;
@@ -360,15 +316,15 @@ doc::ListItem explained_conclusion(const ExplainedDifference& d) {
       if (c->welch) lo = std::min(lo, c->min_detectable), hi = std::max(hi, c->min_detectable);
     }
     const std::string& what = s.declaration.candidate;
-    if (to) toward.push_back(what);
-    if (from) away.push_back(what);
+    if (to) e.toward.push_back(what);
+    if (from) e.away.push_back(what);
     if (tested && !to && !from) {
-      still.push_back(what);
+      e.still.push_back(what);
       for (const ExplainCell* c : cells) add_spread(c->summary.scores, ss, df);
-      detect_lo = std::min(detect_lo, lo);
-      detect_hi = std::max(detect_hi, hi);
+      e.detect_lo = std::min(e.detect_lo, lo);
+      e.detect_hi = std::max(e.detect_hi, hi);
     }
-    if (!tested) (ran || cells.empty() ? untestable : not_run).push_back(what);
+    if (!tested) (ran || cells.empty() ? e.untestable : e.not_run).push_back(what);
   }
   for (const InertSwitch& w : d.inert) {
     const bool studied =
@@ -377,104 +333,25 @@ doc::ListItem explained_conclusion(const ExplainedDifference& d) {
                  std::any_of(s.results->study.grid.begin(), s.results->study.grid.end(),
                              [&](const StudyGridAxis& a) { return a.key == w.key; });
         });
-    if (!studied && w.paper_candidate) {
-      inert.push_back(w.candidate + " (not tested: " + w.reason + ")");
+    if (!studied && w.paper_candidate) e.inert.push_back({w.candidate, "", w.reason});
+  }
+  e.holm = d.vs_paper_test && d.vs_paper_family > 0;
+  e.separated =
+      d.vs_paper_test && (e.holm ? d.vs_paper_adjusted_p : d.vs_paper_test->p_value) < d.alpha;
+  e.underpowered = !e.still.empty() && e.detect_lo > std::abs(d.vs_paper.diff);
+  if (e.underpowered) {
+    e.pooled_sd = std::sqrt(ss / df);
+    if (d.ours.scores.size() >= kMinAgentsForCi) {
+      const stats::ArmSummary table = stats::arm_from_sample(d.ours.scores);
+      e.agents_needed =
+          stats::agents_to_detect(d.vs_paper.diff, e.pooled_sd, table, d.alpha, kDetectionPower);
+      if (e.agents_needed == 0) {
+        e.equal_arms =
+            stats::equal_arms_to_detect(d.vs_paper.diff, e.pooled_sd, d.alpha, kDetectionPower);
+      }
     }
   }
-  const std::string p = fmt::format("Welch p < {:g}", d.alpha);
-  const bool holm = d.vs_paper_test && d.vs_paper_family > 0;
-  const bool separated =
-      d.vs_paper_test && (holm ? d.vs_paper_adjusted_p : d.vs_paper_test->p_value) < d.alpha;
-  // "p = 0.024", and under Holm ", Holm-adjusted over the 12 cells checked p = 0.29".
-  const auto p_text = [&d, holm] {
-    std::string t = fmt::format("p = {:.2g}", d.vs_paper_test->p_value);
-    if (holm) {
-      t += fmt::format(", Holm-adjusted over the {} cells checked p = {:.2g}", d.vs_paper_family,
-                       d.vs_paper_adjusted_p);
-    }
-    return t;
-  };
-  doc::ListItem out;
-  std::vector<doc::ListItem>& items = out.items;
-  if (!differs(d.vs_paper.verdict) && !separated) {
-    // No difference is left to explain: say so, and what the studies found.
-    out.text =
-        doc::strong(fmt::format("{}: {} now ({}), so no difference is left to explain.", cell,
-                                verdict_text(d.vs_paper.verdict), fmt_signed_int(d.vs_paper.diff)));
-    if (d.vs_paper_test && d.vs_paper_test->p_value < d.alpha) {
-      items.push_back({fmt::format(
-          "A Welch test against the paper's mean and CI separates them only before the "
-          "correction for the {} cells checked ({}).",
-          d.vs_paper_family, p_text())});
-    } else if (d.vs_paper_test) {
-      items.push_back({fmt::format(
-          "A Welch test against the paper's mean and CI does not separate them ({}).", p_text())});
-    }
-    std::vector<std::string> tested = still;
-    tested.insert(tested.end(), away.begin(), away.end());
-    std::vector<std::string> rest = untestable;
-    rest.insert(rest.end(), not_run.begin(), not_run.end());
-    if (!toward.empty()) items.push_back(group("Toward the paper's value (" + p + "):", toward));
-    if (!tested.empty()) {
-      items.push_back(group("Tested without moving the score toward it (no " + p + "):", tested));
-    }
-    if (!rest.empty()) items.push_back(group("Not tested:", rest));
-    if (!inert.empty()) items.push_back(group("Cannot act on this cell's configuration:", inert));
-    return out;
-  }
-  const std::string status = !toward.empty() ? "moved toward the paper's value (" + p + ")"
-                             : !still.empty() || !away.empty()
-                                 ? "unexplained by the tested candidates"
-                                 : "no candidate tested yet";
-  out.text = doc::strong(cell + ": " + status + ".");
-  if (separated) {
-    // The CIs overlap but the means still differ: the difference stays open.
-    const stats::WelchPower& w = *d.vs_paper_test;
-    items.push_back({fmt::format(
-        "{} now, but a Welch test against the paper's mean and CI still separates them ({} [{}, "
-        "{}], {}).",
-        capitalised(verdict_text(d.vs_paper.verdict)), fmt_signed_int(w.diff),
-        fmt_signed_int(w.ci_lo), fmt_signed_int(w.ci_hi), p_text())});
-  }
-  if (!toward.empty()) items.push_back(group("Moved toward it by changing:", toward));
-  if (!still.empty()) {
-    doc::ListItem without = group("Tested without effect (no " + p + "):", still);
-    const std::string range =
-        fmt_int(detect_lo) == fmt_int(detect_hi)
-            ? fmt_int(detect_lo)
-            : fmt_int(detect_lo) + " (to " + fmt_int(detect_hi) + ", by candidate)";
-    std::string size = fmt::format(
-        "With {:g}% power {} detect differences of at least {}.", kDetectionPower * 100.0,
-        still.size() == 1 ? "its comparisons" : "their comparisons", range);
-    if (detect_lo > std::abs(d.vs_paper.diff)) {
-      size += fmt::format(
-          " None is powered for an effect the size of the difference to the paper ({}).",
-          fmt_signed_int(d.vs_paper.diff));
-      size += agents_needed(d, std::sqrt(ss / df));
-    } else {
-      size += fmt::format(" The difference to the paper is {}.", fmt_signed_int(d.vs_paper.diff));
-    }
-    without.paragraphs.push_back({size});
-    items.push_back(std::move(without));
-  }
-  if (!away.empty()) {
-    items.push_back(group("Moved away from the paper's value (" + p + ") by changing:", away));
-  }
-  if (!untestable.empty()) {
-    items.push_back(group(
-        "Not tested (fewer than 2 agents, or no cell but the table's configuration):", untestable));
-  }
-  if (!not_run.empty()) items.push_back(group("Not yet run:", not_run));
-  if (!inert.empty()) items.push_back(group("Cannot act on this cell's configuration:", inert));
-  if (!d.other_scores.empty()) {
-    std::vector<std::string> verdicts;
-    for (const auto& [score, verdict] : d.other_scores) {
-      verdicts.push_back(std::string(stats::score_name(score)) + " " + verdict_text(verdict));
-    }
-    items.push_back(
-        {"The same agents under the other score definitions: " + joined(verdicts) + "."});
-  }
-  return out;
+  return e;
 }
 
 void add_other_scores(ExplainedDifferences& explained, const std::vector<CellSummary>& summaries,

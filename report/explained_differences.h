@@ -123,13 +123,48 @@ std::string explain_study_text(const ExplainStudy& s);
 // detectable difference; "not yet run" without a finished run.
 std::string explain_cell_text(const ExplainCell& c);
 
-// The computed verdict of a differing cell: a short strong line ("<cell>: unexplained by the
-// tested candidates.", "moved toward the paper's value", "no candidate tested yet", or that no
-// difference is left to explain), with nested items grouping the candidates (toward the paper's
-// value / tested without effect, with the range of differences their comparisons detect with 80%
-// power / moved away / not tested / not yet run / cannot act on its configuration) and the other
-// score definitions' verdicts. A study of one that compares seeds only counts as no test; an inert
-// switch without a study is named only if it is a paper candidate (InertSwitch::paper_candidate).
-doc::ListItem explained_conclusion(const ExplainedDifference& d);
+// A candidate that cannot act on a differing cell's configuration.
+struct InertCandidate {
+  std::string candidate;  // the candidate's name
+  std::string study;      // its study that compares seeds only ("": no study, an inert switch)
+  std::string why;        // ExplainStudy::seeds_only, or InertSwitch::reason
+};
+
+// What the candidates of a differing cell did, as explained_conclusion (report/vocabulary.h)
+// words it. Candidates are named by ExplainsDeclaration::candidate, in study order.
+struct ExplainedConclusion {
+  std::string cell;                     // the table's cell
+  std::vector<std::string> toward;      // moved the score toward the paper's value
+  std::vector<std::string> away;        // moved it away
+  std::vector<std::string> still;       // tested without moving it
+  std::vector<std::string> not_run;     // no finished run yet
+  std::vector<std::string> untestable;  // ran, but fewer than 2 agents or the table's config
+  std::vector<InertCandidate> inert;    // cannot act on the cell's configuration
+  // Smallest and largest 80%-power detectable difference over the comparisons of `still`,
+  // score units (INFINITY and 0 without any).
+  double detect_lo = std::numeric_limits<double>::infinity();
+  double detect_hi = 0.0;
+  double detection_power = 0.0;  // the power those differences are detected with (0.8)
+  // Whether none of `still` is powered for the difference to the paper (detect_lo > |diff|).
+  bool underpowered = false;
+  // Pooled sd of the table's cell and the cells of `still`, score units (NaN unless
+  // underpowered).
+  double pooled_sd = std::numeric_limits<double>::quiet_NaN();
+  std::size_t table_agents = 0;  // agents of the table's cell
+  // Agents a candidate arm needs against the table's cell at pooled_sd (0: no number would;
+  // -1: not computed: not underpowered, or fewer than 2 table agents).
+  int agents_needed = -1;
+  int equal_arms = 0;  // with agents_needed 0: agents each of two equal arms need (0: none would)
+  bool holm = false;   // the Welch test against the paper is Holm-adjusted over its family
+  // That test (Holm-adjusted when holm) separates ours from the paper's mean at alpha.
+  bool separated = false;
+};
+
+// The candidates of `d` grouped by what their studies found, with the detectable differences of
+// those without effect and, when none is powered for the difference to the paper, the pooled sd
+// and the agents a candidate would need. A study that compares seeds only counts as no test; an
+// inert switch without a study is named only if it is a paper candidate
+// (InertSwitch::paper_candidate).
+ExplainedConclusion conclude_explained(const ExplainedDifference& d);
 
 }  // namespace codelevel::report

@@ -736,4 +736,150 @@ std::string protocol_note_text(const RegressionCheck& check, const ProtocolNote&
   return "";
 }
 
+namespace {
+
+// `text` with its first letter upper-case.
+std::string capitalised(std::string text) {
+  if (!text.empty() && text[0] >= 'a' && text[0] <= 'z') text[0] = static_cast<char>(text[0] - 32);
+  return text;
+}
+
+// A list item `label` with one nested item per name.
+doc::ListItem group(std::string label, const std::vector<std::string>& names) {
+  doc::ListItem g{std::move(label)};
+  for (const std::string& name : names) g.items.push_back({name});
+  return g;
+}
+
+// An inert candidate as named in its group: "<candidate> (its study <s> compares seeds only:
+// <why>)" or "<candidate> (not tested: <why>)".
+std::string inert_text(const InertCandidate& c) {
+  return c.study.empty()
+             ? c.candidate + " (not tested: " + c.why + ")"
+             : c.candidate + " (its study " + c.study + " compares seeds only: " + c.why + ")";
+}
+
+// How many agents a candidate arm would need to detect the difference to the paper, as
+// sentences after a space; empty when not computed.
+std::string agents_needed_text(const ExplainedConclusion& e) {
+  if (e.agents_needed < 0) return "";
+  if (e.agents_needed == 0) {
+    return fmt::format(
+        " At the pooled sd {} of the table's and the candidates' agents, no candidate arm would be "
+        "powered for it against the table cell's {} agents alone (their standard error is too "
+        "large). {}",
+        fmt_int(e.pooled_sd), e.table_agents,
+        e.equal_arms > 0
+            ? fmt::format("The table's cell and a candidate would need about {} agents each.",
+                          e.equal_arms)
+            : std::string("No feasible number of agents would be powered for it."));
+  }
+  return fmt::format(
+      " At the pooled sd {} of the table's and the candidates' agents, a candidate arm would need "
+      "about {} agents against the table cell's {} to be powered for it.",
+      fmt_int(e.pooled_sd), e.agents_needed, e.table_agents);
+}
+
+}  // namespace
+
+doc::ListItem explained_conclusion(const ExplainedDifference& d) {
+  const ExplainedConclusion e = conclude_explained(d);
+  std::vector<std::string> inert;
+  for (const InertCandidate& c : e.inert) inert.push_back(inert_text(c));
+  const std::string p = fmt::format("Welch p < {:g}", d.alpha);
+  // "p = 0.024", and under Holm ", Holm-adjusted over the 12 cells checked p = 0.29".
+  const auto p_text = [&d, &e] {
+    std::string t = fmt::format("p = {:.2g}", d.vs_paper_test->p_value);
+    if (e.holm) {
+      t += fmt::format(", Holm-adjusted over the {} cells checked p = {:.2g}", d.vs_paper_family,
+                       d.vs_paper_adjusted_p);
+    }
+    return t;
+  };
+  doc::ListItem out;
+  std::vector<doc::ListItem>& items = out.items;
+  if (!differs(d.vs_paper.verdict) && !e.separated) {
+    // No difference is left to explain: say so, and what the studies found.
+    out.text =
+        doc::strong(fmt::format("{}: {} now ({}), so no difference is left to explain.", e.cell,
+                                verdict_text(d.vs_paper.verdict), fmt_signed_int(d.vs_paper.diff)));
+    if (d.vs_paper_test && d.vs_paper_test->p_value < d.alpha) {
+      items.push_back({fmt::format(
+          "A Welch test against the paper's mean and CI separates them only before the "
+          "correction for the {} cells checked ({}).",
+          d.vs_paper_family, p_text())});
+    } else if (d.vs_paper_test) {
+      items.push_back({fmt::format(
+          "A Welch test against the paper's mean and CI does not separate them ({}).", p_text())});
+    }
+    std::vector<std::string> tested = e.still;
+    tested.insert(tested.end(), e.away.begin(), e.away.end());
+    std::vector<std::string> rest = e.untestable;
+    rest.insert(rest.end(), e.not_run.begin(), e.not_run.end());
+    if (!e.toward.empty()) {
+      items.push_back(group("Toward the paper's value (" + p + "):", e.toward));
+    }
+    if (!tested.empty()) {
+      items.push_back(group("Tested without moving the score toward it (no " + p + "):", tested));
+    }
+    if (!rest.empty()) items.push_back(group("Not tested:", rest));
+    if (!inert.empty()) items.push_back(group("Cannot act on this cell's configuration:", inert));
+    return out;
+  }
+  const std::string status = !e.toward.empty() ? "moved toward the paper's value (" + p + ")"
+                             : !e.still.empty() || !e.away.empty()
+                                 ? "unexplained by the tested candidates"
+                                 : "no candidate tested yet";
+  out.text = doc::strong(e.cell + ": " + status + ".");
+  if (e.separated) {
+    // The CIs overlap but the means still differ: the difference stays open.
+    const stats::WelchPower& w = *d.vs_paper_test;
+    items.push_back({fmt::format(
+        "{} now, but a Welch test against the paper's mean and CI still separates them ({} [{}, "
+        "{}], {}).",
+        capitalised(verdict_text(d.vs_paper.verdict)), fmt_signed_int(w.diff),
+        fmt_signed_int(w.ci_lo), fmt_signed_int(w.ci_hi), p_text())});
+  }
+  if (!e.toward.empty()) items.push_back(group("Moved toward it by changing:", e.toward));
+  if (!e.still.empty()) {
+    doc::ListItem without = group("Tested without effect (no " + p + "):", e.still);
+    const std::string range =
+        fmt_int(e.detect_lo) == fmt_int(e.detect_hi)
+            ? fmt_int(e.detect_lo)
+            : fmt_int(e.detect_lo) + " (to " + fmt_int(e.detect_hi) + ", by candidate)";
+    std::string size = fmt::format(
+        "With {:g}% power {} detect differences of at least {}.", e.detection_power * 100.0,
+        e.still.size() == 1 ? "its comparisons" : "their comparisons", range);
+    if (e.underpowered) {
+      size += fmt::format(
+          " None is powered for an effect the size of the difference to the paper ({}).",
+          fmt_signed_int(d.vs_paper.diff));
+      size += agents_needed_text(e);
+    } else {
+      size += fmt::format(" The difference to the paper is {}.", fmt_signed_int(d.vs_paper.diff));
+    }
+    without.paragraphs.push_back({size});
+    items.push_back(std::move(without));
+  }
+  if (!e.away.empty()) {
+    items.push_back(group("Moved away from the paper's value (" + p + ") by changing:", e.away));
+  }
+  if (!e.untestable.empty()) {
+    items.push_back(
+        group("Not tested (fewer than 2 agents, or no cell but the table's configuration):",
+              e.untestable));
+  }
+  if (!e.not_run.empty()) items.push_back(group("Not yet run:", e.not_run));
+  if (!inert.empty()) items.push_back(group("Cannot act on this cell's configuration:", inert));
+  if (!d.other_scores.empty()) {
+    std::vector<std::string> verdicts;
+    for (const auto& [score, verdict] : d.other_scores) {
+      verdicts.push_back(std::string(stats::score_name(score)) + " " + verdict_text(verdict));
+    }
+    items.push_back(
+        {"The same agents under the other score definitions: " + joined(verdicts, ", ") + "."});
+  }
+  return out;
+}
+
 }  // namespace codelevel::report

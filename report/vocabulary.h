@@ -133,4 +133,12 @@ std::string protocol_difference_text(const RegressionCheck& check, const Protoco
 // A protocol note of `check`: "task set: the reference also runs Humanoid-v2", ...
 std::string protocol_note_text(const RegressionCheck& check, const ProtocolNote& note);
 
+// The computed verdict of a differing cell (conclude_explained) in words: a short strong line
+// ("<cell>: unexplained by the tested candidates.", "moved toward the paper's value", "no
+// candidate tested yet", or that no difference is left to explain), with nested items grouping
+// the candidates (toward the paper's value / tested without effect, with the range of differences
+// their comparisons detect with 80% power / moved away / not tested / not yet run / cannot act on
+// its configuration) and the other score definitions' verdicts.
+doc::ListItem explained_conclusion(const ExplainedDifference& d);
+
 }  // namespace codelevel::report

@@ -170,6 +170,13 @@ TEST(ExplainedDifferences, ALinkedCellThatMovesTheScoreExplainsTheDifference) {
   EXPECT_EQ(variant.vs_paper->verdict, Verdict::higher);
   EXPECT_NEAR(variant.vs_paper->diff, 450.0, 1e-9);
 
+  const ExplainedConclusion moved = conclude_explained(*d);
+  EXPECT_EQ(moved.cell, "trpo/Walker2d-v2");
+  EXPECT_EQ(moved.toward, std::vector<std::string>{"candidate A"});
+  EXPECT_TRUE(moved.still.empty());
+  EXPECT_TRUE(moved.away.empty());
+  EXPECT_FALSE(moved.underpowered);
+  EXPECT_EQ(moved.agents_needed, -1);
   EXPECT_EQ(outline(explained_conclusion(*d)),
             "trpo/Walker2d-v2: moved toward the paper's value (Welch p < 0.05).\n"
             "  Moved toward it by changing:\n"
@@ -304,6 +311,13 @@ TEST(ExplainedDifferences, AStudyOfASwitchThatCannotActComparesSeedsOnly) {
   EXPECT_EQ(explain_study_text(d->studies[0]),
             "explain-b, testing candidate B. It cannot act on this cell (" + why +
                 "), so its cells differ in seeds only and it is no test of the candidate.");
+  const ExplainedConclusion none = conclude_explained(*d);
+  ASSERT_EQ(none.inert.size(), 2u);
+  EXPECT_EQ(none.inert[0].candidate, "candidate B");
+  EXPECT_EQ(none.inert[0].study, "explain-b");
+  EXPECT_EQ(none.inert[0].why, why);
+  EXPECT_EQ(none.inert[1].study, "");  // an inert paper candidate without a study
+  EXPECT_TRUE(none.toward.empty() && none.still.empty() && none.not_run.empty());
   EXPECT_EQ(outline(explained_conclusion(*d)),
             "trpo/Walker2d-v2: no candidate tested yet.\n"
             "  Cannot act on this cell's configuration:\n"
