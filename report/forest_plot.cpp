@@ -260,7 +260,8 @@ std::optional<ForestPlot> metrics_plot(const StudyReport& r, const fs::path& dir
                        "PPO-M|, |TRPO+ - TRPO|): ours (blue circle) with its {:g}% interval (the "
                        "projection of its two contrasts' Welch intervals) and the paper's printed "
                        "value (orange square; the paper prints no interval). * marks the {} of {} "
-                       "printed values outside our interval.",
+                       "metrics whose test of ours minus the paper's (both sides' errors) finds a "
+                       "difference.",
                        confidence * 100, differs, compared),
            (dir / (id + ".svg")).string(), false};
   return ForestPlot{f, id + ".gp"};
