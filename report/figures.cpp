@@ -118,10 +118,9 @@ std::optional<Pending> learning_curves(const StudyReport& r, const EnvCurves& cu
   Figure f{
       id, "Learning curves, " + env,
       fmt::format("Mean over agents of each iteration's mean episode return against env "
-                  "steps (iterations where no episode finished are skipped per agent), "
-                  "with a pointwise {:g}% {} bootstrap band ({} resamples, seed {}) at about {} "
-                  "points per curve. Pointwise: each point's interval alone, not the whole "
-                  "curve at once.",
+                  "steps (iterations where no episode finished are skipped per agent). "
+                  "The band is a pointwise {:g}% {} bootstrap ({} resamples, seed {}) at about {} "
+                  "points per curve: each point's interval alone, not the whole curve at once.",
                   r.options.bootstrap.confidence * 100,
                   stats::ci_method_name(r.options.bootstrap.method), r.options.bootstrap.resamples,
                   r.options.bootstrap.seed, r.options.max_curve_points),
