@@ -1,8 +1,9 @@
-set terminal svg size 760,480 dynamic enhanced font 'Helvetica,12' background rgb 'white'
+set terminal svg size 672,440 dynamic enhanced font 'Helvetica,12' background rgb 'white'
 set output 'performance_profile.svg'
 set title 'Performance profiles over 2 tasks' noenhanced
-set xlabel 'normalised score {/Symbol t}'
-set ylabel 'fraction of agents with score > {/Symbol t}'
+set encoding utf8
+set xlabel 'normalised score τ'
+set ylabel 'fraction of agents with score > τ'
 set grid
 set yrange [0:1]
 set autoscale xfix
