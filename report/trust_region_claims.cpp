@@ -17,13 +17,19 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kMajority = 0.5;    // "most measurements": a share above one half
 constexpr double kNoClipEps = 10.0;  // clip_eps at or above this is PPO-NoClip's "no clipping"
 
-// The mean of the finite `values` and its bootstrap CI from stream `name`.
-AgentMean agent_mean(const std::vector<double>& values, const stats::BootstrapParams& params,
-                     const std::string& name) {
+// The finite entries of `values`, in order (an agent without a measurement is NaN).
+std::vector<double> finite_of(const std::vector<double>& values) {
   std::vector<double> v;
   for (double x : values) {
     if (std::isfinite(x)) v.push_back(x);
   }
+  return v;
+}
+
+// The mean of the finite `values` and its bootstrap CI from stream `name`.
+AgentMean agent_mean(const std::vector<double>& values, const stats::BootstrapParams& params,
+                     const std::string& name) {
+  const std::vector<double> v = finite_of(values);
   AgentMean m;
   m.agents = static_cast<int>(v.size());
   m.value = v.empty() ? kNaN : stats::mean_of(v);
@@ -38,10 +44,7 @@ AgentMean agent_mean(const std::vector<double>& values, const stats::BootstrapPa
 // The mean of the finite per-agent shares in `values` and its Wilson interval over agents
 // (stats/share_mean_ci.h): a bootstrap returns [1, 1] when every agent sits at 1.
 AgentMean share_mean(const std::vector<double>& values, double confidence) {
-  std::vector<double> v;
-  for (double x : values) {
-    if (std::isfinite(x)) v.push_back(x);
-  }
+  const std::vector<double> v = finite_of(values);
   AgentMean m;
   m.agents = static_cast<int>(v.size());
   m.value = v.empty() ? kNaN : stats::mean_of(v);

@@ -19,9 +19,11 @@ ProportionCi wilson_interval(int successes, int trials, double confidence) {
     throw InputError("wilson_interval: confidence " + std::to_string(confidence) +
                      " is not in (0, 1)");
   }
+  return wilson_score(static_cast<double>(successes) / trials, trials, confidence);
+}
+
+ProportionCi wilson_score(double p, double n, double confidence) {
   const double z = boost::math::quantile(boost::math::normal(), 0.5 + confidence / 2.0);
-  const double n = trials;
-  const double p = successes / n;
   const double z2 = z * z;
   const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
   const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));

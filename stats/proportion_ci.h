@@ -16,4 +16,9 @@ struct ProportionCi {
 // throws InputError unless 0 <= successes <= trials, trials >= 1 and 0 < confidence < 1.
 ProportionCi wilson_interval(int successes, int trials, double confidence);
 
+// The Wilson score interval around an observed proportion `p` in [0, 1] of `trials` >= 1 at
+// two-sided `confidence` (the formula behind wilson_interval; `p` need not be a count over
+// trials, e.g. a mean of per-agent shares). Arguments are not checked: callers check them.
+ProportionCi wilson_score(double p, double trials, double confidence);
+
 }  // namespace codelevel::stats

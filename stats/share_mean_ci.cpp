@@ -1,12 +1,9 @@
 #include "stats/share_mean_ci.h"
 
-#include <algorithm>
-#include <cmath>
 #include <string>
 
-#include <boost/math/distributions/normal.hpp>
-
 #include "common/error.h"
+#include "stats/proportion_ci.h"
 
 namespace codelevel::stats {
 
@@ -23,13 +20,8 @@ ProportionCi share_mean_ci(std::span<const double> shares, double confidence) {
     }
     sum += x;
   }
-  const double z = boost::math::quantile(boost::math::normal(), 0.5 + confidence / 2.0);
-  const double n = static_cast<double>(shares.size());
-  const double p = sum / n;
-  const double z2 = z * z;
-  const double centre = (p + z2 / (2.0 * n)) / (1.0 + z2 / n);
-  const double half = z / (1.0 + z2 / n) * std::sqrt(p * (1.0 - p) / n + z2 / (4.0 * n * n));
-  return {p, std::clamp(centre - half, 0.0, p), std::clamp(centre + half, p, 1.0)};
+  return wilson_score(sum / static_cast<double>(shares.size()), static_cast<double>(shares.size()),
+                      confidence);
 }
 
 }  // namespace codelevel::stats
