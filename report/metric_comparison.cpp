@@ -33,41 +33,78 @@ const stats::ArmSummary& MetricArms::of(const std::string& algo) const {
   throw InputError("report: unknown algorithm '" + algo + "' in a metric's cells");
 }
 
+double metric_pair_confidence(double confidence) { return 1.0 - (1.0 - confidence) / 2.0; }
+
+namespace {
+
+// The arm of |x| for a contrast arm x: the sign flipped to make the mean >= 0 (se and df kept).
+stats::ArmSummary abs_arm(stats::ArmSummary x) {
+  x.mean = std::abs(x.mean);
+  return x;
+}
+
+// max_i min_j of `f` over the 2 x 2 pairs.
+template <typename F>
+double max_min(F f) {
+  return std::max(std::min(f(0, 0), f(0, 1)), std::min(f(1, 0), f(1, 1)));
+}
+
+}  // namespace
+
 MetricVsPaper metric_vs_paper(const std::string& metric, const MetricArms& ours,
                               const MetricArms& paper, double confidence) {
   if (!(confidence > 0.0 && confidence < 1.0)) {
     throw InputError("report: the metric test's confidence must lie in (0, 1)");
   }
   const auto contrasts = metric_contrasts(metric);
-  const double alpha = 1.0 - stats::sidak_level(confidence, 2);
-  MetricVsPaper t;
-  t.confidence = confidence;
+  std::array<stats::ArmSummary, 2> c, d;
   for (int i = 0; i < 2; ++i) {
     const auto& [a, b] = contrasts[i];
-    const stats::WelchPower w =
-        stats::welch_power(stats::contrast_arm(ours.of(a), ours.of(b)),
-                           stats::contrast_arm(paper.of(a), paper.of(b)), alpha);
-    ContrastVsPaper& c = t.contrasts[i];
-    c.ours = ours.of(a).mean - ours.of(b).mean;
-    c.paper = paper.of(a).mean - paper.of(b).mean;
-    c.orientation = c.paper < 0.0 ? -1 : 1;
-    c.diff = c.orientation * w.diff;
-    c.lo = c.orientation > 0 ? w.ci_lo : -w.ci_hi;
-    c.hi = c.orientation > 0 ? w.ci_hi : -w.ci_lo;
-    c.se = w.se;
-    c.df = w.df;
+    c[i] = abs_arm(stats::contrast_arm(ours.of(a), ours.of(b)));
+    d[i] = abs_arm(stats::contrast_arm(paper.of(a), paper.of(b)));
   }
-  t.lo = std::min(t.contrasts[0].lo, t.contrasts[1].lo);
-  t.hi = std::max(t.contrasts[0].hi, t.contrasts[1].hi);
+  MetricVsPaper t;
+  t.confidence = confidence;
+  t.pair_confidence = metric_pair_confidence(confidence);
+  for (int i = 0; i < 2; ++i) {
+    for (int j = 0; j < 2; ++j) {
+      const stats::WelchPower w = stats::welch_power(c[i], d[j], 1.0 - t.pair_confidence);
+      t.pairs[i][j] = PairVsPaper{c[i].mean, d[j].mean, w.diff, w.ci_lo, w.ci_hi, w.se, w.df};
+    }
+  }
+  t.diff = max_min([&](int i, int j) { return t.pairs[i][j].diff; });
+  t.lo = max_min([&](int i, int j) { return t.pairs[i][j].lo; });
+  t.hi = max_min([&](int i, int j) { return t.pairs[i][j].hi; });
   return t;
 }
 
-Verdict metric_vs_paper_verdict(const MetricVsPaper& t) {
-  if (!std::isfinite(t.lo) || !std::isfinite(t.hi)) return Verdict::not_resolved;
-  if (t.lo > 0.0) return Verdict::higher;
-  if (t.hi < 0.0) return Verdict::lower;
+stats::Interval metric_vs_paper_contrastwise(const std::string& metric, const MetricArms& ours,
+                                             const MetricArms& paper, double confidence) {
+  if (!(confidence > 0.0 && confidence < 1.0)) {
+    throw InputError("report: the metric test's confidence must lie in (0, 1)");
+  }
+  const auto contrasts = metric_contrasts(metric);
+  const double alpha = 1.0 - stats::sidak_level(confidence, 2);
+  std::array<double, 2> lo{}, hi{};
+  for (int i = 0; i < 2; ++i) {
+    const auto& [a, b] = contrasts[i];
+    const stats::ArmSummary p = stats::contrast_arm(paper.of(a), paper.of(b));
+    const stats::WelchPower w =
+        stats::welch_power(stats::contrast_arm(ours.of(a), ours.of(b)), p, alpha);
+    lo[i] = p.mean < 0.0 ? -w.ci_hi : w.ci_lo;
+    hi[i] = p.mean < 0.0 ? -w.ci_lo : w.ci_hi;
+  }
+  return {std::min(lo[0], lo[1]), std::max(hi[0], hi[1])};
+}
+
+Verdict difference_verdict(double lo, double hi) {
+  if (!std::isfinite(lo) || !std::isfinite(hi)) return Verdict::not_resolved;
+  if (lo > 0.0) return Verdict::higher;
+  if (hi < 0.0) return Verdict::lower;
   return Verdict::overlap;
 }
+
+Verdict metric_vs_paper_verdict(const MetricVsPaper& t) { return difference_verdict(t.lo, t.hi); }
 
 Verdict metric_verdict(const stats::StatCi& ours, double printed) {
   if (!std::isfinite(ours.lo) || !std::isfinite(ours.hi) || !std::isfinite(printed)) {

@@ -3,6 +3,27 @@
 // minus the paper's (metric_vs_paper): both sides' errors count, so a paper drawn from our own
 // distribution is called different in at most 1 - confidence of data sets (the printed value
 // against our CI alone was wrong in 6.4-6.6% on Humanoid-v2 at 95%; bench/interval_coverage).
+//
+// The test. Each metric is M = max(|c1|, |c2|) of two contrasts of cell means (AAI, ACLI; see
+// metric_contrasts). With c ours and d the paper's, exactly
+//   M_ours - M_paper = max_i |c_i| - max_j |d_j| = max_i min_j (|c_i| - |d_j|),
+// and the map is monotone in each of the four pair differences theta_ij = |c_i| - |d_j|. Each
+// pair gets a Welch interval [L_ij, U_ij] (four arms: ours a_i, b_i and the paper's a_j, b_j),
+// and the projection [max_i min_j L_ij, max_i min_j U_ij] holds the true difference Delta when
+// the pair bounds below hold. Only four one-sided bounds matter, with j* the paper's true
+// maximum contrast and i* ours:
+//   - lower end <= Delta needs L_ij* <= theta_ij* for i = 1, 2 (min_j theta_ij = theta_ij*);
+//   - upper end >= Delta needs U_i*j >= theta_i*j for j = 1, 2 (Delta = min_j theta_i*j).
+// So each pair interval is at 1 - (1 - confidence) / 2 (97.5% at 95%: each one-sided bound at
+// alpha / 4, Bonferroni over the four), and each end of the projection errs in at most alpha / 2.
+// The absolute values: |c| - |d| +- t se bounds |gamma| - |delta| with its nominal one-sided
+// error when the true contrasts are clear of 0; at a true contrast of 0 the folded estimate can
+// double it. The measured false and true "differs" rates of this rule and of the rule before
+// it are in bench/interval_coverage (verdict_error_rates.h). That rule projected one interval
+// per contrast, [min_i lo_i, max_i hi_i], each at sqrt(confidence), oriented by the paper's sign:
+// about a 0.1% test, which called Table 2's ACLI Walker2d-v2 (ours 125, the paper's 557)
+// consistent.
+//
 // A metric called different is decomposed into the cells it is made of: each
 // metric is the larger of two absolute contrasts (ACLI: |PPO - PPO-M| and |TRPO+ - TRPO|), so the
 // paper's value is one contrast a - b of its printed means, and the same contrast of ours differs
@@ -29,31 +50,31 @@
 
 namespace codelevel::report {
 
-// One contrast a - b of a metric, ours minus the paper's, oriented by the paper's sign.
-struct ContrastVsPaper {
-  double ours = 0.0;    // our a - b, score units
-  double paper = 0.0;   // the paper's a - b from its printed means, score units
-  int orientation = 1;  // sign of the paper's a - b (+1 on 0): |c| = orientation * c there
-  double diff = 0.0;    // orientation * (ours - paper): our |a - b| minus the paper's when
-                        // ours has the paper's sign, score units
-  double lo = 0.0;      // lower end of diff's Welch interval (four arms), score units
-  double hi = 0.0;      // upper end, score units
-  double se = 0.0;      // standard error of diff, score units
-  double df = 0.0;      // Welch-Satterthwaite degrees of freedom (dimensionless)
+// One pair (i, j) of a metric's test: our contrast i's size minus the paper's contrast j's.
+struct PairVsPaper {
+  double ours = 0.0;   // |c_i|: our |a_i - b_i|, score units
+  double paper = 0.0;  // |d_j|: the paper's |a_j - b_j| from its printed means, score units
+  double diff = 0.0;   // ours - paper, score units
+  double lo = 0.0;     // lower end of diff's Welch interval (four arms), score units
+  double hi = 0.0;     // upper end, score units
+  double se = 0.0;     // standard error of diff, score units
+  double df = 0.0;     // Welch-Satterthwaite degrees of freedom (dimensionless)
 };
 
-// Our metric minus the paper's: the projection of its two contrasts' difference intervals.
-// M = max(|c1|, |c2|) of ours minus that of the paper's lies between the smaller and the larger
-// of the differences |c_i| ours minus the paper's (with j the paper's maximum, M_o - M_p >=
-// |c_j|_o - |c_j|_p; with k ours, M_o - M_p <= |c_k|_o - |c_k|_p). So [min lo_i, max hi_i]
-// holds the metric's difference when both contrast intervals, each at sqrt(confidence) (Sidak),
-// hold theirs.
+// Our metric minus the paper's: the projection of the four pair intervals (header).
 struct MetricVsPaper {
-  std::array<ContrastVsPaper, 2> contrasts;  // in metric_contrasts order
-  double lo = 0.0;                           // min of the contrasts' lo, score units
-  double hi = 0.0;                           // max of the contrasts' hi, score units
-  double confidence = 0.0;  // simultaneous level of the two intervals (each sqrt of it)
+  // pairs[i][j]: our contrast i against the paper's contrast j, in metric_contrasts order.
+  std::array<std::array<PairVsPaper, 2>, 2> pairs;
+  double diff = 0.0;             // M_ours - M_paper = max_i min_j pairs[i][j].diff, score units
+  double lo = 0.0;               // max_i min_j pairs[i][j].lo, score units
+  double hi = 0.0;               // max_i min_j pairs[i][j].hi, score units
+  double confidence = 0.0;       // level of [lo, hi] (each end errs in at most half the rest)
+  double pair_confidence = 0.0;  // level of each pair interval, metric_pair_confidence
 };
+
+// The level of each pair interval of metric_vs_paper for a test at `confidence`:
+// 1 - (1 - confidence) / 2 (0.975 at 0.95).
+double metric_pair_confidence(double confidence);
 
 // The four cells of a metric as Welch arms (stats/power.h), ours or the paper's.
 struct MetricArms {
@@ -64,15 +85,26 @@ struct MetricArms {
   const stats::ArmSummary& of(const std::string& algo) const;
 };
 
-// Our metric `metric` ("aai"/"acli") minus the paper's, each contrast's difference a Welch
-// interval at sqrt(confidence) with the four arms ours a, b and the paper's a, b (the paper's
-// from its CIs, stats::paper_cell_arm). Throws codelevel::InputError for another metric id,
-// confidence outside (0, 1) or a non-finite arm.
+// Our metric `metric` ("aai"/"acli") minus the paper's: each pair |c_i| - |d_j| a Welch
+// interval at metric_pair_confidence(confidence) with the four arms ours a_i, b_i and the
+// paper's a_j, b_j (the paper's from its CIs, stats::paper_cell_arm), projected as in the
+// header. Throws codelevel::InputError for another metric id, confidence outside (0, 1) or a
+// non-finite arm.
 MetricVsPaper metric_vs_paper(const std::string& metric, const MetricArms& ours,
                               const MetricArms& paper, double confidence);
 
-// The verdict of metric_vs_paper: higher if lo > 0, lower if hi < 0, overlap otherwise;
-// not_resolved if an end is not finite.
+// The rule before 2026-12-25, kept so that bench/interval_coverage measures both side by
+// side: per contrast i, a Welch interval of o_i (ours - the paper's) at sqrt(confidence) (Sidak),
+// o_i the sign of the paper's contrast, projected as [min_i lo_i, max_i hi_i] (score units).
+// Same throws as metric_vs_paper.
+stats::Interval metric_vs_paper_contrastwise(const std::string& metric, const MetricArms& ours,
+                                             const MetricArms& paper, double confidence);
+
+// The verdict of an interval [lo, hi] of ours minus the paper's: higher if lo > 0, lower if
+// hi < 0, overlap otherwise; not_resolved if an end is not finite.
+Verdict difference_verdict(double lo, double hi);
+
+// The verdict of metric_vs_paper: difference_verdict of its [lo, hi].
 Verdict metric_vs_paper_verdict(const MetricVsPaper& t);
 
 // AAI or ACLI of one env: ours with CI, the paper's printed and recomputed values.

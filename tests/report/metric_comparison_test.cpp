@@ -1,7 +1,7 @@
-// AAI/ACLI against the paper's: the test of ours minus the paper's (the projection of the two
-// contrasts' difference intervals), the point-in-CI rule, and the decomposition of a difference
-// into the cells of the paper's contrast, with a Welch test of our contrast against the paper's, on
-// hand-computed numbers.
+// AAI/ACLI against the paper's: the test of ours minus the paper's (the projection of the four
+// pairs' difference intervals, and the contrastwise rule before it), the point-in-CI rule, and
+// the decomposition of a difference into the cells of the paper's contrast, with a Welch test of
+// our contrast against the paper's, on hand-computed numbers.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -91,58 +91,124 @@ stats::ArmSummary arm(double mean, double se2) {
   return {mean, se2, std::numeric_limits<double>::infinity(), 0};
 }
 
-TEST(MetricComparison, OursMinusThePapersProjectsTheContrastDifferences) {
-  // AAI's contrasts PPO - TRPO+ and PPO-M - TRPO. At confidence 0.9025 each interval is at
-  // sqrt(0.9025) = 0.95, so its half-width is z = 1.959964 times its se.
-  const double z = 1.959963984540054;
+// z at 0.975: the pair level of a test at confidence 0.90 (1 - 0.10 / 2 = 0.95, two-sided).
+constexpr double kZ95 = 1.959963984540054;
+
+TEST(MetricComparison, OursMinusThePapersProjectsTheFourPairDifferences) {
+  // AAI's contrasts PPO - TRPO+ and PPO-M - TRPO. Ours: 100 - 60 = 40 (se^2 9 + 7 = 16) and
+  // 30 - 40 = -10 (se^2 3 + 6 = 9); the paper's: 90 - 70 = 20 (se^2 5 + 4 = 9) and 20 - 45 = -25
+  // (se^2 4 + 3 = 7). At confidence 0.90 each pair interval is at 0.95 (half-width z se).
   const MetricArms ours{arm(100, 9), arm(30, 3), arm(40, 6), arm(60, 7)};
   const MetricArms paper{arm(90, 5), arm(20, 4), arm(45, 3), arm(70, 4)};
-  const MetricVsPaper t = metric_vs_paper("aai", ours, paper, 0.9025);
-  // First: ours 40, the paper's 20, diff 20, se sqrt(9 + 7 + 5 + 4) = 5.
-  EXPECT_DOUBLE_EQ(t.contrasts[0].ours, 40.0);
-  EXPECT_DOUBLE_EQ(t.contrasts[0].paper, 20.0);
-  EXPECT_EQ(t.contrasts[0].orientation, 1);
-  EXPECT_DOUBLE_EQ(t.contrasts[0].diff, 20.0);
-  EXPECT_DOUBLE_EQ(t.contrasts[0].se, 5.0);
-  EXPECT_NEAR(t.contrasts[0].lo, 20.0 - 5.0 * z, 1e-9);
-  EXPECT_NEAR(t.contrasts[0].hi, 20.0 + 5.0 * z, 1e-9);
-  EXPECT_TRUE(std::isinf(t.contrasts[0].df));
-  // Second: ours -10, the paper's -25, oriented by the paper's sign: |ours| - |paper's| = -15,
-  // se sqrt(3 + 6 + 4 + 3) = 4, interval [-15 - 4z, -15 + 4z] = [-22.84, -7.16].
-  EXPECT_EQ(t.contrasts[1].orientation, -1);
-  EXPECT_DOUBLE_EQ(t.contrasts[1].diff, -15.0);
-  EXPECT_NEAR(t.contrasts[1].lo, -15.0 - 4.0 * z, 1e-9);
-  EXPECT_NEAR(t.contrasts[1].hi, -15.0 + 4.0 * z, 1e-9);
-  // AAI: ours max{40, 10} = 40, the paper's max{20, 25} = 25; 15 lies in [-22.84, 29.80].
-  EXPECT_NEAR(t.lo, -22.839855938, 1e-8);
-  EXPECT_NEAR(t.hi, 29.799819923, 1e-8);
-  EXPECT_DOUBLE_EQ(t.confidence, 0.9025);
-  EXPECT_EQ(metric_vs_paper_verdict(t), Verdict::overlap);
-  // Our PPO-M at 10 and the paper's at 40: second ours -30, the paper's -5, so |-30| - |-5| = 25
-  // with interval [25 - 4z, 25 + 4z] = [17.16, 32.84].
-  const MetricArms ours_high{arm(100, 9), arm(10, 3), arm(40, 6), arm(60, 7)};
-  const MetricArms paper_low{arm(90, 5), arm(40, 4), arm(45, 3), arm(70, 4)};
-  const MetricVsPaper h = metric_vs_paper("aai", ours_high, paper_low, 0.9025);
-  EXPECT_DOUBLE_EQ(h.contrasts[1].diff, 25.0);
-  EXPECT_NEAR(h.contrasts[1].lo, 25.0 - 4.0 * z, 1e-9);
-  EXPECT_NEAR(h.lo, 20.0 - 5.0 * z, 1e-9);  // both contrasts' differences above 0
-  EXPECT_EQ(metric_vs_paper_verdict(h), Verdict::higher);
-  // The same data with the sides swapped: ours 20 vs 40 and |-5| vs |-30|, both below 0.
-  const MetricVsPaper l = metric_vs_paper("aai", paper_low, ours_high, 0.9025);
-  EXPECT_EQ(l.contrasts[1].orientation, -1);
-  EXPECT_DOUBLE_EQ(l.contrasts[1].diff, -25.0);
-  EXPECT_NEAR(l.hi, -20.0 + 5.0 * z, 1e-9);
-  EXPECT_EQ(metric_vs_paper_verdict(l), Verdict::lower);
+  const MetricVsPaper t = metric_vs_paper("aai", ours, paper, 0.90);
+  EXPECT_DOUBLE_EQ(t.confidence, 0.90);
+  EXPECT_DOUBLE_EQ(t.pair_confidence, 0.95);
+  EXPECT_DOUBLE_EQ(metric_pair_confidence(0.95), 0.975);
+  // |c| = {40, 10}, |d| = {20, 25}: pairs 20 (se 5), 15 (se sqrt 23), -10 (se sqrt 18), -15 (se 4).
+  EXPECT_DOUBLE_EQ(t.pairs[0][0].ours, 40.0);
+  EXPECT_DOUBLE_EQ(t.pairs[0][0].paper, 20.0);
+  EXPECT_DOUBLE_EQ(t.pairs[0][0].diff, 20.0);
+  EXPECT_DOUBLE_EQ(t.pairs[0][0].se, 5.0);
+  EXPECT_TRUE(std::isinf(t.pairs[0][0].df));
+  EXPECT_NEAR(t.pairs[0][0].lo, 20.0 - 5.0 * kZ95, 1e-9);
+  EXPECT_NEAR(t.pairs[0][0].hi, 20.0 + 5.0 * kZ95, 1e-9);
+  EXPECT_DOUBLE_EQ(t.pairs[0][1].diff, 15.0);
+  EXPECT_NEAR(t.pairs[0][1].se, std::sqrt(23.0), 1e-12);
+  EXPECT_DOUBLE_EQ(t.pairs[1][0].ours, 10.0);
+  EXPECT_DOUBLE_EQ(t.pairs[1][0].diff, -10.0);
+  EXPECT_NEAR(t.pairs[1][0].se, std::sqrt(18.0), 1e-12);
+  EXPECT_DOUBLE_EQ(t.pairs[1][1].paper, 25.0);
+  EXPECT_DOUBLE_EQ(t.pairs[1][1].diff, -15.0);
+  EXPECT_DOUBLE_EQ(t.pairs[1][1].se, 4.0);
+  // AAI ours 40, the paper's 25: max(min(20, 15), min(-10, -15)) = 15.
+  EXPECT_DOUBLE_EQ(t.diff, 15.0);
+  // lo = max(min(20 - 5z, 15 - sqrt(23) z), min(-10 - sqrt(18) z, -15 - 4z)) = 15 - sqrt(23) z
+  // = 5.6003; hi = max(min(20 + 5z, 15 + sqrt(23) z), ...) = 15 + sqrt(23) z = 24.3997.
+  EXPECT_NEAR(t.lo, 5.600342938385207, 1e-9);
+  EXPECT_NEAR(t.hi, 24.399657061614793, 1e-9);
+  EXPECT_EQ(metric_vs_paper_verdict(t), Verdict::higher);
   // ACLI takes PPO - PPO-M and TRPO+ - TRPO: ours 70 and 20, the paper's 70 and 25.
-  const MetricVsPaper a = metric_vs_paper("acli", ours, paper, 0.9025);
-  EXPECT_DOUBLE_EQ(a.contrasts[0].diff, 0.0);
-  EXPECT_DOUBLE_EQ(a.contrasts[1].diff, -5.0);
-  EXPECT_NEAR(a.contrasts[0].se, std::sqrt(9.0 + 3.0 + 5.0 + 4.0), 1e-12);
+  const MetricVsPaper a = metric_vs_paper("acli", ours, paper, 0.90);
+  EXPECT_DOUBLE_EQ(a.pairs[0][0].diff, 0.0);
+  EXPECT_DOUBLE_EQ(a.pairs[1][1].diff, -5.0);
+  EXPECT_NEAR(a.pairs[0][0].se, std::sqrt(9.0 + 3.0 + 5.0 + 4.0), 1e-12);
+  EXPECT_DOUBLE_EQ(a.diff, 0.0);
+  EXPECT_EQ(metric_vs_paper_verdict(a), Verdict::overlap);
+  // The same arms with the sides swapped: the paper's AAI 40 against ours 25, lower.
+  const MetricVsPaper l = metric_vs_paper("aai", paper, ours, 0.90);
+  EXPECT_DOUBLE_EQ(l.diff, -15.0);
+  EXPECT_NEAR(l.hi, -5.600342938385207, 1e-9);
+  EXPECT_EQ(metric_vs_paper_verdict(l), Verdict::lower);
   MetricVsPaper nan = t;
   nan.hi = NAN;
   EXPECT_EQ(metric_vs_paper_verdict(nan), Verdict::not_resolved);
+  EXPECT_EQ(difference_verdict(-1.0, 2.0), Verdict::overlap);
   EXPECT_THROW(metric_vs_paper("aai", ours, paper, 1.0), InputError);
   EXPECT_THROW(metric_vs_paper("iqm", ours, paper, 0.95), InputError);
+}
+
+TEST(MetricComparison, TheContrastwiseRuleDoesNotResolveWhatThePairsDo) {
+  // The arms of the test above under the rule before 2026-12-25: each contrast's difference
+  // oriented by the paper's sign at sqrt(0.90) = 0.94868 (z 1.948822). First 40 - 20 = 20 with
+  // se 5; second -(-10 - (-25)) = -15 with se 4: [min lo, max hi] = [-15 - 4z, 20 + 5z].
+  const double z = 1.9488218625070581;
+  const MetricArms ours{arm(100, 9), arm(30, 3), arm(40, 6), arm(60, 7)};
+  const MetricArms paper{arm(90, 5), arm(20, 4), arm(45, 3), arm(70, 4)};
+  const stats::Interval old = metric_vs_paper_contrastwise("aai", ours, paper, 0.90);
+  EXPECT_NEAR(old.lo, -15.0 - 4.0 * z, 1e-9);
+  EXPECT_NEAR(old.hi, 20.0 + 5.0 * z, 1e-9);
+  EXPECT_EQ(difference_verdict(old.lo, old.hi), Verdict::overlap);
+  EXPECT_EQ(metric_vs_paper_verdict(metric_vs_paper("aai", ours, paper, 0.90)), Verdict::higher);
+  EXPECT_THROW(metric_vs_paper_contrastwise("aai", ours, paper, 0.0), InputError);
+}
+
+TEST(MetricComparison, OursAndThePapersMaximaAreDifferentContrasts) {
+  // ACLI. Ours: PPO - PPO-M = 300 - 100 = 200 (se^2 16 + 9 = 25), TRPO+ - TRPO = 90 - 50 = 40
+  // (se^2 5 + 4 = 9). The paper's: 250 - 220 = 30 (se^2 4 + 5 = 9), 210 - 40 = 170 (se^2 13 + 3 =
+  // 16). Ours is the first contrast, the paper's the second: 200 - 170 = 30.
+  const MetricArms ours{arm(300, 16), arm(100, 9), arm(50, 4), arm(90, 5)};
+  const MetricArms paper{arm(250, 4), arm(220, 5), arm(40, 3), arm(210, 13)};
+  const MetricVsPaper t = metric_vs_paper("acli", ours, paper, 0.90);
+  // Pairs: 200 - 30 = 170 (se sqrt 34), 200 - 170 = 30 (se sqrt 41), 40 - 30 = 10 (se sqrt 18),
+  // 40 - 170 = -130 (se 5).
+  EXPECT_DOUBLE_EQ(t.pairs[0][0].diff, 170.0);
+  EXPECT_DOUBLE_EQ(t.pairs[0][1].diff, 30.0);
+  EXPECT_DOUBLE_EQ(t.pairs[1][0].diff, 10.0);
+  EXPECT_DOUBLE_EQ(t.pairs[1][1].diff, -130.0);
+  EXPECT_DOUBLE_EQ(t.diff, 30.0);
+  // The projection is the cross pair's interval 30 +- sqrt(41) z = [17.45, 42.55]: row 0's
+  // minimum is its pair with the paper's second contrast (170 - sqrt(34) z = 158.6 > 17.45), and
+  // row 1's ends (min(10 +- sqrt(18) z, -130 +- 5z)) lie below it.
+  EXPECT_NEAR(t.lo, 30.0 - std::sqrt(41.0) * kZ95, 1e-9);
+  EXPECT_NEAR(t.hi, 30.0 + std::sqrt(41.0) * kZ95, 1e-9);
+  EXPECT_EQ(metric_vs_paper_verdict(t), Verdict::higher);
+  // The contrastwise rule pairs each contrast with itself: its second, 40 - 170 = -130, pulls
+  // the lower end far below 0.
+  const stats::Interval old = metric_vs_paper_contrastwise("acli", ours, paper, 0.90);
+  EXPECT_LT(old.lo, -130.0);
+  EXPECT_EQ(difference_verdict(old.lo, old.hi), Verdict::overlap);
+}
+
+TEST(MetricComparison, AContrastOfTheOtherSignIsComparedBySize) {
+  // AAI. Ours: PPO - TRPO+ = 100 - 200 = -100, PPO-M - TRPO = 50 - 55 = -5; the paper's:
+  // 190 - 100 = 90 and 54 - 50 = 4; every arm se^2 1, so every pair's se is 2. Ours 100 against
+  // the paper's 90: ours higher by 10.
+  const MetricArms ours{arm(100, 1), arm(50, 1), arm(55, 1), arm(200, 1)};
+  const MetricArms paper{arm(190, 1), arm(54, 1), arm(50, 1), arm(100, 1)};
+  const MetricVsPaper t = metric_vs_paper("aai", ours, paper, 0.90);
+  EXPECT_DOUBLE_EQ(t.pairs[0][0].ours, 100.0);
+  EXPECT_DOUBLE_EQ(t.pairs[0][0].diff, 10.0);
+  EXPECT_DOUBLE_EQ(t.pairs[0][0].se, 2.0);
+  EXPECT_DOUBLE_EQ(t.pairs[1][1].diff, 1.0);
+  EXPECT_DOUBLE_EQ(t.diff, 10.0);
+  // lo = max(min(10 - 2z, 96 - 2z), min(-85 - 2z, 1 - 2z)) = 10 - 2z.
+  EXPECT_NEAR(t.lo, 10.0 - 2.0 * kZ95, 1e-9);
+  EXPECT_EQ(metric_vs_paper_verdict(t), Verdict::higher);
+  // Oriented by the paper's signs, the contrastwise rule sees -100 - 90 = -190 and -5 - 4 = -9
+  // (both with se 2): it calls ours lower.
+  const stats::Interval old = metric_vs_paper_contrastwise("aai", ours, paper, 0.90);
+  EXPECT_NEAR(old.hi, -9.0 + 2.0 * 1.9488218625070581, 1e-9);
+  EXPECT_EQ(difference_verdict(old.lo, old.hi), Verdict::lower);
 }
 
 TEST(MetricComparison, AValueOutsideOurCiIsItsCellsDifferences) {

@@ -137,8 +137,8 @@ TEST(Verdicts, AnAcliOutsideOurCiIsDecomposedIntoItsCells) {
   EXPECT_EQ(d.parts[1].vs_paper.verdict, Verdict::overlap);
   EXPECT_NEAR(d.test.diff, -300.0, 1e-9);
   ASSERT_TRUE(acli->vs_paper);
-  EXPECT_NEAR(acli->vs_paper->contrasts[0].diff, -300.0, 1e-9);
-  EXPECT_NEAR(acli->vs_paper->contrasts[1].diff, -200.0, 1e-9);
+  EXPECT_NEAR(acli->vs_paper->pairs[0][0].diff, -300.0, 1e-9);
+  EXPECT_NEAR(acli->vs_paper->pairs[1][1].diff, -200.0, 1e-9);
   EXPECT_LT(acli->vs_paper->hi, 0.0);
   const std::string md = render_markdown(b->report);
   EXPECT_NE(md.find("| ours lower, -300 (-53.9%) |"), std::string::npos) << md;
