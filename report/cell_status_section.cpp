@@ -2,26 +2,16 @@
 
 #include <string>
 
-#include <fmt/format.h>
+#include "report/section_vocabulary.h"
 
 namespace codelevel::report {
 
 namespace {
 
-// Why a cell has no finished agent: "no runs in the store", or "no finished agent, 2 failed".
-std::string reason_missing(const CellResults& c) {
-  std::string s = c.store_cell.empty() && c.failed == 0 && c.unfinished == 0
-                      ? "no runs in the store"
-                      : "no finished agent";
-  if (c.failed > 0) s += fmt::format(", {} failed", c.failed);
-  if (c.unfinished > 0) s += fmt::format(", {} pending or running", c.unfinished);
-  return s;
-}
-
 // A section holding `list`, or nothing if the list is empty.
-void add_list_section(const std::string& title, doc::List list, std::vector<doc::Block>& out) {
+void add_list_section(SectionHeading heading, doc::List list, std::vector<doc::Block>& out) {
   if (list.items.empty()) return;
-  doc::Section s{.title = title, .id = list.id + "-section"};
+  doc::Section s{.title = section_heading_text(heading), .id = list.id + "-section"};
   s.blocks.push_back(std::move(list));
   out.push_back(std::move(s));
 }
@@ -34,26 +24,27 @@ std::vector<doc::Block> cell_status_sections(const StudyReport& r) {
   for (const CellSummary& s : r.summaries) {
     const std::string cell = cell_string(s.cell->key);
     if (s.excluded) {
-      excluded.items.push_back({cell + ": excluded: " + *s.excluded});
+      excluded.items.push_back({excluded_cell_text(cell, *s.excluded)});
     } else if (!s.mean) {
       missing.items.push_back(
           {cell + ": " +
-           (s.cell->finished.empty() ? reason_missing(*s.cell) : "no agent with a defined score")});
+           (s.cell->finished.empty() ? missing_reason_text(!s.cell->store_cell.empty(),
+                                                           s.cell->failed, s.cell->unfinished)
+                                     : no_defined_score_text())});
     }
   }
-  add_list_section("Missing cells", std::move(missing), out);
-  add_list_section("Excluded cells (a run with a non-finite metric)", std::move(excluded), out);
+  add_list_section(SectionHeading::missing, std::move(missing), out);
+  add_list_section(SectionHeading::excluded, std::move(excluded), out);
   doc::List failed{.id = "failed"};
   for (const CellSummary& s : r.summaries) {
     if (s.cell->failed == 0) continue;
     std::string reasons;
     for (const std::string& x : s.cell->failure_reasons) {
-      reasons += (reasons.empty() ? "" : "; ") + (x.empty() ? "no reason recorded" : x);
+      reasons += (reasons.empty() ? "" : "; ") + failure_reason_text(x);
     }
-    failed.items.push_back({cell_string(s.cell->key) + ": " + std::to_string(s.cell->failed) +
-                            " failed (" + reasons + ")"});
+    failed.items.push_back({failed_runs_text(cell_string(s.cell->key), s.cell->failed, reasons)});
   }
-  add_list_section("Failed runs", std::move(failed), out);
+  add_list_section(SectionHeading::failed, std::move(failed), out);
   return out;
 }
 

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "report/section_vocabulary.h"
+
 namespace codelevel::report {
 
 namespace {
@@ -19,9 +21,7 @@ std::string joined(const std::vector<std::string>& values) {
 }  // namespace
 
 std::vector<doc::Block> provenance_section(const StudyReport& r) {
-  doc::Table t{.columns = {"cell", "finished", "failed", "pending/running", "seeds", "config hash",
-                           "numerics version", "mean wall time [s]"},
-               .id = "cells"};
+  doc::Table t{.columns = provenance_columns(), .id = "cells"};
   for (std::size_t i = 0; i < r.summaries.size(); ++i) {
     const CellResults& c = *r.summaries[i].cell;
     const CellProvenance& p = r.provenance[i];
@@ -31,8 +31,7 @@ std::vector<doc::Block> provenance_section(const StudyReport& r) {
       seeds += std::to_string(seed);
     }
     if (p.seeds.size() > kMaxSeedsShown) {
-      seeds = fmt::format("{} seeds: {} ... {} (all in the store's runs)", p.seeds.size(),
-                          p.seeds.front(), p.seeds.back());
+      seeds = seeds_summary_text(p.seeds.size(), p.seeds.front(), p.seeds.back());
     }
     t.rows.push_back({{cell_string(c.key)},
                       {std::to_string(c.finished.size())},
@@ -43,23 +42,20 @@ std::vector<doc::Block> provenance_section(const StudyReport& r) {
                       {joined(p.numerics_versions)},
                       {p.mean_seconds ? fmt::format("{:.1f}", *p.mean_seconds) : "-"}});
   }
-  doc::Section s{.title = "Configuration and numerics version of every cell", .id = "provenance"};
+  doc::Section s{.title = section_heading_text(SectionHeading::provenance), .id = "provenance"};
   s.blocks.push_back(std::move(t));
   std::size_t configurations = 0;
   for (const CellProvenance& p : r.provenance) configurations += p.configurations.size();
   if (configurations > kMaxConfigurationsShown) {
-    s.blocks.push_back(doc::Paragraph{
-        std::to_string(configurations) +
-        " distinct configurations, too many to show here; each is in the store under its hash, "
-        "and `codelevel export` writes them to configs/<hash>.toml."});
+    s.blocks.push_back(doc::Paragraph{configurations_omitted_text(configurations)});
     return {std::move(s)};
   }
   for (std::size_t i = 0; i < r.summaries.size(); ++i) {
     for (const AgentRun* a : r.provenance[i].configurations) {
-      s.blocks.push_back(doc::Details{cell_string(r.summaries[i].cell->key) + ": configuration " +
-                                          a->config_hash + " (numerics version " +
-                                          a->numerics_version + ")",
-                                      {doc::Preformatted{a->config_toml}}});
+      s.blocks.push_back(
+          doc::Details{configuration_summary_text(cell_string(r.summaries[i].cell->key),
+                                                  a->config_hash, a->numerics_version),
+                       {doc::Preformatted{a->config_toml}}});
     }
   }
   return {std::move(s)};
