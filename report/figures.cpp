@@ -5,7 +5,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -15,7 +14,7 @@
 #include "report/ablation_figure.h"
 #include "report/attribution_figures.h"
 #include "report/forest_plot.h"
-#include "report/gnuplot_text.h"
+#include "report/gnuplot_writer.h"
 #include "report/text_format.h"
 #include "report/trust_region_figure.h"
 
@@ -63,124 +62,139 @@ StepAxis step_axis(double max_steps) {
   return a;
 }
 
-// The gnuplot lines of `a`: the ticks ("0", "0.2M", ... "1M") and range of x.
-std::string step_axis_script(const StepAxis& a) {
-  std::string tics;
+// The ticks ("0", "0.2M", ... "1M") of `a`.
+std::vector<plot::Tick> step_ticks(const StepAxis& a) {
+  std::vector<plot::Tick> tics;
   const int n = static_cast<int>(std::lround(a.upper / a.tic));
   for (int i = 0; i <= n; ++i) {
     const double x = i * a.tic;
-    tics += fmt::format("{}'{}' {:g}", i ? ", " : "",
-                        i ? fmt::format("{:g}{}", x, a.suffix) : std::string("0"), x);
+    tics.push_back({i ? fmt::format("{:g}{}", x, a.suffix) : std::string("0"), plot::num(x)});
   }
-  return fmt::format("set xtics ({})\nset xrange [0:{:g}]\n", tics, a.upper);
+  return tics;
+}
+
+// One band (columns lo, hi) and its line (column y) of data block `block`, read at x column
+// `x`, in `colour`; the line is drawn as `kind` and named `title` in the key.
+void band_and_line(std::vector<plot::Series>& out, std::size_t block, const plot::Column& x, int lo,
+                   int y, const std::string& colour, plot::Kind kind, const std::string& title) {
+  plot::Series band;
+  band.block = block;
+  band.columns = {x, plot::Column{lo}, plot::Column{lo + 1}};
+  band.kind = plot::Kind::band;
+  band.style.colour = colour;
+  out.push_back(band);
+  plot::Series line;
+  line.block = block;
+  line.columns = {x, plot::Column{y}};
+  line.kind = kind;
+  line.style.width = 2;
+  line.style.colour = colour;
+  line.style.colour_before_width = true;
+  line.title = title;
+  out.push_back(line);
 }
 
 // Learning curves of every row on one env (StudyReport::learning_curves).
 std::optional<Pending> learning_curves(const StudyReport& r, const EnvCurves& curves,
                                        const fs::path& dir) {
   const std::string& env = curves.env;
-  std::ostringstream data;
-  std::vector<std::pair<std::string, std::string>> series;  // label, color
-  std::size_t k = 0;
+  plot::FigureSpec spec;
+  spec.id = "learning_" + plot::figure_file_stem(env);
+  spec.canvas = {640, 420, 12};
+  plot::Panel panel;
   double max_steps = 0.0;
   for (const LearningCurve& c : curves.curves) {
-    data << "# " << cell_string(c.summary->cell->key) << "\n";
     for (const CurvePoint& p : c.points) {
-      data << p.env_steps << ' ' << p.mean << ' ' << p.lo << ' ' << p.hi << '\n';
       max_steps = std::max(max_steps, static_cast<double>(p.env_steps));
     }
-    data << "\n\n";
-    series.emplace_back(c.label + fmt::format(" (n={})", c.summary->cell->finished.size()),
-                        algo_color(c.algo, k++));
   }
-  if (series.empty()) return std::nullopt;
-  const std::string id = "learning_" + figure_file_stem(env);
-  write_file(dir / (id + ".dat"), data.str());
-  std::ostringstream gp;
   const StepAxis axis = step_axis(max_steps);
-  const std::string x = fmt::format("($1/{:g})", axis.scale);
-  gp << svg_terminal(640, 420) << "set output " << gnuplot_quote(id + ".svg") << "\n";
-  gp << "set title " << gnuplot_quote(env + ": mean over agents of the per-iteration mean return")
-     << " noenhanced\n";
-  gp << "set xlabel 'env steps'\nset ylabel 'mean episode return'\nset grid\n"
-     << step_axis_script(axis);
-  gp << "set key left top noenhanced font ',11'\nset style fill transparent solid 0.2 noborder\n";
-  gp << "plot ";
-  for (std::size_t i = 0; i < series.size(); ++i) {
-    gp << (i ? ", \\\n     " : "") << gnuplot_quote(id + ".dat") << " index " << i << " using " << x
-       << ":3:4 with filledcurves fc rgb " << gnuplot_quote(series[i].second)
-       << " notitle, \\\n     " << gnuplot_quote(id + ".dat") << " index " << i << " using " << x
-       << ":2 with lines lc rgb " << gnuplot_quote(series[i].second) << " lw 2 title "
-       << gnuplot_quote(series[i].first);
+  const plot::Column x{1, axis.scale, std::nullopt, std::nullopt};
+  std::size_t k = 0;
+  for (const LearningCurve& c : curves.curves) {
+    plot::DataBlock block{{cell_string(c.summary->cell->key)}, {}};
+    for (const CurvePoint& p : c.points) block.rows.push_back({p.env_steps, p.mean, p.lo, p.hi});
+    spec.data.blocks.push_back(std::move(block));
+    band_and_line(panel.series, k, x, 3, 2, plot::algo_color(c.algo, k), plot::Kind::lines,
+                  c.label + fmt::format(" (n={})", c.summary->cell->finished.size()));
+    ++k;
   }
-  gp << "\n";
-  write_file(dir / (id + ".gp"), gp.str());
-  Figure f{
-      id, "Learning curves, " + env,
-      fmt::format("Mean over agents of each iteration's mean episode return against env "
-                  "steps (iterations where no episode finished are skipped per agent). "
-                  "The band is a pointwise {:g}% {} bootstrap ({} resamples, seed {}) at about {} "
-                  "points per curve: each point's interval alone, not the whole curve at once.",
-                  r.options.bootstrap.confidence * 100,
-                  stats::ci_method_name(r.options.bootstrap.method), r.options.bootstrap.resamples,
-                  r.options.bootstrap.seed, r.options.max_curve_points),
-      (dir / (id + ".svg")).string(), false};
-  return Pending{f, id + ".gp"};
+  if (k == 0) return std::nullopt;
+  plot::Key key;
+  key.h = plot::HAlign::left;
+  key.font_px = 11;
+  panel.settings = {
+      plot::Title{env + ": mean over agents of the per-iteration mean return"},
+      plot::AxisLabel{plot::Axis::x, "env steps"},
+      plot::AxisLabel{plot::Axis::y, "mean episode return"},
+      plot::Grid{},
+      plot::Ticks{plot::Axis::x, step_ticks(axis)},
+      plot::Range{plot::Axis::x, plot::num(0), plot::num(axis.upper)},
+      key,
+      plot::FillStyle{0.2, true},
+  };
+  spec.panels = {panel};
+  spec.title = "Learning curves, " + env;
+  spec.caption = fmt::format(
+      "Mean over agents of each iteration's mean episode return against env "
+      "steps (iterations where no episode finished are skipped per agent). "
+      "The band is a pointwise {:g}% {} bootstrap ({} resamples, seed {}) at about {} "
+      "points per curve: each point's interval alone, not the whole curve at once.",
+      r.options.bootstrap.confidence * 100, stats::ci_method_name(r.options.bootstrap.method),
+      r.options.bootstrap.resamples, r.options.bootstrap.seed, r.options.max_curve_points);
+  const std::string script = write_gnuplot_figure(spec, dir.string());
+  return Pending{figure_of(spec, dir.string()), script};
 }
 
 // The performance profiles of the study's aggregates (rliable's score distributions).
 std::optional<Pending> performance_profile(const StudyReport& r, const fs::path& dir) {
   const StudyAggregates& a = r.aggregates;
-  std::ostringstream data;
-  std::vector<std::pair<std::string, std::string>> series;  // label, color
+  plot::FigureSpec spec;
+  spec.id = "performance_profile";
+  spec.canvas = {672, 440, 12};
+  plot::Panel panel;
   std::size_t k = 0;
   for (const AlgoAggregate& g : a.algos) {
     if (g.profile.empty()) continue;
-    data << "# " << g.algo << "\n";
+    plot::DataBlock block{{g.algo}, {}};
     for (std::size_t i = 0; i < a.thresholds.size(); ++i) {
-      data << a.thresholds[i] << ' ' << g.profile[i] << ' ' << g.profile_lo[i] << ' '
-           << g.profile_hi[i] << '\n';
+      block.rows.push_back({a.thresholds[i], g.profile[i], g.profile_lo[i], g.profile_hi[i]});
     }
-    data << "\n\n";
-    series.emplace_back(algo_display_name(g.algo) + fmt::format(" ({} agents)", g.agents),
-                        algo_color(g.algo, k++));
+    spec.data.blocks.push_back(std::move(block));
+    band_and_line(panel.series, k, plot::Column{1}, 3, 2, plot::algo_color(g.algo, k),
+                  plot::Kind::steps,
+                  algo_display_name(g.algo) + fmt::format(" ({} agents)", g.agents));
+    ++k;
   }
-  if (series.empty()) return std::nullopt;
-  const std::string id = "performance_profile";
-  write_file(dir / (id + ".dat"), data.str());
-  std::ostringstream gp;
-  gp << svg_terminal(672, 440) << "set output " << gnuplot_quote(id + ".svg") << "\n";
-  gp << "set title "
-     << gnuplot_quote("Performance profiles over " + std::to_string(a.envs.size()) + " tasks")
-     << " noenhanced\n";
-  gp << "set encoding utf8\nset xlabel 'normalised score τ'\nset ylabel 'fraction of agents "
-        "with score > τ'\nset grid\nset yrange [0:1]\nset autoscale xfix\n";
-  gp << "set key right top noenhanced\nset style fill transparent solid 0.2 noborder\nplot ";
-  for (std::size_t i = 0; i < series.size(); ++i) {
-    gp << (i ? ", \\\n     " : "") << gnuplot_quote(id + ".dat") << " index " << i
-       << " using 1:3:4 with filledcurves fc rgb " << gnuplot_quote(series[i].second)
-       << " notitle, \\\n     " << gnuplot_quote(id + ".dat") << " index " << i
-       << " using 1:2 with steps lc rgb " << gnuplot_quote(series[i].second) << " lw 2 title "
-       << gnuplot_quote(series[i].first);
-  }
-  gp << "\n";
-  write_file(dir / (id + ".gp"), gp.str());
+  if (k == 0) return std::nullopt;
+  panel.settings = {
+      plot::Title{"Performance profiles over " + std::to_string(a.envs.size()) + " tasks"},
+      plot::Encoding{},
+      plot::AxisLabel{plot::Axis::x, "normalised score τ"},
+      plot::AxisLabel{plot::Axis::y, "fraction of agents with score > τ"},
+      plot::Grid{},
+      plot::Range{plot::Axis::y, plot::num(0), plot::num(1)},
+      plot::Autoscale{plot::Axis::x, true},
+      plot::Key{},
+      plot::FillStyle{0.2, true},
+  };
+  spec.panels = {panel};
   std::string norm;
   for (std::size_t t = 0; t < a.envs.size(); ++t) {
     norm += (t ? "; " : "") + a.envs[t] + ": random " + fmt_int(a.random[t]) + ", reference " +
             fmt_int(a.one[t]);
   }
-  Figure f{
-      id, "Performance profiles (rliable)",
-      fmt::format("For each threshold tau, the mean over tasks of each task's fraction of "
-                  "agents whose normalised {} score exceeds tau. The band is a pointwise {:g}% "
-                  "stratified bootstrap ({} resamples, agents resampled within each task): "
-                  "each threshold's interval alone, not the whole profile at once. "
-                  "Normalised score = (score - random) / (reference - random) ({}).",
-                  stats::score_name(r.options.score), r.options.bootstrap.confidence * 100,
-                  a.profile_resamples, norm),
-      (dir / (id + ".svg")).string(), false};
-  return Pending{f, id + ".gp"};
+  spec.title = "Performance profiles (rliable)";
+  spec.caption = fmt::format(
+      "For each threshold tau, the mean over tasks of each task's fraction of "
+      "agents whose normalised {} score exceeds tau. The band is a pointwise {:g}% "
+      "stratified bootstrap ({} resamples, agents resampled within each task): "
+      "each threshold's interval alone, not the whole profile at once. "
+      "Normalised score = (score - random) / (reference - random) ({}).",
+      stats::score_name(r.options.score), r.options.bootstrap.confidence * 100, a.profile_resamples,
+      norm);
+  const std::string script = write_gnuplot_figure(spec, dir.string());
+  return Pending{figure_of(spec, dir.string()), script};
 }
 
 // Sets the CreationDate of the PDF at `path` to 1970-01-01 00:00:00 in place (same length, so
@@ -205,31 +219,20 @@ void fix_pdf_date(const fs::path& path) {
 
 }  // namespace
 
+Figure figure_of(const plot::FigureSpec& spec, const std::string& dir) {
+  Figure f;
+  f.id = spec.id;
+  f.title = spec.title;
+  f.caption = spec.caption;
+  f.svg_path = (fs::path(dir) / (spec.id + ".svg")).string();
+  return f;
+}
+
 bool gnuplot_available() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
 
 bool gnuplot_pdf_available() {
   return gnuplot_available() &&
          std::system("gnuplot -e 'set terminal' 2>&1 | grep -qw pdfcairo") == 0;
-}
-
-std::string pdf_script(const std::string& svg_script, const std::string& pdf_name) {
-  static const std::regex terminal_line(
-      R"(set terminal svg size (\d+),(\d+)[^\n]*font '([^',]*),([0-9.]+)'[^\n]*)");
-  static const std::regex output_line(R"(set output '[^'\n]*\.svg')");
-  std::string out;
-  std::sregex_iterator it(svg_script.begin(), svg_script.end(), terminal_line), end;
-  std::size_t at = 0;
-  for (; it != end; ++it) {
-    const std::smatch& m = *it;
-    out += svg_script.substr(at, m.position(0) - at);
-    out += fmt::format(
-        "set terminal pdfcairo size {:.3f}in,{:.3f}in enhanced font '{},{:g}' fontscale 1 "
-        "linewidth 0.75",
-        std::stod(m[1]) / 96.0, std::stod(m[2]) / 96.0, m[3].str(), std::stod(m[4]) * 0.75);
-    at = m.position(0) + m.length(0);
-  }
-  out += svg_script.substr(at);
-  return std::regex_replace(out, output_line, "set output " + gnuplot_quote(pdf_name));
 }
 
 FigureSet write_figures(const StudyReport& report, const FigureOptions& options) {

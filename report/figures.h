@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "report/figure_spec.h"
 #include "report/study_report.h"
 
 namespace codelevel::report {
@@ -55,10 +56,8 @@ bool gnuplot_available();
 // True if gnuplot is on PATH and lists the pdfcairo terminal.
 bool gnuplot_pdf_available();
 
-// The script `svg_script` draws, drawing `pdf_name` with pdfcairo instead: every `set terminal
-// svg size W,H ... font 'F,S'` becomes pdfcairo at W/96 x H/96 in with font size 0.75 S, and every
-// `set output '<x>.svg'` becomes `set output '<pdf_name>'`.
-std::string pdf_script(const std::string& svg_script, const std::string& pdf_name);
+// The report's figure of `spec`, drawn (once rendered) into `dir`/<id>.svg.
+Figure figure_of(const plot::FigureSpec& spec, const std::string& dir);
 
 // Writes the figures `report` declares (in declared order) into options.out_dir and renders them
 // with gnuplot.

@@ -4,11 +4,10 @@
 #include <cmath>
 #include <filesystem>
 #include <optional>
-#include <sstream>
 
 #include <fmt/format.h>
 
-#include "common/atomic_file.h"
+#include "report/gnuplot_writer.h"
 #include "report/text_format.h"
 
 namespace codelevel::report {
@@ -29,16 +28,10 @@ constexpr int kGap = 30;
 // Width of one character of a row label at the tick font (10 px Helvetica) [SVG px], generous.
 constexpr double kLabelCharWidth = 5.8;
 
-// A single-quoted gnuplot string.
-std::string gq(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) out += c == '\'' ? std::string("''") : std::string(1, c);
-  return out + "'";
-}
-
-// A number for a data file; NaN (which gnuplot skips) when absent.
-std::string num(std::optional<double> v) {
-  return v && std::isfinite(*v) ? fmt::format("{:.6g}", *v) : std::string("NaN");
+// A value of a data file; missing (which gnuplot skips) when absent or not finite.
+plot::Cell cell(std::optional<double> v) {
+  if (v && std::isfinite(*v)) return *v;
+  return plot::Missing{};
 }
 
 // One row of a forest plot: our estimate and the paper's.
@@ -55,21 +48,21 @@ struct Panel {
   std::vector<Row> rows;
 };
 
-// The data file of `panels` (one block per panel; y = row position, ours above the paper's).
-std::string panel_data(const std::vector<Panel>& panels) {
-  std::ostringstream d;
+// The data of `panels` (one block per panel; y = row position, ours above the paper's).
+plot::Data panel_data(const std::vector<Panel>& panels) {
+  plot::Data d;
   for (const Panel& p : panels) {
-    d << "# " << p.title << "\n# y_ours ours lo hi y_paper paper lo hi\n";
+    plot::DataBlock& block = d.blocks.emplace_back();
+    block.comments = {p.title, "y_ours ours lo hi y_paper paper lo hi"};
     const int n = static_cast<int>(p.rows.size());
     for (int i = 0; i < n; ++i) {
       const Row& r = p.rows[i];
       const double y = n - 1 - i;
-      d << y + 0.17 << ' ' << num(r.ours) << ' ' << num(r.lo) << ' ' << num(r.hi) << ' ' << y - 0.17
-        << ' ' << num(r.paper) << ' ' << num(r.plo) << ' ' << num(r.phi) << '\n';
+      block.rows.push_back({y + 0.17, cell(r.ours), cell(r.lo), cell(r.hi), y - 0.17, cell(r.paper),
+                            cell(r.plo), cell(r.phi)});
     }
-    d << "\n\n";
   }
-  return d.str();
+  return d;
 }
 
 // A tick interval of about four ticks over `range` (1, 2 or 5 times a power of ten).
@@ -84,7 +77,7 @@ double nice_tic(double range) {
 
 // The x range and ticks of a panel: from its smallest to its largest interval end, widened to
 // whole ticks.
-std::string panel_x_axis(const Panel& p) {
+void panel_x_axis(const Panel& p, std::vector<plot::Setting>& out) {
   double lo = INFINITY, hi = -INFINITY;
   for (const Row& r : p.rows) {
     for (const std::optional<double>& v : {r.ours, r.lo, r.hi, r.paper, r.plo, r.phi}) {
@@ -94,78 +87,127 @@ std::string panel_x_axis(const Panel& p) {
       }
     }
   }
-  if (!std::isfinite(lo)) return "set autoscale x\nset xtics autofreq\n";
+  if (!std::isfinite(lo)) {
+    out.push_back(plot::Autoscale{plot::Axis::x});
+    out.push_back(plot::Ticks{plot::Axis::x, plot::AutoTicks{}});
+    return;
+  }
   const double tic = nice_tic(hi - lo);
   const double from = std::floor(lo / tic) * tic, to = std::ceil(hi / tic) * tic;
-  return fmt::format("set xrange [{:g}:{:g}]\nset xtics {:g}\n", from, to == from ? to + tic : to,
-                     tic);
+  out.push_back(plot::Range{plot::Axis::x, plot::num(from), plot::num(to == from ? to + tic : to)});
+  out.push_back(plot::Ticks{plot::Axis::x, plot::num(tic)});
 }
 
-// The gnuplot script drawing `panels` stacked in one column, with one key on top.
-std::string panel_script(const std::string& id, const std::vector<Panel>& panels,
-                         const std::string& xlabel, const std::string& ours_key, bool any_differs) {
+// One row of error bars per data row of block `block` (x, y, lo, hi in `cols`): a marker of
+// point type `pt` and size `ps` in `colour`, named `title`.
+plot::Series error_bars(std::size_t block, std::initializer_list<int> cols, int pt, double ps,
+                        const char* colour, const std::string& title) {
+  plot::Series s;
+  s.block = block;
+  s.columns = plot::columns(cols);
+  s.kind = plot::Kind::xerror_bars;
+  s.style.point_type = pt;
+  s.style.point_size = ps;
+  s.style.width = 1.5;
+  s.style.colour = colour;
+  s.title = title;
+  return s;
+}
+
+// The figure of `panels` stacked in one column, with one key on top.
+plot::FigureSpec panel_figure(const std::string& id, const std::vector<Panel>& panels,
+                              const std::string& xlabel, const std::string& ours_key,
+                              bool any_differs) {
   int rows = 0;
   for (const Panel& p : panels) rows += static_cast<int>(p.rows.size());
   const int titles = panels.size() > 1 ? static_cast<int>(panels.size()) : 0;
   const int height = 66 + 58 + kRowHeight * rows + 22 * titles + kGap * (panels.size() - 1);
-  std::ostringstream gp;
-  gp << "set terminal svg size " << kWidth << ',' << height
-     << " dynamic enhanced font 'Helvetica,11' background rgb 'white'\n";
-  gp << "set output " << gq(id + ".svg") << "\n";
+  plot::FigureSpec f;
+  f.id = id;
+  f.canvas = {kWidth, height, 11};
+  f.multiplot = plot::Multiplot{};
+  f.data = panel_data(panels);
   // Fractions of the canvas: the top 66 px hold the key (three rows), the bottom the x label.
   const double top = 1.0 - 66.0 / height, bottom = 52.0 / height;
   const double gap = static_cast<double>(kGap) / height;
-  gp << "set multiplot\n";
-  gp << "set grid xtics lc rgb '#dddddd'\nset border 3\nset tics nomirror\nset ytics scale 0\n";
-  gp << "set bars 0.6\nset tics font ',10'\n";
   // The left margin holds the longest row label (with its " *").
   std::size_t longest = 0;
   for (const Panel& p : panels) {
     for (const Row& r : p.rows) longest = std::max(longest, r.label.size() + (r.differs ? 2 : 0));
   }
   const double left = std::clamp((kLabelCharWidth * longest + 14.0) / kWidth, 0.2, 0.5);
-  gp << fmt::format("set lmargin at screen {:.3f}\nset rmargin at screen 0.96\n", left);
+  plot::TickStyle nomirror;
+  nomirror.nomirror = true;
+  plot::TickStyle no_ytic_marks;
+  no_ytic_marks.axis = plot::Axis::y;
+  no_ytic_marks.scale = 0;
+  plot::TickStyle tic_font;
+  tic_font.font_px = 10;
+  plot::Margins sides;
+  sides.left = plot::decimals(left, 3);
+  sides.right = plot::num(0.96);
+  const std::vector<plot::Setting> shared = {plot::Grid{plot::Axis::x, "#dddddd"},
+                                             plot::OpenBorder{},
+                                             nomirror,
+                                             no_ytic_marks,
+                                             plot::ErrorBarEnds{0.6},
+                                             tic_font,
+                                             sides};
   // Each panel's height is proportional to its rows, titles above each of several panels.
   const double usable = top - bottom - gap * (panels.size() - 1);
   const double per_row = usable / (rows + titles * 22.0 / kRowHeight);
   double y_top = top;
   for (std::size_t k = 0; k < panels.size(); ++k) {
     const Panel& p = panels[k];
+    plot::Panel& out = f.panels.emplace_back();
+    if (k == 0) out.settings = shared;
     const int n = static_cast<int>(p.rows.size());
     const double title_h = titles ? per_row * 22.0 / kRowHeight : 0.0;
     const double y_bottom = y_top - title_h - per_row * n;
-    gp << fmt::format("set tmargin at screen {:.4f}\nset bmargin at screen {:.4f}\n",
-                      y_top - title_h, y_bottom);
-    gp << "set yrange [-0.6:" << n - 0.4 << "]\nset ytics (";
+    plot::Margins tb;
+    tb.top = plot::decimals(y_top - title_h, 4);
+    tb.bottom = plot::decimals(y_bottom, 4);
+    out.settings.push_back(tb);
+    out.settings.push_back(plot::Range{plot::Axis::y, plot::num(-0.6), plot::num(n - 0.4)});
+    std::vector<plot::Tick> ytics;
     for (int i = 0; i < n; ++i) {
-      gp << (i ? ", " : "") << gq(p.rows[i].label + (p.rows[i].differs ? " *" : "")) << ' '
-         << n - 1 - i;
+      ytics.push_back({p.rows[i].label + (p.rows[i].differs ? " *" : ""), plot::num(n - 1 - i)});
     }
-    gp << ")\n" << panel_x_axis(p);
+    out.settings.push_back(plot::Ticks{plot::Axis::y, ytics});
+    panel_x_axis(p, out.settings);
     if (titles) {
-      gp << "set title " << gq(p.title) << " noenhanced offset 0,-0.6 font ',10'\n";
+      out.settings.push_back(plot::Title{p.title, false, plot::Offset{0, -0.6}, 10});
     } else {
-      gp << "unset title\n";
+      out.settings.push_back(plot::Hide{plot::Element::title});
     }
     const bool last = k + 1 == panels.size();
-    gp << "set xlabel " << (last ? gq(xlabel) : std::string("''")) << " noenhanced\n";
+    plot::AxisLabel x{plot::Axis::x, last ? xlabel : std::string()};
+    x.markup = false;
+    out.settings.push_back(x);
     if (k == 0) {
-      gp << "set key at screen 0.5, screen " << 1.0 - 4.0 / height
-         << " center top vertical noenhanced samplen 1 font ',10'\n";
+      plot::Key key;
+      key.at = plot::Point{plot::Coordinates::screen, plot::num(0.5), plot::Coordinates::screen,
+                           plot::num(1.0 - 4.0 / height)};
+      key.h = plot::HAlign::center;
+      key.horizontal = false;
+      key.sample_length = 1;
+      key.font_px = 10;
+      out.settings.push_back(key);
     } else {
-      gp << "unset key\n";
+      out.settings.push_back(plot::Hide{plot::Element::key});
     }
-    const std::string file = gq(id + ".dat");
-    gp << "plot " << file << " index " << k << " using 2:1:3:4 with xerrorbars pt 7 ps 0.7 lw 1.5 "
-       << "lc rgb " << gq(kOurs) << " title " << gq(ours_key) << ", \\\n     " << file << " index "
-       << k << " using 6:5:7:8 with xerrorbars pt 5 ps 0.6 lw 1.5 lc rgb " << gq(kPaper)
-       << " title 'paper'";
-    if (k == 0 && any_differs) gp << ", \\\n     keyentry title '* disjoint'";
-    gp << "\n";
+    out.series.push_back(error_bars(k, {2, 1, 3, 4}, 7, 0.7, kOurs, ours_key));
+    out.series.push_back(error_bars(k, {6, 5, 7, 8}, 5, 0.6, kPaper, "paper"));
+    if (k == 0 && any_differs) {
+      plot::Series disjoint;
+      disjoint.source = plot::Source::key_only;
+      disjoint.kind = plot::Kind::key_text;
+      disjoint.title = "* disjoint";
+      out.series.push_back(disjoint);
+    }
     y_top = y_bottom - gap;
   }
-  gp << "unset multiplot\n";
-  return gp.str();
+  return f;
 }
 
 // "n=80", or "n=48-80" when the cells' agent counts differ.
@@ -205,25 +247,23 @@ std::optional<ForestPlot> cells_plot(const StudyReport& r, const fs::path& dir) 
   std::erase_if(panels, [](const Panel& p) { return p.rows.empty(); });
   if (panels.empty()) return std::nullopt;
   const std::string id = "forest_" + study.name;
-  write_file_atomically((dir / (id + ".dat")).string(), panel_data(panels));
   const std::string ours_key =
       n_hi == 0 ? std::string("ours") : "ours (" + agents_text(n_lo, n_hi) + ")";
   const std::string xlabel =
       std::string(stats::score_name(r.options.score)) + " score (mean episode return)";
-  write_file_atomically((dir / (id + ".gp")).string(),
-                        panel_script(id, panels, xlabel, ours_key, differs > 0));
+  plot::FigureSpec f = panel_figure(id, panels, xlabel, ours_key, differs > 0);
   const stats::BootstrapParams& b = r.options.bootstrap;
-  Figure f{id, "Ours against the paper's " + study.paper_table + ", cell by cell",
-           fmt::format("Per task, one row per algorithm: our mean {} score (blue circle) with its "
-                       "{:g}% {} bootstrap CI over agents ({} resamples), and the paper's printed "
-                       "mean (orange square) with its printed {:g}% CI. * marks the {} of {} cells "
-                       "whose CIs do not overlap (the results table's \"ours higher\" or \"ours "
-                       "lower\"). Each task has its own x axis.",
-                       stats::score_name(r.options.score), b.confidence * 100,
-                       stats::ci_method_name(b.method), b.resamples,
-                       r.paper ? r.paper->confidence * 100 : 95.0, differs, cells),
-           (dir / (id + ".svg")).string(), false};
-  return ForestPlot{f, id + ".gp"};
+  f.title = "Ours against the paper's " + study.paper_table + ", cell by cell";
+  f.caption = fmt::format(
+      "Per task, one row per algorithm: our mean {} score (blue circle) with its "
+      "{:g}% {} bootstrap CI over agents ({} resamples), and the paper's printed "
+      "mean (orange square) with its printed {:g}% CI. * marks the {} of {} cells "
+      "whose CIs do not overlap (the results table's \"ours higher\" or \"ours "
+      "lower\"). Each task has its own x axis.",
+      stats::score_name(r.options.score), b.confidence * 100, stats::ci_method_name(b.method),
+      b.resamples, r.paper ? r.paper->confidence * 100 : 95.0, differs, cells);
+  const std::string script = write_gnuplot_figure(f, dir.string());
+  return ForestPlot{figure_of(f, dir.string()), script};
 }
 
 // The forest plot of AAI/ACLI, one row per task and metric.
@@ -251,20 +291,19 @@ std::optional<ForestPlot> metrics_plot(const StudyReport& r, const fs::path& dir
   }
   if (panel.rows.empty()) return std::nullopt;
   const std::string id = "forest_" + r.results->study.name + "_metrics";
-  write_file_atomically((dir / (id + ".dat")).string(), panel_data({panel}));
-  write_file_atomically(
-      (dir / (id + ".gp")).string(),
-      panel_script(id, {panel}, "max |contrast| (mean episode return)", "ours", differs > 0));
-  Figure f{id, "AAI and ACLI against the paper's printed values",
-           fmt::format("Per task, AAI = max(|PPO - TRPO+|, |PPO-M - TRPO|) and ACLI = max(|PPO - "
-                       "PPO-M|, |TRPO+ - TRPO|): ours (blue circle) with its {:g}% interval (the "
-                       "projection of its two contrasts' Welch intervals) and the paper's printed "
-                       "value (orange square; the paper prints no interval). * marks the {} of {} "
-                       "metrics whose test of ours minus the paper's (both sides' errors) finds a "
-                       "difference.",
-                       confidence * 100, differs, compared),
-           (dir / (id + ".svg")).string(), false};
-  return ForestPlot{f, id + ".gp"};
+  plot::FigureSpec f =
+      panel_figure(id, {panel}, "max |contrast| (mean episode return)", "ours", differs > 0);
+  f.title = "AAI and ACLI against the paper's printed values";
+  f.caption = fmt::format(
+      "Per task, AAI = max(|PPO - TRPO+|, |PPO-M - TRPO|) and ACLI = max(|PPO - "
+      "PPO-M|, |TRPO+ - TRPO|): ours (blue circle) with its {:g}% interval (the "
+      "projection of its two contrasts' Welch intervals) and the paper's printed "
+      "value (orange square; the paper prints no interval). * marks the {} of {} "
+      "metrics whose test of ours minus the paper's (both sides' errors) finds a "
+      "difference.",
+      confidence * 100, differs, compared);
+  const std::string script = write_gnuplot_figure(f, dir.string());
+  return ForestPlot{figure_of(f, dir.string()), script};
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include "fixtures.h"
 #include "report/figures.h"
 #include "report/figures_section.h"
+#include "report/gnuplot_writer.h"
 
 namespace codelevel::report {
 namespace {
