@@ -2,15 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <map>
 #include <numeric>
-#include <sstream>
 
 #include <fmt/format.h>
 
-#include "common/atomic_file.h"
-#include "report/gnuplot_text.h"
+#include "report/gnuplot_writer.h"
 #include "report/run_config.h"
 #include "report/text_format.h"
 #include "stats/bootstrap.h"
@@ -18,8 +15,6 @@
 namespace codelevel::report {
 
 namespace {
-
-namespace fs = std::filesystem;
 
 // Canvas of the figure [SVG px at 96 px/in]: a paper's text width (7 in), two rows of two panels.
 constexpr int kWidth = 672;
@@ -143,183 +138,243 @@ TrustRegionPanels build_trust_region_panels(const std::vector<CellSummary>& summ
 
 TrustRegionFigure write_trust_region_figure(const TrustRegionPanels& panels,
                                             const std::string& score_name, const std::string& dir) {
-  const std::string id =
-      "trust_region_" + figure_file_stem(panels.env) + "_" + figure_file_stem(panels.batch);
-  const std::string file = gnuplot_quote(id + ".dat");
-  // The data file: per series its bands, its scatter, then each shown agent's two lines; one
-  // gnuplot index per block.
+  plot::FigureSpec f;
+  f.id = "trust_region_" + plot::figure_file_stem(panels.env) + "_" +
+         plot::figure_file_stem(panels.batch);
+  f.canvas = {kWidth, kHeight, 12};
+  f.utf8 = true;
+  f.multiplot = plot::Multiplot{panels.env + ", " + panels.batch + " batch", 13};
+  f.panels.reserve(6);  // the panels below are filled through references
+  // The data: per series its bands, its scatter, then each shown agent's two lines; one
+  // block per gnuplot index.
   struct Blocks {
-    int reward = 0, diag = 0, scatter = 0;
-    std::vector<std::pair<int, int>> shown;  // per shown agent: reward and diagnostics blocks
+    std::size_t reward = 0, diag = 0, scatter = 0;
+    std::vector<std::pair<std::size_t, std::size_t>> shown;  // per shown agent: reward, diagnostics
   };
   std::vector<Blocks> blocks;
-  std::ostringstream data;
-  int next = 0;
-  auto end_block = [&] {
-    data << "\n\n";
-    return next++;
+  auto block = [&](std::string comment) -> plot::DataBlock& {
+    return f.data.blocks.emplace_back(plot::DataBlock{{std::move(comment)}, {}});
   };
   for (const TrustRegionSeries& s : panels.series) {
     Blocks b;
-    data << "# " << s.algo << ": iteration, mean return median q1 q3\n";
-    for (const BandPoint& p : s.reward)
-      data << p.iteration << ' ' << p.median << ' ' << p.q1 << ' ' << p.q3 << '\n';
-    b.reward = end_block();
-    data << "# " << s.algo
-         << ": iteration, max ratio median q1 q3, mean KL median q1 q3, max KL median q1 q3\n";
+    b.reward = f.data.blocks.size();
+    plot::DataBlock& reward = block(s.algo + ": iteration, mean return median q1 q3");
+    for (const BandPoint& p : s.reward) reward.rows.push_back({p.iteration, p.median, p.q1, p.q3});
+    b.diag = f.data.blocks.size();
+    plot::DataBlock& diag = block(
+        s.algo + ": iteration, max ratio median q1 q3, mean KL median q1 q3, max KL median q1 q3");
     for (std::size_t i = 0; i < s.max_ratio.size(); ++i) {
       const BandPoint &r = s.max_ratio[i], &m = s.mean_kl[i], &x = s.max_kl[i];
-      data << r.iteration << ' ' << r.median << ' ' << r.q1 << ' ' << r.q3 << ' ' << m.median << ' '
-           << m.q1 << ' ' << m.q3 << ' ' << x.median << ' ' << x.q1 << ' ' << x.q3 << '\n';
+      diag.rows.push_back(
+          {r.iteration, r.median, r.q1, r.q3, m.median, m.q1, m.q3, x.median, x.q1, x.q3});
     }
-    b.diag = end_block();
-    data << "# " << s.algo << ": mean KL, max KL of the first " << kScatterAgents
-         << " agents at every diagnostics iteration\n";
+    b.scatter = f.data.blocks.size();
+    plot::DataBlock& scatter = block(
+        fmt::format("{}: mean KL, max KL of the first {} agents at every diagnostics iteration",
+                    s.algo, kScatterAgents));
     for (std::size_t k = 0; k < std::min(s.agents.size(), kScatterAgents); ++k) {
       for (const DiagnosticPoint& p : diagnostics(*s.agents[k], panels.batch)) {
-        if (p.mean_kl > 0 && p.max_kl > 0) data << p.mean_kl << ' ' << p.max_kl << '\n';
+        if (p.mean_kl > 0 && p.max_kl > 0) scatter.rows.push_back({p.mean_kl, p.max_kl});
       }
     }
-    b.scatter = end_block();
     for (std::size_t k : s.shown) {
       const AgentRun& a = *s.agents[k];
-      data << "# " << s.algo << " replicate " << a.replicate << " (" << score_name << " "
-           << s.scores[k] << "): iteration, mean return\n";
+      const std::size_t r = f.data.blocks.size();
+      plot::DataBlock& returns =
+          block(fmt::format("{} replicate {} ({} {:g}): iteration, mean return", s.algo,
+                            a.replicate, score_name, s.scores[k]));
       for (std::size_t i = 0; i < a.mean_returns.size(); ++i) {
         if (a.mean_returns[i] != stats::kNoEpisodeSentinel)
-          data << i << ' ' << a.mean_returns[i] << '\n';
+          returns.rows.push_back({static_cast<long long>(i), a.mean_returns[i]});
       }
-      const int r = end_block();
-      data << "# " << s.algo << " replicate " << a.replicate
-           << ": iteration, max ratio, mean KL, max KL\n";
+      b.shown.emplace_back(r, f.data.blocks.size());
+      plot::DataBlock& diags = block(fmt::format(
+          "{} replicate {}: iteration, max ratio, mean KL, max KL", s.algo, a.replicate));
       for (const DiagnosticPoint& p : diagnostics(a, panels.batch))
-        data << p.iteration << ' ' << p.max_ratio << ' ' << p.mean_kl << ' ' << p.max_kl << '\n';
-      b.shown.emplace_back(r, end_block());
+        diags.rows.push_back({p.iteration, p.max_ratio, p.mean_kl, p.max_kl});
     }
     blocks.push_back(b);
   }
-  write_file_atomically((fs::path(dir) / (id + ".dat")).string(), data.str());
 
-  // One panel's plot command: the shown agents' lines, then each series' band and median.
+  // One panel's series: the shown agents' lines, then each series' band and median.
   // `median_col` is the band blocks' median column, `agent_col` the agents' blocks' column.
-  auto panel = [&](bool reward, int median_col, int agent_col, const std::string& extra,
-                   bool titled) {
-    std::ostringstream p;
-    p << "plot ";
-    bool first = true;
-    auto sep = [&] {
-      if (!first) p << ", \\\n     ";
-      first = false;
-    };
+  auto panel_series = [&](bool reward, int median_col, int agent_col) {
+    std::vector<plot::Series> out;
     for (std::size_t k = 0; k < panels.series.size(); ++k) {
-      const std::string c = algo_color(panels.series[k].algo, k);
+      const std::string c = plot::algo_color(panels.series[k].algo, k);
       for (const auto& [rb, db] : blocks[k].shown) {
-        sep();
-        p << file << " index " << (reward ? rb : db) << " using 1:" << agent_col
-          << " with lines lw 0.8 lc rgb " << gnuplot_quote(translucent(c, reward ? 110 : 150))
-          << " notitle";
+        plot::Series line;
+        line.block = reward ? rb : db;
+        line.columns = plot::columns({1, agent_col});
+        line.style.width = 0.8;
+        line.style.colour = translucent(c, reward ? 110 : 150);
+        out.push_back(line);
       }
     }
     for (std::size_t k = 0; k < panels.series.size(); ++k) {
-      const TrustRegionSeries& s = panels.series[k];
-      const std::string c = algo_color(s.algo, k);
-      const int b = reward ? blocks[k].reward : blocks[k].diag;
+      const std::string c = plot::algo_color(panels.series[k].algo, k);
+      const std::size_t b = reward ? blocks[k].reward : blocks[k].diag;
       const int m = reward ? 2 : median_col;
-      sep();
-      p << file << " index " << b << fmt::format(" using 1:{}:{}", m + 1, m + 2)
-        << " with filledcurves fc rgb " << gnuplot_quote(c) << " fs transparent solid 0.22 "
-        << "noborder notitle, \\\n     " << file << " index " << b << " using 1:" << m
-        << " with lines lw 2 lc rgb " << gnuplot_quote(c)
-        << (titled ? " title " + gnuplot_quote(fmt::format("{} (n={})", algo_display_name(s.algo),
-                                                           s.agents.size()))
-                   : std::string(" notitle"));
+      plot::Series band;
+      band.block = b;
+      band.columns = plot::columns({1, m + 1, m + 2});
+      band.kind = plot::Kind::band;
+      band.style.colour = c;
+      band.fill_density = 0.22;
+      out.push_back(band);
+      plot::Series median;
+      median.block = b;
+      median.columns = plot::columns({1, m});
+      median.style.width = 2;
+      median.style.colour = c;
+      out.push_back(median);
     }
-    p << extra << "\n";
-    return p.str();
+    return out;
+  };
+  // A black line of dash type `dash`, 1.5 wide.
+  auto bound_style = [](int dash) {
+    plot::LineStyle s;
+    s.dash = dash;
+    s.width = 1.5;
+    s.colour = "black";
+    return s;
+  };
+  // A horizontal line at `y` in dash type `dash`.
+  auto bound_series = [&](double y, int dash) {
+    plot::Series s;
+    s.source = plot::Source::function;
+    s.coefficient = plot::shortest(y);
+    s.style = bound_style(dash);
+    return s;
   };
   // Each panel's plot area in screen fractions: two columns, two rows, under the key strip.
   auto place = [](int column, int row) {
     const double left[] = {0.11, 0.62}, right[] = {0.47, 0.96};
     const double top[] = {0.825, 0.4}, bottom[] = {0.525, 0.1};
-    return fmt::format(
-        "set lmargin at screen {}\nset rmargin at screen {}\nset tmargin at screen {}\n"
-        "set bmargin at screen {}\n",
-        left[column], right[column], top[row], bottom[row]);
+    return plot::Margins{plot::shortest(left[column]), plot::shortest(right[column]),
+                         plot::shortest(top[row]), plot::shortest(bottom[row])};
   };
-  std::ostringstream gp;
-  gp << svg_terminal(kWidth, kHeight) << "set encoding utf8\nset output "
-     << gnuplot_quote(id + ".svg") << "\n";
-  gp << "set multiplot title " << gnuplot_quote(panels.env + ", " + panels.batch + " batch")
-     << " noenhanced font ',13'\n";
-  gp << "set grid lc rgb '#dddddd'\nset tics font ',11'\nset border 3\nset tics nomirror\n"
-        "unset key\nset xlabel 'iteration' offset 0,0.6\nset autoscale xfix\nset xtics 100\n";
-  gp << place(0, 0)
-     << "set title 'mean reward' offset 0,-0.6\nset ylabel 'mean episode return' offset 1,0\n"
-     << panel(true, 2, 2, "", false);
+  const plot::Offset title_offset{0, -0.6}, xlabel_offset{0, 0.6}, ylabel_offset{1, 0};
+  auto title = [&](const char* text) { return plot::Title{text, true, title_offset}; };
+  auto ylabel = [&](const char* text) {
+    return plot::AxisLabel{plot::Axis::y, text, true, ylabel_offset};
+  };
+  plot::TickStyle tic_font;
+  tic_font.font_px = 11;
+  plot::TickStyle nomirror;
+  nomirror.nomirror = true;
+  // Panel 1: mean reward.
+  plot::Panel& reward = f.panels.emplace_back();
+  reward.settings = {plot::Grid{std::nullopt, "#dddddd"},
+                     tic_font,
+                     plot::OpenBorder{},
+                     nomirror,
+                     plot::Hide{plot::Element::key},
+                     plot::AxisLabel{plot::Axis::x, "iteration", true, xlabel_offset},
+                     plot::Autoscale{plot::Axis::x, true},
+                     plot::Ticks{plot::Axis::x, plot::num(100)},
+                     place(0, 0),
+                     title("mean reward"),
+                     ylabel("mean episode return")};
+  reward.series = panel_series(true, 2, 2);
   // Panel 2: max ratio, log scale, with the PPO clip 1 + eps.
-  gp << place(1, 0)
-     << "set title 'max ratio' offset 0,-0.6\nset ylabel 'max_i π_{new}/π_{old}' offset 1,0\n"
-        "set logscale y\nset format y '%g'\n";
-  const std::string eps_line =
-      panels.clip_eps ? fmt::format(", \\\n     {} with lines dt 2 lw 1.5 lc rgb 'black' notitle",
-                                    1.0 + *panels.clip_eps)
-                      : std::string();
-  gp << panel(false, 2, 2, eps_line, false);
-  gp << "unset logscale y\nset format y '% h'\n";
+  plot::Panel& ratio = f.panels.emplace_back();
+  ratio.settings = {place(1, 0), title("max ratio"), ylabel("max_i π_{new}/π_{old}"),
+                    plot::LogScale{plot::Axis::y}, plot::TickFormat{plot::Axis::y, "%g"}};
+  ratio.series = panel_series(false, 2, 2);
+  if (panels.clip_eps) ratio.series.push_back(bound_series(1.0 + *panels.clip_eps, 2));
+  ratio.after = {plot::LogScale{plot::Axis::y, false}, plot::TickFormat{plot::Axis::y, "% h"}};
   // Panel 3: mean KL, linear from 0, with the TRPO bound.
-  gp << place(0, 1)
-     << "set title 'mean KL' offset 0,-0.6\nset ylabel 'mean_i KL(old‖new)' offset 1,0\n"
-     << fmt::format("set yrange [0:{:.6g}]\n", 1.08 * mean_kl_top(panels));
-  const std::string kl_line =
-      panels.trpo_max_kl
-          ? fmt::format(", \\\n     {} with lines dt 3 lw 1.5 lc rgb 'black' notitle",
-                        *panels.trpo_max_kl)
-          : std::string();
-  gp << panel(false, 5, 3, kl_line, false);
-  gp << "set yrange [*:*]\n";
+  plot::Panel& mean_kl = f.panels.emplace_back();
+  mean_kl.settings = {
+      place(0, 1), title("mean KL"), ylabel("mean_i KL(old‖new)"),
+      plot::Range{plot::Axis::y, plot::num(0), plot::num(1.08 * mean_kl_top(panels))}};
+  mean_kl.series = panel_series(false, 5, 3);
+  if (panels.trpo_max_kl) mean_kl.series.push_back(bound_series(*panels.trpo_max_kl, 3));
+  mean_kl.after = {plot::Range{plot::Axis::y}};
   // Panel 4: max KL against mean KL, log-log, every agent's points, with the bound on the mean.
-  gp << place(1, 1)
-     << "set title 'max KL vs mean KL' offset 0,-0.6\nset xlabel 'mean KL' offset 0,0.6\n"
-        "set ylabel 'max KL' offset 1,0\nset logscale xy\nset format xy '%g'\nset autoscale x\n"
-        "set xtics autofreq\n";
+  plot::Panel& kl = f.panels.emplace_back();
+  kl.settings = {place(1, 1),
+                 title("max KL vs mean KL"),
+                 plot::AxisLabel{plot::Axis::x, "mean KL", true, xlabel_offset},
+                 ylabel("max KL"),
+                 plot::LogScale{plot::Axis::xy},
+                 plot::TickFormat{plot::Axis::xy, "%g"},
+                 plot::Autoscale{plot::Axis::x},
+                 plot::Ticks{plot::Axis::x, plot::AutoTicks{}}};
   if (panels.trpo_max_kl) {
-    gp << "set arrow 1 from first " << bound_text(*panels.trpo_max_kl) << ", graph 0 to first "
-       << bound_text(*panels.trpo_max_kl) << ", graph 1 nohead dt 3 lw 1.5 lc rgb 'black' front\n";
+    kl.settings.push_back(
+        plot::VerticalLine{1, plot::num(*panels.trpo_max_kl), bound_style(3), true});
   }
-  gp << "plot ";
   for (std::size_t k = 0; k < panels.series.size(); ++k) {
-    gp << (k ? ", \\\n     " : "") << file << " index " << blocks[k].scatter
-       << " using 1:2 with points pt 7 ps 0.3 lc rgb "
-       << gnuplot_quote(translucent(algo_color(panels.series[k].algo, k), 110)) << " notitle";
+    plot::Series points;
+    points.block = blocks[k].scatter;
+    points.columns = plot::columns({1, 2});
+    points.kind = plot::Kind::points;
+    points.style.point_type = 7;
+    points.style.point_size = 0.3;
+    points.style.colour = translucent(plot::algo_color(panels.series[k].algo, k), 110);
+    kl.series.push_back(points);
   }
-  // The x range must take in the bound, which an arrow does not.
+  // The x range must take in the bound, which a vertical line does not.
   if (panels.trpo_max_kl) {
-    gp << ", \\\n     " << file << " index " << blocks[0].scatter << " using ("
-       << bound_text(*panels.trpo_max_kl) << "):2 with points ps 0 notitle";
+    plot::Series bound;
+    bound.block = blocks[0].scatter;
+    bound.columns = {plot::Column{1, std::nullopt, std::nullopt, plot::num(*panels.trpo_max_kl)},
+                     plot::Column{2}};
+    bound.kind = plot::Kind::points;
+    bound.style.point_size = 0;
+    kl.series.push_back(bound);
   }
   // The key of all panels: two strips above them, the algorithms, then the bounds.
-  gp << "\nunset arrow 1\nunset title\nunset xlabel\nunset ylabel\nunset logscale xy\n"
-        "unset border\nunset tics\nunset grid\nset xrange [0:1]\nset yrange [0:1]\n"
-        "set lmargin at screen 0.02\nset rmargin at screen 0.98\n"
-        "set key center center horizontal maxrows 1 noenhanced samplen 2.5 font ',11' width 1\n"
-        "set tmargin at screen 0.955\nset bmargin at screen 0.915\nplot NaN notitle";
+  plot::Key key;
+  key.h = plot::HAlign::center;
+  key.v = plot::VAlign::center;
+  key.horizontal = true;
+  key.max_rows = 1;
+  key.sample_length = 2.5;
+  key.font_px = 11;
+  key.width = 1;
+  plot::Panel& algos = f.panels.emplace_back();
+  algos.settings = {plot::Hide{plot::Element::vertical_line, 1},
+                    plot::Hide{plot::Element::title},
+                    plot::Hide{plot::Element::xlabel},
+                    plot::Hide{plot::Element::ylabel},
+                    plot::LogScale{plot::Axis::xy, false},
+                    plot::Hide{plot::Element::border},
+                    plot::Hide{plot::Element::tics},
+                    plot::Hide{plot::Element::grid},
+                    plot::Range{plot::Axis::x, plot::num(0), plot::num(1)},
+                    plot::Range{plot::Axis::y, plot::num(0), plot::num(1)},
+                    plot::Margins{plot::num(0.02), plot::num(0.98)},
+                    key,
+                    plot::Margins{std::nullopt, std::nullopt, plot::num(0.955), plot::num(0.915)}};
+  plot::Series none;
+  none.source = plot::Source::nothing;
+  algos.series.push_back(none);
   for (std::size_t k = 0; k < panels.series.size(); ++k) {
     const TrustRegionSeries& s = panels.series[k];
-    gp << ", \\\n     keyentry with lines lw 2 lc rgb " << gnuplot_quote(algo_color(s.algo, k))
-       << " title "
-       << gnuplot_quote(fmt::format("{} (n={})", algo_display_name(s.algo), s.agents.size()));
+    plot::Series entry;
+    entry.source = plot::Source::key_only;
+    entry.style.width = 2;
+    entry.style.colour = plot::algo_color(s.algo, k);
+    entry.title = fmt::format("{} (n={})", algo_display_name(s.algo), s.agents.size());
+    algos.series.push_back(entry);
   }
-  gp << "\nset tmargin at screen 0.915\nset bmargin at screen 0.875\nplot NaN notitle";
-  if (panels.clip_eps) {
-    gp << ", \\\n     keyentry with lines dt 2 lw 1.5 lc rgb 'black' title "
-       << gnuplot_quote("PPO clip 1+ε = " + bound_text(1.0 + *panels.clip_eps));
-  }
-  if (panels.trpo_max_kl) {
-    gp << ", \\\n     keyentry with lines dt 3 lw 1.5 lc rgb 'black' title "
-       << gnuplot_quote("TRPO bound δ = " + bound_text(*panels.trpo_max_kl));
-  }
-  gp << "\nunset multiplot\n";
-  write_file_atomically((fs::path(dir) / (id + ".gp")).string(), gp.str());
+  plot::Panel& bounds_key = f.panels.emplace_back();
+  bounds_key.settings = {
+      plot::Margins{std::nullopt, std::nullopt, plot::num(0.915), plot::num(0.875)}};
+  bounds_key.series.push_back(none);
+  auto bound_entry = [&](int dash, std::string text) {
+    plot::Series entry;
+    entry.source = plot::Source::key_only;
+    entry.style = bound_style(dash);
+    entry.title = std::move(text);
+    bounds_key.series.push_back(entry);
+  };
+  if (panels.clip_eps) bound_entry(2, "PPO clip 1+ε = " + bound_text(1.0 + *panels.clip_eps));
+  if (panels.trpo_max_kl) bound_entry(3, "TRPO bound δ = " + bound_text(*panels.trpo_max_kl));
+  const std::string script = write_gnuplot_figure(f, dir);
 
   std::size_t shown = 0;
   for (const TrustRegionSeries& s : panels.series) shown = std::max(shown, s.shown.size());
@@ -335,20 +390,19 @@ TrustRegionFigure write_trust_region_figure(const TrustRegionPanels& panels,
     bounds += fmt::format(
         " Dotted: the TRPO bound delta = {} on the mean KL (vertical in the last panel).",
         bound_text(*panels.trpo_max_kl));
-  Figure f{
-      id, "Trust region (paper Figure 2), " + panels.env + ", " + panels.batch + " batch",
-      fmt::format("Per algorithm, over its agents (n in the key): the median (thick line) and the "
-                  "interquartile band. Thin lines are {} agents of each algorithm: those at "
-                  "the 25th, 50th and 75th percentile of {} score. Top left: mean episode "
-                  "return per iteration. The other panels are measured on the {} batch "
-                  "after the policy step, {}. They show the "
-                  "max probability ratio (log scale), the mean KL(old||new) and the max KL "
-                  "against the mean KL (log-log; every diagnostics iteration of at most {} agents "
-                  "per algorithm, the first by replicate).{} "
-                  "The paper measured every 25 steps.",
-                  shown, score_name, panels.batch, every, kScatterAgents, bounds),
-      (fs::path(dir) / (id + ".svg")).string(), false};
-  return TrustRegionFigure{f, id + ".gp"};
+  f.title = "Trust region (paper Figure 2), " + panels.env + ", " + panels.batch + " batch";
+  f.caption = fmt::format(
+      "Per algorithm, over its agents (n in the key): the median (thick line) and the "
+      "interquartile band. Thin lines are {} agents of each algorithm: those at "
+      "the 25th, 50th and 75th percentile of {} score. Top left: mean episode "
+      "return per iteration. The other panels are measured on the {} batch "
+      "after the policy step, {}. They show the "
+      "max probability ratio (log scale), the mean KL(old||new) and the max KL "
+      "against the mean KL (log-log; every diagnostics iteration of at most {} agents "
+      "per algorithm, the first by replicate).{} "
+      "The paper measured every 25 steps.",
+      shown, score_name, panels.batch, every, kScatterAgents, bounds);
+  return TrustRegionFigure{figure_of(f, dir), script};
 }
 
 }  // namespace codelevel::report
