@@ -4,22 +4,17 @@
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <filesystem>
-#include <sstream>
 #include <vector>
 
 #include <fmt/format.h>
 
-#include "common/atomic_file.h"
 #include "harness/switch_catalog.h"
-#include "report/gnuplot_text.h"
+#include "report/gnuplot_writer.h"
 #include "report/text_format.h"
 
 namespace codelevel::report {
 
 namespace {
-
-namespace fs = std::filesystem;
 
 constexpr int kBins = 20;        // histogram bins over the agents' score range
 constexpr int kWidth = 672;      // canvas width [SVG px at 96 px/in]: a paper's text width, 7 in
@@ -35,9 +30,9 @@ bool same_level(const std::string& a, std::string_view b) {
   return a == bs;
 }
 
-// Ticks of a score axis from `lo` to `hi` [episode return]: about four, in thousands ("2k") when
-// the range reaches 2000.
-std::string score_axis(double lo, double hi) {
+// Ticks and range of a score axis from `lo` to `hi` [episode return]: about four ticks, in
+// thousands ("2k") when the range reaches 2000.
+void score_axis(double lo, double hi, std::vector<plot::Setting>& out) {
   const double raw = std::max(hi - lo, 1e-9) / 4.0;
   const double p10 = std::pow(10.0, std::floor(std::log10(raw)));
   double tic = 10.0 * p10;
@@ -49,24 +44,25 @@ std::string score_axis(double lo, double hi) {
   }
   const double from = std::floor(lo / tic) * tic, to = std::ceil(hi / tic) * tic;
   const bool k = std::max(std::abs(from), std::abs(to)) >= 2000.0;
-  std::string tics;
+  std::vector<plot::Tick> tics;
   const int n = static_cast<int>(std::lround((to - from) / tic));
   for (int i = 0; i <= n; ++i) {
     const double x = from + i * tic;
     const std::string text = x == 0.0 ? std::string("0")
                              : k      ? fmt::format("{:g}k", x / 1000.0)
                                       : fmt::format("{:g}", x);
-    tics += fmt::format("{}'{}' {:g}", i ? ", " : "", text, x);
+    tics.push_back({text, plot::num(x)});
   }
-  return fmt::format("set xtics ({})\nset xrange [{:g}:{:g}]\n", tics, from,
-                     to > from ? to : from + tic);
+  out.push_back(plot::Ticks{plot::Axis::x, tics});
+  out.push_back(
+      plot::Range{plot::Axis::x, plot::num(from), plot::num(to > from ? to : from + tic)});
 }
 
 // The colour of level `label` at position `v`: on blue, off orange, others from the palette.
 std::string level_color(const std::string& label, std::size_t v) {
-  if (label == "on") return kFigurePalette[0];
-  if (label == "off") return kFigurePalette[1];
-  return kFigurePalette[(2 + v) % 10];
+  if (label == "on") return plot::kFigurePalette[0];
+  if (label == "off") return plot::kFigurePalette[1];
+  return plot::kFigurePalette[(2 + v) % 10];
 }
 
 }  // namespace
@@ -90,7 +86,7 @@ AblationFigure write_ablation_figure(const AblationPanels& a, const std::string&
                                      const std::string& dir) {
   const double width = a.hi > a.lo ? (a.hi - a.lo) / kBins : 1.0;
   const double lo = a.hi > a.lo ? a.lo : a.lo - 0.5 * kBins;
-  std::ostringstream data;
+  plot::FigureSpec f;
   int top = 1;  // the highest bin count [agents]
   for (const AblationPanel& p : a.panels) {
     for (std::size_t v = 0; v < p.values.size(); ++v) {
@@ -99,13 +95,12 @@ AblationFigure write_ablation_figure(const AblationPanels& a, const std::string&
         ++count[std::clamp(static_cast<int>((x - lo) / width), 0, kBins - 1)];
       }
       top = std::max(top, *std::max_element(count.begin(), count.end()));
-      data << "# " << p.toggle << "=" << p.values[v] << ": bin centre [score], agents\n";
-      for (int b = 0; b < kBins; ++b) data << lo + (b + 0.5) * width << ' ' << count[b] << '\n';
-      data << "\n\n";
+      plot::DataBlock& block = f.data.blocks.emplace_back();
+      block.comments = {p.toggle + "=" + p.values[v] + ": bin centre [score], agents"};
+      for (int b = 0; b < kBins; ++b) block.rows.push_back({lo + (b + 0.5) * width, count[b]});
     }
   }
-  const std::string id = "ablation_" + figure_file_stem(a.algo) + "_" + figure_file_stem(a.env);
-  write_file_atomically((fs::path(dir) / (id + ".dat")).string(), data.str());
+  f.id = "ablation_" + plot::figure_file_stem(a.algo) + "_" + plot::figure_file_stem(a.env);
 
   const int panels = static_cast<int>(a.panels.size());
   const int columns = std::clamp(panels, 1, kMaxColumns);
@@ -115,45 +110,64 @@ AblationFigure write_ablation_figure(const AblationPanels& a, const std::string&
   // panels; per row 58 px above (title and key) and 40 px below (ticks and the shared x label).
   const double left = 62.0 / kWidth, right = 1.0 - 10.0 / kWidth, gap = 34.0 / kWidth;
   const double panel_w = (right - left - gap * (columns - 1)) / columns;
-  std::ostringstream gp;
-  gp << svg_terminal(kWidth, height) << "set encoding utf8\nset output "
-     << gnuplot_quote(id + ".svg") << "\n";
-  gp << "set multiplot title "
-     << gnuplot_quote(fmt::format("{} on {}: best {} per combination", algo_display_name(a.algo),
-                                  a.env, a.lr_axis))
-     << " noenhanced font ',12'\n";
-  gp << "set style fill transparent solid 0.5 noborder\nset boxwidth " << width * 0.95 << "\n";
-  gp << "set grid ytics lc rgb '#dddddd'\nset border 3\nset tics nomirror\nset tics font ',10'\n"
-        "set key top left Left reverse noenhanced samplen 1 font ',10' spacing 1.1\n"
-     << fmt::format("set yrange [0:{}]\n", static_cast<int>(std::ceil(top * 1.45)))
-     << score_axis(lo, lo + kBins * width) << "set xlabel "
-     << gnuplot_quote(score_name + " score (episode return)")
-     << " noenhanced offset 0,0.7 font ',10'\n";
-  gp << "set label 99 " << gnuplot_quote("agents")
-     << " at screen 0.018, screen 0.5 center rotate by 90 font ',11'\n";
-  int block = 0;
+  f.canvas = {kWidth, height, 12};
+  f.utf8 = true;
+  f.multiplot = plot::Multiplot{
+      fmt::format("{} on {}: best {} per combination", algo_display_name(a.algo), a.env, a.lr_axis),
+      12};
+  plot::TickStyle nomirror;
+  nomirror.nomirror = true;
+  plot::TickStyle tic_font;
+  tic_font.font_px = 10;
+  plot::Key key;
+  key.h = plot::HAlign::left;
+  key.v_first = true;
+  key.text_left_of_sample = true;
+  key.sample_length = 1;
+  key.font_px = 10;
+  key.spacing = 1.1;
+  std::vector<plot::Setting> shared = {
+      plot::FillStyle{0.5, true},
+      plot::BarWidth{plot::num(width * 0.95)},
+      plot::Grid{plot::Axis::y, "#dddddd"},
+      plot::OpenBorder{},
+      nomirror,
+      tic_font,
+      key,
+      plot::Range{plot::Axis::y, plot::num(0), plot::num(std::ceil(top * 1.45))}};
+  score_axis(lo, lo + kBins * width, shared);
+  shared.push_back(plot::AxisLabel{plot::Axis::x, score_name + " score (episode return)", false,
+                                   plot::Offset{0, 0.7}, 10});
+  shared.push_back(plot::Label{99, "agents",
+                               plot::Point{plot::Coordinates::screen, plot::num(0.018),
+                                           plot::Coordinates::screen, plot::num(0.5)},
+                               plot::HAlign::center, 90.0, true, 11});
+  std::size_t block = 0;
   for (int k = 0; k < panels; ++k) {
     const AblationPanel& p = a.panels[k];
     const int row = k / columns, column = k % columns;
     const double x0 = left + column * (panel_w + gap);
     const double row_top = 1.0 - (40.0 + row * kRowHeight) / height;
-    gp << fmt::format(
-        "set lmargin at screen {:.4f}\nset rmargin at screen {:.4f}\nset tmargin at screen "
-        "{:.4f}\nset bmargin at screen {:.4f}\n",
-        x0, x0 + panel_w, row_top - 28.0 / height, row_top - (kRowHeight - 42.0) / height);
-    gp << "set title " << gnuplot_quote(toggle_title(p.toggle))
-       << " noenhanced offset 0,-0.4 font ',11'\nplot ";
+    plot::Panel& out = f.panels.emplace_back();
+    if (k == 0) out.settings = shared;
+    out.settings.push_back(
+        plot::Margins{plot::decimals(x0, 4), plot::decimals(x0 + panel_w, 4),
+                      plot::decimals(row_top - 28.0 / height, 4),
+                      plot::decimals(row_top - (kRowHeight - 42.0) / height, 4)});
+    out.settings.push_back(plot::Title{toggle_title(p.toggle), false, plot::Offset{0, -0.4}, 11});
     for (std::size_t v = 0; v < p.values.size(); ++v) {
       const std::string level = toggle_level(p.toggle, p.values[v]);
-      gp << (v ? ", \\\n     " : "") << gnuplot_quote(id + ".dat") << " index " << block++
-         << " using 1:2 with boxes lc rgb " << gnuplot_quote(level_color(level, v)) << " title "
-         << gnuplot_quote(fmt::format("{} (n={})", level, p.scores[v].size()));
+      plot::Series bars;
+      bars.block = block++;
+      bars.columns = plot::columns({1, 2});
+      bars.kind = plot::Kind::bars;
+      bars.style.colour = level_color(level, v);
+      bars.title = fmt::format("{} (n={})", level, p.scores[v].size());
+      out.series.push_back(bars);
     }
-    gp << "\n";
-    if (k == 0) gp << "unset label 99\n";
+    if (k == 0) out.after = {plot::Hide{plot::Element::label, 99}};
   }
-  gp << "unset multiplot\n";
-  write_file_atomically((fs::path(dir) / (id + ".gp")).string(), gp.str());
+  const std::string script = write_gnuplot_figure(f, dir);
 
   std::string levels;
   for (const AblationPanel& p : a.panels) {
@@ -168,15 +182,15 @@ AblationFigure write_ablation_figure(const AblationPanels& a, const std::string&
           fmt::format("{}{}: on = {}, off = {}", levels.empty() ? "" : "; ", p.toggle, on, off);
     }
   }
-  Figure f{id, "Ablation (paper Figure 1), " + algo_display_name(a.algo) + " on " + a.env,
-           fmt::format("Combinations of the other grid axes with agents: {}. Each takes the {} "
-                       "with the best mean score over its agents. Their {} agents, split by each "
-                       "toggle, in 20 bins of their {} score. Blue: the optimization on; "
-                       "orange: off; n per colour in each key.{}",
-                       a.best.size(), a.lr_axis, a.agents, score_name,
-                       levels.empty() ? std::string() : " Levels: " + levels + "."),
-           (fs::path(dir) / (id + ".svg")).string(), false};
-  return AblationFigure{f, id + ".gp"};
+  f.title = "Ablation (paper Figure 1), " + algo_display_name(a.algo) + " on " + a.env;
+  f.caption = fmt::format(
+      "Combinations of the other grid axes with agents: {}. Each takes the {} "
+      "with the best mean score over its agents. Their {} agents, split by each "
+      "toggle, in 20 bins of their {} score. Blue: the optimization on; "
+      "orange: off; n per colour in each key.{}",
+      a.best.size(), a.lr_axis, a.agents, score_name,
+      levels.empty() ? std::string() : " Levels: " + levels + ".");
+  return AblationFigure{figure_of(f, dir), script};
 }
 
 }  // namespace codelevel::report
