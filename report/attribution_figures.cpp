@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <sstream>
 
 #include <fmt/format.h>
 
-#include "common/atomic_file.h"
 #include "harness/switch_catalog.h"
-#include "report/gnuplot_text.h"
+#include "report/gnuplot_writer.h"
 #include "report/text_format.h"
 
 namespace codelevel::report {
@@ -25,10 +23,6 @@ constexpr int kParetoBars = 20;  // most effects a Pareto chart shows
 constexpr int kNamedPoints = 8;  // most effects the half-normal plot numbers and names
 constexpr int kWidth = 672;      // canvas width [SVG px at 96 px/in]: a paper's text width, 7 in
 
-void write_file(const fs::path& p, const std::string& text) {
-  write_file_atomically(p.string(), text);
-}
-
 // The name of factor `f`: its switch's name in the catalog ("value clipping"), else its key.
 std::string factor_name(const StudyDesign& d, int f) {
   const std::string& key = d.factors[f].key;
@@ -36,18 +30,16 @@ std::string factor_name(const StudyDesign& d, int f) {
   return s != nullptr ? std::string(s->name) : key;
 }
 
-// A gnuplot data-file string: double-quoted, with any double quote dropped.
-std::string dq(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c != '"') out += c;
-  }
-  return out + "\"";
-}
-
 // A signed effect rounded as the plots print it ("+1419", "-777").
 std::string signed_effect(double v) { return fmt_signed_int(v); }
 
+// The label of an |effect| axis in `score` units.
+std::string score_label(stats::Score score) {
+  return std::string("|effect| (") + std::string(stats::score_name(score)) +
+         " score, episode return)";
+}
+
+// The factors' letters and keys ("A value_clipping, B ...").
 std::string legend(const StudyDesign& d) {
   std::string s;
   for (std::size_t f = 0; f < d.factors.size(); ++f) {
@@ -74,120 +66,181 @@ AttributionFigure half_normal(const AttributionAnalysis& a, const AttributionTas
     if (!(all[i]->distinguishable || m - 1 - i < 3)) break;
     ++named;
   }
-  std::ostringstream data;
-  data << "# half-normal quantile, |effect|, number (largest first; \"\" unnamed), colour\n";
+  plot::FigureSpec f;
+  f.id = attribution_figure_id("halfnormal", t.algo, t.env);
+  f.canvas = {kWidth, 470, 12};
+  f.utf8 = true;
+  f.data.indexed = false;
+  plot::DataBlock& block = f.data.blocks.emplace_back();
+  block.comments = {"half-normal quantile, |effect|, number (largest first; \"\" unnamed), colour"};
   for (int i = 0; i < m; ++i) {
     const stats::EffectEstimate& e = *all[i];
     const int rank = m - i;
     const int colour = e.alias.effects.empty() ? kGrey : (e.estimate >= 0 ? kBlue : kRed);
-    data << stats::half_normal_quantile(i, m) << ' ' << std::abs(e.estimate) << ' '
-         << dq(rank <= named ? std::to_string(rank) : "") << ' ' << colour << '\n';
+    block.rows.push_back({stats::half_normal_quantile(i, m), std::abs(e.estimate),
+                          rank <= named ? std::to_string(rank) : std::string(), colour});
   }
-  const std::string id = attribution_figure_id("halfnormal", t.algo, t.env);
-  write_file(dir / (id + ".dat"), data.str());
-  std::ostringstream gp;
-  gp << svg_terminal(kWidth, 470) << "set encoding utf8\nset output " << gnuplot_quote(id + ".svg")
-     << "\n";
-  gp << "set title "
-     << gnuplot_quote(algo_display_name(t.algo) + " on " + t.env + ": half-normal plot of all " +
-                      std::to_string(m) + " contrasts")
-     << " noenhanced\n";
-  gp << "set xlabel 'half-normal quantile'\nset ylabel "
-     << gnuplot_quote(std::string("|effect| (") + std::string(stats::score_name(a.score)) +
-                      " score, episode return)")
-     << " noenhanced\nset grid lc rgb '#dddddd'\nset border 3\nset tics nomirror\n"
-        "set key at graph 0.98, graph 0.55 right top noenhanced font ',11'\nset xrange [0:*]\n"
-        "set yrange [0:*]\n"
-        "set lmargin 9\nset rmargin 3\n";
+  plot::TickStyle nomirror;
+  nomirror.nomirror = true;
+  plot::Key key;
+  key.at = plot::Point{plot::Coordinates::graph, plot::num(0.98), plot::Coordinates::graph,
+                       plot::num(0.55)};
+  key.font_px = 11;
+  plot::Margins margins{plot::num(9), plot::num(3)};
+  margins.screen = false;
+  plot::Panel& panel = f.panels.emplace_back();
+  panel.settings = {plot::Title{algo_display_name(t.algo) + " on " + t.env +
+                                ": half-normal plot of all " + std::to_string(m) + " contrasts"},
+                    plot::AxisLabel{plot::Axis::x, "half-normal quantile"},
+                    plot::AxisLabel{plot::Axis::y, score_label(a.score), false},
+                    plot::Grid{std::nullopt, "#dddddd"},
+                    plot::OpenBorder{},
+                    nomirror,
+                    key,
+                    plot::Range{plot::Axis::x, plot::num(0)},
+                    plot::Range{plot::Axis::y, plot::num(0)},
+                    margins};
   // The key of the numbers, in the plot's empty upper left (effects lie along the diagonal).
   for (int r = 1; r <= named; ++r) {
     const stats::EffectEstimate& e = *all[m - r];
-    gp << "set label " << r << ' '
-       << gnuplot_quote(
-              fmt::format("{}  {} ({})", r, effect_label(a.design, e), signed_effect(e.estimate)))
-       << fmt::format(" at graph 0.03, graph {:.3f}", 0.95 - 0.055 * (r - 1))
-       << " left noenhanced font ',10'\n";
+    panel.settings.push_back(plot::Label{
+        r, fmt::format("{}  {} ({})", r, effect_label(a.design, e), signed_effect(e.estimate)),
+        plot::Point{plot::Coordinates::graph, plot::num(0.03), plot::Coordinates::graph,
+                    plot::decimals(0.95 - 0.055 * (r - 1), 3)},
+        plot::HAlign::left, std::nullopt, false, 10});
   }
-  gp << "plot " << gnuplot_quote(id + ".dat")
-     << " using 1:2:4 with points pt 7 ps 0.8 lc rgb variable notitle, \\\n     "
-     << gnuplot_quote(id + ".dat")
-     << " using 1:2:3 with labels right offset -0.6,0.3 font ',10' notitle, \\\n     "
-     << fmt::format("{:.17g}", fx.standard_error)
-     << "*x with lines dt 2 lc rgb 'black' title 'noise: SE × quantile', \\\n     "
-     << fmt::format("{:.17g}", fx.margin)
-     << " with lines dt 3 lw 1.5 lc rgb '#d62728' title 'margin (CI half-width)'\n";
-  write_file(dir / (id + ".gp"), gp.str());
-  Figure f{id, "Half-normal plot of effects, " + algo_display_name(t.algo) + " on " + t.env,
-           fmt::format("The absolute values of all {} contrasts of the design against half-normal "
-                       "quantiles. Blue: effect > 0; red: < 0; grey: columns holding only "
-                       "interactions of three or more factors. Noise lies near the dashed line "
-                       "SE x quantile (SE {} from {}). Effects above the dotted margin are "
-                       "distinguishable from zero. The {} largest are numbered and named on the "
-                       "plot. Letters: {}.",
-                       m, fmt_sig3(fx.standard_error), stats::effect_error_method_name(fx.method),
-                       named, legend(a.design)),
-           (dir / (id + ".svg")).string(), false};
-  return AttributionFigure{f, id + ".gp"};
+  plot::Series points;
+  points.columns = plot::columns({1, 2});
+  points.colour_column = 4;
+  points.kind = plot::Kind::points;
+  points.style.point_type = 7;
+  points.style.point_size = 0.8;
+  plot::Series numbers;
+  numbers.columns = plot::columns({1, 2, 3});
+  numbers.kind = plot::Kind::labels;
+  numbers.text_align = plot::HAlign::right;
+  numbers.text_offset = plot::Offset{-0.6, 0.3};
+  numbers.font_px = 10;
+  plot::Series noise;
+  noise.source = plot::Source::function;
+  noise.coefficient = plot::exact(fx.standard_error);
+  noise.power = 1;
+  noise.style.dash = 2;
+  noise.style.colour = "black";
+  noise.title = "noise: SE × quantile";
+  plot::Series margin;
+  margin.source = plot::Source::function;
+  margin.coefficient = plot::exact(fx.margin);
+  margin.style.dash = 3;
+  margin.style.width = 1.5;
+  margin.style.colour = "#d62728";
+  margin.title = "margin (CI half-width)";
+  panel.series = {points, numbers, noise, margin};
+  const std::string script = write_gnuplot_figure(f, dir.string());
+  f.title = "Half-normal plot of effects, " + algo_display_name(t.algo) + " on " + t.env;
+  f.caption = fmt::format(
+      "The absolute values of all {} contrasts of the design against half-normal "
+      "quantiles. Blue: effect > 0; red: < 0; grey: columns holding only "
+      "interactions of three or more factors. Noise lies near the dashed line "
+      "SE x quantile (SE {} from {}). Effects above the dotted margin are "
+      "distinguishable from zero. The {} largest are numbered and named on the "
+      "plot. Letters: {}.",
+      m, fmt_sig3(fx.standard_error), stats::effect_error_method_name(fx.method), named,
+      legend(a.design));
+  return AttributionFigure{figure_of(f, dir.string()), script};
 }
 
 AttributionFigure pareto(const AttributionAnalysis& a, const AttributionTask& t,
                          const fs::path& dir) {
   const stats::FactorialEffects& fx = *t.effects;
   const int n = std::min<int>(kParetoBars, static_cast<int>(fx.effects.size()));
-  std::ostringstream data;
-  data << "# row (1 = top), |effect|, name, colour, value label (distinguishable only)\n";
+  plot::FigureSpec f;
+  f.id = attribution_figure_id("pareto", t.algo, t.env);
+  f.canvas = {kWidth, 110 + 19 * n, 12};
+  f.utf8 = true;
+  f.data.indexed = false;
+  plot::DataBlock& block = f.data.blocks.emplace_back();
+  block.comments = {"row (1 = top), |effect|, name, colour, value label (distinguishable only)"};
   for (int i = 0; i < n; ++i) {
     const stats::EffectEstimate& e = fx.effects[i];
-    data << i + 1 << ' ' << std::abs(e.estimate) << ' ' << dq(effect_label(a.design, e)) << ' '
-         << (e.estimate >= 0 ? kBlue : kRed) << ' '
-         << dq(e.distinguishable ? signed_effect(e.estimate) : "") << '\n';
+    block.rows.push_back({i + 1, std::abs(e.estimate), effect_label(a.design, e),
+                          e.estimate >= 0 ? kBlue : kRed,
+                          e.distinguishable ? signed_effect(e.estimate) : std::string()});
   }
-  const std::string id = attribution_figure_id("pareto", t.algo, t.env);
-  write_file(dir / (id + ".dat"), data.str());
-  std::ostringstream gp;
-  const int height = 110 + 19 * n;
-  gp << svg_terminal(kWidth, height) << "set encoding utf8\nset output "
-     << gnuplot_quote(id + ".svg") << "\n";
-  gp << "set title "
-     << gnuplot_quote(algo_display_name(t.algo) + " on " + t.env + ": the " + std::to_string(n) +
-                      " largest effects")
-     << " noenhanced\n";
-  gp << "set xlabel "
-     << gnuplot_quote(std::string("|effect| (") + std::string(stats::score_name(a.score)) +
-                      " score, episode return)")
-     << " noenhanced\nset grid xtics lc rgb '#dddddd'\nset border 3\nset tics nomirror\n"
-     << "set ytics scale 0 font ',10' noenhanced\nset key bottom right noenhanced font ',11'\n"
-     << "set style fill solid 0.85 noborder\nset style textbox opaque noborder margins 1,1\n"
-     << "set lmargin at screen 0.5\nset rmargin at screen "
-        "0.97\n"
-     << fmt::format("set yrange [{}:0.4]\nset xrange [0:*]\n", n + 0.6)
-     << "set offsets 0, graph 0.1, 0, 0\n";
-  // The margins as vertical lines over the whole plot, named in the key.
-  gp << "set arrow 1 from first " << fmt::format("{:.17g}", fx.margin) << ", graph 0 to first "
-     << fmt::format("{:.17g}", fx.margin) << ", graph 1 nohead dt 2 lw 1.5 lc rgb 'black'\n"
-     << "set arrow 2 from first " << fmt::format("{:.17g}", fx.simultaneous_margin)
-     << ", graph 0 to first " << fmt::format("{:.17g}", fx.simultaneous_margin)
-     << ", graph 1 nohead dt 3 lw 1.5 lc rgb 'black'\n";
-  gp << "plot " << gnuplot_quote(id + ".dat")
-     << " using ($2/2):1:(0):2:($1-0.4):($1+0.4):4:ytic(3) with boxxyerror lc rgb variable "
-        "notitle, \\\n     "
-     << gnuplot_quote(id + ".dat")
-     << " using 2:1:5 with labels left offset 0.4,0 boxed font ',10' notitle, \\\n     "
-     << gnuplot_quote(id + ".dat") << " using (" << fmt::format("{:.17g}", fx.simultaneous_margin)
-     << "):1 with points ps 0 notitle, \\\n"
-     << "     keyentry with lines dt 2 lc rgb 'black' lw 1.5 title 'margin (CI half-width)', \\\n"
-     << "     keyentry with lines dt 3 lc rgb 'black' lw 1.5 title 'simultaneous margin'\n";
-  write_file(dir / (id + ".gp"), gp.str());
-  Figure f{id, "Pareto chart of effects, " + algo_display_name(t.algo) + " on " + t.env,
-           fmt::format("The {} largest of the {} main effects and two-factor interactions by "
-                       "absolute value, named by their switches. Blue: higher score at the high "
-                       "level; red: lower. Dashed: the CI half-width; a bar past it is "
-                       "distinguishable from zero and carries its signed value. Dotted: the "
-                       "simultaneous margin over all {} effects. Aliased 2FIs are one bar, named "
-                       "by the first of the chain. Letters: {}.",
-                       n, fx.effects.size(), fx.effects.size(), legend(a.design)),
-           (dir / (id + ".svg")).string(), false};
-  return AttributionFigure{f, id + ".gp"};
+  plot::TickStyle nomirror;
+  nomirror.nomirror = true;
+  plot::TickStyle names;
+  names.axis = plot::Axis::y;
+  names.scale = 0;
+  names.font_px = 10;
+  names.markup = false;
+  plot::Key key;
+  key.v = plot::VAlign::bottom;
+  key.v_first = true;
+  key.font_px = 11;
+  // A black line of dash type `dash`, 1.5 wide.
+  auto black = [](int dash) {
+    plot::LineStyle s;
+    s.dash = dash;
+    s.width = 1.5;
+    s.colour = "black";
+    return s;
+  };
+  plot::Panel& panel = f.panels.emplace_back();
+  panel.settings = {plot::Title{algo_display_name(t.algo) + " on " + t.env + ": the " +
+                                std::to_string(n) + " largest effects"},
+                    plot::AxisLabel{plot::Axis::x, score_label(a.score), false},
+                    plot::Grid{plot::Axis::x, "#dddddd"}, plot::OpenBorder{}, nomirror, names, key,
+                    plot::FillStyle{0.85, false}, plot::TextBoxStyle{1, 1},
+                    plot::Margins{plot::num(0.5), plot::num(0.97)},
+                    plot::Range{plot::Axis::y, plot::shortest(n + 0.6), plot::shortest(0.4)},
+                    plot::Range{plot::Axis::x, plot::num(0)}, plot::RightRoom{0.1},
+                    // The margins as vertical lines over the whole plot, named in the key.
+                    plot::VerticalLine{1, plot::exact(fx.margin), black(2), false},
+                    plot::VerticalLine{2, plot::exact(fx.simultaneous_margin), black(3), false}};
+  plot::Series bars;
+  bars.columns = {plot::Column{2, 2.0, std::nullopt, std::nullopt},
+                  plot::Column{1},
+                  plot::Column{1, std::nullopt, std::nullopt, plot::num(0)},
+                  plot::Column{2},
+                  plot::Column{1, std::nullopt, -0.4, std::nullopt},
+                  plot::Column{1, std::nullopt, 0.4, std::nullopt}};
+  bars.colour_column = 4;
+  bars.tick_label_column = 3;
+  bars.kind = plot::Kind::xy_boxes;
+  plot::Series values;
+  values.columns = plot::columns({2, 1, 5});
+  values.kind = plot::Kind::labels;
+  values.text_offset = plot::Offset{0.4, 0};
+  values.boxed = true;
+  values.font_px = 10;
+  // The x range must take in the simultaneous margin, which a vertical line does not.
+  plot::Series reach;
+  reach.columns = {plot::Column{1, std::nullopt, std::nullopt, plot::exact(fx.simultaneous_margin)},
+                   plot::Column{1}};
+  reach.kind = plot::Kind::points;
+  reach.style.point_size = 0;
+  panel.series = {bars, values, reach};
+  for (const auto& [dash, text] :
+       {std::pair{2, "margin (CI half-width)"}, std::pair{3, "simultaneous margin"}}) {
+    plot::Series entry;
+    entry.source = plot::Source::key_only;
+    entry.style = black(dash);
+    entry.style.colour_before_width = true;
+    entry.title = text;
+    panel.series.push_back(entry);
+  }
+  const std::string script = write_gnuplot_figure(f, dir.string());
+  f.title = "Pareto chart of effects, " + algo_display_name(t.algo) + " on " + t.env;
+  f.caption = fmt::format(
+      "The {} largest of the {} main effects and two-factor interactions by "
+      "absolute value, named by their switches. Blue: higher score at the high "
+      "level; red: lower. Dashed: the CI half-width; a bar past it is "
+      "distinguishable from zero and carries its signed value. Dotted: the "
+      "simultaneous margin over all {} effects. Aliased 2FIs are one bar, named "
+      "by the first of the chain. Letters: {}.",
+      n, fx.effects.size(), fx.effects.size(), legend(a.design));
+  return AttributionFigure{figure_of(f, dir.string()), script};
 }
 
 }  // namespace
@@ -207,11 +260,7 @@ std::string effect_label(const StudyDesign& design, const stats::EffectEstimate&
 
 std::string attribution_figure_id(const std::string& kind, const std::string& algo,
                                   const std::string& env) {
-  std::string out = "attribution_" + kind + "_";
-  for (char c : algo + "_" + env) {
-    out += (std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '-') ? c : '_';
-  }
-  return out;
+  return "attribution_" + kind + "_" + plot::figure_file_stem(algo + "_" + env);
 }
 
 std::vector<AttributionFigure> attribution_figures(const StudyReport& report,
