@@ -1,9 +1,11 @@
 #include "report/ablation_claims.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
-#include "common/rng.h"
+#include "stats/contrast_ci.h"
 #include "stats/hypothesis_tests.h"
 #include "stats/multiple_testing.h"
 
@@ -70,6 +72,31 @@ std::vector<std::vector<double>> scores_of(const std::vector<AblationCell>& cell
   return s;
 }
 
+// Each tested claim's Welch interval at the confidence of its Holm step (see the header).
+void holm_step_intervals(std::vector<AblationClaim>& claims,
+                         const std::vector<std::vector<double>>& on,
+                         const std::vector<std::vector<double>>& off, double alpha) {
+  const std::size_t m = claims.size();
+  std::vector<std::size_t> order(m);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return claims[a].p < claims[b].p; });
+  std::size_t rejected = 0;
+  for (const AblationClaim& c : claims) rejected += c.holm_p < alpha ? 1 : 0;
+  for (std::size_t k = 0; k < m; ++k) {
+    AblationClaim& c = claims[order[k]];
+    if (c.outcome == AblationOutcome::not_tested) continue;
+    const std::size_t step = c.holm_p < alpha ? m - k : m - rejected;
+    c.ci_confidence = 1.0 - alpha / static_cast<double>(step);
+    const stats::ContrastCi ci =
+        stats::welch_contrast_ci(on[order[k]], off[order[k]], c.ci_confidence);
+    c.ci = {ci.lo, ci.hi};
+    if (ci.se == 0.0) {
+      c.ci = {-std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<std::size_t> best_lr_cells(const std::vector<AblationCell>& cells,
@@ -79,8 +106,9 @@ std::vector<std::size_t> best_lr_cells(const std::vector<AblationCell>& cells,
 
 std::vector<AblationClaim> ablation_claims(const std::vector<AblationTask>& tasks,
                                            const std::vector<AblationToggle>& toggles,
-                                           const stats::BootstrapParams& params, double alpha) {
+                                           double alpha) {
   std::vector<AblationClaim> claims;
+  std::vector<std::vector<double>> ons, offs;
   for (const AblationTask& task : tasks) {
     std::size_t ready = 0;
     for (const AblationCell& c : task.cells) ready += c.scores.size() >= 2 ? 1 : 0;
@@ -106,23 +134,13 @@ std::vector<AblationClaim> ablation_claims(const std::vector<AblationTask>& task
         c.effect = mean(on) - mean(off);
         c.p = stats::welch_t_test(on, off).p_value;
         if (std::isnan(c.p)) c.p = 1.0;
-        stats::BootstrapParams b = params;
-        b.seed = derive_seed(params.seed, "ablation-claim/" + task.env + "/" + toggle.key);
-        b.method = stats::CiMethod::percentile;
-        const stats::StatCi ci = stats::stratified_bootstrap_ci(
-            all,
-            [&, key = toggle](const stats::Strata& s) {
-              const std::vector<std::size_t> chosen = best_of(task.cells, s, toggles);
-              const auto [a, z] = split(task.cells, s, chosen, key);
-              return mean(a) - mean(z);
-            },
-            b);
-        c.ci = {ci.lo, ci.hi};
         const auto it = task.cells[top].toggles.find(toggle.key);
         c.best_has_on = it != task.cells[top].toggles.end() && it->second == toggle.on;
         c.outcome = AblationOutcome::not_shown;
       }
       claims.push_back(c);
+      ons.push_back(on);
+      offs.push_back(off);
     }
   }
   std::vector<double> p;
@@ -134,6 +152,7 @@ std::vector<AblationClaim> ablation_claims(const std::vector<AblationTask>& task
       claims[i].outcome = AblationOutcome::holds;
     }
   }
+  holm_step_intervals(claims, ons, offs, alpha);
   return claims;
 }
 

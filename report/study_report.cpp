@@ -429,7 +429,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
     }
     if (r.ablation_claims.empty()) {
       r.ablation_claims = ablation_claims(ablation_tasks(r.summaries, d, fig),
-                                          ablation_toggles(d, fig), options.bootstrap);
+                                          ablation_toggles(d, fig));
     }
   }
   if (r.declaration.contrast) {

@@ -6,6 +6,7 @@
 //     [--runs STUDY=EXPORT_DIR] [--runs-datasets 500] [--no-curves] [--no-trust-region]
 //     [--attribution scores.csv --attribution-study study.toml] [--attribution-datasets 2000]
 //     [--verdicts] [--verdict-datasets 1000] [--paper-agents 80]
+//     [--ablation scores.csv --ablation-study study.toml] [--ablation-datasets 1000]
 //
 // The coverage of every interval the table reports print that is a function of per-agent scores,
 // measured by simulation from the shipped data. Each cell's agents (the rows of an
@@ -24,7 +25,8 @@
 // (stats/rliable_aggregates.h) and the performance-profile bands; with --runs the learning-curve
 // bands and trust-region intervals of a study's whole runs (run_coverage.h); with --attribution
 // the attribution effect CIs (attribution_coverage.h); with --verdicts the error rates of the
-// verdicts against the paper and of the claims (verdict_error_rates.h). --only-added skips the
+// verdicts against the paper and of the claims (verdict_error_rates.h); with --ablation Figure 1's
+// claim intervals and error rates (ablation_coverage.h). --only-added skips the
 // score-based rows above (cell means and sds, AAI/ACLI, the pooled aggregates).
 // Prints a Markdown table: coverage, its binomial standard error, data sets, mean width, a note
 // (a verdict row's "coverage" is the verdict's rate). With --shipped-intervals it simulates nothing
@@ -45,6 +47,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench/interval_coverage/ablation_coverage.h"
 #include "bench/interval_coverage/attribution_coverage.h"
 #include "bench/interval_coverage/run_coverage.h"
 #include "bench/interval_coverage/tally.h"
@@ -99,6 +102,10 @@ struct Options {
   bool verdicts = false;
   int verdict_datasets = 1000;  // simulated data sets per verdict
   int paper_agents = 80;        // agents behind a simulated paper cell
+  // Figure 1's claims (bench/interval_coverage/ablation_coverage.h): the ablation study's
+  // scores.csv (score max) and its TOML; empty: not measured.
+  std::string ablation_scores, ablation_study;
+  int ablation_datasets = 1000;  // simulated data sets per pool, agents and truth
 };
 
 Options parse(int argc, char** argv) {
@@ -152,6 +159,12 @@ Options parse(int argc, char** argv) {
       o.attribution_study = v;
     } else if (a == "--attribution-datasets") {
       o.attribution_datasets = std::stoi(v);
+    } else if (a == "--ablation") {
+      o.ablation_scores = v;
+    } else if (a == "--ablation-study") {
+      o.ablation_study = v;
+    } else if (a == "--ablation-datasets") {
+      o.ablation_datasets = std::stoi(v);
     } else if (a == "--verdict-datasets") {
       o.verdict_datasets = std::stoi(v);
     } else if (a == "--paper-agents") {
@@ -170,7 +183,8 @@ Options parse(int argc, char** argv) {
       throw cl::InputError("unknown option " + a);
     }
   }
-  if (o.scores.empty() && o.runs_dir.empty() && o.attribution_scores.empty()) {
+  if (o.scores.empty() && o.runs_dir.empty() && o.attribution_scores.empty() &&
+      o.ablation_scores.empty()) {
     throw cl::InputError("give at least one --scores NAME=PATH or --runs STUDY=DIR");
   }
   if (o.datasets < 1) throw cl::InputError("--datasets must be at least 1");
@@ -642,6 +656,16 @@ int main(int argc, char** argv) {
       a.confidence = o.confidence;
       a.seed = o.seed;
       cb::simulate_attribution(a, tallies);
+    }
+    if (!o.shipped_only && !o.ablation_scores.empty()) {
+      cb::AblationCoverageOptions a;
+      a.scores = o.ablation_scores;
+      a.study_file = o.ablation_study;
+      a.datasets = o.ablation_datasets;
+      a.resamples = o.resamples;
+      a.confidence = o.confidence;
+      a.seed = o.seed;
+      cb::simulate_ablation(a, tallies);
     }
     if (o.shipped_only) return 0;
     std::cout << fmt::format(

@@ -3,7 +3,8 @@
 # remaining intervals"): the rliable aggregates and performance-profile bands as the reports
 # print them now, the learning-curve bands and trust-region intervals of table2 and quick, and
 # the attribution effect CIs; then the error rates of the verdicts against the paper and of the
-# claims (RESULTS.md, "The verdicts' error rates").
+# claims (RESULTS.md, "The verdicts' error rates"); then Figure 1's claim intervals and error rates
+# (ablation_coverage.h).
 # Usage: bench/interval_coverage/run_added.sh [WORK_DIR]   (from the repository root, after
 # building the targets codelevel and codelevel_interval_coverage in build/).
 set -euo pipefail
@@ -18,7 +19,7 @@ unpack() {
   ln -sfn "$(realpath "$from/configs")" "$to/configs"
   for t in iterations diagnostics; do gzip -dc "$from/$t.csv.gz" >"$to/$t.csv"; done
 }
-for set in tables attribution; do
+for set in tables attribution ablation; do
   if [[ ! -f "$work/$set.db" ]]; then
     build/apps/codelevel import "reference/results/$set" --into "$work/$set.db" >&2
   fi
@@ -29,6 +30,8 @@ for study in table2 table3; do
 done
 build/apps/codelevel export-scores --store "$work/attribution.db" --study attribution \
   --score final5 --out "$work/attribution" >&2
+build/apps/codelevel export-scores --store "$work/ablation.db" --study ablation --score max \
+  --out "$work/ablation" >&2
 unpack reference/results/tables "$work/runs-tables"
 unpack reference/results/quick "$work/runs-quick"
 scores=(--scores "table2=$work/table2/scores.csv" --scores "table3=$work/table3/scores.csv")
@@ -45,3 +48,7 @@ nice -n 5 "$bin" --attribution "$work/attribution/scores.csv" \
 # The verdicts' error rates (2000 data sets each).
 nice -n 5 "$bin" "${scores[@]}" --only-added --verdicts --verdict-datasets 2000 "${common[@]}" |
   tail -n +3
+# Figure 1's claims (1000 data sets per pool, agents per cell and truth).
+nice -n 5 "$bin" --ablation "$work/ablation/scores.csv" \
+  --ablation-study reference/results/ablation/studies/ablation.toml --ablation-datasets 1000 \
+  "${common[@]}" | tail -n +3
