@@ -2,13 +2,16 @@
 
 #include <fmt/format.h>
 
+#include "report/section_vocabulary.h"
 #include "report/text_format.h"
 
 namespace codelevel::report {
 namespace {
 
-// The level of a contrast's other arm: the text after "<key>=" in its cell string.
-std::string other_level(const std::string& key, const std::vector<GridContrast>& contrasts) {
+// The level of a contrast's other arm: the text after "<key>=" in its cell string (none if no
+// contrast names it).
+std::optional<std::string> other_level(const std::string& key,
+                                       const std::vector<GridContrast>& contrasts) {
   for (const GridContrast& c : contrasts) {
     const std::string needle = key + "=";
     const auto at = c.other.cell.find(needle);
@@ -17,7 +20,7 @@ std::string other_level(const std::string& key, const std::vector<GridContrast>&
     return c.other.cell.substr(at + needle.size(),
                                end == std::string::npos ? end : end - at - needle.size());
   }
-  return "the other level";
+  return std::nullopt;
 }
 
 std::string signed_ci(const stats::StatCi& c) {
@@ -29,22 +32,15 @@ std::string signed_ci(const stats::StatCi& c) {
 
 std::string grid_contrast_heading(const std::string& key, const std::string& baseline,
                                   const std::vector<GridContrast>& contrasts) {
-  return fmt::format("{} = {} against {}", key, other_level(key, contrasts), baseline);
+  return grid_contrast_heading_text(key, other_level(key, contrasts), baseline);
 }
 
 std::string grid_contrast_intro(const std::string& baseline, double confidence) {
-  return fmt::format(
-      "Per algorithm and task: the other level minus the baseline ({}). Intervals: {:g}% "
-      "percentile bootstrap, each arm resampled on its own. Spread: the ratio of the sds. Upper "
-      "tail: the 90th percentile. Detectable: the smallest mean difference these agents detect "
-      "with 80% power (Welch, alpha 0.05).",
-      baseline, confidence * 100);
+  return grid_contrast_intro_text(baseline, confidence);
 }
 
 std::vector<std::string> grid_contrast_columns(const std::string& baseline) {
-  return {"Step",      "Task",      fmt::format("agents ({} / other)", baseline),
-          "mean diff", "sd ratio",  "p90 diff",
-          "Welch p",   "detectable"};
+  return grid_contrast_columns_text(baseline);
 }
 
 std::vector<std::vector<std::string>> grid_contrast_rows(
@@ -53,8 +49,8 @@ std::vector<std::vector<std::string>> grid_contrast_rows(
   for (const GridContrast& c : contrasts) {
     const std::string n = fmt::format("{} / {}", c.baseline.scores.size(), c.other.scores.size());
     if (!c.compared) {
-      rows.push_back(
-          {algo_display_name(c.algo), c.env, n, "fewer than 2 agents", "-", "-", "-", "-"});
+      rows.push_back({algo_display_name(c.algo), c.env, n, grid_contrast_not_compared_text(), "-",
+                      "-", "-", "-"});
       continue;
     }
     rows.push_back({algo_display_name(c.algo), c.env, n, signed_ci(c.mean_diff),

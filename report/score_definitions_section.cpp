@@ -4,38 +4,34 @@
 
 #include <fmt/format.h>
 
+#include "report/section_vocabulary.h"
 #include "report/text_format.h"
 #include "report/vocabulary.h"
 
 namespace codelevel::report {
 
 std::string score_definitions_intro(const StudyReport& r) {
-  return std::string(
-             "The paper does not state its per-agent score. The table has the same agents under "
-             "each definition, as mean [") +
-         fmt::format("{:g}", r.options.bootstrap.confidence * 100.0) + "% CI] (n)" +
-         (r.paper ? " and the verdict against the paper's CI" : "") + ":";
+  return score_definitions_intro_text(r.options.bootstrap.confidence, r.paper.has_value());
 }
 
 namespace {
 
 // The definitions of the per-agent scores, one item each.
 doc::List score_definitions_list() {
-  return doc::List{.items = {{"final5: mean of the last 5 iterations' mean episode return"},
-                             {"max: the best iteration's mean episode return"},
-                             {"last100: mean return of the last 100 episodes"}}};
+  doc::List list;
+  for (const stats::Score score : score_definition_order()) {
+    list.items.push_back({score_definition_line(score)});
+  }
+  return list;
 }
 
 }  // namespace
 
 std::vector<std::string> score_definitions_columns(const StudyReport& r) {
-  const Study& d = r.results->study;
-  std::vector<std::string> columns = {row_header_label(d), "Task"};
-  for (const ScoreDefinition& def : r.score_definitions) {
-    columns.emplace_back(stats::score_name(def.score));
-  }
-  if (r.paper) columns.emplace_back("paper");
-  return columns;
+  std::vector<stats::Score> scores;
+  for (const ScoreDefinition& def : r.score_definitions) scores.push_back(def.score);
+  return score_definitions_columns_text(row_header_label(r.results->study), scores,
+                                        r.paper.has_value());
 }
 
 std::vector<std::vector<std::string>> score_definitions_rows(const StudyReport& r) {
@@ -61,20 +57,13 @@ std::vector<std::vector<std::string>> score_definitions_rows(const StudyReport& 
 
 std::string score_definitions_counts(const StudyReport& r) {
   if (!r.paper) return "";
-  std::ostringstream o;
-  o << "CIs overlapping the paper's:";
-  for (std::size_t i = 0; i < r.score_definitions.size(); ++i) {
-    const ScoreDefinition& def = r.score_definitions[i];
-    o << (i ? ";" : "") << " " << stats::score_name(def.score) << " " << def.consistent << "/"
-      << def.compared;
-  }
-  o << ".";
-  return o.str();
+  return score_definitions_counts_text(r.score_definitions);
 }
 
 std::vector<doc::Block> score_definitions_section(const StudyReport& r) {
   if (r.score_definitions.empty()) return {};
-  doc::Section s{.title = "Score definitions", .id = "score-definitions-section"};
+  doc::Section s{.title = section_heading_text(SectionHeading::score_definitions),
+                 .id = "score-definitions-section"};
   s.blocks.push_back(doc::Paragraph{score_definitions_intro(r)});
   s.blocks.push_back(score_definitions_list());
   s.blocks.push_back(doc::text_table("score-definitions", score_definitions_columns(r),

@@ -7,9 +7,11 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "report/study_report.h"
 #include "stats/scores.h"
 
 namespace codelevel::report {
@@ -84,5 +86,65 @@ std::string failure_reason_text(const std::string& reason);
 
 // A cell's failed runs: "<cell>: 2 failed (<reasons>)", the reasons already joined.
 std::string failed_runs_text(const std::string& cell, int failed, const std::string& reasons);
+
+// --- Aggregates across tasks ---
+
+// The normalisation's definition, the line above the anchors.
+std::string aggregates_normalisation_text();
+
+// One task's anchors: "Hopper-v2: random 18, <source>; reference 3000, <source>.".
+std::string aggregate_anchor_text(const std::string& env, double random,
+                                  const std::string& random_source, double one,
+                                  const std::string& one_source);
+
+// How the aggregates weigh tasks and agents and make their CIs (`gamma` the optimality-gap
+// threshold in normalised-score units, `confidence` in (0, 1)).
+std::string aggregates_method_text(double gamma, double confidence, int resamples);
+
+// The aggregates table's columns.
+std::vector<std::string> aggregates_columns();
+
+// An algorithm's aggregates that are absent: "not computed: <reason>".
+std::string aggregate_not_computed_text(const std::string& reason);
+
+// A probability of improvement: "P(PPO > TRPO), averaged over tasks: 0.62 [0.59, 0.66]", or
+// "... not computed (<reason>)" without one.
+std::string improvement_text(const ImprovementPair& pair);
+
+// --- Grid contrast ---
+
+// The contrast section's heading: "<key> = <other level> against <baseline>", "the other level"
+// when no contrast names it.
+std::string grid_contrast_heading_text(const std::string& key,
+                                       const std::optional<std::string>& other_level,
+                                       const std::string& baseline);
+
+// What the contrast table shows and how (`confidence` in (0, 1)).
+std::string grid_contrast_intro_text(const std::string& baseline, double confidence);
+
+// The contrast table's columns, the agents' column naming `baseline`.
+std::vector<std::string> grid_contrast_columns_text(const std::string& baseline);
+
+// The contrast row of a cell pair too small to compare: "fewer than 2 agents".
+std::string grid_contrast_not_compared_text();
+
+// --- Score definitions ---
+
+// The line above the definitions (`confidence` in (0, 1); `paper`: the table has the paper's
+// verdicts).
+std::string score_definitions_intro_text(double confidence, bool paper);
+
+// One score's definition: "final5: mean of the last 5 iterations' mean episode return".
+std::string score_definition_line(stats::Score score);
+
+// The score-definitions table's columns: `row_header`, "Task", one per score, "paper" if
+// `paper`.
+std::vector<std::string> score_definitions_columns_text(const std::string& row_header,
+                                                        const std::vector<stats::Score>& scores,
+                                                        bool paper);
+
+// How many cells of each definition overlap the paper's: "CIs overlapping the paper's: final5
+// 11/12; max 0/12.".
+std::string score_definitions_counts_text(const std::vector<ScoreDefinition>& definitions);
 
 }  // namespace codelevel::report

@@ -34,5 +34,44 @@ TEST(SectionVocabulary, MissingReasonCountsFailedAndPendingRuns) {
   EXPECT_EQ(failed_runs_text("ppo/Hopper-v2", 2, "oom; nan"), "ppo/Hopper-v2: 2 failed (oom; nan)");
 }
 
+TEST(SectionVocabulary, AggregateAnchorsRoundToIntegers) {
+  EXPECT_EQ(aggregate_anchor_text("Hopper-v2", 18.4, "random.toml", 2999.6, "paper"),
+            "Hopper-v2: random 18, random.toml; reference 3000, paper.");
+  EXPECT_EQ(aggregate_not_computed_text("one task"), "not computed: one task");
+}
+
+TEST(SectionVocabulary, ImprovementNamesBothAlgorithms) {
+  ImprovementPair p{.x = "ppo", .y = "trpo", .poi = stats::StatCi{0.6, 0.5, 0.75}};
+  EXPECT_EQ(improvement_text(p), "P(PPO > TRPO), averaged over tasks: 0.60 [0.50, 0.75]");
+  p.poi.reset();
+  p.reason = "no pair";
+  EXPECT_EQ(improvement_text(p), "P(PPO > TRPO), averaged over tasks: not computed (no pair)");
+}
+
+TEST(SectionVocabulary, GridContrastHeadingFallsBackToTheOtherLevel) {
+  EXPECT_EQ(grid_contrast_heading_text("lr", std::string("0.001"), "lr=0.0003"),
+            "lr = 0.001 against lr=0.0003");
+  EXPECT_EQ(grid_contrast_heading_text("lr", std::nullopt, "lr=0.0003"),
+            "lr = the other level against lr=0.0003");
+}
+
+TEST(SectionVocabulary, ScoreDefinitionsCountEachDefinition) {
+  EXPECT_EQ(score_definition_line(stats::Score::max),
+            "max: the best iteration's mean episode return");
+  std::vector<ScoreDefinition> defs(2);
+  defs[0].score = stats::Score::final5;
+  defs[0].consistent = 11;
+  defs[0].compared = 12;
+  defs[1].score = stats::Score::last100;
+  defs[1].consistent = 9;
+  defs[1].compared = 12;
+  EXPECT_EQ(score_definitions_counts_text(defs),
+            "CIs overlapping the paper's: final5 11/12; last100 9/12.");
+  EXPECT_EQ(
+      score_definitions_intro_text(0.9, false),
+      "The paper does not state its per-agent score. The table has the same agents under each "
+      "definition, as mean [90% CI] (n):");
+}
+
 }  // namespace
 }  // namespace codelevel::report
