@@ -28,7 +28,7 @@
 //     pooled over the 64 cells) covered 0.96-0.98 at 0.95, 370-600 wide, with false claims at
 //     most 0.006. It is not the registered test, so it decides nothing here;
 //   - a paired t over the 8 combination pairs has no power for value clipping or reward
-//     scaling (0.000-0.003 at the shipped means): their effects interact.
+//     scaling (0.000-0.006 at the shipped means): their effects interact.
 // - Descriptive, no test: whether the best of all combinations has o on.
 #pragma once
 
