@@ -152,7 +152,7 @@ std::optional<std::string> seeds_only_reason(const ExplainStudy& study, const Ce
       const auto is = [&](const InertSwitch& w) { return w.key == key; };
       const auto it = std::find_if(inert.begin(), inert.end(), is);
       if (it == inert.end() || std::none_of(own.begin(), own.end(), is)) return std::nullopt;
-      reasons[key] = it->reason;
+      reasons[key] = inert_reason_text(*it);
     }
   }
   if (reasons.empty()) return std::nullopt;
@@ -333,7 +333,9 @@ ExplainedConclusion conclude_explained(const ExplainedDifference& d) {
                  std::any_of(s.results->study.grid.begin(), s.results->study.grid.end(),
                              [&](const StudyGridAxis& a) { return a.key == w.key; });
         });
-    if (!studied && w.paper_candidate) e.inert.push_back({w.candidate, "", w.reason});
+    if (!studied && w.paper_candidate) {
+      e.inert.push_back({inert_candidate_text(w), "", inert_reason_text(w)});
+    }
   }
   e.holm = d.vs_paper_test && d.vs_paper_family > 0;
   e.separated =

@@ -127,7 +127,7 @@ std::string explain_cell_text(const ExplainCell& c);
 struct InertCandidate {
   std::string candidate;  // the candidate's name
   std::string study;      // its study that compares seeds only ("": no study, an inert switch)
-  std::string why;        // ExplainStudy::seeds_only, or InertSwitch::reason
+  std::string why;        // ExplainStudy::seeds_only, or inert_reason_text of the switch
 };
 
 // What the candidates of a differing cell did, as explained_conclusion (report/vocabulary.h)

@@ -1,7 +1,5 @@
 #include "report/foreign_standing.h"
 
-#include <fmt/format.h>
-
 #include <cmath>
 
 #include "report/cell_summary.h"
@@ -40,22 +38,6 @@ std::vector<ForeignStanding> foreign_standings(const StudyResults& results,
     }
   }
   return out;
-}
-
-std::string foreign_standing_text(const std::vector<ForeignStanding>& standings,
-                                  stats::Score score) {
-  std::string o;
-  for (const ForeignStanding& s : standings) {
-    o += fmt::format(
-        "  {}: their one agent {} ({} {:.0f}) stands at percentile {:.1f} of the reference's {} "
-        "agents: {} of {} ({:.1f}%) below it, {} above{}; a rank, not a test (one agent does not "
-        "estimate their mean)\n",
-        s.cell, s.run_id, stats::score_name(score), s.score, s.percentile, s.reference_agents,
-        s.below, s.reference_agents, 100.0 * s.below / s.reference_agents,
-        s.reference_agents - s.below - s.equal,
-        s.equal > 0 ? fmt::format(", {} equal", s.equal) : std::string());
-  }
-  return o;
 }
 
 }  // namespace codelevel::report

@@ -30,8 +30,4 @@ struct ForeignStanding {
 std::vector<ForeignStanding> foreign_standings(const StudyResults& results,
                                                const StudyResults& reference, stats::Score score);
 
-// One line per standing, as the check prints them ("" for none).
-std::string foreign_standing_text(const std::vector<ForeignStanding>& standings,
-                                  stats::Score score);
-
 }  // namespace codelevel::report

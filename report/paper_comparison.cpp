@@ -19,7 +19,7 @@ std::string verdict_id(Verdict v) {
 }
 
 PaperComparison unresolved_comparison(double mean, const stats::PaperCell& paper,
-                                      const std::string& reason) {
+                                      UnresolvedReason reason) {
   PaperComparison c;
   c.paper = paper;
   c.verdict = Verdict::not_resolved;
@@ -35,9 +35,9 @@ PaperComparison compare_with_paper(double mean, double lo, double hi,
   const double phi = paper.ci_hi.value_or(paper.mean);
   if (!std::isfinite(mean) || !std::isfinite(lo) || !std::isfinite(hi) || !std::isfinite(plo) ||
       !std::isfinite(phi)) {
-    return unresolved_comparison(mean, paper, "a non-finite value");
+    return unresolved_comparison(mean, paper, UnresolvedReason::non_finite);
   }
-  PaperComparison c = unresolved_comparison(mean, paper, "");
+  PaperComparison c = unresolved_comparison(mean, paper, UnresolvedReason::none);
   if (lo > phi) {
     c.verdict = Verdict::higher;
   } else if (hi < plo) {
@@ -51,8 +51,8 @@ PaperComparison compare_with_paper(double mean, double lo, double hi,
 std::optional<PaperComparison> compare_cell_with_paper(const CellSummary& cell,
                                                        const stats::PaperCell& paper) {
   if (cell.ci) return compare_with_paper(cell.ci->mean, cell.ci->lo, cell.ci->hi, paper);
-  if (cell.excluded) return unresolved_comparison(NAN, paper, "excluded: a diverged run");
-  if (cell.mean) return unresolved_comparison(*cell.mean, paper, "fewer than 2 agents");
+  if (cell.excluded) return unresolved_comparison(NAN, paper, UnresolvedReason::excluded);
+  if (cell.mean) return unresolved_comparison(*cell.mean, paper, UnresolvedReason::few_agents);
   return std::nullopt;
 }
 

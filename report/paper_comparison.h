@@ -21,6 +21,14 @@ enum class Verdict {
   not_resolved,  // no CI to compare (reason in PaperComparison::reason)
 };
 
+// Why a comparison is not resolved.
+enum class UnresolvedReason {
+  none,        // resolved (or a verdict other than not_resolved)
+  non_finite,  // a non-finite mean or CI end
+  excluded,    // the cell is excluded (a diverged run)
+  few_agents,  // fewer than 2 agents: a mean but no CI
+};
+
 // The verdict's id for CSV and HTML classes ("overlap", "higher", "lower", "unresolved").
 std::string verdict_id(Verdict v);
 
@@ -28,24 +36,24 @@ std::string verdict_id(Verdict v);
 struct PaperComparison {
   stats::PaperCell paper;  // the printed cell
   Verdict verdict = Verdict::not_resolved;
-  std::string reason;     // why not resolved ("fewer than 2 agents", ...); "" otherwise
+  UnresolvedReason reason = UnresolvedReason::none;  // why not resolved
   double diff = 0.0;      // ours - paper (mean), score units; NaN if we have no mean
   double rel_diff = 0.0;  // diff / |paper mean|
 };
 
 // Compares our mean CI with a printed cell. A printed cell without a CI counts as the point
-// [mean, mean]. Any non-finite mean or CI end gives not_resolved ("a non-finite value").
+// [mean, mean]. Any non-finite mean or CI end gives not_resolved (UnresolvedReason::non_finite).
 PaperComparison compare_with_paper(double mean, double lo, double hi,
                                    const stats::PaperCell& paper);
 
 // A cell with a mean but no CI (fewer than 2 agents): not_resolved with `reason`, and the
 // difference of the means.
 PaperComparison unresolved_comparison(double mean, const stats::PaperCell& paper,
-                                      const std::string& reason);
+                                      UnresolvedReason reason);
 
 // A cell summary against the paper's cell: compare_with_paper on its CI, else not resolved
-// ("excluded: a diverged run", "fewer than 2 agents"); absent if the cell has neither a mean nor
-// an exclusion.
+// (UnresolvedReason::excluded, few_agents); absent if the cell has neither a mean nor an
+// exclusion.
 std::optional<PaperComparison> compare_cell_with_paper(const CellSummary& cell,
                                                        const stats::PaperCell& paper);
 

@@ -101,7 +101,7 @@ doc::Table results_data_table(const StudyReport& r) {
     blank(row, 1);  // paper_recomputed: AAI/ACLI rows only
     if (const auto& c = r.comparisons[i]) {
       row.insert(row.end(), {{verdict_id(c->verdict)},
-                             {c->reason},
+                             {unresolved_reason_text(c->reason)},
                              doc::number_cell(c->diff, NumberFormat::signed_integer),
                              doc::number_cell(c->rel_diff, NumberFormat::percent)});
     } else {

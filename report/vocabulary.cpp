@@ -232,7 +232,8 @@ std::string verdict_text(Verdict v) {
 }
 
 std::string comparison_text(const PaperComparison& c) {
-  std::string s = verdict_text(c.verdict) + (c.reason.empty() ? "" : " (" + c.reason + ")");
+  const std::string reason = unresolved_reason_text(c.reason);
+  std::string s = verdict_text(c.verdict) + (reason.empty() ? "" : " (" + reason + ")");
   if (std::isfinite(c.diff)) {
     s += ", " + fmt_signed_int(c.diff) + " (" + fmt_percent(c.rel_diff) + ")";
   }
@@ -880,6 +881,78 @@ doc::ListItem explained_conclusion(const ExplainedDifference& d) {
         {"The same agents under the other score definitions: " + joined(verdicts, ", ") + "."});
   }
   return out;
+}
+
+// Issue 33: the words of paper comparisons, excluded cells, inert switches, foreign standings and
+// aggregates (report/paper_comparison.h, cell_summary.h, inert_switches.h, foreign_standing.h,
+// study_aggregates.h).
+
+std::string unresolved_reason_text(UnresolvedReason reason) {
+  switch (reason) {
+    case UnresolvedReason::none:
+      return "";
+    case UnresolvedReason::non_finite:
+      return "a non-finite value";
+    case UnresolvedReason::excluded:
+      return "excluded: a diverged run";
+    case UnresolvedReason::few_agents:
+      return "fewer than 2 agents";
+  }
+  return "";
+}
+
+std::string foreign_standing_text(const std::vector<ForeignStanding>& standings,
+                                  stats::Score score) {
+  std::string o;
+  for (const ForeignStanding& s : standings) {
+    o += fmt::format(
+        "  {}: their one agent {} ({} {:.0f}) stands at percentile {:.1f} of the reference's {} "
+        "agents: {} of {} ({:.1f}%) below it, {} above{}; a rank, not a test (one agent does not "
+        "estimate their mean)\n",
+        s.cell, s.run_id, stats::score_name(score), s.score, s.percentile, s.reference_agents,
+        s.below, s.reference_agents, 100.0 * s.below / s.reference_agents,
+        s.reference_agents - s.below - s.equal,
+        s.equal > 0 ? fmt::format(", {} equal", s.equal) : std::string());
+  }
+  return o;
+}
+
+namespace {
+
+// The level `level` of decider `d` as a configuration prints it: quoted for an option's name.
+std::string printed_level(harness::Decider d, std::string_view level) {
+  return harness::decider_is_boolean(d) ? std::string(level) : fmt::format("\"{}\"", level);
+}
+
+}  // namespace
+
+std::string inert_candidate_text(const InertSwitch& w) {
+  return fmt::format("the {}", w.entry->name);
+}
+
+std::string inert_reason_text(const InertSwitch& w) {
+  const harness::Decider d = w.entry->acts_only_with.decider;
+  const std::string runs = printed_level(d, w.runs);
+  const std::string_view key = harness::decider_key(d);
+  switch (w.explanation) {
+    case InertExplanation::clips_scaled_rewards:
+      return fmt::format(
+          "it clips scaled rewards only, so it acts only with reward scaling; this cell runs {} = "
+          "{}",
+          key, runs);
+    case InertExplanation::trpo_never_reads:
+      return fmt::format(
+          "the TRPO step never reads it, as the released code; this cell runs {} = {}", key, runs);
+    case InertExplanation::rule:
+      break;
+  }
+  std::vector<std::string> needs;
+  for (const std::string_view level : w.entry->acts_only_with.levels) {
+    if (level.empty()) break;
+    needs.push_back(printed_level(d, level));
+  }
+  return fmt::format("it acts only with {} = {}; this cell runs {}", key, joined(needs, " or "),
+                     runs);
 }
 
 }  // namespace codelevel::report

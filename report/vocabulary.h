@@ -7,6 +7,7 @@
 #include <string>
 
 #include "report/document.h"
+#include "report/inert_switches.h"
 #include "report/metric_comparison.h"
 #include "report/registered_hypotheses.h"
 #include "report/report_note.h"
@@ -140,5 +141,25 @@ std::string protocol_note_text(const RegressionCheck& check, const ProtocolNote&
 // their comparisons detect with 80% power / moved away / not tested / not yet run / cannot act on
 // its configuration) and the other score definitions' verdicts.
 doc::ListItem explained_conclusion(const ExplainedDifference& d);
+
+// Issue 33: the words of paper comparisons, excluded cells, inert switches, foreign standings and
+// aggregates.
+
+// Why a comparison with the paper is not resolved ("fewer than 2 agents"; "" for none).
+std::string unresolved_reason_text(UnresolvedReason reason);
+
+// One line per foreign agent's standing, as the check prints them ("" for none): "  <cell>: their
+// one agent <run> (final5 1234) stands at percentile 62.5 of the reference's 8 agents: ...".
+std::string foreign_standing_text(const std::vector<ForeignStanding>& standings,
+                                  stats::Score score);
+
+// The candidate an inert switch tests: "the <its catalog name>" ("the reward-scaling return
+// reset").
+std::string inert_candidate_text(const InertSwitch& w);
+
+// Why a switch cannot act on a cell: "it acts only with reward_scaling = \"returns\"; this cell
+// runs \"none\"", or its explanation and the cell's setting ("the TRPO step never reads it, as the
+// released code; this cell runs step = \"trpo\"").
+std::string inert_reason_text(const InertSwitch& w);
 
 }  // namespace codelevel::report

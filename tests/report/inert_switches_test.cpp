@@ -10,6 +10,7 @@
 #include "common/error.h"
 #include "report/inert_switches.h"
 #include "report/run_config.h"
+#include "report/vocabulary.h"
 
 namespace codelevel::report {
 namespace {
@@ -53,23 +54,30 @@ TEST(InertSwitches, ReasonsNameTheSetting) {
   EXPECT_EQ(w[0].key, "observation_clipping");
   EXPECT_FALSE(w[0].paper_candidate);
   EXPECT_TRUE(w[1].paper_candidate);
-  EXPECT_EQ(w[1].candidate, "the terminal-observation push into the observation normaliser");
-  EXPECT_EQ(w[1].reason,
+  EXPECT_EQ(w[1].explanation, InertExplanation::rule);
+  EXPECT_EQ(w[1].runs, "false");
+  EXPECT_EQ(inert_candidate_text(w[1]),
+            "the terminal-observation push into the observation normaliser");
+  EXPECT_EQ(inert_reason_text(w[1]),
             "it acts only with observation_normalization = true; this cell runs false");
   // The words the committed reports print, from the catalog and its rules.
   run.config_toml = "step = \"trpo\"\nreward_scaling = \"none\"\n";
   const auto t = inert_switches(run);
   ASSERT_EQ(t.size(), 6u);
-  EXPECT_EQ(t[0].reason,
+  EXPECT_EQ(t[0].explanation, InertExplanation::clips_scaled_rewards);
+  EXPECT_EQ(t[0].runs, "none");
+  EXPECT_EQ(inert_reason_text(t[0]),
             "it clips scaled rewards only, so it acts only with reward scaling; this cell runs "
             "reward_scaling = \"none\"");
-  EXPECT_EQ(t[1].candidate, "the gradient clipping");
-  EXPECT_EQ(t[1].reason,
+  EXPECT_EQ(t[1].explanation, InertExplanation::trpo_never_reads);
+  EXPECT_EQ(inert_candidate_text(t[1]), "the gradient clipping");
+  EXPECT_EQ(inert_reason_text(t[1]),
             "the TRPO step never reads it, as the released code; this cell runs step = \"trpo\"");
-  EXPECT_EQ(t[2].reason, "it acts only with step = \"ppo\"; this cell runs \"trpo\"");
-  EXPECT_EQ(t[4].candidate, "the reward-scaling return reset");
+  EXPECT_EQ(inert_reason_text(t[2]), "it acts only with step = \"ppo\"; this cell runs \"trpo\"");
+  EXPECT_EQ(inert_candidate_text(t[4]), "the reward-scaling return reset");
   EXPECT_TRUE(t[4].paper_candidate);
-  EXPECT_EQ(t[4].reason, "it acts only with reward_scaling = \"returns\"; this cell runs \"none\"");
+  EXPECT_EQ(inert_reason_text(t[4]),
+            "it acts only with reward_scaling = \"returns\"; this cell runs \"none\"");
 }
 
 TEST(InertSwitches, FromValuesAsSetWritesThem) {

@@ -35,9 +35,9 @@ TEST(PaperComparison, VerdictAndDifference) {
   EXPECT_NEAR(c.rel_diff, -0.3, 1e-12);
   c = compare_with_paper(700, 650, 749, stats::PaperCell{1000.0, {}, {}});
   EXPECT_EQ(c.verdict, Verdict::lower);  // a printed cell without CI is a point
-  c = unresolved_comparison(1010, paper, "fewer than 2 agents");
+  c = unresolved_comparison(1010, paper, UnresolvedReason::few_agents);
   EXPECT_EQ(c.verdict, Verdict::not_resolved);
-  EXPECT_EQ(c.reason, "fewer than 2 agents");
+  EXPECT_EQ(c.reason, UnresolvedReason::few_agents);
   EXPECT_DOUBLE_EQ(c.diff, 10.0);
 }
 
