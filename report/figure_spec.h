@@ -195,8 +195,8 @@ struct LineStyle {
   std::optional<int> dash{};           // gnuplot's dash type (2 dashed, 3 dotted)
   std::optional<double> width{};       // line width [relative to the default]
   std::string colour{};                // "#rrggbb", "#aarrggbb" (aa transparency), a name, or ""
-  // The colour is spelt before the width. Only three committed scripts do; they keep it until
-  // the figures are next regenerated.
+  // Spell the colour before the width. Only the committed learning-curve, performance-profile
+  // and Pareto scripts do; the flag keeps them byte-identical until they are next regenerated.
   bool colour_before_width = false;
 };
 
