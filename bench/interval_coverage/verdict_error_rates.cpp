@@ -96,9 +96,72 @@ std::optional<std::pair<int, double>> equalising_shift(const ScoresByCell& d,
   return best;
 }
 
+// The true differences at which the metric rules' power is measured (score units): 432 is
+// Table 2's observed ACLI Walker2d-v2 gap (ours 125, the paper's 557).
+constexpr std::array<double, 3> kGaps = {100.0, 200.0, 432.0};
+
+// The index of algorithm `algo` in ablation_cells' order.
+std::size_t cell_index(const std::string& algo) {
+  if (algo == "ppo") return 0;
+  if (algo == "ppo-m") return 1;
+  if (algo == "trpo") return 2;
+  return 3;
+}
+
+// The per-cell shifts (score units) that make metric `metric` of the cell means `m` larger by
+// `gap`: the first cell of its larger contrast a - b moved away from b by `gap`, so that this
+// contrast, still the larger, grows by exactly `gap`.
+std::array<double, 4> widening_shifts(const std::string& metric, const st::CellMeans& m,
+                                      double gap) {
+  const std::array<double, 4> v = {m.ppo, m.ppo_m, m.trpo, m.trpo_plus};
+  const auto contrasts = report::metric_contrasts(metric);
+  const auto size = [&](int i) {
+    return v[cell_index(contrasts[i].first)] - v[cell_index(contrasts[i].second)];
+  };
+  const int k = std::abs(size(1)) > std::abs(size(0)) ? 1 : 0;
+  std::array<double, 4> s{};
+  s[cell_index(contrasts[k].first)] = size(k) < 0.0 ? -gap : gap;
+  return s;
+}
+
+// The per-cell shifts that move every cell mean to their grand mean: every contrast 0, so AAI
+// and ACLI are 0 on both sides (the null where the absolute values matter most).
+std::array<double, 4> centring_shifts(const st::CellMeans& m) {
+  const std::array<double, 4> v = {m.ppo, m.ppo_m, m.trpo, m.trpo_plus};
+  const double grand = (v[0] + v[1] + v[2] + v[3]) / 4.0;
+  std::array<double, 4> s{};
+  for (std::size_t k = 0; k < 4; ++k) s[k] = grand - v[k];
+  return s;
+}
+
+report::MetricArms metric_arms(const std::array<st::ArmSummary, 4>& a) {
+  return {a[0], a[1], a[2], a[3]};
+}
+
+// The verdict of rule `pairs` (true: report::metric_vs_paper, the report's; false: the
+// contrastwise rule before it) and its interval's width (score units).
+std::pair<report::Verdict, double> metric_rule(bool pairs, const std::string& metric,
+                                               const report::MetricArms& ours,
+                                               const report::MetricArms& paper, double confidence) {
+  if (pairs) {
+    const report::MetricVsPaper t = report::metric_vs_paper(metric, ours, paper, confidence);
+    return {report::metric_vs_paper_verdict(t), t.hi - t.lo};
+  }
+  const st::Interval t = report::metric_vs_paper_contrastwise(metric, ours, paper, confidence);
+  return {report::difference_verdict(t.lo, t.hi), t.hi - t.lo};
+}
+
+const char* rule_name(bool pairs) {
+  return pairs ? "pair projection (report)" : "contrastwise (before)";
+}
+
 // The note of every verdict row: its "coverage" column is the verdict's rate.
 constexpr const char* kRateNote =
     "rate of the verdict (coverage column); stated: at most 1 - nominal";
+
+// The note of every power row.
+constexpr const char* kPowerNote =
+    "rate of the right verdict (coverage column): the power at this true difference";
 
 const char* const kCellNames[] = {"PPO", "PPO-M", "TRPO", "TRPO+"};
 
@@ -161,10 +224,45 @@ void simulate_verdicts(const VerdictOptions& o, const std::string& study, const 
   claim_p.confidence = std::sqrt(o.confidence);
   for (const auto& task : kTasks) {
     const auto cells = ablation_cells(truth, task);
-    Tally& aai_t = tallies.at("vs paper: AAI ours higher or lower (false alarm)", study, task,
-                              st::aai(means_of(cells)));
-    Tally& acli_t = tallies.at("vs paper: ACLI ours higher or lower (false alarm)", study, task,
-                               st::acli(means_of(cells)));
+    // The AAI/ACLI rows: each rule's false "differs" rate under the paper drawn from our cells
+    // and under every cell at one mean, and its power at true differences of +-kGaps.
+    struct MetricRows {
+      std::string metric;
+      std::array<double, 4> centre{};
+      std::array<std::array<double, 4>, kGaps.size()> widen{};
+      // [rule]: 0 the pair projection, 1 the contrastwise rule; [gap] in kGaps order.
+      std::array<Tally*, 2> false_alarm{}, at_zero{};
+      std::array<std::array<Tally*, kGaps.size()>, 2> lower{}, higher{};
+    };
+    const st::CellMeans truth_means = means_of(cells);
+    std::vector<MetricRows> metric_rows;
+    for (const std::string metric : {"aai", "acli"}) {
+      MetricRows m{.metric = metric, .centre = centring_shifts(truth_means)};
+      const std::string name = report::metric_display_name(metric);
+      for (std::size_t g = 0; g < kGaps.size(); ++g) {
+        m.widen[g] = widening_shifts(metric, truth_means, kGaps[g]);
+      }
+      for (int r = 0; r < 2; ++r) {
+        const char* rule = rule_name(r == 0);
+        m.false_alarm[r] = &tallies.at(
+            fmt::format("vs paper: {} differs (false alarm), {}", name, rule), study, task, 0.0);
+        m.at_zero[r] = &tallies.at(
+            fmt::format("vs paper: {} differs with every cell at one mean (false alarm), {}", name,
+                        rule),
+            study, task, 0.0);
+        m.false_alarm[r]->note = m.at_zero[r]->note = kRateNote;
+        for (std::size_t g = 0; g < kGaps.size(); ++g) {
+          m.lower[r][g] = &tallies.at(
+              fmt::format("vs paper: {} ours lower by {:g} (power), {}", name, kGaps[g], rule),
+              study, task, -kGaps[g]);
+          m.higher[r][g] = &tallies.at(
+              fmt::format("vs paper: {} ours higher by {:g} (power), {}", name, kGaps[g], rule),
+              study, task, kGaps[g]);
+          m.lower[r][g]->note = m.higher[r][g]->note = kPowerNote;
+        }
+      }
+      metric_rows.push_back(m);
+    }
     // TRPO+ shifted to TRPO's mean: "TRPO+ > TRPO" is false with equality.
     const double to_trpo = st::mean_of(cells[2]) - st::mean_of(cells[3]);
     Tally& trpo_t =
@@ -177,7 +275,7 @@ void simulate_verdicts(const VerdictOptions& o, const std::string& study, const 
                       kCellNames[eq->first], eq->second),
           study, task, 0.0);
     }
-    aai_t.note = acli_t.note = trpo_t.note = kRateNote;
+    trpo_t.note = kRateNote;
     if (acli_null) acli_null->get().note = kRateNote;
     const auto eq_cells = eq ? ablation_cells(truth, task, eq->first, eq->second) : cells;
     for (int r = 0; r < o.datasets; ++r) {
@@ -193,25 +291,50 @@ void simulate_verdicts(const VerdictOptions& o, const std::string& study, const 
       null_c = ours;
       null_c[3] = redraw(shifted(cells[3], to_trpo), cells[3].size(), rng);
       // The paper's side as the report reads it: each cell printed as its rounded mean and
-      // 1000-sample bootstrap CI, its arm from that CI and the stated 80 agents.
-      std::array<st::ArmSummary, 4> paper_arms, our_arms;
+      // 1000-sample bootstrap CI, its arm from that CI and the stated 80 agents. A cell whose
+      // agents are shifted by s has its mean and percentile CI shifted by s (same resamples), so
+      // every truth below is read from the same draws.
+      std::array<st::MeanCi, 4> paper_ci;
+      std::array<st::ArmSummary, 4> our_base;
       for (std::size_t k = 0; k < 4; ++k) {
-        const st::MeanCi p = mean_ci(theirs[k], o, derive_seed(seed, "paper/" + std::to_string(k)));
-        const st::PaperCell cell{std::round(p.mean), std::round(p.lo), std::round(p.hi)};
-        paper_arms[k] = st::paper_cell_arm(paper_table, cell);
-        our_arms[k] = st::arm_from_sample(ours[k]);
+        paper_ci[k] = mean_ci(theirs[k], o, derive_seed(seed, "paper/" + std::to_string(k)));
+        our_base[k] = st::arm_from_sample(ours[k]);
       }
-      const report::MetricArms pa{paper_arms[0], paper_arms[1], paper_arms[2], paper_arms[3]};
-      const report::MetricArms oa{our_arms[0], our_arms[1], our_arms[2], our_arms[3]};
-      const auto differs = [&](const std::string& metric) {
-        const report::MetricVsPaper t = report::metric_vs_paper(metric, oa, pa, o.confidence);
-        return std::pair{report::metric_vs_paper_verdict(t) != report::Verdict::overlap,
-                         t.hi - t.lo};
+      const auto paper_at = [&](const std::array<double, 4>& s) {
+        std::array<st::ArmSummary, 4> a;
+        for (std::size_t k = 0; k < 4; ++k) {
+          const st::PaperCell cell{std::round(paper_ci[k].mean + s[k]),
+                                   std::round(paper_ci[k].lo + s[k]),
+                                   std::round(paper_ci[k].hi + s[k])};
+          a[k] = st::paper_cell_arm(paper_table, cell);
+        }
+        return metric_arms(a);
       };
-      const auto [aai_hit, aai_w] = differs("aai");
-      const auto [acli_hit, acli_w] = differs("acli");
-      aai_t.add_hit(aai_hit, aai_w);
-      acli_t.add_hit(acli_hit, acli_w);
+      const auto ours_at = [&](const std::array<double, 4>& s) {
+        std::array<st::ArmSummary, 4> a = our_base;
+        for (std::size_t k = 0; k < 4; ++k) a[k].mean += s[k];
+        return metric_arms(a);
+      };
+      const std::array<double, 4> none{};
+      const report::MetricArms oa = ours_at(none), pa = paper_at(none);
+      for (const MetricRows& m : metric_rows) {
+        const report::MetricArms oz = ours_at(m.centre), pz = paper_at(m.centre);
+        for (int rule = 0; rule < 2; ++rule) {
+          const auto verdict = [&](const report::MetricArms& us, const report::MetricArms& them) {
+            return metric_rule(rule == 0, m.metric, us, them, o.confidence);
+          };
+          const auto [v, w] = verdict(oa, pa);
+          m.false_alarm[rule]->add_hit(v != report::Verdict::overlap, w);
+          const auto [vz, wz] = verdict(oz, pz);
+          m.at_zero[rule]->add_hit(vz != report::Verdict::overlap, wz);
+          for (std::size_t g = 0; g < kGaps.size(); ++g) {
+            const auto [vl, wl] = verdict(oa, paper_at(m.widen[g]));
+            m.lower[rule][g]->add_hit(vl == report::Verdict::lower, wl);
+            const auto [vh, wh] = verdict(ours_at(m.widen[g]), pa);
+            m.higher[rule][g]->add_hit(vh == report::Verdict::higher, wh);
+          }
+        }
+      }
       const st::MeanCi a = mean_ci(null_c[3], o, derive_seed(seed, "trpo-plus"));
       const st::MeanCi b = mean_ci(null_c[2], o, derive_seed(seed, "trpo"));
       trpo_t.add_hit(report::order_of(a.lo, a.hi, b.lo, b.hi) == report::Resolution::holds);

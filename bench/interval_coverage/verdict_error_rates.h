@@ -7,9 +7,15 @@
 //     1000-sample percentile bootstrap of the mean (the paper: "95% confidence intervals computed
 //     via a 1000-sample bootstrap"); our side either redrawn at our n (unconditional) or our
 //     shipped agents (conditional on them);
-//   - AAI/ACLI "ours higher / lower" (report::metric_vs_paper: the projection of the two
-//     contrasts' difference intervals, ours minus the paper's, excludes 0): the paper's cells
-//     are simulated as above, printed rounded, and read through their CIs and 80 agents.
+//   - AAI/ACLI "ours higher / lower" by two rules side by side: the report's
+//     (report::metric_vs_paper, the projection of the four pair intervals |c_i| - |d_j|) and
+//     the contrastwise rule before it (report::metric_vs_paper_contrastwise); the paper's cells
+//     are simulated as above, printed rounded, and read through their CIs and 80 agents. Also
+//     under the null with every cell at the four cells' grand mean (AAI and ACLI 0 on both
+//     sides, where the absolute values matter most).
+// Power of the two AAI/ACLI rules, at true differences of 100, 200 and 432 (Table 2's observed
+// ACLI Walker2d-v2 gap): "ours lower by g" moves the paper's truth, "ours higher by g" ours, by
+// shifting the first cell of the truth's larger contrast away from the second by g.
 // The claims, under a null on which the claim is false with equality:
 //   - "TRPO+ > TRPO" holds when the two cells' percentile CIs are disjoint, TRPO+ above: TRPO+'s
 //     agents shifted to TRPO's mean;
