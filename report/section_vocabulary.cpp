@@ -1,5 +1,6 @@
 #include "report/section_vocabulary.h"
 
+#include <cmath>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -204,6 +205,272 @@ std::string score_definitions_counts_text(const std::vector<ScoreDefinition>& de
   }
   o << ".";
   return o.str();
+}
+
+std::string published_intro_text(double confidence) {
+  return "Numbers that other implementations publish for these tasks "
+         "(reference/published/other-implementations.toml), beside this report's agents under the "
+         "score definition nearest to each source's metric: mean [" +
+         fmt::format("{:g}", confidence * 100.0) +
+         "% CI] (n). Their protocols differ from ours and from the paper's (task versions, seeds, "
+         "budget, evaluation, their own code-level choices). Their sd over a few seeds is no CI of "
+         "their mean. So a row is context, not a test: the last column says only where their mean "
+         "lies against our CI.";
+}
+
+std::vector<std::string> published_columns_text() {
+  return {"Source",     "Implementation", "Cell",
+          "their runs", "their metric",   "theirs: mean ± sd (seeds)",
+          "ours",       "theirs - ours"};
+}
+
+std::string published_place_text(PublishedPlace place) {
+  switch (place) {
+    case PublishedPlace::inside:
+      return "in our CI";
+    case PublishedPlace::above:
+      return "above our CI";
+    case PublishedPlace::below:
+      return "below our CI";
+    case PublishedPlace::no_ci:
+      return "no CI of ours";
+  }
+  return "";
+}
+
+std::string published_protocol_text(const std::string& env_version, int seeds, std::int64_t steps) {
+  return fmt::format("{} tasks, {} seeds, {} env steps", env_version, seeds, steps);
+}
+
+std::string published_metric_text(const std::string& metric, stats::Score ours) {
+  return fmt::format("{} (ours: {})", metric, stats::score_name(ours));
+}
+
+std::string published_counts_text(int inside, std::size_t rows, int above, int below) {
+  return fmt::format(
+      "Other implementations' published means against our CIs (nearest score definition): {} of "
+      "{} in our CI, {} above, {} below.",
+      inside, rows, above, below);
+}
+
+std::string published_sources_text() { return "Sources:"; }
+
+std::string standing_intro_text(const std::vector<StandingBound>& bounds, stats::Score score,
+                                std::optional<int> paper_agents) {
+  std::ostringstream o;
+  o << "An episode stands if it reaches the time limit while earning less per env step than the "
+       "study's bound. The bound is ";
+  for (std::size_t i = 0; i < bounds.size(); ++i) {
+    o << (i > 0 ? ", " : "") << bounds[i].env << " "
+      << fmt::format("{:g}", bounds[i].max_reward_per_step);
+  }
+  o << " reward per step; the healthy reward of Hopper and Walker2d is 1 per step. An agent ends "
+       "standing if most episodes of its last "
+    << kStandingWindow
+    << " iterations stand. Its onset is the first iteration of the standing spell that lasts to "
+       "the end. The column \"stood\" counts agents with a spell of at least "
+    << kMinStandingSpell << " standing iterations at any time. Scores are the report's ("
+    << stats::score_name(score)
+    << "). The count's sd is the spread of a cell mean that the binomial number of standing agents "
+       "alone causes, at our n"
+    << (paper_agents ? fmt::format(" and at the paper's {} agents. The last column is the standing "
+                                   "fraction at which our two groups' means would average to the "
+                                   "paper's mean",
+                                   *paper_agents)
+                     : std::string())
+    << ".";
+  return o.str();
+}
+
+std::vector<std::string> standing_columns_text(double confidence) {
+  return {"Cell",
+          "Task",
+          "agents",
+          fmt::format("standing at the end: fraction [{:g}% CI]", confidence * 100.0),
+          "onset iterations",
+          "stood",
+          "score, standing",
+          "score, others",
+          "count's sd: ours / paper's",
+          "paper's mean as a fraction"};
+}
+
+std::string trust_region_intro_text(double confidence, stats::CiMethod method) {
+  return fmt::format(
+      "The stored trust-region diagnostics are measured every diagnostics_every iterations, on "
+      "the train batch and on a heldout batch of the same policy. Per agent, the table has three "
+      "measures. The first is the share of its measurements whose max ratio pi_new / pi_sample "
+      "exceeds 1 + eps (eps: clip_eps of the task's PPO cells). The second is the share whose "
+      "mean KL(old || new) stays within delta. Delta is a TRPO-step cell's own max_kl; for a "
+      "PPO-step cell, it is max_kl of the task's TRPO cell. The third is its mean KL over the "
+      "first, middle and last third of its iterations. Each cell shows the mean over agents "
+      "[{:g}% CI over agents: Wilson score interval with the agents as trials for the two shares, "
+      "{} bootstrap for the KL thirds].",
+      confidence * 100.0, stats::ci_method_name(method));
+}
+
+std::string trust_region_claims_rule_text() {
+  return "The paper's claims (section 5 and Figure 2, on Humanoid-v2, with appendix plots for the "
+         "other tasks) are checked on the train batch of every task with diagnostics. A share "
+         "claim holds when its CI lies above 1/2 (\"most measurements\"). A trend holds when the "
+         "CI of the difference of thirds lies above 0. A CI on the other side reverses the claim.";
+}
+
+const std::vector<std::string>& trust_region_columns_text() {
+  static const std::vector<std::string> columns = {"Cell",
+                                                   "Task",
+                                                   "batch",
+                                                   "agents",
+                                                   "measurements",
+                                                   "max ratio > 1 + eps: share",
+                                                   "mean KL <= delta: share",
+                                                   "mean KL: first / middle / last third"};
+  return columns;
+}
+
+std::string ratio_share_text(const std::string& share, double ratio_bound) {
+  return fmt::format("{} (1 + eps = {:g})", share, ratio_bound);
+}
+
+std::string kl_share_text(const std::string& share, double kl_bound) {
+  if (std::isnan(kl_bound)) return "- (no TRPO cell)";
+  return fmt::format("{} (delta = {:g})", share, kl_bound);
+}
+
+std::string claim_on_env_text(const std::string& claim, const std::string& env) {
+  return claim + " on " + env + ": ";
+}
+
+std::string spread_verdict_text(Verdict verdict) {
+  switch (verdict) {
+    case Verdict::higher:
+      return "above";
+    case Verdict::lower:
+      return "below";
+    case Verdict::overlap:
+      return "bound in our CI";
+    case Verdict::not_resolved:
+      break;
+  }
+  return "not resolved";
+}
+
+std::string score_spread_intro_text(const std::string& paper_agents, double paper_confidence,
+                                    int agents, double confidence, stats::Score score) {
+  return fmt::format(
+      "The paper trains {} agents per estimate (more, it says, for some high-variance cases) and "
+      "prints {:g}% CIs. So each CI gives the standard error of its mean, se = (hi - lo) / (2 z). "
+      "It also gives a lower bound on its per-agent standard deviation, se x sqrt({}) (the sd "
+      "itself with exactly {} agents). Ours, from the same agents under each score definition: sd "
+      "(n - 1) [{:g}% Bonett CI] (n), and whether its CI lies above the paper's bound, below it, "
+      "or holds it. Above it, either the paper's cell came from more agents than {}, or its "
+      "agents' scores spread less than ours. The last column gives that number of agents at our "
+      "{} sd, (sd / se)^2. Less spread could come from another score definition, or from agents "
+      "that behave more alike. Below it, our agents spread less than the paper's can. Bonett's "
+      "(2006) CI widens with the agents' kurtosis; a bootstrap CI of an sd is too narrow on "
+      "heavy-tailed cells.",
+      paper_agents, paper_confidence * 100.0, agents, agents, confidence * 100.0, agents,
+      stats::score_name(score));
+}
+
+std::vector<std::string> score_spread_columns_text(const std::string& row_header,
+                                                   const std::vector<stats::Score>& scores,
+                                                   stats::Score score) {
+  std::vector<std::string> columns = {row_header, "Task", "paper's sd, at least"};
+  for (const stats::Score s : scores) columns.push_back(std::string(stats::score_name(s)) + " sd");
+  columns.push_back(fmt::format("paper's agents at our {} sd", stats::score_name(score)));
+  return columns;
+}
+
+std::string spread_estimate_text(const SpreadEstimate& e, bool heavy_tailed) {
+  return fmt::format(
+      "{} (n={}), {}{}", fmt_mean_ci(e.sd.value, e.sd.lo, e.sd.hi), e.n,
+      spread_verdict_text(e.verdict),
+      heavy_tailed ? fmt::format("; kurtosis {:.1f}: CI below its level", e.kurtosis) : "");
+}
+
+std::string score_spread_counts_text(const std::vector<SpreadCount>& counts, stats::Score score,
+                                     const std::optional<AgentsNeeded>& needed) {
+  std::ostringstream o;
+  o << "Our per-agent sd against the lower bound of the paper's:";
+  for (std::size_t k = 0; k < counts.size(); ++k) {
+    const SpreadCount& c = counts[k];
+    o << (k ? ";" : "") << " " << stats::score_name(c.score) << " above in " << c.above << "/"
+      << c.resolved << " cells, below in " << c.below;
+  }
+  if (needed) {
+    o << ". At our " << stats::score_name(score) << " sd the paper's CIs would come from "
+      << fmt_int(needed->lo) << " to " << fmt_int(needed->hi) << " agents (median "
+      << fmt_int(needed->median) << ") against its stated " << needed->stated;
+  }
+  o << ".";
+  return o.str();
+}
+
+std::string spread_heavy_tail_text(double kurtosis, double coverage_low, double coverage_high) {
+  return fmt::format(
+      "A cell marked \"CI below its level\" has a kurtosis estimate of at least {:g}. On the "
+      "shipped cells with such kurtosis Bonett's CI covered {:.2f}-{:.2f} at nominal 0.95 "
+      "(BENCHMARKS.md, interval coverage). Its verdict is not at the stated level.",
+      kurtosis, coverage_low, coverage_high);
+}
+
+std::string ablation_factorial_heading_text() {
+  return "Figure 1, factorial view (exploratory, not registered)";
+}
+
+std::string ablation_factorial_intro_text(double confidence, double coverage_low,
+                                          double coverage_high) {
+  return fmt::format(
+      "Exploratory: nothing here was registered, and it decides no claim. Per task, each "
+      "combination's best-lr mean weighs the same. A main effect is the mean with the "
+      "optimization on minus the mean with it off. Each later column gives that effect within "
+      "one level of another optimization, then within its other level. An interaction is the "
+      "first of these two minus the second. Intervals are fixed-effects t at {:g}%, unadjusted "
+      "for the many comparisons. Their standard error pools the within-cell sd over every cell "
+      "of the task. In simulation from the shipped cells they covered {:.2f}-{:.2f} (nominal "
+      "{:.2f}).",
+      100.0 * confidence, coverage_low, coverage_high, confidence);
+}
+
+std::string ablation_factorial_task_text(const AblationFactorial& f) {
+  return fmt::format("{}: {} cells, {} agents; within-cell sd {} (df {:g}).", f.env, f.cells,
+                     f.agents, fmt_int(f.pooled_sd), f.df);
+}
+
+std::vector<std::string> ablation_factorial_columns_text(
+    const std::vector<AblationToggle>& toggles, double confidence) {
+  std::vector<std::string> columns = {"optimization",
+                                      fmt::format("main effect [{:g}% CI]", 100.0 * confidence)};
+  for (const AblationToggle& q : toggles) {
+    columns.push_back(fmt::format("at {} = {} / {}", q.key, q.on, q.off));
+  }
+  return columns;
+}
+
+std::string factorial_estimate_text(const FactorialEstimate& e) {
+  return fmt::format("{} [{}, {}]", fmt_signed_int(e.value), fmt_signed_int(e.ci.lo),
+                     fmt_signed_int(e.ci.hi));
+}
+
+std::string simple_effects_text(const SimpleEffects& s) {
+  return factorial_estimate_text(s.at_on) + " / " + factorial_estimate_text(s.at_off);
+}
+
+std::string factorial_interactions_intro_text(double confidence, std::size_t excluding,
+                                              std::size_t pairs) {
+  const char* plural = pairs == 1 ? "" : "s";
+  if (excluding == 0) {
+    return fmt::format("No interaction's {:g}% interval excludes 0 ({} pair{}).",
+                       100.0 * confidence, pairs, plural);
+  }
+  return fmt::format("Interactions whose {:g}% interval excludes 0 ({} of {} pair{}):",
+                     100.0 * confidence, excluding, pairs, plural);
+}
+
+std::string factorial_interaction_text(const std::string& a, const std::string& b,
+                                       const FactorialEstimate& e) {
+  return fmt::format("{} x {}: {}", a, b, factorial_estimate_text(e));
 }
 
 }  // namespace codelevel::report

@@ -147,4 +147,143 @@ std::vector<std::string> score_definitions_columns_text(const std::string& row_h
 // 11/12; max 0/12.".
 std::string score_definitions_counts_text(const std::vector<ScoreDefinition>& definitions);
 
+// --- Other implementations' published numbers ---
+
+// What the published table shows and why it is no test (`confidence` in (0, 1)).
+std::string published_intro_text(double confidence);
+
+// The published table's columns.
+std::vector<std::string> published_columns_text();
+
+// Where a published mean lies against our CI ("in our CI", "above our CI", ...).
+std::string published_place_text(PublishedPlace place);
+
+// A source's protocol: "v2 tasks, 5 seeds, 1000000 env steps".
+std::string published_protocol_text(const std::string& env_version, int seeds, std::int64_t steps);
+
+// A source's metric beside ours: "<metric> (ours: final5)".
+std::string published_metric_text(const std::string& metric, stats::Score ours);
+
+// The published means against our CIs: "... 3 of 5 in our CI, 1 above, 1 below.".
+std::string published_counts_text(int inside, std::size_t rows, int above, int below);
+
+// The line above the sources' citations: "Sources:".
+std::string published_sources_text();
+
+// --- Standing still ---
+
+// One task's standing bound: its env and the reward per step below which an episode stands.
+struct StandingBound {
+  std::string env;                   // env id
+  double max_reward_per_step = 0.0;  // the bound, reward units per env step
+};
+
+// What standing means and what the table shows: the bounds per task, the window
+// (kStandingWindow iterations) and spell (kMinStandingSpell iterations), the score, and with
+// `paper_agents` (none without a paper) the paper's column.
+std::string standing_intro_text(const std::vector<StandingBound>& bounds, stats::Score score,
+                                std::optional<int> paper_agents);
+
+// The standing table's columns (`confidence` in (0, 1)).
+std::vector<std::string> standing_columns_text(double confidence);
+
+// --- Trust regions ---
+
+// What the trust-region table measures (`confidence` in (0, 1); `method` the KL thirds' bootstrap
+// CI method).
+std::string trust_region_intro_text(double confidence, stats::CiMethod method);
+
+// How the paper's trust-region claims are decided, one paragraph.
+std::string trust_region_claims_rule_text();
+
+// The trust-region table's columns.
+const std::vector<std::string>& trust_region_columns_text();
+
+// The ratio share's cell: "<share> (1 + eps = 1.2)".
+std::string ratio_share_text(const std::string& share, double ratio_bound);
+
+// The KL share's cell: "<share> (delta = 0.01)", or "- (no TRPO cell)" without a bound (NaN).
+std::string kl_share_text(const std::string& share, double kl_bound);
+
+// The opening of a claim's line: "<claim> on <env>: ".
+std::string claim_on_env_text(const std::string& claim, const std::string& env);
+
+// --- Spread between agents ---
+
+// The verdict of our sd against the paper's bound ("above", "below", "bound in our CI", "not
+// resolved").
+std::string spread_verdict_text(Verdict verdict);
+
+// How the spread table reads: `paper_agents` the paper's agents per estimate as it states them,
+// `paper_confidence` and `confidence` in (0, 1), `agents` the paper's lower bound on agents and
+// `score` the report's score.
+std::string score_spread_intro_text(const std::string& paper_agents, double paper_confidence,
+                                    int agents, double confidence, stats::Score score);
+
+// The spread table's columns.
+std::vector<std::string> score_spread_columns_text(const std::string& row_header,
+                                                   const std::vector<stats::Score>& scores,
+                                                   stats::Score score);
+
+// One estimate's cell: "884 [805, 995] (n=80), above", with "; kurtosis 20.9: CI below its level"
+// when `heavy_tailed`.
+std::string spread_estimate_text(const SpreadEstimate& estimate, bool heavy_tailed);
+
+// One score definition's count of resolved cells above and below the paper's bound.
+struct SpreadCount {
+  stats::Score score = stats::Score::final5;  // the definition
+  int above = 0;                              // cells whose CI lies above the bound
+  int below = 0;                              // cells whose CI lies below it
+  int resolved = 0;                           // cells with a verdict
+};
+
+// The agents the paper's CIs would need at our spread, over cells.
+struct AgentsNeeded {
+  double lo = 0.0;      // fewest, agents
+  double hi = 0.0;      // most, agents
+  double median = 0.0;  // median, agents
+  std::string stated;   // the paper's stated agents per estimate (">= 80")
+};
+
+// The counts paragraph: "Our per-agent sd against the lower bound of the paper's: final5 above in
+// 7/12 cells, below in 0; ... At our final5 sd the paper's CIs would come from 53 to 287 agents
+// (median 145) against its stated >= 80."
+std::string score_spread_counts_text(const std::vector<SpreadCount>& counts, stats::Score score,
+                                     const std::optional<AgentsNeeded>& needed);
+
+// What "CI below its level" means, with the kurtosis threshold and the coverage measured there.
+std::string spread_heavy_tail_text(double kurtosis, double coverage_low, double coverage_high);
+
+// --- Figure 1, factorial view ---
+
+// The factorial view's heading: "Figure 1, factorial view (exploratory, not registered)".
+std::string ablation_factorial_heading_text();
+
+// What the factorial view shows and how far to trust it (`confidence` in (0, 1); the measured
+// coverage of its intervals over every kind and agent count, `coverage_low` to `coverage_high`).
+std::string ablation_factorial_intro_text(double confidence, double coverage_low,
+                                          double coverage_high);
+
+// One task's line above its table: "Walker2d-v2: 64 cells, 178 agents; within-cell sd 412
+// (df 114).".
+std::string ablation_factorial_task_text(const AblationFactorial& factorial);
+
+// The factorial table's columns: the optimization, its main effect, then one per toggle.
+std::vector<std::string> ablation_factorial_columns_text(
+    const std::vector<AblationToggle>& toggles, double confidence);
+
+// An estimate with its interval: "+66 [-264, +396]".
+std::string factorial_estimate_text(const FactorialEstimate& estimate);
+
+// The two simple effects in one cell: "<at on> / <at off>".
+std::string simple_effects_text(const SimpleEffects& simple);
+
+// The line above a task's interactions: how many of `pairs` exclude 0 (`confidence` in (0, 1)).
+std::string factorial_interactions_intro_text(double confidence, std::size_t excluding,
+                                              std::size_t pairs);
+
+// One interaction: "value_clipping x reward_scaling: +3487 [+2987, +3987]".
+std::string factorial_interaction_text(const std::string& a, const std::string& b,
+                                       const FactorialEstimate& estimate);
+
 }  // namespace codelevel::report
