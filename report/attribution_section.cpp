@@ -15,6 +15,7 @@
 #include "report/inert_switches.h"
 #include "report/stored_results.h"
 #include "report/text_format.h"
+#include "report/vocabulary.h"
 #include "stats/bootstrap.h"
 
 namespace codelevel::report {
@@ -820,7 +821,7 @@ std::optional<AttributionAnalysis> build_attribution(const StudyResults& results
           t.missing.push_back(cell_string(want));
           if (found != nullptr && found->cell->unfinished == 0 &&
               (found->cell->failed > 0 || found->excluded || found->no_score > 0)) {
-            std::string why = found->excluded ? *found->excluded : "";
+            std::string why = found->excluded ? cell_exclusion_text(*found->excluded) : "";
             if (found->no_score > 0) {
               why += fmt::format("{}{} finished without an episode", why.empty() ? "" : ", ",
                                  found->no_score);

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "report/section_vocabulary.h"
+#include "report/vocabulary.h"
 
 namespace codelevel::report {
 
@@ -24,7 +25,7 @@ std::vector<doc::Block> cell_status_sections(const StudyReport& r) {
   for (const CellSummary& s : r.summaries) {
     const std::string cell = cell_string(s.cell->key);
     if (s.excluded) {
-      excluded.items.push_back({excluded_cell_text(cell, *s.excluded)});
+      excluded.items.push_back({excluded_cell_text(cell, cell_exclusion_text(*s.excluded))});
     } else if (!s.mean) {
       missing.items.push_back(
           {cell + ": " +

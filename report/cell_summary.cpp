@@ -5,7 +5,6 @@
 #include <fmt/format.h>
 
 #include "common/rng.h"
-#include "report/non_finite_metric.h"
 #include "report/text_format.h"
 
 namespace codelevel::report {
@@ -33,11 +32,8 @@ std::vector<CellSummary> summarize_cells(const StudyResults& results, stats::Sco
     CellSummary s;
     s.cell = &cell;
     s.seed = cell_seed(params.seed, cell_string(cell.key));
+    s.excluded = cell_exclusion(cell.finished);
     for (const AgentRun& run : cell.finished) {
-      if (const auto bad = non_finite_metric(run)) {
-        s.excluded = (s.excluded ? *s.excluded + "; run " : "run ") + run.run_id + " (replicate " +
-                     std::to_string(run.replicate) + ") has " + *bad;
-      }
       const double v = agent_score(run, score);
       if (std::isnan(v)) {
         ++s.no_score;

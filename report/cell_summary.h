@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "report/non_finite_metric.h"
 #include "report/stored_results.h"
 #include "stats/bootstrap.h"
 #include "stats/scores.h"
@@ -25,12 +26,12 @@ struct CellSummary {
   int no_score = 0;                   // finished agents whose score is undefined (no episode)
   // The run of each entry of `scores`.
   std::vector<const AgentRun*> score_runs;
-  std::optional<std::string> excluded;  // why the cell is left out: every run with a non-finite
-                                        // metric ("run ID (replicate 2) has ...; run ..."), else
-                                        // absent
-  std::optional<double> mean;           // mean of `scores`; absent if none or excluded
-  std::optional<stats::MeanCi> ci;      // mean and CI; only with >= kMinAgentsForCi scores
-  std::uint64_t seed = 0;               // the cell's bootstrap seed (cell_seed)
+  // Why the cell is left out: every run with a non-finite metric (report/non_finite_metric.h),
+  // else absent.
+  std::optional<CellExclusion> excluded;
+  std::optional<double> mean;       // mean of `scores`; absent if none or excluded
+  std::optional<stats::MeanCi> ci;  // mean and CI; only with >= kMinAgentsForCi scores
+  std::uint64_t seed = 0;           // the cell's bootstrap seed (cell_seed)
 };
 
 // The summary as the tables print it: "mean [lo, hi] (n=N)", "mean (n=1, no CI)", "excluded" or

@@ -260,7 +260,7 @@ std::string explain_cell_text(const ExplainCell& c) {
     return s + ".";
   }
   s += cell_summary_text(c.summary);
-  if (c.summary.excluded) s += " (" + *c.summary.excluded + ")";
+  if (c.summary.excluded) s += " (" + cell_exclusion_text(*c.summary.excluded) + ")";
   s += ".";
   if (c.vs_paper) s += " Against the paper's CI: " + comparison_text(*c.vs_paper) + ".";
   std::string against = "the table's cell";

@@ -4,39 +4,43 @@
 
 namespace codelevel::report {
 
-std::string non_finite_text(double value) {
-  if (std::isnan(value)) return "NaN";
-  return value > 0 ? "+infinity" : "-infinity";
-}
-
-std::optional<std::string> non_finite_metric(const AgentRun& run) {
+std::optional<NonFiniteMetric> non_finite_metric(const AgentRun& run) {
   for (std::size_t i = 0; i < run.mean_returns.size(); ++i) {
     if (!std::isfinite(run.mean_returns[i])) {
-      return "mean_return = " + non_finite_text(run.mean_returns[i]) + " at iteration " +
-             std::to_string(i);
+      return NonFiniteMetric{NonFiniteSeries::mean_return, "", run.mean_returns[i],
+                             static_cast<int>(i)};
     }
   }
   const std::vector<double> last = results::last_episode_returns(run);
   const std::size_t n = last.size();
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(last[i])) {
-      return "episode return = " + non_finite_text(last[i]) + " in the " + std::to_string(n - i) +
-             "th-last episode";
+      return NonFiniteMetric{NonFiniteSeries::episode_return, "", last[i], static_cast<int>(n - i)};
     }
   }
   for (const auto* list : {&run.train_diagnostics, &run.heldout_diagnostics}) {
-    const char* batch = list == &run.train_diagnostics ? "train" : "heldout";
+    const NonFiniteSeries series = list == &run.train_diagnostics
+                                       ? NonFiniteSeries::train_diagnostic
+                                       : NonFiniteSeries::heldout_diagnostic;
     for (const DiagnosticPoint& p : *list) {
       for (const auto& [name, v] :
            {std::pair{"mean_kl", p.mean_kl}, {"max_kl", p.max_kl}, {"max_ratio", p.max_ratio}}) {
-        if (!std::isfinite(v)) {
-          return std::string(batch) + " " + name + " = " + non_finite_text(v) + " at iteration " +
-                 std::to_string(p.iteration);
-        }
+        if (!std::isfinite(v)) return NonFiniteMetric{series, name, v, p.iteration};
       }
     }
   }
   return std::nullopt;
+}
+
+std::optional<CellExclusion> cell_exclusion(const std::vector<AgentRun>& finished) {
+  CellExclusion e;
+  for (const AgentRun& run : finished) {
+    if (auto bad = non_finite_metric(run)) {
+      e.runs.push_back({run.run_id, run.replicate, std::move(*bad)});
+    }
+  }
+  if (e.runs.empty()) return std::nullopt;
+  return e;
 }
 
 }  // namespace codelevel::report

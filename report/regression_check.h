@@ -140,7 +140,7 @@ enum class CheckReason {
 // The numbers behind a CheckReason.
 struct CheckWhy {
   CheckReason kind = CheckReason::none;
-  std::string excluded;  // diverged, reference_excluded: the cell's CellSummary::excluded
+  CellExclusion excluded;  // diverged, reference_excluded: the cell's CellSummary::excluded
   // diverged_failed, all_failed: runs failed; none_finished: runs pending or running;
   // too_few_scores: agents with a score; too_few_reference: independent reference agents
   int agents = 0;

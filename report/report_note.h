@@ -9,6 +9,7 @@
 #include <variant>
 #include <vector>
 
+#include "report/non_finite_metric.h"
 #include "stats/bootstrap.h"
 #include "stats/scores.h"
 
@@ -79,8 +80,8 @@ struct SingleAgentCellsNote {
 
 // A cell left out of the comparisons (a diverged run stored as finished).
 struct ExcludedCellNote {
-  std::string cell;    // cell name
-  std::string reason;  // CellSummary::excluded
+  std::string cell;         // cell name
+  CellExclusion exclusion;  // CellSummary::excluded
 };
 
 // No aggregates across tasks.

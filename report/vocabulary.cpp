@@ -110,7 +110,7 @@ std::string text(const SingleAgentCellsNote& n) {
 }
 
 std::string text(const ExcludedCellNote& n) {
-  return "Cell " + n.cell + " is left out: " + n.reason +
+  return "Cell " + n.cell + " is left out: " + cell_exclusion_text(n.exclusion) +
          ". The harness stores such runs as failed; this store holds it as finished.";
 }
 
@@ -633,7 +633,7 @@ std::string check_reason_text(const RegressionCheck& check, const CheckWhy& w) {
     case CheckReason::none:
       return "";
     case CheckReason::diverged:
-      return "diverged: " + w.excluded;
+      return "diverged: " + cell_exclusion_text(w.excluded);
     case CheckReason::diverged_failed: {
       std::vector<std::string> replicates;
       for (int r : w.replicates) replicates.push_back(std::to_string(r));
@@ -666,7 +666,7 @@ std::string check_reason_text(const RegressionCheck& check, const CheckWhy& w) {
     case CheckReason::no_reference_agents:
       return "the reference store has no agents in this cell";
     case CheckReason::reference_excluded:
-      return "the reference cell is excluded: " + w.excluded;
+      return "the reference cell is excluded: " + cell_exclusion_text(w.excluded);
     case CheckReason::configuration_differs:
       return fmt::format(
           "not comparable: the configuration differs (config hash {} here, {} in the reference)",
@@ -953,6 +953,35 @@ std::string inert_reason_text(const InertSwitch& w) {
   }
   return fmt::format("it acts only with {} = {}; this cell runs {}", key, joined(needs, " or "),
                      runs);
+}
+
+std::string non_finite_value_text(double value) {
+  if (std::isnan(value)) return "NaN";
+  return value > 0 ? "+infinity" : "-infinity";
+}
+
+std::string non_finite_metric_text(const NonFiniteMetric& m) {
+  const std::string v = non_finite_value_text(m.value);
+  switch (m.series) {
+    case NonFiniteSeries::mean_return:
+      return fmt::format("mean_return = {} at iteration {}", v, m.position);
+    case NonFiniteSeries::episode_return:
+      return fmt::format("episode return = {} in the {}th-last episode", v, m.position);
+    case NonFiniteSeries::train_diagnostic:
+      return fmt::format("train {} = {} at iteration {}", m.metric, v, m.position);
+    case NonFiniteSeries::heldout_diagnostic:
+      return fmt::format("heldout {} = {} at iteration {}", m.metric, v, m.position);
+  }
+  return "";
+}
+
+std::string cell_exclusion_text(const CellExclusion& e) {
+  std::vector<std::string> runs;
+  for (const ExcludedRun& r : e.runs) {
+    runs.push_back(fmt::format("run {} (replicate {}) has {}", r.run_id, r.replicate,
+                               non_finite_metric_text(r.metric)));
+  }
+  return joined(runs, "; ");
 }
 
 }  // namespace codelevel::report

@@ -162,4 +162,14 @@ std::string inert_candidate_text(const InertSwitch& w);
 // released code; this cell runs step = \"trpo\"").
 std::string inert_reason_text(const InertSwitch& w);
 
+// A non-finite value: "NaN", "+infinity" or "-infinity".
+std::string non_finite_value_text(double value);
+
+// Where a run's first non-finite value is: "mean_return = +infinity at iteration 8", "episode
+// return = NaN in the 3th-last episode", "heldout max_ratio = NaN at iteration 20".
+std::string non_finite_metric_text(const NonFiniteMetric& metric);
+
+// Why a cell is left out: "run <id> (replicate 2) has <non_finite_metric_text>; run ...".
+std::string cell_exclusion_text(const CellExclusion& exclusion);
+
 }  // namespace codelevel::report

@@ -3,6 +3,7 @@
 // check against the paper and one against a reference store.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -47,8 +48,9 @@ TEST(CheckReasonsText, OurSideAlone) {
   const RegressionCheck c = paper_check();
   EXPECT_EQ(check_reason_text(c, why(CheckReason::none)), "");
   CheckWhy w = why(CheckReason::diverged);
-  w.excluded = "replicate 2 has mean_return = nan at iteration 4";
-  EXPECT_EQ(check_reason_text(c, w), "diverged: replicate 2 has mean_return = nan at iteration 4");
+  w.excluded.runs = {{"r2", 2, {NonFiniteSeries::mean_return, "", NAN, 4}}};
+  EXPECT_EQ(check_reason_text(c, w),
+            "diverged: run r2 (replicate 2) has mean_return = NaN at iteration 4");
   w = why(CheckReason::diverged_failed);
   w.agents = 1;
   w.replicates = {3};
@@ -85,8 +87,11 @@ TEST(CheckReasonsText, NotComparable) {
   EXPECT_EQ(check_reason_text(store, why(CheckReason::no_reference_agents)),
             "the reference store has no agents in this cell");
   CheckWhy w = why(CheckReason::reference_excluded);
-  w.excluded = "a diverged run";
-  EXPECT_EQ(check_reason_text(store, w), "the reference cell is excluded: a diverged run");
+  w.excluded.runs = {{"r0", 0, {NonFiniteSeries::episode_return, "", INFINITY, 1}}};
+  EXPECT_EQ(
+      check_reason_text(store, w),
+      "the reference cell is excluded: run r0 (replicate 0) has episode return = +infinity in "
+      "the 1th-last episode");
   w = why(CheckReason::configuration_differs);
   w.ours_hashes = {"aa", "bb"};
   w.reference_hashes = {"cc"};
