@@ -310,9 +310,15 @@ struct Data {
 
 // The canvas [SVG px at 96 px per inch] and its font.
 struct Canvas {
+  static constexpr double kPxPerInch = 96.0;  // SVG px per inch of the PDF beside it
   int width_px = 640;
   int height_px = 480;
   int font_px = 12;  // the canvas font [px]; 12 px are 9 pt in the PDF
+
+  // The width [in] of the PDF drawn beside the SVG.
+  double width_in() const { return width_px / kPxPerInch; }
+  // The height [in] of the PDF drawn beside the SVG.
+  double height_in() const { return height_px / kPxPerInch; }
 };
 
 // Several panels on one canvas, under one title.

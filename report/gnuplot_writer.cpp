@@ -388,7 +388,8 @@ std::string pdf_script(const std::string& svg_script, const std::string& pdf_nam
     out += fmt::format(
         "set terminal pdfcairo size {:.3f}in,{:.3f}in enhanced font '{},{:g}' fontscale 1 "
         "linewidth 0.75",
-        std::stod(m[1]) / 96.0, std::stod(m[2]) / 96.0, m[3].str(), std::stod(m[4]) * 0.75);
+        std::stod(m[1]) / Canvas::kPxPerInch, std::stod(m[2]) / Canvas::kPxPerInch, m[3].str(),
+        std::stod(m[4]) * 0.75);
     at = m.position(0) + m.length(0);
   }
   out += svg_script.substr(at);

@@ -139,6 +139,12 @@ TEST(FigureSpec, AlgorithmsHaveTheirColoursAndOthersTheRestOfThePalette) {
   EXPECT_EQ(plot::algo_color("sac", 5), "#1f77b4");
 }
 
+TEST(FigureSpec, CanvasSizeInInchesAtNinetySixPixelsPerInch) {
+  const plot::Canvas c{672, 440, 12};
+  EXPECT_DOUBLE_EQ(c.width_in(), 7.0);
+  EXPECT_DOUBLE_EQ(c.height_in(), 440.0 / 96.0);
+}
+
 TEST(FigureSpec, FileStemsReplaceOtherCharactersByUnderscores) {
   EXPECT_EQ(plot::figure_file_stem("Hopper-v2/train 1.5"), "Hopper-v2_train_1.5");
 }
