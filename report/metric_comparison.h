@@ -18,11 +18,12 @@
 // alpha / 4, Bonferroni over the four), and each end of the projection errs in at most alpha / 2.
 // The absolute values: |c| - |d| +- t se bounds |gamma| - |delta| with its nominal one-sided
 // error when the true contrasts are clear of 0; at a true contrast of 0 the folded estimate can
-// double it. The measured false and true "differs" rates of this rule and of the rule before
-// it are in bench/interval_coverage (verdict_error_rates.h). That rule projected one interval
-// per contrast, [min_i lo_i, max_i hi_i], each at sqrt(confidence), oriented by the paper's sign:
-// about a 0.1% test, which called Table 2's ACLI Walker2d-v2 (ours 125, the paper's 557)
-// consistent.
+// double it (every contrast 0 against an exact paper: 1 - 0.975^2 = 0.049 at 95%).
+// Measured on the shipped Table 2 cells (bench/interval_coverage, verdict_error_rates.h; 2000
+// data sets, nominal 95%): false "differs" 0.002-0.028, power at a true gap of 432 0.43-1.00.
+// The rule before it projected one interval per contrast, [min_i lo_i, max_i hi_i], each at
+// sqrt(confidence), oriented by the paper's sign: false 0.000-0.002, power 0.000-0.026; it
+// called Table 2's ACLI Walker2d-v2 (ours 125, the paper's 557) consistent.
 //
 // A metric called different is decomposed into the cells it is made of: each
 // metric is the larger of two absolute contrasts (ACLI: |PPO - PPO-M| and |TRPO+ - TRPO|), so the

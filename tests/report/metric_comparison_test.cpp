@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/rng.h"
 #include "report/metric_comparison.h"
 #include "report/vocabulary.h"
 
@@ -209,6 +210,64 @@ TEST(MetricComparison, AContrastOfTheOtherSignIsComparedBySize) {
   const stats::Interval old = metric_vs_paper_contrastwise("aai", ours, paper, 0.90);
   EXPECT_NEAR(old.hi, -9.0 + 2.0 * 1.9488218625070581, 1e-9);
   EXPECT_EQ(difference_verdict(old.lo, old.hi), Verdict::lower);
+}
+
+// The share of `reps` data sets in which the rule calls AAI different (higher or lower, or only
+// `want` if not overlap), each cell mean drawn normal around `ours` / `paper` with the arms' se
+// (known: df infinity, so every pair interval is exact). `pairs`: the report's rule, else the
+// contrastwise rule.
+double differs_rate(const MetricArms& ours, const MetricArms& paper, bool pairs, int reps,
+                    Verdict want = Verdict::overlap) {
+  Rng rng(derive_seed(7, "metric-rate"));
+  const auto draw = [&](const MetricArms& m) {
+    const auto one = [&](const stats::ArmSummary& a) {
+      return arm(a.mean + std::sqrt(a.se2) * rng.normal(), a.se2);
+    };
+    return MetricArms{one(m.ppo), one(m.ppo_m), one(m.trpo), one(m.trpo_plus)};
+  };
+  int hits = 0;
+  for (int r = 0; r < reps; ++r) {
+    const MetricArms o = draw(ours);
+    const MetricArms p = draw(paper);
+    Verdict v = Verdict::overlap;
+    if (pairs) {
+      v = metric_vs_paper_verdict(metric_vs_paper("aai", o, p, 0.95));
+    } else {
+      const stats::Interval i = metric_vs_paper_contrastwise("aai", o, p, 0.95);
+      v = difference_verdict(i.lo, i.hi);
+    }
+    hits += want == Verdict::overlap ? v != Verdict::overlap : v == want;
+  }
+  return static_cast<double>(hits) / reps;
+}
+
+TEST(MetricComparison, ThePairRuleHoldsItsLevelAtTheHardNulls) {
+  // 10000 data sets: a rate's binomial se at 0.05 is 0.0022, so 0.05 + 0.0065 is 3 se above.
+  constexpr int kReps = 10000;
+  const double bound = 0.05 + 3.0 * std::sqrt(0.05 * 0.95 / kReps);
+  // AAI's contrasts PPO - TRPO+ and PPO-M - TRPO, every cell se 10 on both sides.
+  // Separated contrasts (100 and 10, the same on both sides): one pair decides, about 0.025.
+  const MetricArms sep{arm(200, 100), arm(110, 100), arm(100, 100), arm(100, 100)};
+  const double separated = differs_rate(sep, sep, true, kReps);
+  EXPECT_LT(separated, bound);
+  EXPECT_GT(separated, 0.015);  // not a test that never fires
+  // Tied contrasts (50 and 50 on both sides): two pairs decide each end.
+  const MetricArms tie{arm(150, 100), arm(150, 100), arm(100, 100), arm(100, 100)};
+  EXPECT_LT(differs_rate(tie, tie, true, kReps), bound);
+  // Every contrast 0 against a paper known exactly (se 0): the folded worst case, where each
+  // |c_i| > z_{0.9875} se fires: 1 - (1 - 0.025)^2 = 0.0494.
+  const MetricArms zero{arm(100, 100), arm(100, 100), arm(100, 100), arm(100, 100)};
+  const MetricArms exact{arm(100, 0), arm(100, 0), arm(100, 0), arm(100, 0)};
+  const double folded = differs_rate(zero, exact, true, kReps);
+  EXPECT_LT(folded, bound);
+  EXPECT_NEAR(folded, 1.0 - 0.975 * 0.975, 3.0 * std::sqrt(0.05 * 0.95 / kReps));
+  // Power at a true difference of 60 (the paper's larger contrast 160, ours 100): the pairs
+  // detect it far more often than the contrastwise rule.
+  const MetricArms wider{arm(260, 100), arm(110, 100), arm(100, 100), arm(100, 100)};
+  const double pair_power = differs_rate(sep, wider, true, 2000, Verdict::lower);
+  const double old_power = differs_rate(sep, wider, false, 2000, Verdict::lower);
+  EXPECT_GT(pair_power, 0.6);
+  EXPECT_LT(old_power, 0.1);
 }
 
 TEST(MetricComparison, AValueOutsideOurCiIsItsCellsDifferences) {
