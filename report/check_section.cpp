@@ -1,5 +1,6 @@
 #include "report/check_section.h"
 
+#include "report/section_vocabulary.h"
 #include "report/table_render.h"
 
 namespace codelevel::report {
@@ -19,8 +20,8 @@ std::vector<doc::Block> check_sections(const StudyReport& r) {
   std::vector<doc::Block> out;
   for (const RegressionCheck* c : r.checks()) {
     const bool paper = r.paper_check && c == &*r.paper_check;
-    doc::Section s{.title = std::string("Regression check against ") +
-                            (paper ? "the paper" : "the reference store"),
+    doc::Section s{.title = section_heading_text(paper ? SectionHeading::check_paper
+                                                       : SectionHeading::check_reference),
                    .id = paper ? "check-paper-section" : "check-reference-section"};
     doc::List header{.css_class = "check"};
     for (const CheckItem& item : check_header_items(*c)) header.items.push_back(list_item(item));

@@ -1,5 +1,6 @@
 #include "report/explained_differences_section.h"
 
+#include "report/section_vocabulary.h"
 #include "report/vocabulary.h"
 
 namespace codelevel::report {
@@ -7,7 +8,7 @@ namespace codelevel::report {
 std::vector<doc::Block> explained_differences_section(const StudyReport& r) {
   if (r.explained.cells.empty() && r.metric_differences.empty()) return {};
   const double alpha = 1.0 - r.options.bootstrap.confidence;
-  doc::Section s{.title = "Differences from the paper and what was tested", .id = "differences"};
+  doc::Section s{.title = section_heading_text(SectionHeading::differences), .id = "differences"};
   s.blocks = explained_differences_method(alpha);
   if (!r.explained.cells.empty()) {
     doc::List cells{.id = "explained", .loose = true};

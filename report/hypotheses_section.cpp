@@ -3,12 +3,13 @@
 #include <fmt/format.h>
 
 #include "report/registered_hypotheses_section.h"
+#include "report/section_vocabulary.h"
 
 namespace codelevel::report {
 
 std::vector<doc::Block> hypotheses_section(const StudyReport& r) {
   if (r.hypotheses.empty()) return {};
-  doc::Section s{.title = "Registered hypotheses (tested on held-out agents)", .id = "hypotheses"};
+  doc::Section s{.title = section_heading_text(SectionHeading::hypotheses), .id = "hypotheses"};
   s.blocks = hypotheses_intro(r);
   for (const HypothesisResult& h : r.hypotheses) {
     doc::ListItem heading = hypothesis_heading(h);

@@ -1,8 +1,8 @@
 #include "report/results_section.h"
 
-#include <sstream>
 #include <string>
 
+#include "report/section_vocabulary.h"
 #include "report/text_format.h"
 #include "report/vocabulary.h"
 
@@ -28,7 +28,7 @@ doc::Cell summary_cell(const CellSummary& s) {
 }  // namespace
 
 std::string report_title(const StudyReport& r) {
-  return "codelevel report: " + r.results->study.name + (r.reduced ? " (reduced protocol)" : "");
+  return report_title_text(r.results->study.name, r.reduced);
 }
 
 std::vector<doc::Block> front_matter(const StudyReport& r) {
@@ -36,27 +36,18 @@ std::vector<doc::Block> front_matter(const StudyReport& r) {
   std::vector<doc::Block> out;
   if (!d.description.empty()) out.push_back(doc::Paragraph{d.description});
   if (r.reduced) {
-    out.push_back(doc::Paragraph{doc::strong("REDUCED PROTOCOL: fewer agents and/or env steps "
-                                             "than the paper; not a reproduction of its numbers."),
-                                 "reduced", "reduced"});
+    out.push_back(doc::Paragraph{doc::strong(reduced_protocol_text()), "reduced", "reduced"});
   }
   doc::List labels{.id = "labels"};
-  labels.items.push_back({"Numbers: " + number_label(r) + "."});
+  labels.items.push_back({numbers_label_text(number_label(r))});
   labels.items.push_back(
-      {"Study: " + std::to_string(d.agents) + " agents per cell requested, " +
-       std::to_string(d.steps) + " env steps per agent; definition " +
-       (r.results->definition_from_store ? "as run, from the store" : "from " + d.source) + "."});
-  labels.items.push_back({"Store: " + r.options.store_label + "; runs of numerics version(s) " +
-                          versions_text(r.numerics_versions) + "; report by codelevel " +
-                          r.options.generator_version + "."});
-  labels.items.push_back({"Compute: " + compute_text(r.compute) + "."});
+      {study_label_text(d.agents, d.steps, r.results->definition_from_store, d.source)});
+  labels.items.push_back({store_label_text(
+      r.options.store_label, versions_text(r.numerics_versions), r.options.generator_version)});
+  labels.items.push_back({compute_label_text(compute_text(r.compute))});
   if (r.paper) {
-    std::ostringstream confidence;
-    confidence << r.paper->confidence * 100.0;
-    labels.items.push_back({"Paper: " + r.paper->source + "; " + r.paper->agents +
-                            " agents per estimate, " +
-                            std::to_string(r.paper->bootstrap_resamples) + "-sample bootstrap, " +
-                            confidence.str() + "% CIs."});
+    labels.items.push_back({paper_label_text(r.paper->source, r.paper->agents,
+                                             r.paper->bootstrap_resamples, r.paper->confidence)});
   }
   out.push_back(std::move(labels));
   return out;
@@ -69,8 +60,8 @@ std::vector<doc::Block> results_section(const StudyReport& r) {
   for (const std::string& env : d.envs) {
     t.columns.push_back(env);
     if (r.paper) {
-      t.columns.push_back("paper");
-      t.columns.push_back("vs paper");
+      t.columns.push_back(paper_column_text());
+      t.columns.push_back(vs_paper_column_text());
     }
   }
   for (const TableRow& row : r.rows) {
@@ -96,8 +87,8 @@ std::vector<doc::Block> results_section(const StudyReport& r) {
     std::vector<doc::Cell> cells{{metric_display_name(metric)}};
     for (const std::string& env : d.envs) {
       const MetricRow* m = r.metric(metric, env);
-      cells.push_back(
-          {m && m->ours ? fmt_mean_ci(m->ours->value, m->ours->lo, m->ours->hi) : "missing"});
+      cells.push_back({m && m->ours ? fmt_mean_ci(m->ours->value, m->ours->lo, m->ours->hi)
+                                    : missing_metric_text()});
       if (!r.paper) continue;
       cells.push_back(
           {m ? paper_metric_text(m->paper_printed, m->paper_misprinted, m->paper_recomputed)
@@ -109,7 +100,7 @@ std::vector<doc::Block> results_section(const StudyReport& r) {
     t.rows.push_back(std::move(cells));
   }
   if (r.paper && !r.paper->baselines_ppo.empty()) {
-    std::vector<doc::Cell> cells{{"PPO (baselines, paper only)"}};
+    std::vector<doc::Cell> cells{{baselines_row_text()}};
     for (const std::string& env : d.envs) {
       auto it = r.paper->baselines_ppo.find(env);
       cells.insert(
@@ -118,7 +109,7 @@ std::vector<doc::Block> results_section(const StudyReport& r) {
     }
     t.rows.push_back(std::move(cells));
   }
-  doc::Section s{.title = "Results", .id = "results-section"};
+  doc::Section s{.title = section_heading_text(SectionHeading::results), .id = "results-section"};
   s.blocks.push_back(std::move(t));
   s.blocks.push_back(doc::Paragraph{summary_line(r), "summary"});
   if (const std::string m = metrics_line(r); !m.empty()) {

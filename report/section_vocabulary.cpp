@@ -438,8 +438,8 @@ std::string ablation_factorial_task_text(const AblationFactorial& f) {
                      f.agents, fmt_int(f.pooled_sd), f.df);
 }
 
-std::vector<std::string> ablation_factorial_columns_text(
-    const std::vector<AblationToggle>& toggles, double confidence) {
+std::vector<std::string> ablation_factorial_columns_text(const std::vector<AblationToggle>& toggles,
+                                                         double confidence) {
   std::vector<std::string> columns = {"optimization",
                                       fmt::format("main effect [{:g}% CI]", 100.0 * confidence)};
   for (const AblationToggle& q : toggles) {
@@ -472,5 +472,47 @@ std::string factorial_interaction_text(const std::string& a, const std::string& 
                                        const FactorialEstimate& e) {
   return fmt::format("{} x {}: {}", a, b, factorial_estimate_text(e));
 }
+
+std::string report_title_text(const std::string& study, bool reduced) {
+  return "codelevel report: " + study + (reduced ? " (reduced protocol)" : "");
+}
+
+std::string reduced_protocol_text() {
+  return "REDUCED PROTOCOL: fewer agents and/or env steps than the paper; not a reproduction of "
+         "its numbers.";
+}
+
+std::string numbers_label_text(const std::string& label) { return "Numbers: " + label + "."; }
+
+std::string study_label_text(int agents, std::int64_t steps, bool from_store,
+                             const std::string& source) {
+  return "Study: " + std::to_string(agents) + " agents per cell requested, " +
+         std::to_string(steps) + " env steps per agent; definition " +
+         (from_store ? "as run, from the store" : "from " + source) + ".";
+}
+
+std::string store_label_text(const std::string& store, const std::string& versions,
+                             const std::string& generator) {
+  return "Store: " + store + "; runs of numerics version(s) " + versions +
+         "; report by codelevel " + generator + ".";
+}
+
+std::string compute_label_text(const std::string& compute) { return "Compute: " + compute + "."; }
+
+std::string paper_label_text(const std::string& source, const std::string& agents,
+                             int bootstrap_resamples, double confidence) {
+  std::ostringstream level;
+  level << confidence * 100.0;
+  return "Paper: " + source + "; " + agents + " agents per estimate, " +
+         std::to_string(bootstrap_resamples) + "-sample bootstrap, " + level.str() + "% CIs.";
+}
+
+std::string paper_column_text() { return "paper"; }
+
+std::string vs_paper_column_text() { return "vs paper"; }
+
+std::string missing_metric_text() { return "missing"; }
+
+std::string baselines_row_text() { return "PPO (baselines, paper only)"; }
 
 }  // namespace codelevel::report

@@ -269,8 +269,8 @@ std::string ablation_factorial_intro_text(double confidence, double coverage_low
 std::string ablation_factorial_task_text(const AblationFactorial& factorial);
 
 // The factorial table's columns: the optimization, its main effect, then one per toggle.
-std::vector<std::string> ablation_factorial_columns_text(
-    const std::vector<AblationToggle>& toggles, double confidence);
+std::vector<std::string> ablation_factorial_columns_text(const std::vector<AblationToggle>& toggles,
+                                                         double confidence);
 
 // An estimate with its interval: "+66 [-264, +396]".
 std::string factorial_estimate_text(const FactorialEstimate& estimate);
@@ -285,5 +285,46 @@ std::string factorial_interactions_intro_text(double confidence, std::size_t exc
 // One interaction: "value_clipping x reward_scaling: +3487 [+2987, +3987]".
 std::string factorial_interaction_text(const std::string& a, const std::string& b,
                                        const FactorialEstimate& estimate);
+
+// --- The front matter and the results table ---
+
+// The report's title: "codelevel report: <study>", with " (reduced protocol)" if `reduced`.
+std::string report_title_text(const std::string& study, bool reduced);
+
+// The warning of a reduced protocol, one line.
+std::string reduced_protocol_text();
+
+// The label line of the numbers: "Numbers: <label>.".
+std::string numbers_label_text(const std::string& label);
+
+// The study line: "Study: 80 agents per cell requested, 999424 env steps per agent; definition as
+// run, from the store." (`source` the study file when not from the store).
+std::string study_label_text(int agents, std::int64_t steps, bool from_store,
+                             const std::string& source);
+
+// The store line: "Store: <label>; runs of numerics version(s) <versions>; report by codelevel
+// <generator>.".
+std::string store_label_text(const std::string& store, const std::string& versions,
+                             const std::string& generator);
+
+// The compute line: "Compute: <compute>.".
+std::string compute_label_text(const std::string& compute);
+
+// The paper line: "Paper: <source>; >= 80 agents per estimate, 1000-sample bootstrap, 95% CIs."
+// (`confidence` in (0, 1)).
+std::string paper_label_text(const std::string& source, const std::string& agents,
+                             int bootstrap_resamples, double confidence);
+
+// The results table's column of the paper's cell: "paper".
+std::string paper_column_text();
+
+// The results table's column of the verdict against it: "vs paper".
+std::string vs_paper_column_text();
+
+// A metric of ours that cannot be computed: "missing".
+std::string missing_metric_text();
+
+// The row of the paper's baselines PPO: "PPO (baselines, paper only)".
+std::string baselines_row_text();
 
 }  // namespace codelevel::report
