@@ -465,12 +465,12 @@ std::string metrics_line(const StudyReport& r) {
   return fmt::format(
       "{}: {}/{} consistent with the paper's at {:g}%; {} ours higher, {} ours lower. Each "
       "verdict tests ours minus the paper's, counting both sides' sampling error. It projects "
-      "Welch intervals of the two contrasts' differences (ours minus the paper's, each at "
-      "{:.1f}%; the paper's standard errors from its cells' CIs). Each of our CIs projects Welch "
-      "intervals of the metric's two contrasts, each at {:.1f}%; a bootstrap of the maximum "
-      "under-covers.",
+      "Welch intervals of the four differences between our contrasts' sizes and the paper's "
+      "(each at {:.1f}%; the paper's standard errors from its cells' CIs). Each of our CIs "
+      "projects Welch intervals of the metric's two contrasts, each at {:.1f}%; a bootstrap of "
+      "the maximum under-covers.",
       names, inside, compared, r.options.bootstrap.confidence * 100.0, above, below,
-      std::sqrt(r.options.bootstrap.confidence) * 100.0,
+      metric_pair_confidence(r.options.bootstrap.confidence) * 100.0,
       std::sqrt(r.options.bootstrap.confidence) * 100.0);
 }
 

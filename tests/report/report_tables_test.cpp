@@ -85,7 +85,7 @@ Synthetic Table 2 check
 
 6/7 cells consistent with the paper (95% CIs overlap); 1 ours higher, 0 ours lower; 1 of 8 cells missing.
 
-AAI/ACLI: 2/2 consistent with the paper's at 95%; 0 ours higher, 0 ours lower. Each verdict tests ours minus the paper's, counting both sides' sampling error. It projects Welch intervals of the two contrasts' differences (ours minus the paper's, each at 97.5%; the paper's standard errors from its cells' CIs). Each of our CIs projects Welch intervals of the metric's two contrasts, each at 97.5%; a bootstrap of the maximum under-covers.
+AAI/ACLI: 2/2 consistent with the paper's at 95%; 0 ours higher, 0 ours lower. Each verdict tests ours minus the paper's, counting both sides' sampling error. It projects Welch intervals of the four differences between our contrasts' sizes and the paper's (each at 97.5%; the paper's standard errors from its cells' CIs). Each of our CIs projects Welch intervals of the metric's two contrasts, each at 97.5%; a bootstrap of the maximum under-covers.
 
 ## Differences from the paper and what was tested
 
