@@ -1,6 +1,19 @@
 #include "report/claim_registry.h"
 
+#include "common/algorithm_id.h"
+
 namespace codelevel::report {
+
+namespace {
+
+// The preset ids of `algos`, in order.
+std::vector<std::string> ids(const std::vector<AlgorithmId>& algos) {
+  std::vector<std::string> out;
+  for (const AlgorithmId a : algos) out.push_back(algorithm_id_text(a));
+  return out;
+}
+
+}  // namespace
 
 const std::vector<ClaimSpec>& claim_registry() {
   static const std::vector<ClaimSpec> claims = {
@@ -10,23 +23,23 @@ const std::vector<ClaimSpec>& claim_registry() {
        ClaimComputation::acli_above_aai,
        "",
        "",
-       {"ppo", "ppo-m", "trpo", "trpo-plus"},
+       ids({kTableOneAlgorithms.begin(), kTableOneAlgorithms.end()}),
        {"aai", "acli"}},
       // Table 3: PPO without clipping does at least as well as PPO-M.
       {"ppo-noclip-ge-ppo-m",
        "PPO-NoClip >= PPO-M",
        ClaimComputation::ci_above,
-       "ppo-noclip",
-       "ppo-m",
-       {"ppo-noclip", "ppo-m"},
+       algorithm_id_text(AlgorithmId::kPpoNoClip),
+       algorithm_id_text(AlgorithmId::kPpoM),
+       ids({AlgorithmId::kPpoNoClip, AlgorithmId::kPpoM}),
        {}},
       // Table 2: TRPO with PPO's code-level optimizations beats TRPO.
       {"trpo-plus-gt-trpo",
        "TRPO+ > TRPO",
        ClaimComputation::ci_above,
-       "trpo-plus",
-       "trpo",
-       {"trpo-plus", "trpo"},
+       algorithm_id_text(AlgorithmId::kTrpoPlus),
+       algorithm_id_text(AlgorithmId::kTrpo),
+       ids({AlgorithmId::kTrpoPlus, AlgorithmId::kTrpo}),
        {}},
   };
   return claims;

@@ -5,6 +5,8 @@
 #include <initializer_list>
 #include <limits>
 
+#include "algos/config_options.h"
+#include "common/algorithm_id.h"
 #include "report/run_config.h"
 #include "report/text_format.h"
 #include "stats/share_mean_ci.h"
@@ -78,7 +80,7 @@ double ratio_bound_of(const std::vector<CellSummary>& summaries, const std::stri
   const AgentRun* run = first_run(summaries, env, [](const CellResults& c) {
     const AgentRun& r = c.finished.front();
     const auto eps = config_number(r, "clip_eps");
-    return config_string(r, "step") == "ppo" && eps && *eps < kNoClipEps;
+    return config_string(r, "step") == option_name(PolicyStep::kPpo) && eps && *eps < kNoClipEps;
   });
   return run ? 1.0 + *config_number(*run, "clip_eps") : kNaN;
 }
@@ -86,7 +88,8 @@ double ratio_bound_of(const std::vector<CellSummary>& summaries, const std::stri
 // delta of the env's TRPO cell (NaN: none).
 double kl_bound_of(const std::vector<CellSummary>& summaries, const std::string& env) {
   const AgentRun* run = first_run(summaries, env, [](const CellResults& c) {
-    return c.key.algo == "trpo" && config_number(c.finished.front(), "max_kl");
+    return c.key.algo == algorithm_id_string(AlgorithmId::kTrpo) &&
+           config_number(c.finished.front(), "max_kl");
   });
   return run ? *config_number(*run, "max_kl") : kNaN;
 }
@@ -101,7 +104,8 @@ Resolution side_of(const AgentMean& m, double threshold) {
 
 // A TRPO-step cell's own delta (absent for a PPO-step cell or a cell without finished runs).
 std::optional<double> own_kl_bound(const CellResults& c) {
-  if (c.finished.empty() || config_string(c.finished.front(), "step") != "trpo")
+  if (c.finished.empty() ||
+      config_string(c.finished.front(), "step") != option_name(PolicyStep::kTrpo))
     return std::nullopt;
   return config_number(c.finished.front(), "max_kl");
 }
@@ -125,35 +129,39 @@ std::vector<TrustRegionClaim> env_claims(const std::vector<CellSummary>& summari
   using Kind = TrustRegionClaimKind;
   std::vector<TrustRegionClaim> out;
   // The cell of algorithm `algo` on `batch`, if any.
-  const auto on_batch = [&](const char* algo) -> const TrustRegionCell* {
+  const auto on_batch = [&](AlgorithmId algo) -> const TrustRegionCell* {
     for (const TrustRegionCell& tc : cells) {
-      if (tc.batch == batch && summaries[tc.summary].cell->key.algo == algo) return &tc;
+      if (tc.batch == batch && summaries[tc.summary].cell->key.algo == algorithm_id_string(algo)) {
+        return &tc;
+      }
     }
     return nullptr;
   };
   // A "most measurements" claim over the cells of `algos` that have measurements: each cell's
   // share (`share`, with `count` of its measurements) must lie above one half.
-  const auto share_claim = [&](Kind kind, std::initializer_list<const char*> algos, double bound,
+  const auto share_claim = [&](Kind kind, std::initializer_list<AlgorithmId> algos, double bound,
                                const AgentMean TrustRegionCell::*share,
                                int TrustRegionCell::*count) {
     TrustRegionClaim c{.env = env, .id = {kind, {}, bound}};
     std::vector<Resolution> parts;
-    for (const char* algo : algos) {
+    for (const AlgorithmId algo : algos) {
       const TrustRegionCell* tc = on_batch(algo);
       if (tc == nullptr) continue;
       parts.push_back(side_of(tc->*share, kMajority));
-      c.id.algos.push_back(algo);
-      c.shares.push_back({algo, tc->*share, tc->agents, tc->*count, tc->points});
+      c.id.algos.push_back(algorithm_id_text(algo));
+      c.shares.push_back({algorithm_id_text(algo), tc->*share, tc->agents, tc->*count, tc->points});
     }
     if (parts.empty()) return;
     c.status = all_of(parts);
     out.push_back(std::move(c));
   };
-  share_claim(Kind::no_ratio_region, {"ppo", "ppo-m", "trpo"}, ratio_bound,
-              &TrustRegionCell::ratio_share, &TrustRegionCell::above_ratio);
+  share_claim(Kind::no_ratio_region, {AlgorithmId::kPpo, AlgorithmId::kPpoM, AlgorithmId::kTrpo},
+              ratio_bound, &TrustRegionCell::ratio_share, &TrustRegionCell::above_ratio);
   if (!std::isnan(kl_bound)) {
-    if (const TrustRegionCell* tc = on_batch("trpo")) {
-      TrustRegionClaim c{.env = env, .id = {Kind::trpo_kl_region, {"trpo"}, tc->kl_bound}};
+    if (const TrustRegionCell* tc = on_batch(AlgorithmId::kTrpo)) {
+      TrustRegionClaim c{
+          .env = env,
+          .id = {Kind::trpo_kl_region, {algorithm_id_text(AlgorithmId::kTrpo)}, tc->kl_bound}};
       c.status = tc->within_kl == tc->points ? Resolution::holds : Resolution::reversed;
       c.within = tc->within_kl;
       c.points = tc->points;
@@ -161,18 +169,20 @@ std::vector<TrustRegionClaim> env_claims(const std::vector<CellSummary>& summari
       c.max_mean_kl = tc->max_mean_kl;
       out.push_back(std::move(c));
     }
-    share_claim(Kind::kl_within_trpo, {"ppo", "ppo-m"}, kl_bound, &TrustRegionCell::kl_share,
-                &TrustRegionCell::within_kl);
+    share_claim(Kind::kl_within_trpo, {AlgorithmId::kPpo, AlgorithmId::kPpoM}, kl_bound,
+                &TrustRegionCell::kl_share, &TrustRegionCell::within_kl);
   }
-  if (const TrustRegionCell* tc = on_batch("ppo-m")) {
-    TrustRegionClaim c{.env = env, .id = {Kind::ppo_m_kl_trend, {"ppo-m"}, 0.0}};
+  if (const TrustRegionCell* tc = on_batch(AlgorithmId::kPpoM)) {
+    TrustRegionClaim c{.env = env,
+                       .id = {Kind::ppo_m_kl_trend, {algorithm_id_text(AlgorithmId::kPpoM)}, 0.0}};
     c.status = side_of(tc->kl_last_minus_first, 0.0);
     std::copy(std::begin(tc->kl_third), std::end(tc->kl_third), c.kl_third);
     c.contrast = tc->kl_last_minus_first;
     out.push_back(std::move(c));
   }
-  if (const TrustRegionCell* tc = on_batch("ppo")) {
-    TrustRegionClaim c{.env = env, .id = {Kind::ppo_kl_peak, {"ppo"}, 0.0}};
+  if (const TrustRegionCell* tc = on_batch(AlgorithmId::kPpo)) {
+    TrustRegionClaim c{.env = env,
+                       .id = {Kind::ppo_kl_peak, {algorithm_id_text(AlgorithmId::kPpo)}, 0.0}};
     c.status =
         all_of({side_of(tc->kl_middle_minus_first, 0.0), side_of(tc->kl_middle_minus_last, 0.0)});
     std::copy(std::begin(tc->kl_third), std::end(tc->kl_third), c.kl_third);

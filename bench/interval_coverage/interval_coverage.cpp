@@ -52,6 +52,7 @@
 #include "bench/interval_coverage/run_coverage.h"
 #include "bench/interval_coverage/tally.h"
 #include "bench/interval_coverage/verdict_error_rates.h"
+#include "common/algorithm_id.h"
 #include "common/error.h"
 #include "common/rng.h"
 #include "stats/aai_acli.h"
@@ -192,7 +193,19 @@ Options parse(int argc, char** argv) {
 }
 
 const std::array<std::string, 3> kTasks = {"Walker2d-v2", "Hopper-v2", "Humanoid-v2"};
-const std::array<std::string, 5> kAlgos = {"ppo", "ppo-m", "trpo", "trpo-plus", "ppo-noclip"};
+// The algorithms' preset ids (common/algorithm_id.h), as the score files and runs key them.
+const std::string kPpo = cl::algorithm_id_text(cl::AlgorithmId::kPpo);
+const std::string kPpoM = cl::algorithm_id_text(cl::AlgorithmId::kPpoM);
+const std::string kTrpo = cl::algorithm_id_text(cl::AlgorithmId::kTrpo);
+const std::string kTrpoPlus = cl::algorithm_id_text(cl::AlgorithmId::kTrpoPlus);
+const std::string kPpoNoClip = cl::algorithm_id_text(cl::AlgorithmId::kPpoNoClip);
+const std::array<std::string, 5> kAlgos = {kPpo, kPpoM, kTrpo, kTrpoPlus, kPpoNoClip};
+
+// "PPO - TRPO+": the printed names of the contrast a - b.
+std::string contrast_name(cl::AlgorithmId a, cl::AlgorithmId b) {
+  return std::string(cl::algorithm_display_name(a)) + " - " +
+         std::string(cl::algorithm_display_name(b));
+}
 
 // Per-agent scores of one study: algo -> task -> scores (score units).
 using StudyScores = std::map<std::string, std::map<std::string, std::vector<double>>>;
@@ -298,7 +311,7 @@ void simulate_study(const Options& o, const std::string& study, const StudyScore
   }
   const st::PaperTable paper = st::load_paper_table2();
   std::array<double, 3> norm{};
-  for (std::size_t t = 0; t < kTasks.size(); ++t) norm[t] = paper.cell("ppo", kTasks[t]).mean;
+  for (std::size_t t = 0; t < kTasks.size(); ++t) norm[t] = paper.cell(kPpo, kTasks[t]).mean;
   const auto normalised = [&](const std::map<std::string, std::vector<double>>& by_task) {
     st::Strata s;
     for (std::size_t t = 0; t < kTasks.size(); ++t) {
@@ -307,7 +320,7 @@ void simulate_study(const Options& o, const std::string& study, const StudyScore
     return s;
   };
   const std::vector<std::pair<std::string, std::string>> poi_pairs = {
-      {"trpo-plus", "trpo"}, {"ppo", "ppo-m"}, {"ppo-noclip", "ppo-m"}};
+      {kTrpoPlus, kTrpo}, {kPpo, kPpoM}, {kPpoNoClip, kPpoM}};
   const bool ablation = std::all_of(kAlgos.begin(), kAlgos.begin() + 4, [&](const auto& a) {
     return std::all_of(kTasks.begin(), kTasks.end(), [&](const auto& t) { return has(a, t); });
   });
@@ -349,8 +362,8 @@ void simulate_study(const Options& o, const std::string& study, const StudyScore
     if (ablation) {
       for (const auto& task : kTasks) {
         const auto cells_of = [&](const StudyScores& d) {
-          return st::CellSamples{d.at("ppo").at(task), d.at("ppo-m").at(task),
-                                 d.at("trpo").at(task), d.at("trpo-plus").at(task)};
+          return st::CellSamples{d.at(kPpo).at(task), d.at(kPpoM).at(task), d.at(kTrpo).at(task),
+                                 d.at(kTrpoPlus).at(task)};
         };
         const st::CellMeans tm = st::cell_means(cells_of(truth));
         const double t_aai = st::aai(tm), t_acli = st::acli(tm);
@@ -376,8 +389,8 @@ void simulate_study(const Options& o, const std::string& study, const StudyScore
           tallies.at("ACLI, projection, " + tag, study, task, t_acli).add(p.acli.lo, p.acli.hi);
         }
         // Each contrast's own Welch interval at the nominal level (the report may show them).
-        const std::array<std::pair<const char*, const char*>, 4> contrasts = {
-            {{"ppo", "trpo-plus"}, {"ppo-m", "trpo"}, {"ppo", "ppo-m"}, {"trpo-plus", "trpo"}}};
+        const std::array<std::pair<std::string, std::string>, 4> contrasts = {
+            {{kPpo, kTrpoPlus}, {kPpoM, kTrpo}, {kPpo, kPpoM}, {kTrpoPlus, kTrpo}}};
         for (const auto& [a, b] : contrasts) {
           const double tc = mean(truth.at(a).at(task)) - mean(truth.at(b).at(task));
           const st::ContrastCi w =
@@ -467,7 +480,7 @@ void simulate_rliable(const Options& o, const std::string& study, const StudySco
   const std::array<double, 3> random = random_scores(o.random_scores);
   std::vector<st::TaskAnchors> anchors;
   for (std::size_t t = 0; t < kTasks.size(); ++t) {
-    anchors.push_back({random[t], paper.cell("ppo", kTasks[t]).mean});
+    anchors.push_back({random[t], paper.cell(kPpo, kTasks[t]).mean});
   }
   const auto strata = [&](const StudyScores& d, const std::string& algo) {
     st::Strata s;
@@ -529,7 +542,7 @@ void simulate_rliable(const Options& o, const std::string& study, const StudySco
       profile_all[algo] += every ? 1 : 0;
     }
     for (const auto& [x, y] : std::vector<std::pair<std::string, std::string>>{
-             {"trpo-plus", "trpo"}, {"ppo", "ppo-m"}, {"ppo-noclip", "ppo-m"}}) {
+             {kTrpoPlus, kTrpo}, {kPpo, kPpoM}, {kPpoNoClip, kPpoM}}) {
       if (std::find(algos.begin(), algos.end(), x) == algos.end() || !full(y)) continue;
       const auto raw = [&](const StudyScores& d, const std::string& a) {
         st::Strata s;
@@ -580,7 +593,7 @@ std::string fmt_interval(double v, double lo, double hi) {
 // The shipped agents' own AAI/ACLI intervals: the projection (Welch) at `confidence` and at
 // sqrt(confidence) (the level at which AAI and ACLI are compared), and the contrasts behind them.
 void print_shipped_intervals(const Options& o, const std::string& study, const StudyScores& d) {
-  for (const auto& algo : {"ppo", "ppo-m", "trpo", "trpo-plus"}) {
+  for (const std::string& algo : {kPpo, kPpoM, kTrpo, kTrpoPlus}) {
     if (!d.count(algo)) return;
   }
   std::cout << "| study | task | metric | projection (Welch), " << o.confidence << " | projection, "
@@ -588,23 +601,27 @@ void print_shipped_intervals(const Options& o, const std::string& study, const S
             << " (for AAI vs ACLI) | first contrast [its Sidak-level CI] | second contrast |\n"
             << "|---|---|---|---|---|---|---|\n";
   for (const auto& task : kTasks) {
-    const st::CellSamples s{d.at("ppo").at(task), d.at("ppo-m").at(task), d.at("trpo").at(task),
-                            d.at("trpo-plus").at(task)};
+    const st::CellSamples s{d.at(kPpo).at(task), d.at(kPpoM).at(task), d.at(kTrpo).at(task),
+                            d.at(kTrpoPlus).at(task)};
     st::MaxAbsContrastParams p;
     p.confidence = o.confidence;
     const st::AaiAcliProjection a = st::aai_acli_projection_ci(s, p);
     p.confidence = std::sqrt(o.confidence);
     const st::AaiAcliProjection b = st::aai_acli_projection_ci(s, p);
     const auto row = [&](const char* name, const st::MaxAbsContrastCi& m,
-                         const st::MaxAbsContrastCi& m2, const char* c1, const char* c2) {
+                         const st::MaxAbsContrastCi& m2, const std::string& c1,
+                         const std::string& c2) {
       std::cout << fmt::format("| {} | {} | {} | {} | {} | {} {} | {} {} |\n", study, task, name,
                                fmt_interval(m.value, m.lo, m.hi),
                                fmt_interval(m2.value, m2.lo, m2.hi), c1,
                                fmt_interval(m.first.value, m.first.lo, m.first.hi), c2,
                                fmt_interval(m.second.value, m.second.lo, m.second.hi));
     };
-    row("AAI", a.aai, b.aai, "PPO - TRPO+", "PPO-M - TRPO");
-    row("ACLI", a.acli, b.acli, "PPO - PPO-M", "TRPO+ - TRPO");
+    using cl::AlgorithmId;
+    row("AAI", a.aai, b.aai, contrast_name(AlgorithmId::kPpo, AlgorithmId::kTrpoPlus),
+        contrast_name(AlgorithmId::kPpoM, AlgorithmId::kTrpo));
+    row("ACLI", a.acli, b.acli, contrast_name(AlgorithmId::kPpo, AlgorithmId::kPpoM),
+        contrast_name(AlgorithmId::kTrpoPlus, AlgorithmId::kTrpo));
   }
   std::cout << "\n";
 }

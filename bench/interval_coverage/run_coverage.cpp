@@ -10,6 +10,8 @@
 #include <sstream>
 #include <vector>
 
+#include "algos/config_options.h"
+#include "common/algorithm_id.h"
 #include "common/error.h"
 #include "common/rng.h"
 #include "report/trust_region_claims.h"
@@ -227,10 +229,13 @@ void simulate_trust_region(const RunCoverageOptions& o, const std::vector<Cell>&
   std::map<std::string, double> ratio_bound, kl_bound;  // per task, as the report takes them
   for (const Cell& c : cells) {
     if (c.agents.empty()) continue;
-    if (c.step == "ppo" && c.clip_eps < kNoClipEps && !ratio_bound.count(c.env)) {
+    if (c.step == option_name(PolicyStep::kPpo) && c.clip_eps < kNoClipEps &&
+        !ratio_bound.count(c.env)) {
       ratio_bound[c.env] = 1.0 + c.clip_eps;
     }
-    if (c.algo == "trpo" && !kl_bound.count(c.env)) kl_bound[c.env] = c.max_kl;
+    if (c.algo == algorithm_id_string(AlgorithmId::kTrpo) && !kl_bound.count(c.env)) {
+      kl_bound[c.env] = c.max_kl;
+    }
   }
   for (const Cell& c : cells) {
     if (!ratio_bound.count(c.env)) continue;
