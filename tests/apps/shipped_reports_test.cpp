@@ -1,9 +1,12 @@
 // The committed reports of the shipped results (reference/results/<dir>/report/<study>/report.md)
 // are exactly what scripts/regenerate-reports.sh produces from the committed results: each is
-// regenerated here from its directory (import into a fresh store, report) and compared.
+// regenerated here from its directory (import into a fresh store, report) and compared, with
+// its figures' gnuplot scripts and data (.gp, .dat: the text that draws every figure).
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <set>
+#include <string>
 
 #include "../harness/harness_test_util.h"
 #include "common/data_path.h"
@@ -18,6 +21,17 @@ namespace {
 using testing::read_file;
 using testing::run_shell;
 using testing::TempDir;
+
+// The names of the .gp and .dat files in `dir` (empty if it does not exist).
+std::set<std::string> figure_texts(const fs::path& dir) {
+  std::set<std::string> names;
+  if (!fs::exists(dir)) return names;
+  for (const auto& f : fs::directory_iterator(dir)) {
+    const std::string ext = f.path().extension().string();
+    if (ext == ".gp" || ext == ".dat") names.insert(f.path().filename().string());
+  }
+  return names;
+}
 
 TEST(ShippedReports, CommittedReportsAreRegeneratedFromTheCommittedResults) {
   const fs::path root = data_path("reference/results");
@@ -40,6 +54,15 @@ TEST(ShippedReports, CommittedReportsAreRegeneratedFromTheCommittedResults) {
       ASSERT_EQ(r.status, 0) << r.out;
       EXPECT_EQ(read_file(tmp / "out/report.md"), read_file(committed.string()))
           << committed << ": regenerate with scripts/regenerate-reports.sh";
+      const fs::path figures = rep.path() / "figures";
+      const std::set<std::string> ours = figure_texts(tmp / "out/figures");
+      EXPECT_EQ(ours, figure_texts(figures)) << figures << ": regenerate";
+      for (const std::string& name : ours) {
+        if (!fs::exists(figures / name)) continue;
+        EXPECT_EQ(read_file((fs::path(tmp / "out/figures") / name).string()),
+                  read_file((figures / name).string()))
+            << figures / name << ": regenerate with scripts/regenerate-reports.sh";
+      }
       ++checked;
     }
   }
