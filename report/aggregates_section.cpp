@@ -2,6 +2,7 @@
 
 #include "report/section_vocabulary.h"
 #include "report/text_format.h"
+#include "report/vocabulary.h"
 
 namespace codelevel::report {
 
@@ -22,8 +23,9 @@ std::vector<doc::Block> aggregates_section(const StudyReport& r) {
   s.blocks.push_back(doc::Paragraph{aggregates_normalisation_text()});
   doc::List anchors{.id = "aggregate-anchors"};
   for (std::size_t t = 0; t < a.envs.size(); ++t) {
-    anchors.items.push_back({aggregate_anchor_text(a.envs[t], a.random[t], a.random_source[t],
-                                                   a.one[t], a.one_source[t])});
+    anchors.items.push_back({aggregate_anchor_text(a.envs[t], a.random[t],
+                                                   random_source_text(a.random_source[t]), a.one[t],
+                                                   one_source_text(a.one_source[t]))});
   }
   s.blocks.push_back(std::move(anchors));
   s.blocks.push_back(
@@ -40,7 +42,7 @@ std::vector<doc::Block> aggregates_section(const StudyReport& r) {
     } else {
       t.rows.push_back({{algo_display_name(g.algo)},
                         {"-"},
-                        {aggregate_not_computed_text(g.reason)},
+                        {aggregate_not_computed_text(aggregate_reason_text(g.reason))},
                         {"-"},
                         {"-"},
                         {"-"}});

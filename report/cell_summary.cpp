@@ -2,19 +2,9 @@
 
 #include <cmath>
 
-#include <fmt/format.h>
-
 #include "common/rng.h"
-#include "report/text_format.h"
 
 namespace codelevel::report {
-
-std::string cell_summary_text(const CellSummary& s) {
-  if (s.excluded) return "excluded";
-  if (!s.mean) return "missing";
-  if (!s.ci) return fmt_int(*s.mean) + fmt::format(" (n={}, no CI)", s.scores.size());
-  return fmt_mean_ci(s.ci->mean, s.ci->lo, s.ci->hi) + fmt::format(" (n={})", s.scores.size());
-}
 
 double agent_score(const AgentRun& run, stats::Score score) {
   const std::vector<double> last = results::last_episode_returns(run);

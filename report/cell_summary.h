@@ -34,10 +34,6 @@ struct CellSummary {
   std::uint64_t seed = 0;           // the cell's bootstrap seed (cell_seed)
 };
 
-// The summary as the tables print it: "mean [lo, hi] (n=N)", "mean (n=1, no CI)", "excluded" or
-// "missing".
-std::string cell_summary_text(const CellSummary& s);
-
 // An agent's score from its stored curve.
 double agent_score(const AgentRun& run, stats::Score score);
 

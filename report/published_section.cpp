@@ -7,6 +7,7 @@
 
 #include "report/section_vocabulary.h"
 #include "report/text_format.h"
+#include "report/vocabulary.h"
 
 namespace codelevel::report {
 

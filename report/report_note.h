@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "report/non_finite_metric.h"
+#include "report/study_aggregates.h"
 #include "stats/bootstrap.h"
 #include "stats/scores.h"
 
@@ -86,7 +87,7 @@ struct ExcludedCellNote {
 
 // No aggregates across tasks.
 struct NoAggregatesNote {
-  std::string reason;  // StudyAggregates::reason
+  AggregateWhy reason;  // StudyAggregates::reason
 };
 
 // The CIs use another bootstrap method than the paper's percentile one.

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "report/text_format.h"
+#include "report/vocabulary.h"
 
 namespace codelevel::report {
 
@@ -140,7 +141,7 @@ std::string improvement_text(const ImprovementPair& p) {
   return "P(" + algo_display_name(p.x) + " > " + algo_display_name(p.y) +
          "), averaged over tasks: " +
          (p.poi ? fmt_ratio_ci(p.poi->value, p.poi->lo, p.poi->hi)
-                : "not computed (" + p.reason + ")");
+                : "not computed (" + aggregate_reason_text(p.reason) + ")");
 }
 
 std::string grid_contrast_heading_text(const std::string& key,

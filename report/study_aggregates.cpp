@@ -4,12 +4,9 @@
 #include <cmath>
 #include <string>
 
-#include <fmt/format.h>
-
 #include "common/algorithm_id.h"
 #include "common/data_path.h"
 #include "common/error.h"
-#include "report/text_format.h"
 #include "stats/aggregates.h"
 #include "stats/data_file.h"
 
@@ -30,24 +27,22 @@ const CellSummary* grid_free(const std::vector<CellSummary>& s, const std::strin
 // Per task, the scores of `algo`'s agents, or the reason they cannot be aggregated.
 std::optional<stats::Strata> task_scores(const std::vector<CellSummary>& s, const std::string& algo,
                                          const std::vector<std::string>& envs,
-                                         std::string& reason) {
+                                         AggregateWhy& reason) {
   stats::Strata out;
   for (const std::string& env : envs) {
     const CellSummary* c = grid_free(s, algo, env);
+    AggregateReason why = AggregateReason::none;
     if (c == nullptr) {
-      reason = "no " + algo + "/" + env + " cell";
-      return std::nullopt;
+      why = AggregateReason::no_cell;
+    } else if (c->excluded) {
+      why = AggregateReason::excluded;
+    } else if (c->scores.empty()) {
+      why = AggregateReason::no_score;
+    } else if (c->scores.size() < kMinAgentsForCi) {
+      why = AggregateReason::few_agents;
     }
-    if (c->excluded) {
-      reason = algo + "/" + env + " is excluded (a diverged run)";
-      return std::nullopt;
-    }
-    if (c->scores.empty()) {
-      reason = algo + "/" + env + " has no agent with a score";
-      return std::nullopt;
-    }
-    if (c->scores.size() < kMinAgentsForCi) {
-      reason = fmt::format("{}/{} has fewer than 2 agents ({})", algo, env, c->scores.size());
+    if (why != AggregateReason::none) {
+      reason = {why, algo, env, c != nullptr ? c->scores.size() : 0, ""};
       return std::nullopt;
     }
     out.push_back(c->scores);
@@ -126,34 +121,32 @@ StudyAggregates build_aggregates(const std::vector<CellSummary>& summaries, cons
   for (const std::string& env : study.envs) {
     const std::optional<RandomScore> random = random_score(label, random_file, env);
     if (!random) {
-      a.reason = "no random-policy score for " + env + " in " + a.random_file;
+      a.reason = {AggregateReason::no_random_score, "", env, 0, a.random_file};
       return a;
     }
     double one = NAN;
-    std::string source;
+    OneAnchorSource source;
     const std::string ppo = algorithm_id_text(AlgorithmId::kPpo);
     if (paper && paper->results.count(ppo) && paper->results.at(ppo).count(env)) {
       one = paper->cell(ppo, env).mean;
-      source = "the paper's PPO mean";
+      source.paper = true;
     } else {
       for (const std::string& algo : study.algos) {
         const CellSummary* c = grid_free(summaries, algo, env);
         if (c && c->mean && (std::isnan(one) || *c->mean > one)) {
           one = *c->mean;
-          source = "the best algorithm mean of this study (" + algo_display_name(algo) + ")";
+          source.algo = algo;
         }
       }
     }
     if (!(one > random->mean_return)) {
-      a.reason = "no score above the random policy's to normalise " + env + " by";
+      a.reason = {AggregateReason::no_score_above_random, "", env, 0, ""};
       return a;
     }
     a.one.push_back(one);
     a.one_source.push_back(source);
     a.random.push_back(random->mean_return);
-    a.random_source.push_back(fmt::format(
-        "a uniform-random policy's mean episode return over {} episodes (seed {:.0f}, {})",
-        random->episodes, random->seed, shown_file));
+    a.random_source.push_back({random->episodes, random->seed, shown_file});
     anchors.push_back({random->mean_return, one});
   }
 
@@ -209,8 +202,8 @@ StudyAggregates build_aggregates(const std::vector<CellSummary>& summaries, cons
     const bool has_x = std::find(study.algos.begin(), study.algos.end(), x) != study.algos.end();
     const bool has_y = std::find(study.algos.begin(), study.algos.end(), y) != study.algos.end();
     if (!has_x || !has_y) continue;
-    ImprovementPair p{x, y, std::nullopt, ""};
-    std::string rx, ry;
+    ImprovementPair p{x, y, std::nullopt, {}};
+    AggregateWhy rx, ry;
     const auto sx = task_scores(summaries, x, study.envs, rx);
     const auto sy = task_scores(summaries, y, study.envs, ry);
     if (sx && sy) {

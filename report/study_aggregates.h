@@ -42,6 +42,43 @@ struct AggregateOptions {
   std::string random_scores_file;
 };
 
+// Why aggregates are absent.
+enum class AggregateReason {
+  none,                   // present
+  no_cell,                // the algorithm has no cell without grid axes on the task
+  excluded,               // its cell is excluded (a diverged run)
+  no_score,               // its cell has no agent with a score
+  few_agents,             // its cell has fewer than 2 agents with a score
+  no_random_score,        // the random-policy scores' file has no score for the task
+  no_score_above_random,  // no score above the random policy's on the task to normalise by
+};
+
+// Why aggregates are absent, with the cell or task it comes from. report/vocabulary.h words it
+// (aggregate_reason_text).
+struct AggregateWhy {
+  AggregateReason kind = AggregateReason::none;
+  std::string algo;        // cell reasons: the algorithm id
+  std::string env;         // the task
+  std::size_t agents = 0;  // few_agents: its agents with a score
+  std::string file;        // no_random_score: the random-policy scores' file read
+  // Whether no reason is recorded (the aggregates are present).
+  bool empty() const { return kind == AggregateReason::none; }
+};
+
+// Where a task's score that normalises to 1 comes from.
+struct OneAnchorSource {
+  bool paper = false;  // the paper's PPO mean on the task; else the best algorithm mean here
+  std::string algo;    // not paper: the algorithm id of that best mean
+};
+
+// Where a task's score that normalises to 0 comes from: a uniform-random policy's measured mean
+// episode return, as reference/random-policy-scores.toml stores it.
+struct RandomAnchorSource {
+  int episodes = 0;   // episodes it averages
+  double seed = 0.0;  // root seed of the run that measured it
+  std::string file;   // the file, as the report names it (relative to the data root by default)
+};
+
 // The aggregates of one algorithm over the study's tasks.
 struct AlgoAggregate {
   std::string algo;                             // algorithm id
@@ -54,7 +91,7 @@ struct AlgoAggregate {
   std::vector<double> profile_hi;  // per threshold: upper end of the bootstrap band
   int agents = 0;                  // agents over all tasks
   std::vector<int> task_agents;    // per task (StudyAggregates::envs order): agents
-  std::string reason;              // why the aggregates are absent ("" if present)
+  AggregateWhy reason;             // why the aggregates are absent (empty if present)
 };
 
 // Probability of improvement of x over y, averaged over tasks.
@@ -62,24 +99,24 @@ struct ImprovementPair {
   std::string x;                     // algorithm id of X
   std::string y;                     // algorithm id of Y
   std::optional<stats::StatCi> poi;  // P(X > Y) with its CI (absent: see reason)
-  std::string reason;                // why it is absent ("" if present)
+  AggregateWhy reason;               // why it is absent (empty if present)
 };
 
 // Every aggregate of a study.
 struct StudyAggregates {
-  std::vector<std::string> envs;           // tasks aggregated, study order
-  std::vector<double> one;                 // per task: the score that normalises to 1
-  std::vector<std::string> one_source;     // per task: where `one` comes from
-  std::vector<double> random;              // per task: the score that normalises to 0
-  std::vector<std::string> random_source;  // per task: where `random` comes from
-  std::string random_file;                 // path of the random-policy scores read
-  std::vector<double> thresholds;          // performance-profile thresholds (normalised score)
-  std::vector<AlgoAggregate> algos;        // per algorithm of the study, study order
-  std::vector<ImprovementPair> pairs;      // the paper's pairs present in the study
-  int resamples = 0;                       // replicates of the IQM/mean/median/gap/P(X>Y) CIs
-  int profile_resamples = 0;               // replicates of each profile band
-  double gamma = 1.0;                      // optimality-gap threshold, normalised-score units
-  std::string reason;                      // why there are no aggregates at all ("" otherwise)
+  std::vector<std::string> envs;                  // tasks aggregated, study order
+  std::vector<double> one;                        // per task: the score that normalises to 1
+  std::vector<OneAnchorSource> one_source;        // per task: where `one` comes from
+  std::vector<double> random;                     // per task: the score that normalises to 0
+  std::vector<RandomAnchorSource> random_source;  // per task: where `random` comes from
+  std::string random_file;                        // path of the random-policy scores read
+  std::vector<double> thresholds;      // performance-profile thresholds (normalised score)
+  std::vector<AlgoAggregate> algos;    // per algorithm of the study, study order
+  std::vector<ImprovementPair> pairs;  // the paper's pairs present in the study
+  int resamples = 0;                   // replicates of the IQM/mean/median/gap/P(X>Y) CIs
+  int profile_resamples = 0;           // replicates of each profile band
+  double gamma = 1.0;                  // optimality-gap threshold, normalised-score units
+  AggregateWhy reason;                 // why there are no aggregates at all (else empty)
 };
 
 // The aggregates of `summaries` (of `study`); every bootstrap uses `params` (confidence, method)

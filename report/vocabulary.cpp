@@ -115,7 +115,7 @@ std::string text(const ExcludedCellNote& n) {
 }
 
 std::string text(const NoAggregatesNote& n) {
-  return "No aggregates across tasks: " + n.reason + ".";
+  return "No aggregates across tasks: " + aggregate_reason_text(n.reason) + ".";
 }
 
 std::string text(const CiMethodNote& n) {
@@ -982,6 +982,45 @@ std::string cell_exclusion_text(const CellExclusion& e) {
                                non_finite_metric_text(r.metric)));
   }
   return joined(runs, "; ");
+}
+
+std::string aggregate_reason_text(const AggregateWhy& w) {
+  const std::string cell = w.algo + "/" + w.env;
+  switch (w.kind) {
+    case AggregateReason::none:
+      return "";
+    case AggregateReason::no_cell:
+      return "no " + cell + " cell";
+    case AggregateReason::excluded:
+      return cell + " is excluded (a diverged run)";
+    case AggregateReason::no_score:
+      return cell + " has no agent with a score";
+    case AggregateReason::few_agents:
+      return fmt::format("{} has fewer than 2 agents ({})", cell, w.agents);
+    case AggregateReason::no_random_score:
+      return "no random-policy score for " + w.env + " in " + w.file;
+    case AggregateReason::no_score_above_random:
+      return "no score above the random policy's to normalise " + w.env + " by";
+  }
+  return "";
+}
+
+std::string one_source_text(const OneAnchorSource& s) {
+  if (s.paper) return "the paper's PPO mean";
+  return "the best algorithm mean of this study (" + algo_display_name(s.algo) + ")";
+}
+
+std::string random_source_text(const RandomAnchorSource& s) {
+  return fmt::format(
+      "a uniform-random policy's mean episode return over {} episodes (seed {:.0f}, {})",
+      s.episodes, s.seed, s.file);
+}
+
+std::string cell_summary_text(const CellSummary& s) {
+  if (s.excluded) return "excluded";
+  if (!s.mean) return "missing";
+  if (!s.ci) return fmt_int(*s.mean) + fmt::format(" (n={}, no CI)", s.scores.size());
+  return fmt_mean_ci(s.ci->mean, s.ci->lo, s.ci->hi) + fmt::format(" (n={})", s.scores.size());
 }
 
 }  // namespace codelevel::report

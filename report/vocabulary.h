@@ -172,4 +172,20 @@ std::string non_finite_metric_text(const NonFiniteMetric& metric);
 // Why a cell is left out: "run <id> (replicate 2) has <non_finite_metric_text>; run ...".
 std::string cell_exclusion_text(const CellExclusion& exclusion);
 
+// Why aggregates are absent: "ppo/Hopper-v2 has fewer than 2 agents (1)", "no random-policy
+// score for Hopper-v2 in <file>" ("" for none).
+std::string aggregate_reason_text(const AggregateWhy& why);
+
+// Where a task's normalising score comes from: "the paper's PPO mean", or "the best algorithm
+// mean of this study (TRPO+)".
+std::string one_source_text(const OneAnchorSource& source);
+
+// Where a task's random score comes from: "a uniform-random policy's mean episode return over 100
+// episodes (seed 0, reference/random-policy-scores.toml)".
+std::string random_source_text(const RandomAnchorSource& source);
+
+// The summary as the tables print it: "mean [lo, hi] (n=N)", "mean (n=1, no CI)", "excluded" or
+// "missing".
+std::string cell_summary_text(const CellSummary& s);
+
 }  // namespace codelevel::report

@@ -44,8 +44,9 @@ TEST(SectionVocabulary, ImprovementNamesBothAlgorithms) {
   ImprovementPair p{.x = "ppo", .y = "trpo", .poi = stats::StatCi{0.6, 0.5, 0.75}};
   EXPECT_EQ(improvement_text(p), "P(PPO > TRPO), averaged over tasks: 0.60 [0.50, 0.75]");
   p.poi.reset();
-  p.reason = "no pair";
-  EXPECT_EQ(improvement_text(p), "P(PPO > TRPO), averaged over tasks: not computed (no pair)");
+  p.reason = {AggregateReason::no_cell, "trpo", "Ant-v2", 0, ""};
+  EXPECT_EQ(improvement_text(p),
+            "P(PPO > TRPO), averaged over tasks: not computed (no trpo/Ant-v2 cell)");
 }
 
 TEST(SectionVocabulary, GridContrastHeadingFallsBackToTheOtherLevel) {

@@ -4,6 +4,7 @@
 // equally (also with unequal agents per task), the optimality gap, the resample counts, the
 // probability of improvement, the performance profile, and the errors of the random-score file.
 #include "report/study_aggregates.h"
+#include "report/vocabulary.h"
 
 #include <cmath>
 
@@ -74,8 +75,9 @@ TEST(StudyAggregates, NormalisedByTheStoredRandomScoreAndThePapersPpoMean) {
   ASSERT_EQ(a.random.size(), 2u);
   EXPECT_EQ(a.random[0], rw);
   EXPECT_EQ(a.random[1], rh);
-  EXPECT_NE(a.random_source[0].find(kRandomPolicyScoresFile), std::string::npos);
-  EXPECT_NE(a.random_source[0].find("100 episodes"), std::string::npos) << a.random_source[0];
+  EXPECT_EQ(a.random_source[0].file, kRandomPolicyScoresFile);
+  EXPECT_NE(random_source_text(a.random_source[0]).find("100 episodes"), std::string::npos)
+      << random_source_text(a.random_source[0]);
   // PPO agents sit symmetrically around the paper's PPO means: normalised 1 + o / (one -
   // random), so IQM, mean and median are 1; the optimality gap averages the tasks' mean
   // shortfalls (60 + 20) / 4 / (one - random).
@@ -149,11 +151,11 @@ TEST(StudyAggregates, UnequalAgentsWeighTasksEqually) {
   }
   const StudyAggregates a =
       build_aggregates(s, b->results.study, b->report.paper, stats::BootstrapParams{}, o);
-  ASSERT_TRUE(a.reason.empty()) << a.reason;
+  ASSERT_TRUE(a.reason.empty()) << aggregate_reason_text(a.reason);
   EXPECT_EQ(a.random, (std::vector<double>{292.0, 13.0}));
-  EXPECT_NE(a.random_source[1].find("10 episodes (seed 3, " + o.random_scores_file + ")"),
-            std::string::npos)
-      << a.random_source[1];
+  EXPECT_EQ(random_source_text(a.random_source[1]),
+            "a uniform-random policy's mean episode return over 10 episodes (seed 3, " +
+                o.random_scores_file + ")");
   const AlgoAggregate& trpo = algo(a, "trpo");
   EXPECT_EQ(trpo.task_agents, (std::vector<int>{2, 4}));
   // Normalised: Walker2d-v2 (s - 292) / 3000 = {2639, 2679} / 3000 = {0.8797, 0.8930}; Hopper-v2
@@ -176,6 +178,44 @@ TEST(StudyAggregates, UnequalAgentsWeighTasksEqually) {
   EXPECT_EQ(trpo.profile[39], 0.5);
 }
 
+TEST(StudyAggregates, AnAlgorithmWithoutEnoughAgentsHasATypedReason) {
+  auto b = build();
+  AggregateOptions o;
+  o.resamples = 10;
+  o.profile_resamples = 10;
+  o.random_scores_file = round_random_file(b->dir);
+  // TRPO keeps 1 of its 4 Hopper-v2 agents: no aggregates for it, and no P(TRPO+ > TRPO).
+  std::vector<CellSummary> s = b->report.summaries;
+  for (CellSummary& c : s) {
+    if (c.cell->key.algo == "trpo" && c.cell->key.env == "Hopper-v2") {
+      c.scores.resize(1);
+      c.score_runs.resize(1);
+    }
+  }
+  const StudyAggregates a =
+      build_aggregates(s, b->results.study, b->report.paper, stats::BootstrapParams{}, o);
+  const AlgoAggregate& trpo = algo(a, "trpo");
+  EXPECT_FALSE(trpo.iqm);
+  EXPECT_EQ(trpo.reason.kind, AggregateReason::few_agents);
+  EXPECT_EQ(trpo.reason.agents, 1u);
+  EXPECT_EQ(aggregate_reason_text(trpo.reason), "trpo/Hopper-v2 has fewer than 2 agents (1)");
+  EXPECT_TRUE(algo(a, "ppo").reason.empty());
+  for (const ImprovementPair& p : a.pairs) {
+    if (p.y == "trpo") EXPECT_EQ(p.reason.kind, AggregateReason::few_agents);
+  }
+  // The anchors: the paper's PPO mean (this study has the paper's table).
+  ASSERT_FALSE(a.one_source.empty());
+  EXPECT_TRUE(a.one_source[0].paper);
+  EXPECT_EQ(one_source_text(a.one_source[0]), "the paper's PPO mean");
+  EXPECT_EQ(one_source_text({false, "trpo-plus"}), "the best algorithm mean of this study (TRPO+)");
+  EXPECT_EQ(aggregate_reason_text({AggregateReason::no_cell, "ppo", "Ant-v2", 0, ""}),
+            "no ppo/Ant-v2 cell");
+  EXPECT_EQ(aggregate_reason_text({AggregateReason::excluded, "ppo", "Ant-v2", 0, ""}),
+            "ppo/Ant-v2 is excluded (a diverged run)");
+  EXPECT_EQ(aggregate_reason_text({AggregateReason::no_score, "ppo", "Ant-v2", 0, ""}),
+            "ppo/Ant-v2 has no agent with a score");
+}
+
 TEST(StudyAggregates, RandomScoreFileErrors) {
   auto b = build();
   const auto with_file = [&](const std::string& text) {
@@ -192,13 +232,18 @@ TEST(StudyAggregates, RandomScoreFileErrors) {
   const StudyAggregates a =
       with_file("[env.\"Walker2d-v2\"]\nmean_return = 1.0\nepisodes = 10\nseed = 0\n");
   EXPECT_TRUE(a.algos.empty());
-  EXPECT_NE(a.reason.find("no random-policy score for Hopper-v2"), std::string::npos) << a.reason;
+  EXPECT_EQ(a.reason.kind, AggregateReason::no_random_score);
+  EXPECT_EQ(a.reason.env, "Hopper-v2");
+  EXPECT_EQ(aggregate_reason_text(a.reason),
+            "no random-policy score for Hopper-v2 in " + b->dir + "/bad-random.toml");
   // A random score at or above the reference: no aggregates.
   const StudyAggregates high = with_file(
       "[env.\"Walker2d-v2\"]\nmean_return = 3292\nepisodes = 1\nseed = 0\n"
       "[env.\"Hopper-v2\"]\nmean_return = 1\nepisodes = 1\nseed = 0\n");
   EXPECT_TRUE(high.algos.empty());
-  EXPECT_NE(high.reason.find("Walker2d-v2"), std::string::npos) << high.reason;
+  EXPECT_EQ(high.reason.kind, AggregateReason::no_score_above_random);
+  EXPECT_EQ(aggregate_reason_text(high.reason),
+            "no score above the random policy's to normalise Walker2d-v2 by");
   // Malformed entries and files are input errors naming the file and key.
   try {
     with_file("[env.\"Walker2d-v2\"]\nmean_return = \"x\"\nepisodes = 10\nseed = 0\n");
