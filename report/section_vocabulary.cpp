@@ -516,4 +516,180 @@ std::string missing_metric_text() { return "missing"; }
 
 std::string baselines_row_text() { return "PPO (baselines, paper only)"; }
 
+namespace {
+
+// Why Stouffer's combination is evidence of the cells together.
+constexpr const char* kStoufferWhy =
+    " (evidence of the cells together, which one strong cell can carry, not of each).";
+
+}  // namespace
+
+std::string hypotheses_lead_text() {
+  return "Each hypothesis is a pattern noticed in earlier agents. It was registered in the study "
+         "file before the agents that test it were trained (each says when), and is tested on "
+         "those held-out agents only.";
+}
+
+std::string hypotheses_per_cell_text(double paper_confidence) {
+  return fmt::format(
+      "Per cell: the held-out agents' mean against the paper's mean, with a one-sided Welch test "
+      "(the paper's standard error from its {:g}% CI and stated agent count).",
+      paper_confidence * 100.0);
+}
+
+std::string hypotheses_intersection_union_text() {
+  return "Per hypothesis of several cells: its statement holds only if it holds in each cell, so "
+         "its p is the largest of its cells' p (an intersection-union test).";
+}
+
+std::string hypotheses_stouffer_exception_text() {
+  return std::string(
+             "For one whose registration declared it: Stouffer's combination of its cells' p "
+             "instead") +
+         kStoufferWhy;
+}
+
+std::string hypotheses_stouffer_text() {
+  return std::string(
+             "Per hypothesis of several cells, as its registration declared: Stouffer's "
+             "combination of its cells' p") +
+         kStoufferWhy;
+}
+
+std::string hypotheses_difference_text() {
+  return "Per hypothesis about the difference of two cells: the one-sided Welch test of that "
+         "difference in the held-out agents against the paper's difference of the same cells. Each "
+         "cell's p is then in the direction it moves the difference.";
+}
+
+std::string hypotheses_level_text(std::optional<double> level) {
+  return level ? fmt::format("level {:g}", *level) : std::string("each at its registered level");
+}
+
+std::string hypotheses_single_text(const std::string& level) {
+  return fmt::format("The study registers one hypothesis ({}).", level);
+}
+
+std::string hypotheses_family_text() {
+  return "A study's hypotheses are one family, Holm-adjusted together (valid whatever their "
+         "dependence, such as shared held-out agents).";
+}
+
+std::string hypotheses_family_exception_text() {
+  return "The exception is a hypothesis that declares a family of its own with a registered_at "
+         "before the store's start of every held-out agent of it and of the hypotheses registered "
+         "before it.";
+}
+
+std::string hypotheses_not_honoured_text() {
+  return "A declaration that fails this is not honoured, and says why.";
+}
+
+std::string hypotheses_families_text(std::size_t hypotheses, std::size_t families,
+                                     const std::string& level) {
+  return families == 1
+             ? fmt::format("Here the {} registered hypotheses are one family (Holm, {}).",
+                           hypotheses, level)
+             : fmt::format(
+                   "Here the {} registered hypotheses form {} families, each Holm-adjusted "
+                   "on its own ({}).",
+                   hypotheses, families, level);
+}
+
+std::string hypotheses_level_rule_text() {
+  return "Each level is the one its registration states (0.05 where it states none), whatever the "
+         "report's --confidence.";
+}
+
+std::string hypotheses_cells_shown_text() {
+  return "Each cell shows the agents that suggested the pattern, the held-out agents and any later "
+         "agents (mean, n, and relative difference to the paper). Only the held-out agents enter "
+         "the test.";
+}
+
+std::string replicates_text(int from, int to) {
+  return from + 1 == to ? fmt::format("agent {}", from) : fmt::format("agents {}-{}", from, to - 1);
+}
+
+std::string hypothesis_tested_text(const std::string& contrast, bool above, stats::Score score,
+                                   int held_out_from, int held_out_agents) {
+  const std::string what =
+      !contrast.empty()
+          ? fmt::format("our {} {} the paper's difference", contrast, above ? "above" : "below")
+          : fmt::format("ours {} the paper's mean", above ? "above" : "below");
+  return fmt::format("Tested: {}, score {}, on the held-out {} of each cell.", what,
+                     stats::score_name(score),
+                     replicates_text(held_out_from, held_out_from + held_out_agents));
+}
+
+std::string hypothesis_registered_text(const std::string& registered) {
+  return fmt::format("Registered {}.", registered);
+}
+
+std::string hypothesis_family_text(const std::string& family) {
+  return fmt::format("Family {}.", family);
+}
+
+std::string hypothesis_family_not_honoured_text(const std::string& family) {
+  return fmt::format("Declared family {}, not honoured.", family);
+}
+
+std::vector<std::string> hypothesis_columns_text(double alpha) {
+  return {"Cell",
+          "paper",
+          "agents that suggested it",
+          "held-out agents (the test)",
+          fmt::format("difference [{:g}% CI]", (1.0 - alpha) * 100.0),
+          "one-sided p",
+          "later agents"};
+}
+
+std::string hypothesis_contrast_row_text(const std::string& label) { return label + " (the test)"; }
+
+std::string contrast_group_text(const std::string& value, int n_a, int n_b,
+                                const std::string& relative) {
+  return fmt::format("{} (n={} and {}), {}", value, n_a, n_b, relative);
+}
+
+std::string hypothesis_holm_text(double adjusted_p, int family, bool confirmed, double alpha) {
+  return fmt::format(": Holm-adjusted p = {:.2g} ({}{} {:g}).", adjusted_p,
+                     family > 1 ? fmt::format("family of {}, ", family) : std::string(),
+                     confirmed ? "<" : ">=", alpha);
+}
+
+std::string hypothesis_evidence_text(const std::optional<std::string>& contrast,
+                                     const HypothesisEvidence& e) {
+  if (contrast) {
+    return fmt::format("One-sided Welch t-test of {} against the paper's, p = {:.2g}.", *contrast,
+                       e.p);
+  }
+  if (e.k == 1) return fmt::format("One-sided p = {:.2g}.", e.p);
+  if (e.combine == CellCombination::stouffer) {
+    return fmt::format(
+        "Stouffer Z = {:.2f} over {} cells, combined one-sided p = {:.2g} (as registered: the "
+        "cells together, not each).",
+        e.stouffer_z, e.k, e.p);
+  }
+  return fmt::format(
+      "Every one of {} cells, intersection-union p = {:.2g} (the largest cell's one-sided p).", e.k,
+      e.p);
+}
+
+std::string hypothesis_pattern_text(bool contrast, std::optional<double> suggested,
+                                    std::optional<double> held_out) {
+  std::string pattern;
+  if (suggested) {
+    pattern = fmt::format("{} among the agents that suggested it", fmt_percent(*suggested));
+  }
+  if (held_out) {
+    pattern += fmt::format("{}{} among the held-out agents", pattern.empty() ? "" : ", ",
+                           fmt_percent(*held_out));
+  }
+  if (pattern.empty()) return "";
+  return fmt::format(
+      "{}: {}.",
+      contrast ? "The difference relative to the paper's" : "Mean relative difference to the paper",
+      pattern);
+}
+
 }  // namespace codelevel::report

@@ -327,4 +327,94 @@ std::string missing_metric_text();
 // The row of the paper's baselines PPO: "PPO (baselines, paper only)".
 std::string baselines_row_text();
 
+// --- Registered hypotheses ---
+
+// What a registered hypothesis is, the paragraph above the list of how they are tested.
+std::string hypotheses_lead_text();
+
+// How a cell is tested (`paper_confidence` the level of the paper's CIs, in (0, 1)).
+std::string hypotheses_per_cell_text(double paper_confidence);
+
+// How a hypothesis of several cells is tested by default (intersection-union).
+std::string hypotheses_intersection_union_text();
+
+// The nested exception: a hypothesis registered with Stouffer's combination.
+std::string hypotheses_stouffer_exception_text();
+
+// How a hypothesis of several cells is tested when every such one declares Stouffer's.
+std::string hypotheses_stouffer_text();
+
+// How a hypothesis about the difference of two cells is tested.
+std::string hypotheses_difference_text();
+
+// The level of the study's hypotheses: "level 0.05" for one level, "each at its registered
+// level" for several (`level` none).
+std::string hypotheses_level_text(std::optional<double> level);
+
+// The one-hypothesis family line: "The study registers one hypothesis (level 0.05).".
+std::string hypotheses_single_text(const std::string& level);
+
+// That a study's hypotheses are one Holm family.
+std::string hypotheses_family_text();
+
+// The exception to one family: a declared family of its own, registered in time.
+std::string hypotheses_family_exception_text();
+
+// That a declaration failing the exception is not honoured.
+std::string hypotheses_not_honoured_text();
+
+// The study's families: "Here the 4 registered hypotheses are one family (Holm, level 0.05)." or
+// "... form 2 families, each Holm-adjusted on its own (...)".
+std::string hypotheses_families_text(std::size_t hypotheses, std::size_t families,
+                                     const std::string& level);
+
+// That each level is the registered one.
+std::string hypotheses_level_rule_text();
+
+// What each cell shows and which agents enter the test.
+std::string hypotheses_cells_shown_text();
+
+// The held-out replicates [from, to): "agent 4" or "agents 4-7".
+std::string replicates_text(int from, int to);
+
+// What a hypothesis tests: "Tested: ours above the paper's mean, score final5, on the held-out
+// agents 4-7 of each cell." (`contrast` the difference's label, "" for a cells test).
+std::string hypothesis_tested_text(const std::string& contrast, bool above, stats::Score score,
+                                   int held_out_from, int held_out_agents);
+
+// "Registered <when>.".
+std::string hypothesis_registered_text(const std::string& registered);
+
+// "Family <name>.".
+std::string hypothesis_family_text(const std::string& family);
+
+// "Declared family <name>, not honoured.".
+std::string hypothesis_family_not_honoured_text(const std::string& family);
+
+// A hypothesis table's columns, its CI at 1 - `alpha`.
+std::vector<std::string> hypothesis_columns_text(double alpha);
+
+// The contrast's row label: "<label> (the test)".
+std::string hypothesis_contrast_row_text(const std::string& label);
+
+// A contrast's group cell: "+120 (n=4 and 4), +3.0%" from the texts of its value and relative
+// difference.
+std::string contrast_group_text(const std::string& value, int n_a, int n_b,
+                                const std::string& relative);
+
+// The Holm line after the status: ": Holm-adjusted p = 0.56 (family of 4, >= 0.05)."
+// (`family` hypotheses in the family).
+std::string hypothesis_holm_text(double adjusted_p, int family, bool confirmed, double alpha);
+
+// The test's evidence: Welch of the contrast `contrast` (none: a cells test), one cell's p,
+// Stouffer's Z or the intersection-union p.
+std::string hypothesis_evidence_text(const std::optional<std::string>& contrast,
+                                     const HypothesisEvidence& evidence);
+
+// The pattern's relative differences to the paper (fractions), "" if neither: "The difference
+// relative to the paper's: +5.0% among the agents that suggested it, +1.0% among the held-out
+// agents." (`contrast` true), "Mean relative difference to the paper: ..." otherwise.
+std::string hypothesis_pattern_text(bool contrast, std::optional<double> suggested,
+                                    std::optional<double> held_out);
+
 }  // namespace codelevel::report

@@ -56,6 +56,28 @@ TEST(SectionVocabulary, GridContrastHeadingFallsBackToTheOtherLevel) {
             "lr = the other level against lr=0.0003");
 }
 
+TEST(SectionVocabulary, HypothesisWordsForTypedInputs) {
+  EXPECT_EQ(replicates_text(4, 5), "agent 4");
+  EXPECT_EQ(replicates_text(4, 8), "agents 4-7");
+  EXPECT_EQ(hypothesis_tested_text("", true, stats::Score::final5, 4, 4),
+            "Tested: ours above the paper's mean, score final5, on the held-out agents 4-7 of each "
+            "cell.");
+  EXPECT_EQ(hypothesis_holm_text(0.5612, 4, false, 0.05),
+            ": Holm-adjusted p = 0.56 (family of 4, >= 0.05).");
+  EXPECT_EQ(hypothesis_holm_text(0.01, 1, true, 0.05), ": Holm-adjusted p = 0.01 (< 0.05).");
+  const HypothesisEvidence stouffer{
+      .p = 0.012, .k = 3, .combine = CellCombination::stouffer, .stouffer_z = 2.2577};
+  EXPECT_EQ(hypothesis_evidence_text(std::nullopt, stouffer),
+            "Stouffer Z = 2.26 over 3 cells, combined one-sided p = 0.012 (as registered: the "
+            "cells together, not each).");
+  EXPECT_EQ(hypothesis_pattern_text(false, 0.05, std::nullopt),
+            "Mean relative difference to the paper: +5.0% among the agents that suggested it.");
+  EXPECT_EQ(hypothesis_pattern_text(true, std::nullopt, std::nullopt), "");
+  EXPECT_EQ(hypotheses_families_text(4, 2, hypotheses_level_text(std::nullopt)),
+            "Here the 4 registered hypotheses form 2 families, each Holm-adjusted on its own (each "
+            "at its registered level).");
+}
+
 TEST(SectionVocabulary, ScoreDefinitionsCountEachDefinition) {
   EXPECT_EQ(score_definition_line(stats::Score::max),
             "max: the best iteration's mean episode return");
