@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "report/ablation_claims_section.h"
+#include "report/ablation_factorial_section.h"
 #include "report/aggregates_section.h"
 #include "report/attribution_section.h"
 #include "report/cell_status_section.h"
@@ -50,6 +51,9 @@ const std::vector<SectionBuilder>& registry() {
       of(trust_region_section),
       [](const StudyReport& r, const FigureSet*) {
         return ablation_claims_section(r.ablation_claims);
+      },
+      [](const StudyReport& r, const FigureSet*) {
+        return ablation_factorial_section(r.ablation_factorials);
       },
       [](const StudyReport& r, const FigureSet*) {
         if (!r.declaration.contrast) return std::vector<doc::Block>{};

@@ -1,6 +1,7 @@
 #include "report/section_vocabulary.h"
 
 #include <cmath>
+#include <map>
 #include <sstream>
 
 #include <fmt/format.h>
@@ -424,13 +425,13 @@ std::string ablation_factorial_intro_text(double confidence, double coverage_low
                                           double coverage_high) {
   return fmt::format(
       "Exploratory: nothing here was registered, and it decides no claim. Per task, each "
-      "combination's best-lr mean weighs the same. A main effect is the mean with the "
-      "optimization on minus the mean with it off. Each later column gives that effect within "
-      "one level of another optimization, then within its other level. An interaction is the "
-      "first of these two minus the second. Intervals are fixed-effects t at {:g}%, unadjusted "
-      "for the many comparisons. Their standard error pools the within-cell sd over every cell "
-      "of the task. In simulation from the shipped cells they covered {:.2f}-{:.2f} (nominal "
-      "{:.2f}).",
+      "combination's best-lr mean weighs the same, unlike the claims' agent-weighted effects. "
+      "A main effect is the mean with the optimization on minus the mean with it off. Each "
+      "later column gives that effect within one level of another optimization, then within its "
+      "other level. An interaction is the first of these two minus the second. Intervals are "
+      "fixed-effects t at {:g}%, unadjusted for the many comparisons. Their standard error "
+      "pools the within-cell sd over every cell of the task. In simulation from the shipped "
+      "cells they covered {:g}-{:g} (nominal {:g}).",
       100.0 * confidence, coverage_low, coverage_high, confidence);
 }
 
@@ -691,5 +692,276 @@ std::string hypothesis_pattern_text(bool contrast, std::optional<double> suggest
       contrast ? "The difference relative to the paper's" : "Mean relative difference to the paper",
       pattern);
 }
+
+std::string factor_levels_text(const std::string& key, int paper_number, std::string_view meaning) {
+  static const std::map<std::string, std::string> kLevels = {
+      {"clip_eps",
+       "{meaning}: off = no clipping (1e32, PPO-NoClip's value, but at PPO's learning rates and "
+       "settings, not PPO-NoClip's grid-searched ones), on = PPO's 0.2"},
+      {"value_clipping", "{n}. {meaning}: off as PPO-M, on as PPO's base config"},
+      {"reward_scaling", "{n}. {meaning}: none (PPO-M) or by the running return's std (PPO)"},
+      {"initialization", "{n}. xavier (PPO-M) or orthogonal with layer scaling (PPO)"},
+      {"lr_annealing", "{n}. {meaning}: off (PPO-M), on (PPO)"},
+      {"reward_clipping",
+       "{n}. {meaning}: off (PPO-M), on (PPO); acts only with reward scaling, and then only on a "
+       "scaled reward beyond the bound"},
+      {"observation_normalization", "{n}. {meaning}: off (neither PPO nor PPO-M), on (both)"},
+      {"observation_clipping",
+       "{n}. {meaning}: off (PPO-M), on (PPO); acts only with normalization on"},
+      {"activation", "{n}. ReLU (neither PPO nor PPO-M) or tanh (both)"},
+      {"gradient_clipping", "{n}. {meaning}: off (PPO and PPO-M), on at baselines' 0.5"},
+  };
+  const auto it = kLevels.find(key);
+  if (it == kLevels.end()) return "";
+  return fmt::format(fmt::runtime(it->second), fmt::arg("n", paper_number),
+                     fmt::arg("meaning", meaning));
+}
+
+std::string effect_verdict_text(bool distinguishable, bool simultaneous) {
+  if (simultaneous) return "yes (also simultaneously)";
+  return distinguishable ? "yes" : "no";
+}
+
+std::string effects_method_text(const stats::FactorialEffects& fx, const std::string& lead,
+                                const std::string& standard_error, const std::string& margin,
+                                const std::string& simultaneous_margin) {
+  const double level = fx.confidence * 100.0;
+  std::string how;
+  switch (fx.method) {
+    case stats::EffectErrorMethod::replicates:
+      how = fmt::format(
+          "{}{:g}% CIs from the agents' variance within each design point ({} to {} agents per "
+          "point; pooled, {:g} df).",
+          lead, level, fx.replicates_min, fx.replicates_max, fx.df);
+      break;
+    case stats::EffectErrorMethod::higher_order_contrasts:
+      how = fmt::format(
+          "{}{:g}% CIs from the {} contrasts that hold only interactions of three or more "
+          "factors. There is one agent per point, so no replicate variance. The contrasts are "
+          "pooled as error with {:g} df, which assumes those interactions are negligible.",
+          lead, level, fx.error_contrasts, fx.df);
+      break;
+    case stats::EffectErrorMethod::lenth_pse:
+      how = fmt::format(
+          "{}{:g}% CIs from Lenth's pseudo standard error of all {} contrasts. There is one agent "
+          "per point and too few pure higher-order contrasts to pool. The CIs use t with {:.3g} "
+          "df; Lenth's error is robust to a few active effects.",
+          lead, level, fx.error_contrasts, fx.df);
+      break;
+  }
+  return how + fmt::format(
+                   " Standard error {} per effect, CI half-width (margin) {}. The simultaneous "
+                   "margin over all {} effects (Sidak) is {}.",
+                   standard_error, margin, fx.effects.size(), simultaneous_margin);
+}
+
+std::string lenth_check_text(std::size_t contrasts, const std::string& lenth, double ratio) {
+  return fmt::format(
+      "As a check of that assumption, Lenth's pseudo standard error of all {} contrasts is {} "
+      "({:.2f} times the pooled one). Lenth's error does not make the assumption. A ratio well "
+      "below 1 would mean that some higher-order interactions are active and inflate the pooled "
+      "error, so that the CIs are conservative.",
+      contrasts, lenth, ratio);
+}
+
+std::vector<std::string> factors_columns_text() {
+  return {"letter", "factor", "low (-)", "high (+)", "meaning"};
+}
+
+std::vector<std::string> main_effects_columns_text() {
+  return {"rank", "factor", "low -> high", "main effect [95% CI]", "distinguishable"};
+}
+
+std::vector<std::string> effects_columns_text() {
+  return {"rank",           "effect", "letters", "estimate [95% CI]", "distinguishable",
+          "aliases (up to 2FI)"};
+}
+
+std::vector<std::string> interaction_means_columns_text() {
+  return {"effect",          "estimate [95% CI]", "points",   "both low", "second high only",
+          "first high only", "both high"};
+}
+
+std::vector<std::string> clip_halves_columns_text(const std::string& on, const std::string& off,
+                                                  const std::string& clip_key) {
+  return {"rank",
+          "factor",
+          on + ": main effect [95% CI]",
+          "distinguishable",
+          off + ": main effect [95% CI]",
+          "distinguishable",
+          clip_key + " × factor, full design [95% CI]"};
+}
+
+std::string matrix_run_column_text() { return "run"; }
+
+std::string ratio_clip_mark_text() { return " (PPO's ratio clip)"; }
+
+std::string clip_effect_text(const std::string& low, const std::string& high,
+                             const std::string& estimate, const std::string& lo,
+                             const std::string& hi, bool distinguishable, int rank,
+                             std::size_t factors, const std::string& larger) {
+  return fmt::format(
+      "PPO's ratio clip (clip_eps {} -> {}) has main effect {} [{}, {}] ({}); it ranks {} of {} "
+      "main effects by magnitude.{}",
+      low, high, estimate, lo, hi,
+      distinguishable ? "distinguishable from zero" : "not distinguishable from zero", rank,
+      factors, larger.empty() ? "" : " Optimizations with a larger one: " + larger + ".");
+}
+
+std::string simultaneous_lead_text(std::size_t effects, double confidence) {
+  return fmt::format("Beyond the simultaneous margin (all {} CIs together at {:g}%):", effects,
+                     confidence * 100.0);
+}
+
+std::string not_simultaneous_lead_text() { return "Not beyond the simultaneous margin:"; }
+
+std::string none_suffix_text() { return " none."; }
+
+std::string no_effect_distinguishable_text(std::size_t effects) {
+  return fmt::format("No effect is distinguishable from zero: every one of the {} CIs contains 0.",
+                     effects);
+}
+
+std::string distinguishable_lead_text() { return "Distinguishable from zero (CI excludes 0):"; }
+
+std::string chance_distinguishable_text(double confidence, std::size_t effects) {
+  return fmt::format(
+      "At {:g}% per CI, about {:.1f} of {} null effects would be distinguishable by chance.",
+      confidence * 100.0, (1.0 - confidence) * static_cast<double>(effects), effects);
+}
+
+std::string design_summary_text(int factors, int added, int runs, const std::string& resolution,
+                                bool from_table, const std::string& generators, char last_base) {
+  return fmt::format(
+      "Design: 2^({}-{}) two-level fractional factorial, {} runs (design points), resolution {}{}; "
+      "generators {}; base factors A..{} in standard order.",
+      factors, added, runs, resolution, from_table ? " (minimum aberration, built-in table)" : "",
+      generators.empty() ? "none (full factorial)" : generators, last_base);
+}
+
+std::string defining_relation_text(const std::string& words, const std::string& pattern) {
+  return " Defining relation: " + words + " (word-length pattern " + pattern + ").";
+}
+
+std::string no_aliases_text() {
+  return "Aliases up to two-factor interactions: none. Every main effect and two-factor "
+         "interaction has a column of its own, aliased only with interactions of three or more "
+         "factors.";
+}
+
+std::string aliases_lead_text() {
+  return "Aliases up to two-factor interactions (each chain is one estimate; longer interactions "
+         "omitted):";
+}
+
+std::string aliases_rest_text() {
+  return "Main effects not listed are aliased only with interactions of three or more factors.";
+}
+
+std::string failed_points_text(std::size_t failed) {
+  return fmt::format(
+      "{} of them will not score by resuming the sweep, since no agent of theirs is left to train "
+      "(a rerun with the same seeds fails the same way):",
+      failed);
+}
+
+std::string second_agent_text() {
+  return "A second agent per point (--agents 2) lets such a point score from its other agent, or "
+         "the design must be read without it.";
+}
+
+std::string more_items_text(std::size_t more) { return fmt::format("and {} more", more); }
+
+std::string effects_not_computed_text(int missing, int runs) {
+  return fmt::format(
+      "Effects not computed: {} of {} design points have no score yet (the design needs all of "
+      "them):",
+      missing, runs);
+}
+
+std::string finished_without_episode_text(int agents) {
+  return fmt::format("{} finished without an episode", agents);
+}
+
+std::string clip_halves_design_text(int runs, const std::string& on, int factors, int added,
+                                    const std::string& resolution, const std::string& off,
+                                    const std::string& words) {
+  return fmt::format(
+      "Within each level of PPO's ratio clip: the {} design points at {} form a 2^({}-{}) "
+      "fractional factorial of resolution {} over the other {} factors. So do the {} at {}. {}",
+      runs, on, factors, added, resolution, factors, runs, off,
+      words == "I" ? "Each is a full factorial."
+                   : "Their defining relation, in the letters above: " + words + ".");
+}
+
+std::string clip_halves_reading_text(bool clear) {
+  return fmt::format(
+      "Each main effect below is the mean score of one half's points at the factor's high level "
+      "minus the mean at its low level. Its CI comes from that half's points alone, so a "
+      "different spread of scores with and without the clip does not blur it. {} The two columns "
+      "differ by twice the clip × factor interaction of the full design (last column).",
+      clear ? "At this resolution each is aliased only with interactions of three or more factors."
+            : "At this resolution main effects are aliased with two-factor interactions, so read "
+              "each as the sum of its alias chain.");
+}
+
+std::string clip_half_lead_text(const std::string& level) {
+  return "With " + level + ", the factors whose main effect is distinguishable from zero, by "
+                           "|effect|:";
+}
+
+std::string clip_half_none_text() { return " none (every CI contains 0)."; }
+
+std::string interaction_points_text(int points, int per_cell, const std::string& where) {
+  return fmt::format("{} ({} per cell){}", points, per_cell, where);
+}
+
+std::string interaction_means_text(const std::string& clip_key, const std::string& clip_high) {
+  std::string s =
+      "The table reads each two-factor interaction distinguishable from zero as mean scores. "
+      "Each is the mean score of the design points at one combination of its two factors' "
+      "levels. The two factors are first and second in the letters' order; each point's score is "
+      "the mean over its agents. An interaction is half the difference between the second "
+      "factor's effect with the first high and with it low.";
+  if (!clip_key.empty()) {
+    s += fmt::format(
+        " For a pair without {0}, a second row gives the same means over the points with {0} = "
+        "{1} only (PPO's clip on).",
+        clip_key, clip_high);
+  }
+  return s;
+}
+
+std::string attribution_intro_text(stats::Score score) {
+  return fmt::format(
+      "Each effect is the mean {} score of the design points at a factor's high level minus the "
+      "mean at its low level. An interaction's effect is taken on the product of the factors' "
+      "columns. Each point's score is the mean over its agents. Low = the optimization off, "
+      "high = on (PPO's setting for all but gradient clipping, which PPO leaves off).",
+      stats::score_name(score));
+}
+
+std::string attribution_task_heading_text(const std::string& algo, const std::string& env) {
+  return algo + " on " + env;
+}
+
+std::string main_effects_lead_text() { return "Main effects:"; }
+
+std::string all_effects_lead_text() {
+  return "All main effects and two-factor interactions, by |effect|:";
+}
+
+std::string half_method_lead_text(const std::string& level) { return "In the " + level + " half, "; }
+
+std::string figures_lead_text() { return "Figures: "; }
+
+std::string halfnormal_link_text() { return "half-normal plot"; }
+
+std::string pareto_link_text() { return "Pareto chart"; }
+
+std::string figures_end_text() { return " (written with --out)."; }
+
+std::string design_matrix_summary_text() { return "Design matrix (standard order; - low, + high)"; }
 
 }  // namespace codelevel::report

@@ -428,8 +428,9 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
       }
     }
     if (r.ablation_claims.empty()) {
-      r.ablation_claims = ablation_claims(ablation_tasks(r.summaries, d, fig),
-                                          ablation_toggles(d, fig));
+      const std::vector<AblationTask> tasks = ablation_tasks(r.summaries, d, fig);
+      r.ablation_claims = ablation_claims(tasks, ablation_toggles(d, fig));
+      r.ablation_factorials = ablation_factorials(tasks, ablation_toggles(d, fig));
     }
   }
   if (r.declaration.contrast) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "report/ablation_claims.h"
+#include "report/ablation_factorial.h"
 #include "report/ablation_panels.h"
 #include "report/attribution_section.h"
 #include "report/cell_provenance.h"
@@ -154,8 +155,10 @@ struct StudyReport {
   std::vector<AblationPanels> ablations;       // per declared ablation figure, algorithm and env
   std::vector<AblationClaim> ablation_claims;  // paper Figure 1's registered claims (first
                                                // declared ablation figure), every task
-  std::vector<GridContrast> contrasts;         // declared [report] contrast: per algo and task
-  std::vector<EnvCurves> learning_curves;      // per env, if declared and the table has <= 10 rows
+  // Figure 1's factorial view (same figure), per task whose every cell has >= 2 agents.
+  std::vector<AblationFactorial> ablation_factorials;
+  std::vector<GridContrast> contrasts;     // declared [report] contrast: per algo and task
+  std::vector<EnvCurves> learning_curves;  // per env, if declared and the table has <= 10 rows
   std::optional<AttributionAnalysis> attribution;  // effects of a study with a [design]
   std::vector<Note> notes;  // where the protocol or data differ from the paper's, in order
   int compared = 0;         // cells with data (a mean, or excluded) and a paper value
