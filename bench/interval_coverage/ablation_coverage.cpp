@@ -15,6 +15,7 @@
 #include "common/error.h"
 #include "common/rng.h"
 #include "report/ablation_claims.h"
+#include "report/ablation_factorial.h"
 #include "report/ablation_tasks.h"
 #include "report/report_declaration.h"
 #include "results/study.h"
@@ -198,6 +199,38 @@ std::vector<double> holm(std::vector<double> p, std::size_t untested) {
   return a;
 }
 
+// One contrast of the factorial view (report/ablation_factorial.h) with its kind and name.
+struct NamedContrast {
+  std::string kind;                // "main effect", "simple effect" or "interaction"
+  std::string name;                // "o", "o at q=v" or "o x q"
+  bool involves = false;           // its truth is 0 under the null of the toggle asked for
+  rp::FactorialEstimate estimate;  // value and interval
+};
+
+// Every contrast of `f` in a fixed order: main effects, simple effects, interactions; `involves`
+// set for those that toggle t's null makes 0 (its main effect, its simple effects within the other
+// toggles, its interactions).
+std::vector<NamedContrast> contrasts_of(const rp::AblationFactorial& f, std::size_t t) {
+  std::vector<NamedContrast> out;
+  for (std::size_t o = 0; o < f.effects.size(); ++o) {
+    out.push_back({"main effect", f.toggles[o].key, o == t, f.effects[o].main});
+  }
+  for (std::size_t o = 0; o < f.effects.size(); ++o) {
+    for (const rp::SimpleEffects& s : f.effects[o].simple) {
+      const rp::AblationToggle& q = f.toggles[s.within];
+      out.push_back({"simple effect", fmt::format("{} at {}={}", f.toggles[o].key, q.key, q.on),
+                     o == t, s.at_on});
+      out.push_back({"simple effect", fmt::format("{} at {}={}", f.toggles[o].key, q.key, q.off),
+                     o == t, s.at_off});
+    }
+  }
+  for (const rp::FactorialInteraction& x : f.interactions) {
+    out.push_back({"interaction", f.toggles[x.a].key + " x " + f.toggles[x.b].key,
+                   x.a == t || x.b == t, x.estimate});
+  }
+  return out;
+}
+
 // The shipped task: its cells with scores, in grid order, and their grid.
 struct ShippedTask {
   std::string env;
@@ -311,6 +344,15 @@ void simulate_ablation(const AblationCoverageOptions& o, Tallies& tallies) {
           for (std::size_t t = 0; t < toggles.size(); ++t) {
             theta.push_back(truth_kind == 0 ? effect(g, truth_strata, true_best, t) : 0.0);
           }
+          // The factorial view's true contrasts: the view of the true means (two equal agents
+          // per cell, so the best lr is chosen on the true means).
+          rp::AblationTask truth_task{task.env, task.cells, expected};
+          for (std::size_t i = 0; i < cells; ++i) truth_task.cells[i].scores = {m[i], m[i]};
+          const std::vector<NamedContrast> true_contrasts =
+              contrasts_of(rp::ablation_factorials({truth_task}, toggles, o.confidence).at(0),
+                           truth_kind == 0 ? toggles.size() : truth_kind - 1);
+          std::vector<int> fx_hits(true_contrasts.size(), 0);
+          std::vector<double> fx_width(true_contrasts.size(), 0.0);
           const std::string seed_key =
               fmt::format("ablation/{}/{}/{}/{}", task.env, pool, n, truth_kind);
           struct Counts {
@@ -339,6 +381,17 @@ void simulate_ablation(const AblationCoverageOptions& o, Tallies& tallies) {
               family.push_back(std::move(t));
             }
             const std::vector<rp::AblationClaim> claims = rp::ablation_claims(family, toggles);
+            const auto own = std::find_if(family.begin(), family.end(),
+                                          [&](const auto& t) { return t.env == task.env; });
+            const std::vector<NamedContrast> fx =
+                contrasts_of(rp::ablation_factorials({*own}, toggles, o.confidence).at(0),
+                             truth_kind == 0 ? toggles.size() : truth_kind - 1);
+            for (std::size_t c = 0; c < fx.size(); ++c) {
+              const double th = true_contrasts[c].estimate.value;
+              const st::Interval& ci = fx[c].estimate.ci;
+              fx_hits[c] += ci.lo <= th && th <= ci.hi ? 1 : 0;
+              fx_width[c] += ci.hi - ci.lo;
+            }
             const std::vector<double> means = cell_means(x);
             const std::vector<std::size_t> best = best_cells(g, means);
             std::vector<TEstimate> fe, pr;
@@ -393,6 +446,38 @@ void simulate_ablation(const AblationCoverageOptions& o, Tallies& tallies) {
               k.boot_hit += boot.lo <= th && th <= boot.hi ? 1 : 0;
               k.boot_agree += excludes_zero({boot.lo, boot.hi}) == holds ? 1 : 0;
               k.boot_width += boot.hi - boot.lo;
+            }
+          }
+          if (truth_kind == 0) {
+            for (std::size_t c = 0; c < true_contrasts.size(); ++c) {
+              const NamedContrast& tc = true_contrasts[c];
+              Tally& r =
+                  tallies.at("Figure 1 factorial view, " + tc.kind + " (fixed-effects t, report)",
+                             label, tc.name + " " + task.env, tc.estimate.value);
+              r.hits = fx_hits[c];
+              r.total = o.datasets;
+              r.width_sum = fx_width[c];
+              r.note = "unadjusted, at the nominal level; truth: the shipped means";
+            }
+          } else {
+            // Under toggle t's null: every contrast its null makes 0, pooled per kind.
+            std::map<std::string, std::array<double, 3>> pooled;  // hits, intervals, width
+            for (std::size_t c = 0; c < true_contrasts.size(); ++c) {
+              if (!true_contrasts[c].involves) continue;
+              auto& p = pooled[true_contrasts[c].kind];
+              p[0] += fx_hits[c];
+              p[1] += o.datasets;
+              p[2] += fx_width[c];
+            }
+            for (const auto& [kind, p] : pooled) {
+              Tally& r = tallies.at("Figure 1 factorial view at the toggle's null, " + kind, label,
+                                    toggles[truth_kind - 1].key + " " + task.env, 0.0);
+              r.hits = static_cast<int>(p[0]);
+              r.total = static_cast<int>(p[1]);
+              r.width_sum = p[2];
+              r.datasets = o.datasets;
+              r.note = fmt::format("the {} contrasts the null makes 0, pooled",
+                                   static_cast<int>(p[1]) / o.datasets);
             }
           }
           for (std::size_t t = 0; t < toggles.size(); ++t) {

@@ -23,7 +23,12 @@
 //   - how often the report's interval and the bootstrap agree with the claim's verdict;
 //   - the rate at which a claim holds: at the shipped means (power) and under the toggle's null
 //     (false claims), for the registered Welch/Holm rule and for the candidates' tests under the
-//     same Holm family.
+//     same Holm family;
+//   - coverage of the report's factorial view (report::ablation_factorials; fixed-effects t,
+//     unadjusted, at `confidence`): every main effect, simple effect and interaction at the
+//     shipped means, its truth the same contrast of the true best-lr combination means; and under
+//     each toggle's null, pooled per kind, the contrasts that null makes 0 (the toggle's main
+//     effect, its simple effects within the other toggles, its interactions).
 #pragma once
 
 #include <cstdint>
