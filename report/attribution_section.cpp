@@ -13,6 +13,7 @@
 #include "report/attribution_figures.h"
 #include "report/csv_renderer.h"
 #include "report/inert_switches.h"
+#include "report/section_vocabulary.h"
 #include "report/stored_results.h"
 #include "report/text_format.h"
 #include "report/vocabulary.h"
@@ -35,28 +36,9 @@ doc::Table doc_table(const TextTable& t) { return doc::text_table(t.id, t.header
 // What the low and high level of a known factor mean: its number in the paper's list ({n}) and
 // its meaning ({meaning}) from the switch catalog, its levels beside the presets'.
 std::string level_meaning(const std::string& key) {
-  static const std::map<std::string, std::string> kLevels = {
-      {"clip_eps",
-       "{meaning}: off = no clipping (1e32, PPO-NoClip's value, but at PPO's learning rates and "
-       "settings, not PPO-NoClip's grid-searched ones), on = PPO's 0.2"},
-      {"value_clipping", "{n}. {meaning}: off as PPO-M, on as PPO's base config"},
-      {"reward_scaling", "{n}. {meaning}: none (PPO-M) or by the running return's std (PPO)"},
-      {"initialization", "{n}. xavier (PPO-M) or orthogonal with layer scaling (PPO)"},
-      {"lr_annealing", "{n}. {meaning}: off (PPO-M), on (PPO)"},
-      {"reward_clipping",
-       "{n}. {meaning}: off (PPO-M), on (PPO); acts only with reward scaling, and then only on a "
-       "scaled reward beyond the bound"},
-      {"observation_normalization", "{n}. {meaning}: off (neither PPO nor PPO-M), on (both)"},
-      {"observation_clipping",
-       "{n}. {meaning}: off (PPO-M), on (PPO); acts only with normalization on"},
-      {"activation", "{n}. ReLU (neither PPO nor PPO-M) or tanh (both)"},
-      {"gradient_clipping", "{n}. {meaning}: off (PPO and PPO-M), on at baselines' 0.5"},
-  };
-  const auto it = kLevels.find(key);
   const harness::SwitchEntry* s = harness::find_switch(key);
-  if (it == kLevels.end() || s == nullptr) return "";
-  return fmt::format(fmt::runtime(it->second), fmt::arg("n", s->paper_number),
-                     fmt::arg("meaning", s->meaning));
+  if (s == nullptr) return "";
+  return factor_levels_text(key, s->paper_number, s->meaning);
 }
 
 // Digits after the point for numbers whose uncertainty is `se`.
@@ -79,8 +61,7 @@ std::string letters_of(const stats::AliasSet& s) {
 }
 
 std::string verdict(const stats::EffectEstimate& e) {
-  if (e.simultaneous) return "yes (also simultaneously)";
-  return e.distinguishable ? "yes" : "no";
+  return effect_verdict_text(e.distinguishable, e.simultaneous);
 }
 
 std::string aliases_of(const StudyDesign& d, const stats::EffectEstimate& e) {
@@ -97,45 +78,14 @@ std::string aliases_of(const StudyDesign& d, const stats::EffectEstimate& e) {
 // the first sentence (e.g. "In the clip_eps = 0.2 half, ").
 std::vector<doc::Block> method_blocks(const stats::FactorialEffects& fx, const std::string& lead) {
   const int dec = decimals_for(fx.standard_error);
-  const double level = fx.confidence * 100.0;
-  std::string how;
-  switch (fx.method) {
-    case stats::EffectErrorMethod::replicates:
-      how = fmt::format(
-          "{}{:g}% CIs from the agents' variance within each design point ({} to {} agents per "
-          "point; pooled, {:g} df).",
-          lead, level, fx.replicates_min, fx.replicates_max, fx.df);
-      break;
-    case stats::EffectErrorMethod::higher_order_contrasts:
-      how = fmt::format(
-          "{}{:g}% CIs from the {} contrasts that hold only interactions of three or more "
-          "factors. There is one agent per point, so no replicate variance. The contrasts are "
-          "pooled as error with {:g} df, which assumes those interactions are negligible.",
-          lead, level, fx.error_contrasts, fx.df);
-      break;
-    case stats::EffectErrorMethod::lenth_pse:
-      how = fmt::format(
-          "{}{:g}% CIs from Lenth's pseudo standard error of all {} contrasts. There is one agent "
-          "per point and too few pure higher-order contrasts to pool. The CIs use t with {:.3g} "
-          "df; Lenth's error is robust to a few active effects.",
-          lead, level, fx.error_contrasts, fx.df);
-      break;
-  }
   std::vector<doc::Block> out;
-  out.push_back(doc::Paragraph{
-      how +
-      fmt::format(" Standard error {} per effect, CI half-width (margin) {}. The simultaneous "
-                  "margin over all {} effects (Sidak) is {}.",
-                  num(fx.standard_error, dec), num(fx.margin, dec), fx.effects.size(),
-                  num(fx.simultaneous_margin, dec))});
+  out.push_back(
+      doc::Paragraph{effects_method_text(fx, lead, num(fx.standard_error, dec), num(fx.margin, dec),
+                                         num(fx.simultaneous_margin, dec))});
   if (fx.method == stats::EffectErrorMethod::higher_order_contrasts) {
-    out.push_back(doc::Paragraph{fmt::format(
-        "As a check of that assumption, Lenth's pseudo standard error of all {} contrasts is {} "
-        "({:.2f} times the pooled one). Lenth's error does not make the assumption. A ratio well "
-        "below 1 would mean that some higher-order interactions are active and inflate the pooled "
-        "error, so that the CIs are conservative.",
-        fx.effects.size() + fx.higher.size(), num(fx.lenth_pse, dec),
-        fx.standard_error > 0.0 ? fx.lenth_pse / fx.standard_error : 0.0)});
+    out.push_back(doc::Paragraph{
+        lenth_check_text(fx.effects.size() + fx.higher.size(), num(fx.lenth_pse, dec),
+                         fx.standard_error > 0.0 ? fx.lenth_pse / fx.standard_error : 0.0)});
   }
   return out;
 }
@@ -155,7 +105,7 @@ const stats::EffectEstimate* main_effect(const stats::FactorialEffects& fx, int 
 }
 
 TextTable factors_table(const StudyDesign& d) {
-  TextTable t{"attribution-factors", {"letter", "factor", "low (-)", "high (+)", "meaning"}, {}};
+  TextTable t{"attribution-factors", factors_columns_text(), {}};
   for (std::size_t f = 0; f < d.factors.size(); ++f) {
     t.rows.push_back({std::string(1, stats::factor_letter(static_cast<int>(f))), d.factors[f].key,
                       d.factors[f].low, d.factors[f].high, level_meaning(d.factors[f].key)});
@@ -165,7 +115,7 @@ TextTable factors_table(const StudyDesign& d) {
 
 TextTable main_effects_table(const StudyDesign& d, const stats::FactorialEffects& fx,
                              const std::string& id) {
-  TextTable t{id, {"rank", "factor", "low -> high", "main effect [95% CI]", "distinguishable"}, {}};
+  TextTable t{id, main_effects_columns_text(), {}};
   std::vector<std::pair<double, int>> order;
   for (std::size_t f = 0; f < d.factors.size(); ++f) {
     const stats::EffectEstimate* e = main_effect(fx, static_cast<int>(f));
@@ -179,7 +129,7 @@ TextTable main_effects_table(const StudyDesign& d, const stats::FactorialEffects
     const bool clip = f == clip_factor(d);
     t.rows.push_back({std::to_string(++rank),
                       std::string(1, stats::factor_letter(f)) + " " + d.factors[f].key +
-                          (clip ? " (PPO's ratio clip)" : ""),
+                          (clip ? ratio_clip_mark_text() : ""),
                       d.factors[f].low + " -> " + d.factors[f].high,
                       e ? signed_num(e->estimate, dec) + " [" + signed_num(e->lo, dec) + ", " +
                               signed_num(e->hi, dec) + "]"
@@ -191,10 +141,7 @@ TextTable main_effects_table(const StudyDesign& d, const stats::FactorialEffects
 
 TextTable effects_table(const StudyDesign& d, const stats::FactorialEffects& fx,
                         const std::string& id) {
-  TextTable t{
-      id,
-      {"rank", "effect", "letters", "estimate [95% CI]", "distinguishable", "aliases (up to 2FI)"},
-      {}};
+  TextTable t{id, effects_columns_text(), {}};
   const int dec = decimals_for(fx.standard_error);
   int rank = 0;
   for (const stats::EffectEstimate& e : fx.effects) {
@@ -224,13 +171,9 @@ std::string clip_sentence(const StudyDesign& d, const stats::FactorialEffects& f
           (larger.empty() ? "" : ", ") + d.factors[f].key + " " + signed_num(o->estimate, dec);
     }
   }
-  return fmt::format(
-      "PPO's ratio clip (clip_eps {} -> {}) has main effect {} [{}, {}] ({}); it ranks {} of {} "
-      "main effects by magnitude.{}",
-      d.factors[c].low, d.factors[c].high, signed_num(e->estimate, dec), signed_num(e->lo, dec),
-      signed_num(e->hi, dec),
-      e->distinguishable ? "distinguishable from zero" : "not distinguishable from zero", rank,
-      d.factors.size(), larger.empty() ? "" : " Optimizations with a larger one: " + larger + ".");
+  return clip_effect_text(d.factors[c].low, d.factors[c].high, signed_num(e->estimate, dec),
+                          signed_num(e->lo, dec), signed_num(e->hi, dec), e->distinguishable, rank,
+                          d.factors.size(), larger);
 }
 
 // One effect as a list item: its letters, name and estimate.
@@ -245,9 +188,8 @@ std::vector<doc::Block> distinguishable_blocks(const StudyDesign& d,
                                                const stats::FactorialEffects& fx) {
   const int dec = decimals_for(fx.standard_error);
   const std::size_t m = fx.effects.size();
-  doc::ListItem sim{fmt::format("Beyond the simultaneous margin (all {} CIs together at {:g}%):", m,
-                                fx.confidence * 100.0)};
-  doc::ListItem only{"Not beyond the simultaneous margin:"};
+  doc::ListItem sim{simultaneous_lead_text(m, fx.confidence)};
+  doc::ListItem only{not_simultaneous_lead_text()};
   for (const stats::EffectEstimate& e : fx.effects) {
     if (e.simultaneous) {
       sim.items.push_back(effect_item(d, e, dec));
@@ -256,30 +198,23 @@ std::vector<doc::Block> distinguishable_blocks(const StudyDesign& d,
     }
   }
   if (sim.items.empty() && only.items.empty()) {
-    return {doc::Paragraph{fmt::format(
-        "No effect is distinguishable from zero: every one of the {} CIs contains 0.", m)}};
+    return {doc::Paragraph{no_effect_distinguishable_text(m)}};
   }
-  if (sim.items.empty()) sim.text += " none.";
+  if (sim.items.empty()) sim.text += none_suffix_text();
   doc::List list;
   list.items.push_back(std::move(sim));
   if (!only.items.empty()) list.items.push_back(std::move(only));
-  return {
-      doc::Paragraph{"Distinguishable from zero (CI excludes 0):"}, std::move(list),
-      doc::Paragraph{fmt::format(
-          "At {:g}% per CI, about {:.1f} of {} null effects would be distinguishable by chance.",
-          fx.confidence * 100.0, (1.0 - fx.confidence) * static_cast<double>(m), m)}};
+  return {doc::Paragraph{distinguishable_lead_text()}, std::move(list),
+          doc::Paragraph{chance_distinguishable_text(fx.confidence, m)}};
 }
 
 std::string design_summary(const StudyDesign& d) {
   const stats::FractionalFactorial& x = d.design;
   std::string gens;
   for (int j = x.base; j < x.factors; ++j) gens += (gens.empty() ? "" : ", ") + x.generator_text(j);
-  std::string s = fmt::format(
-      "Design: 2^({}-{}) two-level fractional factorial, {} runs (design points), resolution {}{}; "
-      "generators {}; base factors A..{} in standard order.",
-      x.factors, x.added(), x.runs(), stats::resolution_roman(x.resolution()),
-      d.from_table ? " (minimum aberration, built-in table)" : "",
-      gens.empty() ? "none (full factorial)" : gens, stats::factor_letter(x.base - 1));
+  std::string s =
+      design_summary_text(x.factors, x.added(), x.runs(), stats::resolution_roman(x.resolution()),
+                          d.from_table, gens, stats::factor_letter(x.base - 1));
   const std::vector<stats::EffectWord> rel = x.defining_relation();
   if (!rel.empty()) {
     std::string words = "I";
@@ -289,7 +224,7 @@ std::string design_summary(const StudyDesign& d) {
     for (int l = 3; l <= x.factors; ++l) {
       if (wlp[l] > 0) pattern += fmt::format("{}A{} = {}", pattern.empty() ? "" : ", ", l, wlp[l]);
     }
-    s += " Defining relation: " + words + " (word-length pattern " + pattern + ").";
+    s += defining_relation_text(words, pattern);
   }
   return s;
 }
@@ -303,23 +238,14 @@ std::vector<doc::Block> alias_blocks(const StudyDesign& d) {
     chains.items.push_back({stats::alias_text(s)});
   }
   if (chains.items.empty()) {
-    return {doc::Paragraph{
-        "Aliases up to two-factor interactions: none. Every main effect and two-factor "
-        "interaction has a column of its own, aliased only with interactions of three or more "
-        "factors.",
-        "attribution-aliases"}};
+    return {doc::Paragraph{no_aliases_text(), "attribution-aliases"}};
   }
-  return {
-      doc::Paragraph{"Aliases up to two-factor interactions (each chain is one estimate; "
-                     "longer interactions omitted):",
-                     "attribution-aliases"},
-      std::move(chains),
-      doc::Paragraph{"Main effects not listed are aliased only with interactions of three or more "
-                     "factors."}};
+  return {doc::Paragraph{aliases_lead_text(), "attribution-aliases"}, std::move(chains),
+          doc::Paragraph{aliases_rest_text()}};
 }
 
 TextTable matrix_table(const StudyDesign& d) {
-  TextTable t{"attribution-matrix", {"run"}, {}};
+  TextTable t{"attribution-matrix", {matrix_run_column_text()}, {}};
   for (std::size_t f = 0; f < d.factors.size(); ++f) {
     t.header.push_back(std::string(1, stats::factor_letter(static_cast<int>(f))));
   }
@@ -339,16 +265,9 @@ void append_failed(const AttributionTask& t, std::vector<doc::Block>& out) {
   if (t.failed.empty()) return;
   doc::List list{.css_class = "missing"};
   for (const std::string& f : t.failed) list.items.push_back({f});
-  out.push_back(doc::Paragraph{
-      fmt::format("{} of them will not score by resuming the sweep, since no agent of theirs is "
-                  "left to train (a rerun with the same seeds fails the same way):",
-                  t.failed.size()),
-      "", "missing"});
+  out.push_back(doc::Paragraph{failed_points_text(t.failed.size()), "", "missing"});
   out.push_back(std::move(list));
-  out.push_back(doc::Paragraph{
-      "A second agent per point (--agents 2) lets such a point score from its other agent, or the "
-      "design must be read without it.",
-      "", "missing"});
+  out.push_back(doc::Paragraph{second_agent_text(), "", "missing"});
 }
 
 // The design points without a score (the first five, and how many more), and why the failed
@@ -356,14 +275,10 @@ void append_failed(const AttributionTask& t, std::vector<doc::Block>& out) {
 std::vector<doc::Block> missing_blocks(const AttributionTask& t, int runs) {
   doc::List list{.css_class = "missing"};
   for (std::size_t i = 0; i < t.missing.size() && i < 5; ++i) list.items.push_back({t.missing[i]});
-  if (t.missing.size() > 5)
-    list.items.push_back({fmt::format("and {} more", t.missing.size() - 5)});
+  if (t.missing.size() > 5) list.items.push_back({more_items_text(t.missing.size() - 5)});
   std::vector<doc::Block> out;
-  out.push_back(doc::Paragraph{
-      fmt::format("Effects not computed: {} of {} design points have no score yet (the design "
-                  "needs all of them):",
-                  runs - t.points_scored, runs),
-      "", "missing"});
+  out.push_back(
+      doc::Paragraph{effects_not_computed_text(runs - t.points_scored, runs), "", "missing"});
   out.push_back(std::move(list));
   append_failed(t, out);
   return out;
@@ -402,12 +317,10 @@ TextTable clip_halves_table(const StudyDesign& d, const AttributionTask& t, cons
   const ClipHalf& on = t.given_clip[0];
   const ClipHalf& off = t.given_clip[1];
   const int c = on.half.given;
-  TextTable tab{
-      id,
-      {"rank", "factor", clip_level_text(d, on) + ": main effect [95% CI]", "distinguishable",
-       clip_level_text(d, off) + ": main effect [95% CI]", "distinguishable",
-       d.factors[static_cast<std::size_t>(c)].key + " × factor, full design [95% CI]"},
-      {}};
+  TextTable tab{id,
+                clip_halves_columns_text(clip_level_text(d, on), clip_level_text(d, off),
+                                         d.factors[static_cast<std::size_t>(c)].key),
+                {}};
   std::vector<std::pair<double, int>> order;
   for (std::size_t i = 0; i < on.main.size(); ++i) {
     order.emplace_back(-std::abs(on.main[i].estimate), static_cast<int>(i));
@@ -442,26 +355,10 @@ std::vector<doc::Block> clip_halves_design_blocks(const StudyDesign& d, const At
     words += " = " + stats::word_letters(stats::full_word_of(on.half, w));
   }
   const bool clear = x.resolution() >= 4;
-  return {
-      doc::Paragraph{fmt::format(
-          "Within each level of PPO's ratio clip: the {} design points at {} form a 2^({}-{}) "
-          "fractional factorial of resolution {} over the other {} factors. So do the {} at {}. "
-          "{}",
-          x.runs(), clip_level_text(d, on), x.factors, x.added(),
-          stats::resolution_roman(x.resolution()), x.factors, x.runs(),
-          clip_level_text(d, t.given_clip[1]),
-          words == "I" ? "Each is a full factorial."
-                       : "Their defining relation, in the letters above: " + words + ".")},
-      doc::Paragraph{fmt::format(
-          "Each main effect below is the mean score of one half's points at the factor's high "
-          "level minus the mean at its low level. Its CI comes from that half's points alone, so "
-          "a different spread of scores with and without the clip does not blur it. {} The two "
-          "columns differ by twice the clip × factor interaction of the full design (last "
-          "column).",
-          clear ? "At this resolution each is aliased only with interactions of three or more "
-                  "factors."
-                : "At this resolution main effects are aliased with two-factor interactions, so "
-                  "read each as the sum of its alias chain.")}};
+  return {doc::Paragraph{clip_halves_design_text(x.runs(), clip_level_text(d, on), x.factors,
+                                                 x.added(), stats::resolution_roman(x.resolution()),
+                                                 clip_level_text(d, t.given_clip[1]), words)},
+          doc::Paragraph{clip_halves_reading_text(clear)}};
 }
 
 // The half's distinguishable main effects by |effect|: a lead and a list, or "none".
@@ -474,10 +371,8 @@ std::vector<doc::Block> clip_halves_verdict_blocks(const StudyDesign& d, const C
   std::stable_sort(yes.begin(), yes.end(), [](const auto* a, const auto* b) {
     return std::abs(a->estimate) > std::abs(b->estimate);
   });
-  const std::string lead = "With " + clip_level_text(d, h) +
-                           ", the factors whose main effect is distinguishable from zero, by "
-                           "|effect|:";
-  if (yes.empty()) return {doc::Paragraph{lead + " none (every CI contains 0)."}};
+  const std::string lead = clip_half_lead_text(clip_level_text(d, h));
+  if (yes.empty()) return {doc::Paragraph{lead + clip_half_none_text()}};
   doc::List list;
   for (const stats::EffectEstimate* e : yes) {
     list.items.push_back({effect_name(d, e->alias.effects[0]) + " " + interval_text(*e, dec)});
@@ -547,16 +442,12 @@ std::vector<InteractionRead> interaction_reads(const StudyDesign& d, const Attri
 TextTable interaction_means_table(const StudyDesign& d, const AttributionTask& t,
                                   const std::vector<InteractionRead>& reads,
                                   const std::string& id) {
-  TextTable tab{id,
-                {"effect", "estimate [95% CI]", "points", "both low", "second high only",
-                 "first high only", "both high"},
-                {}};
+  TextTable tab{id, interaction_means_columns_text(), {}};
   const int dec = decimals_for(t.effects->standard_error);
   const auto row = [&](const std::string& name, const std::string& estimate, const PairMeans& m,
                        const std::string& where) {
     const int n = m.points[0] + m.points[1] + m.points[2] + m.points[3];
-    std::vector<std::string> cells{name, estimate,
-                                   fmt::format("{} ({} per cell){}", n, m.points[0], where)};
+    std::vector<std::string> cells{name, estimate, interaction_points_text(n, m.points[0], where)};
     for (std::size_t k = 0; k < 4; ++k) cells.push_back(num(m.mean[k], dec));
     tab.rows.push_back(std::move(cells));
   };
@@ -752,31 +643,13 @@ std::vector<doc::Block> clip_on_interactions_blocks(const StudyDesign& d, const 
 // How the interaction-means table reads: short sentences.
 std::string interaction_means_sentence(const StudyDesign& d) {
   const int clip = clip_factor(d);
-  std::string s =
-      "The table reads each two-factor interaction distinguishable from zero as mean scores. "
-      "Each is the mean score of the design points at one combination of its two factors' "
-      "levels. The two factors are first and second in the letters' order; each point's score is "
-      "the mean over its agents. An interaction is half the difference between the second "
-      "factor's effect with the first high and with it low.";
-  if (clip >= 0) {
-    s += fmt::format(
-        " For a pair without {0}, a second row gives the same means over the points with {0} = "
-        "{1} only (PPO's clip on).",
-        d.factors[static_cast<std::size_t>(clip)].key,
-        d.factors[static_cast<std::size_t>(clip)].high);
-  }
-  return s;
+  if (clip < 0) return interaction_means_text("", "");
+  const auto& c = d.factors[static_cast<std::size_t>(clip)];
+  return interaction_means_text(c.key, c.high);
 }
 
 // What an effect is: short sentences.
-std::string intro(const AttributionAnalysis& a) {
-  return fmt::format(
-      "Each effect is the mean {} score of the design points at a factor's high level minus the "
-      "mean at its low level. An interaction's effect is taken on the product of the factors' "
-      "columns. Each point's score is the mean over its agents. Low = the optimization off, "
-      "high = on (PPO's setting for all but gradient clipping, which PPO leaves off).",
-      stats::score_name(a.score));
-}
+std::string intro(const AttributionAnalysis& a) { return attribution_intro_text(a.score); }
 
 }  // namespace
 
@@ -823,8 +696,7 @@ std::optional<AttributionAnalysis> build_attribution(const StudyResults& results
               (found->cell->failed > 0 || found->excluded || found->no_score > 0)) {
             std::string why = found->excluded ? cell_exclusion_text(*found->excluded) : "";
             if (found->no_score > 0) {
-              why += fmt::format("{}{} finished without an episode", why.empty() ? "" : ", ",
-                                 found->no_score);
+              why += (why.empty() ? "" : ", ") + finished_without_episode_text(found->no_score);
             }
             for (const std::string& reason : found->cell->failure_reasons) {
               why += (why.empty() ? "" : ", ") + reason;
@@ -846,7 +718,7 @@ std::optional<AttributionAnalysis> build_attribution(const StudyResults& results
 
 std::vector<doc::Block> attribution_section(const AttributionAnalysis& a) {
   const StudyDesign& d = a.design;
-  doc::Section s{.title = "Attribution: fractional-factorial effects", .id = "attribution"};
+  doc::Section s{.title = section_heading_text(SectionHeading::attribution), .id = "attribution"};
   const auto append = [](std::vector<doc::Block>& to, std::vector<doc::Block> blocks) {
     for (doc::Block& b : blocks) to.push_back(std::move(b));
   };
@@ -856,7 +728,8 @@ std::vector<doc::Block> attribution_section(const AttributionAnalysis& a) {
   append(s.blocks, alias_blocks(d));
   for (const AttributionTask& t : a.tasks) {
     const std::string tag = t.algo + "-" + t.env;
-    doc::Section task{.title = algo_display_name(t.algo) + " on " + t.env, .level = 3};
+    doc::Section task{.title = attribution_task_heading_text(algo_display_name(t.algo), t.env),
+                      .level = 3};
     if (!t.effects) {
       append(task.blocks, missing_blocks(t, d.design.runs()));
       s.blocks.push_back(std::move(task));
@@ -868,18 +741,16 @@ std::vector<doc::Block> attribution_section(const AttributionAnalysis& a) {
     }
     append(task.blocks, distinguishable_blocks(d, fx));
     append(task.blocks, method_blocks(fx, ""));
-    task.blocks.push_back(doc::Paragraph{"Main effects:"});
+    task.blocks.push_back(doc::Paragraph{main_effects_lead_text()});
     task.blocks.push_back(doc_table(main_effects_table(d, fx, "main-effects-" + tag)));
-    task.blocks.push_back(
-        doc::Paragraph{"All main effects and two-factor interactions, by |effect|:"});
+    task.blocks.push_back(doc::Paragraph{all_effects_lead_text()});
     task.blocks.push_back(doc_table(effects_table(d, fx, "effects-" + tag)));
     if (!t.given_clip.empty()) {
       append(task.blocks, clip_halves_design_blocks(d, t));
       task.blocks.push_back(doc_table(clip_halves_table(d, t, "clip-halves-" + tag)));
       for (const ClipHalf& h : t.given_clip) {
         append(task.blocks, clip_halves_verdict_blocks(d, h));
-        append(task.blocks,
-               method_blocks(h.effects, "In the " + clip_level_text(d, h) + " half, "));
+        append(task.blocks, method_blocks(h.effects, half_method_lead_text(clip_level_text(d, h))));
       }
     }
     const std::vector<InteractionRead> reads = interaction_reads(d, t);
@@ -891,17 +762,16 @@ std::vector<doc::Block> attribution_section(const AttributionAnalysis& a) {
       append(task.blocks, inert_interactions_blocks(d, t, reads));
     }
     task.blocks.push_back(doc::Paragraph{
-        doc::Text("Figures: ") +
-        doc::link("half-normal plot",
+        doc::Text(figures_lead_text()) +
+        doc::link(halfnormal_link_text(),
                   "figures/" + attribution_figure_id("halfnormal", t.algo, t.env) + ".svg") +
         doc::Text(", ") +
-        doc::link("Pareto chart",
+        doc::link(pareto_link_text(),
                   "figures/" + attribution_figure_id("pareto", t.algo, t.env) + ".svg") +
-        doc::Text(" (written with --out).")});
+        doc::Text(figures_end_text())});
     s.blocks.push_back(std::move(task));
   }
-  s.blocks.push_back(
-      doc::Details{"Design matrix (standard order; - low, + high)", {doc_table(matrix_table(d))}});
+  s.blocks.push_back(doc::Details{design_matrix_summary_text(), {doc_table(matrix_table(d))}});
   return {std::move(s)};
 }
 

@@ -773,13 +773,13 @@ std::vector<std::string> main_effects_columns_text() {
 }
 
 std::vector<std::string> effects_columns_text() {
-  return {"rank",           "effect", "letters", "estimate [95% CI]", "distinguishable",
-          "aliases (up to 2FI)"};
+  return {
+      "rank", "effect", "letters", "estimate [95% CI]", "distinguishable", "aliases (up to 2FI)"};
 }
 
 std::vector<std::string> interaction_means_columns_text() {
-  return {"effect",          "estimate [95% CI]", "points",   "both low", "second high only",
-          "first high only", "both high"};
+  return {"effect",           "estimate [95% CI]", "points",   "both low",
+          "second high only", "first high only",   "both high"};
 }
 
 std::vector<std::string> clip_halves_columns_text(const std::string& on, const std::string& off,
@@ -907,8 +907,9 @@ std::string clip_halves_reading_text(bool clear) {
 }
 
 std::string clip_half_lead_text(const std::string& level) {
-  return "With " + level + ", the factors whose main effect is distinguishable from zero, by "
-                           "|effect|:";
+  return "With " + level +
+         ", the factors whose main effect is distinguishable from zero, by "
+         "|effect|:";
 }
 
 std::string clip_half_none_text() { return " none (every CI contains 0)."; }
@@ -952,7 +953,9 @@ std::string all_effects_lead_text() {
   return "All main effects and two-factor interactions, by |effect|:";
 }
 
-std::string half_method_lead_text(const std::string& level) { return "In the " + level + " half, "; }
+std::string half_method_lead_text(const std::string& level) {
+  return "In the " + level + " half, ";
+}
 
 std::string figures_lead_text() { return "Figures: "; }
 

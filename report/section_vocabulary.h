@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "report/study_report.h"
@@ -416,5 +417,154 @@ std::string hypothesis_evidence_text(const std::optional<std::string>& contrast,
 // agents." (`contrast` true), "Mean relative difference to the paper: ..." otherwise.
 std::string hypothesis_pattern_text(bool contrast, std::optional<double> suggested,
                                     std::optional<double> held_out);
+
+// --- Attribution: fractional-factorial effects ---
+
+// What the low and high levels of a known factor mean, from its number in the paper's list and
+// its meaning in the switch catalog ("" for a key without a description).
+std::string factor_levels_text(const std::string& key, int paper_number, std::string_view meaning);
+
+// An effect's distinguishability: "yes (also simultaneously)", "yes" or "no".
+std::string effect_verdict_text(bool distinguishable, bool simultaneous);
+
+// How the effects' CIs were made, with the standard error, margin and simultaneous margin as
+// printed (`lead` opens the first sentence).
+std::string effects_method_text(const stats::FactorialEffects& effects, const std::string& lead,
+                                const std::string& standard_error, const std::string& margin,
+                                const std::string& simultaneous_margin);
+
+// The Lenth check of pooled higher-order contrasts: `contrasts` in all, Lenth's error as printed
+// and its ratio to the pooled one.
+std::string lenth_check_text(std::size_t contrasts, const std::string& lenth, double ratio);
+
+// The factors table's columns.
+std::vector<std::string> factors_columns_text();
+
+// The main-effects table's columns.
+std::vector<std::string> main_effects_columns_text();
+
+// The effects table's columns.
+std::vector<std::string> effects_columns_text();
+
+// The interaction-means table's columns.
+std::vector<std::string> interaction_means_columns_text();
+
+// The clip-halves table's columns, the halves named by their levels ("clip_eps = 0.2").
+std::vector<std::string> clip_halves_columns_text(const std::string& on, const std::string& off,
+                                                  const std::string& clip_key);
+
+// The design matrix's first column: "run".
+std::string matrix_run_column_text();
+
+// The mark of the clip factor in a table: " (PPO's ratio clip)".
+std::string ratio_clip_mark_text();
+
+// The clip's main effect and rank, its numbers as printed; `larger` the optimizations with a
+// larger one ("" for none).
+std::string clip_effect_text(const std::string& low, const std::string& high,
+                             const std::string& estimate, const std::string& lo,
+                             const std::string& hi, bool distinguishable, int rank,
+                             std::size_t factors, const std::string& larger);
+
+// The lead of the effects beyond the simultaneous margin (`effects` CIs at `confidence`).
+std::string simultaneous_lead_text(std::size_t effects, double confidence);
+
+// The lead of the effects distinguishable but not beyond the simultaneous margin.
+std::string not_simultaneous_lead_text();
+
+// Appended to an empty list's lead: " none.".
+std::string none_suffix_text();
+
+// That no effect is distinguishable from zero, of `effects`.
+std::string no_effect_distinguishable_text(std::size_t effects);
+
+// The lead of the distinguishable effects.
+std::string distinguishable_lead_text();
+
+// How many of `effects` null effects would be distinguishable by chance at `confidence`.
+std::string chance_distinguishable_text(double confidence, std::size_t effects);
+
+// The design's summary line (`generators` "" for a full factorial, `last_base` the last base
+// factor's letter).
+std::string design_summary_text(int factors, int added, int runs, const std::string& resolution,
+                                bool from_table, const std::string& generators, char last_base);
+
+// The defining relation with its word-length pattern: " Defining relation: I = ABCE (word-length
+// pattern A4 = 1).".
+std::string defining_relation_text(const std::string& words, const std::string& pattern);
+
+// That there are no aliases up to two-factor interactions.
+std::string no_aliases_text();
+
+// The lead of the alias chains.
+std::string aliases_lead_text();
+
+// The line after the alias chains.
+std::string aliases_rest_text();
+
+// The lead of the failed points among the missing ones.
+std::string failed_points_text(std::size_t failed);
+
+// What to do about failed points.
+std::string second_agent_text();
+
+// The last item of a cut list: "and 3 more".
+std::string more_items_text(std::size_t more);
+
+// Why effects are not computed: `missing` of `runs` design points without a score.
+std::string effects_not_computed_text(int missing, int runs);
+
+// A point's agents that finished without an episode: "2 finished without an episode".
+std::string finished_without_episode_text(int agents);
+
+// The halves of the design at each level of the clip: their size, design and defining relation
+// (`words` "I" for full factorials).
+std::string clip_halves_design_text(int runs, const std::string& on, int factors, int added,
+                                    const std::string& resolution, const std::string& off,
+                                    const std::string& words);
+
+// How the halves' main effects are read (`clear`: resolution IV or more).
+std::string clip_halves_reading_text(bool clear);
+
+// The lead of a half's distinguishable main effects: "With clip_eps = 0.2, the factors ...:".
+std::string clip_half_lead_text(const std::string& level);
+
+// Appended when a half has none: " none (every CI contains 0).".
+std::string clip_half_none_text();
+
+// The points of an interaction-means row: "16 (4 per cell), clip_eps = 0.2" (`where` "" or ",
+// <level>").
+std::string interaction_points_text(int points, int per_cell, const std::string& where);
+
+// How the interaction-means table reads; with a clip factor (`clip_key` non-empty) the second
+// row's meaning.
+std::string interaction_means_text(const std::string& clip_key, const std::string& clip_high);
+
+// What an effect is, for `score`.
+std::string attribution_intro_text(stats::Score score);
+
+// A task's heading: "<algorithm> on <env>".
+std::string attribution_task_heading_text(const std::string& algo, const std::string& env);
+
+// The lead of the main-effects table.
+std::string main_effects_lead_text();
+
+// The lead of the effects table.
+std::string all_effects_lead_text();
+
+// The opening of a half's method: "In the <level> half, ".
+std::string half_method_lead_text(const std::string& level);
+
+// The figures line: its lead, the two links' words and its end.
+std::string figures_lead_text();
+// The half-normal plot's link words.
+std::string halfnormal_link_text();
+// The Pareto chart's link words.
+std::string pareto_link_text();
+// The figures line's end.
+std::string figures_end_text();
+
+// The design matrix's summary line.
+std::string design_matrix_summary_text();
 
 }  // namespace codelevel::report

@@ -96,5 +96,22 @@ TEST(SectionVocabulary, ScoreDefinitionsCountEachDefinition) {
       "definition, as mean [90% CI] (n):");
 }
 
+TEST(SectionVocabulary, AttributionWordsForTypedInputs) {
+  EXPECT_EQ(effect_verdict_text(true, true), "yes (also simultaneously)");
+  EXPECT_EQ(effect_verdict_text(true, false), "yes");
+  EXPECT_EQ(effect_verdict_text(false, false), "no");
+  EXPECT_EQ(factor_levels_text("lr_annealing", 4, "learning-rate annealing"),
+            "4. learning-rate annealing: off (PPO-M), on (PPO)");
+  EXPECT_EQ(factor_levels_text("policy_lr", 0, "x"), "");
+  EXPECT_EQ(more_items_text(3), "and 3 more");
+  EXPECT_EQ(chance_distinguishable_text(0.95, 15),
+            "At 95% per CI, about 0.8 of 15 null effects would be distinguishable by chance.");
+  EXPECT_EQ(interaction_points_text(16, 4, ", clip_eps = 0.2"), "16 (4 per cell), clip_eps = 0.2");
+  EXPECT_EQ(clip_effect_text("1e32", "0.2", "+12", "-3", "+27", false, 2, 9, "reward_scaling +40"),
+            "PPO's ratio clip (clip_eps 1e32 -> 0.2) has main effect +12 [-3, +27] (not "
+            "distinguishable from zero); it ranks 2 of 9 main effects by magnitude. Optimizations "
+            "with a larger one: reward_scaling +40.");
+}
+
 }  // namespace
 }  // namespace codelevel::report
