@@ -9,6 +9,7 @@
 #include "report/document.h"
 #include "report/figures.h"
 #include "report/study_report.h"
+#include "report/vocabulary.h"
 
 namespace codelevel::report {
 
@@ -30,23 +31,6 @@ std::string render_csv(const StudyReport& report);
 // per cell (outcome, reason, difference with its CI, smallest detectable difference, power),
 // then "check: OK|REGRESSION|INCONCLUSIVE, ..." (exit status 0, 1, 4 or 5; check_exit_status).
 std::string render_check(const StudyReport& report);
-
-// One statement of a check with the facts behind it. The report nests the facts under the
-// statement; the --check output joins them after it on one line, each after "; ".
-struct CheckItem {
-  doc::Text statement;             // a short sentence (a cell's outcome in bold)
-  std::vector<std::string> facts;  // its numbers, in reading order
-};
-
-// The head of a check: reference, tolerance, test, family-wise rule; protocol differences.
-std::vector<CheckItem> check_header_items(const RegressionCheck& c);
-
-// One cell of a check: its outcome and reason, then the difference with its CI, the p values,
-// the smallest detectable difference with the power, and the agents that would detect it.
-CheckItem check_cell_item(const RegressionCheck& check, const CellCheck& c);
-
-// The check's item for all its cells together (its omnibus), or nullopt if it has none.
-std::optional<CheckItem> check_omnibus_item(const RegressionCheck& c);
 
 // A check item as one line: the statement, then each fact after "; ".
 std::string check_item_line(const CheckItem& item);

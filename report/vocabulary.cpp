@@ -1023,4 +1023,140 @@ std::string cell_summary_text(const CellSummary& s) {
   return fmt_mean_ci(s.ci->mean, s.ci->lo, s.ci->hi) + fmt::format(" (n={})", s.scores.size());
 }
 
+CheckItem check_cell_item(const RegressionCheck& check, const CellCheck& c) {
+  CheckItem item{doc::Text(c.cell + ": ") + doc::strong(check_outcome_text(c.outcome)) +
+                     doc::Text(": " + check_reason_text(check, c.reason)),
+                 {}};
+  const bool holm = check.family_wise == FamilyWise::holm && check.family > 1;
+  const std::string ci = fmt::format("({:g}% CI)", (1.0 - check.alpha) * 100.0);
+  if (c.permutation) {
+    const PermutationCell& p = *c.permutation;
+    item.facts.push_back(fmt::format(
+        "ours {} vs {} {} ({} agents{}), difference {} [{}, {}] {}", fmt_int(c.ours_mean),
+        check_reference_short_text(check), fmt_int(c.reference_mean), p.test.n_b,
+        p.reference_left_out > 0
+            ? fmt::format("; {} with our runs or their seeds left out", p.reference_left_out)
+            : std::string(),
+        fmt_signed_int(p.test.diff), fmt_signed_int(p.ci_lo), fmt_signed_int(p.ci_hi), ci));
+    item.facts.push_back(
+        fmt::format("permutation p = {:.3g}", p.test.p_value) +
+        (holm ? fmt::format(", Holm-adjusted p = {:.3g}", c.adjusted_p) : std::string()));
+    item.facts.push_back(fmt::format(
+        "smallest detectable difference {} at level {:.2g} (tolerance {}), power {:.2f} at the "
+        "tolerance",
+        fmt_int(c.min_detectable), check.power_alpha, fmt_int(c.tolerance), c.power_at_tolerance));
+    return item;
+  }
+  if (!c.test) return item;
+  const stats::WelchPower& w = *c.test;
+  item.facts.push_back(fmt::format("ours {} vs {} {}, difference {} [{}, {}] {}",
+                                   fmt_int(c.ours_mean), check_reference_short_text(check),
+                                   fmt_int(c.reference_mean), fmt_signed_int(w.diff),
+                                   fmt_signed_int(w.ci_lo), fmt_signed_int(w.ci_hi), ci));
+  item.facts.push_back(
+      fmt::format("p = {:.3g}", w.p_value) +
+      (holm ? fmt::format(", Holm-adjusted p = {:.3g}", c.adjusted_p) : std::string()));
+  item.facts.push_back(fmt::format(
+      "smallest detectable difference {}{} (tolerance {}), power {:.2f} at the tolerance",
+      fmt_int(c.min_detectable),
+      holm ? fmt::format(" at level {:.2g}", check.power_alpha) : std::string(),
+      fmt_int(c.tolerance), c.power_at_tolerance));
+  if (c.agents_needed > 0) {
+    item.facts.push_back(
+        fmt::format("about {} agents of ours at this spread (sd {}) would detect it",
+                    c.agents_needed, fmt_int(c.ours_sd)));
+  } else if (c.agents_needed == 0) {
+    item.facts.push_back(fmt::format(
+        "no number of our agents would detect it against the {}'s {} (its own standard error is "
+        "too large)",
+        check_reference_short_text(check),
+        c.reference_arm.n > 0 ? fmt::format("{} agents", c.reference_arm.n) : std::string("arm")));
+  }
+  return item;
+}
+
+std::optional<CheckItem> check_omnibus_item(const RegressionCheck& c) {
+  if (!c.omnibus) return std::nullopt;
+  const OmnibusCheck& o = *c.omnibus;
+  CheckItem item{doc::Text(fmt::format("all cells together ({} compared): ", o.test.tests)) +
+                     doc::strong(check_outcome_text(o.outcome)) +
+                     doc::Text(": " + omnibus_reason_text(o)),
+                 {}};
+  if (!std::isfinite(o.shift)) return item;
+  item.facts.push_back(fmt::format("common shift {} [{}, {}] of the reference means ({:g}% CI)",
+                                   fmt_percent(o.shift), fmt_percent(o.ci_lo), fmt_percent(o.ci_hi),
+                                   (1.0 - c.alpha) * 100.0));
+  item.facts.push_back(fmt::format("permutation p = {:.3g}", o.test.p_value));
+  item.facts.push_back(
+      fmt::format("power {:.2f} against every cell shifted by {:g}% at level {:g} ({:g}% required)",
+                  o.power, c.relative_tolerance * 100.0, o.alpha, c.power * 100.0));
+  return item;
+}
+
+std::vector<CheckItem> check_header_items(const RegressionCheck& c) {
+  std::vector<CheckItem> out;
+  const bool holm = c.family_wise == FamilyWise::holm;
+  if (c.permutation) {
+    out.push_back(
+        {"check against " + check_reference_text(c),
+         {std::string("question: ") + kCheckQuestion,
+          fmt::format("tolerance {:g}% of the reference mean", c.relative_tolerance * 100.0)}});
+    out.push_back(
+        {fmt::format("test: per cell, a two-sided permutation test of the difference in means ({} "
+                     "permutations, seeded from the cell name) against the reference's agents "
+                     "without our runs' seeds",
+                     kCheckPermutations),
+         {"all cells together, a permutation test of the sum of the cells' standardised "
+          "differences",
+          "CIs and power from the permutation distributions (shift model)"}});
+    if (holm) {
+      out.push_back(
+          {fmt::format(
+               "family-wise: the {} cells compared are one family (Holm's step-down) at {:g}",
+               c.family, c.cell_alpha),
+           {fmt::format("all cells together are tested at {:g}, so the chance of any false "
+                        "REGRESSION is <= {:g}",
+                        c.alpha / 2.0, c.alpha),
+            fmt::format("a cell's power is given at the Bonferroni level {:g}/{} = {:.2g}",
+                        c.cell_alpha, c.family, c.power_alpha)}});
+    } else {
+      out.push_back({"family-wise: none (--family-wise none)",
+                     {fmt::format("each of the {} cells compared, and all cells together, is "
+                                  "tested alone at alpha {:g}, so a false REGRESSION somewhere is "
+                                  "more likely than {:g}",
+                                  c.family, c.alpha, c.alpha)}});
+    }
+  } else {
+    out.push_back({"check against " + check_reference_text(c),
+                   {fmt::format("tolerance {:g}% of the reference mean as the minimum effect to "
+                                "detect",
+                                c.relative_tolerance * 100.0),
+                    fmt::format("two-sided Welch test at alpha {:g}, {:g}% power required", c.alpha,
+                                c.power * 100.0)}});
+    if (holm && c.family > 1) {
+      out.push_back(
+          {fmt::format("family-wise: the {} cells compared are one family (Holm's step-down)",
+                       c.family),
+           {fmt::format("a cell differs when its Holm-adjusted p < {:g}, so the chance of any "
+                        "false REGRESSION is <= {:g}",
+                        c.alpha, c.alpha),
+            fmt::format("the power is required at the Bonferroni level {:g}/{} = {:.2g}, a lower "
+                        "bound on Holm's",
+                        c.alpha, c.family, c.power_alpha)}});
+    } else if (c.family_wise == FamilyWise::none && c.family > 1) {
+      out.push_back({"family-wise: none (--family-wise none)",
+                     {fmt::format("each of the {} cells compared is tested alone at alpha {:g}, "
+                                  "so a false REGRESSION somewhere is more likely than {:g}",
+                                  c.family, c.alpha, c.alpha)}});
+    }
+  }
+  for (const ProtocolDifference& p : c.protocol_differences) {
+    out.push_back({"protocol difference: " + protocol_difference_text(c, p), {}});
+  }
+  for (const ProtocolNote& p : c.protocol_notes) {
+    out.push_back({"protocol note: " + protocol_note_text(c, p), {}});
+  }
+  return out;
+}
+
 }  // namespace codelevel::report

@@ -188,4 +188,21 @@ std::string random_source_text(const RandomAnchorSource& source);
 // "missing".
 std::string cell_summary_text(const CellSummary& s);
 
+// One statement of a check with the facts behind it. The report nests the facts under the
+// statement; the --check output joins them after it on one line, each after "; ".
+struct CheckItem {
+  doc::Text statement;             // a short sentence (a cell's outcome in bold)
+  std::vector<std::string> facts;  // its numbers, in reading order
+};
+
+// The head of a check: reference, tolerance, test, family-wise rule; protocol differences.
+std::vector<CheckItem> check_header_items(const RegressionCheck& c);
+
+// One cell of a check: its outcome and reason, then the difference with its CI, the p values,
+// the smallest detectable difference with the power, and the agents that would detect it.
+CheckItem check_cell_item(const RegressionCheck& check, const CellCheck& c);
+
+// The check's item for all its cells together (its omnibus), or nullopt if it has none.
+std::optional<CheckItem> check_omnibus_item(const RegressionCheck& c);
+
 }  // namespace codelevel::report
