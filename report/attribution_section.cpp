@@ -518,28 +518,18 @@ std::vector<std::string> inert_pair_notes(const StudyDesign& d,
                      [&](const InertSwitch& w) { return w.key == on.key; })) {
       return;
     }
-    std::string s = fmt::format(
-        "With {} = {}, {} cannot act. So \"{} only\" runs the configuration of \"both off\" (at "
-        "other design points).",
-        off.key, off.low, on.key, on.key);
+    std::string s = inert_pair_text(off.key, off.low, on.key);
     std::string aliases;
     for (const ClipOnAlias& a : clip_on_aliases(d, point_means, x, y)) {
       const auto& fu = d.factors[static_cast<std::size_t>(a.u)];
       const auto& fv = d.factors[static_cast<std::size_t>(a.v)];
-      aliases +=
-          fmt::format("{}{} × {} (its effect over these points {})", aliases.empty() ? "" : " and ",
-                      fu.key, fv.key, signed_num(a.effect, dec));
+      aliases += clip_on_alias_text(aliases.empty(), fu.key, fv.key, signed_num(a.effect, dec));
     }
     if (aliases.empty()) {
-      s += fmt::format(" Their difference, {}, is the noise and imbalance of these means.",
-                       signed_num(only - none, dec));
+      s += inert_noise_text(signed_num(only - none, dec));
     } else {
       const auto& c = d.factors[static_cast<std::size_t>(clip_factor(d))];
-      s += fmt::format(
-          " With {} = {} this pair's interaction shares its column with {}. So the two groups "
-          "hold different combinations of those factors' levels. Their difference, {}, is that "
-          "interaction's and the noise of these means, not {}'s.",
-          c.key, c.high, aliases, signed_num(only - none, dec), on.key);
+      s += inert_shared_column_text(c.key, c.high, aliases, signed_num(only - none, dec), on.key);
     }
     out.push_back(std::move(s));
   };
@@ -589,26 +579,27 @@ std::vector<doc::Block> inert_interactions_blocks(const StudyDesign& d, const At
       const bool zero = diff - margin <= 0.0 && diff + margin >= 0.0;
       const bool shared =
           !d.design.aliases(r.effect->alias.effects[0]).empty() || !d.design.aliases(main).empty();
-      list.items.push_back({fmt::format(
-          "{} ({} {}) and {}'s main effect ({} {}) are one effect. With {} = {}, {} cannot act, "
-          "which makes both half its effect with {} = {}. The difference of their estimates, {} "
-          "[{}, {}], {}.",
-          effect_name(d, r.effect->alias.effects[0]),
-          stats::word_letters(r.effect->alias.effects[0]), interval_text(*r.effect, dec), fy.key,
-          stats::word_letters(main), interval_text(*it, dec), fx.key, fx.low, fy.key, fx.key,
-          fx.high, signed_num(diff, dec), signed_num(diff - margin, dec),
-          signed_num(diff + margin, dec),
-          zero ? std::string("is not distinguishable from zero")
-          : shared
-              ? "belongs to the interactions of three or more factors that their columns hold" +
-                    (longer.empty() ? "" : " (the interaction's: " + longer + ")")
-              : "is shared with no other effect in this design, so these scores contradict "
-                "that " +
-                    fy.key + " cannot act there")});
+      list.items.push_back({inert_interaction_text(
+          InertInteraction{.interaction = effect_name(d, r.effect->alias.effects[0]),
+                           .letters = stats::word_letters(r.effect->alias.effects[0]),
+                           .interval = interval_text(*r.effect, dec),
+                           .inert_key = fy.key,
+                           .main_letters = stats::word_letters(main),
+                           .main_interval = interval_text(*it, dec),
+                           .low_key = fx.key,
+                           .low_level = fx.low,
+                           .high_level = fx.high,
+                           .difference = signed_num(diff, dec),
+                           .lo = signed_num(diff - margin, dec),
+                           .hi = signed_num(diff + margin, dec),
+                           .reading = zero     ? InertDifference::zero
+                                      : shared ? InertDifference::longer
+                                               : InertDifference::contradiction,
+                           .longer = longer})});
     }
   }
   if (list.items.empty()) return {};
-  return {doc::Paragraph{"Interactions an inert switch fixes:", "", "inert-interactions"},
+  return {doc::Paragraph{inert_interactions_lead_text(), "", "inert-interactions"},
           std::move(list)};
 }
 
@@ -622,9 +613,7 @@ std::vector<doc::Block> clip_on_interactions_blocks(const StudyDesign& d, const 
   for (const InteractionRead& r : reads) {
     if (!r.clip_on) continue;
     const PairMeans& m = *r.clip_on;
-    doc::ListItem item{fmt::format(
-        "{} ({} in the full design): mean score {} with both off, {} with {} only, {} with {} "
-        "only, {} with both.",
+    doc::ListItem item{clip_on_means_text(
         effect_name(d, r.effect->alias.effects[0]), interval_text(*r.effect, dec),
         num(m.mean[0], dec), num(m.mean[1], dec), d.factors[static_cast<std::size_t>(r.y)].key,
         num(m.mean[2], dec), d.factors[static_cast<std::size_t>(r.x)].key, num(m.mean[3], dec))};
@@ -635,9 +624,8 @@ std::vector<doc::Block> clip_on_interactions_blocks(const StudyDesign& d, const 
   }
   if (list.items.empty()) return {};
   const auto& c = d.factors[static_cast<std::size_t>(clip_factor(d))];
-  return {
-      doc::Paragraph{"Interactions with " + c.key + " = " + c.high + ":", "", "clip-interactions"},
-      std::move(list)};
+  return {doc::Paragraph{clip_on_interactions_lead_text(c.key, c.high), "", "clip-interactions"},
+          std::move(list)};
 }
 
 // How the interaction-means table reads: short sentences.

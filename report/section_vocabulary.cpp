@@ -967,4 +967,73 @@ std::string figures_end_text() { return " (written with --out)."; }
 
 std::string design_matrix_summary_text() { return "Design matrix (standard order; - low, + high)"; }
 
+std::string inert_pair_text(const std::string& off_key, const std::string& off_low,
+                            const std::string& on_key) {
+  return fmt::format(
+      "With {} = {}, {} cannot act. So \"{} only\" runs the configuration of \"both off\" (at "
+      "other design points).",
+      off_key, off_low, on_key, on_key);
+}
+
+std::string clip_on_alias_text(bool first, const std::string& u, const std::string& v,
+                               const std::string& effect) {
+  return fmt::format("{}{} × {} (its effect over these points {})", first ? "" : " and ", u, v,
+                     effect);
+}
+
+std::string inert_noise_text(const std::string& difference) {
+  return fmt::format(" Their difference, {}, is the noise and imbalance of these means.",
+                     difference);
+}
+
+std::string inert_shared_column_text(const std::string& clip_key, const std::string& clip_high,
+                                     const std::string& aliases, const std::string& difference,
+                                     const std::string& on_key) {
+  return fmt::format(
+      " With {} = {} this pair's interaction shares its column with {}. So the two groups hold "
+      "different combinations of those factors' levels. Their difference, {}, is that "
+      "interaction's and the noise of these means, not {}'s.",
+      clip_key, clip_high, aliases, difference, on_key);
+}
+
+std::string inert_interaction_text(const InertInteraction& i) {
+  std::string reading;
+  switch (i.reading) {
+    case InertDifference::zero:
+      reading = "is not distinguishable from zero";
+      break;
+    case InertDifference::longer:
+      reading = "belongs to the interactions of three or more factors that their columns hold" +
+                (i.longer.empty() ? "" : " (the interaction's: " + i.longer + ")");
+      break;
+    case InertDifference::contradiction:
+      reading = "is shared with no other effect in this design, so these scores contradict that " +
+                i.inert_key + " cannot act there";
+      break;
+  }
+  return fmt::format(
+      "{} ({} {}) and {}'s main effect ({} {}) are one effect. With {} = {}, {} cannot act, which "
+      "makes both half its effect with {} = {}. The difference of their estimates, {} [{}, {}], "
+      "{}.",
+      i.interaction, i.letters, i.interval, i.inert_key, i.main_letters, i.main_interval, i.low_key,
+      i.low_level, i.inert_key, i.low_key, i.high_level, i.difference, i.lo, i.hi, reading);
+}
+
+std::string inert_interactions_lead_text() { return "Interactions an inert switch fixes:"; }
+
+std::string clip_on_means_text(const std::string& interaction, const std::string& interval,
+                               const std::string& both_off, const std::string& y_only,
+                               const std::string& y, const std::string& x_only,
+                               const std::string& x, const std::string& both) {
+  return fmt::format(
+      "{} ({} in the full design): mean score {} with both off, {} with {} only, {} with {} only, "
+      "{} with both.",
+      interaction, interval, both_off, y_only, y, x_only, x, both);
+}
+
+std::string clip_on_interactions_lead_text(const std::string& clip_key,
+                                           const std::string& clip_high) {
+  return "Interactions with " + clip_key + " = " + clip_high + ":";
+}
+
 }  // namespace codelevel::report

@@ -567,4 +567,64 @@ std::string figures_end_text();
 // The design matrix's summary line.
 std::string design_matrix_summary_text();
 
+// That a factor cannot act at another's level: "With X = low, Y cannot act. So "Y only" runs the
+// configuration of "both off" (at other design points).".
+std::string inert_pair_text(const std::string& off_key, const std::string& off_low,
+                            const std::string& on_key);
+
+// One interaction sharing a column with the clip on: "u × v (its effect over these points +5)",
+// after " and " unless `first`.
+std::string clip_on_alias_text(bool first, const std::string& u, const std::string& v,
+                               const std::string& effect);
+
+// That the two groups differ by noise only: " Their difference, +3, is the noise and imbalance of
+// these means.".
+std::string inert_noise_text(const std::string& difference);
+
+// That the groups differ in the levels of the interactions `aliases` shares a column with.
+std::string inert_shared_column_text(const std::string& clip_key, const std::string& clip_high,
+                                     const std::string& aliases, const std::string& difference,
+                                     const std::string& on_key);
+
+// What the difference of an interaction and an inert factor's main effect is.
+enum class InertDifference {
+  zero,           // not distinguishable from zero
+  longer,         // the longer interactions their columns hold
+  contradiction,  // shared with nothing: the scores contradict the inert rule
+};
+
+// An interaction an inert switch fixes, its numbers as printed.
+struct InertInteraction {
+  std::string interaction;    // the pair's effect name ("x × y")
+  std::string letters;        // its letters
+  std::string interval;       // its estimate [lo, hi]
+  std::string inert_key;      // the factor that cannot act (y)
+  std::string main_letters;   // y's letter
+  std::string main_interval;  // y's main effect [lo, hi]
+  std::string low_key;        // the factor at whose low level y cannot act (x)
+  std::string low_level;      // x's low level
+  std::string high_level;     // x's high level
+  std::string difference;     // the estimates' difference
+  std::string lo, hi;         // its interval
+  InertDifference reading = InertDifference::zero;  // what the difference is
+  std::string longer;  // longer: the interaction's three-factor aliases ("" none)
+};
+
+// The list item of an interaction an inert switch fixes.
+std::string inert_interaction_text(const InertInteraction& i);
+
+// The lead of those items: "Interactions an inert switch fixes:".
+std::string inert_interactions_lead_text();
+
+// A pair's mean scores with the clip on: "x × y (+e [lo, hi] in the full design): mean score a
+// with both off, b with y only, c with x only, d with both.".
+std::string clip_on_means_text(const std::string& interaction, const std::string& interval,
+                               const std::string& both_off, const std::string& y_only,
+                               const std::string& y, const std::string& x_only,
+                               const std::string& x, const std::string& both);
+
+// The lead of those items: "Interactions with clip_eps = 0.2:".
+std::string clip_on_interactions_lead_text(const std::string& clip_key,
+                                           const std::string& clip_high);
+
 }  // namespace codelevel::report
