@@ -588,9 +588,10 @@ doc::ListItem metric_difference_conclusion(const MetricDifference& d, int compar
   out.items.push_back({fmt::format(
       "Counting the paper's own uncertainty, our {} {} the paper's (Welch t-test p = {:.3g}{}).",
       contrast, separates ? "differs from" : "is consistent with", d.test.p_value,
-      compared > 1 ? fmt::format("; Bonferroni over the {} metrics compared: {:.3g}", compared,
-                                 std::min(1.0, d.test.p_value * compared))
-                   : "")});
+      compared > 1
+          ? fmt::format("; each of the {} metrics is tested at its own level, as each cell is",
+                        compared)
+          : "")});
   return out;
 }
 

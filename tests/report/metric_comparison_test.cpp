@@ -316,7 +316,8 @@ TEST(MetricComparison, AValueOutsideOurCiIsItsCellsDifferences) {
             "= -7.");
   EXPECT_EQ(c.items[1].text.plain(),
             "Counting the paper's own uncertainty, our PPO - PPO-M is consistent with the paper's "
-            "(Welch t-test p = 0.177; Bonferroni over the 6 metrics compared: 1).");
+            "(Welch t-test p = 0.177; each of the 6 metrics is tested at its own level, as each "
+            "cell is).");
 }
 
 TEST(MetricComparison, ThePapersSideCarriesItsCiAndTheContrastIsOriented) {
@@ -345,7 +346,7 @@ TEST(MetricComparison, ThePapersSideCarriesItsCiAndTheContrastIsOriented) {
   EXPECT_EQ(c.items[1].text.plain(),
             "Ours attains its value at |PPO-M - TRPO|, so the metric's difference is not this "
             "contrast's alone.");
-  EXPECT_EQ(c.items[2].text.plain().find("Bonferroni"), std::string::npos)
+  EXPECT_EQ(c.items[2].text.plain().find("metrics is tested"), std::string::npos)
       << c.items[2].text.plain();
   EXPECT_NE(
       contrast_test_text(*d, t).find("the paper's standard errors from its CIs and 80 agents"),
