@@ -1,6 +1,8 @@
 // The report's English: the one place where the words of its notes, claim reasons and details,
 // agreement lines and labels are written. The analysis (build_report and its parts) computes
-// typed values; the section builders turn them into text with these functions.
+// typed values; the section builders turn them into text with these functions. The other half
+// of the vocabulary, the words of the sections themselves (headings, introductions, columns, list
+// lines), is report/section_vocabulary.h.
 #pragma once
 
 #include <optional>
