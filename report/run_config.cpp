@@ -6,6 +6,7 @@
 
 #include <toml++/toml.h>
 
+#include "algos/config_options.h"
 #include "common/error.h"
 
 namespace codelevel::report {
@@ -68,6 +69,18 @@ std::vector<std::string> differing_config_keys(const AgentRun& a, const AgentRun
     if (la.count(k) == 0) keys.insert(k);
   }
   return {keys.begin(), keys.end()};
+}
+
+std::optional<double> ppo_clip_eps(const AgentRun& run) {
+  if (config_string(run, "step") != option_name(PolicyStep::kPpo)) return std::nullopt;
+  const std::optional<double> eps = config_number(run, "clip_eps");
+  if (!eps || !(*eps < kNoClipEps)) return std::nullopt;
+  return eps;
+}
+
+std::optional<double> trpo_max_kl(const AgentRun& run) {
+  if (config_string(run, "step") != option_name(PolicyStep::kTrpo)) return std::nullopt;
+  return config_number(run, "max_kl");
 }
 
 }  // namespace codelevel::report

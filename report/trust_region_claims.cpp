@@ -16,8 +16,7 @@ namespace codelevel::report {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kMajority = 0.5;    // "most measurements": a share above one half
-constexpr double kNoClipEps = 10.0;  // clip_eps at or above this is PPO-NoClip's "no clipping"
+constexpr double kMajority = 0.5;  // "most measurements": a share above one half
 
 // The finite entries of `values`, in order (an agent without a measurement is NaN).
 std::vector<double> finite_of(const std::vector<double>& values) {
@@ -78,11 +77,9 @@ const AgentRun* first_run(const std::vector<CellSummary>& summaries, const std::
 // 1 + eps of the env's PPO cells (NaN: none, or only PPO-NoClip's unbounded clip).
 double ratio_bound_of(const std::vector<CellSummary>& summaries, const std::string& env) {
   const AgentRun* run = first_run(summaries, env, [](const CellResults& c) {
-    const AgentRun& r = c.finished.front();
-    const auto eps = config_number(r, "clip_eps");
-    return config_string(r, "step") == option_name(PolicyStep::kPpo) && eps && *eps < kNoClipEps;
+    return ppo_clip_eps(c.finished.front()).has_value();
   });
-  return run ? 1.0 + *config_number(*run, "clip_eps") : kNaN;
+  return run ? 1.0 + *ppo_clip_eps(*run) : kNaN;
 }
 
 // delta of the env's TRPO cell (NaN: none).

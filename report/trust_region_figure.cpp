@@ -125,12 +125,8 @@ TrustRegionPanels build_trust_region_panels(const std::vector<CellSummary>& summ
     series.max_kl = iteration_bands(
         diagnostic_series(series.agents, batch, [](const DiagnosticPoint& p) { return p.max_kl; }));
     const AgentRun& first = *series.agents[0];
-    const std::string step = config_string(first, "step");
-    if (step == "ppo" && !panels.clip_eps) {
-      const auto e = config_number(first, "clip_eps");
-      if (e && *e < 10.0) panels.clip_eps = *e;
-    }
-    if (step == "trpo" && !panels.trpo_max_kl) panels.trpo_max_kl = config_number(first, "max_kl");
+    if (!panels.clip_eps) panels.clip_eps = ppo_clip_eps(first);
+    if (!panels.trpo_max_kl) panels.trpo_max_kl = trpo_max_kl(first);
     panels.series.push_back(std::move(series));
   }
   return panels;

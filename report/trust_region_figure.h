@@ -43,8 +43,8 @@ struct TrustRegionPanels {
   std::string env;                        // env id
   std::string batch;                      // "train" or "heldout"
   std::vector<TrustRegionSeries> series;  // per cell without grid axes, in cell order
-  std::optional<double> clip_eps;         // PPO's clip eps (a ppo-step cell's, if below 10) [1]
-  std::optional<double> trpo_max_kl;      // the TRPO bound delta (a trpo-step cell's) [nats]
+  std::optional<double> clip_eps;     // PPO's clip eps (a ppo-step cell's, below kNoClipEps) [1]
+  std::optional<double> trpo_max_kl;  // the TRPO bound delta (a trpo-step cell's) [nats]
 };
 
 // A figure and the gnuplot script (file name in the output directory) that renders it.
