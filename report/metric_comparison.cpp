@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "common/algorithm_id.h"
 #include "common/error.h"
 
 namespace codelevel::report {
@@ -11,26 +12,52 @@ std::string metric_display_name(const std::string& metric) {
   return metric == "aai" ? "AAI" : "ACLI";
 }
 
-const CellSummary* MetricCells::of(const std::string& algo) const {
-  if (algo == "ppo") return ppo;
-  if (algo == "ppo-m") return ppo_m;
-  if (algo == "trpo") return trpo;
-  if (algo == "trpo-plus") return trpo_plus;
+namespace {
+
+// The member of a four-cell record (MetricCells, MetricArms) that holds algorithm `algo`, or
+// nullptr for an id outside the paper's four.
+template <class Record, class Member>
+const Member* table_one_member(const Record& r, const std::string& algo) {
+  const std::optional<AlgorithmId> id = find_algorithm_id(algo);
+  if (!id) return nullptr;
+  switch (*id) {
+    case AlgorithmId::kPpo:
+      return &r.ppo;
+    case AlgorithmId::kPpoM:
+      return &r.ppo_m;
+    case AlgorithmId::kTrpo:
+      return &r.trpo;
+    case AlgorithmId::kTrpoPlus:
+      return &r.trpo_plus;
+    case AlgorithmId::kPpoNoClip:
+      return nullptr;
+  }
   return nullptr;
 }
 
+// The contrast a - b of two algorithms, as their ids.
+std::pair<std::string, std::string> contrast(AlgorithmId a, AlgorithmId b) {
+  return {algorithm_id_text(a), algorithm_id_text(b)};
+}
+
+}  // namespace
+
+const CellSummary* MetricCells::of(const std::string& algo) const {
+  const CellSummary* const* cell = table_one_member<MetricCells, const CellSummary*>(*this, algo);
+  return cell ? *cell : nullptr;
+}
+
 std::array<std::pair<std::string, std::string>, 2> metric_contrasts(const std::string& metric) {
-  if (metric == "aai") return {{{"ppo", "trpo-plus"}, {"ppo-m", "trpo"}}};
-  if (metric == "acli") return {{{"ppo", "ppo-m"}, {"trpo-plus", "trpo"}}};
+  using enum AlgorithmId;
+  if (metric == "aai") return {contrast(kPpo, kTrpoPlus), contrast(kPpoM, kTrpo)};
+  if (metric == "acli") return {contrast(kPpo, kPpoM), contrast(kTrpoPlus, kTrpo)};
   throw InputError("report: unknown metric '" + metric + "' (expected aai or acli)");
 }
 
 const stats::ArmSummary& MetricArms::of(const std::string& algo) const {
-  if (algo == "ppo") return ppo;
-  if (algo == "ppo-m") return ppo_m;
-  if (algo == "trpo") return trpo;
-  if (algo == "trpo-plus") return trpo_plus;
-  throw InputError("report: unknown algorithm '" + algo + "' in a metric's cells");
+  const stats::ArmSummary* arm = table_one_member<MetricArms, stats::ArmSummary>(*this, algo);
+  if (!arm) throw InputError("report: unknown algorithm '" + algo + "' in a metric's cells");
+  return *arm;
 }
 
 double metric_pair_confidence(double confidence) { return 1.0 - (1.0 - confidence) / 2.0; }

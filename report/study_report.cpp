@@ -1,5 +1,7 @@
 #include "report/study_report.h"
 
+#include "common/algorithm_id.h"
+
 #include "results/run_identity.h"
 
 #include <algorithm>
@@ -95,13 +97,15 @@ void check_pair_claim(StudyReport& r, const ClaimSpec& claim) {
 
 // The four cells AAI and ACLI combine, on one env.
 MetricCells metric_cells(const StudyReport& r, const std::string& env) {
-  return {find_summary(r, "ppo", env), find_summary(r, "ppo-m", env), find_summary(r, "trpo", env),
-          find_summary(r, "trpo-plus", env)};
+  const auto of = [&](AlgorithmId a) { return find_summary(r, algorithm_id_text(a), env); };
+  return {of(AlgorithmId::kPpo), of(AlgorithmId::kPpoM), of(AlgorithmId::kTrpo),
+          of(AlgorithmId::kTrpoPlus)};
 }
 
 // True if the paper table prints all four cells AAI and ACLI combine on `env`.
 bool paper_has_metric_cells(const stats::PaperTable& paper, const std::string& env) {
-  for (const char* algo : {"ppo", "ppo-m", "trpo", "trpo-plus"}) {
+  for (AlgorithmId id : kTableOneAlgorithms) {
+    const std::string algo = algorithm_id_text(id);
     if (!paper.results.count(algo) || !paper.results.at(algo).count(env)) return false;
   }
   return true;
@@ -158,11 +162,13 @@ std::map<std::string, std::optional<stats::AaiAcliProjection>> build_metrics(Stu
         if (*row.paper_printed != 0.0) row.rel_diff = *row.diff / std::abs(*row.paper_printed);
         if (paper_means) {
           const auto arms = [&](auto arm) {
-            return MetricArms{arm("ppo"), arm("ppo-m"), arm("trpo"), arm("trpo-plus")};
+            const auto of = [&](AlgorithmId a) { return arm(algorithm_id_text(a)); };
+            return MetricArms{of(AlgorithmId::kPpo), of(AlgorithmId::kPpoM), of(AlgorithmId::kTrpo),
+                              of(AlgorithmId::kTrpoPlus)};
           };
           const MetricArms ours =
-              arms([&](const char* a) { return stats::arm_from_sample(c.of(a)->scores); });
-          const MetricArms paper = arms([&](const char* a) {
+              arms([&](const std::string& a) { return stats::arm_from_sample(c.of(a)->scores); });
+          const MetricArms paper = arms([&](const std::string& a) {
             return stats::paper_cell_arm(*r.paper, r.paper->cell(a, env));
           });
           row.vs_paper = metric_vs_paper(metric, ours, paper, confidence);
@@ -207,10 +213,11 @@ void check_acli_claim(StudyReport& r, const ClaimSpec& claim,
       }
     } else {
       const MetricCells m = metric_cells(r, env);
-      claim_inputs_missing(c, {{"ppo/" + env, m.ppo},
-                               {"ppo-m/" + env, m.ppo_m},
-                               {"trpo/" + env, m.trpo},
-                               {"trpo-plus/" + env, m.trpo_plus}});
+      const auto cell = [&](AlgorithmId a) { return algorithm_id_text(a) + "/" + env; };
+      claim_inputs_missing(c, {{cell(AlgorithmId::kPpo), m.ppo},
+                               {cell(AlgorithmId::kPpoM), m.ppo_m},
+                               {cell(AlgorithmId::kTrpo), m.trpo},
+                               {cell(AlgorithmId::kTrpoPlus), m.trpo_plus}});
     }
     r.claims.push_back(c);
   }
