@@ -3,7 +3,7 @@ set encoding utf8
 set output 'ablation_ppo_Walker2d-v2.svg'
 set multiplot title 'PPO on Walker2d-v2: best policy_lr per combination' noenhanced font ',12'
 set style fill transparent solid 0.5 noborder
-set boxwidth 209.444
+set boxwidth 227.3
 set grid ytics lc rgb '#dddddd'
 set border 3
 set tics nomirror
@@ -19,28 +19,28 @@ set rmargin at screen 0.2775
 set tmargin at screen 0.7333
 set bmargin at screen 0.1647
 set title 'Value clipping' noenhanced offset 0,-0.4 font ',11'
-plot 'ablation_ppo_Walker2d-v2.dat' index 0 using 1:2 with boxes lc rgb '#1f77b4' title 'on (n=24)', \
-     'ablation_ppo_Walker2d-v2.dat' index 1 using 1:2 with boxes lc rgb '#ff7f0e' title 'off (n=20)'
+plot 'ablation_ppo_Walker2d-v2.dat' index 0 using 1:2 with boxes lc rgb '#1f77b4' title 'on (n=32)', \
+     'ablation_ppo_Walker2d-v2.dat' index 1 using 1:2 with boxes lc rgb '#ff7f0e' title 'off (n=25)'
 unset label 99
 set lmargin at screen 0.3281
 set rmargin at screen 0.5134
 set tmargin at screen 0.7333
 set bmargin at screen 0.1647
 set title 'Reward scaling' noenhanced offset 0,-0.4 font ',11'
-plot 'ablation_ppo_Walker2d-v2.dat' index 2 using 1:2 with boxes lc rgb '#1f77b4' title 'on (n=24)', \
-     'ablation_ppo_Walker2d-v2.dat' index 3 using 1:2 with boxes lc rgb '#ff7f0e' title 'off (n=20)'
+plot 'ablation_ppo_Walker2d-v2.dat' index 2 using 1:2 with boxes lc rgb '#1f77b4' title 'on (n=29)', \
+     'ablation_ppo_Walker2d-v2.dat' index 3 using 1:2 with boxes lc rgb '#ff7f0e' title 'off (n=28)'
 set lmargin at screen 0.5640
 set rmargin at screen 0.7493
 set tmargin at screen 0.7333
 set bmargin at screen 0.1647
 set title 'Orthogonal initialization' noenhanced offset 0,-0.4 font ',11'
-plot 'ablation_ppo_Walker2d-v2.dat' index 4 using 1:2 with boxes lc rgb '#1f77b4' title 'on (n=22)', \
-     'ablation_ppo_Walker2d-v2.dat' index 5 using 1:2 with boxes lc rgb '#ff7f0e' title 'off (n=22)'
+plot 'ablation_ppo_Walker2d-v2.dat' index 4 using 1:2 with boxes lc rgb '#1f77b4' title 'on (n=29)', \
+     'ablation_ppo_Walker2d-v2.dat' index 5 using 1:2 with boxes lc rgb '#ff7f0e' title 'off (n=28)'
 set lmargin at screen 0.7999
 set rmargin at screen 0.9851
 set tmargin at screen 0.7333
 set bmargin at screen 0.1647
 set title 'Learning-rate annealing' noenhanced offset 0,-0.4 font ',11'
-plot 'ablation_ppo_Walker2d-v2.dat' index 6 using 1:2 with boxes lc rgb '#1f77b4' title 'on (n=22)', \
-     'ablation_ppo_Walker2d-v2.dat' index 7 using 1:2 with boxes lc rgb '#ff7f0e' title 'off (n=22)'
+plot 'ablation_ppo_Walker2d-v2.dat' index 6 using 1:2 with boxes lc rgb '#1f77b4' title 'on (n=29)', \
+     'ablation_ppo_Walker2d-v2.dat' index 7 using 1:2 with boxes lc rgb '#ff7f0e' title 'off (n=28)'
 unset multiplot
