@@ -49,6 +49,10 @@ std::string section_heading_text(SectionHeading heading) {
       return "Regression check against the paper";
     case SectionHeading::check_reference:
       return "Regression check against the reference store";
+    case SectionHeading::ablation_claims:
+      return "Figure 1's registered claims";
+    case SectionHeading::figures:
+      return "Figures";
   }
   return "";
 }
@@ -415,6 +419,56 @@ std::string spread_heavy_tail_text(double kurtosis, double coverage_low, double 
       "shipped cells with such kurtosis Bonett's CI covered {:.2f}-{:.2f} at nominal 0.95 "
       "(BENCHMARKS.md, interval coverage). Its verdict is not at the stated level.",
       kurtosis, coverage_low, coverage_high);
+}
+
+namespace {
+
+// A claim's outcome: "holds", "not shown", "not tested".
+std::string ablation_outcome_text(AblationOutcome o) {
+  switch (o) {
+    case AblationOutcome::holds:
+      return "holds";
+    case AblationOutcome::not_shown:
+      return "not shown";
+    case AblationOutcome::not_tested:
+      return "not tested";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string ablation_claims_intro_text(std::size_t claims, double alpha) {
+  return fmt::format(
+      "Registered in the study file before its agents were trained. Per task and optimization: "
+      "the best-lr agents with it on minus those with it off. The test is Welch's, two-sided, "
+      "Holm over all {} claims at {:g}. Each interval is Welch's at the level of its claim's "
+      "Holm step, so it excludes 0 exactly when the claim holds. A bootstrap within cells of 2-3 "
+      "agents was too narrow: its 95% intervals covered 0.76-0.92 in simulation.",
+      claims, alpha);
+}
+
+doc::Text ablation_claim_text(const AblationClaim& c) {
+  doc::Text line = doc::Text(fmt::format("{} on {}: ", c.toggle.key, c.env)) +
+                   doc::strong(ablation_outcome_text(c.outcome));
+  line += ". ";
+  if (c.outcome == AblationOutcome::not_tested) {
+    line += fmt::format("{} of {} cells have 2 agents.", c.cells_ready, c.cells_expected);
+    return line;
+  }
+  line += fmt::format("On minus off: {} [{}, {}] at {:.1f}% ({} vs {} agents), Holm p = {:.3g}. ",
+                      fmt_signed_int(c.effect), fmt_signed_int(c.ci.lo), fmt_signed_int(c.ci.hi),
+                      100.0 * c.ci_confidence, c.n_on, c.n_off, c.holm_p);
+  line += fmt::format("The best combination has {} = {}.", c.toggle.key,
+                      c.best_has_on ? c.toggle.on : c.toggle.off);
+  return line;
+}
+
+doc::Text figure_sources_text(const std::string& id) {
+  return doc::Text("Beside each figure in ") + doc::code("figures/") +
+         " are its numbers (.dat) and its gnuplot script (.gp). For example, " +
+         doc::code("cd figures && gnuplot " + id + ".gp") + " redraws " + doc::code(id + ".svg") +
+         ". The PDF is the same script with the pdfcairo terminal.";
 }
 
 std::string ablation_factorial_heading_text() {

@@ -37,6 +37,8 @@ enum class SectionHeading {
   attribution,        // fractional-factorial attribution
   check_paper,        // regression check against the paper
   check_reference,    // regression check against a reference store
+  ablation_claims,    // Figure 1's registered claims
+  figures,            // the figures
 };
 
 // The heading text of `heading` ("Results", "Claims of the paper", ...).
@@ -254,6 +256,19 @@ std::string score_spread_counts_text(const std::vector<SpreadCount>& counts, sta
 
 // What "CI below its level" means, with the kurtosis threshold and the coverage measured there.
 std::string spread_heavy_tail_text(double kurtosis, double coverage_low, double coverage_high);
+
+// --- Figure 1's registered claims ---
+
+// What the claims compare, their test, its family of `claims` at `alpha` and the interval.
+std::string ablation_claims_intro_text(std::size_t claims, double alpha);
+
+// One claim: "<toggle> on <env>: <verdict, strong>. <numbers>. The best combination has ...".
+doc::Text ablation_claim_text(const AblationClaim& claim);
+
+// --- Figures ---
+
+// How to redraw figure `id` by hand from the .dat and .gp kept beside it.
+doc::Text figure_sources_text(const std::string& id);
 
 // --- Figure 1, factorial view ---
 
