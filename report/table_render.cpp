@@ -159,52 +159,26 @@ std::string render_csv(const StudyReport& r) { return render_csv(results_data_ta
 
 std::string render_check(const StudyReport& r) {
   std::string out;
-  int total = 0, regressions = 0, inconclusive = 0;
-  bool omnibus_regression = false, omnibus_underpowered = false;
+  CheckTally t;
   const auto checks = r.checks();
   for (const RegressionCheck* c : checks) {
     for (const std::string& line : check_header_lines(*c)) out += line + "\n";
-    for (const CellCheck& cell : c->cells) out += "  " + check_cell_line(*c, cell) + "\n";
-    if (c->omnibus) out += "  " + check_omnibus_line(*c) + "\n";
-    total += static_cast<int>(c->cells.size());
-    regressions += c->count(CheckOutcome::regression);
-    inconclusive += c->count(CheckOutcome::inconclusive);
-    omnibus_regression =
-        omnibus_regression || (c->omnibus && c->omnibus->outcome == CheckOutcome::regression);
-    omnibus_underpowered =
-        omnibus_underpowered || (c->omnibus && c->omnibus->outcome == CheckOutcome::inconclusive);
-  }
-  const std::string cells =
-      checks.size() > 1 ? fmt::format("{} cell checks against {} references", total, checks.size())
-                        : fmt::format("{} cells", total);
-  switch (check_exit_status(checks)) {
-    case 1:
-      out += fmt::format(
-          "check: REGRESSION, {} of {} inconsistent beyond the tolerance{}, {} inconclusive\n",
-          regressions, cells, omnibus_regression ? ", and all cells together" : "", inconclusive);
-      break;
-    case 5: {
-      int other = 0;
-      for (const RegressionCheck* c : checks) {
-        for (const CellCheck& cell : c->cells) other += cell.configuration_differs;
-      }
-      out += fmt::format(
-          "check: OTHER CONFIGURATION, {} of {} run another configuration than the reference "
-          "(not compared); nothing else inconsistent\n",
-          other, cells);
-      break;
+    for (const CellCheck& cell : c->cells) {
+      out += "  " + check_cell_line(*c, cell) + "\n";
+      t.other_configuration += cell.configuration_differs;
     }
-    case 4:
-      out += fmt::format(
-          "check: INCONCLUSIVE, nothing inconsistent but {} of {} inconclusive (underpowered or "
-          "not comparable){}\n",
-          inconclusive, cells,
-          omnibus_underpowered ? "; all cells together underpowered for the tolerance" : "");
-      break;
-    default:
-      out += fmt::format("check: OK, {} consistent and adequately powered\n", cells);
+    if (c->omnibus) out += "  " + check_omnibus_line(*c) + "\n";
+    t.cells += static_cast<int>(c->cells.size());
+    t.regressions += c->count(CheckOutcome::regression);
+    t.inconclusive += c->count(CheckOutcome::inconclusive);
+    t.omnibus_regression =
+        t.omnibus_regression || (c->omnibus && c->omnibus->outcome == CheckOutcome::regression);
+    t.omnibus_underpowered =
+        t.omnibus_underpowered || (c->omnibus && c->omnibus->outcome == CheckOutcome::inconclusive);
   }
-  return out;
+  t.references = checks.size();
+  t.status = check_exit_status(checks);
+  return out + check_summary_text(t);
 }
 
 }  // namespace codelevel::report

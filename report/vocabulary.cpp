@@ -1160,4 +1160,30 @@ std::vector<CheckItem> check_header_items(const RegressionCheck& c) {
   return out;
 }
 
+std::string check_summary_text(const CheckTally& t) {
+  const std::string cells =
+      t.references > 1 ? fmt::format("{} cell checks against {} references", t.cells, t.references)
+                       : fmt::format("{} cells", t.cells);
+  switch (t.status) {
+    case 1:
+      return fmt::format(
+          "check: REGRESSION, {} of {} inconsistent beyond the tolerance{}, {} inconclusive\n",
+          t.regressions, cells, t.omnibus_regression ? ", and all cells together" : "",
+          t.inconclusive);
+    case 5:
+      return fmt::format(
+          "check: OTHER CONFIGURATION, {} of {} run another configuration than the reference "
+          "(not compared); nothing else inconsistent\n",
+          t.other_configuration, cells);
+    case 4:
+      return fmt::format(
+          "check: INCONCLUSIVE, nothing inconsistent but {} of {} inconclusive (underpowered or "
+          "not comparable){}\n",
+          t.inconclusive, cells,
+          t.omnibus_underpowered ? "; all cells together underpowered for the tolerance" : "");
+    default:
+      return fmt::format("check: OK, {} consistent and adequately powered\n", cells);
+  }
+}
+
 }  // namespace codelevel::report

@@ -207,4 +207,19 @@ CheckItem check_cell_item(const RegressionCheck& check, const CellCheck& c);
 // The check's item for all its cells together (its omnibus), or nullopt if it has none.
 std::optional<CheckItem> check_omnibus_item(const RegressionCheck& c);
 
+// The counts behind the --check output's last line.
+struct CheckTally {
+  int status = 0;                     // check_exit_status: 0 OK, 1, 4 or 5
+  int cells = 0;                      // cell checks, over every reference
+  std::size_t references = 1;         // regression checks (paper, reference store)
+  int regressions = 0;                // cells inconsistent beyond the tolerance
+  int inconclusive = 0;               // cells underpowered or not comparable
+  int other_configuration = 0;        // cells that run another configuration than the reference
+  bool omnibus_regression = false;    // all cells together inconsistent
+  bool omnibus_underpowered = false;  // all cells together underpowered for the tolerance
+};
+
+// The --check output's last line: "check: OK|REGRESSION|INCONCLUSIVE|OTHER CONFIGURATION, ...".
+std::string check_summary_text(const CheckTally& t);
+
 }  // namespace codelevel::report

@@ -175,3 +175,30 @@ TEST(CheckReasonsText, ProtocolDifferencesAndNotesNameTheirReference) {
 
 }  // namespace
 }  // namespace codelevel::report
+
+namespace codelevel::report {
+namespace {
+
+TEST(CheckSummaryText, EachExitStatusHasItsLine) {
+  CheckTally t;
+  t.cells = 10;
+  EXPECT_EQ(check_summary_text(t), "check: OK, 10 cells consistent and adequately powered\n");
+  t.status = 1;
+  t.regressions = 2;
+  t.inconclusive = 1;
+  t.omnibus_regression = true;
+  EXPECT_EQ(check_summary_text(t),
+            "check: REGRESSION, 2 of 10 cells inconsistent beyond the tolerance, and all cells "
+            "together, 1 inconclusive\n");
+  t = CheckTally{.status = 4, .cells = 12, .references = 2, .inconclusive = 3};
+  EXPECT_EQ(check_summary_text(t),
+            "check: INCONCLUSIVE, nothing inconsistent but 3 of 12 cell checks against 2 "
+            "references inconclusive (underpowered or not comparable)\n");
+  t = CheckTally{.status = 5, .cells = 10, .other_configuration = 4};
+  EXPECT_EQ(check_summary_text(t),
+            "check: OTHER CONFIGURATION, 4 of 10 cells run another configuration than the "
+            "reference (not compared); nothing else inconsistent\n");
+}
+
+}  // namespace
+}  // namespace codelevel::report
