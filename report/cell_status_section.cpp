@@ -1,6 +1,8 @@
 #include "report/cell_status_section.h"
 
+#include <map>
 #include <string>
+#include <utility>
 
 #include "report/section_vocabulary.h"
 #include "report/vocabulary.h"
@@ -17,14 +19,41 @@ void add_list_section(SectionHeading heading, doc::List list, std::vector<doc::B
   out.push_back(std::move(s));
 }
 
+// True if the cell has no runs in the store at all (none pending, failed or finished).
+bool never_run(const CellSummary& s) {
+  return !s.excluded && !s.mean && s.cell->finished.empty() && s.cell->store_cell.empty() &&
+         s.cell->failed == 0 && s.cell->unfinished == 0;
+}
+
 }  // namespace
 
 std::vector<doc::Block> cell_status_sections(const StudyReport& r) {
   std::vector<doc::Block> out;
   doc::List missing{.id = "missing"}, excluded{.id = "excluded"};
+  // A task (algorithm, env) of a grid whose every cell has no runs gets one line, not one per
+  // cell (an untrained task of the ablation has 64).
+  std::map<std::pair<std::string, std::string>, std::pair<int, int>> task_cells;  // never, all
+  for (const CellSummary& s : r.summaries) {
+    auto& [never, all] = task_cells[{s.cell->key.algo, s.cell->key.env}];
+    never += never_run(s);
+    ++all;
+  }
+  const auto untrained_task = [&](const CellSummary& s) {
+    const auto& [never, all] = task_cells.at({s.cell->key.algo, s.cell->key.env});
+    return all > 1 && never == all;
+  };
+  std::map<std::pair<std::string, std::string>, bool> task_listed;
   for (const CellSummary& s : r.summaries) {
     const std::string cell = cell_string(s.cell->key);
-    if (s.excluded) {
+    if (untrained_task(s)) {
+      bool& listed = task_listed[{s.cell->key.algo, s.cell->key.env}];
+      if (!listed) {
+        missing.items.push_back(
+            {untrained_task_text(s.cell->key.algo, s.cell->key.env,
+                                 task_cells.at({s.cell->key.algo, s.cell->key.env}).second)});
+      }
+      listed = true;
+    } else if (s.excluded) {
       excluded.items.push_back({excluded_cell_text(cell, cell_exclusion_text(*s.excluded))});
     } else if (!s.mean) {
       missing.items.push_back(

@@ -102,6 +102,10 @@ std::string missing_reason_text(bool in_store, int failed, int unfinished) {
 
 std::string no_defined_score_text() { return "no agent with a defined score"; }
 
+std::string untrained_task_text(const std::string& algo, const std::string& env, int cells) {
+  return fmt::format("{}/{}: all {} cells, no runs in the store", algo, env, cells);
+}
+
 std::string excluded_cell_text(const std::string& cell, const std::string& reason) {
   return cell + ": excluded: " + reason;
 }

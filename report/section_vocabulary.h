@@ -81,6 +81,10 @@ std::string missing_reason_text(bool in_store, int failed, int unfinished);
 // Why a cell with finished agents has no mean: "no agent with a defined score".
 std::string no_defined_score_text();
 
+// A task of a grid none of whose `cells` has runs: "ppo/Humanoid-v2: all 64 cells, no runs in the
+// store".
+std::string untrained_task_text(const std::string& algo, const std::string& env, int cells);
+
 // An excluded cell's line: "<cell>: excluded: <reason>".
 std::string excluded_cell_text(const std::string& cell, const std::string& reason);
 

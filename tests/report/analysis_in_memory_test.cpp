@@ -13,6 +13,7 @@
 #include <variant>
 #include <vector>
 
+#include "report/cell_status_section.h"
 #include "report/study_report.h"
 #include "report/vocabulary.h"
 #include "results/study_results.h"
@@ -232,6 +233,49 @@ TEST(AnalysisInMemory, TheAgreementCountsAndSummaryLine) {
                       "missing."),
             std::string::npos)
       << line;
+}
+
+}  // namespace
+}  // namespace codelevel::report
+
+namespace codelevel::report {
+namespace {
+
+// A grid task with no runs at all is one "Missing cells" line; a task with one untrained cell
+// keeps its line per cell.
+TEST(AnalysisInMemory, AnUntrainedGridTaskIsOneMissingLine) {
+  StudyResults r;
+  r.study = results::parse_study(R"(name = "grid"
+description = "A grid with one untrained task"
+reduced = true
+score = "final5"
+agents = 2
+steps = 20480
+envs = ["Walker2d-v2", "Hopper-v2"]
+algos = ["ppo"]
+[[grid]]
+key = "policy_lr"
+values = [1e-4, 3e-4]
+)",
+                                 "grid");
+  r.file_study = r.study;
+  for (const Cell& cell : results::study_cells(r.study)) {
+    CellResults c;
+    c.key = cell;
+    const bool trained = cell.env == "Walker2d-v2" && cell.grid.front().second == "0.0001";
+    if (trained) {
+      for (int i = 0; i < 2; ++i) c.finished.push_back(agent(cell, i, 1000.0 + i, "a"));
+    }
+    r.cells.push_back(std::move(c));
+  }
+  const StudyReport report = build_report(r, options());
+  const std::vector<doc::Block> blocks = cell_status_sections(report);
+  ASSERT_FALSE(blocks.empty());
+  const auto& missing = std::get<doc::Section>(blocks.front());
+  const auto& list = std::get<doc::List>(missing.blocks.front());
+  ASSERT_EQ(list.items.size(), 2u);
+  EXPECT_EQ(list.items[0].text.plain(), "ppo/Walker2d-v2/policy_lr=0.0003: no runs in the store");
+  EXPECT_EQ(list.items[1].text.plain(), "ppo/Hopper-v2: all 2 cells, no runs in the store");
 }
 
 }  // namespace
