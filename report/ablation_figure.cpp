@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "harness/switch_catalog.h"
+#include "report/figure_vocabulary.h"
 #include "report/gnuplot_writer.h"
 #include "report/text_format.h"
 
@@ -96,7 +97,7 @@ AblationFigure write_ablation_figure(const AblationPanels& a, const std::string&
       }
       top = std::max(top, *std::max_element(count.begin(), count.end()));
       plot::DataBlock& block = f.data.blocks.emplace_back();
-      block.comments = {p.toggle + "=" + p.values[v] + ": bin centre [score], agents"};
+      block.comments = {ablation_block_comment(p.toggle, p.values[v])};
       for (int b = 0; b < kBins; ++b) block.rows.push_back({lo + (b + 0.5) * width, count[b]});
     }
   }
@@ -112,9 +113,7 @@ AblationFigure write_ablation_figure(const AblationPanels& a, const std::string&
   const double panel_w = (right - left - gap * (columns - 1)) / columns;
   f.canvas = {kWidth, height, 12};
   f.utf8 = true;
-  f.multiplot = plot::Multiplot{
-      fmt::format("{} on {}: best {} per combination", algo_display_name(a.algo), a.env, a.lr_axis),
-      12};
+  f.multiplot = plot::Multiplot{ablation_multiplot_title(a.algo, a.env, a.lr_axis), 12};
   plot::TickStyle nomirror;
   nomirror.nomirror = true;
   plot::TickStyle tic_font;
@@ -136,9 +135,9 @@ AblationFigure write_ablation_figure(const AblationPanels& a, const std::string&
       key,
       plot::Range{plot::Axis::y, plot::num(0), plot::num(std::ceil(top * 1.45))}};
   score_axis(lo, lo + kBins * width, shared);
-  shared.push_back(plot::AxisLabel{plot::Axis::x, score_name + " score (episode return)", false,
+  shared.push_back(plot::AxisLabel{plot::Axis::x, ablation_x_label(score_name), false,
                                    plot::Offset{0, 0.7}, 10});
-  shared.push_back(plot::Label{99, "agents",
+  shared.push_back(plot::Label{99, ablation_y_label(),
                                plot::Point{plot::Coordinates::screen, plot::num(0.018),
                                            plot::Coordinates::screen, plot::num(0.5)},
                                plot::HAlign::center, 90.0, true, 11});
@@ -162,7 +161,7 @@ AblationFigure write_ablation_figure(const AblationPanels& a, const std::string&
       bars.columns = plot::columns({1, 2});
       bars.kind = plot::Kind::bars;
       bars.style.colour = level_color(level, v);
-      bars.title = fmt::format("{} (n={})", level, p.scores[v].size());
+      bars.title = ablation_bars_key(level, p.scores[v].size());
       out.series.push_back(bars);
     }
     if (k == 0) out.after = {plot::Hide{plot::Element::label, 99}};
@@ -178,18 +177,11 @@ AblationFigure write_ablation_figure(const AblationPanels& a, const std::string&
       if (level == "off") off = v;
     }
     if (!on.empty() && !off.empty() && (on != "true" || off != "false")) {
-      levels +=
-          fmt::format("{}{}: on = {}, off = {}", levels.empty() ? "" : "; ", p.toggle, on, off);
+      levels += ablation_levels_item(p.toggle, on, off, levels.empty());
     }
   }
-  f.title = "Ablation (paper Figure 1), " + algo_display_name(a.algo) + " on " + a.env;
-  f.caption = fmt::format(
-      "Combinations of the other grid axes with agents: {}. Each takes the {} "
-      "with the best mean score over its agents. Their {} agents, split by each "
-      "toggle, in 20 bins of their {} score. Blue: the optimization on; "
-      "orange: off; n per colour in each key.{}",
-      a.best.size(), a.lr_axis, a.agents, score_name,
-      levels.empty() ? std::string() : " Levels: " + levels + ".");
+  f.title = ablation_figure_title(a.algo, a.env);
+  f.caption = ablation_caption(a.best.size(), a.lr_axis, a.agents, score_name, levels);
   return AblationFigure{figure_of(f, dir), script};
 }
 

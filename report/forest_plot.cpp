@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "report/figure_vocabulary.h"
 #include "report/gnuplot_writer.h"
 #include "report/text_format.h"
 
@@ -53,7 +54,7 @@ plot::Data panel_data(const std::vector<Panel>& panels) {
   plot::Data d;
   for (const Panel& p : panels) {
     plot::DataBlock& block = d.blocks.emplace_back();
-    block.comments = {p.title, "y_ours ours lo hi y_paper paper lo hi"};
+    block.comments = {p.title, forest_block_columns()};
     const int n = static_cast<int>(p.rows.size());
     for (int i = 0; i < n; ++i) {
       const Row& r = p.rows[i];
@@ -171,7 +172,7 @@ plot::FigureSpec panel_figure(const std::string& id, const std::vector<Panel>& p
     out.settings.push_back(plot::Range{plot::Axis::y, plot::num(-0.6), plot::num(n - 0.4)});
     std::vector<plot::Tick> ytics;
     for (int i = 0; i < n; ++i) {
-      ytics.push_back({p.rows[i].label + (p.rows[i].differs ? " *" : ""), plot::num(n - 1 - i)});
+      ytics.push_back({forest_row_tick(p.rows[i].label, p.rows[i].differs), plot::num(n - 1 - i)});
     }
     out.settings.push_back(plot::Ticks{plot::Axis::y, ytics});
     panel_x_axis(p, out.settings);
@@ -197,22 +198,17 @@ plot::FigureSpec panel_figure(const std::string& id, const std::vector<Panel>& p
       out.settings.push_back(plot::Hide{plot::Element::key});
     }
     out.series.push_back(error_bars(k, {2, 1, 3, 4}, 7, 0.7, kOurs, ours_key));
-    out.series.push_back(error_bars(k, {6, 5, 7, 8}, 5, 0.6, kPaper, "paper"));
+    out.series.push_back(error_bars(k, {6, 5, 7, 8}, 5, 0.6, kPaper, forest_paper_key()));
     if (k == 0 && any_differs) {
       plot::Series disjoint;
       disjoint.source = plot::Source::key_only;
       disjoint.kind = plot::Kind::key_text;
-      disjoint.title = "* disjoint";
+      disjoint.title = forest_disjoint_key();
       out.series.push_back(disjoint);
     }
     y_top = y_bottom - gap;
   }
   return f;
-}
-
-// "n=80", or "n=48-80" when the cells' agent counts differ.
-std::string agents_text(std::size_t lo, std::size_t hi) {
-  return lo == hi ? fmt::format("n={}", lo) : fmt::format("n={}-{}", lo, hi);
 }
 
 // The forest plot of every cell with a paper value, one panel per task.
@@ -247,21 +243,11 @@ std::optional<ForestPlot> cells_plot(const StudyReport& r, const fs::path& dir) 
   std::erase_if(panels, [](const Panel& p) { return p.rows.empty(); });
   if (panels.empty()) return std::nullopt;
   const std::string id = "forest_" + study.name;
-  const std::string ours_key =
-      n_hi == 0 ? std::string("ours") : "ours (" + agents_text(n_lo, n_hi) + ")";
-  const std::string xlabel =
-      std::string(stats::score_name(r.options.score)) + " score (mean episode return)";
-  plot::FigureSpec f = panel_figure(id, panels, xlabel, ours_key, differs > 0);
-  const stats::BootstrapParams& b = r.options.bootstrap;
-  f.title = "Ours against the paper's " + study.paper_table + ", cell by cell";
-  f.caption = fmt::format(
-      "Per task, one row per algorithm: our mean {} score (blue circle) with its "
-      "{:g}% {} bootstrap CI over agents ({} resamples), and the paper's printed "
-      "mean (orange square) with its printed {:g}% CI. * marks the {} of {} cells "
-      "whose CIs do not overlap (the results table's \"ours higher\" or \"ours "
-      "lower\"). Each task has its own x axis.",
-      stats::score_name(r.options.score), b.confidence * 100, stats::ci_method_name(b.method),
-      b.resamples, r.paper ? r.paper->confidence * 100 : 95.0, differs, cells);
+  plot::FigureSpec f = panel_figure(id, panels, forest_cells_x_label(r.options.score),
+                                    forest_ours_key(n_lo, n_hi), differs > 0);
+  f.title = forest_cells_title(study.paper_table);
+  f.caption = forest_cells_caption(r.options.score, r.options.bootstrap,
+                                   r.paper ? r.paper->confidence : 0.95, differs, cells);
   const std::string script = write_gnuplot_figure(f, dir.string());
   return ForestPlot{figure_of(f, dir.string()), script};
 }
@@ -275,7 +261,7 @@ std::optional<ForestPlot> metrics_plot(const StudyReport& r, const fs::path& dir
     if (!m.ours && !m.paper_printed) continue;
     if (m.ours) confidence = m.ours->confidence;
     Row row;
-    row.label = metric_display_name(m.metric) + " " + m.env;
+    row.label = forest_metric_row_label(metric_display_name(m.metric), m.env);
     if (m.ours) {
       row.ours = m.ours->value;
       row.lo = m.ours->lo;
@@ -292,16 +278,9 @@ std::optional<ForestPlot> metrics_plot(const StudyReport& r, const fs::path& dir
   if (panel.rows.empty()) return std::nullopt;
   const std::string id = "forest_" + r.results->study.name + "_metrics";
   plot::FigureSpec f =
-      panel_figure(id, {panel}, "max |contrast| (mean episode return)", "ours", differs > 0);
-  f.title = "AAI and ACLI against the paper's printed values";
-  f.caption = fmt::format(
-      "Per task, AAI = max(|PPO - TRPO+|, |PPO-M - TRPO|) and ACLI = max(|PPO - "
-      "PPO-M|, |TRPO+ - TRPO|): ours (blue circle) with its {:g}% interval (the "
-      "projection of its two contrasts' Welch intervals) and the paper's printed "
-      "value (orange square; the paper prints no interval). * marks the {} of {} "
-      "metrics whose test of ours minus the paper's (both sides' errors) finds a "
-      "difference.",
-      confidence * 100, differs, compared);
+      panel_figure(id, {panel}, forest_metrics_x_label(), forest_ours_key(0, 0), differs > 0);
+  f.title = forest_metrics_title();
+  f.caption = forest_metrics_caption(confidence, differs, compared);
   const std::string script = write_gnuplot_figure(f, dir.string());
   return ForestPlot{figure_of(f, dir.string()), script};
 }

@@ -1,0 +1,90 @@
+// The English of the report's figures: titles, captions, axis labels, key texts and the comments
+// of their data files. The third part of the report's vocabulary, beside report/vocabulary.h (the
+// words of the analysis' notes, reasons, verdicts and labels) and report/section_vocabulary.h (the
+// sections' prose). Each function takes numbers, enums and ids and returns text; the figure code
+// (report/*_figure*.cpp, report/forest_plot.cpp, report/figures.cpp) keeps only the layout.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <string_view>
+
+#include "stats/bootstrap.h"
+#include "stats/scores.h"
+
+namespace codelevel::report {
+
+// --- Ablation histograms (paper Figure 1) ---
+
+// The ablation figure's title: "Ablation (paper Figure 1), PPO on Hopper-v2".
+std::string ablation_figure_title(std::string_view algo, std::string_view env);
+
+// The heading over all panels: "PPO on Hopper-v2: best lr per combination".
+std::string ablation_multiplot_title(std::string_view algo, std::string_view env,
+                                     std::string_view lr_axis);
+
+// The shared x-axis label, the score named by `score_name`: "final score (episode return)".
+std::string ablation_x_label(std::string_view score_name);
+
+// The shared y-axis label (agents per bin).
+std::string ablation_y_label();
+
+// The key text of one toggle level's bars: "on (n=12)".
+std::string ablation_bars_key(std::string_view level, std::size_t agents);
+
+// The comment above one level's data block: "clip=on: bin centre [score], agents".
+std::string ablation_block_comment(std::string_view toggle, std::string_view value);
+
+// One toggle's non-boolean levels for the caption: "clip: on = 0.2, off = 1e9", prefixed by
+// "; " unless `first`.
+std::string ablation_levels_item(std::string_view toggle, std::string_view on, std::string_view off,
+                                 bool first);
+
+// The ablation figure's caption; `levels` is the joined ablation_levels_item text or empty.
+std::string ablation_caption(std::size_t combinations, std::string_view lr_axis, std::size_t agents,
+                             std::string_view score_name, std::string_view levels);
+
+// --- Forest plots (ours against the paper's printed values) ---
+
+// The column names in the comment of a forest plot's data block.
+std::string forest_block_columns();
+
+// A row's y-tick text: its label, with " *" when its CIs are disjoint.
+std::string forest_row_tick(std::string_view label, bool differs);
+
+// The agent counts of the plotted cells: "n=80", or "n=48-80" when they differ.
+std::string forest_agents_text(std::size_t lo, std::size_t hi);
+
+// Our series' key text: "ours (n=80)", or "ours" when `hi` is 0 (no counts).
+std::string forest_ours_key(std::size_t lo, std::size_t hi);
+
+// The paper's series' key text.
+std::string forest_paper_key();
+
+// The key text explaining the "*" mark.
+std::string forest_disjoint_key();
+
+// The cells plot's x-axis label: "final score (mean episode return)".
+std::string forest_cells_x_label(stats::Score score);
+
+// The cells plot's title, naming the paper's table: "Ours against the paper's Table 1, ...".
+std::string forest_cells_title(std::string_view paper_table);
+
+// The cells plot's caption; `paper_confidence` is a fraction (0.95), `differs` of `cells` rows
+// have disjoint CIs.
+std::string forest_cells_caption(stats::Score score, const stats::BootstrapParams& bootstrap,
+                                 double paper_confidence, int differs, int cells);
+
+// A metrics plot row's label: "AAI Hopper-v2", the metric's display name and the task.
+std::string forest_metric_row_label(std::string_view metric_display, std::string_view env);
+
+// The metrics plot's x-axis label.
+std::string forest_metrics_x_label();
+
+// The metrics plot's title.
+std::string forest_metrics_title();
+
+// The metrics plot's caption; `confidence` is a fraction, `differs` of `compared` metrics differ.
+std::string forest_metrics_caption(double confidence, int differs, int compared);
+
+}  // namespace codelevel::report

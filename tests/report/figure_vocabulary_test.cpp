@@ -1,0 +1,35 @@
+// Oracle checks of the figure vocabulary (report/figure_vocabulary.h): the words for typed
+// inputs, written out by hand.
+#include "report/figure_vocabulary.h"
+
+#include <gtest/gtest.h>
+
+namespace codelevel::report {
+namespace {
+
+TEST(FigureVocabulary, AblationTitlesNameTheAlgorithmAndTask) {
+  EXPECT_EQ(ablation_figure_title("ppo", "Hopper-v2"),
+            "Ablation (paper Figure 1), PPO on Hopper-v2");
+  EXPECT_EQ(ablation_multiplot_title("ppo", "Hopper-v2", "lr"),
+            "PPO on Hopper-v2: best lr per combination");
+  EXPECT_EQ(ablation_bars_key("on", 12), "on (n=12)");
+}
+
+TEST(FigureVocabulary, AblationLevelsAreJoinedBySemicolons) {
+  const std::string levels = ablation_levels_item("clip", "0.2", "1e9", true) +
+                             ablation_levels_item("norm", "yes", "no", false);
+  EXPECT_EQ(levels, "clip: on = 0.2, off = 1e9; norm: on = yes, off = no");
+}
+
+TEST(FigureVocabulary, AblationCaptionAppendsLevelsOnlyWhenGiven) {
+  const std::string base =
+      "Combinations of the other grid axes with agents: 3. Each takes the lr with the best mean "
+      "score over its agents. Their 24 agents, split by each toggle, in 20 bins of their final "
+      "score. Blue: the optimization on; orange: off; n per colour in each key.";
+  EXPECT_EQ(ablation_caption(3, "lr", 24, "final", ""), base);
+  EXPECT_EQ(ablation_caption(3, "lr", 24, "final", "clip: on = 0.2, off = 1e9"),
+            base + " Levels: clip: on = 0.2, off = 1e9.");
+}
+
+}  // namespace
+}  // namespace codelevel::report
