@@ -44,25 +44,17 @@ std::string render_latex(const StudyReport& r) {
   const std::vector<std::size_t>& ns = r.agents_per_estimate;
   const bool uniform_n = ns.size() <= 1;
   const std::size_t cols = d.envs.size();
-  o << "% codelevel report, study " << d.name << (r.reduced ? " (REDUCED PROTOCOL)" : "")
+  const LatexTableWords& w = latex_table_words();
+  o << "% codelevel report, study " << d.name << (r.reduced ? " (" + w.reduced_tag + ")" : "")
     << "; needs \\usepackage{booktabs}\n";
   const bool stop = !d.description.empty() && d.description.back() != '.';
   o << "\\begin{table}[t]\n\\centering\n\\caption{" << tex_escape(d.description)
-    << (stop ? "." : "") << (r.reduced ? " \\textbf{Reduced protocol.}" : "") << " Per-agent score "
-    << stats::score_name(r.options.score) << "; "
-    << tex_escape(fmt::format("{:g}% {} bootstrap CIs, {} resamples, seed {}",
-                              r.options.bootstrap.confidence * 100.0,
-                              stats::ci_method_name(r.options.bootstrap.method),
-                              r.options.bootstrap.resamples, r.options.bootstrap.seed));
-  if (!r.metric_names.empty())
-    o << "; AAI/ACLI: projection of their two contrasts' Welch intervals";
-  if (uniform_n && !ns.empty()) {
-    o << "; " << ns.front() << " agents per estimate";
-  } else if (!ns.empty()) {
-    o << "; agents per estimate in parentheses";
-  }
+    << (stop ? "." : "") << (r.reduced ? " \\textbf{" + w.reduced_sentence + "}" : "")
+    << tex_escape(latex_caption_numbers_text(
+           r.options.score, r.options.bootstrap, !r.metric_names.empty(),
+           ns.empty() ? -1 : (uniform_n ? static_cast<long long>(ns.front()) : 0)));
   o << ".}\n{\\begin{sc}\n\\begin{tabular}{@{}l" << std::string(cols, 'c') << "@{}}\n\\toprule\n";
-  o << " & \\multicolumn{" << cols << "}{c}{MuJoCo Task} \\\\\n" << row_header_label(d);
+  o << " & \\multicolumn{" << cols << "}{c}{" << w.task_header << "} \\\\\n" << row_header_label(d);
   for (const std::string& env : d.envs) o << " & " << tex_escape(env);
   o << " \\\\\n\\midrule\n";
   for (const TableRow& row : r.rows) {
@@ -70,12 +62,12 @@ std::string render_latex(const StudyReport& r) {
     for (int idx : row.columns) {
       o << " & ";
       if (idx < 0 || !r.summaries[idx].mean) {
-        o << (idx >= 0 && r.summaries[idx].excluded ? "excluded" : "---");
+        o << (idx >= 0 && r.summaries[idx].excluded ? w.excluded : "---");
         continue;
       }
       const CellSummary& s = r.summaries[idx];
       if (!s.ci) {
-        o << fmt_int(*s.mean) << " (" << s.scores.size() << ", no CI)";
+        o << fmt_int(*s.mean) << " (" << s.scores.size() << ", " << w.no_ci << ")";
         continue;
       }
       o << fmt_mean_ci(s.ci->mean, s.ci->lo, s.ci->hi);
@@ -99,9 +91,9 @@ std::string render_latex(const StudyReport& r) {
     << "}\n\\end{table}\n";
   if (!r.paper) return o.str();
 
-  o << "\n\\begin{table}[t]\n\\centering\n\\caption{Study " << tex_escape(d.name)
-    << " against the paper: the paper's value and ours minus the paper's. "
-    << tex_escape(summary_line(r)) << "}\n{\\begin{sc}\n\\begin{tabular}{@{}l";
+  o << "\n\\begin{table}[t]\n\\centering\n\\caption{"
+    << tex_escape(latex_paper_caption_text(d.name)) << tex_escape(summary_line(r))
+    << "}\n{\\begin{sc}\n\\begin{tabular}{@{}l";
   for (std::size_t i = 0; i < cols; ++i) o << "cc";
   o << "@{}}\n\\toprule\n";
   for (const std::string& env : d.envs) o << " & \\multicolumn{2}{c}{" << tex_escape(env) << "}";
@@ -109,8 +101,8 @@ std::string render_latex(const StudyReport& r) {
   for (std::size_t i = 0; i < cols; ++i) {
     o << "\\cmidrule(lr){" << 2 + 2 * i << "-" << 3 + 2 * i << "}";
   }
-  o << "\nStep";
-  for (std::size_t i = 0; i < cols; ++i) o << " & paper & ours $-$ paper";
+  o << "\n" << w.step_header;
+  for (std::size_t i = 0; i < cols; ++i) o << " & " << w.paper << " & " << w.ours_minus_paper;
   o << " \\\\\n\\midrule\n";
   for (const TableRow& row : r.rows) {
     o << tex_escape(row.label);
@@ -120,7 +112,7 @@ std::string render_latex(const StudyReport& r) {
       if (idx >= 0 && r.comparisons[idx]) {
         const PaperComparison& c = *r.comparisons[idx];
         if (std::isfinite(c.diff)) o << "$" << fmt_signed_int(c.diff) << "$ ";
-        o << "(" << (c.verdict == Verdict::overlap ? "overlap" : verdict_text(c.verdict)) << ")";
+        o << "(" << (c.verdict == Verdict::overlap ? w.overlap : verdict_text(c.verdict)) << ")";
       } else {
         o << "---";
       }
@@ -141,7 +133,7 @@ std::string render_latex(const StudyReport& r) {
         if (m && m->diff) {
           o << "$" << fmt_signed_int(*m->diff) << "$";
           if (m->verdict != Verdict::not_resolved) {
-            o << " (" << (m->verdict == Verdict::overlap ? "in our CI" : verdict_text(m->verdict))
+            o << " (" << (m->verdict == Verdict::overlap ? w.in_our_ci : verdict_text(m->verdict))
               << ")";
           }
         } else {

@@ -1186,4 +1186,38 @@ std::string check_summary_text(const CheckTally& t) {
   }
 }
 
+const LatexTableWords& latex_table_words() {
+  static const LatexTableWords words{.reduced_tag = "REDUCED PROTOCOL",
+                                     .reduced_sentence = "Reduced protocol.",
+                                     .task_header = "MuJoCo Task",
+                                     .excluded = "excluded",
+                                     .no_ci = "no CI",
+                                     .paper = "paper",
+                                     .ours_minus_paper = "ours $-$ paper",
+                                     .overlap = "overlap",
+                                     .in_our_ci = "in our CI",
+                                     .step_header = "Step"};
+  return words;
+}
+
+std::string latex_caption_numbers_text(stats::Score score, const stats::BootstrapParams& bootstrap,
+                                       bool metrics, long long agents) {
+  std::string s =
+      fmt::format(" Per-agent score {}; {:g}% {} bootstrap CIs, {} resamples, seed {}",
+                  stats::score_name(score), bootstrap.confidence * 100.0,
+                  stats::ci_method_name(bootstrap.method), bootstrap.resamples, bootstrap.seed);
+  if (metrics) s += "; AAI/ACLI: projection of their two contrasts' Welch intervals";
+  if (agents > 0) {
+    s += fmt::format("; {} agents per estimate", agents);
+  } else if (agents == 0) {
+    s += "; agents per estimate in parentheses";
+  }
+  return s;
+}
+
+std::string latex_paper_caption_text(const std::string& study) {
+  return fmt::format("Study {} against the paper: the paper's value and ours minus the paper's. ",
+                     study);
+}
+
 }  // namespace codelevel::report

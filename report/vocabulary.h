@@ -222,4 +222,33 @@ struct CheckTally {
 // The --check output's last line: "check: OK|REGRESSION|INCONCLUSIVE|OTHER CONFIGURATION, ...".
 std::string check_summary_text(const CheckTally& t);
 
+// --- The LaTeX tables (report/table_render.h: render_latex) ---
+
+// The words of the LaTeX tables; TeX markup stays in the renderer.
+struct LatexTableWords {
+  std::string reduced_tag;       // the comment line's "(REDUCED PROTOCOL)" words
+  std::string reduced_sentence;  // the caption's bold "Reduced protocol."
+  std::string task_header;       // the header over the env columns: "MuJoCo Task"
+  std::string excluded;          // a cell left out for a non-finite metric
+  std::string no_ci;             // beside a one-agent cell's count: "no CI"
+  std::string paper;             // the paper table's column: "paper"
+  std::string ours_minus_paper;  // its other column, TeX math: "ours $-$ paper"
+  std::string overlap;           // a cell's verdict when the CIs overlap: "overlap"
+  std::string in_our_ci;         // a metric's verdict when consistent: "in our CI"
+  std::string step_header;       // the paper table's row header: "Step"
+};
+
+// The LaTeX tables' fixed words.
+const LatexTableWords& latex_table_words();
+
+// The caption's numbers after the description: " Per-agent score final5; 95% percentile
+// bootstrap CIs, 1000 resamples, seed 0; AAI/ACLI: ...; 80 agents per estimate" (`agents` 0: in
+// parentheses, -1: none known). Plain text, not yet TeX-escaped.
+std::string latex_caption_numbers_text(stats::Score score, const stats::BootstrapParams& bootstrap,
+                                       bool metrics, long long agents);
+
+// The paper table's caption before its summary line: "Study X against the paper: the paper's
+// value and ours minus the paper's. " (plain text).
+std::string latex_paper_caption_text(const std::string& study);
+
 }  // namespace codelevel::report
