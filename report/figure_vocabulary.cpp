@@ -6,6 +6,13 @@
 
 namespace codelevel::report {
 
+namespace {
+
+// "1.2", "0.07": a bound as the trust-region figure prints it.
+std::string bound_text(double v) { return fmt::format("{:g}", v); }
+
+}  // namespace
+
 std::string ablation_figure_title(std::string_view algo, std::string_view env) {
   return fmt::format("Ablation (paper Figure 1), {} on {}", algo_display_name(algo), env);
 }
@@ -100,6 +107,106 @@ std::string forest_metrics_caption(double confidence, int differs, int compared)
       "metrics whose test of ours minus the paper's (both sides' errors) finds a "
       "difference.",
       confidence * 100, differs, compared);
+}
+
+std::string trust_region_panel_title(TrustRegionPanel panel) {
+  switch (panel) {
+    case TrustRegionPanel::reward:
+      return "mean reward";
+    case TrustRegionPanel::max_ratio:
+      return "max ratio";
+    case TrustRegionPanel::mean_kl:
+      return "mean KL";
+    case TrustRegionPanel::kl_scatter:
+      return "max KL vs mean KL";
+  }
+  return "";
+}
+
+std::string trust_region_y_label(TrustRegionPanel panel) {
+  switch (panel) {
+    case TrustRegionPanel::reward:
+      return "mean episode return";
+    case TrustRegionPanel::max_ratio:
+      return "max_i π_{new}/π_{old}";
+    case TrustRegionPanel::mean_kl:
+      return "mean_i KL(old‖new)";
+    case TrustRegionPanel::kl_scatter:
+      return "max KL";
+  }
+  return "";
+}
+
+std::string trust_region_x_label(TrustRegionPanel panel) {
+  return panel == TrustRegionPanel::kl_scatter ? "mean KL" : "iteration";
+}
+
+std::string trust_region_multiplot_title(std::string_view env, std::string_view batch) {
+  return fmt::format("{}, {} batch", env, batch);
+}
+
+std::string trust_region_figure_title(std::string_view env, std::string_view batch) {
+  return fmt::format("Trust region (paper Figure 2), {}, {} batch", env, batch);
+}
+
+std::string trust_region_reward_block(std::string_view algo) {
+  return fmt::format("{}: iteration, mean return median q1 q3", algo);
+}
+
+std::string trust_region_diagnostics_block(std::string_view algo) {
+  return fmt::format(
+      "{}: iteration, max ratio median q1 q3, mean KL median q1 q3, max KL median q1 q3", algo);
+}
+
+std::string trust_region_scatter_block(std::string_view algo, std::size_t agents) {
+  return fmt::format("{}: mean KL, max KL of the first {} agents at every diagnostics iteration",
+                     algo, agents);
+}
+
+std::string trust_region_agent_returns_block(std::string_view algo, int replicate,
+                                             std::string_view score_name, double score) {
+  return fmt::format("{} replicate {} ({} {:g}): iteration, mean return", algo, replicate,
+                     score_name, score);
+}
+
+std::string trust_region_agent_diagnostics_block(std::string_view algo, int replicate) {
+  return fmt::format("{} replicate {}: iteration, max ratio, mean KL, max KL", algo, replicate);
+}
+
+std::string trust_region_algo_key(std::string_view algo, std::size_t agents) {
+  return fmt::format("{} (n={})", algo_display_name(algo), agents);
+}
+
+std::string trust_region_clip_key(double clip_eps) {
+  return "PPO clip 1+ε = " + bound_text(1.0 + clip_eps);
+}
+
+std::string trust_region_kl_key(double max_kl) { return "TRPO bound δ = " + bound_text(max_kl); }
+
+std::string trust_region_caption(std::size_t shown, std::string_view score_name,
+                                 std::string_view batch, std::optional<int> interval,
+                                 std::size_t scatter_agents, std::optional<double> clip_eps,
+                                 std::optional<double> max_kl) {
+  const std::string every = interval ? fmt::format("every {} iterations", *interval)
+                                     : std::string("every diagnostics_every iterations");
+  std::string bounds;
+  if (clip_eps)
+    bounds += fmt::format(" Dashed: the PPO clip 1+eps = {}.", bound_text(1.0 + *clip_eps));
+  if (max_kl)
+    bounds += fmt::format(
+        " Dotted: the TRPO bound delta = {} on the mean KL (vertical in the last panel).",
+        bound_text(*max_kl));
+  return fmt::format(
+      "Per algorithm, over its agents (n in the key): the median (thick line) and the "
+      "interquartile band. Thin lines are {} agents of each algorithm: those at "
+      "the 25th, 50th and 75th percentile of {} score. Top left: mean episode "
+      "return per iteration. The other panels are measured on the {} batch "
+      "after the policy step, {}. They show the "
+      "max probability ratio (log scale), the mean KL(old||new) and the max KL "
+      "against the mean KL (log-log; every diagnostics iteration of at most {} agents "
+      "per algorithm, the first by replicate).{} "
+      "The paper measured every 25 steps.",
+      shown, score_name, batch, every, scatter_agents, bounds);
 }
 
 }  // namespace codelevel::report

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -86,5 +87,62 @@ std::string forest_metrics_title();
 
 // The metrics plot's caption; `confidence` is a fraction, `differs` of `compared` metrics differ.
 std::string forest_metrics_caption(double confidence, int differs, int compared);
+
+// --- Trust regions (paper Figure 2) ---
+
+// One of the trust-region figure's four plot panels.
+enum class TrustRegionPanel {
+  reward,     // mean episode return per iteration
+  max_ratio,  // max probability ratio per diagnostics iteration
+  mean_kl,    // mean KL(old||new) per diagnostics iteration
+  kl_scatter  // max KL against mean KL
+};
+
+// The panel's title ("mean reward", "max ratio", ...).
+std::string trust_region_panel_title(TrustRegionPanel panel);
+
+// The panel's y-axis label, gnuplot enhanced text ("max_i π_{new}/π_{old}").
+std::string trust_region_y_label(TrustRegionPanel panel);
+
+// The panel's x-axis label: "mean KL" for the scatter, else "iteration".
+std::string trust_region_x_label(TrustRegionPanel panel);
+
+// The heading over all panels: "Hopper-v2, train batch".
+std::string trust_region_multiplot_title(std::string_view env, std::string_view batch);
+
+// The figure's title: "Trust region (paper Figure 2), Hopper-v2, train batch".
+std::string trust_region_figure_title(std::string_view env, std::string_view batch);
+
+// The comment of an algorithm's reward band block.
+std::string trust_region_reward_block(std::string_view algo);
+
+// The comment of an algorithm's diagnostics band block.
+std::string trust_region_diagnostics_block(std::string_view algo);
+
+// The comment of an algorithm's scatter block, of its first `agents` agents.
+std::string trust_region_scatter_block(std::string_view algo, std::size_t agents);
+
+// The comment of a shown agent's return block, with its `score_name` score [return].
+std::string trust_region_agent_returns_block(std::string_view algo, int replicate,
+                                             std::string_view score_name, double score);
+
+// The comment of a shown agent's diagnostics block.
+std::string trust_region_agent_diagnostics_block(std::string_view algo, int replicate);
+
+// An algorithm's key text: "PPO (n=12)".
+std::string trust_region_algo_key(std::string_view algo, std::size_t agents);
+
+// The PPO clip's key text, for clip eps `clip_eps` [1]: "PPO clip 1+ε = 1.2".
+std::string trust_region_clip_key(double clip_eps);
+
+// The TRPO bound's key text, for max KL `max_kl` [nats]: "TRPO bound δ = 0.07".
+std::string trust_region_kl_key(double max_kl);
+
+// The trust-region caption. `shown` agents per algorithm drawn thin, `interval` the
+// diagnostics interval [iterations] when known, `scatter_agents` per algorithm in the scatter.
+std::string trust_region_caption(std::size_t shown, std::string_view score_name,
+                                 std::string_view batch, std::optional<int> interval,
+                                 std::size_t scatter_agents, std::optional<double> clip_eps,
+                                 std::optional<double> max_kl);
 
 }  // namespace codelevel::report

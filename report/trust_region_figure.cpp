@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "report/figure_vocabulary.h"
 #include "report/gnuplot_writer.h"
 #include "report/run_config.h"
 #include "report/text_format.h"
@@ -59,9 +60,6 @@ double mean_kl_top(const TrustRegionPanels& panels) {
   }
   return top > 0.0 ? top : 1.0;
 }
-
-// "1.2", "0.07": a bound as the label prints it.
-std::string bound_text(double v) { return fmt::format("{:g}", v); }
 
 }  // namespace
 
@@ -139,7 +137,7 @@ TrustRegionFigure write_trust_region_figure(const TrustRegionPanels& panels,
          plot::figure_file_stem(panels.batch);
   f.canvas = {kWidth, kHeight, 12};
   f.utf8 = true;
-  f.multiplot = plot::Multiplot{panels.env + ", " + panels.batch + " batch", 13};
+  f.multiplot = plot::Multiplot{trust_region_multiplot_title(panels.env, panels.batch), 13};
   f.panels.reserve(6);  // the panels below are filled through references
   // The data: per series its bands, its scatter, then each shown agent's two lines; one
   // block per gnuplot index.
@@ -154,20 +152,17 @@ TrustRegionFigure write_trust_region_figure(const TrustRegionPanels& panels,
   for (const TrustRegionSeries& s : panels.series) {
     Blocks b;
     b.reward = f.data.blocks.size();
-    plot::DataBlock& reward = block(s.algo + ": iteration, mean return median q1 q3");
+    plot::DataBlock& reward = block(trust_region_reward_block(s.algo));
     for (const BandPoint& p : s.reward) reward.rows.push_back({p.iteration, p.median, p.q1, p.q3});
     b.diag = f.data.blocks.size();
-    plot::DataBlock& diag = block(
-        s.algo + ": iteration, max ratio median q1 q3, mean KL median q1 q3, max KL median q1 q3");
+    plot::DataBlock& diag = block(trust_region_diagnostics_block(s.algo));
     for (std::size_t i = 0; i < s.max_ratio.size(); ++i) {
       const BandPoint &r = s.max_ratio[i], &m = s.mean_kl[i], &x = s.max_kl[i];
       diag.rows.push_back(
           {r.iteration, r.median, r.q1, r.q3, m.median, m.q1, m.q3, x.median, x.q1, x.q3});
     }
     b.scatter = f.data.blocks.size();
-    plot::DataBlock& scatter = block(
-        fmt::format("{}: mean KL, max KL of the first {} agents at every diagnostics iteration",
-                    s.algo, kScatterAgents));
+    plot::DataBlock& scatter = block(trust_region_scatter_block(s.algo, kScatterAgents));
     for (std::size_t k = 0; k < std::min(s.agents.size(), kScatterAgents); ++k) {
       for (const DiagnosticPoint& p : diagnostics(*s.agents[k], panels.batch)) {
         if (p.mean_kl > 0 && p.max_kl > 0) scatter.rows.push_back({p.mean_kl, p.max_kl});
@@ -177,15 +172,13 @@ TrustRegionFigure write_trust_region_figure(const TrustRegionPanels& panels,
       const AgentRun& a = *s.agents[k];
       const std::size_t r = f.data.blocks.size();
       plot::DataBlock& returns =
-          block(fmt::format("{} replicate {} ({} {:g}): iteration, mean return", s.algo,
-                            a.replicate, score_name, s.scores[k]));
+          block(trust_region_agent_returns_block(s.algo, a.replicate, score_name, s.scores[k]));
       for (std::size_t i = 0; i < a.mean_returns.size(); ++i) {
         if (a.mean_returns[i] != stats::kNoEpisodeSentinel)
           returns.rows.push_back({static_cast<long long>(i), a.mean_returns[i]});
       }
       b.shown.emplace_back(r, f.data.blocks.size());
-      plot::DataBlock& diags = block(fmt::format(
-          "{} replicate {}: iteration, max ratio, mean KL, max KL", s.algo, a.replicate));
+      plot::DataBlock& diags = block(trust_region_agent_diagnostics_block(s.algo, a.replicate));
       for (const DiagnosticPoint& p : diagnostics(a, panels.batch))
         diags.rows.push_back({p.iteration, p.max_ratio, p.mean_kl, p.max_kl});
     }
@@ -251,9 +244,14 @@ TrustRegionFigure write_trust_region_figure(const TrustRegionPanels& panels,
                          plot::shortest(top[row]), plot::shortest(bottom[row])};
   };
   const plot::Offset title_offset{0, -0.6}, xlabel_offset{0, 0.6}, ylabel_offset{1, 0};
-  auto title = [&](const char* text) { return plot::Title{text, true, title_offset}; };
-  auto ylabel = [&](const char* text) {
-    return plot::AxisLabel{plot::Axis::y, text, true, ylabel_offset};
+  auto title = [&](TrustRegionPanel p) {
+    return plot::Title{trust_region_panel_title(p), true, title_offset};
+  };
+  auto ylabel = [&](TrustRegionPanel p) {
+    return plot::AxisLabel{plot::Axis::y, trust_region_y_label(p), true, ylabel_offset};
+  };
+  auto xlabel = [&](TrustRegionPanel p) {
+    return plot::AxisLabel{plot::Axis::x, trust_region_x_label(p), true, xlabel_offset};
   };
   plot::TickStyle tic_font;
   tic_font.font_px = 11;
@@ -266,24 +264,25 @@ TrustRegionFigure write_trust_region_figure(const TrustRegionPanels& panels,
                      plot::OpenBorder{},
                      nomirror,
                      plot::Hide{plot::Element::key},
-                     plot::AxisLabel{plot::Axis::x, "iteration", true, xlabel_offset},
+                     xlabel(TrustRegionPanel::reward),
                      plot::Autoscale{plot::Axis::x, true},
                      plot::Ticks{plot::Axis::x, plot::num(100)},
                      place(0, 0),
-                     title("mean reward"),
-                     ylabel("mean episode return")};
+                     title(TrustRegionPanel::reward),
+                     ylabel(TrustRegionPanel::reward)};
   reward.series = panel_series(true, 2, 2);
   // Panel 2: max ratio, log scale, with the PPO clip 1 + eps.
   plot::Panel& ratio = f.panels.emplace_back();
-  ratio.settings = {place(1, 0), title("max ratio"), ylabel("max_i π_{new}/π_{old}"),
-                    plot::LogScale{plot::Axis::y}, plot::TickFormat{plot::Axis::y, "%g"}};
+  ratio.settings = {place(1, 0), title(TrustRegionPanel::max_ratio),
+                    ylabel(TrustRegionPanel::max_ratio), plot::LogScale{plot::Axis::y},
+                    plot::TickFormat{plot::Axis::y, "%g"}};
   ratio.series = panel_series(false, 2, 2);
   if (panels.clip_eps) ratio.series.push_back(bound_series(1.0 + *panels.clip_eps, 2));
   ratio.after = {plot::LogScale{plot::Axis::y, false}, plot::TickFormat{plot::Axis::y, "% h"}};
   // Panel 3: mean KL, linear from 0, with the TRPO bound.
   plot::Panel& mean_kl = f.panels.emplace_back();
   mean_kl.settings = {
-      place(0, 1), title("mean KL"), ylabel("mean_i KL(old‖new)"),
+      place(0, 1), title(TrustRegionPanel::mean_kl), ylabel(TrustRegionPanel::mean_kl),
       plot::Range{plot::Axis::y, plot::num(0), plot::num(1.08 * mean_kl_top(panels))}};
   mean_kl.series = panel_series(false, 5, 3);
   if (panels.trpo_max_kl) mean_kl.series.push_back(bound_series(*panels.trpo_max_kl, 3));
@@ -291,9 +290,9 @@ TrustRegionFigure write_trust_region_figure(const TrustRegionPanels& panels,
   // Panel 4: max KL against mean KL, log-log, every agent's points, with the bound on the mean.
   plot::Panel& kl = f.panels.emplace_back();
   kl.settings = {place(1, 1),
-                 title("max KL vs mean KL"),
-                 plot::AxisLabel{plot::Axis::x, "mean KL", true, xlabel_offset},
-                 ylabel("max KL"),
+                 title(TrustRegionPanel::kl_scatter),
+                 xlabel(TrustRegionPanel::kl_scatter),
+                 ylabel(TrustRegionPanel::kl_scatter),
                  plot::LogScale{plot::Axis::xy},
                  plot::TickFormat{plot::Axis::xy, "%g"},
                  plot::Autoscale{plot::Axis::x},
@@ -354,7 +353,7 @@ TrustRegionFigure write_trust_region_figure(const TrustRegionPanels& panels,
     entry.source = plot::Source::key_only;
     entry.style.width = 2;
     entry.style.colour = plot::algo_color(s.algo, k);
-    entry.title = fmt::format("{} (n={})", algo_display_name(s.algo), s.agents.size());
+    entry.title = trust_region_algo_key(s.algo, s.agents.size());
     algos.series.push_back(entry);
   }
   plot::Panel& bounds_key = f.panels.emplace_back();
@@ -368,36 +367,19 @@ TrustRegionFigure write_trust_region_figure(const TrustRegionPanels& panels,
     entry.title = std::move(text);
     bounds_key.series.push_back(entry);
   };
-  if (panels.clip_eps) bound_entry(2, "PPO clip 1+ε = " + bound_text(1.0 + *panels.clip_eps));
-  if (panels.trpo_max_kl) bound_entry(3, "TRPO bound δ = " + bound_text(*panels.trpo_max_kl));
+  if (panels.clip_eps) bound_entry(2, trust_region_clip_key(*panels.clip_eps));
+  if (panels.trpo_max_kl) bound_entry(3, trust_region_kl_key(*panels.trpo_max_kl));
   const std::string script = write_gnuplot_figure(f, dir);
 
   std::size_t shown = 0;
   for (const TrustRegionSeries& s : panels.series) shown = std::max(shown, s.shown.size());
   // The diagnostics interval, from the first series' first two diagnostics iterations.
   const std::vector<BandPoint>& d = panels.series.front().max_ratio;
-  const std::string every =
-      d.size() >= 2 ? fmt::format("every {} iterations", d[1].iteration - d[0].iteration)
-                    : std::string("every diagnostics_every iterations");
-  std::string bounds;
-  if (panels.clip_eps)
-    bounds += fmt::format(" Dashed: the PPO clip 1+eps = {}.", bound_text(1.0 + *panels.clip_eps));
-  if (panels.trpo_max_kl)
-    bounds += fmt::format(
-        " Dotted: the TRPO bound delta = {} on the mean KL (vertical in the last panel).",
-        bound_text(*panels.trpo_max_kl));
-  f.title = "Trust region (paper Figure 2), " + panels.env + ", " + panels.batch + " batch";
-  f.caption = fmt::format(
-      "Per algorithm, over its agents (n in the key): the median (thick line) and the "
-      "interquartile band. Thin lines are {} agents of each algorithm: those at "
-      "the 25th, 50th and 75th percentile of {} score. Top left: mean episode "
-      "return per iteration. The other panels are measured on the {} batch "
-      "after the policy step, {}. They show the "
-      "max probability ratio (log scale), the mean KL(old||new) and the max KL "
-      "against the mean KL (log-log; every diagnostics iteration of at most {} agents "
-      "per algorithm, the first by replicate).{} "
-      "The paper measured every 25 steps.",
-      shown, score_name, panels.batch, every, kScatterAgents, bounds);
+  const std::optional<int> interval =
+      d.size() >= 2 ? std::optional<int>(d[1].iteration - d[0].iteration) : std::nullopt;
+  f.title = trust_region_figure_title(panels.env, panels.batch);
+  f.caption = trust_region_caption(shown, score_name, panels.batch, interval, kScatterAgents,
+                                   panels.clip_eps, panels.trpo_max_kl);
   return TrustRegionFigure{figure_of(f, dir), script};
 }
 
