@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "harness/switch_catalog.h"
+#include "report/figure_vocabulary.h"
 #include "report/gnuplot_writer.h"
 #include "report/text_format.h"
 
@@ -32,12 +33,6 @@ std::string factor_name(const StudyDesign& d, int f) {
 
 // A signed effect rounded as the plots print it ("+1419", "-777").
 std::string signed_effect(double v) { return fmt_signed_int(v); }
-
-// The label of an |effect| axis in `score` units.
-std::string score_label(stats::Score score) {
-  return std::string("|effect| (") + std::string(stats::score_name(score)) +
-         " score, episode return)";
-}
 
 // The factors' letters and keys ("A value_clipping, B ...").
 std::string legend(const StudyDesign& d) {
@@ -72,7 +67,7 @@ AttributionFigure half_normal(const AttributionAnalysis& a, const AttributionTas
   f.utf8 = true;
   f.data.indexed = false;
   plot::DataBlock& block = f.data.blocks.emplace_back();
-  block.comments = {"half-normal quantile, |effect|, number (largest first; \"\" unnamed), colour"};
+  block.comments = {half_normal_block_columns()};
   for (int i = 0; i < m; ++i) {
     const stats::EffectEstimate& e = *all[i];
     const int rank = m - i;
@@ -89,10 +84,9 @@ AttributionFigure half_normal(const AttributionAnalysis& a, const AttributionTas
   plot::Margins margins{plot::num(9), plot::num(3)};
   margins.screen = false;
   plot::Panel& panel = f.panels.emplace_back();
-  panel.settings = {plot::Title{algo_display_name(t.algo) + " on " + t.env +
-                                ": half-normal plot of all " + std::to_string(m) + " contrasts"},
-                    plot::AxisLabel{plot::Axis::x, "half-normal quantile"},
-                    plot::AxisLabel{plot::Axis::y, score_label(a.score), false},
+  panel.settings = {plot::Title{half_normal_panel_title(t.algo, t.env, m)},
+                    plot::AxisLabel{plot::Axis::x, half_normal_x_label()},
+                    plot::AxisLabel{plot::Axis::y, attribution_effect_axis_label(a.score), false},
                     plot::Grid{std::nullopt, "#dddddd"},
                     plot::OpenBorder{},
                     nomirror,
@@ -127,26 +121,18 @@ AttributionFigure half_normal(const AttributionAnalysis& a, const AttributionTas
   noise.power = 1;
   noise.style.dash = 2;
   noise.style.colour = "black";
-  noise.title = "noise: SE × quantile";
+  noise.title = half_normal_noise_key();
   plot::Series margin;
   margin.source = plot::Source::function;
   margin.coefficient = plot::exact(fx.margin);
   margin.style.dash = 3;
   margin.style.width = 1.5;
   margin.style.colour = "#d62728";
-  margin.title = "margin (CI half-width)";
+  margin.title = attribution_margin_key();
   panel.series = {points, numbers, noise, margin};
   const std::string script = write_gnuplot_figure(f, dir.string());
-  f.title = "Half-normal plot of effects, " + algo_display_name(t.algo) + " on " + t.env;
-  f.caption = fmt::format(
-      "The absolute values of all {} contrasts of the design against half-normal "
-      "quantiles. Blue: effect > 0; red: < 0; grey: columns holding only "
-      "interactions of three or more factors. Noise lies near the dashed line "
-      "SE x quantile (SE {} from {}). Effects above the dotted margin are "
-      "distinguishable from zero. The {} largest are numbered and named on the "
-      "plot. Letters: {}.",
-      m, fmt_sig3(fx.standard_error), stats::effect_error_method_name(fx.method), named,
-      legend(a.design));
+  f.title = half_normal_title(t.algo, t.env);
+  f.caption = half_normal_caption(m, fx.standard_error, fx.method, named, legend(a.design));
   return AttributionFigure{figure_of(f, dir.string()), script};
 }
 
@@ -160,7 +146,7 @@ AttributionFigure pareto(const AttributionAnalysis& a, const AttributionTask& t,
   f.utf8 = true;
   f.data.indexed = false;
   plot::DataBlock& block = f.data.blocks.emplace_back();
-  block.comments = {"row (1 = top), |effect|, name, colour, value label (distinguishable only)"};
+  block.comments = {pareto_block_columns()};
   for (int i = 0; i < n; ++i) {
     const stats::EffectEstimate& e = fx.effects[i];
     block.rows.push_back({i + 1, std::abs(e.estimate), effect_label(a.design, e),
@@ -187,9 +173,8 @@ AttributionFigure pareto(const AttributionAnalysis& a, const AttributionTask& t,
     return s;
   };
   plot::Panel& panel = f.panels.emplace_back();
-  panel.settings = {plot::Title{algo_display_name(t.algo) + " on " + t.env + ": the " +
-                                std::to_string(n) + " largest effects"},
-                    plot::AxisLabel{plot::Axis::x, score_label(a.score), false},
+  panel.settings = {plot::Title{pareto_panel_title(t.algo, t.env, n)},
+                    plot::AxisLabel{plot::Axis::x, attribution_effect_axis_label(a.score), false},
                     plot::Grid{plot::Axis::x, "#dddddd"}, plot::OpenBorder{}, nomirror, names, key,
                     plot::FillStyle{0.85, false}, plot::TextBoxStyle{1, 1},
                     plot::Margins{plot::num(0.5), plot::num(0.97)},
@@ -221,8 +206,8 @@ AttributionFigure pareto(const AttributionAnalysis& a, const AttributionTask& t,
   reach.kind = plot::Kind::points;
   reach.style.point_size = 0;
   panel.series = {bars, values, reach};
-  for (const auto& [dash, text] :
-       {std::pair{2, "margin (CI half-width)"}, std::pair{3, "simultaneous margin"}}) {
+  for (const auto& [dash, text] : {std::pair{2, attribution_margin_key()},
+                                   std::pair{3, attribution_simultaneous_margin_key()}}) {
     plot::Series entry;
     entry.source = plot::Source::key_only;
     entry.style = black(dash);
@@ -231,15 +216,8 @@ AttributionFigure pareto(const AttributionAnalysis& a, const AttributionTask& t,
     panel.series.push_back(entry);
   }
   const std::string script = write_gnuplot_figure(f, dir.string());
-  f.title = "Pareto chart of effects, " + algo_display_name(t.algo) + " on " + t.env;
-  f.caption = fmt::format(
-      "The {} largest of the {} main effects and two-factor interactions by "
-      "absolute value, named by their switches. Blue: higher score at the high "
-      "level; red: lower. Dashed: the CI half-width; a bar past it is "
-      "distinguishable from zero and carries its signed value. Dotted: the "
-      "simultaneous margin over all {} effects. Aliased 2FIs are one bar, named "
-      "by the first of the chain. Letters: {}.",
-      n, fx.effects.size(), fx.effects.size(), legend(a.design));
+  f.title = pareto_title(t.algo, t.env);
+  f.caption = pareto_caption(n, fx.effects.size(), legend(a.design));
   return AttributionFigure{figure_of(f, dir.string()), script};
 }
 
@@ -247,14 +225,14 @@ AttributionFigure pareto(const AttributionAnalysis& a, const AttributionTask& t,
 
 std::string effect_label(const StudyDesign& design, const stats::EffectEstimate& e) {
   if (e.alias.effects.empty()) {
-    return "3FI+ column " + stats::word_letters(e.alias.contrast);
+    return higher_order_column_label(stats::word_letters(e.alias.contrast));
   }
   const stats::EffectWord w = e.alias.effects[0];
   std::string out;
   for (int f = 0; f < static_cast<int>(design.factors.size()); ++f) {
     if (w >> f & 1U) out += (out.empty() ? "" : " × ") + factor_name(design, f);
   }
-  if (e.alias.effects.size() > 1) out += fmt::format(" (+{} aliased)", e.alias.effects.size() - 1);
+  if (e.alias.effects.size() > 1) out += aliased_suffix(e.alias.effects.size() - 1);
   return out;
 }
 

@@ -209,4 +209,71 @@ std::string trust_region_caption(std::size_t shown, std::string_view score_name,
       shown, score_name, batch, every, scatter_agents, bounds);
 }
 
+std::string attribution_effect_axis_label(stats::Score score) {
+  return fmt::format("|effect| ({} score, episode return)", stats::score_name(score));
+}
+
+std::string half_normal_block_columns() {
+  return "half-normal quantile, |effect|, number (largest first; \"\" unnamed), colour";
+}
+
+std::string half_normal_panel_title(std::string_view algo, std::string_view env, int contrasts) {
+  return fmt::format("{} on {}: half-normal plot of all {} contrasts", algo_display_name(algo), env,
+                     contrasts);
+}
+
+std::string half_normal_x_label() { return "half-normal quantile"; }
+
+std::string half_normal_noise_key() { return "noise: SE × quantile"; }
+
+std::string attribution_margin_key() { return "margin (CI half-width)"; }
+
+std::string attribution_simultaneous_margin_key() { return "simultaneous margin"; }
+
+std::string half_normal_title(std::string_view algo, std::string_view env) {
+  return fmt::format("Half-normal plot of effects, {} on {}", algo_display_name(algo), env);
+}
+
+std::string half_normal_caption(int contrasts, double standard_error,
+                                stats::EffectErrorMethod method, int named,
+                                std::string_view letters) {
+  return fmt::format(
+      "The absolute values of all {} contrasts of the design against half-normal "
+      "quantiles. Blue: effect > 0; red: < 0; grey: columns holding only "
+      "interactions of three or more factors. Noise lies near the dashed line "
+      "SE x quantile (SE {} from {}). Effects above the dotted margin are "
+      "distinguishable from zero. The {} largest are numbered and named on the "
+      "plot. Letters: {}.",
+      contrasts, fmt_sig3(standard_error), stats::effect_error_method_name(method), named, letters);
+}
+
+std::string pareto_block_columns() {
+  return "row (1 = top), |effect|, name, colour, value label (distinguishable only)";
+}
+
+std::string pareto_panel_title(std::string_view algo, std::string_view env, int bars) {
+  return fmt::format("{} on {}: the {} largest effects", algo_display_name(algo), env, bars);
+}
+
+std::string pareto_title(std::string_view algo, std::string_view env) {
+  return fmt::format("Pareto chart of effects, {} on {}", algo_display_name(algo), env);
+}
+
+std::string pareto_caption(int bars, std::size_t effects, std::string_view letters) {
+  return fmt::format(
+      "The {} largest of the {} main effects and two-factor interactions by "
+      "absolute value, named by their switches. Blue: higher score at the high "
+      "level; red: lower. Dashed: the CI half-width; a bar past it is "
+      "distinguishable from zero and carries its signed value. Dotted: the "
+      "simultaneous margin over all {} effects. Aliased 2FIs are one bar, named "
+      "by the first of the chain. Letters: {}.",
+      bars, effects, effects, letters);
+}
+
+std::string higher_order_column_label(std::string_view letters) {
+  return fmt::format("3FI+ column {}", letters);
+}
+
+std::string aliased_suffix(std::size_t others) { return fmt::format(" (+{} aliased)", others); }
+
 }  // namespace codelevel::report

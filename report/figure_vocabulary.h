@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "stats/bootstrap.h"
+#include "stats/factorial_effects.h"
 #include "stats/scores.h"
 
 namespace codelevel::report {
@@ -144,5 +145,55 @@ std::string trust_region_caption(std::size_t shown, std::string_view score_name,
                                  std::string_view batch, std::optional<int> interval,
                                  std::size_t scatter_agents, std::optional<double> clip_eps,
                                  std::optional<double> max_kl);
+
+// --- Attribution figures (half-normal plot and Pareto chart of effects) ---
+
+// The |effect| axis label in `score` units: "|effect| (final score, episode return)".
+std::string attribution_effect_axis_label(stats::Score score);
+
+// The column names in the comment of the half-normal plot's data block.
+std::string half_normal_block_columns();
+
+// The half-normal panel's title: "PPO on Hopper-v2: half-normal plot of all 31 contrasts".
+std::string half_normal_panel_title(std::string_view algo, std::string_view env, int contrasts);
+
+// The half-normal plot's x-axis label.
+std::string half_normal_x_label();
+
+// The key text of the noise line.
+std::string half_normal_noise_key();
+
+// The key text of the CI half-width margin (both attribution figures).
+std::string attribution_margin_key();
+
+// The key text of the simultaneous margin (the Pareto chart).
+std::string attribution_simultaneous_margin_key();
+
+// The half-normal plot's title: "Half-normal plot of effects, PPO on Hopper-v2".
+std::string half_normal_title(std::string_view algo, std::string_view env);
+
+// The half-normal plot's caption: `contrasts` plotted, standard error `standard_error`
+// [return] estimated by `method`, `named` numbered, `letters` the factor legend.
+std::string half_normal_caption(int contrasts, double standard_error,
+                                stats::EffectErrorMethod method, int named,
+                                std::string_view letters);
+
+// The column names in the comment of the Pareto chart's data block.
+std::string pareto_block_columns();
+
+// The Pareto panel's title: "PPO on Hopper-v2: the 20 largest effects".
+std::string pareto_panel_title(std::string_view algo, std::string_view env, int bars);
+
+// The Pareto chart's title: "Pareto chart of effects, PPO on Hopper-v2".
+std::string pareto_title(std::string_view algo, std::string_view env);
+
+// The Pareto chart's caption: `bars` of `effects` shown, `letters` the factor legend.
+std::string pareto_caption(int bars, std::size_t effects, std::string_view letters);
+
+// The label of a contrast holding only 3FI and longer: "3FI+ column ABC".
+std::string higher_order_column_label(std::string_view letters);
+
+// The suffix naming `others` more effects aliased with a named one: " (+2 aliased)".
+std::string aliased_suffix(std::size_t others);
 
 }  // namespace codelevel::report
