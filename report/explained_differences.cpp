@@ -81,9 +81,6 @@ std::map<std::string, Link> links_of(const StudyResults& table, std::vector<Note
   return out;
 }
 
-// The power at which a comparison's detectable difference is stated.
-constexpr double kDetectionPower = 0.8;
-
 // The results of a linked study: its runs in the store, or its cells without runs.
 std::shared_ptr<const StudyResults> results_of(const Link& l, const std::string& store_path) {
   if (l.has_runs) {
@@ -214,71 +211,6 @@ ExplainedDifferences explain_differences(
     out.cells.push_back(std::move(d));
   }
   return out;
-}
-
-std::vector<doc::Block> explained_differences_method(double alpha) {
-  doc::List shown;
-  shown.items.push_back({fmt::format("its mean [{:g}% CI] (n);", (1.0 - alpha) * 100.0)});
-  shown.items.push_back({"its verdict against the paper's CI;"});
-  shown.items.push_back({fmt::format(
-      "its difference to this table's cell, with a two-sided Welch t-test (p < {:g} counts as "
-      "moving the score, not corrected for the number of cells tested).",
-      alpha)});
-  return {doc::Paragraph{fmt::format(
-              "Below is each cell whose {:g}% CI excludes the paper's, and each cell a study "
-              "declares it explains ([report] explains) after its CI has come to overlap the "
-              "paper's. Under each are those studies and each of their cells, with:",
-              (1.0 - alpha) * 100.0)},
-          std::move(shown),
-          doc::Paragraph{"A cell that shares runs with the table's cell runs the table's own "
-                         "configuration. It is tested against the table cell's other agents only "
-                         "(independent samples) and does not count as a candidate's effect."}};
-}
-
-std::string difference_text(const ExplainedDifference& d) {
-  return fmt::format("{}: ours {}, paper {}: {}", cell_string(d.ours.cell->key),
-                     cell_summary_text(d.ours), paper_cell_text(d.vs_paper.paper),
-                     comparison_text(d.vs_paper));
-}
-
-std::string explain_study_text(const ExplainStudy& s) {
-  std::string t =
-      s.name + (s.registered ? "" : " (not in the store)") + ", testing " + s.declaration.candidate;
-  if (s.seeds_only) {
-    t += ". It cannot act on this cell (" + *s.seeds_only +
-         "), so its cells differ in seeds only and it is no test of the candidate.";
-  }
-  return t;
-}
-
-std::string explain_cell_text(const ExplainCell& c) {
-  const CellResults& k = *c.summary.cell;
-  std::string s = cell_string(k.key) + ": ";
-  if (k.finished.empty()) {
-    s += "not yet run";
-    if (k.failed > 0) s += fmt::format(" ({} failed)", k.failed);
-    return s + ".";
-  }
-  s += cell_summary_text(c.summary);
-  if (c.summary.excluded) s += " (" + cell_exclusion_text(*c.summary.excluded) + ")";
-  s += ".";
-  if (c.vs_paper) s += " Against the paper's CI: " + comparison_text(*c.vs_paper) + ".";
-  std::string against = "the table's cell";
-  if (c.shared_runs > 0) {
-    s += fmt::format(" Shares {} of its {} runs with the table's cell (its configuration).",
-                     c.shared_runs, k.finished.size());
-    against = "the table cell's other agents";
-  }
-  if (!c.welch) {
-    return s + fmt::format(" Not tested against {} (n={}): fewer than 2 agents on a side.", against,
-                           c.baseline_agents);
-  }
-  s += fmt::format(
-      " Against {}, {} (n={}): {} ({}), Welch t-test p = {:.3g} (detects {} with {:g}% power)",
-      against, fmt_int(c.baseline_mean), c.baseline_agents, fmt_signed_int(c.diff),
-      fmt_percent(c.rel_diff), c.welch->p_value, fmt_int(c.min_detectable),
-      kDetectionPower * 100.0);
-  return s + (c.moved ? ": moved the score." : ".");
 }
 
 namespace {

@@ -35,6 +35,9 @@
 
 namespace codelevel::report {
 
+// The power at which a comparison's detectable difference is stated (dimensionless).
+inline constexpr double kDetectionPower = 0.8;
+
 // One cell of a linked study, against the paper's cell and the table's cell.
 struct ExplainCell {
   CellSummary summary;                      // its agents (cell owned by ExplainStudy::results)
@@ -105,23 +108,6 @@ ExplainedDifferences explain_differences(
     const StudyResults& results, const std::vector<CellSummary>& summaries,
     const std::vector<std::optional<PaperComparison>>& comparisons, stats::Score score,
     const stats::BootstrapParams& params, double alpha);
-
-// How the section reads its numbers: which cells it shows, a list of what each linked cell shows,
-// and how a cell that shares runs with the table's cell is tested.
-std::vector<doc::Block> explained_differences_method(double alpha);
-
-// The measured difference: "<cell>: ours <mean [CI] (n)>, paper <mean [CI]>: ours higher, +358
-// (+12.8%)".
-std::string difference_text(const ExplainedDifference& d);
-
-// A linked study: "<name>, testing <candidate>" (and that the store does not register it), then,
-// if it compares seeds only, a sentence on why it cannot act on the cell.
-std::string explain_study_text(const ExplainStudy& s);
-
-// A linked cell, in short sentences: its mean [CI] (n), its verdict against the paper's CI, its
-// shared runs, and its difference to the table's cell with the Welch test and its 80%-power
-// detectable difference; "not yet run" without a finished run.
-std::string explain_cell_text(const ExplainCell& c);
 
 // A candidate that cannot act on a differing cell's configuration.
 struct InertCandidate {

@@ -251,4 +251,23 @@ std::string latex_caption_numbers_text(stats::Score score, const stats::Bootstra
 // value and ours minus the paper's. " (plain text).
 std::string latex_paper_caption_text(const std::string& study);
 
+// --- Differences from the paper and what was tested (report/explained_differences.h) ---
+
+// How the section reads its numbers: which cells it shows, a list of what each linked cell shows,
+// and how a cell that shares runs with the table's cell is tested.
+std::vector<doc::Block> explained_differences_method(double alpha);
+
+// The measured difference: "<cell>: ours <mean [CI] (n)>, paper <mean [CI]>: ours higher, +358
+// (+12.8%)".
+std::string difference_text(const ExplainedDifference& d);
+
+// A linked study: "<name>, testing <candidate>" (and that the store does not register it), then,
+// if it compares seeds only, a sentence on why it cannot act on the cell.
+std::string explain_study_text(const ExplainStudy& s);
+
+// A linked cell, in short sentences: its mean [CI] (n), its verdict against the paper's CI, its
+// shared runs, and its difference to the table's cell with the Welch test and its 80%-power
+// detectable difference; "not yet run" without a finished run.
+std::string explain_cell_text(const ExplainCell& c);
+
 }  // namespace codelevel::report
