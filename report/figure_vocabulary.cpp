@@ -276,4 +276,77 @@ std::string higher_order_column_label(std::string_view letters) {
 
 std::string aliased_suffix(std::size_t others) { return fmt::format(" (+{} aliased)", others); }
 
+std::string learning_curve_key(std::string_view label, std::size_t agents) {
+  return fmt::format("{} (n={})", label, agents);
+}
+
+std::string learning_panel_title(std::string_view env) {
+  return fmt::format("{}: mean over agents of the per-iteration mean return", env);
+}
+
+std::string learning_x_label() { return "env steps"; }
+
+std::string learning_y_label() { return "mean episode return"; }
+
+std::string learning_title(std::string_view env) { return fmt::format("Learning curves, {}", env); }
+
+std::string learning_caption(const stats::BootstrapParams& bootstrap, int max_points) {
+  return fmt::format(
+      "Mean over agents of each iteration's mean episode return against env "
+      "steps (iterations where no episode finished are skipped per agent). "
+      "The band is a pointwise {:g}% {} bootstrap ({} resamples, seed {}) at about {} "
+      "points per curve: each point's interval alone, not the whole curve at once.",
+      bootstrap.confidence * 100, stats::ci_method_name(bootstrap.method), bootstrap.resamples,
+      bootstrap.seed, max_points);
+}
+
+std::string profile_key(std::string_view algo, int agents) {
+  return fmt::format("{} ({} agents)", algo_display_name(algo), agents);
+}
+
+std::string profile_panel_title(std::size_t tasks) {
+  return fmt::format("Performance profiles over {} tasks", tasks);
+}
+
+std::string profile_x_label() { return "normalised score τ"; }
+
+std::string profile_y_label() { return "fraction of agents with score > τ"; }
+
+std::string profile_normalisation_item(std::string_view env, double random, double reference,
+                                       bool first) {
+  return fmt::format("{}{}: random {}, reference {}", first ? "" : "; ", env, fmt_int(random),
+                     fmt_int(reference));
+}
+
+std::string profile_title() { return "Performance profiles (rliable)"; }
+
+std::string profile_caption(stats::Score score, double confidence, int resamples,
+                            std::string_view normalisation) {
+  return fmt::format(
+      "For each threshold tau, the mean over tasks of each task's fraction of "
+      "agents whose normalised {} score exceeds tau. The band is a pointwise {:g}% "
+      "stratified bootstrap ({} resamples, agents resampled within each task): "
+      "each threshold's interval alone, not the whole profile at once. "
+      "Normalised score = (score - random) / (reference - random) ({}).",
+      stats::score_name(score), confidence * 100, resamples, normalisation);
+}
+
+std::string figures_status_not_rendered() {
+  return "figures: data and gnuplot scripts written, not rendered (--no-render)";
+}
+
+std::string figures_status_no_gnuplot(std::string_view dir) {
+  return fmt::format(
+      "figures: gnuplot not found, so no SVGs were drawn (data and .gp scripts are in {}; "
+      "install gnuplot-nox)",
+      dir);
+}
+
+std::string figures_status_rendered(int rendered, std::size_t total, std::string_view dir, bool pdf,
+                                    int pdfs) {
+  return fmt::format("figures: {}/{} rendered by gnuplot into {}", rendered, total, dir) +
+         (pdf ? fmt::format(" as SVG, with a PDF beside {} of them", pdfs)
+              : std::string(" as SVG (gnuplot has no pdfcairo terminal, so no PDFs)"));
+}
+
 }  // namespace codelevel::report

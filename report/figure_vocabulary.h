@@ -196,4 +196,64 @@ std::string higher_order_column_label(std::string_view letters);
 // The suffix naming `others` more effects aliased with a named one: " (+2 aliased)".
 std::string aliased_suffix(std::size_t others);
 
+// --- Learning curves ---
+
+// A curve's key text: its row label and agents, "PPO (n=12)".
+std::string learning_curve_key(std::string_view label, std::size_t agents);
+
+// The learning-curve panel's title for task `env`.
+std::string learning_panel_title(std::string_view env);
+
+// The learning curves' x-axis label.
+std::string learning_x_label();
+
+// The learning curves' y-axis label.
+std::string learning_y_label();
+
+// The learning-curve figure's title: "Learning curves, Hopper-v2".
+std::string learning_title(std::string_view env);
+
+// The learning-curve caption: the bands' bootstrap and about `max_points` points per curve.
+std::string learning_caption(const stats::BootstrapParams& bootstrap, int max_points);
+
+// --- Performance profiles (rliable) ---
+
+// An algorithm's key text: "PPO (48 agents)".
+std::string profile_key(std::string_view algo, int agents);
+
+// The profile panel's title: "Performance profiles over 3 tasks".
+std::string profile_panel_title(std::size_t tasks);
+
+// The profiles' x-axis label (UTF-8 τ).
+std::string profile_x_label();
+
+// The profiles' y-axis label (UTF-8 τ).
+std::string profile_y_label();
+
+// One task's normalisation for the caption, its random and reference scores [return]:
+// "Hopper-v2: random 18, reference 3000", prefixed by "; " unless `first`.
+std::string profile_normalisation_item(std::string_view env, double random, double reference,
+                                       bool first);
+
+// The profile figure's title.
+std::string profile_title();
+
+// The profile caption: `score`'s profiles with `confidence` (a fraction) bands of `resamples`
+// replicates; `normalisation` the joined profile_normalisation_item text.
+std::string profile_caption(stats::Score score, double confidence, int resamples,
+                            std::string_view normalisation);
+
+// --- The figure-status line ---
+
+// The status when rendering was switched off (--no-render).
+std::string figures_status_not_rendered();
+
+// The status when gnuplot is missing; `dir` holds the data and scripts.
+std::string figures_status_no_gnuplot(std::string_view dir);
+
+// The status after rendering: `rendered` of `total` SVGs into `dir`, and `pdfs` PDFs beside
+// them when gnuplot has pdfcairo (`pdf`).
+std::string figures_status_rendered(int rendered, std::size_t total, std::string_view dir, bool pdf,
+                                    int pdfs);
+
 }  // namespace codelevel::report

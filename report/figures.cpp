@@ -13,6 +13,7 @@
 #include "common/error.h"
 #include "report/ablation_figure.h"
 #include "report/attribution_figures.h"
+#include "report/figure_vocabulary.h"
 #include "report/forest_plot.h"
 #include "report/gnuplot_writer.h"
 #include "report/text_format.h"
@@ -116,7 +117,7 @@ std::optional<Pending> learning_curves(const StudyReport& r, const EnvCurves& cu
     for (const CurvePoint& p : c.points) block.rows.push_back({p.env_steps, p.mean, p.lo, p.hi});
     spec.data.blocks.push_back(std::move(block));
     band_and_line(panel.series, k, x, 3, 2, plot::algo_color(c.algo, k), plot::Kind::lines,
-                  c.label + fmt::format(" (n={})", c.summary->cell->finished.size()));
+                  learning_curve_key(c.label, c.summary->cell->finished.size()));
     ++k;
   }
   if (k == 0) return std::nullopt;
@@ -124,9 +125,9 @@ std::optional<Pending> learning_curves(const StudyReport& r, const EnvCurves& cu
   key.h = plot::HAlign::left;
   key.font_px = 11;
   panel.settings = {
-      plot::Title{env + ": mean over agents of the per-iteration mean return"},
-      plot::AxisLabel{plot::Axis::x, "env steps"},
-      plot::AxisLabel{plot::Axis::y, "mean episode return"},
+      plot::Title{learning_panel_title(env)},
+      plot::AxisLabel{plot::Axis::x, learning_x_label()},
+      plot::AxisLabel{plot::Axis::y, learning_y_label()},
       plot::Grid{},
       plot::Ticks{plot::Axis::x, step_ticks(axis)},
       plot::Range{plot::Axis::x, plot::num(0), plot::num(axis.upper)},
@@ -134,14 +135,8 @@ std::optional<Pending> learning_curves(const StudyReport& r, const EnvCurves& cu
       plot::FillStyle{0.2, true},
   };
   spec.panels = {panel};
-  spec.title = "Learning curves, " + env;
-  spec.caption = fmt::format(
-      "Mean over agents of each iteration's mean episode return against env "
-      "steps (iterations where no episode finished are skipped per agent). "
-      "The band is a pointwise {:g}% {} bootstrap ({} resamples, seed {}) at about {} "
-      "points per curve: each point's interval alone, not the whole curve at once.",
-      r.options.bootstrap.confidence * 100, stats::ci_method_name(r.options.bootstrap.method),
-      r.options.bootstrap.resamples, r.options.bootstrap.seed, r.options.max_curve_points);
+  spec.title = learning_title(env);
+  spec.caption = learning_caption(r.options.bootstrap, r.options.max_curve_points);
   const std::string script = write_gnuplot_figure(spec, dir.string());
   return Pending{figure_of(spec, dir.string()), script};
 }
@@ -162,16 +157,15 @@ std::optional<Pending> performance_profile(const StudyReport& r, const fs::path&
     }
     spec.data.blocks.push_back(std::move(block));
     band_and_line(panel.series, k, plot::Column{1}, 3, 2, plot::algo_color(g.algo, k),
-                  plot::Kind::steps,
-                  algo_display_name(g.algo) + fmt::format(" ({} agents)", g.agents));
+                  plot::Kind::steps, profile_key(g.algo, g.agents));
     ++k;
   }
   if (k == 0) return std::nullopt;
   panel.settings = {
-      plot::Title{"Performance profiles over " + std::to_string(a.envs.size()) + " tasks"},
+      plot::Title{profile_panel_title(a.envs.size())},
       plot::Encoding{},
-      plot::AxisLabel{plot::Axis::x, "normalised score τ"},
-      plot::AxisLabel{plot::Axis::y, "fraction of agents with score > τ"},
+      plot::AxisLabel{plot::Axis::x, profile_x_label()},
+      plot::AxisLabel{plot::Axis::y, profile_y_label()},
       plot::Grid{},
       plot::Range{plot::Axis::y, plot::num(0), plot::num(1)},
       plot::Autoscale{plot::Axis::x, true},
@@ -181,18 +175,11 @@ std::optional<Pending> performance_profile(const StudyReport& r, const fs::path&
   spec.panels = {panel};
   std::string norm;
   for (std::size_t t = 0; t < a.envs.size(); ++t) {
-    norm += (t ? "; " : "") + a.envs[t] + ": random " + fmt_int(a.random[t]) + ", reference " +
-            fmt_int(a.one[t]);
+    norm += profile_normalisation_item(a.envs[t], a.random[t], a.one[t], t == 0);
   }
-  spec.title = "Performance profiles (rliable)";
-  spec.caption = fmt::format(
-      "For each threshold tau, the mean over tasks of each task's fraction of "
-      "agents whose normalised {} score exceeds tau. The band is a pointwise {:g}% "
-      "stratified bootstrap ({} resamples, agents resampled within each task): "
-      "each threshold's interval alone, not the whole profile at once. "
-      "Normalised score = (score - random) / (reference - random) ({}).",
-      stats::score_name(r.options.score), r.options.bootstrap.confidence * 100, a.profile_resamples,
-      norm);
+  spec.title = profile_title();
+  spec.caption =
+      profile_caption(r.options.score, r.options.bootstrap.confidence, a.profile_resamples, norm);
   const std::string script = write_gnuplot_figure(spec, dir.string());
   return Pending{figure_of(spec, dir.string()), script};
 }
@@ -285,10 +272,9 @@ FigureSet write_figures(const StudyReport& report, const FigureOptions& options)
     }
   }
   if (!options.run_gnuplot) {
-    set.status = "figures: data and gnuplot scripts written, not rendered (--no-render)";
+    set.status = figures_status_not_rendered();
   } else if (!gnuplot_available()) {
-    set.status = "figures: gnuplot not found, so no SVGs were drawn (data and .gp scripts are in " +
-                 dir.string() + "; install gnuplot-nox)";
+    set.status = figures_status_no_gnuplot(dir.string());
   } else {
     int ok = 0, pdfs = 0;
     const bool pdf = gnuplot_pdf_available();
@@ -322,10 +308,7 @@ FigureSet write_figures(const StudyReport& report, const FigureOptions& options)
       const fs::path log = dir / (p.figure.id + ".log");
       if (fs::file_size(log, ec) == 0 && !ec) fs::remove(log, ec);
     }
-    set.status =
-        fmt::format("figures: {}/{} rendered by gnuplot into {}", ok, pending.size(), dir.string());
-    set.status += pdf ? fmt::format(" as SVG, with a PDF beside {} of them", pdfs)
-                      : std::string(" as SVG (gnuplot has no pdfcairo terminal, so no PDFs)");
+    set.status = figures_status_rendered(ok, pending.size(), dir.string(), pdf, pdfs);
   }
   for (Pending& p : pending) set.figures.push_back(std::move(p.figure));
   return set;
