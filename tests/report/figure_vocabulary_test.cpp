@@ -15,10 +15,12 @@ TEST(FigureVocabulary, AblationTitlesNameTheAlgorithmAndTask) {
   EXPECT_EQ(ablation_bars_key("on", 12), "on (n=12)");
 }
 
-TEST(FigureVocabulary, AblationLevelsAreJoinedBySemicolons) {
-  const std::string levels = ablation_levels_item("clip", "0.2", "1e9", true) +
-                             ablation_levels_item("norm", "yes", "no", false);
-  EXPECT_EQ(levels, "clip: on = 0.2, off = 1e9; norm: on = yes, off = no");
+TEST(FigureVocabulary, StatusLineCountsRenderedFiguresAndPdfs) {
+  EXPECT_EQ(figures_status_rendered(3, 4, "out/fig", true, 2),
+            "figures: 3/4 rendered by gnuplot into out/fig as SVG, with a PDF beside 2 of them");
+  EXPECT_EQ(figures_status_rendered(4, 4, "d", false, 0),
+            "figures: 4/4 rendered by gnuplot into d as SVG (gnuplot has no pdfcairo terminal, so "
+            "no PDFs)");
 }
 
 TEST(FigureVocabulary, AblationCaptionAppendsLevelsOnlyWhenGiven) {
@@ -27,8 +29,11 @@ TEST(FigureVocabulary, AblationCaptionAppendsLevelsOnlyWhenGiven) {
       "score over its agents. Their 24 agents, split by each toggle, in 20 bins of their final "
       "score. Blue: the optimization on; orange: off; n per colour in each key.";
   EXPECT_EQ(ablation_caption(3, "lr", 24, "final", ""), base);
-  EXPECT_EQ(ablation_caption(3, "lr", 24, "final", "clip: on = 0.2, off = 1e9"),
-            base + " Levels: clip: on = 0.2, off = 1e9.");
+  const std::string levels = ablation_levels_item("clip", "0.2", "1e9", true) +
+                             ablation_levels_item("norm", "yes", "no", false);
+  EXPECT_EQ(levels, "clip: on = 0.2, off = 1e9; norm: on = yes, off = no");
+  EXPECT_EQ(ablation_caption(3, "lr", 24, "final", levels),
+            base + " Levels: clip: on = 0.2, off = 1e9; norm: on = yes, off = no.");
 }
 
 }  // namespace
