@@ -1,5 +1,7 @@
 #include "bench/interval_coverage/ablation_coverage.h"
 
+#include "bench/interval_coverage/score_labels.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -31,44 +33,6 @@ namespace st = codelevel::stats;
 namespace rp = codelevel::report;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-// The fields of one CSV line (RFC 4180 quotes, no embedded newlines).
-std::vector<std::string> csv_fields(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-      out.back() += '"';
-      ++i;
-    } else if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      out.emplace_back();
-    } else {
-      out.back() += c;
-    }
-  }
-  return out;
-}
-
-// "key=value" pairs of an algorithm label "ppo [k1=v1, k2=v2]".
-std::map<std::string, std::string> label_values(const std::string& label) {
-  std::map<std::string, std::string> out;
-  const auto open = label.find('['), close = label.rfind(']');
-  if (open == std::string::npos || close == std::string::npos) return out;
-  const std::string body = label.substr(open + 1, close - open - 1);
-  std::size_t start = 0;
-  while (start < body.size()) {
-    std::size_t end = body.find(", ", start);
-    if (end == std::string::npos) end = body.size();
-    const std::string kv = body.substr(start, end - start);
-    const auto eq = kv.find('=');
-    if (eq != std::string::npos) out[kv.substr(0, eq)] = kv.substr(eq + 1);
-    start = end + 2;
-  }
-  return out;
-}
 
 // Whether two grid texts name the same value (numbers compared as numbers: "1e-5" = "1e-05").
 bool same_value(const std::string& a, const std::string& b) {
@@ -260,7 +224,7 @@ void simulate_ablation(const AblationCoverageOptions& o, Tallies& tallies) {
   std::string line;
   std::getline(in, line);
   while (std::getline(in, line)) {
-    const std::vector<std::string> f = csv_fields(line);
+    const std::vector<std::string> f = codelevel::bench::csv_fields(line);
     if (f.size() != 6) throw InputError(o.scores + ": malformed row: " + line);
     if (f[4] == o.score) rows[f[1]][f[0]].push_back(std::stod(f[5]));
   }
@@ -271,7 +235,7 @@ void simulate_ablation(const AblationCoverageOptions& o, Tallies& tallies) {
     t.grid.toggles = toggles.size();
     t.grid.combo.resize(std::size_t{1} << toggles.size());
     for (const auto& [label, scores] : rows[env]) {
-      const auto values = label_values(label);
+      const auto values = codelevel::bench::label_values(label);
       rp::AblationCell c;
       unsigned mask = 0;
       for (std::size_t k = 0; k < toggles.size(); ++k) {

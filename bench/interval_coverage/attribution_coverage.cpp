@@ -1,5 +1,7 @@
 #include "bench/interval_coverage/attribution_coverage.h"
 
+#include "bench/interval_coverage/score_labels.h"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -19,44 +21,6 @@ namespace codelevel::bench {
 namespace {
 
 namespace st = codelevel::stats;
-
-// The fields of one CSV line (RFC 4180 quotes, no embedded newlines).
-std::vector<std::string> csv_fields(const std::string& line) {
-  std::vector<std::string> out(1);
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted && c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-      out.back() += '"';
-      ++i;
-    } else if (c == '"') {
-      quoted = !quoted;
-    } else if (c == ',' && !quoted) {
-      out.emplace_back();
-    } else {
-      out.back() += c;
-    }
-  }
-  return out;
-}
-
-// "key=value" pairs of an algorithm label "ppo [k1=v1, k2=v2]".
-std::map<std::string, std::string> label_values(const std::string& label) {
-  std::map<std::string, std::string> out;
-  const auto open = label.find('['), close = label.rfind(']');
-  if (open == std::string::npos || close == std::string::npos) return out;
-  std::string body = label.substr(open + 1, close - open - 1);
-  std::size_t start = 0;
-  while (start < body.size()) {
-    std::size_t end = body.find(", ", start);
-    if (end == std::string::npos) end = body.size();
-    const std::string kv = body.substr(start, end - start);
-    const auto eq = kv.find('=');
-    if (eq != std::string::npos) out[kv.substr(0, eq)] = kv.substr(eq + 1);
-    start = end + 2;
-  }
-  return out;
-}
 
 // Whether the label text `v` names the TOML level `level` (numbers compared as numbers).
 bool same_level(const std::string& v, const toml::node& level) {
@@ -101,10 +65,10 @@ void simulate_attribution(const AttributionCoverageOptions& o, Tallies& tallies)
   std::string line;
   std::getline(in, line);
   while (std::getline(in, line)) {
-    const std::vector<std::string> f = csv_fields(line);
+    const std::vector<std::string> f = codelevel::bench::csv_fields(line);
     if (f.size() != 6) throw InputError(o.scores + ": malformed row: " + line);
     if (f[4] != o.score) continue;
-    const auto values = label_values(f[0]);
+    const auto values = codelevel::bench::label_values(f[0]);
     int run = -1;
     for (int r = 0; r < design.runs() && run < 0; ++r) {
       bool match = true;
