@@ -1,5 +1,6 @@
 #include "apps/cli_options.h"
 
+#include <algorithm>
 #include <charconv>
 #include <iostream>
 
@@ -15,11 +16,43 @@ bool parse_or_help(const po::options_description& desc, const Args& args, po::va
   return parse_or_help(desc, po::positional_options_description(), args, vm);
 }
 
+namespace {
+
+// An option given an empty value ('--out ""') is an InputError naming it: left as it is, the empty
+// value read as the option's absence (a default output directory, every study, no time limit).
+void refuse_empty_values(const po::parsed_options& parsed) {
+  for (const po::option& o : parsed.options) {
+    if (o.position_key != -1 || o.unregistered) continue;
+    for (const std::string& v : o.value) {
+      if (v.empty()) {
+        throw InputError("--" + o.string_key +
+                         " is empty (give it a value, or leave the option out)");
+      }
+    }
+  }
+}
+
+// A comma-separated override list (--envs, --algos) with no item twice: an InputError naming the
+// flag, rather than the study file the list replaces.
+std::vector<std::string> split_distinct(const std::string& text, const std::string& option) {
+  std::vector<std::string> items = results::split_list(text, option);
+  for (auto it = items.begin(); it != items.end(); ++it) {
+    if (std::find(items.begin(), it, *it) != it) {
+      throw InputError(option + ": '" + *it + "' listed twice in '" + text + "'");
+    }
+  }
+  return items;
+}
+
+}  // namespace
+
 po::parsed_options parse_command_line(const po::options_description& desc,
                                       const po::positional_options_description& pos,
                                       const Args& args) {
   try {
-    return po::command_line_parser(args).options(desc).positional(pos).run();
+    po::parsed_options parsed = po::command_line_parser(args).options(desc).positional(pos).run();
+    refuse_empty_values(parsed);
+    return parsed;
   } catch (const po::too_many_positional_options_error&) {
     // Without pos every positional argument is collected as unrecognized, in order; the first one
     // beyond the pos.max_total_count() that pos takes is the stray one.
@@ -80,8 +113,8 @@ results::StudyOverrides StudyOverrideFlags::overrides(const po::variables_map& v
   results::StudyOverrides o;
   if (vm.count("agents")) o.agents = agents;
   if (vm.count("steps")) o.steps = steps;
-  if (vm.count("envs")) o.envs = results::split_list(envs, "--envs");
-  if (vm.count("algos")) o.algos = results::split_list(algos, "--algos");
+  if (vm.count("envs")) o.envs = split_distinct(envs, "--envs");
+  if (vm.count("algos")) o.algos = split_distinct(algos, "--algos");
   o.sets = sets;
   return o;
 }

@@ -18,7 +18,8 @@ bool parse_or_help(const boost::program_options::options_description& desc, cons
                    boost::program_options::variables_map& vm);
 
 // Parses args against desc and pos without storing them; an argument beyond what pos takes is an
-// InputError naming it (Boost's own error says only "too many positional options").
+// InputError naming it (Boost's own error says only "too many positional options"), and so is an
+// option given an empty value.
 boost::program_options::parsed_options parse_command_line(
     const boost::program_options::options_description& desc,
     const boost::program_options::positional_options_description& pos, const Args& args);

@@ -71,8 +71,11 @@ int run_physics_limit(const Args& args) {
   po::variables_map vm;
   if (!parse_or_help(desc, args, vm)) return 0;
   const std::uint64_t seed = seed_flag.value;
-  if (iterations <= 0) iterations = task_info(env).bench_iterations;
-  if (repeats < 1) throw InputError("--repeats must be >= 1");
+  if (vm.count("iterations") && iterations < 1) {
+    throw InputError("--iterations must be >= 1, got " + std::to_string(iterations));
+  }
+  if (!vm.count("iterations")) iterations = task_info(env).bench_iterations;
+  if (repeats < 1) throw InputError("--repeats must be >= 1, got " + std::to_string(repeats));
   sets.push_back("iterations=" + std::to_string(iterations));
   const TrainConfig config = resolve_config(algo, env, sets);
 
@@ -166,7 +169,23 @@ bool python_has_torch(const std::string& python) {
   return WIFEXITED(rc) && WEXITSTATUS(rc) == 0;
 }
 
+// What `bench peer --help` prints (compare.py's own options, without needing a peer installed).
+void print_peer_usage() {
+  std::cout
+      << "usage: codelevel bench peer [--reps N] [--json FILE]\n"
+         "Runs bench/peers/compare.py: our PPO minibatch update, PPO iteration and TRPO step\n"
+         "next to the libtorch peer (Debian libtorch-dev, then rebuild) and the Python\n"
+         "PyTorch peer (Debian python3-torch); a missing peer is skipped with a note, and\n"
+         "with neither the command exits 1 (scripts/install-peers.sh installs them):\n"
+         "  --reps N       repetitions of each measurement (default 3)\n"
+         "  --json FILE    also write the table as JSON to FILE\n";
+}
+
 int run_peer(const Args& args) {
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    print_peer_usage();
+    return 0;
+  }
   const std::string python = peer_python();
   const std::string libtorch = libtorch_peer();
   const bool have_python = python_has_torch(python);

@@ -3,12 +3,15 @@
 #include <boost/program_options.hpp>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "algos/train_config.h"
 #include "apps/cli_options.h"
 #include "apps/commands.h"
 #include "common/data_path.h"
 #include "common/error.h"
+#include "common/printable.h"
 #include "results/conversion_size.h"
 #include "results/csv_text.h"
 #include "results/ecosystem_export.h"
@@ -19,6 +22,24 @@ namespace po = boost::program_options;
 
 namespace codelevel::cli {
 namespace {
+
+// An input file named twice (the same path, or two paths of one file) would be two agents with the
+// same episodes; refused, naming both arguments.
+void refuse_repeated_files(const std::vector<std::string>& files) {
+  std::vector<std::filesystem::path> seen;
+  for (const std::string& f : files) {
+    std::error_code ec;
+    std::filesystem::path p = std::filesystem::weakly_canonical(f, ec);
+    if (ec) p = std::filesystem::path(f).lexically_normal();
+    for (std::size_t i = 0; i < seen.size(); ++i) {
+      if (seen[i] == p) {
+        throw InputError("input file '" + f + "' is '" + files[i] +
+                         "' again: each file is given once (one agent's episodes)");
+      }
+    }
+    seen.push_back(p);
+  }
+}
 
 // --format sb3-progress: each file's last100 at the budget, as scores.json and scores.csv.
 int write_progress_scores(const results::ForeignConversion& c, const std::string& score,
@@ -125,6 +146,15 @@ int run_convert(const Args& args) {
         "convert: --steps (their budget) or --cut-at-steps (the budget compared) is "
         "required");
   }
+  if (vm.count("cut-at-steps") && c.cut_at_steps < 1) {
+    throw InputError("--cut-at-steps must be >= 1, got " + std::to_string(c.cut_at_steps));
+  }
+  // The label is written into runs.csv, which import refuses with a control character in it.
+  if (printable(c.implementation) != c.implementation) {
+    throw InputError("--implementation '" + printable(c.implementation) +
+                     "' holds a control character or invalid UTF-8");
+  }
+  refuse_repeated_files(c.files);
   // The cell must be one of ours: a preset and env id that resolve to a configuration.
   resolve_config(c.algo, c.env, {});
   if (c.format == results::ForeignFormat::sb3_progress) {

@@ -1,6 +1,9 @@
 // `codelevel env list` and `codelevel env replay`.
+#include <algorithm>
 #include <boost/program_options.hpp>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -30,6 +33,20 @@ int env_list() {
   return 0;
 }
 
+// Refuses an --out that is an SQLite database (a result store): the CSV would replace it.
+void refuse_store_as_output(const std::string& out) {
+  std::error_code ec;
+  if (out.empty() || !std::filesystem::is_regular_file(out, ec)) return;
+  static constexpr char kMagic[] = "SQLite format 3";  // with its NUL, the file's first 16 bytes
+  char head[sizeof kMagic] = {};
+  std::ifstream(out, std::ios::binary).read(head, sizeof head);
+  if (std::equal(head, head + sizeof head, kMagic)) {
+    throw InputError("--out '" + out +
+                     "' is an SQLite database (a result store?); env replay writes a CSV and "
+                     "does not replace it");
+  }
+}
+
 int env_replay(const Args& args) {
   po::options_description desc(
       "codelevel env replay: step one episode under an open-loop action sequence and write CSV\n"
@@ -49,6 +66,7 @@ int env_replay(const Args& args) {
   po::variables_map vm;
   if (!parse_or_help(desc, args, vm)) return 0;
   if (steps < 0) throw InputError("--steps must be >= 0, got " + std::to_string(steps));
+  refuse_store_as_output(out);
   auto task = make_task(env);
   task->seed(seed.value);
   if (vm.count("reset-noise")) {

@@ -109,7 +109,7 @@ int run_report(const Args& args) {
       "reference-store", po::value(&reference_store),
       "with --check: a result store to compare with, cell by cell (its study: "
       "--reference-study)")("resamples", po::value(&resamples)->default_value(1000),
-                            "bootstrap resamples")(
+                            "bootstrap resamples (at most 10000000)")(
       "seed", po::value(&seed)->default_value(Seed{}, "0"), "bootstrap seed")(
       "ci", po::value(&ci)->default_value("percentile"), "CI method: percentile | bca")(
       "confidence", po::value(&confidence)->default_value(0.95, "0.95"),
@@ -139,12 +139,28 @@ int run_report(const Args& args) {
   }
 
   // The option values are checked before the store is read, each error naming its option.
+  // A bootstrap keeps every resample's statistic: 10^7 of them per cell is 80 MB and minutes; more
+  // ran for hours and exhausted memory instead of failing.
+  constexpr int kMaxResamples = 10'000'000;
   if (resamples < 1) throw InputError(fmt::format("--resamples must be >= 1, got {}", resamples));
+  if (resamples > kMaxResamples) {
+    throw InputError(fmt::format("--resamples must be <= {}, got {}", kMaxResamples, resamples));
+  }
   if (!(confidence > 0.0 && confidence < 1.0)) {
     throw InputError(fmt::format("--confidence must be in (0, 1), got {}", confidence));
   }
   if (vm.count("tolerance") && !(tolerance > 0.0 && std::isfinite(tolerance))) {
     throw InputError(fmt::format("--tolerance must be a positive number, got {}", tolerance));
+  }
+  if (printable(generator) != generator) {
+    throw InputError("--generator '" + printable(generator) +
+                     "' holds a control character or invalid UTF-8; it is printed in the report");
+  }
+  std::error_code out_ec;
+  if (!out_dir.empty() && std::filesystem::exists(out_dir, out_ec) &&
+      !std::filesystem::is_directory(out_dir, out_ec)) {
+    throw InputError("--out '" + out_dir +
+                     "' exists and is not a directory; the report writes a directory of files");
   }
   const report::StudyResults results =
       report::load_study_results(store, study, harness::check_config_value);

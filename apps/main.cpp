@@ -1,4 +1,5 @@
 // The codelevel command: dispatches to subcommands.
+#include <algorithm>
 #include <boost/program_options/errors.hpp>
 #include <cerrno>
 #include <csignal>
@@ -54,7 +55,12 @@ void print_usage() {
   std::printf("codelevel %s: PPO/TRPO code-level optimization reproducibility suite\n\n",
               codelevel::code_version());
   std::printf("usage: codelevel <command> [options]   (codelevel <command> --help)\n\ncommands:\n");
-  for (const auto& [name, cmd] : commands()) std::printf("  %-10s %s\n", name.c_str(), cmd.summary);
+  // The summaries start in one column, after the longest command name (export-scores).
+  std::size_t width = 0;
+  for (const auto& [name, cmd] : commands()) width = std::max(width, name.size());
+  for (const auto& [name, cmd] : commands()) {
+    std::printf("  %-*s %s\n", static_cast<int>(width), name.c_str(), cmd.summary);
+  }
 }
 
 }  // namespace
