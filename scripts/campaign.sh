@@ -69,7 +69,7 @@ for milestone in "16 8" "32 16" "48 24" "64 24" "80 32"; do
   for t in table2 table3; do run --study $t --only-envs Humanoid-v2 --only-agents "$2"; done
 done
 # Issue "The whole paper", in its order. Paper Figure 2 and its appendix figures (the trust-region
-# study, Hopper-v2 included; 50 of its runs are table2's), then Figure 1 on Walker2d-v2 (its
+# study, Hopper-v2 included; 60 of its 90 runs are table2's), then Figure 1 on Walker2d-v2 (its
 # claims registered in reference/studies/ablation.toml before its agents), then the
 # terminal-observation push study's Humanoid-v2 cells at 16 agents, then the five Humanoid-v2
 # cells of the tables to 48, 64 and 80 agents in steps of 16, then Figure 1 on Humanoid-v2, then
