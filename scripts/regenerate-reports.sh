@@ -2,10 +2,11 @@
 # Regenerates the committed reports of the shipped results: for every results directory in
 # reference/results/ (quick/, tables/, attribution/, ablation/) and every study in it, imports
 # the directory into a fresh temporary store and writes
-# reference/results/<dir>/report/<study>/report.md (plus its figures) with `codelevel report`. tests/apps/shipped_reports_test.cpp checks that the committed
-# report.md files are what this command produces from the committed results. It then rewrites the
-# results block of README.md from them (scripts/readme-results.sh) and BENCHMARKS.md's
-# reproduction block from the shipped results (scripts/benchmarks-reproduction.sh).
+# reference/results/<dir>/report/<study>/report.md (plus its figures) with `codelevel report`.
+# tests/apps/shipped_reports_test.cpp checks that the committed report.md files are what this
+# command produces from the committed results. It then rewrites the results block of README.md
+# from them (scripts/readme-results.sh) and BENCHMARKS.md's reproduction block from the shipped
+# results (scripts/benchmarks-reproduction.sh).
 #
 # Usage: scripts/regenerate-reports.sh [CODELEVEL_BINARY]
 set -euo pipefail
