@@ -104,6 +104,11 @@ int run_env(const Args& args) {
     return args.empty() ? 2 : 0;
   }
   if (args[0] == "list") {
+    if (args.size() == 2 && (args[1] == "--help" || args[1] == "-h")) {
+      std::cout << "codelevel env list: the task ids with their observation and action sizes, "
+                   "action bounds and physics flavor (no options)\n";
+      return 0;
+    }
     if (args.size() > 1) throw InputError("env list takes no arguments, got '" + args[1] + "'");
     return env_list();
   }

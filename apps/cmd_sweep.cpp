@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <thread>
 
 #include <unistd.h>
@@ -86,8 +87,9 @@ int run_sweep(const Args& args) {
   opt.retry_failed = retry;
   opt.progress = !quiet;
   if (!(progress_every > 0.0)) {
-    throw InputError("--progress-every must be a positive number of seconds, got " +
-                     std::to_string(progress_every));
+    std::ostringstream given;
+    given << progress_every;
+    throw InputError("--progress-every must be a positive number of seconds, got " + given.str());
   }
   opt.progress_period = progress_every;
   opt.print_plan = print_plan;
@@ -96,6 +98,10 @@ int run_sweep(const Args& args) {
 
   if (estimate.estimate) {
     if (jobs < 1) throw InputError("--jobs must be >= 1, got " + std::to_string(jobs));
+    // The sweep it estimates refuses this too (harness/sweep.cpp); the estimate said nothing.
+    if (checkpoint_every < 1) {
+      throw InputError("--checkpoint-every must be >= 1, got " + std::to_string(checkpoint_every));
+    }
     const auto plan = harness::plan_study(study);
     const auto mine = harness::select_runs(study, plan, opt);
     std::optional<results::Store> existing;

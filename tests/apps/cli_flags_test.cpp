@@ -77,6 +77,22 @@ TEST(CliFlags, RepeatedOverrideItemNamesTheFlag) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/never.db"));
 }
 
+// `sweep --estimate --checkpoint-every 0` printed an estimate for a sweep that refuses to start;
+// --progress-every 0 was reported as "got 0.000000".
+TEST(CliFlags, SweepEstimateChecksWhatTheSweepChecks) {
+  const std::string dir = fresh_dir("estimate");
+  expect_input_error(
+      "sweep --study quick --store " + dir + "/never.db --estimate --checkpoint-every 0",
+      "--checkpoint-every must be >= 1, got 0");
+  for (const std::string v : {"0", "-0.5"}) {
+    const Result r = run("sweep --study quick --store " + dir + "/never.db --progress-every " + v);
+    EXPECT_EQ(r.status, 2) << r.output;
+    EXPECT_TRUE(r.output.ends_with("--progress-every must be a positive number of seconds, got " +
+                                   v + "\n"))
+        << r.output;
+  }
+}
+
 // `env replay --out results.db` replaced the store with a CSV.
 TEST(CliFlags, EnvReplayDoesNotReplaceAStore) {
   const std::string dir = fresh_dir("replay");
@@ -131,6 +147,15 @@ TEST(CliFlags, BenchPeerHelp) {
   EXPECT_NE(r.output.find("usage: codelevel bench peer [--reps N] [--json FILE]"),
             std::string::npos)
       << r.output;
+}
+
+// `env list --help` was "env list takes no arguments, got '--help'" (exit 2); every command has
+// --help (README).
+TEST(CliFlags, EnvListHelp) {
+  const Result r = run("env list --help");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.rfind("codelevel env list: the task ids", 0), 0u) << r.output;
+  expect_input_error("env list extra", "env list takes no arguments, got 'extra'");
 }
 
 // The same monitor file twice became two agents; --cut-at-steps 0 was read as no cut and then
