@@ -14,6 +14,7 @@
 #include "results/read_only_open.h"
 #include "results/store_connection.h"
 #include "results/store_schema.h"
+#include "results/store_shape.h"
 
 namespace codelevel::results {
 namespace {
@@ -72,6 +73,9 @@ std::string readable_format(const std::string& path) {
     }
     Stmt s(ro, "SELECT value FROM meta WHERE key = 'format'");
     if (s.step()) format = s.text(0);
+    if (const std::string problem = store_shape_problem(ro); !problem.empty()) {
+      throw InputError("store '" + path + "' is not a codelevel store: it " + problem);
+    }
   } catch (const StoreError& e) {
     throw InputError("store '" + path + "' is not a readable codelevel store: " + e.what());
   }
