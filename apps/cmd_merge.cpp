@@ -5,6 +5,8 @@
 
 #include "apps/cli_options.h"
 #include "apps/commands.h"
+#include "harness/config_reading.h"
+#include "harness/run_plan.h"
 #include "results/merge.h"
 
 namespace po = boost::program_options;
@@ -25,7 +27,8 @@ int run_merge(const Args& args) {
   pos.add("sources", -1);
   po::variables_map vm;
   if (!parse_or_help(desc, pos, args, vm)) return 0;
-  const results::MergeSummary s = results::merge_stores(sources, target);
+  const results::MergeSummary s = results::merge_stores(
+      sources, target, harness::check_config_value, harness::read_config_for_import);
   std::printf(
       "merged %d store(s) into %s: %d runs copied, %d identical duplicates, %d unfinished "
       "runs replaced, %d unfinished copies skipped\n",

@@ -11,6 +11,7 @@
 #include "results/store.h"
 #include "results/store_connection.h"
 #include "results/store_lock.h"
+#include "results/store_runs_check.h"
 #include "results/study.h"
 
 namespace codelevel::results {
@@ -57,7 +58,8 @@ void copy_run(const Db& src, const Db& dst, const std::string& run_id) {
 
 }  // namespace
 
-MergeSummary merge_stores(const std::vector<std::string>& sources, const std::string& target) {
+MergeSummary merge_stores(const std::vector<std::string>& sources, const std::string& target,
+                          const ConfigValueCheck& check, const ConfigReader& reader) {
   if (sources.empty()) throw InputError("merge: no source stores given");
   std::error_code ec;
   for (const auto& s : sources) {
@@ -82,6 +84,7 @@ MergeSummary merge_stores(const std::vector<std::string>& sources, const std::st
     for (const auto& path : sources) {
       Store src = Store::open_existing(path, false);
       const Db& s = store_connection(src);
+      check_store_runs(s, path, check, reader);
       {  // Studies: same name must mean the same definition.
         Stmt q(s, "SELECT name, definition FROM studies ORDER BY name");
         while (q.step()) {
