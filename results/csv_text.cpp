@@ -51,7 +51,14 @@ bool parse_integer(const std::string& text, std::int64_t& out) {
 
 int CsvTable::column(const std::string& name, bool required) const {
   for (std::size_t i = 0; i < header.size(); ++i) {
-    if (header[i] == name) return static_cast<int>(i);
+    if (header[i] != name) continue;
+    for (std::size_t j = i + 1; j < header.size(); ++j) {
+      if (header[j] == name) {  // which of them holds the values is anyone's guess
+        throw InputError(source + ": the header has column '" + name + "' twice (columns " +
+                         std::to_string(i + 1) + " and " + std::to_string(j + 1) + ")");
+      }
+    }
+    return static_cast<int>(i);
   }
   if (required) throw InputError(source + ": no column '" + name + "' in the header");
   return -1;

@@ -60,7 +60,8 @@ struct CsvTable {
   std::vector<int> lines;                         // 1-based line of each record
   ParsedBytes memory;                             // the records' share of kMaxParsedBytes
 
-  // Index of column `name`; throws InputError naming the file if it is absent and `required`.
+  // Index of column `name`; throws InputError naming the file if it is absent and `required`,
+  // or if the header names it twice (which of the two holds the values is not known).
   int column(const std::string& name, bool required = true) const;
 };
 
