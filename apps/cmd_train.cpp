@@ -121,7 +121,12 @@ int run_train(const Args& args) {
   Trainer trainer(config, seed);
   ProgressSink sink(files, algo, env, seed, quiet);
   if (resume) {
-    trainer.restore(files.read_checkpoint());
+    const std::string checkpoint = files.read_checkpoint();
+    try {
+      trainer.restore(checkpoint);
+    } catch (const InputError& e) {  // the trainer's messages do not name the file
+      throw InputError("--resume: '" + out + "/checkpoint.bin': " + e.what());
+    }
     sink.resume(files.resume_metrics(trainer.iteration()), trainer.iteration());
     if (!quiet) {
       std::fprintf(stderr, "resuming %s at iteration %d\n", out.c_str(), trainer.iteration());
