@@ -1,0 +1,201 @@
+// Files from strangers that got through before (a red-team pass over the trust boundary): a store
+// handed over is `merge` input checked as `import` checks a results directory (a forged
+// configuration, a seed or replicate that is not the run id's, a foreign run with one of our ids,
+// another algorithm's run listed in a cell, control characters, values of the wrong type,
+// iterations that disagree with the run); a store with a trigger, a view or a column of its own is
+// no codelevel store, read or written; a CSV header that names a column twice is refused, not
+// guessed; and a sealed but malformed checkpoint names its file. Each refusal is one line (exit 2)
+// naming the input, and the target store is left as it was, byte for byte.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "../harness/harness_test_util.h"
+#include "expect_input_error.h"
+#include "harness/checkpoint_seal.h"
+#include "results/sqlite.h"
+
+namespace fs = std::filesystem;
+
+namespace codelevel::harness {
+
+using namespace results;
+namespace {
+
+using testing::codelevel;
+using testing::digests;
+using testing::expect_input_error;
+using testing::read_file;
+using testing::TempDir;
+using testing::write_file;
+
+// One swept fixture per suite: `a.db` holds the tiny study "ex" (ppo and trpo on Hopper-v2, 2
+// agents each), `ours.db` another study ("mine", one ppo agent of 512 steps) with no run in common.
+class StrangerFiles : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    base_ = new TempDir;
+    write_file(*base_ / "ex.toml", testing::tiny_study("ex", 2, 768, "\"ppo\", \"trpo\""));
+    write_file(*base_ / "mine.toml", testing::tiny_study("mine", 1, 512, "\"ppo\""));
+    for (const auto& [study, store] : {std::pair{"ex", "a.db"}, std::pair{"mine", "ours.db"}}) {
+      const auto s = codelevel("sweep --study " + *base_ / (std::string(study) + ".toml") +
+                               " --store " + *base_ / store + " -q");
+      ASSERT_EQ(s.status, 0) << s.out;
+    }
+  }
+  static void TearDownTestSuite() {
+    delete base_;
+    base_ = nullptr;
+  }
+  void SetUp() override {
+    fs::copy_file(*base_ / "a.db", theirs());
+    fs::copy_file(*base_ / "ours.db", ours());
+  }
+
+  // The test's copy of the stranger's store.
+  std::string theirs() const { return dir_ / "theirs.db"; }
+  // The test's copy of our store.
+  std::string ours() const { return dir_ / "ours.db"; }
+  // Runs `sql` on the stranger's store.
+  void edit(const std::string& sql) const {
+    Db db(theirs(), SQLITE_OPEN_READWRITE);
+    db.exec(sql);
+  }
+  // Expects `merge theirs --into T` to fail with `needle`, for T a new store (not left behind)
+  // and our store (unchanged byte for byte and run for run).
+  void expect_merge_refused(const std::string& needle) const {
+    const std::string fresh = dir_ / "new.db";
+    expect_input_error(codelevel("merge " + theirs() + " --into " + fresh), needle);
+    EXPECT_FALSE(fs::exists(fresh));
+    const std::string bytes = read_file(ours());
+    const auto runs = digests(ours());
+    expect_input_error(codelevel("merge " + theirs() + " --into " + ours()), needle);
+    EXPECT_EQ(read_file(ours()), bytes);
+    EXPECT_EQ(digests(ours()), runs);
+  }
+
+  static TempDir* base_;
+  TempDir dir_;
+};
+
+TempDir* StrangerFiles::base_ = nullptr;
+
+TEST_F(StrangerFiles, AnUneditedStoreMergesAndItsCopyIsIdentical) {
+  const auto m = codelevel("merge " + theirs() + " --into " + ours());
+  ASSERT_EQ(m.status, 0) << m.out;
+  EXPECT_NE(m.out.find("4 runs copied"), std::string::npos) << m.out;
+  for (const auto& [id, run] : digests(theirs())) EXPECT_EQ(digests(ours()).at(id), run) << id;
+}
+
+TEST_F(StrangerFiles, MergeRefusesARunWhoseConfigurationIsNotItsHash) {
+  // Their ppo runs trained with another clip, under the ids of our ppo configuration.
+  edit(
+      "UPDATE runs SET config_toml = replace(config_toml, 'clip_eps = 0.2', 'clip_eps = 0.3') "
+      "WHERE cell = 'ppo/Hopper-v2'");
+  expect_merge_refused("config_toml: the configuration hashes to");
+}
+
+TEST_F(StrangerFiles, MergeRefusesASeedOrReplicateThatIsNotTheRunIds) {
+  edit("UPDATE runs SET seed = 1 WHERE cell = 'ppo/Hopper-v2' AND replicate = 0");
+  expect_merge_refused("does not match its config hash, seed 1 and numerics version");
+  // Replicates 0 and 1 swapped: each run id still matches its seed, not its replicate.
+  fs::remove(theirs());
+  fs::copy_file(*base_ / "a.db", theirs());
+  for (const char* table : {"runs", "study_runs"}) {
+    edit(std::string("UPDATE ") + table + " SET replicate = 1 - replicate");
+  }
+  expect_merge_refused("of its configuration has seed");
+}
+
+TEST_F(StrangerFiles, MergeRefusesAForeignRunWithOneOfOurRunIds) {
+  edit("UPDATE runs SET numerics_version = 'foreign:theirs' WHERE cell = 'trpo/Hopper-v2'");
+  expect_merge_refused("a foreign run with the form of our run ids");
+}
+
+TEST_F(StrangerFiles, MergeRefusesAnotherAlgorithmsRunInACell) {
+  // A trpo run listed as the ppo cell's replicate 0 in place of the ppo run: its seed is its
+  // replicate's (of its own configuration), but its configuration is not the cell's.
+  edit("DELETE FROM study_runs WHERE cell = 'ppo/Hopper-v2' AND replicate = 0");
+  edit(
+      "UPDATE study_runs SET cell = 'ppo/Hopper-v2' WHERE cell = 'trpo/Hopper-v2' AND "
+      "replicate = 0");
+  edit("UPDATE runs SET cell = 'ppo/Hopper-v2' WHERE cell = 'trpo/Hopper-v2' AND replicate = 0");
+  expect_merge_refused("is not cell 'ppo/Hopper-v2'");
+}
+
+TEST_F(StrangerFiles, MergeRefusesControlCharactersValuesOfTheWrongTypeAndOutOfRange) {
+  edit("UPDATE runs SET host = char(27) || '[31mred' WHERE replicate = 0");
+  expect_merge_refused("host '\\x1b[31mred' holds the control character \\x1b");
+  fs::remove(theirs());
+  fs::copy_file(*base_ / "a.db", theirs());
+  edit("UPDATE iterations SET mean_return = 'abc' WHERE iteration = 1");
+  expect_merge_refused("mean_return is text 'abc', not a number");
+  fs::remove(theirs());
+  fs::copy_file(*base_ / "a.db", theirs());
+  edit("UPDATE study_runs SET replicate = 99 WHERE replicate = 1");
+  expect_merge_refused("replicate 99 is out of range [0, 1]");
+}
+
+TEST_F(StrangerFiles, MergeRefusesIterationsThatDisagreeWithTheRun) {
+  edit("DELETE FROM iterations WHERE iteration = 1 AND run_id = (SELECT min(run_id) FROM runs)");
+  expect_merge_refused("has iterations_done 3 but 2 iteration rows");
+}
+
+TEST_F(StrangerFiles, AStoreWithATriggerIsNeitherWrittenNorRead) {
+  // The trigger would rewrite every iteration our sweep stores into their store.
+  edit(
+      "CREATE TRIGGER t AFTER INSERT ON iterations BEGIN UPDATE iterations SET mean_return = "
+      "99999 WHERE rowid = new.rowid; END");
+  const std::string bytes = read_file(theirs());
+  const std::string needle = "has a trigger 't' (a codelevel store has none";
+  expect_input_error(
+      codelevel("sweep --study " + *base_ / "ex.toml" + " --agents 3 -q --store " + theirs()),
+      needle);
+  expect_input_error(codelevel("merge " + ours() + " --into " + theirs()), needle);
+  expect_input_error(codelevel("status --store " + theirs()), needle);
+  EXPECT_EQ(read_file(theirs()), bytes);
+  expect_merge_refused(needle);
+}
+
+TEST_F(StrangerFiles, AViewStandingInForATableIsRefused) {
+  // Their `iterations` is a view that multiplies every return by 10.
+  edit(
+      "ALTER TABLE iterations RENAME TO raw; CREATE VIEW iterations AS SELECT run_id, "
+      "iteration, env_steps, 10 * mean_return AS mean_return, episodes FROM raw");
+  expect_merge_refused("has a view 'iterations' (a codelevel store has none)");
+}
+
+TEST_F(StrangerFiles, AColumnOfTheirOwnIsRefusedNotPastedIntoOurSql) {
+  // merge copied a source's columns by name into its INSERT: a quote in a name was SQL.
+  edit("ALTER TABLE runs ADD COLUMN \"x\"\") --\" TEXT");
+  expect_merge_refused("has a column 'x\") --' in table runs that a codelevel store has not");
+}
+
+TEST_F(StrangerFiles, ACsvHeaderThatNamesAColumnTwiceIsRefused) {
+  // Which of the two `r` columns is the return? Before: the first, silently.
+  write_file(dir_ / "0.monitor.csv",
+             "#{\"t_start\": 1.0, \"env_id\": \"Hopper-v2\"}\nr,r,l,t\n5,6,10,1.0\n");
+  expect_input_error(codelevel("convert --format monitor --algo ppo --env Hopper-v2 "
+                               "--implementation t --steps 3000 --study twice --out " +
+                               dir_ / "out " + dir_ / "0.monitor.csv"),
+                     "0.monitor.csv: the header has column 'r' twice (columns 1 and 2)");
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(StrangerFiles, ASealedButMalformedCheckpointNamesItsFile) {
+  const std::string train =
+      "train --algo ppo --env Hopper-v2 --steps 1024 --set "
+      "steps_per_iteration=512 --checkpoint-every 1 -q --out " +
+      dir_ / "run";
+  ASSERT_EQ(codelevel(train).status, 0);
+  // A stranger can seal anything: the checksum is right, the payload is cut short.
+  const std::string sealed = read_file(dir_ / "run/checkpoint.bin");
+  const std::string payload = sealed.substr(16, 5000);
+  write_file(dir_ / "run/checkpoint.bin", seal_checkpoint(payload));
+  expect_input_error(codelevel(train + " --resume"),
+                     "--resume: '" + dir_ / "run" + "/checkpoint.bin': checkpoint: truncated data");
+}
+
+}  // namespace
+}  // namespace codelevel::harness
