@@ -1,8 +1,12 @@
 #include "algos/train_config.h"
 
 #include <toml++/toml.h>
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
+#include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
@@ -95,14 +99,97 @@ const Field* find_field(const std::string& key) {
   return nullptr;
 }
 
-std::string known_keys_hint(const std::string& key) {
-  // Suggest keys sharing the first word, else point at `config show`.
-  const std::string head = key.substr(0, key.find('_'));
-  std::string hint;
-  for (const auto& f : fields()) {
-    if (std::string(f.key).rfind(head, 0) == 0)
-      hint += (hint.empty() ? "" : ", ") + std::string(f.key);
+// `key` in lower case with '-' read as '_', for matching a mistyped key.
+std::string folded_key(const std::string& key) {
+  std::string out;
+  for (char ch : key) {
+    const unsigned char u = static_cast<unsigned char>(ch);
+    out += ch == '-' ? '_' : static_cast<char>(std::tolower(u));
   }
+  return out;
+}
+
+// `key` folded and without its underscores ("valueclipping", "Value-Clipping").
+std::string squeezed_key(const std::string& key) {
+  std::string out;
+  for (char ch : folded_key(key))
+    if (ch != '_') out += ch;
+  return out;
+}
+
+// Levenshtein distance of two short strings.
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diag = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diag = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The keys `key` may have meant: the one it spells apart from case, '-' and '_' if any; else
+// those within an edit distance of max(1, length / 4) of it, nearest first; else those sharing
+// its first word.
+std::vector<std::string> near_keys(const std::string& key) {
+  for (const auto& f : fields()) {
+    if (squeezed_key(f.key) == squeezed_key(key)) return {f.key};
+  }
+  const std::string folded = folded_key(key);
+  const std::size_t reach = std::max<std::size_t>(1, folded.size() / 4);
+  std::vector<std::pair<std::size_t, std::string>> close;
+  for (const auto& f : fields()) {
+    const std::size_t d = edit_distance(folded, f.key);
+    if (d <= reach) close.emplace_back(d, f.key);
+  }
+  std::stable_sort(close.begin(), close.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<std::string> out;
+  for (const auto& [d, k] : close) out.push_back(k);
+  if (!out.empty()) return out;
+  const std::string head = folded.substr(0, folded.find('_'));
+  for (const auto& f : fields()) {
+    if (std::string(f.key).rfind(head, 0) == 0) out.push_back(f.key);
+  }
+  return out;
+}
+
+// The most weights either network may have: a guard against a width typed with extra digits
+// (the paper's networks have about 10^4; 2^24 float32 weights are 64 MB, held some ten times over
+// by the two networks' parameters, gradients and Adam moments). Counted with kBoundInputs inputs
+// and kBoundOutputs outputs, so the bound is the same for every task.
+constexpr double kMaxNetworkWeights = 16777216.0;
+constexpr double kBoundInputs = 376;  // the largest observation of any task (Humanoid-v2)
+constexpr double kBoundOutputs = 17;  // the largest action of any task (Humanoid-v2)
+
+// The weights of a network with `hidden` widths between kBoundInputs and kBoundOutputs.
+double network_weight_bound(const std::vector<int>& hidden) {
+  double w = 0.0;
+  double in = kBoundInputs;
+  for (int h : hidden) {
+    w += in * h;
+    in = h;
+  }
+  return w + in * kBoundOutputs;
+}
+
+// Why hidden_sizes giving `weights` weights is refused.
+std::string fmt_weights(double weights) {
+  char buf[160];
+  std::snprintf(buf, sizeof(buf),
+                "gives a network of about %.3g weights (with %g inputs); the limit is %.0f",
+                weights, kBoundInputs, kMaxNetworkWeights);
+  return buf;
+}
+
+std::string known_keys_hint(const std::string& key) {
+  std::string hint;
+  for (const std::string& k : near_keys(key)) hint += (hint.empty() ? "" : ", ") + k;
   return hint.empty() ? " (codelevel config show lists every key)"
                       : " (did you mean " + hint + "?)";
 }
@@ -186,10 +273,12 @@ bool set_from_text(const FieldRef& r, const std::string& text) {
         } else if constexpr (std::is_same_v<T, int>) {
           return parse_int(text, *p);
         } else if constexpr (std::is_same_v<T, double>) {
-          char* end = nullptr;
-          errno = 0;
-          const double v = std::strtod(text.c_str(), &end);
-          if (text.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(v)) return false;
+          // Decimal only: std::strtod would also read hex ("0x10" as 16) and leading blanks.
+          const char* first = text.data() + (text.starts_with('+') ? 1 : 0);
+          const char* last = text.data() + text.size();
+          double v = 0.0;
+          const auto [end, ec] = std::from_chars(first, last, v, std::chars_format::general);
+          if (first == last || ec != std::errc{} || end != last || !std::isfinite(v)) return false;
           *p = v;
         } else if constexpr (std::is_same_v<T, std::string>) {
           *p = text;
@@ -303,6 +392,9 @@ void TrainConfig::validate() const {
   if (hidden_sizes.empty()) bad("hidden_sizes", "must list at least one layer");
   for (int h : hidden_sizes) {
     if (h < 1) bad("hidden_sizes", "entries must be >= 1");
+  }
+  if (const double w = network_weight_bound(hidden_sizes); w > kMaxNetworkWeights) {
+    bad("hidden_sizes", fmt_weights(w));
   }
   if (!(policy_lr > 0)) bad("policy_lr", "must be > 0");
   if (!(value_lr > 0)) bad("value_lr", "must be > 0");

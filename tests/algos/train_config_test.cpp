@@ -92,6 +92,57 @@ TEST(TrainConfig, BadInputsNameTheirInput) {
             std::string::npos);
 }
 
+// A mistyped key is answered with the key it was meant to be: case, '-' and missing '_' first,
+// then the nearest by edit distance, then keys sharing its first word.
+TEST(TrainConfig, UnknownKeysSuggestTheirNearestKeys) {
+  auto err = [](const std::string& kv) {
+    return error_of([&] { resolve_config("ppo", "Hopper-v2", {kv}); });
+  };
+  EXPECT_NE(err("valueclipping=true").find("(did you mean value_clipping?)"), std::string::npos);
+  EXPECT_NE(err("Reward_Scaling=false").find("(did you mean reward_scaling?)"), std::string::npos);
+  EXPECT_NE(err("policy-lr=1e-4").find("(did you mean policy_lr?)"), std::string::npos);
+  EXPECT_NE(err("cg_dampin=0.1").find("(did you mean cg_damping?)"), std::string::npos);
+  EXPECT_NE(err("value_cliping=true").find("(did you mean value_clipping"), std::string::npos);
+  EXPECT_NE(err("zzzz=1").find("codelevel config show lists every key"), std::string::npos);
+}
+
+// Numbers are decimal: strtod would read "0x10" as 16 and " 0.1" as 0.1.
+TEST(TrainConfig, NumbersAreDecimalOnly) {
+  auto err = [](const std::string& kv) {
+    return error_of([&] { resolve_config("ppo", "Hopper-v2", {kv}); });
+  };
+  EXPECT_NE(err("clip_eps=0x10").find("'clip_eps' must be a number, got '0x10'"),
+            std::string::npos);
+  EXPECT_NE(err("clip_eps= 0.1").find("must be a number"), std::string::npos);
+  EXPECT_NE(err("clip_eps=1e-400").find("must be a number"), std::string::npos);
+  EXPECT_NE(err("clip_eps=inf").find("must be a number"), std::string::npos);
+  EXPECT_EQ(resolve_config("ppo", "Hopper-v2", {"clip_eps=+0.25"}).clip_eps, 0.25);
+  EXPECT_EQ(resolve_config("ppo", "Hopper-v2", {"clip_eps=2.5e-1"}).clip_eps, 0.25);
+  EXPECT_EQ(resolve_config("ppo", "Hopper-v2", {"clip_eps=3"}).clip_eps, 3.0);
+}
+
+// A network too large to train is refused before anything is allocated: 376 * w + w * 17
+// weights for one hidden layer of width w, against the limit 2^24.
+TEST(TrainConfig, AbsurdNetworksAreRefused) {
+  const std::string e =
+      error_of([] { resolve_config("ppo", "Hopper-v2", {"hidden_sizes=[100000000]"}); });
+  EXPECT_NE(e.find("config key 'hidden_sizes' gives a network of about 3.93e+10 weights"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("the limit is 16777216"), std::string::npos) << e;
+  // 376 * 42000 + 42000 * 17 = 16506000 <= 2^24: accepted; 43000 gives 16899000: refused.
+  EXPECT_EQ(resolve_config("ppo", "Hopper-v2", {"hidden_sizes=[42000]"}).hidden_sizes,
+            (std::vector<int>{42000}));
+  EXPECT_NE(error_of([] {
+              resolve_config("ppo", "Hopper-v2", {"hidden_sizes=[43000]"});
+            }).find("hidden_sizes"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              resolve_config("ppo", "Hopper-v2", {"hidden_sizes=[64,5000,5000]"});
+            }).find("hidden_sizes"),
+            std::string::npos);
+}
+
 }  // namespace
 }  // namespace codelevel
 
