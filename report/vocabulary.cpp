@@ -1110,7 +1110,7 @@ std::vector<CheckItem> check_header_items(const RegressionCheck& c) {
          {"all cells together, a permutation test of the sum of the cells' standardised "
           "differences",
           "CIs and power from the permutation distributions (shift model)"}});
-    if (holm) {
+    if (holm && c.family > 0) {
       out.push_back(
           {fmt::format(
                "family-wise: the {} cells compared are one family (Holm's step-down) at {:g}",
@@ -1120,6 +1120,8 @@ std::vector<CheckItem> check_header_items(const RegressionCheck& c) {
                         c.alpha / 2.0, c.alpha),
             fmt::format("a cell's power is given at the Bonferroni level {:g}/{} = {:.2g}",
                         c.cell_alpha, c.family, c.power_alpha)}});
+    } else if (holm) {
+      out.push_back({"family-wise: no cell compared", {}});
     } else {
       out.push_back({"family-wise: none (--family-wise none)",
                      {fmt::format("each of the {} cells compared, and all cells together, is "
@@ -1176,6 +1178,12 @@ std::string check_summary_text(const CheckTally& t) {
           "(not compared); nothing else inconsistent\n",
           t.other_configuration, cells);
     case 4:
+      if (t.inconclusive == 0) {
+        return fmt::format(
+            "check: INCONCLUSIVE, {} consistent one by one, but all cells together underpowered "
+            "for the tolerance\n",
+            cells);
+      }
       return fmt::format(
           "check: INCONCLUSIVE, nothing inconsistent but {} of {} inconclusive (underpowered or "
           "not comparable){}\n",

@@ -198,6 +198,11 @@ TEST(CheckSummaryText, EachExitStatusHasItsLine) {
   EXPECT_EQ(check_summary_text(t),
             "check: OTHER CONFIGURATION, 4 of 10 cells run another configuration than the "
             "reference (not compared); nothing else inconsistent\n");
+  // Inconclusive only because all cells together are underpowered: no "0 of 1 inconclusive".
+  t = CheckTally{.status = 4, .cells = 1, .omnibus_underpowered = true};
+  EXPECT_EQ(check_summary_text(t),
+            "check: INCONCLUSIVE, 1 cells consistent one by one, but all cells together "
+            "underpowered for the tolerance\n");
 }
 
 }  // namespace
