@@ -6,6 +6,7 @@
 #include "common/error.h"
 #include "common/numerics_version.h"
 #include "results/plain_text.h"
+#include "results/run_identity.h"
 
 namespace codelevel::results {
 namespace {
@@ -52,6 +53,22 @@ void check_cell_members(const std::vector<CellMember>& members, const std::strin
                        from(first) + " and " + q(m.numerics_version) + from(m) +
                        "; a cell holds runs of one numerics version, nothing was written");
     }
+  }
+  // A foreign run in a cell of a study of ours would be reported as ours (the tables do not tell).
+  std::map<std::string, const CellMember*> ours, foreign;  // study -> a run of each kind
+  for (const CellMember& m : members) {
+    if (m.numerics_version.empty()) continue;
+    (is_foreign_version(m.numerics_version) ? foreign : ours).emplace(m.study, &m);
+  }
+  for (const auto& [study, f] : foreign) {
+    const auto o = ours.find(study);
+    if (o == ours.end()) continue;
+    const auto at = [](const CellMember& m) {
+      return " (cell " + q(m.cell) + (m.source.empty() ? "" : ", " + m.source) + ")";
+    };
+    throw InputError(what + ": study " + q(study) + " would list the foreign run " + q(f->run_id) +
+                     at(*f) + " beside our run " + q(o->second->run_id) + at(*o->second) +
+                     "; a study holds our runs or another implementation's, nothing was written");
   }
   std::map<std::pair<std::string, std::string>, const CellMember*> cell_of;  // (study, run)
   for (const CellMember& m : members) {

@@ -2,7 +2,8 @@
 // by code of one numerics version, or of versions recorded as equivalent in
 // reference/numerics-equivalences.toml (common/numerics_version.h). Reports pool every finished
 // run a cell lists (results/study_results.cpp), so a cell listing the runs of two versions would
-// report twice its agents, half of them from other code. Import and merge refuse to make one.
+// report twice its agents, half of them from other code. Import and merge refuse to make one, and
+// a study whose cells list foreign runs (another implementation's) beside ours.
 #pragma once
 
 #include <cstdint>
@@ -29,8 +30,9 @@ std::vector<CellMember> stored_cell_members(const Db& db, const std::set<std::st
 
 // Throws InputError, one line starting with `what` and naming the study, the cell and both
 // versions, if the rows of one (study, cell) have numerics versions that are neither equal nor
-// equivalent; or naming both sources if two different runs are the same replicate of one cell, or
-// one run is listed as two cells or replicates of one study.
+// equivalent; naming both runs if one study would list foreign runs beside ours (its tables would
+// report the foreign runs as ours); or naming both sources if two different runs are the same
+// replicate of one cell, or one run is listed as two cells or replicates of one study.
 void check_cell_members(const std::vector<CellMember>& members, const std::string& what);
 
 }  // namespace codelevel::results
