@@ -2,18 +2,21 @@
 // handed over is `merge` input checked as `import` checks a results directory (a forged
 // configuration, a seed or replicate that is not the run id's, a foreign run with one of our ids,
 // another algorithm's run listed in a cell, control characters, values of the wrong type,
-// iterations that disagree with the run); a store with a trigger, a view or a column of its own is
-// no codelevel store, read or written; a CSV header that names a column twice is refused, not
-// guessed; and a sealed but malformed checkpoint names its file. Each refusal is one line (exit 2)
-// naming the input, and the target store is left as it was, byte for byte.
+// iterations that disagree with the run); foreign runs are listed in no study of ours (import and
+// merge); a store with a trigger, a view or a column of its own is no codelevel store, read or
+// written; a CSV header that names a column twice is refused, not guessed; and a sealed but
+// malformed checkpoint names its file. Each refusal is one line (exit 2) naming the input, and the
+// target store is left as it was, byte for byte.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "../harness/harness_test_util.h"
 #include "expect_input_error.h"
 #include "harness/checkpoint_seal.h"
+#include "results/csv_text.h"
 #include "results/sqlite.h"
 
 namespace fs = std::filesystem;
@@ -140,6 +143,55 @@ TEST_F(StrangerFiles, MergeRefusesControlCharactersValuesOfTheWrongTypeAndOutOfR
 TEST_F(StrangerFiles, MergeRefusesIterationsThatDisagreeWithTheRun) {
   edit("DELETE FROM iterations WHERE iteration = 1 AND run_id = (SELECT min(run_id) FROM runs)");
   expect_merge_refused("has iterations_done 3 but 2 iteration rows");
+}
+
+TEST_F(StrangerFiles, ForeignRunsAreNotListedInAStudyOfOurs) {
+  // Our store has not trained the trpo cell yet; their export lists their trpo agents there as
+  // foreign runs (ids and numerics version of their own). The report's table would show them as
+  // our TRPO, unlabelled.
+  const std::string x = dir_ / "x";
+  ASSERT_EQ(codelevel("export --store " + theirs() + " --study ex --out " + x).status, 0);
+  std::vector<std::string> trpo;
+  {
+    Db db(theirs(), SQLITE_OPEN_READONLY);
+    Stmt s(db, "SELECT run_id FROM runs WHERE algo = 'trpo' ORDER BY replicate");
+    while (s.step()) trpo.push_back(s.text(0));
+  }
+  ASSERT_EQ(trpo.size(), 2u);
+  for (const char* name : {"runs.csv", "study_runs.csv", "timing.csv", "iterations.csv.gz",
+                           "episodes.csv.gz", "diagnostics.csv.gz"}) {
+    const std::string path = x + "/" + name;
+    std::string text = read_maybe_gzip(path);
+    for (std::size_t k = 0; k < trpo.size(); ++k) {
+      const std::string to = "evil-" + std::to_string(k);
+      for (auto at = text.find(trpo[k]); at != std::string::npos; at = text.find(trpo[k], at)) {
+        text.replace(at, trpo[k].size(), to);
+      }
+    }
+    const std::string hash = trpo[0].substr(0, 16),
+                      version = trpo[0].substr(trpo[0].rfind('-') + 1);
+    for (auto at = text.find("," + hash + "," + version + ","); at != std::string::npos;
+         at = text.find("," + hash + "," + version + ",")) {
+      text.replace(at, hash.size() + version.size() + 3, ",,foreign:evil,");
+    }
+    if (path.size() > 3 && path.substr(path.size() - 3) == ".gz") {
+      write_gzip(path, text);
+    } else {
+      write_file(path, text);
+    }
+  }
+  ASSERT_NE(read_file(x + "/runs.csv").find("evil-1,trpo,Hopper-v2,"), std::string::npos);
+  edit(
+      "DELETE FROM study_runs WHERE cell = 'trpo/Hopper-v2'; DELETE FROM runs WHERE algo = "
+      "'trpo'; DELETE FROM iterations WHERE run_id NOT IN (SELECT run_id FROM runs); DELETE FROM "
+      "episodes WHERE run_id NOT IN (SELECT run_id FROM runs); DELETE FROM diagnostics WHERE "
+      "run_id NOT IN (SELECT run_id FROM runs)");
+  const std::string bytes = read_file(theirs());
+  const std::string needle = "study 'ex' would list the foreign run 'evil-0'";
+  expect_input_error(codelevel("import " + x + " --into " + theirs()), needle);
+  EXPECT_EQ(read_file(theirs()), bytes);
+  expect_input_error(codelevel("import " + x + " --into " + dir_ / "new.db"), needle);
+  EXPECT_FALSE(fs::exists(dir_ / "new.db"));
 }
 
 TEST_F(StrangerFiles, AStoreWithATriggerIsNeitherWrittenNorRead) {
