@@ -4,9 +4,10 @@
 // another algorithm's run listed in a cell, control characters, values of the wrong type,
 // iterations that disagree with the run); foreign runs are listed in no study of ours (import and
 // merge); a store with a trigger, a view or a column of its own is no codelevel store, read or
-// written; a CSV header that names a column twice is refused, not guessed; and a sealed but
-// malformed checkpoint names its file. Each refusal is one line (exit 2) naming the input, and the
-// target store is left as it was, byte for byte.
+// written; a CSV header that names a column twice is refused, not guessed; a study name starting
+// with '.' is refused by convert, not only by import; and a sealed but malformed checkpoint names
+// its file. Each refusal is one line (exit 2) naming the input, and the target store is left as it
+// was, byte for byte.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -232,6 +233,17 @@ TEST_F(StrangerFiles, ACsvHeaderThatNamesAColumnTwiceIsRefused) {
                                "--implementation t --steps 3000 --study twice --out " +
                                dir_ / "out " + dir_ / "0.monitor.csv"),
                      "0.monitor.csv: the header has column 'r' twice (columns 1 and 2)");
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(StrangerFiles, AStudyNameStartingWithADotIsRefusedWhereItIsGiven) {
+  // convert wrote studies/.hidden.toml, which its own import then refused.
+  write_file(dir_ / "0.monitor.csv",
+             "#{\"t_start\": 1.0, \"env_id\": \"Hopper-v2\"}\nr,l,t\n5,10,1.0\n");
+  expect_input_error(codelevel("convert --format monitor --algo ppo --env Hopper-v2 "
+                               "--implementation t --steps 3000 --study .hidden --out " +
+                               dir_ / "out " + dir_ / "0.monitor.csv"),
+                     "'name' may not start with '.', got '.hidden'");
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
