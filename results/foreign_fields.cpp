@@ -11,11 +11,17 @@ std::string foreign_at(const CsvTable& t, std::size_t record) {
 }
 
 int first_foreign_column(const CsvTable& t, const std::vector<std::string>& names) {
+  int found = -1;
   for (const std::string& n : names) {
     const int c = t.column(n, false);
-    if (c >= 0) return c;
+    if (c < 0) continue;
+    if (found >= 0) {  // two names of one field: which of them holds it is anyone's guess
+      throw InputError(t.source + ": the header has both '" + t.header[found] + "' and '" + n +
+                       "' (one field, two columns)");
+    }
+    found = c;
   }
-  return -1;
+  return found;
 }
 
 int required_foreign_column(const CsvTable& t, const std::vector<std::string>& names) {

@@ -13,7 +13,8 @@ namespace codelevel::results {
 // "<file>:<line>" of record `record`.
 std::string foreign_at(const CsvTable& t, std::size_t record);
 
-// The first of `names` that is a column of `t`, or -1.
+// The one of `names` (one field's names) that is a column of `t`, or -1; throws InputError
+// naming the file if two of them are.
 int first_foreign_column(const CsvTable& t, const std::vector<std::string>& names);
 
 // A column that must be there; the InputError lists the names accepted.
