@@ -4,10 +4,10 @@
 // another algorithm's run listed in a cell, control characters, values of the wrong type,
 // iterations that disagree with the run); foreign runs are listed in no study of ours (import and
 // merge); a store with a trigger, a view or a column of its own is no codelevel store, read or
-// written; a CSV header that names a column twice is refused, not guessed; a study name starting
-// with '.' is refused by convert, not only by import; and a sealed but malformed checkpoint names
-// its file. Each refusal is one line (exit 2) naming the input, and the target store is left as it
-// was, byte for byte.
+// written; a CSV header that names a column twice, or one field by two names, is refused, not
+// guessed; a study name starting with '.' is refused by convert, not only by import; and a sealed
+// but malformed checkpoint names its file. Each refusal is one line (exit 2) naming the input, and
+// the target store is left as it was, byte for byte.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -233,6 +233,17 @@ TEST_F(StrangerFiles, ACsvHeaderThatNamesAColumnTwiceIsRefused) {
                                "--implementation t --steps 3000 --study twice --out " +
                                dir_ / "out " + dir_ / "0.monitor.csv"),
                      "0.monitor.csv: the header has column 'r' twice (columns 1 and 2)");
+  EXPECT_FALSE(fs::exists(dir_ / "out"));
+}
+
+TEST_F(StrangerFiles, ACleanRlLogWithBothNamesOfItsReturnIsRefused) {
+  // episodic_return 5 or charts/episodic_return 7? Before: the first, silently.
+  write_file(dir_ / "c.csv",
+             "global_step,episodic_return,episodic_length,charts/episodic_return\n100,5,10,7\n");
+  expect_input_error(codelevel("convert --format cleanrl --algo ppo --env Hopper-v2 "
+                               "--implementation t --steps 3000 --study both --out " +
+                               dir_ / "out " + dir_ / "c.csv"),
+                     "c.csv: the header has both 'episodic_return' and 'charts/episodic_return'");
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
