@@ -43,6 +43,13 @@ std::string store_shape_problem(const Db& db) {
     return "has a view " + q(s.text(1)) + " (a codelevel store has none)";
   }
   for (const auto& [table, known] : our_columns()) {
+    Stmt t(db, "SELECT type, wr FROM pragma_table_list WHERE schema = 'main' AND name = ?");
+    t.bind(1, table);
+    if (t.step() && (t.text(0) != "table" || t.int64(1) != 0)) {
+      return "has table " + table + " as " +
+             (t.text(0) != "table" ? "a " + t.text(0) + " table" : "a table WITHOUT ROWID") +
+             " (a codelevel store's tables are plain ones)";
+    }
     Stmt c(db, "SELECT name FROM pragma_table_info(?, 'main') ORDER BY cid");
     c.bind(1, table);
     while (c.step()) {
