@@ -3,11 +3,12 @@
 // configuration, a seed or replicate that is not the run id's, a foreign run with one of our ids,
 // another algorithm's run listed in a cell, control characters, values of the wrong type,
 // iterations that disagree with the run); foreign runs are listed in no study of ours (import and
-// merge); a store with a trigger, a view or a column of its own is no codelevel store, read or
-// written; a CSV header that names a column twice, or one field by two names, is refused, not
-// guessed; a study name starting with '.' is refused by convert, not only by import; and a sealed
-// but malformed checkpoint names its file. Each refusal is one line (exit 2) naming the input, and
-// the target store is left as it was, byte for byte.
+// merge); a store with a trigger, a view, one of our tables in another form (virtual, WITHOUT
+// ROWID) or a column of its own is no codelevel store, read or written; a CSV header that names a
+// column twice, or one field by two names, is refused, not guessed; a study name starting with '.'
+// is refused by convert, not only by import; and a sealed but malformed checkpoint names its file.
+// Each refusal is one line (exit 2) naming the input, and the target store is left as it was, byte
+// for byte.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -217,6 +218,22 @@ TEST_F(StrangerFiles, AViewStandingInForATableIsRefused) {
       "ALTER TABLE iterations RENAME TO raw; CREATE VIEW iterations AS SELECT run_id, "
       "iteration, env_steps, 10 * mean_return AS mean_return, episodes FROM raw");
   expect_merge_refused("has a view 'iterations' (a codelevel store has none)");
+}
+
+TEST_F(StrangerFiles, OurTablesInAnotherFormAreRefused) {
+  // Before: merge failed on SQL (exit 1) for a WITHOUT ROWID table, and read a virtual one.
+  edit(
+      "CREATE TABLE e2 (run_id TEXT NOT NULL, idx INTEGER NOT NULL, iteration INTEGER NOT NULL, "
+      "length INTEGER NOT NULL, return REAL NOT NULL, truncated INTEGER NOT NULL, PRIMARY KEY "
+      "(run_id, idx)) WITHOUT ROWID; INSERT INTO e2 SELECT * FROM episodes; DROP TABLE episodes; "
+      "ALTER TABLE e2 RENAME TO episodes");
+  expect_merge_refused("has table episodes as a table WITHOUT ROWID");
+  fs::remove(theirs());
+  fs::copy_file(*base_ / "a.db", theirs());
+  edit(
+      "DROP TABLE study_runs; CREATE VIRTUAL TABLE study_runs USING fts5(study, run_id, cell, "
+      "replicate)");
+  expect_merge_refused("has table study_runs as a virtual table");
 }
 
 TEST_F(StrangerFiles, AColumnOfTheirOwnIsRefusedNotPastedIntoOurSql) {
