@@ -6,24 +6,14 @@
 #include <map>
 
 #include "common/rng.h"
+#include "stats/contrast_ci.h"
 #include "stats/hypothesis_tests.h"
+#include "stats/permutation_test.h"
 #include "stats/power.h"
+#include "stats/sd_ratio_ci.h"
 
 namespace codelevel::report {
 namespace {
-
-double mean(const std::vector<double>& v) {
-  double s = 0.0;
-  for (double x : v) s += x;
-  return s / static_cast<double>(v.size());
-}
-
-double sd(const std::vector<double>& v) {
-  const double m = mean(v);
-  double s = 0.0;
-  for (double x : v) s += (x - m) * (x - m);
-  return std::sqrt(s / static_cast<double>(v.size() - 1));
-}
 
 stats::StatCi interval(const stats::Strata& strata, const stats::StrataStatistic& f,
                        stats::BootstrapParams params, const std::string& name) {
@@ -40,6 +30,53 @@ double upper_tail(std::vector<double> scores) {
   return stats::quantile_sorted(scores, 0.9);
 }
 
+double welch_permutation_p(const std::vector<double>& baseline, const std::vector<double>& other,
+                           int resamples, std::uint64_t seed) {
+  std::vector<double> pooled = baseline;
+  pooled.insert(pooled.end(), other.begin(), other.end());
+  const std::size_t nb = baseline.size(), n = pooled.size();
+  const auto welch_t = [&](const std::vector<double>& v) {
+    double sb = 0.0, so = 0.0;
+    for (std::size_t i = 0; i < n; ++i) (i < nb ? sb : so) += v[i];
+    const double mb = sb / static_cast<double>(nb), mo = so / static_cast<double>(n - nb);
+    double vb = 0.0, vo = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      if (i < nb) {
+        vb += (v[i] - mb) * (v[i] - mb);
+      } else {
+        vo += (v[i] - mo) * (v[i] - mo);
+      }
+    }
+    const double se2 = vb / static_cast<double>(nb - 1) / static_cast<double>(nb) +
+                       vo / static_cast<double>(n - nb - 1) / static_cast<double>(n - nb);
+    return se2 > 0.0 ? (mo - mb) / std::sqrt(se2) : 0.0;
+  };
+  const double observed = welch_t(pooled);
+  Rng rng(seed);
+  std::vector<double> null(static_cast<std::size_t>(resamples));
+  for (double& t : null) {
+    rng.shuffle(pooled);
+    t = welch_t(pooled);
+  }
+  return stats::monte_carlo_p(null, observed);
+}
+
+double tail_permutation_p(const std::vector<double>& baseline, const std::vector<double>& other,
+                          int resamples, std::uint64_t seed) {
+  std::vector<double> pooled = baseline;
+  pooled.insert(pooled.end(), other.begin(), other.end());
+  const auto nb = static_cast<std::ptrdiff_t>(baseline.size());
+  const double observed = upper_tail(other) - upper_tail(baseline);
+  Rng rng(seed);
+  std::vector<double> null(static_cast<std::size_t>(resamples));
+  for (double& t : null) {
+    rng.shuffle(pooled);
+    t = upper_tail({pooled.begin() + nb, pooled.end()}) -
+        upper_tail({pooled.begin(), pooled.begin() + nb});
+  }
+  return stats::monte_carlo_p(null, observed);
+}
+
 GridContrast compare_arms(const std::string& algo, const std::string& env, ContrastArm baseline,
                           ContrastArm other, const stats::BootstrapParams& params) {
   GridContrast c{algo, env, std::move(baseline), std::move(other)};
@@ -47,15 +84,27 @@ GridContrast compare_arms(const std::string& algo, const std::string& env, Contr
   c.compared = true;
   const stats::Strata strata = {c.baseline.scores, c.other.scores};
   const std::string base = "contrast/" + algo + "/" + env + "/";
-  c.mean_diff = interval(
-      strata, [](const stats::Strata& s) { return mean(s[1]) - mean(s[0]); }, params,
-      base + "mean");
-  c.sd_ratio = interval(
-      strata, [](const stats::Strata& s) { return sd(s[1]) / sd(s[0]); }, params, base + "sd");
+  const stats::ContrastCi welch =
+      stats::welch_contrast_ci(c.other.scores, c.baseline.scores, params.confidence);
+  c.mean_diff = {welch.value, welch.lo, welch.hi, 0, 0, params.method, params.confidence};
+  if (c.baseline.scores.size() >= stats::kSdRatioMinSample &&
+      c.other.scores.size() >= stats::kSdRatioMinSample) {
+    const stats::SdRatioCi r =
+        stats::bonett_sd_ratio_ci(c.other.scores, c.baseline.scores, params.confidence);
+    c.sd_ratio = {r.ratio, r.lo, r.hi, 0, 0, params.method, params.confidence};
+    c.sd_p = stats::bonett_sd_ratio_p(c.other.scores, c.baseline.scores);
+    c.sd_compared = true;
+  }
   c.p90_diff = interval(
       strata, [](const stats::Strata& s) { return upper_tail(s[1]) - upper_tail(s[0]); }, params,
       base + "p90");
+  c.p90_below_level = c.other.scores.size() < static_cast<std::size_t>(kTailIntervalMinAgents) ||
+                      c.baseline.scores.size() < static_cast<std::size_t>(kTailBaselineMinAgents);
+  c.p90_p = tail_permutation_p(c.baseline.scores, c.other.scores, params.resamples,
+                               derive_seed(params.seed, base + "p90-permutation"));
   c.welch_p = stats::welch_t_test(c.other.scores, c.baseline.scores).p_value;
+  c.mean_p = welch_permutation_p(c.baseline.scores, c.other.scores, params.resamples,
+                                 derive_seed(params.seed, base + "mean-permutation"));
   const stats::WelchPower w = stats::welch_power(stats::arm_from_sample(c.other.scores),
                                                  stats::arm_from_sample(c.baseline.scores), 0.05);
   c.min_detectable = w.min_detectable;

@@ -1,11 +1,19 @@
 // Two levels of one grid axis compared cell by cell (issue 35's terminal-observation push study:
 // push_terminal_observation = false beside the tables' cells with true). Per algorithm and task:
 // the difference in mean, the ratio of the spreads (sd) and the difference in the upper tail
-// (the 90th percentile, type 7), each with a stratified percentile bootstrap interval (the two
-// arms resampled apart), Welch's p for the means, and the smallest mean difference these agents
-// detect with 80% power at alpha = 0.05.
+// (the 90th percentile, type 7), each with an interval and a two-sided p, and the smallest mean
+// difference these agents detect with 80% power at alpha = 0.05. The rules, chosen by their
+// coverage simulated from the shipped agents (bench/interval_coverage/push_coverage.h):
+//   - mean: Welch's t interval; p from a permutation test of Welch's t (studentized: exact under
+//     "the push changes nothing", and valid for the means when only the spreads differ, Janssen
+//     1997), as Welch's own p was measured liberal at Holm's small levels with 16 agents;
+//   - sd ratio: Bonett's log-scale interval (stats/sd_ratio_ci.h) and its inverted p; none below
+//     kSdRatioMinSample agents in an arm;
+//   - 90th percentile: the stratified percentile bootstrap interval (the two arms resampled
+//     apart), and a permutation test of the difference (exact under "the push changes nothing").
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +23,19 @@
 
 namespace codelevel::report {
 
+// The fewest agents in the other arm, and in the baseline, at which the 90th percentile's
+// bootstrap interval was measured to hold its level. Simulated from the 15 shipped table cells
+// (bench/interval_coverage/push_coverage.h, 1000 data sets per cell, nominal 0.95, baselines of
+// the shipped 32-80 agents, both arms from one cell and the other arm's spread doubled): 16 other
+// agents cover 0.838-0.950, 32 cover 0.911-0.974, 80 cover 0.946-0.978. Below 32 baseline agents
+// it was not measured.
+inline constexpr int kTailIntervalMinAgents = 80;
+inline constexpr int kTailBaselineMinAgents = 32;
+
+// The lowest and highest coverage measured below kTailIntervalMinAgents (nominal 0.95).
+inline constexpr double kTailCoverageLow = 0.84;
+inline constexpr double kTailCoverageHigh = 0.97;
+
 // One arm of a contrast: one cell's agents.
 struct ContrastArm {
   std::string cell;            // cell string
@@ -23,24 +44,42 @@ struct ContrastArm {
 
 // One algorithm and task, its two arms compared.
 struct GridContrast {
-  std::string algo;             // algorithm id
-  std::string env;              // env id
-  ContrastArm baseline;         // the declared baseline level (e.g. the released code's default)
-  ContrastArm other;            // the other level
-  bool compared = false;        // both arms have >= 2 agents
-  stats::StatCi mean_diff;      // other - baseline, score units
-  stats::StatCi sd_ratio;       // sd(other) / sd(baseline)
-  stats::StatCi p90_diff;       // 90th percentile, other - baseline, score units
-  double welch_p = 1.0;         // two-sided, means
-  double min_detectable = 0.0;  // mean difference detected with 80% power at alpha 0.05
+  std::string algo;              // algorithm id
+  std::string env;               // env id
+  ContrastArm baseline;          // the declared baseline level (e.g. the released code's default)
+  ContrastArm other;             // the other level
+  bool compared = false;         // both arms have >= 2 agents
+  stats::StatCi mean_diff;       // other - baseline, score units; Welch interval
+  stats::StatCi sd_ratio;        // sd(other) / sd(baseline), dimensionless; Bonett interval
+  bool sd_compared = false;      // both arms have >= stats::kSdRatioMinSample agents
+  stats::StatCi p90_diff;        // 90th percentile, other - baseline, score units; bootstrap
+  bool p90_below_level = false;  // other < kTailIntervalMinAgents or baseline <
+                                 // kTailBaselineMinAgents agents
+  double welch_p = 1.0;          // two-sided, means, Welch's t-test (t distribution)
+  double mean_p = 1.0;           // two-sided, means, permutation test of Welch's t
+  double sd_p = 1.0;             // two-sided, sd ratio = 1 (Bonett inverted); 1 if not compared
+  double p90_p = 1.0;            // two-sided permutation p of the p90 difference
+  double min_detectable = 0.0;   // mean difference detected with 80% power at alpha 0.05
 };
+
+// The two-sided Monte-Carlo permutation p of Welch's t of other - baseline, with the shuffles of
+// tail_permutation_p (below).
+double welch_permutation_p(const std::vector<double>& baseline, const std::vector<double>& other,
+                           int resamples, std::uint64_t seed);
+
+// The two-sided Monte-Carlo permutation p of the 90th-percentile difference other - baseline:
+// one codelevel::Rng seeded with `seed` shuffles the pooled values (baseline then other, each
+// permutation continuing from the last order) `resamples` times; the first baseline.size()
+// values form the baseline arm. p = (1 + #{|T_k| >= |T|}) / (B + 1) (stats::monte_carlo_p).
+double tail_permutation_p(const std::vector<double>& baseline, const std::vector<double>& other,
+                          int resamples, std::uint64_t seed);
 
 // The 90th percentile (type 7) of `scores`; NaN if empty.
 double upper_tail(std::vector<double> scores);
 
 // Compares `other` with `baseline` on one algorithm and task; `params` gives the resamples,
-// confidence and the seed, from which each statistic derives its own stream
-// ("contrast/<algo>/<env>/<statistic>").
+// confidence and the seed, from which the bootstrap and the permutation test derive their own
+// streams ("contrast/<algo>/<env>/p90", ".../p90-permutation", ".../mean-permutation").
 GridContrast compare_arms(const std::string& algo, const std::string& env, ContrastArm baseline,
                           ContrastArm other, const stats::BootstrapParams& params);
 

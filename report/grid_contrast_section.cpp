@@ -23,6 +23,8 @@ std::optional<std::string> other_level(const std::string& key,
   return std::nullopt;
 }
 
+std::string fmt_p(double p) { return fmt::format("{:.3g}", p); }
+
 std::string signed_ci(const stats::StatCi& c) {
   return fmt::format("{} [{}, {}]", fmt_signed_int(c.value), fmt_signed_int(c.lo),
                      fmt_signed_int(c.hi));
@@ -36,7 +38,8 @@ std::string grid_contrast_heading(const std::string& key, const std::string& bas
 }
 
 std::string grid_contrast_intro(const std::string& baseline, double confidence) {
-  return grid_contrast_intro_text(baseline, confidence);
+  return grid_contrast_intro_text(baseline, confidence, kTailIntervalMinAgents,
+                                  kTailBaselineMinAgents, kTailCoverageLow, kTailCoverageHigh);
 }
 
 std::vector<std::string> grid_contrast_columns(const std::string& baseline) {
@@ -50,13 +53,16 @@ std::vector<std::vector<std::string>> grid_contrast_rows(
     const std::string n = fmt::format("{} / {}", c.baseline.scores.size(), c.other.scores.size());
     if (!c.compared) {
       rows.push_back({algo_display_name(c.algo), c.env, n, grid_contrast_not_compared_text(), "-",
-                      "-", "-", "-"});
+                      "-", "-", "-", "-", "-"});
       continue;
     }
-    rows.push_back({algo_display_name(c.algo), c.env, n, signed_ci(c.mean_diff),
-                    fmt_ratio_ci(c.sd_ratio.value, c.sd_ratio.lo, c.sd_ratio.hi),
-                    signed_ci(c.p90_diff), fmt::format("{:.3g}", c.welch_p),
-                    fmt_int(c.min_detectable)});
+    const std::string p90 =
+        signed_ci(c.p90_diff) +
+        (c.p90_below_level ? ", " + grid_contrast_below_level_text() : std::string());
+    rows.push_back(
+        {algo_display_name(c.algo), c.env, n, signed_ci(c.mean_diff), fmt_p(c.mean_p),
+         c.sd_compared ? fmt_ratio_ci(c.sd_ratio.value, c.sd_ratio.lo, c.sd_ratio.hi) : "-",
+         c.sd_compared ? fmt_p(c.sd_p) : "-", p90, fmt_p(c.p90_p), fmt_int(c.min_detectable)});
   }
   return rows;
 }

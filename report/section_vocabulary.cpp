@@ -159,22 +159,35 @@ std::string grid_contrast_heading_text(const std::string& key,
   return fmt::format("{} = {} against {}", key, other_level.value_or("the other level"), baseline);
 }
 
-std::string grid_contrast_intro_text(const std::string& baseline, double confidence) {
+std::string grid_contrast_intro_text(const std::string& baseline, double confidence,
+                                     int tail_min_agents, int tail_baseline_min_agents,
+                                     double tail_coverage_low, double tail_coverage_high) {
   return fmt::format(
-      "Per algorithm and task: the other level minus the baseline ({}). Intervals: {:g}% "
-      "percentile bootstrap, each arm resampled on its own. Spread: the ratio of the sds. Upper "
-      "tail: the 90th percentile. Detectable: the smallest mean difference these agents detect "
-      "with 80% power (Welch, alpha 0.05).",
-      baseline, confidence * 100);
+      "Per algorithm and task: the other level minus the baseline ({}). Each statistic has a "
+      "{:g}% interval and a two-sided p. Mean: Welch's t interval, and a permutation test of "
+      "Welch's t. Spread: the ratio of "
+      "the sds, with Bonett's log-scale interval and its inverted test (5 agents per arm at "
+      "least). Upper tail: the 90th percentile, with a percentile bootstrap interval (each arm "
+      "resampled on its own) and a permutation test. A tail interval is marked \"below its "
+      "level\" when the other arm has fewer than {} agents or the baseline fewer than {}. "
+      "Simulated from the shipped agents, such "
+      "intervals covered {:.2f}-{:.2f}. Detectable: the smallest mean difference these agents "
+      "detect with 80% power (Welch, alpha 0.05). The p-values are not corrected for the number "
+      "of tests.",
+      baseline, confidence * 100, tail_min_agents, tail_baseline_min_agents, tail_coverage_low,
+      tail_coverage_high);
 }
 
 std::vector<std::string> grid_contrast_columns_text(const std::string& baseline) {
-  return {"Step",      "Task",      fmt::format("agents ({} / other)", baseline),
-          "mean diff", "sd ratio",  "p90 diff",
-          "Welch p",   "detectable"};
+  return {"Step",      "Task",     fmt::format("agents ({} / other)", baseline),
+          "mean diff", "Welch p",  "sd ratio",
+          "sd p",      "p90 diff", "p90 p",
+          "detectable"};
 }
 
 std::string grid_contrast_not_compared_text() { return "fewer than 2 agents"; }
+
+std::string grid_contrast_below_level_text() { return "below its level"; }
 
 std::string score_definitions_intro_text(double confidence, bool paper) {
   return std::string(

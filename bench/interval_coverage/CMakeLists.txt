@@ -5,3 +5,7 @@ add_executable(codelevel_interval_coverage interval_coverage.cpp run_coverage.cp
                                            verdict_error_rates.cpp ablation_coverage.cpp score_labels.cpp)
 target_include_directories(codelevel_interval_coverage PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(codelevel_interval_coverage PRIVATE codelevel_stats codelevel_report fmt::fmt)
+# The push study's intervals and verdicts (push_coverage.h, run_push.sh).
+add_executable(codelevel_push_coverage push_coverage_main.cpp push_coverage.cpp score_labels.cpp)
+target_include_directories(codelevel_push_coverage PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(codelevel_push_coverage PRIVATE codelevel_stats codelevel_report fmt::fmt)

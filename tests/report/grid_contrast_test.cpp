@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include "common/rng.h"
 #include "report/grid_contrast_section.h"
 #include "stats/hypothesis_tests.h"
 
@@ -26,19 +27,63 @@ TEST(GridContrast, MeanSpreadAndTailOfTheOtherLevelAgainstTheBaseline) {
                                       {"a/false", {0, 2, 4, 6, 8}}, kParams);
   ASSERT_TRUE(c.compared);
   EXPECT_DOUBLE_EQ(c.mean_diff.value, 1.5);
-  EXPECT_NEAR(c.sd_ratio.value, std::sqrt(10.0) / std::sqrt(5.0 / 3.0), 1e-12);
+  // Welch: se^2 = 10/5 + (5/3)/4 = 2.41667, df = 2.41667^2 / (2^2/4 + 0.41667^2/3) = 5.5208,
+  // t(0.975, 5.5208) = 2.49933, so 1.5 -+ 2.49933 * 1.55456 = [-2.38537, 5.38537].
+  EXPECT_NEAR(c.mean_diff.lo, -2.38537, 1e-4);
+  EXPECT_NEAR(c.mean_diff.hi, 5.38537, 1e-4);
+  // Four baseline agents are fewer than Bonett's interval needs: no sd ratio, p 1.
+  EXPECT_FALSE(c.sd_compared);
+  EXPECT_DOUBLE_EQ(c.sd_p, 1.0);
   // 90th percentiles: baseline h = 2.7 -> 3 + 0.7 = 3.7; other h = 3.6 -> 6 + 0.6 * 2 = 7.2.
   EXPECT_NEAR(c.p90_diff.value, 7.2 - 3.7, 1e-12);
-  EXPECT_LE(c.mean_diff.lo, 1.5);
-  EXPECT_GE(c.mean_diff.hi, 1.5);
   EXPECT_DOUBLE_EQ(c.welch_p, stats::welch_t_test(std::vector<double>{0, 2, 4, 6, 8},
                                                   std::vector<double>{1, 2, 3, 4})
                                   .p_value);
   EXPECT_GT(c.min_detectable, std::abs(c.mean_diff.value));
   const GridContrast again = compare_arms("ppo-m", "Humanoid-v2", {"a/true", {1, 2, 3, 4}},
                                           {"a/false", {0, 2, 4, 6, 8}}, kParams);
-  EXPECT_EQ(again.sd_ratio.lo, c.sd_ratio.lo);
   EXPECT_EQ(again.p90_diff.hi, c.p90_diff.hi);
+  EXPECT_EQ(again.p90_p, c.p90_p);
+}
+
+TEST(GridContrast, TheSdRatioIsBonettsFromFiveAgentsPerArm) {
+  // The example of tests/stats/sd_ratio_ci_test.cpp with the other arm first: sd ratio sqrt(5)
+  // [1.13115, 4.26916], p 0.02636.
+  const GridContrast c = compare_arms("ppo", "Hopper-v2", {"a/true", {1, 2, 3, 4, 5, 6, 7, 8}},
+                                      {"a/false", {2, 4, 6, 8, 10, 12, 14, 16, 18}}, kParams);
+  ASSERT_TRUE(c.sd_compared);
+  EXPECT_NEAR(c.sd_ratio.value, std::sqrt(5.0), 1e-12);
+  EXPECT_NEAR(c.sd_ratio.lo, 1.1311464, 1e-6);
+  EXPECT_NEAR(c.sd_ratio.hi, 4.2691595, 1e-6);
+  EXPECT_NEAR(c.sd_p, 0.0263644, 1e-6);
+}
+
+TEST(GridContrast, TheMeanPermutationTestCountsTheSplitsAsExtremeAsTheObservedOne) {
+  // Equal arms: Welch's t is 0 and every permutation has |t_k| >= 0, so p = 1.
+  EXPECT_DOUBLE_EQ(welch_permutation_p({1, 2, 3, 4, 5}, {1, 2, 3, 4, 5}, 200, 7), 1.0);
+  // {1..5} against {101..105}: t = 100 / sqrt(2.5/5 + 2.5/5) = 100. Only the observed split and
+  // its mirror (2 of C(10, 5) = 252) reach |t_k| >= 100: p about (1 + 2000 * 2/252) / 2001.
+  const double p = welch_permutation_p({1, 2, 3, 4, 5}, {101, 102, 103, 104, 105}, 2000, 7);
+  EXPECT_GT(p, 1.0 / 2001.0);
+  EXPECT_LT(p, 0.02);
+  // The report's mean p is this test with the contrast's own stream.
+  const GridContrast c = compare_arms("ppo", "Hopper-v2", {"a/true", {1, 2, 3, 4, 5}},
+                                      {"a/false", {101, 102, 103, 104, 105}}, kParams);
+  EXPECT_DOUBLE_EQ(
+      c.mean_p, welch_permutation_p({1, 2, 3, 4, 5}, {101, 102, 103, 104, 105}, kParams.resamples,
+                                    derive_seed(kParams.seed,
+                                                "contrast/ppo/Hopper-v2/"
+                                                "mean-permutation")));
+}
+
+TEST(GridContrast, TheTailPermutationTestCountsTheSplitsAsExtremeAsTheObservedOne) {
+  // Equal arms: T = 0 and every permutation has |T_k| >= 0, so p = 1.
+  EXPECT_DOUBLE_EQ(tail_permutation_p({1, 2, 3, 4, 5}, {1, 2, 3, 4, 5}, 200, 7), 1.0);
+  // Arms {1..5} and {101..105}: T = 104.6 - 4.6 = 100. Only the observed split and its mirror
+  // (2 of C(10, 5) = 252) reach |T_k| >= 100, so p = (1 + ~2000 * 2/252) / 2001, about 0.008.
+  const double p = tail_permutation_p({1, 2, 3, 4, 5}, {101, 102, 103, 104, 105}, 2000, 7);
+  EXPECT_GT(p, 1.0 / 2001.0);
+  EXPECT_LT(p, 0.02);
 }
 
 TEST(GridContrast, AnArmWithFewerThanTwoAgentsIsNotCompared) {
@@ -56,6 +101,9 @@ TEST(GridContrast, SectionRowsSayTheNumbersAndWhatIsNotTrained) {
   const std::string md = render_markdown(grid_contrast_section("push", "true", c, 0.95));
   EXPECT_NE(md.find("## push = false against true"), std::string::npos) << md;
   EXPECT_NE(md.find("| PPO-M | Humanoid-v2 | 4 / 5 | +2 ["), std::string::npos) << md;
+  // Four baseline agents: no sd ratio; the tail interval from so few agents is marked.
+  EXPECT_NE(md.find(" | - | - | +4 ["), std::string::npos) << md;
+  EXPECT_NE(md.find("], below its level | "), std::string::npos) << md;
   EXPECT_NE(md.find("| TRPO | Walker2d-v2 | 3 / 0 | fewer than 2 agents |"), std::string::npos)
       << md;
   EXPECT_EQ(render_markdown(grid_contrast_section("push", "true", {}, 0.95)), "");
