@@ -101,7 +101,7 @@ void validate(const Study& s, const std::string& source) {
   auto bad = [&](const std::string& msg) { throw InputError("study " + source + ": " + msg); };
   if (s.name.empty()) bad("'name' is empty");
   if (s.name.front() == '.') {  // export writes studies/<name>.toml: no hidden file, no ".."
-    bad("'name' may not start with '.', got '" + s.name + "'");
+    bad("study name '" + s.name + "' may not start with '.'");
   }
   for (char c : s.name) {
     if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-' && c != '_' && c != '.') {

@@ -271,7 +271,7 @@ TEST_F(StrangerFiles, AStudyNameStartingWithADotIsRefusedWhereItIsGiven) {
   expect_input_error(codelevel("convert --format monitor --algo ppo --env Hopper-v2 "
                                "--implementation t --steps 3000 --study .hidden --out " +
                                dir_ / "out " + dir_ / "0.monitor.csv"),
-                     "'name' may not start with '.', got '.hidden'");
+                     "study name '.hidden' may not start with '.'");
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
