@@ -226,7 +226,10 @@ void simulate_push(const PushCoverageOptions& o, Tallies& tallies, std::vector<s
                         ps[2] < o.alpha, o.alpha);
             // At Holm's first step in the family of 30: where a family's false claims come from.
             const double first = o.alpha / static_cast<double>(2 * cells);
-            add_verdict(tallies, "Welch p < alpha / 30, null", name, n_other, ps[0] < first, first);
+            add_verdict(tallies, "mean permutation p < alpha / 30, null", name, n_other,
+                        ps[0] < first, first);
+            add_verdict(tallies, "Welch t-distribution p < alpha / 30, null", name, n_other,
+                        r.welch_p < first, first);
             add_verdict(tallies, "Bonett p < alpha / 30, null", name, n_other, ps[1] < first,
                         first);
             add_verdict(tallies, "shipped sd verdict (bootstrap excludes 1), null", name, n_other,
