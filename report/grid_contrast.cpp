@@ -87,8 +87,13 @@ GridContrast compare_arms(const std::string& algo, const std::string& env, Contr
   const stats::ContrastCi welch =
       stats::welch_contrast_ci(c.other.scores, c.baseline.scores, params.confidence);
   c.mean_diff = {welch.value, welch.lo, welch.hi, 0, 0, params.method, params.confidence};
+  const auto spread = [](const std::vector<double>& v) {
+    return std::minmax_element(v.begin(), v.end());
+  };
+  const auto [blo, bhi] = spread(c.baseline.scores);
+  const auto [olo, ohi] = spread(c.other.scores);
   if (c.baseline.scores.size() >= stats::kSdRatioMinSample &&
-      c.other.scores.size() >= stats::kSdRatioMinSample) {
+      c.other.scores.size() >= stats::kSdRatioMinSample && *blo < *bhi && *olo < *ohi) {
     const stats::SdRatioCi r =
         stats::bonett_sd_ratio_ci(c.other.scores, c.baseline.scores, params.confidence);
     c.sd_ratio = {r.ratio, r.lo, r.hi, 0, 0, params.method, params.confidence};

@@ -51,7 +51,8 @@ struct GridContrast {
   bool compared = false;         // both arms have >= 2 agents
   stats::StatCi mean_diff;       // other - baseline, score units; Welch interval
   stats::StatCi sd_ratio;        // sd(other) / sd(baseline), dimensionless; Bonett interval
-  bool sd_compared = false;      // both arms have >= stats::kSdRatioMinSample agents
+  bool sd_compared = false;      // both arms have >= stats::kSdRatioMinSample agents, not all
+                                 // equal
   stats::StatCi p90_diff;        // 90th percentile, other - baseline, score units; bootstrap
   bool p90_below_level = false;  // other < kTailIntervalMinAgents or baseline <
                                  // kTailBaselineMinAgents agents

@@ -58,6 +58,16 @@ TEST(GridContrast, TheSdRatioIsBonettsFromFiveAgentsPerArm) {
   EXPECT_NEAR(c.sd_p, 0.0263644, 1e-6);
 }
 
+TEST(GridContrast, AnArmOfEqualScoresHasNoSdRatio) {
+  // Bonett's interval needs a variance in each arm; five equal scores have none.
+  const GridContrast c = compare_arms("ppo", "Hopper-v2", {"a/true", {1, 2, 3, 4, 5}},
+                                      {"a/false", {7, 7, 7, 7, 7}}, kParams);
+  ASSERT_TRUE(c.compared);
+  EXPECT_FALSE(c.sd_compared);
+  EXPECT_DOUBLE_EQ(c.sd_p, 1.0);
+  EXPECT_DOUBLE_EQ(c.mean_diff.value, 4.0);
+}
+
 TEST(GridContrast, TheMeanPermutationTestCountsTheSplitsAsExtremeAsTheObservedOne) {
   // Equal arms: Welch's t is 0 and every permutation has |t_k| >= 0, so p = 1.
   EXPECT_DOUBLE_EQ(welch_permutation_p({1, 2, 3, 4, 5}, {1, 2, 3, 4, 5}, 200, 7), 1.0);
