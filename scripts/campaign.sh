@@ -73,7 +73,8 @@ done
 # claims registered in reference/studies/ablation.toml before its agents), then the
 # terminal-observation push study's Humanoid-v2 cells at 16 agents, then the five Humanoid-v2
 # cells of the tables to 48, 64 and 80 agents in steps of 16, then Figure 1 on Humanoid-v2, then
-# the push study's Hopper-v2/Walker2d-v2 cells at 16 agents.
+# the push study's Hopper-v2/Walker2d-v2 cells at 24 agents (its registration tests replicates
+# 0-15, but TRPO Walker2d-v2's 0-7 are explain-trpo-walker's, already seen: it needs 8-23).
 run --study trust-region
 run --study ablation --only-envs Walker2d-v2
 run --study push-terminal --only-envs Humanoid-v2 --only-agents 16
@@ -81,5 +82,5 @@ for n in 48 64 80; do
   for t in table2 table3; do run --study $t --only-envs Humanoid-v2 --only-agents "$n"; done
 done
 run --study ablation --only-envs Humanoid-v2
-run --study push-terminal --only-envs Hopper-v2,Walker2d-v2 --only-agents 16
+run --study push-terminal --only-envs Hopper-v2,Walker2d-v2 --only-agents 24
 echo "== $(date -u +%FT%TZ) campaign complete" >>"$dir/campaign.log"
