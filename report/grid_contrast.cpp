@@ -5,9 +5,11 @@
 #include <limits>
 #include <map>
 
+#include "common/error.h"
 #include "common/rng.h"
 #include "stats/contrast_ci.h"
 #include "stats/hypothesis_tests.h"
+#include "stats/multiple_testing.h"
 #include "stats/permutation_test.h"
 #include "stats/power.h"
 #include "stats/sd_ratio_ci.h"
@@ -22,7 +24,111 @@ stats::StatCi interval(const stats::Strata& strata, const stats::StrataStatistic
   return stats::stratified_bootstrap_ci(strata, f, params);
 }
 
+// The scores of `arm` whose replicate is in [from, to), by replicate.
+std::vector<double> tested_scores(const ContrastArm& arm, int from, int to) {
+  std::vector<std::pair<int, double>> picked;
+  for (std::size_t i = 0; i < arm.scores.size() && i < arm.replicates.size(); ++i) {
+    if (arm.replicates[i] >= from && arm.replicates[i] < to) {
+      picked.emplace_back(arm.replicates[i], arm.scores[i]);
+    }
+  }
+  std::sort(picked.begin(), picked.end());
+  std::vector<double> out;
+  for (const auto& [replicate, score] : picked) out.push_back(score);
+  return out;
+}
+
+bool varies(const std::vector<double>& v) {
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  return lo != v.end() && *lo < *hi;
+}
+
+// The registered test of one contrast before Holm (holm_p = p).
+RegisteredContrast registered_contrast(const GridContrast& c, const ContrastTestDeclaration& d,
+                                       const stats::BootstrapParams& params) {
+  RegisteredContrast r;
+  r.registered = d.registered;
+  r.other_label = d.other_label;
+  r.alpha = d.alpha;
+  r.family = d.tests;
+  r.permutations = d.permutations;
+  r.other_from = d.other_first(c.algo, c.env);
+  r.other_agents = d.other_agents;
+  r.baseline_agents = d.baseline_size(c.algo, c.env);
+  const std::vector<double> other =
+      tested_scores(c.other, r.other_from, r.other_from + r.other_agents);
+  const std::vector<double> baseline = tested_scores(c.baseline, 0, r.baseline_agents);
+  r.other_found = static_cast<int>(other.size());
+  r.baseline_found = static_cast<int>(baseline.size());
+  r.other_later = static_cast<int>(
+      std::count_if(c.other.replicates.begin(), c.other.replicates.end(),
+                    [&](int rep) { return rep >= r.other_from + r.other_agents; }));
+  r.baseline_later =
+      static_cast<int>(std::count_if(c.baseline.replicates.begin(), c.baseline.replicates.end(),
+                                     [&](int rep) { return rep >= r.baseline_agents; }));
+  r.tested = r.other_found == r.other_agents && r.baseline_found == r.baseline_agents;
+  const std::string base = "contrast/" + c.algo + "/" + c.env + "/";
+  for (ContrastStatistic st : d.statistics) {
+    RegisteredTest t{.statistic = st};
+    if (r.tested && st == ContrastStatistic::mean) {
+      t.estimate = stats::welch_contrast_ci(other, baseline, params.confidence).value;
+      t.p = welch_permutation_p(baseline, other, d.permutations,
+                                derive_seed(params.seed, base + "mean-permutation"));
+      t.computed = true;
+    } else if (r.tested && st == ContrastStatistic::sd &&
+               other.size() >= stats::kSdRatioMinSample &&
+               baseline.size() >= stats::kSdRatioMinSample && varies(other) && varies(baseline)) {
+      t.estimate = stats::bonett_sd_ratio_ci(other, baseline, params.confidence).ratio;
+      t.p = stats::bonett_sd_ratio_p(other, baseline);
+      t.computed = true;
+    }
+    t.holm_p = t.p;
+    r.tests.push_back(t);
+  }
+  if (r.tested) {
+    r.min_detectable =
+        stats::welch_power(stats::arm_from_sample(other), stats::arm_from_sample(baseline), 0.05)
+            .min_detectable;
+  }
+  return r;
+}
+
 }  // namespace
+
+const RegisteredTest* RegisteredContrast::find(ContrastStatistic statistic) const {
+  for (const RegisteredTest& t : tests) {
+    if (t.statistic == statistic) return &t;
+  }
+  return nullptr;
+}
+
+void adjust_contrast_family(std::vector<GridContrast>& contrasts, int family, double alpha) {
+  std::vector<double> p;
+  for (const GridContrast& c : contrasts) {
+    if (!c.registered) continue;
+    for (const RegisteredTest& t : c.registered->tests) p.push_back(t.p);
+  }
+  if (p.size() > static_cast<std::size_t>(family)) {
+    throw InputError("contrast test: " + std::to_string(p.size()) +
+                     " tests, more than the registered family of " + std::to_string(family));
+  }
+  p.resize(static_cast<std::size_t>(family), 1.0);
+  const std::vector<double> holm = stats::holm_adjusted(p);
+  std::size_t k = 0;
+  for (GridContrast& c : contrasts) {
+    if (!c.registered) continue;
+    for (RegisteredTest& t : c.registered->tests) {
+      t.holm_p = holm[k++];
+      t.differs = t.holm_p < alpha;
+    }
+  }
+}
+
+void apply_contrast_test(std::vector<GridContrast>& contrasts, const ContrastTestDeclaration& test,
+                         const stats::BootstrapParams& params) {
+  for (GridContrast& c : contrasts) c.registered = registered_contrast(c, test, params);
+  adjust_contrast_family(contrasts, test.tests, test.alpha);
+}
 
 double upper_tail(std::vector<double> scores) {
   if (scores.empty()) return std::numeric_limits<double>::quiet_NaN();
@@ -138,7 +244,10 @@ std::vector<GridContrast> grid_contrasts(const std::vector<CellSummary>& summari
           }
         }
         if (!groups.count(rest)) order.push_back(rest);
-        ContrastArm arm{cell_string(k), s.excluded ? std::vector<double>{} : s.scores};
+        ContrastArm arm{cell_string(k), s.excluded ? std::vector<double>{} : s.scores, {}};
+        if (!s.excluded) {
+          for (const AgentRun* run : s.score_runs) arm.replicates.push_back(run->replicate);
+        }
         auto& pair = groups[rest];
         (level == baseline ? pair.first : pair.second) = std::move(arm);
       }

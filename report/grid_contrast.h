@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "report/cell_summary.h"
+#include "report/contrast_test_declaration.h"
 #include "stats/bootstrap.h"
 
 namespace codelevel::report {
@@ -38,8 +39,42 @@ inline constexpr double kTailCoverageHigh = 0.97;
 
 // One arm of a contrast: one cell's agents.
 struct ContrastArm {
-  std::string cell;            // cell string
-  std::vector<double> scores;  // per agent, score units
+  std::string cell;             // cell string
+  std::vector<double> scores;   // per agent, score units
+  std::vector<int> replicates;  // the replicate of each score (empty: not known)
+};
+
+// One statistic of a contrast as its registered test judges it.
+struct RegisteredTest {
+  ContrastStatistic statistic = ContrastStatistic::mean;
+  double estimate = 0.0;  // mean: other - baseline, score units; sd: sd(other) / sd(baseline)
+  bool computed = false;  // the test ran on the tested agents (false: p = 1)
+  double p = 1.0;         // two-sided, unadjusted; 1 if not computed
+  double holm_p = 1.0;    // Holm-adjusted over the registered family
+  bool differs = false;   // holm_p < alpha
+};
+
+// A contrast's registered test (report/contrast_test_declaration.h): its tested agents and
+// verdicts.
+struct RegisteredContrast {
+  std::string registered;             // when and where the test was registered (free text)
+  std::string other_label;            // how verdicts name the other level ("": by its grid value)
+  double alpha = 0.05;                // the family's level
+  int family = 0;                     // tests in the family
+  int permutations = 0;               // the mean test's permutations
+  int other_from = 0;                 // first tested replicate of the other arm
+  int other_agents = 0;               // tested replicates of the other arm
+  int other_found = 0;                // of them, those with a score
+  int baseline_agents = 0;            // tested baseline replicates 0 .. baseline_agents - 1
+  int baseline_found = 0;             // of them, those with a score
+  bool tested = false;                // every tested agent of both arms has a score
+  int other_later = 0;                // other-arm agents beyond the tested ones (shown, not tested)
+  int baseline_later = 0;             // baseline agents beyond the tested ones (shown, not tested)
+  double min_detectable = 0.0;        // mean difference detected with 80% power at alpha 0.05,
+                                      // unadjusted, on the tested agents; score units
+  std::vector<RegisteredTest> tests;  // in the declaration's statistics order
+  // The test of `statistic`, or nullptr if it is not tested.
+  const RegisteredTest* find(ContrastStatistic statistic) const;
 };
 
 // One algorithm and task, its two arms compared.
@@ -61,6 +96,7 @@ struct GridContrast {
   double sd_p = 1.0;             // two-sided, sd ratio = 1 (Bonett inverted); 1 if not compared
   double p90_p = 1.0;            // two-sided permutation p of the p90 difference
   double min_detectable = 0.0;   // mean difference detected with 80% power at alpha 0.05
+  std::optional<RegisteredContrast> registered;  // the registered test, if declared
 };
 
 // The two-sided Monte-Carlo permutation p of Welch's t of other - baseline, with the shuffles of
@@ -91,5 +127,20 @@ std::vector<GridContrast> grid_contrasts(const std::vector<CellSummary>& summari
                                          const Study& study, const std::string& key,
                                          const std::string& baseline,
                                          const stats::BootstrapParams& params);
+
+// Holm's adjustment (stats/multiple_testing.h) of the registered tests of `contrasts` (in
+// contrast order, then statistic order) as one family of `family` tests, the tests `contrasts`
+// lack entering with p = 1; sets each holm_p, and differs where it is below `alpha`. Throws
+// InputError if `contrasts` hold more than `family` tests.
+void adjust_contrast_family(std::vector<GridContrast>& contrasts, int family, double alpha);
+
+// The registered test of `test` applied to every contrast: each selects its tested replicates
+// (the other arm's from test.other_first, the baseline's 0 .. test.baseline_size - 1), computes
+// the declared statistics' p on them (the mean's permutation stream as compare_arms names it,
+// with test.permutations shuffles), enters p = 1 where a tested agent lacks a score, and Holm-
+// adjusts the family of test.tests p (tests missing from `contrasts` count as p = 1). Throws
+// InputError if `contrasts` hold more tests than the family.
+void apply_contrast_test(std::vector<GridContrast>& contrasts, const ContrastTestDeclaration& test,
+                         const stats::BootstrapParams& params);
 
 }  // namespace codelevel::report

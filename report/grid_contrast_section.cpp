@@ -76,6 +76,20 @@ std::vector<doc::Block> grid_contrast_section(const std::string& key, const std:
   s.blocks.push_back(doc::Paragraph{grid_contrast_intro(baseline, confidence)});
   s.blocks.push_back(
       doc::text_table("contrast", grid_contrast_columns(baseline), grid_contrast_rows(contrasts)));
+  if (contrasts.front().registered) {
+    const RegisteredContrast& first = *contrasts.front().registered;
+    s.blocks.push_back(doc::Paragraph{
+        contrast_test_intro_text(first.registered, first.family, first.alpha, first.permutations)});
+    const std::string label =
+        contrast_test_other_label_text(first.other_label, key, other_level(key, contrasts));
+    doc::List verdicts{.id = "contrast-verdicts"};
+    for (const GridContrast& c : contrasts) {
+      if (!c.registered) continue;
+      verdicts.items.push_back(
+          doc::ListItem{.text = contrast_test_verdict_text(c.algo, c.env, *c.registered, label)});
+    }
+    s.blocks.push_back(std::move(verdicts));
+  }
   return {std::move(s)};
 }
 

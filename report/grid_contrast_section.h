@@ -25,7 +25,8 @@ std::vector<std::string> grid_contrast_columns(const std::string& baseline);
 std::vector<std::vector<std::string>> grid_contrast_rows(
     const std::vector<GridContrast>& contrasts);
 
-// The section, or nothing without contrasts.
+// The section, or nothing without contrasts; with the registered verdicts (a paragraph and a
+// list, one item per cell) when the contrasts carry a registered test.
 std::vector<doc::Block> grid_contrast_section(const std::string& key, const std::string& baseline,
                                               const std::vector<GridContrast>& contrasts,
                                               double confidence);

@@ -273,11 +273,17 @@ ReportDeclaration report_declaration(const Study& s) {
       d.published = published_sources(s, node);
     } else if (name == "contrast") {
       d.contrast = contrast_declaration(s, node);
+    } else if (name == "contrast_test") {
+      continue;  // read below, once the contrast's key is known
     } else {
       fail(s, "unknown key '" + name +
                   "' (known: claims, aggregates, attribution, standing, figure, explains, "
-                  "hypothesis, published, contrast)");
+                  "hypothesis, published, contrast, contrast_test)");
     }
+  }
+  if (const toml::node* test = t->get("contrast_test")) {
+    if (!d.contrast) fail(s, "contrast_test needs a contrast");
+    d.contrast_test = contrast_test_declaration(s, *test, d.contrast->first);
   }
   for (const std::string& a : {std::string("aai"), std::string("acli")}) {
     if (!d.has_aggregate(a)) continue;

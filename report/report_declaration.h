@@ -12,6 +12,9 @@
 //                                                   # explains (report/explains_declaration.h)
 //   published = ["tianshou-ppo-trpo-v3"]            # other implementations' published numbers
 //                                                   # (stats/published_numbers.h), by source id
+//   contrast = { key = "...", baseline = "..." }    # two levels of a grid axis compared
+//   [report.contrast_test]                          # the contrast's registered test
+//                                                   # (report/contrast_test_declaration.h)
 //   [[report.hypothesis]]                           # a registered hypothesis, tested on agents
 //   id = "..."                                      # trained after it was registered
 //                                                   # (report/hypothesis_declaration.h)
@@ -31,6 +34,7 @@
 #include <vector>
 
 #include "report/claim_registry.h"
+#include "report/contrast_test_declaration.h"
 #include "report/explains_declaration.h"
 #include "report/hypothesis_declaration.h"
 #include "report/stored_results.h"
@@ -77,6 +81,9 @@ struct ReportDeclaration {
   // Two levels of a two-valued grid axis compared cell by cell ([report] contrast = { key = K,
   // baseline = V }; report/grid_contrast.h): the key and its baseline value, if declared.
   std::optional<std::pair<std::string, std::string>> contrast;
+  // The contrast's registered test ([report.contrast_test], report/contrast_test_declaration.h),
+  // if declared; only with a contrast.
+  std::optional<ContrastTestDeclaration> contrast_test;
 
   // True if `name` is among the aggregates.
   bool has_aggregate(const std::string& name) const;

@@ -189,6 +189,73 @@ std::string grid_contrast_not_compared_text() { return "fewer than 2 agents"; }
 
 std::string grid_contrast_below_level_text() { return "below its level"; }
 
+std::string contrast_test_intro_text(const std::string& registered, int tests, double alpha,
+                                     int permutations) {
+  return fmt::format(
+      "Registered verdicts ({}). {} tests, Holm-adjusted together at alpha {:g}. Each cell is "
+      "tested on the registered replicates only. Later agents are in the table above, not "
+      "tested. A cell without all its tested agents enters with p = 1. Mean: a permutation "
+      "test of Welch's t ({} permutations). Spread: Bonett's test of sd ratio 1. \"differs\": "
+      "Holm-adjusted p below alpha. \"not shown\": no difference detected, which is not "
+      "evidence of none. Detectable: the mean difference the tested agents detect with 80% "
+      "power (alpha 0.05, unadjusted).",
+      registered, tests, alpha, permutations);
+}
+
+std::string contrast_test_other_label_text(const std::string& label, const std::string& key,
+                                           const std::optional<std::string>& other_level) {
+  if (!label.empty()) return label;
+  return fmt::format("at {} = {}", key, other_level.value_or("the other level"));
+}
+
+std::string contrast_test_verdict_text(const std::string& algo, const std::string& env,
+                                       const RegisteredContrast& r,
+                                       const std::string& other_label) {
+  std::string out =
+      fmt::format("{} / {}, replicates {}-{} against the baseline's 0-{}.", algo_display_name(algo),
+                  env, r.other_from, r.other_from + r.other_agents - 1, r.baseline_agents - 1);
+  if (!r.tested) {
+    out += fmt::format(" Not tested ({} of {} agents", r.other_found, r.other_agents);
+    if (r.baseline_found < r.baseline_agents) {
+      out += fmt::format("; baseline {} of {}", r.baseline_found, r.baseline_agents);
+    }
+    out += "); it enters the family with p = 1.";
+  }
+  for (const RegisteredTest& t : r.tests) {
+    if (!r.tested) break;
+    const bool mean = t.statistic == ContrastStatistic::mean;
+    out += mean ? " Mean: " : " Spread: ";
+    if (!t.computed) {
+      out += "not compared (an arm's scores are all equal), p = 1.";
+      continue;
+    }
+    const std::string estimate =
+        mean ? fmt_signed_int(t.estimate) : "sd ratio " + fmt_sig3(t.estimate);
+    if (t.differs) {
+      const char* direction =
+          mean ? (t.estimate > 0 ? "higher" : "lower") : (t.estimate > 1 ? "wider" : "narrower");
+      out += fmt::format("differs, {} {} ({}, Holm-adjusted p {}).", direction, other_label,
+                         estimate, fmt_sig3(t.holm_p));
+    } else if (mean) {
+      out += fmt::format("not shown ({}, Holm-adjusted p {}; detectable {}).", estimate,
+                         fmt_sig3(t.holm_p), fmt_int(r.min_detectable));
+    } else {
+      out += fmt::format("not shown ({}, Holm-adjusted p {}).", estimate, fmt_sig3(t.holm_p));
+    }
+  }
+  const RegisteredTest* m = r.find(ContrastStatistic::mean);
+  const RegisteredTest* sd = r.find(ContrastStatistic::sd);
+  if (m && sd && m->differs && sd->differs) {
+    out += " The spread differs too, so the mean's verdict is not separable from the spread's.";
+  }
+  if (r.other_later > 0 || r.baseline_later > 0) {
+    out +=
+        fmt::format(" Shown, not tested: {} later agents of the other level, {} of the baseline.",
+                    r.other_later, r.baseline_later);
+  }
+  return out;
+}
+
 std::string score_definitions_intro_text(double confidence, bool paper) {
   return std::string(
              "The paper does not state its per-agent score. The table has the same agents under "

@@ -143,6 +143,23 @@ std::string grid_contrast_not_compared_text();
 // The mark of an interval measured below its level: "below its level".
 std::string grid_contrast_below_level_text();
 
+// The paragraph above the registered verdicts: the family (`registered` when and where,
+// `tests` tests, Holm at `alpha`), the tests (`permutations` for the mean) and what "not shown"
+// and "not tested" mean.
+std::string contrast_test_intro_text(const std::string& registered, int tests, double alpha,
+                                     int permutations);
+
+// How verdicts name the other level: `label` if given, else "at <key> = <other level>".
+std::string contrast_test_other_label_text(const std::string& label, const std::string& key,
+                                           const std::optional<std::string>& other_level);
+
+// One cell's registered verdicts, in sentences: "<algo> / <env>, replicates a-b against the
+// baseline's 0-c." then each statistic's verdict ("differs", its direction `other_label`, or
+// "not shown" with the detectable difference), or "not tested (k of n agents)"; whether the mean
+// is separable from the spread; the later agents shown, not tested.
+std::string contrast_test_verdict_text(const std::string& algo, const std::string& env,
+                                       const RegisteredContrast& r, const std::string& other_label);
+
 // --- Score definitions ---
 
 // The line above the definitions (`confidence` in (0, 1); `paper`: the table has the paper's

@@ -443,6 +443,9 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
   if (r.declaration.contrast) {
     r.contrasts = grid_contrasts(r.summaries, d, r.declaration.contrast->first,
                                  r.declaration.contrast->second, options.bootstrap);
+    if (r.declaration.contrast_test) {
+      apply_contrast_test(r.contrasts, *r.declaration.contrast_test, options.bootstrap);
+    }
   }
 
   // Notes: say where the protocol differs from the paper's.
