@@ -60,12 +60,8 @@ RegisteredContrast registered_contrast(const GridContrast& c, const ContrastTest
   const std::vector<double> baseline = tested_scores(c.baseline, 0, r.baseline_agents);
   r.other_found = static_cast<int>(other.size());
   r.baseline_found = static_cast<int>(baseline.size());
-  r.other_later = static_cast<int>(
-      std::count_if(c.other.replicates.begin(), c.other.replicates.end(),
-                    [&](int rep) { return rep >= r.other_from + r.other_agents; }));
-  r.baseline_later =
-      static_cast<int>(std::count_if(c.baseline.replicates.begin(), c.baseline.replicates.end(),
-                                     [&](int rep) { return rep >= r.baseline_agents; }));
+  r.other_outside = static_cast<int>(c.other.replicates.size()) - r.other_found;
+  r.baseline_outside = static_cast<int>(c.baseline.replicates.size()) - r.baseline_found;
   r.tested = r.other_found == r.other_agents && r.baseline_found == r.baseline_agents;
   const std::string base = "contrast/" + c.algo + "/" + c.env + "/";
   for (ContrastStatistic st : d.statistics) {

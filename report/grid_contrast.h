@@ -57,19 +57,19 @@ struct RegisteredTest {
 // A contrast's registered test (report/contrast_test_declaration.h): its tested agents and
 // verdicts.
 struct RegisteredContrast {
-  std::string registered;             // when and where the test was registered (free text)
-  std::string other_label;            // how verdicts name the other level ("": by its grid value)
-  double alpha = 0.05;                // the family's level
-  int family = 0;                     // tests in the family
-  int permutations = 0;               // the mean test's permutations
-  int other_from = 0;                 // first tested replicate of the other arm
-  int other_agents = 0;               // tested replicates of the other arm
-  int other_found = 0;                // of them, those with a score
-  int baseline_agents = 0;            // tested baseline replicates 0 .. baseline_agents - 1
-  int baseline_found = 0;             // of them, those with a score
-  bool tested = false;                // every tested agent of both arms has a score
-  int other_later = 0;                // other-arm agents beyond the tested ones (shown, not tested)
-  int baseline_later = 0;             // baseline agents beyond the tested ones (shown, not tested)
+  std::string registered;    // when and where the test was registered (free text)
+  std::string other_label;   // how verdicts name the other level ("": by its grid value)
+  double alpha = 0.05;       // the family's level
+  int family = 0;            // tests in the family
+  int permutations = 0;      // the mean test's permutations
+  int other_from = 0;        // first tested replicate of the other arm
+  int other_agents = 0;      // tested replicates of the other arm
+  int other_found = 0;       // of them, those with a score
+  int baseline_agents = 0;   // tested baseline replicates 0 .. baseline_agents - 1
+  int baseline_found = 0;    // of them, those with a score
+  bool tested = false;       // every tested agent of both arms has a score
+  int other_outside = 0;     // other-arm agents outside the tested replicates (shown, not tested)
+  int baseline_outside = 0;  // baseline agents outside the tested replicates (shown, not tested)
   double min_detectable = 0.0;        // mean difference detected with 80% power at alpha 0.05,
                                       // unadjusted, on the tested agents; score units
   std::vector<RegisteredTest> tests;  // in the declaration's statistics order

@@ -193,7 +193,7 @@ std::string contrast_test_intro_text(const std::string& registered, int tests, d
                                      int permutations) {
   return fmt::format(
       "Registered verdicts ({}). {} tests, Holm-adjusted together at alpha {:g}. Each cell is "
-      "tested on the registered replicates only. Later agents are in the table above, not "
+      "tested on the registered replicates only. Other agents are in the table above, not "
       "tested. A cell without all its tested agents enters with p = 1. Mean: a permutation "
       "test of Welch's t ({} permutations). Spread: Bonett's test of sd ratio 1. \"differs\": "
       "Holm-adjusted p below alpha. \"not shown\": no difference detected, which is not "
@@ -248,10 +248,9 @@ std::string contrast_test_verdict_text(const std::string& algo, const std::strin
   if (m && sd && m->differs && sd->differs) {
     out += " The spread differs too, so the mean's verdict is not separable from the spread's.";
   }
-  if (r.other_later > 0 || r.baseline_later > 0) {
-    out +=
-        fmt::format(" Shown, not tested: {} later agents of the other level, {} of the baseline.",
-                    r.other_later, r.baseline_later);
+  if (r.other_outside > 0 || r.baseline_outside > 0) {
+    out += fmt::format(" Shown, not tested: {} agents of the other level, {} of the baseline.",
+                       r.other_outside, r.baseline_outside);
   }
   return out;
 }

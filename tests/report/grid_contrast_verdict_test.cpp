@@ -118,8 +118,8 @@ TEST(GridContrastVerdict, TestsOnlyTheRegisteredReplicates) {
   const RegisteredContrast& t = *c[0].registered;
   EXPECT_TRUE(t.tested);
   EXPECT_EQ(t.other_from, 8);
-  EXPECT_EQ(t.other_later, 4);     // replicates 24-27
-  EXPECT_EQ(t.baseline_later, 2);  // replicates 8, 9
+  EXPECT_EQ(t.other_outside, 12);    // replicates 0-7 and 24-27
+  EXPECT_EQ(t.baseline_outside, 2);  // replicates 8, 9
   EXPECT_DOUBLE_EQ(t.tests[0].estimate, 12.0);
   EXPECT_NEAR(t.tests[1].estimate, std::sqrt((16.0 * 17.0 / 12.0) / 6.0), 1e-12);
   std::vector<double> o, b;
@@ -133,8 +133,11 @@ TEST(GridContrastVerdict, TestsOnlyTheRegisteredReplicates) {
   // ppo/Walker2d-v2 is tested on replicates 0-15: 0-7 score 1000, 8-15 score 8-15.
   const RegisteredContrast& p = *c[1].registered;
   EXPECT_TRUE(p.tested);
-  EXPECT_EQ(p.other_later, 4);  // replicates 16-19
+  EXPECT_EQ(p.other_outside, 4);  // replicates 16-19
   EXPECT_DOUBLE_EQ(p.tests[0].estimate, (8 * 1000.0 + 8 * 11.5) / 16 - 3.5);
+  EXPECT_NE(contrast_test_verdict_text("trpo", "Walker2d-v2", t, "without the push")
+                .find(" Shown, not tested: 12 agents of the other level, 2 of the baseline."),
+            std::string::npos);
   // The table above still shows every agent: all 28 other agents in its mean.
   EXPECT_EQ(c[0].other.scores.size(), 28u);
 }
