@@ -9,6 +9,8 @@
 #include "common/error.h"
 #include "common/rng.h"
 #include "report/grid_contrast.h"
+#include "report/grid_contrast_section.h"
+#include "report/markdown_renderer.h"
 #include "report/report_declaration.h"
 #include "report/section_vocabulary.h"
 #include "stats/sd_ratio_ci.h"
@@ -158,6 +160,25 @@ TEST(GridContrastVerdict, ACellWithoutItsSixteenAgentsEntersWithPOne) {
     EXPECT_DOUBLE_EQ(t.holm_p, 1.0);
     EXPECT_FALSE(t.differs);
   }
+}
+
+TEST(GridContrastVerdict, TheSectionListsEachCellsVerdictAfterTheTable) {
+  std::vector<GridContrast> c = {
+      compare_arms("ppo", "Hopper-v2", arm("ppo/Hopper-v2/push=true", 8, [](int r) { return r; }),
+                   arm("ppo/Hopper-v2/push=false", 10, [](int r) { return 3.0 * r; }), kParams)};
+  const std::string before = render_markdown(grid_contrast_section("push", "true", c, 0.95));
+  EXPECT_EQ(before.find("Registered verdicts"), std::string::npos);
+  apply_contrast_test(c, declaration(2), kParams);
+  const std::string md = render_markdown(grid_contrast_section("push", "true", c, 0.95));
+  EXPECT_NE(md.find("Registered verdicts (2026-12-25, commit 06352c2). 2 tests, Holm-adjusted "
+                    "together at alpha 0.05."),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("- PPO / Hopper-v2, replicates 0-15 against the baseline's 0-7. Not tested "
+                    "(10 of 16 agents); it enters the family with p = 1."),
+            std::string::npos)
+      << md;
+  EXPECT_LT(md.find("| PPO |"), md.find("Registered verdicts"));
 }
 
 const char* kStudy = R"(name = "p"
