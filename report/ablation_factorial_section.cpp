@@ -49,7 +49,8 @@ std::vector<doc::Block> ablation_factorial_section(const std::vector<AblationFac
   if (tasks.empty()) return {};
   doc::Section s{.title = ablation_factorial_heading_text(), .id = "ablation-factorial-section"};
   s.blocks.push_back(doc::Paragraph{ablation_factorial_intro_text(
-      tasks.front().confidence, kAblationFactorialCoverageLow, kAblationFactorialCoverageHigh)});
+      tasks.front().confidence, kAblationFactorialCoverageLow, kAblationFactorialCoverageHigh,
+      kAblationFactorialCoverageAgents)});
   for (const AblationFactorial& f : tasks) {
     s.blocks.push_back(doc::Paragraph{ablation_factorial_task_text(f)});
     s.blocks.push_back(doc::text_table(id_of(f.env),

@@ -559,7 +559,7 @@ std::string ablation_factorial_heading_text() {
 }
 
 std::string ablation_factorial_intro_text(double confidence, double coverage_low,
-                                          double coverage_high) {
+                                          double coverage_high, int coverage_agents) {
   return fmt::format(
       "Exploratory: nothing here was registered, and it decides no claim. Per task, each "
       "combination's best-lr mean weighs the same, unlike the claims' agent-weighted effects. "
@@ -568,8 +568,8 @@ std::string ablation_factorial_intro_text(double confidence, double coverage_low
       "other level. An interaction is the first of these two minus the second. Intervals are "
       "fixed-effects t at {:g}%, unadjusted for the many comparisons. Their standard error "
       "pools the within-cell sd over every cell of the task. In simulation from the shipped "
-      "cells they covered {:g}-{:g} (nominal {:g}).",
-      100.0 * confidence, coverage_low, coverage_high, confidence);
+      "cells at {} agents they covered {:.3f}-{:.3f} (nominal {:g}).",
+      100.0 * confidence, coverage_agents, coverage_low, coverage_high, confidence);
 }
 
 std::string ablation_factorial_task_text(const AblationFactorial& f) {
