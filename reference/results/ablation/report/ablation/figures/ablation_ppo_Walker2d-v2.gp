@@ -20,7 +20,7 @@ set tmargin at screen 0.7333
 set bmargin at screen 0.1647
 set title 'Value clipping' noenhanced offset 0,-0.4 font ',11'
 plot 'ablation_ppo_Walker2d-v2.dat' index 0 using 1:2 with boxes lc rgb '#1f77b4' title 'on (n=40)', \
-     'ablation_ppo_Walker2d-v2.dat' index 1 using 1:2 with boxes lc rgb '#ff7f0e' title 'off (n=38)'
+     'ablation_ppo_Walker2d-v2.dat' index 1 using 1:2 with boxes lc rgb '#ff7f0e' title 'off (n=40)'
 unset label 99
 set lmargin at screen 0.3281
 set rmargin at screen 0.5134
@@ -28,19 +28,19 @@ set tmargin at screen 0.7333
 set bmargin at screen 0.1647
 set title 'Reward scaling' noenhanced offset 0,-0.4 font ',11'
 plot 'ablation_ppo_Walker2d-v2.dat' index 2 using 1:2 with boxes lc rgb '#1f77b4' title 'on (n=40)', \
-     'ablation_ppo_Walker2d-v2.dat' index 3 using 1:2 with boxes lc rgb '#ff7f0e' title 'off (n=38)'
+     'ablation_ppo_Walker2d-v2.dat' index 3 using 1:2 with boxes lc rgb '#ff7f0e' title 'off (n=40)'
 set lmargin at screen 0.5640
 set rmargin at screen 0.7493
 set tmargin at screen 0.7333
 set bmargin at screen 0.1647
 set title 'Orthogonal initialization' noenhanced offset 0,-0.4 font ',11'
 plot 'ablation_ppo_Walker2d-v2.dat' index 4 using 1:2 with boxes lc rgb '#1f77b4' title 'on (n=40)', \
-     'ablation_ppo_Walker2d-v2.dat' index 5 using 1:2 with boxes lc rgb '#ff7f0e' title 'off (n=38)'
+     'ablation_ppo_Walker2d-v2.dat' index 5 using 1:2 with boxes lc rgb '#ff7f0e' title 'off (n=40)'
 set lmargin at screen 0.7999
 set rmargin at screen 0.9851
 set tmargin at screen 0.7333
 set bmargin at screen 0.1647
 set title 'Learning-rate annealing' noenhanced offset 0,-0.4 font ',11'
-plot 'ablation_ppo_Walker2d-v2.dat' index 6 using 1:2 with boxes lc rgb '#1f77b4' title 'on (n=39)', \
-     'ablation_ppo_Walker2d-v2.dat' index 7 using 1:2 with boxes lc rgb '#ff7f0e' title 'off (n=39)'
+plot 'ablation_ppo_Walker2d-v2.dat' index 6 using 1:2 with boxes lc rgb '#1f77b4' title 'on (n=40)', \
+     'ablation_ppo_Walker2d-v2.dat' index 7 using 1:2 with boxes lc rgb '#ff7f0e' title 'off (n=40)'
 unset multiplot
