@@ -72,6 +72,73 @@ std::string utc_time(const Study& s, const toml::node& value) {
                      t.time.hour, t.time.minute, t.time.second);
 }
 
+// One algorithm id of a family's pair, an algorithm of the study.
+std::string pair_algo(const Study& s, const toml::node& v, const std::string& where) {
+  const std::optional<std::string> algo = v.value<std::string>();
+  if (!algo) fail(s, where + "'pairs' must be an array of [a, b] algorithm pairs");
+  if (!has(s.algos, *algo)) {
+    fail(s, where + "'pairs': '" + *algo + "' is not an algorithm of the study");
+  }
+  return *algo;
+}
+
+// Family `index` (from 0) of [[report.contrast_test.family]], `node` one of its tables.
+ContrastFamilyDeclaration family_declaration(const Study& s, const toml::node& node,
+                                             std::size_t index) {
+  const std::string where = fmt::format("family {}: ", index + 1);
+  const toml::table* t = node.as_table();
+  if (t == nullptr)
+    fail(s, "'family' must be an array of tables ([[report.contrast_test.family]])");
+  ContrastFamilyDeclaration f;
+  std::set<std::string> seen;
+  for (const auto& [k, v] : *t) {
+    const std::string name(k.str());
+    seen.insert(name);
+    if (name == "label") {
+      if (!v.is_string() || v.value<std::string>()->empty()) {
+        fail(s, where + "'label' must be a non-empty string");
+      }
+      f.label = *v.value<std::string>();
+    } else if (name == "env") {
+      const std::optional<std::string> env = v.value<std::string>();
+      if (!env) fail(s, where + "'env' must be a string");
+      if (!has(s.envs, *env)) fail(s, where + "'env': '" + *env + "' is not a task of the study");
+      f.env = *env;
+    } else if (name == "pairs") {
+      const toml::array* a = v.as_array();
+      if (a == nullptr || a->empty()) {
+        fail(s, where + "'pairs' must be a non-empty array of [a, b] algorithm pairs");
+      }
+      for (const toml::node& x : *a) {
+        const toml::array* pair = x.as_array();
+        if (pair == nullptr || pair->size() != 2) {
+          fail(s, where + "'pairs' must be an array of [a, b] algorithm pairs");
+        }
+        const std::string first = pair_algo(s, *pair->get(0), where);
+        const std::string second = pair_algo(s, *pair->get(1), where);
+        if (first == second)
+          fail(s, where + "'pairs': [" + first + ", " + first + "] is no contrast");
+        for (const auto& [pa, pb] : f.pairs) {
+          if ((pa == first && pb == second) || (pa == second && pb == first)) {
+            fail(s, where + "'pairs': " + first + " and " + second + " named twice");
+          }
+        }
+        f.pairs.emplace_back(first, second);
+      }
+    } else if (name == "alpha") {
+      const std::optional<double> a = v.value<double>();
+      if (!a || !(*a > 0.0 && *a <= 0.5)) fail(s, where + "'alpha' must be a number in (0, 0.5]");
+      f.alpha = *a;
+    } else {
+      fail(s, where + "unknown key '" + name + "' (known: label, env, pairs, alpha)");
+    }
+  }
+  for (const char* required : {"label", "env", "pairs", "alpha"}) {
+    if (!seen.count(required)) fail(s, where + "missing key '" + required + "'");
+  }
+  return f;
+}
+
 }  // namespace
 
 const char* contrast_statistic_name(ContrastStatistic statistic) {
@@ -143,11 +210,25 @@ ContrastTestDeclaration contrast_test_declaration(const Study& s, const toml::no
     } else if (name == "other_label") {
       if (!v.is_string()) fail(s, "'other_label' must be a string");
       d.other_label = *v.value<std::string>();
+    } else if (name == "family") {
+      const toml::array* a = v.as_array();
+      if (a == nullptr || !a->is_array_of_tables()) {
+        fail(s, "'family' must be an array of tables ([[report.contrast_test.family]])");
+      }
+      for (const toml::node& f : *a) {
+        d.families.push_back(family_declaration(s, f, d.families.size()));
+        for (std::size_t i = 0; i + 1 < d.families.size(); ++i) {
+          if (d.families[i].label == d.families.back().label) {
+            fail(s, fmt::format("family {}: 'label' '{}' is family {}'s", d.families.size(),
+                                d.families.back().label, i + 1));
+          }
+        }
+      }
     } else {
       fail(s, "unknown key '" + name +
                   "' (known: registered, registered_at, alpha, statistics, permutations, tests, "
                   "other_from, other_agents, other_from_cell, baseline_agents, "
-                  "baseline_agents_cell, other_label)");
+                  "baseline_agents_cell, other_label, family)");
     }
   }
   for (const char* required : {"registered", "registered_at", "alpha", "statistics", "tests",
@@ -165,6 +246,9 @@ ContrastTestDeclaration contrast_test_declaration(const Study& s, const toml::no
   std::size_t contrasts = s.algos.size() * s.envs.size();
   for (const StudyGridAxis& g : s.grid) {
     if (g.key != key) contrasts *= g.values.size();
+  }
+  if (!d.families.empty() && contrasts != s.algos.size() * s.envs.size()) {
+    fail(s, "family 1: a family needs a study whose only grid key is '" + key + "'");
   }
   const std::size_t family = contrasts * d.statistics.size();
   if (static_cast<std::size_t>(d.tests) != family) {

@@ -14,12 +14,20 @@
 //   baseline_agents = { Hopper-v2 = 80 }       # per task: baseline replicates 0 .. n - 1
 //   baseline_agents_cell = { ppo-noclip = { Humanoid-v2 = 32 } }  # optional: a cell's own n
 //   other_label = "without the push"           # optional: how verdicts name the other level
+//   [[report.contrast_test.family]]            # optional, repeatable: a family of its own
+//   label = "Walker2d-v2's ACLI"               #   how the report names it
+//   env = "Walker2d-v2"                        #   its task
+//   pairs = [["ppo", "ppo-m"], ["trpo-plus", "trpo"]]  # one test per contrast a - b
+//   alpha = 0.05                               #   its level (Holm over its tests)
 // A cell whose tested agents are not all there enters the family with p = 1. Agents beyond the
-// tested replicates are shown in the contrast table, not tested.
+// tested replicates are shown in the contrast table, not tested. A family's test of pair (a, b)
+// compares the contrast a - b at the other level with the same contrast at the baseline, on the
+// tested replicates above (report/contrast_family.h).
 #pragma once
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <toml++/toml.h>
@@ -37,6 +45,14 @@ enum class ContrastStatistic {
 // The name of a statistic as a study file spells it ("mean", "sd").
 const char* contrast_statistic_name(ContrastStatistic statistic);
 
+// A registered family of contrasts of contrasts on one task ([[report.contrast_test.family]]).
+struct ContrastFamilyDeclaration {
+  std::string label;                                       // how the report names the family
+  std::string env;                                         // env id of its task
+  std::vector<std::pair<std::string, std::string>> pairs;  // per test, algorithm ids (a, b)
+  double alpha = 0.05;                                     // the family's level, in (0, 0.5]
+};
+
 // A study's registered contrast test, validated against the study.
 struct ContrastTestDeclaration {
   std::string registered;                           // when and where registered (free text)
@@ -51,6 +67,7 @@ struct ContrastTestDeclaration {
   std::map<std::string, int> baseline_agents;       // env id -> baseline replicates 0 .. n - 1
   std::map<std::string, int> baseline_agents_cell;  // "<algo>/<env>" -> its n
   std::string other_label;  // the other level in verdicts ("" : "at <key> = <value>")
+  std::vector<ContrastFamilyDeclaration> families;  // families of their own, in declared order
 
   // The first tested replicate of the other level of `algo` on `env`.
   int other_first(const std::string& algo, const std::string& env) const;
@@ -62,8 +79,10 @@ struct ContrastTestDeclaration {
 
 // The [report.contrast_test] table `node` of `study`, whose contrast is on grid key `key`;
 // throws InputError naming study.source and the key for a missing, unknown or malformed key, a
-// cell or task not of the study, a task without its baseline size, or a `tests` other than the
-// study's contrasts times the statistics.
+// cell or task not of the study, a task without its baseline size, a `tests` other than the
+// study's contrasts times the statistics, or a malformed family (a missing or unknown key, a
+// task or algorithm not of the study, a pair of one algorithm or named twice, a repeated label,
+// a study with a grid key besides `key`).
 ContrastTestDeclaration contrast_test_declaration(const Study& study, const toml::node& node,
                                                   const std::string& key);
 

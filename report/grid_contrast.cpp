@@ -24,20 +24,6 @@ stats::StatCi interval(const stats::Strata& strata, const stats::StrataStatistic
   return stats::stratified_bootstrap_ci(strata, f, params);
 }
 
-// The scores of `arm` whose replicate is in [from, to), by replicate.
-std::vector<double> tested_scores(const ContrastArm& arm, int from, int to) {
-  std::vector<std::pair<int, double>> picked;
-  for (std::size_t i = 0; i < arm.scores.size() && i < arm.replicates.size(); ++i) {
-    if (arm.replicates[i] >= from && arm.replicates[i] < to) {
-      picked.emplace_back(arm.replicates[i], arm.scores[i]);
-    }
-  }
-  std::sort(picked.begin(), picked.end());
-  std::vector<double> out;
-  for (const auto& [replicate, score] : picked) out.push_back(score);
-  return out;
-}
-
 bool varies(const std::vector<double>& v) {
   const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
   return lo != v.end() && *lo < *hi;
@@ -90,6 +76,19 @@ RegisteredContrast registered_contrast(const GridContrast& c, const ContrastTest
 }
 
 }  // namespace
+
+std::vector<double> tested_scores(const ContrastArm& arm, int from, int to) {
+  std::vector<std::pair<int, double>> picked;
+  for (std::size_t i = 0; i < arm.scores.size() && i < arm.replicates.size(); ++i) {
+    if (arm.replicates[i] >= from && arm.replicates[i] < to) {
+      picked.emplace_back(arm.replicates[i], arm.scores[i]);
+    }
+  }
+  std::sort(picked.begin(), picked.end());
+  std::vector<double> out;
+  for (const auto& [replicate, score] : picked) out.push_back(score);
+  return out;
+}
 
 const RegisteredTest* RegisteredContrast::find(ContrastStatistic statistic) const {
   for (const RegisteredTest& t : tests) {

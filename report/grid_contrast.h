@@ -99,6 +99,10 @@ struct GridContrast {
   std::optional<RegisteredContrast> registered;  // the registered test, if declared
 };
 
+// The scores of `arm` whose replicate is in [from, to), in replicate order (an arm without
+// replicates has none).
+std::vector<double> tested_scores(const ContrastArm& arm, int from, int to);
+
 // The two-sided Monte-Carlo permutation p of Welch's t of other - baseline, with the shuffles of
 // tail_permutation_p (below).
 double welch_permutation_p(const std::vector<double>& baseline, const std::vector<double>& other,

@@ -69,7 +69,8 @@ std::vector<std::vector<std::string>> grid_contrast_rows(
 
 std::vector<doc::Block> grid_contrast_section(const std::string& key, const std::string& baseline,
                                               const std::vector<GridContrast>& contrasts,
-                                              double confidence) {
+                                              double confidence,
+                                              const std::vector<ContrastFamily>& families) {
   if (contrasts.empty()) return {};
   doc::Section s{.title = grid_contrast_heading(key, baseline, contrasts),
                  .id = "contrast-section"};
@@ -89,6 +90,14 @@ std::vector<doc::Block> grid_contrast_section(const std::string& key, const std:
           doc::ListItem{.text = contrast_test_verdict_text(c.algo, c.env, *c.registered, label)});
     }
     s.blocks.push_back(std::move(verdicts));
+    for (std::size_t i = 0; i < families.size(); ++i) {
+      s.blocks.push_back(doc::Paragraph{contrast_family_intro_text(families[i], label)});
+      doc::List tests{.id = fmt::format("contrast-family-{}", i + 1)};
+      for (const FamilyTest& t : families[i].tests) {
+        tests.items.push_back(doc::ListItem{.text = contrast_family_test_text(t, label)});
+      }
+      s.blocks.push_back(std::move(tests));
+    }
   }
   return {std::move(s)};
 }

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "report/contrast_family.h"
 #include "report/document.h"
 #include "report/grid_contrast.h"
 
@@ -26,9 +27,11 @@ std::vector<std::vector<std::string>> grid_contrast_rows(
     const std::vector<GridContrast>& contrasts);
 
 // The section, or nothing without contrasts; with the registered verdicts (a paragraph and a
-// list, one item per cell) when the contrasts carry a registered test.
+// list, one item per cell) when the contrasts carry a registered test, then each of `families`
+// (report/contrast_family.h) as a paragraph and a list, one item per test.
 std::vector<doc::Block> grid_contrast_section(const std::string& key, const std::string& baseline,
                                               const std::vector<GridContrast>& contrasts,
-                                              double confidence);
+                                              double confidence,
+                                              const std::vector<ContrastFamily>& families = {});
 
 }  // namespace codelevel::report

@@ -58,7 +58,8 @@ const std::vector<SectionBuilder>& registry() {
       [](const StudyReport& r, const FigureSet*) {
         if (!r.declaration.contrast) return std::vector<doc::Block>{};
         return grid_contrast_section(r.declaration.contrast->first, r.declaration.contrast->second,
-                                     r.contrasts, r.options.bootstrap.confidence);
+                                     r.contrasts, r.options.bootstrap.confidence,
+                                     r.contrast_families);
       },
       of(hypotheses_section),
       of(paper_claims_section),

@@ -255,6 +255,54 @@ std::string contrast_test_verdict_text(const std::string& algo, const std::strin
   return out;
 }
 
+std::string contrast_family_intro_text(const ContrastFamily& family,
+                                       const std::string& other_label) {
+  return fmt::format(
+      "Registered family: {} ({}). {} tests, Holm-adjusted together at alpha {:g}. Each test "
+      "takes a contrast a - b of two algorithms. Estimate: the contrast {} minus the contrast at "
+      "the baseline. Interval and p: Welch's {:g}% interval and t-test over the four arms "
+      "(Welch-Satterthwaite df). The arms are the cells' registered replicates above. A test "
+      "lacking any of them enters with p = 1. \"differs\": Holm-adjusted p below alpha. \"not "
+      "shown\" is not evidence of no difference. Detectable: the difference the tested agents "
+      "detect with 80% power (alpha {:g}, unadjusted).",
+      family.label, family.env, family.tests.size(), family.alpha, other_label,
+      family.confidence * 100, family.alpha);
+}
+
+std::string contrast_family_test_text(const FamilyTest& test, const std::string& other_label) {
+  std::string out = algo_display_name(test.a) + " - " + algo_display_name(test.b) + ": ";
+  if (!test.tested) {
+    std::string other, base;
+    for (const FamilyArm& arm : test.arms) {
+      if (arm.found == arm.agents) continue;
+      std::string& list = arm.other ? other : base;
+      list += fmt::format("{}{} {} of {}{}", list.empty() ? "" : ", ", algo_display_name(arm.algo),
+                          arm.found, arm.agents, list.empty() ? " agents" : "");
+    }
+    out += "not tested (";
+    if (!other.empty()) out += other_label + ": " + other;
+    if (!base.empty()) out += (other.empty() ? "" : "; ") + std::string("baseline: ") + base;
+    out += "); it enters the family with p = 1.";
+    if (test.planned_detectable > 0.0) {
+      out += fmt::format(" Planned detectable: {} (the baselines' sds, {} agents per arm {}).",
+                         fmt_int(test.planned_detectable), test.arms[0].agents, other_label);
+    }
+    return out;
+  }
+  const FourArmWelch& w = test.welch;
+  out += fmt::format("{} [{}, {}] {} minus the baseline. p {}, Holm-adjusted p {}.",
+                     fmt_signed_int(w.estimate), fmt_signed_int(w.lo), fmt_signed_int(w.hi),
+                     other_label, fmt_sig3(test.p), fmt_sig3(test.holm_p));
+  if (test.differs) {
+    out += fmt::format(" Differs: the contrast is {} {}.", w.estimate > 0 ? "larger" : "smaller",
+                       other_label);
+  } else {
+    out += " Not shown.";
+  }
+  out += fmt::format(" Detectable: {}.", fmt_int(w.min_detectable));
+  return out;
+}
+
 std::string score_definitions_intro_text(double confidence, bool paper) {
   return std::string(
              "The paper does not state its per-agent score. The table has the same agents under "

@@ -160,6 +160,18 @@ std::string contrast_test_other_label_text(const std::string& label, const std::
 std::string contrast_test_verdict_text(const std::string& algo, const std::string& env,
                                        const RegisteredContrast& r, const std::string& other_label);
 
+// The paragraph above a registered family of contrasts of contrasts (report/contrast_family.h):
+// its label, task, tests and level, the estimate `other_label` minus the baseline, the four-arm
+// Welch interval and test, p = 1 for a test without its agents, and what "detectable" means.
+std::string contrast_family_intro_text(const ContrastFamily& family,
+                                       const std::string& other_label);
+
+// One test of a family: "PPO - PPO-M: +120 [-500, +740] <other_label> minus the baseline. p
+// 0.7, Holm-adjusted p 1. Not shown; detectable 910." or "... Differs: the contrast is larger
+// <other_label>.", or "not tested (<other_label>: PPO 0 of 16 agents, ...)" with p = 1 and the
+// planned detectable difference.
+std::string contrast_family_test_text(const FamilyTest& test, const std::string& other_label);
+
 // --- Score definitions ---
 
 // The line above the definitions (`confidence` in (0, 1); `paper`: the table has the paper's

@@ -445,6 +445,8 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
                                  r.declaration.contrast->second, options.bootstrap);
     if (r.declaration.contrast_test) {
       apply_contrast_test(r.contrasts, *r.declaration.contrast_test, options.bootstrap);
+      r.contrast_families = contrast_families(r.contrasts, *r.declaration.contrast_test,
+                                              options.bootstrap.confidence);
     }
   }
 

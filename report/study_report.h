@@ -17,6 +17,7 @@
 #include "report/cell_provenance.h"
 #include "report/cell_summary.h"
 #include "report/claim_registry.h"
+#include "report/contrast_family.h"
 #include "report/explained_differences.h"
 #include "report/foreign_standing.h"
 #include "report/grid_contrast.h"
@@ -158,6 +159,7 @@ struct StudyReport {
   // Figure 1's factorial view (same figure), per task whose every cell has >= 2 agents.
   std::vector<AblationFactorial> ablation_factorials;
   std::vector<GridContrast> contrasts;     // declared [report] contrast: per algo and task
+  std::vector<ContrastFamily> contrast_families;  // the contrast test's families, declared order
   std::vector<EnvCurves> learning_curves;  // per env, if declared and the table has <= 10 rows
   std::optional<AttributionAnalysis> attribution;  // effects of a study with a [design]
   std::vector<Note> notes;  // where the protocol or data differ from the paper's, in order
