@@ -9,6 +9,7 @@
 #include <boost/math/distributions/normal.hpp>
 
 #include "common/error.h"
+#include "stats/bonett_centre.h"
 
 namespace codelevel::stats {
 
@@ -21,20 +22,6 @@ double two_sided_z(double confidence, std::string_view name) {
                      std::to_string(confidence) + " is not in (0, 1)");
   }
   return boost::math::quantile(boost::math::normal(), 0.5 + 0.5 * confidence);
-}
-
-// Bonett's centre m: the trimmed mean with trim proportion 1 / (2 sqrt(n - 4)), or the median.
-double bonett_centre(std::vector<double> sorted) {
-  std::sort(sorted.begin(), sorted.end());
-  const std::size_t n = sorted.size();
-  const double trim = 1.0 / (2.0 * std::sqrt(static_cast<double>(n) - 4.0));
-  if (!(trim < 0.5)) {
-    return n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
-  }
-  const auto cut = static_cast<std::size_t>(std::floor(static_cast<double>(n) * trim));
-  double sum = 0.0;
-  for (std::size_t i = cut; i < n - cut; ++i) sum += sorted[i];
-  return sum / static_cast<double>(n - 2 * cut);
 }
 
 }  // namespace

@@ -8,23 +8,10 @@
 #include <boost/math/distributions/normal.hpp>
 
 #include "common/error.h"
+#include "stats/bonett_centre.h"
 
 namespace codelevel::stats {
 namespace {
-
-// The trimmed mean with trim proportion 1 / (2 sqrt(n - 4)), or the median (header).
-double trimmed_centre(std::vector<double> sorted) {
-  std::sort(sorted.begin(), sorted.end());
-  const std::size_t n = sorted.size();
-  const double trim = 1.0 / (2.0 * std::sqrt(static_cast<double>(n) - 4.0));
-  if (!(trim < 0.5)) {
-    return n % 2 ? sorted[n / 2] : 0.5 * (sorted[n / 2 - 1] + sorted[n / 2]);
-  }
-  const auto cut = static_cast<std::size_t>(std::floor(static_cast<double>(n) * trim));
-  double sum = 0.0;
-  for (std::size_t i = cut; i < n - cut; ++i) sum += sorted[i];
-  return sum / static_cast<double>(n - 2 * cut);
-}
 
 // What the interval needs of one arm: n, the variance and the fourth-moment sum A.
 struct ArmMoments {
@@ -52,7 +39,7 @@ ArmMoments moments(std::span<const double> y, const char* name) {
   if (!(ss > 0.0)) {
     throw InputError(std::string("sd ratio CI: arm ") + name + " has zero variance");
   }
-  const double m = trimmed_centre(std::vector<double>(y.begin(), y.end()));
+  const double m = bonett_centre(std::vector<double>(y.begin(), y.end()));
   double a4 = 0.0;
   for (double x : y) a4 += std::pow(x - m, 4);
   return {n, ss / (n - 1.0), a4};

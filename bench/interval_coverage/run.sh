@@ -8,13 +8,7 @@ set -euo pipefail
 datasets="${1:-2000}"
 work="${2:-$(mktemp -d /tmp/interval-coverage.XXXXXX)}"
 mkdir -p "$work"
-if [[ ! -f "$work/store.db" ]]; then
-  build/apps/codelevel import reference/results/tables --into "$work/store.db" >&2
-fi
-for study in table2 table3; do
-  build/apps/codelevel export-scores --store "$work/store.db" --study "$study" --score final5 \
-    --out "$work/$study" >&2
-done
+bench/interval_coverage/table_scores.sh "$work/store.db" "$work"
 nice -n 5 build/bench/interval_coverage/codelevel_interval_coverage \
   --scores "table2=$work/table2/scores.csv" --scores "table3=$work/table3/scores.csv" \
   --datasets "$datasets" --resamples 1000 --bt-resamples 1000 --confidence 0.95 --seed 1 "${@:3}"

@@ -19,15 +19,12 @@ unpack() {
   ln -sfn "$(realpath "$from/configs")" "$to/configs"
   for t in iterations diagnostics; do gzip -dc "$from/$t.csv.gz" >"$to/$t.csv"; done
 }
-for set in tables attribution ablation; do
+for set in attribution ablation; do
   if [[ ! -f "$work/$set.db" ]]; then
     build/apps/codelevel import "reference/results/$set" --into "$work/$set.db" >&2
   fi
 done
-for study in table2 table3; do
-  build/apps/codelevel export-scores --store "$work/tables.db" --study "$study" --score final5 \
-    --out "$work/$study" >&2
-done
+bench/interval_coverage/table_scores.sh "$work/tables.db" "$work"
 build/apps/codelevel export-scores --store "$work/attribution.db" --study attribution \
   --score final5 --out "$work/attribution" >&2
 build/apps/codelevel export-scores --store "$work/ablation.db" --study ablation --score max \

@@ -9,13 +9,7 @@ datasets="${1:-1000}"
 other="${2:-16,32,80}"
 work="${3:-$(mktemp -d /tmp/push-coverage.XXXXXX)}"
 mkdir -p "$work"
-if [[ ! -f "$work/store.db" ]]; then
-  build/apps/codelevel import reference/results/tables --into "$work/store.db" >&2
-fi
-for study in table2 table3; do
-  build/apps/codelevel export-scores --store "$work/store.db" --study "$study" --score final5 \
-    --out "$work/$study" >&2
-done
+bench/interval_coverage/table_scores.sh "$work/store.db" "$work"
 nice -n 5 build/bench/interval_coverage/codelevel_push_coverage \
   --scores "$work/table2/scores.csv" --scores "$work/table3/scores.csv" \
   --datasets "$datasets" --other-agents "$other" --resamples 1000 --confidence 0.95 \
