@@ -1,5 +1,8 @@
 #include "results/csv_text.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <zlib.h>
 
 #include <atomic>
@@ -202,8 +205,21 @@ struct InflateEnd {
 }  // namespace
 
 std::string read_maybe_gzip(const std::string& path, std::size_t limit) {
-  const std::unique_ptr<std::FILE, FileCloser> f(std::fopen(path.c_str(), "rb"));
-  if (!f) throw InputError("cannot read '" + path + "': " + std::strerror(errno));
+  // Opened without blocking: a named pipe nobody writes would hang fopen. A pipe (a process
+  // substitution) is read to its end; devices, sockets and directories are refused.
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) throw InputError("cannot read '" + path + "': " + std::strerror(errno));
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || !(S_ISREG(st.st_mode) || S_ISFIFO(st.st_mode))) {
+    ::close(fd);
+    throw InputError("cannot read '" + path + "': not a regular file");
+  }
+  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  const std::unique_ptr<std::FILE, FileCloser> f(::fdopen(fd, "rb"));
+  if (!f) {
+    ::close(fd);
+    throw InputError("cannot read '" + path + "': " + std::strerror(errno));
+  }
   const auto too_large = [&] {
     return InputError("cannot read '" + path + "': more than " + mib(limit) +
                       " decompressed (the limit per file)");

@@ -4,7 +4,11 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <sys/stat.h>
+
+#include <chrono>
 #include <filesystem>
+#include <thread>
 
 #include "../harness/harness_test_util.h"
 #include "results/csv_text.h"
@@ -32,6 +36,28 @@ TEST(BoundedInput, AGzipFileMayNotInflatePastTheLimit) {
   EXPECT_NE(input_error_of([&] { read_maybe_gzip(plain, 999); }).find("the limit per file"),
             std::string::npos);
   EXPECT_EQ(read_maybe_gzip(plain, 1000).size(), 1000u);
+}
+
+// A named pipe nobody writes reads as empty instead of hanging; one with a writer is read to its
+// end; a device and a directory are refused by name.
+TEST(BoundedInput, PipesAreReadDevicesAndDirectoriesRefused) {
+  TempDir dir;
+  const std::string fifo = dir / "monitor.csv";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(read_maybe_gzip(fifo), "");
+  std::thread writer([&] { write_file(fifo, "r,l,t\n1,2,3\n"); });
+  // The writer may open after the reader: read until it has, each read ends at its close.
+  std::string text;
+  for (int i = 0; i < 2000 && text.empty(); ++i) {
+    text = read_maybe_gzip(fifo);
+    if (text.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  writer.join();
+  EXPECT_EQ(text, "r,l,t\n1,2,3\n");
+  for (const std::string& path : {std::string("/dev/null"), std::string(dir.path())}) {
+    const std::string error = input_error_of([&] { read_maybe_gzip(path); });
+    EXPECT_EQ(error, "cannot read '" + path + "': not a regular file");
+  }
 }
 
 TEST(BoundedInput, DataAfterTheGzipStreamOrACutStreamIsAnError) {
