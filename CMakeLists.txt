@@ -31,6 +31,14 @@ add_compile_options(-Wall -Wextra)
 # positive inside avx512fintrin.h's undefined-vector idiom).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(-Wno-maybe-uninitialized)
+  # GCC before 14 also reports designated initializers that leave members to their default
+  # member initializers (report/document.h's nodes are built that way) as missing.
+  if(CMAKE_CXX_COMPILER_VERSION VERSION_LESS 14)
+    add_compile_options(-Wno-missing-field-initializers)
+  endif()
+  # GCC 12 (bookworm's) at -O3 reports std::string concatenation inside libstdc++ as an
+  # exabyte-sized overlapping memcpy (GCC bug 105329 and its kin: false positives).
+  add_compile_options(-Wno-restrict -Wno-stringop-overflow -Wno-array-bounds)
 endif()
 
 # Scalar of the policy/value networks, losses, advantages and optimizers (algos/real.h). float32
@@ -78,6 +86,22 @@ add_subdirectory(harness)
 add_subdirectory(report)
 add_subdirectory(apps)
 add_subdirectory(bench)
+
+# Precompiled standard, fmt and GoogleTest headers for the targets whose code cannot move a bit
+# (stats, results, harness, report, apps, the tests): 13% off a fresh build on 2 cores
+# (BENCHMARKS.md). algos/ and envs/, which decide the numbers, compile without them, so the
+# numerics version (cmake/numerics_version.cmake) and every stored run are untouched.
+option(CODELEVEL_PCH "Precompile common headers for the non-numerics targets" ON)
+set(CODELEVEL_PCH_HEADERS <algorithm> <cmath> <cstdint> <filesystem> <fstream> <map> <optional>
+    <set> <sstream> <string> <vector> <fmt/format.h> <toml++/toml.h>)
+function(codelevel_precompile target)
+  if(CODELEVEL_PCH)
+    target_precompile_headers(${target} PRIVATE ${CODELEVEL_PCH_HEADERS} ${ARGN})
+  endif()
+endfunction()
+foreach(_t codelevel_stats codelevel_results codelevel_harness codelevel_report codelevel)
+  codelevel_precompile(${_t})
+endforeach()
 
 enable_testing()
 include(GoogleTest)

@@ -5,11 +5,16 @@ function(codelevel_test_folder folder)
     add_executable(${folder}_tests ${_srcs})
     target_link_libraries(${folder}_tests PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
     target_include_directories(${folder}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-    target_compile_definitions(${folder}_tests PRIVATE
-      CODELEVEL_BINARY="$<TARGET_FILE:codelevel>")
-    add_dependencies(${folder}_tests codelevel)
+    codelevel_precompile(${folder}_tests <gtest/gtest.h>)
     gtest_discover_tests(${folder}_tests DISCOVERY_TIMEOUT 60)
   endif()
+endfunction()
+
+# The folders whose tests run the codelevel command get its path and build it first; the others
+# build without it (the float64 CI step builds algos_tests alone).
+function(codelevel_test_runs_binary target)
+  target_compile_definitions(${target} PRIVATE CODELEVEL_BINARY="$<TARGET_FILE:codelevel>")
+  add_dependencies(${target} codelevel)
 endfunction()
 
 codelevel_test_folder(common codelevel_common)
@@ -21,11 +26,14 @@ codelevel_test_folder(envs codelevel_envs mujoco::mujoco)
 codelevel_test_folder(algos codelevel_algos)
 codelevel_test_folder(stats codelevel_stats)
 codelevel_test_folder(results codelevel_results codelevel_harness)
+codelevel_test_runs_binary(results_tests)
 codelevel_test_folder(harness codelevel_harness)
+codelevel_test_runs_binary(harness_tests)
 codelevel_test_folder(report codelevel_report)
 # Every test that runs the codelevel command, whatever part of it the test is about; the fixtures
 # of the harness and report tests are shared from their folders.
 codelevel_test_folder(apps codelevel_harness codelevel_report)
+codelevel_test_runs_binary(apps_tests)
 target_sources(apps_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/report/synthetic_store.cpp)
 # The fuzz targets' corpora replayed through their entry functions (tests/fuzz; the libFuzzer
 # mains themselves are built only with CODELEVEL_FUZZ=ON).

@@ -34,7 +34,9 @@ TEST(SwitchCatalog, EveryConfigurationSwitchIsInTheCatalogOnce) {
     if (key == "algo" || key == "env") continue;  // the run's identity, chosen by --algo/--env
     const bool boolean = value == "true" || value == "false";
     const bool option = value.front() == '"';
-    if (boolean || option) EXPECT_NE(find_switch(key), nullptr) << key << " is not in the catalog";
+    if (boolean || option) {
+      EXPECT_NE(find_switch(key), nullptr) << key << " is not in the catalog";
+    }
   }
   for (const SwitchEntry& s : kSwitchCatalog) {
     const std::string key(s.key);

@@ -120,7 +120,9 @@ TEST(RegisteredHypothesesStore, EveryRunsStartIsReadWhateverItsStatus) {
     if (s.cell != "ppo/Hopper-v2") continue;
     ++ppo_starts;
     EXPECT_NE(s.replicate, 5);
-    if (s.replicate == 4) EXPECT_EQ(s.started_at, "2026-12-22T12:00:00Z");
+    if (s.replicate == 4) {
+      EXPECT_EQ(s.started_at, "2026-12-22T12:00:00Z");
+    }
   }
   EXPECT_EQ(ppo_starts, 5);
 }

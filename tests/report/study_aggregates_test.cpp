@@ -201,7 +201,9 @@ TEST(StudyAggregates, AnAlgorithmWithoutEnoughAgentsHasATypedReason) {
   EXPECT_EQ(aggregate_reason_text(trpo.reason), "trpo/Hopper-v2 has fewer than 2 agents (1)");
   EXPECT_TRUE(algo(a, "ppo").reason.empty());
   for (const ImprovementPair& p : a.pairs) {
-    if (p.y == "trpo") EXPECT_EQ(p.reason.kind, AggregateReason::few_agents);
+    if (p.y == "trpo") {
+      EXPECT_EQ(p.reason.kind, AggregateReason::few_agents);
+    }
   }
   // The anchors: the paper's PPO mean (this study has the paper's table).
   ASSERT_FALSE(a.one_source.empty());
