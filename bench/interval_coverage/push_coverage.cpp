@@ -14,6 +14,7 @@
 #include "common/algorithm_id.h"
 #include "common/error.h"
 #include "common/rng.h"
+#include "report/contrast_family.h"
 #include "report/grid_contrast.h"
 #include "stats/bootstrap.h"
 #include "stats/contrast_ci.h"
@@ -154,6 +155,65 @@ bool holm_rejects(const std::vector<double>& ps, std::size_t i, double alpha) {
   return st::holm_adjusted(ps)[i] < alpha;
 }
 
+// The index of `algo` on `env` in `pops`; throws InputError if it is not there.
+std::size_t population_index(const std::vector<Population>& pops, const std::string& algo,
+                             const std::string& env) {
+  for (std::size_t i = 0; i < pops.size(); ++i) {
+    if (pops[i].algo == algo && pops[i].env == env) return i;
+  }
+  throw InputError("push coverage: the ACLI family's cell " + algo + "/" + env + " is not shipped");
+}
+
+// `v` with `shift` added to every value.
+std::vector<double> shifted(std::vector<double> v, double shift) {
+  for (double& x : v) x += shift;
+  return v;
+}
+
+// The ACLI family's counts over the data sets of one other-arm size.
+struct AcliCounts {
+  int family_null = 0;         // data sets with any Holm-adjusted p < alpha, complete null
+  std::vector<int> alone;      // per pair: Holm rejections, its contrast shifted, others null
+  std::vector<int> all;        // per pair: Holm rejections, every contrast shifted
+  std::vector<double> detect;  // per pair: sum of the detectable differences, score units
+};
+
+// Adds one data set's ACLI family (arms from `other` and `base`, by population) to `counts`
+// and `tallies`.
+void add_acli(const PushCoverageOptions& o, const std::vector<Population>& pops,
+              const std::vector<std::vector<double>>& other,
+              const std::vector<std::vector<double>>& base, int n_other, Tallies& tallies,
+              AcliCounts& counts) {
+  const std::size_t m = o.acli_pairs.size();
+  std::vector<double> null_p(m), shift_p(m);
+  for (std::size_t k = 0; k < m; ++k) {
+    const auto& [a, b] = o.acli_pairs[k];
+    const std::size_t ia = population_index(pops, a, o.acli_env);
+    const std::size_t ib = population_index(pops, b, o.acli_env);
+    const std::string name = a + " - " + b + "/" + o.acli_env;
+    const report::FourArmWelch w =
+        report::four_arm_welch(other[ia], other[ib], base[ia], base[ib], o.confidence, o.alpha);
+    null_p[k] = w.p;
+    add_interval(tallies, "ACLI family: four-arm Welch interval, null", name, n_other, 0.0, w.lo,
+                 w.hi, o.confidence);
+    add_verdict(tallies, "ACLI family: four-arm Welch p < alpha (unadjusted), null", name, n_other,
+                w.p < o.alpha, o.alpha);
+    shift_p[k] = report::four_arm_welch(shifted(other[ia], o.acli_shift), other[ib], base[ia],
+                                        base[ib], o.confidence, o.alpha)
+                     .p;
+    counts.detect[k] += w.min_detectable;
+  }
+  const std::vector<double> adj = st::holm_adjusted(null_p);
+  counts.family_null += std::any_of(adj.begin(), adj.end(), [&](double p) { return p < o.alpha; });
+  const std::vector<double> adj_all = st::holm_adjusted(shift_p);
+  for (std::size_t k = 0; k < m; ++k) {
+    std::vector<double> f = null_p;
+    f[k] = shift_p[k];
+    counts.alone[k] += holm_rejects(f, k, o.alpha);
+    counts.all[k] += adj_all[k] < o.alpha;
+  }
+}
+
 }  // namespace
 
 void simulate_push(const PushCoverageOptions& o, Tallies& tallies, std::vector<std::string>& holm) {
@@ -169,9 +229,13 @@ void simulate_push(const PushCoverageOptions& o, Tallies& tallies, std::vector<s
     // The same in the family of the means and sds alone (2 per cell).
     std::vector<std::vector<int>> holm2_mean(cells, std::vector<int>(o.shifts.size(), 0));
     std::vector<int> holm2_sd(cells, 0);
+    const std::size_t pairs = o.acli_pairs.size();
+    AcliCounts acli{0, std::vector<int>(pairs, 0), std::vector<int>(pairs, 0),
+                    std::vector<double>(pairs, 0.0)};
     for (int d = 0; d < o.datasets; ++d) {
       std::vector<CellPs> null_ps(cells), spread_ps(cells);
       std::vector<std::vector<double>> shifted_welch(cells);
+      std::vector<std::vector<double>> null_other(cells), null_base(cells);
       for (std::size_t c = 0; c < cells; ++c) {
         const Population& pop = pops[c];
         const std::string name = cell_name(pop);
@@ -179,6 +243,8 @@ void simulate_push(const PushCoverageOptions& o, Tallies& tallies, std::vector<s
         std::vector<double> base(pop.scores.size()), other(static_cast<std::size_t>(n_other));
         for (double& x : base) x = pop.scores[rng.below(pop.scores.size())];
         for (double& x : other) x = pop.scores[rng.below(pop.scores.size())];
+        null_other[c] = other;
+        null_base[c] = base;
         std::vector<double> wide = other;
         for (double& x : wide) x = pop.mean + o.spread * (x - pop.mean);
         const std::uint64_t boot_seed = derive_seed(o.seed, fmt::format("boot/{}/{}", name, d));
@@ -260,6 +326,7 @@ void simulate_push(const PushCoverageOptions& o, Tallies& tallies, std::vector<s
           }
         }
       }
+      add_acli(o, pops, null_other, null_base, n_other, tallies, acli);
       // The family: 3 p-values per cell, cell-major.
       std::vector<double> family;
       for (const CellPs& ps : null_ps) family.insert(family.end(), ps.begin(), ps.end());
@@ -317,6 +384,18 @@ void simulate_push(const PushCoverageOptions& o, Tallies& tallies, std::vector<s
           "| {} | {} Holm power in the family of means and sds ({}): mean "
           "{}; sd x{:g}: {:.3f} | |",
           n_other, cell_name(pops[c]), 2 * cells, mean2_text, o.spread, holm2_sd[c] / D));
+    }
+    holm.push_back(fmt::format(
+        "| {} | ACLI family on {} ({} four-arm Welch tests), complete null: any Holm-adjusted p "
+        "< {:g} (family-wise error) | {:.3f} |",
+        n_other, o.acli_env, pairs, o.alpha, acli.family_null / D));
+    for (std::size_t k = 0; k < pairs; ++k) {
+      holm.push_back(fmt::format(
+          "| {} | ACLI family: {} - {} Holm power, its contrast shifted by {:g}: others null "
+          "{:.3f}; every contrast shifted {:.3f}; mean detectable (80%, alpha {:g}, unadjusted) "
+          "{:.0f} | |",
+          n_other, o.acli_pairs[k].first, o.acli_pairs[k].second, o.acli_shift, acli.alone[k] / D,
+          acli.all[k] / D, o.alpha, acli.detect[k] / D));
     }
   }
 }

@@ -29,11 +29,19 @@
 //     Holm power of one cell's mean shift, spread or tail with the other 14 cells null; the same
 //     in the family of the 30 means and sds alone (the registered family). A cell's p90 p under
 //     a mean shift is left at its null value (the permutation is not rerun), which can only
-//     lower the family's rejections.
+//     lower the family's rejections;
+//   - the registered ACLI family on `acli_env` (report/contrast_family.h): per pair (a, b), the
+//     four-arm Welch test of (a - b other) - (a - b baseline) on the arms the main family draws
+//     (the null world's), Holm over the pairs at alpha. Its rows: the interval's coverage and
+//     the unadjusted rate of p < alpha under the null, the mean detectable difference; the
+//     family-wise error under the complete null; each test's Holm power with its contrast
+//     shifted by `acli_shift` (a's other arm moved), alone (the other test null) and with every
+//     contrast so shifted.
 #pragma once
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench/interval_coverage/tally.h"
@@ -52,6 +60,10 @@ struct PushCoverageOptions {
   double spread = 2.0;                      // the spread world's factor k
   std::vector<double> shifts = {0.5, 1.0};  // mean shifts, in population sds
   std::uint64_t seed = 1;                   // seed of the simulation streams
+  std::string acli_env = "Walker2d-v2";     // the ACLI family's task
+  std::vector<std::pair<std::string, std::string>> acli_pairs = {
+      {"ppo", "ppo-m"}, {"trpo-plus", "trpo"}};  // its contrasts a - b (algorithm ids)
+  double acli_shift = 432.0;  // the shifted contrast's change, score units (the gap to the paper)
 };
 
 // Adds the rows described in the header comment; `holm` receives the family rows (one line of

@@ -1,6 +1,7 @@
 // codelevel_push_coverage --scores table2/scores.csv [--scores table3/scores.csv]
 //     [--other-agents 16,32,80] [--datasets 1000] [--resamples 1000] [--confidence 0.95]
-//     [--alpha 0.05] [--spread 2] [--shifts 0.5,1] [--seed 1]
+//     [--alpha 0.05] [--spread 2] [--shifts 0.5,1] [--seed 1] [--acli-env Walker2d-v2]
+//     [--acli-pairs ppo:ppo-m,trpo-plus:trpo] [--acli-shift 432]
 // The push study's interval coverage and verdict error rates (push_coverage.h), as two Markdown
 // tables: per (row, cell, other-arm size) the rate, and the Holm family's rows.
 #include <cmath>
@@ -50,6 +51,17 @@ cb::PushCoverageOptions parse(int argc, char** argv) {
       for (const auto& x : split(v)) o.shifts.push_back(std::stod(x));
     } else if (a == "--seed") {
       o.seed = std::stoull(v);
+    } else if (a == "--acli-env") {
+      o.acli_env = v;
+    } else if (a == "--acli-pairs") {
+      o.acli_pairs.clear();
+      for (const auto& x : split(v)) {
+        const std::size_t colon = x.find(':');
+        if (colon == std::string::npos) throw std::invalid_argument("--acli-pairs: a:b,c:d");
+        o.acli_pairs.emplace_back(x.substr(0, colon), x.substr(colon + 1));
+      }
+    } else if (a == "--acli-shift") {
+      o.acli_shift = std::stod(v);
     } else {
       throw std::invalid_argument("unknown option " + a);
     }
