@@ -7,6 +7,7 @@
 
 #include "common/data_path.h"
 #include "common/error.h"
+#include "common/input_file.h"
 
 namespace codelevel {
 
@@ -16,7 +17,7 @@ std::vector<NumericsEquivalence> load_numerics_equivalences(const std::string& p
   if (!std::filesystem::exists(path, ec)) return out;
   toml::table t;
   try {
-    t = toml::parse_file(path);
+    t = toml::parse(read_input_file(path, "equivalence file"), path);
   } catch (const toml::parse_error& e) {
     throw InputError(path + ":" + std::to_string(e.source().begin.line) +
                      ": malformed TOML: " + std::string(e.description()));

@@ -7,6 +7,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/input_file.h"
 
 namespace codelevel::harness {
 namespace {
@@ -64,11 +65,7 @@ NumericsEquivalence record_numerics_equivalence(const std::string& path,
   std::string text;
   std::error_code ec;
   if (std::filesystem::exists(path, ec)) {
-    std::ifstream in(path, std::ios::binary);
-    std::stringstream ss;
-    ss << in.rdbuf();
-    if (!in) throw InputError("equivalence file '" + path + "' is not readable");
-    text = ss.str();
+    text = read_input_file(path, "equivalence file");
     if (!text.empty() && text.back() != '\n') text += '\n';
   } else {
     text = kHeader;

@@ -13,6 +13,7 @@
 
 #include "common/data_path.h"
 #include "common/error.h"
+#include "common/input_file.h"
 #include "results/study_toml.h"
 
 namespace codelevel::results {
@@ -302,11 +303,7 @@ Study load_study(const std::string& name_or_path, const ConfigValueCheck& check)
       throw InputError("unknown study '" + name_or_path + "' (known: " + known + ")");
     }
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("cannot read study file '" + path + "'");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  Study s = parse_study(ss.str(), path, check);
+  Study s = parse_study(read_input_file(path, "study file"), path, check);
   const std::string stem = std::filesystem::path(path).stem().string();
   if (s.name != stem) {
     throw InputError("study " + path + ": 'name' is '" + s.name + "', but the file name says '" +

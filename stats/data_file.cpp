@@ -3,6 +3,7 @@
 #include <filesystem>
 
 #include "common/error.h"
+#include "common/input_file.h"
 
 namespace codelevel::stats::data_file {
 
@@ -19,8 +20,9 @@ toml::table parse(const std::string& label, const std::string& path) {
   if (!std::filesystem::is_regular_file(path, ec)) {
     throw InputError(label + ": not found or not a regular file");
   }
+  const std::string text = read_input_file(path, label);
   try {
-    return toml::parse_file(path);
+    return toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw InputError(label + ": malformed TOML at line " + std::to_string(e.source().begin.line) +
                      ": " + std::string(e.description()));
