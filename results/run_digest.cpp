@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "common/rng.h"
+#include "results/statement_rows.h"
 #include "results/store_connection.h"
 
 namespace codelevel::results {
@@ -70,21 +71,19 @@ std::string run_digest(const Store& store, const std::string& run_id) {
 
 std::vector<RunDigest> store_digests(const Store& store, const std::string& study) {
   const Db& db = store_connection(store);
-  std::vector<RunDigest> out;
   Stmt s(db,
          "SELECT run_id, study, cell, replicate, status FROM runs "
          "WHERE ? = '' OR run_id IN (SELECT run_id FROM study_runs WHERE study = ?) "
          "ORDER BY run_id");
   s.bind_all(study, study);
-  while (s.step()) {
-    RunDigest d;
-    d.run_id = s.text(0);
-    d.study = s.text(1);
-    d.cell = s.text(2);
-    d.replicate = static_cast<int>(s.int64(3));
-    d.status = s.text(4);
-    out.push_back(std::move(d));
-  }
+  std::vector<RunDigest> out = statement_rows(s, [](const Stmt& row) {
+    return RunDigest{.run_id = row.text(0),
+                     .study = row.text(1),
+                     .cell = row.text(2),
+                     .replicate = static_cast<int>(row.int64(3)),
+                     .status = row.text(4),
+                     .digest = ""};
+  });
   for (auto& d : out) d.digest = run_digest(store, d.run_id);
   return out;
 }

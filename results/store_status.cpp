@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "results/cell.h"
+#include "results/statement_rows.h"
 #include "results/store_connection.h"
 #include "results/study.h"
 
@@ -61,30 +62,58 @@ std::vector<CellStatus> against_plan(std::vector<CellStatus> rows, const Study& 
   return out;
 }
 
+// Every row of `sql` for `study` (every study if empty; `sql` takes it as both of its
+// parameters), each read by `read`.
+template <typename Row>
+std::vector<Row> rows_for_study(const Db& db, const std::string& sql, const std::string& study,
+                                Row (*read)(const Stmt&)) {
+  Stmt s(db, sql);
+  s.bind_all(study, study);
+  return statement_rows(s, read);
+}
+
+// One row of cell_status's query: study, cell, order, then the counts from column 3 on.
+CellStatus cell_status_row(const Stmt& s) {
+  CellStatus c;
+  c.study = s.text(0);
+  c.cell = s.text(1);
+  c.planned = static_cast<int>(s.int64(3));
+  c.finished = static_cast<int>(s.int64(4));
+  c.failed = static_cast<int>(s.int64(5));
+  c.running = static_cast<int>(s.int64(6));
+  c.pending = static_cast<int>(s.int64(7));
+  c.absent = static_cast<int>(s.int64(8));
+  return c;
+}
+
+// One row of run_rows's query, in RunStatusRow's order of reading.
+RunStatusRow run_status_row(const Stmt& s) {
+  RunStatusRow r;
+  r.study = s.text(0);
+  r.cell = s.text(1);
+  r.replicate = static_cast<int>(s.int64(2));
+  r.run_id = s.text(3);
+  r.seed = static_cast<unsigned long long>(s.int64(4));
+  r.status = s.text(5);
+  r.failure_reason = s.text(6);
+  r.host = s.text(7);
+  r.iterations_done = static_cast<int>(s.int64(8));
+  r.seconds = s.real(9);
+  return r;
+}
+
 }  // namespace
 
 std::vector<CellStatus> cell_status(const Store& store, const std::string& study) {
   const Db& db = store_connection(store);
-  Stmt s(db,
-         "SELECT sr.study, sr.cell, min(sr.rowid) AS ord, count(*), "
-         "sum(r.status = 'finished'), sum(r.status = 'failed'), sum(r.status = 'running'), "
-         "sum(r.status = 'pending'), sum(r.run_id IS NULL) "
-         "FROM study_runs sr LEFT JOIN runs r ON r.run_id = sr.run_id "
-         "WHERE ? = '' OR sr.study = ? GROUP BY sr.study, sr.cell ORDER BY sr.study, ord");
-  s.bind_all(study, study);
-  std::vector<CellStatus> out;
-  while (s.step()) {
-    CellStatus c;
-    c.study = s.text(0);
-    c.cell = s.text(1);
-    c.planned = static_cast<int>(s.int64(3));
-    c.finished = static_cast<int>(s.int64(4));
-    c.failed = static_cast<int>(s.int64(5));
-    c.running = static_cast<int>(s.int64(6));
-    c.pending = static_cast<int>(s.int64(7));
-    c.absent = static_cast<int>(s.int64(8));
-    out.push_back(std::move(c));
-  }
+  const std::vector<CellStatus> out = rows_for_study(
+      db,
+      "SELECT sr.study, sr.cell, min(sr.rowid) AS ord, count(*), "
+      "sum(r.status = 'finished'), sum(r.status = 'failed'), sum(r.status = 'running'), "
+      "sum(r.status = 'pending'), sum(r.run_id IS NULL) "
+      "FROM study_runs sr LEFT JOIN runs r ON r.run_id = sr.run_id "
+      "WHERE ? = '' OR sr.study = ? GROUP BY sr.study, sr.cell ORDER BY sr.study, ord",
+      study, cell_status_row);
   // Each study's cells against its plan, studies in the order the rows gave them.
   std::vector<CellStatus> planned;
   for (std::size_t i = 0; i < out.size();) {
@@ -101,29 +130,13 @@ std::vector<CellStatus> cell_status(const Store& store, const std::string& study
 }
 
 std::vector<RunStatusRow> run_rows(const Store& store, const std::string& study) {
-  const Db& db = store_connection(store);
-  Stmt s(db,
-         "SELECT sr.study, sr.cell, sr.replicate, r.run_id, r.seed, r.status, "
-         "coalesce(r.failure_reason, ''), coalesce(r.host, ''), r.iterations_done, "
-         "coalesce(r.seconds, 0) FROM study_runs sr JOIN runs r ON r.run_id = sr.run_id "
-         "WHERE ? = '' OR sr.study = ? ORDER BY sr.study, sr.rowid");
-  s.bind_all(study, study);
-  std::vector<RunStatusRow> out;
-  while (s.step()) {
-    RunStatusRow r;
-    r.study = s.text(0);
-    r.cell = s.text(1);
-    r.replicate = static_cast<int>(s.int64(2));
-    r.run_id = s.text(3);
-    r.seed = static_cast<unsigned long long>(s.int64(4));
-    r.status = s.text(5);
-    r.failure_reason = s.text(6);
-    r.host = s.text(7);
-    r.iterations_done = static_cast<int>(s.int64(8));
-    r.seconds = s.real(9);
-    out.push_back(std::move(r));
-  }
-  return out;
+  return rows_for_study(
+      store_connection(store),
+      "SELECT sr.study, sr.cell, sr.replicate, r.run_id, r.seed, r.status, "
+      "coalesce(r.failure_reason, ''), coalesce(r.host, ''), r.iterations_done, "
+      "coalesce(r.seconds, 0) FROM study_runs sr JOIN runs r ON r.run_id = sr.run_id "
+      "WHERE ? = '' OR sr.study = ? ORDER BY sr.study, sr.rowid",
+      study, run_status_row);
 }
 
 int superseded_runs(const Store& store, const std::string& study) {
