@@ -63,6 +63,19 @@ std::vector<DiagnosticPoint>& diag_list(AgentRun& run, const std::string& batch)
   return batch == "heldout" ? run.heldout_diagnostics : run.train_diagnostics;
 }
 
+// Runs `sql` (its one parameter a run id) once for each run of `by_id`, passing each row with
+// its run to `read`.
+template <typename Read>
+void for_each_run_row(const Db& db, const std::string& path, const std::string& sql,
+                      const std::map<std::string, AgentRun*>& by_id, Read read) {
+  Stmt s = prepare(db, path, sql);
+  for (const auto& [id, run] : by_id) {
+    s.reset();
+    s.bind(1, id);
+    while (s.step()) read(*run, s);
+  }
+}
+
 // True if the store has a study_runs table listing at least one run of `study`.
 bool has_study_runs(const Db& db, const std::string& path, const std::string& study) {
   Stmt t = prepare(db, path,
@@ -207,47 +220,30 @@ StudyResults load_study_results(const std::string& store_path, const Study& file
   }
   r.extra_cells.assign(extra.begin(), extra.end());
 
-  {
-    Stmt s = prepare(h, store_path,
-                     "SELECT env_steps, mean_return, episodes FROM iterations WHERE run_id = ? "
-                     "ORDER BY iteration");
-    for (auto& [id, run] : by_id) {
-      s.reset();
-      s.bind(1, id);
-      while (s.step()) {
-        run->env_steps.push_back(s.int64(0));
-        run->mean_returns.push_back(real_column(s, 1));
-        run->episodes_per_iteration.push_back(static_cast<int>(s.int64(2)));
-      }
-    }
-  }
-  {
-    Stmt s = prepare(h, store_path,
-                     "SELECT iteration, batch, mean_kl, max_kl, max_ratio FROM diagnostics "
-                     "WHERE run_id = ? ORDER BY batch, iteration");
-    for (auto& [id, run] : by_id) {
-      s.reset();
-      s.bind(1, id);
-      while (s.step()) {
-        DiagnosticPoint p{static_cast<int>(s.int64(0)), real_column(s, 2), real_column(s, 3),
-                          real_column(s, 4)};
-        diag_list(*run, s.text(1)).push_back(p);
-      }
-    }
-  }
-  {
-    Stmt s = prepare(h, store_path,
-                     "SELECT iteration, length, return, truncated, idx FROM episodes WHERE "
-                     "run_id = ? ORDER BY idx");
-    for (auto& [id, run] : by_id) {
-      s.reset();
-      s.bind(1, id);
-      while (s.step()) {
-        run->episodes.push_back({static_cast<int>(s.int64(0)), static_cast<int>(s.int64(1)),
-                                 real_column(s, 2), s.int64(3) != 0, static_cast<int>(s.int64(4))});
-      }
-    }
-  }
+  for_each_run_row(h, store_path,
+                   "SELECT env_steps, mean_return, episodes FROM iterations WHERE run_id = ? "
+                   "ORDER BY iteration",
+                   by_id, [](AgentRun& run, const Stmt& s) {
+                     run.env_steps.push_back(s.int64(0));
+                     run.mean_returns.push_back(real_column(s, 1));
+                     run.episodes_per_iteration.push_back(static_cast<int>(s.int64(2)));
+                   });
+  for_each_run_row(h, store_path,
+                   "SELECT iteration, batch, mean_kl, max_kl, max_ratio FROM diagnostics "
+                   "WHERE run_id = ? ORDER BY batch, iteration",
+                   by_id, [](AgentRun& run, const Stmt& s) {
+                     DiagnosticPoint p{static_cast<int>(s.int64(0)), real_column(s, 2),
+                                       real_column(s, 3), real_column(s, 4)};
+                     diag_list(run, s.text(1)).push_back(p);
+                   });
+  for_each_run_row(
+      h, store_path,
+      "SELECT iteration, length, return, truncated, idx FROM episodes WHERE "
+      "run_id = ? ORDER BY idx",
+      by_id, [](AgentRun& run, const Stmt& s) {
+        run.episodes.push_back({static_cast<int>(s.int64(0)), static_cast<int>(s.int64(1)),
+                                real_column(s, 2), s.int64(3) != 0, static_cast<int>(s.int64(4))});
+      });
   return r;
 }
 
