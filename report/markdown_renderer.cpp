@@ -3,6 +3,7 @@
 #include <string>
 #include <vector>
 
+#include "report/block_visit.h"
 #include "report/text_format.h"
 
 namespace codelevel::report {
@@ -66,10 +67,7 @@ struct BlockRenderer {
 };
 
 void render_blocks(const std::vector<doc::Block>& blocks, std::string& out) {
-  for (const doc::Block& b : blocks) {
-    out += "\n";
-    std::visit(BlockRenderer{out}, static_cast<const doc::Block::variant&>(b));
-  }
+  visit_blocks<BlockRenderer>(blocks, out, "\n");
 }
 
 }  // namespace

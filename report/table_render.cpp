@@ -13,6 +13,27 @@
 
 namespace codelevel::report {
 
+namespace {
+
+// Writes the LaTeX rows of `r`'s metrics to `o` (nothing without metrics; a \midrule first): per
+// metric its name, then " & " and `cell(m)` for each of the study's tasks (m null where the metric
+// has no row there).
+template <typename Cell>
+void latex_metric_rows(std::ostream& o, const StudyReport& r, Cell cell) {
+  if (r.metric_names.empty()) return;
+  o << "\\midrule\n";
+  for (const std::string& metric : r.metric_names) {
+    o << metric_display_name(metric);
+    for (const std::string& env : r.results->study.envs) {
+      o << " & ";
+      cell(r.metric(metric, env));
+    }
+    o << " \\\\\n";
+  }
+}
+
+}  // namespace
+
 std::string check_item_line(const CheckItem& item) {
   std::string s = item.statement.plain();
   for (const std::string& f : item.facts) s += "; " + f;
@@ -75,18 +96,9 @@ std::string render_latex(const StudyReport& r) {
     }
     o << " \\\\\n";
   }
-  if (!r.metric_names.empty()) {
-    o << "\\midrule\n";
-    for (const std::string& metric : r.metric_names) {
-      o << metric_display_name(metric);
-      for (const std::string& env : d.envs) {
-        const MetricRow* m = r.metric(metric, env);
-        o << " & "
-          << (m && m->ours ? fmt_mean_ci(m->ours->value, m->ours->lo, m->ours->hi) : "---");
-      }
-      o << " \\\\\n";
-    }
-  }
+  latex_metric_rows(o, r, [&o](const MetricRow* m) {
+    o << (m && m->ours ? fmt_mean_ci(m->ours->value, m->ours->lo, m->ours->hi) : "---");
+  });
   o << "\\bottomrule\n\\end{tabular}\n\\end{sc}\n}\n\\label{tab:codelevel-" << d.name
     << "}\n\\end{table}\n";
   if (!r.paper) return o.str();
@@ -119,30 +131,21 @@ std::string render_latex(const StudyReport& r) {
     }
     o << " \\\\\n";
   }
-  if (!r.metric_names.empty()) {
-    o << "\\midrule\n";
-    for (const std::string& metric : r.metric_names) {
-      o << metric_display_name(metric);
-      for (const std::string& env : d.envs) {
-        const MetricRow* m = r.metric(metric, env);
-        o << " & "
-          << (m ? tex_escape(
-                      paper_metric_text(m->paper_printed, m->paper_misprinted, m->paper_recomputed))
-                : "---")
-          << " & ";
-        if (m && m->diff) {
-          o << "$" << fmt_signed_int(*m->diff) << "$";
-          if (m->verdict != Verdict::not_resolved) {
-            o << " (" << (m->verdict == Verdict::overlap ? w.in_our_ci : verdict_text(m->verdict))
-              << ")";
-          }
-        } else {
-          o << "---";
-        }
+  latex_metric_rows(o, r, [&o, &w](const MetricRow* m) {
+    o << (m ? tex_escape(
+                  paper_metric_text(m->paper_printed, m->paper_misprinted, m->paper_recomputed))
+            : "---")
+      << " & ";
+    if (m && m->diff) {
+      o << "$" << fmt_signed_int(*m->diff) << "$";
+      if (m->verdict != Verdict::not_resolved) {
+        o << " (" << (m->verdict == Verdict::overlap ? w.in_our_ci : verdict_text(m->verdict))
+          << ")";
       }
-      o << " \\\\\n";
+    } else {
+      o << "---";
     }
-  }
+  });
   o << "\\bottomrule\n\\end{tabular}\n\\end{sc}\n}\n\\end{table}\n";
   return o.str();
 }
