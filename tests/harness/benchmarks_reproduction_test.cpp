@@ -32,6 +32,7 @@ TEST(BenchmarksReproduction, CheckFailsWhenTheShippedTimingChanges) {
   fs::create_directories(root / "reference/results");
   fs::copy_file(data_path("scripts/benchmarks-reproduction.sh"),
                 root / "scripts/benchmarks-reproduction.sh");
+  fs::copy_file(data_path("scripts/generated-block.sh"), root / "scripts/generated-block.sh");
   fs::copy(data_path("reference/results/tables"), root / "reference/results/tables",
            fs::copy_options::recursive);
   fs::copy_file(data_path("BENCHMARKS.md"), root / "BENCHMARKS.md");

@@ -30,6 +30,7 @@ TEST(ReadmeResults, CheckFailsOnAHandEditInsideTheBlock) {
   fs::create_directories(root / "scripts");
   fs::create_directories(root / "reference");
   fs::copy_file(data_path("scripts/readme-results.sh"), root / "scripts/readme-results.sh");
+  fs::copy_file(data_path("scripts/generated-block.sh"), root / "scripts/generated-block.sh");
   fs::copy(data_path("reference/results"), root / "reference/results", fs::copy_options::recursive);
   std::string readme = read_file(data_path("README.md"));
   const auto begin = readme.find("<!-- results:begin");
