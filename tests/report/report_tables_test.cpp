@@ -60,7 +60,18 @@ void dump_on_mismatch(const std::string& name, const std::string& expected,
   }
 }
 
-const char* kExpectedMarkdown = R"MD(# codelevel report: synth (reduced protocol)
+// The configuration of one finished cell in the report's Markdown, as a collapsed block.
+std::string config_details(const std::string& cell, const std::string& config_hash,
+                           const std::string& toml) {
+  return "<details><summary>" + cell + ": configuration " + config_hash +
+         " (numerics version test0001+float32)</summary>\n\n```\n" + toml + "```\n\n</details>\n";
+}
+
+const std::string kPpoToml = "step = \"ppo\"\nclip_eps = 0.2\nmax_kl = 0.01\n";
+const std::string kTrpoToml = "step = \"trpo\"\nmax_kl = 0.07\nclip_eps = 0.2\n";
+
+const std::string kExpectedMarkdown =
+    R"MD(# codelevel report: synth (reduced protocol)
 
 Synthetic Table 2 check
 
@@ -203,76 +214,14 @@ Tasks weigh equally, whatever their agent counts. IQM: of all agents, each task'
 | trpo-plus/Walker2d-v2 | 4 | 0 | 0 | 1000 1001 1002 1003 | cfg-trpo-plus | test0001+float32 | 12.5 |
 | trpo-plus/Hopper-v2 | 4 | 0 | 0 | 1000 1001 1002 1003 | cfg-trpo-plus | test0001+float32 | 12.5 |
 
-<details><summary>ppo/Walker2d-v2: configuration cfg-ppo (numerics version test0001+float32)</summary>
-
-```
-step = "ppo"
-clip_eps = 0.2
-max_kl = 0.01
-```
-
-</details>
-
-<details><summary>ppo/Hopper-v2: configuration cfg-ppo (numerics version test0001+float32)</summary>
-
-```
-step = "ppo"
-clip_eps = 0.2
-max_kl = 0.01
-```
-
-</details>
-
-<details><summary>ppo-m/Walker2d-v2: configuration cfg-ppo-m (numerics version test0001+float32)</summary>
-
-```
-step = "ppo"
-clip_eps = 0.2
-max_kl = 0.01
-```
-
-</details>
-
-<details><summary>trpo/Walker2d-v2: configuration cfg-trpo (numerics version test0001+float32)</summary>
-
-```
-step = "trpo"
-max_kl = 0.07
-clip_eps = 0.2
-```
-
-</details>
-
-<details><summary>trpo/Hopper-v2: configuration cfg-trpo (numerics version test0001+float32)</summary>
-
-```
-step = "trpo"
-max_kl = 0.07
-clip_eps = 0.2
-```
-
-</details>
-
-<details><summary>trpo-plus/Walker2d-v2: configuration cfg-trpo-plus (numerics version test0001+float32)</summary>
-
-```
-step = "trpo"
-max_kl = 0.07
-clip_eps = 0.2
-```
-
-</details>
-
-<details><summary>trpo-plus/Hopper-v2: configuration cfg-trpo-plus (numerics version test0001+float32)</summary>
-
-```
-step = "trpo"
-max_kl = 0.07
-clip_eps = 0.2
-```
-
-</details>
-)MD";
+)MD" +
+    config_details("ppo/Walker2d-v2", "cfg-ppo", kPpoToml) + "\n" +
+    config_details("ppo/Hopper-v2", "cfg-ppo", kPpoToml) + "\n" +
+    config_details("ppo-m/Walker2d-v2", "cfg-ppo-m", kPpoToml) + "\n" +
+    config_details("trpo/Walker2d-v2", "cfg-trpo", kTrpoToml) + "\n" +
+    config_details("trpo/Hopper-v2", "cfg-trpo", kTrpoToml) + "\n" +
+    config_details("trpo-plus/Walker2d-v2", "cfg-trpo-plus", kTrpoToml) + "\n" +
+    config_details("trpo-plus/Hopper-v2", "cfg-trpo-plus", kTrpoToml);
 
 const char* kExpectedCsv =
     R"CSV(kind,study,reduced,cell,algo,env,grid,score,agents,failed,unfinished,no_score,mean,ci_lo,ci_hi,ci_method,confidence,resamples,seed,paper_mean,paper_ci_lo,paper_ci_hi,paper_recomputed,verdict,verdict_reason,diff,rel_diff,tolerance,check,check_reason,min_detectable_diff,power_at_tolerance,check_p,check_adjusted_p
