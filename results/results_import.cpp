@@ -463,6 +463,52 @@ void read_rows(const ResultsDir& dir, std::map<std::string, ImportedRun>& runs) 
   }
 }
 
+// "INSERT INTO <table> (<columns>) VALUES (?, ...)": one parameter per name in `columns`
+// (comma-separated).
+std::string insert_sql(const std::string& table, const std::string& columns) {
+  std::string marks = "?";
+  for (const char c : columns) {
+    if (c == ',') marks += ", ?";
+  }
+  return "INSERT INTO " + table + " (" + columns + ") VALUES (" + marks + ")";
+}
+
+// Runs the insert `sql` once per element of `rows` (rows of run `run_id`), its parameters bound
+// by `bind(stmt, run_id, row)`.
+template <typename Row>
+void insert_each(const Db& db, const std::string& sql, const std::string& run_id,
+                 const std::vector<Row>& rows,
+                 void (*bind)(Stmt&, const std::string&, const Row&)) {
+  Stmt s(db, sql);
+  for (const Row& x : rows) {
+    s.reset();
+    bind(s, run_id, x);
+    s.run();
+  }
+}
+
+// Binds one iteration of run `id` to the insert into iterations.
+void bind_iteration(Stmt& s, const std::string& id, const ImportedRun::Iteration& x) {
+  s.bind_all(id, x.iteration, x.env_steps);
+  bind_real(s, 4, x.mean_return);
+  s.bind(5, x.episodes);
+}
+
+// Binds one episode of run `id` to the insert into episodes.
+void bind_episode(Stmt& s, const std::string& id, const ImportedRun::Episode& x) {
+  s.bind_all(id, x.idx, x.iteration, x.length);
+  bind_real(s, 5, x.ret);
+  s.bind(6, x.truncated);
+}
+
+// Binds one diagnostics batch of run `id` to the insert into diagnostics.
+void bind_diagnostic(Stmt& s, const std::string& id, const ImportedRun::Diagnostic& x) {
+  s.bind_all(id, x.iteration, x.batch);
+  bind_real(s, 4, x.mean_kl);
+  bind_real(s, 5, x.max_kl);
+  bind_real(s, 6, x.max_ratio);
+}
+
 // Writes `r` as a new run of the store.
 void insert_run(const Db& db, const ImportedRun& r) {
   Stmt ins(db,
@@ -490,35 +536,12 @@ void insert_run(const Db& db, const ImportedRun& r) {
     }
   }
   ins.run();
-  Stmt it(db,
-          "INSERT INTO iterations (run_id, iteration, env_steps, mean_return, episodes) "
-          "VALUES (?, ?, ?, ?, ?)");
-  for (const auto& x : r.iterations) {
-    it.reset();
-    it.bind_all(r.run_id, x.iteration, x.env_steps);
-    bind_real(it, 4, x.mean_return);
-    it.bind(5, x.episodes).run();
-  }
-  Stmt ep(db,
-          "INSERT INTO episodes (run_id, idx, iteration, length, return, truncated) "
-          "VALUES (?, ?, ?, ?, ?, ?)");
-  for (const auto& x : r.episodes) {
-    ep.reset();
-    ep.bind_all(r.run_id, x.idx, x.iteration, x.length);
-    bind_real(ep, 5, x.ret);
-    ep.bind(6, x.truncated).run();
-  }
-  Stmt dg(db,
-          "INSERT INTO diagnostics (run_id, iteration, batch, mean_kl, max_kl, max_ratio) "
-          "VALUES (?, ?, ?, ?, ?, ?)");
-  for (const auto& x : r.diagnostics) {
-    dg.reset();
-    dg.bind_all(r.run_id, x.iteration, x.batch);
-    bind_real(dg, 4, x.mean_kl);
-    bind_real(dg, 5, x.max_kl);
-    bind_real(dg, 6, x.max_ratio);
-    dg.run();
-  }
+  insert_each(db, insert_sql("iterations", "run_id, iteration, env_steps, mean_return, episodes"),
+              r.run_id, r.iterations, bind_iteration);
+  insert_each(db, insert_sql("episodes", "run_id, idx, iteration, length, return, truncated"),
+              r.run_id, r.episodes, bind_episode);
+  insert_each(db, insert_sql("diagnostics", "run_id, iteration, batch, mean_kl, max_kl, max_ratio"),
+              r.run_id, r.diagnostics, bind_diagnostic);
 }
 
 }  // namespace
