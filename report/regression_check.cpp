@@ -16,10 +16,9 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// The verdict on our side alone, if it decides the cell: a diverged run (finished with a
-// non-finite metric, or failed as diverged) or all runs failed is a regression; no agent, no score
-// or fewer than 2 agents is inconclusive.
-std::optional<CellCheck> own_side(const CellSummary& s) {
+// The check of cell `s` before any comparison: its name and our mean, every number of the
+// comparison NaN.
+CellCheck uncompared(const CellSummary& s) {
   CellCheck c;
   c.cell = cell_string(s.cell->key);
   c.ours_mean = s.mean.value_or(kNaN);
@@ -29,6 +28,14 @@ std::optional<CellCheck> own_side(const CellSummary& s) {
   c.adjusted_p = kNaN;
   c.min_detectable = kNaN;
   c.ours_sd = kNaN;
+  return c;
+}
+
+// The verdict on our side alone, if it decides the cell: a diverged run (finished with a
+// non-finite metric, or failed as diverged) or all runs failed is a regression; no agent, no score
+// or fewer than 2 agents is inconclusive.
+std::optional<CellCheck> own_side(const CellSummary& s) {
+  CellCheck c = uncompared(s);
   if (s.excluded) {
     c.outcome = CheckOutcome::regression;
     c.reason.kind = CheckReason::diverged;
@@ -219,17 +226,9 @@ void decide_permutation_family(RegressionCheck& r) {
 
 // An inconclusive cell that is not compared, for `reason`.
 CellCheck not_comparable(const CellSummary& s, CheckWhy reason) {
-  CellCheck c;
-  c.cell = cell_string(s.cell->key);
+  CellCheck c = uncompared(s);
   c.outcome = CheckOutcome::inconclusive;
   c.reason = std::move(reason);
-  c.ours_mean = s.mean.value_or(kNaN);
-  c.reference_mean = kNaN;
-  c.tolerance = kNaN;
-  c.power_at_tolerance = kNaN;
-  c.adjusted_p = kNaN;
-  c.min_detectable = kNaN;
-  c.ours_sd = kNaN;
   return c;
 }
 
