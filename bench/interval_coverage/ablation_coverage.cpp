@@ -219,15 +219,9 @@ void simulate_ablation(const AblationCoverageOptions& o, Tallies& tallies) {
   }
   // The shipped scores, per task and cell label.
   std::map<std::string, std::map<std::string, std::vector<double>>> rows;
-  std::ifstream in(o.scores);
-  if (!in) throw InputError("cannot open " + o.scores);
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    const std::vector<std::string> f = codelevel::bench::csv_fields(line);
-    if (f.size() != 6) throw InputError(o.scores + ": malformed row: " + line);
+  for_each_score_row(o.scores, [&](const std::vector<std::string>& f) {
     if (f[4] == o.score) rows[f[1]][f[0]].push_back(std::stod(f[5]));
-  }
+  });
   std::vector<ShippedTask> shipped;
   std::size_t untested_tasks = 0;
   for (const std::string& env : study.envs) {

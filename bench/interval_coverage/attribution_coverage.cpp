@@ -60,14 +60,8 @@ void simulate_attribution(const AttributionCoverageOptions& o, Tallies& tallies)
       st::design_from_generators(static_cast<int>(keys.size()), generators);
   // Per task, per design run: the agents' scores.
   std::map<std::string, std::vector<std::vector<double>>> responses;
-  std::ifstream in(o.scores);
-  if (!in) throw InputError("cannot open " + o.scores);
-  std::string line;
-  std::getline(in, line);
-  while (std::getline(in, line)) {
-    const std::vector<std::string> f = codelevel::bench::csv_fields(line);
-    if (f.size() != 6) throw InputError(o.scores + ": malformed row: " + line);
-    if (f[4] != o.score) continue;
+  for_each_score_row(o.scores, [&](const std::vector<std::string>& f) {
+    if (f[4] != o.score) return;
     const auto values = codelevel::bench::label_values(f[0]);
     int run = -1;
     for (int r = 0; r < design.runs() && run < 0; ++r) {
@@ -83,7 +77,7 @@ void simulate_attribution(const AttributionCoverageOptions& o, Tallies& tallies)
     auto& task = responses[f[1]];
     task.resize(static_cast<std::size_t>(design.runs()));
     task[static_cast<std::size_t>(run)].push_back(std::stod(f[5]));
-  }
+  });
   for (const auto& [task, y] : responses) {
     const st::FactorialEffects fx = st::estimate_effects(design, y, o.confidence);
     const std::size_t n = y.size();

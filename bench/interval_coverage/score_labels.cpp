@@ -1,5 +1,9 @@
 #include "bench/interval_coverage/score_labels.h"
 
+#include <fstream>
+
+#include "common/error.h"
+
 namespace codelevel::bench {
 
 std::vector<std::string> csv_fields(const std::string& line) {
@@ -19,6 +23,19 @@ std::vector<std::string> csv_fields(const std::string& line) {
     }
   }
   return out;
+}
+
+void for_each_score_row(const std::string& path,
+                        const std::function<void(const std::vector<std::string>&)>& row) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot open " + path);
+  std::string line;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = csv_fields(line);
+    if (f.size() != 6) throw InputError(path + ": malformed row: " + line);
+    row(f);
+  }
 }
 
 std::map<std::string, std::string> label_values(const std::string& label) {
