@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "declaration_text.h"
 #include "report/contrast_family.h"
 #include "report/grid_contrast.h"
 #include "report/grid_contrast_section.h"
@@ -235,28 +236,14 @@ pairs = [["ppo", "ppo-m"], ["trpo-plus", "trpo"]]
 alpha = 0.05
 )";
 
-// The message of the InputError the study with family table `family` raises ("" if none).
+// The error the study with the declaration text `family` raises ("" if none).
 std::string error_of(const std::string& family) {
-  try {
-    report_declaration(results::parse_study(kStudy + family, "studies/p.toml"));
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  return testing::declaration_error(kStudy + family);
 }
 
 // `kFamily` without the line starting with `key`, plus `extra`.
 std::string without(const std::string& key, const std::string& extra = "") {
-  std::string out;
-  std::size_t at = 0;
-  const std::string text = kFamily;
-  while (at < text.size()) {
-    const std::size_t end = text.find('\n', at);
-    const std::string line = text.substr(at, end - at + 1);
-    if (line.rfind(key + " =", 0) != 0) out += line;
-    at = end + 1;
-  }
-  return out + extra;
+  return testing::without_key(kFamily, key, extra);
 }
 
 TEST(GridContrastFamily, TheDeclarationCarriesTheFamily) {

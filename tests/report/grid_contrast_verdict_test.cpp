@@ -8,6 +8,7 @@
 
 #include "common/error.h"
 #include "common/rng.h"
+#include "declaration_text.h"
 #include "report/grid_contrast.h"
 #include "report/grid_contrast_section.h"
 #include "report/markdown_renderer.h"
@@ -206,28 +207,12 @@ baseline_agents = { Hopper-v2 = 80, Walker2d-v2 = 80 }
 baseline_agents_cell = { ppo = { Hopper-v2 = 37 } }
 )";
 
-// The message of the InputError the declaration `test` raises ("" if none).
-std::string error_of(const std::string& test) {
-  try {
-    report_declaration(results::parse_study(kStudy + test, "studies/p.toml"));
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
+// The error the study with the declaration text `test` raises ("" if none).
+std::string error_of(const std::string& test) { return testing::declaration_error(kStudy + test); }
 
 // `kTest` without the line starting with `key`, plus `extra`.
 std::string without(const std::string& key, const std::string& extra = "") {
-  std::string out;
-  std::size_t at = 0;
-  const std::string text = kTest;
-  while (at < text.size()) {
-    const std::size_t end = text.find('\n', at);
-    const std::string line = text.substr(at, end - at + 1);
-    if (line.rfind(key + " =", 0) != 0) out += line;
-    at = end + 1;
-  }
-  return out + extra;
+  return testing::without_key(kTest, key, extra);
 }
 
 TEST(GridContrastVerdict, TheDeclarationCarriesTheRegisteredRule) {
