@@ -83,10 +83,29 @@ double bonett_sd_ratio_p(std::span<const double> a, std::span<const double> b) {
     const SdRatioCi c = interval(ma, mb, 1.0 - alpha);
     return c.lo <= 1.0 && 1.0 <= c.hi;
   };
-  // The interval narrows as alpha grows; p is where it stops holding 1.
-  double held = 1e-12, excluded = 1.0 - 1e-12;
+  // The interval narrows as alpha grows; p is where it stops holding 1. It is defined only while
+  // z < n for both arms (c0 > 0), so the search starts just above the alpha where z reaches the
+  // smaller n (5.7e-7 at n = 5; below 1e-12 from n = 8 on). Near that floor c0 grows without bound
+  // when the arms' sizes differ, and the interval can exclude 1 there again: then the largest
+  // holding alpha is bracketed by halving down from 0.5.
+  const double smaller_n = std::min(ma.n, mb.n);
+  const double floor_alpha =
+      2.0 * boost::math::cdf(boost::math::complement(boost::math::normal(), smaller_n));
+  const double lowest = std::max(1e-12, floor_alpha * (1.0 + 1e-6));
+  double held = lowest, excluded = 1.0 - 1e-12;
   if (holds_one(excluded)) return 1.0;
-  if (!holds_one(held)) return 0.0;
+  if (!holds_one(held)) {
+    bool found = false;
+    for (double a = 0.5; a > lowest; a *= 0.5) {
+      if (holds_one(a)) {
+        held = a;
+        found = true;
+        break;
+      }
+      excluded = a;
+    }
+    if (!found) return lowest;
+  }
   while (excluded - held > 1e-12) {
     const double mid = 0.5 * (held + excluded);
     (holds_one(mid) ? held : excluded) = mid;

@@ -18,7 +18,11 @@
 //   lo    = sqrt(exp(ln(c0 v_a / v_b) - z se(r_lo))), hi = sqrt(exp(ln(c0 v_a / v_b) + z se(r_hi)))
 //           with r_lo = r_hi = 1 to start and each end recomputed from the previous one, 10 times.
 // The test of sd(a) = sd(b) inverts the interval: p is the largest alpha whose interval still
-// holds 1, by bisection on alpha in [1e-12, 1 - 1e-12] to 1e-12 (0 below, 1 above that range).
+// holds 1, by bisection on alpha in [a0, 1 - 1e-12] to 1e-12 (a0 below, 1 above that range), where
+// a0 is 1e-12 or, for small arms, just above the alpha at which z reaches the smaller n (the
+// interval needs n > z: a0 = 5.7e-7 at n = 5). Where the interval excludes 1 at a0 (small arms of
+// unequal sizes, c0 unbounded there), the bisection starts from the largest of 0.5, 0.25, ...
+// whose interval holds 1.
 #pragma once
 
 #include <cstddef>

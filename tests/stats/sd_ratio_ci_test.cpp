@@ -53,6 +53,45 @@ TEST(SdRatioCi, SwappingTheArmsInvertsTheRatioNotTheP) {
   EXPECT_LT(bonett_sd_ratio_p(b, a), 0.05);
 }
 
+TEST(SdRatioCi, FiveValuesPerArmGiveAPAgreeingWithTheInterval) {
+  // At n = 5 the interval exists only while z < 5, i.e. alpha > 2 (1 - Phi(5)) = 5.733e-7; the
+  // p's search starts there (it returned 0 for any sample of 5 before). Equal spreads: the 95%
+  // interval holds 1 and so p > 0.05.
+  const std::vector<double> a = {1, 2, 3, 4, 5};
+  const std::vector<double> b = {11, 13, 12, 15, 14};
+  const SdRatioCi c = bonett_sd_ratio_ci(a, b, 0.95);
+  EXPECT_DOUBLE_EQ(c.ratio, 1.0);
+  EXPECT_LT(c.lo, 1.0);
+  EXPECT_GT(c.hi, 1.0);
+  EXPECT_GT(bonett_sd_ratio_p(a, b), 0.05);
+  // A spread ten times as wide: p small, yet never below the floor, and the interval at 1 - p
+  // has an end at 1 when p is above the floor.
+  const std::vector<double> wide = {10, 20, 30, 40, 50};
+  const double p = bonett_sd_ratio_p(wide, a);
+  EXPECT_GE(p, 5.733e-7);
+  EXPECT_LT(p, 0.05);
+  if (p > 1e-6) {
+    EXPECT_NEAR(bonett_sd_ratio_ci(wide, a, 1.0 - p).lo, 1.0, 1e-6);
+  }
+}
+
+TEST(SdRatioCi, FiveAgainstThirtySevenIsNotFooledByTheFloor) {
+  // Arms of 5 and 37 (the push study's first Humanoid-v2 exports): near the floor alpha, z -> 5
+  // and c0 = 5 / (5 - z) (37 - z) / 37 grows without bound, so the interval excludes 1 there
+  // although the 95% one holds it. The p agrees with the 95% interval and, above the floor,
+  // the interval at level 1 - p has an end at 1.
+  const std::vector<double> five = {1, 2, 3, 4, 5};
+  std::vector<double> many;
+  for (int i = 0; i < 37; ++i) many.push_back(static_cast<double>((i * 7) % 37) / 7.0);
+  const SdRatioCi c = bonett_sd_ratio_ci(five, many, 0.95);
+  ASSERT_LT(c.lo, 1.0);
+  ASSERT_GT(c.hi, 1.0);
+  const double p = bonett_sd_ratio_p(five, many);
+  EXPECT_GT(p, 0.05);
+  const SdRatioCi at_p = bonett_sd_ratio_ci(five, many, 1.0 - p);
+  EXPECT_NEAR(std::min(std::abs(at_p.lo - 1.0), std::abs(at_p.hi - 1.0)), 0.0, 1e-6);
+}
+
 TEST(SdRatioCi, RefusesWhatItCannotForm) {
   const std::vector<double> four = {1, 2, 3, 4};
   const std::vector<double> five = {1, 2, 3, 4, 5};
