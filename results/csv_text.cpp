@@ -1,7 +1,5 @@
 #include "results/csv_text.h"
 
-#include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
 #include <zlib.h>
 
@@ -15,6 +13,7 @@
 
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/input_file.h"
 
 namespace codelevel::results {
 
@@ -205,16 +204,8 @@ struct InflateEnd {
 }  // namespace
 
 std::string read_maybe_gzip(const std::string& path, std::size_t limit) {
-  // Opened without blocking: a named pipe nobody writes would hang fopen. A pipe (a process
-  // substitution) is read to its end; devices, sockets and directories are refused.
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) throw InputError("cannot read '" + path + "': " + std::strerror(errno));
-  struct stat st {};
-  if (::fstat(fd, &st) != 0 || !(S_ISREG(st.st_mode) || S_ISFIFO(st.st_mode))) {
-    ::close(fd);
-    throw InputError("cannot read '" + path + "': not a regular file");
-  }
-  ::fcntl(fd, F_SETFL, ::fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+  // A pipe (a process substitution) is read to its end; devices and directories are refused.
+  const int fd = open_input_fd(path, "cannot read '" + path + "': ", true);
   const std::unique_ptr<std::FILE, FileCloser> f(::fdopen(fd, "rb"));
   if (!f) {
     ::close(fd);
