@@ -255,4 +255,16 @@ std::vector<GridContrast> grid_contrasts(const std::vector<CellSummary>& summari
   return out;
 }
 
+std::vector<std::pair<std::string, std::vector<const GridContrast*>>> contrasts_by_task(
+    const std::vector<const GridContrast*>& cells) {
+  std::vector<std::pair<std::string, std::vector<const GridContrast*>>> groups;
+  for (const GridContrast* c : cells) {
+    auto it = std::find_if(groups.begin(), groups.end(),
+                           [&](const auto& g) { return g.first == c->env; });
+    if (it == groups.end()) it = groups.insert(groups.end(), {c->env, {}});
+    it->second.push_back(c);
+  }
+  return groups;
+}
+
 }  // namespace codelevel::report

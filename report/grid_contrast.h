@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "report/cell_summary.h"
@@ -117,6 +118,10 @@ double tail_permutation_p(const std::vector<double>& baseline, const std::vector
 
 // The 90th percentile (type 7) of `scores`; NaN if empty.
 double upper_tail(std::vector<double> scores);
+
+// The tasks of `cells` in order of first appearance, each with its cells in their order.
+std::vector<std::pair<std::string, std::vector<const GridContrast*>>> contrasts_by_task(
+    const std::vector<const GridContrast*>& cells);
 
 // Compares `other` with `baseline` on one algorithm and task; `params` gives the resamples,
 // confidence and the seed, from which the bootstrap and the permutation test derive their own

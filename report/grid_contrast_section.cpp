@@ -50,12 +50,8 @@ std::vector<std::vector<std::string>> grid_contrast_rows(
     const std::vector<GridContrast>& contrasts) {
   std::vector<std::vector<std::string>> rows;
   for (const GridContrast& c : contrasts) {
+    if (!c.compared) continue;
     const std::string n = fmt::format("{} / {}", c.baseline.scores.size(), c.other.scores.size());
-    if (!c.compared) {
-      rows.push_back({algo_display_name(c.algo), c.env, n, grid_contrast_not_compared_text(), "-",
-                      "-", "-", "-", "-", "-"});
-      continue;
-    }
     const std::string p90 =
         signed_ci(c.p90_diff) +
         (c.p90_below_level ? ", " + grid_contrast_below_level_text() : std::string());
@@ -75,8 +71,18 @@ std::vector<doc::Block> grid_contrast_section(const std::string& key, const std:
   doc::Section s{.title = grid_contrast_heading(key, baseline, contrasts),
                  .id = "contrast-section"};
   s.blocks.push_back(doc::Paragraph{grid_contrast_intro(baseline, confidence)});
-  s.blocks.push_back(
-      doc::text_table("contrast", grid_contrast_columns(baseline), grid_contrast_rows(contrasts)));
+  std::vector<std::vector<std::string>> rows = grid_contrast_rows(contrasts);
+  if (!rows.empty()) {
+    s.blocks.push_back(
+        doc::text_table("contrast", grid_contrast_columns(baseline), std::move(rows)));
+  }
+  std::vector<const GridContrast*> not_compared;
+  for (const GridContrast& c : contrasts) {
+    if (!c.compared) not_compared.push_back(&c);
+  }
+  if (!not_compared.empty()) {
+    s.blocks.push_back(doc::Paragraph{grid_contrast_not_compared_text(baseline, not_compared)});
+  }
   if (contrasts.front().registered) {
     const RegisteredContrast& first = *contrasts.front().registered;
     s.blocks.push_back(doc::Paragraph{
@@ -84,10 +90,19 @@ std::vector<doc::Block> grid_contrast_section(const std::string& key, const std:
     const std::string label =
         contrast_test_other_label_text(first.other_label, key, other_level(key, contrasts));
     doc::List verdicts{.id = "contrast-verdicts"};
+    std::vector<const GridContrast*> untested;
     for (const GridContrast& c : contrasts) {
       if (!c.registered) continue;
+      if (c.registered->tested) {
+        verdicts.items.push_back(
+            doc::ListItem{.text = contrast_test_verdict_text(c.algo, c.env, *c.registered, label)});
+      } else {
+        untested.push_back(&c);
+      }
+    }
+    for (const auto& [env, cells] : contrasts_by_task(untested)) {
       verdicts.items.push_back(
-          doc::ListItem{.text = contrast_test_verdict_text(c.algo, c.env, *c.registered, label)});
+          doc::ListItem{.text = contrast_test_untested_text(env, cells, label)});
     }
     s.blocks.push_back(std::move(verdicts));
     for (std::size_t i = 0; i < families.size(); ++i) {

@@ -22,13 +22,14 @@ std::string grid_contrast_intro(const std::string& baseline, double confidence);
 // The table's column headers.
 std::vector<std::string> grid_contrast_columns(const std::string& baseline);
 
-// One row of texts per contrast.
+// One row of texts per compared contrast (both arms with 2 agents at least).
 std::vector<std::vector<std::string>> grid_contrast_rows(
     const std::vector<GridContrast>& contrasts);
 
-// The section, or nothing without contrasts; with the registered verdicts (a paragraph and a
-// list, one item per cell) when the contrasts carry a registered test, then each of `families`
-// (report/contrast_family.h) as a paragraph and a list, one item per test.
+// The section, or nothing without contrasts: the table of compared cells, a line naming those
+// not compared; with the registered verdicts (a paragraph and a list, one item per tested cell
+// and one per task of untested cells) when the contrasts carry a registered test, then each of
+// `families` (report/contrast_family.h) as a paragraph and a list, one item per test.
 std::vector<doc::Block> grid_contrast_section(const std::string& key, const std::string& baseline,
                                               const std::vector<GridContrast>& contrasts,
                                               double confidence,

@@ -1,5 +1,6 @@
 #include "report/section_vocabulary.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -165,7 +166,8 @@ std::string grid_contrast_intro_text(const std::string& baseline, double confide
   return fmt::format(
       "Per algorithm and task: the other level minus the baseline ({}). Each statistic has a "
       "{:g}% interval and a two-sided p. Mean: Welch's t interval, and a permutation test of "
-      "Welch's t. Spread: the ratio of "
+      "Welch's t; the two are separate methods, so near p = 0.05 the interval can exclude 0 "
+      "while p is above 0.05, or the reverse. Spread: the ratio of "
       "the sds, with Bonett's log-scale interval and its inverted test (5 agents per arm at "
       "least). Upper tail: the 90th percentile, with a percentile bootstrap interval (each arm "
       "resampled on its own) and a permutation test. A tail interval is marked \"below its "
@@ -185,7 +187,50 @@ std::vector<std::string> grid_contrast_columns_text(const std::string& baseline)
           "detectable"};
 }
 
-std::string grid_contrast_not_compared_text() { return "fewer than 2 agents"; }
+namespace {
+
+// The most common value of `key` over `cells` (the first such on a tie).
+template <typename Key>
+auto most_common(const std::vector<const GridContrast*>& cells, Key key) {
+  auto best = key(*cells.front());
+  int best_count = 0;
+  for (const GridContrast* c : cells) {
+    const auto value = key(*c);
+    const int count = static_cast<int>(std::count_if(
+        cells.begin(), cells.end(), [&](const GridContrast* d) { return key(*d) == value; }));
+    if (count > best_count) best = value, best_count = count;
+  }
+  return best;
+}
+
+// "a-b" for the `n` replicates from `from`.
+std::string replicate_range(int from, int n) { return fmt::format("{}-{}", from, from + n - 1); }
+
+}  // namespace
+
+std::string grid_contrast_not_compared_text(const std::string& baseline,
+                                            const std::vector<const GridContrast*>& cells) {
+  if (cells.empty()) return "";
+  const auto agents = [](const GridContrast& c) {
+    return fmt::format("{} / {}", c.baseline.scores.size(), c.other.scores.size());
+  };
+  std::string out =
+      fmt::format("Not compared (fewer than 2 agents on a side; agents {} / other):", baseline);
+  for (const auto& [env, group] : contrasts_by_task(cells)) {
+    const bool same = std::all_of(group.begin(), group.end(), [&](const GridContrast* c) {
+      return agents(*c) == agents(*group.front());
+    });
+    std::string names;
+    for (const GridContrast* c : group) {
+      names += (names.empty() ? "" : ", ") + algo_display_name(c->algo) +
+               (same ? "" : " (" + agents(*c) + ")");
+    }
+    out += fmt::format(" {}: {}", env, names);
+    if (same) out += " (" + agents(*group.front()) + (group.size() > 1 ? " each)" : ")");
+    out += ".";
+  }
+  return out;
+}
 
 std::string grid_contrast_below_level_text() { return "below its level"; }
 
@@ -214,15 +259,7 @@ std::string contrast_test_verdict_text(const std::string& algo, const std::strin
   std::string out =
       fmt::format("{} / {}, replicates {}-{} against the baseline's 0-{}.", algo_display_name(algo),
                   env, r.other_from, r.other_from + r.other_agents - 1, r.baseline_agents - 1);
-  if (!r.tested) {
-    out += fmt::format(" Not tested ({} of {} agents", r.other_found, r.other_agents);
-    if (r.baseline_found < r.baseline_agents) {
-      out += fmt::format("; baseline {} of {}", r.baseline_found, r.baseline_agents);
-    }
-    out += "); it enters the family with p = 1.";
-  }
   for (const RegisteredTest& t : r.tests) {
-    if (!r.tested) break;
     const bool mean = t.statistic == ContrastStatistic::mean;
     out += mean ? " Mean: " : " Spread: ";
     if (!t.computed) {
@@ -253,6 +290,53 @@ std::string contrast_test_verdict_text(const std::string& algo, const std::strin
                        r.other_outside, r.baseline_outside);
   }
   return out;
+}
+
+std::string contrast_test_untested_text(const std::string& env,
+                                        const std::vector<const GridContrast*>& cells,
+                                        const std::string& other_label) {
+  if (cells.empty()) return "";
+  const auto other_agents = [](const GridContrast& c) { return c.registered->other_agents; };
+  const auto other_from = [](const GridContrast& c) { return c.registered->other_from; };
+  const auto baseline_agents = [](const GridContrast& c) { return c.registered->baseline_agents; };
+  const int agents = most_common(cells, other_agents);
+  const int from = most_common(cells, other_from);
+  const int baseline = most_common(cells, baseline_agents);
+  const bool none = std::all_of(cells.begin(), cells.end(), [](const GridContrast* c) {
+    return c->registered->other_found == 0;
+  });
+  std::string found, exceptions, shown;
+  for (const GridContrast* c : cells) {
+    const RegisteredContrast& r = *c->registered;
+    const std::string name = algo_display_name(c->algo);
+    std::string item = name;
+    if (!none) item += fmt::format(" {}", r.other_found);
+    if (r.other_agents != agents) item += fmt::format(" of {}", r.other_agents);
+    if (r.baseline_found < r.baseline_agents) {
+      item += fmt::format(" (baseline {} of {})", r.baseline_found, r.baseline_agents);
+    }
+    found += (found.empty() ? "" : ", ") + item;
+    if (r.other_from != from || r.other_agents != agents) {
+      exceptions +=
+          fmt::format("; {}'s replicates {}", name, replicate_range(r.other_from, r.other_agents));
+    }
+    if (r.baseline_agents != baseline) {
+      exceptions += fmt::format("; {}'s baseline 0-{}", name, r.baseline_agents - 1);
+    }
+    if (r.other_outside > 0 || r.baseline_outside > 0) {
+      shown += fmt::format("{}{}, {} agents of the other level, {} of the baseline",
+                           shown.empty() ? "" : "; ", name, r.other_outside, r.baseline_outside);
+    }
+  }
+  std::string out =
+      none ? fmt::format("{}, not tested yet: none of the {} registered agents {} for {}.", env,
+                         agents, other_label, found)
+           : fmt::format("{}, not tested yet: {} of the {} registered agents {}.", env, found,
+                         agents, other_label);
+  out += fmt::format(" Registered: replicates {} against the baseline's 0-{}{}.",
+                     replicate_range(from, agents), baseline - 1, exceptions);
+  if (!shown.empty()) out += " Shown, not tested: " + shown + ".";
+  return out + (cells.size() > 1 ? " Each enters" : " It enters") + " the family with p = 1.";
 }
 
 std::string contrast_family_intro_text(const ContrastFamily& family,

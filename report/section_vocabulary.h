@@ -137,8 +137,12 @@ std::string grid_contrast_intro_text(const std::string& baseline, double confide
 // The contrast table's columns, the agents' column naming `baseline`.
 std::vector<std::string> grid_contrast_columns_text(const std::string& baseline);
 
-// The contrast row of a cell pair too small to compare: "fewer than 2 agents".
-std::string grid_contrast_not_compared_text();
+// The line under the contrast table naming the cell pairs too small to compare (fewer than 2
+// agents on a side), grouped by task in order of first appearance: "Not compared (fewer than 2
+// agents on a side; agents true / other): Walker2d-v2: PPO, TRPO (80 / 0 each). Hopper-v2: PPO
+// (80 / 1)." ("" for none).
+std::string grid_contrast_not_compared_text(const std::string& baseline,
+                                            const std::vector<const GridContrast*>& cells);
 
 // The mark of an interval measured below its level: "below its level".
 std::string grid_contrast_below_level_text();
@@ -153,12 +157,21 @@ std::string contrast_test_intro_text(const std::string& registered, int tests, d
 std::string contrast_test_other_label_text(const std::string& label, const std::string& key,
                                            const std::optional<std::string>& other_level);
 
-// One cell's registered verdicts, in sentences: "<algo> / <env>, replicates a-b against the
-// baseline's 0-c." then each statistic's verdict ("differs", its direction `other_label`, or
-// "not shown" with the detectable difference), or "not tested (k of n agents)"; whether the mean
-// is separable from the spread; the later agents shown, not tested.
+// One tested cell's registered verdicts, in sentences: "<algo> / <env>, replicates a-b against
+// the baseline's 0-c." then each statistic's verdict ("differs", its direction `other_label`, or
+// "not shown" with the detectable difference); whether the mean is separable from the spread;
+// the later agents shown, not tested. `r.tested` must hold.
 std::string contrast_test_verdict_text(const std::string& algo, const std::string& env,
                                        const RegisteredContrast& r, const std::string& other_label);
+
+// The untested cells of one task (each `registered` set, not tested) in one line: "<env>, not
+// tested yet: PPO 6, TRPO 5 of the 16 registered agents <other_label>. Registered: replicates 0-15
+// against the baseline's 0-36; TRPO's replicates 8-23. Each enters the family with p = 1.", the
+// cells that differ from the task's most common replicates named, and the agents shown, not
+// tested.
+std::string contrast_test_untested_text(const std::string& env,
+                                        const std::vector<const GridContrast*>& cells,
+                                        const std::string& other_label);
 
 // The paragraph above a registered family of contrasts of contrasts (report/contrast_family.h):
 // its label, task, tests and level, the estimate `other_label` minus the baseline, the four-arm

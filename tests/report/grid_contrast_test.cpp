@@ -8,6 +8,7 @@
 
 #include "common/rng.h"
 #include "report/grid_contrast_section.h"
+#include "report/section_vocabulary.h"
 #include "stats/hypothesis_tests.h"
 
 namespace codelevel::report {
@@ -114,9 +115,27 @@ TEST(GridContrast, SectionRowsSayTheNumbersAndWhatIsNotTrained) {
   // Four baseline agents: no sd ratio; the tail interval from so few agents is marked.
   EXPECT_NE(md.find(" | - | - | +4 ["), std::string::npos) << md;
   EXPECT_NE(md.find("], below its level | "), std::string::npos) << md;
-  EXPECT_NE(md.find("| TRPO | Walker2d-v2 | 3 / 0 | fewer than 2 agents |"), std::string::npos)
+  // The pair too small to compare has no row; one line under the table names it.
+  EXPECT_EQ(md.find("| TRPO |"), std::string::npos) << md;
+  EXPECT_NE(md.find("Not compared (fewer than 2 agents on a side; agents true / other): "
+                    "Walker2d-v2: TRPO (3 / 0)."),
+            std::string::npos)
       << md;
   EXPECT_EQ(render_markdown(grid_contrast_section("push", "true", {}, 0.95)), "");
+}
+
+TEST(GridContrast, PairsNotComparedAreOneLineGroupedByTask) {
+  std::vector<GridContrast> c;
+  for (const char* algo : {"ppo", "trpo"}) {
+    for (const char* env : {"Walker2d-v2", "Hopper-v2"}) {
+      c.push_back(compare_arms(algo, env, {"b", {1, 2, 3}}, {"o", {}}, kParams));
+    }
+  }
+  c[3] = compare_arms("trpo", "Hopper-v2", {"b", {1, 2, 3}}, {"o", {4}}, kParams);
+  EXPECT_EQ(grid_contrast_not_compared_text("true", {&c[0], &c[1], &c[2], &c[3]}),
+            "Not compared (fewer than 2 agents on a side; agents true / other): Walker2d-v2: "
+            "PPO, TRPO (3 / 0 each). Hopper-v2: PPO (3 / 0), TRPO (3 / 1).");
+  EXPECT_EQ(grid_contrast_not_compared_text("true", {}), "");
 }
 
 }  // namespace

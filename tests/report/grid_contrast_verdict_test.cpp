@@ -101,11 +101,43 @@ TEST(GridContrastVerdict, HolmOverTheRegisteredFamilyWithTheMissingTestsAtPOne) 
             "PPO-M / Hopper-v2, replicates 0-15 against the baseline's 0-7. Mean: not shown "
             "(+150, Holm-adjusted p 0.06; detectable 321). Spread: not shown (sd ratio 0.8, "
             "Holm-adjusted p 1).");
-  const std::string u =
-      contrast_test_verdict_text("trpo", "Hopper-v2", *c[2].registered, "without the push");
+  const std::string u = contrast_test_untested_text("Hopper-v2", {&c[2]}, "without the push");
   EXPECT_EQ(u,
-            "TRPO / Hopper-v2, replicates 0-15 against the baseline's 0-7. Not tested (10 of 16 "
-            "agents); it enters the family with p = 1.");
+            "Hopper-v2, not tested yet: TRPO 10 of the 16 registered agents without the push. "
+            "Registered: replicates 0-15 against the baseline's 0-7. It enters the family with "
+            "p = 1.");
+}
+
+TEST(GridContrastVerdict, UntestedCellsOfATaskAreOneLineNamingTheirExceptions) {
+  // Three untested cells: PPO 6 of 16; TRPO tested from replicate 8, with 8 agents shown,
+  // not tested; PPO-M's baseline is 0-31 and 30 of its 32 are there.
+  std::vector<GridContrast> c = {stub("ppo", 1, 1, 0, 1), stub("trpo", 1, 1, 0, 1),
+                                 stub("ppo-m", 1, 1, 0, 1)};
+  for (GridContrast& g : c) {
+    g.registered->tested = false;
+    g.registered->baseline_agents = 37;
+    g.registered->baseline_found = 37;
+  }
+  c[0].registered->other_found = 6;
+  c[1].registered->other_found = 0;
+  c[1].registered->other_from = 8;
+  c[1].registered->other_outside = 8;
+  c[2].registered->other_found = 2;
+  c[2].registered->baseline_agents = 32;
+  c[2].registered->baseline_found = 30;
+  EXPECT_EQ(
+      contrast_test_untested_text("Humanoid-v2", {&c[0], &c[1], &c[2]}, "without the push"),
+      "Humanoid-v2, not tested yet: PPO 6, TRPO 0, PPO-M 2 (baseline 30 of 32) of the 16 "
+      "registered agents without the push. Registered: replicates 0-15 against the baseline's "
+      "0-36; TRPO's replicates 8-23; PPO-M's baseline 0-31. Shown, not tested: TRPO, 8 "
+      "agents of the other level, 0 of the baseline. Each enters the family with p = 1.");
+  // No agents of the other level in any cell: the counts are one phrase.
+  c[0].registered->other_found = 0;
+  c[2].registered->other_found = 0;
+  EXPECT_EQ(contrast_test_untested_text("Humanoid-v2", {&c[0], &c[2]}, "without the push"),
+            "Humanoid-v2, not tested yet: none of the 16 registered agents without the push for "
+            "PPO, PPO-M (baseline 30 of 32). Registered: replicates 0-15 against the baseline's "
+            "0-36; PPO-M's baseline 0-31. Each enters the family with p = 1.");
 }
 
 TEST(GridContrastVerdict, TestsOnlyTheRegisteredReplicates) {
@@ -175,9 +207,11 @@ TEST(GridContrastVerdict, TheSectionListsEachCellsVerdictAfterTheTable) {
                     "together at alpha 0.05."),
             std::string::npos)
       << md;
-  EXPECT_NE(md.find("- PPO / Hopper-v2, replicates 0-15 against the baseline's 0-7. Not tested "
-                    "(10 of 16 agents); it enters the family with p = 1."),
-            std::string::npos)
+  EXPECT_NE(
+      md.find("- Hopper-v2, not tested yet: PPO 10 of the 16 registered agents at push = false. "
+              "Registered: replicates 0-15 against the baseline's 0-7. It enters the family "
+              "with p = 1."),
+      std::string::npos)
       << md;
   EXPECT_LT(md.find("| PPO |"), md.find("Registered verdicts"));
 }
