@@ -1,6 +1,7 @@
 // BENCHMARKS.md's "The reproduction as it stands" block is what scripts/benchmarks-reproduction.sh
-// makes from the shipped results (reference/results/tables: the committed reports, runs.csv,
-// study_runs.csv, timing.csv), and the script notices when the block trails them.
+// makes from the shipped results (reference/results/tables' committed reports; runs.csv,
+// study_runs.csv and timing.csv of every shipped results directory), and the script notices when
+// the block trails them.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -35,6 +36,13 @@ TEST(BenchmarksReproduction, CheckFailsWhenTheShippedTimingChanges) {
   fs::copy_file(data_path("scripts/generated-block.sh"), root / "scripts/generated-block.sh");
   fs::copy(data_path("reference/results/tables"), root / "reference/results/tables",
            fs::copy_options::recursive);
+  for (const char* dir : {"ablation", "attribution", "quick"}) {
+    fs::create_directories(root / "reference/results" / dir);
+    for (const char* csv : {"runs.csv", "timing.csv", "study_runs.csv"}) {
+      const std::string shipped = std::string("reference/results/") + dir + "/" + csv;
+      fs::copy_file(data_path(shipped), root / shipped);
+    }
+  }
   fs::copy_file(data_path("BENCHMARKS.md"), root / "BENCHMARKS.md");
   const fs::path timing = root / "reference/results/tables/timing.csv";
   std::string text = read_file(timing.string());
@@ -51,6 +59,18 @@ TEST(BenchmarksReproduction, CheckFailsWhenTheShippedTimingChanges) {
   ASSERT_EQ(fix.status, 0) << fix.out;
   EXPECT_EQ(run_shell(script + " --check 2>&1").status, 0);
   EXPECT_NE(read_file((root / "BENCHMARKS.md").string()), read_file(data_path("BENCHMARKS.md")));
+  // Every results directory's compute is counted: the ablation study's hours are in the block.
+  EXPECT_NE(
+      read_file((root / "BENCHMARKS.md").string()).find("| ablation | ablation | Walker2d-v2 |"),
+      std::string::npos);
+  // A results directory without its timing is named, and nothing is written.
+  fs::remove(root / "reference/results/quick/timing.csv");
+  const std::string before = read_file((root / "BENCHMARKS.md").string());
+  const auto missing = run_shell(script + " 2>&1");
+  EXPECT_EQ(missing.status, 2) << missing.out;
+  EXPECT_NE(missing.out.find("reference/results/quick/timing.csv is missing"), std::string::npos)
+      << missing.out;
+  EXPECT_EQ(read_file((root / "BENCHMARKS.md").string()), before);
 }
 
 }  // namespace
