@@ -10,7 +10,21 @@ std::string ablation_claims_intro(const std::vector<AblationClaim>& claims) {
 
 std::vector<doc::Text> ablation_claim_lines(const std::vector<AblationClaim>& claims) {
   std::vector<doc::Text> lines;
-  for (const AblationClaim& c : claims) lines.push_back(ablation_claim_text(c));
+  for (std::size_t i = 0; i < claims.size();) {
+    if (claims[i].outcome != AblationOutcome::not_tested) {
+      lines.push_back(ablation_claim_text(claims[i++]));
+      continue;
+    }
+    // The task's consecutive untested claims (all of its claims: a task is tested or not).
+    const std::string& env = claims[i].env;
+    std::vector<const AblationClaim*> untested;
+    for (; i < claims.size() && claims[i].outcome == AblationOutcome::not_tested &&
+           claims[i].env == env;
+         ++i) {
+      untested.push_back(&claims[i]);
+    }
+    lines.push_back(ablation_untested_claims_text(untested));
+  }
   return lines;
 }
 

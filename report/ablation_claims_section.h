@@ -13,7 +13,8 @@ namespace codelevel::report {
 // The paragraph above the claims: what is compared, the interval, the test and its family.
 std::string ablation_claims_intro(const std::vector<AblationClaim>& claims);
 
-// One line per claim: "<toggle> on <env>: <verdict, strong>. <numbers>.".
+// One line per tested claim: "<toggle> on <env>: <verdict, strong>. <numbers>."; one line for
+// the untested claims of each task.
 std::vector<doc::Text> ablation_claim_lines(const std::vector<AblationClaim>& claims);
 
 // The section, or nothing if there are no claims.

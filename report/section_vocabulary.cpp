@@ -664,19 +664,25 @@ std::string ablation_claims_intro_text(std::size_t claims, double alpha) {
 }
 
 doc::Text ablation_claim_text(const AblationClaim& c) {
+  if (c.outcome == AblationOutcome::not_tested) return ablation_untested_claims_text({&c});
   doc::Text line = doc::Text(fmt::format("{} on {}: ", c.toggle.key, c.env)) +
                    doc::strong(ablation_outcome_text(c.outcome));
   line += ". ";
-  if (c.outcome == AblationOutcome::not_tested) {
-    line += fmt::format("{} of {} cells have 2 agents.", c.cells_ready, c.cells_expected);
-    return line;
-  }
   line += fmt::format("On minus off: {} [{}, {}] at {:.1f}% ({} vs {} agents), Holm p = {:.3g}. ",
                       fmt_signed_int(c.effect), fmt_signed_int(c.ci.lo), fmt_signed_int(c.ci.hi),
                       100.0 * c.ci_confidence, c.n_on, c.n_off, c.holm_p);
   line += fmt::format("The best combination has {} = {}.", c.toggle.key,
                       c.best_has_on ? c.toggle.on : c.toggle.off);
   return line;
+}
+
+doc::Text ablation_untested_claims_text(const std::vector<const AblationClaim*>& claims) {
+  std::string keys;
+  for (const AblationClaim* c : claims) keys += (keys.empty() ? "" : ", ") + c->toggle.key;
+  const AblationClaim& first = *claims.front();
+  return doc::Text(fmt::format("{} on {}: ", keys, first.env)) +
+         doc::strong(ablation_outcome_text(AblationOutcome::not_tested)) +
+         fmt::format(". {} of {} cells have 2 agents.", first.cells_ready, first.cells_expected);
 }
 
 doc::Text figure_sources_text(const std::string& id) {

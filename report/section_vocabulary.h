@@ -316,8 +316,13 @@ std::string spread_heavy_tail_text(double kurtosis, double coverage_low, double 
 // What the claims compare, their test, its family of `claims` at `alpha` and the interval.
 std::string ablation_claims_intro_text(std::size_t claims, double alpha);
 
-// One claim: "<toggle> on <env>: <verdict, strong>. <numbers>. The best combination has ...".
+// One claim: "<toggle> on <env>: <verdict, strong>. <numbers>. The best combination has ...";
+// an untested one as ablation_untested_claims_text of it alone.
 doc::Text ablation_claim_text(const AblationClaim& claim);
+
+// The untested claims of one task (non-empty, same env and cell counts) in one line: "<toggle>,
+// <toggle> on <env>: <not tested, strong>. k of n cells have 2 agents.".
+doc::Text ablation_untested_claims_text(const std::vector<const AblationClaim*>& claims);
 
 // --- Figures ---
 

@@ -165,9 +165,11 @@ TEST(AblationClaims, SectionSaysEachVerdictWithItsNumbers) {
   EXPECT_NE(md.find("excludes 0 exactly when the claim holds"), std::string::npos) << md;
   EXPECT_NE(md.find("(4 vs 4 agents)"), std::string::npos) << md;
   EXPECT_NE(md.find("The best combination has b = y."), std::string::npos) << md;
-  EXPECT_NE(md.find("- b on Humanoid-v2: **not tested**. 7 of 8 cells have 2 agents."),
+  // The task's untested claims are one line.
+  EXPECT_NE(md.find("- a, b on Humanoid-v2: **not tested**. 7 of 8 cells have 2 agents.\n"),
             std::string::npos)
       << md;
+  EXPECT_EQ(md.find("- b on Humanoid-v2"), std::string::npos) << md;
   EXPECT_EQ(render_markdown(ablation_claims_section({})), "");
 }
 
