@@ -330,6 +330,7 @@ StudyReport build_report(const StudyResults& results, const ReportOptions& optio
           const Cell& k = r.summaries[i].cell->key;
           if (k.algo == algo && k.env == env && grid_label(k) == g) idx = static_cast<int>(i);
         }
+        if (idx >= 0 && row.grid.empty()) row.grid = r.summaries[idx].cell->key.grid;
         row.columns.push_back(idx);
       }
       r.rows.push_back(std::move(row));

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "report/ablation_claims.h"
@@ -63,6 +64,8 @@ struct TableRow {
   std::string label;         // printed row label, e.g. "PPO" or "PPO (policy_lr=1e-05)"
   std::string algo;          // algorithm id
   std::vector<int> columns;  // per env in study order: index into StudyReport::summaries
+  std::vector<std::pair<std::string, std::string>> grid;  // the row's grid point (key, value),
+                                                          // in the cell's order; empty if none
 };
 
 // A cell of the results table in table order: its row, its env column and its summary.
@@ -158,7 +161,7 @@ struct StudyReport {
                                                // declared ablation figure), every task
   // Figure 1's factorial view (same figure), per task whose every cell has >= 2 agents.
   std::vector<AblationFactorial> ablation_factorials;
-  std::vector<GridContrast> contrasts;     // declared [report] contrast: per algo and task
+  std::vector<GridContrast> contrasts;            // declared [report] contrast: per algo and task
   std::vector<ContrastFamily> contrast_families;  // the contrast test's families, declared order
   std::vector<EnvCurves> learning_curves;  // per env, if declared and the table has <= 10 rows
   std::optional<AttributionAnalysis> attribution;  // effects of a study with a [design]

@@ -509,6 +509,8 @@ std::string row_header_label(const Study& study) {
   return study.grid.empty() && !study.design ? "Step" : "Cell";
 }
 
+std::string algorithm_column_label() { return "Step"; }
+
 std::string metric_comparison_text(const MetricRow& m) {
   if (!m.diff) return "-";
   switch (m.verdict) {

@@ -108,6 +108,9 @@ std::string compute_text(const ComputeSpent& compute);
 // with a grid or a design.
 std::string row_header_label(const Study& study);
 
+// The results table's first column when the grid keys have columns of their own: "Step".
+std::string algorithm_column_label();
+
 // The question a check against a reference store answers, as its output states it.
 inline constexpr const char* kCheckQuestion =
     "is any cell, or are all cells together, shifted by more than the tolerance? (consistent "

@@ -10,8 +10,10 @@
 #include "common/error.h"
 #include "fixtures.h"
 #include "report/figures.h"
+#include "report/markdown_renderer.h"
 #include "report/paper_comparison.h"
 #include "report/regression_check.h"
+#include "report/results_section.h"
 #include "report/study_report.h"
 #include "report/table_render.h"
 #include "report/vocabulary.h"
@@ -168,6 +170,11 @@ toggles = ["value_clipping"]
   }
   auto l = load(dir + "/r.db", dir + "/abl.toml", stats::Score::max);
   EXPECT_TRUE(l->report.results->missing().empty());
+  // The results table gives each grid key a column; the algorithm is the first.
+  const std::string table = render_markdown(results_section(l->report));
+  EXPECT_NE(table.find("| Step | value_clipping | policy_lr | Walker2d-v2 |\n"), std::string::npos)
+      << table;
+  EXPECT_NE(table.find("| PPO | false | 1e-05 | 800 ["), std::string::npos) << table;
   FigureOptions fo;
   fo.out_dir = dir + "/fig";
   fo.run_gnuplot = false;
