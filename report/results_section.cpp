@@ -1,8 +1,8 @@
 #include "report/results_section.h"
 
-#include <algorithm>
 #include <string>
 
+#include "report/row_head.h"
 #include "report/section_vocabulary.h"
 #include "report/text_format.h"
 #include "report/vocabulary.h"
@@ -24,32 +24,6 @@ doc::Cell summary_cell(const CellSummary& s) {
   c.data_cell = cell_string(s.cell->key);
   if (!s.mean) c.css_class = "missing";
   return c;
-}
-
-// The grid keys of the table's rows, each a column, in order of first appearance; none for a
-// study without a grid or with a design (its rows name their design point in the label).
-std::vector<std::string> grid_columns(const StudyReport& r) {
-  std::vector<std::string> keys;
-  if (r.results->study.design) return keys;
-  for (const TableRow& row : r.rows) {
-    for (const auto& [key, value] : row.grid) {
-      if (std::find(keys.begin(), keys.end(), key) == keys.end()) keys.push_back(key);
-    }
-  }
-  return keys;
-}
-
-// The first cells of a row: its label, or its algorithm and its value of each of `keys` ("-"
-// where the row has none).
-std::vector<doc::Cell> row_head(const TableRow& row, const std::vector<std::string>& keys) {
-  if (keys.empty()) return {{row.label}};
-  std::vector<doc::Cell> cells{{algo_display_name(row.algo)}};
-  for (const std::string& key : keys) {
-    const auto it = std::find_if(row.grid.begin(), row.grid.end(),
-                                 [&](const auto& kv) { return kv.first == key; });
-    cells.push_back({it == row.grid.end() ? "-" : it->second});
-  }
-  return cells;
 }
 
 }  // namespace
@@ -83,13 +57,8 @@ std::vector<doc::Block> front_matter(const StudyReport& r) {
 std::vector<doc::Block> results_section(const StudyReport& r) {
   const Study& d = r.results->study;
   doc::Table t{.id = "results"};
-  const std::vector<std::string> keys = grid_columns(r);
-  if (keys.empty()) {
-    t.columns.push_back(row_header_label(d));
-  } else {
-    t.columns.push_back(algorithm_column_label());
-    t.columns.insert(t.columns.end(), keys.begin(), keys.end());
-  }
+  const std::vector<std::string> keys = row_grid_keys(r);
+  t.columns = row_head_columns(r, keys);
   // The empty cells under the grid keys' columns in a row that is not a grid point.
   const std::vector<doc::Cell> no_grid(keys.size(), doc::Cell{""});
   for (const std::string& env : d.envs) {
@@ -100,7 +69,8 @@ std::vector<doc::Block> results_section(const StudyReport& r) {
     }
   }
   for (const TableRow& row : r.rows) {
-    std::vector<doc::Cell> cells = row_head(row, keys);
+    std::vector<doc::Cell> cells;
+    for (std::string& text : row_head_texts(row, keys)) cells.push_back({std::move(text)});
     for (int idx : row.columns) {
       if (idx < 0) {
         cells.push_back({"-"});

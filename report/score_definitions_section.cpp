@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "report/row_head.h"
 #include "report/section_vocabulary.h"
 #include "report/text_format.h"
 #include "report/vocabulary.h"
@@ -30,17 +31,19 @@ doc::List score_definitions_list() {
 std::vector<std::string> score_definitions_columns(const StudyReport& r) {
   std::vector<stats::Score> scores;
   for (const ScoreDefinition& def : r.score_definitions) scores.push_back(def.score);
-  return score_definitions_columns_text(row_header_label(r.results->study), scores,
+  return score_definitions_columns_text(row_head_columns(r, row_grid_keys(r)), scores,
                                         r.paper.has_value());
 }
 
 std::vector<std::vector<std::string>> score_definitions_rows(const StudyReport& r) {
   const Study& d = r.results->study;
+  const std::vector<std::string> keys = row_grid_keys(r);
   std::vector<std::vector<std::string>> rows;
   for (const TableCell& t : r.table_cells()) {
     const CellSummary& main = r.summaries[t.summary];
     if (!main.mean && !main.excluded) continue;
-    std::vector<std::string> cells = {t.row->label, d.envs[t.env]};
+    std::vector<std::string> cells = row_head_texts(*t.row, keys);
+    cells.push_back(d.envs[t.env]);
     for (const ScoreDefinition& def : r.score_definitions) {
       std::string text = cell_summary_text(def.summaries[t.summary]);
       if (def.comparisons[t.summary])

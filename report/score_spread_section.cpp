@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "report/row_head.h"
 #include "report/section_vocabulary.h"
 #include "report/text_format.h"
 #include "report/vocabulary.h"
@@ -31,17 +32,19 @@ std::string score_spread_intro(const StudyReport& r) {
 std::vector<std::string> score_spread_columns(const StudyReport& r) {
   std::vector<stats::Score> scores;
   for (const ScoreDefinition& def : r.score_definitions) scores.push_back(def.score);
-  return score_spread_columns_text(row_header_label(r.results->study), scores, r.options.score);
+  return score_spread_columns_text(row_head_columns(r, row_grid_keys(r)), scores, r.options.score);
 }
 
 std::vector<std::vector<std::string>> score_spread_rows(const StudyReport& r) {
   const Study& d = r.results->study;
+  const std::vector<std::string> keys = row_grid_keys(r);
   std::vector<std::vector<std::string>> rows;
   for (const TableCell& t : r.table_cells()) {
     const auto it = std::find_if(r.spreads.begin(), r.spreads.end(),
                                  [&](const SpreadCell& c) { return c.summary == t.summary; });
     if (it == r.spreads.end()) continue;
-    std::vector<std::string> cells = {t.row->label, d.envs[t.env], fmt_int(it->paper_sd_bound)};
+    std::vector<std::string> cells = row_head_texts(*t.row, keys);
+    cells.insert(cells.end(), {d.envs[t.env], fmt_int(it->paper_sd_bound)});
     for (const auto& est : it->ours) {
       cells.push_back(est ? spread_estimate_text(*est, below_level(*est)) : "-");
     }

@@ -407,10 +407,11 @@ std::string score_definition_line(stats::Score score) {
   return "";
 }
 
-std::vector<std::string> score_definitions_columns_text(const std::string& row_header,
+std::vector<std::string> score_definitions_columns_text(const std::vector<std::string>& head,
                                                         const std::vector<stats::Score>& scores,
                                                         bool paper) {
-  std::vector<std::string> columns = {row_header, "Task"};
+  std::vector<std::string> columns = head;
+  columns.emplace_back("Task");
   for (const stats::Score score : scores) columns.emplace_back(stats::score_name(score));
   if (paper) columns.emplace_back("paper");
   return columns;
@@ -594,10 +595,11 @@ std::string score_spread_intro_text(const std::string& paper_agents, double pape
       stats::score_name(score));
 }
 
-std::vector<std::string> score_spread_columns_text(const std::string& row_header,
+std::vector<std::string> score_spread_columns_text(const std::vector<std::string>& head,
                                                    const std::vector<stats::Score>& scores,
                                                    stats::Score score) {
-  std::vector<std::string> columns = {row_header, "Task", "paper's sd, at least"};
+  std::vector<std::string> columns = head;
+  columns.insert(columns.end(), {"Task", "paper's sd, at least"});
   for (const stats::Score s : scores) columns.push_back(std::string(stats::score_name(s)) + " sd");
   columns.push_back(fmt::format("paper's agents at our {} sd", stats::score_name(score)));
   return columns;

@@ -194,9 +194,9 @@ std::string score_definitions_intro_text(double confidence, bool paper);
 // One score's definition: "final5: mean of the last 5 iterations' mean episode return".
 std::string score_definition_line(stats::Score score);
 
-// The score-definitions table's columns: `row_header`, "Task", one per score, "paper" if
-// `paper`.
-std::vector<std::string> score_definitions_columns_text(const std::string& row_header,
+// The score-definitions table's columns: `head` (the row's columns, report/row_head.h), "Task",
+// one per score, "paper" if `paper`.
+std::vector<std::string> score_definitions_columns_text(const std::vector<std::string>& head,
                                                         const std::vector<stats::Score>& scores,
                                                         bool paper);
 
@@ -277,8 +277,9 @@ std::string spread_verdict_text(Verdict verdict);
 std::string score_spread_intro_text(const std::string& paper_agents, double paper_confidence,
                                     int agents, double confidence, stats::Score score);
 
-// The spread table's columns.
-std::vector<std::string> score_spread_columns_text(const std::string& row_header,
+// The spread table's columns: `head` (the row's columns, report/row_head.h), "Task", the paper's
+// sd bound, one per score, the paper's agents at our sd.
+std::vector<std::string> score_spread_columns_text(const std::vector<std::string>& head,
                                                    const std::vector<stats::Score>& scores,
                                                    stats::Score score);
 
