@@ -182,7 +182,7 @@ std::string grid_contrast_intro_text(const std::string& baseline, double confide
 
 std::vector<std::string> grid_contrast_columns_text(const std::string& baseline) {
   return {"Step",      "Task",     fmt::format("agents ({} / other)", baseline),
-          "mean diff", "Welch p",  "sd ratio",
+          "mean diff", "mean p",   "sd ratio",
           "sd p",      "p90 diff", "p90 p",
           "detectable"};
 }
