@@ -4,7 +4,9 @@
 # reference/results/tables/report/table2/report.md and .../table3/report.md (the paper's budget,
 # ours with n per cell beside the paper's, and the closing line of each differing cell's causes) and
 # of reference/results/quick/report/quick/report.md, with Table 2's Figure 2 claim counts and the
-# verdicts of its registered hypotheses.
+# verdicts of its registered hypotheses; the attribution study's leading effects; the claims of
+# Figure 1 (the ablation report) and the registered tests of the push study, as their reports
+# print them.
 # Nothing in the block is typed by hand. scripts/regenerate-reports.sh calls this after it has
 # regenerated the reports; tests/harness/readme_results_test.cpp runs it with --check.
 #
@@ -103,6 +105,16 @@ hypotheses_line() {
        }' "$1"
 }
 
+# The bullets ("- " lines) of the report's section whose heading starts with $2, as they are;
+# those under a "Registered family: <label> (" paragraph begin with "<label>: ".
+section_bullets() {
+  awk -v h="## $2" '
+    index($0, h) == 1 {on = 1; next}
+    on && /^## / {exit}
+    on && /^Registered family: / {family = substr($0, 20); sub(/ \(.*/, "", family); next}
+    on && /^- / {print (family == "" ? $0 : "- " family ": " substr($0, 3))}' "$1"
+}
+
 # Per task of the attribution report: PPO's clip's main effect, the optimizations whose main
 # effect with the clip on is distinguishable from zero, and the distinguishable interactions of
 # two optimizations read with the clip on (each lead line with its list's items, the items cut to
@@ -172,6 +184,22 @@ block() {
     echo "**Attribution of PPO's clip and its nine optimizations** (beyond the paper; 2^(10-3) design, 1 agent per point, paper budget), from [\`$attr\`]($attr):"
     echo
     attribution_lines "$attr"
+  fi
+  local abl=reference/results/ablation/report/ablation/report.md
+  if [ -f "$abl" ]; then
+    any=1
+    echo
+    echo "**Figure 1 (PPO's four optimizations against the learning rate): the registered claims**, from [\`$abl\`]($abl):"
+    echo
+    section_bullets "$abl" "Figure 1's registered claims"
+  fi
+  local push=reference/results/tables/report/push-terminal/report.md
+  if [ -f "$push" ]; then
+    any=1
+    echo
+    echo "**Each cell without the terminal-observation push (our default pushes, as the released code does): the registered tests**, from [\`$push\`]($push):"
+    echo
+    section_bullets "$push" "push_terminal_observation = false against true"
   fi
   [ "$any" = 1 ] || { echo; echo "No shipped results yet."; }
   echo
