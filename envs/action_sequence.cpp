@@ -4,10 +4,11 @@
 #include <cfloat>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
+#include <filesystem>
 #include <sstream>
 
 #include "common/error.h"
+#include "common/input_file.h"
 
 namespace codelevel {
 namespace {
@@ -49,9 +50,11 @@ ActionSequence ActionSequence::parse(const std::string& spec,
     return seq;
   }
   seq.kind_ = Kind::kTable;
-  std::ifstream in(spec);
-  if (!in)
+  // A regular file of at most kMaxInputFileBytes: a named pipe or /dev/zero is refused by name.
+  if (!std::filesystem::exists(spec)) {
     throw InputError("cannot read actions file '" + spec + "' (expected zero, sin or a CSV)");
+  }
+  std::istringstream in(read_input_file(spec, "actions file"));
   const std::size_t width = action_high.size();
   std::string line;
   int lineno = 0;

@@ -1,7 +1,9 @@
 // Reset noise determinism, time-limit truncation and bad-input errors of the task interface.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 
 #include "common/error.h"
@@ -100,6 +102,30 @@ TEST(ActionSequenceCsv, MalformedFilesNameLine) {
   auto seq = ActionSequence::parse(path, {1, 1, 1});
   EXPECT_EQ((*seq.at(0))[0], 0.5);
   EXPECT_FALSE(seq.at(1).has_value());
+}
+
+TEST(ActionSequenceCsv, DevicesAndPipesAreRefusedByName) {
+  // /dev/zero has no line end: read line by line it would grow without bound.
+  try {
+    ActionSequence::parse("/dev/zero", {1});
+    FAIL() << "/dev/zero was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("actions file '/dev/zero'"), std::string::npos)
+        << e.what();
+  }
+  // A named pipe nobody writes: refused at once, not a hang.
+  const std::string fifo = ::testing::TempDir() + "/actions.fifo";
+  std::remove(fifo.c_str());
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_THROW(ActionSequence::parse(fifo, {1}), InputError);
+  std::remove(fifo.c_str());
+  try {
+    ActionSequence::parse(::testing::TempDir() + "/no-such-actions.csv", {1});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected zero, sin or a CSV"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace
