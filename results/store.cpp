@@ -6,10 +6,10 @@
 #include <cstring>
 #include <ctime>
 #include <filesystem>
-#include <fstream>
 
 #include "common/data_path.h"
 #include "common/error.h"
+#include "common/input_file.h"
 #include "common/numerics_version.h"
 #include "results/read_only_open.h"
 #include "results/store_connection.h"
@@ -56,11 +56,13 @@ std::string readable_format(const std::string& path) {
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError("store '" + path + "' is a directory, not a codelevel store");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("store '" + path + "' is not readable: " + std::strerror(errno));
+  // Opened without blocking and checked to be a regular file: a named pipe is refused, not read.
+  const int fd = open_input_fd(path, "store '" + path + "': ", false);
   char header[16] = {0};
-  in.read(header, sizeof(header));
-  if (in.gcount() != sizeof(header) || std::memcmp(header, "SQLite format 3", 16) != 0) {
+  const ssize_t got = ::read(fd, header, sizeof(header));
+  ::close(fd);
+  if (got != static_cast<ssize_t>(sizeof(header)) ||
+      std::memcmp(header, "SQLite format 3", 16) != 0) {
     throw InputError("store '" + path + "' is not a codelevel store (not an SQLite database)");
   }
   std::string format;

@@ -1,7 +1,10 @@
 // The store: embedded schema equals results/schema.sql, WAL mode, validation of foreign files
-// (left byte-for-byte intact), and safe concurrent writes from several threads.
+// (left byte-for-byte intact; a named pipe refused, not read), and safe concurrent writes from
+// several threads.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
+#include <functional>
 #include <optional>
 #include <thread>
 
@@ -70,6 +73,21 @@ TEST(Store, ForeignFilesAreRejectedAndLeftIntact) {
   }
   EXPECT_THROW(Store::open_existing(dir / "missing.db", false), InputError);
   EXPECT_THROW(Store::open_existing(dir.path(), false), InputError);
+  // A named pipe nobody writes is refused at once by name (it hung `status` and `sweep`).
+  const std::string fifo = (dir / "pipe.db");
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  for (const auto& open : {std::function<void()>([&] { Store::validate_file(fifo); }),
+                           std::function<void()>([&] { Store::open_existing(fifo, false); }),
+                           std::function<void()>([&] { Store::open_or_create(fifo); })}) {
+    try {
+      open();
+      ADD_FAILURE() << "a named pipe was opened as a store";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("store '" + fifo + "': not a regular file"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(Store, LockIsExclusive) {
