@@ -177,30 +177,21 @@ block() {
       echo "$why"
     fi
   done
-  local attr=reference/results/attribution/report/attribution/report.md
-  if [ -f "$attr" ]; then
+  # Each further report, if shipped: its file, its title, and the command printing its lines.
+  local entry rep title lines heading
+  for entry in \
+    "attribution/report/attribution|**Attribution of PPO's clip and its nine optimizations** (beyond the paper; 2^(10-3) design, 1 agent per point, paper budget)|attribution_lines" \
+    "ablation/report/ablation|**Figure 1 (PPO's four optimizations against the learning rate): the registered claims**|section_bullets|Figure 1's registered claims" \
+    "tables/report/push-terminal|**Each cell without the terminal-observation push (our default pushes, as the released code does): the registered tests**|section_bullets|push_terminal_observation = false against true"; do
+    IFS='|' read -r rep title lines heading <<<"$entry"
+    rep="reference/results/$rep/report.md"
+    [ -f "$rep" ] || continue
     any=1
     echo
-    echo "**Attribution of PPO's clip and its nine optimizations** (beyond the paper; 2^(10-3) design, 1 agent per point, paper budget), from [\`$attr\`]($attr):"
+    echo "$title, from [\`$rep\`]($rep):"
     echo
-    attribution_lines "$attr"
-  fi
-  local abl=reference/results/ablation/report/ablation/report.md
-  if [ -f "$abl" ]; then
-    any=1
-    echo
-    echo "**Figure 1 (PPO's four optimizations against the learning rate): the registered claims**, from [\`$abl\`]($abl):"
-    echo
-    section_bullets "$abl" "Figure 1's registered claims"
-  fi
-  local push=reference/results/tables/report/push-terminal/report.md
-  if [ -f "$push" ]; then
-    any=1
-    echo
-    echo "**Each cell without the terminal-observation push (our default pushes, as the released code does): the registered tests**, from [\`$push\`]($push):"
-    echo
-    section_bullets "$push" "push_terminal_observation = false against true"
-  fi
+    if [ -n "$heading" ]; then "$lines" "$rep" "$heading"; else "$lines" "$rep"; fi
+  done
   [ "$any" = 1 ] || { echo; echo "No shipped results yet."; }
   echo
   echo "$end"
