@@ -36,11 +36,11 @@ inline constexpr double kAblationFactorialConfidence = 0.95;
 // bench/interval_coverage/ablation_coverage on the shipped Walker2d-v2 cells at
 // kAblationFactorialCoverageAgents agents: 276 rows (every main effect, simple effect and
 // interaction at the shipped means, and the contrasts each toggle's null makes 0; 2, 3 and 5
-// agents per cell; both residual pools; 1000 data sets a row, binomial se 0.007). 12 rows lie
-// below 0.95, the lowest 0.937 (BENCHMARKS, command D, 2026-12-25).
-inline constexpr double kAblationFactorialCoverageLow = 0.937;
+// agents per cell; both residual pools; 1000 data sets a row, binomial se 0.007). 7 rows lie
+// below 0.95, the lowest 0.940 (BENCHMARKS, command D, 2026-12-25, on the 320 shipped agents).
+inline constexpr double kAblationFactorialCoverageLow = 0.940;
 inline constexpr double kAblationFactorialCoverageHigh = 1.000;
-inline constexpr int kAblationFactorialCoverageAgents = 246;  // agents in the simulated cells
+inline constexpr int kAblationFactorialCoverageAgents = 320;  // agents in the simulated cells
 
 // A contrast of combination means with its fixed-effects t interval.
 struct FactorialEstimate {
