@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -256,6 +257,7 @@ std::string contrast_test_other_label_text(const std::string& label, const std::
 std::string contrast_test_verdict_text(const std::string& algo, const std::string& env,
                                        const RegisteredContrast& r,
                                        const std::string& other_label) {
+  if (!r.tested) throw std::logic_error("contrast_test_verdict_text: an untested cell");
   std::string out =
       fmt::format("{} / {}, replicates {}-{} against the baseline's 0-{}.", algo_display_name(algo),
                   env, r.other_from, r.other_from + r.other_agents - 1, r.baseline_agents - 1);
