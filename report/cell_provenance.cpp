@@ -7,13 +7,18 @@ namespace codelevel::report {
 CellProvenance cell_provenance(const CellResults& cell) {
   CellProvenance p;
   std::set<std::string> hashes, versions;
-  double seconds = 0.0;
+  double seconds = 0.0, cpu = 0.0;  // [s]
   for (const AgentRun& a : cell.finished) {
     if (hashes.insert(a.config_hash).second) p.configurations.push_back(&a);
     versions.insert(a.numerics_version);
     p.seeds.push_back(a.seed);
     seconds += a.seconds;
+    if (a.cpu_seconds) {
+      cpu += *a.cpu_seconds;
+      ++p.cpu_agents;
+    }
   }
+  if (p.cpu_agents > 0) p.mean_cpu_seconds = cpu / static_cast<double>(p.cpu_agents);
   p.config_hashes.assign(hashes.begin(), hashes.end());
   p.numerics_versions.assign(versions.begin(), versions.end());
   if (!cell.finished.empty()) p.mean_seconds = seconds / cell.finished.size();

@@ -1,9 +1,10 @@
 // What produced each cell's finished agents, computed once by build_report for the report's
 // provenance table (HTML), its "Store:" label and its notes on mixed cells: the distinct config
-// hashes and numerics versions, the agents' seeds, their mean wall time, and the first agent of
-// each configuration (whose resolved TOML the report shows).
+// hashes and numerics versions, the agents' seeds, their mean wall and CPU time, and the first
+// agent of each configuration (whose resolved TOML the report shows).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -19,6 +20,9 @@ struct CellProvenance {
   std::vector<std::string> numerics_versions;   // distinct numerics versions, sorted
   std::vector<std::int64_t> seeds;              // per finished agent, by replicate
   std::optional<double> mean_seconds;           // mean training wall time [s]; absent: no agent
+  std::optional<double> mean_cpu_seconds;       // mean training thread CPU time [s] over the agents
+                                                // with one; absent: none measured
+  std::size_t cpu_agents = 0;                   // finished agents with a recorded CPU time
   std::vector<const AgentRun*> configurations;  // the first agent of each distinct config hash,
                                                 // in agent order (owned by the StudyResults)
 };

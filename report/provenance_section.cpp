@@ -40,7 +40,8 @@ std::vector<doc::Block> provenance_section(const StudyReport& r) {
                       {seeds.empty() ? "-" : seeds},
                       {joined(p.config_hashes)},
                       {joined(p.numerics_versions)},
-                      {p.mean_seconds ? fmt::format("{:.1f}", *p.mean_seconds) : "-"}});
+                      {p.mean_seconds ? fmt::format("{:.1f}", *p.mean_seconds) : "-"},
+                      {mean_cpu_time_text(p.mean_cpu_seconds, p.cpu_agents, c.finished.size())}});
   }
   doc::Section s{.title = section_heading_text(SectionHeading::provenance), .id = "provenance"};
   s.blocks.push_back(std::move(t));

@@ -1,6 +1,6 @@
 // The "Configuration and numerics version of every cell" section: per cell its finished, failed
-// and pending agents, seeds, configuration hashes, numerics versions and mean wall time, and
-// each distinct configuration in full (collapsed).
+// and pending agents, seeds, configuration hashes, numerics versions, mean wall and CPU time,
+// and each distinct configuration in full (collapsed).
 #pragma once
 
 #include <cstddef>

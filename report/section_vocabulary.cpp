@@ -75,8 +75,22 @@ std::string foreign_rank_counts_text(int below, int equal, int above, int agents
 }
 
 std::vector<std::string> provenance_columns() {
-  return {"cell",  "finished",    "failed",           "pending/running",
-          "seeds", "config hash", "numerics version", "mean wall time [s]"};
+  return {"cell",
+          "finished",
+          "failed",
+          "pending/running",
+          "seeds",
+          "config hash",
+          "numerics version",
+          "mean wall time [s]",
+          "mean CPU time [s]"};
+}
+
+std::string mean_cpu_time_text(std::optional<double> mean_cpu_seconds, std::size_t measured,
+                               std::size_t agents) {
+  if (!mean_cpu_seconds) return "-";
+  return fmt::format("{:.1f}", *mean_cpu_seconds) +
+         (measured < agents ? fmt::format(" ({} of {} agents)", measured, agents) : "");
 }
 
 std::string seeds_summary_text(std::size_t count, std::int64_t first, std::int64_t last) {

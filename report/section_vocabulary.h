@@ -60,6 +60,11 @@ std::string foreign_rank_counts_text(int below, int equal, int above, int agents
 // The provenance table's columns.
 std::vector<std::string> provenance_columns();
 
+// A cell's mean training CPU time [s] over its `measured` agents with one, "(k of n agents)"
+// when fewer than its `agents` finished ones were measured; "-" for none.
+std::string mean_cpu_time_text(std::optional<double> mean_cpu_seconds, std::size_t measured,
+                               std::size_t agents);
+
 // A cell's seeds when too many to list: "12 seeds: 0 ... 11 (all in the store's runs)".
 std::string seeds_summary_text(std::size_t count, std::int64_t first, std::int64_t last);
 

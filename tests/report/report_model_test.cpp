@@ -12,6 +12,7 @@
 
 #include "fixtures.h"
 #include "report/cell_provenance.h"
+#include "report/section_vocabulary.h"
 #include "report/study_report.h"
 #include "report/table_render.h"
 #include "results/study_results.h"
@@ -57,6 +58,21 @@ TEST(ReportModel, CellProvenanceOfAHandMadeCell) {
   CellProvenance other;
   other.numerics_versions = {"v0", "v2"};
   EXPECT_EQ(numerics_versions({p, empty, other}), (std::vector<std::string>{"v0", "v1", "v2"}));
+}
+
+TEST(ReportModel, CellProvenanceCpuTimeOverTheAgentsThatRecordedIt) {
+  CellResults cell;
+  cell.finished = {agent(0, "h", "v", 10.0), agent(1, "h", "v", 20.0), agent(2, "h", "v", 30.0)};
+  EXPECT_FALSE(cell_provenance(cell).mean_cpu_seconds);  // trained before CPU time was recorded
+  EXPECT_EQ(mean_cpu_time_text(std::nullopt, 0, 3), "-");
+  cell.finished[1].cpu_seconds = 8.0;
+  cell.finished[2].cpu_seconds = 13.0;
+  const CellProvenance p = cell_provenance(cell);
+  ASSERT_TRUE(p.mean_cpu_seconds);
+  EXPECT_DOUBLE_EQ(*p.mean_cpu_seconds, 10.5);  // (8 + 13) / 2, agent 0 has none
+  EXPECT_EQ(p.cpu_agents, 2u);
+  EXPECT_EQ(mean_cpu_time_text(p.mean_cpu_seconds, p.cpu_agents, 3), "10.5 (2 of 3 agents)");
+  EXPECT_EQ(mean_cpu_time_text(12.34, 3, 3), "12.3");
 }
 
 // The synthetic study (cells in the order ppo/Walker2d-v2, ppo/Hopper-v2, ppo-m/Walker2d-v2,

@@ -203,16 +203,16 @@ Tasks weigh equally, whatever their agent counts. IQM: of all agents, each task'
 
 ## Configuration and numerics version of every cell
 
-| cell | finished | failed | pending/running | seeds | config hash | numerics version | mean wall time [s] |
-|---|---|---|---|---|---|---|---|
-| ppo/Walker2d-v2 | 4 | 0 | 0 | 1000 1001 1002 1003 | cfg-ppo | test0001+float32 | 12.5 |
-| ppo/Hopper-v2 | 4 | 0 | 0 | 1000 1001 1002 1003 | cfg-ppo | test0001+float32 | 12.5 |
-| ppo-m/Walker2d-v2 | 4 | 0 | 0 | 1000 1001 1002 1003 | cfg-ppo-m | test0001+float32 | 12.5 |
-| ppo-m/Hopper-v2 | 0 | 0 | 0 | - | - | - | - |
-| trpo/Walker2d-v2 | 4 | 0 | 0 | 1000 1001 1002 1003 | cfg-trpo | test0001+float32 | 12.5 |
-| trpo/Hopper-v2 | 4 | 0 | 0 | 1000 1001 1002 1003 | cfg-trpo | test0001+float32 | 12.5 |
-| trpo-plus/Walker2d-v2 | 4 | 0 | 0 | 1000 1001 1002 1003 | cfg-trpo-plus | test0001+float32 | 12.5 |
-| trpo-plus/Hopper-v2 | 4 | 0 | 0 | 1000 1001 1002 1003 | cfg-trpo-plus | test0001+float32 | 12.5 |
+| cell | finished | failed | pending/running | seeds | config hash | numerics version | mean wall time [s] | mean CPU time [s] |
+|---|---|---|---|---|---|---|---|---|
+| ppo/Walker2d-v2 | 4 | 0 | 0 | 1000 1001 1002 1003 | cfg-ppo | test0001+float32 | 12.5 | - |
+| ppo/Hopper-v2 | 4 | 0 | 0 | 1000 1001 1002 1003 | cfg-ppo | test0001+float32 | 12.5 | - |
+| ppo-m/Walker2d-v2 | 4 | 0 | 0 | 1000 1001 1002 1003 | cfg-ppo-m | test0001+float32 | 12.5 | - |
+| ppo-m/Hopper-v2 | 0 | 0 | 0 | - | - | - | - | - |
+| trpo/Walker2d-v2 | 4 | 0 | 0 | 1000 1001 1002 1003 | cfg-trpo | test0001+float32 | 12.5 | - |
+| trpo/Hopper-v2 | 4 | 0 | 0 | 1000 1001 1002 1003 | cfg-trpo | test0001+float32 | 12.5 | - |
+| trpo-plus/Walker2d-v2 | 4 | 0 | 0 | 1000 1001 1002 1003 | cfg-trpo-plus | test0001+float32 | 12.5 | - |
+| trpo-plus/Hopper-v2 | 4 | 0 | 0 | 1000 1001 1002 1003 | cfg-trpo-plus | test0001+float32 | 12.5 | - |
 
 )MD" +
     config_details("ppo/Walker2d-v2", "cfg-ppo", kPpoToml) + "\n" +
