@@ -1,10 +1,9 @@
 #include "apps/run_files.h"
 
+#include <charconv>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <sstream>
 #include <type_traits>
 #include <variant>
@@ -13,10 +12,15 @@
 #include "common/atomic_file.h"
 #include "common/data_path.h"
 #include "common/error.h"
+#include "common/input_file.h"
 #include "harness/checkpoint_seal.h"
 
 namespace codelevel::cli {
 namespace {
+
+// The largest file of a run directory --resume reads (bytes): a Humanoid-v2 run at the full
+// budget writes about 1 MiB of metrics and a checkpoint of a few MiB.
+constexpr std::size_t kMaxResumedFileBytes = std::size_t{256} << 20;
 
 std::string num(double v) {
   char buf[32];
@@ -43,16 +47,24 @@ std::string toml_basic_string(const std::string& text) {
   return out + "\"";
 }
 
+// A file of the run directory `train --resume` continues: the directory may be a stranger's, so
+// each file is read as user input is, a regular file of at most kMaxResumedFileBytes.
+std::string read_resumed_file(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw InputError("--resume: '" + path + "' does not exist");
+  }
+  return read_input_file(path, "--resume:", kMaxResumedFileBytes);
+}
+
 }  // namespace
 
 RunFiles::RunFiles(const std::string& dir, const TrainConfig& config, std::uint64_t seed,
                    bool resume)
     : dir_(dir), hash_(config_hash(config)), seed_(seed) {
   if (resume) {
-    std::ifstream cfg(dir + "/config.toml");
-    if (!cfg) throw InputError("--resume: '" + dir + "/config.toml' does not exist");
-    std::string first;
-    std::getline(cfg, first);
+    const std::string text = read_resumed_file(dir + "/config.toml");
+    const std::string first = text.substr(0, text.find('\n'));
     const std::string expected = "# seed = " + std::to_string(seed) + ", config hash " + hash_;
     if (first.rfind(expected, 0) != 0) {
       throw InputError("--resume: '" + dir + "' holds a run of another configuration or seed (" +
@@ -72,8 +84,7 @@ RunFiles::RunFiles(const std::string& dir, const TrainConfig& config, std::uint6
 
 std::vector<double> RunFiles::resume_metrics(int iterations) {
   const std::string path = dir_ + "/metrics.csv";
-  std::ifstream in(path);
-  if (!in) throw InputError("--resume: '" + path + "' does not exist");
+  std::istringstream in(read_resumed_file(path));
   std::string header, line;
   std::getline(in, header);
   std::vector<std::string> rows;
@@ -92,14 +103,21 @@ std::vector<double> RunFiles::resume_metrics(int iterations) {
     if (end == std::string::npos) {
       throw InputError("--resume: '" + path + "' has a malformed row");
     }
-    returns.push_back(std::strtod(line.substr(start, end - start).c_str(), nullptr));
+    double value = 0;
+    const char* first = line.data() + start;
+    const char* last = line.data() + end;
+    const auto [ptr, ec] = std::from_chars(first, last, value);
+    if (ec != std::errc() || ptr != last) {
+      throw InputError("--resume: '" + path + "' row " + std::to_string(rows.size() + 1) +
+                       ": mean_return '" + std::string(first, last) + "' is not a number");
+    }
+    returns.push_back(value);
     rows.push_back(line);
   }
   if (static_cast<int>(rows.size()) < iterations) {
     throw InputError("--resume: '" + path + "' has " + std::to_string(rows.size()) +
                      " rows, the checkpoint is at iteration " + std::to_string(iterations));
   }
-  in.close();
   std::string kept = header + '\n';
   for (const auto& r : rows) kept += r + '\n';
   write_file_atomically(path, kept);
@@ -113,11 +131,7 @@ void RunFiles::write_checkpoint(const std::string& bytes) {
 
 std::string RunFiles::read_checkpoint() const {
   const std::string path = dir_ + "/checkpoint.bin";
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError("--resume: '" + path + "' does not exist");
-  return harness::unseal_checkpoint(
-      std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()),
-      "--resume: '" + path + "'");
+  return harness::unseal_checkpoint(read_resumed_file(path), "--resume: '" + path + "'");
 }
 
 void RunFiles::append_iteration(const IterationMetrics& m) {

@@ -3,6 +3,7 @@
 #include <map>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "report/section_vocabulary.h"
 #include "report/vocabulary.h"
@@ -42,10 +43,29 @@ std::vector<doc::Block> cell_status_sections(const StudyReport& r) {
     const auto& [never, all] = task_cells.at({s.cell->key.algo, s.cell->key.env});
     return all > 1 && never == all;
   };
+  // Cells never run outside such a task, grouped by env and grid point: the algorithms of a
+  // group share one line (the push study's untrained level reads "Hopper-v2/push=false, no runs
+  // in the store: ppo, ppo-m, ..." instead of a line per algorithm).
+  std::map<std::string, std::vector<std::string>> never_algos;  // env and grid -> algorithms
+  const auto env_point = [](const results::Cell& c) {
+    results::Cell point = c;
+    point.algo.clear();
+    return cell_string(point).substr(1);
+  };
+  for (const CellSummary& s : r.summaries) {
+    if (never_run(s) && !untrained_task(s))
+      never_algos[env_point(s.cell->key)].push_back(s.cell->key.algo);
+  }
   std::map<std::pair<std::string, std::string>, bool> task_listed;
+  std::map<std::string, bool> point_listed;
   for (const CellSummary& s : r.summaries) {
     const std::string cell = cell_string(s.cell->key);
-    if (untrained_task(s)) {
+    const std::string point = env_point(s.cell->key);
+    if (never_run(s) && !untrained_task(s) && never_algos.at(point).size() > 1) {
+      bool& listed = point_listed[point];
+      if (!listed) missing.items.push_back({never_run_cells_text(point, never_algos.at(point))});
+      listed = true;
+    } else if (untrained_task(s)) {
       bool& listed = task_listed[{s.cell->key.algo, s.cell->key.env}];
       if (!listed) {
         missing.items.push_back(

@@ -122,6 +122,12 @@ std::string untrained_task_text(const std::string& algo, const std::string& env,
   return fmt::format("{}/{}: all {} cells, no runs in the store", algo, env, cells);
 }
 
+std::string never_run_cells_text(const std::string& point, const std::vector<std::string>& algos) {
+  std::string s = point + ", no runs in the store: ";
+  for (std::size_t i = 0; i < algos.size(); ++i) s += (i == 0 ? "" : ", ") + algos[i];
+  return s;
+}
+
 std::string excluded_cell_text(const std::string& cell, const std::string& reason) {
   return cell + ": excluded: " + reason;
 }

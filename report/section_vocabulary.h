@@ -90,6 +90,10 @@ std::string no_defined_score_text();
 // store".
 std::string untrained_task_text(const std::string& algo, const std::string& env, int cells);
 
+// Cells of several algorithms at one env and grid point (`point`, "Hopper-v2/key=value"), none
+// with runs: "Hopper-v2/key=value, no runs in the store: ppo, ppo-m".
+std::string never_run_cells_text(const std::string& point, const std::vector<std::string>& algos);
+
 // An excluded cell's line: "<cell>: excluded: <reason>".
 std::string excluded_cell_text(const std::string& cell, const std::string& reason);
 

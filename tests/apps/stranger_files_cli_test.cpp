@@ -6,10 +6,12 @@
 // merge); a store with a trigger, a view, one of our tables in another form (virtual, WITHOUT
 // ROWID) or a column of its own is no codelevel store, read or written; a CSV header that names a
 // column twice, or one field by two names, is refused, not guessed; a study name starting with '.'
-// is refused by convert, not only by import; and a sealed but malformed checkpoint names its file.
+// is refused by convert, not only by import; a sealed but malformed checkpoint names its file; and
+// a run directory `train --resume` continues is read as input (bounded regular files, numbers).
 // Each refusal is one line (exit 2) naming the input, and the target store is left as it was, byte
 // for byte.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <string>
@@ -287,6 +289,41 @@ TEST_F(StrangerFiles, ASealedButMalformedCheckpointNamesItsFile) {
   write_file(dir_ / "run/checkpoint.bin", seal_checkpoint(payload));
   expect_input_error(codelevel(train + " --resume"),
                      "--resume: '" + dir_ / "run" + "/checkpoint.bin': checkpoint: truncated data");
+}
+
+TEST_F(StrangerFiles, AResumedRunDirectoryIsReadAsInput) {
+  const std::string train =
+      "train --algo ppo --env Hopper-v2 --steps 1024 --set "
+      "steps_per_iteration=512 --checkpoint-every 1 -q --out " +
+      dir_ / "run";
+  ASSERT_EQ(codelevel(train).status, 0);
+  const std::string metrics = read_file(dir_ / "run/metrics.csv");
+  // A mean return that is no number was read as 0 before.
+  const std::size_t row = metrics.find('\n') + 1;
+  std::string forged = metrics;
+  const std::vector<std::string> header = [&] {
+    std::vector<std::string> out;
+    std::string h = metrics.substr(0, row - 1) + ",";
+    for (std::size_t p = 0, q; (q = h.find(',', p)) != std::string::npos; p = q + 1) {
+      out.push_back(h.substr(p, q - p));
+    }
+    return out;
+  }();
+  std::size_t column = 0;
+  while (header.at(column) != "mean_return") ++column;
+  std::size_t at = row;
+  for (std::size_t k = 0; k < column; ++k) at = forged.find(',', at) + 1;
+  forged.replace(at, forged.find(',', at) - at, "x1");
+  write_file(dir_ / "run/metrics.csv", forged);
+  expect_input_error(
+      codelevel(train + " --resume"),
+      "--resume: '" + dir_ / "run" + "/metrics.csv' row 1: mean_return 'x1' is not a number");
+  EXPECT_EQ(read_file(dir_ / "run/metrics.csv"), forged);
+  // A named pipe in place of a file is refused, not waited on.
+  fs::remove(dir_ / "run/metrics.csv");
+  ASSERT_EQ(::mkfifo((dir_ / "run/metrics.csv").c_str(), 0600), 0);
+  expect_input_error(codelevel(train + " --resume"),
+                     "--resume: '" + dir_ / "run" + "/metrics.csv': not a regular file");
 }
 
 }  // namespace

@@ -278,5 +278,44 @@ values = [1e-4, 3e-4]
   EXPECT_EQ(list.items[1].text.plain(), "ppo/Hopper-v2: all 2 cells, no runs in the store");
 }
 
+// Untrained cells of several algorithms at one env and grid point share a line; a point with one
+// untrained algorithm keeps the cell's own line, and trained cells have none.
+TEST(AnalysisInMemory, UntrainedCellsOfOnePointShareAMissingLine) {
+  StudyResults r;
+  r.study = results::parse_study(R"(name = "grid"
+description = "Two algorithms, one level untrained"
+reduced = true
+score = "final5"
+agents = 2
+steps = 20480
+envs = ["Walker2d-v2", "Hopper-v2"]
+algos = ["ppo", "trpo"]
+[[grid]]
+key = "policy_lr"
+values = [1e-4, 3e-4]
+)",
+                                 "grid");
+  r.file_study = r.study;
+  for (const Cell& cell : results::study_cells(r.study)) {
+    CellResults c;
+    c.key = cell;
+    const bool low = cell.grid.front().second == "0.0001";
+    const bool trained = low || (cell.env == "Hopper-v2" && cell.algo == "ppo");
+    if (trained) {
+      for (int i = 0; i < 2; ++i) c.finished.push_back(agent(cell, i, 1000.0 + i, "a"));
+    }
+    r.cells.push_back(std::move(c));
+  }
+  const StudyReport report = build_report(r, options());
+  const std::vector<doc::Block> blocks = cell_status_sections(report);
+  ASSERT_FALSE(blocks.empty());
+  const auto& missing = std::get<doc::Section>(blocks.front());
+  const auto& list = std::get<doc::List>(missing.blocks.front());
+  ASSERT_EQ(list.items.size(), 2u);
+  EXPECT_EQ(list.items[0].text.plain(),
+            "Walker2d-v2/policy_lr=0.0003, no runs in the store: ppo, trpo");
+  EXPECT_EQ(list.items[1].text.plain(), "trpo/Hopper-v2/policy_lr=0.0003: no runs in the store");
+}
+
 }  // namespace
 }  // namespace codelevel::report
