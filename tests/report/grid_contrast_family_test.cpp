@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "contrast_arm.h"
 #include "declaration_text.h"
 #include "report/contrast_family.h"
 #include "report/grid_contrast.h"
@@ -27,12 +28,7 @@ constexpr double kT4 = 2.7764451051977987;
 
 // An arm of replicates [0, n) whose score is `score(replicate)`.
 ContrastArm arm(int n, const std::function<double(int)>& score) {
-  ContrastArm a{"cell", {}, {}};
-  for (int r = 0; r < n; ++r) {
-    a.scores.push_back(score(r));
-    a.replicates.push_back(r);
-  }
-  return a;
+  return testing::contrast_arm("cell", n, score);
 }
 
 // Scores x - 1, x + 1 at replicates `from`, `from` + 1 and 1000 at every other replicate of

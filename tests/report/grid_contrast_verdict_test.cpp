@@ -8,6 +8,7 @@
 
 #include "common/error.h"
 #include "common/rng.h"
+#include "contrast_arm.h"
 #include "declaration_text.h"
 #include "report/grid_contrast.h"
 #include "report/grid_contrast_section.h"
@@ -21,15 +22,7 @@ namespace {
 
 const stats::BootstrapParams kParams{200, 0.95, 7, stats::CiMethod::percentile};
 
-// An arm of replicates [0, n) whose score is `score(replicate)`.
-ContrastArm arm(const std::string& cell, int n, const std::function<double(int)>& score) {
-  ContrastArm a{cell, {}, {}};
-  for (int r = 0; r < n; ++r) {
-    a.scores.push_back(score(r));
-    a.replicates.push_back(r);
-  }
-  return a;
-}
+using testing::contrast_arm;
 
 // A declaration of one family: other replicates 0-15, baseline 0 .. n - 1 per task.
 ContrastTestDeclaration declaration(int tests) {
@@ -146,9 +139,10 @@ TEST(GridContrastVerdict, TestsOnlyTheRegisteredReplicates) {
   // Every other agent scores 1000: were it used, the estimates would differ.
   const auto other = [](int r) { return r >= 8 && r < 24 ? r : 1000.0; };
   const auto base = [](int r) { return r < 8 ? r : 1000.0; };
-  std::vector<GridContrast> c = {
-      compare_arms("trpo", "Walker2d-v2", arm("b", 10, base), arm("o", 28, other), kParams),
-      compare_arms("ppo", "Walker2d-v2", arm("b", 10, base), arm("o", 20, other), kParams)};
+  std::vector<GridContrast> c = {compare_arms("trpo", "Walker2d-v2", contrast_arm("b", 10, base),
+                                              contrast_arm("o", 28, other), kParams),
+                                 compare_arms("ppo", "Walker2d-v2", contrast_arm("b", 10, base),
+                                              contrast_arm("o", 20, other), kParams)};
   apply_contrast_test(c, declaration(4), kParams);
   const RegisteredContrast& t = *c[0].registered;
   EXPECT_TRUE(t.tested);
@@ -180,8 +174,8 @@ TEST(GridContrastVerdict, TestsOnlyTheRegisteredReplicates) {
 TEST(GridContrastVerdict, ACellWithoutItsSixteenAgentsEntersWithPOne) {
   // Other arm: replicates 0-9 only (10 of 16); the family of 2 tests is all p = 1.
   std::vector<GridContrast> c = {
-      compare_arms("ppo", "Hopper-v2", arm("b", 8, [](int r) { return r; }),
-                   arm("o", 10, [](int r) { return 3.0 * r; }), kParams)};
+      compare_arms("ppo", "Hopper-v2", contrast_arm("b", 8, [](int r) { return r; }),
+                   contrast_arm("o", 10, [](int r) { return 3.0 * r; }), kParams)};
   apply_contrast_test(c, declaration(2), kParams);
   ASSERT_TRUE(c[0].compared);  // the table compares the 10 agents it has
   const RegisteredContrast& r = *c[0].registered;
@@ -196,9 +190,9 @@ TEST(GridContrastVerdict, ACellWithoutItsSixteenAgentsEntersWithPOne) {
 }
 
 TEST(GridContrastVerdict, TheSectionListsEachCellsVerdictAfterTheTable) {
-  std::vector<GridContrast> c = {
-      compare_arms("ppo", "Hopper-v2", arm("ppo/Hopper-v2/push=true", 8, [](int r) { return r; }),
-                   arm("ppo/Hopper-v2/push=false", 10, [](int r) { return 3.0 * r; }), kParams)};
+  std::vector<GridContrast> c = {compare_arms(
+      "ppo", "Hopper-v2", contrast_arm("ppo/Hopper-v2/push=true", 8, [](int r) { return r; }),
+      contrast_arm("ppo/Hopper-v2/push=false", 10, [](int r) { return 3.0 * r; }), kParams)};
   const std::string before = render_markdown(grid_contrast_section("push", "true", c, 0.95));
   EXPECT_EQ(before.find("Registered verdicts"), std::string::npos);
   apply_contrast_test(c, declaration(2), kParams);
