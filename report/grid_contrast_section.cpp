@@ -37,7 +37,7 @@ std::string grid_contrast_heading(const std::string& key, const std::string& bas
   return grid_contrast_heading_text(key, other_level(key, contrasts), baseline);
 }
 
-std::string grid_contrast_intro(const std::string& baseline, double confidence) {
+std::vector<std::string> grid_contrast_intro(const std::string& baseline, double confidence) {
   return grid_contrast_intro_text(baseline, confidence, kTailIntervalMinAgents,
                                   kTailBaselineMinAgents, kTailCoverageLow, kTailCoverageHigh);
 }
@@ -70,7 +70,11 @@ std::vector<doc::Block> grid_contrast_section(const std::string& key, const std:
   if (contrasts.empty()) return {};
   doc::Section s{.title = grid_contrast_heading(key, baseline, contrasts),
                  .id = "contrast-section"};
-  s.blocks.push_back(doc::Paragraph{grid_contrast_intro(baseline, confidence)});
+  const std::vector<std::string> intro = grid_contrast_intro(baseline, confidence);
+  s.blocks.push_back(doc::Paragraph{intro.front()});
+  doc::List legend{.id = "contrast-legend"};
+  for (std::size_t i = 1; i < intro.size(); ++i) legend.items.push_back({intro[i]});
+  s.blocks.push_back(std::move(legend));
   std::vector<std::vector<std::string>> rows = grid_contrast_rows(contrasts);
   if (!rows.empty()) {
     s.blocks.push_back(

@@ -16,8 +16,9 @@ namespace codelevel::report {
 std::string grid_contrast_heading(const std::string& key, const std::string& baseline,
                                   const std::vector<GridContrast>& contrasts);
 
-// The paragraph above the table (what is compared, the intervals, the power).
-std::string grid_contrast_intro(const std::string& baseline, double confidence);
+// The lines above the table: what is compared, then one per statistic (its interval and test)
+// and the power.
+std::vector<std::string> grid_contrast_intro(const std::string& baseline, double confidence);
 
 // The table's column headers.
 std::vector<std::string> grid_contrast_columns(const std::string& baseline);

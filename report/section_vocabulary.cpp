@@ -181,24 +181,26 @@ std::string grid_contrast_heading_text(const std::string& key,
   return fmt::format("{} = {} against {}", key, other_level.value_or("the other level"), baseline);
 }
 
-std::string grid_contrast_intro_text(const std::string& baseline, double confidence,
-                                     int tail_min_agents, int tail_baseline_min_agents,
-                                     double tail_coverage_low, double tail_coverage_high) {
-  return fmt::format(
-      "Per algorithm and task: the other level minus the baseline ({}). Each statistic has a "
-      "{:g}% interval and a two-sided p. Mean: Welch's t interval, and a permutation test of "
-      "Welch's t; the two are separate methods, so near p = 0.05 the interval can exclude 0 "
-      "while p is above 0.05, or the reverse. Spread: the ratio of "
-      "the sds, with Bonett's log-scale interval and its inverted test (5 agents per arm at "
-      "least). Upper tail: the 90th percentile, with a percentile bootstrap interval (each arm "
-      "resampled on its own) and a permutation test. A tail interval is marked \"below its "
-      "level\" when the other arm has fewer than {} agents or the baseline fewer than {}. "
-      "Simulated from the shipped agents, such "
-      "intervals covered {:.2f}-{:.2f}. Detectable: the smallest mean difference these agents "
-      "detect with 80% power (Welch, alpha 0.05). The p-values are not corrected for the number "
-      "of tests.",
-      baseline, confidence * 100, tail_min_agents, tail_baseline_min_agents, tail_coverage_low,
-      tail_coverage_high);
+std::vector<std::string> grid_contrast_intro_text(const std::string& baseline, double confidence,
+                                                  int tail_min_agents, int tail_baseline_min_agents,
+                                                  double tail_coverage_low,
+                                                  double tail_coverage_high) {
+  return {
+      fmt::format("Per algorithm and task: the other level minus the baseline ({}). Each "
+                  "statistic has a {:g}% interval and a two-sided p, not corrected for the "
+                  "number of tests.",
+                  baseline, confidence * 100),
+      "Mean: Welch's t interval; p from a permutation test of Welch's t. They are two methods: "
+      "near p = 0.05 the interval can exclude 0 while p is above 0.05, or the reverse.",
+      "Spread: the ratio of the sds; Bonett's log-scale interval and its inverted test (at least "
+      "5 agents per arm).",
+      fmt::format("Upper tail: the 90th percentile; a percentile bootstrap interval (each arm "
+                  "resampled on its own) and a permutation test. \"Below its level\": the other "
+                  "arm has fewer than {} agents or the baseline fewer than {}. Simulated from the "
+                  "shipped agents, such intervals covered {:.2f}-{:.2f}.",
+                  tail_min_agents, tail_baseline_min_agents, tail_coverage_low, tail_coverage_high),
+      "Detectable: the smallest mean difference these agents detect with 80% power (Welch, "
+      "alpha 0.05)."};
 }
 
 std::vector<std::string> grid_contrast_columns_text(const std::string& baseline) {

@@ -135,13 +135,14 @@ std::string grid_contrast_heading_text(const std::string& key,
                                        const std::optional<std::string>& other_level,
                                        const std::string& baseline);
 
-// What the contrast table shows and how (`confidence` in (0, 1)); a tail interval from an other
-// arm of fewer than `tail_min_agents` agents, or a baseline of fewer than
-// `tail_baseline_min_agents`, is marked below its level, where it covered
-// `tail_coverage_low`-`tail_coverage_high` in simulation.
-std::string grid_contrast_intro_text(const std::string& baseline, double confidence,
-                                     int tail_min_agents, int tail_baseline_min_agents,
-                                     double tail_coverage_low, double tail_coverage_high);
+// What the contrast table shows and how (`confidence` in (0, 1)): a lead sentence, then one
+// line per statistic (mean, spread, upper tail, detectable). A tail interval from an other arm of
+// fewer than `tail_min_agents` agents, or a baseline of fewer than `tail_baseline_min_agents`, is
+// marked below its level, where it covered `tail_coverage_low`-`tail_coverage_high` in simulation.
+std::vector<std::string> grid_contrast_intro_text(const std::string& baseline, double confidence,
+                                                  int tail_min_agents, int tail_baseline_min_agents,
+                                                  double tail_coverage_low,
+                                                  double tail_coverage_high);
 
 // The contrast table's columns, the agents' column naming `baseline`.
 std::vector<std::string> grid_contrast_columns_text(const std::string& baseline);

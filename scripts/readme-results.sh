@@ -105,14 +105,16 @@ hypotheses_line() {
        }' "$1"
 }
 
-# The bullets ("- " lines) of the report's section whose heading starts with $2, as they are;
+# The bullets ("- " lines) of the report's section whose heading starts with $2 that follow its
+# first paragraph starting "Registered" (the verdicts, not a legend above them), as they are;
 # those under a "Registered family: <label> (" paragraph begin with "<label>: ".
 section_bullets() {
   awk -v h="## $2" '
     index($0, h) == 1 {on = 1; next}
     on && /^## / {exit}
+    on && /^Registered/ {registered = 1}
     on && /^Registered family: / {family = substr($0, 20); sub(/ \(.*/, "", family); next}
-    on && /^- / {print (family == "" ? $0 : "- " family ": " substr($0, 3))}' "$1"
+    on && registered && /^- / {print (family == "" ? $0 : "- " family ": " substr($0, 3))}' "$1"
 }
 
 # Per task of the attribution report: PPO's clip's main effect, the optimizations whose main

@@ -111,6 +111,13 @@ TEST(GridContrast, SectionRowsSayTheNumbersAndWhatIsNotTrained) {
                    {"trpo/Walker2d-v2/push=false", {}}, kParams)};
   const std::string md = render_markdown(grid_contrast_section("push", "true", c, 0.95));
   EXPECT_NE(md.find("## push = false against true"), std::string::npos) << md;
+  // A lead sentence, then one line per statistic above the table.
+  const std::size_t legend = md.find("\n\n- Mean: Welch's t interval; p from a permutation test");
+  EXPECT_NE(legend, std::string::npos) << md;
+  EXPECT_LT(md.find("not corrected for the number of tests."), legend) << md;
+  for (const char* line : {"\n- Spread: ", "\n- Upper tail: ", "\n- Detectable: "}) {
+    EXPECT_LT(md.find(line), md.find("| Step |")) << line;
+  }
   EXPECT_NE(md.find("| PPO-M | Humanoid-v2 | 4 / 5 | +2 ["), std::string::npos) << md;
   // Four baseline agents: no sd ratio; the tail interval from so few agents is marked.
   EXPECT_NE(md.find(" | - | - | +4 ["), std::string::npos) << md;
