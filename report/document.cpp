@@ -100,4 +100,14 @@ Table text_table(std::string id, std::vector<std::string> columns,
   return t;
 }
 
+void append_lead_and_list(std::vector<Block>& blocks, const std::vector<std::string>& lines,
+                          std::string list_id) {
+  if (lines.empty()) return;
+  blocks.push_back(Paragraph{lines.front()});
+  if (lines.size() == 1) return;
+  List list{.id = std::move(list_id)};
+  for (std::size_t i = 1; i < lines.size(); ++i) list.items.push_back({lines[i]});
+  blocks.push_back(std::move(list));
+}
+
 }  // namespace codelevel::report::doc

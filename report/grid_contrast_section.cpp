@@ -70,11 +70,7 @@ std::vector<doc::Block> grid_contrast_section(const std::string& key, const std:
   if (contrasts.empty()) return {};
   doc::Section s{.title = grid_contrast_heading(key, baseline, contrasts),
                  .id = "contrast-section"};
-  const std::vector<std::string> intro = grid_contrast_intro(baseline, confidence);
-  s.blocks.push_back(doc::Paragraph{intro.front()});
-  doc::List legend{.id = "contrast-legend"};
-  for (std::size_t i = 1; i < intro.size(); ++i) legend.items.push_back({intro[i]});
-  s.blocks.push_back(std::move(legend));
+  doc::append_lead_and_list(s.blocks, grid_contrast_intro(baseline, confidence), "contrast-legend");
   std::vector<std::vector<std::string>> rows = grid_contrast_rows(contrasts);
   if (!rows.empty()) {
     s.blocks.push_back(

@@ -22,7 +22,7 @@ bool below_level(const SpreadEstimate& e) {
 
 }  // namespace
 
-std::string score_spread_intro(const StudyReport& r) {
+std::vector<std::string> score_spread_intro(const StudyReport& r) {
   const int agents = r.spreads.empty() ? 0 : r.spreads.front().paper_agents;
   return score_spread_intro_text(r.paper ? r.paper->agents : std::to_string(agents),
                                  r.paper ? r.paper->confidence : 0.95, agents,
@@ -89,7 +89,7 @@ std::vector<doc::Block> score_spread_section(const StudyReport& r) {
   if (r.spreads.empty()) return {};
   doc::Section s{.title = section_heading_text(SectionHeading::score_spread),
                  .id = "score-spread-section"};
-  s.blocks.push_back(doc::Paragraph{score_spread_intro(r)});
+  doc::append_lead_and_list(s.blocks, score_spread_intro(r), "score-spread-legend");
   s.blocks.push_back(
       doc::text_table("score-spread", score_spread_columns(r), score_spread_rows(r)));
   s.blocks.push_back(doc::Paragraph{score_spread_counts(r)});

@@ -10,8 +10,8 @@
 
 namespace codelevel::report {
 
-// The paragraph above the table (the paper's bound, what the columns mean).
-std::string score_spread_intro(const StudyReport& report);
+// The lines above the table: the paper's bound, then what each verdict means.
+std::vector<std::string> score_spread_intro(const StudyReport& report);
 
 // The table's column headers.
 std::vector<std::string> score_spread_columns(const StudyReport& report);

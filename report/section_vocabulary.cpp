@@ -501,31 +501,34 @@ std::string published_counts_text(int inside, std::size_t rows, int above, int b
 
 std::string published_sources_text() { return "Sources:"; }
 
-std::string standing_intro_text(const std::vector<StandingBound>& bounds, stats::Score score,
-                                std::optional<int> paper_agents) {
-  std::ostringstream o;
-  o << "An episode stands if it reaches the time limit while earning less per env step than the "
-       "study's bound. The bound is ";
+std::vector<std::string> standing_intro_text(const std::vector<StandingBound>& bounds,
+                                             stats::Score score, std::optional<int> paper_agents) {
+  std::string bound;
   for (std::size_t i = 0; i < bounds.size(); ++i) {
-    o << (i > 0 ? ", " : "") << bounds[i].env << " "
-      << fmt::format("{:g}", bounds[i].max_reward_per_step);
+    bound +=
+        fmt::format("{}{} {:g}", i > 0 ? ", " : "", bounds[i].env, bounds[i].max_reward_per_step);
   }
-  o << " reward per step; the healthy reward of Hopper and Walker2d is 1 per step. An agent ends "
-       "standing if most episodes of its last "
-    << kStandingWindow
-    << " iterations stand. Its onset is the first iteration of the standing spell that lasts to "
-       "the end. The column \"stood\" counts agents with a spell of at least "
-    << kMinStandingSpell << " standing iterations at any time. Scores are the report's ("
-    << stats::score_name(score)
-    << "). The count's sd is the spread of a cell mean that the binomial number of standing agents "
-       "alone causes, at our n"
-    << (paper_agents ? fmt::format(" and at the paper's {} agents. The last column is the standing "
-                                   "fraction at which our two groups' means would average to the "
-                                   "paper's mean",
-                                   *paper_agents)
-                     : std::string())
-    << ".";
-  return o.str();
+  std::vector<std::string> lines = {
+      "An episode stands if it reaches the time limit while earning less per env step than the "
+      "study's bound. The bound is " +
+          bound + " reward per step; the healthy reward of Hopper and Walker2d is 1 per step.",
+      fmt::format("Standing at the end: most episodes of the agent's last {} iterations stand.",
+                  kStandingWindow),
+      "Onset: the first iteration of the standing spell that lasts to the end.",
+      fmt::format("Stood: agents with a spell of at least {} standing iterations at any time.",
+                  kMinStandingSpell),
+      fmt::format("Scores: the report's ({}).", stats::score_name(score)),
+      "Count's sd: the spread of a cell mean that the binomial number of standing agents alone "
+      "causes, at our n" +
+          (paper_agents ? fmt::format(" and at the paper's {} agents.", *paper_agents)
+                        : std::string(".")),
+  };
+  if (paper_agents) {
+    lines.push_back(
+        "Paper's mean as a fraction: the standing fraction at which our two groups' "
+        "means would average to the paper's mean.");
+  }
+  return lines;
 }
 
 std::vector<std::string> standing_columns_text(double confidence) {
@@ -541,18 +544,20 @@ std::vector<std::string> standing_columns_text(double confidence) {
           "paper's mean as a fraction"};
 }
 
-std::string trust_region_intro_text(double confidence, stats::CiMethod method) {
-  return fmt::format(
-      "The stored trust-region diagnostics are measured every diagnostics_every iterations, on "
-      "the train batch and on a heldout batch of the same policy. Per agent, the table has three "
-      "measures. The first is the share of its measurements whose max ratio pi_new / pi_sample "
-      "exceeds 1 + eps (eps: clip_eps of the task's PPO cells). The second is the share whose "
-      "mean KL(old || new) stays within delta. Delta is a TRPO-step cell's own max_kl; for a "
-      "PPO-step cell, it is max_kl of the task's TRPO cell. The third is its mean KL over the "
-      "first, middle and last third of its iterations. Each cell shows the mean over agents "
-      "[{:g}% CI over agents: Wilson score interval with the agents as trials for the two shares, "
-      "{} bootstrap for the KL thirds].",
-      confidence * 100.0, stats::ci_method_name(method));
+std::vector<std::string> trust_region_intro_text(double confidence, stats::CiMethod method) {
+  return {
+      fmt::format(
+          "The stored trust-region diagnostics are measured every diagnostics_every iterations, "
+          "on the train batch and on a heldout batch of the same policy. Each cell shows the mean "
+          "over agents [{:g}% CI over agents: Wilson score interval with the agents as trials for "
+          "the two shares, {} bootstrap for the KL thirds]. Per agent, the table has three "
+          "measures (KL: KL(old || new)):",
+          confidence * 100.0, stats::ci_method_name(method)),
+      "the share of its measurements whose max ratio pi_new / pi_sample exceeds 1 + eps (eps: "
+      "clip_eps of the task's PPO cells);",
+      "the share whose mean KL stays within delta (a TRPO-step cell's own max_kl; "
+      "for a PPO-step cell, max_kl of the task's TRPO cell);",
+      "its mean KL over the first, middle and last third of its iterations."};
 }
 
 std::string trust_region_claims_rule_text() {
@@ -601,22 +606,27 @@ std::string spread_verdict_text(Verdict verdict) {
   return "not resolved";
 }
 
-std::string score_spread_intro_text(const std::string& paper_agents, double paper_confidence,
-                                    int agents, double confidence, stats::Score score) {
-  return fmt::format(
-      "The paper trains {} agents per estimate (more, it says, for some high-variance cases) and "
-      "prints {:g}% CIs. So each CI gives the standard error of its mean, se = (hi - lo) / (2 z). "
-      "It also gives a lower bound on its per-agent standard deviation, se x sqrt({}) (the sd "
-      "itself with exactly {} agents). Ours, from the same agents under each score definition: sd "
-      "(n - 1) [{:g}% Bonett CI] (n), and whether its CI lies above the paper's bound, below it, "
-      "or holds it. Above it, either the paper's cell came from more agents than {}, or its "
-      "agents' scores spread less than ours. The last column gives that number of agents at our "
-      "{} sd, (sd / se)^2. Less spread could come from another score definition, or from agents "
-      "that behave more alike. Below it, our agents spread less than the paper's can. Bonett's "
-      "(2006) CI widens with the agents' kurtosis; a bootstrap CI of an sd is too narrow on "
-      "heavy-tailed cells.",
-      paper_agents, paper_confidence * 100.0, agents, agents, confidence * 100.0, agents,
-      stats::score_name(score));
+std::vector<std::string> score_spread_intro_text(const std::string& paper_agents,
+                                                 double paper_confidence, int agents,
+                                                 double confidence, stats::Score score) {
+  return {
+      fmt::format(
+          "The paper trains {} agents per estimate (more, it says, for some high-variance cases) "
+          "and prints {:g}% CIs. Each CI gives its mean's standard error, se = (hi - lo) / (2 z). "
+          "So it bounds the per-agent standard deviation from below: se x sqrt({}), the sd itself "
+          "with exactly {} agents. Ours: sd (n - 1) [{:g}% Bonett CI] (n), from the same agents "
+          "under each score definition, against that bound.",
+          paper_agents, paper_confidence * 100.0, agents, agents, confidence * 100.0),
+      fmt::format(
+          "{}: the paper's cell came from more agents than {}, or its agents' scores spread less "
+          "than ours (another score definition, or agents that behave more alike). The last "
+          "column gives that number of agents at our {} sd, (sd / se)^2.",
+          spread_verdict_text(Verdict::higher), agents, stats::score_name(score)),
+      fmt::format("{}: our agents spread less than the paper's can.",
+                  spread_verdict_text(Verdict::lower)),
+      fmt::format("{}: our CI holds the paper's bound.", spread_verdict_text(Verdict::overlap)),
+      "Bonett's (2006) CI widens with the agents' kurtosis; a bootstrap CI of an sd is too narrow "
+      "on heavy-tailed cells."};
 }
 
 std::vector<std::string> score_spread_columns_text(const std::vector<std::string>& head,

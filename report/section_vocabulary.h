@@ -247,9 +247,9 @@ struct StandingBound {
 
 // What standing means and what the table shows: the bounds per task, the window
 // (kStandingWindow iterations) and spell (kMinStandingSpell iterations), the score, and with
-// `paper_agents` (none without a paper) the paper's column.
-std::string standing_intro_text(const std::vector<StandingBound>& bounds, stats::Score score,
-                                std::optional<int> paper_agents);
+// `paper_agents` (none without a paper) the paper's column: a lead, then one line per column.
+std::vector<std::string> standing_intro_text(const std::vector<StandingBound>& bounds,
+                                             stats::Score score, std::optional<int> paper_agents);
 
 // The standing table's columns (`confidence` in (0, 1)).
 std::vector<std::string> standing_columns_text(double confidence);
@@ -257,8 +257,8 @@ std::vector<std::string> standing_columns_text(double confidence);
 // --- Trust regions ---
 
 // What the trust-region table measures (`confidence` in (0, 1); `method` the KL thirds' bootstrap
-// CI method).
-std::string trust_region_intro_text(double confidence, stats::CiMethod method);
+// CI method): a lead with what its cells show, then one line per measure.
+std::vector<std::string> trust_region_intro_text(double confidence, stats::CiMethod method);
 
 // How the paper's trust-region claims are decided, one paragraph.
 std::string trust_region_claims_rule_text();
@@ -281,11 +281,13 @@ std::string claim_on_env_text(const std::string& claim, const std::string& env);
 // resolved").
 std::string spread_verdict_text(Verdict verdict);
 
-// How the spread table reads: `paper_agents` the paper's agents per estimate as it states them,
-// `paper_confidence` and `confidence` in (0, 1), `agents` the paper's lower bound on agents and
-// `score` the report's score.
-std::string score_spread_intro_text(const std::string& paper_agents, double paper_confidence,
-                                    int agents, double confidence, stats::Score score);
+// How the spread table reads, a lead sentence then one line per verdict and one on the CI:
+// `paper_agents` the paper's agents per estimate as it states them, `paper_confidence` and
+// `confidence` in (0, 1), `agents` the paper's lower bound on agents and `score` the report's
+// score.
+std::vector<std::string> score_spread_intro_text(const std::string& paper_agents,
+                                                 double paper_confidence, int agents,
+                                                 double confidence, stats::Score score);
 
 // The spread table's columns: `head` (the row's columns, report/row_head.h), "Task", the paper's
 // sd bound, one per score, the paper's agents at our sd.

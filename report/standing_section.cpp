@@ -27,7 +27,7 @@ std::string fraction_text(const stats::ProportionCi& f) {
 
 }  // namespace
 
-std::string standing_intro(const StudyReport& r) {
+std::vector<std::string> standing_intro(const StudyReport& r) {
   std::vector<StandingBound> bounds;
   std::set<std::string> shown;
   for (const StandingCell& c : r.standing) {
@@ -63,7 +63,7 @@ std::vector<std::vector<std::string>> standing_rows(const StudyReport& r) {
 std::vector<doc::Block> standing_section(const StudyReport& r) {
   if (r.standing.empty()) return {};
   doc::Section s{.title = section_heading_text(SectionHeading::standing), .id = "standing-section"};
-  s.blocks.push_back(doc::Paragraph{standing_intro(r)});
+  doc::append_lead_and_list(s.blocks, standing_intro(r), "standing-legend");
   s.blocks.push_back(doc::text_table("standing", standing_columns(r), standing_rows(r)));
   return {std::move(s)};
 }

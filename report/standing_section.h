@@ -10,8 +10,8 @@
 
 namespace codelevel::report {
 
-// The paragraph above the table (definitions, bounds, what the columns mean).
-std::string standing_intro(const StudyReport& report);
+// The lines above the table: a lead paragraph, then one line per measure or column.
+std::vector<std::string> standing_intro(const StudyReport& report);
 
 // The table's column headers (the fraction's CI at the report's confidence).
 std::vector<std::string> standing_columns(const StudyReport& report);

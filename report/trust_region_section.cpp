@@ -11,7 +11,7 @@
 
 namespace codelevel::report {
 
-std::string trust_region_intro(const StudyReport& r) {
+std::vector<std::string> trust_region_intro(const StudyReport& r) {
   return trust_region_intro_text(r.options.bootstrap.confidence, r.options.bootstrap.method);
 }
 
@@ -36,7 +36,7 @@ std::vector<doc::Block> trust_region_section(const StudyReport& r) {
   if (r.trust_region.cells.empty()) return {};
   doc::Section s{.title = section_heading_text(SectionHeading::trust_region),
                  .id = "trust-region-section"};
-  s.blocks.push_back(doc::Paragraph{trust_region_intro(r)});
+  doc::append_lead_and_list(s.blocks, trust_region_intro(r), "trust-region-legend");
   s.blocks.push_back(doc::Paragraph{trust_region_claims_rule_text()});
   s.blocks.push_back(doc::text_table("trust-region", trust_region_columns(), trust_region_rows(r)));
   if (!r.trust_region.claims.empty()) {

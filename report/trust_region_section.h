@@ -10,8 +10,8 @@
 
 namespace codelevel::report {
 
-// The paragraph above the table (definitions, bounds, what the columns mean).
-std::string trust_region_intro(const StudyReport& report);
+// The lines above the table: a lead paragraph, then one line per measure or column.
+std::vector<std::string> trust_region_intro(const StudyReport& report);
 
 // The table's column headers.
 const std::vector<std::string>& trust_region_columns();

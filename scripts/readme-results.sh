@@ -44,12 +44,13 @@ differences_lines() {
        }' "$1"
 }
 
-# The count of the paper's Figure 2 claims by verdict in the report's "Trust regions" section,
-# one bullet (nothing if the report has no such section).
+# The count of the paper's Figure 2 claims by verdict in the report's "Trust regions" section
+# (its bullets with a verdict; the measures' list above the table has none), one bullet (nothing
+# if the report has no such section).
 trust_region_line() {
   awk '/^## Trust regions/ {on = 1; next}
        on && /^## / {exit}
-       on && /^- / {
+       on && /^- .*: \*\*(holds|reversed|not resolved)\*\*: / {
          n++
          if ($0 ~ /: \*\*holds\*\*: /) h++
          else if ($0 ~ /: \*\*reversed\*\*: /) r++

@@ -113,7 +113,11 @@ A cell that shares runs with the table's cell runs the table's own configuration
 
 ## Trust regions (paper Figure 2)
 
-The stored trust-region diagnostics are measured every diagnostics_every iterations, on the train batch and on a heldout batch of the same policy. Per agent, the table has three measures. The first is the share of its measurements whose max ratio pi_new / pi_sample exceeds 1 + eps (eps: clip_eps of the task's PPO cells). The second is the share whose mean KL(old || new) stays within delta. Delta is a TRPO-step cell's own max_kl; for a PPO-step cell, it is max_kl of the task's TRPO cell. The third is its mean KL over the first, middle and last third of its iterations. Each cell shows the mean over agents [95% CI over agents: Wilson score interval with the agents as trials for the two shares, percentile bootstrap for the KL thirds].
+The stored trust-region diagnostics are measured every diagnostics_every iterations, on the train batch and on a heldout batch of the same policy. Each cell shows the mean over agents [95% CI over agents: Wilson score interval with the agents as trials for the two shares, percentile bootstrap for the KL thirds]. Per agent, the table has three measures (KL: KL(old || new)):
+
+- the share of its measurements whose max ratio pi_new / pi_sample exceeds 1 + eps (eps: clip_eps of the task's PPO cells);
+- the share whose mean KL stays within delta (a TRPO-step cell's own max_kl; for a PPO-step cell, max_kl of the task's TRPO cell);
+- its mean KL over the first, middle and last third of its iterations.
 
 The paper's claims (section 5 and Figure 2, on Humanoid-v2, with appendix plots for the other tasks) are checked on the train batch of every task with diagnostics. A share claim holds when its CI lies above 1/2 ("most measurements"). A trend holds when the CI of the difference of thirds lies above 0. A CI on the other side reverses the claim.
 

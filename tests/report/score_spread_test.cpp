@@ -146,6 +146,12 @@ TEST(ScoreSpread, RenderedInMarkdownAndHtml) {
   EXPECT_NE(md.find("| PPO | Walker2d-v2 | 614 | 52 [20, 267] (n=4), below |"), std::string::npos)
       << md;
   EXPECT_NE(md.find("sd (n - 1) [95% Bonett CI] (n)"), std::string::npos) << md;
+  // One line per verdict the table prints, in its words, above the table.
+  for (const char* line : {"\n- above: the paper's cell came from more agents than 80",
+                           "\n- below: our agents spread less",
+                           "\n- bound in our CI: ", "\n- Bonett's (2006) CI widens"}) {
+    EXPECT_LT(md.find(line), md.find("| Step | Task | paper's sd")) << line;
+  }
   EXPECT_NE(md.find("Our per-agent sd against the lower bound of the paper's: final5 above in 0/8 "
                     "cells, below in 8; max above in 0/8 cells, below in 8; last100 above in 0/8 "
                     "cells, below in 8. At our final5 sd the paper's CIs would come from "),

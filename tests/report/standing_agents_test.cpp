@@ -218,7 +218,17 @@ TEST(StandingAgents, TheReportShowsTheCellsOfTheDeclaredTask) {
   const std::string row =
       "| TRPO | Hopper-v2 | 4 | 2 (0.50 [0.15, 0.85]) | 0, 0 | 2 | 1055 | 3100 | 511 / 114 | 0.52 "
       "|";
-  EXPECT_NE(render_markdown(r).find(row), std::string::npos) << render_markdown(r);
+  const std::string md = render_markdown(r);
+  EXPECT_NE(md.find(row), std::string::npos) << md;
+  // Above the table: the bound, then one line per column it explains.
+  const std::size_t table = md.find("| Cell | Task | agents | standing at the end");
+  for (const char* line :
+       {"The bound is Hopper-v2 1.5 reward per step;",
+        "\n- Standing at the end: most episodes of the agent's last 5 iterations stand.\n",
+        "\n- Stood: agents with a spell of at least 10 standing iterations at any time.\n",
+        "\n- Paper's mean as a fraction: "}) {
+    EXPECT_LT(md.find(line), table) << line;
+  }
   const std::string html = render_html(r, nullptr);
   EXPECT_NE(html.find("<table id=\"standing\">"), std::string::npos);
   EXPECT_NE(html.find("<td>511 / 114</td><td>0.52</td>"), std::string::npos);
