@@ -85,8 +85,8 @@ std::vector<doc::Block> grid_contrast_section(const std::string& key, const std:
   }
   if (contrasts.front().registered) {
     const RegisteredContrast& first = *contrasts.front().registered;
-    s.blocks.push_back(doc::Paragraph{
-        contrast_test_intro_text(first.registered, first.family, first.alpha, first.permutations)});
+    s.blocks.push_back(
+        doc::Paragraph{contrast_test_intro_text(first.registered, first.family, first.alpha)});
     const std::string label =
         contrast_test_other_label_text(first.other_label, key, other_level(key, contrasts));
     doc::List verdicts{.id = "contrast-verdicts"};
@@ -113,6 +113,12 @@ std::vector<doc::Block> grid_contrast_section(const std::string& key, const std:
       }
       s.blocks.push_back(std::move(tests));
     }
+    doc::append_lead_and_list(
+        s.blocks,
+        contrast_tests_legend_text(
+            first.permutations,
+            families.empty() ? std::nullopt : std::optional(families.front().confidence)),
+        "contrast-tests-legend");
   }
   return {std::move(s)};
 }

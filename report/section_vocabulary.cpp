@@ -257,17 +257,32 @@ std::string grid_contrast_not_compared_text(const std::string& baseline,
 
 std::string grid_contrast_below_level_text() { return "below its level"; }
 
-std::string contrast_test_intro_text(const std::string& registered, int tests, double alpha,
-                                     int permutations) {
+std::string contrast_test_intro_text(const std::string& registered, int tests, double alpha) {
   return fmt::format(
-      "Registered verdicts ({}). {} tests, Holm-adjusted together at alpha {:g}. Each cell is "
-      "tested on the registered replicates only. Other agents are in the table above, not "
-      "tested. A cell without all its tested agents enters with p = 1. Mean: a permutation "
-      "test of Welch's t ({} permutations). Spread: Bonett's test of sd ratio 1. \"differs\": "
-      "Holm-adjusted p below alpha. \"not shown\": no difference detected, which is not "
-      "evidence of none. Detectable: the mean difference the tested agents detect with 80% "
-      "power (alpha 0.05, unadjusted).",
-      registered, tests, alpha, permutations);
+      "Registered verdicts ({}): {} tests, Holm-adjusted together at alpha {:g}, each on its "
+      "cell's registered replicates. \"differs\": Holm-adjusted p below alpha. \"not shown\": no "
+      "difference detected, which is not evidence of none.",
+      registered, tests, alpha);
+}
+
+std::vector<std::string> contrast_tests_legend_text(int permutations,
+                                                    std::optional<double> family_confidence) {
+  std::vector<std::string> lines = {
+      "How the registered tests are computed:",
+      fmt::format("Mean: a permutation test of Welch's t ({} permutations).", permutations),
+      "Spread: Bonett's test of sd ratio 1."};
+  if (family_confidence) {
+    lines.push_back(fmt::format(
+        "Family: Welch's {:g}% interval and t-test over the four arms (Welch-Satterthwaite df).",
+        *family_confidence * 100));
+  }
+  lines.push_back(
+      "Agents: only the registered replicates are tested; other agents are in the table above. A "
+      "cell or test without all its registered agents enters with p = 1.");
+  lines.push_back(
+      "Detectable: the difference the tested agents detect with 80% power (alpha 0.05, "
+      "unadjusted).");
+  return lines;
 }
 
 std::string contrast_test_other_label_text(const std::string& label, const std::string& key,
@@ -366,15 +381,9 @@ std::string contrast_test_untested_text(const std::string& env,
 std::string contrast_family_intro_text(const ContrastFamily& family,
                                        const std::string& other_label) {
   return fmt::format(
-      "Registered family: {} ({}). {} tests, Holm-adjusted together at alpha {:g}. Each test "
-      "takes a contrast a - b of two algorithms. Estimate: the contrast {} minus the contrast at "
-      "the baseline. Interval and p: Welch's {:g}% interval and t-test over the four arms "
-      "(Welch-Satterthwaite df). The arms are the cells' registered replicates above. A test "
-      "lacking any of them enters with p = 1. \"differs\": Holm-adjusted p below alpha. \"not "
-      "shown\" is not evidence of no difference. Detectable: the difference the tested agents "
-      "detect with 80% power (alpha {:g}, unadjusted).",
-      family.label, family.env, family.tests.size(), family.alpha, other_label,
-      family.confidence * 100, family.alpha);
+      "Registered family: {} ({}): {} tests, Holm-adjusted together at alpha {:g}. Each takes a "
+      "contrast a - b of two algorithms, {} minus at the baseline.",
+      family.label, family.env, family.tests.size(), family.alpha, other_label);
 }
 
 std::string contrast_family_test_text(const FamilyTest& test, const std::string& other_label) {

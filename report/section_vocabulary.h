@@ -157,11 +157,15 @@ std::string grid_contrast_not_compared_text(const std::string& baseline,
 // The mark of an interval measured below its level: "below its level".
 std::string grid_contrast_below_level_text();
 
-// The paragraph above the registered verdicts: the family (`registered` when and where,
-// `tests` tests, Holm at `alpha`), the tests (`permutations` for the mean) and what "not shown"
-// and "not tested" mean.
-std::string contrast_test_intro_text(const std::string& registered, int tests, double alpha,
-                                     int permutations);
+// The paragraph above the registered verdicts: the family (`registered` when and where, `tests`
+// tests, Holm at `alpha`) and what "differs" and "not shown" mean.
+std::string contrast_test_intro_text(const std::string& registered, int tests, double alpha);
+
+// The legend under the registered verdicts and families: a lead, then one line per test (the
+// mean's `permutations`; the families' four-arm Welch at `family_confidence` if any family), the
+// agents tested and what "detectable" means.
+std::vector<std::string> contrast_tests_legend_text(int permutations,
+                                                    std::optional<double> family_confidence);
 
 // How verdicts name the other level: `label` if given, else "at <key> = <other level>".
 std::string contrast_test_other_label_text(const std::string& label, const std::string& key,
@@ -184,8 +188,7 @@ std::string contrast_test_untested_text(const std::string& env,
                                         const std::string& other_label);
 
 // The paragraph above a registered family of contrasts of contrasts (report/contrast_family.h):
-// its label, task, tests and level, the estimate `other_label` minus the baseline, the four-arm
-// Welch interval and test, p = 1 for a test without its agents, and what "detectable" means.
+// its label, task, tests and level, and the estimate, `other_label` minus at the baseline.
 std::string contrast_family_intro_text(const ContrastFamily& family,
                                        const std::string& other_label);
 

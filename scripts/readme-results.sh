@@ -107,12 +107,14 @@ hypotheses_line() {
 }
 
 # The bullets ("- " lines) of the report's section whose heading starts with $2 that follow its
-# first paragraph starting "Registered" (the verdicts, not a legend above them), as they are;
-# those under a "Registered family: <label> (" paragraph begin with "<label>: ".
+# first paragraph starting "Registered" and precede its legend (the verdicts, not the lists that
+# explain them), as they are; those under a "Registered family: <label> (" paragraph begin with
+# "<label>: ".
 section_bullets() {
   awk -v h="## $2" '
     index($0, h) == 1 {on = 1; next}
     on && /^## / {exit}
+    on && /^How the registered tests are computed/ {exit}
     on && /^Registered/ {registered = 1}
     on && /^Registered family: / {family = substr($0, 20); sub(/ \(.*/, "", family); next}
     on && registered && /^- / {print (family == "" ? $0 : "- " family ": " substr($0, 3))}' "$1"

@@ -190,13 +190,21 @@ TEST(GridContrastFamily, TheSectionListsTheFamilyAfterTheVerdicts) {
   const std::vector<ContrastFamily> f = contrast_families(c, d, 0.95);
   const std::string md = render_markdown(grid_contrast_section("push", "true", c, 0.95, f));
   const std::size_t intro = md.find(
-      "Registered family: Walker2d-v2's ACLI (Walker2d-v2). 2 tests, Holm-adjusted "
-      "together at alpha 0.05. Each test takes a contrast a - b of two algorithms. "
-      "Estimate: the contrast at push = false minus the contrast at the baseline.");
+      "Registered family: Walker2d-v2's ACLI (Walker2d-v2): 2 tests, Holm-adjusted "
+      "together at alpha 0.05. Each takes a contrast a - b of two algorithms, at push = false "
+      "minus at the baseline.");
   ASSERT_NE(intro, std::string::npos) << md;
   EXPECT_LT(md.find("Registered verdicts"), intro);
   EXPECT_GT(md.find("- PPO - PPO-M: not tested (at push = false: PPO 5 of 16 agents"), intro) << md;
   EXPECT_NE(md.find("- TRPO+ - TRPO: not tested"), std::string::npos) << md;
+  // The legend follows the family, with the family's test among its lines.
+  const std::size_t legend = md.find("How the registered tests are computed:\n\n- Mean: ");
+  ASSERT_NE(legend, std::string::npos) << md;
+  EXPECT_GT(legend, md.find("- TRPO+ - TRPO: not tested")) << md;
+  const std::size_t family = md.find(
+      "\n- Family: Welch's 95% interval and t-test over the four arms (Welch-Satterthwaite df).\n");
+  ASSERT_NE(family, std::string::npos) << md;
+  EXPECT_GT(family, legend) << md;
   // Without the registered test the section has no family.
   const std::vector<GridContrast> bare = walker(10, 4, 6, 4, 30, 4, 6, 0);
   EXPECT_EQ(render_markdown(grid_contrast_section("push", "true", bare, 0.95, f))

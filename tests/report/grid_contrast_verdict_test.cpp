@@ -197,10 +197,17 @@ TEST(GridContrastVerdict, TheSectionListsEachCellsVerdictAfterTheTable) {
   EXPECT_EQ(before.find("Registered verdicts"), std::string::npos);
   apply_contrast_test(c, declaration(2), kParams);
   const std::string md = render_markdown(grid_contrast_section("push", "true", c, 0.95));
-  EXPECT_NE(md.find("Registered verdicts (2026-12-25, commit 06352c2). 2 tests, Holm-adjusted "
-                    "together at alpha 0.05."),
+  EXPECT_NE(md.find("Registered verdicts (2026-12-25, commit 06352c2): 2 tests, Holm-adjusted "
+                    "together at alpha 0.05, each on its cell's registered replicates."),
             std::string::npos)
       << md;
+  // The legend comes after the verdicts; without a family it has no family line.
+  const std::size_t legend = md.find(
+      "How the registered tests are computed:\n\n- Mean: a "
+      "permutation test of Welch's t (1000 permutations).\n");
+  ASSERT_NE(legend, std::string::npos) << md;
+  EXPECT_GT(legend, md.find("- Hopper-v2, not tested yet:")) << md;
+  EXPECT_EQ(md.find("- Family: "), std::string::npos) << md;
   EXPECT_NE(
       md.find("- Hopper-v2, not tested yet: PPO 10 of the 16 registered agents at push = false. "
               "Registered: replicates 0-15 against the baseline's 0-7. It enters the family "
