@@ -48,9 +48,11 @@ std::vector<std::string> ablation_factorial_interaction_lines(const AblationFact
 std::vector<doc::Block> ablation_factorial_section(const std::vector<AblationFactorial>& tasks) {
   if (tasks.empty()) return {};
   doc::Section s{.title = ablation_factorial_heading_text(), .id = "ablation-factorial-section"};
-  s.blocks.push_back(doc::Paragraph{ablation_factorial_intro_text(
-      tasks.front().confidence, kAblationFactorialCoverageLow, kAblationFactorialCoverageHigh,
-      kAblationFactorialCoverageAgents)});
+  doc::append_lead_and_list(s.blocks,
+                            ablation_factorial_intro_text(
+                                tasks.front().confidence, kAblationFactorialCoverageLow,
+                                kAblationFactorialCoverageHigh, kAblationFactorialCoverageAgents),
+                            "ablation-factorial-legend");
   for (const AblationFactorial& f : tasks) {
     s.blocks.push_back(doc::Paragraph{ablation_factorial_task_text(f)});
     s.blocks.push_back(doc::text_table(id_of(f.env),

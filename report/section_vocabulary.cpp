@@ -741,18 +741,20 @@ std::string ablation_factorial_heading_text() {
   return "Figure 1, factorial view (exploratory, not registered)";
 }
 
-std::string ablation_factorial_intro_text(double confidence, double coverage_low,
-                                          double coverage_high, int coverage_agents) {
-  return fmt::format(
+std::vector<std::string> ablation_factorial_intro_text(double confidence, double coverage_low,
+                                                       double coverage_high, int coverage_agents) {
+  return {
       "Exploratory: nothing here was registered, and it decides no claim. Per task, each "
-      "combination's best-lr mean weighs the same, unlike the claims' agent-weighted effects. "
-      "A main effect is the mean with the optimization on minus the mean with it off. Each "
-      "later column gives that effect within one level of another optimization, then within its "
-      "other level. An interaction is the first of these two minus the second. Intervals are "
-      "fixed-effects t at {:g}%, unadjusted for the many comparisons. Their standard error "
-      "pools the within-cell sd over every cell of the task. In simulation from the shipped "
-      "cells at {} agents they covered {:.3f}-{:.3f} (nominal {:g}).",
-      100.0 * confidence, coverage_agents, coverage_low, coverage_high, confidence);
+      "combination's best-lr mean weighs the same, unlike the claims' agent-weighted effects.",
+      "Main effect: the mean with the optimization on minus the mean with it off.",
+      "Later columns: that effect within one level of another optimization, then within its "
+      "other level.",
+      "Interaction: the first of these two minus the second.",
+      fmt::format("Intervals: fixed-effects t at {:g}%, unadjusted for the many comparisons; "
+                  "the standard error pools the within-cell sd over every cell of the task. In "
+                  "simulation from the shipped cells at {} agents they covered {:.3f}-{:.3f} "
+                  "(nominal {:g}).",
+                  100.0 * confidence, coverage_agents, coverage_low, coverage_high, confidence)};
 }
 
 std::string ablation_factorial_task_text(const AblationFactorial& f) {

@@ -352,9 +352,9 @@ std::string ablation_factorial_heading_text();
 
 // What the factorial view shows and how far to trust it (`confidence` in (0, 1); the measured
 // coverage of its intervals over every kind and agent count, `coverage_low` to `coverage_high`,
-// simulated from the shipped cells at `coverage_agents` agents).
-std::string ablation_factorial_intro_text(double confidence, double coverage_low,
-                                          double coverage_high, int coverage_agents);
+// simulated from the shipped cells at `coverage_agents` agents): a lead, then one line per term.
+std::vector<std::string> ablation_factorial_intro_text(double confidence, double coverage_low,
+                                                       double coverage_high, int coverage_agents);
 
 // One task's line above its table: "Walker2d-v2: 64 cells, 178 agents; within-cell sd 412
 // (df 114).".

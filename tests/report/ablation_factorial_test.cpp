@@ -129,6 +129,13 @@ TEST(AblationFactorialSection, TableRowsAndNoInteractionExcludingZero) {
             std::string::npos);
   EXPECT_NE(md.find("Walker2d-v2: 8 cells, 18 agents; within-cell sd 2 (df 10)."),
             std::string::npos);
+  // What the table shows: a lead, then one line per term, before the task's line.
+  const std::size_t task = md.find("Walker2d-v2: 8 cells");
+  for (const char* line : {"\n- Main effect: the mean with the optimization on minus",
+                           "\n- Interaction: the first of these two minus the second.\n",
+                           "\n- Intervals: fixed-effects t at 95%"}) {
+    EXPECT_LT(md.find(line), task) << md;
+  }
   EXPECT_NE(md.find("| optimization | main effect [95% CI] | at a = true / false | at b = x / y |"),
             std::string::npos);
   EXPECT_NE(md.find("No interaction's 95% interval excludes 0 (1 pair)."), std::string::npos);
