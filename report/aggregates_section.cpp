@@ -23,13 +23,14 @@ std::vector<doc::Block> aggregates_section(const StudyReport& r) {
   s.blocks.push_back(doc::Paragraph{aggregates_normalisation_text()});
   doc::List anchors{.id = "aggregate-anchors"};
   for (std::size_t t = 0; t < a.envs.size(); ++t) {
-    anchors.items.push_back({aggregate_anchor_text(a.envs[t], a.random[t],
-                                                   random_source_text(a.random_source[t]), a.one[t],
-                                                   one_source_text(a.one_source[t]))});
+    anchors.items.push_back(
+        {aggregate_anchor_text(a.envs[t], a.random[t], random_source_text(a.random_source[t]),
+                               a.one[t], one_source_text(a.one_source[t]))});
   }
   s.blocks.push_back(std::move(anchors));
-  s.blocks.push_back(
-      doc::Paragraph{aggregates_method_text(a.gamma, r.options.bootstrap.confidence, a.resamples)});
+  doc::append_lead_and_list(
+      s.blocks, aggregates_method_text(a.gamma, r.options.bootstrap.confidence, a.resamples),
+      "aggregates-legend");
   doc::Table t{.columns = aggregates_columns(), .id = "aggregates"};
   for (const AlgoAggregate& g : a.algos) {
     if (g.iqm) {

@@ -151,13 +151,14 @@ std::string aggregate_anchor_text(const std::string& env, double random,
                      fmt_int(one), one_source);
 }
 
-std::string aggregates_method_text(double gamma, double confidence, int resamples) {
-  return fmt::format(
-      "Tasks weigh equally, whatever their agent counts. IQM: of all agents, each task's agents "
-      "weighted 1/(tasks x agents). Mean and median: of the task means. Optimality gap: the mean "
-      "shortfall below {:g} (lower is better). CIs: {:g}% stratified bootstrap (agents resampled "
-      "within each task), {} resamples.",
-      gamma, confidence * 100.0, resamples);
+std::vector<std::string> aggregates_method_text(double gamma, double confidence, int resamples) {
+  return {"Tasks weigh equally, whatever their agent counts.",
+          "IQM: of all agents, each task's agents weighted 1/(tasks x agents).",
+          "Mean and median: of the task means.",
+          fmt::format("Optimality gap: the mean shortfall below {:g} (lower is better).", gamma),
+          fmt::format("CIs: {:g}% stratified bootstrap (agents resampled within each task), {} "
+                      "resamples.",
+                      confidence * 100.0, resamples)};
 }
 
 std::vector<std::string> aggregates_columns() {

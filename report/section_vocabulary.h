@@ -114,8 +114,8 @@ std::string aggregate_anchor_text(const std::string& env, double random,
                                   const std::string& one_source);
 
 // How the aggregates weigh tasks and agents and make their CIs (`gamma` the optimality-gap
-// threshold in normalised-score units, `confidence` in (0, 1)).
-std::string aggregates_method_text(double gamma, double confidence, int resamples);
+// threshold in normalised-score units, `confidence` in (0, 1)): a lead, then one line per column.
+std::vector<std::string> aggregates_method_text(double gamma, double confidence, int resamples);
 
 // The aggregates table's columns.
 std::vector<std::string> aggregates_columns();

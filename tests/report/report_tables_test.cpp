@@ -164,7 +164,12 @@ Normalised score = (score - random) / (reference - random), per task:
 - Walker2d-v2: random 2, a uniform-random policy's mean episode return over 100 episodes (seed 0, reference/random-policy-scores.toml); reference 3292, the paper's PPO mean.
 - Hopper-v2: random 16, a uniform-random policy's mean episode return over 100 episodes (seed 0, reference/random-policy-scores.toml); reference 2513, the paper's PPO mean.
 
-Tasks weigh equally, whatever their agent counts. IQM: of all agents, each task's agents weighted 1/(tasks x agents). Mean and median: of the task means. Optimality gap: the mean shortfall below 1 (lower is better). CIs: 95% stratified bootstrap (agents resampled within each task), 50000 resamples.
+Tasks weigh equally, whatever their agent counts.
+
+- IQM: of all agents, each task's agents weighted 1/(tasks x agents).
+- Mean and median: of the task means.
+- Optimality gap: the mean shortfall below 1 (lower is better).
+- CIs: 95% stratified bootstrap (agents resampled within each task), 50000 resamples.
 
 | Algorithm | agents | IQM | mean | median | optimality gap |
 |---|---|---|---|---|---|
