@@ -277,11 +277,15 @@ TEST_F(StrangerFiles, AStudyNameStartingWithADotIsRefusedWhereItIsGiven) {
   EXPECT_FALSE(fs::exists(dir_ / "out"));
 }
 
+// A `train` command of two short iterations, checkpointed after each, into dir/run.
+std::string two_iteration_train(const TempDir& dir) {
+  return "train --algo ppo --env Hopper-v2 --steps 1024 --set steps_per_iteration=512 "
+         "--checkpoint-every 1 -q --out " +
+         dir / "run";
+}
+
 TEST_F(StrangerFiles, ASealedButMalformedCheckpointNamesItsFile) {
-  const std::string train =
-      "train --algo ppo --env Hopper-v2 --steps 1024 --set "
-      "steps_per_iteration=512 --checkpoint-every 1 -q --out " +
-      dir_ / "run";
+  const std::string train = two_iteration_train(dir_);
   ASSERT_EQ(codelevel(train).status, 0);
   // A stranger can seal anything: the checksum is right, the payload is cut short.
   const std::string sealed = read_file(dir_ / "run/checkpoint.bin");
@@ -292,10 +296,7 @@ TEST_F(StrangerFiles, ASealedButMalformedCheckpointNamesItsFile) {
 }
 
 TEST_F(StrangerFiles, AResumedRunDirectoryIsReadAsInput) {
-  const std::string train =
-      "train --algo ppo --env Hopper-v2 --steps 1024 --set "
-      "steps_per_iteration=512 --checkpoint-every 1 -q --out " +
-      dir_ / "run";
+  const std::string train = two_iteration_train(dir_);
   ASSERT_EQ(codelevel(train).status, 0);
   const std::string metrics = read_file(dir_ / "run/metrics.csv");
   // A mean return that is no number was read as 0 before.

@@ -9,6 +9,7 @@
 //                agent without an episode; TRPO+ 2500 (one agent).
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -241,18 +242,19 @@ TEST(AnalysisInMemory, TheAgreementCountsAndSummaryLine) {
 namespace codelevel::report {
 namespace {
 
-// A grid task with no runs at all is one "Missing cells" line; a task with one untrained cell
-// keeps its line per cell.
-TEST(AnalysisInMemory, AnUntrainedGridTaskIsOneMissingLine) {
+// The "Missing cells" lines of a policy_lr grid of `algos` on Walker2d-v2 and Hopper-v2 (2 agents
+// per cell requested) whose cells `trained` holds get 2 agents each; the others have no runs.
+std::vector<std::string> missing_lines(const std::string& algos,
+                                       const std::function<bool(const Cell&)>& trained) {
   StudyResults r;
   r.study = results::parse_study(R"(name = "grid"
-description = "A grid with one untrained task"
+description = "A grid with untrained cells"
 reduced = true
 score = "final5"
 agents = 2
 steps = 20480
 envs = ["Walker2d-v2", "Hopper-v2"]
-algos = ["ppo"]
+algos = )" + algos + R"(
 [[grid]]
 key = "policy_lr"
 values = [1e-4, 3e-4]
@@ -262,59 +264,43 @@ values = [1e-4, 3e-4]
   for (const Cell& cell : results::study_cells(r.study)) {
     CellResults c;
     c.key = cell;
-    const bool trained = cell.env == "Walker2d-v2" && cell.grid.front().second == "0.0001";
-    if (trained) {
+    if (trained(cell)) {
       for (int i = 0; i < 2; ++i) c.finished.push_back(agent(cell, i, 1000.0 + i, "a"));
     }
     r.cells.push_back(std::move(c));
   }
-  const StudyReport report = build_report(r, options());
-  const std::vector<doc::Block> blocks = cell_status_sections(report);
-  ASSERT_FALSE(blocks.empty());
+  const std::vector<doc::Block> blocks = cell_status_sections(build_report(r, options()));
+  std::vector<std::string> lines;
+  if (blocks.empty()) return lines;
   const auto& missing = std::get<doc::Section>(blocks.front());
-  const auto& list = std::get<doc::List>(missing.blocks.front());
-  ASSERT_EQ(list.items.size(), 2u);
-  EXPECT_EQ(list.items[0].text.plain(), "ppo/Walker2d-v2/policy_lr=0.0003: no runs in the store");
-  EXPECT_EQ(list.items[1].text.plain(), "ppo/Hopper-v2: all 2 cells, no runs in the store");
+  for (const doc::ListItem& item : std::get<doc::List>(missing.blocks.front()).items) {
+    lines.push_back(item.text.plain());
+  }
+  return lines;
+}
+
+// A grid task with no runs at all is one "Missing cells" line; a task with one untrained cell
+// keeps its line per cell.
+TEST(AnalysisInMemory, AnUntrainedGridTaskIsOneMissingLine) {
+  EXPECT_EQ(missing_lines(R"(["ppo"])",
+                          [](const Cell& c) {
+                            return c.env == "Walker2d-v2" && c.grid.front().second == "0.0001";
+                          }),
+            (std::vector<std::string>{"ppo/Walker2d-v2/policy_lr=0.0003: no runs in the store",
+                                      "ppo/Hopper-v2: all 2 cells, no runs in the store"}));
 }
 
 // Untrained cells of several algorithms at one env and grid point share a line; a point with one
 // untrained algorithm keeps the cell's own line, and trained cells have none.
 TEST(AnalysisInMemory, UntrainedCellsOfOnePointShareAMissingLine) {
-  StudyResults r;
-  r.study = results::parse_study(R"(name = "grid"
-description = "Two algorithms, one level untrained"
-reduced = true
-score = "final5"
-agents = 2
-steps = 20480
-envs = ["Walker2d-v2", "Hopper-v2"]
-algos = ["ppo", "trpo"]
-[[grid]]
-key = "policy_lr"
-values = [1e-4, 3e-4]
-)",
-                                 "grid");
-  r.file_study = r.study;
-  for (const Cell& cell : results::study_cells(r.study)) {
-    CellResults c;
-    c.key = cell;
-    const bool low = cell.grid.front().second == "0.0001";
-    const bool trained = low || (cell.env == "Hopper-v2" && cell.algo == "ppo");
-    if (trained) {
-      for (int i = 0; i < 2; ++i) c.finished.push_back(agent(cell, i, 1000.0 + i, "a"));
-    }
-    r.cells.push_back(std::move(c));
-  }
-  const StudyReport report = build_report(r, options());
-  const std::vector<doc::Block> blocks = cell_status_sections(report);
-  ASSERT_FALSE(blocks.empty());
-  const auto& missing = std::get<doc::Section>(blocks.front());
-  const auto& list = std::get<doc::List>(missing.blocks.front());
-  ASSERT_EQ(list.items.size(), 2u);
-  EXPECT_EQ(list.items[0].text.plain(),
-            "Walker2d-v2/policy_lr=0.0003, no runs in the store: ppo, trpo");
-  EXPECT_EQ(list.items[1].text.plain(), "trpo/Hopper-v2/policy_lr=0.0003: no runs in the store");
+  EXPECT_EQ(
+      missing_lines(R"(["ppo", "trpo"])",
+                    [](const Cell& c) {
+                      return c.grid.front().second == "0.0001" ||
+                             (c.env == "Hopper-v2" && c.algo == "ppo");
+                    }),
+      (std::vector<std::string>{"Walker2d-v2/policy_lr=0.0003, no runs in the store: ppo, trpo",
+                                "trpo/Hopper-v2/policy_lr=0.0003: no runs in the store"}));
 }
 
 }  // namespace
