@@ -35,7 +35,7 @@ std::string report_title(const StudyReport& r) {
 std::vector<doc::Block> front_matter(const StudyReport& r) {
   const Study& d = r.results->study;
   std::vector<doc::Block> out;
-  if (!d.description.empty()) out.push_back(doc::Paragraph{d.description});
+  if (!d.description.empty()) out.push_back(doc::Paragraph{as_sentence(d.description)});
   if (r.reduced) {
     out.push_back(doc::Paragraph{doc::strong(reduced_protocol_text()), "reduced", "reduced"});
   }

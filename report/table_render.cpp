@@ -68,9 +68,8 @@ std::string render_latex(const StudyReport& r) {
   const LatexTableWords& w = latex_table_words();
   o << "% codelevel report, study " << d.name << (r.reduced ? " (" + w.reduced_tag + ")" : "")
     << "; needs \\usepackage{booktabs}\n";
-  const bool stop = !d.description.empty() && d.description.back() != '.';
-  o << "\\begin{table}[t]\n\\centering\n\\caption{" << tex_escape(d.description)
-    << (stop ? "." : "") << (r.reduced ? " \\textbf{" + w.reduced_sentence + "}" : "")
+  o << "\\begin{table}[t]\n\\centering\n\\caption{" << tex_escape(as_sentence(d.description))
+    << (r.reduced ? " \\textbf{" + w.reduced_sentence + "}" : "")
     << tex_escape(latex_caption_numbers_text(
            r.options.score, r.options.bootstrap, !r.metric_names.empty(),
            ns.empty() ? -1 : (uniform_n ? static_cast<long long>(ns.front()) : 0)));

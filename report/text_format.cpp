@@ -137,6 +137,12 @@ std::string md_cell(std::string_view text) {
   return out;
 }
 
+std::string as_sentence(std::string_view text) {
+  std::string out(text);
+  if (!out.empty() && out.back() != '.' && out.back() != '!' && out.back() != '?') out += '.';
+  return out;
+}
+
 std::string md_table(const std::vector<std::string>& columns,
                      const std::vector<std::vector<std::string>>& rows) {
   std::string out = "|";

@@ -45,6 +45,9 @@ std::string csv_field(std::string_view text);
 // Text with '|' escaped for a Markdown table cell.
 std::string md_cell(std::string_view text);
 
+// `text` ending as a sentence: a '.' appended unless it ends in '.', '!' or '?' ("" stays "").
+std::string as_sentence(std::string_view text);
+
 // A Markdown table: the header row, the separator and one line per row (cells escaped by md_cell).
 std::string md_table(const std::vector<std::string>& columns,
                      const std::vector<std::vector<std::string>>& rows);

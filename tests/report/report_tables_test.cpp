@@ -73,7 +73,7 @@ const std::string kTrpoToml = "step = \"trpo\"\nmax_kl = 0.07\nclip_eps = 0.2\n"
 const std::string kExpectedMarkdown =
     R"MD(# codelevel report: synth (reduced protocol)
 
-Synthetic Table 2 check
+Synthetic Table 2 check.
 
 **REDUCED PROTOCOL: fewer agents and/or env steps than the paper; not a reproduction of its numbers.**
 

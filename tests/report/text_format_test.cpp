@@ -15,6 +15,13 @@ TEST(TextFormat, AlgorithmNamesAsThePaperPrintsThem) {
   EXPECT_EQ(algo_display_name("trpo-plus"), "TRPO+");
 }
 
+TEST(TextFormat, AStudyDescriptionEndsAsASentence) {
+  EXPECT_EQ(as_sentence("Humanoid-v2 first"), "Humanoid-v2 first.");
+  EXPECT_EQ(as_sentence("Done."), "Done.");
+  EXPECT_EQ(as_sentence("Why?"), "Why?");
+  EXPECT_EQ(as_sentence(""), "");
+}
+
 TEST(TextFormat, OtherAlgorithmIdsAreShownAsGiven) {
   EXPECT_EQ(algo_display_name("sb3-ppo"), "sb3-ppo");
   EXPECT_EQ(algo_display_name("PPO"), "PPO");
