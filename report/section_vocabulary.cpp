@@ -311,13 +311,14 @@ std::string contrast_test_verdict_text(const std::string& algo, const std::strin
     if (t.differs) {
       const char* direction =
           mean ? (t.estimate > 0 ? "higher" : "lower") : (t.estimate > 1 ? "wider" : "narrower");
-      out += fmt::format("differs, {} {} ({}, Holm-adjusted p {}).", direction, other_label,
-                         estimate, fmt_sig3(t.holm_p));
+      out += fmt::format("differs, {} {} ({}, p {}, Holm-adjusted p {}).", direction, other_label,
+                         estimate, fmt_sig3(t.p), fmt_sig3(t.holm_p));
     } else if (mean) {
-      out += fmt::format("not shown ({}, Holm-adjusted p {}; detectable {}).", estimate,
-                         fmt_sig3(t.holm_p), fmt_int(r.min_detectable));
+      out += fmt::format("not shown ({}, p {}, Holm-adjusted p {}; detectable {}).", estimate,
+                         fmt_sig3(t.p), fmt_sig3(t.holm_p), fmt_int(r.min_detectable));
     } else {
-      out += fmt::format("not shown ({}, Holm-adjusted p {}).", estimate, fmt_sig3(t.holm_p));
+      out += fmt::format("not shown ({}, p {}, Holm-adjusted p {}).", estimate, fmt_sig3(t.p),
+                         fmt_sig3(t.holm_p));
     }
   }
   const RegisteredTest* m = r.find(ContrastStatistic::mean);

@@ -173,8 +173,8 @@ std::string contrast_test_other_label_text(const std::string& label, const std::
 
 // One tested cell's registered verdicts, in sentences: "<algo> / <env>, replicates a-b against
 // the baseline's 0-c." then each statistic's verdict ("differs", its direction `other_label`, or
-// "not shown" with the detectable difference); whether the mean is separable from the spread;
-// the later agents shown, not tested. `r.tested` must hold.
+// "not shown" with the detectable difference) with its p and Holm-adjusted p; whether the mean is
+// separable from the spread; the later agents shown, not tested. `r.tested` must hold.
 std::string contrast_test_verdict_text(const std::string& algo, const std::string& env,
                                        const RegisteredContrast& r, const std::string& other_label);
 

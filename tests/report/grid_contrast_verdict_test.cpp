@@ -85,15 +85,16 @@ TEST(GridContrastVerdict, HolmOverTheRegisteredFamilyWithTheMissingTestsAtPOne) 
       contrast_test_verdict_text("ppo", "Hopper-v2", *c[0].registered, "without the push");
   EXPECT_EQ(a,
             "PPO / Hopper-v2, replicates 0-15 against the baseline's 0-7. Mean: differs, lower "
-            "without the push (-300, Holm-adjusted p 0.008). Spread: differs, wider without the "
-            "push (sd ratio 2, Holm-adjusted p 0.014). The spread differs too, so the mean's "
+            "without the push (-300, p 0.001, Holm-adjusted p 0.008). Spread: differs, wider "
+            "without the push (sd ratio 2, p 0.002, Holm-adjusted p 0.014). The spread differs "
+            "too, so the mean's "
             "verdict is not separable from the spread's.");
   const std::string b =
       contrast_test_verdict_text("ppo-m", "Hopper-v2", *c[1].registered, "without the push");
   EXPECT_EQ(b,
             "PPO-M / Hopper-v2, replicates 0-15 against the baseline's 0-7. Mean: not shown "
-            "(+150, Holm-adjusted p 0.06; detectable 321). Spread: not shown (sd ratio 0.8, "
-            "Holm-adjusted p 1).");
+            "(+150, p 0.01, Holm-adjusted p 0.06; detectable 321). Spread: not shown (sd ratio "
+            "0.8, p 0.5, Holm-adjusted p 1).");
   const std::string u = contrast_test_untested_text("Hopper-v2", {&c[2]}, "without the push");
   EXPECT_EQ(u,
             "Hopper-v2, not tested yet: TRPO 10 of the 16 registered agents without the push. "
