@@ -132,7 +132,10 @@ AttributionFigure half_normal(const AttributionAnalysis& a, const AttributionTas
   panel.series = {points, numbers, noise, margin};
   const std::string script = write_gnuplot_figure(f, dir.string());
   f.title = half_normal_title(t.algo, t.env);
-  f.caption = half_normal_caption(m, fx.standard_error, fx.method, named, legend(a.design));
+  FigureCaption caption =
+      half_normal_caption(m, fx.standard_error, fx.method, named, legend(a.design));
+  f.caption = std::move(caption.caption);
+  f.legend = std::move(caption.legend);
   return AttributionFigure{figure_of(f, dir.string()), script};
 }
 
@@ -217,7 +220,9 @@ AttributionFigure pareto(const AttributionAnalysis& a, const AttributionTask& t,
   }
   const std::string script = write_gnuplot_figure(f, dir.string());
   f.title = pareto_title(t.algo, t.env);
-  f.caption = pareto_caption(n, fx.effects.size(), legend(a.design));
+  FigureCaption caption = pareto_caption(n, fx.effects.size(), legend(a.design));
+  f.caption = std::move(caption.caption);
+  f.legend = std::move(caption.legend);
   return AttributionFigure{figure_of(f, dir.string()), script};
 }
 

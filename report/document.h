@@ -121,11 +121,12 @@ struct Table {
 
 // A figure: a rendered SVG with its title and caption, or a pointer to its script.
 struct Figure {
-  std::string id;         // file stem in figures/
-  std::string title;      // one line
-  std::string caption;    // what is plotted
-  bool rendered = false;  // the SVG exists
-  std::string svg_path;   // path of the SVG on disk, for inlining (HTML)
+  std::string id;                     // file stem in figures/
+  std::string title;                  // one line
+  std::string caption;                // what is plotted
+  bool rendered = false;              // the SVG exists
+  std::string svg_path;               // path of the SVG on disk, for inlining (HTML)
+  std::vector<std::string> legend{};  // after the caption, one line per mark or panel
 };
 
 // Preformatted text (configurations).

@@ -329,9 +329,10 @@ struct Multiplot {
 
 // A figure: what the report shows (title, caption) and what gnuplot draws.
 struct FigureSpec {
-  std::string id{};       // file stem of the .gp, .dat and .svg
-  std::string title{};    // one-line title in the report
-  std::string caption{};  // what is plotted and how
+  std::string id{};                   // file stem of the .gp, .dat and .svg
+  std::string title{};                // one-line title in the report
+  std::string caption{};              // what is plotted and how
+  std::vector<std::string> legend{};  // after the caption, one line per mark or panel (none: {})
   Canvas canvas{};
   bool utf8 = false;                     // text in UTF-8 from the start
   std::optional<Multiplot> multiplot{};  // nullopt: one panel

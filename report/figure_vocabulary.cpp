@@ -183,30 +183,39 @@ std::string trust_region_clip_key(double clip_eps) {
 
 std::string trust_region_kl_key(double max_kl) { return "TRPO bound δ = " + bound_text(max_kl); }
 
-std::string trust_region_caption(std::size_t shown, std::string_view score_name,
-                                 std::string_view batch, std::optional<int> interval,
-                                 std::size_t scatter_agents, std::optional<double> clip_eps,
-                                 std::optional<double> max_kl) {
+FigureCaption trust_region_caption(std::size_t shown, std::string_view score_name,
+                                   std::string_view batch, std::optional<int> interval,
+                                   std::size_t scatter_agents, std::optional<double> clip_eps,
+                                   std::optional<double> max_kl) {
   const std::string every = interval ? fmt::format("every {} iterations", *interval)
                                      : std::string("every diagnostics_every iterations");
-  std::string bounds;
-  if (clip_eps)
-    bounds += fmt::format(" Dashed: the PPO clip 1+eps = {}.", bound_text(1.0 + *clip_eps));
-  if (max_kl)
-    bounds += fmt::format(
-        " Dotted: the TRPO bound delta = {} on the mean KL (vertical in the last panel).",
-        bound_text(*max_kl));
-  return fmt::format(
-      "Per algorithm, over its agents (n in the key): the median (thick line) and the "
-      "interquartile band. Thin lines are {} agents of each algorithm: those at "
-      "the 25th, 50th and 75th percentile of {} score. Top left: mean episode "
-      "return per iteration. The other panels are measured on the {} batch "
-      "after the policy step, {}. They show the "
-      "max probability ratio (log scale), the mean KL(old||new) and the max KL "
-      "against the mean KL (log-log; every diagnostics iteration of at most {} agents "
-      "per algorithm, the first by replicate).{} "
-      "The paper measured every 25 steps.",
-      shown, score_name, batch, every, scatter_agents, bounds);
+  FigureCaption c;
+  c.caption = fmt::format(
+      "Per algorithm, over its agents (n in the key). The panels other than the top left are "
+      "measured on the {} batch after the policy step, {}; the paper measured every 25 steps.",
+      batch, every);
+  c.legend = {
+      "Thick line and band: the median and the interquartile band.",
+      fmt::format("Thin lines: {} agents of each algorithm, those at the 25th, 50th and 75th "
+                  "percentile of {} score.",
+                  shown, score_name),
+      "Top left: mean episode return per iteration.",
+      "Top right: the max probability ratio (log scale).",
+      "Bottom left: the mean KL(old||new).",
+      fmt::format("Bottom right: the max KL against the mean KL (log-log; every diagnostics "
+                  "iteration of at most {} agents per algorithm, the first by replicate).",
+                  scatter_agents)};
+  if (clip_eps) {
+    c.legend.push_back(
+        fmt::format("Dashed: the PPO clip 1+eps = {}.", bound_text(1.0 + *clip_eps)));
+  }
+  if (max_kl) {
+    c.legend.push_back(
+        fmt::format("Dotted: the TRPO bound delta = {} on the mean KL (vertical in the bottom "
+                    "right).",
+                    bound_text(*max_kl)));
+  }
+  return c;
 }
 
 std::string attribution_effect_axis_label(stats::Score score) {
@@ -234,17 +243,19 @@ std::string half_normal_title(std::string_view algo, std::string_view env) {
   return fmt::format("Half-normal plot of effects, {} on {}", algo_display_name(algo), env);
 }
 
-std::string half_normal_caption(int contrasts, double standard_error,
-                                stats::EffectErrorMethod method, int named,
-                                std::string_view letters) {
-  return fmt::format(
-      "The absolute values of all {} contrasts of the design against half-normal "
-      "quantiles. Blue: effect > 0; red: < 0; grey: columns holding only "
-      "interactions of three or more factors. Noise lies near the dashed line "
-      "SE x quantile (SE {} from {}). Effects above the dotted margin are "
-      "distinguishable from zero. The {} largest are numbered and named on the "
-      "plot. Letters: {}.",
-      contrasts, fmt_sig3(standard_error), stats::effect_error_method_name(method), named, letters);
+FigureCaption half_normal_caption(int contrasts, double standard_error,
+                                  stats::EffectErrorMethod method, int named,
+                                  std::string_view letters) {
+  return {fmt::format("The absolute values of all {} contrasts of the design against half-normal "
+                      "quantiles.",
+                      contrasts),
+          {"Blue: effect > 0; red: < 0; grey: columns holding only interactions of three or more "
+           "factors.",
+           fmt::format("Dashed: SE x quantile, near which noise lies (SE {} from {}).",
+                       fmt_sig3(standard_error), stats::effect_error_method_name(method)),
+           "Dotted: the margin; effects above it are distinguishable from zero.",
+           fmt::format("Numbered: the {} largest, named on the plot.", named),
+           fmt::format("Letters: {}.", letters)}};
 }
 
 std::string pareto_block_columns() {
@@ -259,15 +270,16 @@ std::string pareto_title(std::string_view algo, std::string_view env) {
   return fmt::format("Pareto chart of effects, {} on {}", algo_display_name(algo), env);
 }
 
-std::string pareto_caption(int bars, std::size_t effects, std::string_view letters) {
-  return fmt::format(
-      "The {} largest of the {} main effects and two-factor interactions by "
-      "absolute value, named by their switches. Blue: higher score at the high "
-      "level; red: lower. Dashed: the CI half-width; a bar past it is "
-      "distinguishable from zero and carries its signed value. Dotted: the "
-      "simultaneous margin over all {} effects. Aliased 2FIs are one bar, named "
-      "by the first of the chain. Letters: {}.",
-      bars, effects, effects, letters);
+FigureCaption pareto_caption(int bars, std::size_t effects, std::string_view letters) {
+  return {fmt::format("The {} largest of the {} main effects and two-factor interactions by "
+                      "absolute value, named by their switches. Aliased 2FIs are one bar, named "
+                      "by the first of the chain.",
+                      bars, effects),
+          {"Blue: higher score at the high level; red: lower.",
+           "Dashed: the CI half-width; a bar past it is distinguishable from zero and carries its "
+           "signed value.",
+           fmt::format("Dotted: the simultaneous margin over all {} effects.", effects),
+           fmt::format("Letters: {}.", letters)}};
 }
 
 std::string higher_order_column_label(std::string_view letters) {

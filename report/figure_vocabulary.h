@@ -9,12 +9,19 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "stats/bootstrap.h"
 #include "stats/factorial_effects.h"
 #include "stats/scores.h"
 
 namespace codelevel::report {
+
+// A figure's caption and its legend lines.
+struct FigureCaption {
+  std::string caption;              // what is plotted
+  std::vector<std::string> legend;  // one line per mark or panel
+};
 
 // --- Ablation histograms (paper Figure 1) ---
 
@@ -141,10 +148,10 @@ std::string trust_region_kl_key(double max_kl);
 
 // The trust-region caption. `shown` agents per algorithm drawn thin, `interval` the
 // diagnostics interval [iterations] when known, `scatter_agents` per algorithm in the scatter.
-std::string trust_region_caption(std::size_t shown, std::string_view score_name,
-                                 std::string_view batch, std::optional<int> interval,
-                                 std::size_t scatter_agents, std::optional<double> clip_eps,
-                                 std::optional<double> max_kl);
+FigureCaption trust_region_caption(std::size_t shown, std::string_view score_name,
+                                   std::string_view batch, std::optional<int> interval,
+                                   std::size_t scatter_agents, std::optional<double> clip_eps,
+                                   std::optional<double> max_kl);
 
 // --- Attribution figures (half-normal plot and Pareto chart of effects) ---
 
@@ -174,9 +181,9 @@ std::string half_normal_title(std::string_view algo, std::string_view env);
 
 // The half-normal plot's caption: `contrasts` plotted, standard error `standard_error`
 // [return] estimated by `method`, `named` numbered, `letters` the factor legend.
-std::string half_normal_caption(int contrasts, double standard_error,
-                                stats::EffectErrorMethod method, int named,
-                                std::string_view letters);
+FigureCaption half_normal_caption(int contrasts, double standard_error,
+                                  stats::EffectErrorMethod method, int named,
+                                  std::string_view letters);
 
 // The column names in the comment of the Pareto chart's data block.
 std::string pareto_block_columns();
@@ -188,7 +195,7 @@ std::string pareto_panel_title(std::string_view algo, std::string_view env, int 
 std::string pareto_title(std::string_view algo, std::string_view env);
 
 // The Pareto chart's caption: `bars` of `effects` shown, `letters` the factor legend.
-std::string pareto_caption(int bars, std::size_t effects, std::string_view letters);
+FigureCaption pareto_caption(int bars, std::size_t effects, std::string_view letters);
 
 // The label of a contrast holding only 3FI and longer: "3FI+ column ABC".
 std::string higher_order_column_label(std::string_view letters);

@@ -211,6 +211,7 @@ Figure figure_of(const plot::FigureSpec& spec, const std::string& dir) {
   f.id = spec.id;
   f.title = spec.title;
   f.caption = spec.caption;
+  f.legend = spec.legend;
   f.svg_path = (fs::path(dir) / (spec.id + ".svg")).string();
   return f;
 }

@@ -29,13 +29,14 @@ namespace codelevel::report {
 
 // One figure written (and, if gnuplot ran, rendered).
 struct Figure {
-  std::string id;             // file stem, e.g. "learning_Hopper-v2"
-  std::string title;          // one-line title
-  std::string caption;        // what is plotted and how
-  std::string svg_path;       // path of the SVG (exists only if rendered)
-  bool rendered = false;      // gnuplot produced the SVG
-  std::string pdf_path;       // path of the PDF beside the SVG ("" unless pdf_rendered)
-  bool pdf_rendered = false;  // gnuplot's pdfcairo produced the PDF
+  std::string id;                   // file stem, e.g. "learning_Hopper-v2"
+  std::string title;                // one-line title
+  std::string caption;              // what is plotted and how
+  std::vector<std::string> legend;  // after the caption, one line per mark or panel
+  std::string svg_path;             // path of the SVG (exists only if rendered)
+  bool rendered = false;            // gnuplot produced the SVG
+  std::string pdf_path;             // path of the PDF beside the SVG ("" unless pdf_rendered)
+  bool pdf_rendered = false;        // gnuplot's pdfcairo produced the PDF
 };
 
 // The figures of a report and whether gnuplot could draw them.

@@ -14,7 +14,7 @@ std::vector<doc::Block> figures_section(const FigureSet* figures) {
     s.blocks.push_back(doc::Paragraph{figure_sources_text(id), "figure-sources"});
   }
   for (const Figure& f : figures->figures) {
-    s.blocks.push_back(doc::Figure{f.id, f.title, f.caption, f.rendered, f.svg_path});
+    s.blocks.push_back(doc::Figure{f.id, f.title, f.caption, f.rendered, f.svg_path, f.legend});
   }
   return {std::move(s)};
 }

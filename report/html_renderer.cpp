@@ -98,8 +98,13 @@ struct BlockRenderer {
     } else {
       out += svg + "\n";
     }
-    out += "<figcaption><b>" + html_escape(f.title) + ".</b> " + html_escape(f.caption) +
-           "</figcaption>\n</figure>\n";
+    out += "<figcaption><b>" + html_escape(f.title) + ".</b> " + html_escape(f.caption);
+    if (!f.legend.empty()) {
+      out += "\n<ul>\n";
+      for (const std::string& line : f.legend) out += "<li>" + html_escape(line) + "</li>\n";
+      out += "</ul>\n";
+    }
+    out += "</figcaption>\n</figure>\n";
   }
 
   void operator()(const doc::Preformatted& p) const {

@@ -52,7 +52,9 @@ struct BlockRenderer {
     } else {
       out += "\\fbox{not rendered: see figures/" + tex_escape(f.id) + ".gp}\n";
     }
-    out += "\\caption{\\textbf{" + tex_escape(f.title) + ".} " + tex_escape(f.caption) +
+    std::string legend;
+    for (const std::string& line : f.legend) legend += " " + tex_escape(line);
+    out += "\\caption{\\textbf{" + tex_escape(f.title) + ".} " + tex_escape(f.caption) + legend +
            "}\n\\end{figure}\n";
   }
 

@@ -46,6 +46,8 @@ struct BlockRenderer {
 
   void operator()(const doc::Figure& f) const {
     out += "**" + f.title + ".** " + f.caption + "\n\n";
+    for (const std::string& line : f.legend) out += "- " + line + "\n";
+    if (!f.legend.empty()) out += "\n";
     out += f.rendered ? "![" + f.title + "](figures/" + f.id + ".svg)\n"
                       : "(not rendered: see figures/" + f.id + ".gp)\n";
   }

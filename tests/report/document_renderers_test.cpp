@@ -117,6 +117,25 @@ TEST(DocumentRenderers, LatexIsAStandaloneArticleWithScaledTables) {
   EXPECT_EQ(tex.substr(tex.size() - 15), "\\end{document}\n") << tex;
 }
 
+TEST(DocumentRenderers, AFiguresLegendIsOneLinePerMarkAfterItsCaption) {
+  doc::Document d{"T", {}};
+  d.blocks.push_back(doc::Figure{.id = "f",
+                                 .title = "Fig",
+                                 .caption = "What is plotted.",
+                                 .legend = {"Dashed: the clip.", "Dotted: a || b."}});
+  EXPECT_EQ(render_markdown(d),
+            "# T\n\n**Fig.** What is plotted.\n\n- Dashed: the clip.\n- Dotted: a || b.\n\n"
+            "(not rendered: see figures/f.gp)\n");
+  EXPECT_NE(render_html(d).find("<figcaption><b>Fig.</b> What is plotted.\n<ul>\n<li>Dashed: the "
+                                "clip.</li>\n<li>Dotted: a || b.</li>\n</ul>\n</figcaption>"),
+            std::string::npos)
+      << render_html(d);
+  EXPECT_NE(render_latex(d).find(
+                "\\caption{\\textbf{Fig.} What is plotted. Dashed: the clip. Dotted: a "),
+            std::string::npos)
+      << render_latex(d);
+}
+
 // The words of a text, in order: runs of letters, digits and the characters numbers hold.
 std::vector<std::string> words(const std::string& text) {
   static const std::regex word("[A-Za-z0-9.+%-]*[A-Za-z0-9]");

@@ -36,5 +36,22 @@ TEST(FigureVocabulary, AblationCaptionAppendsLevelsOnlyWhenGiven) {
             base + " Levels: clip: on = 0.2, off = 1e9; norm: on = yes, off = no.");
 }
 
+TEST(FigureVocabulary, AttributionCaptionsSayEachMarkOnItsOwnLine) {
+  const FigureCaption h = half_normal_caption(
+      127, 42.5, stats::EffectErrorMethod::higher_order_contrasts, 10, "A = clip");
+  EXPECT_EQ(
+      h.caption,
+      "The absolute values of all 127 contrasts of the design against half-normal quantiles.");
+  ASSERT_EQ(h.legend.size(), 5u);
+  EXPECT_EQ(h.legend[1].find("Dashed: SE x quantile, near which noise lies (SE 42.5 from "), 0u)
+      << h.legend[1];
+  EXPECT_EQ(h.legend[3], "Numbered: the 10 largest, named on the plot.");
+  EXPECT_EQ(h.legend[4], "Letters: A = clip.");
+  const FigureCaption p = pareto_caption(20, 55, "A = clip");
+  EXPECT_EQ(p.caption.find("The 20 largest of the 55 main effects"), 0u) << p.caption;
+  ASSERT_EQ(p.legend.size(), 4u);
+  EXPECT_EQ(p.legend[2], "Dotted: the simultaneous margin over all 55 effects.");
+}
+
 }  // namespace
 }  // namespace codelevel::report

@@ -81,8 +81,14 @@ TEST(TrustRegionFigure, SyntheticStudyPanelsAndScript) {
   EXPECT_NE(gp.find("set logscale y\n"), std::string::npos) << gp;
   // The mean-KL axis reaches past the bound (0.07, above every agent's 0.009): 1.08 x 0.07.
   EXPECT_NE(gp.find("set yrange [0:0.0756]"), std::string::npos) << gp;
-  EXPECT_NE(f.figure.caption.find("Thin lines are 2 agents of each algorithm"), std::string::npos)
+  EXPECT_NE(f.figure.caption.find("measured on the train batch after the policy step"),
+            std::string::npos)
       << f.figure.caption;
+  // The legend: one line per mark and panel, the bounds last.
+  ASSERT_EQ(f.figure.legend.size(), 8u);
+  EXPECT_EQ(f.figure.legend[1].find("Thin lines: 2 agents of each algorithm"), 0u);
+  EXPECT_EQ(f.figure.legend[6], "Dashed: the PPO clip 1+eps = 1.2.");
+  EXPECT_EQ(f.figure.legend[7].find("Dotted: the TRPO bound delta = 0.07"), 0u);
   // Per series: bands, scatter, and two blocks per shown agent; 4 x (3 + 2 x 2) blocks.
   const std::string dat = testing::read_text(dir + "/trust_region_Hopper-v2_train.dat");
   std::size_t blocks = 0;
