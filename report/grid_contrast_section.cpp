@@ -85,8 +85,16 @@ std::vector<doc::Block> grid_contrast_section(const std::string& key, const std:
   }
   if (contrasts.front().registered) {
     const RegisteredContrast& first = *contrasts.front().registered;
-    s.blocks.push_back(
-        doc::Paragraph{contrast_test_intro_text(first.registered, first.family, first.alpha)});
+    int tested = 0, differ = 0;
+    for (const GridContrast& c : contrasts) {
+      if (!c.registered || !c.registered->tested) continue;
+      for (const RegisteredTest& t : c.registered->tests) {
+        tested += 1;
+        differ += t.differs;
+      }
+    }
+    s.blocks.push_back(doc::Paragraph{
+        contrast_test_intro_text(first.registered, first.family, first.alpha, tested, differ)});
     const std::string label =
         contrast_test_other_label_text(first.other_label, key, other_level(key, contrasts));
     doc::List verdicts{.id = "contrast-verdicts"};

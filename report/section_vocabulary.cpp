@@ -258,12 +258,14 @@ std::string grid_contrast_not_compared_text(const std::string& baseline,
 
 std::string grid_contrast_below_level_text() { return "below its level"; }
 
-std::string contrast_test_intro_text(const std::string& registered, int tests, double alpha) {
+std::string contrast_test_intro_text(const std::string& registered, int tests, double alpha,
+                                     int tested, int differ) {
   return fmt::format(
       "Registered verdicts ({}): {} tests, Holm-adjusted together at alpha {:g}, each on its "
-      "cell's registered replicates. \"differs\": Holm-adjusted p below alpha. \"not shown\": no "
-      "difference detected, which is not evidence of none.",
-      registered, tests, alpha);
+      "cell's registered replicates. So far {} of them have their agents, and {} differ. "
+      "\"differs\": Holm-adjusted p below alpha. \"not shown\": no difference detected, which is "
+      "not evidence of none.",
+      registered, tests, alpha, tested, differ);
 }
 
 std::vector<std::string> contrast_tests_legend_text(int permutations,

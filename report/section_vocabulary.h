@@ -158,8 +158,10 @@ std::string grid_contrast_not_compared_text(const std::string& baseline,
 std::string grid_contrast_below_level_text();
 
 // The paragraph above the registered verdicts: the family (`registered` when and where, `tests`
-// tests, Holm at `alpha`) and what "differs" and "not shown" mean.
-std::string contrast_test_intro_text(const std::string& registered, int tests, double alpha);
+// tests, Holm at `alpha`), how many are `tested` and `differ` so far, and what "differs" and "not
+// shown" mean.
+std::string contrast_test_intro_text(const std::string& registered, int tests, double alpha,
+                                     int tested, int differ);
 
 // The legend under the registered verdicts and families: a lead, then one line per test (the
 // mean's `permutations`; the families' four-arm Welch at `family_confidence` if any family), the

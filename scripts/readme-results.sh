@@ -109,12 +109,19 @@ hypotheses_line() {
 # The bullets ("- " lines) of the report's section whose heading starts with $2 that follow its
 # first paragraph starting "Registered" and precede its legend (the verdicts, not the lists that
 # explain them), as they are; those under a "Registered family: <label> (" paragraph begin with
-# "<label>: ".
+# "<label>: ". A "Registered verdicts" paragraph that counts its tests so far gives a first bullet.
 section_bullets() {
   awk -v h="## $2" '
     index($0, h) == 1 {on = 1; next}
     on && /^## / {exit}
     on && /^How the registered tests are computed/ {exit}
+    on && /^Registered verdicts/ && match($0, /: [0-9]+ tests,/) {
+      total = substr($0, RSTART + 2, RLENGTH - 9)
+      if (match($0, /So far [0-9]+ of them have their agents, and [0-9]+ differ/)) {
+        n = split(substr($0, RSTART, RLENGTH), w, " ")
+        print "- So far " w[3] " of the " total " registered tests have their agents; " w[n - 1] " differ."
+      }
+    }
     on && /^Registered/ {registered = 1}
     on && /^Registered family: / {family = substr($0, 20); sub(/ \(.*/, "", family); next}
     on && registered && /^- / {print (family == "" ? $0 : "- " family ": " substr($0, 3))}' "$1"

@@ -170,6 +170,14 @@ TEST(GridContrastVerdict, TestsOnlyTheRegisteredReplicates) {
             std::string::npos);
   // The table above still shows every agent: all 28 other agents in its mean.
   EXPECT_EQ(c[0].other.scores.size(), 28u);
+  // The section counts the tests whose agents are there: two cells, mean and sd each.
+  const std::string md = render_markdown(grid_contrast_section("push", "true", c, 0.95));
+  const int differ =
+      t.tests[0].differs + t.tests[1].differs + p.tests[0].differs + p.tests[1].differs;
+  EXPECT_NE(
+      md.find("So far 4 of them have their agents, and " + std::to_string(differ) + " differ."),
+      std::string::npos)
+      << md;
 }
 
 TEST(GridContrastVerdict, ACellWithoutItsSixteenAgentsEntersWithPOne) {
@@ -198,9 +206,11 @@ TEST(GridContrastVerdict, TheSectionListsEachCellsVerdictAfterTheTable) {
   EXPECT_EQ(before.find("Registered verdicts"), std::string::npos);
   apply_contrast_test(c, declaration(2), kParams);
   const std::string md = render_markdown(grid_contrast_section("push", "true", c, 0.95));
-  EXPECT_NE(md.find("Registered verdicts (2026-12-25, commit 06352c2): 2 tests, Holm-adjusted "
-                    "together at alpha 0.05, each on its cell's registered replicates."),
-            std::string::npos)
+  EXPECT_NE(
+      md.find("Registered verdicts (2026-12-25, commit 06352c2): 2 tests, Holm-adjusted "
+              "together at alpha 0.05, each on its cell's registered replicates. So far 0 of them "
+              "have their agents, and 0 differ."),
+      std::string::npos)
       << md;
   // The legend comes after the verdicts; without a family it has no family line.
   const std::size_t legend = md.find(
