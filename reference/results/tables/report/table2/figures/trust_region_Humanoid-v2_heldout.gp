@@ -63,7 +63,7 @@ set tmargin at screen 0.4
 set bmargin at screen 0.1
 set title 'mean KL' offset 0,-0.6
 set ylabel 'mean_i KL(old‖new)' offset 1,0
-set yrange [0:0.0769371]
+set yrange [0:0.0756]
 plot 'trust_region_Humanoid-v2_heldout.dat' index 4 using 1:3 with lines lw 0.8 lc rgb '#691f77b4' notitle, \
      'trust_region_Humanoid-v2_heldout.dat' index 6 using 1:3 with lines lw 0.8 lc rgb '#691f77b4' notitle, \
      'trust_region_Humanoid-v2_heldout.dat' index 8 using 1:3 with lines lw 0.8 lc rgb '#691f77b4' notitle, \
@@ -113,9 +113,9 @@ set key center center horizontal maxrows 1 noenhanced samplen 2.5 font ',11' wid
 set tmargin at screen 0.955
 set bmargin at screen 0.915
 plot NaN notitle, \
-     keyentry with lines lw 2 lc rgb '#1f77b4' title 'PPO (n=37)', \
-     keyentry with lines lw 2 lc rgb '#ff7f0e' title 'PPO-M (n=37)', \
-     keyentry with lines lw 2 lc rgb '#d62728' title 'TRPO (n=37)'
+     keyentry with lines lw 2 lc rgb '#1f77b4' title 'PPO (n=41)', \
+     keyentry with lines lw 2 lc rgb '#ff7f0e' title 'PPO-M (n=40)', \
+     keyentry with lines lw 2 lc rgb '#d62728' title 'TRPO (n=40)'
 set tmargin at screen 0.915
 set bmargin at screen 0.875
 plot NaN notitle, \
