@@ -47,10 +47,8 @@ std::vector<doc::Block> cell_status_sections(const StudyReport& r) {
   // group share one line (the push study's untrained level reads "Hopper-v2/push=false, no runs
   // in the store: ppo, ppo-m, ..." instead of a line per algorithm).
   std::map<std::string, std::vector<std::string>> never_algos;  // env and grid -> algorithms
-  const auto env_point = [](const results::Cell& c) {
-    results::Cell point = c;
-    point.algo.clear();
-    return cell_string(point).substr(1);
+  const auto env_point = [](const results::Cell& c) {           // the cell's name without "<algo>/"
+    return cell_string(c).substr(c.algo.size() + 1);
   };
   for (const CellSummary& s : r.summaries) {
     if (never_run(s) && !untrained_task(s))
