@@ -13,7 +13,7 @@ plot 'learning_Humanoid-v2.dat' index 0 using ($1/1e+06):3:4 with filledcurves f
      'learning_Humanoid-v2.dat' index 1 using ($1/1e+06):3:4 with filledcurves fc rgb '#1f77b4' notitle, \
      'learning_Humanoid-v2.dat' index 1 using ($1/1e+06):2 with lines lc rgb '#1f77b4' lw 2 title 'PPO (push_terminal_observation=false) (n=16)', \
      'learning_Humanoid-v2.dat' index 2 using ($1/1e+06):3:4 with filledcurves fc rgb '#ff7f0e' notitle, \
-     'learning_Humanoid-v2.dat' index 2 using ($1/1e+06):2 with lines lc rgb '#ff7f0e' lw 2 title 'PPO-M (push_terminal_observation=true) (n=40)', \
+     'learning_Humanoid-v2.dat' index 2 using ($1/1e+06):2 with lines lc rgb '#ff7f0e' lw 2 title 'PPO-M (push_terminal_observation=true) (n=41)', \
      'learning_Humanoid-v2.dat' index 3 using ($1/1e+06):3:4 with filledcurves fc rgb '#ff7f0e' notitle, \
      'learning_Humanoid-v2.dat' index 3 using ($1/1e+06):2 with lines lc rgb '#ff7f0e' lw 2 title 'PPO-M (push_terminal_observation=false) (n=16)', \
      'learning_Humanoid-v2.dat' index 4 using ($1/1e+06):3:4 with filledcurves fc rgb '#d62728' notitle, \
