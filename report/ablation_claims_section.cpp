@@ -4,8 +4,8 @@
 
 namespace codelevel::report {
 
-std::string ablation_claims_intro(const std::vector<AblationClaim>& claims) {
-  return ablation_claims_intro_text(claims.size(), kAblationClaimAlpha);
+std::vector<std::string> ablation_claims_legend(const std::vector<AblationClaim>& claims) {
+  return ablation_claims_legend_text(claims.size(), kAblationClaimAlpha);
 }
 
 std::vector<doc::Text> ablation_claim_lines(const std::vector<AblationClaim>& claims) {
@@ -32,10 +32,11 @@ std::vector<doc::Block> ablation_claims_section(const std::vector<AblationClaim>
   if (claims.empty()) return {};
   doc::Section s{.title = section_heading_text(SectionHeading::ablation_claims),
                  .id = "ablation-claims-section"};
-  s.blocks.push_back(doc::Paragraph{ablation_claims_intro(claims)});
+  s.blocks.push_back(doc::Paragraph{ablation_claims_intro_text()});
   doc::List list{.id = "ablation-claims"};
   for (doc::Text& line : ablation_claim_lines(claims)) list.items.push_back({std::move(line)});
   s.blocks.push_back(std::move(list));
+  doc::append_lead_and_list(s.blocks, ablation_claims_legend(claims), "ablation-claims-legend");
   return {std::move(s)};
 }
 

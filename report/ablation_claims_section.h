@@ -1,5 +1,5 @@
-// The "Figure 1's registered claims" section of a report (report/ablation_claims.h): its intro and
-// one line per claim.
+// The "Figure 1's registered claims" section of a report (report/ablation_claims.h): its intro, one
+// line per claim, and how the claims are tested.
 #pragma once
 
 #include <string>
@@ -10,8 +10,8 @@
 
 namespace codelevel::report {
 
-// The paragraph above the claims: what is compared, the interval, the test and its family.
-std::string ablation_claims_intro(const std::vector<AblationClaim>& claims);
+// The legend under the claims: a lead, then the test and its family, the interval.
+std::vector<std::string> ablation_claims_legend(const std::vector<AblationClaim>& claims);
 
 // One line per tested claim: "<toggle> on <env>: <verdict, strong>. <numbers>."; one line for
 // the untested claims of each task.

@@ -79,9 +79,11 @@ std::string aliases_of(const StudyDesign& d, const stats::EffectEstimate& e) {
 std::vector<doc::Block> method_blocks(const stats::FactorialEffects& fx, const std::string& lead) {
   const int dec = decimals_for(fx.standard_error);
   std::vector<doc::Block> out;
-  out.push_back(
-      doc::Paragraph{effects_method_text(fx, lead, num(fx.standard_error, dec), num(fx.margin, dec),
-                                         num(fx.simultaneous_margin, dec))});
+  doc::append_lead_and_list(
+      out,
+      effects_method_text(fx, lead, num(fx.standard_error, dec), num(fx.margin, dec),
+                          num(fx.simultaneous_margin, dec)),
+      "");
   if (fx.method == stats::EffectErrorMethod::higher_order_contrasts) {
     out.push_back(doc::Paragraph{
         lenth_check_text(fx.effects.size() + fx.higher.size(), num(fx.lenth_pse, dec),
@@ -628,8 +630,8 @@ std::vector<doc::Block> clip_on_interactions_blocks(const StudyDesign& d, const 
           std::move(list)};
 }
 
-// How the interaction-means table reads: short sentences.
-std::string interaction_means_sentence(const StudyDesign& d) {
+// How the interaction-means table reads: a lead and one line per term.
+std::vector<std::string> interaction_means_lines(const StudyDesign& d) {
   const int clip = clip_factor(d);
   if (clip < 0) return interaction_means_text("", "");
   const auto& c = d.factors[static_cast<std::size_t>(clip)];
@@ -743,7 +745,7 @@ std::vector<doc::Block> attribution_section(const AttributionAnalysis& a) {
     }
     const std::vector<InteractionRead> reads = interaction_reads(d, t);
     if (!reads.empty()) {
-      task.blocks.push_back(doc::Paragraph{interaction_means_sentence(d)});
+      doc::append_lead_and_list(task.blocks, interaction_means_lines(d), "");
       task.blocks.push_back(
           doc_table(interaction_means_table(d, t, reads, "interaction-means-" + tag)));
       append(task.blocks, clip_on_interactions_blocks(d, t, reads));

@@ -25,7 +25,8 @@ std::vector<doc::Block> explained_differences_section(const StudyReport& r) {
     s.blocks.push_back(std::move(cells));
   }
   if (!r.metric_differences.empty()) {
-    s.blocks.push_back(doc::Paragraph{metric_differences_method(alpha)});
+    const std::vector<std::string> method = metric_differences_method(alpha);
+    s.blocks.push_back(doc::Paragraph{method.front()});
     const int compared = metrics_compared(r.metrics);
     doc::List metrics{.id = "metric-differences", .loose = true};
     for (const MetricDifference& d : r.metric_differences) {
@@ -37,6 +38,8 @@ std::vector<doc::Block> explained_differences_section(const StudyReport& r) {
       metrics.items.push_back(std::move(item));
     }
     s.blocks.push_back(std::move(metrics));
+    doc::append_lead_and_list(s.blocks, {method.begin() + 1, method.end()},
+                              "metric-differences-rules");
   }
   return {std::move(s)};
 }

@@ -41,15 +41,19 @@ std::string ablation_levels_item(std::string_view toggle, std::string_view on, s
   return fmt::format("{}{}: on = {}, off = {}", first ? "" : "; ", toggle, on, off);
 }
 
-std::string ablation_caption(std::size_t combinations, std::string_view lr_axis, std::size_t agents,
-                             std::string_view score_name, std::string_view levels) {
-  return fmt::format(
-      "Combinations of the other grid axes with agents: {}. Each takes the {} "
-      "with the best mean score over its agents. Their {} agents, split by each "
-      "toggle, in 20 bins of their {} score. Blue: the optimization on; "
-      "orange: off; n per colour in each key.{}",
-      combinations, lr_axis, agents, score_name,
-      levels.empty() ? std::string() : fmt::format(" Levels: {}.", levels));
+FigureCaption ablation_caption(std::size_t combinations, std::string_view lr_axis,
+                               std::size_t agents, std::string_view score_name,
+                               std::string_view levels) {
+  FigureCaption c;
+  c.caption = fmt::format(
+      "Each combination of the other grid axes with agents ({}) takes the {} with the best mean "
+      "score over its agents. Their {} agents, split by each toggle, in 20 bins of their {} "
+      "score.",
+      combinations, lr_axis, agents, score_name);
+  c.legend = {"Blue: the optimization on; orange: off.",
+              "Key: the number of agents of each colour."};
+  if (!levels.empty()) c.legend.push_back(fmt::format("Levels: {}.", levels));
+  return c;
 }
 
 std::string forest_block_columns() { return "y_ours ours lo hi y_paper paper lo hi"; }
@@ -332,15 +336,21 @@ std::string profile_normalisation_item(std::string_view env, double random, doub
 
 std::string profile_title() { return "Performance profiles (rliable)"; }
 
-std::string profile_caption(stats::Score score, double confidence, int resamples,
-                            std::string_view normalisation) {
-  return fmt::format(
-      "For each threshold tau, the mean over tasks of each task's fraction of "
-      "agents whose normalised {} score exceeds tau. The band is a pointwise {:g}% "
-      "stratified bootstrap ({} resamples, agents resampled within each task): "
-      "each threshold's interval alone, not the whole profile at once. "
-      "Normalised score = (score - random) / (reference - random) ({}).",
-      stats::score_name(score), confidence * 100, resamples, normalisation);
+FigureCaption profile_caption(stats::Score score, double confidence, int resamples,
+                              std::string_view normalisation) {
+  FigureCaption c;
+  c.caption = fmt::format(
+      "For each threshold tau, the mean over tasks of each task's fraction of agents whose "
+      "normalised {} score exceeds tau.",
+      stats::score_name(score));
+  c.legend = {
+      fmt::format("Band: a pointwise {:g}% stratified bootstrap ({} resamples, agents resampled "
+                  "within each task), each threshold's interval alone, not the whole profile at "
+                  "once.",
+                  confidence * 100, resamples),
+      fmt::format("Normalised score = (score - random) / (reference - random) ({}).",
+                  normalisation)};
+  return c;
 }
 
 std::string figures_status_not_rendered() {

@@ -49,9 +49,11 @@ std::string ablation_block_comment(std::string_view toggle, std::string_view val
 std::string ablation_levels_item(std::string_view toggle, std::string_view on, std::string_view off,
                                  bool first);
 
-// The ablation figure's caption; `levels` is the joined ablation_levels_item text or empty.
-std::string ablation_caption(std::size_t combinations, std::string_view lr_axis, std::size_t agents,
-                             std::string_view score_name, std::string_view levels);
+// The ablation figure's caption and legend; `levels` is the joined ablation_levels_item text or
+// empty.
+FigureCaption ablation_caption(std::size_t combinations, std::string_view lr_axis,
+                               std::size_t agents, std::string_view score_name,
+                               std::string_view levels);
 
 // --- Forest plots (ours against the paper's printed values) ---
 
@@ -245,10 +247,10 @@ std::string profile_normalisation_item(std::string_view env, double random, doub
 // The profile figure's title.
 std::string profile_title();
 
-// The profile caption: `score`'s profiles with `confidence` (a fraction) bands of `resamples`
-// replicates; `normalisation` the joined profile_normalisation_item text.
-std::string profile_caption(stats::Score score, double confidence, int resamples,
-                            std::string_view normalisation);
+// The profile caption and legend: `score`'s profiles with `confidence` (a fraction) bands of
+// `resamples` replicates; `normalisation` the joined profile_normalisation_item text.
+FigureCaption profile_caption(stats::Score score, double confidence, int resamples,
+                              std::string_view normalisation);
 
 // --- The figure-status line ---
 

@@ -178,8 +178,10 @@ std::optional<Pending> performance_profile(const StudyReport& r, const fs::path&
     norm += profile_normalisation_item(a.envs[t], a.random[t], a.one[t], t == 0);
   }
   spec.title = profile_title();
-  spec.caption =
+  FigureCaption caption =
       profile_caption(r.options.score, r.options.bootstrap.confidence, a.profile_resamples, norm);
+  spec.caption = std::move(caption.caption);
+  spec.legend = std::move(caption.legend);
   const std::string script = write_gnuplot_figure(spec, dir.string());
   return Pending{figure_of(spec, dir.string()), script};
 }

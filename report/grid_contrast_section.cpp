@@ -81,7 +81,8 @@ std::vector<doc::Block> grid_contrast_section(const std::string& key, const std:
     if (!c.compared) not_compared.push_back(&c);
   }
   if (!not_compared.empty()) {
-    s.blocks.push_back(doc::Paragraph{grid_contrast_not_compared_text(baseline, not_compared)});
+    doc::append_lead_and_list(s.blocks, grid_contrast_not_compared_text(baseline, not_compared),
+                              "contrast-not-compared");
   }
   if (contrasts.front().registered) {
     const RegisteredContrast& first = *contrasts.front().registered;

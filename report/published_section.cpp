@@ -11,7 +11,7 @@
 
 namespace codelevel::report {
 
-std::string published_intro(const StudyReport& r) {
+std::vector<std::string> published_intro(const StudyReport& r) {
   return published_intro_text(r.options.bootstrap.confidence);
 }
 
@@ -56,7 +56,7 @@ std::vector<doc::Block> published_section(const StudyReport& r) {
   if (r.published.empty()) return {};
   doc::Section s{.title = section_heading_text(SectionHeading::published),
                  .id = "published-section"};
-  s.blocks.push_back(doc::Paragraph{published_intro(r)});
+  doc::append_lead_and_list(s.blocks, published_intro(r), "published-rules");
   s.blocks.push_back(doc::text_table("published", published_columns(), published_rows_text(r)));
   s.blocks.push_back(doc::Paragraph{published_counts(r)});
   s.blocks.push_back(doc::Paragraph{published_sources_text()});

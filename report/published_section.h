@@ -11,8 +11,8 @@
 
 namespace codelevel::report {
 
-// The paragraph above the table.
-std::string published_intro(const StudyReport& report);
+// The lines above the table: a lead, then one per rule.
+std::vector<std::string> published_intro(const StudyReport& report);
 
 // The table's column headers.
 std::vector<std::string> published_columns();

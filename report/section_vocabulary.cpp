@@ -232,14 +232,14 @@ std::string replicate_range(int from, int n) { return fmt::format("{}-{}", from,
 
 }  // namespace
 
-std::string grid_contrast_not_compared_text(const std::string& baseline,
-                                            const std::vector<const GridContrast*>& cells) {
-  if (cells.empty()) return "";
+std::vector<std::string> grid_contrast_not_compared_text(
+    const std::string& baseline, const std::vector<const GridContrast*>& cells) {
+  if (cells.empty()) return {};
   const auto agents = [](const GridContrast& c) {
     return fmt::format("{} / {}", c.baseline.scores.size(), c.other.scores.size());
   };
-  std::string out =
-      fmt::format("Not compared (fewer than 2 agents on a side; agents {} / other):", baseline);
+  std::vector<std::string> out = {
+      fmt::format("Not compared (fewer than 2 agents on a side; agents {} / other):", baseline)};
   for (const auto& [env, group] : contrasts_by_task(cells)) {
     const bool same = std::all_of(group.begin(), group.end(), [&](const GridContrast* c) {
       return agents(*c) == agents(*group.front());
@@ -249,9 +249,9 @@ std::string grid_contrast_not_compared_text(const std::string& baseline,
       names += (names.empty() ? "" : ", ") + algo_display_name(c->algo) +
                (same ? "" : " (" + agents(*c) + ")");
     }
-    out += fmt::format(" {}: {}", env, names);
-    if (same) out += " (" + agents(*group.front()) + (group.size() > 1 ? " each)" : ")");
-    out += ".";
+    std::string line = fmt::format("{}: {}", env, names);
+    if (same) line += " (" + agents(*group.front()) + (group.size() > 1 ? " each)" : ")");
+    out.push_back(line + ".");
   }
   return out;
 }
@@ -262,9 +262,7 @@ std::string contrast_test_intro_text(const std::string& registered, int tests, d
                                      int tested, int differ) {
   return fmt::format(
       "Registered verdicts ({}): {} tests, Holm-adjusted together at alpha {:g}, each on its "
-      "cell's registered replicates. So far {} of them have their agents, and {} differ. "
-      "\"differs\": Holm-adjusted p below alpha. \"not shown\": no difference detected, which is "
-      "not evidence of none.",
+      "cell's registered replicates. So far {} of them have their agents, and {} differ.",
       registered, tests, alpha, tested, differ);
 }
 
@@ -285,6 +283,9 @@ std::vector<std::string> contrast_tests_legend_text(int permutations,
   lines.push_back(
       "Detectable: the difference the tested agents detect with 80% power (alpha 0.05, "
       "unadjusted).");
+  lines.push_back(
+      "Verdicts: \"differs\" is a Holm-adjusted p below alpha; \"not shown\" is no difference "
+      "detected, which is not evidence of none.");
   return lines;
 }
 
@@ -466,15 +467,18 @@ std::string score_definitions_counts_text(const std::vector<ScoreDefinition>& de
   return o.str();
 }
 
-std::string published_intro_text(double confidence) {
-  return "Numbers that other implementations publish for these tasks "
-         "(reference/published/other-implementations.toml), beside this report's agents under the "
-         "score definition nearest to each source's metric: mean [" +
-         fmt::format("{:g}", confidence * 100.0) +
-         "% CI] (n). Their protocols differ from ours and from the paper's (task versions, seeds, "
-         "budget, evaluation, their own code-level choices). Their sd over a few seeds is no CI of "
-         "their mean. So a row is context, not a test: the last column says only where their mean "
-         "lies against our CI.";
+std::vector<std::string> published_intro_text(double confidence) {
+  return {
+      "Numbers that other implementations publish for these tasks "
+      "(reference/published/other-implementations.toml), beside this report's agents. A row "
+      "is context, not a test.",
+      fmt::format("Ours: the score definition nearest to each source's metric, mean [{:g}% "
+                  "CI] (n).",
+                  confidence * 100.0),
+      "Their protocols differ from ours and from the paper's (task versions, seeds, budget, "
+      "evaluation, their own code-level choices).",
+      "Their sd over a few seeds is no CI of their mean.",
+      "The last column says only where their mean lies against our CI."};
 }
 
 std::vector<std::string> published_columns_text() {
@@ -559,18 +563,17 @@ std::vector<std::string> standing_columns_text(double confidence) {
 
 std::vector<std::string> trust_region_intro_text(double confidence, stats::CiMethod method) {
   return {
-      fmt::format(
-          "The stored trust-region diagnostics are measured every diagnostics_every iterations, "
-          "on the train batch and on a heldout batch of the same policy. Each cell shows the mean "
-          "over agents [{:g}% CI over agents: Wilson score interval with the agents as trials for "
-          "the two shares, {} bootstrap for the KL thirds]. Per agent, the table has three "
-          "measures (KL: KL(old || new)):",
-          confidence * 100.0, stats::ci_method_name(method)),
+      "The stored trust-region diagnostics are measured every diagnostics_every iterations, "
+      "on the train batch and on a heldout batch of the same policy. Per agent, the table has "
+      "three measures (KL is KL(old || new)), and each cell is the mean over agents:",
       "the share of its measurements whose max ratio pi_new / pi_sample exceeds 1 + eps (eps: "
       "clip_eps of the task's PPO cells);",
       "the share whose mean KL stays within delta (a TRPO-step cell's own max_kl; "
       "for a PPO-step cell, max_kl of the task's TRPO cell);",
-      "its mean KL over the first, middle and last third of its iterations."};
+      "its mean KL over the first, middle and last third of its iterations;",
+      fmt::format("the cell's {:g}% CI over agents: a Wilson score interval with the agents as "
+                  "trials for the two shares, a {} bootstrap for the KL thirds.",
+                  confidence * 100.0, stats::ci_method_name(method))};
 }
 
 std::string trust_region_claims_rule_text() {
@@ -625,11 +628,14 @@ std::vector<std::string> score_spread_intro_text(const std::string& paper_agents
   return {
       fmt::format(
           "The paper trains {} agents per estimate (more, it says, for some high-variance cases) "
-          "and prints {:g}% CIs. Each CI gives its mean's standard error, se = (hi - lo) / (2 z). "
-          "So it bounds the per-agent standard deviation from below: se x sqrt({}), the sd itself "
-          "with exactly {} agents. Ours: sd (n - 1) [{:g}% Bonett CI] (n), from the same agents "
-          "under each score definition, against that bound.",
-          paper_agents, paper_confidence * 100.0, agents, agents, confidence * 100.0),
+          "and prints {:g}% CIs; each CI bounds the per-agent standard deviation from below.",
+          paper_agents, paper_confidence * 100.0),
+      fmt::format("Paper's sd, at least: se x sqrt({0}), the sd itself with exactly {0} agents "
+                  "(se = (hi - lo) / (2 z), the mean's standard error its CI gives).",
+                  agents),
+      fmt::format("Ours: sd (n - 1) [{:g}% Bonett CI] (n), from the same agents under each score "
+                  "definition, against that bound.",
+                  confidence * 100.0),
       fmt::format(
           "{}: the paper's cell came from more agents than {}, or its agents' scores spread less "
           "than ours (another score definition, or agents that behave more alike). The last "
@@ -702,14 +708,18 @@ std::string ablation_outcome_text(AblationOutcome o) {
 
 }  // namespace
 
-std::string ablation_claims_intro_text(std::size_t claims, double alpha) {
-  return fmt::format(
-      "Registered in the study file before its agents were trained. Per task and optimization: "
-      "the best-lr agents with it on minus those with it off. The test is Welch's, two-sided, "
-      "Holm over all {} claims at {:g}. Each interval is Welch's at the level of its claim's "
-      "Holm step, so it excludes 0 exactly when the claim holds. A bootstrap within cells of 2-3 "
-      "agents was too narrow: its 95% intervals covered 0.76-0.92 in simulation.",
-      claims, alpha);
+std::string ablation_claims_intro_text() {
+  return "Registered in the study file before its agents were trained. Per task and "
+         "optimization: the best-lr agents with it on minus those with it off.";
+}
+
+std::vector<std::string> ablation_claims_legend_text(std::size_t claims, double alpha) {
+  return {"How the registered claims are tested:",
+          fmt::format("Test: Welch's, two-sided, Holm over all {} claims at {:g}.", claims, alpha),
+          "Interval: Welch's at the level of its claim's Holm step, so it excludes 0 exactly when "
+          "the claim holds.",
+          "Not a bootstrap: within cells of 2-3 agents its 95% intervals were too narrow, "
+          "covering 0.76-0.92 in simulation."};
 }
 
 doc::Text ablation_claim_text(const AblationClaim& c) {
@@ -1048,9 +1058,11 @@ std::string effect_verdict_text(bool distinguishable, bool simultaneous) {
   return distinguishable ? "yes" : "no";
 }
 
-std::string effects_method_text(const stats::FactorialEffects& fx, const std::string& lead,
-                                const std::string& standard_error, const std::string& margin,
-                                const std::string& simultaneous_margin) {
+std::vector<std::string> effects_method_text(const stats::FactorialEffects& fx,
+                                             const std::string& lead,
+                                             const std::string& standard_error,
+                                             const std::string& margin,
+                                             const std::string& simultaneous_margin) {
   const double level = fx.confidence * 100.0;
   std::string how;
   switch (fx.method) {
@@ -1075,10 +1087,11 @@ std::string effects_method_text(const stats::FactorialEffects& fx, const std::st
           lead, level, fx.error_contrasts, fx.df);
       break;
   }
-  return how + fmt::format(
-                   " Standard error {} per effect, CI half-width (margin) {}. The simultaneous "
-                   "margin over all {} effects (Sidak) is {}.",
-                   standard_error, margin, fx.effects.size(), simultaneous_margin);
+  return {how,
+          fmt::format("Standard error per effect: {}; CI half-width (margin): {}.", standard_error,
+                      margin),
+          fmt::format("Simultaneous margin over all {} effects (Sidak): {}.", fx.effects.size(),
+                      simultaneous_margin)};
 }
 
 std::string lenth_check_text(std::size_t contrasts, const std::string& lenth, double ratio) {
@@ -1214,11 +1227,11 @@ std::string clip_halves_design_text(int runs, const std::string& on, int factors
                                     const std::string& resolution, const std::string& off,
                                     const std::string& words) {
   return fmt::format(
-      "Within each level of PPO's ratio clip: the {} design points at {} form a 2^({}-{}) "
-      "fractional factorial of resolution {} over the other {} factors. So do the {} at {}. {}",
-      runs, on, factors, added, resolution, factors, runs, off,
+      "Within each level of PPO's ratio clip, the {} design points form a 2^({}-{}) fractional "
+      "factorial of resolution {} over the other {} factors ({}; {}). {}",
+      runs, factors, added, resolution, factors, on, off,
       words == "I" ? "Each is a full factorial."
-                   : "Their defining relation, in the letters above: " + words + ".");
+                   : "Their defining relation, in the letters above, is " + words + ".");
 }
 
 std::string clip_halves_reading_text(bool clear) {
@@ -1244,20 +1257,23 @@ std::string interaction_points_text(int points, int per_cell, const std::string&
   return fmt::format("{} ({} per cell){}", points, per_cell, where);
 }
 
-std::string interaction_means_text(const std::string& clip_key, const std::string& clip_high) {
-  std::string s =
-      "The table reads each two-factor interaction distinguishable from zero as mean scores. "
-      "Each is the mean score of the design points at one combination of its two factors' "
-      "levels. The two factors are first and second in the letters' order; each point's score is "
-      "the mean over its agents. An interaction is half the difference between the second "
-      "factor's effect with the first high and with it low.";
+std::vector<std::string> interaction_means_text(const std::string& clip_key,
+                                                const std::string& clip_high) {
+  std::vector<std::string> lines = {
+      "The table reads each two-factor interaction distinguishable from zero as mean scores:",
+      "each is the mean score of the design points at one combination of its two factors' "
+      "levels, each point's score the mean over its agents;",
+      "the two factors are first and second in the letters' order;",
+      "an interaction is half the difference between the second factor's effect with the first "
+      "high and with it low."};
   if (!clip_key.empty()) {
-    s += fmt::format(
-        " For a pair without {0}, a second row gives the same means over the points with {0} = "
+    lines.back().back() = ';';
+    lines.push_back(fmt::format(
+        "for a pair without {0}, a second row gives the same means over the points with {0} = "
         "{1} only (PPO's clip on).",
-        clip_key, clip_high);
+        clip_key, clip_high));
   }
-  return s;
+  return lines;
 }
 
 std::string attribution_intro_text(stats::Score score) {

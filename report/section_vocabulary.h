@@ -147,25 +147,25 @@ std::vector<std::string> grid_contrast_intro_text(const std::string& baseline, d
 // The contrast table's columns, the agents' column naming `baseline`.
 std::vector<std::string> grid_contrast_columns_text(const std::string& baseline);
 
-// The line under the contrast table naming the cell pairs too small to compare (fewer than 2
-// agents on a side), grouped by task in order of first appearance: "Not compared (fewer than 2
-// agents on a side; agents true / other): Walker2d-v2: PPO, TRPO (80 / 0 each). Hopper-v2: PPO
-// (80 / 1)." ("" for none).
-std::string grid_contrast_not_compared_text(const std::string& baseline,
-                                            const std::vector<const GridContrast*>& cells);
+// The lines under the contrast table naming the cell pairs too small to compare (fewer than 2
+// agents on a side): a lead "Not compared (fewer than 2 agents on a side; agents true / other):",
+// then one line per task in order of first appearance, "Walker2d-v2: PPO, TRPO (80 / 0 each)."
+// (none for no cell).
+std::vector<std::string> grid_contrast_not_compared_text(
+    const std::string& baseline, const std::vector<const GridContrast*>& cells);
 
 // The mark of an interval measured below its level: "below its level".
 std::string grid_contrast_below_level_text();
 
 // The paragraph above the registered verdicts: the family (`registered` when and where, `tests`
-// tests, Holm at `alpha`), how many are `tested` and `differ` so far, and what "differs" and "not
-// shown" mean.
+// tests, Holm at `alpha`) and how many are `tested` and `differ` so far.
 std::string contrast_test_intro_text(const std::string& registered, int tests, double alpha,
                                      int tested, int differ);
 
 // The legend under the registered verdicts and families: a lead, then one line per test (the
-// mean's `permutations`; the families' four-arm Welch at `family_confidence` if any family), the
-// agents tested and what "detectable" means.
+// mean's `permutations`; the families' four-arm Welch at
+// `family_confidence` if any family), the agents tested, what "detectable" means and the verdicts'
+// words.
 std::vector<std::string> contrast_tests_legend_text(int permutations,
                                                     std::optional<double> family_confidence);
 
@@ -221,8 +221,9 @@ std::string score_definitions_counts_text(const std::vector<ScoreDefinition>& de
 
 // --- Other implementations' published numbers ---
 
-// What the published table shows and why it is no test (`confidence` in (0, 1)).
-std::string published_intro_text(double confidence);
+// What the published table shows and why it is no test, a lead and one line per rule
+// (`confidence` in (0, 1)).
+std::vector<std::string> published_intro_text(double confidence);
 
 // The published table's columns.
 std::vector<std::string> published_columns_text();
@@ -331,8 +332,12 @@ std::string spread_heavy_tail_text(double kurtosis, double coverage_low, double 
 
 // --- Figure 1's registered claims ---
 
-// What the claims compare, their test, its family of `claims` at `alpha` and the interval.
-std::string ablation_claims_intro_text(std::size_t claims, double alpha);
+// What the claims compare: the paragraph above them.
+std::string ablation_claims_intro_text();
+
+// How the claims are tested, a lead and one line per rule: the test, its family of `claims` at
+// `alpha`, the interval.
+std::vector<std::string> ablation_claims_legend_text(std::size_t claims, double alpha);
 
 // One claim: "<toggle> on <env>: <verdict, strong>. <numbers>. The best combination has ...";
 // an untested one as ablation_untested_claims_text of it alone.
@@ -520,11 +525,13 @@ std::string factor_levels_text(const std::string& key, int paper_number, std::st
 // An effect's distinguishability: "yes (also simultaneously)", "yes" or "no".
 std::string effect_verdict_text(bool distinguishable, bool simultaneous);
 
-// How the effects' CIs were made, with the standard error, margin and simultaneous margin as
-// printed (`lead` opens the first sentence).
-std::string effects_method_text(const stats::FactorialEffects& effects, const std::string& lead,
-                                const std::string& standard_error, const std::string& margin,
-                                const std::string& simultaneous_margin);
+// How the effects' CIs were made (`lead` opens its first sentence), then the standard error and
+// margin, then the simultaneous margin, as printed: a lead and two list lines.
+std::vector<std::string> effects_method_text(const stats::FactorialEffects& effects,
+                                             const std::string& lead,
+                                             const std::string& standard_error,
+                                             const std::string& margin,
+                                             const std::string& simultaneous_margin);
 
 // The Lenth check of pooled higher-order contrasts: `contrasts` in all, Lenth's error as printed
 // and its ratio to the pooled one.
@@ -629,9 +636,10 @@ std::string clip_half_none_text();
 // <level>").
 std::string interaction_points_text(int points, int per_cell, const std::string& where);
 
-// How the interaction-means table reads; with a clip factor (`clip_key` non-empty) the second
-// row's meaning.
-std::string interaction_means_text(const std::string& clip_key, const std::string& clip_high);
+// How the interaction-means table reads, a lead and one line per term; with a clip factor
+// (`clip_key` non-empty) the second row's meaning.
+std::vector<std::string> interaction_means_text(const std::string& clip_key,
+                                                const std::string& clip_high);
 
 // What an effect is, for `score`.
 std::string attribution_intro_text(stats::Score score);

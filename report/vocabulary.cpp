@@ -449,9 +449,9 @@ std::string summary_line(const StudyReport& r) {
   return s + ".";
 }
 
-std::string metrics_line(const StudyReport& r) {
+std::vector<std::string> metrics_lines(const StudyReport& r) {
   const int compared = metrics_compared(r.metrics);
-  if (compared == 0) return "";
+  if (compared == 0) return {};
   int inside = 0, above = 0, below = 0;
   for (const MetricRow& m : r.metrics) {
     inside += m.verdict == Verdict::overlap;
@@ -462,16 +462,18 @@ std::string metrics_line(const StudyReport& r) {
   for (const std::string& m : r.metric_names) {
     names += (names.empty() ? "" : "/") + metric_display_name(m);
   }
-  return fmt::format(
-      "{}: {}/{} consistent with the paper's at {:g}%; {} ours higher, {} ours lower. Each "
-      "verdict tests ours minus the paper's, counting both sides' sampling error. It projects "
-      "Welch intervals of the four differences between our contrasts' sizes and the paper's "
-      "(each at {:.1f}%; the paper's standard errors from its cells' CIs). Each of our CIs "
-      "projects Welch intervals of the metric's two contrasts, each at {:.1f}%; a bootstrap of "
-      "the maximum under-covers.",
-      names, inside, compared, r.options.bootstrap.confidence * 100.0, above, below,
-      metric_pair_confidence(r.options.bootstrap.confidence) * 100.0,
-      std::sqrt(r.options.bootstrap.confidence) * 100.0);
+  return {
+      fmt::format("{}: {}/{} consistent with the paper's at {:g}%; {} ours higher, {} ours "
+                  "lower.",
+                  names, inside, compared, r.options.bootstrap.confidence * 100.0, above, below),
+      "Each verdict tests ours minus the paper's, counting both sides' sampling error.",
+      fmt::format("It projects Welch intervals of the four differences between our "
+                  "contrasts' sizes and the paper's (each at {:.1f}%; the paper's standard "
+                  "errors from its cells' CIs).",
+                  metric_pair_confidence(r.options.bootstrap.confidence) * 100.0),
+      fmt::format("Each of our CIs projects Welch intervals of the metric's two contrasts, "
+                  "each at {:.1f}%; a bootstrap of the maximum under-covers.",
+                  std::sqrt(r.options.bootstrap.confidence) * 100.0)};
 }
 
 std::string number_label(const StudyReport& r) {
@@ -597,16 +599,18 @@ doc::ListItem metric_difference_conclusion(const MetricDifference& d, int compar
   return out;
 }
 
-std::string metric_differences_method(double alpha) {
-  return fmt::format(
-      "Each AAI or ACLI whose test against the paper's finds a difference at {0:g}% is "
-      "decomposed below (the paper prints these without a CI). Each is the larger of two "
-      "absolute contrasts of cell means, and the paper's value is one of them, a - b. The same "
-      "contrast of ours differs from it by a's difference to the paper minus b's. Each cell is "
-      "shown against the paper's CI. Our "
-      "contrast is tested against the paper's with a two-sided Welch t-test whose paper-side "
-      "standard errors come from its CIs (p < {1:g} counts as a difference).",
-      (1.0 - alpha) * 100.0, alpha);
+std::vector<std::string> metric_differences_method(double alpha) {
+  return {fmt::format("Each AAI or ACLI whose test against the paper's finds a difference at "
+                      "{:g}% is decomposed below (the paper prints these without a CI).",
+                      (1.0 - alpha) * 100.0),
+          "How each is decomposed and tested:",
+          "The metric: the larger of two absolute contrasts of cell means; the paper's value is "
+          "one of them, a - b.",
+          "Ours: the same contrast differs from the paper's by a's difference to the paper minus "
+          "b's; each cell is shown against the paper's CI.",
+          fmt::format("Test: two-sided Welch t-test of our contrast against the paper's, its "
+                      "standard errors from the paper's CIs (p < {:g} counts as a difference).",
+                      alpha)};
 }
 
 std::string check_outcome_text(CheckOutcome o) {

@@ -87,15 +87,16 @@ std::string contrast_test_text(const MetricDifference& d, const stats::PaperTabl
 // metrics (min(1, p x compared), valid whichever of them are tested).
 doc::ListItem metric_difference_conclusion(const MetricDifference& d, int compared);
 
-// How the section reads the metrics' decompositions, one paragraph.
-std::string metric_differences_method(double alpha);
+// How the section reads the metrics' decompositions: a lead (above them), then a second lead and
+// one line per term (below them).
+std::vector<std::string> metric_differences_method(double alpha);
 
 // The one-line agreement summary ("11/12 cells consistent with the paper ...").
 std::string summary_line(const StudyReport& report);
 
-// The metrics' agreement line ("AAI/ACLI: 5/6 consistent with the paper's at 95% ..."); "" without
-// a metric compared with a printed value.
-std::string metrics_line(const StudyReport& report);
+// The metrics' agreement line ("AAI/ACLI: 5/6 consistent with the paper's at 95% ...") and one line
+// per rule of its test; none without a metric compared with a printed value.
+std::vector<std::string> metrics_lines(const StudyReport& report);
 
 // The score / CI label every number carries ("score final5 (mean of the last 5 iterations' ...)
 // per agent; each cell: mean over agents [95% percentile bootstrap CI, ...]").

@@ -114,7 +114,7 @@ section_bullets() {
   awk -v h="## $2" '
     index($0, h) == 1 {on = 1; next}
     on && /^## / {exit}
-    on && /^How the registered tests are computed/ {exit}
+    on && /^How the registered (tests are computed|claims are tested)/ {exit}
     on && /^Registered verdicts/ && match($0, /: [0-9]+ tests,/) {
       total = substr($0, RSTART + 2, RLENGTH - 9)
       if (match($0, /So far [0-9]+ of them have their agents, and [0-9]+ differ/)) {

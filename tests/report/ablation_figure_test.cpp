@@ -193,10 +193,10 @@ TEST(AblationFigure, FourTogglePanelsEachTheBestPolicyLrPerCombination) {
                     "set xrange [1000:3000]\n"),
             std::string::npos)
       << gp;
-  EXPECT_NE(set.figures[0].caption.find("reward_scaling: on = returns, off = none"),
-            std::string::npos)
-      << set.figures[0].caption;
-  EXPECT_EQ(set.figures[0].caption.find("value_clipping: on"), std::string::npos);
+  ASSERT_EQ(set.figures[0].legend.size(), 3u);
+  const std::string& levels = set.figures[0].legend[2];
+  EXPECT_NE(levels.find("reward_scaling: on = returns, off = none"), std::string::npos) << levels;
+  EXPECT_EQ(levels.find("value_clipping: on"), std::string::npos) << levels;
 }
 
 }  // namespace

@@ -147,9 +147,10 @@ TEST(AttributionReport, EffectsOfASyntheticDesignStudy) {
   EXPECT_NEAR(t.given_clip[0].main[0].estimate, -60.0, 1e-9);
   EXPECT_NEAR(t.given_clip[1].main[0].estimate, -260.0, 1e-9);
   EXPECT_NEAR(t.given_clip[1].main[0].lo, -260.0 - 27.764, 1e-3);
-  EXPECT_NE(md.find("the 4 design points at clip_eps = 0.2 form a 2^(3-1) fractional factorial "
-                    "of resolution III over the other 3 factors. So do the 4 at clip_eps = 1e+32. "
-                    "Their defining relation, in the letters above: I = BCD."),
+  EXPECT_NE(md.find("Within each level of PPO's ratio clip, the 4 design points form a 2^(3-1) "
+                    "fractional factorial of resolution III over the other 3 factors "
+                    "(clip_eps = 0.2; clip_eps = 1e+32). Their defining relation, in the letters "
+                    "above, is I = BCD."),
             std::string::npos)
       << md;
   EXPECT_NE(
@@ -162,8 +163,8 @@ TEST(AttributionReport, EffectsOfASyntheticDesignStudy) {
   EXPECT_NE(md.find("With clip_eps = 1e+32, the factors whose main effect is distinguishable from "
                     "zero, by |effect|:\n\n- value_clipping -260 [-288, -232]\n\nIn the "
                     "clip_eps = 1e+32 half, 95% CIs from the agents' variance within each design "
-                    "point (2 to 2 agents per point; pooled, 4 df). Standard error 10 per effect, "
-                    "CI half-width (margin) 28."),
+                    "point (2 to 2 agents per point; pooled, 4 df).\n\n- Standard error per "
+                    "effect: 10; CI half-width (margin): 28.\n"),
             std::string::npos)
       << md;
   const std::string csv = render_attribution_csv(*rep.attribution);

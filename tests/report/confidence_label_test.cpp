@@ -36,8 +36,9 @@ TEST(ConfidenceLabel, NinetyPercentIsPrintedAsNinetyAndThePapersStaysNinetyFive)
       << summary;
   EXPECT_NE(score_definitions_intro(b->report).find("mean [90% CI] (n)"), std::string::npos)
       << score_definitions_intro(b->report);
-  EXPECT_NE(published_intro(b->report).find("mean [90% CI] (n)"), std::string::npos)
-      << published_intro(b->report);
+  const std::vector<std::string> published = published_intro(b->report);
+  ASSERT_GE(published.size(), 2u);
+  EXPECT_NE(published[1].find("mean [90% CI] (n)"), std::string::npos) << published[1];
 }
 
 TEST(ConfidenceLabel, TheDefaultKeepsTheCommittedText) {

@@ -24,16 +24,20 @@ TEST(FigureVocabulary, StatusLineCountsRenderedFiguresAndPdfs) {
 }
 
 TEST(FigureVocabulary, AblationCaptionAppendsLevelsOnlyWhenGiven) {
-  const std::string base =
-      "Combinations of the other grid axes with agents: 3. Each takes the lr with the best mean "
-      "score over its agents. Their 24 agents, split by each toggle, in 20 bins of their final "
-      "score. Blue: the optimization on; orange: off; n per colour in each key.";
-  EXPECT_EQ(ablation_caption(3, "lr", 24, "final", ""), base);
+  const FigureCaption base = ablation_caption(3, "lr", 24, "final", "");
+  EXPECT_EQ(base.caption,
+            "Each combination of the other grid axes with agents (3) takes the lr with the best "
+            "mean score over its agents. Their 24 agents, split by each toggle, in 20 bins of "
+            "their final score.");
+  EXPECT_EQ(base.legend, (std::vector<std::string>{"Blue: the optimization on; orange: off.",
+                                                   "Key: the number of agents of each colour."}));
   const std::string levels = ablation_levels_item("clip", "0.2", "1e9", true) +
                              ablation_levels_item("norm", "yes", "no", false);
   EXPECT_EQ(levels, "clip: on = 0.2, off = 1e9; norm: on = yes, off = no");
-  EXPECT_EQ(ablation_caption(3, "lr", 24, "final", levels),
-            base + " Levels: clip: on = 0.2, off = 1e9; norm: on = yes, off = no.");
+  const FigureCaption with = ablation_caption(3, "lr", 24, "final", levels);
+  EXPECT_EQ(with.caption, base.caption);
+  ASSERT_EQ(with.legend.size(), 3u);
+  EXPECT_EQ(with.legend[2], "Levels: clip: on = 0.2, off = 1e9; norm: on = yes, off = no.");
 }
 
 TEST(FigureVocabulary, AttributionCaptionsSayEachMarkOnItsOwnLine) {

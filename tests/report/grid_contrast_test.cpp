@@ -124,14 +124,14 @@ TEST(GridContrast, SectionRowsSayTheNumbersAndWhatIsNotTrained) {
   EXPECT_NE(md.find("], below its level | "), std::string::npos) << md;
   // The pair too small to compare has no row; one line under the table names it.
   EXPECT_EQ(md.find("| TRPO |"), std::string::npos) << md;
-  EXPECT_NE(md.find("Not compared (fewer than 2 agents on a side; agents true / other): "
-                    "Walker2d-v2: TRPO (3 / 0)."),
+  EXPECT_NE(md.find("Not compared (fewer than 2 agents on a side; agents true / other):\n\n"
+                    "- Walker2d-v2: TRPO (3 / 0).\n"),
             std::string::npos)
       << md;
   EXPECT_EQ(render_markdown(grid_contrast_section("push", "true", {}, 0.95)), "");
 }
 
-TEST(GridContrast, PairsNotComparedAreOneLineGroupedByTask) {
+TEST(GridContrast, PairsNotComparedAreOneLinePerTask) {
   std::vector<GridContrast> c;
   for (const char* algo : {"ppo", "trpo"}) {
     for (const char* env : {"Walker2d-v2", "Hopper-v2"}) {
@@ -140,9 +140,10 @@ TEST(GridContrast, PairsNotComparedAreOneLineGroupedByTask) {
   }
   c[3] = compare_arms("trpo", "Hopper-v2", {"b", {1, 2, 3}}, {"o", {4}}, kParams);
   EXPECT_EQ(grid_contrast_not_compared_text("true", {&c[0], &c[1], &c[2], &c[3]}),
-            "Not compared (fewer than 2 agents on a side; agents true / other): Walker2d-v2: "
-            "PPO, TRPO (3 / 0 each). Hopper-v2: PPO (3 / 0), TRPO (3 / 1).");
-  EXPECT_EQ(grid_contrast_not_compared_text("true", {}), "");
+            (std::vector<std::string>{
+                "Not compared (fewer than 2 agents on a side; agents true / other):",
+                "Walker2d-v2: PPO, TRPO (3 / 0 each).", "Hopper-v2: PPO (3 / 0), TRPO (3 / 1)."}));
+  EXPECT_TRUE(grid_contrast_not_compared_text("true", {}).empty());
 }
 
 }  // namespace

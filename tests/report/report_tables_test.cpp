@@ -96,7 +96,11 @@ Synthetic Table 2 check.
 
 6/7 cells consistent with the paper (95% CIs overlap); 1 ours higher, 0 ours lower; 1 of 8 cells missing.
 
-AAI/ACLI: 2/2 consistent with the paper's at 95%; 0 ours higher, 0 ours lower. Each verdict tests ours minus the paper's, counting both sides' sampling error. It projects Welch intervals of the four differences between our contrasts' sizes and the paper's (each at 97.5%; the paper's standard errors from its cells' CIs). Each of our CIs projects Welch intervals of the metric's two contrasts, each at 97.5%; a bootstrap of the maximum under-covers.
+AAI/ACLI: 2/2 consistent with the paper's at 95%; 0 ours higher, 0 ours lower.
+
+- Each verdict tests ours minus the paper's, counting both sides' sampling error.
+- It projects Welch intervals of the four differences between our contrasts' sizes and the paper's (each at 97.5%; the paper's standard errors from its cells' CIs).
+- Each of our CIs projects Welch intervals of the metric's two contrasts, each at 97.5%; a bootstrap of the maximum under-covers.
 
 ## Differences from the paper and what was tested
 
@@ -113,11 +117,12 @@ A cell that shares runs with the table's cell runs the table's own configuration
 
 ## Trust regions (paper Figure 2)
 
-The stored trust-region diagnostics are measured every diagnostics_every iterations, on the train batch and on a heldout batch of the same policy. Each cell shows the mean over agents [95% CI over agents: Wilson score interval with the agents as trials for the two shares, percentile bootstrap for the KL thirds]. Per agent, the table has three measures (KL: KL(old || new)):
+The stored trust-region diagnostics are measured every diagnostics_every iterations, on the train batch and on a heldout batch of the same policy. Per agent, the table has three measures (KL is KL(old || new)), and each cell is the mean over agents:
 
 - the share of its measurements whose max ratio pi_new / pi_sample exceeds 1 + eps (eps: clip_eps of the task's PPO cells);
 - the share whose mean KL stays within delta (a TRPO-step cell's own max_kl; for a PPO-step cell, max_kl of the task's TRPO cell);
-- its mean KL over the first, middle and last third of its iterations.
+- its mean KL over the first, middle and last third of its iterations;
+- the cell's 95% CI over agents: a Wilson score interval with the agents as trials for the two shares, a percentile bootstrap for the KL thirds.
 
 The paper's claims (section 5 and Figure 2, on Humanoid-v2, with appendix plots for the other tasks) are checked on the train batch of every task with diagnostics. A share claim holds when its CI lies above 1/2 ("most measurements"). A trend holds when the CI of the difference of thirds lies above 0. A CI on the other side reverses the claim.
 

@@ -181,8 +181,9 @@ toggles = ["value_clipping"]
   const FigureSet set = write_figures(l->report, fo);
   ASSERT_EQ(set.figures.size(), 2u);  // learning curves + ablation (no diagnostics)
   EXPECT_EQ(set.figures[1].id, "ablation_ppo_Walker2d-v2");
-  EXPECT_NE(set.figures[1].caption.find("Combinations of the other grid axes with agents: 2."),
-            std::string::npos);
+  EXPECT_NE(set.figures[1].caption.find("Each combination of the other grid axes with agents (2)"),
+            std::string::npos)
+      << set.figures[1].caption;
   EXPECT_NE(set.figures[1].caption.find("Their 4 agents"), std::string::npos);
   // Blocks: value_clipping=true, then =false; scores 990, 1010 (true) and 790, 810 (false).
   std::istringstream in(testing::read_text(dir + "/fig/ablation_ppo_Walker2d-v2.dat"));
