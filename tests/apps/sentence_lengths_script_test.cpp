@@ -4,6 +4,7 @@
 // of 5 sentences or more is counted as one a reader has to parse.
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <string>
 
 #include "../harness/harness_test_util.h"
@@ -39,6 +40,22 @@ TEST(SentenceLengthsScript, CountsSentencesWordsAndLongParagraphs) {
     if (line[i] != ' ' || (!fields.empty() && fields.back() != ' ')) fields += line[i];
   }
   EXPECT_EQ(fields, "10 1 2 3 0 1\n") << r.output;
+}
+
+// The goal of the report as a document: no sentence of the README or of a committed report has
+// more than 40 words (the script's ">40" column, summed over every file).
+TEST(SentenceLengthsScript, NoCommittedSentenceHasMoreThanFortyWords) {
+  const codelevel::testing::Result r = codelevel::testing::run_shell(
+      "'" + codelevel::data_path("scripts/sentence-lengths.sh") + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::size_t all = r.output.find("\nall ");
+  ASSERT_NE(all, std::string::npos) << r.output;
+  std::istringstream fields(r.output.substr(all + 5));
+  long sentences = 0, median = 0, p90 = 0, max = 0, over40 = -1;
+  fields >> sentences >> median >> p90 >> max >> over40;
+  EXPECT_GT(sentences, 1000) << r.output;  // README.md and the reports were read
+  EXPECT_EQ(over40, 0) << r.output;
+  EXPECT_LE(max, 40) << r.output;
 }
 
 }  // namespace
