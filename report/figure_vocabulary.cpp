@@ -82,16 +82,22 @@ std::string forest_cells_title(std::string_view paper_table) {
   return fmt::format("Ours against the paper's {}, cell by cell", paper_table);
 }
 
-std::string forest_cells_caption(stats::Score score, const stats::BootstrapParams& bootstrap,
-                                 double paper_confidence, int differs, int cells) {
-  return fmt::format(
-      "Per task, one row per algorithm: our mean {} score (blue circle) with its "
-      "{:g}% {} bootstrap CI over agents ({} resamples), and the paper's printed "
-      "mean (orange square) with its printed {:g}% CI. * marks the {} of {} cells "
-      "whose CIs do not overlap (the results table's \"ours higher\" or \"ours "
-      "lower\"). Each task has its own x axis.",
-      stats::score_name(score), bootstrap.confidence * 100, stats::ci_method_name(bootstrap.method),
-      bootstrap.resamples, paper_confidence * 100, differs, cells);
+FigureCaption forest_cells_caption(stats::Score score, const stats::BootstrapParams& bootstrap,
+                                   double paper_confidence, int differs, int cells) {
+  FigureCaption c;
+  c.caption = "Per task, one row per algorithm; each task has its own x axis.";
+  c.legend = {
+      fmt::format("Blue circle: our mean {} score with its {:g}% {} bootstrap CI over agents ({} "
+                  "resamples).",
+                  stats::score_name(score), bootstrap.confidence * 100,
+                  stats::ci_method_name(bootstrap.method), bootstrap.resamples),
+      fmt::format("Orange square: the paper's printed mean with its printed {:g}% CI.",
+                  paper_confidence * 100),
+      fmt::format(
+          "A * marks the {} of {} cells whose CIs do not overlap (the results table's \"ours "
+          "higher\" or \"ours lower\").",
+          differs, cells)};
+  return c;
 }
 
 std::string forest_metric_row_label(std::string_view metric_display, std::string_view env) {
@@ -102,15 +108,20 @@ std::string forest_metrics_x_label() { return "max |contrast| (mean episode retu
 
 std::string forest_metrics_title() { return "AAI and ACLI against the paper's printed values"; }
 
-std::string forest_metrics_caption(double confidence, int differs, int compared) {
-  return fmt::format(
-      "Per task, AAI = max(|PPO - TRPO+|, |PPO-M - TRPO|) and ACLI = max(|PPO - "
-      "PPO-M|, |TRPO+ - TRPO|): ours (blue circle) with its {:g}% interval (the "
-      "projection of its two contrasts' Welch intervals) and the paper's printed "
-      "value (orange square; the paper prints no interval). * marks the {} of {} "
-      "metrics whose test of ours minus the paper's (both sides' errors) finds a "
-      "difference.",
-      confidence * 100, differs, compared);
+FigureCaption forest_metrics_caption(double confidence, int differs, int compared) {
+  FigureCaption c;
+  c.caption =
+      "Per task, AAI = max(|PPO - TRPO+|, |PPO-M - TRPO|) and ACLI = max(|PPO - PPO-M|, |TRPO+ - "
+      "TRPO|).";
+  c.legend = {
+      fmt::format("Blue circle: ours with its {:g}% interval (the projection of its two "
+                  "contrasts' Welch intervals).",
+                  confidence * 100),
+      "Orange square: the paper's printed value (the paper prints no interval).",
+      fmt::format("A * marks the {} of {} metrics whose test of ours minus the paper's (both "
+                  "sides' errors) finds a difference.",
+                  differs, compared)};
+  return c;
 }
 
 std::string trust_region_panel_title(TrustRegionPanel panel) {
@@ -306,14 +317,18 @@ std::string learning_y_label() { return "mean episode return"; }
 
 std::string learning_title(std::string_view env) { return fmt::format("Learning curves, {}", env); }
 
-std::string learning_caption(const stats::BootstrapParams& bootstrap, int max_points) {
-  return fmt::format(
-      "Mean over agents of each iteration's mean episode return against env "
-      "steps (iterations where no episode finished are skipped per agent). "
-      "The band is a pointwise {:g}% {} bootstrap ({} resamples, seed {}) at about {} "
-      "points per curve: each point's interval alone, not the whole curve at once.",
-      bootstrap.confidence * 100, stats::ci_method_name(bootstrap.method), bootstrap.resamples,
-      bootstrap.seed, max_points);
+FigureCaption learning_caption(const stats::BootstrapParams& bootstrap, int max_points) {
+  FigureCaption c;
+  c.caption =
+      "Mean over agents of each iteration's mean episode return against env steps (iterations "
+      "where no episode finished are skipped per agent).";
+  c.legend = {
+      fmt::format("Band: a pointwise {:g}% {} bootstrap ({} resamples, seed {}) at about {} "
+                  "points per curve, each point's interval alone, not the whole curve at "
+                  "once.",
+                  bootstrap.confidence * 100, stats::ci_method_name(bootstrap.method),
+                  bootstrap.resamples, bootstrap.seed, max_points)};
+  return c;
 }
 
 std::string profile_key(std::string_view algo, int agents) {

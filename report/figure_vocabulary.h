@@ -81,10 +81,10 @@ std::string forest_cells_x_label(stats::Score score);
 // The cells plot's title, naming the paper's table: "Ours against the paper's Table 1, ...".
 std::string forest_cells_title(std::string_view paper_table);
 
-// The cells plot's caption; `paper_confidence` is a fraction (0.95), `differs` of `cells` rows
-// have disjoint CIs.
-std::string forest_cells_caption(stats::Score score, const stats::BootstrapParams& bootstrap,
-                                 double paper_confidence, int differs, int cells);
+// The cells plot's caption and legend; `paper_confidence` is a fraction (0.95), `differs` of
+// `cells` rows have disjoint CIs.
+FigureCaption forest_cells_caption(stats::Score score, const stats::BootstrapParams& bootstrap,
+                                   double paper_confidence, int differs, int cells);
 
 // A metrics plot row's label: "AAI Hopper-v2", the metric's display name and the task.
 std::string forest_metric_row_label(std::string_view metric_display, std::string_view env);
@@ -95,8 +95,9 @@ std::string forest_metrics_x_label();
 // The metrics plot's title.
 std::string forest_metrics_title();
 
-// The metrics plot's caption; `confidence` is a fraction, `differs` of `compared` metrics differ.
-std::string forest_metrics_caption(double confidence, int differs, int compared);
+// The metrics plot's caption and legend; `confidence` is a fraction, `differs` of `compared`
+// metrics differ.
+FigureCaption forest_metrics_caption(double confidence, int differs, int compared);
 
 // --- Trust regions (paper Figure 2) ---
 
@@ -222,8 +223,9 @@ std::string learning_y_label();
 // The learning-curve figure's title: "Learning curves, Hopper-v2".
 std::string learning_title(std::string_view env);
 
-// The learning-curve caption: the bands' bootstrap and about `max_points` points per curve.
-std::string learning_caption(const stats::BootstrapParams& bootstrap, int max_points);
+// The learning-curve caption and legend: the bands' bootstrap and about `max_points` points per
+// curve.
+FigureCaption learning_caption(const stats::BootstrapParams& bootstrap, int max_points);
 
 // --- Performance profiles (rliable) ---
 

@@ -136,7 +136,9 @@ std::optional<Pending> learning_curves(const StudyReport& r, const EnvCurves& cu
   };
   spec.panels = {panel};
   spec.title = learning_title(env);
-  spec.caption = learning_caption(r.options.bootstrap, r.options.max_curve_points);
+  FigureCaption caption = learning_caption(r.options.bootstrap, r.options.max_curve_points);
+  spec.caption = std::move(caption.caption);
+  spec.legend = std::move(caption.legend);
   const std::string script = write_gnuplot_figure(spec, dir.string());
   return Pending{figure_of(spec, dir.string()), script};
 }
