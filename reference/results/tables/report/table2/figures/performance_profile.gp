@@ -10,10 +10,10 @@ set autoscale xfix
 set key right top noenhanced
 set style fill transparent solid 0.2 noborder
 plot 'performance_profile.dat' index 0 using 1:3:4 with filledcurves fc rgb '#1f77b4' notitle, \
-     'performance_profile.dat' index 0 using 1:2 with steps lc rgb '#1f77b4' lw 2 title 'PPO (201 agents)', \
+     'performance_profile.dat' index 0 using 1:2 with steps lc rgb '#1f77b4' lw 2 title 'PPO (208 agents)', \
      'performance_profile.dat' index 1 using 1:3:4 with filledcurves fc rgb '#ff7f0e' notitle, \
-     'performance_profile.dat' index 1 using 1:2 with steps lc rgb '#ff7f0e' lw 2 title 'PPO-M (201 agents)', \
+     'performance_profile.dat' index 1 using 1:2 with steps lc rgb '#ff7f0e' lw 2 title 'PPO-M (208 agents)', \
      'performance_profile.dat' index 2 using 1:3:4 with filledcurves fc rgb '#d62728' notitle, \
-     'performance_profile.dat' index 2 using 1:2 with steps lc rgb '#d62728' lw 2 title 'TRPO (200 agents)', \
+     'performance_profile.dat' index 2 using 1:2 with steps lc rgb '#d62728' lw 2 title 'TRPO (208 agents)', \
      'performance_profile.dat' index 3 using 1:3:4 with filledcurves fc rgb '#9467bd' notitle, \
-     'performance_profile.dat' index 3 using 1:2 with steps lc rgb '#9467bd' lw 2 title 'TRPO+ (200 agents)'
+     'performance_profile.dat' index 3 using 1:2 with steps lc rgb '#9467bd' lw 2 title 'TRPO+ (208 agents)'
