@@ -181,9 +181,7 @@ AblationFigure write_ablation_figure(const AblationPanels& a, const std::string&
     }
   }
   f.title = ablation_figure_title(a.algo, a.env);
-  FigureCaption caption = ablation_caption(a.best.size(), a.lr_axis, a.agents, score_name, levels);
-  f.caption = std::move(caption.caption);
-  f.legend = std::move(caption.legend);
+  set_caption(f, ablation_caption(a.best.size(), a.lr_axis, a.agents, score_name, levels));
   return AblationFigure{figure_of(f, dir), script};
 }
 

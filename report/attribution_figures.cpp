@@ -132,10 +132,7 @@ AttributionFigure half_normal(const AttributionAnalysis& a, const AttributionTas
   panel.series = {points, numbers, noise, margin};
   const std::string script = write_gnuplot_figure(f, dir.string());
   f.title = half_normal_title(t.algo, t.env);
-  FigureCaption caption =
-      half_normal_caption(m, fx.standard_error, fx.method, named, legend(a.design));
-  f.caption = std::move(caption.caption);
-  f.legend = std::move(caption.legend);
+  set_caption(f, half_normal_caption(m, fx.standard_error, fx.method, named, legend(a.design)));
   return AttributionFigure{figure_of(f, dir.string()), script};
 }
 
@@ -220,9 +217,7 @@ AttributionFigure pareto(const AttributionAnalysis& a, const AttributionTask& t,
   }
   const std::string script = write_gnuplot_figure(f, dir.string());
   f.title = pareto_title(t.algo, t.env);
-  FigureCaption caption = pareto_caption(n, fx.effects.size(), legend(a.design));
-  f.caption = std::move(caption.caption);
-  f.legend = std::move(caption.legend);
+  set_caption(f, pareto_caption(n, fx.effects.size(), legend(a.design)));
   return AttributionFigure{figure_of(f, dir.string()), script};
 }
 

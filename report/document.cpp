@@ -101,9 +101,9 @@ Table text_table(std::string id, std::vector<std::string> columns,
 }
 
 void append_lead_and_list(std::vector<Block>& blocks, const std::vector<std::string>& lines,
-                          std::string list_id) {
+                          std::string list_id, std::string lead_id) {
   if (lines.empty()) return;
-  blocks.push_back(Paragraph{lines.front()});
+  blocks.push_back(Paragraph{lines.front(), std::move(lead_id)});
   if (lines.size() == 1) return;
   List list{.id = std::move(list_id)};
   for (std::size_t i = 1; i < lines.size(); ++i) list.items.push_back({lines[i]});

@@ -159,10 +159,10 @@ struct Block : std::variant<Paragraph, List, Table, Figure, Preformatted, Detail
 Table text_table(std::string id, std::vector<std::string> columns,
                  const std::vector<std::vector<std::string>>& rows);
 
-// Appends `lines` to `blocks` as a lead paragraph (the first line) and a list of the others (id
-// `list_id`): how a section says what its table shows, one line per term, to be scanned.
+// Appends `lines` to `blocks` as a lead paragraph (the first line, id `lead_id`) and a list of the
+// others (id `list_id`): how a section says what its table shows, one line per term, to be scanned.
 void append_lead_and_list(std::vector<Block>& blocks, const std::vector<std::string>& lines,
-                          std::string list_id);
+                          std::string list_id, std::string lead_id = "");
 
 // A whole document: a title and its blocks (front matter, then sections).
 struct Document {

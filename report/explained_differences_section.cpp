@@ -25,8 +25,7 @@ std::vector<doc::Block> explained_differences_section(const StudyReport& r) {
     s.blocks.push_back(std::move(cells));
   }
   if (!r.metric_differences.empty()) {
-    const std::vector<std::string> method = metric_differences_method(alpha);
-    s.blocks.push_back(doc::Paragraph{method.front()});
+    s.blocks.push_back(doc::Paragraph{metric_differences_lead(alpha)});
     const int compared = metrics_compared(r.metrics);
     doc::List metrics{.id = "metric-differences", .loose = true};
     for (const MetricDifference& d : r.metric_differences) {
@@ -38,7 +37,7 @@ std::vector<doc::Block> explained_differences_section(const StudyReport& r) {
       metrics.items.push_back(std::move(item));
     }
     s.blocks.push_back(std::move(metrics));
-    doc::append_lead_and_list(s.blocks, {method.begin() + 1, method.end()},
+    doc::append_lead_and_list(s.blocks, metric_differences_method(alpha),
                               "metric-differences-rules");
   }
   return {std::move(s)};

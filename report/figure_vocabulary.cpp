@@ -6,6 +6,11 @@
 
 namespace codelevel::report {
 
+void set_caption(plot::FigureSpec& figure, FigureCaption caption) {
+  figure.caption = std::move(caption.caption);
+  figure.legend = std::move(caption.legend);
+}
+
 namespace {
 
 // "1.2", "0.07": a bound as the trust-region figure prints it.

@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "report/figure_spec.h"
 #include "stats/bootstrap.h"
 #include "stats/factorial_effects.h"
 #include "stats/scores.h"
@@ -22,6 +23,9 @@ struct FigureCaption {
   std::string caption;              // what is plotted
   std::vector<std::string> legend;  // one line per mark or panel
 };
+
+// Sets `figure`'s caption and legend from `caption`.
+void set_caption(plot::FigureSpec& figure, FigureCaption caption);
 
 // --- Ablation histograms (paper Figure 1) ---
 

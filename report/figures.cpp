@@ -136,9 +136,7 @@ std::optional<Pending> learning_curves(const StudyReport& r, const EnvCurves& cu
   };
   spec.panels = {panel};
   spec.title = learning_title(env);
-  FigureCaption caption = learning_caption(r.options.bootstrap, r.options.max_curve_points);
-  spec.caption = std::move(caption.caption);
-  spec.legend = std::move(caption.legend);
+  set_caption(spec, learning_caption(r.options.bootstrap, r.options.max_curve_points));
   const std::string script = write_gnuplot_figure(spec, dir.string());
   return Pending{figure_of(spec, dir.string()), script};
 }
@@ -180,10 +178,8 @@ std::optional<Pending> performance_profile(const StudyReport& r, const fs::path&
     norm += profile_normalisation_item(a.envs[t], a.random[t], a.one[t], t == 0);
   }
   spec.title = profile_title();
-  FigureCaption caption =
-      profile_caption(r.options.score, r.options.bootstrap.confidence, a.profile_resamples, norm);
-  spec.caption = std::move(caption.caption);
-  spec.legend = std::move(caption.legend);
+  set_caption(spec, profile_caption(r.options.score, r.options.bootstrap.confidence,
+                                    a.profile_resamples, norm));
   const std::string script = write_gnuplot_figure(spec, dir.string());
   return Pending{figure_of(spec, dir.string()), script};
 }

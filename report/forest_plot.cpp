@@ -246,10 +246,8 @@ std::optional<ForestPlot> cells_plot(const StudyReport& r, const fs::path& dir) 
   plot::FigureSpec f = panel_figure(id, panels, forest_cells_x_label(r.options.score),
                                     forest_ours_key(n_lo, n_hi), differs > 0);
   f.title = forest_cells_title(study.paper_table);
-  FigureCaption caption = forest_cells_caption(
-      r.options.score, r.options.bootstrap, r.paper ? r.paper->confidence : 0.95, differs, cells);
-  f.caption = std::move(caption.caption);
-  f.legend = std::move(caption.legend);
+  set_caption(f, forest_cells_caption(r.options.score, r.options.bootstrap,
+                                      r.paper ? r.paper->confidence : 0.95, differs, cells));
   const std::string script = write_gnuplot_figure(f, dir.string());
   return ForestPlot{figure_of(f, dir.string()), script};
 }
@@ -282,9 +280,7 @@ std::optional<ForestPlot> metrics_plot(const StudyReport& r, const fs::path& dir
   plot::FigureSpec f =
       panel_figure(id, {panel}, forest_metrics_x_label(), forest_ours_key(0, 0), differs > 0);
   f.title = forest_metrics_title();
-  FigureCaption caption = forest_metrics_caption(confidence, differs, compared);
-  f.caption = std::move(caption.caption);
-  f.legend = std::move(caption.legend);
+  set_caption(f, forest_metrics_caption(confidence, differs, compared));
   const std::string script = write_gnuplot_figure(f, dir.string());
   return ForestPlot{figure_of(f, dir.string()), script};
 }

@@ -119,12 +119,7 @@ std::vector<doc::Block> results_section(const StudyReport& r) {
   doc::Section s{.title = section_heading_text(SectionHeading::results), .id = "results-section"};
   s.blocks.push_back(std::move(t));
   s.blocks.push_back(doc::Paragraph{summary_line(r), "summary"});
-  if (const std::vector<std::string> m = metrics_lines(r); !m.empty()) {
-    s.blocks.push_back(doc::Paragraph{m.front(), "metrics-summary"});
-    doc::List rules{.id = "metrics-rules"};
-    for (std::size_t i = 1; i < m.size(); ++i) rules.items.push_back({m[i]});
-    s.blocks.push_back(std::move(rules));
-  }
+  doc::append_lead_and_list(s.blocks, metrics_lines(r), "metrics-rules", "metrics-summary");
   return {std::move(s)};
 }
 

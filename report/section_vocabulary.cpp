@@ -1264,10 +1264,10 @@ std::vector<std::string> interaction_means_text(const std::string& clip_key,
       "each is the mean score of the design points at one combination of its two factors' "
       "levels, each point's score the mean over its agents;",
       "the two factors are first and second in the letters' order;",
-      "an interaction is half the difference between the second factor's effect with the first "
-      "high and with it low."};
+      fmt::format("an interaction is half the difference between the second factor's effect with "
+                  "the first high and with it low{}",
+                  clip_key.empty() ? "." : ";")};
   if (!clip_key.empty()) {
-    lines.back().back() = ';';
     lines.push_back(fmt::format(
         "for a pair without {0}, a second row gives the same means over the points with {0} = "
         "{1} only (PPO's clip on).",

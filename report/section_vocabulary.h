@@ -163,9 +163,8 @@ std::string contrast_test_intro_text(const std::string& registered, int tests, d
                                      int tested, int differ);
 
 // The legend under the registered verdicts and families: a lead, then one line per test (the
-// mean's `permutations`; the families' four-arm Welch at
-// `family_confidence` if any family), the agents tested, what "detectable" means and the verdicts'
-// words.
+// mean's `permutations`; the families' four-arm Welch at `family_confidence` if any family), the
+// agents tested, what "detectable" means and the verdicts' words.
 std::vector<std::string> contrast_tests_legend_text(int permutations,
                                                     std::optional<double> family_confidence);
 

@@ -378,10 +378,8 @@ TrustRegionFigure write_trust_region_figure(const TrustRegionPanels& panels,
   const std::optional<int> interval =
       d.size() >= 2 ? std::optional<int>(d[1].iteration - d[0].iteration) : std::nullopt;
   f.title = trust_region_figure_title(panels.env, panels.batch);
-  FigureCaption caption = trust_region_caption(shown, score_name, panels.batch, interval,
-                                               kScatterAgents, panels.clip_eps, panels.trpo_max_kl);
-  f.caption = std::move(caption.caption);
-  f.legend = std::move(caption.legend);
+  set_caption(f, trust_region_caption(shown, score_name, panels.batch, interval, kScatterAgents,
+                                      panels.clip_eps, panels.trpo_max_kl));
   return TrustRegionFigure{figure_of(f, dir), script};
 }
 

@@ -599,11 +599,15 @@ doc::ListItem metric_difference_conclusion(const MetricDifference& d, int compar
   return out;
 }
 
+std::string metric_differences_lead(double alpha) {
+  return fmt::format(
+      "Each AAI or ACLI whose test against the paper's finds a difference at {:g}% is decomposed "
+      "below (the paper prints these without a CI).",
+      (1.0 - alpha) * 100.0);
+}
+
 std::vector<std::string> metric_differences_method(double alpha) {
-  return {fmt::format("Each AAI or ACLI whose test against the paper's finds a difference at "
-                      "{:g}% is decomposed below (the paper prints these without a CI).",
-                      (1.0 - alpha) * 100.0),
-          "How each is decomposed and tested:",
+  return {"How each is decomposed and tested:",
           "The metric: the larger of two absolute contrasts of cell means; the paper's value is "
           "one of them, a - b.",
           "Ours: the same contrast differs from the paper's by a's difference to the paper minus "

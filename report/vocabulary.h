@@ -87,8 +87,10 @@ std::string contrast_test_text(const MetricDifference& d, const stats::PaperTabl
 // metrics (min(1, p x compared), valid whichever of them are tested).
 doc::ListItem metric_difference_conclusion(const MetricDifference& d, int compared);
 
-// How the section reads the metrics' decompositions: a lead (above them), then a second lead and
-// one line per term (below them).
+// The paragraph above the metrics' decompositions: which are decomposed.
+std::string metric_differences_lead(double alpha);
+
+// How the decompositions read, under them: a lead and one line per term.
 std::vector<std::string> metric_differences_method(double alpha);
 
 // The one-line agreement summary ("11/12 cells consistent with the paper ...").
