@@ -25,6 +25,6 @@ plot 'learning_Humanoid-v2.dat' index 0 using ($1/1e+06):3:4 with filledcurves f
      'learning_Humanoid-v2.dat' index 7 using ($1/1e+06):3:4 with filledcurves fc rgb '#9467bd' notitle, \
      'learning_Humanoid-v2.dat' index 7 using ($1/1e+06):2 with lines lc rgb '#9467bd' lw 2 title 'TRPO+ (push_terminal_observation=false) (n=16)', \
      'learning_Humanoid-v2.dat' index 8 using ($1/1e+06):3:4 with filledcurves fc rgb '#2ca02c' notitle, \
-     'learning_Humanoid-v2.dat' index 8 using ($1/1e+06):2 with lines lc rgb '#2ca02c' lw 2 title 'PPO-NoClip (push_terminal_observation=true) (n=32)', \
+     'learning_Humanoid-v2.dat' index 8 using ($1/1e+06):2 with lines lc rgb '#2ca02c' lw 2 title 'PPO-NoClip (push_terminal_observation=true) (n=34)', \
      'learning_Humanoid-v2.dat' index 9 using ($1/1e+06):3:4 with filledcurves fc rgb '#2ca02c' notitle, \
      'learning_Humanoid-v2.dat' index 9 using ($1/1e+06):2 with lines lc rgb '#2ca02c' lw 2 title 'PPO-NoClip (push_terminal_observation=false) (n=16)'

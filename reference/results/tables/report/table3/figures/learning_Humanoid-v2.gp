@@ -13,4 +13,4 @@ plot 'learning_Humanoid-v2.dat' index 0 using ($1/1e+06):3:4 with filledcurves f
      'learning_Humanoid-v2.dat' index 1 using ($1/1e+06):3:4 with filledcurves fc rgb '#ff7f0e' notitle, \
      'learning_Humanoid-v2.dat' index 1 using ($1/1e+06):2 with lines lc rgb '#ff7f0e' lw 2 title 'PPO-M (n=48)', \
      'learning_Humanoid-v2.dat' index 2 using ($1/1e+06):3:4 with filledcurves fc rgb '#2ca02c' notitle, \
-     'learning_Humanoid-v2.dat' index 2 using ($1/1e+06):2 with lines lc rgb '#2ca02c' lw 2 title 'PPO-NoClip (n=32)'
+     'learning_Humanoid-v2.dat' index 2 using ($1/1e+06):2 with lines lc rgb '#2ca02c' lw 2 title 'PPO-NoClip (n=34)'

@@ -14,4 +14,4 @@ plot 'performance_profile.dat' index 0 using 1:3:4 with filledcurves fc rgb '#1f
      'performance_profile.dat' index 1 using 1:3:4 with filledcurves fc rgb '#ff7f0e' notitle, \
      'performance_profile.dat' index 1 using 1:2 with steps lc rgb '#ff7f0e' lw 2 title 'PPO-M (208 agents)', \
      'performance_profile.dat' index 2 using 1:3:4 with filledcurves fc rgb '#2ca02c' notitle, \
-     'performance_profile.dat' index 2 using 1:2 with steps lc rgb '#2ca02c' lw 2 title 'PPO-NoClip (192 agents)'
+     'performance_profile.dat' index 2 using 1:2 with steps lc rgb '#2ca02c' lw 2 title 'PPO-NoClip (194 agents)'

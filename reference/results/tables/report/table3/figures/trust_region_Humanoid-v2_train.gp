@@ -112,7 +112,7 @@ set bmargin at screen 0.915
 plot NaN notitle, \
      keyentry with lines lw 2 lc rgb '#1f77b4' title 'PPO (n=48)', \
      keyentry with lines lw 2 lc rgb '#ff7f0e' title 'PPO-M (n=48)', \
-     keyentry with lines lw 2 lc rgb '#2ca02c' title 'PPO-NoClip (n=32)'
+     keyentry with lines lw 2 lc rgb '#2ca02c' title 'PPO-NoClip (n=34)'
 set tmargin at screen 0.915
 set bmargin at screen 0.875
 plot NaN notitle, \
